@@ -1,0 +1,20 @@
+# The pure core: Eigen and nothing else. No I/O, no clock, no logging.
+add_library(trustalloc_core
+  src/adam_fit.cpp
+  src/allocation.cpp
+  src/bound_fit.cpp
+  src/convergence.cpp
+  src/natural_update.cpp
+  src/outcome_bins.cpp
+  src/outcome_model.cpp
+  src/random.cpp
+  src/simulation.cpp
+  src/statistics.cpp
+  src/task_generator.cpp
+  src/trust.cpp
+  src/trustee_model.cpp
+  src/types.cpp
+)
+add_library(trustalloc::core ALIAS trustalloc_core)
+target_include_directories(trustalloc_core PUBLIC include)
+target_link_libraries(trustalloc_core PUBLIC Eigen3::Eigen PRIVATE trustalloc_warnings)

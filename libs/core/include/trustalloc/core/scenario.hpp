@@ -1,0 +1,67 @@
+#pragma once
+/// A simulation scenario: team, tasks, rewards, truth, and the methods to compare.
+/// Built and validated by libs/config from YAML; plain values here.
+
+#include "trustalloc/core/outcome_model.hpp"
+#include "trustalloc/core/reward.hpp"
+#include "trustalloc/core/task_generator.hpp"
+#include "trustalloc/core/trustee_model.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace trustalloc {
+
+/// One team member.
+struct AgentSpec {
+  std::string id;                    ///< unique name
+  AgentKind kind = AgentKind::Robot;  ///< human or robot
+  Vector capabilities;               ///< true capabilities λ (hidden from the allocator)
+  LinearForm cost;                   ///< c^a = f_c(a, λ̄)
+  Bounds belief;                     ///< the allocator's initial belief about this agent
+  TrustModelSpec model;              ///< how that belief is read and learned
+  Vector threshold_capabilities;     ///< what the threshold baseline takes this agent's capabilities to be
+};
+
+/// An allocation method to compare.
+enum class MethodKind {
+  Trust,      ///< expected total reward with the allocator's belief
+  Random,     ///< uniformly at random
+  Threshold,  ///< capability threshold (Tsarouchi et al. 2017)
+  Oracle,     ///< expected total reward with the true success probabilities
+};
+
+/// A named method and its options.
+struct MethodSpec {
+  std::string name;                      ///< as reported
+  MethodKind kind = MethodKind::Trust;   ///< the rule
+  std::vector<Vector> threshold_offset;  ///< Threshold: offset per agent added to its capabilities
+};
+
+/// Settings of `trustalloc converge`.
+struct ConvergenceSpec {
+  std::size_t trustee = 0;       ///< index of the agent whose bounds are learned
+  int tasks = 800;               ///< default number of observed tasks
+  std::vector<int> checkpoints;  ///< task counts to report (e.g. 5, 15, 400, 800)
+};
+
+/// A complete scenario.
+struct Scenario {
+  std::string name;                ///< short name, reported in results
+  std::string description;         ///< one line for people
+  int dimensions = 2;              ///< n
+  int tasks_per_run = 500;         ///< tasks in each run
+  int runs = 10;                   ///< default number of runs
+  std::uint64_t seed = 1;          ///< default seed
+  TaskGenerator tasks = TaskGenerator::uniform(2);  ///< task distribution
+  OutcomeModel outcome;            ///< the truth
+  RewardModel reward;              ///< r_s, r_f
+  double tolerance = 0.0;          ///< α
+  std::vector<AgentSpec> agents;   ///< the team
+  std::vector<MethodSpec> methods;  ///< what `simulate` compares
+  std::optional<ConvergenceSpec> convergence;  ///< what `converge` learns
+};
+
+}  // namespace trustalloc

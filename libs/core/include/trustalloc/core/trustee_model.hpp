@@ -1,0 +1,75 @@
+#pragma once
+/// One trustor's model of one trustee: a belief, how trust is read from it, how it learns.
+///
+/// Usage:
+///   TrusteeModel model(Bounds::uninformed(2), TrustModelSpec::artificial_learned(25));
+///   double tau = model.trust(task);      // P(success) on any task, seen before or not
+///   model.observe(task, /*success=*/true);
+
+#include "trustalloc/core/bound_fit.hpp"
+#include "trustalloc/core/trust.hpp"
+
+#include <optional>
+
+namespace trustalloc {
+
+/// How a belief changes after an observed outcome.
+enum class UpdateRule {
+  None,     ///< fixed belief (known or already converged)
+  Fit,      ///< exact bin fit, incremental (artificial trust)
+  Adam,     ///< the published Adam procedure after every outcome (baseline)
+  Natural,  ///< [BTM] Algorithm 1 (natural trust)
+};
+
+/// How trust is computed from a belief.
+enum class TrustForm {
+  Step,      ///< β → ∞ closed form
+  Logistic,  ///< finite β, ζ = 1 closed form
+  Natural,   ///< finite β_i, ζ_i, integrated numerically
+};
+
+/// Everything that defines a trust model apart from its current belief.
+struct TrustModelSpec {
+  UpdateRule update = UpdateRule::None;  ///< learning rule
+  TrustForm form = TrustForm::Step;      ///< trust formula
+  int bins = 25;                         ///< bins per dimension for Fit and Adam
+  double beta = 1000.0;                  ///< β of the Logistic form
+  NaturalTrustParams natural;            ///< β_i, ζ_i of the Natural form
+  AdamOptions adam = AdamOptions::atta();  ///< settings of the Adam rule
+
+  /// Robot trustor with a fixed belief.
+  static TrustModelSpec artificial_fixed() { return {}; }
+  /// Robot trustor learning by exact bin fit.
+  static TrustModelSpec artificial_learned(int bins);
+  /// Human trustor: Algorithm 1 updates, natural trust with β, ζ.
+  static TrustModelSpec natural_trust(NaturalTrustParams params);
+};
+
+/// A belief about one trustee, updated from its outcomes.
+class TrusteeModel {
+ public:
+  /// Starts from `initial` (checked by the caller).
+  TrusteeModel(Bounds initial, TrustModelSpec spec);
+
+  /// τ = P(success) on a task with `requirements`.
+  double trust(const Vector& requirements) const;
+  /// Learns from one outcome of this trustee.
+  void observe(const Vector& requirements, bool success);
+
+  const Bounds& bounds() const { return bounds_; }  ///< the current belief
+  const TrustModelSpec& spec() const { return spec_; }  ///< the model's settings
+  long observations() const { return observations_; }  ///< outcomes seen
+  /// The bin objective at the current belief (0 for rules without bins).
+  double loss() const { return loss_; }
+  /// The binned history (present for Fit and Adam).
+  const std::optional<OutcomeBins>& bins() const { return bins_; }
+
+ private:
+  TrustModelSpec spec_;
+  Bounds bounds_;
+  std::optional<OutcomeBins> bins_;
+  long observations_ = 0;
+  double loss_ = 0.0;
+};
+
+}  // namespace trustalloc

@@ -1,0 +1,241 @@
+#include "trustalloc/core/simulation.hpp"
+
+#include "trustalloc/core/allocation.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace trustalloc {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Independent random streams of one run; every method sees the same tasks and draws.
+enum Stream : std::uint64_t { kTasks = 0, kOutcomes = 1, kRandomMethod = 2, kDiscards = 3 };
+std::uint64_t stream_seed(std::uint64_t seed, int run, Stream s) {
+  return Rng::derive(seed, static_cast<std::uint64_t>(run) * 4 + s);
+}
+
+double percent(double part, double whole) { return whole > 0 ? 100.0 * part / whole : kNaN; }
+
+// One method's state during one run.
+class MethodRun {
+ public:
+  MethodRun(const Scenario& scenario, const MethodSpec& method, int run, std::uint64_t seed)
+      : scenario_(scenario),
+        method_(method),
+        random_(stream_seed(seed, run, kRandomMethod)),
+        discards_(stream_seed(seed, run, kDiscards)) {
+    const std::size_t n = scenario.agents.size();
+    metrics_.tasks.assign(n, 0);
+    metrics_.successes.assign(n, 0);
+    executed_.assign(n, 0);
+    candidates_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      const AgentSpec& agent = scenario.agents[a];
+      models_.emplace_back(agent.belief, agent.model);
+      candidates_[a].kind = agent.kind;
+      Vector guess = agent.threshold_capabilities;
+      if (a < method.threshold_offset.size()) guess += method.threshold_offset[a];
+      guesses_.push_back(std::move(guess));
+    }
+  }
+
+  // Allocates one task whose true success probabilities and true E are given, and whose
+  // outcome draw is x.
+  void step(const Vector& task, const std::vector<double>& true_p,
+            const std::vector<double>& true_e, double best_e, double x, TaskRecord* record) {
+    const double rs = scenario_.reward.success(task);
+    const double rf = scenario_.reward.failure(task);
+    const std::size_t n = scenario_.agents.size();
+    std::size_t chosen = 0;
+    bool discarded = false;
+    switch (method_.kind) {
+      case MethodKind::Trust:
+        expected_rewards(scenario_, models_, task, e_);
+        chosen = choose(e_);
+        break;
+      case MethodKind::Oracle:
+        chosen = choose(true_e);
+        break;
+      case MethodKind::Random:
+        chosen = random_.index(n);
+        break;
+      case MethodKind::Threshold: {
+        double cheapest = std::numeric_limits<double>::infinity();
+        for (std::size_t a = 0; a < n; ++a) {
+          if ((task.array() <= guesses_[a].array()).all()) {
+            const double c = scenario_.agents[a].cost(task);
+            if (c < cheapest) {
+              cheapest = c;
+              chosen = a;
+            }
+          }
+        }
+        if (!std::isfinite(cheapest)) {
+          discarded = true;
+          chosen = discards_.index(n);
+        }
+        break;
+      }
+    }
+    const double cost = scenario_.agents[chosen].cost(task);
+    const bool success = !discarded && x <= true_p[chosen];
+    earned_ += (success ? rs : rf) - cost;
+    maximum_ += rs - cost;
+    regret_ += best_e - (discarded ? rf - cost : true_e[chosen]);
+    ++metrics_.tasks[chosen];
+    if (success) {
+      ++metrics_.successes[chosen];
+      ++team_successes_;
+    }
+    if (!discarded) {
+      ++executed_[chosen];
+      ++candidates_[chosen].assigned;
+      models_[chosen].observe(task, success);
+    }
+    ++count_;
+    if (record) *record = {task, chosen, success, discarded};
+  }
+
+  RunMetrics finish() {
+    double hs = 0, ht = 0, rs = 0, rt = 0, human_exec = 0;
+    for (std::size_t a = 0; a < scenario_.agents.size(); ++a) {
+      if (scenario_.agents[a].kind == AgentKind::Human) {
+        hs += metrics_.successes[a];
+        ht += metrics_.tasks[a];
+        human_exec += executed_[a];
+      } else {
+        rs += metrics_.successes[a];
+        rt += metrics_.tasks[a];
+      }
+    }
+    metrics_.team_performance = percent(team_successes_, count_);
+    metrics_.team_total_reward = percent(earned_, maximum_);
+    metrics_.human_performance = percent(hs, ht);
+    metrics_.robot_performance = percent(rs, rt);
+    metrics_.human_share = percent(human_exec, count_);
+    metrics_.total_reward = earned_;
+    metrics_.regret = regret_;
+    return metrics_;
+  }
+
+  std::vector<Bounds> beliefs() const {
+    std::vector<Bounds> b;
+    for (const auto& m : models_) b.push_back(m.bounds());
+    return b;
+  }
+
+ private:
+  std::size_t choose(const std::vector<double>& e) {
+    for (std::size_t a = 0; a < e.size(); ++a) candidates_[a].expected_reward = e[a];
+    return allocate(candidates_, scenario_.tolerance).agent;
+  }
+
+  const Scenario& scenario_;
+  const MethodSpec& method_;
+  Rng random_;
+  Rng discards_;
+  std::vector<TrusteeModel> models_;
+  std::vector<Vector> guesses_;
+  std::vector<Candidate> candidates_;
+  std::vector<int> executed_;
+  std::vector<double> e_;
+  RunMetrics metrics_;
+  double earned_ = 0, maximum_ = 0, regret_ = 0;
+  int team_successes_ = 0, count_ = 0;
+};
+
+}  // namespace
+
+const char* metric_key(Metric metric) {
+  switch (metric) {
+    case Metric::TeamPerformance: return "team_performance";
+    case Metric::TeamTotalReward: return "team_total_reward";
+    case Metric::HumanPerformance: return "human_performance";
+    case Metric::RobotPerformance: return "robot_performance";
+    case Metric::HumanShare: return "human_share";
+    case Metric::TotalReward: return "total_reward";
+    case Metric::Regret: return "regret";
+  }
+  return "";
+}
+
+double metric_value(const RunMetrics& run, Metric metric) {
+  switch (metric) {
+    case Metric::TeamPerformance: return run.team_performance;
+    case Metric::TeamTotalReward: return run.team_total_reward;
+    case Metric::HumanPerformance: return run.human_performance;
+    case Metric::RobotPerformance: return run.robot_performance;
+    case Metric::HumanShare: return run.human_share;
+    case Metric::TotalReward: return run.total_reward;
+    case Metric::Regret: return run.regret;
+  }
+  return kNaN;
+}
+
+Summary summarize(const MethodResult& method, Metric metric) {
+  std::vector<double> values;
+  for (const auto& run : method.runs) values.push_back(metric_value(run, metric));
+  return summarize(values);
+}
+
+void expected_rewards(const Scenario& scenario, const std::vector<TrusteeModel>& models,
+                      const Vector& requirements, std::vector<double>& out) {
+  const double rs = scenario.reward.success(requirements);
+  const double rf = scenario.reward.failure(requirements);
+  out.resize(models.size());
+  for (std::size_t a = 0; a < models.size(); ++a) {
+    out[a] = expected_total_reward(models[a].trust(requirements), rs, rf,
+                                   scenario.agents[a].cost(requirements));
+  }
+}
+
+SimulationResult simulate(const Scenario& scenario, int runs, std::uint64_t seed,
+                          const ProgressFn& progress) {
+  SimulationResult result;
+  result.runs = runs;
+  result.seed = seed;
+  for (const auto& m : scenario.methods) result.methods.push_back({m.name, m.kind, {}, {}, {}});
+
+  const std::size_t n = scenario.agents.size();
+  std::vector<double> true_p(n), true_e(n);
+  for (int run = 0; run < runs; ++run) {
+    TaskGenerator generator = scenario.tasks;
+    generator.reset();
+    Rng task_rng(stream_seed(seed, run, kTasks));
+    Rng outcome_rng(stream_seed(seed, run, kOutcomes));
+
+    std::vector<MethodRun> method_runs;
+    method_runs.reserve(scenario.methods.size());
+    for (const auto& m : scenario.methods) method_runs.emplace_back(scenario, m, run, seed);
+    if (run == 0) {
+      for (auto& m : result.methods) m.first_run.resize(scenario.tasks_per_run);
+    }
+
+    for (int t = 0; t < scenario.tasks_per_run; ++t) {
+      const Vector task = generator.next(task_rng);
+      const double x = outcome_rng.uniform();
+      const double rs = scenario.reward.success(task);
+      const double rf = scenario.reward.failure(task);
+      double best_e = -std::numeric_limits<double>::infinity();
+      for (std::size_t a = 0; a < n; ++a) {
+        true_p[a] = scenario.outcome.success_probability(scenario.agents[a].capabilities, task);
+        true_e[a] = expected_total_reward(true_p[a], rs, rf, scenario.agents[a].cost(task));
+        best_e = std::max(best_e, true_e[a]);
+      }
+      for (std::size_t m = 0; m < method_runs.size(); ++m) {
+        TaskRecord* record = run == 0 ? &result.methods[m].first_run[t] : nullptr;
+        method_runs[m].step(task, true_p, true_e, best_e, x, record);
+      }
+    }
+    for (std::size_t m = 0; m < method_runs.size(); ++m) {
+      result.methods[m].runs.push_back(method_runs[m].finish());
+      if (run == 0) result.methods[m].final_beliefs = method_runs[m].beliefs();
+    }
+    if (progress) progress(run + 1, runs);
+  }
+  return result;
+}
+
+}  // namespace trustalloc

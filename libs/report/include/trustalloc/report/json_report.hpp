@@ -1,0 +1,22 @@
+#pragma once
+/// Results as JSON, with the keys of the contract in docs/ and shared/spec/system.md.
+
+#include "trustalloc/core/convergence.hpp"
+#include "trustalloc/core/simulation.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace trustalloc::report {
+
+/// {"scenario", "runs", "seed", "methods": {NAME: {METRIC: {"mean","median","sd"}}}}.
+/// An undefined metric (e.g. human_performance when humans got no task) is null.
+nlohmann::json simulation_json(const Scenario& scenario, const SimulationResult& result);
+
+/// {"trustee", "true", "bounds": [[ℓ,u] per dimension], "loss", "offset",
+///  "checkpoints": [...], "trajectory": [{"tasks", "bounds", "loss"}]}.
+nlohmann::json convergence_json(const ConvergenceResult& result);
+
+/// [[ℓ_0, u_0], [ℓ_1, u_1], ...].
+nlohmann::json bounds_json(const Bounds& bounds);
+
+}  // namespace trustalloc::report

@@ -1,0 +1,321 @@
+#include "trustalloc/report/svg_plot.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace trustalloc::report {
+namespace {
+
+// Okabe–Ito colours stay distinguishable under the common colour-vision deficiencies; their
+// yellow is left out because it vanishes on white.
+constexpr const char* kPalette[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00",
+                                    "#CC79A7", "#56B4E9", "#000000"};
+constexpr const char* kInk = "#333333";   // axes, text, neutral legend markers
+constexpr const char* kGrey = "#999999";  // discarded tasks belong to no one's colour
+constexpr double kLegendRow = 18;
+// A white outline keeps labels readable where they cross markers or lines.
+constexpr const char* kHalo = "stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\"";
+
+const char* agent_colour(std::size_t agent) { return kPalette[agent % std::size(kPalette)]; }
+
+std::string escape(std::string_view raw) {
+  std::string out;
+  out.reserve(raw.size());
+  for (char c : raw) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// All visible strings go through here, so data (ids, names) is escaped in exactly one place.
+// Attributes are built from constants and numbers only and need no escaping.
+std::string text(double x, double y, std::string_view content, std::string_view attributes = {}) {
+  return fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\"{}{}>{}</text>\n", x, y,
+                     attributes.empty() ? "" : " ", attributes, escape(content));
+}
+
+std::string line(double x1, double y1, double x2, double y2, std::string_view colour,
+                 std::string_view attributes = {}) {
+  return fmt::format(
+      "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\"{}{}/>\n", x1,
+      y1, x2, y2, colour, attributes.empty() ? "" : " ", attributes);
+}
+
+// Starts with "<svg" (no XML prolog) so the text can also be inlined into HTML.
+std::string document(double width, double height, const std::string& body) {
+  return fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" "
+      "viewBox=\"0 0 {0:.0f} {1:.0f}\" font-family=\"sans-serif\" font-size=\"11\" "
+      "fill=\"{2}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n{3}</svg>",
+      width, height, kInk, body);
+}
+
+// A plot area in pixels. Data arrives as fractions of the axis ranges (0 = lower left) and is
+// clamped, so a stray value lands on the frame rather than over a neighbouring panel.
+struct Frame {
+  double left = 0, top = 0, width = 0, height = 0;
+  double px(double fraction) const { return left + std::clamp(fraction, 0.0, 1.0) * width; }
+  double py(double fraction) const {
+    return top + (1.0 - std::clamp(fraction, 0.0, 1.0)) * height;
+  }
+};
+
+struct Tick {
+  double at = 0;  // fraction of the axis
+  std::string label;
+};
+
+std::vector<Tick> unit_ticks() {
+  std::vector<Tick> ticks;
+  for (int i = 0; i <= 5; ++i) ticks.push_back({i / 5.0, fmt::format("{:g}", i / 5.0)});
+  return ticks;
+}
+
+// Powers of ten up to `last`, placed on a log10 axis that spans [1, last].
+std::vector<Tick> log_ticks(long last) {
+  std::vector<Tick> ticks;
+  const double span = std::log10(static_cast<double>(last));
+  for (long p = 1; p <= last; p *= 10) {
+    ticks.push_back({std::log10(static_cast<double>(p)) / span, fmt::format("{}", p)});
+  }
+  return ticks;
+}
+
+std::string axes(const Frame& f, const std::vector<Tick>& x_ticks,
+                 const std::vector<Tick>& y_ticks, std::string_view x_label,
+                 std::string_view y_label) {
+  std::string out = fmt::format(
+      "<g class=\"axes\">\n<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+      "fill=\"none\" stroke=\"{}\"/>\n",
+      f.left, f.top, f.width, f.height, kInk);
+  const double bottom = f.py(0);
+  for (const Tick& t : x_ticks) {
+    out += line(f.px(t.at), bottom, f.px(t.at), bottom + 4, kInk);
+    out += text(f.px(t.at), bottom + 16, t.label, "text-anchor=\"middle\"");
+  }
+  for (const Tick& t : y_ticks) {
+    out += line(f.left - 4, f.py(t.at), f.left, f.py(t.at), kInk);
+    out += text(f.left - 7, f.py(t.at) + 4, t.label, "text-anchor=\"end\"");
+  }
+  out += text(f.px(0.5), bottom + 34, x_label, "text-anchor=\"middle\"");
+  const double label_x = f.left - 38;
+  out += text(label_x, f.py(0.5), y_label,
+              fmt::format("text-anchor=\"middle\" transform=\"rotate(-90 {:.1f} {:.1f})\"",
+                          label_x, f.py(0.5)));
+  return out + "</g>\n";
+}
+
+// Markers take their class from the caller: the same shapes serve as data points (counted by
+// class) and as legend swatches.
+std::string success_marker(double x, double y, std::string_view colour, std::string_view cls) {
+  return fmt::format("<circle class=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>\n",
+                     cls, x, y, colour);
+}
+
+std::string failure_marker(double x, double y, std::string_view colour, std::string_view cls) {
+  return fmt::format(
+      "<path class=\"{}\" d=\"M{:.1f} {:.1f}l6 6m0 -6l-6 6\" fill=\"none\" stroke=\"{}\" "
+      "stroke-width=\"1.5\"/>\n",
+      cls, x - 3, y - 3, colour);
+}
+
+std::string discarded_marker(double x, double y, std::string_view cls) {
+  return fmt::format(
+      "<rect class=\"{}\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"6\" height=\"6\" fill=\"none\" "
+      "stroke=\"{}\"/>\n",
+      cls, x - 3, y - 3, kGrey);
+}
+
+std::string diamond_marker(double x, double y, double radius, std::string_view colour,
+                           std::string_view cls) {
+  return fmt::format(
+      "<path class=\"{0}\" d=\"M{1:.1f} {2:.1f}l{3} {3}l-{3} {3}l-{3} -{3}z\" fill=\"{4}\" "
+      "stroke=\"black\"/>\n",
+      cls, x, y - radius, radius, colour);
+}
+
+std::string task_marker(const TaskRecord& task, double x, double y) {
+  const char* outcome = task.discarded ? "discarded" : task.success ? "success" : "failure";
+  const std::string cls = fmt::format("task {} agent-{}", outcome, task.agent);
+  if (task.discarded) return discarded_marker(x, y, cls);
+  const char* colour = agent_colour(task.agent);
+  return task.success ? success_marker(x, y, colour, cls) : failure_marker(x, y, colour, cls);
+}
+
+// The swatch is drawn centred on (x, y) by the caller; the label goes to its right.
+std::string legend_entry(double x, double y, std::string_view cls, const std::string& swatch,
+                         std::string_view label) {
+  return fmt::format("<g class=\"legend-entry {}\">\n{}{}</g>\n", cls, swatch,
+                     text(x + 12, y + 4, label));
+}
+
+// Where a point sits on the map: its first two dimensions; a one-dimensional point lies on the
+// middle line.
+std::pair<double, double> map_position(const Vector& point) {
+  return {point.size() > 0 ? point[0] : 0.5, point.size() > 1 ? point[1] : 0.5};
+}
+
+// Allocation panel geometry: a square plot with room for the title, labels and the legend.
+constexpr double kMapSide = 300;
+constexpr double kMapLeft = 60;
+constexpr double kMapTop = 50;
+constexpr double kMapWidth = 560;
+constexpr double kMapHeight = 410;
+
+std::string allocation_legend(const Scenario& scenario, double x, double y) {
+  std::string out = "<g class=\"legend\">\n";
+  for (std::size_t a = 0; a < scenario.agents.size(); ++a, y += kLegendRow) {
+    const AgentSpec& agent = scenario.agents[a];
+    out += legend_entry(x, y, fmt::format("agent-{}", a),
+                        diamond_marker(x, y, 5, agent_colour(a), "swatch"),
+                        fmt::format("{} ({})", agent.id, to_string(agent.kind)));
+  }
+  y += kLegendRow / 2;  // set the outcome markers apart from the agents
+  out += legend_entry(x, y, "success", success_marker(x, y, kInk, "swatch"), "success");
+  y += kLegendRow;
+  out += legend_entry(x, y, "failure", failure_marker(x, y, kInk, "swatch"), "failure");
+  y += kLegendRow;
+  out += legend_entry(x, y, "discarded", discarded_marker(x, y, "swatch"), "discarded");
+  return out + "</g>\n";
+}
+
+std::string allocation_panel(const Scenario& scenario, const MethodResult& method,
+                             double x_offset) {
+  const Frame f{kMapLeft, kMapTop, kMapSide, kMapSide};
+  const bool has_y = scenario.dimensions >= 2;
+  std::string out =
+      fmt::format("<g class=\"panel\" transform=\"translate({:.1f} 0)\">\n", x_offset);
+  out += text(f.px(0.5), 28, fmt::format("{} — {} (run 1)", scenario.name, method.name),
+              "text-anchor=\"middle\" font-size=\"13\"");
+  out += axes(f, unit_ticks(), has_y ? unit_ticks() : std::vector<Tick>{}, "λ̄1 requirement",
+              has_y ? "λ̄2 requirement" : "(none)");
+  out += "<g class=\"tasks\">\n";
+  for (const TaskRecord& task : method.first_run) {
+    const auto [u, v] = map_position(task.requirements);
+    out += task_marker(task, f.px(u), f.py(v));
+  }
+  // Agents come after the tasks so their markers stay visible on a crowded map.
+  out += "</g>\n<g class=\"agents\">\n";
+  for (std::size_t a = 0; a < scenario.agents.size(); ++a) {
+    const auto [u, v] = map_position(scenario.agents[a].capabilities);
+    out += diamond_marker(f.px(u), f.py(v), 7, agent_colour(a), fmt::format("agent agent-{}", a));
+    out += text(f.px(u) + 9, f.py(v) - 7, scenario.agents[a].id,
+                fmt::format("font-weight=\"bold\" {}", kHalo));
+  }
+  out += "</g>\n";
+  out += allocation_legend(scenario, f.left + f.width + 24, f.top + 6);
+  return out + "</g>\n";
+}
+
+// Convergence panel geometry: wide plots stacked with room for each one's tick and axis labels.
+constexpr double kConvLeft = 60;
+constexpr double kConvTop = 50;
+constexpr double kConvPlotWidth = 480;
+constexpr double kConvPlotHeight = 180;
+constexpr double kConvPanelStep = 250;
+constexpr double kConvWidth = 690;
+constexpr const char* kLowerColour = "#0072B2";
+constexpr const char* kUpperColour = "#D55E00";
+constexpr const char* kDashes = "stroke-dasharray=\"6 4\"";
+
+std::string bound_polyline(const std::vector<ConvergencePoint>& trajectory, const Frame& f,
+                           long last, int dim, Vector Bounds::*side, std::string_view colour,
+                           std::string_view cls) {
+  const double span = std::log10(static_cast<double>(last));
+  std::string points;
+  for (const ConvergencePoint& p : trajectory) {
+    const Vector& values = p.bounds.*side;
+    if (dim >= values.size()) continue;
+    // Before the first observation there is nothing to put on a log axis; show it at x = 1.
+    const double x = std::log10(static_cast<double>(std::max(p.tasks, 1))) / span;
+    points += fmt::format("{}{:.1f},{:.1f}", points.empty() ? "" : " ", f.px(x), f.py(values[dim]));
+  }
+  return fmt::format(
+      "<polyline class=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
+      cls, points, colour);
+}
+
+std::string convergence_panel(const ConvergenceResult& result, int dim, double top, long last) {
+  const Frame f{kConvLeft, top, kConvPlotWidth, kConvPlotHeight};
+  std::string out = fmt::format("<g class=\"panel dim-{}\">\n", dim);
+  out += axes(f, log_ticks(last), unit_ticks(), "observed tasks (log scale)",
+              fmt::format("bounds on λ{}", dim + 1));
+  if (!result.trajectory.empty()) {
+    out += bound_polyline(result.trajectory, f, last, dim, &Bounds::lower, kLowerColour,
+                          fmt::format("bound lower dim-{}", dim));
+    out += bound_polyline(result.trajectory, f, last, dim, &Bounds::upper, kUpperColour,
+                          fmt::format("bound upper dim-{}", dim));
+  }
+  if (dim < result.truth.size()) {
+    const double truth = result.truth[dim];
+    out += line(f.left, f.py(truth), f.left + f.width, f.py(truth), kInk,
+                fmt::format("class=\"truth dim-{}\" {}", dim, kDashes));
+    // At the left end: there the bounds are still wide apart, at the right they hug the line.
+    out += text(f.left + 6, f.py(truth) - 5, fmt::format("true λ = {:.3f}", truth), kHalo);
+  }
+  return out + "</g>\n";
+}
+
+std::string convergence_legend(double x, double y) {
+  std::string out = "<g class=\"legend\">\n";
+  out += legend_entry(x, y, "lower", line(x - 8, y, x + 8, y, kLowerColour, "stroke-width=\"1.5\""),
+                      "lower ℓ");
+  y += kLegendRow;
+  out += legend_entry(x, y, "upper", line(x - 8, y, x + 8, y, kUpperColour, "stroke-width=\"1.5\""),
+                      "upper u");
+  y += kLegendRow;
+  out += legend_entry(x, y, "truth", line(x - 8, y, x + 8, y, kInk, kDashes), "true λ");
+  return out + "</g>\n";
+}
+
+}  // namespace
+
+std::string allocation_map_svg(const Scenario& scenario, const MethodResult& method) {
+  return document(kMapWidth, kMapHeight, allocation_panel(scenario, method, 0));
+}
+
+std::string allocation_maps_svg(const Scenario& scenario, const SimulationResult& result) {
+  std::string body;
+  for (std::size_t m = 0; m < result.methods.size(); ++m) {
+    body += allocation_panel(scenario, result.methods[m], static_cast<double>(m) * kMapWidth);
+  }
+  const auto panels = static_cast<double>(std::max<std::size_t>(result.methods.size(), 1));
+  return document(panels * kMapWidth, kMapHeight, body);
+}
+
+std::string convergence_svg(const ConvergenceResult& result) {
+  const auto& trajectory = result.trajectory;
+  // At least one decade, so a short (or empty) run still gets a usable axis.
+  long last = 10;
+  if (!trajectory.empty()) {
+    last = std::max({last, static_cast<long>(trajectory.size()),
+                     static_cast<long>(trajectory.back().tasks)});
+  }
+  // One panel per dimension; an empty result still shows one set of axes.
+  const int traced = trajectory.empty() ? 0 : trajectory.front().bounds.dimensions();
+  const int dims = std::max({1, static_cast<int>(result.truth.size()), traced});
+
+  std::string body = text(kConvLeft + kConvPlotWidth / 2, 28,
+                          fmt::format("Bounds of {} closing in on the true capabilities",
+                                      result.trustee),
+                          "text-anchor=\"middle\" font-size=\"13\"");
+  for (int d = 0; d < dims; ++d) {
+    body += convergence_panel(result, d, kConvTop + d * kConvPanelStep, last);
+  }
+  body += convergence_legend(kConvLeft + kConvPlotWidth + 24, kConvTop + 6);
+  return document(kConvWidth, kConvTop + dims * kConvPanelStep, body);
+}
+
+}  // namespace trustalloc::report

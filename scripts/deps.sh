@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian packages trustalloc builds and runs with, when any is missing.
+# Idempotent: a machine that has them all costs one dpkg-query.
+set -euo pipefail
+
+TRUSTALLOC_PACKAGES=(
+  cmake g++ make pkg-config
+  libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
+  libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${TRUSTALLOC_PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "deps: installing ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq || $SUDO apt-get update
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,2 @@
+# Thin mains. Each service directory is one executable in build/bin/.
+add_subdirectory(trustalloc)

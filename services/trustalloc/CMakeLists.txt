@@ -1,0 +1,12 @@
+# The `trustalloc` command line: simulate, converge, bench.
+add_executable(trustalloc
+  main.cpp
+  bench_command.cpp
+  converge_command.cpp
+  simulate_command.cpp
+  cli_support.cpp
+)
+target_compile_definitions(trustalloc PRIVATE
+  TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(trustalloc PRIVATE trustalloc::config trustalloc::report CLI11::CLI11
+                                         trustalloc_warnings)

@@ -1,0 +1,40 @@
+#include "cli_support.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace trustalloc::cli {
+
+void write_file(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + path);
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+Progress::Progress(std::string label) : label_(std::move(label)), enabled_(isatty(STDERR_FILENO)) {}
+
+Progress::~Progress() {
+  if (shown_) std::fputs("\n", stderr);
+}
+
+void Progress::update(int done, int total) {
+  if (!enabled_) return;
+  std::fprintf(stderr, "\r%s %d/%d", label_.c_str(), done, total);
+  std::fflush(stderr);
+  shown_ = true;
+}
+
+std::string default_scenario(const std::string& file_name) {
+  return std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/" + file_name;
+}
+
+}  // namespace trustalloc::cli

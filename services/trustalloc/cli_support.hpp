@@ -1,0 +1,33 @@
+#pragma once
+/// Small helpers shared by the subcommands: output files, progress on a terminal.
+
+#include <string>
+
+namespace trustalloc::cli {
+
+/// Writes `text` to `path` atomically (a temporary file renamed into place); throws
+/// std::runtime_error naming the path on failure.
+void write_file(const std::string& path, const std::string& text);
+
+/// Prints "label done/total" on stderr, overwriting itself, only when stderr is a terminal.
+class Progress {
+ public:
+  /// `label` prefixes every line.
+  explicit Progress(std::string label);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  /// Reports `done` of `total`.
+  void update(int done, int total);
+
+ private:
+  std::string label_;
+  bool enabled_;
+  bool shown_ = false;
+};
+
+/// The default scenario for a command, resolved against the source tree the binary came from.
+std::string default_scenario(const std::string& file_name);
+
+}  // namespace trustalloc::cli

@@ -1,0 +1,24 @@
+#pragma once
+/// The subcommands of `trustalloc`. Each registers its options on the app and returns the
+/// action to run when it was chosen; actions return the process exit code.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace trustalloc::cli {
+
+/// Exit codes shared by every subcommand.
+enum ExitCode : int { kOk = 0, kFailure = 1, kBadInput = 2 };
+
+/// The work a subcommand does once its options are parsed.
+using Action = std::function<int()>;
+
+/// `trustalloc simulate`.
+Action add_simulate(CLI::App& app);
+/// `trustalloc converge`.
+Action add_converge(CLI::App& app);
+/// `trustalloc bench fit`.
+Action add_bench(CLI::App& app);
+
+}  // namespace trustalloc::cli

@@ -1,0 +1,57 @@
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/report/json_report.hpp"
+#include "trustalloc/report/svg_plot.hpp"
+#include "trustalloc/report/table.hpp"
+
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace trustalloc::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;
+  std::optional<int> runs;
+  std::optional<std::uint64_t> seed;
+  bool json = false;
+  std::string plot;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  const Scenario scenario = config::load_scenario(o.scenario);
+  const int runs = o.runs.value_or(scenario.runs);
+  const std::uint64_t seed = o.seed.value_or(scenario.seed);
+  SimulationResult result;
+  {
+    Progress progress("simulate: run");
+    result = simulate(scenario, runs, seed, [&](int done, int total) { progress.update(done, total); });
+  }
+  if (!o.plot.empty()) write_file(o.plot, report::allocation_maps_svg(scenario, result));
+  if (o.json) {
+    std::cout << report::simulation_json(scenario, result).dump(2) << "\n";
+  } else {
+    std::cout << report::simulation_table(scenario, result);
+    if (!o.plot.empty()) std::cout << "\nallocation map written to " << o.plot << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Action add_simulate(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Run the scenario's allocation methods offline and compare their metrics");
+  cmd->add_option("--scenario", o->scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--runs", o->runs, "Number of runs (default: the scenario's)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", o->seed, "Seed (default: the scenario's)");
+  cmd->add_flag("--json", o->json, "Print one JSON object instead of a table");
+  cmd->add_option("--plot", o->plot, "Write the allocation map of run 1 to this SVG file");
+  return [o] { return run_simulate(*o); };
+}
+
+}  // namespace trustalloc::cli

@@ -1,0 +1,164 @@
+// Runs build/bin/trustalloc as a user would and checks what it prints and exits with.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+const std::string kSource = TRUSTALLOC_SOURCE_DIR;
+
+std::string scenario(const std::string& name) { return kSource + "/config/scenarios/" + name; }
+
+fs::path temp_dir() {
+  fs::path dir = fs::temp_directory_path() / ("trustalloc-cli-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+Result trustalloc(const std::string& args) {
+  const fs::path err_file = temp_dir() / "stderr.txt";
+  const std::string command = std::string(TRUSTALLOC_BIN) + " " + args + " 2>" + err_file.string();
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.err = s.str();
+  return r;
+}
+
+void expect_summary(const nlohmann::json& metric) {
+  for (const char* k : {"mean", "median", "sd"}) EXPECT_TRUE(metric.contains(k)) << k;
+}
+
+}  // namespace
+
+TEST(Simulate, CaseOnePrintsTheContractJson) {
+  const Result r = trustalloc("simulate --scenario " + scenario("scirep-case1.yaml") + " --runs 10 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["scenario"], "scirep-case1");
+  EXPECT_EQ(j["runs"], 10);
+  for (const char* method : {"trust", "random", "threshold", "oracle"}) {
+    ASSERT_TRUE(j["methods"].contains(method)) << method;
+    for (const char* metric : {"team_performance", "team_total_reward", "human_performance",
+                               "robot_performance", "human_share", "total_reward", "regret"}) {
+      ASSERT_TRUE(j["methods"][method].contains(metric)) << method << " " << metric;
+      expect_summary(j["methods"][method][metric]);
+    }
+  }
+  // The published ordering: trust beats random and threshold on team performance.
+  const double trust = j["methods"]["trust"]["team_performance"]["mean"];
+  EXPECT_GT(trust, j["methods"]["random"]["team_performance"]["mean"].get<double>());
+  EXPECT_GT(trust, j["methods"]["threshold"]["team_performance"]["mean"].get<double>());
+}
+
+TEST(Simulate, CaseTwoRunsBothThresholdGuesses) {
+  const Result r = trustalloc("simulate --scenario " + scenario("scirep-case2.yaml") + " --runs 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["methods"].contains("threshold"));
+  EXPECT_TRUE(j["methods"].contains("threshold-minus"));
+  EXPECT_EQ(j["runs"], 3);
+}
+
+TEST(Simulate, SameSeedSameOutput) {
+  const std::string args = "simulate --scenario " + scenario("team-3h3r.yaml") + " --runs 2 --seed 5 --json";
+  const Result a = trustalloc(args);
+  const Result b = trustalloc(args);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(Simulate, PrintsATableAndWritesThePlot) {
+  const fs::path plot = temp_dir() / "map.svg";
+  fs::remove(plot);
+  const Result r = trustalloc("simulate --scenario " + scenario("scirep-case1.yaml") + " --runs 1 --plot " + plot.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("team perf %"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("oracle"), std::string::npos);
+  ASSERT_TRUE(fs::exists(plot));
+  std::ifstream in(plot);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_NE(first.find("<svg"), std::string::npos);
+}
+
+TEST(Simulate, ABadScenarioExitsTwoAndWritesNothing) {
+  const fs::path plot = temp_dir() / "never.svg";
+  fs::remove(plot);
+  const std::string bad = kSource + "/tests/unit/data/bad/nan.yaml";
+  const Result r = trustalloc("simulate --scenario " + bad + " --json --plot " + plot.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(bad + ":4:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("outcome.eta"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(plot));
+}
+
+TEST(Simulate, AMissingScenarioIsAUsageError) {
+  const Result r = trustalloc("simulate --scenario /no/such/file.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(Converge, BtmBoundsEndWithinTheTarget) {
+  const Result r = trustalloc("converge --scenario " + scenario("btm-convergence.yaml") + " --tasks 800 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["true"].size(), 2u);
+  ASSERT_EQ(j["bounds"].size(), 2u);
+  EXPECT_EQ(j["trajectory"].size(), 800u);
+  EXPECT_TRUE(j.contains("loss"));
+  for (int i = 0; i < 2; ++i) {
+    const double l = j["bounds"][i][0], u = j["bounds"][i][1], t = j["true"][i];
+    EXPECT_LT(std::abs(l - t) + std::abs(u - t), 0.12) << "dimension " << i;
+  }
+}
+
+TEST(Converge, WritesThePlot) {
+  const fs::path plot = temp_dir() / "bounds.svg";
+  fs::remove(plot);
+  const Result r = trustalloc("converge --scenario " + scenario("btm-convergence.yaml") + " --tasks 50 --plot " + plot.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(plot));
+  EXPECT_NE(r.out.find("trustee"), std::string::npos);
+}
+
+TEST(Bench, FitPrintsTheContractJson) {
+  const Result r = trustalloc("bench fit --json --min-seconds 0.01");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"fit_us", "adam_us", "fit_loss", "adam_loss"}) ASSERT_TRUE(j.contains(k)) << k;
+  EXPECT_LE(j["fit_loss"].get<double>(), j["adam_loss"].get<double>() + 1e-12);
+}
+
+TEST(Help, EveryCommandHasHelp) {
+  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit"}) {
+    const Result r = trustalloc(std::string(cmd) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("--help"), std::string::npos) << cmd;
+  }
+}

@@ -1,0 +1,18 @@
+# Unit tests: no network, no processes, milliseconds. `ctest -L unit`.
+add_executable(unit_tests
+  allocation_test.cpp
+  bound_fit_test.cpp
+  natural_trust_test.cpp
+  scenario_loader_test.cpp
+  simulation_test.cpp
+  svg_plot_test.cpp
+  trust_test.cpp
+  types_test.cpp
+)
+target_compile_definitions(unit_tests PRIVATE
+  TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRUSTALLOC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(unit_tests PRIVATE trustalloc::core trustalloc::config trustalloc::report
+                                         trustalloc_test_support GTest::gtest_main
+                                         trustalloc_warnings)
+gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

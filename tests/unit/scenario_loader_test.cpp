@@ -1,0 +1,124 @@
+#include "trustalloc/config/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace trustalloc;
+using trustalloc::config::ConfigError;
+using trustalloc::config::load_scenario;
+
+namespace {
+
+const std::string kData = TRUSTALLOC_TEST_DATA;
+
+struct BadScenario {
+  const char* file;      // in data/bad/
+  int line;              // 1-based line the message must point at
+  const char* key;       // dotted key path
+  const char* message;   // part of the message
+};
+
+// One file per kind of error, each differing from data/good.yaml in one place.
+const BadScenario kBadScenarios[] = {
+    {"wrong-dimension.yaml", 12, "agents[0].capabilities", "expected a list of 2 finite numbers in [0, 1], got a list of 3 items"},
+    {"out-of-range.yaml", 15, "agents[1].capabilities[1]", "expected a finite number in [0, 1], got '1.75'"},
+    {"nan.yaml", 4, "outcome.eta", "expected a finite number"},
+    {"missing-key.yaml", 1, "outcome", "got nothing (the key is missing)"},
+    {"unknown-key.yaml", 12, "agents[0].speed", "got unknown key 'speed'"},
+    {"bad-yaml.yaml", 7, "", "expected valid YAML"},
+    {"wrong-type.yaml", 3, "tasks.count", "expected an integer in [1, 10000000], got 'twenty'"},
+    {"unknown-agent.yaml", 20, "methods.threshold-high.offsets.h2", "expected an agent id of this scenario, got 'h2'"},
+    {"duplicate-id.yaml", 13, "agents[1].id", "expected an id not used by another agent"},
+    {"bad-choice.yaml", 14, "agents[1].kind", "expected one of human | robot, got 'cyborg'"},
+};
+
+class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
+
+}  // namespace
+
+TEST_P(BadScenarioTest, FailsNamingFileLineAndKey) {
+  const BadScenario& bad = GetParam();
+  const std::string path = kData + "/bad/" + bad.file;
+  try {
+    load_scenario(path);
+    FAIL() << bad.file << " was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), bad.line) << what;
+    EXPECT_EQ(e.key(), bad.key) << what;
+    EXPECT_NE(what.find(path + ":" + std::to_string(bad.line) + ":"), std::string::npos) << what;
+    EXPECT_NE(what.find(bad.message), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryKindOfError, BadScenarioTest, ::testing::ValuesIn(kBadScenarios),
+                         [](const auto& p) {
+                           std::string name = p.param.file;
+                           name = name.substr(0, name.find('.'));
+                           for (char& c : name) {
+                             if (c == '-') c = '_';
+                           }
+                           return name;
+                         });
+
+TEST(ScenarioLoader, ABadTaskListNamesTheListFileAndLine) {
+  try {
+    load_scenario(kData + "/bad/bad-task-list.yaml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), kData + "/bad/tasks-out-of-range.csv");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("component 1 = 1.2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioLoader, AMissingFileIsAConfigError) {
+  EXPECT_THROW(load_scenario(kData + "/no-such-file.yaml"), ConfigError);
+}
+
+TEST(ScenarioLoader, ReadsEveryPartOfAGoodScenario) {
+  const Scenario s = load_scenario(kData + "/good.yaml");
+  EXPECT_EQ(s.name, "good");
+  EXPECT_EQ(s.tasks_per_run, 20);
+  ASSERT_EQ(s.tasks.kind(), TaskGenerator::Kind::List);
+  ASSERT_EQ(s.tasks.tasks().size(), 3u);
+  EXPECT_DOUBLE_EQ(s.tasks.tasks()[2][1], 0.05);
+  ASSERT_EQ(s.agents.size(), 2u);
+  // r1 takes its kind's cost, a scalar weight repeated per dimension.
+  EXPECT_DOUBLE_EQ(s.agents[0].cost.weights[1], 0.125);
+  EXPECT_DOUBLE_EQ(s.agents[1].cost.bias, 0.01);
+  EXPECT_EQ(s.agents[1].kind, AgentKind::Human);
+  EXPECT_EQ(s.agents[1].model.form, TrustForm::Natural);
+  EXPECT_EQ(s.agents[1].model.update, UpdateRule::Natural);
+  EXPECT_DOUBLE_EQ(s.agents[1].model.natural.beta[1], 40.0);
+  EXPECT_DOUBLE_EQ(s.agents[1].model.natural.zeta[1], 2.0);
+  EXPECT_EQ(s.agents[1].belief.upper, Vector::Ones(2));  // uninformed by default
+  ASSERT_EQ(s.methods.size(), 2u);
+  EXPECT_EQ(s.methods[1].kind, MethodKind::Threshold);
+  EXPECT_DOUBLE_EQ(s.methods[1].threshold_offset[1][0], 0.1);
+  EXPECT_DOUBLE_EQ(s.methods[1].threshold_offset[0][0], 0.0);
+}
+
+TEST(ScenarioLoader, ShippedScenariosAllLoad) {
+  const std::string dir = std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios";
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_scenario(entry.path().string())) << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 4);
+}
+
+TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
+  const Scenario s =
+      load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/scirep-case2.yaml");
+  EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
+  EXPECT_EQ(s.agents[0].model.bins, 25);
+  EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
+  ASSERT_EQ(s.methods.size(), 5u);
+  EXPECT_DOUBLE_EQ(s.methods[2].threshold_offset[0][1], 0.1);
+  EXPECT_DOUBLE_EQ(s.methods[3].threshold_offset[0][1], -0.1);
+}

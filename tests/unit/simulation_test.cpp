@@ -1,0 +1,161 @@
+#include "builders.hpp"
+
+#include "trustalloc/core/convergence.hpp"
+#include "trustalloc/core/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace trustalloc;
+
+namespace {
+
+const MethodResult& method(const SimulationResult& r, const std::string& name) {
+  for (const auto& m : r.methods) {
+    if (m.name == name) return m;
+  }
+  throw std::out_of_range(name);
+}
+
+}  // namespace
+
+TEST(Simulate, IsDeterministicPerSeed) {
+  const Scenario s = test::make_dyad_scenario();
+  const SimulationResult a = simulate(s, 3, 42);
+  const SimulationResult b = simulate(s, 3, 42);
+  const SimulationResult c = simulate(s, 3, 43);
+  for (std::size_t m = 0; m < a.methods.size(); ++m) {
+    for (int run = 0; run < 3; ++run) {
+      EXPECT_EQ(a.methods[m].runs[run].total_reward, b.methods[m].runs[run].total_reward);
+      EXPECT_EQ(a.methods[m].runs[run].tasks, b.methods[m].runs[run].tasks);
+    }
+    for (std::size_t t = 0; t < a.methods[m].first_run.size(); ++t) {
+      EXPECT_EQ(a.methods[m].first_run[t].agent, b.methods[m].first_run[t].agent);
+    }
+  }
+  EXPECT_NE(a.methods[0].runs[0].total_reward, c.methods[0].runs[0].total_reward);
+}
+
+TEST(Simulate, EveryMethodSeesTheSameTasks) {
+  const SimulationResult r = simulate(test::make_dyad_scenario(), 1, 7);
+  for (const auto& m : r.methods) {
+    ASSERT_EQ(m.first_run.size(), r.methods[0].first_run.size());
+    for (std::size_t t = 0; t < m.first_run.size(); ++t) {
+      EXPECT_EQ(m.first_run[t].requirements, r.methods[0].first_run[t].requirements);
+    }
+  }
+}
+
+TEST(Simulate, TheOracleHasNoRegretAndNobodyHasNegativeRegret) {
+  const SimulationResult r = simulate(test::make_dyad_scenario(), 5, 1);
+  for (const auto& run : method(r, "oracle").runs) EXPECT_NEAR(run.regret, 0.0, 1e-9);
+  for (const auto& m : r.methods) {
+    for (const auto& run : m.runs) EXPECT_GE(run.regret, -1e-9) << m.name;
+  }
+}
+
+TEST(Simulate, TrustWithAConvergedBeliefBeatsRandomAllocation) {
+  const SimulationResult r = simulate(test::make_dyad_scenario(500), 5, 1);
+  EXPECT_GT(summarize(method(r, "trust"), Metric::TeamPerformance).mean,
+            summarize(method(r, "random"), Metric::TeamPerformance).mean + 10.0);
+  EXPECT_LT(summarize(method(r, "trust"), Metric::Regret).mean,
+            summarize(method(r, "random"), Metric::Regret).mean);
+}
+
+TEST(Simulate, ThresholdDiscardsTasksNobodyIsCapableOfAndChargesTheirCost) {
+  Scenario s = test::make_dyad_scenario(300);
+  const SimulationResult r = simulate(s, 1, 3);
+  const MethodResult& threshold = method(r, "threshold");
+  int discarded = 0;
+  for (const auto& t : threshold.first_run) {
+    const bool human_capable = (t.requirements.array() <= s.agents[0].capabilities.array()).all();
+    const bool robot_capable = (t.requirements.array() <= s.agents[1].capabilities.array()).all();
+    EXPECT_EQ(t.discarded, !human_capable && !robot_capable);
+    if (t.discarded) {
+      ++discarded;
+      EXPECT_FALSE(t.success);
+    } else if (robot_capable) {
+      EXPECT_EQ(t.agent, 1u) << "both capable: the cheaper robot";
+    }
+  }
+  EXPECT_GT(discarded, 0);
+  // Discarded tasks count as tasks of the agent charged, so per-agent tasks add up.
+  const auto& run = threshold.runs[0];
+  EXPECT_EQ(run.tasks[0] + run.tasks[1], 300);
+}
+
+TEST(Simulate, PercentMetricsAreConsistentWithTheCounts) {
+  const SimulationResult r = simulate(test::make_dyad_scenario(250), 1, 5);
+  for (const auto& m : r.methods) {
+    const auto& run = m.runs[0];
+    const int successes = run.successes[0] + run.successes[1];
+    EXPECT_NEAR(run.team_performance, 100.0 * successes / 250, 1e-9) << m.name;
+    if (run.tasks[0] > 0) {
+      EXPECT_NEAR(run.human_performance, 100.0 * run.successes[0] / run.tasks[0], 1e-9);
+    }
+  }
+}
+
+TEST(Simulate, AnUndefinedMetricIsNaNAndSkippedInSummaries) {
+  Scenario s = test::make_dyad_scenario(50);
+  s.agents[0].cost = LinearForm::sum(2, 10.0);  // humans are never worth it
+  s.methods = {{"trust", MethodKind::Trust, {}}};
+  const SimulationResult r = simulate(s, 2, 1);
+  EXPECT_TRUE(std::isnan(r.methods[0].runs[0].human_performance));
+  EXPECT_EQ(summarize(r.methods[0], Metric::HumanPerformance).count, 0);
+  EXPECT_EQ(summarize(r.methods[0], Metric::RobotPerformance).count, 2);
+}
+
+TEST(Simulate, LearnsTheHumanBeliefOnlineWhenAsked) {
+  Scenario s = test::make_dyad_scenario(500);
+  s.agents[0].belief = Bounds::uninformed(2);
+  s.agents[0].model = TrustModelSpec::artificial_learned(25);
+  s.methods = {{"trust", MethodKind::Trust, {}}};
+  const SimulationResult r = simulate(s, 1, 2);
+  const Bounds& learned = r.methods[0].final_beliefs[0];
+  EXPECT_LT(learned.upper[0] - learned.lower[0], 0.9);
+  EXPECT_LT(learned.upper[1] - learned.lower[1], 0.9);
+}
+
+TEST(Simulate, WorksForLargerTeamsAndMoreDimensions) {
+  Scenario s;
+  s.name = "wide";
+  s.dimensions = 5;
+  s.tasks_per_run = 100;
+  s.tasks = TaskGenerator::uniform(5);
+  s.reward.success = LinearForm::sum(5, 0.2);
+  s.reward.failure = LinearForm::zero(5);
+  for (int a = 0; a < 12; ++a) {
+    s.agents.push_back(test::make_agent("a" + std::to_string(a),
+                                        a % 3 ? AgentKind::Robot : AgentKind::Human,
+                                        Vector::Constant(5, 0.3 + 0.05 * a), Bounds::uninformed(5),
+                                        0.01 * (a + 1)));
+    s.agents.back().model = TrustModelSpec::artificial_learned(4);
+  }
+  s.methods = {{"trust", MethodKind::Trust, {}}, {"oracle", MethodKind::Oracle, {}}};
+  const SimulationResult r = simulate(s, 2, 1);
+  int total = 0;
+  for (int n : r.methods[0].runs[0].tasks) total += n;
+  EXPECT_EQ(total, 100);
+}
+
+TEST(Converge, BoundsCloseInOnTheTruth) {
+  Scenario s;
+  s.dimensions = 2;
+  s.tasks = TaskGenerator::uniform(2);
+  s.outcome.kind = OutcomeModel::Kind::UniformBelief;
+  s.outcome.beta = 1000;
+  s.outcome.halfwidth = 0.01;
+  s.agents.push_back(test::make_agent("t", AgentKind::Robot, test::make_vec({0.55, 0.75}),
+                                      Bounds::uninformed(2), 0.1));
+  s.agents[0].model = TrustModelSpec::artificial_learned(25);
+  s.convergence = ConvergenceSpec{0, 800, {1, 800}};
+  const ConvergenceResult r = converge(s, 800, 1);
+  ASSERT_EQ(r.trajectory.size(), 800u);
+  ASSERT_EQ(r.checkpoints.size(), 2u);
+  EXPECT_EQ(r.checkpoints[1].bounds.lower, r.bounds.lower);
+  const Vector first = bound_offset(r.checkpoints[0].bounds, r.truth);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT(first[i], 0.3) << "one outcome cannot pin dimension " << i;
+    EXPECT_LT(r.offset[i], 0.12) << "dimension " << i;
+  }
+}
