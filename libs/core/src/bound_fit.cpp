@@ -36,7 +36,10 @@ class BlockSolver {
     for (auto* v : {&sa_, &sac_, &sacc_, &sb_, &sbc_, &ones_}) v->assign(nb_ + 1, 0.0);
   }
 
-  BlockSolution solve(const std::vector<double>& a, const std::vector<double>& b) {
+  // `incumbent` is where the dimension is now and what it is worth: a bound that lets most
+  // pieces be dismissed by their unconstrained minimum alone.
+  BlockSolution solve(const std::vector<double>& a, const std::vector<double>& b,
+                      const BlockSolution& incumbent) {
     for (int k = 0; k < nb_; ++k) {
       const double c = point_[k + 1];
       sa_[k + 1] = sa_[k] + a[k];
@@ -46,13 +49,16 @@ class BlockSolver {
       sbc_[k + 1] = sbc_[k] + b[k] * c;
       ones_[k + 1] = ones_[k] + a[k] - 2.0 * b[k];
     }
-    best_ = {0.0, 0.0, std::numeric_limits<double>::infinity()};
+    best_ = incumbent;
+    // The O(nb) pieces first: they give a good best, against which most of the O(nb²) ramp
+    // pieces are dismissed by their unconstrained minimum.
     for (int g = 0; g <= nb_; ++g) {
-      const double ones = ones_[g];
       // No ramp bin: a pure step somewhere in gap g; take the whole gap.
-      consider(point_[g], point_[g + 1], ones);
-      if (g < nb_) single_ramp(g, ones, a[g], b[g]);
-      for (int h = g + 2; h <= nb_; ++h) ramp_piece(g, h, ones);
+      consider(point_[g], point_[g + 1], ones_[g]);
+      if (g < nb_) single_ramp(g, ones_[g], a[g], b[g]);
+    }
+    for (int g = 0; g + 2 <= nb_; ++g) {
+      for (int h = g + 2; h <= nb_; ++h) ramp_piece(g, h, ones_[g]);
     }
     return best_;
   }
@@ -180,11 +186,16 @@ class CoordinateDescent {
   FitResult run(const Bounds& start, const FitOptions& options) {
     Bounds bounds = start;
     for (int i = 0; i < n_; ++i) refresh_psi(bounds, i);
+    // A block needs solving again only when another dimension moved since its last solve.
+    std::vector<bool> stale(n_, true);
     double loss = current_loss();
     int sweep = 0;
     for (; sweep < options.max_sweeps; ++sweep) {
       const double before = loss;
+      bool moved = false;
       for (int i = 0; i < n_; ++i) {
+        if (!stale[i]) continue;
+        stale[i] = false;
         gather_column(i);
         double current = 0.0;
         bool informative = false;
@@ -194,15 +205,18 @@ class CoordinateDescent {
           informative = informative || a_[k] > 0.0;
         }
         if (!informative) continue;  // nothing observed constrains this dimension
-        const BlockSolution s = solver_.solve(a_, b_);
-        if (s.value <= current + 1e-12) {
+        const BlockSolution s =
+            solver_.solve(a_, b_, {bounds.lower[i], bounds.upper[i], current});
+        if (s.lower != bounds.lower[i] || s.upper != bounds.upper[i]) {
           bounds.lower[i] = s.lower;
           bounds.upper[i] = s.upper;
           refresh_psi(bounds, i);
+          moved = true;
+          for (int j = 0; j < n_; ++j) stale[j] = stale[j] || j != i;
         }
       }
       loss = current_loss();
-      if (before - loss < options.tolerance) {
+      if (!moved || before - loss < options.tolerance) {
         ++sweep;
         break;
       }
@@ -260,11 +274,13 @@ FitResult fit_bounds(const OutcomeBins& bins, const Bounds& start, const FitOpti
   if (bins.cells().empty()) return {start, 0.0, 0};
   CoordinateDescent descent(bins);
   FitResult best = descent.run(start, options);
-  if (options.restart_from_prior) {
-    FitResult prior = descent.run(Bounds::uninformed(bins.dimensions()), options);
-    if (prior.loss < best.loss - 1e-12) {
-      prior.sweeps += best.sweeps;
-      best = prior;
+  const Bounds prior = Bounds::uninformed(bins.dimensions());
+  const bool started_at_prior = start.lower == prior.lower && start.upper == prior.upper;
+  if (options.restart_from_prior && !started_at_prior) {
+    FitResult restarted = descent.run(prior, options);
+    if (restarted.loss < best.loss - 1e-12) {
+      restarted.sweeps += best.sweeps;
+      best = restarted;
     }
   }
   return best;
