@@ -28,13 +28,16 @@ agents:
     kind: human
     capabilities: [0.55, 0.75]
     belief: {lower: [0, 0], upper: [1, 1]}
-    trust: {form: step, update: fit, bins: 25}
+    trust: {form: step, update: fit, bins: 25, adam: {learning_rate: 0.001, max_iterations: 2200, weight_decay: 1e-4, stop_loss: 5e-4}}
   - id: robot
     kind: robot
     capabilities: [0.70, 0.40]
     belief: {lower: [0.69, 0.39], upper: [0.71, 0.41]}
 methods:
-  trust: {}
+  trust: {}                         # exact bin fit after every human task
+  trust-adam:                       # the published procedure on the same draws: Adam, lr 0.001,
+    kind: trust                     # weight decay 1e-4, ≤ 2200 iterations after every human task
+    learning: adam
   random: {}
   threshold:
     offsets: {human: 0.1}           # believes the human is (0.65, 0.85)

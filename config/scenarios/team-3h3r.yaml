@@ -7,7 +7,8 @@ runs: 10
 seed: 7
 tasks:
   count: 600
-  distribution: uniform
+  distribution: half_normal
+  sigma: [0.45, 0.45, 0.45]
 outcome:
   model: logistic
   eta: 0.02

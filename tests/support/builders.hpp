@@ -52,7 +52,7 @@ inline Scenario make_dyad_scenario(int tasks = 200) {
                                 make_bounds({0.69, 0.39}, {0.71, 0.41}), 1.0 / 8.0));
   for (auto [name, kind] : {std::pair{"trust", MethodKind::Trust}, {"random", MethodKind::Random},
                             {"threshold", MethodKind::Threshold}, {"oracle", MethodKind::Oracle}}) {
-    s.methods.push_back({name, kind, {}});
+    s.methods.push_back(MethodSpec::of(name, kind));
   }
   return s;
 }

@@ -118,7 +118,11 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
   EXPECT_EQ(s.agents[0].model.bins, 25);
   EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
-  ASSERT_EQ(s.methods.size(), 5u);
-  EXPECT_DOUBLE_EQ(s.methods[2].threshold_offset[0][1], 0.1);
-  EXPECT_DOUBLE_EQ(s.methods[3].threshold_offset[0][1], -0.1);
+  ASSERT_EQ(s.methods.size(), 6u);
+  EXPECT_FALSE(s.methods[0].learning);
+  EXPECT_EQ(s.methods[1].learning, UpdateRule::Adam);
+  EXPECT_DOUBLE_EQ(s.agents[0].model.adam.learning_rate, 0.001);
+  EXPECT_EQ(s.agents[0].model.adam.max_iterations, 2200);
+  EXPECT_DOUBLE_EQ(s.methods[3].threshold_offset[0][1], 0.1);
+  EXPECT_DOUBLE_EQ(s.methods[4].threshold_offset[0][1], -0.1);
 }

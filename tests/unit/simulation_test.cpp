@@ -98,7 +98,7 @@ TEST(Simulate, PercentMetricsAreConsistentWithTheCounts) {
 TEST(Simulate, AnUndefinedMetricIsNaNAndSkippedInSummaries) {
   Scenario s = test::make_dyad_scenario(50);
   s.agents[0].cost = LinearForm::sum(2, 10.0);  // humans are never worth it
-  s.methods = {{"trust", MethodKind::Trust, {}}};
+  s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
   const SimulationResult r = simulate(s, 2, 1);
   EXPECT_TRUE(std::isnan(r.methods[0].runs[0].human_performance));
   EXPECT_EQ(summarize(r.methods[0], Metric::HumanPerformance).count, 0);
@@ -109,7 +109,7 @@ TEST(Simulate, LearnsTheHumanBeliefOnlineWhenAsked) {
   Scenario s = test::make_dyad_scenario(500);
   s.agents[0].belief = Bounds::uninformed(2);
   s.agents[0].model = TrustModelSpec::artificial_learned(25);
-  s.methods = {{"trust", MethodKind::Trust, {}}};
+  s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
   const SimulationResult r = simulate(s, 1, 2);
   const Bounds& learned = r.methods[0].final_beliefs[0];
   EXPECT_LT(learned.upper[0] - learned.lower[0], 0.9);
@@ -131,7 +131,7 @@ TEST(Simulate, WorksForLargerTeamsAndMoreDimensions) {
                                         0.01 * (a + 1)));
     s.agents.back().model = TrustModelSpec::artificial_learned(4);
   }
-  s.methods = {{"trust", MethodKind::Trust, {}}, {"oracle", MethodKind::Oracle, {}}};
+  s.methods = {MethodSpec::of("trust", MethodKind::Trust), MethodSpec::of("oracle", MethodKind::Oracle)};
   const SimulationResult r = simulate(s, 2, 1);
   int total = 0;
   for (int n : r.methods[0].runs[0].tasks) total += n;

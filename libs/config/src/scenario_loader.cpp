@@ -265,12 +265,16 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       MethodSpec m;
       m.name = method_name;
       if (!options.raw().IsNull() && options.raw().IsDefined()) {
-        options.allow_only({"kind", "offsets"});
+        options.allow_only({"kind", "offsets", "learning"});
         const auto kind = options.optional("kind");
         m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
         if (auto o = options.optional("offsets")) {
           if (m.kind != MethodKind::Threshold) o->fail("offsets only for a threshold method");
           m.threshold_offset = parse_offsets(*o, s.agents, n);
+        }
+        if (auto l = options.optional("learning")) {
+          if (m.kind != MethodKind::Trust) l->fail("learning only for a trust method");
+          m.learning = l->choice({"fit", "adam"}) == "fit" ? UpdateRule::Fit : UpdateRule::Adam;
         }
       } else {
         m.kind = method_kind(options, method_name);

@@ -33,7 +33,10 @@ class MethodRun {
     candidates_.resize(n);
     for (std::size_t a = 0; a < n; ++a) {
       const AgentSpec& agent = scenario.agents[a];
-      models_.emplace_back(agent.belief, agent.model);
+      TrustModelSpec spec = agent.model;
+      const bool binned = spec.update == UpdateRule::Fit || spec.update == UpdateRule::Adam;
+      if (method.learning && binned) spec.update = *method.learning;
+      models_.emplace_back(agent.belief, spec);
       candidates_[a].kind = agent.kind;
       Vector guess = agent.threshold_capabilities;
       if (a < method.threshold_offset.size()) guess += method.threshold_offset[a];

@@ -38,6 +38,17 @@ struct MethodSpec {
   std::string name;                      ///< as reported
   MethodKind kind = MethodKind::Trust;   ///< the rule
   std::vector<Vector> threshold_offset;  ///< Threshold: offset per agent added to its capabilities
+  /// Trust: replaces the learning rule of every agent that learns from bins (Fit or Adam), so
+  /// that the published Adam procedure can run beside the exact fit on the same draws.
+  std::optional<UpdateRule> learning;
+
+  /// A method with default options.
+  static MethodSpec of(std::string name, MethodKind kind) {
+    MethodSpec m;
+    m.name = std::move(name);
+    m.kind = kind;
+    return m;
+  }
 };
 
 /// Settings of `trustalloc converge`.
