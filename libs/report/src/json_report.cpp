@@ -3,31 +3,31 @@
 namespace trustalloc::report {
 namespace {
 
-nlohmann::json summary_json(const Summary& s) {
+nlohmann::ordered_json summary_json(const Summary& s) {
   if (s.count == 0) return {{"mean", nullptr}, {"median", nullptr}, {"sd", nullptr}};
   return {{"mean", s.mean}, {"median", s.median}, {"sd", s.sd}};
 }
 
-nlohmann::json vector_json(const Vector& v) {
+nlohmann::ordered_json vector_json(const Vector& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-nlohmann::json point_json(const ConvergencePoint& p) {
+nlohmann::ordered_json point_json(const ConvergencePoint& p) {
   return {{"tasks", p.tasks}, {"bounds", bounds_json(p.bounds)}, {"loss", p.loss}};
 }
 
 }  // namespace
 
-nlohmann::json bounds_json(const Bounds& bounds) {
-  nlohmann::json out = nlohmann::json::array();
+nlohmann::ordered_json bounds_json(const Bounds& bounds) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (int i = 0; i < bounds.dimensions(); ++i) out.push_back({bounds.lower[i], bounds.upper[i]});
   return out;
 }
 
-nlohmann::json simulation_json(const Scenario& scenario, const SimulationResult& result) {
-  nlohmann::json methods = nlohmann::json::object();
+nlohmann::ordered_json simulation_json(const Scenario& scenario, const SimulationResult& result) {
+  nlohmann::ordered_json methods = nlohmann::ordered_json::object();
   for (const auto& m : result.methods) {
-    nlohmann::json metrics = nlohmann::json::object();
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
     for (Metric metric : kMetrics) metrics[metric_key(metric)] = summary_json(summarize(m, metric));
     methods[m.name] = metrics;
   }
@@ -38,10 +38,10 @@ nlohmann::json simulation_json(const Scenario& scenario, const SimulationResult&
           {"methods", methods}};
 }
 
-nlohmann::json convergence_json(const ConvergenceResult& result) {
-  nlohmann::json trajectory = nlohmann::json::array();
+nlohmann::ordered_json convergence_json(const ConvergenceResult& result) {
+  nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
   for (const auto& p : result.trajectory) trajectory.push_back(point_json(p));
-  nlohmann::json checkpoints = nlohmann::json::array();
+  nlohmann::ordered_json checkpoints = nlohmann::ordered_json::array();
   for (const auto& p : result.checkpoints) checkpoints.push_back(point_json(p));
   return {{"trustee", result.trustee},
           {"true", vector_json(result.truth)},

@@ -10,13 +10,13 @@ namespace trustalloc::report {
 
 /// {"scenario", "runs", "seed", "methods": {NAME: {METRIC: {"mean","median","sd"}}}}.
 /// An undefined metric (e.g. human_performance when humans got no task) is null.
-nlohmann::json simulation_json(const Scenario& scenario, const SimulationResult& result);
+nlohmann::ordered_json simulation_json(const Scenario& scenario, const SimulationResult& result);
 
 /// {"trustee", "true", "bounds": [[ℓ,u] per dimension], "loss", "offset",
 ///  "checkpoints": [...], "trajectory": [{"tasks", "bounds", "loss"}]}.
-nlohmann::json convergence_json(const ConvergenceResult& result);
+nlohmann::ordered_json convergence_json(const ConvergenceResult& result);
 
 /// [[ℓ_0, u_0], [ℓ_1, u_1], ...].
-nlohmann::json bounds_json(const Bounds& bounds);
+nlohmann::ordered_json bounds_json(const Bounds& bounds);
 
 }  // namespace trustalloc::report
