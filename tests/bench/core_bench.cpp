@@ -102,11 +102,11 @@ void BM_AllocationDecision(benchmark::State& state) {
 }
 BENCHMARK(BM_AllocationDecision)->Arg(2)->Arg(10)->Arg(100);
 
-// One new outcome on top of a history of N: bin it and refit, warm-started. The cost depends on
-// the non-empty cells, not on N; the history grows by one per iteration (N is a floor).
-void BM_IncrementalUpdate(benchmark::State& state) {
+// One new outcome on top of a history of N, learned with `spec`. The history grows by one per
+// iteration, so N is a floor.
+void measure_incremental(benchmark::State& state, const TrustModelSpec& spec) {
   BtmStream stream;
-  TrusteeModel model(Bounds::uninformed(2), TrustModelSpec::artificial_learned(25));
+  TrusteeModel model(Bounds::uninformed(2), spec);
   for (int t = 0; t < state.range(0); ++t) {
     auto [task, success] = stream.next();
     model.observe(task, success);
@@ -119,24 +119,19 @@ void BM_IncrementalUpdate(benchmark::State& state) {
   }
   state.counters["cells"] = static_cast<double>(model.bins()->cells().size());
 }
+
+// The exact fit: bin the outcome and refit, warm-started. Its cost depends on the non-empty
+// cells, not on N.
+void BM_IncrementalUpdate(benchmark::State& state) {
+  measure_incremental(state, TrustModelSpec::artificial_learned(25));
+}
 BENCHMARK(BM_IncrementalUpdate)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 // The published procedure after one new outcome ([ATTA]: Adam, warm, up to 2200 iterations).
 void BM_IncrementalUpdateAdam(benchmark::State& state) {
-  BtmStream stream;
   TrustModelSpec spec = TrustModelSpec::artificial_learned(25);
   spec.update = UpdateRule::Adam;
-  TrusteeModel model(Bounds::uninformed(2), spec);
-  for (int t = 0; t < state.range(0); ++t) {
-    auto [task, success] = stream.next();
-    model.observe(task, success);
-  }
-  for (auto _ : state) {
-    state.PauseTiming();
-    auto [task, success] = stream.next();
-    state.ResumeTiming();
-    model.observe(task, success);
-  }
+  measure_incremental(state, spec);
 }
 BENCHMARK(BM_IncrementalUpdateAdam)->Arg(1000)->Unit(benchmark::kMicrosecond)->Iterations(20);
 
