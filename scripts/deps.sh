@@ -8,6 +8,8 @@ TRUSTALLOC_PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libsqlite3-dev docker-compose procps iproute2
 )
 
 missing=()

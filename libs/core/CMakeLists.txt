@@ -1,9 +1,12 @@
 # The pure core: Eigen and nothing else. No I/O, no clock, no logging.
 add_library(trustalloc_core
   src/adam_fit.cpp
+  src/agent_logic.cpp
   src/allocation.cpp
   src/bound_fit.cpp
+  src/coordination.cpp
   src/convergence.cpp
+  src/messages.cpp
   src/natural_update.cpp
   src/outcome_bins.cpp
   src/outcome_model.cpp
@@ -11,6 +14,7 @@ add_library(trustalloc_core
   src/simulation.cpp
   src/statistics.cpp
   src/task_generator.cpp
+  src/team_beliefs.cpp
   src/trust.cpp
   src/trustee_model.cpp
   src/types.cpp

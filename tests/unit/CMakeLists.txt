@@ -4,6 +4,7 @@ add_executable(unit_tests
   bound_fit_test.cpp
   natural_trust_test.cpp
   scenario_loader_test.cpp
+  team_logic_test.cpp
   simulation_test.cpp
   svg_plot_test.cpp
   trust_test.cpp

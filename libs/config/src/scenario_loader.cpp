@@ -171,6 +171,24 @@ std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentS
   return offsets;
 }
 
+void parse_team(const YamlNode& node, int n, TeamSpec& team) {
+  node.allow_only({"human_trust", "natural", "max_in_flight", "protocol", "decision_timeout"});
+  if (auto h = node.optional("human_trust")) {
+    team.humans_use_natural_trust = h->choice({"natural", "artificial"}) == "natural";
+  }
+  if (auto nat = node.optional("natural")) {
+    nat->allow_only({"beta", "zeta", "parts"});
+    if (auto b = nat->optional("beta")) team.natural.beta = b->vector(n, 1e-9, 1e9, true);
+    if (auto z = nat->optional("zeta")) team.natural.zeta = z->vector(n, 1e-9, 1e9, true);
+    if (auto p = nat->optional("parts")) team.natural.parts = static_cast<int>(p->integer(1, 10000));
+  }
+  if (auto m = node.optional("max_in_flight")) team.max_in_flight = static_cast<int>(m->integer(1, 100000));
+  if (auto p = node.optional("protocol")) {
+    team.protocol = p->choice({"predict", "ask"}) == "predict" ? Protocol::Predict : Protocol::Ask;
+  }
+  if (auto d = node.optional("decision_timeout")) team.decision_timeout = d->number(0.0, 3600.0);
+}
+
 MethodKind method_kind(const YamlNode& at, const std::string& name) {
   if (name == "trust") return MethodKind::Trust;
   if (name == "random") return MethodKind::Random;
@@ -186,12 +204,13 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   const YamlNode root = YamlNode::parse(text, name);
   root.expect_map();
   root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
-                   "reward", "allocation", "kinds", "agents", "methods", "convergence"});
+                   "reward", "allocation", "kinds", "agents", "methods", "convergence", "team"});
   Scenario s;
   s.name = root.required("name", "a scenario name").text();
   if (auto d = root.optional("description")) s.description = d->text();
   s.dimensions = static_cast<int>(root.required("dimensions", "the number of capability dimensions").integer(1, 64));
   const int n = s.dimensions;
+  s.team.natural = default_trust(n).natural;
   if (auto r = root.optional("runs")) s.runs = static_cast<int>(r->integer(1, 100000));
   if (auto r = root.optional("seed")) s.seed = static_cast<std::uint64_t>(r->integer(0, 9007199254740991L));
   s.tasks = parse_tasks(root.required("tasks", "a tasks map"), n, base_dir, s.tasks_per_run);
@@ -226,7 +245,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
 
   const YamlNode agents = root.required("agents", "a list of agents");
   for (const YamlNode& a : agents.items()) {
-    a.allow_only({"id", "kind", "capabilities", "belief", "cost", "trust", "threshold_capabilities"});
+    a.allow_only({"id", "kind", "capabilities", "belief", "cost", "trust", "threshold_capabilities",
+                  "judgement"});
     AgentSpec agent;
     const YamlNode id = a.required("id", "an agent id");
     agent.id = id.text();
@@ -249,6 +269,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     }
     agent.model = defaults.trust;
     if (auto t = a.optional("trust")) agent.model = parse_trust(*t, n, agent.model);
+    if (auto j = a.optional("judgement")) agent.judgement = parse_trust(*j, n, default_trust(n));
     agent.belief = Bounds::uninformed(n);
     if (auto b = a.optional("belief")) {
       b->allow_only({"lower", "upper"});
@@ -289,6 +310,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       s.methods.push_back(spec);
     }
   }
+
+  if (auto t = root.optional("team")) parse_team(*t, n, s.team);
 
   if (auto c = root.optional("convergence")) {
     c->allow_only({"trustee", "tasks", "checkpoints"});

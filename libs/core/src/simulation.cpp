@@ -151,6 +151,16 @@ class MethodRun {
 
 }  // namespace
 
+std::uint64_t task_stream_seed(std::uint64_t seed, int run) {
+  return stream_seed(seed, run, kTasks);
+}
+
+double outcome_draw(std::uint64_t seed, int run, std::uint64_t index) {
+  // Counter-based: the draw of task i does not depend on how many draws came before it.
+  const std::uint64_t bits = Rng::derive(stream_seed(seed, run, kOutcomes), index);
+  return static_cast<double>(bits >> 11) * 0x1.0p-53;
+}
+
 const char* metric_key(Metric metric) {
   switch (metric) {
     case Metric::TeamPerformance: return "team_performance";
@@ -206,8 +216,7 @@ SimulationResult simulate(const Scenario& scenario, int runs, std::uint64_t seed
   for (int run = 0; run < runs; ++run) {
     TaskGenerator generator = scenario.tasks;
     generator.reset();
-    Rng task_rng(stream_seed(seed, run, kTasks));
-    Rng outcome_rng(stream_seed(seed, run, kOutcomes));
+    Rng task_rng(task_stream_seed(seed, run));
 
     std::vector<MethodRun> method_runs;
     method_runs.reserve(scenario.methods.size());
@@ -218,7 +227,7 @@ SimulationResult simulate(const Scenario& scenario, int runs, std::uint64_t seed
 
     for (int t = 0; t < scenario.tasks_per_run; ++t) {
       const Vector task = generator.next(task_rng);
-      const double x = outcome_rng.uniform();
+      const double x = outcome_draw(seed, run, static_cast<std::uint64_t>(t));
       const double rs = scenario.reward.success(task);
       const double rf = scenario.reward.failure(task);
       double best_e = -std::numeric_limits<double>::infinity();

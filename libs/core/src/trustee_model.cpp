@@ -19,6 +19,18 @@ TrustModelSpec TrustModelSpec::natural_trust(NaturalTrustParams params) {
   return s;
 }
 
+double trust_of(const TrustModelSpec& spec, const Bounds& bounds, const Vector& requirements) {
+  switch (spec.form) {
+    case TrustForm::Step:
+      return trust_step(bounds, requirements);
+    case TrustForm::Logistic:
+      return trust_logistic(bounds, requirements, spec.beta);
+    case TrustForm::Natural:
+      return trust_natural(bounds, requirements, spec.natural);
+  }
+  return 0.0;
+}
+
 TrusteeModel::TrusteeModel(Bounds initial, TrustModelSpec spec)
     : spec_(std::move(spec)), bounds_(std::move(initial)) {
   if (spec_.update == UpdateRule::Fit || spec_.update == UpdateRule::Adam) {
@@ -27,15 +39,7 @@ TrusteeModel::TrusteeModel(Bounds initial, TrustModelSpec spec)
 }
 
 double TrusteeModel::trust(const Vector& requirements) const {
-  switch (spec_.form) {
-    case TrustForm::Step:
-      return trust_step(bounds_, requirements);
-    case TrustForm::Logistic:
-      return trust_logistic(bounds_, requirements, spec_.beta);
-    case TrustForm::Natural:
-      return trust_natural(bounds_, requirements, spec_.natural);
-  }
-  return 0.0;
+  return trust_of(spec_, bounds_, requirements);
 }
 
 void TrusteeModel::observe(const Vector& requirements, bool success) {

@@ -23,6 +23,24 @@ struct AgentSpec {
   Bounds belief;                     ///< the allocator's initial belief about this agent
   TrustModelSpec model;              ///< how that belief is read and learned
   Vector threshold_capabilities;     ///< what the threshold baseline takes this agent's capabilities to be
+  /// In a team: how this agent judges every peer. Unset: humans use TeamSpec::natural (natural
+  /// trust) unless humans_use_natural_trust is off; robots use each peer's `model`.
+  std::optional<TrustModelSpec> judgement;
+};
+
+/// How agents exchange what they know before the coordinator decides.
+enum class Protocol {
+  Predict,  ///< agents publish belief snapshots; the coordinator evaluates their preferences
+  Ask,      ///< every agent answers every announced task with its preference
+};
+
+/// Settings of a distributed team (ignored by `simulate`).
+struct TeamSpec {
+  bool humans_use_natural_trust = true;  ///< humans judge by natural trust (Algorithm 1)
+  NaturalTrustParams natural;            ///< β, ζ of human trustors without their own judgement
+  int max_in_flight = 1;                 ///< decided, unfinished tasks at once (1 = lockstep)
+  Protocol protocol = Protocol::Predict;  ///< how preferences reach the coordinator
+  double decision_timeout = 2.0;         ///< seconds to wait for every agent before deciding
 };
 
 /// An allocation method to compare.
@@ -73,6 +91,10 @@ struct Scenario {
   std::vector<AgentSpec> agents;   ///< the team
   std::vector<MethodSpec> methods;  ///< what `simulate` compares
   std::optional<ConvergenceSpec> convergence;  ///< what `converge` learns
+  TeamSpec team;                   ///< what `team run` and the services use
+
+  /// Index of the agent called `id`, or agents.size() when there is none.
+  std::size_t agent_index(const std::string& id) const;
 };
 
 }  // namespace trustalloc

@@ -72,6 +72,12 @@ struct SimulationResult {
   std::vector<MethodResult> methods;  ///< in the scenario's order
 };
 
+/// The seed of run `run`'s task stream: TaskGenerator::next with Rng(task_stream_seed(...)).
+std::uint64_t task_stream_seed(std::uint64_t seed, int run);
+/// The uniform draw in [0,1) that decides the outcome of the `index`-th task of run `run`,
+/// whoever executes it: a simulated trust-agent draws the same outcome as `simulate`.
+double outcome_draw(std::uint64_t seed, int run, std::uint64_t index);
+
 /// Called after each finished run with (runs done, runs in all).
 using ProgressFn = std::function<void(int, int)>;
 

@@ -45,6 +45,9 @@ struct TrustModelSpec {
   static TrustModelSpec natural_trust(NaturalTrustParams params);
 };
 
+/// τ under `spec` from `bounds` alone (no learning state needed).
+double trust_of(const TrustModelSpec& spec, const Bounds& bounds, const Vector& requirements);
+
 /// A belief about one trustee, updated from its outcomes.
 class TrusteeModel {
  public:

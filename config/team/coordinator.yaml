@@ -1,0 +1,6 @@
+# coordinator of the Docker team (docker/docker-compose.yml); paths are as seen inside the container.
+scenario: /etc/trustalloc/scenarios/default.yaml
+domain: 0
+qos: /etc/trustalloc/qos/trustalloc.xml
+summary: /var/lib/trustalloc/summary.json
+transport: udp

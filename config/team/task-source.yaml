@@ -1,0 +1,5 @@
+# task-source of the Docker team (docker/docker-compose.yml); paths are as seen inside the container.
+scenario: /etc/trustalloc/scenarios/default.yaml
+domain: 0
+qos: /etc/trustalloc/qos/trustalloc.xml
+transport: udp

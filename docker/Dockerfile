@@ -1,0 +1,46 @@
+# trustalloc services: one image with coordinator, trust-agent, task-source and the trustalloc CLI.
+# Build from the repository root:  docker build -f docker/Dockerfile -t trustalloc:latest .
+# (docker/docker-compose.yml does this for you.)
+
+# ---- build: the full toolchain, Release build of the services only ---------------------------
+FROM debian:12 AS build
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+      cmake g++ make pkg-config \
+      libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev \
+      libcli11-dev nlohmann-json3-dev \
+      libgtest-dev libgmock-dev libbenchmark-dev \
+      libfastrtps-dev libfastcdr-dev fastddsgen \
+      libsqlite3-dev \
+ && rm -rf /var/lib/apt/lists/*
+WORKDIR /src
+COPY . .
+RUN cmake --preset default -DTRUSTALLOC_BUILD_TESTS=OFF -DTRUSTALLOC_BUILD_BENCHMARKS=OFF \
+ && cmake --build --preset default -j2
+
+# ---- runtime: shared libraries only ------------------------------------------------------------
+# Debian 12 runtime packages of the -dev packages above (Eigen, CLI11 and nlohmann-json are
+# header-only). libfastrtps2.9 pulls libfoonathan-memory, libtinyxml2 and libssl3 itself.
+FROM debian:12-slim AS runtime
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libfmt9 libsqlite3-0 \
+ && rm -rf /var/lib/apt/lists/*
+
+COPY --from=build /src/build/bin/coordinator /src/build/bin/trust-agent \
+                  /src/build/bin/task-source /src/build/bin/trustalloc /usr/local/bin/
+COPY config/ /etc/trustalloc/
+# The CLI looks for its default scenarios under the source tree it was built from (/src/config).
+RUN mkdir -p /src && ln -s /etc/trustalloc /src/config
+
+RUN useradd --system --uid 10001 --user-group --home-dir /var/lib/trustalloc \
+      --shell /usr/sbin/nologin trustalloc \
+ && mkdir -p /var/lib/trustalloc \
+ && chown trustalloc:trustalloc /var/lib/trustalloc
+
+ENV FASTDDS_DEFAULT_PROFILES_FILE=/etc/trustalloc/qos/trustalloc.xml
+USER trustalloc
+WORKDIR /var/lib/trustalloc
+# No ENTRYPOINT: each compose service names its binary, e.g.
+#   command: ["coordinator", "--config", "/etc/trustalloc/team/coordinator.yaml"]
+CMD ["trustalloc", "--help"]

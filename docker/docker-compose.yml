@@ -1,0 +1,53 @@
+# The default team (config/scenarios/default.yaml) as one container per process.
+#   docker-compose -f docker/docker-compose.yml up --build
+# Each service reads its config from config/team/ (mounted read-only at /etc/trustalloc).
+version: "3.8"
+
+x-trustalloc: &trustalloc
+  build:
+    context: ..
+    dockerfile: docker/Dockerfile
+  image: trustalloc:latest
+  volumes:
+    - &config-mount ../config:/etc/trustalloc:ro
+  environment:
+    - SPDLOG_LEVEL=info
+  restart: on-failure
+
+services:
+  coordinator:
+    <<: *trustalloc
+    command: ["coordinator", "--config", "/etc/trustalloc/team/coordinator.yaml"]
+    volumes:
+      - *config-mount
+      - trustalloc-data:/var/lib/trustalloc
+
+  agent-alice:
+    <<: *trustalloc
+    command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-alice.yaml"]
+
+  agent-bob:
+    <<: *trustalloc
+    command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-bob.yaml"]
+
+  agent-arm:
+    <<: *trustalloc
+    command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-arm.yaml"]
+
+  agent-rover:
+    <<: *trustalloc
+    command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-rover.yaml"]
+
+  task-source:
+    <<: *trustalloc
+    command: ["task-source", "--config", "/etc/trustalloc/team/task-source.yaml"]
+    depends_on:
+      - coordinator
+      - agent-alice
+      - agent-bob
+      - agent-arm
+      - agent-rover
+
+volumes:
+  # The coordinator's /var/lib/trustalloc (summary.json), kept across runs until `down -v`.
+  trustalloc-data:

@@ -1,0 +1,87 @@
+#pragma once
+/// A trust-agent as a pure state machine: it learns from every outcome it observes (its own and
+/// its peers'), answers announced tasks, and tells its process which tasks to execute.
+///
+/// Usage:
+///   AgentLogic agent(scenario, self);
+///   AgentLogic::Output out;
+///   agent.on_assignment(assignment, out);            // out.to_execute: tasks for this agent
+///   Outcome o = agent.complete(task_id, success, out);  // publish o and out.snapshot
+
+#include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/team_beliefs.hpp"
+
+#include <array>
+#include <map>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace trustalloc {
+
+/// The agent's logic.
+class AgentLogic {
+ public:
+  /// What to send or do after an input.
+  struct Output {
+    std::vector<Preference> preferences;  ///< answers to publish
+    std::vector<Assignment> to_execute;   ///< tasks assigned to this agent, in order
+    bool beliefs_changed = false;         ///< publish a new snapshot
+    void clear() {
+      preferences.clear();
+      to_execute.clear();
+      beliefs_changed = false;
+    }
+  };
+
+  /// Agent `self` of `scenario`'s team (referenced, must outlive this).
+  AgentLogic(const Scenario& scenario, AgentIndex self);
+
+  /// A task announcement; answered now, or once the agent has seen `outcomes_before` outcomes.
+  std::optional<Rejection> on_announcement(const TaskAnnouncement& a, Output& out);
+  /// A decision; a second assignment of the same task is rejected.
+  std::optional<Rejection> on_assignment(const Assignment& a, Output& out);
+  /// A peer's outcome: learned from once, only from the task's assignee. An outcome that
+  /// arrives before its assignment waits for it.
+  std::optional<Rejection> on_outcome(const Outcome& o, Output& out);
+  /// This agent finished a task of its own: learns from it and returns the outcome to publish.
+  Outcome complete(std::uint64_t task_id, bool success, Output& out);
+
+  /// The current beliefs.
+  BeliefSnapshot snapshot() const { return beliefs_.snapshot(); }
+  const TeamBeliefs& beliefs() const { return beliefs_; }  ///< the learning models
+  AgentIndex self() const { return self_; }                ///< this agent
+  std::uint64_t executed() const { return executed_; }     ///< own tasks finished
+  std::uint64_t successes() const { return successes_; }   ///< of which succeeded
+  std::uint64_t load() const { return load_; }             ///< assigned, not finished
+  /// Dropped inputs, per Rejection.
+  const std::array<std::uint64_t, kRejectionKinds>& rejected() const { return rejected_; }
+  /// Dropped inputs in all.
+  std::uint64_t rejected_total() const;
+  /// Outcomes waiting for their assignment.
+  std::size_t waiting_outcomes() const { return early_.size(); }
+
+ private:
+  struct Known {
+    Assignment assignment;
+    bool outcome_seen = false;
+  };
+  std::optional<Rejection> reject(Rejection r);
+  void learn(Known& task, bool success, Output& out);
+  void answer_ready(Output& out);
+
+  const Scenario& scenario_;
+  AgentIndex self_;
+  TeamBeliefs beliefs_;
+  std::unordered_map<std::uint64_t, Known> known_;
+  std::unordered_map<std::uint64_t, Outcome> early_;
+  std::map<std::uint64_t, TaskAnnouncement> pending_answers_;  // asked, not yet answerable
+  std::vector<int> assigned_;
+  std::uint64_t executed_ = 0, successes_ = 0, load_ = 0;
+  std::array<std::uint64_t, kRejectionKinds> rejected_{};
+};
+
+/// Most outcomes kept waiting for their assignment; beyond this the oldest is dropped as unknown.
+inline constexpr std::size_t kMaxWaitingOutcomes = 4096;
+
+}  // namespace trustalloc

@@ -1,0 +1,110 @@
+#pragma once
+/// The coordinator as a pure state machine: messages in, messages out, time as an argument.
+/// It keeps the ledger (every task ends in exactly one final state), decides tasks in arrival
+/// order, and never lets more than `max_in_flight` decided tasks be unfinished at once.
+///
+/// Usage:
+///   Coordination c(scenario);
+///   Coordination::Output out;
+///   c.on_task(request, now, out);        // and on_snapshot / on_preference / on_outcome / on_tick
+///   for (auto& a : out.assignments) publish(a);
+
+#include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/scenario.hpp"
+
+#include <array>
+#include <deque>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace trustalloc {
+
+/// Where a task is in its life. Succeeded and Failed are final.
+enum class TaskState { Queued, Deciding, Assigned, Succeeded, Failed };
+
+/// One task of the ledger.
+struct LedgerEntry {
+  Vector requirements;
+  TaskState state = TaskState::Queued;
+  AgentIndex assignee = 0;           ///< valid from Assigned on
+  bool agreed = true;                ///< the preferences agreed
+  double decided_at = 0;             ///< time of the assignment
+};
+
+/// Counters of a run, for the summary.
+struct CoordinationCounters {
+  std::uint64_t tasks_published = 0;  ///< accepted task requests
+  std::uint64_t tasks_completed = 0;  ///< tasks in a final state
+  std::uint64_t successes = 0;        ///< of which succeeded
+  std::uint64_t agreements = 0;       ///< decisions where every preference agreed
+  std::uint64_t disagreements = 0;    ///< decisions settled by the rule
+  std::uint64_t timeouts = 0;         ///< decisions made without every agent's current view
+  std::uint64_t asked = 0;            ///< preferences received as answers
+  std::uint64_t predicted = 0;        ///< preferences evaluated from belief snapshots
+  std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
+};
+
+/// The coordinator's logic.
+class Coordination {
+ public:
+  /// What to send after an input.
+  struct Output {
+    std::vector<TaskAnnouncement> announcements;
+    std::vector<Assignment> assignments;
+    void clear() {
+      announcements.clear();
+      assignments.clear();
+    }
+  };
+
+  /// A coordinator for `scenario`'s team (referenced, must outlive this).
+  explicit Coordination(const Scenario& scenario);
+
+  /// A task to allocate. Duplicate ids are rejected.
+  std::optional<Rejection> on_task(const TaskRequest& task, double now, Output& out);
+  /// An agent's beliefs; an older version than the one held is rejected as stale.
+  std::optional<Rejection> on_snapshot(const BeliefSnapshot& snapshot, double now, Output& out);
+  /// An agent's answer to an announced task.
+  std::optional<Rejection> on_preference(const Preference& preference, double now, Output& out);
+  /// An executed task: accepted once, and only from its assignee.
+  std::optional<Rejection> on_outcome(const Outcome& outcome, double now, Output& out);
+  /// Time passes: decides tasks whose wait has run out.
+  void on_tick(double now, Output& out);
+  /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
+  void count_rejection(Rejection r) { ++counters_.rejected[static_cast<int>(r)]; }
+
+  const CoordinationCounters& counters() const { return counters_; }  ///< run counters
+  /// The ledger entry of a task, if known.
+  const LedgerEntry* entry(std::uint64_t task_id) const;
+  /// Task ids in arrival order.
+  const std::vector<std::uint64_t>& order() const { return order_; }
+  /// Tasks assigned to each agent so far.
+  const std::vector<int>& assigned() const { return assigned_; }
+  /// The latest snapshot of each agent (the scenario priors at version 0 until one arrives).
+  const std::vector<BeliefSnapshot>& beliefs() const { return mirror_; }
+  /// Tasks known but not in a final state.
+  std::uint64_t unfinished() const { return counters_.tasks_published - counters_.tasks_completed; }
+
+ private:
+  void advance(double now, Output& out);
+  bool ready(std::uint64_t task_id) const;
+  void decide(std::uint64_t task_id, double now, Output& out);
+  std::optional<Rejection> reject(Rejection r);
+
+  const Scenario& scenario_;
+  CoordinationCounters counters_;
+  std::unordered_map<std::uint64_t, LedgerEntry> ledger_;
+  std::vector<std::uint64_t> order_;
+  std::deque<std::uint64_t> queue_;
+  std::vector<BeliefSnapshot> mirror_;
+  std::vector<int> assigned_;
+  // Preferences received for the task being decided, per agent.
+  std::vector<std::optional<Preference>> answers_;
+  std::optional<std::uint64_t> deciding_;
+  double deciding_since_ = 0;
+  std::uint64_t in_flight_ = 0;
+  std::uint64_t sequence_ = 0;
+};
+
+}  // namespace trustalloc

@@ -1,0 +1,83 @@
+#pragma once
+/// The messages a team exchanges, as core values. Agents are indices into the scenario's team;
+/// libs/dds turns ids into indices (and rejects unknown ones) before a message gets here.
+
+#include "trustalloc/core/types.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace trustalloc {
+
+/// Index of an agent in Scenario::agents.
+using AgentIndex = std::size_t;
+
+/// A task to allocate (task source → coordinator).
+struct TaskRequest {
+  std::uint64_t task_id = 0;  ///< unique per run
+  Vector requirements;        ///< λ̄
+};
+
+/// A task being allocated (coordinator → agents).
+struct TaskAnnouncement {
+  std::uint64_t task_id = 0;
+  Vector requirements;
+  double reward_success = 0;          ///< r_s
+  double reward_failure = 0;          ///< r_f
+  std::uint64_t outcomes_before = 0;  ///< outcomes the answer must reflect
+  bool ask = false;                   ///< every agent must answer with a Preference
+};
+
+/// An agent's view of who should take a task.
+struct Preference {
+  std::uint64_t task_id = 0;
+  AgentIndex agent = 0;                 ///< who answers
+  AgentIndex preferred = 0;             ///< whom it would pick
+  std::vector<double> expected_rewards;  ///< E per candidate, in team order
+  std::uint64_t belief_version = 0;     ///< outcomes it had learned from
+};
+
+/// The coordinator's decision.
+struct Assignment {
+  std::uint64_t task_id = 0;
+  AgentIndex assignee = 0;
+  Vector requirements;
+  bool agreed = true;                 ///< every preference named the assignee
+  std::uint64_t sequence_number = 0;  ///< decisions in order, from 1
+};
+
+/// How an executed task went.
+struct Outcome {
+  std::uint64_t task_id = 0;
+  AgentIndex agent = 0;  ///< who executed it
+  bool success = false;
+};
+
+/// Everything one agent believes about the team, after `version` outcomes.
+struct BeliefSnapshot {
+  AgentIndex agent = 0;
+  std::uint64_t version = 0;             ///< outcomes processed
+  std::vector<Bounds> beliefs;           ///< per team member, in team order
+  std::vector<std::uint64_t> observations;  ///< outcomes learned from, per team member
+};
+
+/// Why a received message was dropped; counted per reason in the summary.
+enum class Rejection {
+  WrongDimension,
+  NotFinite,
+  OutOfRange,
+  UnknownAgent,
+  UnknownTask,
+  NotAssignee,      ///< an outcome from someone the task was not assigned to
+  Duplicate,        ///< a second outcome, request or preference for the same thing
+  Stale,            ///< an old version or a previous incarnation
+  Malformed,        ///< anything else that does not parse
+};
+
+/// "wrong_dimension", "not_finite", ... (summary keys).
+const char* rejection_key(Rejection r);
+/// Number of Rejection values.
+inline constexpr int kRejectionKinds = 9;
+
+}  // namespace trustalloc

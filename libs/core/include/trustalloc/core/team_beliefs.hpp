@@ -1,0 +1,46 @@
+#pragma once
+/// One agent's trust in every member of its team (itself included), and the preference it
+/// derives from it for a task. Shared by trust-agent (which learns) and the coordinator (which
+/// evaluates the same function on belief snapshots).
+
+#include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/scenario.hpp"
+
+#include <vector>
+
+namespace trustalloc {
+
+/// How `trustor` reads and learns its belief about `trustee` (see AgentSpec::judgement).
+TrustModelSpec trustor_model(const Scenario& scenario, AgentIndex trustor, AgentIndex trustee);
+
+/// The preference of `trustor` for a task, from its beliefs about every member: E per
+/// candidate, and the candidate the allocation rule picks given `assigned` task counts.
+Preference preference_from(const Scenario& scenario, AgentIndex trustor,
+                           const std::vector<Bounds>& beliefs, std::uint64_t task_id,
+                           const Vector& requirements, const std::vector<int>& assigned);
+
+/// A trustor's learning models of every team member.
+class TeamBeliefs {
+ public:
+  /// Starts from every member's prior in the scenario.
+  TeamBeliefs(const Scenario& scenario, AgentIndex trustor);
+
+  /// Learns from an outcome of `trustee` and counts it.
+  void observe(AgentIndex trustee, const Vector& requirements, bool success);
+  /// The preference for a task given the task counts so far.
+  Preference preference(std::uint64_t task_id, const Vector& requirements,
+                        const std::vector<int>& assigned) const;
+  /// The current beliefs, tagged with the number of outcomes processed.
+  BeliefSnapshot snapshot() const;
+
+  std::uint64_t version() const { return version_; }  ///< outcomes processed
+  const TrusteeModel& model(AgentIndex trustee) const { return models_[trustee]; }  ///< one belief
+
+ private:
+  const Scenario& scenario_;
+  AgentIndex trustor_;
+  std::vector<TrusteeModel> models_;
+  std::uint64_t version_ = 0;
+};
+
+}  // namespace trustalloc

@@ -1,0 +1,96 @@
+#include "trustalloc/core/agent_logic.hpp"
+
+namespace trustalloc {
+
+AgentLogic::AgentLogic(const Scenario& scenario, AgentIndex self)
+    : scenario_(scenario),
+      self_(self),
+      beliefs_(scenario, self),
+      assigned_(scenario.agents.size(), 0) {}
+
+std::optional<Rejection> AgentLogic::reject(Rejection r) {
+  ++rejected_[static_cast<int>(r)];
+  return r;
+}
+
+std::uint64_t AgentLogic::rejected_total() const {
+  std::uint64_t n = 0;
+  for (auto r : rejected_) n += r;
+  return n;
+}
+
+std::optional<Rejection> AgentLogic::on_announcement(const TaskAnnouncement& a, Output& out) {
+  if (!a.ask) return std::nullopt;
+  if (pending_answers_.count(a.task_id)) return reject(Rejection::Duplicate);
+  pending_answers_.emplace(a.task_id, a);
+  answer_ready(out);
+  return std::nullopt;
+}
+
+void AgentLogic::answer_ready(Output& out) {
+  for (auto it = pending_answers_.begin(); it != pending_answers_.end();) {
+    if (it->second.outcomes_before > beliefs_.version()) {
+      ++it;
+      continue;
+    }
+    out.preferences.push_back(
+        beliefs_.preference(it->first, it->second.requirements, assigned_));
+    it = pending_answers_.erase(it);
+  }
+}
+
+std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& out) {
+  if (known_.count(a.task_id)) return reject(Rejection::Duplicate);
+  known_.emplace(a.task_id, Known{a, false});
+  ++assigned_[a.assignee];
+  if (a.assignee == self_) {
+    ++load_;
+    out.to_execute.push_back(a);
+  }
+  // Once decided, a pending question about this task has no use any more.
+  pending_answers_.erase(a.task_id);
+  auto early = early_.find(a.task_id);
+  if (early != early_.end()) {
+    const Outcome o = early->second;
+    early_.erase(early);
+    on_outcome(o, out);
+  }
+  return std::nullopt;
+}
+
+std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {
+  auto it = known_.find(o.task_id);
+  if (it == known_.end()) {
+    if (early_.count(o.task_id)) return reject(Rejection::Duplicate);
+    if (early_.size() >= kMaxWaitingOutcomes) return reject(Rejection::UnknownTask);
+    early_.emplace(o.task_id, o);
+    return std::nullopt;
+  }
+  Known& k = it->second;
+  if (k.outcome_seen) return reject(Rejection::Duplicate);
+  if (o.agent != k.assignment.assignee) return reject(Rejection::NotAssignee);
+  // Our own outcomes are learned from in complete(); one claiming to be ours is forged.
+  if (o.agent == self_) return reject(Rejection::NotAssignee);
+  learn(k, o.success, out);
+  return std::nullopt;
+}
+
+Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
+  Known& k = known_.at(task_id);
+  if (!k.outcome_seen) {
+    --load_;
+    ++executed_;
+    if (success) ++successes_;
+    learn(k, success, out);
+  }
+  return {task_id, self_, success};
+}
+
+void AgentLogic::learn(Known& task, bool success, Output& out) {
+  task.outcome_seen = true;
+  beliefs_.observe(task.assignment.assignee, task.assignment.requirements, success);
+  out.beliefs_changed = true;
+  answer_ready(out);
+}
+
+}  // namespace trustalloc

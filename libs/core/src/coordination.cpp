@@ -1,0 +1,166 @@
+#include "trustalloc/core/coordination.hpp"
+
+#include "trustalloc/core/allocation.hpp"
+#include "trustalloc/core/team_beliefs.hpp"
+
+namespace trustalloc {
+
+Coordination::Coordination(const Scenario& scenario)
+    : scenario_(scenario),
+      assigned_(scenario.agents.size(), 0),
+      answers_(scenario.agents.size()) {
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
+    BeliefSnapshot prior;
+    prior.agent = a;
+    for (const auto& peer : scenario.agents) prior.beliefs.push_back(peer.belief);
+    prior.observations.assign(scenario.agents.size(), 0);
+    mirror_.push_back(std::move(prior));
+  }
+}
+
+std::optional<Rejection> Coordination::reject(Rejection r) {
+  count_rejection(r);
+  return r;
+}
+
+const LedgerEntry* Coordination::entry(std::uint64_t task_id) const {
+  auto it = ledger_.find(task_id);
+  return it == ledger_.end() ? nullptr : &it->second;
+}
+
+std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double now, Output& out) {
+  if (ledger_.count(task.task_id)) return reject(Rejection::Duplicate);
+  ledger_.emplace(task.task_id, LedgerEntry{task.requirements});
+  order_.push_back(task.task_id);
+  queue_.push_back(task.task_id);
+  ++counters_.tasks_published;
+  advance(now, out);
+  return std::nullopt;
+}
+
+std::optional<Rejection> Coordination::on_snapshot(const BeliefSnapshot& snapshot, double now,
+                                                   Output& out) {
+  BeliefSnapshot& held = mirror_[snapshot.agent];
+  if (snapshot.version < held.version) return reject(Rejection::Stale);
+  held = snapshot;
+  advance(now, out);
+  return std::nullopt;
+}
+
+std::optional<Rejection> Coordination::on_preference(const Preference& preference, double now,
+                                                     Output& out) {
+  if (!ledger_.count(preference.task_id)) return reject(Rejection::UnknownTask);
+  if (deciding_ != preference.task_id) return reject(Rejection::Stale);  // decided already
+  auto& slot = answers_[preference.agent];
+  if (slot) return reject(Rejection::Duplicate);
+  slot = preference;
+  advance(now, out);
+  return std::nullopt;
+}
+
+std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double now,
+                                                  Output& out) {
+  auto it = ledger_.find(outcome.task_id);
+  if (it == ledger_.end()) return reject(Rejection::UnknownTask);
+  LedgerEntry& e = it->second;
+  if (e.state == TaskState::Succeeded || e.state == TaskState::Failed) {
+    return reject(Rejection::Duplicate);
+  }
+  if (e.state != TaskState::Assigned || e.assignee != outcome.agent) {
+    return reject(Rejection::NotAssignee);
+  }
+  e.state = outcome.success ? TaskState::Succeeded : TaskState::Failed;
+  ++counters_.tasks_completed;
+  if (outcome.success) ++counters_.successes;
+  --in_flight_;
+  advance(now, out);
+  return std::nullopt;
+}
+
+void Coordination::on_tick(double now, Output& out) { advance(now, out); }
+
+bool Coordination::ready(std::uint64_t task_id) const {
+  // Every view must reflect every outcome recorded so far: with max_in_flight = 1 this makes
+  // the decision exactly the one a central allocator would take after the previous outcome.
+  const std::uint64_t needed = counters_.tasks_completed;
+  for (AgentIndex a = 0; a < mirror_.size(); ++a) {
+    if (scenario_.team.protocol == Protocol::Ask) {
+      if (!answers_[a] || answers_[a]->task_id != task_id || answers_[a]->belief_version < needed) {
+        return false;
+      }
+    } else if (mirror_[a].version < needed) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Coordination::advance(double now, Output& out) {
+  while (!queue_.empty() && in_flight_ < static_cast<std::uint64_t>(scenario_.team.max_in_flight)) {
+    const std::uint64_t task_id = queue_.front();
+    LedgerEntry& e = ledger_.at(task_id);
+    if (deciding_ != task_id) {
+      deciding_ = task_id;
+      deciding_since_ = now;
+      e.state = TaskState::Deciding;
+      for (auto& a : answers_) a.reset();
+      if (scenario_.team.protocol == Protocol::Ask) {
+        out.announcements.push_back({task_id, e.requirements,
+                                     scenario_.reward.success(e.requirements),
+                                     scenario_.reward.failure(e.requirements),
+                                     counters_.tasks_completed, true});
+      }
+    }
+    const bool timed_out = now - deciding_since_ >= scenario_.team.decision_timeout;
+    if (!ready(task_id) && !timed_out) return;
+    if (!ready(task_id)) ++counters_.timeouts;
+    decide(task_id, now, out);
+    queue_.pop_front();
+    deciding_.reset();
+  }
+}
+
+void Coordination::decide(std::uint64_t task_id, double now, Output& out) {
+  LedgerEntry& e = ledger_.at(task_id);
+  const std::size_t n = scenario_.agents.size();
+  // One view per agent: its answer when it gave one, else its preference evaluated from its
+  // latest beliefs — the same function the agent itself runs.
+  std::vector<double> total(n, 0.0);
+  bool agreed = true;
+  std::optional<AgentIndex> first;
+  for (AgentIndex a = 0; a < n; ++a) {
+    Preference p;
+    if (answers_[a] && answers_[a]->task_id == task_id) {
+      p = *answers_[a];
+      ++counters_.asked;
+    } else {
+      p = preference_from(scenario_, a, mirror_[a].beliefs, task_id, e.requirements, assigned_);
+      ++counters_.predicted;
+    }
+    if (!first) first = p.preferred;
+    agreed = agreed && p.preferred == *first;
+    for (AgentIndex c = 0; c < n; ++c) total[c] += p.expected_rewards[c];
+  }
+  AgentIndex assignee = *first;
+  if (!agreed) {
+    // Until negotiation settles it: the candidate with the largest mean expected reward over
+    // every agent's view, with the usual tolerance and tie-break.
+    std::vector<Candidate> candidates(n);
+    for (AgentIndex c = 0; c < n; ++c) {
+      candidates[c] = {total[c] / static_cast<double>(n), assigned_[c], scenario_.agents[c].kind};
+    }
+    assignee = allocate(candidates, scenario_.tolerance).agent;
+    ++counters_.disagreements;
+  } else {
+    ++counters_.agreements;
+  }
+  e.state = TaskState::Assigned;
+  e.assignee = assignee;
+  e.agreed = agreed;
+  e.decided_at = now;
+  ++assigned_[assignee];
+  ++in_flight_;
+  out.assignments.push_back({task_id, assignee, e.requirements, agreed, ++sequence_});
+}
+
+}  // namespace trustalloc

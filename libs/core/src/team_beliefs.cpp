@@ -1,0 +1,74 @@
+#include "trustalloc/core/team_beliefs.hpp"
+
+#include "trustalloc/core/allocation.hpp"
+
+namespace trustalloc {
+
+std::size_t Scenario::agent_index(const std::string& id) const {
+  for (std::size_t a = 0; a < agents.size(); ++a) {
+    if (agents[a].id == id) return a;
+  }
+  return agents.size();
+}
+
+TrustModelSpec trustor_model(const Scenario& scenario, AgentIndex trustor, AgentIndex trustee) {
+  const AgentSpec& judge = scenario.agents[trustor];
+  if (judge.judgement) return *judge.judgement;
+  if (judge.kind == AgentKind::Human && scenario.team.humans_use_natural_trust) {
+    return TrustModelSpec::natural_trust(scenario.team.natural);
+  }
+  return scenario.agents[trustee].model;
+}
+
+Preference preference_from(const Scenario& scenario, AgentIndex trustor,
+                           const std::vector<Bounds>& beliefs, std::uint64_t task_id,
+                           const Vector& requirements, const std::vector<int>& assigned) {
+  const double rs = scenario.reward.success(requirements);
+  const double rf = scenario.reward.failure(requirements);
+  Preference p;
+  p.task_id = task_id;
+  p.agent = trustor;
+  p.expected_rewards.resize(scenario.agents.size());
+  std::vector<Candidate> candidates(scenario.agents.size());
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
+    const double tau = trust_of(trustor_model(scenario, trustor, a), beliefs[a], requirements);
+    p.expected_rewards[a] =
+        expected_total_reward(tau, rs, rf, scenario.agents[a].cost(requirements));
+    candidates[a] = {p.expected_rewards[a], assigned[a], scenario.agents[a].kind};
+  }
+  p.preferred = allocate(candidates, scenario.tolerance).agent;
+  return p;
+}
+
+TeamBeliefs::TeamBeliefs(const Scenario& scenario, AgentIndex trustor)
+    : scenario_(scenario), trustor_(trustor) {
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
+    models_.emplace_back(scenario.agents[a].belief, trustor_model(scenario, trustor, a));
+  }
+}
+
+void TeamBeliefs::observe(AgentIndex trustee, const Vector& requirements, bool success) {
+  models_[trustee].observe(requirements, success);
+  ++version_;
+}
+
+Preference TeamBeliefs::preference(std::uint64_t task_id, const Vector& requirements,
+                                   const std::vector<int>& assigned) const {
+  Preference p = preference_from(scenario_, trustor_, snapshot().beliefs, task_id, requirements,
+                                 assigned);
+  p.belief_version = version_;
+  return p;
+}
+
+BeliefSnapshot TeamBeliefs::snapshot() const {
+  BeliefSnapshot s;
+  s.agent = trustor_;
+  s.version = version_;
+  for (const auto& m : models_) {
+    s.beliefs.push_back(m.bounds());
+    s.observations.push_back(static_cast<std::uint64_t>(m.observations()));
+  }
+  return s;
+}
+
+}  // namespace trustalloc

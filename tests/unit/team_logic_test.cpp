@@ -1,0 +1,240 @@
+// The coordinator and agent state machines wired together in memory, without DDS: what the
+// distributed team computes, checked against the central simulator.
+#include "builders.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/agent_logic.hpp"
+#include "trustalloc/core/coordination.hpp"
+#include "trustalloc/core/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <variant>
+
+using namespace trustalloc;
+
+namespace {
+
+Scenario default_team() {
+  return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+}
+
+// Delivers every message to every party, in publication order, as a reliable bus would.
+struct InMemoryTeam {
+  using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
+                               BeliefSnapshot>;
+  const Scenario& scenario;
+  std::uint64_t seed;
+  Coordination coordinator{scenario};
+  std::vector<AgentLogic> agents;
+  std::deque<Message> wire;
+  std::vector<Assignment> decisions;
+  double now = 0;
+
+  InMemoryTeam(const Scenario& s, std::uint64_t sd) : scenario(s), seed(sd) {
+    for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
+    for (auto& agent : agents) wire.push_back(agent.snapshot());
+  }
+
+  void send(const Coordination::Output& out) {
+    for (const auto& a : out.announcements) wire.push_back(a);
+    for (const auto& a : out.assignments) wire.push_back(a);
+  }
+
+  void send(AgentLogic& agent, AgentLogic::Output& out) {
+    for (const auto& p : out.preferences) wire.push_back(p);
+    for (const auto& task : out.to_execute) {
+      const double p = scenario.outcome.success_probability(scenario.agents[agent.self()].capabilities,
+                                                            task.requirements);
+      const bool success = outcome_draw(seed, 0, task.task_id) <= p;
+      AgentLogic::Output after;
+      wire.push_back(agent.complete(task.task_id, success, after));
+      out.beliefs_changed = out.beliefs_changed || after.beliefs_changed;
+      for (const auto& pref : after.preferences) wire.push_back(pref);
+    }
+    if (out.beliefs_changed) wire.push_back(agent.snapshot());
+  }
+
+  void pump() {
+    while (!wire.empty()) {
+      Message m = wire.front();
+      wire.pop_front();
+      Coordination::Output c;
+      if (auto* t = std::get_if<TaskRequest>(&m)) coordinator.on_task(*t, now, c);
+      if (auto* s = std::get_if<BeliefSnapshot>(&m)) coordinator.on_snapshot(*s, now, c);
+      if (auto* p = std::get_if<Preference>(&m)) coordinator.on_preference(*p, now, c);
+      if (auto* o = std::get_if<Outcome>(&m)) coordinator.on_outcome(*o, now, c);
+      send(c);
+      for (auto& agent : agents) {
+        AgentLogic::Output out;
+        if (auto* a = std::get_if<TaskAnnouncement>(&m)) agent.on_announcement(*a, out);
+        if (auto* a = std::get_if<Assignment>(&m)) agent.on_assignment(*a, out);
+        if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, out);
+        send(agent, out);
+      }
+      if (auto* a = std::get_if<Assignment>(&m)) decisions.push_back(*a);
+    }
+  }
+
+  void run() {
+    TaskGenerator generator = scenario.tasks;
+    Rng rng(task_stream_seed(seed, 0));
+    for (int t = 0; t < scenario.tasks_per_run; ++t) {
+      wire.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
+    }
+    pump();
+  }
+};
+
+}  // namespace
+
+TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
+  for (Protocol protocol : {Protocol::Predict, Protocol::Ask}) {
+    Scenario s = default_team();
+    s.team.humans_use_natural_trust = false;  // everyone judges as the central allocator does
+    s.team.protocol = protocol;
+    s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
+    InMemoryTeam team(s, 11);
+    team.run();
+    const SimulationResult central = simulate(s, 1, 11);
+    const auto& expected = central.methods[0].first_run;
+    ASSERT_EQ(team.decisions.size(), expected.size());
+    for (std::size_t t = 0; t < expected.size(); ++t) {
+      ASSERT_EQ(team.decisions[t].task_id, t);
+      ASSERT_EQ(team.decisions[t].assignee, expected[t].agent) << "task " << t;
+      EXPECT_TRUE(team.decisions[t].agreed);
+    }
+    EXPECT_EQ(team.coordinator.counters().tasks_completed, expected.size());
+    EXPECT_EQ(team.coordinator.counters().disagreements, 0u);
+  }
+}
+
+TEST(TeamLogic, NaturalAndArtificialTrustDisagreeYetEveryTaskEndsOnce) {
+  const Scenario s = default_team();
+  InMemoryTeam team(s, 3);
+  team.run();
+  const auto& c = team.coordinator.counters();
+  EXPECT_EQ(c.tasks_published, static_cast<std::uint64_t>(s.tasks_per_run));
+  EXPECT_EQ(c.tasks_completed, c.tasks_published);
+  EXPECT_GT(c.disagreements, 0u);
+  EXPECT_EQ(c.agreements + c.disagreements, c.tasks_published);
+  for (std::uint64_t id : team.coordinator.order()) {
+    const TaskState state = team.coordinator.entry(id)->state;
+    EXPECT_TRUE(state == TaskState::Succeeded || state == TaskState::Failed);
+  }
+  std::uint64_t executed = 0;
+  for (const auto& agent : team.agents) {
+    executed += agent.executed();
+    EXPECT_EQ(agent.load(), 0u);
+    EXPECT_EQ(agent.rejected_total(), 0u);
+    EXPECT_EQ(agent.beliefs().version(), c.tasks_completed);
+  }
+  EXPECT_EQ(executed, c.tasks_completed);  // nothing executed twice
+}
+
+TEST(TeamLogic, RobotsLearnTheirPeersCapabilities) {
+  Scenario s = default_team();
+  s.tasks_per_run = 600;
+  InMemoryTeam team(s, 5);
+  team.run();
+  const AgentIndex arm = s.agent_index("arm");
+  for (AgentIndex peer = 0; peer < s.agents.size(); ++peer) {
+    const auto& model = team.agents[arm].beliefs().model(peer);
+    if (model.observations() < 60) continue;  // too few tasks to judge
+    const Vector& truth = s.agents[peer].capabilities;
+    for (int i = 0; i < s.dimensions; ++i) {
+      const double width = model.bounds().upper[i] - model.bounds().lower[i];
+      EXPECT_LT(width, 0.9) << s.agents[peer].id << " dimension " << i;
+      EXPECT_LT(std::abs(0.5 * (model.bounds().lower[i] + model.bounds().upper[i]) - truth[i]), 0.25)
+          << s.agents[peer].id << " dimension " << i;
+    }
+  }
+}
+
+TEST(Coordination, RejectsWhatTheLedgerForbids) {
+  const Scenario s = default_team();
+  Coordination c(s);
+  Coordination::Output out;
+  const Vector task = test::make_task({0.1, 0.1});
+  EXPECT_FALSE(c.on_task({7, task}, 0, out));
+  EXPECT_EQ(c.on_task({7, task}, 0, out), Rejection::Duplicate);
+  ASSERT_EQ(out.assignments.size(), 1u);  // predicted from the priors at version 0
+  const AgentIndex assignee = out.assignments[0].assignee;
+  const AgentIndex other = (assignee + 1) % s.agents.size();
+  EXPECT_EQ(c.on_outcome({8, assignee, true}, 0, out), Rejection::UnknownTask);
+  EXPECT_EQ(c.on_outcome({7, other, true}, 0, out), Rejection::NotAssignee);
+  EXPECT_FALSE(c.on_outcome({7, assignee, true}, 0, out));
+  EXPECT_EQ(c.on_outcome({7, assignee, false}, 0, out), Rejection::Duplicate);
+  EXPECT_EQ(c.entry(7)->state, TaskState::Succeeded);
+  BeliefSnapshot snap = c.beliefs()[other];
+  snap.version = 3;
+  EXPECT_FALSE(c.on_snapshot(snap, 0, out));
+  snap.version = 2;
+  EXPECT_EQ(c.on_snapshot(snap, 0, out), Rejection::Stale);  // a replay of something older
+  EXPECT_EQ(c.counters().rejected[static_cast<int>(Rejection::Duplicate)], 2u);
+}
+
+TEST(Coordination, WaitsForCurrentBeliefsThenDecidesAtTheDeadline) {
+  const Scenario s = default_team();
+  Coordination c(s);
+  Coordination::Output out;
+  c.on_task({1, test::make_task({0.1, 0.2})}, 0.0, out);
+  const AgentIndex first = out.assignments.at(0).assignee;
+  c.on_outcome({1, first, true}, 0.0, out);
+  out.clear();
+  c.on_task({2, test::make_task({0.2, 0.1})}, 0.0, out);
+  EXPECT_TRUE(out.assignments.empty()) << "no agent has reported learning from task 1 yet";
+  c.on_tick(s.team.decision_timeout - 0.01, out);
+  EXPECT_TRUE(out.assignments.empty());
+  c.on_tick(s.team.decision_timeout + 0.01, out);
+  ASSERT_EQ(out.assignments.size(), 1u);
+  EXPECT_EQ(c.counters().timeouts, 1u);
+}
+
+TEST(AgentLogic, LearnsFromAnOutcomeThatArrivesBeforeItsAssignment) {
+  const Scenario s = default_team();
+  AgentLogic agent(s, 0);
+  AgentLogic::Output out;
+  EXPECT_FALSE(agent.on_outcome({4, 1, true}, out));
+  EXPECT_EQ(agent.waiting_outcomes(), 1u);
+  EXPECT_EQ(agent.beliefs().version(), 0u);
+  EXPECT_FALSE(agent.on_assignment({4, 1, test::make_task({0.3, 0.3}), true, 1}, out));
+  EXPECT_EQ(agent.waiting_outcomes(), 0u);
+  EXPECT_EQ(agent.beliefs().version(), 1u);
+  EXPECT_TRUE(out.beliefs_changed);
+}
+
+TEST(AgentLogic, RejectsDuplicatesForgeriesAndOutcomesFromOthers) {
+  const Scenario s = default_team();
+  AgentLogic agent(s, 0);
+  AgentLogic::Output out;
+  const Assignment mine{1, 0, test::make_task({0.3, 0.3}), true, 1};
+  const Assignment theirs{2, 2, test::make_task({0.4, 0.1}), true, 2};
+  agent.on_assignment(mine, out);
+  ASSERT_EQ(out.to_execute.size(), 1u);
+  EXPECT_EQ(agent.on_assignment(mine, out), Rejection::Duplicate);  // a replayed decision
+  agent.on_assignment(theirs, out);
+  EXPECT_EQ(agent.on_outcome({2, 3, true}, out), Rejection::NotAssignee);
+  EXPECT_EQ(agent.on_outcome({1, 0, false}, out), Rejection::NotAssignee);  // forged, in my name
+  EXPECT_FALSE(agent.on_outcome({2, 2, true}, out));
+  EXPECT_EQ(agent.on_outcome({2, 2, true}, out), Rejection::Duplicate);
+  agent.complete(1, true, out);
+  EXPECT_EQ(agent.executed(), 1u);
+  EXPECT_EQ(agent.load(), 0u);
+  EXPECT_EQ(agent.rejected_total(), 4u);
+}
+
+TEST(AgentLogic, AnswersAnAnnouncementOnlyOnceItHasSeenTheOutcomesAskedFor) {
+  const Scenario s = default_team();
+  AgentLogic agent(s, 1);
+  AgentLogic::Output out;
+  agent.on_announcement({9, test::make_task({0.2, 0.2}), 0.2, 0.0, 1, true}, out);
+  EXPECT_TRUE(out.preferences.empty());
+  agent.on_assignment({8, 2, test::make_task({0.1, 0.1}), true, 1}, out);
+  agent.on_outcome({8, 2, true}, out);
+  ASSERT_EQ(out.preferences.size(), 1u);
+  EXPECT_EQ(out.preferences[0].task_id, 9u);
+  EXPECT_EQ(out.preferences[0].belief_version, 1u);
+  EXPECT_EQ(out.preferences[0].expected_rewards.size(), s.agents.size());
+}
