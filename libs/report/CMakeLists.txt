@@ -4,6 +4,7 @@ add_library(trustalloc_report
   src/json_report.cpp
   src/svg_plot.cpp
   src/table.cpp
+  src/team_summary.cpp
 )
 add_library(trustalloc::report ALIAS trustalloc_report)
 target_include_directories(trustalloc_report PUBLIC include)

@@ -62,6 +62,27 @@ struct BeliefSnapshot {
   std::vector<std::uint64_t> observations;  ///< outcomes learned from, per team member
 };
 
+/// An agent's health and workload, for tools (`trustalloc team status`).
+struct AgentStatus {
+  AgentIndex agent = 0;
+  std::uint64_t incarnation = 0;     ///< changes when the process restarts
+  std::uint64_t load = 0;            ///< assigned, not yet executed
+  std::uint64_t executed = 0;        ///< own tasks finished
+  std::uint64_t successes = 0;       ///< of which succeeded
+  std::uint64_t rejected = 0;        ///< inputs dropped
+};
+
+/// The coordinator's progress.
+struct CoordinatorStatus {
+  std::string coordinator_id;
+  std::uint64_t incarnation = 0;
+  std::uint64_t tasks_published = 0;
+  std::uint64_t tasks_completed = 0;
+  std::uint64_t tasks_pending = 0;
+  std::uint64_t rejected = 0;
+  bool finished = false;             ///< every task of the run is final
+};
+
 /// Why a received message was dropped; counted per reason in the summary.
 enum class Rejection {
   WrongDimension,

@@ -1,0 +1,32 @@
+# The only code that sees Fast DDS or IDL-generated types.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+# Types generated at build time into the build tree only.
+set(IDL_FILE ${PROJECT_SOURCE_DIR}/idl/trustalloc.idl)
+set(IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/idl)
+set(IDL_SOURCES ${IDL_OUT}/trustalloc.cxx ${IDL_OUT}/trustallocPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${IDL_SOURCES} ${IDL_OUT}/trustalloc.h ${IDL_OUT}/trustallocPubSubTypes.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${IDL_OUT}
+  COMMAND ${FASTDDSGEN} -replace -d ${IDL_OUT} ${IDL_FILE} > ${IDL_OUT}/fastddsgen.log
+  DEPENDS ${IDL_FILE}
+  COMMENT "fastddsgen idl/trustalloc.idl"
+  VERBATIM)
+add_library(trustalloc_idl STATIC ${IDL_SOURCES})
+target_include_directories(trustalloc_idl PUBLIC ${IDL_OUT})
+target_link_libraries(trustalloc_idl PUBLIC fastrtps fastcdr)
+target_compile_options(trustalloc_idl PRIVATE -w)  # generated code: not ours to fix
+set_target_properties(trustalloc_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(trustalloc_dds
+  src/bus.cpp
+  src/convert.cpp
+)
+add_library(trustalloc::dds ALIAS trustalloc_dds)
+target_include_directories(trustalloc_dds PUBLIC include)
+target_compile_definitions(trustalloc_dds PRIVATE
+  TRUSTALLOC_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/config/qos/trustalloc.xml")
+target_link_libraries(trustalloc_dds PUBLIC trustalloc::core PRIVATE trustalloc_idl fastrtps
+                                      trustalloc_warnings)

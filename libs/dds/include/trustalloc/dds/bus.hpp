@@ -1,0 +1,101 @@
+#pragma once
+/// The team's DDS bus: one participant, the topics of idl/trustalloc.idl, core values in and out.
+/// Nothing here exposes Fast DDS or generated types. Every received sample is validated
+/// (dimension, range, finiteness, known ids) before a handler sees it; a bad one is dropped and
+/// reported to the rejection handler with its sender.
+///
+/// Usage:
+///   trustalloc::dds::Bus bus(scenario, {.domain = 7}, on_reject);
+///   bus.on_assignment([](const Assignment& a) { ... });   // handlers run on DDS threads
+///   bus.publish(TaskRequest{1, task});
+
+#include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/scenario.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace trustalloc::dds {
+
+/// The topics, in idl/trustalloc.idl order.
+enum class Topic {
+  TaskRequests,
+  Announcements,
+  Preferences,
+  Assignments,
+  Outcomes,
+  Beliefs,
+  AgentStatus,
+  CoordinatorStatus
+};
+
+/// The DDS topic name of `t` ("trustalloc/assignments", ...); also its QoS profile's suffix.
+const char* topic_name(Topic t);
+
+/// Which transports the participant uses.
+enum class Transport {
+  Default,  ///< Fast DDS built-ins: shared memory on one host, UDP between hosts
+  Udp,      ///< UDPv4 only, data sharing off (containers, or measuring the network path)
+};
+
+/// How to build the bus.
+struct BusOptions {
+  int domain = 0;                        ///< DDS domain id
+  std::string qos_file;                  ///< XML profiles; empty: the installed config/qos/trustalloc.xml
+  std::string participant_name = "trustalloc";  ///< shows in discovery tools
+  Transport transport = Transport::Default;     ///< see Transport
+};
+
+/// Called for every dropped sample: why, on which topic, and the writer's GUID.
+using RejectionHandler = std::function<void(Rejection, Topic, const std::string& sender)>;
+
+/// One participant with typed publish and subscribe.
+class Bus {
+ public:
+  /// Joins the domain. `team` (referenced, must outlive the bus) gives the dimensions and agent
+  /// ids that received samples are checked against. Throws std::runtime_error when the
+  /// participant or a QoS profile cannot be created.
+  Bus(const Scenario& team, BusOptions options, RejectionHandler on_reject);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  /// Creates the writer of `t` now, so that readers can match before the first sample.
+  void advertise(Topic t);
+  /// Publishes; false when the middleware refused the sample.
+  bool publish(const TaskRequest& m);
+  bool publish(const TaskAnnouncement& m);   ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Preference& m);         ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Assignment& m);         ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Outcome& m);            ///< @copydoc publish(const TaskRequest&)
+  bool publish(const BeliefSnapshot& m);     ///< @copydoc publish(const TaskRequest&)
+  bool publish(const AgentStatus& m);        ///< @copydoc publish(const TaskRequest&)
+  bool publish(const CoordinatorStatus& m);  ///< @copydoc publish(const TaskRequest&)
+
+  /// Subscribes; `handler` runs on a middleware thread for every valid sample from another
+  /// participant (own samples are not delivered back).
+  void on_task_request(std::function<void(const TaskRequest&)> handler);
+  void on_announcement(std::function<void(const TaskAnnouncement&)> handler);    ///< @copydoc on_task_request
+  void on_preference(std::function<void(const Preference&)> handler);            ///< @copydoc on_task_request
+  void on_assignment(std::function<void(const Assignment&)> handler);            ///< @copydoc on_task_request
+  void on_outcome(std::function<void(const Outcome&)> handler);                  ///< @copydoc on_task_request
+  void on_beliefs(std::function<void(const BeliefSnapshot&)> handler);           ///< @copydoc on_task_request
+  void on_agent_status(std::function<void(const AgentStatus&)> handler);         ///< @copydoc on_task_request
+  void on_coordinator_status(std::function<void(const CoordinatorStatus&)> handler);  ///< @copydoc on_task_request
+  /// Called when an agent's status writer loses liveliness (its process died or hung).
+  void on_agent_lost(std::function<void(const std::string& writer)> handler);
+
+  /// Readers matched with this bus's writer of `t` (0 when not advertised).
+  int matched_readers(Topic t) const;
+  /// Writers matched with this bus's reader of `t` (0 when not subscribed).
+  int matched_writers(Topic t) const;
+  /// This participant's GUID prefix, as printed in rejection logs.
+  std::string guid() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace trustalloc::dds

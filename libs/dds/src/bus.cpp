@@ -1,0 +1,303 @@
+#include "trustalloc/dds/bus.hpp"
+
+#include "convert.hpp"
+#include "trustallocPubSubTypes.h"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
+#include <array>
+#include <cstdlib>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace trustalloc::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+constexpr int kTopics = 8;
+
+// IDL type and pub-sub type of each topic.
+template <Topic T> struct Idl;
+template <> struct Idl<Topic::TaskRequests> { using Msg = msg::TaskRequest; using PubSub = msg::TaskRequestPubSubType; };
+template <> struct Idl<Topic::Announcements> { using Msg = msg::TaskAnnouncement; using PubSub = msg::TaskAnnouncementPubSubType; };
+template <> struct Idl<Topic::Preferences> { using Msg = msg::Preference; using PubSub = msg::PreferencePubSubType; };
+template <> struct Idl<Topic::Assignments> { using Msg = msg::Assignment; using PubSub = msg::AssignmentPubSubType; };
+template <> struct Idl<Topic::Outcomes> { using Msg = msg::Outcome; using PubSub = msg::OutcomePubSubType; };
+template <> struct Idl<Topic::Beliefs> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
+template <> struct Idl<Topic::AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
+template <> struct Idl<Topic::CoordinatorStatus> { using Msg = msg::CoordinatorStatus; using PubSub = msg::CoordinatorStatusPubSubType; };
+
+// The QoS profile of a topic is its name without the "trustalloc/" prefix.
+std::string profile_of(Topic t) { return std::string(topic_name(t)).substr(11); }
+
+std::string default_qos_file() {
+  if (const char* env = std::getenv("FASTDDS_DEFAULT_PROFILES_FILE")) return env;
+  return TRUSTALLOC_DEFAULT_QOS_FILE;
+}
+
+// Profiles are process-wide in Fast DDS: load each file once.
+void load_profiles(const std::string& file) {
+  static std::mutex mutex;
+  static std::vector<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& f : loaded) {
+    if (f == file) return;
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot load the DDS QoS profiles in " + file);
+  }
+  loaded.push_back(file);
+}
+
+template <typename T>
+std::string to_text(const T& value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+// A reader listener that validates every sample before the handler sees it.
+template <Topic T, typename Core>
+class ValidatingListener : public fdds::DataReaderListener {
+ public:
+  using Handler = std::function<void(const Core&)>;
+  ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
+                     eprosima::fastrtps::rtps::GuidPrefix_t own)
+      : converter_(converter), handler_(std::move(handler)), reject_(reject), own_(own) {}
+
+  void on_data_available(fdds::DataReader* reader) override {
+    typename Idl<T>::Msg sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const auto& writer = info.sample_identity.writer_guid();
+      if (writer.guidPrefix == own_) continue;
+      auto checked = converter_.from_idl(sample);
+      if (auto* value = std::get_if<Core>(&checked)) {
+        handler_(*value);
+      } else if (reject_) {
+        reject_(std::get<Rejection>(checked), T, to_text(writer));
+      }
+    }
+  }
+
+  void on_liveliness_changed(fdds::DataReader*,
+                             const fdds::LivelinessChangedStatus& status) override {
+    if (status.not_alive_count_change > 0 && lost_) {
+      eprosima::fastrtps::rtps::GUID_t guid;
+      eprosima::fastrtps::rtps::iHandle2GUID(guid, status.last_publication_handle);
+      lost_(to_text(guid));
+    }
+  }
+
+  std::function<void(const std::string&)> lost_;
+
+ private:
+  const Converter& converter_;
+  Handler handler_;
+  const RejectionHandler& reject_;
+  eprosima::fastrtps::rtps::GuidPrefix_t own_;
+};
+
+}  // namespace
+
+const char* topic_name(Topic t) {
+  switch (t) {
+    case Topic::TaskRequests: return "trustalloc/task_requests";
+    case Topic::Announcements: return "trustalloc/announcements";
+    case Topic::Preferences: return "trustalloc/preferences";
+    case Topic::Assignments: return "trustalloc/assignments";
+    case Topic::Outcomes: return "trustalloc/outcomes";
+    case Topic::Beliefs: return "trustalloc/beliefs";
+    case Topic::AgentStatus: return "trustalloc/agent_status";
+    case Topic::CoordinatorStatus: return "trustalloc/coordinator_status";
+  }
+  return "trustalloc/unknown";
+}
+
+struct Bus::Impl {
+  struct Endpoint {
+    fdds::Topic* topic = nullptr;
+    fdds::DataWriter* writer = nullptr;
+    fdds::DataReader* reader = nullptr;
+    std::unique_ptr<fdds::DataReaderListener> listener;
+  };
+
+  Impl(const Scenario& team, BusOptions opts, RejectionHandler on_reject)
+      : converter(team), options(std::move(opts)), reject(std::move(on_reject)) {
+    if (options.qos_file.empty()) options.qos_file = default_qos_file();
+    load_profiles(options.qos_file);
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    fdds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile("trustalloc.participant", qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile trustalloc.participant missing from " +
+                               options.qos_file);
+    }
+    qos.name(options.participant_name);
+    if (options.transport == Transport::Udp) {
+      qos.transport().use_builtin_transports = false;
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    }
+    participant = factory->create_participant(options.domain, qos);
+    if (!participant) {
+      throw std::runtime_error("cannot create a DDS participant on domain " +
+                               std::to_string(options.domain));
+    }
+    publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (!publisher || !subscriber) throw std::runtime_error("cannot create DDS publisher/subscriber");
+  }
+
+  ~Impl() {
+    // Entities first (their listeners are members and must outlive them), then the participant:
+    // nothing is left behind in /dev/shm.
+    if (participant) {
+      participant->delete_contained_entities();
+      fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    }
+  }
+
+  template <Topic T>
+  fdds::Topic* topic() {
+    Endpoint& e = endpoints[static_cast<int>(T)];
+    if (!e.topic) {
+      fdds::TypeSupport type(new typename Idl<T>::PubSub());
+      type.register_type(participant);
+      e.topic = participant->create_topic(topic_name(T), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      if (!e.topic) throw std::runtime_error(std::string("cannot create topic ") + topic_name(T));
+    }
+    return e.topic;
+  }
+
+  template <Topic T>
+  fdds::DataWriter* writer() {
+    std::lock_guard<std::mutex> lock(mutex);
+    Endpoint& e = endpoints[static_cast<int>(T)];
+    if (e.writer) return e.writer;
+    fdds::DataWriterQos qos;
+    if (publisher->get_datawriter_qos_from_profile(profile_of(T), qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " + options.qos_file);
+    }
+    if (options.transport == Transport::Udp) qos.data_sharing().off();
+    e.writer = publisher->create_datawriter(topic<T>(), qos);
+    if (!e.writer) throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
+    return e.writer;
+  }
+
+  template <Topic T, typename Core>
+  bool publish(const Core& value) {
+    typename Idl<T>::Msg sample;
+    converter.to_idl(value, sample);
+    return writer<T>()->write(&sample);
+  }
+
+  template <Topic T, typename Core>
+  ValidatingListener<T, Core>* subscribe(std::function<void(const Core&)> handler) {
+    std::lock_guard<std::mutex> lock(mutex);
+    Endpoint& e = endpoints[static_cast<int>(T)];
+    if (e.reader) throw std::logic_error(std::string("subscribed twice to ") + topic_name(T));
+    fdds::DataReaderQos qos;
+    if (subscriber->get_datareader_qos_from_profile(profile_of(T), qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " + options.qos_file);
+    }
+    if (options.transport == Transport::Udp) qos.data_sharing().off();
+    auto listener = std::make_unique<ValidatingListener<T, Core>>(
+        converter, std::move(handler), reject, participant->guid().guidPrefix);
+    auto* raw = listener.get();
+    e.listener = std::move(listener);
+    e.reader = subscriber->create_datareader(topic<T>(), qos, raw);
+    if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
+    return raw;
+  }
+
+  Converter converter;
+  BusOptions options;
+  RejectionHandler reject;
+  std::mutex mutex;
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  std::array<Endpoint, kTopics> endpoints;
+  std::function<void(const std::string&)> agent_lost;
+};
+
+Bus::Bus(const Scenario& team, BusOptions options, RejectionHandler on_reject)
+    : impl_(std::make_unique<Impl>(team, std::move(options), std::move(on_reject))) {}
+
+Bus::~Bus() = default;
+
+void Bus::advertise(Topic t) {
+  switch (t) {
+    case Topic::TaskRequests: impl_->writer<Topic::TaskRequests>(); break;
+    case Topic::Announcements: impl_->writer<Topic::Announcements>(); break;
+    case Topic::Preferences: impl_->writer<Topic::Preferences>(); break;
+    case Topic::Assignments: impl_->writer<Topic::Assignments>(); break;
+    case Topic::Outcomes: impl_->writer<Topic::Outcomes>(); break;
+    case Topic::Beliefs: impl_->writer<Topic::Beliefs>(); break;
+    case Topic::AgentStatus: impl_->writer<Topic::AgentStatus>(); break;
+    case Topic::CoordinatorStatus: impl_->writer<Topic::CoordinatorStatus>(); break;
+  }
+}
+
+bool Bus::publish(const TaskRequest& m) { return impl_->publish<Topic::TaskRequests>(m); }
+bool Bus::publish(const TaskAnnouncement& m) { return impl_->publish<Topic::Announcements>(m); }
+bool Bus::publish(const Preference& m) { return impl_->publish<Topic::Preferences>(m); }
+bool Bus::publish(const Assignment& m) { return impl_->publish<Topic::Assignments>(m); }
+bool Bus::publish(const Outcome& m) { return impl_->publish<Topic::Outcomes>(m); }
+bool Bus::publish(const BeliefSnapshot& m) { return impl_->publish<Topic::Beliefs>(m); }
+bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }
+bool Bus::publish(const CoordinatorStatus& m) { return impl_->publish<Topic::CoordinatorStatus>(m); }
+
+void Bus::on_task_request(std::function<void(const TaskRequest&)> h) { impl_->subscribe<Topic::TaskRequests>(std::move(h)); }
+void Bus::on_announcement(std::function<void(const TaskAnnouncement&)> h) { impl_->subscribe<Topic::Announcements>(std::move(h)); }
+void Bus::on_preference(std::function<void(const Preference&)> h) { impl_->subscribe<Topic::Preferences>(std::move(h)); }
+void Bus::on_assignment(std::function<void(const Assignment&)> h) { impl_->subscribe<Topic::Assignments>(std::move(h)); }
+void Bus::on_outcome(std::function<void(const Outcome&)> h) { impl_->subscribe<Topic::Outcomes>(std::move(h)); }
+void Bus::on_beliefs(std::function<void(const BeliefSnapshot&)> h) { impl_->subscribe<Topic::Beliefs>(std::move(h)); }
+void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h) { impl_->subscribe<Topic::CoordinatorStatus>(std::move(h)); }
+
+void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
+  auto* listener = impl_->subscribe<Topic::AgentStatus>(std::move(h));
+  listener->lost_ = [this](const std::string& writer) {
+    if (impl_->agent_lost) impl_->agent_lost(writer);
+  };
+}
+
+void Bus::on_agent_lost(std::function<void(const std::string&)> handler) {
+  impl_->agent_lost = std::move(handler);
+}
+
+int Bus::matched_readers(Topic t) const {
+  const auto& e = impl_->endpoints[static_cast<int>(t)];
+  if (!e.writer) return 0;
+  fdds::PublicationMatchedStatus status;
+  e.writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+int Bus::matched_writers(Topic t) const {
+  const auto& e = impl_->endpoints[static_cast<int>(t)];
+  if (!e.reader) return 0;
+  fdds::SubscriptionMatchedStatus status;
+  e.reader->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+std::string Bus::guid() const { return to_text(impl_->participant->guid().guidPrefix); }
+
+}  // namespace trustalloc::dds

@@ -1,0 +1,211 @@
+#include "convert.hpp"
+
+#include <cmath>
+
+namespace trustalloc::dds {
+namespace {
+
+std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.size()}; }
+
+bool all_finite(const std::vector<double>& v) {
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Converter::Converter(const Scenario& team) : team_(team) {
+  for (AgentIndex a = 0; a < team.agents.size(); ++a) ids_[team.agents[a].id] = a;
+}
+
+std::optional<AgentIndex> Converter::index(const std::string& id) const {
+  auto it = ids_.find(id);
+  if (it == ids_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<Rejection> Converter::check_point(const std::vector<double>& v, Vector& out) const {
+  if (static_cast<int>(v.size()) != team_.dimensions) return Rejection::WrongDimension;
+  if (!all_finite(v)) return Rejection::NotFinite;
+  for (double x : v) {
+    if (x < 0.0 || x > 1.0) return Rejection::OutOfRange;
+  }
+  out = Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(v.size()));
+  return std::nullopt;
+}
+
+// --- core → IDL ---------------------------------------------------------------------------
+
+void Converter::to_idl(const TaskRequest& in, msg::TaskRequest& out) const {
+  out.task_id(in.task_id);
+  out.source_id("task-source");
+  out.requirements(to_std(in.requirements));
+}
+
+void Converter::to_idl(const TaskAnnouncement& in, msg::TaskAnnouncement& out) const {
+  out.task_id(in.task_id);
+  out.requirements(to_std(in.requirements));
+  out.reward_success(in.reward_success);
+  out.reward_failure(in.reward_failure);
+  out.outcomes_before(in.outcomes_before);
+  out.ask(in.ask);
+}
+
+void Converter::to_idl(const Preference& in, msg::Preference& out) const {
+  out.task_id(in.task_id);
+  out.agent_id(team_.agents[in.agent].id);
+  out.preferred(team_.agents[in.preferred].id);
+  out.expected_rewards(in.expected_rewards);
+  out.belief_version(in.belief_version);
+}
+
+void Converter::to_idl(const Assignment& in, msg::Assignment& out) const {
+  out.task_id(in.task_id);
+  out.assignee(team_.agents[in.assignee].id);
+  out.requirements(to_std(in.requirements));
+  out.agreed(in.agreed);
+  out.sequence_number(in.sequence_number);
+}
+
+void Converter::to_idl(const Outcome& in, msg::Outcome& out) const {
+  out.task_id(in.task_id);
+  out.agent_id(team_.agents[in.agent].id);
+  out.success(in.success);
+}
+
+void Converter::to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const {
+  out.agent_id(team_.agents[in.agent].id);
+  out.version(in.version);
+  std::vector<msg::PeerBelief> beliefs(in.beliefs.size());
+  for (std::size_t p = 0; p < in.beliefs.size(); ++p) {
+    beliefs[p].peer_id(team_.agents[p].id);
+    beliefs[p].lower(to_std(in.beliefs[p].lower));
+    beliefs[p].upper(to_std(in.beliefs[p].upper));
+    beliefs[p].observations(p < in.observations.size() ? in.observations[p] : 0);
+  }
+  out.beliefs(std::move(beliefs));
+}
+
+void Converter::to_idl(const AgentStatus& in, msg::AgentStatus& out) const {
+  out.agent_id(team_.agents[in.agent].id);
+  out.kind(to_string(team_.agents[in.agent].kind));
+  out.agent_incarnation(in.incarnation);
+  out.load(static_cast<std::uint32_t>(in.load));
+  out.executed(in.executed);
+  out.successes(in.successes);
+  out.rejected_samples(in.rejected);
+}
+
+void Converter::to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const {
+  out.coordinator_id(in.coordinator_id);
+  out.coordinator_incarnation(in.incarnation);
+  out.tasks_published(in.tasks_published);
+  out.tasks_completed(in.tasks_completed);
+  out.tasks_pending(in.tasks_pending);
+  out.rejected_samples(in.rejected);
+  out.finished(in.finished);
+}
+
+// --- IDL → core, validated ------------------------------------------------------------------
+
+Checked<TaskRequest> Converter::from_idl(const msg::TaskRequest& in) const {
+  TaskRequest out;
+  out.task_id = in.task_id();
+  if (auto r = check_point(in.requirements(), out.requirements)) return *r;
+  return out;
+}
+
+Checked<TaskAnnouncement> Converter::from_idl(const msg::TaskAnnouncement& in) const {
+  TaskAnnouncement out;
+  out.task_id = in.task_id();
+  if (auto r = check_point(in.requirements(), out.requirements)) return *r;
+  if (!std::isfinite(in.reward_success()) || !std::isfinite(in.reward_failure())) {
+    return Rejection::NotFinite;
+  }
+  out.reward_success = in.reward_success();
+  out.reward_failure = in.reward_failure();
+  out.outcomes_before = in.outcomes_before();
+  out.ask = in.ask();
+  return out;
+}
+
+Checked<Preference> Converter::from_idl(const msg::Preference& in) const {
+  Preference out;
+  out.task_id = in.task_id();
+  const auto agent = index(in.agent_id().to_string());
+  const auto preferred = index(in.preferred().to_string());
+  if (!agent || !preferred) return Rejection::UnknownAgent;
+  if (in.expected_rewards().size() != team_.agents.size()) return Rejection::WrongDimension;
+  if (!all_finite(in.expected_rewards())) return Rejection::NotFinite;
+  out.agent = *agent;
+  out.preferred = *preferred;
+  out.expected_rewards = in.expected_rewards();
+  out.belief_version = in.belief_version();
+  return out;
+}
+
+Checked<Assignment> Converter::from_idl(const msg::Assignment& in) const {
+  Assignment out;
+  out.task_id = in.task_id();
+  const auto assignee = index(in.assignee().to_string());
+  if (!assignee) return Rejection::UnknownAgent;
+  if (auto r = check_point(in.requirements(), out.requirements)) return *r;
+  out.assignee = *assignee;
+  out.agreed = in.agreed();
+  out.sequence_number = in.sequence_number();
+  return out;
+}
+
+Checked<Outcome> Converter::from_idl(const msg::Outcome& in) const {
+  const auto agent = index(in.agent_id().to_string());
+  if (!agent) return Rejection::UnknownAgent;
+  return Outcome{in.task_id(), *agent, in.success()};
+}
+
+Checked<BeliefSnapshot> Converter::from_idl(const msg::BeliefSnapshot& in) const {
+  BeliefSnapshot out;
+  const auto agent = index(in.agent_id().to_string());
+  if (!agent) return Rejection::UnknownAgent;
+  out.agent = *agent;
+  out.version = in.version();
+  if (in.beliefs().size() != team_.agents.size()) return Rejection::WrongDimension;
+  out.beliefs.resize(team_.agents.size());
+  out.observations.resize(team_.agents.size());
+  for (const auto& peer : in.beliefs()) {
+    const auto p = index(peer.peer_id().to_string());
+    if (!p) return Rejection::UnknownAgent;
+    Bounds b;
+    if (auto r = check_point(peer.lower(), b.lower)) return *r;
+    if (auto r = check_point(peer.upper(), b.upper)) return *r;
+    if ((b.lower.array() > b.upper.array()).any()) return Rejection::OutOfRange;
+    out.beliefs[*p] = std::move(b);
+    out.observations[*p] = peer.observations();
+  }
+  for (const auto& b : out.beliefs) {
+    if (b.lower.size() == 0) return Rejection::Duplicate;  // a peer listed twice, another missing
+  }
+  return out;
+}
+
+Checked<AgentStatus> Converter::from_idl(const msg::AgentStatus& in) const {
+  const auto agent = index(in.agent_id().to_string());
+  if (!agent) return Rejection::UnknownAgent;
+  return AgentStatus{*agent, in.agent_incarnation(), in.load(), in.executed(), in.successes(),
+                     in.rejected_samples()};
+}
+
+Checked<CoordinatorStatus> Converter::from_idl(const msg::CoordinatorStatus& in) const {
+  CoordinatorStatus out;
+  out.coordinator_id = in.coordinator_id().to_string();
+  out.incarnation = in.coordinator_incarnation();
+  out.tasks_published = in.tasks_published();
+  out.tasks_completed = in.tasks_completed();
+  out.tasks_pending = in.tasks_pending();
+  out.rejected = in.rejected_samples();
+  out.finished = in.finished();
+  return out;
+}
+
+}  // namespace trustalloc::dds

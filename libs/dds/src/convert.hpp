@@ -1,0 +1,48 @@
+#pragma once
+// The one place where IDL types meet core types. to_idl fills a sample from a core value;
+// from_idl validates a received sample and returns the core value or why it was rejected.
+
+#include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/scenario.hpp"
+#include "trustalloc.h"
+
+#include <unordered_map>
+#include <variant>
+
+namespace trustalloc::dds {
+
+template <typename T>
+using Checked = std::variant<T, Rejection>;
+
+/// Converts with the team's ids and dimensions.
+class Converter {
+ public:
+  explicit Converter(const Scenario& team);
+
+  void to_idl(const TaskRequest& in, msg::TaskRequest& out) const;
+  void to_idl(const TaskAnnouncement& in, msg::TaskAnnouncement& out) const;
+  void to_idl(const Preference& in, msg::Preference& out) const;
+  void to_idl(const Assignment& in, msg::Assignment& out) const;
+  void to_idl(const Outcome& in, msg::Outcome& out) const;
+  void to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const;
+  void to_idl(const AgentStatus& in, msg::AgentStatus& out) const;
+  void to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const;
+
+  Checked<TaskRequest> from_idl(const msg::TaskRequest& in) const;
+  Checked<TaskAnnouncement> from_idl(const msg::TaskAnnouncement& in) const;
+  Checked<Preference> from_idl(const msg::Preference& in) const;
+  Checked<Assignment> from_idl(const msg::Assignment& in) const;
+  Checked<Outcome> from_idl(const msg::Outcome& in) const;
+  Checked<BeliefSnapshot> from_idl(const msg::BeliefSnapshot& in) const;
+  Checked<AgentStatus> from_idl(const msg::AgentStatus& in) const;
+  Checked<CoordinatorStatus> from_idl(const msg::CoordinatorStatus& in) const;
+
+ private:
+  std::optional<Rejection> check_point(const std::vector<double>& v, Vector& out) const;
+  std::optional<AgentIndex> index(const std::string& id) const;
+
+  const Scenario& team_;
+  std::unordered_map<std::string, AgentIndex> ids_;
+};
+
+}  // namespace trustalloc::dds

@@ -1,0 +1,10 @@
+# What every service main shares: config flags, signals, logging, the event loop.
+find_package(spdlog REQUIRED)
+add_library(trustalloc_service
+  src/runtime.cpp
+  src/service_config.cpp
+)
+add_library(trustalloc::service ALIAS trustalloc_service)
+target_include_directories(trustalloc_service PUBLIC include)
+target_link_libraries(trustalloc_service PUBLIC trustalloc::config trustalloc::dds spdlog::spdlog
+                                          CLI11::CLI11 PRIVATE trustalloc_warnings)

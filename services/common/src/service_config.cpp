@@ -1,0 +1,85 @@
+#include "trustalloc/service/service_config.hpp"
+
+#include "trustalloc/config/yaml_node.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace trustalloc::service {
+namespace {
+
+namespace fs = std::filesystem;
+
+dds::Transport parse_transport(const std::string& value, const config::YamlNode* at) {
+  if (value == "default") return dds::Transport::Default;
+  if (value == "udp") return dds::Transport::Udp;
+  if (at) at->fail("default | udp");
+  throw config::ConfigError("--transport", 0, 0, "transport", "default | udp", "'" + value + "'");
+}
+
+// A path in a config file is relative to that file.
+std::string resolve(const std::string& path, const std::string& file) {
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(file).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+}  // namespace
+
+dds::BusOptions ServiceConfig::bus(const std::string& participant_name) const {
+  dds::BusOptions o;
+  o.domain = domain;
+  o.qos_file = qos;
+  o.participant_name = participant_name;
+  o.transport = transport;
+  return o;
+}
+
+ConfigFlags::ConfigFlags(CLI::App& app) {
+  app.add_option("--config", config_file_, "Service config (YAML): scenario, domain, qos, ...")
+      ->check(CLI::ExistingFile);
+  app.add_option("--scenario", scenario_, "Team scenario file (overrides the config)");
+  app.add_option("--domain", domain_, "DDS domain id (overrides the config)")->check(CLI::Range(0, 232));
+  app.add_option("--qos", qos_, "Fast DDS QoS profiles XML (overrides the config)");
+  app.add_option("--transport", transport_, "default | udp (overrides the config)");
+}
+
+void ConfigFlags::add_agent_flag(CLI::App& app) {
+  app.add_option("--agent", agent_, "Which agent of the scenario this process is");
+}
+
+void ConfigFlags::add_summary_flag(CLI::App& app) {
+  app.add_option("--summary", summary_, "Write the run summary (JSON) here when the run ends");
+}
+
+ServiceConfig ConfigFlags::finish() const {
+  ServiceConfig c;
+  if (!config_file_.empty()) {
+    std::ifstream in(config_file_);
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto root = config::YamlNode::parse(text.str(), config_file_);
+    root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport"});
+    if (auto s = root.optional("scenario")) c.scenario = resolve(s->text(), config_file_);
+    if (auto d = root.optional("domain")) c.domain = static_cast<int>(d->integer(0, 232));
+    if (auto q = root.optional("qos")) c.qos = resolve(q->text(), config_file_);
+    if (auto a = root.optional("agent")) c.agent = a->text();
+    if (auto s = root.optional("summary")) c.summary = resolve(s->text(), config_file_);
+    if (auto t = root.optional("transport")) c.transport = parse_transport(t->text(), &*t);
+  }
+  if (scenario_) c.scenario = *scenario_;
+  if (domain_) c.domain = *domain_;
+  if (qos_) c.qos = *qos_;
+  if (agent_) c.agent = *agent_;
+  if (summary_) c.summary = *summary_;
+  if (transport_) c.transport = parse_transport(*transport_, nullptr);
+  if (c.scenario.empty()) {
+    throw config::ConfigError(config_file_.empty() ? "(command line)" : config_file_, 0, 0,
+                              "scenario", "a scenario file (--scenario or scenario: in --config)",
+                              "nothing");
+  }
+  return c;
+}
+
+}  // namespace trustalloc::service

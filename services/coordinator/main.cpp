@@ -1,0 +1,170 @@
+// coordinator — runs allocation for a team over DDS: collects every agent's view of each task,
+// assigns, keeps the ledger, and writes the run summary. The logic is trustalloc::Coordination
+// (libs/core); this file wires it to the bus.
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/coordination.hpp"
+#include "trustalloc/report/team_summary.hpp"
+#include "trustalloc/service/runtime.hpp"
+#include "trustalloc/service/service_config.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+using namespace trustalloc;
+using service::monotonic_seconds;
+
+int main(int argc, char** argv) {
+  CLI::App app{"coordinator: allocates a team's tasks by trust over DDS and keeps the ledger"};
+  service::ConfigFlags flags(app);
+  flags.add_summary_flag(app);
+  double assemble_timeout = 30.0;
+  app.add_option("--assemble-timeout", assemble_timeout,
+                 "Seconds to wait for every agent before deciding anyway")
+      ->capture_default_str();
+  bool stay = false;
+  app.add_flag("--stay", stay, "Keep running after the scenario's tasks are done");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
+  }
+  auto log = service::make_logger("coordinator");
+  service::ServiceConfig config;
+  Scenario scenario;
+  try {
+    config = flags.finish();
+    scenario = config::load_scenario(config.scenario);
+  } catch (const config::ConfigError& e) {
+    log->error("{}", e.what());
+    return 2;
+  }
+  service::install_stop_handlers();
+
+  const std::size_t n = scenario.agents.size();
+  service::EventLoop loop;
+  Coordination coordination(scenario);
+  Coordination::Output out;
+  std::vector<report::AgentReport> reports(n);
+  std::vector<bool> heard(n, false);
+  std::vector<TaskRequest> early;
+  std::unordered_map<std::string, AgentIndex> status_writers;
+  bool started = false;
+  const double start = monotonic_seconds();
+  const std::uint64_t incarnation = static_cast<std::uint64_t>(start * 1e6);
+
+  dds::Bus bus(scenario, config.bus("coordinator"),
+               [&](Rejection r, dds::Topic t, const std::string& sender) {
+                 loop.post([&, r, t, sender] {
+                   coordination.count_rejection(r);
+                   log->warn("dropped a sample on {} from {}: {}", dds::topic_name(t), sender,
+                             rejection_key(r));
+                 });
+               });
+  auto flush = [&] {
+    for (const auto& a : out.announcements) bus.publish(a);
+    for (const auto& a : out.assignments) {
+      bus.publish(a);
+      log->debug("task {} → {}{}", a.task_id, scenario.agents[a.assignee].id,
+                 a.agreed ? "" : " (disagreement, settled by the rule)");
+    }
+    out.clear();
+  };
+  // Rejections found by the ledger: the message was well formed but not acceptable.
+  auto check = [&](std::optional<Rejection> r, const char* what, std::uint64_t id) {
+    if (r) log->warn("dropped {} for task {}: {}", what, id, rejection_key(*r));
+  };
+  for (auto t : {dds::Topic::Assignments, dds::Topic::Announcements, dds::Topic::CoordinatorStatus}) {
+    bus.advertise(t);
+  }
+  bus.on_task_request([&](const TaskRequest& t) {
+    loop.post([&, t] {
+      if (!started) {
+        early.push_back(t);
+        return;
+      }
+      check(coordination.on_task(t, monotonic_seconds(), out), "a task request", t.task_id);
+      flush();
+    });
+  });
+  bus.on_beliefs([&](const BeliefSnapshot& s) {
+    loop.post([&, s] {
+      heard[s.agent] = true;
+      check(coordination.on_snapshot(s, monotonic_seconds(), out), "beliefs", s.version);
+      if (started) flush();
+    });
+  });
+  bus.on_preference([&](const Preference& p) {
+    loop.post([&, p] {
+      check(coordination.on_preference(p, monotonic_seconds(), out), "a preference", p.task_id);
+      flush();
+    });
+  });
+  bus.on_outcome([&](const Outcome& o) {
+    loop.post([&, o] {
+      check(coordination.on_outcome(o, monotonic_seconds(), out), "an outcome", o.task_id);
+      flush();
+    });
+  });
+  bus.on_agent_status([&](const AgentStatus& s) {
+    loop.post([&, s] { reports[s.agent].status = s; });
+  });
+  bus.on_agent_lost([&](const std::string& writer) {
+    loop.post([&, writer] { log->warn("an agent's liveliness expired (writer {})", writer); });
+  });
+
+  const auto expected = static_cast<std::uint64_t>(scenario.tasks_per_run);
+  double last_status = 0, finished_at = 0;
+  bool summary_written = false;
+  auto publish_status = [&](bool finished) {
+    bus.publish(CoordinatorStatus{"coordinator", incarnation, coordination.counters().tasks_published,
+                                  coordination.counters().tasks_completed, coordination.unfinished(),
+                                  0, finished});
+  };
+  log->info("coordinating {} agents on domain {}, {} tasks expected", n, config.domain, expected);
+
+  loop.run(std::chrono::milliseconds(20), [&] {
+    const double now = monotonic_seconds();
+    if (!started) {
+      const bool all_heard = std::all_of(heard.begin(), heard.end(), [](bool h) { return h; });
+      const bool matched = bus.matched_readers(dds::Topic::Assignments) >= static_cast<int>(n);
+      if ((all_heard && matched) || now - start > assemble_timeout) {
+        started = true;
+        if (!(all_heard && matched)) log->warn("starting without the whole team");
+        log->info("team assembled in {:.2f} s", now - start);
+        for (const auto& t : early) check(coordination.on_task(t, now, out), "a task request", t.task_id);
+        early.clear();
+      }
+    }
+    coordination.on_tick(now, out);
+    flush();
+    const bool done = coordination.counters().tasks_completed >= expected;
+    if (done && finished_at == 0) finished_at = now;
+    // Give the agents a moment to report their last beliefs and status before summarising.
+    std::uint64_t executed = 0;
+    for (const auto& r : reports) executed += r.status ? r.status->executed : 0;
+    const bool settled =
+        done && executed >= expected &&
+        std::all_of(coordination.beliefs().begin(), coordination.beliefs().end(),
+                    [&](const BeliefSnapshot& b) { return b.version >= expected; });
+    if (done && !summary_written && (settled || now - finished_at > 2.0)) {
+      summary_written = true;
+      const auto summary = report::team_summary_json(scenario, coordination, reports, finished_at - start);
+      if (!config.summary.empty()) {
+        const std::string tmp = config.summary + ".tmp";
+        std::ofstream(tmp) << summary.dump(2) << "\n";
+        std::filesystem::rename(tmp, config.summary);
+        log->info("summary written to {}", config.summary);
+      }
+      log->info("{} tasks completed, {} lost", coordination.counters().tasks_completed,
+                coordination.unfinished());
+      publish_status(true);
+      if (!stay) service::request_stop();
+    }
+    if (now - last_status > 0.2) {
+      last_status = now;
+      publish_status(summary_written);
+    }
+  });
+  log->info("stopping");
+  return 0;
+}

@@ -1,0 +1,72 @@
+// task-source — feeds the scenario's tasks to the coordinator: the same stream, task for task,
+// as run 1 of `trustalloc simulate` with the same seed.
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/simulation.hpp"
+#include "trustalloc/service/runtime.hpp"
+#include "trustalloc/service/service_config.hpp"
+
+#include <thread>
+
+using namespace trustalloc;
+using service::monotonic_seconds;
+
+int main(int argc, char** argv) {
+  CLI::App app{"task-source: publishes a scenario's tasks to the coordinator"};
+  service::ConfigFlags flags(app);
+  double rate = 0.0;
+  app.add_option("--rate", rate, "Tasks per second (0: as fast as the coordinator takes them)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
+  }
+  auto log = service::make_logger("task-source");
+  service::ServiceConfig config;
+  Scenario scenario;
+  try {
+    config = flags.finish();
+    scenario = config::load_scenario(config.scenario);
+  } catch (const config::ConfigError& e) {
+    log->error("{}", e.what());
+    return 2;
+  }
+  service::install_stop_handlers();
+
+  bool finished = false;
+  dds::Bus bus(scenario, config.bus("task-source"),
+               [&](Rejection r, dds::Topic t, const std::string& sender) {
+                 log->warn("dropped a sample on {} from {}: {}", dds::topic_name(t), sender,
+                           rejection_key(r));
+               });
+  bus.advertise(dds::Topic::TaskRequests);
+  std::atomic<bool> done{false};
+  bus.on_coordinator_status([&](const CoordinatorStatus& s) {
+    if (s.finished) done = true;
+  });
+
+  const double start = monotonic_seconds();
+  while (!service::stop_requested() && bus.matched_readers(dds::Topic::TaskRequests) < 1) {
+    if (monotonic_seconds() - start > 60.0) {
+      log->error("no coordinator after 60 s");
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  TaskGenerator generator = scenario.tasks;
+  Rng rng(task_stream_seed(scenario.seed, 0));
+  const double begin = monotonic_seconds();
+  for (int t = 0; t < scenario.tasks_per_run && !service::stop_requested(); ++t) {
+    if (rate > 0) {
+      const double due = begin + t / rate;
+      while (monotonic_seconds() < due) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    if (!bus.publish(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)})) {
+      log->error("task {} was refused by the middleware", t);
+    }
+  }
+  log->info("{} tasks published in {:.3f} s", scenario.tasks_per_run, monotonic_seconds() - begin);
+  while (!service::stop_requested() && !done) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  finished = done;
+  log->info("stopping{}", finished ? " (the coordinator finished)" : "");
+  return 0;
+}

@@ -1,0 +1,190 @@
+// trust-agent — one team member: holds its trust in every teammate, learns from every outcome,
+// executes the tasks assigned to it (simulated, asked at the terminal, or read from stdin) and
+// publishes how they went. The logic is trustalloc::AgentLogic (libs/core).
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/agent_logic.hpp"
+#include "trustalloc/core/simulation.hpp"
+#include "trustalloc/service/runtime.hpp"
+#include "trustalloc/service/service_config.hpp"
+
+#include <iostream>
+#include <thread>
+
+using namespace trustalloc;
+using service::monotonic_seconds;
+
+namespace {
+
+enum class Mode { Simulated, Interactive, Stdin };
+
+// Reads one outcome for `task` from a person or a script; nullopt at end of input.
+std::optional<bool> ask_outcome(const Assignment& task, Mode mode, const std::string& self) {
+  if (mode == Mode::Interactive) {
+    std::cout << "\n" << self << ": task " << task.task_id << " needs";
+    for (Eigen::Index i = 0; i < task.requirements.size(); ++i) {
+      std::cout << " λ̄" << i + 1 << "=" << task.requirements[i];
+    }
+    std::cout << "\n  did it succeed? [s]uccess / [f]ailure: " << std::flush;
+  }
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    for (auto& c : line) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (line == "s" || line == "success" || line == "1" || line == "y" || line == "yes") return true;
+    if (line == "f" || line == "failure" || line == "0" || line == "n" || line == "no") return false;
+    if (line.empty() || line[0] == '#') continue;
+    std::cerr << "  please answer s or f (got '" << line << "')\n";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"trust-agent: one human or robot of a trustalloc team"};
+  service::ConfigFlags flags(app);
+  flags.add_agent_flag(app);
+  bool interactive = false, from_stdin = false;
+  app.add_flag("--interactive", interactive, "Ask a person at the terminal how each task went");
+  app.add_flag("--outcomes-from-stdin", from_stdin,
+               "Read one outcome per assigned task from stdin (s/f, success/failure, 1/0)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
+  }
+  service::ServiceConfig config;
+  Scenario scenario;
+  auto log = service::make_logger("trust-agent");
+  try {
+    config = flags.finish();
+    scenario = config::load_scenario(config.scenario);
+  } catch (const config::ConfigError& e) {
+    log->error("{}", e.what());
+    return 2;
+  }
+  const AgentIndex self = scenario.agent_index(config.agent);
+  if (self == scenario.agents.size()) {
+    log->error("agent '{}' is not in {} (--agent or agent: in --config)", config.agent, config.scenario);
+    return 2;
+  }
+  log = service::make_logger(config.agent);
+  const Mode mode = interactive ? Mode::Interactive : from_stdin ? Mode::Stdin : Mode::Simulated;
+  service::install_stop_handlers();
+
+  const std::size_t n = scenario.agents.size();
+  const AgentSpec& me = scenario.agents[self];
+  const std::uint64_t incarnation = static_cast<std::uint64_t>(monotonic_seconds() * 1e6);
+  service::EventLoop loop;
+  AgentLogic agent(scenario, self);
+  AgentLogic::Output out;
+
+  dds::Bus bus(scenario, config.bus(me.id),
+               [&](Rejection r, dds::Topic t, const std::string& sender) {
+                 loop.post([&, r, t, sender] {
+                   log->warn("dropped a sample on {} from {}: {}", dds::topic_name(t), sender,
+                             rejection_key(r));
+                 });
+               });
+  for (auto t : {dds::Topic::Outcomes, dds::Topic::Beliefs, dds::Topic::Preferences,
+                 dds::Topic::AgentStatus}) {
+    bus.advertise(t);
+  }
+  auto publish_status = [&] {
+    bus.publish(AgentStatus{self, incarnation, agent.load(), agent.executed(), agent.successes(),
+                            agent.rejected_total()});
+  };
+
+  // Tasks of a person are answered on their own thread so the team never waits on a prompt
+  // for anything but that task.
+  std::deque<Assignment> to_ask;
+  std::mutex ask_mutex;
+  std::condition_variable ask_ready;
+  std::thread asker;
+  auto finish = [&](const Assignment& task, bool success) {
+    AgentLogic::Output done;
+    bus.publish(agent.complete(task.task_id, success, done));
+    for (const auto& p : done.preferences) bus.publish(p);
+    if (done.beliefs_changed) bus.publish(agent.snapshot());
+    publish_status();
+    log->debug("task {}: {}", task.task_id, success ? "success" : "failure");
+  };
+  auto flush = [&] {
+    for (const auto& p : out.preferences) bus.publish(p);
+    if (out.beliefs_changed) bus.publish(agent.snapshot());
+    for (const auto& task : out.to_execute) {
+      if (mode == Mode::Simulated) {
+        const double p = scenario.outcome.success_probability(me.capabilities, task.requirements);
+        finish(task, outcome_draw(scenario.seed, 0, task.task_id) <= p);
+      } else {
+        std::lock_guard<std::mutex> lock(ask_mutex);
+        to_ask.push_back(task);
+        ask_ready.notify_one();
+      }
+    }
+    out.clear();
+  };
+  if (mode != Mode::Simulated) {
+    asker = std::thread([&] {
+      for (;;) {
+        Assignment task;
+        {
+          std::unique_lock<std::mutex> lock(ask_mutex);
+          ask_ready.wait(lock, [&] { return !to_ask.empty() || service::stop_requested(); });
+          if (service::stop_requested()) return;
+          task = to_ask.front();
+          to_ask.pop_front();
+        }
+        const auto success = ask_outcome(task, mode, me.id);
+        if (service::stop_requested()) return;
+        if (!success) {
+          log->warn("no more outcomes on stdin; task {} stays unfinished", task.task_id);
+          return;
+        }
+        loop.post([&, task, s = *success] { finish(task, s); });
+      }
+    });
+  }
+
+  bus.on_assignment([&](const Assignment& a) {
+    loop.post([&, a] {
+      if (auto r = agent.on_assignment(a, out)) log->warn("dropped assignment of task {}: {}", a.task_id, rejection_key(*r));
+      flush();
+    });
+  });
+  bus.on_outcome([&](const Outcome& o) {
+    loop.post([&, o] {
+      if (auto r = agent.on_outcome(o, out)) log->warn("dropped outcome of task {}: {}", o.task_id, rejection_key(*r));
+      flush();
+    });
+  });
+  bus.on_announcement([&](const TaskAnnouncement& a) {
+    loop.post([&, a] {
+      if (auto r = agent.on_announcement(a, out)) log->warn("dropped announcement of task {}: {}", a.task_id, rejection_key(*r));
+      flush();
+    });
+  });
+
+  // Announce ourselves once every peer and the coordinator can hear our outcomes.
+  bool introduced = false;
+  const double start = monotonic_seconds();
+  double last_status = 0;
+  log->info("{} ({}) on domain {}, {} teammates", me.id, to_string(me.kind), config.domain, n - 1);
+  loop.run(std::chrono::milliseconds(50), [&] {
+    const double now = monotonic_seconds();
+    if (!introduced && (bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) ||
+                        now - start > 30.0)) {
+      introduced = true;
+      bus.publish(agent.snapshot());
+    }
+    if (now - last_status > 0.5) {
+      last_status = now;
+      publish_status();
+    }
+  });
+  if (asker.joinable()) {
+    ask_ready.notify_all();
+    asker.detach();  // it may sit in getline; it checks the stop flag before touching anything
+  }
+  log->info("stopping: {} tasks executed, {} succeeded", agent.executed(), agent.successes());
+  return 0;
+}
