@@ -20,7 +20,7 @@ allocation:
   tolerance: 0
 kinds:
   human:
-    cost: {weights: 0.3333333333333333}
+    cost: {weights: 0.25}          # people cost twice as much as robots per unit of difficulty
     trust: {form: step, update: fit, bins: 25}
   robot:
     cost: {weights: 0.125}
@@ -28,8 +28,9 @@ kinds:
 agents:
   - {id: alice, kind: human, capabilities: [0.55, 0.75]}
   - {id: bob,   kind: human, capabilities: [0.80, 0.45]}
-  - {id: arm,   kind: robot, capabilities: [0.70, 0.40]}
-  - {id: rover, kind: robot, capabilities: [0.35, 0.85]}
+  # Robots come with datasheets: their priors are narrow. People are learned from scratch.
+  - {id: arm,   kind: robot, capabilities: [0.60, 0.30], belief: {lower: [0.55, 0.25], upper: [0.65, 0.35]}}
+  - {id: rover, kind: robot, capabilities: [0.30, 0.55], belief: {lower: [0.25, 0.50], upper: [0.35, 0.60]}}
 methods:
   trust: {}
   random: {}

@@ -183,7 +183,8 @@ class CoordinateDescent {
     psi_.resize(static_cast<std::size_t>(n_) * nb_);
   }
 
-  FitResult run(const Bounds& start, const FitOptions& options) {
+  // Solves the blocks in the order first, first + 1, ... (mod n).
+  FitResult run(const Bounds& start, const FitOptions& options, int first = 0) {
     Bounds bounds = start;
     for (int i = 0; i < n_; ++i) refresh_psi(bounds, i);
     // A block needs solving again only when another dimension moved since its last solve.
@@ -193,7 +194,8 @@ class CoordinateDescent {
     for (; sweep < options.max_sweeps; ++sweep) {
       const double before = loss;
       bool moved = false;
-      for (int i = 0; i < n_; ++i) {
+      for (int step = 0; step < n_; ++step) {
+        const int i = (first + step) % n_;
         if (!stale[i]) continue;
         stale[i] = false;
         gather_column(i);
@@ -270,19 +272,39 @@ class CoordinateDescent {
 
 }  // namespace
 
+namespace {
+
+double volume(const Bounds& b) { return (b.upper - b.lower).prod(); }
+
+// Lower loss wins; equal losses go to the larger box, the least committal explanation.
+bool better(const FitResult& a, const FitResult& b) {
+  const double tol = 1e-12 * (1.0 + b.loss);
+  if (a.loss < b.loss - tol) return true;
+  return a.loss <= b.loss + tol && volume(a.bounds) > volume(b.bounds) + 1e-15;
+}
+
+}  // namespace
+
 FitResult fit_bounds(const OutcomeBins& bins, const Bounds& start, const FitOptions& options) {
   if (bins.cells().empty()) return {start, 0.0, 0};
   CoordinateDescent descent(bins);
   FitResult best = descent.run(start, options);
   const Bounds prior = Bounds::uninformed(bins.dimensions());
   const bool started_at_prior = start.lower == prior.lower && start.upper == prior.upper;
-  if (options.restart_from_prior && !started_at_prior) {
-    FitResult restarted = descent.run(prior, options);
-    if (restarted.loss < best.loss - 1e-12) {
-      restarted.sweeps += best.sweeps;
-      best = restarted;
+  int sweeps = best.sweeps;
+  auto keep_better = [&](FitResult candidate) {
+    sweeps += candidate.sweeps;
+    if (better(candidate, best)) best = std::move(candidate);
+  };
+  if (options.restart_from_prior && !started_at_prior) keep_better(descent.run(prior, options));
+  // A perfect fit usually has many: a failure can be blamed on any dimension, and whichever
+  // block is solved first takes the blame. Let each dimension go first and keep the largest box.
+  if (best.loss <= 1e-12) {
+    for (int first = 1; first < bins.dimensions(); ++first) {
+      keep_better(descent.run(prior, options, first));
     }
   }
+  best.sweeps = sweeps;
   return best;
 }
 
