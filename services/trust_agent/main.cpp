@@ -77,10 +77,14 @@ int main(int argc, char** argv) {
   service::EventLoop loop;
   AgentLogic agent(scenario, self);
   AgentLogic::Output out;
+  // Beliefs and status are published once per batch of inputs, not once per outcome.
+  bool beliefs_dirty = false, status_dirty = false;
 
   dds::Bus bus(scenario, config.bus(me.id),
                [&](Rejection r, dds::Topic t, const std::string& sender) {
                  loop.post([&, r, t, sender] {
+                   agent.count_rejection(r);
+                   status_dirty = true;
                    log->warn("dropped a sample on {} from {}: {}", dds::topic_name(t), sender,
                              rejection_key(r));
                  });
@@ -104,13 +108,13 @@ int main(int argc, char** argv) {
     AgentLogic::Output done;
     bus.publish(agent.complete(task.task_id, success, done));
     for (const auto& p : done.preferences) bus.publish(p);
-    if (done.beliefs_changed) bus.publish(agent.snapshot());
-    publish_status();
+    beliefs_dirty = beliefs_dirty || done.beliefs_changed;
+    status_dirty = true;
     log->debug("task {}: {}", task.task_id, success ? "success" : "failure");
   };
   auto flush = [&] {
     for (const auto& p : out.preferences) bus.publish(p);
-    if (out.beliefs_changed) bus.publish(agent.snapshot());
+    beliefs_dirty = beliefs_dirty || out.beliefs_changed;
     for (const auto& task : out.to_execute) {
       if (mode == Mode::Simulated) {
         const double p = scenario.outcome.success_probability(me.capabilities, task.requirements);
@@ -145,21 +149,27 @@ int main(int argc, char** argv) {
     });
   }
 
+  // Inputs the agent's logic refused: well formed, but not acceptable (duplicates, forgeries).
+  auto check = [&](std::optional<Rejection> r, const char* what, std::uint64_t task_id) {
+    if (!r) return;
+    status_dirty = true;
+    log->warn("dropped {} of task {}: {}", what, task_id, rejection_key(*r));
+  };
   bus.on_assignment([&](const Assignment& a) {
     loop.post([&, a] {
-      if (auto r = agent.on_assignment(a, out)) log->warn("dropped assignment of task {}: {}", a.task_id, rejection_key(*r));
+      check(agent.on_assignment(a, out), "assignment", a.task_id);
       flush();
     });
   });
   bus.on_outcome([&](const Outcome& o) {
     loop.post([&, o] {
-      if (auto r = agent.on_outcome(o, out)) log->warn("dropped outcome of task {}: {}", o.task_id, rejection_key(*r));
+      check(agent.on_outcome(o, out), "outcome", o.task_id);
       flush();
     });
   });
   bus.on_announcement([&](const TaskAnnouncement& a) {
     loop.post([&, a] {
-      if (auto r = agent.on_announcement(a, out)) log->warn("dropped announcement of task {}: {}", a.task_id, rejection_key(*r));
+      check(agent.on_announcement(a, out), "announcement", a.task_id);
       flush();
     });
   });
@@ -169,18 +179,25 @@ int main(int argc, char** argv) {
   const double start = monotonic_seconds();
   double last_status = 0;
   log->info("{} ({}) on domain {}, {} teammates", me.id, to_string(me.kind), config.domain, n - 1);
-  loop.run(std::chrono::milliseconds(50), [&] {
-    const double now = monotonic_seconds();
-    if (!introduced && (bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) ||
-                        now - start > 30.0)) {
-      introduced = true;
-      bus.publish(agent.snapshot());
-    }
-    if (now - last_status > 0.5) {
-      last_status = now;
-      publish_status();
-    }
-  });
+  loop.run(
+      std::chrono::milliseconds(50),
+      [&] {
+        const double now = monotonic_seconds();
+        if (!introduced && (bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) ||
+                            now - start > 30.0)) {
+          introduced = true;
+          bus.publish(agent.snapshot());
+        }
+        if (now - last_status > 0.5) {
+          last_status = now;
+          publish_status();
+        }
+      },
+      [&] {
+        if (beliefs_dirty && introduced) bus.publish(agent.snapshot());
+        if (status_dirty) publish_status();
+        beliefs_dirty = status_dirty = false;
+      });
   if (asker.joinable()) {
     ask_ready.notify_all();
     asker.detach();  // it may sit in getline; it checks the stop flag before touching anything

@@ -1,12 +1,13 @@
-# The `trustalloc` command line: simulate, converge, bench.
+# The `trustalloc` command line: simulate, converge, bench, team.
 add_executable(trustalloc
   main.cpp
   bench_command.cpp
   converge_command.cpp
   simulate_command.cpp
   cli_support.cpp
+  team_command.cpp
 )
 target_compile_definitions(trustalloc PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(trustalloc PRIVATE trustalloc::config trustalloc::report CLI11::CLI11
+target_link_libraries(trustalloc PRIVATE trustalloc::config trustalloc::report trustalloc::dds CLI11::CLI11
                                          trustalloc_warnings)

@@ -20,5 +20,7 @@ Action add_simulate(CLI::App& app);
 Action add_converge(CLI::App& app);
 /// `trustalloc bench fit`.
 Action add_bench(CLI::App& app);
+/// `trustalloc team run` and `trustalloc team status`.
+Action add_team(CLI::App& app);
 
 }  // namespace trustalloc::cli

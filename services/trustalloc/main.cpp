@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   const Action simulate = add_simulate(app);
   const Action converge = add_converge(app);
   const Action bench = add_bench(app);
+  const Action team = add_team(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("converge")) return converge();
     if (app.got_subcommand("bench")) return bench();
+    if (app.got_subcommand("team")) return team();
   } catch (const trustalloc::config::ConfigError& e) {
     std::cerr << "trustalloc: " << e.what() << "\n";
     return kBadInput;

@@ -1,16 +1,13 @@
 // The coordinator and agent state machines wired together in memory, without DDS: what the
 // distributed team computes, checked against the central simulator.
 #include "builders.hpp"
+#include "in_memory_team.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
-#include "trustalloc/core/agent_logic.hpp"
-#include "trustalloc/core/coordination.hpp"
 #include "trustalloc/core/simulation.hpp"
 
 #include <gtest/gtest.h>
 
-#include <deque>
-#include <variant>
 
 using namespace trustalloc;
 
@@ -20,73 +17,6 @@ Scenario default_team() {
   return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
 }
 
-// Delivers every message to every party, in publication order, as a reliable bus would.
-struct InMemoryTeam {
-  using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
-                               BeliefSnapshot>;
-  const Scenario& scenario;
-  std::uint64_t seed;
-  Coordination coordinator{scenario};
-  std::vector<AgentLogic> agents;
-  std::deque<Message> wire;
-  std::vector<Assignment> decisions;
-  double now = 0;
-
-  InMemoryTeam(const Scenario& s, std::uint64_t sd) : scenario(s), seed(sd) {
-    for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
-    for (auto& agent : agents) wire.push_back(agent.snapshot());
-  }
-
-  void send(const Coordination::Output& out) {
-    for (const auto& a : out.announcements) wire.push_back(a);
-    for (const auto& a : out.assignments) wire.push_back(a);
-  }
-
-  void send(AgentLogic& agent, AgentLogic::Output& out) {
-    for (const auto& p : out.preferences) wire.push_back(p);
-    for (const auto& task : out.to_execute) {
-      const double p = scenario.outcome.success_probability(scenario.agents[agent.self()].capabilities,
-                                                            task.requirements);
-      const bool success = outcome_draw(seed, 0, task.task_id) <= p;
-      AgentLogic::Output after;
-      wire.push_back(agent.complete(task.task_id, success, after));
-      out.beliefs_changed = out.beliefs_changed || after.beliefs_changed;
-      for (const auto& pref : after.preferences) wire.push_back(pref);
-    }
-    if (out.beliefs_changed) wire.push_back(agent.snapshot());
-  }
-
-  void pump() {
-    while (!wire.empty()) {
-      Message m = wire.front();
-      wire.pop_front();
-      Coordination::Output c;
-      if (auto* t = std::get_if<TaskRequest>(&m)) coordinator.on_task(*t, now, c);
-      if (auto* s = std::get_if<BeliefSnapshot>(&m)) coordinator.on_snapshot(*s, now, c);
-      if (auto* p = std::get_if<Preference>(&m)) coordinator.on_preference(*p, now, c);
-      if (auto* o = std::get_if<Outcome>(&m)) coordinator.on_outcome(*o, now, c);
-      send(c);
-      for (auto& agent : agents) {
-        AgentLogic::Output out;
-        if (auto* a = std::get_if<TaskAnnouncement>(&m)) agent.on_announcement(*a, out);
-        if (auto* a = std::get_if<Assignment>(&m)) agent.on_assignment(*a, out);
-        if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, out);
-        send(agent, out);
-      }
-      if (auto* a = std::get_if<Assignment>(&m)) decisions.push_back(*a);
-    }
-  }
-
-  void run() {
-    TaskGenerator generator = scenario.tasks;
-    Rng rng(task_stream_seed(seed, 0));
-    for (int t = 0; t < scenario.tasks_per_run; ++t) {
-      wire.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
-    }
-    pump();
-  }
-};
-
 }  // namespace
 
 TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
@@ -95,7 +25,7 @@ TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
     s.team.humans_use_natural_trust = false;  // everyone judges as the central allocator does
     s.team.protocol = protocol;
     s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
-    InMemoryTeam team(s, 11);
+    test::InMemoryTeam team(s, 11);
     team.run();
     const SimulationResult central = simulate(s, 1, 11);
     const auto& expected = central.methods[0].first_run;
@@ -112,7 +42,7 @@ TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
 
 TEST(TeamLogic, NaturalAndArtificialTrustDisagreeYetEveryTaskEndsOnce) {
   const Scenario s = default_team();
-  InMemoryTeam team(s, 3);
+  test::InMemoryTeam team(s, 3);
   team.run();
   const auto& c = team.coordinator.counters();
   EXPECT_EQ(c.tasks_published, static_cast<std::uint64_t>(s.tasks_per_run));
@@ -136,7 +66,7 @@ TEST(TeamLogic, NaturalAndArtificialTrustDisagreeYetEveryTaskEndsOnce) {
 TEST(TeamLogic, RobotsLearnTheirPeersCapabilities) {
   Scenario s = default_team();
   s.tasks_per_run = 600;
-  InMemoryTeam team(s, 5);
+  test::InMemoryTeam team(s, 5);
   team.run();
   const AgentIndex arm = s.agent_index("arm");
   for (AgentIndex peer = 0; peer < s.agents.size(); ++peer) {
@@ -166,6 +96,7 @@ TEST(Coordination, RejectsWhatTheLedgerForbids) {
   EXPECT_EQ(c.on_outcome({7, other, true}, 0, out), Rejection::NotAssignee);
   EXPECT_FALSE(c.on_outcome({7, assignee, true}, 0, out));
   EXPECT_EQ(c.on_outcome({7, assignee, false}, 0, out), Rejection::Duplicate);
+  EXPECT_EQ(c.on_outcome({7, other, false}, 0, out), Rejection::NotAssignee);
   EXPECT_EQ(c.entry(7)->state, TaskState::Succeeded);
   BeliefSnapshot snap = c.beliefs()[other];
   snap.version = 3;
@@ -173,6 +104,7 @@ TEST(Coordination, RejectsWhatTheLedgerForbids) {
   snap.version = 2;
   EXPECT_EQ(c.on_snapshot(snap, 0, out), Rejection::Stale);  // a replay of something older
   EXPECT_EQ(c.counters().rejected[static_cast<int>(Rejection::Duplicate)], 2u);
+  EXPECT_EQ(c.counters().rejected[static_cast<int>(Rejection::NotAssignee)], 2u);
 }
 
 TEST(Coordination, WaitsForCurrentBeliefsThenDecidesAtTheDeadline) {

@@ -172,7 +172,8 @@ std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentS
 }
 
 void parse_team(const YamlNode& node, int n, TeamSpec& team) {
-  node.allow_only({"human_trust", "natural", "max_in_flight", "protocol", "decision_timeout"});
+  node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol",
+                   "decision_timeout"});
   if (auto h = node.optional("human_trust")) {
     team.humans_use_natural_trust = h->choice({"natural", "artificial"}) == "natural";
   }
@@ -183,6 +184,7 @@ void parse_team(const YamlNode& node, int n, TeamSpec& team) {
     if (auto p = nat->optional("parts")) team.natural.parts = static_cast<int>(p->integer(1, 10000));
   }
   if (auto m = node.optional("max_in_flight")) team.max_in_flight = static_cast<int>(m->integer(1, 100000));
+  if (auto m = node.optional("staleness")) team.staleness = static_cast<int>(m->integer(0, 100000));
   if (auto p = node.optional("protocol")) {
     team.protocol = p->choice({"predict", "ask"}) == "predict" ? Protocol::Predict : Protocol::Ask;
   }

@@ -67,8 +67,8 @@ std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {
     return std::nullopt;
   }
   Known& k = it->second;
-  if (k.outcome_seen) return reject(Rejection::Duplicate);
   if (o.agent != k.assignment.assignee) return reject(Rejection::NotAssignee);
+  if (k.outcome_seen) return reject(Rejection::Duplicate);
   // Our own outcomes are learned from in complete(); one claiming to be ours is forged.
   if (o.agent == self_) return reject(Rejection::NotAssignee);
   learn(k, o.success, out);

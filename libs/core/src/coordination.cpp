@@ -63,12 +63,9 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   auto it = ledger_.find(outcome.task_id);
   if (it == ledger_.end()) return reject(Rejection::UnknownTask);
   LedgerEntry& e = it->second;
-  if (e.state == TaskState::Succeeded || e.state == TaskState::Failed) {
-    return reject(Rejection::Duplicate);
-  }
-  if (e.state != TaskState::Assigned || e.assignee != outcome.agent) {
-    return reject(Rejection::NotAssignee);
-  }
+  const bool decided = e.state != TaskState::Queued && e.state != TaskState::Deciding;
+  if (!decided || e.assignee != outcome.agent) return reject(Rejection::NotAssignee);
+  if (e.state != TaskState::Assigned) return reject(Rejection::Duplicate);
   e.state = outcome.success ? TaskState::Succeeded : TaskState::Failed;
   ++counters_.tasks_completed;
   if (outcome.success) ++counters_.successes;
@@ -82,7 +79,9 @@ void Coordination::on_tick(double now, Output& out) { advance(now, out); }
 bool Coordination::ready(std::uint64_t task_id) const {
   // Every view must reflect every outcome recorded so far: with max_in_flight = 1 this makes
   // the decision exactly the one a central allocator would take after the previous outcome.
-  const std::uint64_t needed = counters_.tasks_completed;
+  const auto slack = static_cast<std::uint64_t>(scenario_.team.staleness);
+  const std::uint64_t needed =
+      counters_.tasks_completed > slack ? counters_.tasks_completed - slack : 0;
   for (AgentIndex a = 0; a < mirror_.size(); ++a) {
     if (scenario_.team.protocol == Protocol::Ask) {
       if (!answers_[a] || answers_[a]->task_id != task_id || answers_[a]->belief_version < needed) {

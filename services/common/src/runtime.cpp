@@ -55,7 +55,8 @@ void EventLoop::quit() {
   ready_.notify_one();
 }
 
-void EventLoop::run(std::chrono::milliseconds period, const std::function<void()>& tick) {
+void EventLoop::run(std::chrono::milliseconds period, const std::function<void()>& tick,
+                    const std::function<void()>& after_batch) {
   auto next_tick = std::chrono::steady_clock::now() + period;
   while (!stop_requested()) {
     std::deque<std::function<void()>> batch;
@@ -66,6 +67,7 @@ void EventLoop::run(std::chrono::milliseconds period, const std::function<void()
       batch.swap(jobs_);
     }
     for (auto& job : batch) job();
+    if (!batch.empty() && after_batch) after_batch();
     if (std::chrono::steady_clock::now() >= next_tick) {
       tick();
       next_tick = std::chrono::steady_clock::now() + period;

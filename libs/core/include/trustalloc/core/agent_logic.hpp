@@ -47,6 +47,9 @@ class AgentLogic {
   /// This agent finished a task of its own: learns from it and returns the outcome to publish.
   Outcome complete(std::uint64_t task_id, bool success, Output& out);
 
+  /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
+  void count_rejection(Rejection r) { reject(r); }
+
   /// The current beliefs.
   BeliefSnapshot snapshot() const { return beliefs_.snapshot(); }
   const TeamBeliefs& beliefs() const { return beliefs_; }  ///< the learning models

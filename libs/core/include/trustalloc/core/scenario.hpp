@@ -39,6 +39,9 @@ struct TeamSpec {
   bool humans_use_natural_trust = true;  ///< humans judge by natural trust (Algorithm 1)
   NaturalTrustParams natural;            ///< β, ζ of human trustors without their own judgement
   int max_in_flight = 1;                 ///< decided, unfinished tasks at once (1 = lockstep)
+  /// Outcomes an agent's view may lag behind the ledger when a task is decided (0: none, so
+  /// with max_in_flight = 1 the team decides exactly as the central simulator).
+  int staleness = 0;
   Protocol protocol = Protocol::Predict;  ///< how preferences reach the coordinator
   double decision_timeout = 2.0;         ///< seconds to wait for every agent before deciding
 };

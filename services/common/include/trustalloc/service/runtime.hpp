@@ -34,8 +34,10 @@ class EventLoop {
  public:
   /// Queues a job; callable from any thread.
   void post(std::function<void()> job);
-  /// Runs jobs and ticks until stop_requested() or quit().
-  void run(std::chrono::milliseconds period, const std::function<void()>& tick);
+  /// Runs jobs and ticks until stop_requested() or quit(). `after_batch` (optional) runs after
+  /// each batch of jobs: the place to publish what a burst of inputs changed, once.
+  void run(std::chrono::milliseconds period, const std::function<void()>& tick,
+           const std::function<void()>& after_batch = {});
   /// Makes run() return after the current job.
   void quit();
 

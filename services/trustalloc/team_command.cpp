@@ -1,0 +1,264 @@
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/dds/bus.hpp"
+#include "trustalloc/report/json_report.hpp"
+#include "trustalloc/report/team_summary.hpp"
+
+#include <fmt/format.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+extern char** environ;
+
+namespace trustalloc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct TeamRunOptions {
+  std::string scenario;
+  std::string summary;
+  int domain = 0;
+  std::string transport = "default";
+  std::string logs;
+  double timeout = 600.0;
+  double rate = 0.0;
+};
+
+struct TeamStatusOptions {
+  std::string scenario;
+  int domain = 0;
+  std::string transport = "default";
+  double seconds = 1.5;
+  bool json = false;
+};
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+
+fs::path own_directory() { return fs::read_symlink("/proc/self/exe").parent_path(); }
+
+// A child process of the team, its output in a log file.
+struct Child {
+  std::string name;
+  pid_t pid = -1;
+  int status = 0;
+  bool exited = false;
+};
+
+Child spawn(const std::string& name, const fs::path& binary, std::vector<std::string> args,
+            const fs::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv;
+  args.insert(args.begin(), binary.string());
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  Child c{name};
+  const int rc = posix_spawn(&c.pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + binary.string() + ": " + std::strerror(rc));
+  return c;
+}
+
+bool reap(Child& c, bool block) {
+  if (c.exited) return true;
+  const pid_t r = waitpid(c.pid, &c.status, block ? 0 : WNOHANG);
+  if (r == c.pid) c.exited = true;
+  return c.exited;
+}
+
+// SIGTERM, a grace period, then SIGKILL for whoever is left.
+void stop_all(std::vector<Child>& children) {
+  for (auto& c : children) {
+    if (!reap(c, false)) kill(c.pid, SIGTERM);
+  }
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  for (auto& c : children) {
+    while (!reap(c, false) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!c.exited) {
+      std::cerr << "team: " << c.name << " did not stop; killing it\n";
+      kill(c.pid, SIGKILL);
+      reap(c, true);
+    }
+  }
+}
+
+int run_team(const TeamRunOptions& o) {
+  const Scenario scenario = config::load_scenario(o.scenario);  // fail early on a bad file
+  const fs::path bin = own_directory();
+  const fs::path logs =
+      o.logs.empty() ? fs::path(fs::path(o.summary).replace_extension("").string() + "-logs") : fs::path(o.logs);
+  fs::create_directories(logs);
+  fs::remove(o.summary);
+  if (!std::getenv("SPDLOG_LEVEL")) setenv("SPDLOG_LEVEL", "info", 1);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+
+  const std::vector<std::string> common = {"--scenario", o.scenario, "--domain",
+                                           std::to_string(o.domain), "--transport", o.transport};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  std::vector<Child> others;
+  const auto start = Clock::now();
+  for (const auto& agent : scenario.agents) {
+    others.push_back(spawn(agent.id, bin / "trust-agent", with({"--agent", agent.id}), logs / (agent.id + ".log")));
+  }
+  Child coordinator = spawn("coordinator", bin / "coordinator", with({"--summary", o.summary}), logs / "coordinator.log");
+  others.push_back(spawn("task-source", bin / "task-source", with({"--rate", std::to_string(o.rate)}),
+                         logs / "task-source.log"));
+  std::cerr << fmt::format("team: {} agents, a coordinator and a task source on domain {}; logs in {}\n",
+                           scenario.agents.size(), o.domain, logs.string());
+
+  bool timed_out = false;
+  while (!reap(coordinator, false)) {
+    if (g_interrupted) break;
+    if (std::chrono::duration<double>(Clock::now() - start).count() > o.timeout) {
+      timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  others.push_back(coordinator);
+  stop_all(others);
+  if (g_interrupted) {
+    std::cerr << "team: interrupted\n";
+    return kFailure;
+  }
+  if (timed_out) {
+    std::cerr << fmt::format("team: no result after {} s; see {}\n", o.timeout, logs.string());
+    return kFailure;
+  }
+  if (!fs::exists(o.summary)) {
+    std::cerr << "team: the coordinator wrote no summary; see " << (logs / "coordinator.log").string() << "\n";
+    return kFailure;
+  }
+  std::ifstream in(o.summary);
+  const auto summary = nlohmann::ordered_json::parse(in);
+  std::cout << report::team_summary_table(summary);
+  std::cout << "\nsummary written to " << o.summary << "\n";
+  return summary.value("tasks_lost", 1) == 0 && summary.value("tasks_duplicated", 1) == 0 ? kOk : kFailure;
+}
+
+int run_status(const TeamStatusOptions& o) {
+  const Scenario scenario = config::load_scenario(o.scenario);
+  const std::size_t n = scenario.agents.size();
+  std::mutex mutex;
+  std::vector<std::optional<AgentStatus>> status(n);
+  std::vector<std::optional<BeliefSnapshot>> beliefs(n);
+  std::optional<CoordinatorStatus> coordinator;
+  int lost = 0;
+  dds::BusOptions bus_options;
+  bus_options.domain = o.domain;
+  bus_options.participant_name = "trustalloc-status";
+  bus_options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
+  dds::Bus bus(scenario, bus_options, nullptr);
+  bus.on_agent_status([&](const AgentStatus& s) { std::lock_guard<std::mutex> l(mutex); status[s.agent] = s; });
+  bus.on_beliefs([&](const BeliefSnapshot& s) { std::lock_guard<std::mutex> l(mutex); beliefs[s.agent] = s; });
+  bus.on_coordinator_status([&](const CoordinatorStatus& s) { std::lock_guard<std::mutex> l(mutex); coordinator = s; });
+  bus.on_agent_lost([&](const std::string&) { std::lock_guard<std::mutex> l(mutex); ++lost; });
+  std::this_thread::sleep_for(std::chrono::duration<double>(o.seconds));
+  std::lock_guard<std::mutex> l(mutex);
+  // Learned bounds as the first robot that reported sees each agent.
+  std::optional<AgentIndex> viewer;
+  for (AgentIndex a = 0; a < n && !viewer; ++a) {
+    if (scenario.agents[a].kind == AgentKind::Robot && beliefs[a]) viewer = a;
+  }
+  nlohmann::ordered_json agents = nlohmann::ordered_json::object();
+  for (AgentIndex a = 0; a < n; ++a) {
+    nlohmann::ordered_json e = {{"kind", to_string(scenario.agents[a].kind)}, {"alive", status[a].has_value()}};
+    if (status[a]) {
+      e["load"] = status[a]->load;
+      e["executed"] = status[a]->executed;
+      e["successes"] = status[a]->successes;
+      e["rejected_samples"] = status[a]->rejected;
+    }
+    if (viewer) e["learned_bounds"] = report::bounds_json(beliefs[*viewer]->beliefs[a]);
+    if (beliefs[a]) e["outcomes_learned"] = beliefs[a]->version;
+    agents[scenario.agents[a].id] = e;
+  }
+  nlohmann::ordered_json out = {{"domain", o.domain}, {"agents", agents}, {"liveliness_lost", lost}};
+  if (coordinator) {
+    out["coordinator"] = {{"tasks_published", coordinator->tasks_published},
+                          {"tasks_completed", coordinator->tasks_completed},
+                          {"tasks_pending", coordinator->tasks_pending},
+                          {"finished", coordinator->finished}};
+  }
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+    return kOk;
+  }
+  std::cout << fmt::format("team {} on domain {}\n", scenario.name, o.domain);
+  if (coordinator) {
+    std::cout << fmt::format("coordinator: {} tasks published, {} completed, {} pending{}\n",
+                             coordinator->tasks_published, coordinator->tasks_completed,
+                             coordinator->tasks_pending, coordinator->finished ? " (finished)" : "");
+  } else {
+    std::cout << "coordinator: not heard from\n";
+  }
+  std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", "agent", "kind", "alive",
+                           "load", "executed", "successes", "learned", "learned bounds");
+  for (AgentIndex a = 0; a < n; ++a) {
+    std::string bounds;
+    if (viewer) {
+      const Bounds& b = beliefs[*viewer]->beliefs[a];
+      for (int i = 0; i < b.dimensions(); ++i) bounds += fmt::format("[{:.2f}, {:.2f}] ", b.lower[i], b.upper[i]);
+    }
+    std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", scenario.agents[a].id,
+                             to_string(scenario.agents[a].kind), status[a] ? "yes" : "no",
+                             status[a] ? status[a]->load : 0, status[a] ? status[a]->executed : 0,
+                             status[a] ? status[a]->successes : 0, beliefs[a] ? beliefs[a]->version : 0, bounds);
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Action add_team(CLI::App& app) {
+  CLI::App* team = app.add_subcommand("team", "Run or inspect a distributed team over DDS");
+  team->require_subcommand(1);
+  auto run = std::make_shared<TeamRunOptions>();
+  CLI::App* run_cmd = team->add_subcommand(
+      "run", "Start the coordinator, every agent and the task source as processes on this machine, "
+             "wait for the scenario's tasks, stop everything, write the summary");
+  run_cmd->add_option("--scenario", run->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--summary", run->summary, "Where the summary JSON goes")->required();
+  run_cmd->add_option("--domain", run->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  run_cmd->add_option("--transport", run->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
+  run_cmd->add_option("--logs", run->logs, "Directory for the processes' logs (default: next to the summary)");
+  run_cmd->add_option("--timeout", run->timeout, "Seconds before giving up")->capture_default_str();
+  run_cmd->add_option("--rate", run->rate, "Tasks per second from the task source (0: as fast as taken)")
+      ->capture_default_str();
+  auto status = std::make_shared<TeamStatusOptions>();
+  CLI::App* status_cmd = team->add_subcommand("status", "Show a running team: agents, liveliness, load, learned bounds");
+  status_cmd->add_option("--scenario", status->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
+  status_cmd->add_option("--domain", status->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  status_cmd->add_option("--transport", status->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
+  status_cmd->add_option("--seconds", status->seconds, "How long to listen")->capture_default_str();
+  status_cmd->add_flag("--json", status->json, "Print one JSON object");
+  return [run, status, run_cmd] { return run_cmd->parsed() ? run_team(*run) : run_status(*status); };
+}
+
+}  // namespace trustalloc::cli

@@ -1,0 +1,12 @@
+# Component tests: real Fast DDS participants inside one process, each test on its own private
+# domain (150–199) so that parallel ctest runs never see each other. `ctest -L component`.
+add_executable(component_tests
+  bus_round_trip_test.cpp
+  bus_validation_test.cpp
+)
+target_compile_definitions(component_tests PRIVATE
+  TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(component_tests PRIVATE trustalloc::dds trustalloc::config trustalloc_idl
+                                              fastrtps fastcdr GTest::gtest_main
+                                              trustalloc_test_support trustalloc_warnings)
+gtest_discover_tests(component_tests PROPERTIES LABELS component DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,184 @@
+// Every topic through real DDS: two buses (two participants) in this process, one publishes, the
+// other receives every field unchanged; and a bus never hears itself.
+//
+// Private domains: 150–157 (one per topic, in Topic order), 158 (own samples).
+
+#include "builders.hpp"
+#include "bus_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+namespace trustalloc::test {
+namespace {
+
+// Per message type: its private domain, a readable name, and a sample whose every field differs
+// from the default (agent indices are not 0, flags are not false, ...), so that a field dropped or
+// mixed up on the way shows.
+template <typename T>
+struct RoundTrip;
+
+template <>
+struct RoundTrip<TaskRequest> {
+  static constexpr int domain = 150;
+  static constexpr const char* name = "TaskRequest";
+  static TaskRequest sample() { return {4242, make_task({0.25, 0.875})}; }
+};
+
+template <>
+struct RoundTrip<TaskAnnouncement> {
+  static constexpr int domain = 151;
+  static constexpr const char* name = "TaskAnnouncement";
+  static TaskAnnouncement sample() { return {7, make_task({0.125, 0.9}), 0.75, -0.5, 123, true}; }
+};
+
+template <>
+struct RoundTrip<Preference> {
+  static constexpr int domain = 152;
+  static constexpr const char* name = "Preference";
+  static Preference sample() {
+    Preference p;
+    p.task_id = 9;
+    p.agent = 2;      // arm
+    p.preferred = 1;  // bob
+    p.expected_rewards = {0.125, -0.25, 0.375, 0.4375};
+    p.belief_version = 17;
+    return p;
+  }
+};
+
+template <>
+struct RoundTrip<Assignment> {
+  static constexpr int domain = 153;
+  static constexpr const char* name = "Assignment";
+  static Assignment sample() {
+    Assignment a;
+    a.task_id = 11;
+    a.assignee = 3;  // rover
+    a.requirements = make_task({0.3, 0.6});
+    a.agreed = false;
+    a.sequence_number = 5;
+    return a;
+  }
+};
+
+template <>
+struct RoundTrip<Outcome> {
+  static constexpr int domain = 154;
+  static constexpr const char* name = "Outcome";
+  static Outcome sample() { return {13, 1, true}; }
+};
+
+template <>
+struct RoundTrip<BeliefSnapshot> {
+  static constexpr int domain = 155;
+  static constexpr const char* name = "BeliefSnapshot";
+  static BeliefSnapshot sample() {
+    BeliefSnapshot b;
+    b.agent = 3;  // rover
+    b.version = 21;
+    b.beliefs = {make_bounds({0.0, 0.1}, {0.5, 0.6}), make_bounds({0.2, 0.3}, {0.2, 0.9}),
+                 make_bounds({0.55, 0.25}, {0.65, 0.35}), make_bounds({0.25, 0.5}, {1.0, 1.0})};
+    b.observations = {1, 2, 30, 4};
+    return b;
+  }
+};
+
+template <>
+struct RoundTrip<AgentStatus> {
+  static constexpr int domain = 156;
+  static constexpr const char* name = "AgentStatus";
+  static AgentStatus sample() {
+    AgentStatus s;
+    s.agent = 2;  // arm
+    s.incarnation = 0x1234'5678'9abc'def0ULL;
+    s.load = 3;
+    s.executed = 10;
+    s.successes = 7;
+    s.rejected = 2;
+    return s;
+  }
+};
+
+template <>
+struct RoundTrip<CoordinatorStatus> {
+  static constexpr int domain = 157;
+  static constexpr const char* name = "CoordinatorStatus";
+  static CoordinatorStatus sample() {
+    CoordinatorStatus s;
+    s.coordinator_id = "coordinator-1";
+    s.incarnation = 99;
+    s.tasks_published = 300;
+    s.tasks_completed = 250;
+    s.tasks_pending = 50;
+    s.rejected = 4;
+    s.finished = true;
+    return s;
+  }
+};
+
+using Messages = ::testing::Types<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
+                                  BeliefSnapshot, AgentStatus, CoordinatorStatus>;
+
+struct MessageName {
+  template <typename T>
+  static std::string GetName(int) {
+    return RoundTrip<T>::name;
+  }
+};
+
+template <typename T>
+class BusRoundTrip : public ::testing::Test {};
+TYPED_TEST_SUITE(BusRoundTrip, Messages, MessageName);
+
+TYPED_TEST(BusRoundTrip, EveryFieldArrivesEqual) {
+  using Case = RoundTrip<TypeParam>;
+  constexpr dds::Topic topic = BusTopic<TypeParam>::topic;
+  Inbox<TypeParam> received;
+  RejectionLog rejections;
+  dds::Bus receiver(default_team(), bus_options(Case::domain, "receiver"),
+                    rejections.rejection_handler());
+  dds::Bus sender(default_team(), bus_options(Case::domain, "sender"),
+                  rejections.rejection_handler());
+  subscribe(receiver, received);
+  sender.advertise(topic);
+  ASSERT_TRUE(wait_matched(sender, receiver, topic))
+      << "no match within 10 s on " << topic_name(topic);
+
+  const TypeParam sent = Case::sample();
+  ASSERT_TRUE(sender.publish(sent));
+  const auto got = received.pop();
+  ASSERT_TRUE(got.has_value()) << "nothing arrived on " << topic_name(topic);
+  expect_same(sent, *got);
+  EXPECT_EQ(received.size(), 0u) << "delivered more than once";
+  EXPECT_EQ(rejections.size(), 0u);
+}
+
+TEST(BusOwnSamples, AreNotDeliveredBackToThePublishingBus) {
+  constexpr int kDomain = 158;
+  constexpr dds::Topic topic = dds::Topic::Outcomes;
+  Inbox<Outcome> heard_by_self;
+  Inbox<Outcome> heard_by_peer;
+  RejectionLog rejections;
+  dds::Bus self(default_team(), bus_options(kDomain, "self"), rejections.rejection_handler());
+  dds::Bus peer(default_team(), bus_options(kDomain, "peer"), rejections.rejection_handler());
+  subscribe(self, heard_by_self);
+  subscribe(peer, heard_by_peer);
+  self.advertise(topic);
+  // self's writer matches both readers: its own participant's and the peer's.
+  ASSERT_TRUE(wait_matched(self, peer, topic, 2));
+  ASSERT_TRUE(eventually([&] { return self.matched_writers(topic) >= 1; }));
+
+  const Outcome sent{77, 2, true};
+  ASSERT_TRUE(self.publish(sent));
+  const auto got = heard_by_peer.pop();
+  ASSERT_TRUE(got.has_value()) << "the other bus did not receive the sample";
+  expect_same(sent, *got);
+  EXPECT_FALSE(heard_by_self.pop(kSilence).has_value()) << "a bus received its own sample";
+  EXPECT_EQ(rejections.size(), 0u) << "own samples are skipped, not rejected";
+}
+
+}  // namespace
+}  // namespace trustalloc::test

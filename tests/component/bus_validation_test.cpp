@@ -1,0 +1,378 @@
+// A hostile or buggy peer: a raw Fast DDS writer (generated types, same topic names, same QoS
+// profiles) publishes malformed samples. The bus must drop each one, report it to its
+// RejectionHandler with the right reason, topic and sender, never hand it to the data handler,
+// and carry on: a valid sample sent afterwards still arrives.
+//
+// Private domains: 160–168, one per test.
+
+#include "builders.hpp"
+#include "bus_fixture.hpp"
+
+#include "trustalloc.h"
+#include "trustallocPubSubTypes.h"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// Not `dds`: Fast DDS declares a global ::dds namespace.
+namespace fdds = eprosima::fastdds::dds;
+
+namespace trustalloc::test {
+namespace {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The generated type and pub-sub type of a core message's topic.
+// clang-format off
+template <typename Core> struct Idl;
+template <> struct Idl<TaskRequest> { using Msg = msg::TaskRequest; using PubSub = msg::TaskRequestPubSubType; };
+template <> struct Idl<TaskAnnouncement> { using Msg = msg::TaskAnnouncement; using PubSub = msg::TaskAnnouncementPubSubType; };
+template <> struct Idl<Preference> { using Msg = msg::Preference; using PubSub = msg::PreferencePubSubType; };
+template <> struct Idl<Assignment> { using Msg = msg::Assignment; using PubSub = msg::AssignmentPubSubType; };
+template <> struct Idl<Outcome> { using Msg = msg::Outcome; using PubSub = msg::OutcomePubSubType; };
+template <> struct Idl<BeliefSnapshot> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
+template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
+// clang-format on
+
+/// A participant of its own with one writer of T's topic, made exactly as an outside program
+/// would: generated types, the topic name of the bus, the writer profile of the QoS file.
+template <typename Core>
+class RawWriter {
+ public:
+  using Msg = typename Idl<Core>::Msg;
+
+  explicit RawWriter(int domain) {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    if (factory->load_XML_profiles_file(qos_file()) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("cannot load " + qos_file());
+    }
+    participant_ = factory->create_participant_with_profile(domain, "trustalloc.participant");
+    if (!participant_) throw std::runtime_error("cannot create the raw participant");
+    fdds::TypeSupport type(new typename Idl<Core>::PubSub());
+    type.register_type(participant_);
+    const std::string name = dds::topic_name(BusTopic<Core>::topic);
+    auto* topic = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    auto* publisher = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    if (!topic || !publisher) throw std::runtime_error("cannot create the raw topic/publisher");
+    const std::string profile = name.substr(name.find('/') + 1);  // "trustalloc/x" → "x"
+    writer_ = publisher->create_datawriter_with_profile(topic, profile);
+    if (!writer_) throw std::runtime_error("cannot create a raw writer with profile " + profile);
+  }
+
+  ~RawWriter() {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  RawWriter(const RawWriter&) = delete;
+  RawWriter& operator=(const RawWriter&) = delete;
+
+  bool write(Msg sample) { return writer_->write(&sample); }
+  int matched_readers() const {
+    fdds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+  /// The writer's GUID as the bus prints it.
+  std::string guid() const { return to_text(writer_->guid()); }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::DataWriter* writer_ = nullptr;
+};
+
+/// A bus subscribed to Core's topic and a raw writer of that topic on the same private domain.
+template <typename Core>
+class Tampering {
+ public:
+  using Msg = typename Idl<Core>::Msg;
+  static constexpr dds::Topic topic = BusTopic<Core>::topic;
+
+  explicit Tampering(int domain, bool with_rejection_handler = true)
+      : raw_(domain),
+        bus_(default_team(), bus_options(domain, "victim"),
+             with_rejection_handler ? rejections_.rejection_handler() : dds::RejectionHandler{}) {
+    subscribe(bus_, delivered_);
+  }
+
+  /// Both sides matched (call first, under ASSERT_TRUE).
+  bool connected() {
+    return eventually(
+        [&] { return raw_.matched_readers() >= 1 && bus_.matched_writers(topic) >= 1; });
+  }
+
+  /// Writes a sample without looking at what happens to it.
+  bool send(const Msg& sample) { return raw_.write(sample); }
+
+  /// Whether writing `sample` gives exactly one rejection for `why`, on the topic, naming the
+  /// raw writer, and nothing for the data handler.
+  ::testing::AssertionResult rejects(const Msg& sample, Rejection why) {
+    if (!raw_.write(sample)) return ::testing::AssertionFailure() << "the raw writer refused it";
+    const auto r = rejections_.pop();
+    if (!r) return ::testing::AssertionFailure() << "no rejection within 5 s";
+    auto result = ::testing::AssertionSuccess();
+    bool ok = true;
+    auto fail = [&]() -> ::testing::AssertionResult& {
+      if (ok) result = ::testing::AssertionFailure();
+      ok = false;
+      return result;
+    };
+    if (r->why != why) {
+      fail() << "rejected as " << rejection_key(r->why) << ", not " << rejection_key(why) << "; ";
+    }
+    if (r->topic != topic) fail() << "reported on " << dds::topic_name(r->topic) << "; ";
+    if (r->sender.empty()) fail() << "no sender; ";
+    if (r->sender != raw_.guid())
+      fail() << "sender " << r->sender << ", not " << raw_.guid() << "; ";
+    if (delivered_.size() != 0) fail() << "the data handler received it too; ";
+    return result;
+  }
+
+  /// Writes `sample` and returns what the data handler received for it (checking that nothing
+  /// else arrived and nothing was rejected).
+  std::optional<Core> expect_delivered(const Msg& sample) {
+    if (!raw_.write(sample)) {
+      ADD_FAILURE() << "the raw writer refused the sample";
+      return std::nullopt;
+    }
+    auto got = delivered_.pop();
+    EXPECT_TRUE(got.has_value()) << "the bus stopped delivering after malformed samples";
+    EXPECT_EQ(delivered_.size(), 0u);
+    EXPECT_EQ(rejections_.size(), 0u) << "a valid sample was rejected";
+    return got;
+  }
+
+ private:
+  Inbox<Core> delivered_;
+  RejectionLog rejections_;
+  RawWriter<Core> raw_;
+  dds::Bus bus_;  // last: destroyed first, before the inboxes its handlers push into
+};
+
+// --- sample builders (generated types) --------------------------------------------------------
+
+msg::TaskRequest task_request(std::uint64_t id, std::vector<double> requirements) {
+  msg::TaskRequest m;
+  m.task_id(id);
+  m.source_id("raw-writer");
+  m.requirements(std::move(requirements));
+  return m;
+}
+
+msg::TaskAnnouncement announcement(std::uint64_t id, std::vector<double> requirements,
+                                   double reward_success) {
+  msg::TaskAnnouncement m;
+  m.task_id(id);
+  m.requirements(std::move(requirements));
+  m.reward_success(reward_success);
+  m.reward_failure(-0.25);
+  m.outcomes_before(3);
+  m.ask(true);
+  return m;
+}
+
+msg::Preference preference(std::uint64_t task, const std::string& agent,
+                           const std::string& preferred, std::vector<double> rewards) {
+  msg::Preference m;
+  m.task_id(task);
+  m.agent_id(agent);
+  m.preferred(preferred);
+  m.expected_rewards(std::move(rewards));
+  m.belief_version(12);
+  return m;
+}
+
+msg::Assignment assignment(std::uint64_t task, const std::string& assignee,
+                           std::vector<double> requirements) {
+  msg::Assignment m;
+  m.task_id(task);
+  m.assignee(assignee);
+  m.requirements(std::move(requirements));
+  m.agreed(true);
+  m.sequence_number(task);
+  return m;
+}
+
+msg::Outcome outcome(std::uint64_t task, const std::string& agent, bool success = true) {
+  msg::Outcome m;
+  m.task_id(task);
+  m.agent_id(agent);
+  m.success(success);
+  return m;
+}
+
+msg::PeerBelief peer(const std::string& id, std::vector<double> lower, std::vector<double> upper,
+                     std::uint64_t observations) {
+  msg::PeerBelief p;
+  p.peer_id(id);
+  p.lower(std::move(lower));
+  p.upper(std::move(upper));
+  p.observations(observations);
+  return p;
+}
+
+/// A valid belief of every team member, in team order (alice, bob, arm, rover).
+std::vector<msg::PeerBelief> team_beliefs() {
+  return {peer("alice", {0.1, 0.2}, {0.5, 0.6}, 1), peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2),
+          peer("arm", {0.55, 0.25}, {0.65, 0.35}, 3), peer("rover", {0.25, 0.5}, {0.35, 0.6}, 4)};
+}
+
+msg::BeliefSnapshot beliefs(const std::string& agent, std::vector<msg::PeerBelief> peers) {
+  msg::BeliefSnapshot m;
+  m.agent_id(agent);
+  m.version(8);
+  m.beliefs(std::move(peers));
+  return m;
+}
+
+msg::AgentStatus agent_status(const std::string& agent) {
+  msg::AgentStatus m;
+  m.agent_id(agent);
+  m.kind("robot");
+  m.agent_incarnation(5);
+  m.load(2);
+  m.executed(9);
+  m.successes(6);
+  m.rejected_samples(1);
+  return m;
+}
+
+// --- the tests --------------------------------------------------------------------------------
+
+TEST(BusValidation, TaskRequestsWithBadRequirementsAreRejected) {
+  Tampering<TaskRequest> t(160);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.rejects(task_request(1, {0.1, 0.2, 0.3}), Rejection::WrongDimension));
+  EXPECT_TRUE(t.rejects(task_request(2, {}), Rejection::WrongDimension));
+  EXPECT_TRUE(t.rejects(task_request(3, {kNaN, 0.2}), Rejection::NotFinite));
+  EXPECT_TRUE(t.rejects(task_request(4, {0.2, kInf}), Rejection::NotFinite));
+  EXPECT_TRUE(t.rejects(task_request(5, {0.5, 1.5}), Rejection::OutOfRange));
+  EXPECT_TRUE(t.rejects(task_request(6, {-0.01, 0.5}), Rejection::OutOfRange));
+
+  const auto got = t.expect_delivered(task_request(7, {0.0, 1.0}));
+  ASSERT_TRUE(got.has_value());
+  expect_same(TaskRequest{7, make_task({0.0, 1.0})}, *got);
+}
+
+TEST(BusValidation, AnnouncementsWithBadRequirementsOrRewardsAreRejected) {
+  Tampering<TaskAnnouncement> t(161);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.rejects(announcement(1, {0.5}, 1.0), Rejection::WrongDimension));
+  EXPECT_TRUE(t.rejects(announcement(2, {0.5, 0.5}, kInf), Rejection::NotFinite));
+  EXPECT_TRUE(t.rejects(announcement(3, {0.5, 2.0}, 1.0), Rejection::OutOfRange));
+
+  const auto got = t.expect_delivered(announcement(4, {0.25, 0.5}, 0.75));
+  ASSERT_TRUE(got.has_value());
+  expect_same(TaskAnnouncement{4, make_task({0.25, 0.5}), 0.75, -0.25, 3, true}, *got);
+}
+
+TEST(BusValidation, PreferencesWithBadRewardsOrUnknownAgentsAreRejected) {
+  Tampering<Preference> t(162);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.rejects(preference(1, "alice", "bob", {0.1, 0.2, 0.3}), Rejection::WrongDimension));
+  EXPECT_TRUE(
+      t.rejects(preference(2, "alice", "bob", {0.1, kNaN, 0.3, 0.4}), Rejection::NotFinite));
+  EXPECT_TRUE(
+      t.rejects(preference(3, "mallory", "bob", {0.1, 0.2, 0.3, 0.4}), Rejection::UnknownAgent));
+  EXPECT_TRUE(
+      t.rejects(preference(4, "alice", "mallory", {0.1, 0.2, 0.3, 0.4}), Rejection::UnknownAgent));
+
+  const auto got = t.expect_delivered(preference(5, "rover", "arm", {0.1, -0.2, 0.3, 0.4}));
+  ASSERT_TRUE(got.has_value());
+  expect_same(Preference{5, 3, 2, {0.1, -0.2, 0.3, 0.4}, 12}, *got);
+}
+
+TEST(BusValidation, AssignmentsToUnknownAgentsAreRejected) {
+  Tampering<Assignment> t(163);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.rejects(assignment(1, "mallory", {0.2, 0.3}), Rejection::UnknownAgent));
+  EXPECT_TRUE(t.rejects(assignment(2, "", {0.2, 0.3}), Rejection::UnknownAgent));
+  EXPECT_TRUE(t.rejects(assignment(3, "arm", {0.2, 1.5}), Rejection::OutOfRange));
+
+  const auto got = t.expect_delivered(assignment(4, "bob", {0.2, 0.3}));
+  ASSERT_TRUE(got.has_value());
+  expect_same(Assignment{4, 1, make_task({0.2, 0.3}), true, 4}, *got);
+}
+
+TEST(BusValidation, OutcomesFromUnknownAgentsAreRejected) {
+  Tampering<Outcome> t(164);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.rejects(outcome(1, "mallory"), Rejection::UnknownAgent));
+  EXPECT_TRUE(t.rejects(outcome(2, "Alice"), Rejection::UnknownAgent));
+
+  const auto got = t.expect_delivered(outcome(3, "alice"));
+  ASSERT_TRUE(got.has_value());
+  expect_same(Outcome{3, 0, true}, *got);
+}
+
+TEST(BusValidation, BeliefSnapshotsWithBadBoundsOrUnknownPeersAreRejected) {
+  Tampering<BeliefSnapshot> t(165);
+  ASSERT_TRUE(t.connected());
+  auto inverted = team_beliefs();
+  inverted[1] = peer("bob", {0.6, 0.1}, {0.5, 0.4}, 2);  // lower > upper in dimension 0
+  EXPECT_TRUE(t.rejects(beliefs("arm", inverted), Rejection::OutOfRange));
+  auto stranger = team_beliefs();
+  stranger[2] = peer("mallory", {0.55, 0.25}, {0.65, 0.35}, 3);
+  EXPECT_TRUE(t.rejects(beliefs("arm", stranger), Rejection::UnknownAgent));
+  EXPECT_TRUE(t.rejects(beliefs("mallory", team_beliefs()), Rejection::UnknownAgent));
+  auto short_list = team_beliefs();
+  short_list.pop_back();
+  EXPECT_TRUE(t.rejects(beliefs("arm", short_list), Rejection::WrongDimension));
+  auto nan_bound = team_beliefs();
+  nan_bound[0] = peer("alice", {0.1, kNaN}, {0.5, 0.6}, 1);
+  EXPECT_TRUE(t.rejects(beliefs("arm", nan_bound), Rejection::NotFinite));
+  auto twice = team_beliefs();
+  twice[3] = peer("arm", {0.55, 0.25}, {0.65, 0.35}, 3);  // arm listed twice, rover missing
+  EXPECT_TRUE(t.rejects(beliefs("arm", twice), Rejection::Duplicate));
+
+  // Valid, with the peers out of team order: they are placed by id, not by position.
+  auto shuffled = team_beliefs();
+  std::swap(shuffled[0], shuffled[3]);
+  const auto got = t.expect_delivered(beliefs("arm", shuffled));
+  ASSERT_TRUE(got.has_value());
+  BeliefSnapshot expected;
+  expected.agent = 2;
+  expected.version = 8;
+  expected.beliefs = {make_bounds({0.1, 0.2}, {0.5, 0.6}), make_bounds({0.3, 0.1}, {0.9, 0.4}),
+                      make_bounds({0.55, 0.25}, {0.65, 0.35}),
+                      make_bounds({0.25, 0.5}, {0.35, 0.6})};
+  expected.observations = {1, 2, 3, 4};
+  expect_same(expected, *got);
+}
+
+TEST(BusValidation, AgentStatusFromUnknownAgentsIsRejected) {
+  Tampering<AgentStatus> t(166);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.rejects(agent_status("mallory"), Rejection::UnknownAgent));
+
+  const auto got = t.expect_delivered(agent_status("rover"));
+  ASSERT_TRUE(got.has_value());
+  expect_same(AgentStatus{3, 5, 2, 9, 6, 1}, *got);
+}
+
+TEST(BusValidation, WithoutARejectionHandlerBadSamplesAreDroppedSilently) {
+  Tampering<Outcome> t(167, /*with_rejection_handler=*/false);
+  ASSERT_TRUE(t.connected());
+  ASSERT_TRUE(t.send(outcome(1, "mallory")));
+  // Delivery is in order: had the bad sample reached the handler, it would come out first.
+  const auto got = t.expect_delivered(outcome(2, "bob", false));
+  ASSERT_TRUE(got.has_value());
+  expect_same(Outcome{2, 1, false}, *got);
+}
+
+}  // namespace
+}  // namespace trustalloc::test

@@ -1,0 +1,103 @@
+// The real processes: 1 coordinator, 2 human and 2 robot trust-agents, a task source, 300 tasks.
+#include "in_memory_team.hpp"
+#include "team_process.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace trustalloc;
+
+namespace {
+
+const std::string kSource = TRUSTALLOC_SOURCE_DIR;
+
+// Every task of the run appears once in the summary, with one final state.
+void expect_every_task_final_once(const nlohmann::json& s, int tasks) {
+  EXPECT_EQ(s["tasks_published"], tasks);
+  EXPECT_EQ(s["tasks_completed"], tasks);
+  EXPECT_EQ(s["tasks_lost"], 0);
+  EXPECT_EQ(s["tasks_duplicated"], 0);
+  std::set<std::uint64_t> seen;
+  for (const auto& a : s["assignments"]) {
+    EXPECT_TRUE(seen.insert(a["task"].get<std::uint64_t>()).second) << "task " << a["task"] << " twice";
+  }
+  EXPECT_EQ(seen.size(), static_cast<std::size_t>(tasks));
+  int executed = 0;
+  for (const auto& [id, agent] : s["agents"].items()) {
+    EXPECT_EQ(agent["executed"], agent["tasks"]) << id << " executed what it was given, once";
+    executed += agent["executed"].get<int>();
+  }
+  EXPECT_EQ(executed, tasks);
+}
+
+std::vector<std::string> assignees(const nlohmann::json& s) {
+  std::vector<std::string> out;
+  for (const auto& a : s["assignments"]) out.push_back(a["agent"]);
+  return out;
+}
+
+}  // namespace
+
+TEST(TeamRun, DefaultTeamFinishesEveryTaskOnceAndLearnsTheRobots) {
+  const std::string scenario = kSource + "/config/scenarios/default.yaml";
+  const auto run = test::run_team(scenario, 121, "default");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto& s = run.summary;
+  expect_every_task_final_once(s, 300);
+  EXPECT_EQ(s["rejected"]["total"], 0);
+  EXPECT_GT(s["disagreements"].get<int>(), 0) << "natural and artificial trust should disagree sometimes";
+  // The agents that did enough work are known: their learned interval holds (or nearly holds)
+  // the true capability and is narrow.
+  int checked = 0;
+  for (const auto& [id, agent] : s["agents"].items()) {
+    if (agent["tasks"].get<int>() < 50) continue;
+    ++checked;
+    for (std::size_t i = 0; i < agent["true_capabilities"].size(); ++i) {
+      const double truth = agent["true_capabilities"][i];
+      const double lower = agent["learned_bounds"][i][0], upper = agent["learned_bounds"][i][1];
+      EXPECT_LT(upper - lower, 0.25) << id << " dimension " << i;
+      EXPECT_GT(truth, lower - 0.05) << id << " dimension " << i;
+      EXPECT_LT(truth, upper + 0.05) << id << " dimension " << i;
+    }
+  }
+  EXPECT_GE(checked, 2);
+  // The processes computed what the core computes.
+  const Scenario core_scenario = config::load_scenario(scenario);
+  test::InMemoryTeam core(core_scenario, core_scenario.seed);
+  core.run();
+  ASSERT_EQ(core.decisions.size(), 300u);
+  const auto distributed = assignees(s);
+  for (std::size_t t = 0; t < 300; ++t) {
+    ASSERT_EQ(distributed[t], core_scenario.agents[core.decisions[t].assignee].id) << "task " << t;
+  }
+}
+
+class SameAsSimulate : public ::testing::TestWithParam<std::pair<const char*, int>> {};
+
+TEST_P(SameAsSimulate, AssignmentsMatchTheCentralSimulatorTaskForTask) {
+  const std::string scenario = kSource + "/tests/system/data/" + GetParam().first;
+  const auto run = test::run_team(scenario, GetParam().second, GetParam().first);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  expect_every_task_final_once(run.summary, 300);
+  EXPECT_EQ(run.summary["disagreements"], 0);
+  Scenario s = config::load_scenario(scenario);
+  s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
+  const SimulationResult central = simulate(s, 1, s.seed);
+  const auto distributed = assignees(run.summary);
+  const auto& expected = central.methods[0].first_run;
+  ASSERT_EQ(distributed.size(), expected.size());
+  for (std::size_t t = 0; t < expected.size(); ++t) {
+    ASSERT_EQ(distributed[t], s.agents[expected[t].agent].id) << "task " << t;
+    ASSERT_EQ(run.summary["assignments"][t]["success"].get<bool>(), expected[t].success) << "task " << t;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothProtocols, SameAsSimulate,
+                         ::testing::Values(std::pair{"team-artificial.yaml", 122},
+                                           std::pair{"team-artificial-ask.yaml", 123}),
+                         [](const auto& p) {
+                           return std::string(p.param.second == 122 ? "predict" : "ask");
+                         });
