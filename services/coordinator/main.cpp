@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     bus.advertise(t);
   }
   bus.on_task_request([&](const TaskRequest& t) {
-    loop.post([&, t] {
+    loop.run_now([&] {
       if (!started) {
         early.push_back(t);
         return;
@@ -87,26 +87,26 @@ int main(int argc, char** argv) {
     });
   });
   bus.on_beliefs([&](const BeliefSnapshot& s) {
-    loop.post([&, s] {
+    loop.run_now([&] {
       heard[s.agent] = true;
       check(coordination.on_snapshot(s, monotonic_seconds(), out), "beliefs", s.version);
       if (started) flush();
     });
   });
   bus.on_preference([&](const Preference& p) {
-    loop.post([&, p] {
+    loop.run_now([&] {
       check(coordination.on_preference(p, monotonic_seconds(), out), "a preference", p.task_id);
       flush();
     });
   });
   bus.on_outcome([&](const Outcome& o) {
-    loop.post([&, o] {
+    loop.run_now([&] {
       check(coordination.on_outcome(o, monotonic_seconds(), out), "an outcome", o.task_id);
       flush();
     });
   });
   bus.on_agent_status([&](const AgentStatus& s) {
-    loop.post([&, s] { reports[s.agent].status = s; });
+    loop.run_now([&] { reports[s.agent].status = s; });
   });
   bus.on_agent_lost([&](const std::string& writer) {
     loop.post([&, writer] { log->warn("an agent's liveliness expired (writer {})", writer); });

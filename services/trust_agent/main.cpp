@@ -156,19 +156,19 @@ int main(int argc, char** argv) {
     log->warn("dropped {} of task {}: {}", what, task_id, rejection_key(*r));
   };
   bus.on_assignment([&](const Assignment& a) {
-    loop.post([&, a] {
+    loop.run_now([&] {
       check(agent.on_assignment(a, out), "assignment", a.task_id);
       flush();
     });
   });
   bus.on_outcome([&](const Outcome& o) {
-    loop.post([&, o] {
+    loop.run_now([&] {
       check(agent.on_outcome(o, out), "outcome", o.task_id);
       flush();
     });
   });
   bus.on_announcement([&](const TaskAnnouncement& a) {
-    loop.post([&, a] {
+    loop.run_now([&] {
       check(agent.on_announcement(a, out), "announcement", a.task_id);
       flush();
     });
@@ -197,7 +197,8 @@ int main(int argc, char** argv) {
         if (beliefs_dirty && introduced) bus.publish(agent.snapshot());
         if (status_dirty) publish_status();
         beliefs_dirty = status_dirty = false;
-      });
+      },
+      std::chrono::microseconds(1000));
   if (asker.joinable()) {
     ask_ready.notify_all();
     asker.detach();  // it may sit in getline; it checks the stop flag before touching anything

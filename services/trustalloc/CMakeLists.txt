@@ -6,6 +6,8 @@ add_executable(trustalloc
   simulate_command.cpp
   cli_support.cpp
   team_command.cpp
+  process.cpp
+  bench_e2e.cpp
 )
 target_compile_definitions(trustalloc PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

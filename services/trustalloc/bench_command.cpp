@@ -109,7 +109,8 @@ Action add_bench(CLI::App& app) {
   fit->add_option("--min-seconds", o->min_seconds, "Least time spent timing each method")
       ->capture_default_str();
   fit->add_flag("--json", o->json, "Print one JSON object");
-  return [o] { return run_bench_fit(*o); };
+  const Action others = add_bench_e2e(*bench);
+  return [o, fit, others] { return fit->parsed() ? run_bench_fit(*o) : others(); };
 }
 
 }  // namespace trustalloc::cli

@@ -20,6 +20,8 @@ Action add_simulate(CLI::App& app);
 Action add_converge(CLI::App& app);
 /// `trustalloc bench fit`.
 Action add_bench(CLI::App& app);
+/// `trustalloc bench e2e` (and its internal `bench pong`), registered under `bench`.
+Action add_bench_e2e(CLI::App& bench);
 /// `trustalloc team run` and `trustalloc team status`.
 Action add_team(CLI::App& app);
 

@@ -1,7 +1,7 @@
 // Every topic through real DDS: two buses (two participants) in this process, one publishes, the
 // other receives every field unchanged; and a bus never hears itself.
 //
-// Private domains: 150–157 (one per topic, in Topic order), 158 (own samples).
+// Private domains: 150–157 (one per topic, in Topic order), 158 (own samples), 159 (UDP only).
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -178,6 +178,30 @@ TEST(BusOwnSamples, AreNotDeliveredBackToThePublishingBus) {
   expect_same(sent, *got);
   EXPECT_FALSE(heard_by_self.pop(kSilence).has_value()) << "a bus received its own sample";
   EXPECT_EQ(rejections.size(), 0u) << "own samples are skipped, not rejected";
+}
+
+TEST(BusTransport, UdpOnlyBusesFindEachOtherAndDeliver) {
+  constexpr int kDomain = 159;
+  constexpr dds::Topic topic = dds::Topic::Assignments;
+  Inbox<Assignment> received;
+  RejectionLog rejections;
+  auto options = [&](const char* name) {
+    auto o = bus_options(kDomain, name);
+    o.transport = dds::Transport::Udp;
+    return o;
+  };
+  dds::Bus receiver(default_team(), options("receiver"), rejections.rejection_handler());
+  dds::Bus sender(default_team(), options("sender"), rejections.rejection_handler());
+  subscribe(receiver, received);
+  sender.advertise(topic);
+  ASSERT_TRUE(wait_matched(sender, receiver, topic));
+
+  const Assignment sent = RoundTrip<Assignment>::sample();
+  ASSERT_TRUE(sender.publish(sent));
+  const auto got = received.pop();
+  ASSERT_TRUE(got.has_value());
+  expect_same(sent, *got);
+  EXPECT_EQ(rejections.size(), 0u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ namespace trustalloc {
 
 Coordination::Coordination(const Scenario& scenario)
     : scenario_(scenario),
+      models_(trustor_models(scenario)),
       assigned_(scenario.agents.size(), 0),
       answers_(scenario.agents.size()) {
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
@@ -133,7 +134,8 @@ void Coordination::decide(std::uint64_t task_id, double now, Output& out) {
       p = *answers_[a];
       ++counters_.asked;
     } else {
-      p = preference_from(scenario_, a, mirror_[a].beliefs, task_id, e.requirements, assigned_);
+      p = preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id, e.requirements,
+                          assigned_);
       ++counters_.predicted;
     }
     if (!first) first = p.preferred;

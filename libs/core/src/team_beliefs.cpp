@@ -20,7 +20,18 @@ TrustModelSpec trustor_model(const Scenario& scenario, AgentIndex trustor, Agent
   return scenario.agents[trustee].model;
 }
 
+std::vector<std::vector<TrustModelSpec>> trustor_models(const Scenario& scenario) {
+  std::vector<std::vector<TrustModelSpec>> specs(scenario.agents.size());
+  for (AgentIndex trustor = 0; trustor < scenario.agents.size(); ++trustor) {
+    for (AgentIndex trustee = 0; trustee < scenario.agents.size(); ++trustee) {
+      specs[trustor].push_back(trustor_model(scenario, trustor, trustee));
+    }
+  }
+  return specs;
+}
+
 Preference preference_from(const Scenario& scenario, AgentIndex trustor,
+                           const std::vector<TrustModelSpec>& models,
                            const std::vector<Bounds>& beliefs, std::uint64_t task_id,
                            const Vector& requirements, const std::vector<int>& assigned) {
   const double rs = scenario.reward.success(requirements);
@@ -31,7 +42,7 @@ Preference preference_from(const Scenario& scenario, AgentIndex trustor,
   p.expected_rewards.resize(scenario.agents.size());
   std::vector<Candidate> candidates(scenario.agents.size());
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
-    const double tau = trust_of(trustor_model(scenario, trustor, a), beliefs[a], requirements);
+    const double tau = trust_of(models[a], beliefs[a], requirements);
     p.expected_rewards[a] =
         expected_total_reward(tau, rs, rf, scenario.agents[a].cost(requirements));
     candidates[a] = {p.expected_rewards[a], assigned[a], scenario.agents[a].kind};
@@ -43,7 +54,8 @@ Preference preference_from(const Scenario& scenario, AgentIndex trustor,
 TeamBeliefs::TeamBeliefs(const Scenario& scenario, AgentIndex trustor)
     : scenario_(scenario), trustor_(trustor) {
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
-    models_.emplace_back(scenario.agents[a].belief, trustor_model(scenario, trustor, a));
+    specs_.push_back(trustor_model(scenario, trustor, a));
+    models_.emplace_back(scenario.agents[a].belief, specs_.back());
   }
 }
 
@@ -54,8 +66,8 @@ void TeamBeliefs::observe(AgentIndex trustee, const Vector& requirements, bool s
 
 Preference TeamBeliefs::preference(std::uint64_t task_id, const Vector& requirements,
                                    const std::vector<int>& assigned) const {
-  Preference p = preference_from(scenario_, trustor_, snapshot().beliefs, task_id, requirements,
-                                 assigned);
+  Preference p = preference_from(scenario_, trustor_, specs_, snapshot().beliefs, task_id,
+                                 requirements, assigned);
   p.belief_version = version_;
   return p;
 }

@@ -67,8 +67,11 @@ double trust_natural(const Bounds& belief, const Vector& requirements,
                      const NaturalTrustParams& params) {
   double t = 1.0;
   for (Eigen::Index i = 0; i < requirements.size(); ++i) {
-    t *= psi_integrated(requirements[i], belief.lower[i], belief.upper[i], params.beta[i],
-                        params.zeta[i], params.parts);
+    // ζ = 1 has a closed form: no need to integrate.
+    t *= params.zeta[i] == 1.0
+             ? psi_logistic(requirements[i], belief.lower[i], belief.upper[i], params.beta[i])
+             : psi_integrated(requirements[i], belief.lower[i], belief.upper[i], params.beta[i],
+                              params.zeta[i], params.parts);
   }
   return t;
 }

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <filesystem>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -47,19 +48,22 @@ std::string default_qos_file() {
   return TRUSTALLOC_DEFAULT_QOS_FILE;
 }
 
-// Profiles are process-wide in Fast DDS: load each file once.
+// Profiles are process-wide in Fast DDS: load each file once. A second file can only add
+// profiles under new names, so the first file loaded stays in force for names both define.
 void load_profiles(const std::string& file) {
   static std::mutex mutex;
   static std::vector<std::string> loaded;
   std::lock_guard<std::mutex> lock(mutex);
+  std::error_code ec;
+  const std::string canonical = std::filesystem::weakly_canonical(file, ec).string();
   for (const auto& f : loaded) {
-    if (f == file) return;
+    if (f == canonical) return;
   }
-  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
-      ReturnCode_t::RETCODE_OK) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK && loaded.empty()) {
     throw std::runtime_error("cannot load the DDS QoS profiles in " + file);
   }
-  loaded.push_back(file);
+  loaded.push_back(canonical);
 }
 
 template <typename T>
@@ -74,9 +78,14 @@ template <Topic T, typename Core>
 class ValidatingListener : public fdds::DataReaderListener {
  public:
   using Handler = std::function<void(const Core&)>;
+  using LostHandler = std::function<void(const std::string&)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
-                     eprosima::fastrtps::rtps::GuidPrefix_t own)
-      : converter_(converter), handler_(std::move(handler)), reject_(reject), own_(own) {}
+                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost)
+      : converter_(converter),
+        handler_(std::move(handler)),
+        reject_(reject),
+        own_(own),
+        lost_(std::move(lost)) {}
 
   void on_data_available(fdds::DataReader* reader) override {
     typename Idl<T>::Msg sample;
@@ -96,20 +105,20 @@ class ValidatingListener : public fdds::DataReaderListener {
 
   void on_liveliness_changed(fdds::DataReader*,
                              const fdds::LivelinessChangedStatus& status) override {
-    if (status.not_alive_count_change > 0 && lost_) {
+    if (status.not_alive_count_change > 0) {
       eprosima::fastrtps::rtps::GUID_t guid;
       eprosima::fastrtps::rtps::iHandle2GUID(guid, status.last_publication_handle);
       lost_(to_text(guid));
     }
   }
 
-  std::function<void(const std::string&)> lost_;
 
  private:
   const Converter& converter_;
   Handler handler_;
   const RejectionHandler& reject_;
   eprosima::fastrtps::rtps::GuidPrefix_t own_;
+  LostHandler lost_;
 };
 
 }  // namespace
@@ -160,7 +169,11 @@ struct Bus::Impl {
     }
     publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (!publisher || !subscriber) throw std::runtime_error("cannot create DDS publisher/subscriber");
+    if (!publisher || !subscriber) {
+      participant->delete_contained_entities();
+      factory->delete_participant(participant);  // the destructor will not run
+      throw std::runtime_error("cannot create DDS publisher/subscriber");
+    }
   }
 
   ~Impl() {
@@ -217,7 +230,15 @@ struct Bus::Impl {
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
     auto listener = std::make_unique<ValidatingListener<T, Core>>(
-        converter, std::move(handler), reject, participant->guid().guidPrefix);
+        converter, std::move(handler), reject, participant->guid().guidPrefix,
+        [this](const std::string& writer) {
+          std::function<void(const std::string&)> lost;
+          {
+            std::lock_guard<std::mutex> l(mutex);
+            lost = agent_lost;
+          }
+          if (lost) lost(writer);
+        });
     auto* raw = listener.get();
     e.listener = std::move(listener);
     e.reader = subscriber->create_datareader(topic<T>(), qos, raw);
@@ -272,17 +293,16 @@ void Bus::on_beliefs(std::function<void(const BeliefSnapshot&)> h) { impl_->subs
 void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h) { impl_->subscribe<Topic::CoordinatorStatus>(std::move(h)); }
 
 void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
-  auto* listener = impl_->subscribe<Topic::AgentStatus>(std::move(h));
-  listener->lost_ = [this](const std::string& writer) {
-    if (impl_->agent_lost) impl_->agent_lost(writer);
-  };
+  impl_->subscribe<Topic::AgentStatus>(std::move(h));
 }
 
 void Bus::on_agent_lost(std::function<void(const std::string&)> handler) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->agent_lost = std::move(handler);
 }
 
 int Bus::matched_readers(Topic t) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
   const auto& e = impl_->endpoints[static_cast<int>(t)];
   if (!e.writer) return 0;
   fdds::PublicationMatchedStatus status;
@@ -291,6 +311,7 @@ int Bus::matched_readers(Topic t) const {
 }
 
 int Bus::matched_writers(Topic t) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
   const auto& e = impl_->endpoints[static_cast<int>(t)];
   if (!e.reader) return 0;
   fdds::SubscriptionMatchedStatus status;

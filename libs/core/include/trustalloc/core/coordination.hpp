@@ -93,6 +93,7 @@ class Coordination {
   std::optional<Rejection> reject(Rejection r);
 
   const Scenario& scenario_;
+  std::vector<std::vector<TrustModelSpec>> models_;  // [trustor][trustee]
   CoordinationCounters counters_;
   std::unordered_map<std::uint64_t, LedgerEntry> ledger_;
   std::vector<std::uint64_t> order_;

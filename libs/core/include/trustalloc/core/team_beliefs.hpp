@@ -13,9 +13,14 @@ namespace trustalloc {
 /// How `trustor` reads and learns its belief about `trustee` (see AgentSpec::judgement).
 TrustModelSpec trustor_model(const Scenario& scenario, AgentIndex trustor, AgentIndex trustee);
 
+/// trustor_model for every pair: [trustor][trustee].
+std::vector<std::vector<TrustModelSpec>> trustor_models(const Scenario& scenario);
+
 /// The preference of `trustor` for a task, from its beliefs about every member: E per
 /// candidate, and the candidate the allocation rule picks given `assigned` task counts.
+/// `models` is trustor_models(scenario)[trustor].
 Preference preference_from(const Scenario& scenario, AgentIndex trustor,
+                           const std::vector<TrustModelSpec>& models,
                            const std::vector<Bounds>& beliefs, std::uint64_t task_id,
                            const Vector& requirements, const std::vector<int>& assigned);
 
@@ -39,6 +44,7 @@ class TeamBeliefs {
  private:
   const Scenario& scenario_;
   AgentIndex trustor_;
+  std::vector<TrustModelSpec> specs_;
   std::vector<TrusteeModel> models_;
   std::uint64_t version_ = 0;
 };

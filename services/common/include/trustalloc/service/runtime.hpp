@@ -28,24 +28,32 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name);
 /// Seconds on a monotonic clock, as the core's `now` arguments.
 double monotonic_seconds();
 
-/// Runs every posted job on one thread, so that service state needs no locks: DDS callbacks
-/// post, the loop executes. `tick` runs at least every `period`.
+/// Serialises everything that touches a service's state: jobs posted from any thread, jobs run
+/// at once on the calling thread (run_now, for the latency-critical DDS callbacks: no thread
+/// hop), the periodic tick and the after-batch hook. State needs no other lock.
 class EventLoop {
  public:
-  /// Queues a job; callable from any thread.
+  /// Queues a job for the loop thread; callable from any thread.
   void post(std::function<void()> job);
+  /// Runs `job` now on the calling thread, excluding every other job, then schedules the
+  /// after-batch hook on the loop thread.
+  void run_now(const std::function<void()>& job);
   /// Runs jobs and ticks until stop_requested() or quit(). `after_batch` (optional) runs after
-  /// each batch of jobs: the place to publish what a burst of inputs changed, once.
+  /// jobs, at most once per `min_gap`: the place to publish what a burst of inputs changed,
+  /// once — at once when the service is idle, coalesced when it is busy.
   void run(std::chrono::milliseconds period, const std::function<void()>& tick,
-           const std::function<void()>& after_batch = {});
+           const std::function<void()>& after_batch = {},
+           std::chrono::microseconds min_gap = std::chrono::microseconds(0));
   /// Makes run() return after the current job.
   void quit();
 
  private:
-  std::mutex mutex_;
+  std::mutex mutex_;  // guards the queue and flags
+  std::mutex state_;  // held while any job, tick or hook runs
   std::condition_variable ready_;
   std::deque<std::function<void()>> jobs_;
   bool quit_ = false;
+  bool after_due_ = false;
 };
 
 }  // namespace trustalloc::service

@@ -1,0 +1,36 @@
+#pragma once
+/// Raw round trips on the team's transport and QoS: the baseline that `trustalloc bench e2e`
+/// compares the team's allocation latency against.
+
+#include "trustalloc/dds/bus.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace trustalloc::dds {
+
+/// One end of a ping-pong pair on topics trustalloc/ping and trustalloc/pong.
+class PingEndpoint {
+ public:
+  enum class Role {
+    Ping,  ///< sends pings, times the pongs
+    Pong,  ///< answers every ping until destroyed
+  };
+  /// Joins the domain in `role`. Throws std::runtime_error on failure.
+  PingEndpoint(Role role, const BusOptions& options);
+  ~PingEndpoint();
+  PingEndpoint(const PingEndpoint&) = delete;
+  PingEndpoint& operator=(const PingEndpoint&) = delete;
+
+  /// Waits until the other end is matched both ways.
+  bool wait_matched(double timeout_seconds);
+  /// Ping role: `samples` round trips, one at a time; microseconds each. A ping without an
+  /// answer within `timeout_seconds` ends the measurement early.
+  std::vector<double> measure(int samples, double timeout_seconds);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace trustalloc::dds

@@ -1,0 +1,278 @@
+// `trustalloc bench e2e`: in one run on one transport, a raw Fast DDS ping-pong between two
+// processes, then the team's allocation latency (task published → assignment received) with N
+// agent processes, then sustained throughput with 10 agents.
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "process.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/dds/bus.hpp"
+#include "trustalloc/dds/ping.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace trustalloc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct E2eOptions {
+  int agents = 10;
+  int samples = 500;
+  int throughput_tasks = 5000;
+  int throughput_agents = 10;
+  int domain = 140;
+  std::string transport = "default";
+  bool json = false;
+};
+
+struct PongOptions {
+  int domain = 140;
+  std::string transport = "default";
+};
+
+dds::BusOptions bus_options(int domain, const std::string& transport, const std::string& name) {
+  dds::BusOptions o;
+  o.domain = domain;
+  o.participant_name = name;
+  o.transport = transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
+  return o;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(k, v.size() - 1)];
+}
+
+// A team of `agents` (alternately robots and humans) for the benchmark, as a scenario file.
+std::string write_bench_scenario(const fs::path& dir, const std::string& name, int agents, int tasks,
+                                 int in_flight) {
+  std::string yaml = fmt::format(
+      "name: {}\ndimensions: 2\nseed: 3\n"
+      "tasks: {{count: {}, distribution: half_normal, sigma: [0.40, 0.495]}}\n"
+      "outcome: {{model: logistic, eta: 0.02}}\n"
+      "reward: {{success: {{weights: 0.5}}}}\n"
+      "kinds:\n  human: {{cost: {{weights: 0.25}}, trust: {{update: fit, bins: 25}}}}\n"
+      "  robot: {{cost: {{weights: 0.125}}, trust: {{update: fit, bins: 25}}}}\n"
+      "team: {{max_in_flight: {}, staleness: {}}}\nagents:\n",
+      name, tasks, in_flight, in_flight > 1 ? in_flight : 0);
+  for (int a = 0; a < agents; ++a) {
+    yaml += fmt::format("  - {{id: a{}, kind: {}, capabilities: [{:.2f}, {:.2f}]}}\n", a,
+                        a % 2 ? "human" : "robot", 0.3 + 0.6 * ((a * 37) % 10) / 10.0,
+                        0.3 + 0.6 * ((a * 53) % 10) / 10.0);
+  }
+  const fs::path file = dir / (name + ".yaml");
+  std::ofstream(file) << yaml;
+  return file.string();
+}
+
+// Watches assignments and outcomes from the bench's own participant.
+struct Observer {
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::unordered_map<std::uint64_t, Clock::time_point> assigned;
+  std::unordered_set<std::uint64_t> done;
+  Clock::time_point last_done;
+  std::vector<bool> introduced;  // an agent's beliefs were heard
+};
+
+struct Team {
+  std::vector<Child> children;
+  ~Team() { stop_all(children); }
+};
+
+Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
+                const std::string& transport, const fs::path& logs) {
+  Team team;
+  const fs::path bin = own_directory();
+  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain",
+                                           std::to_string(domain), "--transport", transport};
+  for (const auto& agent : scenario.agents) {
+    auto args = common;
+    args.insert(args.end(), {"--agent", agent.id});
+    team.children.push_back(spawn(agent.id, bin / "trust-agent", args, logs / (agent.id + ".log")));
+  }
+  team.children.push_back(spawn("coordinator", bin / "coordinator", common, logs / "coordinator.log"));
+  return team;
+}
+
+// Joins the team as its task source and waits until the coordinator takes tasks and every agent
+// has introduced itself (their beliefs are on the bus).
+std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, int domain, Observer& seen) {
+  auto bus = std::make_unique<dds::Bus>(scenario, bus_options(domain, o.transport, "bench-source"), nullptr);
+  bus->advertise(dds::Topic::TaskRequests);
+  bus->on_assignment([&seen](const Assignment& a) {
+    const auto now = Clock::now();
+    std::lock_guard<std::mutex> l(seen.mutex);
+    seen.assigned.emplace(a.task_id, now);
+    seen.cv.notify_all();
+  });
+  bus->on_outcome([&seen](const Outcome& out) {
+    const auto now = Clock::now();
+    std::lock_guard<std::mutex> l(seen.mutex);
+    if (seen.done.insert(out.task_id).second) seen.last_done = now;
+    seen.cv.notify_all();
+  });
+  seen.introduced.assign(scenario.agents.size(), false);
+  bus->on_beliefs([&seen](const BeliefSnapshot& b) {
+    std::lock_guard<std::mutex> l(seen.mutex);
+    seen.introduced[b.agent] = true;
+  });
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  for (;;) {
+    bool all = bus->matched_readers(dds::Topic::TaskRequests) >= 1;
+    {
+      std::lock_guard<std::mutex> l(seen.mutex);
+      all = all && std::all_of(seen.introduced.begin(), seen.introduced.end(), [](bool b) { return b; });
+    }
+    if (all) break;
+    if (Clock::now() > deadline) throw std::runtime_error("the benchmark team did not assemble in 60 s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  // The coordinator starts deciding once it has heard everyone; give discovery a moment.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  return bus;
+}
+
+int run_e2e(const E2eOptions& o) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("trustalloc-bench-{}", getpid());
+  fs::create_directories(dir);
+  const fs::path bin = own_directory();
+  nlohmann::ordered_json out;
+  out["transport"] = o.transport;
+
+  // 1. Raw round trip between two processes.
+  {
+    std::vector<Child> pong{spawn("pong", bin / "trustalloc",
+                                  {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
+                                  dir / "pong.log")};
+    dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
+    if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
+    ping.measure(50, 2.0);  // warm-up
+    const auto rtt = ping.measure(o.samples, 2.0);
+    stop_all(pong);
+    out["rtt_p50_us"] = percentile(rtt, 0.5);
+    out["rtt_p99_us"] = percentile(rtt, 0.99);
+    out["rtt_samples"] = rtt.size();
+  }
+
+  // 2. Allocation latency with N agents, one task at a time on an idle team.
+  {
+    const int warmup = 20;
+    const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
+    const Scenario scenario = config::load_scenario(file);
+    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir);
+    Observer seen;
+    auto bus = join(scenario, o, o.domain + 1, seen);
+    TaskGenerator tasks = scenario.tasks;
+    Rng rng(7);
+    std::vector<double> latency;
+    for (int t = 0; t < o.samples + warmup; ++t) {
+      const auto id = static_cast<std::uint64_t>(t);
+      const auto sent = Clock::now();
+      bus->publish(TaskRequest{id, tasks.next(rng)});
+      std::unique_lock<std::mutex> lock(seen.mutex);
+      if (!seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.assigned.count(id) > 0; })) {
+        throw std::runtime_error(fmt::format("task {} was never assigned", id));
+      }
+      if (t >= warmup) latency.push_back(std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
+      seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.done.count(id) > 0; });
+      lock.unlock();
+      // Let every agent report its new beliefs, so the next task meets an idle team.
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    out["agents"] = o.agents;
+    out["alloc_p50_us"] = percentile(latency, 0.5);
+    out["alloc_p99_us"] = percentile(latency, 0.99);
+    out["alloc_samples"] = latency.size();
+    out["alloc_over_rtt_p50"] = out["alloc_p50_us"].get<double>() / out["rtt_p50_us"].get<double>();
+  }
+
+  // 3. Sustained throughput with 10 agents: every task published at once, pipelined decisions.
+  {
+    const int in_flight = 64;
+    const std::string file = write_bench_scenario(dir, "throughput", o.throughput_agents, o.throughput_tasks, in_flight);
+    const Scenario scenario = config::load_scenario(file);
+    Team team = start_team(file, scenario, o.domain + 2, o.transport, dir);
+    Observer seen;
+    auto bus = join(scenario, o, o.domain + 2, seen);
+    TaskGenerator tasks = scenario.tasks;
+    Rng rng(11);
+    const auto begin = Clock::now();
+    for (int t = 0; t < o.throughput_tasks; ++t) bus->publish(TaskRequest{static_cast<std::uint64_t>(t), tasks.next(rng)});
+    std::unique_lock<std::mutex> lock(seen.mutex);
+    seen.cv.wait_for(lock, std::chrono::seconds(120),
+                     [&] { return seen.done.size() >= static_cast<std::size_t>(o.throughput_tasks); });
+    const double seconds = std::chrono::duration<double>(seen.last_done - begin).count();
+    out["throughput_agents"] = o.throughput_agents;
+    out["throughput_tasks"] = o.throughput_tasks;
+    out["throughput_max_in_flight"] = in_flight;
+    out["throughput_tasks_per_s"] = seen.done.empty() ? 0.0 : static_cast<double>(seen.done.size()) / seconds;
+    out["tasks_lost"] = o.throughput_tasks - static_cast<int>(seen.done.size());
+  }
+  fs::remove_all(dir);
+
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("transport {}\n", o.transport);
+    std::cout << fmt::format("raw round trip          p50 {:8.1f} µs   p99 {:8.1f} µs\n",
+                             out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
+    std::cout << fmt::format("allocation, {:>2} agents   p50 {:8.1f} µs   p99 {:8.1f} µs   ({:.2f}× the round trip)\n",
+                             o.agents, out["alloc_p50_us"].get<double>(), out["alloc_p99_us"].get<double>(),
+                             out["alloc_over_rtt_p50"].get<double>());
+    std::cout << fmt::format("throughput, {:>2} agents   {:8.0f} tasks/s, {} lost\n", o.throughput_agents,
+                             out["throughput_tasks_per_s"].get<double>(), out["tasks_lost"].get<int>());
+  }
+  return kOk;
+}
+
+volatile std::sig_atomic_t g_pong_stop = 0;
+extern "C" void on_pong_stop(int) { g_pong_stop = 1; }
+
+int run_pong(const PongOptions& o) {
+  std::signal(SIGTERM, on_pong_stop);
+  std::signal(SIGINT, on_pong_stop);
+  dds::PingEndpoint pong(dds::PingEndpoint::Role::Pong, bus_options(o.domain, o.transport, "pong"));
+  while (!g_pong_stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return kOk;
+}
+
+}  // namespace
+
+Action add_bench_e2e(CLI::App& bench) {
+  auto o = std::make_shared<E2eOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "e2e", "Raw DDS round trip, team allocation latency and throughput, in one run");
+  cmd->add_option("--agents", o->agents, "Agents in the latency team")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--samples", o->samples, "Round trips and allocations measured")->capture_default_str()->check(CLI::Range(10, 1000000));
+  cmd->add_option("--throughput-tasks", o->throughput_tasks, "Tasks in the throughput run")->capture_default_str()->check(CLI::Range(10, 100000));
+  cmd->add_option("--domain", o->domain, "First of three DDS domain ids used")->capture_default_str()->check(CLI::Range(0, 230));
+  cmd->add_option("--transport", o->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  auto p = std::make_shared<PongOptions>();
+  CLI::App* pong = bench.add_subcommand("pong", "The echoing end of the round-trip measurement");
+  pong->group("");  // internal: started by `bench e2e`
+  pong->add_option("--domain", p->domain, "DDS domain id");
+  pong->add_option("--transport", p->transport, "default | udp");
+  return [o, p, cmd] { return cmd->parsed() ? run_e2e(*o) : run_pong(*p); };
+}
+
+}  // namespace trustalloc::cli

@@ -1,0 +1,66 @@
+#include "process.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace trustalloc::cli {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+}  // namespace
+
+fs::path own_directory() { return fs::read_symlink("/proc/self/exe").parent_path(); }
+
+Child spawn(const std::string& name, const fs::path& binary, std::vector<std::string> args,
+            const fs::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv;
+  args.insert(args.begin(), binary.string());
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  Child c{name};
+  const int rc = posix_spawn(&c.pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + binary.string() + ": " + std::strerror(rc));
+  return c;
+}
+
+bool reap(Child& c, bool block) {
+  if (c.exited) return true;
+  const pid_t r = waitpid(c.pid, &c.status, block ? 0 : WNOHANG);
+  if (r == c.pid) c.exited = true;
+  return c.exited;
+}
+
+// SIGTERM, a grace period, then SIGKILL for whoever is left.
+void stop_all(std::vector<Child>& children) {
+  for (auto& c : children) {
+    if (!reap(c, false)) kill(c.pid, SIGTERM);
+  }
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  for (auto& c : children) {
+    while (!reap(c, false) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!c.exited) {
+      std::cerr << "team: " << c.name << " did not stop; killing it\n";
+      kill(c.pid, SIGKILL);
+      reap(c, true);
+    }
+  }
+}
+
+}  // namespace trustalloc::cli

@@ -1,0 +1,34 @@
+#pragma once
+/// Child processes of a command (`team run`, `bench e2e`): started with posix_spawn, output to
+/// a log file, stopped with SIGTERM and then SIGKILL.
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace trustalloc::cli {
+
+/// A started child.
+struct Child {
+  std::string name;  ///< for messages
+  pid_t pid = -1;    ///< its process id
+  int status = 0;    ///< waitpid status once exited
+  bool exited = false;
+};
+
+/// The directory of the running executable (the other binaries sit beside it).
+std::filesystem::path own_directory();
+
+/// Starts `binary args...` with stdin from /dev/null and stdout+stderr into `log`.
+Child spawn(const std::string& name, const std::filesystem::path& binary,
+            std::vector<std::string> args, const std::filesystem::path& log);
+
+/// True once the child has exited (waits for it when `block`).
+bool reap(Child& child, bool block);
+
+/// SIGTERM to every child still running, 5 s of grace, then SIGKILL.
+void stop_all(std::vector<Child>& children);
+
+}  // namespace trustalloc::cli
