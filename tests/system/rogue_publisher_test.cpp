@@ -126,7 +126,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   Rogue rogue;
   std::mutex mutex;
   std::optional<msg::Assignment> first;
-  std::optional<msg::Outcome> first_outcome;
+  std::map<std::uint64_t, msg::Outcome> outcomes_seen;  // outcomes may arrive before assignments
   std::optional<msg::BeliefSnapshot> old_beliefs;
   std::uint64_t newest_version = 0;
   rogue.read<msg::AssignmentPubSubType, msg::Assignment>("assignments", [&](const msg::Assignment& a) {
@@ -135,7 +135,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   });
   rogue.read<msg::OutcomePubSubType, msg::Outcome>("outcomes", [&](const msg::Outcome& o) {
     std::lock_guard<std::mutex> l(mutex);
-    if (first && !first_outcome && o.task_id() == first->task_id()) first_outcome = o;
+    outcomes_seen.emplace(o.task_id(), o);
   });
   rogue.read<msg::BeliefSnapshotPubSubType, msg::BeliefSnapshot>("beliefs", [&](const msg::BeliefSnapshot& b) {
     std::lock_guard<std::mutex> l(mutex);
@@ -157,7 +157,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   auto ready = [&] {
     std::lock_guard<std::mutex> l(mutex);
-    return first_outcome && old_beliefs && newest_version > old_beliefs->version() &&
+    return first && outcomes_seen.count(first->task_id()) && old_beliefs && newest_version > old_beliefs->version() &&
            matched(tasks) >= 1 && matched(outcomes) >= 5 && matched(beliefs) >= 1 &&
            matched(preferences) >= 1;
   };
@@ -175,7 +175,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   auto t4 = task(0, {0.1, 0.1});                      // a second task 0: duplicate
   auto o1 = outcome(first->task_id(), "mallory", true);  // unknown agent
   auto o2 = outcome(first->task_id(), other, true);      // someone else's task
-  auto o3 = *first_outcome;                              // a replay: duplicate
+  auto o3 = outcomes_seen.at(first->task_id());          // a replay: duplicate
   auto b1 = *old_beliefs;                                // a replay of older beliefs: stale
   msg::Preference p1;                                    // unknown agent
   p1.task_id(1);
