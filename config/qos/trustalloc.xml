@@ -130,14 +130,14 @@
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
     </data_reader>
-    <!-- coordinator → agents; keyed by task id -->
+    <!-- coordinator → agents; unkeyed batches of decisions -->
     <data_writer profile_name="assignments">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>400000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>20000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>20000</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -155,9 +155,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>400000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>20000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>20000</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -169,14 +169,14 @@
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
     </data_reader>
-    <!-- assignee → everyone; keyed by task id -->
+    <!-- assignee → everyone; unkeyed batches of outcomes -->
     <data_writer profile_name="outcomes">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>400000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>20000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>20000</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -194,9 +194,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>400000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>20000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>20000</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>

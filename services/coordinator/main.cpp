@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
                });
   auto flush = [&] {
     for (const auto& a : out.announcements) bus.publish(a);
+    if (!out.assignments.empty()) bus.publish(out.assignments);  // one sample for a burst
     for (const auto& a : out.assignments) {
-      bus.publish(a);
       log->debug("task {} → {}{}", a.task_id, scenario.agents[a.assignee].id,
                  a.agreed ? "" : " (disagreement, settled by the rule)");
     }

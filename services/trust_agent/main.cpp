@@ -104,9 +104,10 @@ int main(int argc, char** argv) {
   std::mutex ask_mutex;
   std::condition_variable ask_ready;
   std::thread asker;
+  std::vector<Outcome> outcomes;  // published together at the end of a burst of inputs
   auto finish = [&](const Assignment& task, bool success) {
     AgentLogic::Output done;
-    bus.publish(agent.complete(task.task_id, success, done));
+    outcomes.push_back(agent.complete(task.task_id, success, done));
     for (const auto& p : done.preferences) bus.publish(p);
     beliefs_dirty = beliefs_dirty || done.beliefs_changed;
     status_dirty = true;
@@ -125,6 +126,8 @@ int main(int argc, char** argv) {
         ask_ready.notify_one();
       }
     }
+    if (!outcomes.empty()) bus.publish(outcomes);
+    outcomes.clear();
     out.clear();
   };
   if (mode != Mode::Simulated) {
@@ -144,7 +147,10 @@ int main(int argc, char** argv) {
           log->warn("no more outcomes on stdin; task {} stays unfinished", task.task_id);
           return;
         }
-        loop.post([&, task, s = *success] { finish(task, s); });
+        loop.post([&, task, s = *success] {
+          finish(task, s);
+          flush();
+        });
       }
     });
   }

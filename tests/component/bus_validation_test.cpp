@@ -42,8 +42,8 @@ template <typename Core> struct Idl;
 template <> struct Idl<TaskRequest> { using Msg = msg::TaskRequest; using PubSub = msg::TaskRequestPubSubType; };
 template <> struct Idl<TaskAnnouncement> { using Msg = msg::TaskAnnouncement; using PubSub = msg::TaskAnnouncementPubSubType; };
 template <> struct Idl<Preference> { using Msg = msg::Preference; using PubSub = msg::PreferencePubSubType; };
-template <> struct Idl<Assignment> { using Msg = msg::Assignment; using PubSub = msg::AssignmentPubSubType; };
-template <> struct Idl<Outcome> { using Msg = msg::Outcome; using PubSub = msg::OutcomePubSubType; };
+template <> struct Idl<Assignment> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
+template <> struct Idl<Outcome> { using Msg = msg::OutcomeBatch; using PubSub = msg::OutcomeBatchPubSubType; };
 template <> struct Idl<BeliefSnapshot> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
 template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 // clang-format on
@@ -196,22 +196,28 @@ msg::Preference preference(std::uint64_t task, const std::string& agent,
   return m;
 }
 
-msg::Assignment assignment(std::uint64_t task, const std::string& assignee,
-                           std::vector<double> requirements) {
-  msg::Assignment m;
-  m.task_id(task);
-  m.assignee(assignee);
-  m.requirements(std::move(requirements));
-  m.agreed(true);
-  m.sequence_number(task);
+// A batch of one decision.
+msg::AssignmentBatch assignment(std::uint64_t task, const std::string& assignee,
+                                std::vector<double> requirements) {
+  msg::AssignmentEntry e;
+  e.task_id(task);
+  e.assignee(assignee);
+  e.requirements(std::move(requirements));
+  e.agreed(true);
+  e.sequence_number(task);
+  msg::AssignmentBatch m;
+  m.entries({e});
   return m;
 }
 
-msg::Outcome outcome(std::uint64_t task, const std::string& agent, bool success = true) {
-  msg::Outcome m;
-  m.task_id(task);
+// A batch of one outcome.
+msg::OutcomeBatch outcome(std::uint64_t task, const std::string& agent, bool success = true) {
+  msg::OutcomeEntry e;
+  e.task_id(task);
+  e.success(success);
+  msg::OutcomeBatch m;
   m.agent_id(agent);
-  m.success(success);
+  m.entries({e});
   return m;
 }
 

@@ -111,11 +111,13 @@ msg::TaskRequest task(std::uint64_t id, std::vector<double> requirements) {
   return t;
 }
 
-msg::Outcome outcome(std::uint64_t id, const std::string& agent, bool success) {
-  msg::Outcome o;
-  o.task_id(id);
+msg::OutcomeBatch outcome(std::uint64_t id, const std::string& agent, bool success) {
+  msg::OutcomeEntry e;
+  e.task_id(id);
+  e.success(success);
+  msg::OutcomeBatch o;
   o.agent_id(agent);
-  o.success(success);
+  o.entries({e});
   return o;
 }
 
@@ -125,17 +127,21 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   const std::string scenario_file = kSource + "/tests/system/data/team-artificial.yaml";
   Rogue rogue;
   std::mutex mutex;
-  std::optional<msg::Assignment> first;
-  std::map<std::uint64_t, msg::Outcome> outcomes_seen;  // outcomes may arrive before assignments
+  std::optional<msg::AssignmentEntry> first;
+  std::map<std::uint64_t, msg::OutcomeBatch> outcomes_seen;  // outcomes may arrive before assignments
   std::optional<msg::BeliefSnapshot> old_beliefs;
   std::uint64_t newest_version = 0;
-  rogue.read<msg::AssignmentPubSubType, msg::Assignment>("assignments", [&](const msg::Assignment& a) {
+  rogue.read<msg::AssignmentBatchPubSubType, msg::AssignmentBatch>("assignments", [&](const msg::AssignmentBatch& a) {
     std::lock_guard<std::mutex> l(mutex);
-    if (!first) first = a;
+    if (!first && !a.entries().empty()) first = a.entries().front();
   });
-  rogue.read<msg::OutcomePubSubType, msg::Outcome>("outcomes", [&](const msg::Outcome& o) {
+  rogue.read<msg::OutcomeBatchPubSubType, msg::OutcomeBatch>("outcomes", [&](const msg::OutcomeBatch& o) {
     std::lock_guard<std::mutex> l(mutex);
-    outcomes_seen.emplace(o.task_id(), o);
+    for (const auto& e : o.entries()) {
+      msg::OutcomeBatch one = o;  // a replay of exactly this outcome
+      one.entries({e});
+      outcomes_seen.emplace(e.task_id(), one);
+    }
   });
   rogue.read<msg::BeliefSnapshotPubSubType, msg::BeliefSnapshot>("beliefs", [&](const msg::BeliefSnapshot& b) {
     std::lock_guard<std::mutex> l(mutex);
@@ -144,7 +150,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
     newest_version = std::max(newest_version, b.version());
   });
   auto* tasks = rogue.writer<msg::TaskRequestPubSubType>("task_requests");
-  auto* outcomes = rogue.writer<msg::OutcomePubSubType>("outcomes");
+  auto* outcomes = rogue.writer<msg::OutcomeBatchPubSubType>("outcomes");
   auto* beliefs = rogue.writer<msg::BeliefSnapshotPubSubType>("beliefs");
   auto* preferences = rogue.writer<msg::PreferencePubSubType>("preferences");
   ASSERT_TRUE(tasks && outcomes && beliefs && preferences);

@@ -34,8 +34,8 @@ template <Topic T> struct Idl;
 template <> struct Idl<Topic::TaskRequests> { using Msg = msg::TaskRequest; using PubSub = msg::TaskRequestPubSubType; };
 template <> struct Idl<Topic::Announcements> { using Msg = msg::TaskAnnouncement; using PubSub = msg::TaskAnnouncementPubSubType; };
 template <> struct Idl<Topic::Preferences> { using Msg = msg::Preference; using PubSub = msg::PreferencePubSubType; };
-template <> struct Idl<Topic::Assignments> { using Msg = msg::Assignment; using PubSub = msg::AssignmentPubSubType; };
-template <> struct Idl<Topic::Outcomes> { using Msg = msg::Outcome; using PubSub = msg::OutcomePubSubType; };
+template <> struct Idl<Topic::Assignments> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
+template <> struct Idl<Topic::Outcomes> { using Msg = msg::OutcomeBatch; using PubSub = msg::OutcomeBatchPubSubType; };
 template <> struct Idl<Topic::Beliefs> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
 template <> struct Idl<Topic::AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 template <> struct Idl<Topic::CoordinatorStatus> { using Msg = msg::CoordinatorStatus; using PubSub = msg::CoordinatorStatusPubSubType; };
@@ -94,13 +94,21 @@ class ValidatingListener : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       const auto& writer = info.sample_identity.writer_guid();
       if (writer.guidPrefix == own_) continue;
-      auto checked = converter_.from_idl(sample);
-      if (auto* value = std::get_if<Core>(&checked)) {
-        handler_(*value);
-      } else if (reject_) {
-        reject_(std::get<Rejection>(checked), T, to_text(writer));
-      }
+      deliver(converter_.from_idl(sample), writer);
     }
+  }
+
+  void deliver(const Checked<Core>& checked, const eprosima::fastrtps::rtps::GUID_t& writer) {
+    if (auto* value = std::get_if<Core>(&checked)) {
+      handler_(*value);
+    } else if (reject_) {
+      reject_(std::get<Rejection>(checked), T, to_text(writer));
+    }
+  }
+
+  // A batch: every entry on its own, in order.
+  void deliver(const std::vector<Checked<Core>>& batch, const eprosima::fastrtps::rtps::GUID_t& writer) {
+    for (const auto& checked : batch) deliver(checked, writer);
   }
 
   void on_liveliness_changed(fdds::DataReader*,
@@ -278,8 +286,28 @@ void Bus::advertise(Topic t) {
 bool Bus::publish(const TaskRequest& m) { return impl_->publish<Topic::TaskRequests>(m); }
 bool Bus::publish(const TaskAnnouncement& m) { return impl_->publish<Topic::Announcements>(m); }
 bool Bus::publish(const Preference& m) { return impl_->publish<Topic::Preferences>(m); }
-bool Bus::publish(const Assignment& m) { return impl_->publish<Topic::Assignments>(m); }
-bool Bus::publish(const Outcome& m) { return impl_->publish<Topic::Outcomes>(m); }
+bool Bus::publish(const Assignment& m) { return publish(std::vector<Assignment>{m}); }
+bool Bus::publish(const Outcome& m) { return publish(std::vector<Outcome>{m}); }
+
+bool Bus::publish(const std::vector<Assignment>& batch) {
+  constexpr std::size_t kMax = 64;  // the IDL bound
+  bool ok = true;
+  for (std::size_t k = 0; k < batch.size(); k += kMax) {
+    const std::vector<Assignment> part(batch.begin() + k, batch.begin() + std::min(batch.size(), k + kMax));
+    ok = impl_->publish<Topic::Assignments>(part) && ok;
+  }
+  return ok;
+}
+
+bool Bus::publish(const std::vector<Outcome>& batch) {
+  constexpr std::size_t kMax = 64;
+  bool ok = true;
+  for (std::size_t k = 0; k < batch.size(); k += kMax) {
+    const std::vector<Outcome> part(batch.begin() + k, batch.begin() + std::min(batch.size(), k + kMax));
+    ok = impl_->publish<Topic::Outcomes>(part) && ok;
+  }
+  return ok;
+}
 bool Bus::publish(const BeliefSnapshot& m) { return impl_->publish<Topic::Beliefs>(m); }
 bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }
 bool Bus::publish(const CoordinatorStatus& m) { return impl_->publish<Topic::CoordinatorStatus>(m); }

@@ -61,18 +61,26 @@ void Converter::to_idl(const Preference& in, msg::Preference& out) const {
   out.belief_version(in.belief_version);
 }
 
-void Converter::to_idl(const Assignment& in, msg::Assignment& out) const {
-  out.task_id(in.task_id);
-  out.assignee(team_.agents[in.assignee].id);
-  out.requirements(to_std(in.requirements));
-  out.agreed(in.agreed);
-  out.sequence_number(in.sequence_number);
+void Converter::to_idl(const std::vector<Assignment>& in, msg::AssignmentBatch& out) const {
+  std::vector<msg::AssignmentEntry> entries(in.size());
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    entries[k].task_id(in[k].task_id);
+    entries[k].assignee(team_.agents[in[k].assignee].id);
+    entries[k].requirements(to_std(in[k].requirements));
+    entries[k].agreed(in[k].agreed);
+    entries[k].sequence_number(in[k].sequence_number);
+  }
+  out.entries(std::move(entries));
 }
 
-void Converter::to_idl(const Outcome& in, msg::Outcome& out) const {
-  out.task_id(in.task_id);
-  out.agent_id(team_.agents[in.agent].id);
-  out.success(in.success);
+void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) const {
+  out.agent_id(in.empty() ? std::string() : team_.agents[in.front().agent].id);
+  std::vector<msg::OutcomeEntry> entries(in.size());
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    entries[k].task_id(in[k].task_id);
+    entries[k].success(in[k].success);
+  }
+  out.entries(std::move(entries));
 }
 
 void Converter::to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const {
@@ -146,22 +154,36 @@ Checked<Preference> Converter::from_idl(const msg::Preference& in) const {
   return out;
 }
 
-Checked<Assignment> Converter::from_idl(const msg::Assignment& in) const {
-  Assignment out;
-  out.task_id = in.task_id();
-  const auto assignee = index(in.assignee().to_string());
-  if (!assignee) return Rejection::UnknownAgent;
-  if (auto r = check_point(in.requirements(), out.requirements)) return *r;
-  out.assignee = *assignee;
-  out.agreed = in.agreed();
-  out.sequence_number = in.sequence_number();
+std::vector<Checked<Assignment>> Converter::from_idl(const msg::AssignmentBatch& in) const {
+  std::vector<Checked<Assignment>> out;
+  out.reserve(in.entries().size());
+  for (const auto& e : in.entries()) {
+    Assignment a;
+    a.task_id = e.task_id();
+    const auto assignee = index(e.assignee().to_string());
+    if (!assignee) {
+      out.emplace_back(Rejection::UnknownAgent);
+      continue;
+    }
+    if (auto r = check_point(e.requirements(), a.requirements)) {
+      out.emplace_back(*r);
+      continue;
+    }
+    a.assignee = *assignee;
+    a.agreed = e.agreed();
+    a.sequence_number = e.sequence_number();
+    out.emplace_back(std::move(a));
+  }
   return out;
 }
 
-Checked<Outcome> Converter::from_idl(const msg::Outcome& in) const {
+std::vector<Checked<Outcome>> Converter::from_idl(const msg::OutcomeBatch& in) const {
   const auto agent = index(in.agent_id().to_string());
-  if (!agent) return Rejection::UnknownAgent;
-  return Outcome{in.task_id(), *agent, in.success()};
+  if (!agent) return {Rejection::UnknownAgent};
+  std::vector<Checked<Outcome>> out;
+  out.reserve(in.entries().size());
+  for (const auto& e : in.entries()) out.emplace_back(Outcome{e.task_id(), *agent, e.success()});
+  return out;
 }
 
 Checked<BeliefSnapshot> Converter::from_idl(const msg::BeliefSnapshot& in) const {

@@ -22,8 +22,9 @@ class Converter {
   void to_idl(const TaskRequest& in, msg::TaskRequest& out) const;
   void to_idl(const TaskAnnouncement& in, msg::TaskAnnouncement& out) const;
   void to_idl(const Preference& in, msg::Preference& out) const;
-  void to_idl(const Assignment& in, msg::Assignment& out) const;
-  void to_idl(const Outcome& in, msg::Outcome& out) const;
+  void to_idl(const std::vector<Assignment>& in, msg::AssignmentBatch& out) const;
+  /// All of `in` must be outcomes of the same agent.
+  void to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) const;
   void to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const;
   void to_idl(const AgentStatus& in, msg::AgentStatus& out) const;
   void to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const;
@@ -31,8 +32,10 @@ class Converter {
   Checked<TaskRequest> from_idl(const msg::TaskRequest& in) const;
   Checked<TaskAnnouncement> from_idl(const msg::TaskAnnouncement& in) const;
   Checked<Preference> from_idl(const msg::Preference& in) const;
-  Checked<Assignment> from_idl(const msg::Assignment& in) const;
-  Checked<Outcome> from_idl(const msg::Outcome& in) const;
+  /// Each entry checked on its own: one bad decision does not hide the good ones.
+  std::vector<Checked<Assignment>> from_idl(const msg::AssignmentBatch& in) const;
+  /// An unknown sender rejects the whole batch, once.
+  std::vector<Checked<Outcome>> from_idl(const msg::OutcomeBatch& in) const;
   Checked<BeliefSnapshot> from_idl(const msg::BeliefSnapshot& in) const;
   Checked<AgentStatus> from_idl(const msg::AgentStatus& in) const;
   Checked<CoordinatorStatus> from_idl(const msg::CoordinatorStatus& in) const;

@@ -70,6 +70,10 @@ class Bus {
   bool publish(const Assignment& m);         ///< @copydoc publish(const TaskRequest&)
   bool publish(const Outcome& m);            ///< @copydoc publish(const TaskRequest&)
   bool publish(const BeliefSnapshot& m);     ///< @copydoc publish(const TaskRequest&)
+  /// Decisions in order, as few samples as the IDL bound allows.
+  bool publish(const std::vector<Assignment>& batch);
+  /// Outcomes of one agent, as few samples as the IDL bound allows.
+  bool publish(const std::vector<Outcome>& batch);
   bool publish(const AgentStatus& m);        ///< @copydoc publish(const TaskRequest&)
   bool publish(const CoordinatorStatus& m);  ///< @copydoc publish(const TaskRequest&)
 
