@@ -77,36 +77,32 @@ int main(int argc, char** argv) {
     bus.advertise(t);
   }
   bus.on_task_request([&](const TaskRequest& t) {
-    loop.run_now([&] {
+    loop.post([&, t] {
       if (!started) {
         early.push_back(t);
         return;
       }
       check(coordination.on_task(t, monotonic_seconds(), out), "a task request", t.task_id);
-      flush();
     });
   });
   bus.on_beliefs([&](const BeliefSnapshot& s) {
-    loop.run_now([&] {
+    loop.post([&, s] {
       heard[s.agent] = true;
       check(coordination.on_snapshot(s, monotonic_seconds(), out), "beliefs", s.version);
-      if (started) flush();
     });
   });
   bus.on_preference([&](const Preference& p) {
-    loop.run_now([&] {
+    loop.post([&, p] {
       check(coordination.on_preference(p, monotonic_seconds(), out), "a preference", p.task_id);
-      flush();
     });
   });
   bus.on_outcome([&](const Outcome& o) {
-    loop.run_now([&] {
+    loop.post([&, o] {
       check(coordination.on_outcome(o, monotonic_seconds(), out), "an outcome", o.task_id);
-      flush();
     });
   });
   bus.on_agent_status([&](const AgentStatus& s) {
-    loop.run_now([&] { reports[s.agent].status = s; });
+    loop.post([&, s] { reports[s.agent].status = s; });
   });
   bus.on_agent_lost([&](const std::string& writer) {
     loop.post([&, writer] { log->warn("an agent's liveliness expired (writer {})", writer); });
@@ -122,7 +118,10 @@ int main(int argc, char** argv) {
   };
   log->info("coordinating {} agents on domain {}, {} tasks expected", n, config.domain, expected);
 
-  loop.run(std::chrono::milliseconds(20), [&] {
+  service::EventLoop::Hooks hooks;
+  hooks.tick_period = std::chrono::milliseconds(20);
+  hooks.after_jobs = flush;  // every decision of a burst of inputs in one sample
+  hooks.tick = [&] {
     const double now = monotonic_seconds();
     if (!started) {
       const bool all_heard = std::all_of(heard.begin(), heard.end(), [](bool h) { return h; });
@@ -164,7 +163,8 @@ int main(int argc, char** argv) {
       last_status = now;
       publish_status(summary_written);
     }
-  });
+  };
+  loop.run(hooks);
   log->info("stopping");
   return 0;
 }

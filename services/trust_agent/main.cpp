@@ -126,9 +126,11 @@ int main(int argc, char** argv) {
         ask_ready.notify_one();
       }
     }
+    out.clear();
+  };
+  auto publish_outcomes = [&] {
     if (!outcomes.empty()) bus.publish(outcomes);
     outcomes.clear();
-    out.clear();
   };
   if (mode != Mode::Simulated) {
     asker = std::thread([&] {
@@ -147,10 +149,7 @@ int main(int argc, char** argv) {
           log->warn("no more outcomes on stdin; task {} stays unfinished", task.task_id);
           return;
         }
-        loop.post([&, task, s = *success] {
-          finish(task, s);
-          flush();
-        });
+        loop.post([&, task, s = *success] { finish(task, s); });
       }
     });
   }
@@ -162,19 +161,19 @@ int main(int argc, char** argv) {
     log->warn("dropped {} of task {}: {}", what, task_id, rejection_key(*r));
   };
   bus.on_assignment([&](const Assignment& a) {
-    loop.run_now([&] {
+    loop.post([&, a] {
       check(agent.on_assignment(a, out), "assignment", a.task_id);
       flush();
     });
   });
   bus.on_outcome([&](const Outcome& o) {
-    loop.run_now([&] {
+    loop.post([&, o] {
       check(agent.on_outcome(o, out), "outcome", o.task_id);
       flush();
     });
   });
   bus.on_announcement([&](const TaskAnnouncement& a) {
-    loop.run_now([&] {
+    loop.post([&, a] {
       check(agent.on_announcement(a, out), "announcement", a.task_id);
       flush();
     });
@@ -185,26 +184,27 @@ int main(int argc, char** argv) {
   const double start = monotonic_seconds();
   double last_status = 0;
   log->info("{} ({}) on domain {}, {} teammates", me.id, to_string(me.kind), config.domain, n - 1);
-  loop.run(
-      std::chrono::milliseconds(50),
-      [&] {
-        const double now = monotonic_seconds();
-        if (!introduced && (bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) ||
-                            now - start > 30.0)) {
-          introduced = true;
-          bus.publish(agent.snapshot());
-        }
-        if (now - last_status > 0.5) {
-          last_status = now;
-          publish_status();
-        }
-      },
-      [&] {
-        if (beliefs_dirty && introduced) bus.publish(agent.snapshot());
-        if (status_dirty) publish_status();
-        beliefs_dirty = status_dirty = false;
-      },
-      std::chrono::microseconds(1000));
+  service::EventLoop::Hooks hooks;
+  hooks.tick = [&] {
+    const double now = monotonic_seconds();
+    if (!introduced && (bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) ||
+                        now - start > 30.0)) {
+      introduced = true;
+      bus.publish(agent.snapshot());
+    }
+    if (now - last_status > 0.5) {
+      last_status = now;
+      publish_status();
+    }
+  };
+  hooks.after_jobs = publish_outcomes;  // every task of a burst in one sample
+  hooks.coalesced = [&] {
+    if (beliefs_dirty && introduced) bus.publish(agent.snapshot());
+    if (status_dirty) publish_status();
+    beliefs_dirty = status_dirty = false;
+  };
+  hooks.coalesce_gap = std::chrono::microseconds(1000);
+  loop.run(hooks);
   if (asker.joinable()) {
     ask_ready.notify_all();
     asker.detach();  // it may sit in getline; it checks the stop flag before touching anything

@@ -55,47 +55,36 @@ void EventLoop::quit() {
   ready_.notify_one();
 }
 
-void EventLoop::run_now(const std::function<void()>& job) {
-  {
-    std::lock_guard<std::mutex> state(state_);
-    job();
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    after_due_ = true;
-  }
-  ready_.notify_one();
-}
-
-void EventLoop::run(std::chrono::milliseconds period, const std::function<void()>& tick,
-                    const std::function<void()>& after_batch, std::chrono::microseconds min_gap) {
+void EventLoop::run(const Hooks& hooks) {
   using clock = std::chrono::steady_clock;
-  auto next_tick = clock::now() + period;
-  auto last_after = clock::now() - min_gap;
-  bool after_pending = false;
+  auto next_tick = clock::now() + hooks.tick_period;
+  auto last_coalesced = clock::now() - hooks.coalesce_gap;
+  bool coalesced_pending = false;
   while (!stop_requested()) {
     std::deque<std::function<void()>> batch;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      // A pending hook that must wait out its gap bounds the sleep.
-      const auto wake = after_pending ? std::min(next_tick, last_after + min_gap) : next_tick;
-      ready_.wait_until(lock, wake, [&] { return quit_ || after_due_ || !jobs_.empty(); });
+      // A pending coalesced hook that must wait out its gap bounds the sleep.
+      const auto wake =
+          coalesced_pending ? std::min(next_tick, last_coalesced + hooks.coalesce_gap) : next_tick;
+      ready_.wait_until(lock, wake, [&] { return quit_ || !jobs_.empty(); });
       if (quit_) return;
       batch.swap(jobs_);
-      after_pending = after_pending || after_due_ || !batch.empty();
-      after_due_ = false;
     }
-    std::lock_guard<std::mutex> state(state_);
     for (auto& job : batch) job();
+    if (!batch.empty()) {
+      if (hooks.after_jobs) hooks.after_jobs();
+      coalesced_pending = true;
+    }
     const auto now = clock::now();
-    if (after_pending && now - last_after >= min_gap) {
-      if (after_batch) after_batch();
-      after_pending = false;
-      last_after = now;
+    if (coalesced_pending && now - last_coalesced >= hooks.coalesce_gap) {
+      if (hooks.coalesced) hooks.coalesced();
+      coalesced_pending = false;
+      last_coalesced = now;
     }
     if (now >= next_tick) {
-      tick();
-      next_tick = clock::now() + period;
+      if (hooks.tick) hooks.tick();
+      next_tick = clock::now() + hooks.tick_period;
     }
   }
 }

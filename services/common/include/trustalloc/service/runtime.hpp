@@ -28,32 +28,35 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name);
 /// Seconds on a monotonic clock, as the core's `now` arguments.
 double monotonic_seconds();
 
-/// Serialises everything that touches a service's state: jobs posted from any thread, jobs run
-/// at once on the calling thread (run_now, for the latency-critical DDS callbacks: no thread
-/// hop), the periodic tick and the after-batch hook. State needs no other lock.
+/// Runs everything that touches a service's state on one thread: jobs posted from any thread,
+/// the periodic tick and the after-batch hook. State needs no lock. DDS callbacks only post:
+/// a middleware thread that blocked on service state while holding its reader's lock would
+/// deadlock against a publish that delivers to that reader in-process.
 class EventLoop {
  public:
   /// Queues a job for the loop thread; callable from any thread.
   void post(std::function<void()> job);
-  /// Runs `job` now on the calling thread, excluding every other job, then schedules the
-  /// after-batch hook on the loop thread.
-  void run_now(const std::function<void()>& job);
-  /// Runs jobs and ticks until stop_requested() or quit(). `after_batch` (optional) runs after
-  /// jobs, at most once per `min_gap`: the place to publish what a burst of inputs changed,
-  /// once — at once when the service is idle, coalesced when it is busy.
-  void run(std::chrono::milliseconds period, const std::function<void()>& tick,
-           const std::function<void()>& after_batch = {},
-           std::chrono::microseconds min_gap = std::chrono::microseconds(0));
+  /// What the loop calls besides the jobs.
+  struct Hooks {
+    std::chrono::milliseconds tick_period{50};  ///< tick runs at least this often
+    std::function<void()> tick;                 ///< timers, periodic status
+    /// After every batch of jobs: publish what the batch decided, in one go.
+    std::function<void()> after_jobs;
+    /// After jobs, at most once per coalesce_gap: state snapshots — at once when the service
+    /// is idle, coalesced when it is busy.
+    std::function<void()> coalesced;
+    std::chrono::microseconds coalesce_gap{0};  ///< see coalesced
+  };
+  /// Runs jobs and hooks until stop_requested() or quit().
+  void run(const Hooks& hooks);
   /// Makes run() return after the current job.
   void quit();
 
  private:
-  std::mutex mutex_;  // guards the queue and flags
-  std::mutex state_;  // held while any job, tick or hook runs
+  std::mutex mutex_;  // guards the queue and the quit flag
   std::condition_variable ready_;
   std::deque<std::function<void()>> jobs_;
   bool quit_ = false;
-  bool after_due_ = false;
 };
 
 }  // namespace trustalloc::service
