@@ -1,6 +1,6 @@
 // `trustalloc bench e2e`: in one run on one transport, a raw Fast DDS ping-pong between two
-// processes, then the team's allocation latency (task published → assignment received) with N
-// agent processes, then sustained throughput with 10 agents.
+// processes interleaved with the team's allocation latency (task published → assignment
+// received) with N agent processes, then sustained throughput with 10 agents.
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "process.hpp"
@@ -158,33 +158,31 @@ int run_e2e(const E2eOptions& o) {
   nlohmann::ordered_json out;
   out["transport"] = o.transport;
 
-  // 1. Raw round trip between two processes.
-  {
-    std::vector<Child> pong{spawn("pong", bin / "trustalloc",
-                                  {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
-                                  dir / "pong.log")};
-    dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
-    if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
-    ping.measure(50, 2.0);  // warm-up
-    const auto rtt = ping.measure(o.samples, 2.0);
-    stop_all(pong);
-    out["rtt_p50_us"] = percentile(rtt, 0.5);
-    out["rtt_p99_us"] = percentile(rtt, 0.99);
-    out["rtt_samples"] = rtt.size();
-  }
-
-  // 2. Allocation latency with N agents, one task at a time on an idle team.
+  // 1 and 2. Raw round trips and allocation latency, interleaved one for one so that both see
+  // the same machine: the pong process and the N-agent team run side by side throughout.
   {
     const int warmup = 20;
     const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
     const Scenario scenario = config::load_scenario(file);
     Team team = start_team(file, scenario, o.domain + 1, o.transport, dir);
+    team.children.push_back(spawn("pong", bin / "trustalloc",
+                                  {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
+                                  dir / "pong.log"));
+    dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
+    if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
     Observer seen;
     auto bus = join(scenario, o, o.domain + 1, seen);
     TaskGenerator tasks = scenario.tasks;
     Rng rng(7);
-    std::vector<double> latency;
+    std::vector<double> rtt, latency;
+    // Both measurements start from the same state: 2 ms of quiet after the previous task, so
+    // that each pays the same wake-ups (a warm round trip right after activity is ~5× faster).
+    auto quiet = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
     for (int t = 0; t < o.samples + warmup; ++t) {
+      quiet();
+      const auto round_trip = ping.measure(1, 2.0);
+      quiet();
+      if (t >= warmup && !round_trip.empty()) rtt.push_back(round_trip.front());
       const auto id = static_cast<std::uint64_t>(t);
       const auto sent = Clock::now();
       bus->publish(TaskRequest{id, tasks.next(rng)});
@@ -194,10 +192,10 @@ int run_e2e(const E2eOptions& o) {
       }
       if (t >= warmup) latency.push_back(std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
       seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.done.count(id) > 0; });
-      lock.unlock();
-      // Let every agent report its new beliefs, so the next task meets an idle team.
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
+    out["rtt_p50_us"] = percentile(rtt, 0.5);
+    out["rtt_p99_us"] = percentile(rtt, 0.99);
+    out["rtt_samples"] = rtt.size();
     out["agents"] = o.agents;
     out["alloc_p50_us"] = percentile(latency, 0.5);
     out["alloc_p99_us"] = percentile(latency, 0.99);
