@@ -16,6 +16,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -164,7 +165,8 @@ int run_e2e(const E2eOptions& o) {
     const int warmup = 20;
     const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
     const Scenario scenario = config::load_scenario(file);
-    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir);
+    fs::create_directories(dir / "latency");
+    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir / "latency");
     team.children.push_back(spawn("pong", bin / "trustalloc",
                                   {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
                                   dir / "pong.log"));
@@ -186,6 +188,7 @@ int run_e2e(const E2eOptions& o) {
       const auto id = static_cast<std::uint64_t>(t);
       const auto sent = Clock::now();
       bus->publish(TaskRequest{id, tasks.next(rng)});
+
       std::unique_lock<std::mutex> lock(seen.mutex);
       if (!seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.assigned.count(id) > 0; })) {
         throw std::runtime_error(fmt::format("task {} was never assigned", id));
@@ -208,7 +211,8 @@ int run_e2e(const E2eOptions& o) {
     const int in_flight = 64;
     const std::string file = write_bench_scenario(dir, "throughput", o.throughput_agents, o.throughput_tasks, in_flight);
     const Scenario scenario = config::load_scenario(file);
-    Team team = start_team(file, scenario, o.domain + 2, o.transport, dir);
+    fs::create_directories(dir / "throughput");
+    Team team = start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput");
     Observer seen;
     auto bus = join(scenario, o, o.domain + 2, seen);
     TaskGenerator tasks = scenario.tasks;
@@ -225,7 +229,7 @@ int run_e2e(const E2eOptions& o) {
     out["throughput_tasks_per_s"] = seen.done.empty() ? 0.0 : static_cast<double>(seen.done.size()) / seconds;
     out["tasks_lost"] = o.throughput_tasks - static_cast<int>(seen.done.size());
   }
-  fs::remove_all(dir);
+  if (!std::getenv("TRUSTALLOC_BENCH_KEEP")) fs::remove_all(dir);  // keep the logs when asked
 
   if (o.json) {
     std::cout << out.dump(2) << "\n";

@@ -115,6 +115,7 @@ bool PingEndpoint::wait_matched(double timeout_seconds) {
 std::vector<double> PingEndpoint::measure(int samples, double timeout_seconds) {
   std::vector<double> rtts;
   msg::Ping ping;
+  ping.payload(std::vector<double>(2, 0.5));  // a task's worth of data
   for (int k = 1; k <= samples; ++k) {
     ping.number(static_cast<std::uint64_t>(k));
     const auto sent = Clock::now();

@@ -29,7 +29,7 @@ void request_stop() { g_stop.store(true); }
 std::shared_ptr<spdlog::logger> make_logger(const std::string& name) {
   if (auto existing = spdlog::get(name)) return existing;
   auto logger = spdlog::stderr_color_mt(name);
-  logger->set_pattern("%H:%M:%S.%e %n %^%l%$ %v");
+  logger->set_pattern("%H:%M:%S.%f %n %^%l%$ %v");
   spdlog::cfg::load_env_levels();
   return logger;
 }
