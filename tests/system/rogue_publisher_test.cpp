@@ -129,11 +129,12 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   std::mutex mutex;
   std::optional<msg::AssignmentEntry> first;
   std::map<std::uint64_t, msg::OutcomeBatch> outcomes_seen;  // outcomes may arrive before assignments
-  std::optional<msg::BeliefSnapshot> old_beliefs;
-  std::uint64_t newest_version = 0;
+  std::optional<msg::BeliefSnapshot> old_beliefs;  // arm's introduction, version 0
+  std::uint64_t last_assigned = 0;
   rogue.read<msg::AssignmentBatchPubSubType, msg::AssignmentBatch>("assignments", [&](const msg::AssignmentBatch& a) {
     std::lock_guard<std::mutex> l(mutex);
     if (!first && !a.entries().empty()) first = a.entries().front();
+    for (const auto& e : a.entries()) last_assigned = std::max(last_assigned, e.task_id());
   });
   rogue.read<msg::OutcomeBatchPubSubType, msg::OutcomeBatch>("outcomes", [&](const msg::OutcomeBatch& o) {
     std::lock_guard<std::mutex> l(mutex);
@@ -145,9 +146,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   });
   rogue.read<msg::BeliefSnapshotPubSubType, msg::BeliefSnapshot>("beliefs", [&](const msg::BeliefSnapshot& b) {
     std::lock_guard<std::mutex> l(mutex);
-    if (b.agent_id().to_string() != "arm") return;
-    if (!old_beliefs) old_beliefs = b;
-    newest_version = std::max(newest_version, b.version());
+    if (b.agent_id().to_string() == "arm" && b.version() == 0 && !old_beliefs) old_beliefs = b;
   });
   auto* tasks = rogue.writer<msg::TaskRequestPubSubType>("task_requests");
   auto* outcomes = rogue.writer<msg::OutcomeBatchPubSubType>("outcomes");
@@ -163,7 +162,9 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   auto ready = [&] {
     std::lock_guard<std::mutex> l(mutex);
-    return first && outcomes_seen.count(first->task_id()) && old_beliefs && newest_version > old_beliefs->version() &&
+    // In lockstep, deciding task 2 needed arm's beliefs after 2 outcomes: the coordinator holds
+    // a newer version than the introduction we replay.
+    return first && outcomes_seen.count(first->task_id()) && old_beliefs && last_assigned >= 2 &&
            matched(tasks) >= 1 && matched(outcomes) >= 5 && matched(beliefs) >= 1 &&
            matched(preferences) >= 1;
   };
