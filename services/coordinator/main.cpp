@@ -1,7 +1,6 @@
 // coordinator — runs allocation for a team over DDS: collects every agent's view of each task,
 // assigns, keeps the ledger, and writes the run summary. The logic is trustalloc::Coordination
 // (libs/core); this file wires it to the bus.
-#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/coordination.hpp"
 #include "trustalloc/report/team_summary.hpp"
 #include "trustalloc/service/runtime.hpp"
@@ -23,21 +22,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool stay = false;
   app.add_flag("--stay", stay, "Keep running after the scenario's tasks are done");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
-  }
   auto log = service::make_logger("coordinator");
-  service::ServiceConfig config;
-  Scenario scenario;
-  try {
-    config = flags.finish();
-    scenario = config::load_scenario(config.scenario);
-  } catch (const config::ConfigError& e) {
-    log->error("{}", e.what());
-    return 2;
-  }
+  auto startup = service::start(app, argc, argv, flags, *log);
+  if (startup.exit_code) return *startup.exit_code;
+  const service::ServiceConfig config = startup.config;
+  const Scenario scenario = std::move(startup.scenario);
   service::install_stop_handlers();
 
   const std::size_t n = scenario.agents.size();

@@ -1,6 +1,5 @@
 // task-source — feeds the scenario's tasks to the coordinator: the same stream, task for task,
 // as run 1 of `trustalloc simulate` with the same seed.
-#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
@@ -15,21 +14,11 @@ int main(int argc, char** argv) {
   service::ConfigFlags flags(app);
   double rate = 0.0;
   app.add_option("--rate", rate, "Tasks per second (0: as fast as the coordinator takes them)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
-  }
   auto log = service::make_logger("task-source");
-  service::ServiceConfig config;
-  Scenario scenario;
-  try {
-    config = flags.finish();
-    scenario = config::load_scenario(config.scenario);
-  } catch (const config::ConfigError& e) {
-    log->error("{}", e.what());
-    return 2;
-  }
+  auto startup = service::start(app, argc, argv, flags, *log);
+  if (startup.exit_code) return *startup.exit_code;
+  const service::ServiceConfig config = startup.config;
+  const Scenario scenario = std::move(startup.scenario);
   service::install_stop_handlers();
 
   bool finished = false;

@@ -1,7 +1,6 @@
 // trust-agent — one team member: holds its trust in every teammate, learns from every outcome,
 // executes the tasks assigned to it (simulated, asked at the terminal, or read from stdin) and
 // publishes how they went. The logic is trustalloc::AgentLogic (libs/core).
-#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/agent_logic.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/service/runtime.hpp"
@@ -47,21 +46,11 @@ int main(int argc, char** argv) {
   app.add_flag("--interactive", interactive, "Ask a person at the terminal how each task went");
   app.add_flag("--outcomes-from-stdin", from_stdin,
                "Read one outcome per assigned task from stdin (s/f, success/failure, 1/0)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
-  }
-  service::ServiceConfig config;
-  Scenario scenario;
   auto log = service::make_logger("trust-agent");
-  try {
-    config = flags.finish();
-    scenario = config::load_scenario(config.scenario);
-  } catch (const config::ConfigError& e) {
-    log->error("{}", e.what());
-    return 2;
-  }
+  auto startup = service::start(app, argc, argv, flags, *log);
+  if (startup.exit_code) return *startup.exit_code;
+  const service::ServiceConfig config = startup.config;
+  const Scenario scenario = std::move(startup.scenario);
   const AgentIndex self = scenario.agent_index(config.agent);
   if (self == scenario.agents.size()) {
     log->error("agent '{}' is not in {} (--agent or agent: in --config)", config.agent, config.scenario);

@@ -289,24 +289,29 @@ bool Bus::publish(const Preference& m) { return impl_->publish<Topic::Preference
 bool Bus::publish(const Assignment& m) { return publish(std::vector<Assignment>{m}); }
 bool Bus::publish(const Outcome& m) { return publish(std::vector<Outcome>{m}); }
 
-bool Bus::publish(const std::vector<Assignment>& batch) {
-  constexpr std::size_t kMax = 64;  // the IDL bound
+namespace {
+
+// Splits a batch at the IDL bound of its sequence.
+template <Topic T, typename Core, typename Impl>
+bool publish_in_parts(Impl& impl, const std::vector<Core>& batch) {
+  constexpr std::size_t kMax = 64;  // sequence<..., 64> in idl/trustalloc.idl
   bool ok = true;
   for (std::size_t k = 0; k < batch.size(); k += kMax) {
-    const std::vector<Assignment> part(batch.begin() + k, batch.begin() + std::min(batch.size(), k + kMax));
-    ok = impl_->publish<Topic::Assignments>(part) && ok;
+    const std::vector<Core> part(batch.begin() + static_cast<std::ptrdiff_t>(k),
+                                 batch.begin() + static_cast<std::ptrdiff_t>(std::min(batch.size(), k + kMax)));
+    ok = impl.template publish<T>(part) && ok;
   }
   return ok;
 }
 
+}  // namespace
+
+bool Bus::publish(const std::vector<Assignment>& batch) {
+  return publish_in_parts<Topic::Assignments>(*impl_, batch);
+}
+
 bool Bus::publish(const std::vector<Outcome>& batch) {
-  constexpr std::size_t kMax = 64;
-  bool ok = true;
-  for (std::size_t k = 0; k < batch.size(); k += kMax) {
-    const std::vector<Outcome> part(batch.begin() + k, batch.begin() + std::min(batch.size(), k + kMax));
-    ok = impl_->publish<Topic::Outcomes>(part) && ok;
-  }
-  return ok;
+  return publish_in_parts<Topic::Outcomes>(*impl_, batch);
 }
 bool Bus::publish(const BeliefSnapshot& m) { return impl_->publish<Topic::Beliefs>(m); }
 bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }

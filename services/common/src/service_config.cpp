@@ -1,5 +1,6 @@
 #include "trustalloc/service/service_config.hpp"
 
+#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/config/yaml_node.hpp"
 
 #include <filesystem>
@@ -80,6 +81,26 @@ ServiceConfig ConfigFlags::finish() const {
                               "nothing");
   }
   return c;
+}
+
+Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags,
+              spdlog::logger& log) {
+  Startup s;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    s.exit_code = code == 0 ? 0 : 2;
+    return s;
+  }
+  try {
+    s.config = flags.finish();
+    s.scenario = config::load_scenario(s.config.scenario);
+  } catch (const config::ConfigError& e) {
+    log.error("{}", e.what());
+    s.exit_code = 2;
+  }
+  return s;
 }
 
 }  // namespace trustalloc::service

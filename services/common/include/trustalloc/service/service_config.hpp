@@ -6,6 +6,7 @@
 #include "trustalloc/dds/bus.hpp"
 
 #include <CLI/CLI.hpp>
+#include <spdlog/logger.h>
 
 #include <optional>
 #include <string>
@@ -43,5 +44,17 @@ class ConfigFlags {
   std::optional<std::string> scenario_, qos_, agent_, summary_, transport_;
   std::optional<int> domain_;
 };
+
+/// A service's start: parses the command line, reads its config and its scenario.
+struct Startup {
+  ServiceConfig config;            ///< the settings
+  Scenario scenario;               ///< the team
+  std::optional<int> exit_code;    ///< set when the process must exit now (--help: 0, bad input: 2)
+};
+
+/// Parses `argv` with `app` (on which `flags` registered), then loads config and scenario. A
+/// usage error or a ConfigError is printed (the latter to `log`) and gives exit code 2.
+Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags,
+              spdlog::logger& log);
 
 }  // namespace trustalloc::service
