@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
     for (const auto& a : out.announcements) bus.publish(a);
     if (!out.assignments.empty()) bus.publish(out.assignments);  // one sample for a burst
     for (const auto& a : out.assignments) {
-      log->debug("task {} → {}{}", a.task_id, scenario.agents[a.assignee].id,
-                 a.agreed ? "" : " (disagreement, settled by the rule)");
+      log->debug("task {} → {}{} (published at {:.6f})", a.task_id, scenario.agents[a.assignee].id,
+                 a.agreed ? "" : " (disagreement, settled by the rule)", monotonic_seconds());
     }
     out.clear();
   };
@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
     bus.advertise(t);
   }
   bus.on_task_request([&](const TaskRequest& t) {
-    loop.post([&, t] {
+    const double heard_at = monotonic_seconds();
+    loop.post([&, t, heard_at] {
+      log->debug("task {} heard at {:.6f}, handled at {:.6f}", t.task_id, heard_at, monotonic_seconds());
       if (!started) {
         early.push_back(t);
         return;

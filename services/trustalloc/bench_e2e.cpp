@@ -194,6 +194,12 @@ int run_e2e(const E2eOptions& o) {
         throw std::runtime_error(fmt::format("task {} was never assigned", id));
       }
       if (t >= warmup) latency.push_back(std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
+      if (std::getenv("TRUSTALLOC_BENCH_KEEP")) {
+        std::fprintf(stderr, "task %llu sent at %.6f, assignment heard at %.6f\n",
+                     static_cast<unsigned long long>(id),
+                     std::chrono::duration<double>(sent.time_since_epoch()).count(),
+                     std::chrono::duration<double>(seen.assigned[id].time_since_epoch()).count());
+      }
       seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.done.count(id) > 0; });
     }
     out["rtt_p50_us"] = percentile(rtt, 0.5);
