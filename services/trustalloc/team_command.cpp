@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -40,7 +41,7 @@ struct TeamStatusOptions {
   std::string scenario;
   int domain = 0;
   std::string transport = "default";
-  double seconds = 1.5;
+  double seconds = 3.0;
   bool json = false;
 };
 
@@ -123,7 +124,18 @@ int run_status(const TeamStatusOptions& o) {
   bus.on_beliefs([&](const BeliefSnapshot& s) { std::lock_guard<std::mutex> l(mutex); beliefs[s.agent] = s; });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) { std::lock_guard<std::mutex> l(mutex); coordinator = s; });
   bus.on_agent_lost([&](const std::string&) { std::lock_guard<std::mutex> l(mutex); ++lost; });
-  std::this_thread::sleep_for(std::chrono::duration<double>(o.seconds));
+  // Listen until the coordinator and every agent have been heard, or the time is up (discovery
+  // of a new participant can take a few hundred milliseconds on a busy machine).
+  const auto deadline = Clock::now() + std::chrono::duration<double>(o.seconds);
+  while (Clock::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      const bool all = coordinator && std::all_of(status.begin(), status.end(), [](const auto& s) { return s.has_value(); }) &&
+                       std::all_of(beliefs.begin(), beliefs.end(), [](const auto& b) { return b.has_value(); });
+      if (all) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   std::lock_guard<std::mutex> l(mutex);
   // Learned bounds as the first robot that reported sees each agent.
   std::optional<AgentIndex> viewer;
@@ -200,7 +212,7 @@ Action add_team(CLI::App& app) {
   status_cmd->add_option("--scenario", status->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
   status_cmd->add_option("--domain", status->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   status_cmd->add_option("--transport", status->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
-  status_cmd->add_option("--seconds", status->seconds, "How long to listen")->capture_default_str();
+  status_cmd->add_option("--seconds", status->seconds, "Longest time to listen for the team")->capture_default_str();
   status_cmd->add_flag("--json", status->json, "Print one JSON object");
   return [run, status, run_cmd] { return run_cmd->parsed() ? run_team(*run) : run_status(*status); };
 }
