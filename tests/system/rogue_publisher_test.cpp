@@ -129,7 +129,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   std::mutex mutex;
   std::optional<msg::AssignmentEntry> first;
   std::map<std::uint64_t, msg::OutcomeBatch> outcomes_seen;  // outcomes may arrive before assignments
-  std::optional<msg::BeliefSnapshot> old_beliefs;  // arm's introduction, version 0
+  std::optional<msg::BeliefSnapshot> old_beliefs;  // the first beliefs of arm we hear
   std::uint64_t last_assigned = 0;
   rogue.read<msg::AssignmentBatchPubSubType, msg::AssignmentBatch>("assignments", [&](const msg::AssignmentBatch& a) {
     std::lock_guard<std::mutex> l(mutex);
@@ -146,7 +146,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   });
   rogue.read<msg::BeliefSnapshotPubSubType, msg::BeliefSnapshot>("beliefs", [&](const msg::BeliefSnapshot& b) {
     std::lock_guard<std::mutex> l(mutex);
-    if (b.agent_id().to_string() == "arm" && b.version() == 0 && !old_beliefs) old_beliefs = b;
+    if (b.agent_id().to_string() == "arm" && !old_beliefs) old_beliefs = b;
   });
   auto* tasks = rogue.writer<msg::TaskRequestPubSubType>("task_requests");
   auto* outcomes = rogue.writer<msg::OutcomeBatchPubSubType>("outcomes");
@@ -155,16 +155,17 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   ASSERT_TRUE(tasks && outcomes && beliefs && preferences);
 
   auto team = std::async(std::launch::async, [&] {
-    return test::run_team(scenario_file, kDomain, "rogue", "--rate 150");
+    return test::run_team(scenario_file, kDomain, "rogue", "--rate 100");
   });
 
   // Wait until there is something to replay and everyone can hear us.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   auto ready = [&] {
     std::lock_guard<std::mutex> l(mutex);
-    // In lockstep, deciding task 2 needed arm's beliefs after 2 outcomes: the coordinator holds
-    // a newer version than the introduction we replay.
-    return first && outcomes_seen.count(first->task_id()) && old_beliefs && last_assigned >= 2 &&
+    // In lockstep, deciding task v + 2 needed arm's beliefs after v + 2 outcomes: by then the
+    // coordinator holds a newer version than the v we replay.
+    return first && outcomes_seen.count(first->task_id()) && old_beliefs &&
+           last_assigned >= old_beliefs->version() + 2 &&
            matched(tasks) >= 1 && matched(outcomes) >= 5 && matched(beliefs) >= 1 &&
            matched(preferences) >= 1;
   };
