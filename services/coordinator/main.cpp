@@ -103,9 +103,11 @@ int main(int argc, char** argv) {
   double last_status = 0, finished_at = 0;
   bool summary_written = false;
   auto publish_status = [&](bool finished) {
-    bus.publish(CoordinatorStatus{"coordinator", incarnation, coordination.counters().tasks_published,
-                                  coordination.counters().tasks_completed, coordination.unfinished(),
-                                  0, finished});
+    const auto& c = coordination.counters();
+    std::uint64_t rejected = 0;
+    for (auto r : c.rejected) rejected += r;
+    bus.publish(CoordinatorStatus{"coordinator", incarnation, c.tasks_published, c.tasks_completed,
+                                  coordination.unfinished(), rejected, finished});
   };
   log->info("coordinating {} agents on domain {}, {} tasks expected", n, config.domain, expected);
 

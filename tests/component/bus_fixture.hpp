@@ -137,7 +137,7 @@ class Inbox {
 
 /// One call of a bus's RejectionHandler.
 struct RejectionEvent {
-  Rejection why = Rejection::Malformed;
+  Rejection why = Rejection::WrongDimension;
   dds::Topic topic = dds::Topic::TaskRequests;
   std::string sender;
 };

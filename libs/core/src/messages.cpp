@@ -12,9 +12,8 @@ const char* rejection_key(Rejection r) {
     case Rejection::NotAssignee: return "not_assignee";
     case Rejection::Duplicate: return "duplicate";
     case Rejection::Stale: return "stale";
-    case Rejection::Malformed: return "malformed";
   }
-  return "malformed";
+  return "unknown";
 }
 
 }  // namespace trustalloc

@@ -83,7 +83,8 @@ struct CoordinatorStatus {
   bool finished = false;             ///< every task of the run is final
 };
 
-/// Why a received message was dropped; counted per reason in the summary.
+/// Why a received message was dropped; counted per reason in the summary. (A sample that does not
+/// even deserialise is dropped by Fast DDS before the bus sees it.)
 enum class Rejection {
   WrongDimension,
   NotFinite,
@@ -93,12 +94,11 @@ enum class Rejection {
   NotAssignee,      ///< an outcome from someone the task was not assigned to
   Duplicate,        ///< a second outcome, request or preference for the same thing
   Stale,            ///< an old version or a previous incarnation
-  Malformed,        ///< anything else that does not parse
 };
 
 /// "wrong_dimension", "not_finite", ... (summary keys).
 const char* rejection_key(Rejection r);
 /// Number of Rejection values.
-inline constexpr int kRejectionKinds = 9;
+inline constexpr int kRejectionKinds = 8;
 
 }  // namespace trustalloc
