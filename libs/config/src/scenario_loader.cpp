@@ -252,6 +252,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     AgentSpec agent;
     const YamlNode id = a.required("id", "an agent id");
     agent.id = id.text();
+    if (agent.id.size() > 63) id.fail("an id of at most 63 characters (the DDS messages bound it)");
     for (const auto& other : s.agents) {
       if (other.id == agent.id) id.fail("an id not used by another agent", "'" + agent.id + "' again");
     }
@@ -282,6 +283,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     s.agents.push_back(std::move(agent));
   }
   if (s.agents.empty()) agents.fail("at least one agent", "an empty list");
+  // The DDS messages carry one entry per team member, bounded at 64 (idl/trustalloc.idl).
+  if (s.agents.size() > 64) agents.fail("at most 64 agents", std::to_string(s.agents.size()) + " agents");
 
   if (auto methods = root.optional("methods")) {
     for (const auto& [method_name, options] : methods->entries()) {
