@@ -156,9 +156,35 @@ TEST(Bench, FitPrintsTheContractJson) {
 }
 
 TEST(Help, EveryCommandHasHelp) {
-  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit"}) {
+  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "team",
+                          "team run", "team status"}) {
     const Result r = trustalloc(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Help, EveryServiceHasHelpAndRejectsABadConfig) {
+  const std::string bin = std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
+  for (const char* service : {"coordinator", "trust-agent", "task-source"}) {
+    const std::string path = bin + "/" + service;
+    FILE* pipe = popen((path + " --help 2>&1").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char buffer[4096];
+    std::size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+    const int status = pclose(pipe);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << service;
+    EXPECT_NE(out.find("--config"), std::string::npos) << service;
+    // A bad scenario fails at start with its file, line and key, and exit code 2.
+    const std::string bad = kSource + "/tests/unit/data/bad/nan.yaml";
+    const std::string agent = std::string(service) == "trust-agent" ? " --agent r1" : "";
+    pipe = popen((path + " --scenario " + bad + agent + " 2>&1").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    out.clear();
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+    EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << service << ": " << out;
+    EXPECT_NE(out.find(bad + ":4:"), std::string::npos) << service << ": " << out;
   }
 }
