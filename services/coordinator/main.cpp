@@ -79,7 +79,10 @@ int main(int argc, char** argv) {
   bus.on_beliefs([&](const BeliefSnapshot& s) {
     loop.post([&, s] {
       heard[s.agent] = true;
-      check(coordination.on_snapshot(s, monotonic_seconds(), out), "beliefs", s.version);
+      if (auto r = coordination.on_snapshot(s, monotonic_seconds(), out)) {
+        log->warn("dropped beliefs of {} at version {}: {}", scenario.agents[s.agent].id, s.version,
+                  rejection_key(*r));
+      }
     });
   });
   bus.on_preference([&](const Preference& p) {

@@ -21,7 +21,6 @@ int main(int argc, char** argv) {
   const Scenario scenario = std::move(startup.scenario);
   service::install_stop_handlers();
 
-  bool finished = false;
   dds::Bus bus(scenario, config.bus("task-source"),
                [&](Rejection r, dds::Topic t, const std::string& sender) {
                  log->warn("dropped a sample on {} from {}: {}", dds::topic_name(t), sender,
@@ -55,7 +54,6 @@ int main(int argc, char** argv) {
   }
   log->info("{} tasks published in {:.3f} s", scenario.tasks_per_run, monotonic_seconds() - begin);
   while (!service::stop_requested() && !done) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  finished = done;
-  log->info("stopping{}", finished ? " (the coordinator finished)" : "");
+  log->info("stopping{}", done ? " (the coordinator finished)" : "");
   return 0;
 }
