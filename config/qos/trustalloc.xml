@@ -5,7 +5,12 @@
      instances, after which write() fails. Task-keyed topics hold up to 100,000 tasks per process
      lifetime (instances are not yet disposed when a task ends). A lost sample is repaired
      on the next heartbeat: 50 ms here, against Fast DDS's default of 3 s, which stalls a burst
-     whenever a shared-memory port or a UDP socket buffer overflows. -->
+     whenever a shared-memory port or a UDP socket buffer overflows.
+     Unkeyed batch topics keep 256 samples: on one host, data sharing gives each writer a pool of
+     max_samples slots of the type's largest size (~38 KB for an assignment batch). A 20,000-slot
+     pool was 760 MB of address space whose every new slot was a fresh page fault on both sides;
+     256 slots (~10 MB) stay hot, which cut the allocation latency p50 by ~20 % and p99 by ~40 %
+     (docs/benchmarks.md). A full history blocks the writer for at most max_blocking_time. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <participant profile_name="trustalloc.participant" is_default_profile="true">
@@ -135,9 +140,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>20000</max_samples>
+          <max_samples>256</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>20000</max_samples_per_instance>
+          <max_samples_per_instance>256</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -155,9 +160,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>20000</max_samples>
+          <max_samples>256</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>20000</max_samples_per_instance>
+          <max_samples_per_instance>256</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -174,9 +179,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>20000</max_samples>
+          <max_samples>256</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>20000</max_samples_per_instance>
+          <max_samples_per_instance>256</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -194,9 +199,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>20000</max_samples>
+          <max_samples>256</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>20000</max_samples_per_instance>
+          <max_samples_per_instance>256</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>

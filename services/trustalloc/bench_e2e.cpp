@@ -162,7 +162,7 @@ int run_e2e(const E2eOptions& o) {
   // 1 and 2. Raw round trips and allocation latency, interleaved one for one so that both see
   // the same machine: the pong process and the N-agent team run side by side throughout.
   {
-    const int warmup = 20;
+    const int warmup = 300;  // > the assignment pool (256 slots): measure the steady state, hot pages
     const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
     const Scenario scenario = config::load_scenario(file);
     fs::create_directories(dir / "latency");
