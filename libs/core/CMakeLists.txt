@@ -8,6 +8,8 @@ add_library(trustalloc_core
   src/convergence.cpp
   src/messages.cpp
   src/natural_update.cpp
+  src/negotiation.cpp
+  src/negotiation_script.cpp
   src/outcome_bins.cpp
   src/outcome_model.cpp
   src/random.cpp

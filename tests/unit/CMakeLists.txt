@@ -3,6 +3,7 @@ add_executable(unit_tests
   allocation_test.cpp
   bound_fit_test.cpp
   natural_trust_test.cpp
+  negotiation_test.cpp
   scenario_loader_test.cpp
   team_logic_test.cpp
   simulation_test.cpp

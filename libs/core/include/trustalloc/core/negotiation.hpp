@@ -1,0 +1,273 @@
+#pragma once
+/// The negotiation phase: when the agents' preferred assignees for a task differ, a mediator (the
+/// coordinator) runs rounds in which every agent — a party — states its proposal and its expected
+/// total reward for every candidate, until all propose the same candidate or a bound is reached,
+/// in which case the mediator decides by the fallback rule. Pure state machines: messages in,
+/// messages out, time as an argument. The protocol and its guarantees: docs/negotiation.md.
+///
+/// Usage (mediator):
+///   Mediator m(settings, context, task, parties, predicted);
+///   Mediator::Output out;
+///   m.start(now, out);                 // out.calls: publish to the parties
+///   m.on_reply(reply, now, out);       // and on_tick / on_party_lost; out.result once decided
+/// Usage (party):
+///   Party p(self, context, strategy, evaluate, evidence);
+///   Reply r = p.on_call(call);         // publish r
+
+#include "trustalloc/core/messages.hpp"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace trustalloc::negotiation {
+
+/// How parties move between rounds (see docs/negotiation.md).
+enum class StrategyKind {
+  Zeuthen,   ///< monotonic concession: the camp with the least to lose concedes
+  Evidence,  ///< parties first exchange belief bounds and outcome counts, re-evaluate, then Zeuthen
+};
+
+/// "zeuthen" | "evidence".
+const char* to_string(StrategyKind s);
+
+/// Bounds of a negotiation; part of a team's scenario.
+struct Settings {
+  bool enabled = false;                           ///< off: disagreements go to the fallback rule
+  StrategyKind strategy = StrategyKind::Evidence;  ///< how parties move
+  int max_rounds = 8;                             ///< rounds held at most (≥ 1)
+  double round_timeout = 0.25;                    ///< seconds a round waits for replies
+  double deadline = 2.0;                          ///< seconds from the start to a decision
+  int drop_after = 2;                             ///< consecutive missed rounds before a party is dropped
+};
+
+/// What the fallback rule and the parties' tie-breaks need to know about the team.
+struct Context {
+  std::vector<AgentKind> kinds;  ///< per candidate
+  std::vector<int> assigned;     ///< tasks each candidate has had so far
+  double tolerance = 0.0;        ///< α of the allocation rule
+  std::size_t size() const { return kinds.size(); }
+};
+
+/// A party's evidence about every candidate: what its beliefs rest on.
+struct Evidence {
+  std::vector<Bounds> beliefs;              ///< per candidate
+  std::vector<std::uint64_t> observations;  ///< outcomes learned from, per candidate
+};
+
+/// A party's standing in a negotiation.
+struct Position {
+  AgentIndex party = 0;
+  AgentIndex proposal = 0;              ///< candidate it proposes
+  std::vector<double> utilities;        ///< its expected total reward per candidate
+  std::vector<AgentIndex> conceded;     ///< candidates it gave up: never proposed again
+};
+
+/// Mediator → parties: the state after the previous round; asks for this round's replies.
+struct Call {
+  std::uint64_t task_id = 0;
+  int round = 1;                       ///< from 1
+  Vector requirements;                 ///< of the task
+  std::vector<AgentIndex> parties;     ///< still taking part
+  std::vector<bool> available;         ///< per candidate; false once refused
+  std::vector<Position> positions;     ///< latest, of the parties that have stated one
+  std::vector<std::pair<AgentIndex, Evidence>> evidence;  ///< shared (Evidence strategy, round 2)
+};
+
+/// What a party can answer.
+enum class ReplyKind {
+  Propose,  ///< here is my proposal
+  Refuse,   ///< (a human) I will not take this task
+};
+
+/// Party → mediator.
+struct Reply {
+  std::uint64_t task_id = 0;
+  int round = 0;                       ///< the call answered
+  AgentIndex party = 0;
+  ReplyKind kind = ReplyKind::Propose;
+  AgentIndex proposal = 0;             ///< Propose: the candidate
+  std::vector<double> utilities;       ///< Propose: E per candidate
+  std::optional<Evidence> evidence;    ///< Evidence strategy, round 1
+};
+
+/// What the transcript records.
+enum class Event {
+  Started, Proposal, Concession, Reevaluation, Refusal, Missing, Dropped, Late, Duplicate,
+  Malformed, Retraction, Agreement, Fallback,
+};
+/// "started", "proposal", ... (transcript and JSON).
+const char* to_string(Event e);
+
+/// One line of the transcript.
+struct TranscriptEntry {
+  double time = 0;                       ///< mediator's clock
+  int round = 0;
+  std::optional<AgentIndex> party;       ///< who, when a party did it
+  Event event = Event::Started;
+  std::optional<AgentIndex> candidate;   ///< proposed, refused, or decided
+  std::string detail;                    ///< why, for people
+};
+
+/// How a negotiation ended.
+struct Result {
+  std::uint64_t task_id = 0;
+  AgentIndex assignee = 0;
+  bool agreed = false;     ///< every remaining party proposed the assignee
+  int rounds = 0;          ///< rounds held
+  std::string reason;      ///< "agreement" | "max_rounds" | "deadline" | "no_parties"
+};
+
+/// A negotiation's full record.
+struct Transcript {
+  std::uint64_t task_id = 0;
+  std::vector<TranscriptEntry> entries;
+  std::optional<Result> result;
+};
+
+/// The candidate the allocation rule picks from `utilities` among `available` ones (the same
+/// tolerance and tie-breaks as every decision). At least one candidate must be available.
+AgentIndex best_candidate(const std::vector<double>& utilities, const std::vector<bool>& available,
+                          const Context& context);
+
+/// Checks a reply's shape against a team of `team_size`; a reason when it is malformed.
+std::optional<std::string> malformed(const Reply& reply, std::size_t team_size);
+
+/// The coordinator's side of one negotiation.
+class Mediator {
+ public:
+  /// What to send after an input.
+  struct Output {
+    std::vector<Call> calls;         ///< to publish to the parties
+    std::optional<Result> result;    ///< set once, when the negotiation ends
+  };
+
+  /// A negotiation of `task_id` among `parties` (team indices). `predicted[p]`, when not empty,
+  /// is the coordinator's estimate of party p's utilities, used by the fallback until p speaks.
+  Mediator(Settings settings, Context context, std::uint64_t task_id, Vector requirements,
+           std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted);
+
+  /// Opens round 1.
+  void start(double now, Output& out);
+  /// A party's reply. Late, duplicate and malformed replies are recorded and ignored.
+  void on_reply(const Reply& reply, double now, Output& out);
+  /// A message that could not be read (dropped by validation before it got here).
+  void on_malformed(std::optional<AgentIndex> party, const std::string& what, double now);
+  /// A party is gone (liveliness lost): the negotiation goes on without it.
+  void on_party_lost(AgentIndex party, double now, Output& out);
+  /// Time passes: closes a round whose timeout has run out, or the negotiation at its deadline.
+  void on_tick(double now, Output& out);
+
+  bool finished() const { return transcript_.result.has_value(); }  ///< a result is out
+  const Transcript& transcript() const { return transcript_; }       ///< everything so far
+  int round() const { return round_; }                                ///< current round
+  std::uint64_t task_id() const { return task_id_; }                 ///< what is negotiated
+
+ private:
+  struct PartyState {
+    AgentIndex index = 0;
+    bool active = true;
+    bool replied = false;          // in the current round
+    int missed = 0;                // consecutive rounds without a reply
+    std::optional<Position> position;
+    std::optional<Evidence> evidence;
+  };
+  PartyState* party(AgentIndex a);
+  void record(double now, std::optional<AgentIndex> party, Event e, std::optional<AgentIndex> c,
+              std::string detail);
+  void open_round(double now, Output& out);
+  void maybe_close(double now, Output& out);
+  void close_round(double now, Output& out);
+  void finish(double now, AgentIndex assignee, bool agreed, const std::string& reason, Output& out);
+  void fallback(double now, const std::string& reason, Output& out);
+  bool all_replied() const;
+
+  Settings settings_;
+  Context context_;
+  std::uint64_t task_id_;
+  Vector requirements_;
+  std::vector<PartyState> parties_;
+  std::vector<std::vector<double>> predicted_;  // per team member
+  std::vector<bool> available_;
+  Transcript transcript_;
+  int round_ = 0;
+  double started_ = 0, round_started_ = 0;
+  bool evidence_round_ = false;  // the current round answers a call carrying evidence
+};
+
+/// How a party chooses its proposal each round. Implementations are stateless; what a party
+/// remembers between rounds is in PartyMemory.
+struct PartyMemory {
+  std::set<AgentIndex> conceded;            ///< candidates given up
+  std::set<AgentIndex> holdouts;            ///< parties that did not concede when designated
+  std::optional<AgentIndex> designated;     ///< camp (proposal) designated to concede last round
+  std::vector<AgentIndex> designated_members;  ///< its members then
+  bool reevaluated = false;                 ///< evidence already used
+};
+
+/// Everything a strategy may look at to choose.
+struct PartyView {
+  AgentIndex self = 0;
+  const Context* context = nullptr;
+  std::vector<double> utilities;            ///< own, current
+  std::optional<AgentIndex> proposal;       ///< own, current
+};
+
+/// A pluggable negotiation strategy.
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  virtual StrategyKind kind() const = 0;
+  /// Shares evidence with its opening proposal.
+  virtual bool shares_evidence() const = 0;
+  /// The proposal for this round's reply, given the call; updates `memory`.
+  virtual AgentIndex next(const PartyView& view, const Call& call, PartyMemory& memory) const = 0;
+};
+
+/// The built-in strategies.
+std::unique_ptr<Strategy> make_strategy(StrategyKind kind);
+
+/// Which camp (a proposal and the parties proposing it) should concede in this call, by the
+/// Zeuthen rule (docs/negotiation.md), skipping `holdouts`; nothing when no camp can.
+std::optional<AgentIndex> designated_camp(const Call& call, const Context& context,
+                                          const std::set<AgentIndex>& holdouts);
+
+/// Merges shared evidence: for each candidate, the bounds of the party with the most
+/// observations of it (ties: the lower party index).
+std::vector<Bounds> merge_evidence(const std::vector<std::pair<AgentIndex, Evidence>>& evidence,
+                                   std::size_t team_size);
+
+/// One agent's side of one negotiation.
+class Party {
+ public:
+  /// Expected total reward per candidate from beliefs about every candidate.
+  using Evaluate = std::function<std::vector<double>(const std::vector<Bounds>& beliefs)>;
+
+  /// Party `self`; `evaluate` reads beliefs with this party's own trust model; `evidence` is
+  /// what its beliefs rest on (empty: it has only utilities, nothing to share).
+  Party(AgentIndex self, Context context, const Strategy& strategy, Evaluate evaluate,
+        std::optional<Evidence> evidence);
+
+  /// This round's reply.
+  Reply on_call(const Call& call);
+  /// A refusal of this round's call (a human who will not take the task).
+  Reply refuse(const Call& call) const;
+
+  AgentIndex self() const { return self_; }  ///< who
+  const std::vector<double>& utilities() const { return utilities_; }  ///< current
+
+ private:
+  AgentIndex self_;
+  Context context_;
+  const Strategy& strategy_;
+  Evaluate evaluate_;
+  std::optional<Evidence> evidence_;
+  std::vector<double> utilities_;
+  std::optional<AgentIndex> proposal_;
+  PartyMemory memory_;
+};
+
+}  // namespace trustalloc::negotiation

@@ -1,0 +1,488 @@
+#include "trustalloc/core/negotiation.hpp"
+
+#include "trustalloc/core/allocation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace trustalloc::negotiation {
+
+const char* to_string(StrategyKind s) { return s == StrategyKind::Zeuthen ? "zeuthen" : "evidence"; }
+
+const char* to_string(Event e) {
+  switch (e) {
+    case Event::Started: return "started";
+    case Event::Proposal: return "proposal";
+    case Event::Concession: return "concession";
+    case Event::Reevaluation: return "reevaluation";
+    case Event::Refusal: return "refusal";
+    case Event::Missing: return "missing";
+    case Event::Dropped: return "dropped";
+    case Event::Late: return "late";
+    case Event::Duplicate: return "duplicate";
+    case Event::Malformed: return "malformed";
+    case Event::Retraction: return "retraction";
+    case Event::Agreement: return "agreement";
+    case Event::Fallback: return "fallback";
+  }
+  return "?";
+}
+
+AgentIndex best_candidate(const std::vector<double>& utilities, const std::vector<bool>& available,
+                          const Context& context) {
+  // allocate() over the available candidates only, mapped back to team indices.
+  std::vector<Candidate> candidates;
+  std::vector<AgentIndex> index;
+  for (AgentIndex c = 0; c < utilities.size(); ++c) {
+    if (!available[c]) continue;
+    candidates.push_back({utilities[c], context.assigned[c], context.kinds[c]});
+    index.push_back(c);
+  }
+  if (candidates.empty()) throw std::invalid_argument("best_candidate: no candidate available");
+  return index[allocate(candidates, context.tolerance).agent];
+}
+
+std::optional<std::string> malformed(const Reply& reply, std::size_t team_size) {
+  if (reply.party >= team_size) return "unknown party";
+  if (reply.round < 1) return "round " + std::to_string(reply.round);
+  if (reply.kind == ReplyKind::Refuse) return std::nullopt;
+  if (reply.proposal >= team_size) return "proposes an unknown candidate";
+  if (reply.utilities.size() != team_size) {
+    return "utilities for " + std::to_string(reply.utilities.size()) + " candidates, expected " +
+           std::to_string(team_size);
+  }
+  for (double u : reply.utilities) {
+    if (!std::isfinite(u)) return "utility not finite";
+  }
+  if (reply.evidence) {
+    const auto& e = *reply.evidence;
+    if (e.beliefs.size() != team_size || e.observations.size() != team_size) return "evidence of the wrong size";
+    for (const auto& b : e.beliefs) {
+      if (b.lower.size() != b.upper.size() || !b.lower.allFinite() || !b.upper.allFinite() ||
+          (b.lower.array() < 0).any() || (b.upper.array() > 1).any() ||
+          (b.lower.array() > b.upper.array()).any()) {
+        return "evidence with invalid bounds";
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mediator
+
+Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Vector requirements,
+                   std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted)
+    : settings_(settings),
+      context_(std::move(context)),
+      task_id_(task_id),
+      requirements_(std::move(requirements)),
+      predicted_(std::move(predicted)),
+      available_(context_.size(), true) {
+  predicted_.resize(context_.size());
+  for (AgentIndex a : parties) {
+    if (a >= context_.size()) throw std::invalid_argument("Mediator: party outside the team");
+    PartyState s;
+    s.index = a;
+    parties_.push_back(s);
+  }
+  transcript_.task_id = task_id;
+}
+
+Mediator::PartyState* Mediator::party(AgentIndex a) {
+  for (auto& p : parties_) {
+    if (p.index == a) return &p;
+  }
+  return nullptr;
+}
+
+void Mediator::record(double now, std::optional<AgentIndex> who, Event e, std::optional<AgentIndex> c,
+                      std::string detail) {
+  transcript_.entries.push_back({now, round_, who, e, c, std::move(detail)});
+}
+
+void Mediator::start(double now, Output& out) {
+  started_ = now;
+  record(now, std::nullopt, Event::Started, std::nullopt,
+         std::to_string(parties_.size()) + " parties, strategy " + to_string(settings_.strategy) +
+             ", at most " + std::to_string(settings_.max_rounds) + " rounds");
+  if (parties_.empty()) return fallback(now, "no_parties", out);
+  open_round(now, out);
+}
+
+void Mediator::open_round(double now, Output& out) {
+  ++round_;
+  round_started_ = now;
+  Call call;
+  call.task_id = task_id_;
+  call.round = round_;
+  call.requirements = requirements_;
+  call.available = available_;
+  for (auto& p : parties_) {
+    p.replied = false;
+    if (!p.active) continue;
+    call.parties.push_back(p.index);
+    if (p.position) call.positions.push_back(*p.position);
+  }
+  if (settings_.strategy == StrategyKind::Evidence && round_ == 2) {
+    for (const auto& p : parties_) {
+      if (p.evidence) call.evidence.emplace_back(p.index, *p.evidence);
+    }
+  }
+  evidence_round_ = !call.evidence.empty();
+  out.calls.push_back(std::move(call));
+}
+
+bool Mediator::all_replied() const {
+  return std::all_of(parties_.begin(), parties_.end(),
+                     [](const PartyState& p) { return !p.active || p.replied; });
+}
+
+void Mediator::on_reply(const Reply& r, double now, Output& out) {
+  const std::optional<AgentIndex> who = r.party < context_.size() ? std::optional(r.party) : std::nullopt;
+  PartyState* p = party(r.party);
+  if (r.task_id != task_id_) return record(now, who, Event::Malformed, std::nullopt, "for another task");
+  if (!p) return record(now, who, Event::Malformed, std::nullopt, "not a party to this negotiation");
+  if (finished()) return record(now, who, Event::Late, std::nullopt, "after the decision");
+  if (!p->active) return record(now, who, Event::Late, std::nullopt, "after being dropped");
+  if (r.round < round_) {
+    return record(now, who, Event::Late, std::nullopt, "answers round " + std::to_string(r.round));
+  }
+  if (r.round > round_) {
+    return record(now, who, Event::Malformed, std::nullopt,
+                  "answers round " + std::to_string(r.round) + ", not yet called");
+  }
+  if (p->replied) return record(now, who, Event::Duplicate, std::nullopt, "second reply this round");
+  if (auto why = malformed(r, context_.size())) return record(now, who, Event::Malformed, std::nullopt, *why);
+
+  if (r.kind == ReplyKind::Refuse) {
+    if (context_.kinds[r.party] != AgentKind::Human) {
+      return record(now, who, Event::Malformed, std::nullopt, "only a human can refuse a task");
+    }
+    p->replied = true;
+    p->missed = 0;
+    if (!available_[r.party]) {
+      record(now, who, Event::Refusal, r.party, "refused already");
+    } else if (std::count(available_.begin(), available_.end(), true) == 1) {
+      record(now, who, Event::Refusal, r.party, "overruled: no other candidate is left");
+    } else {
+      available_[r.party] = false;
+      record(now, who, Event::Refusal, r.party, "no longer a candidate");
+    }
+    return maybe_close(now, out);
+  }
+
+  if (!available_[r.proposal]) {
+    return record(now, who, Event::Malformed, r.proposal, "proposes a candidate who refused");
+  }
+  Position next{r.party, r.proposal, r.utilities, {}};
+  Event event = Event::Proposal;
+  std::string detail = "opening";
+  if (p->position) {
+    const Position& held = *p->position;
+    next.conceded = held.conceded;
+    if (std::find(held.conceded.begin(), held.conceded.end(), r.proposal) != held.conceded.end()) {
+      return record(now, who, Event::Retraction, r.proposal, "proposes a candidate it conceded; ignored");
+    }
+    if (r.proposal == held.proposal) {
+      detail = "holds";
+    } else if (evidence_round_) {
+      event = Event::Reevaluation;
+      detail = "after the shared evidence";
+    } else if (available_[held.proposal]) {
+      event = Event::Concession;
+      detail = "gives up candidate " + std::to_string(held.proposal);
+      next.conceded.push_back(held.proposal);
+    } else {
+      detail = "its candidate refused";
+    }
+  }
+  if (r.evidence && round_ == 1) p->evidence = r.evidence;
+  p->position = std::move(next);
+  p->replied = true;
+  p->missed = 0;
+  record(now, who, event, r.proposal, detail);
+  maybe_close(now, out);
+}
+
+void Mediator::on_malformed(std::optional<AgentIndex> who, const std::string& what, double now) {
+  record(now, who, Event::Malformed, std::nullopt, what);
+}
+
+void Mediator::on_party_lost(AgentIndex a, double now, Output& out) {
+  PartyState* p = party(a);
+  if (!p || !p->active || finished()) return;
+  p->active = false;
+  if (available_[a] && std::count(available_.begin(), available_.end(), true) > 1) available_[a] = false;
+  record(now, a, Event::Dropped, std::nullopt, "liveliness lost");
+  maybe_close(now, out);
+}
+
+void Mediator::on_tick(double now, Output& out) {
+  if (finished() || round_ == 0) return;
+  if (now >= round_started_ + settings_.round_timeout || now >= started_ + settings_.deadline) {
+    close_round(now, out);
+  }
+}
+
+void Mediator::maybe_close(double now, Output& out) {
+  if (!finished() && all_replied()) close_round(now, out);
+}
+
+void Mediator::close_round(double now, Output& out) {
+  for (auto& p : parties_) {
+    if (!p.active || p.replied) continue;
+    ++p.missed;
+    record(now, p.index, Event::Missing, std::nullopt, "no reply in time");
+    if (p.missed >= settings_.drop_after) {
+      p.active = false;
+      record(now, p.index, Event::Dropped,
+             std::nullopt, "silent for " + std::to_string(p.missed) + " rounds");
+    }
+  }
+  std::optional<AgentIndex> common;
+  bool agreed = true, any = false;
+  for (const auto& p : parties_) {
+    if (!p.active) continue;
+    any = true;
+    if (!p.position || !available_[p.position->proposal]) {
+      agreed = false;
+      break;
+    }
+    if (!common) common = p.position->proposal;
+    agreed = agreed && *common == p.position->proposal;
+  }
+  if (!any) return fallback(now, "no_parties", out);
+  if (agreed && common) return finish(now, *common, true, "agreement", out);
+  if (round_ >= settings_.max_rounds) return fallback(now, "max_rounds", out);
+  if (now >= started_ + settings_.deadline) return fallback(now, "deadline", out);
+  open_round(now, out);
+}
+
+void Mediator::fallback(double now, const std::string& reason, Output& out) {
+  // The rule the coordinator applies alone: the largest mean expected total reward over every
+  // party's latest utilities (the coordinator's estimate for a party that never spoke).
+  const std::size_t n = context_.size();
+  std::vector<double> mean(n, 0.0);
+  int views = 0;
+  for (const auto& p : parties_) {
+    const std::vector<double>* u = p.position ? &p.position->utilities
+                                              : (predicted_[p.index].size() == n ? &predicted_[p.index] : nullptr);
+    if (!u) continue;
+    for (std::size_t c = 0; c < n; ++c) mean[c] += (*u)[c];
+    ++views;
+  }
+  if (views > 0) {
+    for (double& m : mean) m /= views;
+  }
+  finish(now, best_candidate(mean, available_, context_), false, reason, out);
+}
+
+void Mediator::finish(double now, AgentIndex assignee, bool agreed, const std::string& reason,
+                      Output& out) {
+  Result r{task_id_, assignee, agreed, round_, reason};
+  record(now, std::nullopt, agreed ? Event::Agreement : Event::Fallback, assignee,
+         agreed ? "after " + std::to_string(round_) + " rounds" : reason);
+  transcript_.result = r;
+  out.result = r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Strategies
+
+namespace {
+
+const Position* position_of(const Call& call, AgentIndex party) {
+  for (const auto& p : call.positions) {
+    if (p.party == party) return &p;
+  }
+  return nullptr;
+}
+
+bool contains(const std::vector<AgentIndex>& v, AgentIndex a) {
+  return std::find(v.begin(), v.end(), a) != v.end();
+}
+
+}  // namespace
+
+std::optional<AgentIndex> designated_camp(const Call& call, const Context& context,
+                                          const std::set<AgentIndex>& holdouts) {
+  // Camps: the available proposals and who makes them.
+  std::map<AgentIndex, std::vector<const Position*>> camps;
+  for (const auto& p : call.positions) {
+    if (p.proposal < call.available.size() && call.available[p.proposal]) camps[p.proposal].push_back(&p);
+  }
+  if (camps.size() < 2) return std::nullopt;
+  struct Standing {
+    AgentIndex proposal;
+    double risk;
+    std::size_t members;
+  };
+  std::vector<Standing> eligible;
+  for (const auto& [proposal, members] : camps) {
+    double risk = 0;
+    int counted = 0;
+    for (const Position* m : members) {
+      if (holdouts.count(m->party)) continue;
+      // Zeuthen's risk: the share of its proposal's value this party would lose by accepting the
+      // worst of the other camps' proposals, conflict (no agreement) being worth 0 to it.
+      const double own = m->utilities[proposal];
+      double worst = own;
+      bool can_move = false;
+      for (const auto& [other, ignored] : camps) {
+        if (other == proposal) continue;
+        worst = std::min(worst, m->utilities[other]);
+        can_move = can_move || !contains(m->conceded, other);
+      }
+      if (!can_move) continue;
+      risk += own <= 0 ? 1.0 : std::clamp((own - worst) / own, 0.0, 1.0);
+      ++counted;
+    }
+    if (counted > 0) eligible.push_back({proposal, risk / counted, members.size()});
+  }
+  if (eligible.empty()) return std::nullopt;
+  // The least risk concedes; on a tie the smaller camp, then the camp whose candidate loses the
+  // allocation rule's tie-break (fewest tasks, human first, lowest index).
+  const auto concedes_first = [&](const Standing& a, const Standing& b) {
+    if (std::abs(a.risk - b.risk) > 1e-12) return a.risk < b.risk;
+    if (a.members != b.members) return a.members < b.members;
+    const Candidate ca{0.0, context.assigned[a.proposal], context.kinds[a.proposal]};
+    const Candidate cb{0.0, context.assigned[b.proposal], context.kinds[b.proposal]};
+    return wins_tie(cb, b.proposal, ca, a.proposal);
+  };
+  return std::min_element(eligible.begin(), eligible.end(), concedes_first)->proposal;
+}
+
+std::vector<Bounds> merge_evidence(const std::vector<std::pair<AgentIndex, Evidence>>& evidence,
+                                   std::size_t team_size) {
+  std::vector<Bounds> merged(team_size);
+  std::vector<std::int64_t> best(team_size, -1);
+  std::vector<AgentIndex> from(team_size, 0);
+  for (const auto& [party, e] : evidence) {
+    for (std::size_t c = 0; c < team_size && c < e.beliefs.size(); ++c) {
+      const auto obs = static_cast<std::int64_t>(e.observations[c]);
+      if (obs > best[c] || (obs == best[c] && party < from[c])) {
+        best[c] = obs;
+        from[c] = party;
+        merged[c] = e.beliefs[c];
+      }
+    }
+  }
+  return merged;
+}
+
+namespace {
+
+// Monotonic concession by the Zeuthen rule, camp by camp.
+class ZeuthenStrategy : public Strategy {
+ public:
+  explicit ZeuthenStrategy(StrategyKind kind) : kind_(kind) {}
+  StrategyKind kind() const override { return kind_; }
+  bool shares_evidence() const override { return kind_ == StrategyKind::Evidence; }
+
+  AgentIndex next(const PartyView& view, const Call& call, PartyMemory& memory) const override {
+    std::vector<bool> open = call.available;
+    for (AgentIndex c : memory.conceded) open[c] = false;
+    const bool any_open = std::find(open.begin(), open.end(), true) != open.end();
+    const auto best_open = [&] {
+      return best_candidate(view.utilities, any_open ? open : call.available, *view.context);
+    };
+    if (!view.proposal || !call.available[*view.proposal]) return best_open();
+
+    // A camp designated last round whose members did not move: they hold out; skip them now.
+    if (memory.designated) {
+      for (AgentIndex m : memory.designated_members) {
+        const Position* p = position_of(call, m);
+        if (p && p->proposal == *memory.designated) memory.holdouts.insert(m);
+      }
+    }
+    const auto camp = designated_camp(call, *view.context, memory.holdouts);
+    memory.designated = camp;
+    memory.designated_members.clear();
+    if (camp) {
+      for (const auto& p : call.positions) {
+        if (p.proposal == *camp) memory.designated_members.push_back(p.party);
+      }
+    }
+    const AgentIndex mine = *view.proposal;
+    if (!camp || *camp != mine || memory.holdouts.count(view.self)) return mine;
+    // Concede: to the other camp's proposal this party values most, never to one it gave up.
+    std::vector<bool> options(call.available.size(), false);
+    bool any = false;
+    for (const auto& p : call.positions) {
+      const AgentIndex c = p.proposal;
+      if (c != mine && call.available[c] && !memory.conceded.count(c)) options[c] = any = true;
+    }
+    if (!any) return mine;
+    memory.conceded.insert(mine);
+    return best_candidate(view.utilities, options, *view.context);
+  }
+
+ private:
+  StrategyKind kind_;
+};
+
+}  // namespace
+
+std::unique_ptr<Strategy> make_strategy(StrategyKind kind) {
+  return std::make_unique<ZeuthenStrategy>(kind);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Party
+
+Party::Party(AgentIndex self, Context context, const Strategy& strategy, Evaluate evaluate,
+             std::optional<Evidence> evidence)
+    : self_(self),
+      context_(std::move(context)),
+      strategy_(strategy),
+      evaluate_(std::move(evaluate)),
+      evidence_(std::move(evidence)) {
+  utilities_ = evaluate_(evidence_ ? evidence_->beliefs : std::vector<Bounds>{});
+}
+
+Reply Party::on_call(const Call& call) {
+  Reply r;
+  r.task_id = call.task_id;
+  r.round = call.round;
+  r.party = self_;
+  // What the mediator holds for this party is authoritative (a reply of ours may have been lost).
+  if (const Position* mine = position_of(call, self_)) {
+    proposal_ = mine->proposal;
+    memory_.conceded.insert(mine->conceded.begin(), mine->conceded.end());
+  }
+  PartyView view{self_, &context_, utilities_, proposal_};
+  if (strategy_.shares_evidence() && !memory_.reevaluated && !call.evidence.empty()) {
+    // Re-evaluate every candidate on the best-founded beliefs the team holds, read with this
+    // party's own trust model; then propose afresh (not a concession).
+    memory_.reevaluated = true;
+    auto merged = merge_evidence(call.evidence, context_.size());
+    if (evidence_) {
+      for (std::size_t c = 0; c < merged.size(); ++c) {
+        if (merged[c].lower.size() == 0) merged[c] = evidence_->beliefs[c];
+      }
+      utilities_ = evaluate_(merged);
+    }
+    view.utilities = utilities_;
+    view.proposal.reset();
+  }
+  proposal_ = strategy_.next(view, call, memory_);
+  r.proposal = *proposal_;
+  r.utilities = utilities_;
+  if (call.round == 1 && strategy_.shares_evidence() && evidence_) r.evidence = evidence_;
+  return r;
+}
+
+Reply Party::refuse(const Call& call) const {
+  Reply r;
+  r.task_id = call.task_id;
+  r.round = call.round;
+  r.party = self_;
+  r.kind = ReplyKind::Refuse;
+  return r;
+}
+
+}  // namespace trustalloc::negotiation

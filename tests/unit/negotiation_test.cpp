@@ -1,0 +1,248 @@
+// The negotiation state machines (mediator, party, strategies) on a virtual clock.
+#include "trustalloc/core/negotiation_script.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace trustalloc;
+using namespace trustalloc::negotiation;
+
+namespace {
+
+// A script whose agents state their utilities directly: u[i][c] is agent i's E for candidate c.
+Script direct(std::vector<std::vector<double>> u, std::vector<AgentKind> kinds = {}) {
+  Script s;
+  s.name = "test";
+  s.settings.strategy = StrategyKind::Zeuthen;
+  s.settings.max_rounds = 6;
+  s.settings.round_timeout = 0.05;
+  s.settings.deadline = 1.0;
+  s.requirements = Vector::Constant(2, 0.5);
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    ScriptAgent a;
+    a.id = "a" + std::to_string(i);
+    a.kind = kinds.empty() ? AgentKind::Robot : kinds[i];
+    a.utilities = u[i];
+    s.agents.push_back(a);
+  }
+  return s;
+}
+
+int count(const Transcript& t, Event e, std::optional<AgentIndex> party = std::nullopt) {
+  return static_cast<int>(std::count_if(t.entries.begin(), t.entries.end(), [&](const TranscriptEntry& x) {
+    return x.event == e && (!party || x.party == party);
+  }));
+}
+
+}  // namespace
+
+TEST(Negotiation, UnanimousOpeningsAgreeInTheFirstRound) {
+  const Transcript t = run_in_memory(direct({{0.9, 0.2}, {0.8, 0.1}}));
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 0u);
+  EXPECT_EQ(t.result->rounds, 1);
+  EXPECT_EQ(count(t, Event::Concession), 0);
+}
+
+TEST(Negotiation, TheCampWithLessToLoseConcedes) {
+  // a0 loses (0.8-0.5)/0.8 = 0.375 by accepting a1; a1 loses (0.6-0.3)/0.6 = 0.5: a0 concedes.
+  const Transcript t = run_in_memory(direct({{0.8, 0.5}, {0.3, 0.6}}));
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 1u);
+  EXPECT_EQ(t.result->rounds, 2);
+  EXPECT_EQ(count(t, Event::Concession, 0), 1);
+  EXPECT_EQ(count(t, Event::Concession, 1), 0);
+}
+
+TEST(Negotiation, AHoldoutIsSkippedAndTheOtherConcedes) {
+  Script s = direct({{0.8, 0.5}, {0.3, 0.6}});
+  s.agents[0].behaviour.kind = BehaviourKind::Stubborn;  // designated, but never moves
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 0u);
+  EXPECT_EQ(t.result->rounds, 3);
+}
+
+TEST(Negotiation, TwoStubbornPartiesEndInTheFallbackAtTheRoundLimit) {
+  Script s = direct({{0.8, 0.5}, {0.3, 0.6}});
+  for (auto& a : s.agents) a.behaviour.kind = BehaviourKind::Stubborn;
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_FALSE(t.result->agreed);
+  EXPECT_EQ(t.result->reason, "max_rounds");
+  EXPECT_EQ(t.result->rounds, s.settings.max_rounds);
+  EXPECT_EQ(t.result->assignee, 0u);  // mean E: 0.55 vs 0.55, tie → lowest index
+  EXPECT_EQ(count(t, Event::Fallback), 1);
+}
+
+TEST(Negotiation, ConcessionsAreNeverRetracted) {
+  // Three camps; whoever concedes never proposes that candidate again.
+  const Transcript t = run_in_memory(direct({{0.9, 0.5, 0.1}, {0.2, 0.9, 0.6}, {0.1, 0.5, 0.9}}));
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  std::vector<std::vector<AgentIndex>> given_up(3);
+  std::vector<std::optional<AgentIndex>> last(3);
+  for (const auto& e : t.entries) {
+    if (!e.party || !e.candidate) continue;
+    if (e.event == Event::Proposal || e.event == Event::Concession) {
+      const auto& g = given_up[*e.party];
+      EXPECT_EQ(std::count(g.begin(), g.end(), *e.candidate), 0) << "party " << *e.party;
+      if (e.event == Event::Concession) given_up[*e.party].push_back(*last[*e.party]);
+      last[*e.party] = e.candidate;
+    }
+  }
+  EXPECT_LE(t.result->rounds, 3);
+}
+
+TEST(Negotiation, ASilentPartyIsDroppedAndTheRestAgree) {
+  Script s = direct({{0.8, 0.5, 0.1}, {0.3, 0.6, 0.1}, {0.1, 0.1, 0.9}});
+  s.agents[2].behaviour.kind = BehaviourKind::Silent;
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 1u);
+  EXPECT_EQ(count(t, Event::Missing, 2), 2);
+  EXPECT_EQ(count(t, Event::Dropped, 2), 1);
+}
+
+TEST(Negotiation, LateDuplicateAndMalformedRepliesAreNamedAndIgnored) {
+  Script s = direct({{0.8, 0.5, 0.4}, {0.3, 0.6, 0.4}, {0.3, 0.6, 0.4}});
+  s.agents[0].behaviour.kind = BehaviourKind::Duplicate;
+  s.agents[1].behaviour.kind = BehaviourKind::Garbage;
+  s.agents[2].behaviour = {BehaviourKind::Late, 0, 0.08};
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_GE(count(t, Event::Duplicate, 0), 1);
+  EXPECT_GE(count(t, Event::Malformed), 1);
+  EXPECT_GE(count(t, Event::Late, 2), 1);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 1u);
+}
+
+TEST(Negotiation, AHumanWhoRefusesIsNoLongerACandidate) {
+  // a1 (human) is everyone's favourite but refuses once proposed.
+  Script s = direct({{0.5, 0.9}, {0.4, 0.9}}, {AgentKind::Robot, AgentKind::Human});
+  s.agents[1].behaviour.kind = BehaviourKind::Refuse;
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 0u);
+  EXPECT_EQ(t.result->rounds, 2);
+  EXPECT_EQ(count(t, Event::Refusal, 1), 1);
+}
+
+TEST(Negotiation, ARobotCannotRefuse) {
+  Script s = direct({{0.5, 0.9}, {0.4, 0.9}});
+  s.agents[1].behaviour.kind = BehaviourKind::Refuse;
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_EQ(t.result->assignee, 1u);
+  EXPECT_GE(count(t, Event::Malformed, 1), 1);
+}
+
+TEST(Negotiation, TheDeadlineBoundsANegotiationOfSlowParties) {
+  Script s = direct({{0.8, 0.5}, {0.3, 0.6}});
+  s.settings.round_timeout = 0.5;
+  s.settings.deadline = 0.3;
+  s.agents[1].behaviour = {BehaviourKind::Late, 0, 0.4};
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_FALSE(t.result->agreed);
+  EXPECT_EQ(t.result->reason, "deadline");
+  // The late reply still arrives, after the decision, and is named.
+  ASSERT_FALSE(t.entries.empty());
+  EXPECT_EQ(t.entries.back().event, Event::Late);
+  EXPECT_LE(std::find_if(t.entries.begin(), t.entries.end(),
+                         [](const TranscriptEntry& e) { return e.event == Event::Fallback; })->time,
+            0.3 + 0.002);
+}
+
+TEST(Negotiation, SameInputsSameTranscript) {
+  Script s = direct({{0.9, 0.5, 0.1}, {0.2, 0.9, 0.6}, {0.1, 0.5, 0.9}});
+  s.agents[1].behaviour = {BehaviourKind::Late, 0, 0.07};
+  const Transcript a = run_in_memory(s), b = run_in_memory(s);
+  ASSERT_EQ(a.entries.size(), b.entries.size());
+  for (std::size_t i = 0; i < a.entries.size(); ++i) {
+    EXPECT_EQ(a.entries[i].event, b.entries[i].event);
+    EXPECT_EQ(a.entries[i].party, b.entries[i].party);
+    EXPECT_EQ(a.entries[i].candidate, b.entries[i].candidate);
+    EXPECT_DOUBLE_EQ(a.entries[i].time, b.entries[i].time);
+  }
+}
+
+TEST(Negotiation, EvidenceExchangeBringsAnUninformedPartyRound) {
+  // Two robots judge a1's capability: a0 has seen 40 outcomes and knows a1 is weak at this task;
+  // a1 has seen none of its own and believes itself strong. After the exchange both read a0's
+  // evidence about a1 and agree without a concession.
+  Script s;
+  s.settings.strategy = StrategyKind::Evidence;
+  s.settings.max_rounds = 6;
+  s.requirements = Vector::Constant(1, 0.6);
+  for (int i = 0; i < 2; ++i) {
+    ScriptAgent a;
+    a.id = "r" + std::to_string(i);
+    a.judgement = TrustModelSpec::artificial_fixed();
+    a.evidence = Evidence{};
+    s.agents.push_back(a);
+  }
+  auto box = [](double l, double u) { return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)}; };
+  s.agents[0].evidence->beliefs = {box(0.7, 0.9), box(0.2, 0.4)};
+  s.agents[0].evidence->observations = {30, 40};
+  s.agents[1].evidence->beliefs = {box(0.5, 0.7), box(0.8, 1.0)};
+  s.agents[1].evidence->observations = {5, 0};
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 0u);
+  EXPECT_EQ(t.result->rounds, 2);
+  EXPECT_EQ(count(t, Event::Reevaluation, 1), 1);
+  EXPECT_EQ(count(t, Event::Concession), 0);
+}
+
+TEST(Negotiation, MergedEvidenceTakesTheBestFoundedBeliefPerCandidate) {
+  auto box = [](double l, double u) { return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)}; };
+  Evidence a{{box(0.1, 0.2), box(0.3, 0.4)}, {5, 1}};
+  Evidence b{{box(0.5, 0.6), box(0.7, 0.8)}, {5, 9}};
+  const auto merged = merge_evidence({{1, b}, {0, a}}, 2);
+  EXPECT_DOUBLE_EQ(merged[0].lower[0], 0.1);  // tie on 5: the lower party index
+  EXPECT_DOUBLE_EQ(merged[1].lower[0], 0.7);
+}
+
+TEST(Negotiation, RepliesAreValidatedBeforeTheyCount) {
+  Reply r;
+  r.party = 0;
+  r.round = 1;
+  r.proposal = 1;
+  r.utilities = {0.1, 0.2};
+  EXPECT_FALSE(malformed(r, 2));
+  r.utilities = {0.1};
+  EXPECT_TRUE(malformed(r, 2));
+  r.utilities = {0.1, std::nan("")};
+  EXPECT_TRUE(malformed(r, 2));
+  r.utilities = {0.1, 0.2};
+  r.proposal = 2;
+  EXPECT_TRUE(malformed(r, 2));
+  r.proposal = 0;
+  r.party = 5;
+  EXPECT_TRUE(malformed(r, 2));
+}
+
+TEST(Negotiation, TwentyPartiesInTwoCampsAgreeInFewRounds) {
+  std::vector<std::vector<double>> u;
+  for (int i = 0; i < 20; ++i) {
+    std::vector<double> row(20, 0.1);
+    row[0] = i < 12 ? 0.8 : 0.5;
+    row[1] = i < 12 ? 0.6 : 0.7;
+    u.push_back(row);
+  }
+  Script s = direct(u);
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->rounds, 2);  // a whole camp concedes at once
+  EXPECT_EQ(t.result->assignee, 1u);  // camp 0 loses 25 % by accepting, camp 1 loses 29 %
+}
