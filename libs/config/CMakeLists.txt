@@ -1,6 +1,7 @@
 # YAML configuration into validated core values.
 add_library(trustalloc_config
   src/config_error.cpp
+  src/negotiation_script_loader.cpp
   src/scenario_loader.cpp
   src/yaml_node.cpp
 )

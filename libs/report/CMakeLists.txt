@@ -2,6 +2,7 @@
 find_package(fmt REQUIRED)
 add_library(trustalloc_report
   src/json_report.cpp
+  src/negotiation_report.cpp
   src/svg_plot.cpp
   src/table.cpp
   src/team_summary.cpp

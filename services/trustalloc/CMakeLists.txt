@@ -1,4 +1,4 @@
-# The `trustalloc` command line: simulate, converge, bench, team.
+# The `trustalloc` command line: simulate, converge, bench, team, negotiate.
 add_executable(trustalloc
   main.cpp
   bench_command.cpp
@@ -8,6 +8,8 @@ add_executable(trustalloc
   team_command.cpp
   process.cpp
   bench_e2e.cpp
+  negotiate_command.cpp
+  negotiate_dds.cpp
 )
 target_compile_definitions(trustalloc PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

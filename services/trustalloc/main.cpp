@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   const Action converge = add_converge(app);
   const Action bench = add_bench(app);
   const Action team = add_team(app);
+  const Action negotiate = add_negotiate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("converge")) return converge();
     if (app.got_subcommand("bench")) return bench();
     if (app.got_subcommand("team")) return team();
+    if (app.got_subcommand("negotiate")) return negotiate();
   } catch (const trustalloc::config::ConfigError& e) {
     std::cerr << "trustalloc: " << e.what() << "\n";
     return kBadInput;

@@ -47,7 +47,8 @@ TEST(Negotiation, UnanimousOpeningsAgreeInTheFirstRound) {
 }
 
 TEST(Negotiation, TheCampWithLessToLoseConcedes) {
-  // a0 loses (0.8-0.5)/0.8 = 0.375 by accepting a1; a1 loses (0.6-0.3)/0.6 = 0.5: a0 concedes.
+  // a0 loses (0.8-0.5)/0.8 = 0.375 by accepting a1; a1 loses (0.6-0.3)/0.6 = 0.5: a0 concedes
+  // (its proposal's product of utilities, 0.8 × 0.3, is the smaller).
   const Transcript t = run_in_memory(direct({{0.8, 0.5}, {0.3, 0.6}}));
   ASSERT_TRUE(t.result);
   EXPECT_TRUE(t.result->agreed);
@@ -244,5 +245,5 @@ TEST(Negotiation, TwentyPartiesInTwoCampsAgreeInFewRounds) {
   ASSERT_TRUE(t.result);
   EXPECT_TRUE(t.result->agreed);
   EXPECT_EQ(t.result->rounds, 2);  // a whole camp concedes at once
-  EXPECT_EQ(t.result->assignee, 1u);  // camp 0 loses 25 % by accepting, camp 1 loses 29 %
+  EXPECT_EQ(t.result->assignee, 0u);  // products: 0.8^12 0.5^8 > 0.6^12 0.7^8: camp 1 concedes
 }

@@ -1,6 +1,7 @@
 #include "trustalloc/config/scenario_loader.hpp"
 
 #include "trustalloc/config/yaml_node.hpp"
+#include "parsers.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -106,6 +107,58 @@ OutcomeModel parse_outcome(const YamlNode& node) {
   return m;
 }
 
+struct KindDefaults {
+  LinearForm cost;
+  TrustModelSpec trust;
+  bool has_cost = false;
+};
+
+std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentSpec>& agents, int n) {
+  std::vector<Vector> offsets(agents.size(), Vector::Zero(n));
+  for (const auto& [id, value] : node.entries()) {
+    std::size_t index = agents.size();
+    for (std::size_t a = 0; a < agents.size(); ++a) {
+      if (agents[a].id == id) index = a;
+    }
+    if (index == agents.size()) value.fail("an agent id of this scenario", "'" + id + "'");
+    offsets[index] = value.vector(n, -1.0, 1.0, true);
+  }
+  return offsets;
+}
+
+void parse_team(const YamlNode& node, int n, TeamSpec& team) {
+  node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol",
+                   "decision_timeout", "negotiation"});
+  if (auto g = node.optional("negotiation")) team.negotiation = detail::parse_negotiation(*g);
+  if (auto h = node.optional("human_trust")) {
+    team.humans_use_natural_trust = h->choice({"natural", "artificial"}) == "natural";
+  }
+  if (auto nat = node.optional("natural")) {
+    nat->allow_only({"beta", "zeta", "parts"});
+    if (auto b = nat->optional("beta")) team.natural.beta = b->vector(n, 1e-9, 1e9, true);
+    if (auto z = nat->optional("zeta")) team.natural.zeta = z->vector(n, 1e-9, 1e9, true);
+    if (auto p = nat->optional("parts")) team.natural.parts = static_cast<int>(p->integer(1, 10000));
+  }
+  if (auto m = node.optional("max_in_flight")) team.max_in_flight = static_cast<int>(m->integer(1, 100000));
+  if (auto m = node.optional("staleness")) team.staleness = static_cast<int>(m->integer(0, 100000));
+  if (auto p = node.optional("protocol")) {
+    team.protocol = p->choice({"predict", "ask"}) == "predict" ? Protocol::Predict : Protocol::Ask;
+  }
+  if (auto d = node.optional("decision_timeout")) team.decision_timeout = d->number(0.0, 3600.0);
+}
+
+MethodKind method_kind(const YamlNode& at, const std::string& name) {
+  if (name == "trust") return MethodKind::Trust;
+  if (name == "random") return MethodKind::Random;
+  if (name == "threshold") return MethodKind::Threshold;
+  if (name == "oracle") return MethodKind::Oracle;
+  at.fail("trust | random | threshold | oracle", "'" + name + "'");
+}
+
+}  // namespace
+
+namespace detail {
+
 // A trust block merged over `base` (the kind's defaults): only the keys present change.
 TrustModelSpec parse_trust(const YamlNode& node, int n, TrustModelSpec spec) {
   node.allow_only({"form", "update", "bins", "beta", "natural", "adam"});
@@ -144,12 +197,6 @@ TrustModelSpec parse_trust(const YamlNode& node, int n, TrustModelSpec spec) {
   return spec;
 }
 
-struct KindDefaults {
-  LinearForm cost;
-  TrustModelSpec trust;
-  bool has_cost = false;
-};
-
 // A fixed belief read with the step form, until the scenario says otherwise.
 TrustModelSpec default_trust(int n) {
   TrustModelSpec s;
@@ -158,48 +205,23 @@ TrustModelSpec default_trust(int n) {
   return s;
 }
 
-std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentSpec>& agents, int n) {
-  std::vector<Vector> offsets(agents.size(), Vector::Zero(n));
-  for (const auto& [id, value] : node.entries()) {
-    std::size_t index = agents.size();
-    for (std::size_t a = 0; a < agents.size(); ++a) {
-      if (agents[a].id == id) index = a;
-    }
-    if (index == agents.size()) value.fail("an agent id of this scenario", "'" + id + "'");
-    offsets[index] = value.vector(n, -1.0, 1.0, true);
+negotiation::Settings parse_negotiation(const YamlNode& node) {
+  node.allow_only({"enabled", "strategy", "max_rounds", "round_timeout", "deadline", "drop_after"});
+  negotiation::Settings n;
+  n.enabled = true;
+  if (auto e = node.optional("enabled")) n.enabled = e->boolean();
+  if (auto st = node.optional("strategy")) {
+    n.strategy = st->choice({"zeuthen", "evidence"}) == "zeuthen" ? negotiation::StrategyKind::Zeuthen
+                                                               : negotiation::StrategyKind::Evidence;
   }
-  return offsets;
+  if (auto m = node.optional("max_rounds")) n.max_rounds = static_cast<int>(m->integer(1, 1000));
+  if (auto t = node.optional("round_timeout")) n.round_timeout = t->number(1e-3, 3600.0);
+  if (auto d = node.optional("deadline")) n.deadline = d->number(1e-3, 3600.0);
+  if (auto d = node.optional("drop_after")) n.drop_after = static_cast<int>(d->integer(1, 1000));
+  return n;
 }
 
-void parse_team(const YamlNode& node, int n, TeamSpec& team) {
-  node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol",
-                   "decision_timeout"});
-  if (auto h = node.optional("human_trust")) {
-    team.humans_use_natural_trust = h->choice({"natural", "artificial"}) == "natural";
-  }
-  if (auto nat = node.optional("natural")) {
-    nat->allow_only({"beta", "zeta", "parts"});
-    if (auto b = nat->optional("beta")) team.natural.beta = b->vector(n, 1e-9, 1e9, true);
-    if (auto z = nat->optional("zeta")) team.natural.zeta = z->vector(n, 1e-9, 1e9, true);
-    if (auto p = nat->optional("parts")) team.natural.parts = static_cast<int>(p->integer(1, 10000));
-  }
-  if (auto m = node.optional("max_in_flight")) team.max_in_flight = static_cast<int>(m->integer(1, 100000));
-  if (auto m = node.optional("staleness")) team.staleness = static_cast<int>(m->integer(0, 100000));
-  if (auto p = node.optional("protocol")) {
-    team.protocol = p->choice({"predict", "ask"}) == "predict" ? Protocol::Predict : Protocol::Ask;
-  }
-  if (auto d = node.optional("decision_timeout")) team.decision_timeout = d->number(0.0, 3600.0);
-}
-
-MethodKind method_kind(const YamlNode& at, const std::string& name) {
-  if (name == "trust") return MethodKind::Trust;
-  if (name == "random") return MethodKind::Random;
-  if (name == "threshold") return MethodKind::Threshold;
-  if (name == "oracle") return MethodKind::Oracle;
-  at.fail("trust | random | threshold | oracle", "'" + name + "'");
-}
-
-}  // namespace
+}  // namespace detail
 
 Scenario parse_scenario(const std::string& text, const std::string& name,
                         const std::string& base_dir) {
@@ -212,7 +234,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   if (auto d = root.optional("description")) s.description = d->text();
   s.dimensions = static_cast<int>(root.required("dimensions", "the number of capability dimensions").integer(1, 64));
   const int n = s.dimensions;
-  s.team.natural = default_trust(n).natural;
+  s.team.natural = detail::default_trust(n).natural;
   if (auto r = root.optional("runs")) s.runs = static_cast<int>(r->integer(1, 100000));
   if (auto r = root.optional("seed")) s.seed = static_cast<std::uint64_t>(r->integer(0, 9007199254740991L));
   s.tasks = parse_tasks(root.required("tasks", "a tasks map"), n, base_dir, s.tasks_per_run);
@@ -230,7 +252,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   }
 
   std::map<AgentKind, KindDefaults> kinds;
-  for (AgentKind k : {AgentKind::Human, AgentKind::Robot}) kinds[k].trust = default_trust(n);
+  for (AgentKind k : {AgentKind::Human, AgentKind::Robot}) kinds[k].trust = detail::default_trust(n);
   if (auto ks = root.optional("kinds")) {
     ks->allow_only({"human", "robot"});
     for (AgentKind k : {AgentKind::Human, AgentKind::Robot}) {
@@ -240,7 +262,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
           kinds[k].cost = parse_form(*c, n);
           kinds[k].has_cost = true;
         }
-        if (auto t = kn->optional("trust")) kinds[k].trust = parse_trust(*t, n, kinds[k].trust);
+        if (auto t = kn->optional("trust")) kinds[k].trust = detail::parse_trust(*t, n, kinds[k].trust);
       }
     }
   }
@@ -248,7 +270,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   const YamlNode agents = root.required("agents", "a list of agents");
   for (const YamlNode& a : agents.items()) {
     a.allow_only({"id", "kind", "capabilities", "belief", "cost", "trust", "threshold_capabilities",
-                  "judgement"});
+                  "judgement", "observes"});
     AgentSpec agent;
     const YamlNode id = a.required("id", "an agent id");
     agent.id = id.text();
@@ -271,8 +293,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       a.required("cost", std::string("a cost form here or under kinds.") + to_string(agent.kind) + ".cost");
     }
     agent.model = defaults.trust;
-    if (auto t = a.optional("trust")) agent.model = parse_trust(*t, n, agent.model);
-    if (auto j = a.optional("judgement")) agent.judgement = parse_trust(*j, n, default_trust(n));
+    if (auto t = a.optional("trust")) agent.model = detail::parse_trust(*t, n, agent.model);
+    if (auto j = a.optional("judgement")) agent.judgement = detail::parse_trust(*j, n, detail::default_trust(n));
     agent.belief = Bounds::uninformed(n);
     if (auto b = a.optional("belief")) {
       b->allow_only({"lower", "upper"});
@@ -281,6 +303,18 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       if (auto e = check_bounds(agent.belief, n)) b->fail("lower ≤ upper in every dimension", *e);
     }
     s.agents.push_back(std::move(agent));
+  }
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const YamlNode a = agents.items()[i];
+    if (auto o = a.optional("observes")) {
+      std::vector<std::string> peers;
+      for (const YamlNode& peer : o->items()) {
+        const std::string id = peer.text();
+        if (s.agent_index(id) == s.agents.size()) peer.fail("an agent id of this scenario", "'" + id + "'");
+        peers.push_back(id);
+      }
+      s.agents[i].observes = peers;
+    }
   }
   if (s.agents.empty()) agents.fail("at least one agent", "an empty list");
   // The DDS messages carry one entry per team member, bounded at 64 (idl/trustalloc.idl).

@@ -125,7 +125,8 @@ void Mediator::open_round(double now, Output& out) {
     p.replied = false;
     if (!p.active) continue;
     call.parties.push_back(p.index);
-    if (p.position) call.positions.push_back(*p.position);
+    // A party that missed the last round anchors no camp: nobody concedes to a silent party.
+    if (p.position && p.missed == 0) call.positions.push_back(*p.position);
   }
   if (settings_.strategy == StrategyKind::Evidence && round_ == 2) {
     for (const auto& p : parties_) {
@@ -318,36 +319,32 @@ std::optional<AgentIndex> designated_camp(const Call& call, const Context& conte
   if (camps.size() < 2) return std::nullopt;
   struct Standing {
     AgentIndex proposal;
-    double risk;
+    double score;
     std::size_t members;
   };
   std::vector<Standing> eligible;
   for (const auto& [proposal, members] : camps) {
-    double risk = 0;
-    int counted = 0;
+    // A camp can concede when one of its members still can: it holds out on no one's word and
+    // has another camp's proposal it has not given up already.
+    bool can_move = false;
     for (const Position* m : members) {
       if (holdouts.count(m->party)) continue;
-      // Zeuthen's risk: the share of its proposal's value this party would lose by accepting the
-      // worst of the other camps' proposals, conflict (no agreement) being worth 0 to it.
-      const double own = m->utilities[proposal];
-      double worst = own;
-      bool can_move = false;
       for (const auto& [other, ignored] : camps) {
-        if (other == proposal) continue;
-        worst = std::min(worst, m->utilities[other]);
-        can_move = can_move || !contains(m->conceded, other);
+        can_move = can_move || (other != proposal && !contains(m->conceded, other));
       }
-      if (!can_move) continue;
-      risk += own <= 0 ? 1.0 : std::clamp((own - worst) / own, 0.0, 1.0);
-      ++counted;
     }
-    if (counted > 0) eligible.push_back({proposal, risk / counted, members.size()});
+    if (!can_move) continue;
+    // Zeuthen's rule in Harsanyi's form: the proposal with the smallest product of every party's
+    // utility (conflict being worth 0) concedes. In logs; a utility ≤ 0 counts as 1e-12.
+    double score = 0;
+    for (const auto& p : call.positions) score += std::log(std::max(p.utilities[proposal], 1e-12));
+    eligible.push_back({proposal, score, members.size()});
   }
   if (eligible.empty()) return std::nullopt;
-  // The least risk concedes; on a tie the smaller camp, then the camp whose candidate loses the
-  // allocation rule's tie-break (fewest tasks, human first, lowest index).
+  // On a tie the smaller camp concedes, then the camp whose candidate loses the allocation rule's
+  // tie-break (fewest tasks, human first, lowest index).
   const auto concedes_first = [&](const Standing& a, const Standing& b) {
-    if (std::abs(a.risk - b.risk) > 1e-12) return a.risk < b.risk;
+    if (std::abs(a.score - b.score) > 1e-9) return a.score < b.score;
     if (a.members != b.members) return a.members < b.members;
     const Candidate ca{0.0, context.assigned[a.proposal], context.kinds[a.proposal]};
     const Candidate cb{0.0, context.assigned[b.proposal], context.kinds[b.proposal]};

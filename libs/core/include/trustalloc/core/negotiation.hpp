@@ -27,7 +27,7 @@ namespace trustalloc::negotiation {
 
 /// How parties move between rounds (see docs/negotiation.md).
 enum class StrategyKind {
-  Zeuthen,   ///< monotonic concession: the camp with the least to lose concedes
+  Zeuthen,   ///< monotonic concession: the camp whose proposal the team values least concedes
   Evidence,  ///< parties first exchange belief bounds and outcome counts, re-evaluate, then Zeuthen
 };
 
@@ -73,7 +73,7 @@ struct Call {
   Vector requirements;                 ///< of the task
   std::vector<AgentIndex> parties;     ///< still taking part
   std::vector<bool> available;         ///< per candidate; false once refused
-  std::vector<Position> positions;     ///< latest, of the parties that have stated one
+  std::vector<Position> positions;     ///< latest, of the parties that answered the last round
   std::vector<std::pair<AgentIndex, Evidence>> evidence;  ///< shared (Evidence strategy, round 2)
 };
 
@@ -230,8 +230,10 @@ class Strategy {
 /// The built-in strategies.
 std::unique_ptr<Strategy> make_strategy(StrategyKind kind);
 
-/// Which camp (a proposal and the parties proposing it) should concede in this call, by the
-/// Zeuthen rule (docs/negotiation.md), skipping `holdouts`; nothing when no camp can.
+/// Which camp (a proposal and the parties proposing it) should concede in this call: the one
+/// whose proposal has the smallest product of the parties' utilities (Zeuthen's rule as Harsanyi
+/// stated it, for any number of camps; docs/negotiation.md), skipping `holdouts`; nothing when
+/// no camp can.
 std::optional<AgentIndex> designated_camp(const Call& call, const Context& context,
                                           const std::set<AgentIndex>& holdouts);
 

@@ -2,6 +2,7 @@
 /// A simulation scenario: team, tasks, rewards, truth, and the methods to compare.
 /// Built and validated by libs/config from YAML; plain values here.
 
+#include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/outcome_model.hpp"
 #include "trustalloc/core/reward.hpp"
 #include "trustalloc/core/task_generator.hpp"
@@ -26,6 +27,9 @@ struct AgentSpec {
   /// In a team: how this agent judges every peer. Unset: humans use TeamSpec::natural (natural
   /// trust) unless humans_use_natural_trust is off; robots use each peer's `model`.
   std::optional<TrustModelSpec> judgement;
+  /// In a team: the peers whose outcomes this agent observes and learns from (its own always).
+  /// Unset: every peer. Partial observation is one way that agents come to disagree.
+  std::optional<std::vector<std::string>> observes;
 };
 
 /// How agents exchange what they know before the coordinator decides.
@@ -44,6 +48,8 @@ struct TeamSpec {
   int staleness = 0;
   Protocol protocol = Protocol::Predict;  ///< how preferences reach the coordinator
   double decision_timeout = 2.0;         ///< seconds to wait for every agent before deciding
+  /// When the agents' preferred assignees differ: negotiate (enabled) or apply the fallback rule.
+  negotiation::Settings negotiation;
 };
 
 /// An allocation method to compare.

@@ -1,0 +1,170 @@
+#include "trustalloc/config/negotiation_script_loader.hpp"
+
+#include "parsers.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace trustalloc::config {
+namespace {
+
+using namespace negotiation;
+
+negotiation::Behaviour parse_behaviour(const YamlNode& node) {
+  Behaviour b;
+  const auto kind_of = [](const YamlNode& at) {
+    const std::string k = at.choice({"honest", "stubborn", "concede_after", "silent", "late",
+                                     "duplicate", "garbage", "crash", "refuse"});
+    for (auto kind : {BehaviourKind::Honest, BehaviourKind::Stubborn, BehaviourKind::ConcedeAfter,
+                      BehaviourKind::Silent, BehaviourKind::Late, BehaviourKind::Duplicate,
+                      BehaviourKind::Garbage, BehaviourKind::Crash, BehaviourKind::Refuse}) {
+      if (k == to_string(kind)) return kind;
+    }
+    return BehaviourKind::Honest;
+  };
+  if (node.raw().IsScalar()) {
+    b.kind = kind_of(node);
+  } else {
+    node.allow_only({"kind", "rounds", "delay"});
+    b.kind = kind_of(node.required("kind", "a behaviour"));
+    if (auto r = node.optional("rounds")) b.rounds = static_cast<int>(r->integer(1, 1000));
+    if (auto d = node.optional("delay")) b.delay = d->number(0.0, 3600.0);
+  }
+  if ((b.kind == BehaviourKind::ConcedeAfter || b.kind == BehaviourKind::Crash) && b.rounds == 0) {
+    node.fail("'rounds' for a " + std::string(to_string(b.kind)) + " behaviour");
+  }
+  if (b.kind == BehaviourKind::Late && b.delay <= 0) node.fail("'delay' (seconds) for a late behaviour");
+  return b;
+}
+
+}  // namespace
+
+Script parse_negotiation_script(const std::string& text, const std::string& name) {
+  const YamlNode root = YamlNode::parse(text, name);
+  root.expect_map();
+  root.allow_only({"name", "description", "negotiation", "task", "tolerance", "agents", "expect"});
+  Script s;
+  s.name = root.required("name", "a script name").text();
+  if (auto d = root.optional("description")) s.description = d->text();
+  if (auto g = root.optional("negotiation")) s.settings = detail::parse_negotiation(*g);
+  s.settings.enabled = true;
+  if (auto t = root.optional("tolerance")) s.tolerance = t->number(0.0, 1e9);
+
+  const YamlNode task = root.required("task", "a task map");
+  task.allow_only({"requirements", "reward"});
+  const YamlNode req = task.required("requirements", "the task's requirements, a list in [0, 1]");
+  const auto dims = static_cast<int>(req.items().size());
+  if (dims < 1 || dims > 64) req.fail("1 to 64 requirements");
+  s.requirements = req.vector(dims, 0.0, 1.0);
+  if (auto r = task.optional("reward")) {
+    r->allow_only({"success", "failure"});
+    if (auto v = r->optional("success")) s.reward_success = v->number();
+    if (auto v = r->optional("failure")) s.reward_failure = v->number();
+  }
+
+  const YamlNode agents = root.required("agents", "a list of agents");
+  const auto items = agents.items();
+  if (items.size() < 1 || items.size() > 64) agents.fail("1 to 64 agents");
+  for (const YamlNode& a : items) {
+    a.allow_only({"id", "kind", "cost", "utilities", "beliefs", "trust", "behaviour"});
+    ScriptAgent agent;
+    const YamlNode id = a.required("id", "an agent id");
+    agent.id = id.text();
+    if (agent.id.size() > 63) id.fail("an id of at most 63 characters");
+    if (s.index_of(agent.id) != s.agents.size()) id.fail("an id not used by another agent", "'" + agent.id + "' again");
+    agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human" ? AgentKind::Human
+                                                                                          : AgentKind::Robot;
+    if (auto c = a.optional("cost")) agent.cost = c->number();
+    agent.judgement = detail::default_trust(dims);
+    if (agent.kind == AgentKind::Human) agent.judgement.form = TrustForm::Natural;
+    if (auto t = a.optional("trust")) agent.judgement = detail::parse_trust(*t, dims, agent.judgement);
+    if (auto b = a.optional("behaviour")) agent.behaviour = parse_behaviour(*b);
+    s.agents.push_back(std::move(agent));
+  }
+  // Utilities and beliefs name candidates by id: read them once every id is known.
+  const std::size_t n = s.agents.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const YamlNode& a = items[i];
+    const auto u = a.optional("utilities");
+    const auto b = a.optional("beliefs");
+    if (u && b) a.fail("either 'utilities' or 'beliefs', not both");
+    if (!u && !b) a.fail("'utilities' (E per candidate) or 'beliefs' (bounds per candidate)");
+    std::vector<bool> seen(n, false);
+    auto candidate = [&](const std::string& key, const YamlNode& at) {
+      const std::size_t c = s.index_of(key);
+      if (c == n) at.fail("an agent id of this script", "'" + key + "'");
+      seen[c] = true;
+      return c;
+    };
+    if (u) {
+      s.agents[i].utilities.assign(n, 0.0);
+      std::optional<double> others;
+      for (const auto& [key, value] : u->entries()) {
+        if (key == "*") {
+          others = value.number();
+        } else {
+          s.agents[i].utilities[candidate(key, value)] = value.number();
+        }
+      }
+      for (std::size_t c = 0; c < n && others; ++c) {
+        if (!seen[c]) s.agents[i].utilities[c] = *others;
+        seen[c] = true;
+      }
+    } else {
+      Evidence e;
+      e.beliefs.assign(n, Bounds::uninformed(dims));
+      e.observations.assign(n, 0);
+      for (const auto& [key, value] : b->entries()) {
+        const std::size_t c = candidate(key, value);
+        value.allow_only({"lower", "upper", "observations"});
+        Bounds bounds;
+        bounds.lower = value.required("lower", "lower bounds").vector(dims, 0.0, 1.0, true);
+        bounds.upper = value.required("upper", "upper bounds").vector(dims, 0.0, 1.0, true);
+        if (auto err = check_bounds(bounds, dims)) value.fail("lower ≤ upper in every dimension", *err);
+        e.beliefs[c] = bounds;
+        if (auto o = value.optional("observations")) e.observations[c] = static_cast<std::uint64_t>(o->integer(0, 1000000000));
+      }
+      s.agents[i].evidence = e;
+    }
+    for (std::size_t c = 0; c < n; ++c) {
+      if (!seen[c]) (u ? *u : *b).fail("a value for every agent", "none for '" + s.agents[c].id + "'");
+    }
+  }
+
+  const YamlNode expect = root.required("expect", "the expected result");
+  expect.allow_only({"assignee", "agreed", "rounds", "max_rounds", "events"});
+  if (auto v = expect.optional("assignee")) {
+    const std::string id = v->text();
+    if (s.index_of(id) == n) v->fail("an agent id of this script", "'" + id + "'");
+    s.expect.assignee = id;
+  }
+  if (auto v = expect.optional("agreed")) s.expect.agreed = v->boolean();
+  if (auto v = expect.optional("rounds")) s.expect.rounds = static_cast<int>(v->integer(0, 1000));
+  if (auto v = expect.optional("max_rounds")) s.expect.max_rounds = static_cast<int>(v->integer(1, 1000));
+  if (auto ev = expect.optional("events")) {
+    for (const YamlNode& e : ev->items()) {
+      e.allow_only({"event", "agent"});
+      const std::string event =
+          e.required("event", "an event name")
+              .choice({"started", "proposal", "concession", "reevaluation", "refusal", "missing", "dropped",
+                       "late", "duplicate", "malformed", "retraction", "agreement", "fallback"});
+      std::string who;
+      if (auto w = e.optional("agent")) {
+        who = w->text();
+        if (s.index_of(who) == n) w->fail("an agent id of this script", "'" + who + "'");
+      }
+      s.expect.events.emplace_back(event, who);
+    }
+  }
+  return s;
+}
+
+Script load_negotiation_script(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, 0, "", "a readable file", "it cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_negotiation_script(text.str(), path);
+}
+
+}  // namespace trustalloc::config

@@ -1,0 +1,17 @@
+#pragma once
+// Parsers shared by the loaders of libs/config (scenarios, negotiation scripts).
+
+#include "trustalloc/config/yaml_node.hpp"
+#include "trustalloc/core/negotiation.hpp"
+#include "trustalloc/core/trustee_model.hpp"
+
+namespace trustalloc::config::detail {
+
+/// A trust block merged over `spec`: only the keys present change.
+TrustModelSpec parse_trust(const YamlNode& node, int n, TrustModelSpec spec);
+/// A fixed belief read with the step form, natural parameters β = 50, ζ = 1.
+TrustModelSpec default_trust(int n);
+/// A `negotiation:` map (enabled unless it says otherwise).
+negotiation::Settings parse_negotiation(const YamlNode& node);
+
+}  // namespace trustalloc::config::detail
