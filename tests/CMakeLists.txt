@@ -7,6 +7,7 @@ target_include_directories(trustalloc_test_support INTERFACE support)
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(negotiation)
 if(TRUSTALLOC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -23,6 +23,7 @@ set_target_properties(trustalloc_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(trustalloc_dds
   src/bus.cpp
   src/convert.cpp
+  src/convert_negotiation.cpp
   src/ping.cpp
 )
 add_library(trustalloc::dds ALIAS trustalloc_dds)

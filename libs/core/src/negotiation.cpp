@@ -31,6 +31,13 @@ const char* to_string(Event e) {
   return "?";
 }
 
+std::optional<Event> event_from(const std::string& name) {
+  for (int e = 0; e <= static_cast<int>(Event::Fallback); ++e) {
+    if (name == to_string(static_cast<Event>(e))) return static_cast<Event>(e);
+  }
+  return std::nullopt;
+}
+
 AgentIndex best_candidate(const std::vector<double>& utilities, const std::vector<bool>& available,
                           const Context& context) {
   // allocate() over the available candidates only, mapped back to team indices.

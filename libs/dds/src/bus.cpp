@@ -27,7 +27,7 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-constexpr int kTopics = 8;
+constexpr int kTopics = 11;
 
 // IDL type and pub-sub type of each topic.
 template <Topic T> struct Idl;
@@ -39,6 +39,9 @@ template <> struct Idl<Topic::Outcomes> { using Msg = msg::OutcomeBatch; using P
 template <> struct Idl<Topic::Beliefs> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
 template <> struct Idl<Topic::AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 template <> struct Idl<Topic::CoordinatorStatus> { using Msg = msg::CoordinatorStatus; using PubSub = msg::CoordinatorStatusPubSubType; };
+template <> struct Idl<Topic::NegotiationCalls> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
+template <> struct Idl<Topic::NegotiationReplies> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
+template <> struct Idl<Topic::NegotiationTranscripts> { using Msg = msg::NegotiationTranscript; using PubSub = msg::NegotiationTranscriptPubSubType; };
 
 // The QoS profile of a topic is its name without the "trustalloc/" prefix.
 std::string profile_of(Topic t) { return std::string(topic_name(t)).substr(11); }
@@ -141,6 +144,9 @@ const char* topic_name(Topic t) {
     case Topic::Beliefs: return "trustalloc/beliefs";
     case Topic::AgentStatus: return "trustalloc/agent_status";
     case Topic::CoordinatorStatus: return "trustalloc/coordinator_status";
+    case Topic::NegotiationCalls: return "trustalloc/negotiation_calls";
+    case Topic::NegotiationReplies: return "trustalloc/negotiation_replies";
+    case Topic::NegotiationTranscripts: return "trustalloc/negotiation_transcripts";
   }
   return "trustalloc/unknown";
 }
@@ -280,6 +286,9 @@ void Bus::advertise(Topic t) {
     case Topic::Beliefs: impl_->writer<Topic::Beliefs>(); break;
     case Topic::AgentStatus: impl_->writer<Topic::AgentStatus>(); break;
     case Topic::CoordinatorStatus: impl_->writer<Topic::CoordinatorStatus>(); break;
+    case Topic::NegotiationCalls: impl_->writer<Topic::NegotiationCalls>(); break;
+    case Topic::NegotiationReplies: impl_->writer<Topic::NegotiationReplies>(); break;
+    case Topic::NegotiationTranscripts: impl_->writer<Topic::NegotiationTranscripts>(); break;
   }
 }
 
@@ -316,6 +325,9 @@ bool Bus::publish(const std::vector<Outcome>& batch) {
 bool Bus::publish(const BeliefSnapshot& m) { return impl_->publish<Topic::Beliefs>(m); }
 bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }
 bool Bus::publish(const CoordinatorStatus& m) { return impl_->publish<Topic::CoordinatorStatus>(m); }
+bool Bus::publish(const negotiation::Call& m) { return impl_->publish<Topic::NegotiationCalls>(m); }
+bool Bus::publish(const negotiation::Reply& m) { return impl_->publish<Topic::NegotiationReplies>(m); }
+bool Bus::publish(const negotiation::Transcript& m) { return impl_->publish<Topic::NegotiationTranscripts>(m); }
 
 void Bus::on_task_request(std::function<void(const TaskRequest&)> h) { impl_->subscribe<Topic::TaskRequests>(std::move(h)); }
 void Bus::on_announcement(std::function<void(const TaskAnnouncement&)> h) { impl_->subscribe<Topic::Announcements>(std::move(h)); }
@@ -324,6 +336,10 @@ void Bus::on_assignment(std::function<void(const Assignment&)> h) { impl_->subsc
 void Bus::on_outcome(std::function<void(const Outcome&)> h) { impl_->subscribe<Topic::Outcomes>(std::move(h)); }
 void Bus::on_beliefs(std::function<void(const BeliefSnapshot&)> h) { impl_->subscribe<Topic::Beliefs>(std::move(h)); }
 void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h) { impl_->subscribe<Topic::CoordinatorStatus>(std::move(h)); }
+
+void Bus::on_negotiation_call(std::function<void(const negotiation::Call&)> h) { impl_->subscribe<Topic::NegotiationCalls>(std::move(h)); }
+void Bus::on_negotiation_reply(std::function<void(const negotiation::Reply&)> h) { impl_->subscribe<Topic::NegotiationReplies>(std::move(h)); }
+void Bus::on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> h) { impl_->subscribe<Topic::NegotiationTranscripts>(std::move(h)); }
 
 void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
   impl_->subscribe<Topic::AgentStatus>(std::move(h));

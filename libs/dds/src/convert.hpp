@@ -3,6 +3,7 @@
 // from_idl validates a received sample and returns the core value or why it was rejected.
 
 #include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
 #include "trustalloc.h"
 
@@ -40,9 +41,23 @@ class Converter {
   Checked<AgentStatus> from_idl(const msg::AgentStatus& in) const;
   Checked<CoordinatorStatus> from_idl(const msg::CoordinatorStatus& in) const;
 
+  // Negotiation (convert_negotiation.cpp). A reply may name an out-of-team candidate on purpose
+  // (scripted garbage): it goes out as an empty id and is rejected on arrival.
+  void to_idl(const negotiation::Call& in, msg::NegotiationCall& out) const;
+  void to_idl(const negotiation::Reply& in, msg::NegotiationReply& out) const;
+  void to_idl(const negotiation::Transcript& in, msg::NegotiationTranscript& out) const;
+  Checked<negotiation::Call> from_idl(const msg::NegotiationCall& in) const;
+  Checked<negotiation::Reply> from_idl(const msg::NegotiationReply& in) const;
+  Checked<negotiation::Transcript> from_idl(const msg::NegotiationTranscript& in) const;
+
  private:
   std::optional<Rejection> check_point(const std::vector<double>& v, Vector& out) const;
   std::optional<AgentIndex> index(const std::string& id) const;
+  std::string id_of(AgentIndex a) const;
+  std::optional<Rejection> check_utilities(const std::vector<double>& u) const;
+  void to_idl(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations,
+              std::vector<msg::PeerBelief>& out) const;
+  std::optional<Rejection> from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out) const;
 
   const Scenario& team_;
   std::unordered_map<std::string, AgentIndex> ids_;

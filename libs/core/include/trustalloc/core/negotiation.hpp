@@ -101,6 +101,8 @@ enum class Event {
 };
 /// "started", "proposal", ... (transcript and JSON).
 const char* to_string(Event e);
+/// The event called `name`, if any.
+std::optional<Event> event_from(const std::string& name);
 
 /// One line of the transcript.
 struct TranscriptEntry {

@@ -10,6 +10,7 @@
 ///   bus.publish(TaskRequest{1, task});
 
 #include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
 
 #include <functional>
@@ -27,7 +28,10 @@ enum class Topic {
   Outcomes,
   Beliefs,
   AgentStatus,
-  CoordinatorStatus
+  CoordinatorStatus,
+  NegotiationCalls,
+  NegotiationReplies,
+  NegotiationTranscripts
 };
 
 /// The DDS topic name of `t` ("trustalloc/assignments", ...); also its QoS profile's suffix.
@@ -76,6 +80,9 @@ class Bus {
   bool publish(const std::vector<Outcome>& batch);
   bool publish(const AgentStatus& m);        ///< @copydoc publish(const TaskRequest&)
   bool publish(const CoordinatorStatus& m);  ///< @copydoc publish(const TaskRequest&)
+  bool publish(const negotiation::Call& m);        ///< @copydoc publish(const TaskRequest&)
+  bool publish(const negotiation::Reply& m);       ///< @copydoc publish(const TaskRequest&)
+  bool publish(const negotiation::Transcript& m);  ///< @copydoc publish(const TaskRequest&)
 
   /// Subscribes; `handler` runs on a middleware thread for every valid sample from another
   /// participant (own samples are not delivered back).
@@ -87,6 +94,9 @@ class Bus {
   void on_beliefs(std::function<void(const BeliefSnapshot&)> handler);           ///< @copydoc on_task_request
   void on_agent_status(std::function<void(const AgentStatus&)> handler);         ///< @copydoc on_task_request
   void on_coordinator_status(std::function<void(const CoordinatorStatus&)> handler);  ///< @copydoc on_task_request
+  void on_negotiation_call(std::function<void(const negotiation::Call&)> handler);  ///< @copydoc on_task_request
+  void on_negotiation_reply(std::function<void(const negotiation::Reply&)> handler);  ///< @copydoc on_task_request
+  void on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> handler);  ///< @copydoc on_task_request
   /// Called when an agent's status writer loses liveliness (its process died or hung).
   void on_agent_lost(std::function<void(const std::string& writer)> handler);
 

@@ -1,0 +1,215 @@
+// Negotiation messages between core and IDL, with the validation of every received sample.
+#include "convert.hpp"
+
+#include <cmath>
+
+namespace trustalloc::dds {
+namespace {
+
+std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.size()}; }
+
+}  // namespace
+
+std::string Converter::id_of(AgentIndex a) const { return a < team_.agents.size() ? team_.agents[a].id : ""; }
+
+std::optional<Rejection> Converter::check_utilities(const std::vector<double>& u) const {
+  if (u.size() != team_.agents.size()) return Rejection::WrongDimension;
+  for (double x : u) {
+    if (!std::isfinite(x)) return Rejection::NotFinite;
+  }
+  return std::nullopt;
+}
+
+void Converter::to_idl(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations,
+                       std::vector<msg::PeerBelief>& out) const {
+  out.resize(beliefs.size());
+  for (std::size_t p = 0; p < beliefs.size(); ++p) {
+    out[p].peer_id(id_of(p));
+    out[p].lower(to_std(beliefs[p].lower));
+    out[p].upper(to_std(beliefs[p].upper));
+    out[p].observations(p < observations.size() ? observations[p] : 0);
+  }
+}
+
+std::optional<Rejection> Converter::from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out) const {
+  const std::size_t n = team_.agents.size();
+  if (in.size() != n) return Rejection::WrongDimension;
+  out.beliefs.assign(n, Bounds{});
+  out.observations.assign(n, 0);
+  for (const auto& peer : in) {
+    const auto p = index(peer.peer_id().to_string());
+    if (!p) return Rejection::UnknownAgent;
+    if (out.beliefs[*p].lower.size() != 0) return Rejection::Duplicate;
+    Bounds b;
+    if (auto r = check_point(peer.lower(), b.lower)) return *r;
+    if (auto r = check_point(peer.upper(), b.upper)) return *r;
+    if ((b.lower.array() > b.upper.array()).any()) return Rejection::OutOfRange;
+    out.beliefs[*p] = std::move(b);
+    out.observations[*p] = peer.observations();
+  }
+  return std::nullopt;
+}
+
+void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) const {
+  out.task_id(in.task_id);
+  out.round(static_cast<std::uint32_t>(in.round));
+  out.requirements(to_std(in.requirements));
+  std::vector<eprosima::fastrtps::fixed_string<64>> parties, refused;
+  for (AgentIndex a : in.parties) parties.emplace_back(id_of(a));
+  for (AgentIndex c = 0; c < in.available.size(); ++c) {
+    if (!in.available[c]) refused.emplace_back(id_of(c));
+  }
+  out.parties(parties);
+  out.refused(refused);
+  std::vector<msg::NegotiationPosition> positions(in.positions.size());
+  for (std::size_t k = 0; k < in.positions.size(); ++k) {
+    const auto& p = in.positions[k];
+    positions[k].party_id(id_of(p.party));
+    positions[k].proposal(id_of(p.proposal));
+    positions[k].utilities(p.utilities);
+    std::vector<eprosima::fastrtps::fixed_string<64>> conceded;
+    for (AgentIndex c : p.conceded) conceded.emplace_back(id_of(c));
+    positions[k].conceded(conceded);
+  }
+  out.positions(std::move(positions));
+  std::vector<msg::NegotiationEvidence> evidence(in.evidence.size());
+  for (std::size_t k = 0; k < in.evidence.size(); ++k) {
+    evidence[k].party_id(id_of(in.evidence[k].first));
+    to_idl(in.evidence[k].second.beliefs, in.evidence[k].second.observations, evidence[k].beliefs());
+  }
+  out.evidence(std::move(evidence));
+}
+
+Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) const {
+  const std::size_t n = team_.agents.size();
+  negotiation::Call out;
+  out.task_id = in.task_id();
+  out.round = static_cast<int>(in.round());
+  if (out.round < 1) return Rejection::OutOfRange;
+  if (auto r = check_point(in.requirements(), out.requirements)) return *r;
+  for (const auto& id : in.parties()) {
+    const auto a = index(id.to_string());
+    if (!a) return Rejection::UnknownAgent;
+    out.parties.push_back(*a);
+  }
+  out.available.assign(n, true);
+  for (const auto& id : in.refused()) {
+    const auto a = index(id.to_string());
+    if (!a) return Rejection::UnknownAgent;
+    out.available[*a] = false;
+  }
+  if (in.positions().size() > n || in.evidence().size() > n) return Rejection::WrongDimension;
+  for (const auto& p : in.positions()) {
+    negotiation::Position pos;
+    const auto party = index(p.party_id().to_string());
+    const auto proposal = index(p.proposal().to_string());
+    if (!party || !proposal) return Rejection::UnknownAgent;
+    pos.party = *party;
+    pos.proposal = *proposal;
+    if (auto r = check_utilities(p.utilities())) return *r;
+    pos.utilities = p.utilities();
+    for (const auto& id : p.conceded()) {
+      const auto c = index(id.to_string());
+      if (!c) return Rejection::UnknownAgent;
+      pos.conceded.push_back(*c);
+    }
+    out.positions.push_back(std::move(pos));
+  }
+  for (const auto& e : in.evidence()) {
+    const auto party = index(e.party_id().to_string());
+    if (!party) return Rejection::UnknownAgent;
+    negotiation::Evidence ev;
+    if (auto r = from_idl(e.beliefs(), ev)) return *r;
+    out.evidence.emplace_back(*party, std::move(ev));
+  }
+  return out;
+}
+
+void Converter::to_idl(const negotiation::Reply& in, msg::NegotiationReply& out) const {
+  out.task_id(in.task_id);
+  out.round(static_cast<std::uint32_t>(std::max(in.round, 0)));
+  out.party_id(id_of(in.party));
+  out.refuse(in.kind == negotiation::ReplyKind::Refuse);
+  if (in.kind == negotiation::ReplyKind::Propose) {
+    out.proposal(id_of(in.proposal));
+    out.utilities(in.utilities);
+  }
+  out.has_evidence(in.evidence.has_value());
+  if (in.evidence) to_idl(in.evidence->beliefs, in.evidence->observations, out.evidence());
+}
+
+Checked<negotiation::Reply> Converter::from_idl(const msg::NegotiationReply& in) const {
+  negotiation::Reply out;
+  out.task_id = in.task_id();
+  out.round = static_cast<int>(in.round());
+  const auto party = index(in.party_id().to_string());
+  if (!party) return Rejection::UnknownAgent;
+  out.party = *party;
+  if (in.refuse()) {
+    out.kind = negotiation::ReplyKind::Refuse;
+    return out;
+  }
+  if (auto r = check_utilities(in.utilities())) return *r;
+  const auto proposal = index(in.proposal().to_string());
+  if (!proposal) return Rejection::UnknownAgent;
+  out.proposal = *proposal;
+  out.utilities = in.utilities();
+  if (in.has_evidence()) {
+    negotiation::Evidence ev;
+    if (auto r = from_idl(in.evidence(), ev)) return *r;
+    out.evidence = std::move(ev);
+  }
+  return out;
+}
+
+void Converter::to_idl(const negotiation::Transcript& in, msg::NegotiationTranscript& out) const {
+  out.task_id(in.task_id);
+  if (in.result) {
+    out.assignee(id_of(in.result->assignee));
+    out.agreed(in.result->agreed);
+    out.rounds(static_cast<std::uint32_t>(in.result->rounds));
+    out.reason(in.result->reason);
+  }
+  const double start = in.entries.empty() ? 0.0 : in.entries.front().time;
+  std::vector<msg::NegotiationEvent> events(in.entries.size());
+  for (std::size_t k = 0; k < in.entries.size(); ++k) {
+    const auto& e = in.entries[k];
+    events[k].time(e.time - start);
+    events[k].round(static_cast<std::uint32_t>(e.round));
+    events[k].party_id(e.party ? id_of(*e.party) : "");
+    events[k].event(negotiation::to_string(e.event));
+    events[k].candidate(e.candidate ? id_of(*e.candidate) : "");
+    events[k].detail(e.detail.substr(0, 255));
+  }
+  out.events(std::move(events));
+}
+
+Checked<negotiation::Transcript> Converter::from_idl(const msg::NegotiationTranscript& in) const {
+  negotiation::Transcript out;
+  out.task_id = in.task_id();
+  const auto assignee = index(in.assignee().to_string());
+  if (!assignee) return Rejection::UnknownAgent;
+  out.result = negotiation::Result{in.task_id(), *assignee, in.agreed(), static_cast<int>(in.rounds()),
+                                   in.reason().to_string()};
+  for (const auto& e : in.events()) {
+    negotiation::TranscriptEntry entry;
+    if (!std::isfinite(e.time())) return Rejection::NotFinite;
+    entry.time = e.time();
+    entry.round = static_cast<int>(e.round());
+    const auto event = negotiation::event_from(e.event().to_string());
+    if (!event) return Rejection::OutOfRange;
+    entry.event = *event;
+    for (auto [text, slot] : {std::pair{e.party_id().to_string(), &entry.party},
+                              std::pair{e.candidate().to_string(), &entry.candidate}}) {
+      if (text.empty()) continue;
+      const auto a = index(text);
+      if (!a) return Rejection::UnknownAgent;
+      *slot = *a;
+    }
+    entry.detail = e.detail().to_string();
+    out.entries.push_back(std::move(entry));
+  }
+  return out;
+}
+
+}  // namespace trustalloc::dds
