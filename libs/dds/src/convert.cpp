@@ -86,14 +86,7 @@ void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) c
 void Converter::to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const {
   out.agent_id(team_.agents[in.agent].id);
   out.version(in.version);
-  std::vector<msg::PeerBelief> beliefs(in.beliefs.size());
-  for (std::size_t p = 0; p < in.beliefs.size(); ++p) {
-    beliefs[p].peer_id(team_.agents[p].id);
-    beliefs[p].lower(to_std(in.beliefs[p].lower));
-    beliefs[p].upper(to_std(in.beliefs[p].upper));
-    beliefs[p].observations(p < in.observations.size() ? in.observations[p] : 0);
-  }
-  out.beliefs(std::move(beliefs));
+  to_idl(in.beliefs, in.observations, out.beliefs());
 }
 
 void Converter::to_idl(const AgentStatus& in, msg::AgentStatus& out) const {
@@ -192,22 +185,10 @@ Checked<BeliefSnapshot> Converter::from_idl(const msg::BeliefSnapshot& in) const
   if (!agent) return Rejection::UnknownAgent;
   out.agent = *agent;
   out.version = in.version();
-  if (in.beliefs().size() != team_.agents.size()) return Rejection::WrongDimension;
-  out.beliefs.resize(team_.agents.size());
-  out.observations.resize(team_.agents.size());
-  for (const auto& peer : in.beliefs()) {
-    const auto p = index(peer.peer_id().to_string());
-    if (!p) return Rejection::UnknownAgent;
-    Bounds b;
-    if (auto r = check_point(peer.lower(), b.lower)) return *r;
-    if (auto r = check_point(peer.upper(), b.upper)) return *r;
-    if ((b.lower.array() > b.upper.array()).any()) return Rejection::OutOfRange;
-    out.beliefs[*p] = std::move(b);
-    out.observations[*p] = peer.observations();
-  }
-  for (const auto& b : out.beliefs) {
-    if (b.lower.size() == 0) return Rejection::Duplicate;  // a peer listed twice, another missing
-  }
+  negotiation::Evidence evidence;  // the same per-peer list as a negotiation's evidence
+  if (auto r = from_idl(in.beliefs(), evidence)) return *r;
+  out.beliefs = std::move(evidence.beliefs);
+  out.observations = std::move(evidence.observations);
   return out;
 }
 
