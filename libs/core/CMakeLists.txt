@@ -17,6 +17,7 @@ add_library(trustalloc_core
   src/statistics.cpp
   src/task_generator.cpp
   src/team_beliefs.cpp
+  src/team_simulation.cpp
   src/trust.cpp
   src/trustee_model.cpp
   src/types.cpp

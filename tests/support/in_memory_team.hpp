@@ -1,82 +1,9 @@
 #pragma once
-// The coordinator and agent state machines wired together in memory: what a distributed team
-// computes, without DDS. Used to check the real processes against the core.
+// The in-memory team lives in core now (trustalloc::TeamSimulation); tests keep their name for it.
 
-#include "trustalloc/core/agent_logic.hpp"
-#include "trustalloc/core/coordination.hpp"
 #include "trustalloc/core/simulation.hpp"
-
-#include <deque>
-#include <variant>
+#include "trustalloc/core/team_simulation.hpp"
 
 namespace trustalloc::test {
-
-// Delivers every message to every party, in publication order, as a reliable bus would.
-struct InMemoryTeam {
-  using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
-                               BeliefSnapshot>;
-  const Scenario& scenario;
-  std::uint64_t seed;
-  Coordination coordinator{scenario};
-  std::vector<AgentLogic> agents;
-  std::deque<Message> wire;
-  std::vector<Assignment> decisions;
-  double now = 0;
-
-  InMemoryTeam(const Scenario& s, std::uint64_t sd) : scenario(s), seed(sd) {
-    for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
-    for (auto& agent : agents) wire.push_back(agent.snapshot());
-  }
-
-  void send(const Coordination::Output& out) {
-    for (const auto& a : out.announcements) wire.push_back(a);
-    for (const auto& a : out.assignments) wire.push_back(a);
-  }
-
-  void send(AgentLogic& agent, AgentLogic::Output& out) {
-    for (const auto& p : out.preferences) wire.push_back(p);
-    for (const auto& task : out.to_execute) {
-      const double p = scenario.outcome.success_probability(scenario.agents[agent.self()].capabilities,
-                                                            task.requirements);
-      const bool success = outcome_draw(seed, 0, task.task_id) <= p;
-      AgentLogic::Output after;
-      wire.push_back(agent.complete(task.task_id, success, after));
-      out.beliefs_changed = out.beliefs_changed || after.beliefs_changed;
-      for (const auto& pref : after.preferences) wire.push_back(pref);
-    }
-    if (out.beliefs_changed) wire.push_back(agent.snapshot());
-  }
-
-  void pump() {
-    while (!wire.empty()) {
-      Message m = wire.front();
-      wire.pop_front();
-      Coordination::Output c;
-      if (auto* t = std::get_if<TaskRequest>(&m)) coordinator.on_task(*t, now, c);
-      if (auto* s = std::get_if<BeliefSnapshot>(&m)) coordinator.on_snapshot(*s, now, c);
-      if (auto* p = std::get_if<Preference>(&m)) coordinator.on_preference(*p, now, c);
-      if (auto* o = std::get_if<Outcome>(&m)) coordinator.on_outcome(*o, now, c);
-      send(c);
-      for (auto& agent : agents) {
-        AgentLogic::Output out;
-        if (auto* a = std::get_if<TaskAnnouncement>(&m)) agent.on_announcement(*a, out);
-        if (auto* a = std::get_if<Assignment>(&m)) agent.on_assignment(*a, out);
-        if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, out);
-        send(agent, out);
-      }
-      if (auto* a = std::get_if<Assignment>(&m)) decisions.push_back(*a);
-    }
-  }
-
-  void run() {
-    TaskGenerator generator = scenario.tasks;
-    Rng rng(task_stream_seed(seed, 0));
-    for (int t = 0; t < scenario.tasks_per_run; ++t) {
-      wire.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
-    }
-    pump();
-  }
-};
-
-
+using InMemoryTeam = TeamSimulation;
 }  // namespace trustalloc::test

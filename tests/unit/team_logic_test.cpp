@@ -170,3 +170,46 @@ TEST(AgentLogic, AnswersAnAnnouncementOnlyOnceItHasSeenTheOutcomesAskedFor) {
   EXPECT_EQ(out.preferences[0].belief_version, 1u);
   EXPECT_EQ(out.preferences[0].expected_rewards.size(), s.agents.size());
 }
+
+TEST(TeamLogic, NegotiatedDisagreementsEndInOneDecisionEach) {
+  const Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/negotiation.yaml");
+  ASSERT_TRUE(s.team.negotiation.enabled);
+  test::InMemoryTeam team(s, s.seed);
+  team.run();
+  const auto& c = team.coordinator.counters();
+  EXPECT_EQ(c.tasks_completed, static_cast<std::uint64_t>(s.tasks_per_run));
+  EXPECT_GT(c.disagreements, 0u) << "natural and artificial trust should disagree on some tasks";
+  EXPECT_EQ(c.negotiations, c.disagreements);
+  EXPECT_EQ(c.negotiated_agreements + c.fallbacks, c.negotiations);
+  ASSERT_EQ(team.transcripts.size(), c.negotiations);
+  std::uint64_t rounds = 0;
+  for (const auto& t : team.transcripts) {
+    ASSERT_TRUE(t.result);
+    EXPECT_LE(t.result->rounds, s.team.negotiation.max_rounds);
+    rounds += static_cast<std::uint64_t>(t.result->rounds);
+    EXPECT_EQ(team.coordinator.entry(t.task_id)->assignee, t.result->assignee);
+    EXPECT_EQ(team.coordinator.entry(t.task_id)->negotiation_rounds, t.result->rounds);
+  }
+  EXPECT_EQ(rounds, c.negotiation_rounds);
+  // Deterministic: the same seed negotiates the same way.
+  test::InMemoryTeam again(s, s.seed);
+  again.run();
+  ASSERT_EQ(again.decisions.size(), team.decisions.size());
+  for (std::size_t i = 0; i < team.decisions.size(); ++i) {
+    EXPECT_EQ(again.decisions[i].assignee, team.decisions[i].assignee);
+  }
+}
+
+TEST(TeamLogic, AnAgentThatDoesNotObserveAPeerKeepsItsPrior) {
+  Scenario s = default_team();
+  s.tasks_per_run = 60;
+  const AgentIndex bob = s.agent_index("bob"), alice = s.agent_index("alice");
+  s.agents[bob].observes = std::vector<std::string>{"arm", "rover"};
+  test::InMemoryTeam team(s, 2);
+  team.run();
+  const auto& bobs = team.agents[bob].beliefs();
+  EXPECT_EQ(bobs.model(alice).observations(), 0);
+  EXPECT_EQ(bobs.model(alice).bounds().lower, s.agents[alice].belief.lower);
+  EXPECT_GT(bobs.model(s.agent_index("arm")).observations(), 0);
+  EXPECT_EQ(bobs.version(), team.agents[alice].beliefs().version());  // processed all the same
+}

@@ -6,7 +6,18 @@ AgentLogic::AgentLogic(const Scenario& scenario, AgentIndex self)
     : scenario_(scenario),
       self_(self),
       beliefs_(scenario, self),
-      assigned_(scenario.agents.size(), 0) {}
+      assigned_(scenario.agents.size(), 0),
+      observed_(scenario.agents.size(), true),
+      specs_(trustor_models(scenario)[self]),
+      strategy_(negotiation::make_strategy(scenario.team.negotiation.strategy)) {
+  if (const auto& only = scenario.agents[self].observes) {
+    observed_.assign(scenario.agents.size(), false);
+    for (const auto& id : *only) {
+      const std::size_t peer = scenario.agent_index(id);
+      if (peer < observed_.size()) observed_[peer] = true;
+    }
+  }
+}
 
 std::optional<Rejection> AgentLogic::reject(Rejection r) {
   ++rejected_[static_cast<int>(r)];
@@ -47,8 +58,9 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     ++load_;
     out.to_execute.push_back(a);
   }
-  // Once decided, a pending question about this task has no use any more.
+  // Once decided, a pending question or negotiation about this task has no use any more.
   pending_answers_.erase(a.task_id);
+  parties_.erase(a.task_id);
   auto early = early_.find(a.task_id);
   if (early != early_.end()) {
     const Outcome o = early->second;
@@ -86,9 +98,37 @@ Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
   return {task_id, self_, success};
 }
 
+std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call, Output& out) {
+  if (known_.count(call.task_id)) return reject(Rejection::Stale);  // decided already
+  auto it = parties_.find(call.task_id);
+  if (it == parties_.end()) {
+    if (parties_.size() >= kMaxNegotiations) parties_.erase(parties_.begin());
+    negotiation::Context context;
+    for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
+    context.assigned = assigned_;
+    context.tolerance = scenario_.tolerance;
+    const BeliefSnapshot own = beliefs_.snapshot();
+    // By value: the party outlives nothing of this object but the scenario.
+    auto evaluate = [&scenario = scenario_, self = self_, specs = specs_, task = call.task_id,
+                     requirements = call.requirements, assigned = assigned_](const std::vector<Bounds>& b) {
+      return preference_from(scenario, self, specs, b, task, requirements, assigned).expected_rewards;
+    };
+    it = parties_
+             .emplace(call.task_id, negotiation::Party(self_, context, *strategy_, evaluate,
+                                                       negotiation::Evidence{own.beliefs, own.observations}))
+             .first;
+  }
+  out.replies.push_back(it->second.on_call(call));
+  return std::nullopt;
+}
+
 void AgentLogic::learn(Known& task, bool success, Output& out) {
   task.outcome_seen = true;
-  beliefs_.observe(task.assignment.assignee, task.assignment.requirements, success);
+  if (observes(task.assignment.assignee)) {
+    beliefs_.observe(task.assignment.assignee, task.assignment.requirements, success);
+  } else {
+    beliefs_.skip();  // processed, not learned from: partial observation
+  }
   out.beliefs_changed = true;
   answer_ready(out);
 }

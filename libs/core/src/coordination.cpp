@@ -75,6 +75,34 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   return std::nullopt;
 }
 
+std::optional<Rejection> Coordination::on_negotiation_reply(const negotiation::Reply& reply, double now,
+                                                            Output& out) {
+  if (!ledger_.count(reply.task_id)) return reject(Rejection::UnknownTask);
+  if (!negotiation_ || negotiation_->task_id() != reply.task_id) return reject(Rejection::Stale);
+  negotiation::Mediator::Output m;
+  negotiation_->on_reply(reply, now, m);
+  collect(m, out);
+  advance(now, out);
+  return std::nullopt;
+}
+
+void Coordination::on_negotiation_malformed(const std::string& what, double now) {
+  if (negotiation_) negotiation_->on_malformed(std::nullopt, what, now);
+}
+
+void Coordination::on_agent_lost(AgentIndex agent, double now, Output& out) {
+  if (!negotiation_) return;
+  negotiation::Mediator::Output m;
+  negotiation_->on_party_lost(agent, now, m);
+  collect(m, out);
+  advance(now, out);
+}
+
+void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
+  for (auto& call : m.calls) out.calls.push_back(std::move(call));
+  if (m.result) out.transcripts.push_back(negotiation_->transcript());
+}
+
 void Coordination::on_tick(double now, Output& out) { advance(now, out); }
 
 bool Coordination::ready(std::uint64_t task_id) const {
@@ -99,6 +127,16 @@ void Coordination::advance(double now, Output& out) {
   while (!queue_.empty() && in_flight_ < static_cast<std::uint64_t>(scenario_.team.max_in_flight)) {
     const std::uint64_t task_id = queue_.front();
     LedgerEntry& e = ledger_.at(task_id);
+    if (negotiation_) {  // this task is being negotiated: only its result decides it
+      negotiation::Mediator::Output m;
+      negotiation_->on_tick(now, m);
+      collect(m, out);
+      if (!negotiation_->finished()) return;
+      conclude(task_id, now, out);
+      queue_.pop_front();
+      deciding_.reset();
+      continue;
+    }
     if (deciding_ != task_id) {
       deciding_ = task_id;
       deciding_since_ = now;
@@ -114,18 +152,19 @@ void Coordination::advance(double now, Output& out) {
     const bool timed_out = now - deciding_since_ >= scenario_.team.decision_timeout;
     if (!ready(task_id) && !timed_out) return;
     if (!ready(task_id)) ++counters_.timeouts;
-    decide(task_id, now, out);
+    if (!decide(task_id, now, out)) return;  // a negotiation is open
     queue_.pop_front();
     deciding_.reset();
   }
 }
 
-void Coordination::decide(std::uint64_t task_id, double now, Output& out) {
+bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   LedgerEntry& e = ledger_.at(task_id);
   const std::size_t n = scenario_.agents.size();
   // One view per agent: its answer when it gave one, else its preference evaluated from its
   // latest beliefs — the same function the agent itself runs.
   std::vector<double> total(n, 0.0);
+  std::vector<std::vector<double>> views(n);
   bool agreed = true;
   std::optional<AgentIndex> first;
   for (AgentIndex a = 0; a < n; ++a) {
@@ -141,20 +180,60 @@ void Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     if (!first) first = p.preferred;
     agreed = agreed && p.preferred == *first;
     for (AgentIndex c = 0; c < n; ++c) total[c] += p.expected_rewards[c];
+    views[a] = p.expected_rewards;
   }
-  AgentIndex assignee = *first;
-  if (!agreed) {
-    // Until negotiation settles it: the candidate with the largest mean expected reward over
-    // every agent's view, with the usual tolerance and tie-break.
+  if (agreed) {
+    ++counters_.agreements;
+    assign(task_id, *first, true, now, out);
+    return true;
+  }
+  ++counters_.disagreements;
+  if (scenario_.team.negotiation.enabled) {
+    // The agents are the parties; the views above are the fallback's estimate of a party that
+    // never answers.
+    negotiation::Context context;
+    for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
+    context.assigned = assigned_;
+    context.tolerance = scenario_.tolerance;
+    std::vector<AgentIndex> parties(n);
+    for (AgentIndex a = 0; a < n; ++a) parties[a] = a;
+    negotiation_.emplace(scenario_.team.negotiation, context, task_id, e.requirements, parties, views);
+    ++counters_.negotiations;
+    negotiation::Mediator::Output m;
+    negotiation_->start(now, m);
+    collect(m, out);
+    if (!negotiation_->finished()) return false;
+    conclude(task_id, now, out);
+    return true;
+  }
+  {
+    // Negotiation off: the fallback rule at once — the candidate with the largest mean expected
+    // reward over every agent's view, with the usual tolerance and tie-break.
     std::vector<Candidate> candidates(n);
     for (AgentIndex c = 0; c < n; ++c) {
       candidates[c] = {total[c] / static_cast<double>(n), assigned_[c], scenario_.agents[c].kind};
     }
-    assignee = allocate(candidates, scenario_.tolerance).agent;
-    ++counters_.disagreements;
-  } else {
-    ++counters_.agreements;
+    ++counters_.fallbacks;
+    assign(task_id, allocate(candidates, scenario_.tolerance).agent, false, now, out);
   }
+  return true;
+}
+
+void Coordination::conclude(std::uint64_t task_id, double now, Output& out) {
+  const negotiation::Result r = *negotiation_->transcript().result;
+  negotiation_.reset();
+  counters_.negotiation_rounds += static_cast<std::uint64_t>(r.rounds);
+  if (r.agreed) {
+    ++counters_.negotiated_agreements;
+  } else {
+    ++counters_.fallbacks;
+  }
+  ledger_.at(task_id).negotiation_rounds = r.rounds;
+  assign(task_id, r.assignee, r.agreed, now, out);
+}
+
+void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out) {
+  LedgerEntry& e = ledger_.at(task_id);
   e.state = TaskState::Assigned;
   e.assignee = assignee;
   e.agreed = agreed;

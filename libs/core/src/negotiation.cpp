@@ -361,14 +361,18 @@ std::optional<AgentIndex> designated_camp(const Call& call, const Context& conte
 }
 
 std::vector<Bounds> merge_evidence(const std::vector<std::pair<AgentIndex, Evidence>>& evidence,
-                                   std::size_t team_size) {
+                                   std::size_t team_size, std::optional<AgentIndex> prefer) {
   std::vector<Bounds> merged(team_size);
   std::vector<std::int64_t> best(team_size, -1);
   std::vector<AgentIndex> from(team_size, 0);
+  const auto before = [&](AgentIndex a, AgentIndex b) {  // a wins a tie against b
+    if (prefer && (a == *prefer || b == *prefer)) return a == *prefer;
+    return a < b;
+  };
   for (const auto& [party, e] : evidence) {
     for (std::size_t c = 0; c < team_size && c < e.beliefs.size(); ++c) {
       const auto obs = static_cast<std::int64_t>(e.observations[c]);
-      if (obs > best[c] || (obs == best[c] && party < from[c])) {
+      if (obs > best[c] || (obs == best[c] && before(party, from[c]))) {
         best[c] = obs;
         from[c] = party;
         merged[c] = e.beliefs[c];
@@ -460,10 +464,11 @@ Reply Party::on_call(const Call& call) {
   }
   PartyView view{self_, &context_, utilities_, proposal_};
   if (strategy_.shares_evidence() && !memory_.reevaluated && !call.evidence.empty()) {
-    // Re-evaluate every candidate on the best-founded beliefs the team holds, read with this
-    // party's own trust model; then propose afresh (not a concession).
+    // Re-evaluate every candidate on the best-founded beliefs the team holds (its own unless a
+    // party has seen strictly more of that candidate), read with this party's own trust model;
+    // then propose afresh (not a concession).
     memory_.reevaluated = true;
-    auto merged = merge_evidence(call.evidence, context_.size());
+    auto merged = merge_evidence(call.evidence, context_.size(), self_);
     if (evidence_) {
       for (std::size_t c = 0; c < merged.size(); ++c) {
         if (merged[c].lower.size() == 0) merged[c] = evidence_->beliefs[c];

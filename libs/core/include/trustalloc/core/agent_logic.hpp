@@ -9,10 +9,12 @@
 ///   Outcome o = agent.complete(task_id, success, out);  // publish o and out.snapshot
 
 #include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/team_beliefs.hpp"
 
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -27,8 +29,10 @@ class AgentLogic {
     std::vector<Preference> preferences;  ///< answers to publish
     std::vector<Assignment> to_execute;   ///< tasks assigned to this agent, in order
     bool beliefs_changed = false;         ///< publish a new snapshot
+    std::vector<negotiation::Reply> replies;  ///< answers to negotiation rounds
     void clear() {
       preferences.clear();
+      replies.clear();
       to_execute.clear();
       beliefs_changed = false;
     }
@@ -44,6 +48,10 @@ class AgentLogic {
   /// A peer's outcome: learned from once, only from the task's assignee. An outcome that
   /// arrives before its assignment waits for it.
   std::optional<Rejection> on_outcome(const Outcome& o, Output& out);
+  /// A negotiation round: answered as a party, by the team's strategy, from this agent's own
+  /// beliefs (and, with the evidence strategy, the evidence the call shares). A call for a task
+  /// already decided is stale.
+  std::optional<Rejection> on_negotiation_call(const negotiation::Call& call, Output& out);
   /// This agent finished a task of its own: learns from it and returns the outcome to publish.
   Outcome complete(std::uint64_t task_id, bool success, Output& out);
 
@@ -72,6 +80,7 @@ class AgentLogic {
   std::optional<Rejection> reject(Rejection r);
   void learn(Known& task, bool success, Output& out);
   void answer_ready(Output& out);
+  bool observes(AgentIndex peer) const { return peer == self_ || observed_[peer]; }
 
   const Scenario& scenario_;
   AgentIndex self_;
@@ -80,9 +89,16 @@ class AgentLogic {
   std::unordered_map<std::uint64_t, Outcome> early_;
   std::map<std::uint64_t, TaskAnnouncement> pending_answers_;  // asked, not yet answerable
   std::vector<int> assigned_;
+  std::vector<bool> observed_;                     // peers whose outcomes it learns from
+  std::vector<TrustModelSpec> specs_;              // how it reads each member's belief
+  std::unique_ptr<negotiation::Strategy> strategy_;
+  std::map<std::uint64_t, negotiation::Party> parties_;  // negotiations under way, by task
   std::uint64_t executed_ = 0, successes_ = 0, load_ = 0;
   std::array<std::uint64_t, kRejectionKinds> rejected_{};
 };
+
+/// Most negotiations an agent keeps open at once; beyond this the oldest is forgotten.
+inline constexpr std::size_t kMaxNegotiations = 64;
 
 /// Most outcomes kept waiting for their assignment; beyond this the oldest is dropped as unknown.
 inline constexpr std::size_t kMaxWaitingOutcomes = 4096;

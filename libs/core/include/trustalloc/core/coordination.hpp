@@ -10,6 +10,7 @@
 ///   for (auto& a : out.assignments) publish(a);
 
 #include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
 
 #include <array>
@@ -28,7 +29,8 @@ struct LedgerEntry {
   Vector requirements;
   TaskState state = TaskState::Queued;
   AgentIndex assignee = 0;           ///< valid from Assigned on
-  bool agreed = true;                ///< the preferences agreed
+  bool agreed = true;                ///< the preferences agreed (at once, or by negotiation)
+  int negotiation_rounds = 0;        ///< rounds of its negotiation (0: none held)
   double decided_at = 0;             ///< time of the assignment
 };
 
@@ -37,8 +39,12 @@ struct CoordinationCounters {
   std::uint64_t tasks_published = 0;  ///< accepted task requests
   std::uint64_t tasks_completed = 0;  ///< tasks in a final state
   std::uint64_t successes = 0;        ///< of which succeeded
-  std::uint64_t agreements = 0;       ///< decisions where every preference agreed
-  std::uint64_t disagreements = 0;    ///< decisions settled by the rule
+  std::uint64_t agreements = 0;       ///< decisions where every preference agreed at once
+  std::uint64_t disagreements = 0;    ///< decisions where the preferences differed
+  std::uint64_t negotiations = 0;     ///< disagreements negotiated
+  std::uint64_t negotiation_rounds = 0;  ///< rounds held in all negotiations
+  std::uint64_t negotiated_agreements = 0;  ///< negotiations that ended in agreement
+  std::uint64_t fallbacks = 0;        ///< disagreements decided by the fallback rule (negotiated or not)
   std::uint64_t timeouts = 0;         ///< decisions made without every agent's current view
   std::uint64_t asked = 0;            ///< preferences received as answers
   std::uint64_t predicted = 0;        ///< preferences evaluated from belief snapshots
@@ -52,9 +58,13 @@ class Coordination {
   struct Output {
     std::vector<TaskAnnouncement> announcements;
     std::vector<Assignment> assignments;
+    std::vector<negotiation::Call> calls;             ///< negotiation rounds to publish
+    std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
     void clear() {
       announcements.clear();
       assignments.clear();
+      calls.clear();
+      transcripts.clear();
     }
   };
 
@@ -69,6 +79,12 @@ class Coordination {
   std::optional<Rejection> on_preference(const Preference& preference, double now, Output& out);
   /// An executed task: accepted once, and only from its assignee.
   std::optional<Rejection> on_outcome(const Outcome& outcome, double now, Output& out);
+  /// A party's answer to a negotiation round; for a task not being negotiated it is stale.
+  std::optional<Rejection> on_negotiation_reply(const negotiation::Reply& reply, double now, Output& out);
+  /// A negotiation message that failed validation before it got here: named in the transcript.
+  void on_negotiation_malformed(const std::string& what, double now);
+  /// An agent is gone (liveliness lost): a negotiation under way goes on without it.
+  void on_agent_lost(AgentIndex agent, double now, Output& out);
   /// Time passes: decides tasks whose wait has run out.
   void on_tick(double now, Output& out);
   /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
@@ -89,7 +105,11 @@ class Coordination {
  private:
   void advance(double now, Output& out);
   bool ready(std::uint64_t task_id) const;
-  void decide(std::uint64_t task_id, double now, Output& out);
+  /// Decides now, or opens a negotiation and returns false.
+  bool decide(std::uint64_t task_id, double now, Output& out);
+  void conclude(std::uint64_t task_id, double now, Output& out);
+  void assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out);
+  void collect(negotiation::Mediator::Output& m, Output& out);
   std::optional<Rejection> reject(Rejection r);
 
   const Scenario& scenario_;
@@ -103,6 +123,7 @@ class Coordination {
   // Preferences received for the task being decided, per agent.
   std::vector<std::optional<Preference>> answers_;
   std::optional<std::uint64_t> deciding_;
+  std::optional<negotiation::Mediator> negotiation_;  // of the task being decided
   double deciding_since_ = 0;
   std::uint64_t in_flight_ = 0;
   std::uint64_t sequence_ = 0;

@@ -240,9 +240,10 @@ std::optional<AgentIndex> designated_camp(const Call& call, const Context& conte
                                           const std::set<AgentIndex>& holdouts);
 
 /// Merges shared evidence: for each candidate, the bounds of the party with the most
-/// observations of it (ties: the lower party index).
+/// observations of it; on a tie `prefer` (a party keeps its own belief unless someone has seen
+/// strictly more), then the lower party index.
 std::vector<Bounds> merge_evidence(const std::vector<std::pair<AgentIndex, Evidence>>& evidence,
-                                   std::size_t team_size);
+                                   std::size_t team_size, std::optional<AgentIndex> prefer = std::nullopt);
 
 /// One agent's side of one negotiation.
 class Party {

@@ -32,6 +32,8 @@ class TeamBeliefs {
 
   /// Learns from an outcome of `trustee` and counts it.
   void observe(AgentIndex trustee, const Vector& requirements, bool success);
+  /// Counts an outcome this trustor does not learn from (it does not observe that trustee).
+  void skip() { ++version_; }
   /// The preference for a task given the task counts so far.
   Preference preference(std::uint64_t task_id, const Vector& requirements,
                         const std::vector<int>& assigned) const;

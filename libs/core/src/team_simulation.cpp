@@ -1,0 +1,79 @@
+#include "trustalloc/core/team_simulation.hpp"
+
+#include "trustalloc/core/simulation.hpp"
+
+namespace trustalloc {
+
+TeamSimulation::TeamSimulation(const Scenario& s, std::uint64_t sd) : scenario(s), seed(sd), coordinator(s) {
+  agents.reserve(s.agents.size());
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
+  for (auto& agent : agents) wire.push_back(agent.snapshot());
+}
+
+void TeamSimulation::send(const Coordination::Output& out) {
+  for (const auto& a : out.announcements) wire.push_back(a);
+  for (const auto& a : out.assignments) wire.push_back(a);
+  for (const auto& c : out.calls) wire.push_back(c);
+  for (const auto& t : out.transcripts) transcripts.push_back(t);
+}
+
+void TeamSimulation::send(AgentLogic& agent, AgentLogic::Output& out) {
+  for (const auto& p : out.preferences) wire.push_back(p);
+  for (const auto& r : out.replies) wire.push_back(r);
+  for (const auto& task : out.to_execute) {
+    const double p =
+        scenario.outcome.success_probability(scenario.agents[agent.self()].capabilities, task.requirements);
+    const bool success = outcome_draw(seed, 0, task.task_id) <= p;
+    AgentLogic::Output after;
+    wire.push_back(agent.complete(task.task_id, success, after));
+    out.beliefs_changed = out.beliefs_changed || after.beliefs_changed;
+    for (const auto& pref : after.preferences) wire.push_back(pref);
+  }
+  if (out.beliefs_changed) wire.push_back(agent.snapshot());
+}
+
+void TeamSimulation::pump() {
+  while (!wire.empty()) {
+    Message m = wire.front();
+    wire.pop_front();
+    Coordination::Output c;
+    if (auto* t = std::get_if<TaskRequest>(&m)) coordinator.on_task(*t, now, c);
+    if (auto* s = std::get_if<BeliefSnapshot>(&m)) coordinator.on_snapshot(*s, now, c);
+    if (auto* p = std::get_if<Preference>(&m)) coordinator.on_preference(*p, now, c);
+    if (auto* o = std::get_if<Outcome>(&m)) coordinator.on_outcome(*o, now, c);
+    if (auto* r = std::get_if<negotiation::Reply>(&m)) coordinator.on_negotiation_reply(*r, now, c);
+    send(c);
+    for (auto& agent : agents) {
+      AgentLogic::Output out;
+      if (auto* a = std::get_if<TaskAnnouncement>(&m)) agent.on_announcement(*a, out);
+      if (auto* a = std::get_if<Assignment>(&m)) agent.on_assignment(*a, out);
+      if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, out);
+      if (auto* call = std::get_if<negotiation::Call>(&m)) agent.on_negotiation_call(*call, out);
+      send(agent, out);
+    }
+    if (auto* a = std::get_if<Assignment>(&m)) decisions.push_back(*a);
+  }
+}
+
+void TeamSimulation::run() {
+  TaskGenerator generator = scenario.tasks;
+  Rng rng(task_stream_seed(seed, 0));
+  for (int t = 0; t < scenario.tasks_per_run; ++t) {
+    wire.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
+  }
+  pump();
+}
+
+double team_total_reward(const Scenario& scenario, const Coordination& coordination) {
+  double total = 0;
+  for (std::uint64_t id : coordination.order()) {
+    const LedgerEntry* e = coordination.entry(id);
+    if (e->state != TaskState::Succeeded && e->state != TaskState::Failed) continue;
+    total += e->state == TaskState::Succeeded ? scenario.reward.success(e->requirements)
+                                              : scenario.reward.failure(e->requirements);
+    total -= scenario.agents[e->assignee].cost(e->requirements);
+  }
+  return total;
+}
+
+}  // namespace trustalloc
