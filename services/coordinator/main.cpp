@@ -2,6 +2,8 @@
 // assigns, keeps the ledger, and writes the run summary. The logic is trustalloc::Coordination
 // (libs/core); this file wires it to the bus.
 #include "trustalloc/core/coordination.hpp"
+#include "trustalloc/core/team_simulation.hpp"
+#include "trustalloc/report/negotiation_report.hpp"
 #include "trustalloc/report/team_summary.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
@@ -45,12 +47,28 @@ int main(int argc, char** argv) {
                [&](Rejection r, dds::Topic t, const std::string& sender) {
                  loop.post([&, r, t, sender] {
                    coordination.count_rejection(r);
+                   if (t == dds::Topic::NegotiationReplies) {
+                     coordination.on_negotiation_malformed(
+                         std::string("a reply dropped by validation (") + rejection_key(r) + ") from " + sender,
+                         monotonic_seconds());
+                   }
                    log->warn("dropped a sample on {} from {}: {}", dds::topic_name(t), sender,
                              rejection_key(r));
                  });
                });
+  std::vector<std::string> ids;
+  for (const auto& a : scenario.agents) ids.push_back(a.id);
   auto flush = [&] {
     for (const auto& a : out.announcements) bus.publish(a);
+    for (const auto& c : out.calls) bus.publish(c);
+    for (const auto& t : out.transcripts) {
+      bus.publish(t);
+      log->info("task {} negotiated: {} after {} round{}", t.task_id,
+                t.result->agreed ? "agreed on " + ids[t.result->assignee]
+                                 : "fallback to " + ids[t.result->assignee] + " (" + t.result->reason + ")",
+                t.result->rounds, t.result->rounds == 1 ? "" : "s");
+      log->debug("transcript of task {}:\n{}", t.task_id, report::transcript_text(t, ids));
+    }
     if (!out.assignments.empty()) bus.publish(out.assignments);  // one sample for a burst
     for (const auto& a : out.assignments) {
       log->debug("task {} → {}{} (published at {:.6f})", a.task_id, scenario.agents[a.assignee].id,
@@ -64,6 +82,15 @@ int main(int argc, char** argv) {
   };
   for (auto t : {dds::Topic::Assignments, dds::Topic::Announcements, dds::Topic::CoordinatorStatus}) {
     bus.advertise(t);
+  }
+  if (scenario.team.negotiation.enabled) {
+    bus.advertise(dds::Topic::NegotiationCalls);
+    bus.advertise(dds::Topic::NegotiationTranscripts);
+    bus.on_negotiation_reply([&](const negotiation::Reply& r) {
+      loop.post([&, r] {
+        check(coordination.on_negotiation_reply(r, monotonic_seconds(), out), "a negotiation reply", r.task_id);
+      });
+    });
   }
   bus.on_task_request([&](const TaskRequest& t) {
     const double heard_at = monotonic_seconds();
@@ -143,7 +170,19 @@ int main(int argc, char** argv) {
                     [&](const BeliefSnapshot& b) { return b.version >= expected; });
     if (done && !summary_written && (settled || now - finished_at > 2.0)) {
       summary_written = true;
-      const auto summary = report::team_summary_json(scenario, coordination, reports, finished_at - start);
+      // The same seed with the coordinator deciding alone, for comparison: in memory, in a blink.
+      std::optional<report::Baseline> baseline;
+      if (scenario.team.negotiation.enabled) {
+        Scenario alone = scenario;
+        alone.team.negotiation.enabled = false;
+        TeamSimulation team(alone, alone.seed);
+        team.run();
+        baseline = report::Baseline{"the same seed, negotiation off (the coordinator decides by the fallback rule)",
+                                    team_total_reward(alone, team.coordinator),
+                                    team.coordinator.counters().successes};
+      }
+      const auto summary =
+          report::team_summary_json(scenario, coordination, reports, finished_at - start, baseline);
       if (!config.summary.empty()) {
         const std::string tmp = config.summary + ".tmp";
         std::ofstream(tmp) << summary.dump(2) << "\n";

@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
                  dds::Topic::AgentStatus}) {
     bus.advertise(t);
   }
+  if (scenario.team.negotiation.enabled) bus.advertise(dds::Topic::NegotiationReplies);
   auto publish_status = [&] {
     bus.publish(AgentStatus{self, incarnation, agent.load(), agent.executed(), agent.successes(),
                             agent.rejected_total()});
@@ -104,6 +105,11 @@ int main(int argc, char** argv) {
   };
   auto flush = [&] {
     for (const auto& p : out.preferences) bus.publish(p);
+    for (const auto& r : out.replies) {
+      bus.publish(r);
+      log->debug("negotiation of task {}, round {}: {}", r.task_id, r.round,
+                 r.kind == negotiation::ReplyKind::Refuse ? "refuses" : "proposes " + scenario.agents[r.proposal].id);
+    }
     beliefs_dirty = beliefs_dirty || out.beliefs_changed;
     for (const auto& task : out.to_execute) {
       if (mode == Mode::Simulated) {
@@ -161,6 +167,14 @@ int main(int argc, char** argv) {
       flush();
     });
   });
+  if (scenario.team.negotiation.enabled) {
+    bus.on_negotiation_call([&](const negotiation::Call& c) {
+      loop.post([&, c] {
+        check(agent.on_negotiation_call(c, out), "negotiation call", c.task_id);
+        flush();
+      });
+    });
+  }
   bus.on_announcement([&](const TaskAnnouncement& a) {
     loop.post([&, a] {
       check(agent.on_announcement(a, out), "announcement", a.task_id);

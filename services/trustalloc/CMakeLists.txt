@@ -10,6 +10,7 @@ add_executable(trustalloc
   bench_e2e.cpp
   negotiate_command.cpp
   negotiate_dds.cpp
+  bench_negotiation.cpp
 )
 target_compile_definitions(trustalloc PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

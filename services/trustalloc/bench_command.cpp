@@ -110,7 +110,13 @@ Action add_bench(CLI::App& app) {
       ->capture_default_str();
   fit->add_flag("--json", o->json, "Print one JSON object");
   const Action others = add_bench_e2e(*bench);
-  return [o, fit, others] { return fit->parsed() ? run_bench_fit(*o) : others(); };
+  const Action negotiation = add_bench_negotiation(*bench);
+  CLI::App* negotiation_cmd = bench->get_subcommand("negotiation");
+  return [o, fit, others, negotiation, negotiation_cmd] {
+    if (fit->parsed()) return run_bench_fit(*o);
+    if (negotiation_cmd->parsed()) return negotiation();
+    return others();
+  };
 }
 
 }  // namespace trustalloc::cli

@@ -55,13 +55,6 @@ dds::BusOptions bus_options(int domain, const std::string& transport, const std:
   return o;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(k, v.size() - 1)];
-}
-
 // A team of `agents` (alternately robots and humans) for the benchmark, as a scenario file.
 std::string write_bench_scenario(const fs::path& dir, const std::string& name, int agents, int tasks,
                                  int in_flight) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "cli_support.hpp"
 
 #include <unistd.h>
@@ -8,6 +9,14 @@
 #include <stdexcept>
 
 namespace trustalloc::cli {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(k, v.size() - 1)];
+}
+
 
 void write_file(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";

@@ -2,6 +2,7 @@
 /// Small helpers shared by the subcommands: output files, progress on a terminal.
 
 #include <string>
+#include <vector>
 
 namespace trustalloc::cli {
 
@@ -26,6 +27,9 @@ class Progress {
   bool enabled_;
   bool shown_ = false;
 };
+
+/// The q-quantile of `v` (nearest rank; 0 when empty).
+double percentile(std::vector<double> v, double q);
 
 /// The default scenario for a command, resolved against the source tree the binary came from.
 std::string default_scenario(const std::string& file_name);

@@ -101,3 +101,36 @@ INSTANTIATE_TEST_SUITE_P(BothProtocols, SameAsSimulate,
                          [](const auto& p) {
                            return std::string(p.param.second == 122 ? "predict" : "ask");
                          });
+
+// Humans (natural trust) and robots (artificial trust) disagree; they negotiate over DDS as the
+// in-memory core does, every negotiation ends in a decision, and the summary compares the team
+// with the same seed where the coordinator decides alone.
+TEST(TeamRun, NegotiatingTeamResolvesEveryTaskAsTheCoreDoes) {
+  const std::string scenario = kSource + "/config/scenarios/negotiation.yaml";
+  const auto run = test::run_team(scenario, 127, "negotiation");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto& s = run.summary;
+  expect_every_task_final_once(s, 300);
+  EXPECT_GT(s["negotiations"].get<int>(), 0);
+  EXPECT_EQ(s["negotiations"], s["disagreements"]);
+  EXPECT_EQ(s["negotiated_agreements"].get<int>() + s["fallbacks"].get<int>(), s["negotiations"].get<int>());
+  EXPECT_GE(s["rounds"].get<int>(), s["negotiations"].get<int>());
+  ASSERT_TRUE(s["baseline"].is_object());
+
+  const Scenario core_scenario = config::load_scenario(scenario);
+  test::InMemoryTeam core(core_scenario, core_scenario.seed);
+  core.run();
+  EXPECT_EQ(s["negotiations"], core.coordinator.counters().negotiations);
+  EXPECT_EQ(s["rounds"], core.coordinator.counters().negotiation_rounds);
+  EXPECT_NEAR(s["team_total_reward"].get<double>(), team_total_reward(core_scenario, core.coordinator), 1e-9);
+  const auto distributed = assignees(s);
+  ASSERT_EQ(core.decisions.size(), distributed.size());
+  for (std::size_t t = 0; t < distributed.size(); ++t) {
+    ASSERT_EQ(distributed[t], core_scenario.agents[core.decisions[t].assignee].id) << "task " << t;
+  }
+  Scenario alone = core_scenario;
+  alone.team.negotiation.enabled = false;
+  test::InMemoryTeam baseline(alone, alone.seed);
+  baseline.run();
+  EXPECT_NEAR(s["baseline"]["team_total_reward"].get<double>(), team_total_reward(alone, baseline.coordinator), 1e-9);
+}

@@ -2,13 +2,15 @@
 
 #include "trustalloc/report/json_report.hpp"
 
+#include "trustalloc/core/team_simulation.hpp"
+
 #include <fmt/format.h>
 
 namespace trustalloc::report {
 
 nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordination& coordination,
                                          const std::vector<AgentReport>& agents,
-                                         double duration_seconds) {
+                                         double duration_seconds, const std::optional<Baseline>& baseline) {
   const CoordinationCounters& c = coordination.counters();
   const std::size_t n = scenario.agents.size();
   std::vector<std::uint64_t> tasks(n, 0), successes(n, 0);
@@ -20,7 +22,8 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
     if (e->state == TaskState::Succeeded) ++successes[e->assignee];
     assignments.push_back({{"task", id}, {"agent", scenario.agents[e->assignee].id},
                            {"success", e->state == TaskState::Succeeded},
-                           {"agreed", e->agreed}});
+                           {"agreed", e->agreed},
+                           {"negotiation_rounds", e->negotiation_rounds}});
   }
   // Executions the agents report beyond what the ledger completed were done twice.
   std::uint64_t executed = 0;
@@ -63,6 +66,22 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
         {"beliefs", beliefs}};
     per_agent[spec.id] = entry;
   }
+  const double reward = team_total_reward(scenario, coordination);
+  nlohmann::ordered_json negotiation = {
+      {"enabled", scenario.team.negotiation.enabled},
+      {"strategy", negotiation::to_string(scenario.team.negotiation.strategy)},
+      {"negotiations", c.negotiations},
+      {"rounds", c.negotiation_rounds},
+      {"agreements", c.negotiated_agreements},
+      {"fallbacks", c.fallbacks},
+      {"mean_rounds", c.negotiations ? static_cast<double>(c.negotiation_rounds) / static_cast<double>(c.negotiations) : 0.0}};
+  nlohmann::ordered_json base = nullptr;
+  if (baseline) {
+    base = {{"description", baseline->description},
+            {"team_total_reward", baseline->team_total_reward},
+            {"successes", baseline->successes},
+            {"reward_difference", reward - baseline->team_total_reward}};
+  }
   return {{"scenario", scenario.name},
           {"seed", scenario.seed},
           {"protocol", scenario.team.protocol == Protocol::Predict ? "predict" : "ask"},
@@ -76,8 +95,13 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
           {"successes", c.successes},
           {"agreements", c.agreements},
           {"disagreements", c.disagreements},
-          {"negotiations", 0},
-          {"fallbacks", c.disagreements},
+          {"negotiations", c.negotiations},
+          {"rounds", c.negotiation_rounds},
+          {"negotiated_agreements", c.negotiated_agreements},
+          {"fallbacks", c.fallbacks},
+          {"team_total_reward", reward},
+          {"negotiation", negotiation},
+          {"baseline", base},
           {"timeouts", c.timeouts},
           {"preferences_asked", c.asked},
           {"preferences_predicted", c.predicted},
@@ -91,11 +115,16 @@ std::string team_summary_table(const nlohmann::ordered_json& s) {
       "team {} — {} of {} tasks completed in {:.2f} s ({} protocol)\n", s.value("scenario", "?"),
       s.value("tasks_completed", 0), s.value("tasks_expected", 0), s.value("duration_s", 0.0),
       s.value("protocol", "?"));
-  out += fmt::format("lost {}  duplicated {}  agreements {}  disagreements {} (settled by the rule)  "
-                     "timeouts {}  rejected samples {}\n\n",
-                     s.value("tasks_lost", 0), s.value("tasks_duplicated", 0),
-                     s.value("agreements", 0), s.value("disagreements", 0), s.value("timeouts", 0),
-                     s["rejected"].value("total", 0));
+  out += fmt::format("lost {}  duplicated {}  agreements {}  disagreements {}  timeouts {}  rejected samples {}\n",
+                     s.value("tasks_lost", 0), s.value("tasks_duplicated", 0), s.value("agreements", 0),
+                     s.value("disagreements", 0), s.value("timeouts", 0), s["rejected"].value("total", 0));
+  out += fmt::format("negotiations {} ({} rounds; {} agreed, {} fallbacks)  team total reward {:.3f}",
+                     s.value("negotiations", 0), s.value("rounds", 0), s.value("negotiated_agreements", 0),
+                     s.value("fallbacks", 0), s.value("team_total_reward", 0.0));
+  if (s.contains("baseline") && s["baseline"].is_object()) {
+    out += fmt::format(" (negotiation off, same seed: {:.3f})", s["baseline"].value("team_total_reward", 0.0));
+  }
+  out += "\n\n";
   out += fmt::format("{:<10} {:<6} {:>6} {:>9} {:>8}  {:<22} {}\n", "agent", "kind", "tasks",
                      "successes", "success%", "true capabilities", "learned bounds (by a robot)");
   for (const auto& [id, a] : s["agents"].items()) {

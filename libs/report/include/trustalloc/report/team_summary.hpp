@@ -19,10 +19,18 @@ struct AgentReport {
   bool lost = false;                  ///< its liveliness expired during the run
 };
 
+/// A run to compare the team with (reported under "baseline").
+struct Baseline {
+  std::string description;
+  double team_total_reward = 0;
+  std::uint64_t successes = 0;
+};
+
 /// The summary object.
 nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordination& coordination,
                                          const std::vector<AgentReport>& agents,
-                                         double duration_seconds);
+                                         double duration_seconds,
+                                         const std::optional<Baseline>& baseline = std::nullopt);
 
 /// A readable table of a summary object (as read back from the file).
 std::string team_summary_table(const nlohmann::ordered_json& summary);
