@@ -1,5 +1,6 @@
-#include <algorithm>
 #include "cli_support.hpp"
+
+#include <algorithm>
 
 #include <unistd.h>
 
