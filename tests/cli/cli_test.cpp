@@ -155,9 +155,58 @@ TEST(Bench, FitPrintsTheContractJson) {
   EXPECT_LE(j["fit_loss"].get<double>(), j["adam_loss"].get<double>() + 1e-12);
 }
 
+std::string negotiation_script(const std::string& name) { return kSource + "/tests/negotiation/" + name; }
+
+TEST(Negotiate, PrintsTheRoundsTheTranscriptAndTheVerdict) {
+  const Result r = trustalloc("negotiate --script " + negotiation_script("concede-after-k.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("round 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("concession → arm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("as expected"), std::string::npos) << r.out;
+}
+
+TEST(Negotiate, JsonCarriesTheResultAndEveryEvent) {
+  const Result r = trustalloc("negotiate --script " + negotiation_script("human-refuses.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["pass"], true);
+  EXPECT_EQ(j["result"]["assignee"], "arm");
+  EXPECT_EQ(j["result"]["agreed"], true);
+  EXPECT_EQ(j["result"]["rounds"], 2);
+  bool refusal = false;
+  for (const auto& e : j["transcript"]) refusal = refusal || (e["event"] == "refusal" && e["party"] == "alice");
+  EXPECT_TRUE(refusal);
+}
+
+TEST(Negotiate, AnOutcomeOtherThanExpectedExitsOneWithTheDifference) {
+  const fs::path script = temp_dir() / "wrong-expectation.yaml";
+  std::ifstream in(negotiation_script("two-party-concession.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("assignee: rover"), 15, "assignee: arm");
+  std::ofstream(script) << yaml;
+  const Result r = trustalloc("negotiate --script " + script.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("NOT as expected"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("assignee: expected arm, got rover"), std::string::npos) << r.out;
+}
+
+TEST(Negotiate, ABadScriptExitsTwoNamingLineAndKey) {
+  const fs::path script = temp_dir() / "bad-script.yaml";
+  std::ofstream(script) << "name: bad\ntask: {requirements: [0.5]}\nagents:\n"
+                           "  - {id: a, kind: robot, utilities: {a: 1.0}, behaviour: sulking}\n"
+                           "expect: {assignee: a}\n";
+  const Result r = trustalloc("negotiate --script " + script.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(script.string() + ":4:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("behaviour"), std::string::npos) << r.err;
+}
+
 TEST(Help, EveryCommandHasHelp) {
-  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "team",
-                          "team run", "team status"}) {
+  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "bench negotiation",
+                          "team", "team run", "team status", "negotiate"}) {
     const Result r = trustalloc(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << cmd;

@@ -173,6 +173,9 @@ TRUSTALLOC_BUS_TOPIC(Outcome, Outcomes, on_outcome)
 TRUSTALLOC_BUS_TOPIC(BeliefSnapshot, Beliefs, on_beliefs)
 TRUSTALLOC_BUS_TOPIC(AgentStatus, AgentStatus, on_agent_status)
 TRUSTALLOC_BUS_TOPIC(CoordinatorStatus, CoordinatorStatus, on_coordinator_status)
+TRUSTALLOC_BUS_TOPIC(negotiation::Call, NegotiationCalls, on_negotiation_call)
+TRUSTALLOC_BUS_TOPIC(negotiation::Reply, NegotiationReplies, on_negotiation_reply)
+TRUSTALLOC_BUS_TOPIC(negotiation::Transcript, NegotiationTranscripts, on_negotiation_transcript)
 #undef TRUSTALLOC_BUS_TOPIC
 
 /// Subscribes `bus` to T's topic, delivering into `inbox`.
@@ -260,6 +263,65 @@ inline void expect_same(const CoordinatorStatus& expected, const CoordinatorStat
   EXPECT_EQ(expected.tasks_pending, actual.tasks_pending);
   EXPECT_EQ(expected.rejected, actual.rejected);
   EXPECT_EQ(expected.finished, actual.finished);
+}
+
+inline void expect_same(const negotiation::Evidence& expected, const negotiation::Evidence& actual) {
+  ASSERT_EQ(expected.beliefs.size(), actual.beliefs.size());
+  for (std::size_t p = 0; p < expected.beliefs.size(); ++p) {
+    EXPECT_EQ(values(expected.beliefs[p].lower), values(actual.beliefs[p].lower));
+    EXPECT_EQ(values(expected.beliefs[p].upper), values(actual.beliefs[p].upper));
+  }
+  EXPECT_EQ(expected.observations, actual.observations);
+}
+
+inline void expect_same(const negotiation::Call& expected, const negotiation::Call& actual) {
+  EXPECT_EQ(expected.task_id, actual.task_id);
+  EXPECT_EQ(expected.round, actual.round);
+  EXPECT_EQ(values(expected.requirements), values(actual.requirements));
+  EXPECT_EQ(expected.parties, actual.parties);
+  EXPECT_EQ(expected.available, actual.available);
+  ASSERT_EQ(expected.positions.size(), actual.positions.size());
+  for (std::size_t k = 0; k < expected.positions.size(); ++k) {
+    EXPECT_EQ(expected.positions[k].party, actual.positions[k].party);
+    EXPECT_EQ(expected.positions[k].proposal, actual.positions[k].proposal);
+    EXPECT_EQ(expected.positions[k].utilities, actual.positions[k].utilities);
+    EXPECT_EQ(expected.positions[k].conceded, actual.positions[k].conceded);
+  }
+  ASSERT_EQ(expected.evidence.size(), actual.evidence.size());
+  for (std::size_t k = 0; k < expected.evidence.size(); ++k) {
+    EXPECT_EQ(expected.evidence[k].first, actual.evidence[k].first);
+    expect_same(expected.evidence[k].second, actual.evidence[k].second);
+  }
+}
+
+inline void expect_same(const negotiation::Reply& expected, const negotiation::Reply& actual) {
+  EXPECT_EQ(expected.task_id, actual.task_id);
+  EXPECT_EQ(expected.round, actual.round);
+  EXPECT_EQ(expected.party, actual.party);
+  EXPECT_EQ(expected.kind, actual.kind);
+  EXPECT_EQ(expected.proposal, actual.proposal);
+  EXPECT_EQ(expected.utilities, actual.utilities);
+  ASSERT_EQ(expected.evidence.has_value(), actual.evidence.has_value());
+  if (expected.evidence) expect_same(*expected.evidence, *actual.evidence);
+}
+
+inline void expect_same(const negotiation::Transcript& expected, const negotiation::Transcript& actual) {
+  EXPECT_EQ(expected.task_id, actual.task_id);
+  ASSERT_TRUE(actual.result.has_value());
+  EXPECT_EQ(expected.result->assignee, actual.result->assignee);
+  EXPECT_EQ(expected.result->agreed, actual.result->agreed);
+  EXPECT_EQ(expected.result->rounds, actual.result->rounds);
+  EXPECT_EQ(expected.result->reason, actual.result->reason);
+  ASSERT_EQ(expected.entries.size(), actual.entries.size());
+  for (std::size_t k = 0; k < expected.entries.size(); ++k) {
+    const auto &e = expected.entries[k], &a = actual.entries[k];
+    EXPECT_DOUBLE_EQ(e.time - expected.entries.front().time, a.time);  // relative to the start
+    EXPECT_EQ(e.round, a.round);
+    EXPECT_EQ(e.party, a.party);
+    EXPECT_EQ(e.event, a.event);
+    EXPECT_EQ(e.candidate, a.candidate);
+    EXPECT_EQ(e.detail, a.detail);
+  }
 }
 
 }  // namespace test

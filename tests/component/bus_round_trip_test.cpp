@@ -1,7 +1,8 @@
 // Every topic through real DDS: two buses (two participants) in this process, one publishes, the
 // other receives every field unchanged; and a bus never hears itself.
 //
-// Private domains: 150–157 (one per topic, in Topic order), 158 (own samples), 159 (UDP only).
+// Private domains: 150–157 (one per topic, in Topic order), 158 (own samples), 159 (UDP only),
+// 171–173 (the negotiation topics).
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -119,8 +120,66 @@ struct RoundTrip<CoordinatorStatus> {
   }
 };
 
+template <>
+struct RoundTrip<negotiation::Call> {
+  static constexpr int domain = 171;
+  static constexpr const char* name = "NegotiationCall";
+  static negotiation::Call sample() {
+    negotiation::Call c;
+    c.task_id = 31;
+    c.round = 2;
+    c.requirements = make_task({0.4, 0.7});
+    c.parties = {0, 2, 3};
+    c.available = {true, false, true, true};  // bob refused
+    c.positions = {{2, 3, {0.1, 0.2, 0.3, 0.4}, {0}}, {3, 3, {-0.5, 0.25, 0.0, 0.75}, {}}};
+    negotiation::Evidence e;
+    e.beliefs = {make_bounds({0.0, 0.1}, {0.5, 0.6}), make_bounds({0.2, 0.3}, {0.2, 0.9}),
+                 make_bounds({0.55, 0.25}, {0.65, 0.35}), make_bounds({0.25, 0.5}, {1.0, 1.0})};
+    e.observations = {5, 6, 7, 8};
+    c.evidence = {{2, e}};
+    return c;
+  }
+};
+
+template <>
+struct RoundTrip<negotiation::Reply> {
+  static constexpr int domain = 172;
+  static constexpr const char* name = "NegotiationReply";
+  static negotiation::Reply sample() {
+    negotiation::Reply r;
+    r.task_id = 32;
+    r.round = 1;
+    r.party = 1;
+    r.proposal = 3;
+    r.utilities = {0.5, -0.125, 0.25, 0.875};
+    negotiation::Evidence e;
+    e.beliefs = {make_bounds({0.1, 0.1}, {0.2, 0.2}), make_bounds({0.3, 0.3}, {0.4, 0.4}),
+                 make_bounds({0.5, 0.5}, {0.6, 0.6}), make_bounds({0.7, 0.7}, {0.8, 0.8})};
+    e.observations = {1, 0, 3, 2};
+    r.evidence = e;
+    return r;
+  }
+};
+
+template <>
+struct RoundTrip<negotiation::Transcript> {
+  static constexpr int domain = 173;
+  static constexpr const char* name = "NegotiationTranscript";
+  static negotiation::Transcript sample() {
+    negotiation::Transcript t;
+    t.task_id = 33;
+    t.entries = {{10.0, 0, std::nullopt, negotiation::Event::Started, std::nullopt, "4 parties"},
+                 {10.25, 1, 2, negotiation::Event::Proposal, 3, "opening"},
+                 {10.5, 2, 1, negotiation::Event::Refusal, 1, "no longer a candidate"},
+                 {10.75, 2, std::nullopt, negotiation::Event::Agreement, 3, "after 2 rounds"}};
+    t.result = negotiation::Result{33, 3, true, 2, "agreement"};
+    return t;
+  }
+};
+
 using Messages = ::testing::Types<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
-                                  BeliefSnapshot, AgentStatus, CoordinatorStatus>;
+                                  BeliefSnapshot, AgentStatus, CoordinatorStatus, negotiation::Call,
+                                  negotiation::Reply, negotiation::Transcript>;
 
 struct MessageName {
   template <typename T>

@@ -3,7 +3,7 @@
 // RejectionHandler with the right reason, topic and sender, never hand it to the data handler,
 // and carry on: a valid sample sent afterwards still arrives.
 //
-// Private domains: 160–168, one per test.
+// Private domains: 160–168 and 174, one per test.
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -46,6 +46,7 @@ template <> struct Idl<Assignment> { using Msg = msg::AssignmentBatch; using Pub
 template <> struct Idl<Outcome> { using Msg = msg::OutcomeBatch; using PubSub = msg::OutcomeBatchPubSubType; };
 template <> struct Idl<BeliefSnapshot> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
 template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
+template <> struct Idl<negotiation::Reply> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
 // clang-format on
 
 /// A participant of its own with one writer of T's topic, made exactly as an outside program
@@ -378,6 +379,44 @@ TEST(BusValidation, WithoutARejectionHandlerBadSamplesAreDroppedSilently) {
   const auto got = t.expect_delivered(outcome(2, "bob", false));
   ASSERT_TRUE(got.has_value());
   expect_same(Outcome{2, 1, false}, *got);
+}
+
+msg::NegotiationReply reply(const std::string& party, const std::string& proposal, std::vector<double> utilities,
+                            std::vector<msg::PeerBelief> evidence = {}) {
+  msg::NegotiationReply m;
+  m.task_id(40);
+  m.round(1);
+  m.party_id(party);
+  m.proposal(proposal);
+  m.utilities(std::move(utilities));
+  m.has_evidence(!evidence.empty());
+  m.evidence(std::move(evidence));
+  return m;
+}
+
+TEST(BusValidation, NegotiationRepliesWithBadUtilitiesIdsOrEvidenceAreRejected) {
+  Tampering<negotiation::Reply> t(174);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.rejects(reply("alice", "bob", {0.1, 0.2, 0.3}), Rejection::WrongDimension));
+  EXPECT_TRUE(t.rejects(reply("alice", "bob", {0.1, kNaN, 0.3, 0.4}), Rejection::NotFinite));
+  EXPECT_TRUE(t.rejects(reply("mallory", "bob", {0.1, 0.2, 0.3, 0.4}), Rejection::UnknownAgent));
+  EXPECT_TRUE(t.rejects(reply("alice", "", {0.1, 0.2, 0.3, 0.4}), Rejection::UnknownAgent));
+  auto bad = team_beliefs();
+  bad[1] = peer("bob", {0.5, 0.1}, {0.4, 0.4}, 2);  // lower above upper
+  EXPECT_TRUE(t.rejects(reply("alice", "bob", {0.1, 0.2, 0.3, 0.4}, bad), Rejection::OutOfRange));
+
+  const auto got = t.expect_delivered(reply("rover", "arm", {0.1, -0.2, 0.3, 0.4}, team_beliefs()));
+  ASSERT_TRUE(got.has_value());
+  negotiation::Reply expected;
+  expected.task_id = 40;
+  expected.round = 1;
+  expected.party = 3;
+  expected.proposal = 2;
+  expected.utilities = {0.1, -0.2, 0.3, 0.4};
+  expected.evidence = negotiation::Evidence{{make_bounds({0.1, 0.2}, {0.5, 0.6}), make_bounds({0.3, 0.1}, {0.9, 0.4}),
+                                              make_bounds({0.55, 0.25}, {0.65, 0.35}), make_bounds({0.25, 0.5}, {0.35, 0.6})},
+                                             {1, 2, 3, 4}};
+  expect_same(expected, *got);
 }
 
 }  // namespace

@@ -31,6 +31,8 @@ const BadScenario kBadScenarios[] = {
     {"unknown-agent.yaml", 20, "methods.threshold-high.offsets.h2", "expected an agent id of this scenario, got 'h2'"},
     {"duplicate-id.yaml", 13, "agents[1].id", "expected an id not used by another agent"},
     {"bad-choice.yaml", 14, "agents[1].kind", "expected one of human | robot, got 'cyborg'"},
+    {"bad-strategy.yaml", 10, "team.negotiation.strategy", "expected one of zeuthen | evidence, got 'haggle'"},
+    {"unknown-observed.yaml", 16, "agents[1].observes[1]", "expected an agent id of this scenario, got 'r3'"},
 };
 
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
