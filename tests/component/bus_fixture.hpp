@@ -234,16 +234,20 @@ inline void expect_same(const Outcome& expected, const Outcome& actual) {
   EXPECT_EQ(expected.success, actual.success);
 }
 
-inline void expect_same(const BeliefSnapshot& expected, const BeliefSnapshot& actual) {
-  EXPECT_EQ(expected.agent, actual.agent);
-  EXPECT_EQ(expected.version, actual.version);
+inline void expect_same(const negotiation::Evidence& expected, const negotiation::Evidence& actual) {
   ASSERT_EQ(expected.beliefs.size(), actual.beliefs.size());
   for (std::size_t p = 0; p < expected.beliefs.size(); ++p) {
-    SCOPED_TRACE("belief about peer " + std::to_string(p));
     EXPECT_EQ(values(expected.beliefs[p].lower), values(actual.beliefs[p].lower));
     EXPECT_EQ(values(expected.beliefs[p].upper), values(actual.beliefs[p].upper));
   }
   EXPECT_EQ(expected.observations, actual.observations);
+}
+
+inline void expect_same(const BeliefSnapshot& expected, const BeliefSnapshot& actual) {
+  EXPECT_EQ(expected.agent, actual.agent);
+  EXPECT_EQ(expected.version, actual.version);
+  expect_same(negotiation::Evidence{expected.beliefs, expected.observations},
+              negotiation::Evidence{actual.beliefs, actual.observations});
 }
 
 inline void expect_same(const AgentStatus& expected, const AgentStatus& actual) {
@@ -263,15 +267,6 @@ inline void expect_same(const CoordinatorStatus& expected, const CoordinatorStat
   EXPECT_EQ(expected.tasks_pending, actual.tasks_pending);
   EXPECT_EQ(expected.rejected, actual.rejected);
   EXPECT_EQ(expected.finished, actual.finished);
-}
-
-inline void expect_same(const negotiation::Evidence& expected, const negotiation::Evidence& actual) {
-  ASSERT_EQ(expected.beliefs.size(), actual.beliefs.size());
-  for (std::size_t p = 0; p < expected.beliefs.size(); ++p) {
-    EXPECT_EQ(values(expected.beliefs[p].lower), values(actual.beliefs[p].lower));
-    EXPECT_EQ(values(expected.beliefs[p].upper), values(actual.beliefs[p].upper));
-  }
-  EXPECT_EQ(expected.observations, actual.observations);
 }
 
 inline void expect_same(const negotiation::Call& expected, const negotiation::Call& actual) {
