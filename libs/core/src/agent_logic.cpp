@@ -53,6 +53,7 @@ void AgentLogic::answer_ready(Output& out) {
 std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& out) {
   if (known_.count(a.task_id)) return reject(Rejection::Duplicate);
   known_.emplace(a.task_id, Known{a, false});
+  out.accepted.push_back(a);
   ++assigned_[a.assignee];
   if (a.assignee == self_) {
     ++load_;
@@ -98,6 +99,25 @@ Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
   return {task_id, self_, success};
 }
 
+void AgentLogic::restore(const std::vector<Assignment>& accepted, const std::vector<LearnedOutcome>& learned,
+                         Output& out) {
+  Output replay;
+  for (const auto& a : accepted) on_assignment(a, replay);
+  for (const auto& l : learned) {
+    if (l.own) {
+      complete(l.task_id, l.success, replay);
+    } else {
+      on_outcome(Outcome{l.task_id, l.assignee, l.success}, replay);
+    }
+  }
+  // Own tasks still in hand when the previous incarnation stopped: execute them now.
+  for (const auto& a : accepted) {
+    const Known& k = known_.at(a.task_id);
+    if (a.assignee == self_ && !k.outcome_seen) out.to_execute.push_back(a);
+  }
+  out.beliefs_changed = true;
+}
+
 std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call, Output& out) {
   if (known_.count(call.task_id)) return reject(Rejection::Stale);  // decided already
   auto it = parties_.find(call.task_id);
@@ -124,6 +144,9 @@ std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call
 
 void AgentLogic::learn(Known& task, bool success, Output& out) {
   task.outcome_seen = true;
+  const AgentIndex assignee = task.assignment.assignee;
+  out.learned.push_back({task.assignment.task_id, assignee, task.assignment.requirements, success,
+                         assignee == self_, observes(assignee)});
   if (observes(task.assignment.assignee)) {
     beliefs_.observe(task.assignment.assignee, task.assignment.requirements, success);
   } else {

@@ -21,6 +21,18 @@
 
 namespace trustalloc {
 
+/// An outcome an agent processed, in the order it processed them: its evidence. Replaying these
+/// in order into a fresh agent reproduces its beliefs exactly (every learning rule is
+/// deterministic given the sequence).
+struct LearnedOutcome {
+  std::uint64_t task_id = 0;
+  AgentIndex assignee = 0;
+  Vector requirements;
+  bool success = false;
+  bool own = false;       ///< this agent executed it
+  bool observed = true;   ///< learned from (false: the assignee is not observed, only counted)
+};
+
 /// The agent's logic.
 class AgentLogic {
  public:
@@ -30,9 +42,13 @@ class AgentLogic {
     std::vector<Assignment> to_execute;   ///< tasks assigned to this agent, in order
     bool beliefs_changed = false;         ///< publish a new snapshot
     std::vector<negotiation::Reply> replies;  ///< answers to negotiation rounds
+    std::vector<Assignment> accepted;         ///< assignments taken in (to persist)
+    std::vector<LearnedOutcome> learned;      ///< outcomes processed (to persist)
     void clear() {
       preferences.clear();
       replies.clear();
+      accepted.clear();
+      learned.clear();
       to_execute.clear();
       beliefs_changed = false;
     }
@@ -54,6 +70,12 @@ class AgentLogic {
   std::optional<Rejection> on_negotiation_call(const negotiation::Call& call, Output& out);
   /// This agent finished a task of its own: learns from it and returns the outcome to publish.
   Outcome complete(std::uint64_t task_id, bool success, Output& out);
+
+  /// Rebuilds the state of a previous incarnation from what it persisted: the assignments it
+  /// accepted and the outcomes it processed, each in its original order. Own tasks accepted but
+  /// not executed come back in `out.to_execute`; nothing else is reported as new.
+  void restore(const std::vector<Assignment>& accepted, const std::vector<LearnedOutcome>& learned,
+               Output& out);
 
   /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
   void count_rejection(Rejection r) { reject(r); }

@@ -1,0 +1,107 @@
+// An agent's durable state: what it saved restores it exactly (a temporary SQLite file).
+#include "builders.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/random.hpp"
+#include "trustalloc/core/simulation.hpp"
+#include "trustalloc/store/agent_store.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+using namespace trustalloc;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Scenario team() {
+  return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+}
+
+fs::path fresh_db(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("trustalloc-store-" + std::to_string(getpid()) + "-" + name + ".db");
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+  return p;
+}
+
+// Feeds agent `self` a stream of assignments (every third to itself) and its peers' outcomes,
+// saving every burst as the trust-agent does; executes its own tasks except the last one.
+void feed(AgentLogic& agent, store::AgentStore& db, const Scenario& s, int tasks) {
+  Rng rng(4);
+  TaskGenerator generator = s.tasks;
+  for (int t = 0; t < tasks; ++t) {
+    const AgentIndex assignee = static_cast<AgentIndex>(t % 4);
+    Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true, static_cast<std::uint64_t>(t + 1)};
+    AgentLogic::Output out;
+    agent.on_assignment(a, out);
+    const bool success = outcome_draw(9, 0, a.task_id) < 0.6;
+    if (assignee == agent.self()) {
+      if (t + 4 < tasks) agent.complete(a.task_id, success, out);  // the last one stays in hand
+    } else {
+      agent.on_outcome({a.task_id, assignee, success}, out);
+    }
+    db.save(out.accepted, out.learned, agent.snapshot());
+  }
+}
+
+}  // namespace
+
+TEST(AgentStore, ARestoredAgentHasExactlyTheBeliefsAndEvidenceItHad) {
+  const Scenario s = team();
+  const AgentIndex arm = s.agent_index("arm");
+  const fs::path path = fresh_db("restore");
+  AgentLogic before(s, arm);
+  {
+    store::AgentStore db(path.string(), s, arm);
+    feed(before, db, s, 60);
+  }
+  store::AgentStore db(path.string(), s, arm);  // a new process opening the same file
+  const auto saved = db.load();
+  EXPECT_EQ(saved.accepted.size(), 60u);
+  EXPECT_EQ(saved.learned.size(), before.beliefs().version());
+  AgentLogic after(s, arm);
+  AgentLogic::Output out;
+  after.restore(saved.accepted, saved.learned, out);
+
+  const BeliefSnapshot a = before.snapshot(), b = after.snapshot();
+  EXPECT_EQ(a.version, b.version);
+  EXPECT_EQ(a.observations, b.observations);
+  for (std::size_t p = 0; p < a.beliefs.size(); ++p) {
+    for (int i = 0; i < s.dimensions; ++i) {  // bit for bit
+      EXPECT_EQ(a.beliefs[p].lower[i], b.beliefs[p].lower[i]) << "peer " << p;
+      EXPECT_EQ(a.beliefs[p].upper[i], b.beliefs[p].upper[i]) << "peer " << p;
+    }
+  }
+  EXPECT_EQ(after.executed(), before.executed());
+  EXPECT_EQ(after.successes(), before.successes());
+  EXPECT_EQ(after.load(), before.load());
+  // The task in hand at the stop comes back to be executed, and only it.
+  ASSERT_EQ(out.to_execute.size(), 1u);
+  EXPECT_EQ(out.to_execute[0].task_id, 58u);
+  // Its own outcomes were saved but never marked published: they are offered for republishing.
+  EXPECT_EQ(saved.unpublished.size(), before.executed());
+  db.mark_published(saved.unpublished);
+  EXPECT_TRUE(db.load().unpublished.empty());
+  // And the restored agent goes on as the original would.
+  AgentLogic::Output o1, o2;
+  before.on_outcome({57, 1, true}, o1);
+  after.on_outcome({57, 1, true}, o2);
+  EXPECT_EQ(before.snapshot().beliefs[1].upper, after.snapshot().beliefs[1].upper);
+}
+
+TEST(AgentStore, RefusesTheDatabaseOfAnotherAgent) {
+  const Scenario s = team();
+  const fs::path path = fresh_db("other");
+  { store::AgentStore db(path.string(), s, s.agent_index("arm")); }
+  try {
+    store::AgentStore db(path.string(), s, s.agent_index("rover"));
+    FAIL() << "rover opened arm's database";
+  } catch (const store::StoreError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("for agent 'arm', not 'rover'"), std::string::npos) << what;
+  }
+}
