@@ -5,7 +5,9 @@
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
+#include "trustalloc/store/agent_store.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <thread>
 
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
   CLI::App app{"trust-agent: one human or robot of a trustalloc team"};
   service::ConfigFlags flags(app);
   flags.add_agent_flag(app);
+  flags.add_state_flag(app);
   bool interactive = false, from_stdin = false;
   app.add_flag("--interactive", interactive, "Ask a person at the terminal how each task went");
   app.add_flag("--outcomes-from-stdin", from_stdin,
@@ -66,6 +69,36 @@ int main(int argc, char** argv) {
   service::EventLoop loop;
   AgentLogic agent(scenario, self);
   AgentLogic::Output out;
+  // Durable state: what a burst accepted and learned is saved (one transaction) before anything
+  // the burst produced is published.
+  std::unique_ptr<store::AgentStore> db;
+  std::vector<Assignment> accepted;
+  std::vector<LearnedOutcome> learned;
+  std::vector<Outcome> to_republish;  // own outcomes saved, perhaps never published
+  AgentLogic::Output resumed;
+  if (!config.state.empty()) {
+    try {
+      db = std::make_unique<store::AgentStore>(config.state, scenario, self);
+      const auto saved = db->load();
+      agent.restore(saved.accepted, saved.learned, resumed);
+      for (const auto& l : saved.learned) {
+        if (l.own && std::count(saved.unpublished.begin(), saved.unpublished.end(), l.task_id)) {
+          to_republish.push_back({l.task_id, self, l.success});
+        }
+      }
+      log->info("resumed from {}: {} assignments, {} outcomes processed, {} tasks in hand", config.state,
+                saved.accepted.size(), saved.learned.size(), resumed.to_execute.size());
+    } catch (const store::StoreError& e) {
+      log->error("{}", e.what());
+      return 2;
+    }
+  }
+  auto journal = [&](AgentLogic::Output& o) {
+    accepted.insert(accepted.end(), o.accepted.begin(), o.accepted.end());
+    learned.insert(learned.end(), o.learned.begin(), o.learned.end());
+    o.accepted.clear();
+    o.learned.clear();
+  };
   // Beliefs and status are published once per batch of inputs, not once per outcome.
   bool beliefs_dirty = false, status_dirty = false;
 
@@ -98,12 +131,14 @@ int main(int argc, char** argv) {
   auto finish = [&](const Assignment& task, bool success) {
     AgentLogic::Output done;
     outcomes.push_back(agent.complete(task.task_id, success, done));
+    journal(done);
     for (const auto& p : done.preferences) bus.publish(p);
     beliefs_dirty = beliefs_dirty || done.beliefs_changed;
     status_dirty = true;
     log->debug("task {}: {}", task.task_id, success ? "success" : "failure");
   };
   auto flush = [&] {
+    journal(out);
     for (const auto& p : out.preferences) bus.publish(p);
     for (const auto& r : out.replies) {
       bus.publish(r);
@@ -124,7 +159,18 @@ int main(int argc, char** argv) {
     out.clear();
   };
   auto publish_outcomes = [&] {
-    if (!outcomes.empty()) bus.publish(outcomes);
+    if (db && (!accepted.empty() || !learned.empty())) {
+      db->save(accepted, learned, agent.snapshot());
+      accepted.clear();
+      learned.clear();
+    }
+    if (outcomes.empty()) return;
+    bus.publish(outcomes);
+    if (db) {
+      std::vector<std::uint64_t> ids;
+      for (const auto& o : outcomes) ids.push_back(o.task_id);
+      db->mark_published(ids);
+    }
     outcomes.clear();
   };
   if (mode != Mode::Simulated) {
@@ -194,6 +240,15 @@ int main(int argc, char** argv) {
                         now - start > 30.0)) {
       introduced = true;
       bus.publish(agent.snapshot());
+      if (!to_republish.empty() || !resumed.to_execute.empty()) {
+        // A restart: what the previous incarnation may not have said, then the tasks it held.
+        outcomes.insert(outcomes.end(), to_republish.begin(), to_republish.end());
+        to_republish.clear();
+        out.to_execute = resumed.to_execute;
+        resumed.clear();
+        flush();
+        publish_outcomes();
+      }
     }
     if (now - last_status > 0.5) {
       last_status = now;

@@ -50,6 +50,11 @@ void ConfigFlags::add_agent_flag(CLI::App& app) {
   app.add_option("--agent", agent_, "Which agent of the scenario this process is");
 }
 
+void ConfigFlags::add_state_flag(CLI::App& app) {
+  app.add_option("--state", state_,
+                 "SQLite database of this agent's evidence and beliefs: created, or resumed from");
+}
+
 void ConfigFlags::add_summary_flag(CLI::App& app) {
   app.add_option("--summary", summary_, "Write the run summary (JSON) here when the run ends");
 }
@@ -61,13 +66,14 @@ ServiceConfig ConfigFlags::finish() const {
     std::stringstream text;
     text << in.rdbuf();
     const auto root = config::YamlNode::parse(text.str(), config_file_);
-    root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport"});
+    root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport", "state"});
     if (auto s = root.optional("scenario")) c.scenario = resolve(s->text(), config_file_);
     if (auto d = root.optional("domain")) c.domain = static_cast<int>(d->integer(0, 232));
     if (auto q = root.optional("qos")) c.qos = resolve(q->text(), config_file_);
     if (auto a = root.optional("agent")) c.agent = a->text();
     if (auto s = root.optional("summary")) c.summary = resolve(s->text(), config_file_);
     if (auto t = root.optional("transport")) c.transport = parse_transport(t->text(), &*t);
+    if (auto s = root.optional("state")) c.state = resolve(s->text(), config_file_);
   }
   if (scenario_) c.scenario = *scenario_;
   if (domain_) c.domain = *domain_;
@@ -75,6 +81,7 @@ ServiceConfig ConfigFlags::finish() const {
   if (agent_) c.agent = *agent_;
   if (summary_) c.summary = *summary_;
   if (transport_) c.transport = parse_transport(*transport_, nullptr);
+  if (state_) c.state = *state_;
   if (c.scenario.empty()) {
     throw config::ConfigError(config_file_.empty() ? "(command line)" : config_file_, 0, 0,
                               "scenario", "a scenario file (--scenario or scenario: in --config)",

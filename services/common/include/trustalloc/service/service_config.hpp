@@ -20,6 +20,7 @@ struct ServiceConfig {
   std::string qos;       ///< QoS profiles file; empty: the default
   std::string agent;     ///< trust-agent: which agent this process is
   std::string summary;   ///< coordinator: where the summary goes
+  std::string state;     ///< trust-agent: its SQLite state database; empty: nothing persists
   dds::Transport transport = dds::Transport::Default;  ///< see dds::Transport
 
   /// The bus options these settings describe.
@@ -38,10 +39,12 @@ class ConfigFlags {
   void add_agent_flag(CLI::App& app);
   /// The `--summary` flag (registered by the coordinator only).
   void add_summary_flag(CLI::App& app);
+  /// The `--state` flag (registered by the trust-agent only).
+  void add_state_flag(CLI::App& app);
 
  private:
   std::string config_file_;
-  std::optional<std::string> scenario_, qos_, agent_, summary_, transport_;
+  std::optional<std::string> scenario_, qos_, agent_, summary_, transport_, state_;
   std::optional<int> domain_;
 };
 
