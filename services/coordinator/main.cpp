@@ -123,10 +123,24 @@ int main(int argc, char** argv) {
     });
   });
   bus.on_agent_status([&](const AgentStatus& s) {
-    loop.post([&, s] { reports[s.agent].status = s; });
+    loop.post([&, s] {
+      reports[s.agent].status = s;
+      const bool was_lost = coordination.lost(s.agent);
+      coordination.on_agent_status(s, monotonic_seconds(), out);
+      if (was_lost && !coordination.lost(s.agent)) log->info("{} is back (incarnation {})", scenario.agents[s.agent].id, s.incarnation);
+    });
   });
-  bus.on_agent_lost([&](const std::string& writer) {
-    loop.post([&, writer] { log->warn("an agent's liveliness expired (writer {})", writer); });
+  bus.on_agent_lost([&](const std::string& writer, std::optional<AgentIndex> agent) {
+    loop.post([&, writer, agent] {
+      if (!agent) {
+        log->warn("a writer's liveliness expired ({}), not an agent this coordinator had heard", writer);
+        return;
+      }
+      reports[*agent].lost = true;
+      log->warn("{} lost (liveliness expired, writer {}); its tasks are reallocated in {:.1f} s unless it returns",
+                scenario.agents[*agent].id, writer, scenario.team.reallocation_grace);
+      coordination.on_agent_lost(*agent, monotonic_seconds(), out);
+    });
   });
 
   const auto expected = static_cast<std::uint64_t>(scenario.tasks_per_run);
@@ -182,7 +196,7 @@ int main(int argc, char** argv) {
                                     team.coordinator.counters().successes};
       }
       const auto summary =
-          report::team_summary_json(scenario, coordination, reports, finished_at - start, baseline);
+          report::team_summary_json(scenario, coordination, reports, finished_at - start, baseline, start);
       if (!config.summary.empty()) {
         const std::string tmp = config.summary + ".tmp";
         std::ofstream(tmp) << summary.dump(2) << "\n";

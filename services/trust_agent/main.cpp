@@ -129,6 +129,10 @@ int main(int argc, char** argv) {
   std::thread asker;
   std::vector<Outcome> outcomes;  // published together at the end of a burst of inputs
   auto finish = [&](const Assignment& task, bool success) {
+    if (!agent.holds(task.task_id)) {
+      log->info("task {} was reallocated while in hand; its outcome is not reported", task.task_id);
+      return;
+    }
     AgentLogic::Output done;
     outcomes.push_back(agent.complete(task.task_id, success, done));
     journal(done);

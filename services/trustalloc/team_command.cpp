@@ -123,7 +123,7 @@ int run_status(const TeamStatusOptions& o) {
   bus.on_agent_status([&](const AgentStatus& s) { std::lock_guard<std::mutex> l(mutex); status[s.agent] = s; });
   bus.on_beliefs([&](const BeliefSnapshot& s) { std::lock_guard<std::mutex> l(mutex); beliefs[s.agent] = s; });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) { std::lock_guard<std::mutex> l(mutex); coordinator = s; });
-  bus.on_agent_lost([&](const std::string&) { std::lock_guard<std::mutex> l(mutex); ++lost; });
+  bus.on_agent_lost([&](const std::string&, std::optional<AgentIndex>) { std::lock_guard<std::mutex> l(mutex); ++lost; });
   // Listen until the coordinator and every agent have been heard, or the time is up (discovery
   // of a new participant can take a few hundred milliseconds on a busy machine).
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.seconds);

@@ -25,8 +25,6 @@
 #include <mutex>
 #include <thread>
 
-extern char** environ;
-
 using namespace trustalloc;
 
 namespace {
@@ -41,58 +39,6 @@ bool eventually(const std::function<bool()>& condition) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return true;
-}
-
-// SIGKILL leaves the killed process's Fast DDS shared-memory files in /dev/shm: its ports (in
-// this test's private domain, whose other participants have all closed by now) and its
-// data-sharing segments (named by its GUID prefix, whose bytes 4–5 are its pid, little-endian).
-void remove_shared_memory_of(pid_t pid) {
-  namespace fs = std::filesystem;
-  const int first_port = 7400 + 250 * kDomain, last_port = first_port + 250;
-  char pid_bytes[8];
-  std::snprintf(pid_bytes, sizeof pid_bytes, "%02x.%02x", pid & 0xff, (pid >> 8) & 0xff);
-  std::error_code ec;
-  for (const auto& f : fs::directory_iterator("/dev/shm", ec)) {
-    const std::string name = f.path().filename().string();
-    bool ours = false;
-    const auto at = name.find("fastrtps_port");
-    if (at != std::string::npos) {
-      const int port = std::atoi(name.c_str() + at + 13);
-      ours = port >= first_port && port < last_port;
-    } else if (name.rfind("fast_datasharing_", 0) == 0) {
-      ours = name.compare(17 + 12, 5, pid_bytes) == 0;  // "01.0f.hh.hh." then the pid bytes
-    }
-    if (ours) fs::remove(f.path(), ec);
-  }
-  // Its global segment: `fastrtps_<id>` with a lock file `fastrtps_<id>_el` that a live owner
-  // holds locked. A lock we can take is a dead owner's.
-  for (const auto& f : fs::directory_iterator("/dev/shm", ec)) {
-    const std::string name = f.path().filename().string();
-    if (name.rfind("fastrtps_", 0) != 0 || name.size() < 3 || name.compare(name.size() - 3, 3, "_el") != 0) continue;
-    const int fd = open(f.path().c_str(), O_RDWR);
-    if (fd < 0) continue;
-    const bool dead = flock(fd, LOCK_EX | LOCK_NB) == 0;
-    close(fd);
-    if (dead && name.rfind("fastrtps_port", 0) != 0) {
-      fs::remove(f.path(), ec);
-      fs::remove(f.path().string().substr(0, f.path().string().size() - 3), ec);
-    }
-  }
-}
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
 }
 
 // The latest beliefs the agent published.
@@ -137,7 +83,7 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
     heard.cv.notify_all();
   });
 
-  pid_t pid = spawn(args, (dir / "arm.log").string());
+  pid_t pid = test::spawn(args, (dir / "arm.log").string());
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot& b) { return b.version == 0; })) << "see " << dir;
   ASSERT_TRUE(eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
@@ -174,7 +120,7 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
     EXPECT_EQ(saved.learned.size(), static_cast<std::size_t>(tasks));
   }
 
-  pid = spawn(args, (dir / "arm.log").string());
+  pid = test::spawn(args, (dir / "arm.log").string());
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot&) { return true; })) << "the restarted agent said nothing";
   BeliefSnapshot after;
@@ -201,5 +147,5 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   team.clear();
-  remove_shared_memory_of(killed);
+  test::remove_shared_memory_of(killed, kDomain);
 }

@@ -128,7 +128,8 @@ std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentS
 
 void parse_team(const YamlNode& node, int n, TeamSpec& team) {
   node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol",
-                   "decision_timeout", "negotiation"});
+                   "decision_timeout", "negotiation", "reallocation_grace"});
+  if (auto g = node.optional("reallocation_grace")) team.reallocation_grace = g->number(0.0, 3600.0);
   if (auto g = node.optional("negotiation")) team.negotiation = detail::parse_negotiation(*g);
   if (auto h = node.optional("human_trust")) {
     team.humans_use_natural_trust = h->choice({"natural", "artificial"}) == "natural";

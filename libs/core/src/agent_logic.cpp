@@ -51,7 +51,22 @@ void AgentLogic::answer_ready(Output& out) {
 }
 
 std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& out) {
-  if (known_.count(a.task_id)) return reject(Rejection::Duplicate);
+  if (auto it = known_.find(a.task_id); it != known_.end()) {
+    Known& k = it->second;
+    // A reallocation (a later decision about an unfinished task) supersedes the earlier one.
+    if (a.sequence_number <= k.assignment.sequence_number || k.outcome_seen) return reject(Rejection::Duplicate);
+    const bool was_mine = k.assignment.assignee == self_;
+    --assigned_[k.assignment.assignee];
+    ++assigned_[a.assignee];
+    k.assignment = a;
+    out.accepted.push_back(a);
+    if (was_mine && a.assignee != self_) --load_;  // taken from us: not ours to finish any more
+    if (!was_mine && a.assignee == self_) {
+      ++load_;
+      out.to_execute.push_back(a);
+    }
+    return std::nullopt;
+  }
   known_.emplace(a.task_id, Known{a, false});
   out.accepted.push_back(a);
   ++assigned_[a.assignee];
@@ -90,7 +105,7 @@ std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {
 
 Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
   Known& k = known_.at(task_id);
-  if (!k.outcome_seen) {
+  if (!k.outcome_seen && k.assignment.assignee == self_) {  // (not when it was taken from us)
     --load_;
     ++executed_;
     if (success) ++successes_;

@@ -9,7 +9,10 @@ Coordination::Coordination(const Scenario& scenario)
     : scenario_(scenario),
       models_(trustor_models(scenario)),
       assigned_(scenario.agents.size(), 0),
-      answers_(scenario.agents.size()) {
+      answers_(scenario.agents.size()),
+      lost_since_(scenario.agents.size()),
+      incarnation_(scenario.agents.size()),
+      open_fault_(scenario.agents.size(), 0) {
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
     BeliefSnapshot prior;
     prior.agent = a;
@@ -68,6 +71,7 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   if (!decided || e.assignee != outcome.agent) return reject(Rejection::NotAssignee);
   if (e.state != TaskState::Assigned) return reject(Rejection::Duplicate);
   e.state = outcome.success ? TaskState::Succeeded : TaskState::Failed;
+  in_flight_tasks_.erase(outcome.task_id);
   ++counters_.tasks_completed;
   if (outcome.success) ++counters_.successes;
   --in_flight_;
@@ -91,11 +95,87 @@ void Coordination::on_negotiation_malformed(const std::string& what, double now)
 }
 
 void Coordination::on_agent_lost(AgentIndex agent, double now, Output& out) {
-  if (!negotiation_) return;
-  negotiation::Mediator::Output m;
-  negotiation_->on_party_lost(agent, now, m);
-  collect(m, out);
+  if (agent >= lost_since_.size() || lost_since_[agent]) return;
+  lost_since_[agent] = now;
+  ++counters_.agents_lost;
+  open_fault_[agent] = faults_.size();
+  faults_.push_back(FaultEvent{agent, now, std::nullopt, {}, std::nullopt});
+  if (negotiation_) {
+    negotiation::Mediator::Output m;
+    negotiation_->on_party_lost(agent, now, m);
+    collect(m, out);
+  }
   advance(now, out);
+}
+
+void Coordination::on_agent_status(const AgentStatus& s, double now, Output& out) {
+  if (s.agent >= incarnation_.size()) return;
+  const bool restarted = incarnation_[s.agent] && *incarnation_[s.agent] != s.incarnation;
+  incarnation_[s.agent] = s.incarnation;
+  if (!restarted) return;
+  if (lost_since_[s.agent]) {
+    faults_[open_fault_[s.agent]].back_at = now;
+    lost_since_[s.agent].reset();
+  }
+  // A new incarnation that holds nothing (it kept no state) cannot finish what the old one held.
+  if (s.load == 0) {
+    std::vector<std::uint64_t> held;
+    for (std::uint64_t id : in_flight_tasks_) {
+      if (ledger_.at(id).assignee == s.agent) held.push_back(id);
+    }
+    for (std::uint64_t id : held) reassign(id, now, out);
+  }
+  advance(now, out);
+}
+
+std::vector<bool> Coordination::alive() const {
+  std::vector<bool> a(lost_since_.size());
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = !lost_since_[i];
+  return a;
+}
+
+void Coordination::reallocate(double now, Output& out) {
+  std::vector<std::uint64_t> due;
+  for (std::uint64_t id : in_flight_tasks_) {
+    const auto& since = lost_since_[ledger_.at(id).assignee];
+    if (since && now - *since >= scenario_.team.reallocation_grace) due.push_back(id);
+  }
+  for (std::uint64_t id : due) reassign(id, now, out);
+}
+
+void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
+  LedgerEntry& e = ledger_.at(task_id);
+  const std::vector<bool> available = alive();
+  if (std::find(available.begin(), available.end(), true) == available.end()) return;  // nobody to take it
+  // The fallback rule over the views of the agents still alive, among them.
+  const std::size_t n = scenario_.agents.size();
+  std::vector<double> mean(n, 0.0);
+  int views = 0;
+  for (AgentIndex a = 0; a < n; ++a) {
+    if (!available[a]) continue;
+    const Preference p = preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id, e.requirements, assigned_);
+    for (AgentIndex c = 0; c < n; ++c) mean[c] += p.expected_rewards[c];
+    ++views;
+  }
+  for (double& m : mean) m /= views;
+  negotiation::Context context;
+  for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
+  context.assigned = assigned_;
+  context.tolerance = scenario_.tolerance;
+  const AgentIndex from = e.assignee;
+  const AgentIndex to = negotiation::best_candidate(mean, available, context);
+  if (lost_since_[from]) {
+    FaultEvent& f = faults_[open_fault_[from]];
+    f.reallocated.push_back(task_id);
+    if (!f.reallocated_at) f.reallocated_at = now;
+  }
+  --assigned_[from];
+  ++assigned_[to];
+  e.assignee = to;
+  e.agreed = false;
+  e.decided_at = now;
+  ++counters_.reallocations;
+  out.assignments.push_back({task_id, to, e.requirements, false, ++sequence_});
 }
 
 void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
@@ -103,7 +183,10 @@ void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
   if (m.result) out.transcripts.push_back(negotiation_->transcript());
 }
 
-void Coordination::on_tick(double now, Output& out) { advance(now, out); }
+void Coordination::on_tick(double now, Output& out) {
+  reallocate(now, out);
+  advance(now, out);
+}
 
 bool Coordination::ready(std::uint64_t task_id) const {
   // Every view must reflect every outcome recorded so far: with max_in_flight = 1 this makes
@@ -112,6 +195,7 @@ bool Coordination::ready(std::uint64_t task_id) const {
   const std::uint64_t needed =
       counters_.tasks_completed > slack ? counters_.tasks_completed - slack : 0;
   for (AgentIndex a = 0; a < mirror_.size(); ++a) {
+    if (lost_since_[a]) continue;  // not waited for
     if (scenario_.team.protocol == Protocol::Ask) {
       if (!answers_[a] || answers_[a]->task_id != task_id || answers_[a]->belief_version < needed) {
         return false;
@@ -167,7 +251,10 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   std::vector<std::vector<double>> views(n);
   bool agreed = true;
   std::optional<AgentIndex> first;
+  const std::vector<bool> available = alive();
+  const bool anyone = std::find(available.begin(), available.end(), true) != available.end();
   for (AgentIndex a = 0; a < n; ++a) {
+    if (anyone && !available[a]) continue;  // a lost agent has no say and takes nothing
     Preference p;
     if (answers_[a] && answers_[a]->task_id == task_id) {
       p = *answers_[a];
@@ -178,7 +265,7 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
       ++counters_.predicted;
     }
     if (!first) first = p.preferred;
-    agreed = agreed && p.preferred == *first;
+    agreed = agreed && p.preferred == *first && (!anyone || available[p.preferred]);
     for (AgentIndex c = 0; c < n; ++c) total[c] += p.expected_rewards[c];
     views[a] = p.expected_rewards;
   }
@@ -195,12 +282,17 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
     context.assigned = assigned_;
     context.tolerance = scenario_.tolerance;
-    std::vector<AgentIndex> parties(n);
-    for (AgentIndex a = 0; a < n; ++a) parties[a] = a;
+    std::vector<AgentIndex> parties;
+    for (AgentIndex a = 0; a < n; ++a) {
+      if (!anyone || available[a]) parties.push_back(a);
+    }
     negotiation_.emplace(scenario_.team.negotiation, context, task_id, e.requirements, parties, views);
     ++counters_.negotiations;
     negotiation::Mediator::Output m;
     negotiation_->start(now, m);
+    for (AgentIndex a = 0; a < n; ++a) {
+      if (anyone && !available[a]) negotiation_->on_party_lost(a, now, m);  // not a candidate either
+    }
     collect(m, out);
     if (!negotiation_->finished()) return false;
     conclude(task_id, now, out);
@@ -209,12 +301,17 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   {
     // Negotiation off: the fallback rule at once — the candidate with the largest mean expected
     // reward over every agent's view, with the usual tolerance and tie-break.
-    std::vector<Candidate> candidates(n);
-    for (AgentIndex c = 0; c < n; ++c) {
-      candidates[c] = {total[c] / static_cast<double>(n), assigned_[c], scenario_.agents[c].kind};
-    }
+    int counted = 0;
+    for (AgentIndex a = 0; a < n; ++a) counted += (!anyone || available[a]) ? 1 : 0;
+    std::vector<double> mean(n);
+    for (AgentIndex c = 0; c < n; ++c) mean[c] = total[c] / static_cast<double>(counted);
+    negotiation::Context context;
+    for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
+    context.assigned = assigned_;
+    context.tolerance = scenario_.tolerance;
     ++counters_.fallbacks;
-    assign(task_id, allocate(candidates, scenario_.tolerance).agent, false, now, out);
+    assign(task_id, negotiation::best_candidate(mean, anyone ? available : std::vector<bool>(n, true), context),
+           false, now, out);
   }
   return true;
 }
@@ -240,6 +337,7 @@ void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agree
   e.decided_at = now;
   ++assigned_[assignee];
   ++in_flight_;
+  in_flight_tasks_.insert(task_id);
   out.assignments.push_back({task_id, assignee, e.requirements, agreed, ++sequence_});
 }
 

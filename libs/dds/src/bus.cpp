@@ -82,13 +82,15 @@ class ValidatingListener : public fdds::DataReaderListener {
  public:
   using Handler = std::function<void(const Core&)>;
   using LostHandler = std::function<void(const std::string&)>;
+  using SeenHandler = std::function<void(const std::string& writer, const Core&)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
-                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost)
+                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost, SeenHandler seen = nullptr)
       : converter_(converter),
         handler_(std::move(handler)),
         reject_(reject),
         own_(own),
-        lost_(std::move(lost)) {}
+        lost_(std::move(lost)),
+        seen_(std::move(seen)) {}
 
   void on_data_available(fdds::DataReader* reader) override {
     typename Idl<T>::Msg sample;
@@ -103,6 +105,7 @@ class ValidatingListener : public fdds::DataReaderListener {
 
   void deliver(const Checked<Core>& checked, const eprosima::fastrtps::rtps::GUID_t& writer) {
     if (auto* value = std::get_if<Core>(&checked)) {
+      if (seen_) seen_(to_text(writer), *value);
       handler_(*value);
     } else if (reject_) {
       reject_(std::get<Rejection>(checked), T, to_text(writer));
@@ -130,6 +133,7 @@ class ValidatingListener : public fdds::DataReaderListener {
   const RejectionHandler& reject_;
   eprosima::fastrtps::rtps::GuidPrefix_t own_;
   LostHandler lost_;
+  SeenHandler seen_;
 };
 
 }  // namespace
@@ -246,12 +250,24 @@ struct Bus::Impl {
     auto listener = std::make_unique<ValidatingListener<T, Core>>(
         converter, std::move(handler), reject, participant->guid().guidPrefix,
         [this](const std::string& writer) {
-          std::function<void(const std::string&)> lost;
+          std::function<void(const std::string&, std::optional<AgentIndex>)> lost;
+          std::optional<AgentIndex> agent;
           {
-            std::lock_guard<std::mutex> l(mutex);
+            std::lock_guard<std::mutex> l(callback_mutex);
             lost = agent_lost;
+            auto it = status_writers.find(writer);
+            if (it != status_writers.end()) agent = it->second;
           }
-          if (lost) lost(writer);
+          if (lost) lost(writer, agent);
+        },
+        [this](const std::string& writer, const Core& value) {
+          if constexpr (std::is_same_v<Core, AgentStatus>) {
+            std::lock_guard<std::mutex> l(callback_mutex);
+            status_writers[writer] = value.agent;
+          } else {
+            (void)writer;
+            (void)value;
+          }
         });
     auto* raw = listener.get();
     e.listener = std::move(listener);
@@ -268,7 +284,11 @@ struct Bus::Impl {
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   std::array<Endpoint, kTopics> endpoints;
-  std::function<void(const std::string&)> agent_lost;
+  // Guards what reader callbacks use. Never held while calling into Fast DDS: a callback runs
+  // under its reader's lock, and `mutex` is held around calls that take reader locks.
+  std::mutex callback_mutex;
+  std::function<void(const std::string&, std::optional<AgentIndex>)> agent_lost;
+  std::unordered_map<std::string, AgentIndex> status_writers;  // agent status writer → its agent
 };
 
 Bus::Bus(const Scenario& team, BusOptions options, RejectionHandler on_reject)
@@ -345,8 +365,8 @@ void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
   impl_->subscribe<Topic::AgentStatus>(std::move(h));
 }
 
-void Bus::on_agent_lost(std::function<void(const std::string&)> handler) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+void Bus::on_agent_lost(std::function<void(const std::string&, std::optional<AgentIndex>)> handler) {
+  std::lock_guard<std::mutex> lock(impl_->callback_mutex);
   impl_->agent_lost = std::move(handler);
 }
 

@@ -10,7 +10,8 @@ namespace trustalloc::report {
 
 nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordination& coordination,
                                          const std::vector<AgentReport>& agents,
-                                         double duration_seconds, const std::optional<Baseline>& baseline) {
+                                         double duration_seconds, const std::optional<Baseline>& baseline,
+                                         double started_at) {
   const CoordinationCounters& c = coordination.counters();
   const std::size_t n = scenario.agents.size();
   std::vector<std::uint64_t> tasks(n, 0), successes(n, 0);
@@ -82,6 +83,16 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
             {"successes", baseline->successes},
             {"reward_difference", reward - baseline->team_total_reward}};
   }
+  nlohmann::ordered_json faults = nlohmann::ordered_json::array();
+  for (const auto& f : coordination.faults()) {
+    nlohmann::ordered_json reallocated = nlohmann::ordered_json::array();
+    for (auto id : f.reallocated) reallocated.push_back(id);
+    faults.push_back({{"agent", scenario.agents[f.agent].id},
+                      {"lost_at_s", f.lost_at - started_at},
+                      {"back_at_s", f.back_at ? nlohmann::ordered_json(*f.back_at - started_at) : nullptr},
+                      {"reallocated", reallocated},
+                      {"reallocation_after_s", f.reallocated_at ? nlohmann::ordered_json(*f.reallocated_at - f.lost_at) : nullptr}});
+  }
   return {{"scenario", scenario.name},
           {"seed", scenario.seed},
           {"protocol", scenario.team.protocol == Protocol::Predict ? "predict" : "ask"},
@@ -100,6 +111,9 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
           {"negotiated_agreements", c.negotiated_agreements},
           {"fallbacks", c.fallbacks},
           {"team_total_reward", reward},
+          {"agents_lost", c.agents_lost},
+          {"reallocations", c.reallocations},
+          {"faults", faults},
           {"negotiation", negotiation},
           {"baseline", base},
           {"timeouts", c.timeouts},

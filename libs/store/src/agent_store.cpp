@@ -154,7 +154,7 @@ void AgentStore::save(const std::vector<Assignment>& accepted, const std::vector
   const auto& agents = impl_->scenario.agents;
   sql::Transaction tx(impl_->db);
   sql::Statement a(impl_->db,
-                   "INSERT INTO assignments (task_id, assignee, requirements, agreed, sequence_number) "
+                   "INSERT OR REPLACE INTO assignments (task_id, assignee, requirements, agreed, sequence_number) "
                    "VALUES (?, ?, ?, ?, ?)");
   for (const auto& x : accepted) {
     a.bind(1, static_cast<std::int64_t>(x.task_id))

@@ -59,7 +59,8 @@ class AgentLogic {
 
   /// A task announcement; answered now, or once the agent has seen `outcomes_before` outcomes.
   std::optional<Rejection> on_announcement(const TaskAnnouncement& a, Output& out);
-  /// A decision; a second assignment of the same task is rejected.
+  /// A decision. A later decision about an unfinished task (a reallocation, with a higher
+  /// sequence number) supersedes the earlier one; any other repeat is a duplicate.
   std::optional<Rejection> on_assignment(const Assignment& a, Output& out);
   /// A peer's outcome: learned from once, only from the task's assignee. An outcome that
   /// arrives before its assignment waits for it.
@@ -68,7 +69,13 @@ class AgentLogic {
   /// beliefs (and, with the evidence strategy, the evidence the call shares). A call for a task
   /// already decided is stale.
   std::optional<Rejection> on_negotiation_call(const negotiation::Call& call, Output& out);
-  /// This agent finished a task of its own: learns from it and returns the outcome to publish.
+  /// True when `task_id` is assigned to this agent and not finished (it was not reallocated).
+  bool holds(std::uint64_t task_id) const {
+    auto it = known_.find(task_id);
+    return it != known_.end() && it->second.assignment.assignee == self_ && !it->second.outcome_seen;
+  }
+  /// This agent finished a task of its own: learns from it and returns the outcome to publish
+  /// (a task reallocated meanwhile is not learned from; check holds() before publishing).
   Outcome complete(std::uint64_t task_id, bool success, Output& out);
 
   /// Rebuilds the state of a previous incarnation from what it persisted: the assignments it

@@ -16,6 +16,7 @@
 #include <array>
 #include <deque>
 #include <optional>
+#include <set>
 #include <unordered_map>
 #include <vector>
 
@@ -45,10 +46,21 @@ struct CoordinationCounters {
   std::uint64_t negotiation_rounds = 0;  ///< rounds held in all negotiations
   std::uint64_t negotiated_agreements = 0;  ///< negotiations that ended in agreement
   std::uint64_t fallbacks = 0;        ///< disagreements decided by the fallback rule (negotiated or not)
+  std::uint64_t agents_lost = 0;      ///< times an agent's liveliness was lost
+  std::uint64_t reallocations = 0;    ///< tasks taken from a lost agent and given to another
   std::uint64_t timeouts = 0;         ///< decisions made without every agent's current view
   std::uint64_t asked = 0;            ///< preferences received as answers
   std::uint64_t predicted = 0;        ///< preferences evaluated from belief snapshots
   std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
+};
+
+/// A fault the coordinator saw and what it did about it (for the summary).
+struct FaultEvent {
+  AgentIndex agent = 0;
+  double lost_at = 0;                  ///< liveliness lost (detection)
+  std::optional<double> back_at;       ///< heard again (a new incarnation)
+  std::vector<std::uint64_t> reallocated;  ///< tasks taken from it
+  std::optional<double> reallocated_at;    ///< when the first was reallocated
 };
 
 /// The coordinator's logic.
@@ -83,14 +95,21 @@ class Coordination {
   std::optional<Rejection> on_negotiation_reply(const negotiation::Reply& reply, double now, Output& out);
   /// A negotiation message that failed validation before it got here: named in the transcript.
   void on_negotiation_malformed(const std::string& what, double now);
-  /// An agent is gone (liveliness lost): a negotiation under way goes on without it.
+  /// An agent is gone (liveliness lost): it is no longer a candidate nor waited for; a
+  /// negotiation under way goes on without it; after `team.reallocation_grace` the tasks it
+  /// holds are reallocated (the new decision supersedes: a late outcome from it is rejected).
   void on_agent_lost(AgentIndex agent, double now, Output& out);
+  /// An agent's status. A new incarnation of a lost agent brings it back; a restarted agent that
+  /// holds none of the tasks it was given (it kept no state) has them reallocated at once.
+  void on_agent_status(const AgentStatus& status, double now, Output& out);
   /// Time passes: decides tasks whose wait has run out.
   void on_tick(double now, Output& out);
   /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
   void count_rejection(Rejection r) { ++counters_.rejected[static_cast<int>(r)]; }
 
   const CoordinationCounters& counters() const { return counters_; }  ///< run counters
+  const std::vector<FaultEvent>& faults() const { return faults_; }    ///< agents lost, in order
+  bool lost(AgentIndex a) const { return lost_since_[a].has_value(); }  ///< liveliness lost now
   /// The ledger entry of a task, if known.
   const LedgerEntry* entry(std::uint64_t task_id) const;
   /// Task ids in arrival order.
@@ -110,6 +129,9 @@ class Coordination {
   void conclude(std::uint64_t task_id, double now, Output& out);
   void assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out);
   void collect(negotiation::Mediator::Output& m, Output& out);
+  void reallocate(double now, Output& out);
+  void reassign(std::uint64_t task_id, double now, Output& out);
+  std::vector<bool> alive() const;
   std::optional<Rejection> reject(Rejection r);
 
   const Scenario& scenario_;
@@ -124,6 +146,11 @@ class Coordination {
   std::vector<std::optional<Preference>> answers_;
   std::optional<std::uint64_t> deciding_;
   std::optional<negotiation::Mediator> negotiation_;  // of the task being decided
+  std::vector<std::optional<double>> lost_since_;     // per agent
+  std::vector<std::optional<std::uint64_t>> incarnation_;  // per agent, last heard
+  std::vector<std::size_t> open_fault_;               // per agent: index in faults_ (valid while lost)
+  std::vector<FaultEvent> faults_;
+  std::set<std::uint64_t> in_flight_tasks_;           // Assigned, not final
   double deciding_since_ = 0;
   std::uint64_t in_flight_ = 0;
   std::uint64_t sequence_ = 0;

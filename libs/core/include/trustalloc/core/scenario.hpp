@@ -48,6 +48,8 @@ struct TeamSpec {
   int staleness = 0;
   Protocol protocol = Protocol::Predict;  ///< how preferences reach the coordinator
   double decision_timeout = 2.0;         ///< seconds to wait for every agent before deciding
+  /// Seconds after an agent's liveliness is lost before the tasks it holds are reallocated.
+  double reallocation_grace = 1.0;
   /// When the agents' preferred assignees differ: negotiate (enabled) or apply the fallback rule.
   negotiation::Settings negotiation;
 };

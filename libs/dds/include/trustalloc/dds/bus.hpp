@@ -15,6 +15,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace trustalloc::dds {
@@ -97,8 +98,9 @@ class Bus {
   void on_negotiation_call(std::function<void(const negotiation::Call&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_reply(std::function<void(const negotiation::Reply&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> handler);  ///< @copydoc on_task_request
-  /// Called when an agent's status writer loses liveliness (its process died or hung).
-  void on_agent_lost(std::function<void(const std::string& writer)> handler);
+  /// Called when an agent's status writer loses liveliness (its process died or hung), with the
+  /// agent whose status that writer published, when one was heard.
+  void on_agent_lost(std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
 
   /// Readers matched with this bus's writer of `t` (0 when not advertised).
   int matched_readers(Topic t) const;

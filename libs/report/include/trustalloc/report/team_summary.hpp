@@ -30,7 +30,8 @@ struct Baseline {
 nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordination& coordination,
                                          const std::vector<AgentReport>& agents,
                                          double duration_seconds,
-                                         const std::optional<Baseline>& baseline = std::nullopt);
+                                         const std::optional<Baseline>& baseline = std::nullopt,
+                                         double started_at = 0.0);
 
 /// A readable table of a summary object (as read back from the file).
 std::string team_summary_table(const nlohmann::ordered_json& summary);
