@@ -213,3 +213,68 @@ TEST(TeamLogic, AnAgentThatDoesNotObserveAPeerKeepsItsPrior) {
   EXPECT_GT(bobs.model(s.agent_index("arm")).observations(), 0);
   EXPECT_EQ(bobs.version(), team.agents[alice].beliefs().version());  // processed all the same
 }
+
+TEST(TeamLogic, ALostAgentsTaskIsReallocatedAfterTheGraceAndItsLateOutcomeIsRefused) {
+  Scenario s = default_team();
+  s.team.reallocation_grace = 1.0;
+  Coordination c(s);
+  Coordination::Output out;
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) {
+    BeliefSnapshot b = c.beliefs()[a];
+    c.on_snapshot(b, 0.0, out);
+  }
+  c.on_task(TaskRequest{1, test::make_task({0.5, 0.5})}, 0.0, out);
+  ASSERT_EQ(out.assignments.size(), 1u);
+  const AgentIndex first = out.assignments[0].assignee;
+  out.clear();
+
+  c.on_agent_lost(first, 10.0, out);
+  c.on_tick(10.5, out);
+  EXPECT_TRUE(out.assignments.empty()) << "reallocated before the grace period ran out";
+  c.on_tick(11.0, out);
+  ASSERT_EQ(out.assignments.size(), 1u);
+  const Assignment again = out.assignments[0];
+  EXPECT_EQ(again.task_id, 1u);
+  EXPECT_NE(again.assignee, first);
+  EXPECT_EQ(again.sequence_number, 2u);
+  EXPECT_EQ(c.counters().reallocations, 1u);
+  ASSERT_EQ(c.faults().size(), 1u);
+  EXPECT_DOUBLE_EQ(*c.faults()[0].reallocated_at - c.faults()[0].lost_at, 1.0);
+
+  // The lost agent's late outcome does not count; the new assignee's does, once.
+  EXPECT_EQ(c.on_outcome({1, first, true}, 11.5, out), Rejection::NotAssignee);
+  EXPECT_FALSE(c.on_outcome({1, again.assignee, false}, 11.6, out));
+  EXPECT_EQ(c.on_outcome({1, again.assignee, true}, 11.7, out), Rejection::Duplicate);
+  EXPECT_EQ(c.counters().tasks_completed, 1u);
+  EXPECT_EQ(c.entry(1)->state, TaskState::Failed);
+
+  // While it is lost, the agent is not given new tasks.
+  out.clear();
+  for (std::uint64_t t = 2; t < 12; ++t) {
+    c.on_task(TaskRequest{t, test::make_task({0.1 * static_cast<double>(t % 10), 0.5})}, 12.0, out);
+    for (const auto& a : out.assignments) {
+      EXPECT_NE(a.assignee, first) << "task " << a.task_id;
+      c.on_outcome({a.task_id, a.assignee, true}, 12.0, out);
+    }
+    out.clear();
+  }
+}
+
+TEST(TeamLogic, AnAgentTakesAReallocationOfItsPeersTaskAndForgetsOneTakenFromIt) {
+  const Scenario s = default_team();
+  const AgentIndex arm = s.agent_index("arm"), rover = s.agent_index("rover");
+  AgentLogic agent(s, arm);
+  AgentLogic::Output out;
+  agent.on_assignment({7, rover, test::make_task({0.4, 0.4}), true, 1}, out);
+  EXPECT_TRUE(out.to_execute.empty());
+  agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out);
+  ASSERT_EQ(out.to_execute.size(), 1u);
+  EXPECT_EQ(agent.load(), 1u);
+  EXPECT_EQ(agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out), Rejection::Duplicate);
+  // The old assignee's outcome no longer counts.
+  EXPECT_EQ(agent.on_outcome({7, rover, true}, out), Rejection::NotAssignee);
+  // Taken away again while in hand: it is not ours to finish.
+  agent.on_assignment({7, rover, test::make_task({0.4, 0.4}), false, 3}, out);
+  EXPECT_FALSE(agent.holds(7));
+  EXPECT_EQ(agent.load(), 0u);
+}
