@@ -1,6 +1,7 @@
 # The default team of scripts/demo.sh: two humans and two robots sharing a stream of tasks in two
 # capability dimensions. Robots judge by artificial trust (bounds fitted to binned outcomes);
-# humans by natural trust (Algorithm 1, with their own pragmatism β and skepticism ζ).
+# humans by natural trust (Algorithm 1, with their own pragmatism β and skepticism ζ). When they
+# disagree on who should take a task, they negotiate (docs/negotiation.md).
 name: default
 description: "2 humans + 2 robots over DDS, every belief learned online"
 dimensions: 2
@@ -18,6 +19,8 @@ reward:
   failure: {weights: [0, 0]}
 allocation:
   tolerance: 0
+team:
+  negotiation: {strategy: evidence, max_rounds: 6, round_timeout: 0.5, deadline: 3.0}
 kinds:
   human:
     cost: {weights: 0.25}          # people cost twice as much as robots per unit of difficulty

@@ -13,8 +13,12 @@ using namespace trustalloc;
 
 namespace {
 
+// The default team deciding alone (these tests are about the coordinator's own decisions;
+// negotiation has its own tests below and in negotiation_test.cpp).
 Scenario default_team() {
-  return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  s.team.negotiation.enabled = false;
+  return s;
 }
 
 }  // namespace
