@@ -14,6 +14,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(TRUSTALLOC_WERROR "Treat warnings as errors" OFF)
 option(TRUSTALLOC_BUILD_TESTS "Build the tests" ON)
 option(TRUSTALLOC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The fuzz build (preset `fuzz`, scripts/fuzz.sh; clang): the libraries and tests/fuzz only.
+option(TRUSTALLOC_FUZZ "Build only the libraries and the libFuzzer targets of tests/fuzz" OFF)
 
 add_library(trustalloc_warnings INTERFACE)
 target_compile_options(trustalloc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -28,6 +30,14 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(libs)
+
+# TRUSTALLOC_FUZZ: the libFuzzer targets need the libraries only, so services/ and the other
+# tests are not configured. With TRUSTALLOC_FUZZ OFF (the default) nothing here changes.
+if(TRUSTALLOC_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(services)
 
 if(TRUSTALLOC_BUILD_TESTS)

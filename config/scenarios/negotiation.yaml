@@ -1,7 +1,8 @@
 # Humans (natural trust) and robots (artificial trust) who disagree on part of the tasks, and
 # negotiate. The team of default.yaml with one more source of disagreement: bob only watches the
 # robots (partial observation), so he knows nothing of alice's record; the evidence exchange
-# settles those disagreements in one round (the decisions equal default.yaml's, seed for seed).
+# settles those disagreements in one round (seeds 1–5: the same rewards as default.yaml, which
+# negotiates 80–195 times where this one negotiates 126–222).
 # `trustalloc team run --scenario config/scenarios/negotiation.yaml --summary out.json`
 # reports negotiations, rounds, agreements and fallbacks, and the team total reward against the
 # same seed with negotiation off (the coordinator deciding alone by the fallback rule).
