@@ -25,18 +25,30 @@ services:
   agent-alice:
     <<: *trustalloc
     command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-alice.yaml"]
+    volumes:
+      - *config-mount
+      - trustalloc-data:/var/lib/trustalloc
 
   agent-bob:
     <<: *trustalloc
     command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-bob.yaml"]
+    volumes:
+      - *config-mount
+      - trustalloc-data:/var/lib/trustalloc
 
   agent-arm:
     <<: *trustalloc
     command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-arm.yaml"]
+    volumes:
+      - *config-mount
+      - trustalloc-data:/var/lib/trustalloc
 
   agent-rover:
     <<: *trustalloc
     command: ["trust-agent", "--config", "/etc/trustalloc/team/agent-rover.yaml"]
+    volumes:
+      - *config-mount
+      - trustalloc-data:/var/lib/trustalloc
 
   task-source:
     <<: *trustalloc
@@ -49,5 +61,6 @@ services:
       - agent-rover
 
 volumes:
-  # The coordinator's /var/lib/trustalloc (summary.json), kept across runs until `down -v`.
+  # /var/lib/trustalloc: the coordinator's summary.json and each agent's <id>.db (its SQLite
+  # state), kept across runs until `down -v`.
   trustalloc-data:

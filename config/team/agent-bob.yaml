@@ -4,3 +4,4 @@ domain: 0
 qos: /etc/trustalloc/qos/trustalloc.xml
 agent: bob
 transport: udp
+state: /var/lib/trustalloc/bob.db        # evidence and beliefs in SQLite: a restarted container resumes (docs/reliability.md)
