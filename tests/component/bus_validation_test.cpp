@@ -3,7 +3,7 @@
 // RejectionHandler with the right reason, topic and sender, never hand it to the data handler,
 // and carry on: a valid sample sent afterwards still arrives.
 //
-// Private domains: 160–168 and 174, one per test.
+// Private domains: 160–168, 174 and 175, one per test.
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -47,6 +47,7 @@ template <> struct Idl<Outcome> { using Msg = msg::OutcomeBatch; using PubSub = 
 template <> struct Idl<BeliefSnapshot> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
 template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 template <> struct Idl<negotiation::Reply> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
+template <> struct Idl<negotiation::Call> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
 // clang-format on
 
 /// A participant of its own with one writer of T's topic, made exactly as an outside program
@@ -417,6 +418,30 @@ TEST(BusValidation, NegotiationRepliesWithBadUtilitiesIdsOrEvidenceAreRejected) 
                                               make_bounds({0.55, 0.25}, {0.65, 0.35}), make_bounds({0.25, 0.5}, {0.35, 0.6})},
                                              {1, 2, 3, 4}};
   expect_same(expected, *got);
+}
+
+// Found by fuzzing: a call in which every candidate has refused left a party nothing to propose.
+TEST(BusValidation, NegotiationCallsWithoutACandidateOrWithUnknownIdsAreRejected) {
+  Tampering<negotiation::Call> t(175);
+  ASSERT_TRUE(t.connected());
+  auto call = [](std::vector<std::string> refused, std::vector<std::string> parties) {
+    msg::NegotiationCall m;
+    m.task_id(41);
+    m.round(2);
+    m.requirements({0.5, 0.5});
+    std::vector<eprosima::fastrtps::fixed_string<64>> p, r;
+    for (const auto& id : parties) p.emplace_back(id);
+    for (const auto& id : refused) r.emplace_back(id);
+    m.parties(p);
+    m.refused(r);
+    return m;
+  };
+  EXPECT_TRUE(t.rejects(call({"alice", "bob", "arm", "rover"}, {"arm"}), Rejection::OutOfRange));
+  EXPECT_TRUE(t.rejects(call({}, {"mallory"}), Rejection::UnknownAgent));
+  const auto got = t.expect_delivered(call({"bob"}, {"arm", "rover"}));
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->parties, (std::vector<AgentIndex>{2, 3}));
+  EXPECT_EQ(got->available, (std::vector<bool>{true, false, true, true}));
 }
 
 }  // namespace

@@ -159,3 +159,22 @@ TEST(Converge, BoundsCloseInOnTheTruth) {
     EXPECT_LT(r.offset[i], 0.12) << "dimension " << i;
   }
 }
+
+// Found by fuzzing: a wide σ in many dimensions made the whole-vector redraw almost never accept.
+TEST(TaskGenerator, AWideHalfNormalInManyDimensionsStillDrawsValidTasks) {
+  TaskGenerator g = TaskGenerator::half_normal(Vector::Constant(8, 100.0));
+  Rng rng(1);
+  double mean = 0;
+  for (int t = 0; t < 2000; ++t) {
+    const Vector task = g.next(rng);
+    ASSERT_EQ(task.size(), 8);
+    EXPECT_TRUE((task.array() >= 0).all() && (task.array() <= 1).all());
+    mean += task.mean() / 2000;
+  }
+  EXPECT_NEAR(mean, 0.5, 0.02);  // σ ≫ 1: nearly uniform on [0, 1]
+  // Narrow σ keeps its shape dimension by dimension: mean of |N(0, σ²)| truncated at 1 ≈ σ √(2/π).
+  TaskGenerator narrow = TaskGenerator::half_normal(Vector::Constant(1, 0.2));
+  double m = 0;
+  for (int t = 0; t < 4000; ++t) m += narrow.next(rng)[0] / 4000;
+  EXPECT_NEAR(m, 0.2 * std::sqrt(2.0 / M_PI), 0.01);
+}

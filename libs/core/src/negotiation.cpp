@@ -462,6 +462,13 @@ Reply Party::on_call(const Call& call) {
     proposal_ = mine->proposal;
     memory_.conceded.insert(mine->conceded.begin(), mine->conceded.end());
   }
+  if (std::find(call.available.begin(), call.available.end(), true) == call.available.end() ||
+      call.available.size() != context_.size()) {
+    // Not a call a mediator sends (it always keeps one candidate): hold, or name the best.
+    r.proposal = proposal_.value_or(best_candidate(utilities_, std::vector<bool>(context_.size(), true), context_));
+    r.utilities = utilities_;
+    return r;
+  }
   PartyView view{self_, &context_, utilities_, proposal_};
   if (strategy_.shares_evidence() && !memory_.reevaluated && !call.evidence.empty()) {
     // Re-evaluate every candidate on the best-founded beliefs the team holds (its own unless a

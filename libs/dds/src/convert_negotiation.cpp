@@ -1,6 +1,7 @@
 // Negotiation messages between core and IDL, with the validation of every received sample.
 #include "convert.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace trustalloc::dds {
@@ -98,6 +99,9 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
     if (!a) return Rejection::UnknownAgent;
     out.available[*a] = false;
   }
+  // A mediator always keeps one candidate (the last refusal is overruled); a call without any is
+  // not one a mediator sent (found by fuzzing: a party could not answer it).
+  if (std::find(out.available.begin(), out.available.end(), true) == out.available.end()) return Rejection::OutOfRange;
   if (in.positions().size() > n || in.evidence().size() > n) return Rejection::WrongDimension;
   for (const auto& p : in.positions()) {
     negotiation::Position pos;
