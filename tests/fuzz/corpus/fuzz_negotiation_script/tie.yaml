@@ -1,0 +1,15 @@
+name: tie
+description: >
+  Mirror-image utilities: both parties have the same risk and camps of the same size, so the
+  allocation rule's tie-break (fewest tasks, human first, lowest index) names the camp that
+  concedes: the rover's. Deterministic.
+negotiation: {strategy: zeuthen, max_rounds: 6, round_timeout: 0.3, deadline: 3.0}
+task: {requirements: [0.5, 0.5]}
+agents:
+  - {id: arm, kind: robot, utilities: {arm: 0.8, rover: 0.4}}
+  - {id: rover, kind: robot, utilities: {arm: 0.4, rover: 0.8}}
+expect:
+  assignee: arm
+  agreed: true
+  rounds: 2
+  events: [{event: concession, agent: rover}]

@@ -1,0 +1,14 @@
+name: good
+dimensions: 2
+tasks: {count: 20, distribution: list, file: tasks.csv}
+outcome: {model: logistic, eta: 0.02}
+reward:
+  success: {weights: [0.5, 0.5]}
+kinds:
+  robot: {cost: {weights: 0.125}}
+team:
+  negotiation: {strategy: haggle, max_rounds: 4}
+agents:
+  - id: r1
+    kind: robot
+    capabilities: [0.7, 0.4]

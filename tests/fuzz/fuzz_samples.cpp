@@ -1,0 +1,299 @@
+// libFuzzer target: what a DataReader of every team topic does with a received payload. Byte 0
+// selects one of the 11 IDL types (samples.hpp); the rest is the CDR payload, handed to the
+// generated <Type>PubSubType::deserialize; the sample then goes through dds::Converter::from_idl
+// with a fixed team (config/scenarios/default.yaml), and every value it accepts is checked:
+// dimensions and sizes of the team, finite values in [0,1] where the IDL says so, agent indices
+// within the team, and — for a negotiation call — that the negotiation::Party an agent hands it to
+// answers it without failing, with a well-formed reply.
+//
+// The sample is validated even when deserialize() returns false. Fast DDS 2.9.1 does not deliver
+// such a sample (take_next_sample answers NO_DATA, checked with two processes), but it leaves the
+// caller's sample partly overwritten; validating it anyway costs nothing. Likewise bit 7 of byte 0
+// reads the payload into a sample that holds a valid one already (a reader reusing its sample).
+//
+// Two findings in the generated code (fastddsgen 2.x templates with Fast CDR 1.0), not in ours,
+// are counted and skipped by default so that fuzzing can go on past them (README.md, "Findings"):
+//   F1  deserialize() lets exceptions other than NotEnoughMemoryException escape — e.g. Fast
+//       CDR's BadParamException for an encapsulation header whose first byte is not 0. It comes
+//       out of DataReader::take_next_sample() (checked with two processes and Fast DDS 2.9.1).
+//   F2  NegotiationCall::deserialize (and NegotiationPosition's) resizes its sequence<string<64>>
+//       members (parties, refused, conceded) to a length read from the payload without checking
+//       it against the bytes left: in a 48-byte sample, a length of 0xffffffff asks for 343 GB
+//       (std::bad_alloc out of take_next_sample()), one of 0x01000000 makes the reader allocate
+//       and fill 1.3 GB (measured) before it fails.
+// TRUSTALLOC_FUZZ_STRICT=1 in the environment turns both into crashes (uncaught exception; OOM).
+#include "fuzz_support.hpp"
+#include "samples.hpp"
+
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
+#include <fastcdr/exceptions/Exception.h>
+#include <fastrtps/rtps/common/SerializedPayload.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <variant>
+
+using namespace trustalloc;
+using eprosima::fastrtps::rtps::SerializedPayload_t;
+
+namespace {
+
+bool strict = false;
+std::uint64_t skipped_f1 = 0, skipped_f2 = 0;
+
+void report_skips() {
+  if (skipped_f1 + skipped_f2 > 0) {
+    std::fprintf(stderr, "fuzz_samples: known findings hit and skipped: F1 %llu, F2 %llu\n",
+                 static_cast<unsigned long long>(skipped_f1), static_cast<unsigned long long>(skipped_f2));
+  }
+}
+
+std::size_t n() { return fuzz::team().agents.size(); }
+
+// --- checks of accepted values ---------------------------------------------------------------
+
+bool valid_point(const Vector& v) {
+  if (v.size() != fuzz::team().dimensions) return false;
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i]) || v[i] < 0.0 || v[i] > 1.0) return false;
+  }
+  return true;
+}
+
+bool all_finite(const std::vector<double>& v) {
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+void check_beliefs(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations) {
+  FUZZ_CHECK(beliefs.size() == n() && observations.size() == n(), "a belief per team member");
+  for (const Bounds& b : beliefs) {
+    FUZZ_CHECK(valid_point(b.lower) && valid_point(b.upper), "bounds in [0,1]^n");
+    FUZZ_CHECK(!check_bounds(b, fuzz::team().dimensions), "lower <= upper");
+  }
+}
+
+void check_utilities(const std::vector<double>& u) {
+  FUZZ_CHECK(u.size() == n() && all_finite(u), "finite utilities, one per team member");
+}
+
+void check(const TaskRequest& v, const msg::TaskRequest& in) {
+  FUZZ_CHECK(v.task_id == in.task_id(), "task id kept");
+  FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
+}
+void check(const TaskAnnouncement& v, const msg::TaskAnnouncement&) {
+  FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
+  FUZZ_CHECK(std::isfinite(v.reward_success) && std::isfinite(v.reward_failure), "finite rewards");
+}
+void check(const Preference& v, const msg::Preference&) {
+  FUZZ_CHECK(v.agent < n() && v.preferred < n(), "agents of the team");
+  FUZZ_CHECK(v.expected_rewards.size() == n() && all_finite(v.expected_rewards), "finite E per member");
+}
+void check(const Assignment& v) {
+  FUZZ_CHECK(v.assignee < n(), "an assignee of the team");
+  FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
+}
+void check(const Outcome& v) { FUZZ_CHECK(v.agent < n(), "an agent of the team"); }
+void check(const BeliefSnapshot& v, const msg::BeliefSnapshot&) {
+  FUZZ_CHECK(v.agent < n(), "an agent of the team");
+  check_beliefs(v.beliefs, v.observations);
+}
+void check(const AgentStatus& v, const msg::AgentStatus&) { FUZZ_CHECK(v.agent < n(), "an agent of the team"); }
+void check(const CoordinatorStatus& v, const msg::CoordinatorStatus&) {
+  FUZZ_CHECK(v.coordinator_id.size() <= 64, "a bounded id");
+}
+
+// An agent hands an accepted call to its negotiation::Party (AgentLogic::on_negotiation_call).
+void answer_as_a_party(const negotiation::Call& call) {
+  negotiation::Context context;
+  for (const AgentSpec& a : fuzz::team().agents) context.kinds.push_back(a.kind);
+  context.assigned.assign(n(), 0);
+  context.tolerance = fuzz::team().tolerance;
+  for (auto kind : {negotiation::StrategyKind::Zeuthen, negotiation::StrategyKind::Evidence}) {
+    const auto strategy = negotiation::make_strategy(kind);
+    for (AgentIndex self = 0; self < n(); ++self) {
+      const std::vector<double> own = {0.2, 0.4, 0.3, 0.1};
+      auto evaluate = [own](const std::vector<Bounds>& beliefs) {
+        std::vector<double> u = own;
+        for (std::size_t c = 0; c < u.size() && c < beliefs.size(); ++c) {
+          if (beliefs[c].lower.size() > 0) u[c] = 0.5 * (beliefs[c].lower.mean() + beliefs[c].upper.mean());
+        }
+        return u;
+      };
+      const auto e = fuzz::detail::evidence(0.05);
+      negotiation::Party party(self, context, *strategy, evaluate, e);
+      const negotiation::Reply r = party.on_call(call);  // an exception here is a crash (below)
+      FUZZ_CHECK(!negotiation::malformed(r, n()), "a party answers a valid call with a well-formed reply");
+    }
+  }
+}
+
+void check(const negotiation::Call& v, const msg::NegotiationCall&) {
+  FUZZ_CHECK(v.round >= 1, "round from 1");
+  FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
+  FUZZ_CHECK(v.available.size() == n(), "availability per member");
+  for (AgentIndex p : v.parties) FUZZ_CHECK(p < n(), "parties of the team");
+  FUZZ_CHECK(v.positions.size() <= n() && v.evidence.size() <= n(), "at most one entry per member");
+  for (const auto& pos : v.positions) {
+    FUZZ_CHECK(pos.party < n() && pos.proposal < n(), "positions name team members");
+    check_utilities(pos.utilities);
+    for (AgentIndex c : pos.conceded) FUZZ_CHECK(c < n(), "conceded team members");
+  }
+  for (const auto& [party, e] : v.evidence) {
+    FUZZ_CHECK(party < n(), "evidence of team members");
+    check_beliefs(e.beliefs, e.observations);
+  }
+  answer_as_a_party(v);
+}
+void check(const negotiation::Reply& v, const msg::NegotiationReply&) {
+  FUZZ_CHECK(v.party < n(), "a party of the team");
+  if (v.kind == negotiation::ReplyKind::Propose) {
+    FUZZ_CHECK(v.proposal < n(), "a proposal of the team");
+    check_utilities(v.utilities);
+  }
+  if (v.evidence) check_beliefs(v.evidence->beliefs, v.evidence->observations);
+}
+void check(const negotiation::Transcript& v, const msg::NegotiationTranscript& in) {
+  FUZZ_CHECK(v.result && v.result->assignee < n(), "a transcript decides for a team member");
+  FUZZ_CHECK(v.entries.size() == in.events().size(), "every event kept");
+  for (const auto& e : v.entries) {
+    FUZZ_CHECK(std::isfinite(e.time), "finite times");
+    FUZZ_CHECK((!e.party || *e.party < n()) && (!e.candidate || *e.candidate < n()), "team members only");
+  }
+}
+
+template <typename Core, typename Msg>
+void check_checked(const dds::Checked<Core>& c, const Msg& in) {
+  if (const Core* v = std::get_if<Core>(&c)) check(*v, in);
+}
+
+void check_checked(const std::vector<dds::Checked<Assignment>>& batch, const msg::AssignmentBatch& in) {
+  FUZZ_CHECK(batch.size() == in.entries().size(), "one result per entry");
+  for (const auto& c : batch) {
+    if (const auto* v = std::get_if<Assignment>(&c)) check(*v);
+  }
+}
+
+void check_checked(const std::vector<dds::Checked<Outcome>>& batch, const msg::OutcomeBatch& in) {
+  std::optional<AgentIndex> sender;
+  for (const auto& c : batch) {
+    if (const auto* v = std::get_if<Outcome>(&c)) {
+      check(*v);
+      FUZZ_CHECK(!sender || *sender == v->agent, "one sender per batch");
+      sender = v->agent;
+    }
+  }
+  if (sender) {
+    FUZZ_CHECK(batch.size() == in.entries().size(), "a result per entry");
+  } else {
+    FUZZ_CHECK(batch.size() <= 1, "an unknown sender: one rejection (or an empty batch)");
+  }
+}
+
+// --- the reader ------------------------------------------------------------------------------
+
+// F2: would NegotiationCall::deserialize resize a sequence<string<64>> to a length the payload
+// cannot hold? Reads the payload as the generated code does, up to the last such sequence.
+bool string_sequences_fit(SerializedPayload_t& payload) {
+  eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(payload.data), payload.length);
+  eprosima::fastcdr::Cdr d(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
+  const auto left = [&] { return payload.length - d.getSerializedDataLength(); };
+  std::string s;
+  const auto strings = [&] {
+    std::uint32_t count = 0;
+    d >> count;
+    if (count > left()) return false;  // Fast CDR's own rule for the sequences it reads itself
+    for (std::uint32_t i = 0; i < count; ++i) d >> s;
+    return true;
+  };
+  try {
+    d.read_encapsulation();
+    std::uint64_t u64 = 0;
+    std::uint32_t u32 = 0;
+    std::vector<double> v;
+    d >> u64 >> u64 >> u32 >> v;            // task_id, coordinator_incarnation, round, requirements
+    if (!strings() || !strings()) return false;  // parties, refused
+    std::uint32_t positions = 0;
+    d >> positions;
+    if (positions > left()) return true;  // Fast CDR refuses this one itself
+    for (std::uint32_t i = 0; i < positions; ++i) {
+      d >> s >> s >> v;                   // party_id, proposal, utilities
+      if (!strings()) return false;       // conceded
+    }
+  } catch (const eprosima::fastcdr::exception::Exception&) {
+    // the generated code stops at the same place, with NotEnoughMemoryException
+  }
+  return true;
+}
+
+template <typename Msg, typename PubSub>
+void read(const std::uint8_t* data, std::size_t size, bool prefilled, int variant) {
+  static PubSub type;
+  Msg sample;
+  if (prefilled) fuzz::valid_sample(sample, variant);
+  SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  if (size > 0) std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  if constexpr (std::is_same_v<Msg, msg::NegotiationCall>) {
+    if (!strict && !string_sequences_fit(payload)) {
+      ++skipped_f2;
+      return;
+    }
+  }
+  try {
+    (void)type.deserialize(&payload, &sample);  // false or true: delivered either way (see top)
+  } catch (const eprosima::fastcdr::exception::Exception&) {
+    if (strict) throw;
+    ++skipped_f1;  // would end the receiving process; never reaches from_idl
+    return;
+  }
+  check_checked(fuzz::converter().from_idl(sample), sample);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  const char* s = std::getenv("TRUSTALLOC_FUZZ_STRICT");
+  strict = s && std::string(s) == "1";
+  (void)fuzz::converter();  // loads the team once, before the first input
+  std::atexit(report_skips);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  const auto type = static_cast<fuzz::Type>((data[0] & 0x7f) % fuzz::kTypes);
+  const bool prefilled = data[0] & 0x80;
+  const int variant = data[0] % 3;
+  ++data;
+  --size;
+  try {
+    switch (type) {
+      case fuzz::Type::TaskRequest: read<msg::TaskRequest, msg::TaskRequestPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::TaskAnnouncement: read<msg::TaskAnnouncement, msg::TaskAnnouncementPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::Preference: read<msg::Preference, msg::PreferencePubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::AssignmentBatch: read<msg::AssignmentBatch, msg::AssignmentBatchPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::OutcomeBatch: read<msg::OutcomeBatch, msg::OutcomeBatchPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::BeliefSnapshot: read<msg::BeliefSnapshot, msg::BeliefSnapshotPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::AgentStatus: read<msg::AgentStatus, msg::AgentStatusPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::CoordinatorStatus: read<msg::CoordinatorStatus, msg::CoordinatorStatusPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::NegotiationCall: read<msg::NegotiationCall, msg::NegotiationCallPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::NegotiationReply: read<msg::NegotiationReply, msg::NegotiationReplyPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::NegotiationTranscript: read<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(data, size, prefilled, variant); break;
+    }
+  } catch (const eprosima::fastcdr::exception::Exception& e) {
+    std::fprintf(stderr, "%s: Fast CDR exception escaped reading a %s: %s\n", strict ? "F1" : "unexpected",
+                 fuzz::name_of(type), e.what());
+    std::abort();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "exception escaped (%s): %s\n", fuzz::name_of(type), e.what());
+    __builtin_trap();
+  }
+  return 0;
+}
