@@ -138,10 +138,7 @@ std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call
   auto it = parties_.find(call.task_id);
   if (it == parties_.end()) {
     if (parties_.size() >= kMaxNegotiations) parties_.erase(parties_.begin());
-    negotiation::Context context;
-    for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
-    context.assigned = assigned_;
-    context.tolerance = scenario_.tolerance;
+    const negotiation::Context context = decision_context(scenario_, assigned_);
     const BeliefSnapshot own = beliefs_.snapshot();
     // By value: the party outlives nothing of this object but the scenario.
     auto evaluate = [&scenario = scenario_, self = self_, specs = specs_, task = call.task_id,

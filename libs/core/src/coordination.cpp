@@ -158,12 +158,8 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
     ++views;
   }
   for (double& m : mean) m /= views;
-  negotiation::Context context;
-  for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
-  context.assigned = assigned_;
-  context.tolerance = scenario_.tolerance;
   const AgentIndex from = e.assignee;
-  const AgentIndex to = negotiation::best_candidate(mean, available, context);
+  const AgentIndex to = negotiation::best_candidate(mean, available, decision_context(scenario_, assigned_));
   if (lost_since_[from]) {
     FaultEvent& f = faults_[open_fault_[from]];
     f.reallocated.push_back(task_id);
@@ -251,10 +247,11 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   std::vector<std::vector<double>> views(n);
   bool agreed = true;
   std::optional<AgentIndex> first;
-  const std::vector<bool> available = alive();
-  const bool anyone = std::find(available.begin(), available.end(), true) != available.end();
+  // A lost agent has no say and takes nothing (unless every agent is lost: then all count).
+  std::vector<bool> voters = alive();
+  if (std::find(voters.begin(), voters.end(), true) == voters.end()) voters.assign(n, true);
   for (AgentIndex a = 0; a < n; ++a) {
-    if (anyone && !available[a]) continue;  // a lost agent has no say and takes nothing
+    if (!voters[a]) continue;
     Preference p;
     if (answers_[a] && answers_[a]->task_id == task_id) {
       p = *answers_[a];
@@ -265,7 +262,7 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
       ++counters_.predicted;
     }
     if (!first) first = p.preferred;
-    agreed = agreed && p.preferred == *first && (!anyone || available[p.preferred]);
+    agreed = agreed && p.preferred == *first && voters[p.preferred];
     for (AgentIndex c = 0; c < n; ++c) total[c] += p.expected_rewards[c];
     views[a] = p.expected_rewards;
   }
@@ -278,20 +275,17 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   if (scenario_.team.negotiation.enabled) {
     // The agents are the parties; the views above are the fallback's estimate of a party that
     // never answers.
-    negotiation::Context context;
-    for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
-    context.assigned = assigned_;
-    context.tolerance = scenario_.tolerance;
     std::vector<AgentIndex> parties;
     for (AgentIndex a = 0; a < n; ++a) {
-      if (!anyone || available[a]) parties.push_back(a);
+      if (voters[a]) parties.push_back(a);
     }
-    negotiation_.emplace(scenario_.team.negotiation, context, task_id, e.requirements, parties, views);
+    negotiation_.emplace(scenario_.team.negotiation, decision_context(scenario_, assigned_), task_id,
+                         e.requirements, parties, views);
     ++counters_.negotiations;
     negotiation::Mediator::Output m;
     negotiation_->start(now, m);
     for (AgentIndex a = 0; a < n; ++a) {
-      if (anyone && !available[a]) negotiation_->on_party_lost(a, now, m);  // not a candidate either
+      if (!voters[a]) negotiation_->on_party_lost(a, now, m);  // not a candidate either
     }
     collect(m, out);
     if (!negotiation_->finished()) return false;
@@ -301,17 +295,11 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   {
     // Negotiation off: the fallback rule at once — the candidate with the largest mean expected
     // reward over every agent's view, with the usual tolerance and tie-break.
-    int counted = 0;
-    for (AgentIndex a = 0; a < n; ++a) counted += (!anyone || available[a]) ? 1 : 0;
+    const auto counted = static_cast<double>(std::count(voters.begin(), voters.end(), true));
     std::vector<double> mean(n);
-    for (AgentIndex c = 0; c < n; ++c) mean[c] = total[c] / static_cast<double>(counted);
-    negotiation::Context context;
-    for (const auto& a : scenario_.agents) context.kinds.push_back(a.kind);
-    context.assigned = assigned_;
-    context.tolerance = scenario_.tolerance;
+    for (AgentIndex c = 0; c < n; ++c) mean[c] = total[c] / counted;
     ++counters_.fallbacks;
-    assign(task_id, negotiation::best_candidate(mean, anyone ? available : std::vector<bool>(n, true), context),
-           false, now, out);
+    assign(task_id, negotiation::best_candidate(mean, voters, decision_context(scenario_, assigned_)), false, now, out);
   }
   return true;
 }

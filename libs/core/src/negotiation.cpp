@@ -68,11 +68,7 @@ std::optional<std::string> malformed(const Reply& reply, std::size_t team_size) 
     const auto& e = *reply.evidence;
     if (e.beliefs.size() != team_size || e.observations.size() != team_size) return "evidence of the wrong size";
     for (const auto& b : e.beliefs) {
-      if (b.lower.size() != b.upper.size() || !b.lower.allFinite() || !b.upper.allFinite() ||
-          (b.lower.array() < 0).any() || (b.upper.array() > 1).any() ||
-          (b.lower.array() > b.upper.array()).any()) {
-        return "evidence with invalid bounds";
-      }
+      if (check_bounds(b, b.dimensions())) return "evidence with invalid bounds";
     }
   }
   return std::nullopt;

@@ -51,6 +51,14 @@ Preference preference_from(const Scenario& scenario, AgentIndex trustor,
   return p;
 }
 
+negotiation::Context decision_context(const Scenario& scenario, const std::vector<int>& assigned) {
+  negotiation::Context context;
+  for (const auto& a : scenario.agents) context.kinds.push_back(a.kind);
+  context.assigned = assigned;
+  context.tolerance = scenario.tolerance;
+  return context;
+}
+
 TeamBeliefs::TeamBeliefs(const Scenario& scenario, AgentIndex trustor)
     : scenario_(scenario), trustor_(trustor) {
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {

@@ -24,6 +24,10 @@ Preference preference_from(const Scenario& scenario, AgentIndex trustor,
                            const std::vector<Bounds>& beliefs, std::uint64_t task_id,
                            const Vector& requirements, const std::vector<int>& assigned);
 
+/// What the allocation rule's tie-breaks need to know about `scenario`'s team, given the task
+/// counts so far (for negotiation, reallocation and the fallback rule).
+negotiation::Context decision_context(const Scenario& scenario, const std::vector<int>& assigned);
+
 /// A trustor's learning models of every team member.
 class TeamBeliefs {
  public:
