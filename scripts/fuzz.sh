@@ -84,21 +84,8 @@ for t in "${targets[@]}"; do
   fi
   executed=$(grep -m1 -o "stat::number_of_executed_units: *[0-9]*" "$log" | grep -o "[0-9]*$" || echo 0)
   total=$((total + executed))
-  known=$(grep -m1 "known findings hit" "$log" | sed 's/.*skipped: //' || true)
-  summary+=("$(printf "%-26s %12d inputs  %-5s  regressions %d/%d passed%s" "$t" "$executed" "$status" \
-               $((regressions - regressions_failed)) "$regressions" "${known:+  (known findings skipped: $known)}")")
-done
-
-# Known findings outside our code (tests/fuzz/README.md, "Findings"): still there? Information only.
-for input in tests/fuzz/known/*/*; do
-  [ -f "$input" ] || continue
-  case "$input" in *.md) continue ;; esac
-  t=$(basename "$(dirname "$input")")
-  if TRUSTALLOC_FUZZ_STRICT=1 "$root/build-fuzz/bin/$t" "${common[@]}" "$input" >"$work/known-$(basename "$input").log" 2>&1; then
-    echo "fuzz: known finding $(basename "$input"): no longer reproduces (update tests/fuzz/README.md)"
-  else
-    echo "fuzz: known finding $(basename "$input"): still reproduces (strict mode)"
-  fi
+  summary+=("$(printf "%-26s %12d inputs  %-5s  regressions %d/%d passed" "$t" "$executed" "$status" \
+               $((regressions - regressions_failed)) "$regressions")")
 done
 
 echo "fuzz: ---- $(date -u +%Y-%m-%dT%H:%M:%SZ), ${seconds}s per target, scratch: $work"

@@ -3,6 +3,7 @@
 add_executable(component_tests
   bus_round_trip_test.cpp
   bus_validation_test.cpp
+  bus_undecodable_test.cpp
 )
 target_compile_definitions(component_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -429,11 +429,8 @@ TEST(BusValidation, NegotiationCallsWithoutACandidateOrWithUnknownIdsAreRejected
     m.task_id(41);
     m.round(2);
     m.requirements({0.5, 0.5});
-    std::vector<eprosima::fastrtps::fixed_string<64>> p, r;
-    for (const auto& id : parties) p.emplace_back(id);
-    for (const auto& id : refused) r.emplace_back(id);
-    m.parties(p);
-    m.refused(r);
+    m.parties(parties);
+    m.refused(refused);
     return m;
   };
   EXPECT_TRUE(t.rejects(call({"alice", "bob", "arm", "rover"}, {"arm"}), Rejection::OutOfRange));

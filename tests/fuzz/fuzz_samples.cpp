@@ -6,24 +6,21 @@
 // within the team, and — for a negotiation call — that the negotiation::Party an agent hands it to
 // answers it without failing, with a well-formed reply.
 //
-// The sample is validated even when deserialize() returns false. Fast DDS 2.9.1 does not deliver
-// such a sample (take_next_sample answers NO_DATA, checked with two processes), but it leaves the
-// caller's sample partly overwritten; validating it anyway costs nothing. Likewise bit 7 of byte 0
-// reads the payload into a sample that holds a valid one already (a reader reusing its sample).
+// The type support is the bus's own: dds::detail::Guarded<PubSub> (libs/dds/src/guarded_type.hpp),
+// whose deserialize() catches what Fast CDR throws and leaves a default sample. Any exception out
+// of it, or an allocation past -malloc_limit_mb, is a crash. The sample is validated even when
+// deserialize() returns false (Fast DDS 2.9.1 then does not deliver it, and the bus reports it as
+// undecodable; validating it anyway costs nothing). Bit 7 of byte 0 reads the payload into a
+// sample that holds a valid one already (a reader reusing its sample).
 //
-// Two findings in the generated code (fastddsgen 2.x templates with Fast CDR 1.0), not in ours,
-// are counted and skipped by default so that fuzzing can go on past them (README.md, "Findings"):
-//   F1  deserialize() lets exceptions other than NotEnoughMemoryException escape — e.g. Fast
-//       CDR's BadParamException for an encapsulation header whose first byte is not 0. It comes
-//       out of DataReader::take_next_sample() (checked with two processes and Fast DDS 2.9.1).
-//   F2  NegotiationCall::deserialize (and NegotiationPosition's) resizes its sequence<string<64>>
-//       members (parties, refused, conceded) to a length read from the payload without checking
-//       it against the bytes left: in a 48-byte sample, a length of 0xffffffff asks for 343 GB
-//       (std::bad_alloc out of take_next_sample()), one of 0x01000000 makes the reader allocate
-//       and fill 1.3 GB (measured) before it fails.
-// TRUSTALLOC_FUZZ_STRICT=1 in the environment turns both into crashes (uncaught exception; OOM).
+// Two findings of this target, both fixed (README.md, "Findings"): F1 — exceptions other than
+// NotEnoughMemoryException escaped the generated deserialize() and take_next_sample() (fixed by
+// Guarded); F2 — the generated code resized sequence<string<64>> members to a length read from the
+// payload (fixed in the IDL: sequence<string> is read by Fast CDR, which checks the bytes left).
 #include "fuzz_support.hpp"
 #include "samples.hpp"
+
+#include "guarded_type.hpp"
 
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
@@ -41,16 +38,6 @@ using namespace trustalloc;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
 namespace {
-
-bool strict = false;
-std::uint64_t skipped_f1 = 0, skipped_f2 = 0;
-
-void report_skips() {
-  if (skipped_f1 + skipped_f2 > 0) {
-    std::fprintf(stderr, "fuzz_samples: known findings hit and skipped: F1 %llu, F2 %llu\n",
-                 static_cast<unsigned long long>(skipped_f1), static_cast<unsigned long long>(skipped_f2));
-  }
-}
 
 std::size_t n() { return fuzz::team().agents.size(); }
 
@@ -198,71 +185,22 @@ void check_checked(const std::vector<dds::Checked<Outcome>>& batch, const msg::O
 
 // --- the reader ------------------------------------------------------------------------------
 
-// F2: would NegotiationCall::deserialize resize a sequence<string<64>> to a length the payload
-// cannot hold? Reads the payload as the generated code does, up to the last such sequence.
-bool string_sequences_fit(SerializedPayload_t& payload) {
-  eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(payload.data), payload.length);
-  eprosima::fastcdr::Cdr d(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-  const auto left = [&] { return payload.length - d.getSerializedDataLength(); };
-  std::string s;
-  const auto strings = [&] {
-    std::uint32_t count = 0;
-    d >> count;
-    if (count > left()) return false;  // Fast CDR's own rule for the sequences it reads itself
-    for (std::uint32_t i = 0; i < count; ++i) d >> s;
-    return true;
-  };
-  try {
-    d.read_encapsulation();
-    std::uint64_t u64 = 0;
-    std::uint32_t u32 = 0;
-    std::vector<double> v;
-    d >> u64 >> u64 >> u32 >> v;            // task_id, coordinator_incarnation, round, requirements
-    if (!strings() || !strings()) return false;  // parties, refused
-    std::uint32_t positions = 0;
-    d >> positions;
-    if (positions > left()) return true;  // Fast CDR refuses this one itself
-    for (std::uint32_t i = 0; i < positions; ++i) {
-      d >> s >> s >> v;                   // party_id, proposal, utilities
-      if (!strings()) return false;       // conceded
-    }
-  } catch (const eprosima::fastcdr::exception::Exception&) {
-    // the generated code stops at the same place, with NotEnoughMemoryException
-  }
-  return true;
-}
-
 template <typename Msg, typename PubSub>
 void read(const std::uint8_t* data, std::size_t size, bool prefilled, int variant) {
-  static PubSub type;
+  static dds::detail::Guarded<PubSub> type;
   Msg sample;
   if (prefilled) fuzz::valid_sample(sample, variant);
   SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
-  if constexpr (std::is_same_v<Msg, msg::NegotiationCall>) {
-    if (!strict && !string_sequences_fit(payload)) {
-      ++skipped_f2;
-      return;
-    }
-  }
-  try {
-    (void)type.deserialize(&payload, &sample);  // false or true: delivered either way (see top)
-  } catch (const eprosima::fastcdr::exception::Exception&) {
-    if (strict) throw;
-    ++skipped_f1;  // would end the receiving process; never reaches from_idl
-    return;
-  }
+  (void)type.deserialize(&payload, &sample);  // false or true: validated either way (see top)
   check_checked(fuzz::converter().from_idl(sample), sample);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const char* s = std::getenv("TRUSTALLOC_FUZZ_STRICT");
-  strict = s && std::string(s) == "1";
   (void)fuzz::converter();  // loads the team once, before the first input
-  std::atexit(report_skips);
   return 0;
 }
 
@@ -288,8 +226,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case fuzz::Type::NegotiationTranscript: read<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(data, size, prefilled, variant); break;
     }
   } catch (const eprosima::fastcdr::exception::Exception& e) {
-    std::fprintf(stderr, "%s: Fast CDR exception escaped reading a %s: %s\n", strict ? "F1" : "unexpected",
-                 fuzz::name_of(type), e.what());
+    std::fprintf(stderr, "Fast CDR exception escaped reading a %s: %s\n", fuzz::name_of(type), e.what());
     std::abort();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "exception escaped (%s): %s\n", fuzz::name_of(type), e.what());

@@ -12,6 +12,7 @@ const char* rejection_key(Rejection r) {
     case Rejection::NotAssignee: return "not_assignee";
     case Rejection::Duplicate: return "duplicate";
     case Rejection::Stale: return "stale";
+    case Rejection::Undecodable: return "undecodable";
   }
   return "unknown";
 }

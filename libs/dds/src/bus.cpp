@@ -1,6 +1,7 @@
 #include "trustalloc/dds/bus.hpp"
 
 #include "convert.hpp"
+#include "guarded_type.hpp"
 #include "trustallocPubSubTypes.h"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -95,12 +96,28 @@ class ValidatingListener : public fdds::DataReaderListener {
   void on_data_available(fdds::DataReader* reader) override {
     typename Idl<T>::Msg sample;
     fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    for (;;) {
+      // Who sent the next sample, asked before taking it: Fast DDS 2.9 answers NO_DATA without
+      // an info for a sample that did not decode (and has dropped it from the history).
+      fdds::SampleInfo next;
+      if (reader->get_first_untaken_info(&next) != ReturnCode_t::RETCODE_OK) break;
+      detail::take_undecodable_mark();
+      const auto rc = reader->take_next_sample(&sample, &info);
+      if (detail::take_undecodable_mark()) {
+        // Not decodable (Guarded): dropped and reported, and the reader reads on.
+        undecodable(to_text(next.sample_identity.writer_guid()));
+        continue;
+      }
+      if (rc != ReturnCode_t::RETCODE_OK) break;
       if (!info.valid_data) continue;
       const auto& writer = info.sample_identity.writer_guid();
       if (writer.guidPrefix == own_) continue;
       deliver(converter_.from_idl(sample), writer);
     }
+  }
+
+  void undecodable(const std::string& writer) {
+    if (reject_) reject_(Rejection::Undecodable, T, writer);
   }
 
   void deliver(const Checked<Core>& checked, const eprosima::fastrtps::rtps::GUID_t& writer) {
@@ -207,7 +224,7 @@ struct Bus::Impl {
   fdds::Topic* topic() {
     Endpoint& e = endpoints[static_cast<int>(T)];
     if (!e.topic) {
-      fdds::TypeSupport type(new typename Idl<T>::PubSub());
+      fdds::TypeSupport type(new detail::Guarded<typename Idl<T>::PubSub>());
       type.register_type(participant);
       e.topic = participant->create_topic(topic_name(T), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
       if (!e.topic) throw std::runtime_error(std::string("cannot create topic ") + topic_name(T));
@@ -260,20 +277,24 @@ struct Bus::Impl {
           }
           if (lost) lost(writer, agent);
         },
-        [this](const std::string& writer, const Core& value) {
-          if constexpr (std::is_same_v<Core, AgentStatus>) {
-            std::lock_guard<std::mutex> l(callback_mutex);
-            status_writers[writer] = value.agent;
-          } else {
-            (void)writer;
-            (void)value;
-          }
-        });
+        [this](const std::string& writer, const Core& value) { remember_writer(writer, value); });
     auto* raw = listener.get();
     e.listener = std::move(listener);
     e.reader = subscriber->create_datareader(topic<T>(), qos, raw);
     if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
     return raw;
+  }
+
+  // Which agent an agent-status writer speaks for (to name the agent whose liveliness is lost).
+  template <typename Core>
+  void remember_writer(const std::string& writer, const Core& value) {
+    if constexpr (std::is_same_v<Core, AgentStatus>) {
+      std::lock_guard<std::mutex> l(callback_mutex);
+      status_writers[writer] = value.agent;
+    } else {
+      (void)writer;
+      (void)value;
+    }
   }
 
   Converter converter;

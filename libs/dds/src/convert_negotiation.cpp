@@ -55,7 +55,7 @@ void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) c
   out.task_id(in.task_id);
   out.round(static_cast<std::uint32_t>(in.round));
   out.requirements(to_std(in.requirements));
-  std::vector<eprosima::fastrtps::fixed_string<64>> parties, refused;
+  std::vector<std::string> parties, refused;
   for (AgentIndex a : in.parties) parties.emplace_back(id_of(a));
   for (AgentIndex c = 0; c < in.available.size(); ++c) {
     if (!in.available[c]) refused.emplace_back(id_of(c));
@@ -68,7 +68,7 @@ void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) c
     positions[k].party_id(id_of(p.party));
     positions[k].proposal(id_of(p.proposal));
     positions[k].utilities(p.utilities);
-    std::vector<eprosima::fastrtps::fixed_string<64>> conceded;
+    std::vector<std::string> conceded;
     for (AgentIndex c : p.conceded) conceded.emplace_back(id_of(c));
     positions[k].conceded(conceded);
   }
@@ -88,14 +88,15 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
   out.round = static_cast<int>(in.round());
   if (out.round < 1) return Rejection::OutOfRange;
   if (auto r = check_point(in.requirements(), out.requirements)) return *r;
+  if (in.parties().size() > n || in.refused().size() > n) return Rejection::WrongDimension;
   for (const auto& id : in.parties()) {
-    const auto a = index(id.to_string());
+    const auto a = index(id);
     if (!a) return Rejection::UnknownAgent;
     out.parties.push_back(*a);
   }
   out.available.assign(n, true);
   for (const auto& id : in.refused()) {
-    const auto a = index(id.to_string());
+    const auto a = index(id);
     if (!a) return Rejection::UnknownAgent;
     out.available[*a] = false;
   }
@@ -112,8 +113,9 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
     pos.proposal = *proposal;
     if (auto r = check_utilities(p.utilities())) return *r;
     pos.utilities = p.utilities();
+    if (p.conceded().size() > n) return Rejection::WrongDimension;
     for (const auto& id : p.conceded()) {
-      const auto c = index(id.to_string());
+      const auto c = index(id);
       if (!c) return Rejection::UnknownAgent;
       pos.conceded.push_back(*c);
     }

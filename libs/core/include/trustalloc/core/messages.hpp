@@ -94,11 +94,12 @@ enum class Rejection {
   NotAssignee,      ///< an outcome from someone the task was not assigned to
   Duplicate,        ///< a second outcome, request or preference for the same thing
   Stale,            ///< an old version or a previous incarnation
+  Undecodable,      ///< bytes that do not decode as the topic's type (CDR)
 };
 
 /// "wrong_dimension", "not_finite", ... (summary keys).
 const char* rejection_key(Rejection r);
 /// Number of Rejection values.
-inline constexpr int kRejectionKinds = 8;
+inline constexpr int kRejectionKinds = 9;
 
 }  // namespace trustalloc
