@@ -14,6 +14,14 @@
 using namespace trustalloc;
 using service::monotonic_seconds;
 
+namespace {
+// A standby takes over this long after it saw the primary's liveliness expire. The agents'
+// readers release the primary's (EXCLUSIVE) instances when the same 1 s lease runs out for them,
+// which happens at about the same moment but not at exactly the same one; a sample the standby
+// publishes before an agent has let go of the primary is dropped by that agent.
+constexpr double kTakeOverMargin = 0.3;
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"coordinator: allocates a team's tasks by trust over DDS and keeps the ledger"};
   service::ConfigFlags flags(app);
@@ -24,6 +32,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool stay = false;
   app.add_flag("--stay", stay, "Keep running after the scenario's tasks are done");
+  bool standby = false;
+  app.add_flag("--standby", standby,
+               "Hot standby: keep the ledger from the traffic and the primary's decisions, publish "
+               "nothing, take over when the primary's liveliness is lost");
   auto log = service::make_logger("coordinator");
   auto startup = service::start(app, argc, argv, flags, *log);
   if (startup.exit_code) return *startup.exit_code;
@@ -33,17 +45,23 @@ int main(int argc, char** argv) {
 
   const std::size_t n = scenario.agents.size();
   service::EventLoop loop;
-  Coordination coordination(scenario);
+  Coordination coordination(scenario, standby ? Coordination::Role::Standby : Coordination::Role::Active);
+  const std::string self_id = standby ? "coordinator-standby" : "coordinator";
   Coordination::Output out;
   std::vector<report::AgentReport> reports(n);
   std::vector<bool> heard(n, false);
   std::vector<TaskRequest> early;
   std::unordered_map<std::string, AgentIndex> status_writers;
-  bool started = false;
+  bool started = standby;  // a standby decides nothing: it records tasks as they come
   const double start = monotonic_seconds();
+  // Failover (standby only): when the primary was lost, when this one took over.
+  std::optional<double> primary_lost_at, took_over_at;
   const std::uint64_t incarnation = static_cast<std::uint64_t>(start * 1e6);
 
-  dds::Bus bus(scenario, config.bus("coordinator"),
+  dds::BusOptions bus_options = config.bus(self_id);
+  // Readers of the coordinator's topics take the strongest live writer (EXCLUSIVE ownership).
+  bus_options.ownership_strength = standby ? 10 : 20;
+  dds::Bus bus(scenario, bus_options,
                [&](Rejection r, dds::Topic t, const std::string& sender) {
                  loop.post([&, r, t, sender] {
                    coordination.count_rejection(r);
@@ -130,6 +148,30 @@ int main(int argc, char** argv) {
       if (was_lost && !coordination.lost(s.agent)) log->info("{} is back (incarnation {})", scenario.agents[s.agent].id, s.incarnation);
     });
   });
+  if (standby) {
+    bus.on_assignment([&](const Assignment& a) {
+      loop.post([&, a] {
+        if (coordination.role() != Coordination::Role::Standby) return;  // ours now
+        check(coordination.on_decision(a, monotonic_seconds()), "a decision of the primary", a.task_id);
+      });
+    });
+    bus.on_coordinator_status([&](const CoordinatorStatus& s) {
+      if (!s.finished) return;
+      loop.post([&] {
+        if (coordination.role() != Coordination::Role::Standby) return;
+        log->info("the primary coordinator finished the run; the standby stops");
+        service::request_stop();
+      });
+    });
+    bus.on_coordinator_lost([&](const std::string& writer) {
+      loop.post([&, writer] {
+        if (coordination.role() != Coordination::Role::Standby || primary_lost_at) return;
+        primary_lost_at = monotonic_seconds();
+        log->warn("the primary coordinator's liveliness expired (writer {}); taking over in {:.2f} s",
+                  writer, kTakeOverMargin);
+      });
+    });
+  }
   bus.on_agent_lost([&](const std::string& writer, std::optional<AgentIndex> agent) {
     loop.post([&, writer, agent] {
       if (!agent) {
@@ -144,13 +186,13 @@ int main(int argc, char** argv) {
   });
 
   const auto expected = static_cast<std::uint64_t>(scenario.tasks_per_run);
-  double last_status = 0, finished_at = 0;
+  double last_status = 0, finished_at = 0, last_assert = 0;
   bool summary_written = false;
   auto publish_status = [&](bool finished) {
     const auto& c = coordination.counters();
     std::uint64_t rejected = 0;
     for (auto r : c.rejected) rejected += r;
-    bus.publish(CoordinatorStatus{"coordinator", incarnation, c.tasks_published, c.tasks_completed,
+    bus.publish(CoordinatorStatus{self_id, incarnation, c.tasks_published, c.tasks_completed,
                                   coordination.unfinished(), rejected, finished});
   };
   log->info("coordinating {} agents on domain {}, {} tasks expected", n, config.domain, expected);
@@ -160,6 +202,21 @@ int main(int argc, char** argv) {
   hooks.after_jobs = flush;  // every decision of a burst of inputs in one sample
   hooks.tick = [&] {
     const double now = monotonic_seconds();
+    if (now - last_assert >= 0.25) {  // the coordinator's writers have a 1 s liveliness lease
+      last_assert = now;
+      bus.assert_liveliness();
+    }
+    if (coordination.role() == Coordination::Role::Standby) {
+      if (primary_lost_at && now - *primary_lost_at >= kTakeOverMargin) {
+        took_over_at = now;
+        coordination.take_over(now, out);
+        log->warn("took over as the active coordinator {:.3f} s after the primary was lost: {} tasks "
+                  "unfinished, {} decisions in force published again",
+                  now - *primary_lost_at, coordination.unfinished(), out.assignments.size());
+        flush();
+      }
+      return;  // a standby publishes nothing, not even its status
+    }
     if (!started) {
       const bool all_heard = std::all_of(heard.begin(), heard.end(), [](bool h) { return h; });
       const bool matched = bus.matched_readers(dds::Topic::Assignments) >= static_cast<int>(n);
@@ -195,8 +252,13 @@ int main(int argc, char** argv) {
                                     team_total_reward(alone, team.coordinator),
                                     team.coordinator.counters().successes};
       }
-      const auto summary =
+      auto summary =
           report::team_summary_json(scenario, coordination, reports, finished_at - start, baseline, start);
+      if (took_over_at) {
+        summary["failover"] = {{"primary_lost_at_s", *primary_lost_at - start},
+                               {"took_over_at_s", *took_over_at - start},
+                               {"took_over_after_s", *took_over_at - *primary_lost_at}};
+      }
       if (!config.summary.empty()) {
         const std::string tmp = config.summary + ".tmp";
         std::ofstream(tmp) << summary.dump(2) << "\n";

@@ -149,7 +149,10 @@ TEST(AgentLogic, RejectsDuplicatesForgeriesAndOutcomesFromOthers) {
   const Assignment theirs{2, 2, test::make_task({0.4, 0.1}), true, 2};
   agent.on_assignment(mine, out);
   ASSERT_EQ(out.to_execute.size(), 1u);
-  EXPECT_EQ(agent.on_assignment(mine, out), Rejection::Duplicate);  // a replayed decision
+  // The decision in force delivered again (a coordinator taking over republishes them): nothing
+  // happens, it is not executed twice, and it is no fault of the sender's.
+  EXPECT_FALSE(agent.on_assignment(mine, out));
+  EXPECT_EQ(out.to_execute.size(), 1u);
   agent.on_assignment(theirs, out);
   EXPECT_EQ(agent.on_outcome({2, 3, true}, out), Rejection::NotAssignee);
   EXPECT_EQ(agent.on_outcome({1, 0, false}, out), Rejection::NotAssignee);  // forged, in my name
@@ -158,7 +161,7 @@ TEST(AgentLogic, RejectsDuplicatesForgeriesAndOutcomesFromOthers) {
   agent.complete(1, true, out);
   EXPECT_EQ(agent.executed(), 1u);
   EXPECT_EQ(agent.load(), 0u);
-  EXPECT_EQ(agent.rejected_total(), 4u);
+  EXPECT_EQ(agent.rejected_total(), 3u);
 }
 
 TEST(AgentLogic, AnswersAnAnnouncementOnlyOnceItHasSeenTheOutcomesAskedFor) {
@@ -274,7 +277,10 @@ TEST(TeamLogic, AnAgentTakesAReallocationOfItsPeersTaskAndForgetsOneTakenFromIt)
   agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out);
   ASSERT_EQ(out.to_execute.size(), 1u);
   EXPECT_EQ(agent.load(), 1u);
-  EXPECT_EQ(agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out), Rejection::Duplicate);
+  EXPECT_FALSE(agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out));  // again: no-op
+  EXPECT_EQ(out.to_execute.size(), 1u);
+  // An older decision (a replay of the superseded one) is refused.
+  EXPECT_EQ(agent.on_assignment({7, rover, test::make_task({0.4, 0.4}), true, 1}, out), Rejection::Duplicate);
   // The old assignee's outcome no longer counts.
   EXPECT_EQ(agent.on_outcome({7, rover, true}, out), Rejection::NotAssignee);
   // Taken away again while in hand: it is not ours to finish.

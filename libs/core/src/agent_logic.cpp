@@ -32,7 +32,9 @@ std::uint64_t AgentLogic::rejected_total() const {
 
 std::optional<Rejection> AgentLogic::on_announcement(const TaskAnnouncement& a, Output& out) {
   if (!a.ask) return std::nullopt;
-  if (pending_answers_.count(a.task_id)) return reject(Rejection::Duplicate);
+  // Asked again before we could answer (a new coordinator re-announces what it took over): the
+  // answer under way serves both.
+  if (pending_answers_.count(a.task_id)) return std::nullopt;
   pending_answers_.emplace(a.task_id, a);
   answer_ready(out);
   return std::nullopt;
@@ -53,6 +55,9 @@ void AgentLogic::answer_ready(Output& out) {
 std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& out) {
   if (auto it = known_.find(a.task_id); it != known_.end()) {
     Known& k = it->second;
+    // The decision we hold, delivered again (a coordinator taking over publishes every decision
+    // in force): nothing to do.
+    if (a.sequence_number == k.assignment.sequence_number && a.assignee == k.assignment.assignee) return std::nullopt;
     // A reallocation (a later decision about an unfinished task) supersedes the earlier one.
     if (a.sequence_number <= k.assignment.sequence_number || k.outcome_seen) return reject(Rejection::Duplicate);
     const bool was_mine = k.assignment.assignee == self_;
@@ -135,6 +140,9 @@ void AgentLogic::restore(const std::vector<Assignment>& accepted, const std::vec
 
 std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call, Output& out) {
   if (known_.count(call.task_id)) return reject(Rejection::Stale);  // decided already
+  // Round 1 opens a negotiation: one under way for this task was given up (its coordinator is
+  // gone) and this party starts afresh.
+  if (call.round == 1) parties_.erase(call.task_id);
   auto it = parties_.find(call.task_id);
   if (it == parties_.end()) {
     if (parties_.size() >= kMaxNegotiations) parties_.erase(parties_.begin());

@@ -3,10 +3,23 @@
 #include "trustalloc/core/allocation.hpp"
 #include "trustalloc/core/team_beliefs.hpp"
 
+#include <algorithm>
+
 namespace trustalloc {
 
-Coordination::Coordination(const Scenario& scenario)
+namespace {
+// Outcomes a standby holds for decisions it has not heard yet: a handful in practice (the
+// decision and the outcome race on different topics); the bound keeps a flood harmless.
+constexpr std::size_t kMaxEarlyOutcomes = 4096;
+// How far a new active coordinator's sequence numbers jump past the last decision it heard:
+// decisions its predecessor made but it never heard (the predecessor died while publishing)
+// stay below its own, so an agent holding one takes the new decision as the later.
+constexpr std::uint64_t kTakeOverSequenceGap = 1'000'000;
+}  // namespace
+
+Coordination::Coordination(const Scenario& scenario, Role role)
     : scenario_(scenario),
+      role_(role),
       models_(trustor_models(scenario)),
       assigned_(scenario.agents.size(), 0),
       answers_(scenario.agents.size()),
@@ -33,6 +46,7 @@ const LedgerEntry* Coordination::entry(std::uint64_t task_id) const {
 }
 
 std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double now, Output& out) {
+  if (decided_unrequested_.erase(task.task_id)) return std::nullopt;  // standby: known from its decision
   if (ledger_.count(task.task_id)) return reject(Rejection::Duplicate);
   ledger_.emplace(task.task_id, LedgerEntry{task.requirements});
   order_.push_back(task.task_id);
@@ -53,6 +67,7 @@ std::optional<Rejection> Coordination::on_snapshot(const BeliefSnapshot& snapsho
 
 std::optional<Rejection> Coordination::on_preference(const Preference& preference, double now,
                                                      Output& out) {
+  if (role_ == Role::Standby) return std::nullopt;  // answers to the active coordinator
   if (!ledger_.count(preference.task_id)) return reject(Rejection::UnknownTask);
   if (deciding_ != preference.task_id) return reject(Rejection::Stale);  // decided already
   auto& slot = answers_[preference.agent];
@@ -65,9 +80,17 @@ std::optional<Rejection> Coordination::on_preference(const Preference& preferenc
 std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double now,
                                                   Output& out) {
   auto it = ledger_.find(outcome.task_id);
+  const bool decided = it != ledger_.end() && it->second.state != TaskState::Queued &&
+                       it->second.state != TaskState::Deciding;
+  if (role_ == Role::Standby && !decided) {
+    // The active coordinator's decision may not have reached us yet.
+    if (early_outcomes_.count(outcome.task_id)) return reject(Rejection::Duplicate);
+    if (early_outcomes_.size() >= kMaxEarlyOutcomes) return reject(Rejection::UnknownTask);
+    early_outcomes_.emplace(outcome.task_id, outcome);
+    return std::nullopt;
+  }
   if (it == ledger_.end()) return reject(Rejection::UnknownTask);
   LedgerEntry& e = it->second;
-  const bool decided = e.state != TaskState::Queued && e.state != TaskState::Deciding;
   if (!decided || e.assignee != outcome.agent) return reject(Rejection::NotAssignee);
   if (e.state != TaskState::Assigned) return reject(Rejection::Duplicate);
   e.state = outcome.success ? TaskState::Succeeded : TaskState::Failed;
@@ -81,6 +104,7 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
 
 std::optional<Rejection> Coordination::on_negotiation_reply(const negotiation::Reply& reply, double now,
                                                             Output& out) {
+  if (role_ == Role::Standby) return std::nullopt;  // replies to the active coordinator
   if (!ledger_.count(reply.task_id)) return reject(Rejection::UnknownTask);
   if (!negotiation_ || negotiation_->task_id() != reply.task_id) return reject(Rejection::Stale);
   negotiation::Mediator::Output m;
@@ -144,6 +168,7 @@ void Coordination::reallocate(double now, Output& out) {
 }
 
 void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
+  if (role_ == Role::Standby) return;  // the active coordinator reallocates; we follow it
   LedgerEntry& e = ledger_.at(task_id);
   const std::vector<bool> available = alive();
   if (std::find(available.begin(), available.end(), true) == available.end()) return;  // nobody to take it
@@ -171,7 +196,8 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   e.agreed = false;
   e.decided_at = now;
   ++counters_.reallocations;
-  out.assignments.push_back({task_id, to, e.requirements, false, ++sequence_});
+  e.sequence = ++sequence_;
+  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence});
 }
 
 void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
@@ -204,6 +230,7 @@ bool Coordination::ready(std::uint64_t task_id) const {
 }
 
 void Coordination::advance(double now, Output& out) {
+  if (role_ == Role::Standby) return;  // decides nothing until take_over()
   while (!queue_.empty() && in_flight_ < static_cast<std::uint64_t>(scenario_.team.max_in_flight)) {
     const std::uint64_t task_id = queue_.front();
     LedgerEntry& e = ledger_.at(task_id);
@@ -326,7 +353,87 @@ void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agree
   ++assigned_[assignee];
   ++in_flight_;
   in_flight_tasks_.insert(task_id);
-  out.assignments.push_back({task_id, assignee, e.requirements, agreed, ++sequence_});
+  e.sequence = ++sequence_;
+  out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence});
+}
+
+std::optional<Rejection> Coordination::on_decision(const Assignment& d, double now) {
+  if (role_ != Role::Standby) return reject(Rejection::Stale);  // only one coordinator decides
+  if (d.assignee >= assigned_.size()) return reject(Rejection::UnknownAgent);
+  sequence_ = std::max(sequence_, d.sequence_number);
+  auto it = ledger_.find(d.task_id);
+  if (it == ledger_.end()) {  // its request has not reached us yet
+    it = ledger_.emplace(d.task_id, LedgerEntry{d.requirements}).first;
+    order_.push_back(d.task_id);
+    decided_unrequested_.insert(d.task_id);
+    ++counters_.tasks_published;
+  }
+  LedgerEntry& e = it->second;
+  if (e.state == TaskState::Succeeded || e.state == TaskState::Failed) return reject(Rejection::Stale);
+  if (e.state == TaskState::Assigned) {
+    if (d.sequence_number <= e.sequence) return reject(Rejection::Duplicate);
+    // A reallocation by the active coordinator.
+    --assigned_[e.assignee];
+    if (lost_since_[e.assignee]) {
+      FaultEvent& f = faults_[open_fault_[e.assignee]];
+      f.reallocated.push_back(d.task_id);
+      if (!f.reallocated_at) f.reallocated_at = now;
+    }
+    ++counters_.reallocations;
+  } else {
+    queue_.erase(std::remove(queue_.begin(), queue_.end(), d.task_id), queue_.end());
+    e.state = TaskState::Assigned;
+    ++in_flight_;
+    in_flight_tasks_.insert(d.task_id);
+    ++(d.agreed ? counters_.agreements : counters_.disagreements);
+  }
+  ++assigned_[d.assignee];
+  e.assignee = d.assignee;
+  e.agreed = d.agreed;
+  e.decided_at = now;
+  e.sequence = d.sequence_number;
+  if (auto early = early_outcomes_.find(d.task_id); early != early_outcomes_.end()) {
+    const Outcome o = early->second;
+    early_outcomes_.erase(early);
+    Output none;
+    on_outcome(o, now, none);
+  }
+  return std::nullopt;
+}
+
+void Coordination::take_over(double now, Output& out) {
+  if (role_ == Role::Active) return;
+  role_ = Role::Active;
+  sequence_ += kTakeOverSequenceGap;
+  // An outcome whose decision never reached us: its sender was evidently the assignee (the
+  // predecessor died while publishing the decision). Recorded as that decision, then applied.
+  for (const auto& [id, o] : early_outcomes_) {
+    auto it = ledger_.find(id);
+    if (it == ledger_.end() || o.agent >= assigned_.size()) continue;  // unknown: nothing to finish
+    LedgerEntry& e = it->second;
+    queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
+    e.state = TaskState::Assigned;
+    e.assignee = o.agent;
+    e.agreed = false;
+    e.decided_at = now;
+    ++assigned_[o.agent];
+    ++in_flight_;
+    in_flight_tasks_.insert(id);
+    Output none;
+    on_outcome(o, now, none);
+  }
+  early_outcomes_.clear();
+  for (std::uint64_t id : order_) {
+    LedgerEntry& e = ledger_.at(id);
+    if (e.state == TaskState::Assigned) {
+      out.assignments.push_back({id, e.assignee, e.requirements, e.agreed, e.sequence});
+    } else if (e.state == TaskState::Deciding) {
+      e.state = TaskState::Queued;
+    }
+  }
+  deciding_.reset();
+  for (auto& a : answers_) a.reset();
+  advance(now, out);
 }
 
 }  // namespace trustalloc

@@ -13,7 +13,9 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include <array>
 #include <cstdlib>
@@ -197,6 +199,34 @@ struct Bus::Impl {
       qos.transport().user_transports.push_back(
           std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
     }
+    if (!options.discovery_server.empty()) {
+      // A client of one discovery server (`fast-discovery-server -i 0`, whose GUID prefix is
+      // the default server prefix with id 0) at IPv4:PORT, instead of multicast discovery.
+      namespace rtps = eprosima::fastrtps::rtps;
+      const std::string& server = options.discovery_server;
+      const auto colon = server.rfind(':');
+      int port = 0;
+      try {
+        port = colon == std::string::npos ? 0 : std::stoi(server.substr(colon + 1));
+      } catch (const std::exception&) {
+        port = 0;
+      }
+      if (port < 1 || port > 65535) {
+        throw std::runtime_error("discovery server '" + server + "': expected IPv4:PORT");
+      }
+      rtps::Locator_t locator;
+      locator.kind = LOCATOR_KIND_UDPv4;
+      if (!rtps::IPLocator::setIPv4(locator, server.substr(0, colon))) {
+        throw std::runtime_error("discovery server '" + server + "': not an IPv4 address");
+      }
+      rtps::IPLocator::setPhysicalPort(locator, static_cast<std::uint16_t>(port));
+      eprosima::fastdds::rtps::RemoteServerAttributes remote;
+      remote.ReadguidPrefix(eprosima::fastdds::rtps::DEFAULT_ROS2_SERVER_GUIDPREFIX);
+      remote.metatrafficUnicastLocatorList.push_back(locator);
+      auto& discovery = qos.wire_protocol().builtin.discovery_config;
+      discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+      discovery.m_DiscoveryServers.push_back(remote);
+    }
     participant = factory->create_participant(options.domain, qos);
     if (!participant) {
       throw std::runtime_error("cannot create a DDS participant on domain " +
@@ -242,6 +272,9 @@ struct Bus::Impl {
       throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " + options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
+    if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
+      qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
+    }
     e.writer = publisher->create_datawriter(topic<T>(), qos);
     if (!e.writer) throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
     return e.writer;
@@ -267,6 +300,15 @@ struct Bus::Impl {
     auto listener = std::make_unique<ValidatingListener<T, Core>>(
         converter, std::move(handler), reject, participant->guid().guidPrefix,
         [this](const std::string& writer) {
+          if constexpr (T == Topic::CoordinatorStatus) {
+            std::function<void(const std::string&)> lost;
+            {
+              std::lock_guard<std::mutex> l(callback_mutex);
+              lost = coordinator_lost;
+            }
+            if (lost) lost(writer);
+            return;
+          }
           std::function<void(const std::string&, std::optional<AgentIndex>)> lost;
           std::optional<AgentIndex> agent;
           {
@@ -309,6 +351,7 @@ struct Bus::Impl {
   // under its reader's lock, and `mutex` is held around calls that take reader locks.
   std::mutex callback_mutex;
   std::function<void(const std::string&, std::optional<AgentIndex>)> agent_lost;
+  std::function<void(const std::string&)> coordinator_lost;
   std::unordered_map<std::string, AgentIndex> status_writers;  // agent status writer → its agent
 };
 
@@ -389,6 +432,20 @@ void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
 void Bus::on_agent_lost(std::function<void(const std::string&, std::optional<AgentIndex>)> handler) {
   std::lock_guard<std::mutex> lock(impl_->callback_mutex);
   impl_->agent_lost = std::move(handler);
+}
+
+void Bus::on_coordinator_lost(std::function<void(const std::string&)> handler) {
+  std::lock_guard<std::mutex> lock(impl_->callback_mutex);
+  impl_->coordinator_lost = std::move(handler);
+}
+
+void Bus::assert_liveliness() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (auto& e : impl_->endpoints) {
+    if (e.writer && e.writer->get_qos().liveliness().kind == fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS) {
+      e.writer->assert_liveliness();
+    }
+  }
 }
 
 int Bus::matched_readers(Topic t) const {

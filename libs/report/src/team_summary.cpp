@@ -98,6 +98,7 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
           {"protocol", scenario.team.protocol == Protocol::Predict ? "predict" : "ask"},
           {"max_in_flight", scenario.team.max_in_flight},
           {"duration_s", duration_seconds},
+          {"started_at_monotonic_s", started_at},  // every *_at_s below is relative to it
           {"tasks_expected", scenario.tasks_per_run},
           {"tasks_published", c.tasks_published},
           {"tasks_completed", c.tasks_completed},

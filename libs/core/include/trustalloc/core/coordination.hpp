@@ -33,6 +33,7 @@ struct LedgerEntry {
   bool agreed = true;                ///< the preferences agreed (at once, or by negotiation)
   int negotiation_rounds = 0;        ///< rounds of its negotiation (0: none held)
   double decided_at = 0;             ///< time of the assignment
+  std::uint64_t sequence = 0;        ///< sequence number of the decision in force
 };
 
 /// Counters of a run, for the summary.
@@ -80,8 +81,13 @@ class Coordination {
     }
   };
 
-  /// A coordinator for `scenario`'s team (referenced, must outlive this).
-  explicit Coordination(const Scenario& scenario);
+  /// Whether this coordinator decides, or follows another's decisions (hot standby).
+  enum class Role { Active, Standby };
+
+  /// A coordinator for `scenario`'s team (referenced, must outlive this). A standby keeps the
+  /// ledger from the same traffic (tasks, beliefs, outcomes, agent status) and the active
+  /// coordinator's decisions (on_decision), and sends nothing until take_over().
+  explicit Coordination(const Scenario& scenario, Role role = Role::Active);
 
   /// A task to allocate. Duplicate ids are rejected.
   std::optional<Rejection> on_task(const TaskRequest& task, double now, Output& out);
@@ -104,6 +110,18 @@ class Coordination {
   void on_agent_status(const AgentStatus& status, double now, Output& out);
   /// Time passes: decides tasks whose wait has run out.
   void on_tick(double now, Output& out);
+
+  /// Standby only: a decision the active coordinator published. Applied to the ledger (a later
+  /// sequence number supersedes, as at the agents); an outcome that arrived before it is
+  /// applied now. Rejected as stale when active, or for a task already in a final state.
+  std::optional<Rejection> on_decision(const Assignment& decision, double now);
+  /// The active coordinator is gone: this one decides from now on. Every decision in force for
+  /// an unfinished task is published again with its own sequence number (an agent that already
+  /// holds it ignores it; one that the old coordinator never reached gets it now); every task
+  /// not decided yet — including one whose negotiation was under way — is announced, and if
+  /// need be negotiated, afresh, in arrival order.
+  void take_over(double now, Output& out);
+  Role role() const { return role_; }  ///< Active, or Standby until take_over()
   /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
   void count_rejection(Rejection r) { ++counters_.rejected[static_cast<int>(r)]; }
 
@@ -135,6 +153,7 @@ class Coordination {
   std::optional<Rejection> reject(Rejection r);
 
   const Scenario& scenario_;
+  Role role_;
   std::vector<std::vector<TrustModelSpec>> models_;  // [trustor][trustee]
   CoordinationCounters counters_;
   std::unordered_map<std::uint64_t, LedgerEntry> ledger_;
@@ -151,6 +170,10 @@ class Coordination {
   std::vector<std::size_t> open_fault_;               // per agent: index in faults_ (valid while lost)
   std::vector<FaultEvent> faults_;
   std::set<std::uint64_t> in_flight_tasks_;           // Assigned, not final
+  // Standby: outcomes heard before the decision they answer (bounded), and tasks known from a
+  // decision before their request arrived (that request is then not a duplicate).
+  std::unordered_map<std::uint64_t, Outcome> early_outcomes_;
+  std::set<std::uint64_t> decided_unrequested_;
   double deciding_since_ = 0;
   std::uint64_t in_flight_ = 0;
   std::uint64_t sequence_ = 0;

@@ -50,6 +50,14 @@ struct BusOptions {
   std::string qos_file;                  ///< XML profiles; empty: the installed config/qos/trustalloc.xml
   std::string participant_name = "trustalloc";  ///< shows in discovery tools
   Transport transport = Transport::Default;     ///< see Transport
+  /// "IPv4:PORT" of a Fast DDS discovery server (e.g. `fast-discovery-server -i 0 -l IP -p PORT`):
+  /// the participant becomes its CLIENT and discovers only through it. Empty: multicast
+  /// (simple) discovery.
+  std::string discovery_server;
+  /// Strength of this participant's writers on topics with EXCLUSIVE ownership (what the
+  /// coordinator publishes): readers take the strongest live writer. The primary coordinator's
+  /// is above the hot standby's.
+  int ownership_strength = 0;
 };
 
 /// Called for every dropped sample: why, on which topic, and the writer's GUID.
@@ -101,6 +109,12 @@ class Bus {
   /// Called when an agent's status writer loses liveliness (its process died or hung), with the
   /// agent whose status that writer published, when one was heard.
   void on_agent_lost(std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
+  /// Called when a coordinator's status writer loses liveliness (subscribe to coordinator
+  /// status first: on_coordinator_status).
+  void on_coordinator_lost(std::function<void(const std::string& writer)> handler);
+  /// Asserts the liveliness of every MANUAL_BY_TOPIC writer created so far. The coordinator's
+  /// writers have a 1 s lease (config/qos/trustalloc.xml): call it well within that.
+  void assert_liveliness();
 
   /// Readers matched with this bus's writer of `t` (0 when not advertised).
   int matched_readers(Topic t) const;
