@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
       log->debug("transcript of task {}:\n{}", t.task_id, report::transcript_text(t, ids));
     }
     if (!out.assignments.empty()) bus.publish(out.assignments);  // one sample for a burst
+    for (const auto& r : out.results) bus.publish(r);
     for (const auto& a : out.assignments) {
       log->debug("task {} → {}{} (published at {:.6f})", a.task_id, scenario.agents[a.assignee].id,
                  a.agreed ? "" : " (disagreement, settled by the rule)", monotonic_seconds());
@@ -98,7 +99,8 @@ int main(int argc, char** argv) {
   auto check = [&](std::optional<Rejection> r, const char* what, std::uint64_t id) {
     if (r) log->warn("dropped {} for task {}: {}", what, id, rejection_key(*r));
   };
-  for (auto t : {dds::Topic::Assignments, dds::Topic::Announcements, dds::Topic::CoordinatorStatus}) {
+  for (auto t : {dds::Topic::Assignments, dds::Topic::Announcements, dds::Topic::CoordinatorStatus,
+                 dds::Topic::Results}) {
     bus.advertise(t);
   }
   if (scenario.team.negotiation.enabled) {
@@ -153,6 +155,12 @@ int main(int argc, char** argv) {
       loop.post([&, a] {
         if (coordination.role() != Coordination::Role::Standby) return;  // ours now
         check(coordination.on_decision(a, monotonic_seconds()), "a decision of the primary", a.task_id);
+      });
+    });
+    bus.on_result([&](const TaskResult& r) {
+      loop.post([&, r] {
+        if (coordination.role() != Coordination::Role::Standby) return;
+        check(coordination.on_result(r, monotonic_seconds()), "a result of the primary", r.decision.task_id);
       });
     });
     bus.on_coordinator_status([&](const CoordinatorStatus& s) {

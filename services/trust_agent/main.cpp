@@ -217,6 +217,13 @@ int main(int argc, char** argv) {
       flush();
     });
   });
+  // The ledger's final states: what this agent missed while it was down, or before it joined.
+  bus.on_result([&](const TaskResult& r) {
+    loop.post([&, r] {
+      check(agent.on_result(r, out), "result", r.decision.task_id);
+      flush();
+    });
+  });
   if (scenario.team.negotiation.enabled) {
     bus.on_negotiation_call([&](const negotiation::Call& c) {
       loop.post([&, c] {

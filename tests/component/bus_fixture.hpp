@@ -176,6 +176,7 @@ TRUSTALLOC_BUS_TOPIC(CoordinatorStatus, CoordinatorStatus, on_coordinator_status
 TRUSTALLOC_BUS_TOPIC(negotiation::Call, NegotiationCalls, on_negotiation_call)
 TRUSTALLOC_BUS_TOPIC(negotiation::Reply, NegotiationReplies, on_negotiation_reply)
 TRUSTALLOC_BUS_TOPIC(negotiation::Transcript, NegotiationTranscripts, on_negotiation_transcript)
+TRUSTALLOC_BUS_TOPIC(TaskResult, Results, on_result)
 #undef TRUSTALLOC_BUS_TOPIC
 
 /// Subscribes `bus` to T's topic, delivering into `inbox`.
@@ -226,6 +227,11 @@ inline void expect_same(const Assignment& expected, const Assignment& actual) {
   EXPECT_EQ(values(expected.requirements), values(actual.requirements));
   EXPECT_EQ(expected.agreed, actual.agreed);
   EXPECT_EQ(expected.sequence_number, actual.sequence_number);
+}
+
+inline void expect_same(const TaskResult& expected, const TaskResult& actual) {
+  expect_same(expected.decision, actual.decision);
+  EXPECT_EQ(expected.success, actual.success);
 }
 
 inline void expect_same(const Outcome& expected, const Outcome& actual) {

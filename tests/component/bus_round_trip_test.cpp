@@ -2,7 +2,7 @@
 // other receives every field unchanged; and a bus never hears itself.
 //
 // Private domains: 150–157 (one per topic, in Topic order), 158 (own samples), 159 (UDP only),
-// 171–173 (the negotiation topics).
+// 171–173 (the negotiation topics). TaskResult: 179.
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -177,9 +177,16 @@ struct RoundTrip<negotiation::Transcript> {
   }
 };
 
+template <>
+struct RoundTrip<TaskResult> {
+  static constexpr int domain = 179;
+  static constexpr const char* name = "TaskResult";
+  static TaskResult sample() { return {{21, 2, make_task({0.7, 0.2}), false, 1'000'004}, true}; }
+};
+
 using Messages = ::testing::Types<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
                                   BeliefSnapshot, AgentStatus, CoordinatorStatus, negotiation::Call,
-                                  negotiation::Reply, negotiation::Transcript>;
+                                  negotiation::Reply, negotiation::Transcript, TaskResult>;
 
 struct MessageName {
   template <typename T>

@@ -234,3 +234,35 @@ TEST(Standby, SendsNothingAndRefusesNothingWhileTheActiveCoordinatorDecides) {
 }
 
 }  // namespace
+
+namespace {
+
+// A standby that heard nothing of some tasks (it was restarting) catches up from the results.
+TEST(Standby, CatchesUpFromTheResultsOfTasksItNeverHeard) {
+  const Scenario s = team(false);
+  Coordination standby(s, Coordination::Role::Standby);
+  const Assignment d{3, 1, test::make_task({0.4, 0.6}), true, 17};
+  EXPECT_FALSE(standby.on_result({d, true}, 0.0));
+  EXPECT_EQ(standby.entry(3)->state, TaskState::Succeeded);
+  EXPECT_EQ(standby.entry(3)->assignee, 1u);
+  EXPECT_EQ(standby.counters().tasks_completed, 1u);
+  EXPECT_EQ(standby.unfinished(), 0u);
+  // Its request and its outcome come later, or again: neither is a fault, nothing counts twice.
+  Coordination::Output out;
+  EXPECT_FALSE(standby.on_task(TaskRequest{3, d.requirements}, 0.0, out));
+  EXPECT_FALSE(standby.on_result({d, true}, 0.0));
+  EXPECT_EQ(standby.counters().tasks_completed, 1u);
+  // A decision it heard, then the result.
+  EXPECT_FALSE(standby.on_decision({4, 2, test::make_task({0.1, 0.1}), true, 18}, 0.0));
+  EXPECT_FALSE(standby.on_result({{4, 2, test::make_task({0.1, 0.1}), true, 18}, false}, 0.0));
+  EXPECT_EQ(standby.entry(4)->state, TaskState::Failed);
+  EXPECT_EQ(standby.unfinished(), 0u);
+  std::uint64_t rejected = 0;
+  for (auto n : standby.counters().rejected) rejected += n;
+  EXPECT_EQ(rejected, 0u);
+  // Active coordinators do not take results from others.
+  Coordination active(s);
+  EXPECT_EQ(active.on_result({d, true}, 0.0), Rejection::Stale);
+}
+
+}  // namespace

@@ -288,3 +288,68 @@ TEST(TeamLogic, AnAgentTakesAReallocationOfItsPeersTaskAndForgetsOneTakenFromIt)
   EXPECT_FALSE(agent.holds(7));
   EXPECT_EQ(agent.load(), 0u);
 }
+
+// The ledger's results: how an agent that was down (or joined late) learns what it missed.
+TEST(AgentLogic, LearnsFromAResultWhatItMissedAndIgnoresWhatItKnows) {
+  const Scenario s = default_team();
+  const AgentIndex arm = s.agent_index("arm"), bob = s.agent_index("bob");
+  const Assignment decision{5, bob, test::make_task({0.6, 0.3}), true, 9};
+  // One agent hears the decision and the outcome; the other only the ledger's result.
+  AgentLogic heard(s, arm), missed(s, arm);
+  AgentLogic::Output out;
+  heard.on_assignment(decision, out);
+  EXPECT_FALSE(heard.on_outcome({5, bob, false}, out));
+  out = {};
+  EXPECT_FALSE(missed.on_result({decision, false}, out));
+  EXPECT_EQ(missed.beliefs().version(), heard.beliefs().version());
+  EXPECT_EQ(missed.snapshot().beliefs[bob].lower, heard.snapshot().beliefs[bob].lower);
+  EXPECT_EQ(missed.snapshot().beliefs[bob].upper, heard.snapshot().beliefs[bob].upper);
+  ASSERT_EQ(out.accepted.size(), 1u) << "the decision taken from the result is journaled";
+  ASSERT_EQ(out.learned.size(), 1u);
+  // Results repeat outcomes: neither order is a fault, and nothing is learned twice.
+  EXPECT_FALSE(heard.on_result({decision, false}, out));
+  EXPECT_FALSE(missed.on_outcome({5, bob, false}, out));
+  EXPECT_EQ(missed.beliefs().version(), 1u);
+  EXPECT_EQ(heard.beliefs().version(), 1u);
+  EXPECT_EQ(missed.on_outcome({5, bob, false}, out), Rejection::Duplicate) << "a second replay is one";
+  EXPECT_EQ(heard.rejected_total(), 0u);
+  // A result for a task of its own that it still holds: final in the ledger, not in hand any more.
+  AgentLogic self(s, arm);
+  const Assignment mine{6, arm, test::make_task({0.2, 0.2}), true, 10};
+  self.on_assignment(mine, out);
+  EXPECT_EQ(self.load(), 1u);
+  EXPECT_FALSE(self.on_result({mine, true}, out));
+  EXPECT_EQ(self.load(), 0u);
+  EXPECT_FALSE(self.holds(6));
+  // An older decision's result than the one held is stale.
+  AgentLogic later(s, arm);
+  later.on_assignment({7, bob, test::make_task({0.5, 0.5}), false, 12}, out);
+  EXPECT_EQ(later.on_result({{7, arm, test::make_task({0.5, 0.5}), true, 11}, true}, out), Rejection::Stale);
+}
+
+TEST(Coordination, PublishesEveryFinalStateOnceAsAResult) {
+  const Scenario s = default_team();
+  test::InMemoryTeam team(s, s.seed);
+  std::size_t results = 0;
+  // A whole team with results on the wire (agents hear each after the outcome it repeats).
+  team.run();
+  for (std::uint64_t id : team.coordinator.order()) {
+    const auto st = team.coordinator.entry(id)->state;
+    results += st == TaskState::Succeeded || st == TaskState::Failed;
+  }
+  EXPECT_EQ(results, static_cast<std::size_t>(s.tasks_per_run));
+  Coordination c(s);
+  Coordination::Output out;
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) c.on_snapshot(c.beliefs()[a], 0.0, out);
+  c.on_task(TaskRequest{1, test::make_task({0.5, 0.5})}, 0.0, out);
+  ASSERT_EQ(out.assignments.size(), 1u);
+  const Assignment d = out.assignments[0];
+  out.clear();
+  c.on_outcome({1, d.assignee, true}, 0.1, out);
+  ASSERT_EQ(out.results.size(), 1u);
+  EXPECT_EQ(out.results[0].decision.task_id, 1u);
+  EXPECT_EQ(out.results[0].decision.assignee, d.assignee);
+  EXPECT_EQ(out.results[0].decision.sequence_number, d.sequence_number);
+  EXPECT_TRUE(out.results[0].success);
+  for (const auto& agent : team.agents) EXPECT_EQ(agent.rejected_total(), 0u) << "a result was refused";
+}

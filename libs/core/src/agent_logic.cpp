@@ -72,7 +72,7 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     }
     return std::nullopt;
   }
-  known_.emplace(a.task_id, Known{a, false});
+  known_.emplace(a.task_id, Known{a, false, std::nullopt});
   out.accepted.push_back(a);
   ++assigned_[a.assignee];
   if (a.assignee == self_) {
@@ -101,10 +101,44 @@ std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {
   }
   Known& k = it->second;
   if (o.agent != k.assignment.assignee) return reject(Rejection::NotAssignee);
+  // The assignee's own word after the ledger's (the result overtook it): the same fact.
+  if (k.from_result == o.success) {
+    k.from_result.reset();
+    return std::nullopt;
+  }
   if (k.outcome_seen) return reject(Rejection::Duplicate);
   // Our own outcomes are learned from in complete(); one claiming to be ours is forged.
   if (o.agent == self_) return reject(Rejection::NotAssignee);
   learn(k, o.success, out);
+  return std::nullopt;
+}
+
+std::optional<Rejection> AgentLogic::on_result(const TaskResult& r, Output& out) {
+  const Assignment& d = r.decision;
+  if (d.assignee >= assigned_.size()) return reject(Rejection::UnknownAgent);
+  auto it = known_.find(d.task_id);
+  const bool heard = it != known_.end();
+  if (!heard) {  // the decision never reached us: take it from the result
+    it = known_.emplace(d.task_id, Known{d, false, std::nullopt}).first;
+    ++assigned_[d.assignee];
+    out.accepted.push_back(d);
+    pending_answers_.erase(d.task_id);
+    parties_.erase(d.task_id);
+    early_.erase(d.task_id);
+  }
+  Known& k = it->second;
+  if (k.outcome_seen) return std::nullopt;  // learned already: results repeat outcomes
+  if (heard && d.sequence_number < k.assignment.sequence_number) return reject(Rejection::Stale);
+  // In hand until now; final in the ledger, so not ours to finish or report any more.
+  if (heard && k.assignment.assignee == self_) --load_;
+  if (d.sequence_number > k.assignment.sequence_number) {  // a reallocation we did not hear
+    --assigned_[k.assignment.assignee];
+    ++assigned_[d.assignee];
+    k.assignment = d;
+    out.accepted.push_back(d);
+  }
+  k.from_result = r.success;
+  learn(k, r.success, out);
   return std::nullopt;
 }
 
@@ -126,8 +160,8 @@ void AgentLogic::restore(const std::vector<Assignment>& accepted, const std::vec
   for (const auto& l : learned) {
     if (l.own) {
       complete(l.task_id, l.success, replay);
-    } else {
-      on_outcome(Outcome{l.task_id, l.assignee, l.success}, replay);
+    } else if (auto k = known_.find(l.task_id); k != known_.end() && !k->second.outcome_seen) {
+      learn(k->second, l.success, replay);  // the journal is ours: no checks of a peer's word
     }
   }
   // Own tasks still in hand when the previous incarnation stopped: execute them now.

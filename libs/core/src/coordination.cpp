@@ -93,12 +93,44 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   LedgerEntry& e = it->second;
   if (!decided || e.assignee != outcome.agent) return reject(Rejection::NotAssignee);
   if (e.state != TaskState::Assigned) return reject(Rejection::Duplicate);
-  e.state = outcome.success ? TaskState::Succeeded : TaskState::Failed;
-  in_flight_tasks_.erase(outcome.task_id);
-  ++counters_.tasks_completed;
-  if (outcome.success) ++counters_.successes;
-  --in_flight_;
+  finish(outcome.task_id, outcome.success, out);
   advance(now, out);
+  return std::nullopt;
+}
+
+void Coordination::finish(std::uint64_t task_id, bool success, Output& out) {
+  LedgerEntry& e = ledger_.at(task_id);
+  e.state = success ? TaskState::Succeeded : TaskState::Failed;
+  in_flight_tasks_.erase(task_id);
+  ++counters_.tasks_completed;
+  if (success) ++counters_.successes;
+  --in_flight_;
+  // The ledger's word for everyone, late joiners included (a standby's ledger is not the word).
+  if (role_ == Role::Active) {
+    out.results.push_back({{task_id, e.assignee, e.requirements, e.agreed, e.sequence}, success});
+  }
+}
+
+std::optional<Rejection> Coordination::on_result(const TaskResult& r, double now) {
+  if (role_ != Role::Standby) return reject(Rejection::Stale);  // only one ledger decides
+  const std::uint64_t id = r.decision.task_id;
+  auto it = ledger_.find(id);
+  if (it != ledger_.end()) {
+    const TaskState st = it->second.state;
+    if (st == TaskState::Succeeded || st == TaskState::Failed) return std::nullopt;  // known
+  }
+  // The decision first, when it is news (its sample, or this task's request, never reached us).
+  const bool held = it != ledger_.end() && it->second.state == TaskState::Assigned &&
+                    it->second.sequence >= r.decision.sequence_number;
+  if (!held) {
+    if (auto rejected = on_decision(r.decision, now)) return rejected;
+  }
+  LedgerEntry& e = ledger_.at(id);
+  if (e.state != TaskState::Assigned) return std::nullopt;  // an early outcome finished it
+  if (e.assignee != r.decision.assignee) return reject(Rejection::Stale);
+  Output none;
+  finish(id, r.success, none);
+  early_outcomes_.erase(id);
   return std::nullopt;
 }
 

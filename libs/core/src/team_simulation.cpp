@@ -15,6 +15,7 @@ void TeamSimulation::send(const Coordination::Output& out) {
   for (const auto& a : out.assignments) wire.push_back(a);
   for (const auto& c : out.calls) wire.push_back(c);
   for (const auto& t : out.transcripts) transcripts.push_back(t);
+  for (const auto& r : out.results) wire.push_back(r);
 }
 
 void TeamSimulation::send(AgentLogic& agent, AgentLogic::Output& out) {
@@ -49,6 +50,7 @@ void TeamSimulation::pump() {
       if (auto* a = std::get_if<Assignment>(&m)) agent.on_assignment(*a, out);
       if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, out);
       if (auto* call = std::get_if<negotiation::Call>(&m)) agent.on_negotiation_call(*call, out);
+      if (auto* r = std::get_if<TaskResult>(&m)) agent.on_result(*r, out);
       send(agent, out);
     }
     if (auto* a = std::get_if<Assignment>(&m)) decisions.push_back(*a);

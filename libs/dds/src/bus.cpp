@@ -30,7 +30,7 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-constexpr int kTopics = 11;
+constexpr int kTopics = 12;
 
 // IDL type and pub-sub type of each topic.
 template <Topic T> struct Idl;
@@ -45,6 +45,7 @@ template <> struct Idl<Topic::CoordinatorStatus> { using Msg = msg::CoordinatorS
 template <> struct Idl<Topic::NegotiationCalls> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
 template <> struct Idl<Topic::NegotiationReplies> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
 template <> struct Idl<Topic::NegotiationTranscripts> { using Msg = msg::NegotiationTranscript; using PubSub = msg::NegotiationTranscriptPubSubType; };
+template <> struct Idl<Topic::Results> { using Msg = msg::TaskResult; using PubSub = msg::TaskResultPubSubType; };
 
 // The QoS profile of a topic is its name without the "trustalloc/" prefix.
 std::string profile_of(Topic t) { return std::string(topic_name(t)).substr(11); }
@@ -170,6 +171,7 @@ const char* topic_name(Topic t) {
     case Topic::NegotiationCalls: return "trustalloc/negotiation_calls";
     case Topic::NegotiationReplies: return "trustalloc/negotiation_replies";
     case Topic::NegotiationTranscripts: return "trustalloc/negotiation_transcripts";
+    case Topic::Results: return "trustalloc/results";
   }
   return "trustalloc/unknown";
 }
@@ -373,6 +375,7 @@ void Bus::advertise(Topic t) {
     case Topic::NegotiationCalls: impl_->writer<Topic::NegotiationCalls>(); break;
     case Topic::NegotiationReplies: impl_->writer<Topic::NegotiationReplies>(); break;
     case Topic::NegotiationTranscripts: impl_->writer<Topic::NegotiationTranscripts>(); break;
+    case Topic::Results: impl_->writer<Topic::Results>(); break;
   }
 }
 
@@ -412,6 +415,7 @@ bool Bus::publish(const CoordinatorStatus& m) { return impl_->publish<Topic::Coo
 bool Bus::publish(const negotiation::Call& m) { return impl_->publish<Topic::NegotiationCalls>(m); }
 bool Bus::publish(const negotiation::Reply& m) { return impl_->publish<Topic::NegotiationReplies>(m); }
 bool Bus::publish(const negotiation::Transcript& m) { return impl_->publish<Topic::NegotiationTranscripts>(m); }
+bool Bus::publish(const TaskResult& m) { return impl_->publish<Topic::Results>(m); }
 
 void Bus::on_task_request(std::function<void(const TaskRequest&)> h) { impl_->subscribe<Topic::TaskRequests>(std::move(h)); }
 void Bus::on_announcement(std::function<void(const TaskAnnouncement&)> h) { impl_->subscribe<Topic::Announcements>(std::move(h)); }
@@ -424,6 +428,7 @@ void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h)
 void Bus::on_negotiation_call(std::function<void(const negotiation::Call&)> h) { impl_->subscribe<Topic::NegotiationCalls>(std::move(h)); }
 void Bus::on_negotiation_reply(std::function<void(const negotiation::Reply&)> h) { impl_->subscribe<Topic::NegotiationReplies>(std::move(h)); }
 void Bus::on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> h) { impl_->subscribe<Topic::NegotiationTranscripts>(std::move(h)); }
+void Bus::on_result(std::function<void(const TaskResult&)> h) { impl_->subscribe<Topic::Results>(std::move(h)); }
 
 void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
   impl_->subscribe<Topic::AgentStatus>(std::move(h));

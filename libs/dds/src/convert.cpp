@@ -170,6 +170,28 @@ std::vector<Checked<Assignment>> Converter::from_idl(const msg::AssignmentBatch&
   return out;
 }
 
+void Converter::to_idl(const TaskResult& in, msg::TaskResult& out) const {
+  out.task_id(in.decision.task_id);
+  out.assignee(team_.agents[in.decision.assignee].id);
+  out.requirements(to_std(in.decision.requirements));
+  out.agreed(in.decision.agreed);
+  out.sequence_number(in.decision.sequence_number);
+  out.success(in.success);
+}
+
+Checked<TaskResult> Converter::from_idl(const msg::TaskResult& in) const {
+  TaskResult r;
+  const auto assignee = index(in.assignee().to_string());
+  if (!assignee) return Rejection::UnknownAgent;
+  if (auto e = check_point(in.requirements(), r.decision.requirements)) return *e;
+  r.decision.task_id = in.task_id();
+  r.decision.assignee = *assignee;
+  r.decision.agreed = in.agreed();
+  r.decision.sequence_number = in.sequence_number();
+  r.success = in.success();
+  return r;
+}
+
 std::vector<Checked<Outcome>> Converter::from_idl(const msg::OutcomeBatch& in) const {
   const auto agent = index(in.agent_id().to_string());
   if (!agent) return {Rejection::UnknownAgent};

@@ -29,6 +29,7 @@ class Converter {
   void to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const;
   void to_idl(const AgentStatus& in, msg::AgentStatus& out) const;
   void to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const;
+  void to_idl(const TaskResult& in, msg::TaskResult& out) const;
 
   Checked<TaskRequest> from_idl(const msg::TaskRequest& in) const;
   Checked<TaskAnnouncement> from_idl(const msg::TaskAnnouncement& in) const;
@@ -40,6 +41,7 @@ class Converter {
   Checked<BeliefSnapshot> from_idl(const msg::BeliefSnapshot& in) const;
   Checked<AgentStatus> from_idl(const msg::AgentStatus& in) const;
   Checked<CoordinatorStatus> from_idl(const msg::CoordinatorStatus& in) const;
+  Checked<TaskResult> from_idl(const msg::TaskResult& in) const;
 
   // Negotiation (convert_negotiation.cpp). A reply may name an out-of-team candidate on purpose
   // (scripted garbage): it goes out as an empty id and is rejected on arrival.

@@ -65,6 +65,10 @@ class AgentLogic {
   /// A peer's outcome: learned from once, only from the task's assignee. An outcome that
   /// arrives before its assignment waits for it.
   std::optional<Rejection> on_outcome(const Outcome& o, Output& out);
+  /// A final state from the coordinator's ledger. What this agent had not learned yet — it was
+  /// down, or joined late — it learns now, taking the decision from the result if it never heard
+  /// it; what it knows already is ignored (results repeat outcomes by design: not a rejection).
+  std::optional<Rejection> on_result(const TaskResult& r, Output& out);
   /// A negotiation round: answered as a party, by the team's strategy, from this agent's own
   /// beliefs (and, with the evidence strategy, the evidence the call shares). A call for a task
   /// already decided is stale.
@@ -105,6 +109,7 @@ class AgentLogic {
   struct Known {
     Assignment assignment;
     bool outcome_seen = false;
+    std::optional<bool> from_result;  ///< learned from the ledger's result, with this outcome
   };
   std::optional<Rejection> reject(Rejection r);
   void learn(Known& task, bool success, Output& out);

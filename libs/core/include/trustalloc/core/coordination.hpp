@@ -73,7 +73,9 @@ class Coordination {
     std::vector<Assignment> assignments;
     std::vector<negotiation::Call> calls;             ///< negotiation rounds to publish
     std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
+    std::vector<TaskResult> results;                   ///< tasks that reached a final state
     void clear() {
+      results.clear();
       announcements.clear();
       assignments.clear();
       calls.clear();
@@ -115,6 +117,9 @@ class Coordination {
   /// sequence number supersedes, as at the agents); an outcome that arrived before it is
   /// applied now. Rejected as stale when active, or for a task already in a final state.
   std::optional<Rejection> on_decision(const Assignment& decision, double now);
+  /// Standby only: a final state the active coordinator recorded (authoritative: it also covers
+  /// an outcome or a decision this standby never heard, e.g. while it was restarting).
+  std::optional<Rejection> on_result(const TaskResult& result, double now);
   /// The active coordinator is gone: this one decides from now on. Every decision in force for
   /// an unfinished task is published again with its own sequence number (an agent that already
   /// holds it ignores it; one that the old coordinator never reached gets it now); every task
@@ -146,6 +151,7 @@ class Coordination {
   bool decide(std::uint64_t task_id, double now, Output& out);
   void conclude(std::uint64_t task_id, double now, Output& out);
   void assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out);
+  void finish(std::uint64_t task_id, bool success, Output& out);
   void collect(negotiation::Mediator::Output& m, Output& out);
   void reallocate(double now, Output& out);
   void reassign(std::uint64_t task_id, double now, Output& out);

@@ -54,6 +54,13 @@ struct Outcome {
   bool success = false;
 };
 
+/// A task's final state as the coordinator's ledger recorded it: the decision in force and its
+/// outcome. What a process that missed the outcome learns from.
+struct TaskResult {
+  Assignment decision;
+  bool success = false;
+};
+
 /// Everything one agent believes about the team, after `version` outcomes.
 struct BeliefSnapshot {
   AgentIndex agent = 0;

@@ -21,7 +21,7 @@ namespace trustalloc {
 class TeamSimulation {
  public:
   using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome, BeliefSnapshot,
-                               negotiation::Call, negotiation::Reply>;
+                               negotiation::Call, negotiation::Reply, TaskResult>;
 
   /// `scenario` is referenced and must outlive this.
   TeamSimulation(const Scenario& scenario, std::uint64_t seed);

@@ -32,7 +32,8 @@ enum class Topic {
   CoordinatorStatus,
   NegotiationCalls,
   NegotiationReplies,
-  NegotiationTranscripts
+  NegotiationTranscripts,
+  Results,
 };
 
 /// The DDS topic name of `t` ("trustalloc/assignments", ...); also its QoS profile's suffix.
@@ -92,6 +93,7 @@ class Bus {
   bool publish(const negotiation::Call& m);        ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Reply& m);       ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Transcript& m);  ///< @copydoc publish(const TaskRequest&)
+  bool publish(const TaskResult& m);               ///< @copydoc publish(const TaskRequest&)
 
   /// Subscribes; `handler` runs on a middleware thread for every valid sample from another
   /// participant (own samples are not delivered back).
@@ -106,6 +108,7 @@ class Bus {
   void on_negotiation_call(std::function<void(const negotiation::Call&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_reply(std::function<void(const negotiation::Reply&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> handler);  ///< @copydoc on_task_request
+  void on_result(std::function<void(const TaskResult&)> handler);  ///< @copydoc on_task_request
   /// Called when an agent's status writer loses liveliness (its process died or hung), with the
   /// agent whose status that writer published, when one was heard.
   void on_agent_lost(std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
