@@ -1,5 +1,6 @@
 // A trust-agent killed with SIGKILL and restarted on the same SQLite state resumes with exactly
-// the beliefs and evidence it had, and goes on. The test plays the rest of the team over DDS.
+// the beliefs and evidence it had, and goes on; restarted after missing some of the team's
+// tasks, it catches up from the coordinator's results. The test plays the rest of the team.
 #include "team_process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
@@ -76,6 +77,7 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   dds::Bus& coordinator = *team.front();
   coordinator.advertise(dds::Topic::Assignments);
   coordinator.advertise(dds::Topic::Outcomes);
+  coordinator.advertise(dds::Topic::Results);
   coordinator.on_beliefs([&](const BeliefSnapshot& b) {
     if (b.agent != arm) return;
     std::lock_guard<std::mutex> l(heard.mutex);
@@ -143,6 +145,32 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
                                              static_cast<std::uint64_t>(tasks + 1)}));
   EXPECT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks + 1); }));
 
+  // Down again; meanwhile the team finishes six tasks arm never hears of. Restarted, it catches up
+  // from the ledger's results (TRANSIENT_LOCAL: they wait in the coordinator's writer).
+  kill(pid, SIGTERM);
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  BeliefSnapshot before_missed;
+  {
+    std::lock_guard<std::mutex> l(heard.mutex);
+    before_missed = *heard.latest;
+    heard.latest.reset();
+  }
+  const int missed = 6;
+  for (int t = tasks + 1; t < tasks + 1 + missed; ++t) {
+    const Assignment d{static_cast<std::uint64_t>(t), 3, generator.next(rng), true, static_cast<std::uint64_t>(t + 1)};
+    ASSERT_TRUE(coordinator.publish(TaskResult{d, t % 2 == 0}));
+  }
+  pid = test::spawn(args, (dir / "arm.log").string());
+  ASSERT_GT(pid, 0);
+  EXPECT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks + 1 + missed); }))
+      << "the restarted agent did not learn the results it missed; see " << dir;
+  {
+    std::lock_guard<std::mutex> l(heard.mutex);
+    if (heard.latest) {
+      EXPECT_EQ(heard.latest->observations[3], before_missed.observations[3] + missed) << "rover's evidence";
+    }
+  }
   kill(pid, SIGTERM);
   waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
