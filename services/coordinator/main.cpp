@@ -7,6 +7,7 @@
 #include "trustalloc/report/team_summary.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
+#include "trustalloc/store/ledger_store.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   CLI::App app{"coordinator: allocates a team's tasks by trust over DDS and keeps the ledger"};
   service::ConfigFlags flags(app);
   flags.add_summary_flag(app);
+  flags.add_state_flag(app);
   double assemble_timeout = 30.0;
   app.add_option("--assemble-timeout", assemble_timeout,
                  "Seconds to wait for every agent before deciding anyway")
@@ -45,7 +47,27 @@ int main(int argc, char** argv) {
 
   const std::size_t n = scenario.agents.size();
   service::EventLoop loop;
-  Coordination coordination(scenario, standby ? Coordination::Role::Standby : Coordination::Role::Active);
+  // The ledger on disk (--state): saved after every burst, before what it decided is published.
+  // A coordinator that finds one resumes from it: as a standby (it follows the traffic, sends
+  // nothing) until the team is there, then it takes over from itself.
+  std::unique_ptr<store::LedgerStore> db;
+  std::vector<LedgerRecord> saved;
+  if (!config.state.empty()) {
+    try {
+      db = std::make_unique<store::LedgerStore>(config.state, scenario);
+      saved = db->load();
+    } catch (const store::StoreError& e) {
+      log->error("{}", e.what());
+      return 2;
+    }
+  }
+  const bool resuming = !standby && !saved.empty();
+  Coordination coordination(scenario, standby || resuming ? Coordination::Role::Standby : Coordination::Role::Active);
+  if (!saved.empty()) {
+    Coordination::Output none;  // a standby's restore publishes nothing
+    coordination.restore(saved, service::monotonic_seconds(), none);
+    log->info("resumed from {}: {} tasks, {} final", config.state, saved.size(), coordination.counters().tasks_completed);
+  }
   const std::string self_id = standby ? "coordinator-standby" : "coordinator";
   Coordination::Output out;
   std::vector<report::AgentReport> reports(n);
@@ -77,6 +99,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> ids;
   for (const auto& a : scenario.agents) ids.push_back(a.id);
   auto flush = [&] {
+    const auto changed = coordination.take_changed();
+    if (db) db->save(coordination.records(changed));
     for (const auto& a : out.announcements) bus.publish(a);
     for (const auto& c : out.calls) bus.publish(c);
     for (const auto& t : out.transcripts) {
@@ -213,6 +237,20 @@ int main(int argc, char** argv) {
     if (now - last_assert >= 0.25) {  // the coordinator's writers have a 1 s liveliness lease
       last_assert = now;
       bus.assert_liveliness();
+    }
+    if (resuming && !started && coordination.role() == Coordination::Role::Standby) {
+      const bool all_heard = std::all_of(heard.begin(), heard.end(), [](bool h) { return h; });
+      if ((all_heard && bus.matched_readers(dds::Topic::Assignments) >= static_cast<int>(n)) ||
+          now - start > assemble_timeout) {
+        coordination.take_over(now, out);
+        log->info("team assembled in {:.2f} s; resumed as the active coordinator: {} tasks unfinished, "
+                  "{} decisions in force published again", now - start, coordination.unfinished(), out.assignments.size());
+        started = true;
+        for (const auto& t : early) check(coordination.on_task(t, now, out), "a task request", t.task_id);
+        early.clear();
+        flush();
+      }
+      return;
     }
     if (coordination.role() == Coordination::Role::Standby) {
       if (primary_lost_at && now - *primary_lost_at >= kTakeOverMargin) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <iostream>
 #include <thread>
+#include <unordered_map>
 
 using namespace trustalloc;
 using service::monotonic_seconds;
@@ -215,6 +216,19 @@ int main(int argc, char** argv) {
     loop.post([&, o] {
       check(agent.on_outcome(o, out), "outcome", o.task_id);
       flush();
+    });
+  });
+  // A coordinator that restarted may have died before it heard our last outcomes: say them again.
+  std::unordered_map<std::string, std::uint64_t> coordinators;  // id → incarnation (event thread)
+  bus.on_coordinator_status([&](const CoordinatorStatus& s) {
+    loop.post([&, s] {
+      auto [it, fresh] = coordinators.emplace(s.coordinator_id, s.incarnation);
+      if (fresh || it->second == s.incarnation) return;
+      it->second = s.incarnation;
+      const auto again = agent.unconfirmed();
+      log->info("{} restarted (incarnation {}): {} outcome(s) it has not confirmed are published again",
+                s.coordinator_id, s.incarnation, again.size());
+      outcomes.insert(outcomes.end(), again.begin(), again.end());
     });
   });
   // The ledger's final states: what this agent missed while it was down, or before it joined.

@@ -3,7 +3,8 @@
 // SIGKILL; the standby notices through DDS liveliness, takes over (EXCLUSIVE ownership lets the
 // agents accept it once the primary's writers are dead), finishes the run and writes the summary.
 // Every task must end in exactly one final state, none executed twice, and the take-over must
-// come within 2 s of the kill.
+// come within 2 s of the kill. The same kill without a standby: the coordinator restarts on its
+// SQLite ledger and finishes the run.
 #include "team_process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
@@ -15,27 +16,44 @@
 
 #include <atomic>
 #include <chrono>
+#include <set>
 #include <thread>
 
 using namespace trustalloc;
 
-TEST(Failover, TheStandbyTakesOverWithinTwoSecondsAndNoTaskIsLostOrDoneTwice) {
-  constexpr int kDomain = 128;
+namespace {
+
+double monotonic_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Four agents, a coordinator and a task source (300 tasks at 100/s: the kill lands mid-run). The
+/// coordinator is killed with SIGKILL after 60 decisions; then either its standby (started beside
+/// it) finishes the run, or it is started again on its SQLite ledger. Returns the summary of the
+/// coordinator that finished, and when the kill was (CLOCK_MONOTONIC).
+struct KillRun {
+  nlohmann::json summary;
+  double killed_at = 0;
+  std::string dir;
+};
+
+KillRun run_with_coordinator_kill(int domain, const std::string& name, bool restart) {
   const std::string scenario_file = std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml";
   const Scenario scenario = config::load_scenario(scenario_file);
-  const auto dir = test::scratch_dir("failover");
+  const auto dir = test::scratch_dir(name);
+  KillRun result;
+  result.dir = dir.string();
   const std::string bin = TRUSTALLOC_BIN_DIR;
-  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(kDomain)};
+  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain)};
   auto args = [&](const std::string& program, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + program};
     a.insert(a.end(), common.begin(), common.end());
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-
   std::atomic<int> decisions{0};
   dds::BusOptions o;
-  o.domain = kDomain;
+  o.domain = domain;
   o.participant_name = "test-watcher";
   dds::Bus watcher(scenario, o, nullptr);
   watcher.on_assignment([&](const Assignment&) { ++decisions; });
@@ -45,58 +63,82 @@ TEST(Failover, TheStandbyTakesOverWithinTwoSecondsAndNoTaskIsLostOrDoneTwice) {
     others.push_back(test::spawn(args("trust-agent", {"--agent", a.id}), (dir / (a.id + ".log")).string()));
   }
   const std::string summary = (dir / "summary.json").string();
-  const pid_t primary = test::spawn(args("coordinator", {"--summary", summary}), (dir / "primary.log").string());
-  const pid_t standby =
-      test::spawn(args("coordinator", {"--summary", summary, "--standby"}), (dir / "standby.log").string());
-  // 100 tasks/s: the run lasts a few seconds, so the kill lands in the middle of it.
+  const std::vector<std::string> coordinator_args =
+      restart ? args("coordinator", {"--summary", summary, "--state", (dir / "ledger.db").string()})
+              : args("coordinator", {"--summary", summary});
+  const pid_t primary = test::spawn(coordinator_args, (dir / "primary.log").string());
+  pid_t finisher = restart ? -1 : test::spawn(args("coordinator", {"--summary", summary, "--standby"}),
+                                              (dir / "standby.log").string());
   others.push_back(test::spawn(args("task-source", {"--rate", "100"}), (dir / "task-source.log").string()));
-  for (pid_t p : others) ASSERT_GT(p, 0);
-  ASSERT_GT(primary, 0);
-  ASSERT_GT(standby, 0);
-
+  auto stop_all = [&] {
+    int status = 0;
+    for (pid_t p : others) kill(p, SIGTERM);
+    for (pid_t p : others) waitpid(p, &status, 0);
+    if (finisher > 0) {
+      kill(finisher, SIGTERM);
+      waitpid(finisher, &status, 0);
+    }
+  };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
   while (decisions < 60 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ASSERT_GE(decisions.load(), 60) << "the primary made too few decisions; see " << dir;
-  ASSERT_EQ(kill(primary, SIGKILL), 0);
-  const double killed_at = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  EXPECT_GE(decisions.load(), 60) << "the coordinator made too few decisions; see " << dir;
+  kill(primary, SIGKILL);
+  result.killed_at = monotonic_now();
   int status = 0;
   waitpid(primary, &status, 0);
+  if (restart) finisher = test::spawn(coordinator_args, (dir / "restarted.log").string());
 
   bool ended = false;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (waitpid(standby, &status, WNOHANG) == standby) {
+    if (waitpid(finisher, &status, WNOHANG) == finisher) {
       ended = true;
+      finisher = -1;
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  if (!ended) {
-    kill(standby, SIGTERM);
-    waitpid(standby, &status, 0);
-  }
-  for (pid_t p : others) kill(p, SIGTERM);
-  for (pid_t p : others) waitpid(p, &status, 0);
-  test::remove_shared_memory_of(primary, kDomain);
-  ASSERT_TRUE(ended) << "the standby did not finish the run; see " << dir;
-
+  stop_all();
+  test::remove_shared_memory_of(primary, domain);
+  EXPECT_TRUE(ended) << "the run did not finish; see " << dir;
   std::ifstream in(summary);
-  ASSERT_TRUE(in) << "no summary; see " << dir;
-  const auto s = nlohmann::json::parse(in);
-  EXPECT_EQ(s["tasks_completed"], scenario.tasks_per_run);
+  if (in) result.summary = nlohmann::json::parse(in);
+  return result;
+}
+
+void expect_every_task_final_once(const KillRun& r) {
+  const auto& s = r.summary;
+  ASSERT_FALSE(s.is_null()) << "no summary; see " << r.dir;
+  EXPECT_EQ(s["tasks_completed"], 300);
   EXPECT_EQ(s["tasks_lost"], 0);
   EXPECT_EQ(s["tasks_duplicated"], 0);
+  std::set<std::uint64_t> tasks;
+  for (const auto& a : s["assignments"]) EXPECT_TRUE(tasks.insert(a["task"].get<std::uint64_t>()).second);
+  EXPECT_EQ(tasks.size(), 300u);
+}
+
+}  // namespace
+
+TEST(Failover, TheStandbyTakesOverWithinTwoSecondsAndNoTaskIsLostOrDoneTwice) {
+  const KillRun r = run_with_coordinator_kill(128, "failover", false);
+  expect_every_task_final_once(r);
+  const auto& s = r.summary;
   ASSERT_TRUE(s.contains("failover")) << "the summary was not written by a standby that took over";
   const double took_over = s["started_at_monotonic_s"].get<double>() + s["failover"]["took_over_at_s"].get<double>();
-  const double failover = took_over - killed_at;
+  const double failover = took_over - r.killed_at;
   std::cout << "failover: took over " << failover << " s after the kill (primary lost after "
-            << s["started_at_monotonic_s"].get<double>() + s["failover"]["primary_lost_at_s"].get<double>() - killed_at
+            << s["started_at_monotonic_s"].get<double>() + s["failover"]["primary_lost_at_s"].get<double>() - r.killed_at
             << " s)\n";
   EXPECT_GT(failover, 0.0);
   EXPECT_LT(failover, 2.0);
-  // Every task has exactly one entry, with one assignee.
-  std::set<std::uint64_t> tasks;
-  for (const auto& a : s["assignments"]) EXPECT_TRUE(tasks.insert(a["task"].get<std::uint64_t>()).second);
-  EXPECT_EQ(tasks.size(), static_cast<std::size_t>(scenario.tasks_per_run));
+}
+
+// No standby: the coordinator is started again on its SQLite ledger and finishes the run.
+TEST(CoordinatorRestart, ARestartedCoordinatorResumesFromItsLedgerAndNoTaskIsLostOrDoneTwice) {
+  const KillRun r = run_with_coordinator_kill(120, "coordinator-restart", true);
+  expect_every_task_final_once(r);
+  std::ifstream log(r.dir + "/restarted.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("resumed from"), std::string::npos) << "the restarted coordinator did not resume; see " << r.dir;
 }

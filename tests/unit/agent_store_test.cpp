@@ -105,3 +105,64 @@ TEST(AgentStore, RefusesTheDatabaseOfAnotherAgent) {
     EXPECT_NE(what.find("for agent 'arm', not 'rover'"), std::string::npos) << what;
   }
 }
+
+#include "trustalloc/store/ledger_store.hpp"
+
+namespace {
+
+// The coordinator's ledger: what it saved after each burst is the ledger it restores.
+TEST(LedgerStore, ARestoredCoordinatorHasTheLedgerItSaved) {
+  Scenario s = team();
+  s.team.negotiation.enabled = false;
+  const fs::path path = fresh_db("ledger");
+  Coordination c(s);
+  Coordination::Output out;
+  {
+    store::LedgerStore db(path.string(), s);
+    for (AgentIndex a = 0; a < s.agents.size(); ++a) c.on_snapshot(c.beliefs()[a], 0.0, out);
+    Rng rng(3);
+    TaskGenerator generator = s.tasks;
+    for (std::uint64_t t = 0; t < 30; ++t) {
+      c.on_task(TaskRequest{t, generator.next(rng)}, 0.0, out);
+      for (const auto& a : out.assignments) {
+        if (a.task_id % 3 != 0) c.on_outcome({a.task_id, a.assignee, a.task_id % 2 == 0}, 0.0, out);
+      }
+      out.clear();
+      db.save(c.records(c.take_changed()));  // after every burst
+    }
+  }
+  store::LedgerStore db(path.string(), s);
+  const auto saved = db.load();
+  ASSERT_EQ(saved.size(), 30u);
+  Coordination r(s);
+  r.restore(saved, 1.0, out);
+  EXPECT_EQ(r.order(), c.order()) << "arrival order";
+  for (std::uint64_t id : c.order()) {
+    const LedgerEntry& a = *c.entry(id);
+    const LedgerEntry& b = *r.entry(id);
+    EXPECT_EQ(a.state, b.state) << id;
+    EXPECT_EQ(a.assignee, b.assignee) << id;
+    EXPECT_EQ(a.agreed, b.agreed) << id;
+    EXPECT_EQ(a.sequence, b.sequence) << id;
+    ASSERT_EQ(a.requirements.size(), b.requirements.size()) << id;
+    for (Eigen::Index i = 0; i < a.requirements.size(); ++i) EXPECT_EQ(a.requirements[i], b.requirements[i]) << id;
+  }
+  EXPECT_EQ(r.counters().tasks_completed, c.counters().tasks_completed);
+  EXPECT_EQ(r.counters().successes, c.counters().successes);
+  EXPECT_EQ(r.unfinished(), c.unfinished());
+  EXPECT_EQ(r.assigned(), c.assigned());
+  // What it publishes again: a result per final task, the decision in force per unfinished one.
+  EXPECT_EQ(out.results.size(), c.counters().tasks_completed);
+  std::size_t in_force = 0;
+  for (std::uint64_t id : c.order()) in_force += c.entry(id)->state == TaskState::Assigned;
+  ASSERT_GT(in_force, 0u);
+  EXPECT_EQ(out.assignments.size(), in_force);
+  // Requests of restored tasks that come again are not duplicates.
+  EXPECT_FALSE(r.on_task(TaskRequest{4, c.entry(4)->requirements}, 1.0, out));
+  // An agent's database is not a ledger.
+  const fs::path agent_db = fresh_db("not-a-ledger");
+  { store::AgentStore(agent_db.string(), s, 0); }
+  EXPECT_THROW(store::LedgerStore(agent_db.string(), s), store::StoreError);
+}
+
+}  // namespace

@@ -32,6 +32,9 @@ struct Death {
   bool in_negotiation = false;         ///< ... or at the first round of a negotiation after that
   bool last_decision_misses_standby = false;  ///< its last decision reached the agents only
   int detection_delay = 0;  ///< messages delivered between its death and the standby's take-over
+  /// Instead of a standby taking over, the primary restarts from its saved ledger (the standby
+  /// object is the restarted coordinator, fed nothing before); what arrives meanwhile is lost.
+  bool restart = false;
 };
 
 struct FailoverRun {
@@ -41,7 +44,7 @@ struct FailoverRun {
 };
 
 using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome, BeliefSnapshot,
-                             negotiation::Call, negotiation::Reply>;
+                             negotiation::Call, negotiation::Reply, TaskResult>;
 
 /// Runs the team to the end; the primary dies as `death` says, the standby takes over at once.
 FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
@@ -64,6 +67,7 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
     for (const auto& a : out.announcements) wire.push_back(a);
     for (const auto& a : out.assignments) wire.push_back(a);
     for (const auto& c : out.calls) wire.push_back(c);
+    for (const auto& r : out.results) wire.push_back(r);
     out.clear();
   };
   auto agent_out = [&](AgentLogic& agent, AgentLogic::Output& out) {
@@ -79,13 +83,32 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
     if (out.beliefs_changed) wire.push_back(agent.snapshot());
   };
   int until_take_over = -1;
+  std::vector<LedgerRecord> saved;  // the primary's ledger on disk when it died
+  bool restored = false;
   auto take_over = [&] {
     Coordination::Output out;
-    standby.take_over(now, out);
+    if (death.restart) {
+      restored = true;
+      standby.restore(saved, now, out);
+      // TRANSIENT_LOCAL: the task source's requests and every agent's latest beliefs come again.
+      TaskGenerator again = s.tasks;
+      Rng again_rng(task_stream_seed(s.seed, 0));
+      std::vector<Message> history;
+      for (int t = 0; t < s.tasks_per_run; ++t) history.push_back(TaskRequest{static_cast<std::uint64_t>(t), again.next(again_rng)});
+      for (auto& agent : agents) history.push_back(agent.snapshot());
+      wire.insert(wire.begin(), history.begin(), history.end());
+      // The agents see a new incarnation and say again what the ledger has not confirmed.
+      for (auto& agent : agents) {
+        for (const auto& o : agent.unconfirmed()) wire.push_back(o);
+      }
+    } else {
+      standby.take_over(now, out);
+    }
     coordinator_out(out);
   };
   auto die = [&] {
     primary_alive = false;
+    saved = primary.records(primary.order());
     until_take_over = death.detection_delay;
     if (until_take_over == 0) take_over();
   };
@@ -108,7 +131,7 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
       if (auto* o = std::get_if<Outcome>(&m)) primary.on_outcome(*o, now, out);
       if (auto* r = std::get_if<negotiation::Reply>(&m)) primary.on_negotiation_reply(*r, now, out);
     }
-    {
+    if (!death.restart || restored) {
       Coordination::Output ignored;  // a standby sends nothing; once active, it is `out`
       Coordination::Output& o = standby.role() == Coordination::Role::Active ? out : ignored;
       if (auto* t = std::get_if<TaskRequest>(&m)) standby.on_task(*t, now, o);
@@ -129,6 +152,7 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
       if (decision) agent.on_assignment(*decision, a);
       if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, a);
       if (auto* c = std::get_if<negotiation::Call>(&m)) agent.on_negotiation_call(*c, a);
+      if (auto* x = std::get_if<TaskResult>(&m)) agent.on_result(*x, a);
       agent_out(agent, a);
     }
     // What the primary said in answer, and whether it dies now.
@@ -263,6 +287,27 @@ TEST(Standby, CatchesUpFromTheResultsOfTasksItNeverHeard) {
   // Active coordinators do not take results from others.
   Coordination active(s);
   EXPECT_EQ(active.on_result({d, true}, 0.0), Rejection::Stale);
+}
+
+}  // namespace
+
+namespace {
+
+// The primary dies and comes back from its ledger on disk (no standby); outcomes sent while it was
+// down are lost, and the agents publish again what its ledger has not confirmed.
+TEST(Restart, ACoordinatorRestartedFromItsLedgerFinishesEveryTaskOnce) {
+  for (bool negotiate : {false, true}) {
+    const Scenario s = team(negotiate);
+    for (int delay : {0, 5}) {
+      Coordination restarted(s);
+      Death death{50, false, false, delay, true};
+      const FailoverRun r = run(s, restarted, death);
+      expect_every_task_final_once(s, restarted, r);
+      std::uint64_t rejected = 0;
+      for (auto n : restarted.counters().rejected) rejected += n;
+      EXPECT_LE(rejected, 4u) << "only outcomes said again after their result went out may be duplicates";
+    }
+  }
 }
 
 }  // namespace

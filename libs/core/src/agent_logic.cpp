@@ -127,6 +127,7 @@ std::optional<Rejection> AgentLogic::on_result(const TaskResult& r, Output& out)
     early_.erase(d.task_id);
   }
   Known& k = it->second;
+  unconfirmed_.erase(d.task_id);
   if (k.outcome_seen) return std::nullopt;  // learned already: results repeat outcomes
   if (heard && d.sequence_number < k.assignment.sequence_number) return reject(Rejection::Stale);
   // In hand until now; final in the ledger, so not ours to finish or report any more.
@@ -148,9 +149,16 @@ Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
     --load_;
     ++executed_;
     if (success) ++successes_;
+    unconfirmed_[task_id] = success;
     learn(k, success, out);
   }
   return {task_id, self_, success};
+}
+
+std::vector<Outcome> AgentLogic::unconfirmed() const {
+  std::vector<Outcome> out;
+  for (const auto& [id, success] : unconfirmed_) out.push_back({id, self_, success});
+  return out;
 }
 
 void AgentLogic::restore(const std::vector<Assignment>& accepted, const std::vector<LearnedOutcome>& learned,

@@ -49,6 +49,7 @@ std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double n
   if (decided_unrequested_.erase(task.task_id)) return std::nullopt;  // standby: known from its decision
   if (ledger_.count(task.task_id)) return reject(Rejection::Duplicate);
   ledger_.emplace(task.task_id, LedgerEntry{task.requirements});
+  changed_.push_back(task.task_id);
   order_.push_back(task.task_id);
   queue_.push_back(task.task_id);
   ++counters_.tasks_published;
@@ -100,6 +101,7 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
 
 void Coordination::finish(std::uint64_t task_id, bool success, Output& out) {
   LedgerEntry& e = ledger_.at(task_id);
+  changed_.push_back(task_id);
   e.state = success ? TaskState::Succeeded : TaskState::Failed;
   in_flight_tasks_.erase(task_id);
   ++counters_.tasks_completed;
@@ -228,6 +230,7 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   e.agreed = false;
   e.decided_at = now;
   ++counters_.reallocations;
+  changed_.push_back(task_id);
   e.sequence = ++sequence_;
   out.assignments.push_back({task_id, to, e.requirements, false, e.sequence});
 }
@@ -385,6 +388,7 @@ void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agree
   ++assigned_[assignee];
   ++in_flight_;
   in_flight_tasks_.insert(task_id);
+  changed_.push_back(task_id);
   e.sequence = ++sequence_;
   out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence});
 }
@@ -420,6 +424,7 @@ std::optional<Rejection> Coordination::on_decision(const Assignment& d, double n
     ++(d.agreed ? counters_.agreements : counters_.disagreements);
   }
   ++assigned_[d.assignee];
+  changed_.push_back(d.task_id);
   e.assignee = d.assignee;
   e.agreed = d.agreed;
   e.decided_at = now;
@@ -457,15 +462,77 @@ void Coordination::take_over(double now, Output& out) {
   early_outcomes_.clear();
   for (std::uint64_t id : order_) {
     LedgerEntry& e = ledger_.at(id);
+    const Assignment decision{id, e.assignee, e.requirements, e.agreed, e.sequence};
     if (e.state == TaskState::Assigned) {
-      out.assignments.push_back({id, e.assignee, e.requirements, e.agreed, e.sequence});
+      out.assignments.push_back(decision);
     } else if (e.state == TaskState::Deciding) {
       e.state = TaskState::Queued;
+    } else if (e.state == TaskState::Succeeded || e.state == TaskState::Failed) {
+      // The results of its predecessor died with its writer: late joiners get them from us.
+      out.results.push_back({decision, e.state == TaskState::Succeeded});
     }
   }
   deciding_.reset();
   for (auto& a : answers_) a.reset();
   advance(now, out);
+}
+
+void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, Output& out) {
+  for (const LedgerRecord& r : saved) {
+    const std::uint64_t id = r.task_id;
+    if (ledger_.count(id) || r.entry.assignee >= assigned_.size()) continue;
+    LedgerEntry& e = ledger_.emplace(id, r.entry).first->second;
+    order_.push_back(id);
+    decided_unrequested_.insert(id);  // its request will come again (TRANSIENT_LOCAL)
+    ++counters_.tasks_published;
+    sequence_ = std::max(sequence_, e.sequence);
+    const Assignment decision{id, e.assignee, e.requirements, e.agreed, e.sequence};
+    switch (e.state) {
+      case TaskState::Queued:
+      case TaskState::Deciding:
+        e.state = TaskState::Queued;
+        queue_.push_back(id);
+        break;
+      case TaskState::Assigned:
+        ++assigned_[e.assignee];
+        ++in_flight_;
+        in_flight_tasks_.insert(id);
+        ++(e.agreed ? counters_.agreements : counters_.disagreements);
+        if (role_ == Role::Active) out.assignments.push_back(decision);
+        break;
+      case TaskState::Succeeded:
+      case TaskState::Failed: {
+        const bool success = e.state == TaskState::Succeeded;
+        ++assigned_[e.assignee];
+        ++counters_.tasks_completed;
+        if (success) ++counters_.successes;
+        ++(e.agreed ? counters_.agreements : counters_.disagreements);
+        if (role_ == Role::Active) out.results.push_back({decision, success});  // its writer's history died with it
+        break;
+      }
+    }
+  }
+  sequence_ += kTakeOverSequenceGap;
+  advance(now, out);
+}
+
+std::vector<std::uint64_t> Coordination::take_changed() {
+  std::vector<std::uint64_t> ids;
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t id : changed_) {
+    if (seen.insert(id).second) ids.push_back(id);
+  }
+  changed_.clear();
+  return ids;
+}
+
+std::vector<LedgerRecord> Coordination::records(const std::vector<std::uint64_t>& ids) const {
+  std::vector<LedgerRecord> out;
+  out.reserve(ids.size());
+  for (std::uint64_t id : ids) {
+    if (auto it = ledger_.find(id); it != ledger_.end()) out.push_back({id, it->second});
+  }
+  return out;
 }
 
 }  // namespace trustalloc

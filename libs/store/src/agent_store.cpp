@@ -1,6 +1,7 @@
 #include "trustalloc/store/agent_store.hpp"
 
 #include "sqlite.hpp"
+#include "store_common.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -11,12 +12,6 @@ namespace {
 // The schema (docs/reliability.md). Vectors are JSON arrays of doubles printed with 17
 // significant digits: they read back bit for bit.
 constexpr const char* kSchema = R"sql(
-PRAGMA journal_mode = WAL;
-PRAGMA synchronous = NORMAL;
-CREATE TABLE IF NOT EXISTS meta (
-  key   TEXT PRIMARY KEY,
-  value TEXT NOT NULL
-);
 CREATE TABLE IF NOT EXISTS assignments (
   seq             INTEGER PRIMARY KEY,   -- acceptance order
   task_id         INTEGER NOT NULL UNIQUE,
@@ -44,64 +39,15 @@ CREATE TABLE IF NOT EXISTS beliefs (
 );
 )sql";
 
-std::string to_json(const Vector& v) {
-  std::string s = "[";
-  char buffer[32];
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    std::snprintf(buffer, sizeof buffer, "%.17g", v[i]);
-    if (i) s += ",";
-    s += buffer;
-  }
-  return s + "]";
-}
-
-Vector from_json(const std::string& text, const std::string& path) {
-  std::vector<double> values;
-  const char* p = text.c_str();
-  if (*p != '[') throw StoreError(path + ": damaged vector '" + text + "'");
-  ++p;
-  while (*p && *p != ']') {
-    char* end = nullptr;
-    values.push_back(std::strtod(p, &end));
-    if (end == p) throw StoreError(path + ": damaged vector '" + text + "'");
-    p = end;
-    if (*p == ',') ++p;
-  }
-  return Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
-
-std::string team_ids(const Scenario& s) {
-  std::string ids;
-  for (const auto& a : s.agents) ids += (ids.empty() ? "" : ",") + a.id;
-  return ids;
-}
-
 }  // namespace
 
 struct AgentStore::Impl {
   Impl(const std::string& path, const Scenario& s, AgentIndex me) : db(path), scenario(s), self(me) {
+    db.exec(kCommonSchema);
     db.exec(kSchema);
     // A database belongs to one agent of one team: refuse to mix another's evidence in.
-    const std::pair<const char*, std::string> expected[] = {
-        {"agent", s.agents[me].id},
-        {"team", team_ids(s)},
-        {"dimensions", std::to_string(s.dimensions)},
-        {"schema", "1"},
-    };
-    sql::Statement get(db, "SELECT value FROM meta WHERE key = ?");
-    sql::Statement put(db, "INSERT INTO meta (key, value) VALUES (?, ?)");
-    for (const auto& [key, value] : expected) {
-      get.bind(1, std::string(key));
-      if (get.step()) {
-        const std::string held = get.text(0);
-        if (held != value) {
-          throw StoreError(path + ": the state database is for " + key + " '" + held + "', not '" + value + "'");
-        }
-      } else {
-        put.bind(1, std::string(key)).bind(2, value).run();
-      }
-      get.reset();
-    }
+    check_meta(db, {{"role", "agent"}, {"agent", s.agents[me].id}, {"team", team_ids(s)}, {"dimensions", std::to_string(s.dimensions)},
+                    {"schema", "1"}});
   }
 
   AgentIndex index_of(const std::string& id) const {

@@ -52,7 +52,7 @@ void ConfigFlags::add_agent_flag(CLI::App& app) {
 
 void ConfigFlags::add_state_flag(CLI::App& app) {
   app.add_option("--state", state_,
-                 "SQLite database of this agent's evidence and beliefs: created, or resumed from");
+                 "SQLite state (an agent: its evidence and beliefs; the coordinator: its ledger): created, or resumed from");
 }
 
 void ConfigFlags::add_summary_flag(CLI::App& app) {

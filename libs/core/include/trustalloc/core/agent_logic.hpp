@@ -81,6 +81,9 @@ class AgentLogic {
   /// This agent finished a task of its own: learns from it and returns the outcome to publish
   /// (a task reallocated meanwhile is not learned from; check holds() before publishing).
   Outcome complete(std::uint64_t task_id, bool success, Output& out);
+  /// Own outcomes the coordinator's ledger has not confirmed with a result yet: what to publish
+  /// again when a coordinator restarts (it may have died before it heard them).
+  std::vector<Outcome> unconfirmed() const;
 
   /// Rebuilds the state of a previous incarnation from what it persisted: the assignments it
   /// accepted and the outcomes it processed, each in its original order. Own tasks accepted but
@@ -128,6 +131,7 @@ class AgentLogic {
   std::unique_ptr<negotiation::Strategy> strategy_;
   std::map<std::uint64_t, negotiation::Party> parties_;  // negotiations under way, by task
   std::uint64_t executed_ = 0, successes_ = 0, load_ = 0;
+  std::map<std::uint64_t, bool> unconfirmed_;  // own task → success, until its result is heard
   std::array<std::uint64_t, kRejectionKinds> rejected_{};
 };
 

@@ -36,6 +36,12 @@ struct LedgerEntry {
   std::uint64_t sequence = 0;        ///< sequence number of the decision in force
 };
 
+/// A task of the ledger with its id (what a durable ledger stores).
+struct LedgerRecord {
+  std::uint64_t task_id = 0;
+  LedgerEntry entry;
+};
+
 /// Counters of a run, for the summary.
 struct CoordinationCounters {
   std::uint64_t tasks_published = 0;  ///< accepted task requests
@@ -122,11 +128,22 @@ class Coordination {
   std::optional<Rejection> on_result(const TaskResult& result, double now);
   /// The active coordinator is gone: this one decides from now on. Every decision in force for
   /// an unfinished task is published again with its own sequence number (an agent that already
-  /// holds it ignores it; one that the old coordinator never reached gets it now); every task
+  /// holds it ignores it; one that the old coordinator never reached gets it now), and every final
+  /// state as a result (for late joiners: the old results died with their writer); every task
   /// not decided yet — including one whose negotiation was under way — is announced, and if
   /// need be negotiated, afresh, in arrival order.
   void take_over(double now, Output& out);
   Role role() const { return role_; }  ///< Active, or Standby until take_over()
+
+  /// A previous incarnation's ledger (in arrival order), before any input. Final tasks are
+  /// published again as results, decisions in force for unfinished ones as assignments (an agent
+  /// that holds one ignores it), undecided tasks are decided anew; requests for these tasks that
+  /// arrive again are not duplicates.
+  void restore(const std::vector<LedgerRecord>& saved, double now, Output& out);
+  /// Tasks whose entry changed since the last call (to save), each once, in first-change order.
+  std::vector<std::uint64_t> take_changed();
+  /// The entries of `ids`.
+  std::vector<LedgerRecord> records(const std::vector<std::uint64_t>& ids) const;
   /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
   void count_rejection(Rejection r) { ++counters_.rejected[static_cast<int>(r)]; }
 
@@ -180,6 +197,7 @@ class Coordination {
   // decision before their request arrived (that request is then not a duplicate).
   std::unordered_map<std::uint64_t, Outcome> early_outcomes_;
   std::set<std::uint64_t> decided_unrequested_;
+  std::vector<std::uint64_t> changed_;  // since take_changed()
   double deciding_since_ = 0;
   std::uint64_t in_flight_ = 0;
   std::uint64_t sequence_ = 0;
