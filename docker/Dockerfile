@@ -11,7 +11,7 @@ RUN apt-get update \
       libcli11-dev nlohmann-json3-dev \
       libgtest-dev libgmock-dev libbenchmark-dev \
       libfastrtps-dev libfastcdr-dev fastddsgen \
-      libsqlite3-dev \
+      libsqlite3-dev libssl-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .

@@ -10,6 +10,9 @@ TRUSTALLOC_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libsqlite3-dev docker-compose procps iproute2
+  # DDS Security (docs/security.md): certificate checks, `trustalloc security init`, and the
+  # capture of the loopback traffic in tests/security
+  libssl-dev openssl tcpdump
   # scripts/fuzz.sh: clang, its libFuzzer and sanitizer runtimes (only recommended by clang-14,
   # so named here), and llvm-symbolizer for readable crash stacks
   clang libclang-rt-14-dev llvm

@@ -3,6 +3,7 @@ find_package(spdlog REQUIRED)
 add_library(trustalloc_service
   src/runtime.cpp
   src/service_config.cpp
+  src/shared_memory.cpp
 )
 add_library(trustalloc::service ALIAS trustalloc_service)
 target_include_directories(trustalloc_service PUBLIC include)

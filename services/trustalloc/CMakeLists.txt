@@ -6,13 +6,18 @@ add_executable(trustalloc
   simulate_command.cpp
   cli_support.cpp
   team_command.cpp
+  team_run.cpp
+  fault_injection.cpp
+  netns.cpp
   process.cpp
   bench_e2e.cpp
   negotiate_command.cpp
   negotiate_dds.cpp
   bench_negotiation.cpp
+  security_command.cpp
+  rogue_command.cpp
 )
 target_compile_definitions(trustalloc PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(trustalloc PRIVATE trustalloc::config trustalloc::report trustalloc::dds CLI11::CLI11
+target_link_libraries(trustalloc PRIVATE trustalloc::config trustalloc::report trustalloc::dds trustalloc::service CLI11::CLI11
                                          trustalloc_warnings)

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -40,6 +41,7 @@ struct E2eOptions {
   int domain = 140;
   std::string transport = "default";
   bool json = false;
+  bool security = false;  // measure a plain and a secured team, one after the other
 };
 
 struct PongOptions {
@@ -92,12 +94,14 @@ struct Team {
   ~Team() { stop_all(children); }
 };
 
+// `credentials` (DDS Security) empty: a plain team.
 Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
-                const std::string& transport, const fs::path& logs) {
+                const std::string& transport, const fs::path& logs, const std::string& credentials) {
   Team team;
   const fs::path bin = own_directory();
-  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain",
-                                           std::to_string(domain), "--transport", transport};
+  std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain),
+                                     "--transport", transport};
+  if (!credentials.empty()) common.insert(common.end(), {"--security", credentials});
   for (const auto& agent : scenario.agents) {
     auto args = common;
     args.insert(args.end(), {"--agent", agent.id});
@@ -109,8 +113,15 @@ Team start_team(const std::string& scenario_file, const Scenario& scenario, int 
 
 // Joins the team as its task source and waits until the coordinator takes tasks and every agent
 // has introduced itself (their beliefs are on the bus).
-std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, int domain, Observer& seen) {
-  auto bus = std::make_unique<dds::Bus>(scenario, bus_options(domain, o.transport, "bench-source"), nullptr);
+std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, int domain, Observer& seen,
+                               const std::string& credentials) {
+  dds::BusOptions options = bus_options(domain, o.transport, "bench-source");
+  if (!credentials.empty()) {
+    // Publishes tasks and reads assignments, outcomes and beliefs: a coordinator's grant.
+    options.security.credentials = credentials;
+    options.security.identity = "coordinator-standby";
+  }
+  auto bus = std::make_unique<dds::Bus>(scenario, options, nullptr);
   bus->advertise(dds::Topic::TaskRequests);
   bus->on_assignment([&seen](const Assignment& a) {
     const auto now = Clock::now();
@@ -145,12 +156,32 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, in
   return bus;
 }
 
-int run_e2e(const E2eOptions& o) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("trustalloc-bench-{}", getpid());
+// `trustalloc security init` for a bench scenario; returns the credentials directory.
+std::string make_credentials(const std::string& scenario_file, const fs::path& out) {
+  Child init = spawn("security init", own_directory() / "trustalloc",
+                     {"security", "init", "--team", scenario_file, "--out", out.string()}, out.string() + ".log");
+  reap(init, true);
+  if (!WIFEXITED(init.status) || WEXITSTATUS(init.status) != 0) {
+    throw std::runtime_error("trustalloc security init failed; see " + out.string() + ".log");
+  }
+  return out.string();
+}
+
+// One measurement; secured with credentials made for it when `secure`.
+nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool secure) {
   fs::create_directories(dir);
   const fs::path bin = own_directory();
   nlohmann::ordered_json out;
   out["transport"] = o.transport;
+  out["security"] = secure;
+  // One set of credentials for both teams (agent ids a0, a1, ...: the larger team's cover the
+  // smaller's): a process whose second secured participant used other CAs than its first was not
+  // heard by its team (seen with Fast DDS 2.9.1).
+  std::string credentials;
+  if (secure) {
+    const std::string file = write_bench_scenario(dir, "credentials", std::max(o.agents, o.throughput_agents), 10, 1);
+    credentials = make_credentials(file, dir / "credentials");
+  }
 
   // 1 and 2. Raw round trips and allocation latency, interleaved one for one so that both see
   // the same machine: the pong process and the N-agent team run side by side throughout.
@@ -159,14 +190,14 @@ int run_e2e(const E2eOptions& o) {
     const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
     const Scenario scenario = config::load_scenario(file);
     fs::create_directories(dir / "latency");
-    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir / "latency");
+    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir / "latency", credentials);
     team.children.push_back(spawn("pong", bin / "trustalloc",
                                   {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
                                   dir / "pong.log"));
     dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
     if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
     Observer seen;
-    auto bus = join(scenario, o, o.domain + 1, seen);
+    auto bus = join(scenario, o, o.domain + 1, seen, credentials);
     TaskGenerator tasks = scenario.tasks;
     Rng rng(7);
     std::vector<double> rtt, latency;
@@ -211,9 +242,9 @@ int run_e2e(const E2eOptions& o) {
     const std::string file = write_bench_scenario(dir, "throughput", o.throughput_agents, o.throughput_tasks, in_flight);
     const Scenario scenario = config::load_scenario(file);
     fs::create_directories(dir / "throughput");
-    Team team = start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput");
+    Team team = start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput", credentials);
     Observer seen;
-    auto bus = join(scenario, o, o.domain + 2, seen);
+    auto bus = join(scenario, o, o.domain + 2, seen, credentials);
     TaskGenerator tasks = scenario.tasks;
     Rng rng(11);
     const auto begin = Clock::now();
@@ -228,12 +259,11 @@ int run_e2e(const E2eOptions& o) {
     out["throughput_tasks_per_s"] = seen.done.empty() ? 0.0 : static_cast<double>(seen.done.size()) / seconds;
     out["tasks_lost"] = o.throughput_tasks - static_cast<int>(seen.done.size());
   }
-  if (!std::getenv("TRUSTALLOC_BENCH_KEEP")) fs::remove_all(dir);  // keep the logs when asked
+  return out;
+}
 
-  if (o.json) {
-    std::cout << out.dump(2) << "\n";
-  } else {
-    std::cout << fmt::format("transport {}\n", o.transport);
+void print(const E2eOptions& o, const nlohmann::ordered_json& out) {
+    std::cout << fmt::format("transport {}{}\n", o.transport, out["security"].get<bool>() ? ", DDS Security" : "");
     std::cout << fmt::format("raw round trip          p50 {:8.1f} µs   p99 {:8.1f} µs\n",
                              out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
     std::cout << fmt::format("allocation, {:>2} agents   p50 {:8.1f} µs   p99 {:8.1f} µs   ({:.2f}× the round trip)\n",
@@ -241,6 +271,37 @@ int run_e2e(const E2eOptions& o) {
                              out["alloc_over_rtt_p50"].get<double>());
     std::cout << fmt::format("throughput, {:>2} agents   {:8.0f} tasks/s, {} lost\n", o.throughput_agents,
                              out["throughput_tasks_per_s"].get<double>(), out["tasks_lost"].get<int>());
+}
+
+int run_e2e(const E2eOptions& o) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("trustalloc-bench-{}", getpid());
+  nlohmann::ordered_json out;
+  if (!o.security) {
+    out = measure(o, dir, false);
+  } else {
+    // The same run: a plain team, then a secured one on the same domains (the first is gone).
+    out["plain"] = measure(o, dir / "plain", false);
+    out["secure"] = measure(o, dir / "secure", true);
+    const auto& p = out["plain"];
+    const auto& s = out["secure"];
+    out["secure_over_plain"] = {
+        {"alloc_p50", s["alloc_p50_us"].get<double>() / p["alloc_p50_us"].get<double>()},
+        {"alloc_p99", s["alloc_p99_us"].get<double>() / p["alloc_p99_us"].get<double>()},
+        {"throughput", s["throughput_tasks_per_s"].get<double>() / p["throughput_tasks_per_s"].get<double>()}};
+  }
+  if (!std::getenv("TRUSTALLOC_BENCH_KEEP")) fs::remove_all(dir);  // keep the logs when asked
+
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+  } else if (!o.security) {
+    print(o, out);
+  } else {
+    print(o, out["plain"]);
+    print(o, out["secure"]);
+    const auto& r = out["secure_over_plain"];
+    std::cout << fmt::format("secured / plain: allocation p50 {:.2f}×, p99 {:.2f}×, throughput {:.2f}×\n",
+                             r["alloc_p50"].get<double>(), r["alloc_p99"].get<double>(),
+                             r["throughput"].get<double>());
   }
   return kOk;
 }
@@ -268,6 +329,9 @@ Action add_bench_e2e(CLI::App& bench) {
   cmd->add_option("--domain", o->domain, "First of three DDS domain ids used")->capture_default_str()->check(CLI::Range(0, 230));
   cmd->add_option("--transport", o->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
   cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->add_flag("--security", o->security,
+                "Measure twice in this run: a plain team, then the same team with DDS Security (credentials made "
+                "with `trustalloc security init` in the run's temporary directory), and report the ratios");
   auto p = std::make_shared<PongOptions>();
   CLI::App* pong = bench.add_subcommand("pong", "The echoing end of the round-trip measurement");
   pong->group("");  // internal: started by `bench e2e`

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   const Action bench = add_bench(app);
   const Action team = add_team(app);
   const Action negotiate = add_negotiate(app);
+  const Action security = add_security(app);
+  const Action rogue = add_rogue(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,6 +32,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("bench")) return bench();
     if (app.got_subcommand("team")) return team();
     if (app.got_subcommand("negotiate")) return negotiate();
+    if (app.got_subcommand("security")) return security();
+    if (app.got_subcommand("rogue")) return rogue();
   } catch (const trustalloc::config::ConfigError& e) {
     std::cerr << "trustalloc: " << e.what() << "\n";
     return kBadInput;

@@ -23,18 +23,19 @@ using Clock = std::chrono::steady_clock;
 fs::path own_directory() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
 Child spawn(const std::string& name, const fs::path& binary, std::vector<std::string> args,
-            const fs::path& log) {
+            const fs::path& log, bool append) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::vector<char*> argv;
   args.insert(args.begin(), binary.string());
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   Child c{name};
-  const int rc = posix_spawn(&c.pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawnp(&c.pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + binary.string() + ": " + std::strerror(rc));
   return c;

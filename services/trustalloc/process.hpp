@@ -21,9 +21,10 @@ struct Child {
 /// The directory of the running executable (the other binaries sit beside it).
 std::filesystem::path own_directory();
 
-/// Starts `binary args...` with stdin from /dev/null and stdout+stderr into `log`.
+/// Starts `binary args...` with stdin from /dev/null and stdout+stderr into `log` (truncated,
+/// or appended to when `append`). A binary without a '/' is looked up in PATH.
 Child spawn(const std::string& name, const std::filesystem::path& binary,
-            std::vector<std::string> args, const std::filesystem::path& log);
+            std::vector<std::string> args, const std::filesystem::path& log, bool append = false);
 
 /// True once the child has exited (waits for it when `block`).
 bool reap(Child& child, bool block);

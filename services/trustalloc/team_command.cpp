@@ -1,6 +1,6 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "process.hpp"
+#include "team_run.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
@@ -11,12 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -24,18 +19,7 @@
 namespace trustalloc::cli {
 namespace {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-struct TeamRunOptions {
-  std::string scenario;
-  std::string summary;
-  int domain = 0;
-  std::string transport = "default";
-  std::string logs;
-  double timeout = 600.0;
-  double rate = 0.0;
-};
 
 struct TeamStatusOptions {
   std::string scenario;
@@ -43,69 +27,8 @@ struct TeamStatusOptions {
   std::string transport = "default";
   double seconds = 3.0;
   bool json = false;
+  std::string discovery_server;
 };
-
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
-
-int run_team(const TeamRunOptions& o) {
-  const Scenario scenario = config::load_scenario(o.scenario);  // fail early on a bad file
-  const fs::path bin = own_directory();
-  const fs::path logs =
-      o.logs.empty() ? fs::path(fs::path(o.summary).replace_extension("").string() + "-logs") : fs::path(o.logs);
-  fs::create_directories(logs);
-  fs::remove(o.summary);
-  if (!std::getenv("SPDLOG_LEVEL")) setenv("SPDLOG_LEVEL", "info", 1);
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-
-  const std::vector<std::string> common = {"--scenario", o.scenario, "--domain",
-                                           std::to_string(o.domain), "--transport", o.transport};
-  auto with = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args = common;
-    args.insert(args.end(), extra.begin(), extra.end());
-    return args;
-  };
-  std::vector<Child> others;
-  const auto start = Clock::now();
-  for (const auto& agent : scenario.agents) {
-    others.push_back(spawn(agent.id, bin / "trust-agent", with({"--agent", agent.id}), logs / (agent.id + ".log")));
-  }
-  Child coordinator = spawn("coordinator", bin / "coordinator", with({"--summary", o.summary}), logs / "coordinator.log");
-  others.push_back(spawn("task-source", bin / "task-source", with({"--rate", std::to_string(o.rate)}),
-                         logs / "task-source.log"));
-  std::cerr << fmt::format("team: {} agents, a coordinator and a task source on domain {}; logs in {}\n",
-                           scenario.agents.size(), o.domain, logs.string());
-
-  bool timed_out = false;
-  while (!reap(coordinator, false)) {
-    if (g_interrupted) break;
-    if (std::chrono::duration<double>(Clock::now() - start).count() > o.timeout) {
-      timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  others.push_back(coordinator);
-  stop_all(others);
-  if (g_interrupted) {
-    std::cerr << "team: interrupted\n";
-    return kFailure;
-  }
-  if (timed_out) {
-    std::cerr << fmt::format("team: no result after {} s; see {}\n", o.timeout, logs.string());
-    return kFailure;
-  }
-  if (!fs::exists(o.summary)) {
-    std::cerr << "team: the coordinator wrote no summary; see " << (logs / "coordinator.log").string() << "\n";
-    return kFailure;
-  }
-  std::ifstream in(o.summary);
-  const auto summary = nlohmann::ordered_json::parse(in);
-  std::cout << report::team_summary_table(summary);
-  std::cout << "\nsummary written to " << o.summary << "\n";
-  return summary.value("tasks_lost", 1) == 0 && summary.value("tasks_duplicated", 1) == 0 ? kOk : kFailure;
-}
 
 int run_status(const TeamStatusOptions& o) {
   const Scenario scenario = config::load_scenario(o.scenario);
@@ -119,6 +42,7 @@ int run_status(const TeamStatusOptions& o) {
   bus_options.domain = o.domain;
   bus_options.participant_name = "trustalloc-status";
   bus_options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
+  bus_options.discovery_server = o.discovery_server;
   dds::Bus bus(scenario, bus_options, nullptr);
   bus.on_agent_status([&](const AgentStatus& s) { std::lock_guard<std::mutex> l(mutex); status[s.agent] = s; });
   bus.on_beliefs([&](const BeliefSnapshot& s) { std::lock_guard<std::mutex> l(mutex); beliefs[s.agent] = s; });
@@ -197,8 +121,9 @@ Action add_team(CLI::App& app) {
   team->require_subcommand(1);
   auto run = std::make_shared<TeamRunOptions>();
   CLI::App* run_cmd = team->add_subcommand(
-      "run", "Start the coordinator, every agent and the task source as processes on this machine, "
-             "wait for the scenario's tasks, stop everything, write the summary");
+      "run", "Start the coordinator, every agent and the task source as processes on this machine (or "
+             "over network namespaces with --hosts), inject the scenario's faults, wait for the scenario's "
+             "tasks, stop everything, write the summary");
   run_cmd->add_option("--scenario", run->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--summary", run->summary, "Where the summary JSON goes")->required();
   run_cmd->add_option("--domain", run->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
@@ -207,6 +132,15 @@ Action add_team(CLI::App& app) {
   run_cmd->add_option("--timeout", run->timeout, "Seconds before giving up")->capture_default_str();
   run_cmd->add_option("--rate", run->rate, "Tasks per second from the task source (0: as fast as taken)")
       ->capture_default_str();
+  run_cmd->add_option("--hosts", run->hosts,
+                      "Spread the team over N network namespaces made for the run (root; removed afterwards): "
+                      "coordinator and task source on host 0, agents round-robin on hosts 1..N-1, UDP only. "
+                      "0: every process on this host")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 64));
+  run_cmd->add_flag("--discovery-server", run->discovery_server,
+                    "Run fast-discovery-server (on host 0 with --hosts) and make every service its client "
+                    "instead of discovering by multicast");
   auto status = std::make_shared<TeamStatusOptions>();
   CLI::App* status_cmd = team->add_subcommand("status", "Show a running team: agents, liveliness, load, learned bounds");
   status_cmd->add_option("--scenario", status->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
@@ -214,6 +148,8 @@ Action add_team(CLI::App& app) {
   status_cmd->add_option("--transport", status->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
   status_cmd->add_option("--seconds", status->seconds, "Longest time to listen for the team")->capture_default_str();
   status_cmd->add_flag("--json", status->json, "Print one JSON object");
+  status_cmd->add_option("--discovery-server", status->discovery_server,
+                         "IPv4:PORT of the team's Fast DDS discovery server (default: multicast discovery)");
   return [run, status, run_cmd] { return run_cmd->parsed() ? run_team(*run) : run_status(*status); };
 }
 

@@ -237,3 +237,39 @@ TEST(Help, EveryServiceHasHelpAndRejectsABadConfig) {
     EXPECT_NE(out.find(bad + ":4:"), std::string::npos) << service << ": " << out;
   }
 }
+
+TEST(TeamRun, ALinkCutWithoutHostsIsBadInputNamingTheFault) {
+  // A cut needs the team spread over network namespaces: refused before anything starts.
+  const std::string file = kSource + "/tests/system/data/faults-cut.yaml";
+  const Result r = trustalloc("team run --scenario " + file + " --summary " + (temp_dir() / "cut.json").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(file + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("faults[0].cut"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--hosts"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(temp_dir() / "cut.json"));
+}
+
+TEST(TeamRun, ABadFaultIsBadInputNamingFileLineAndKey) {
+  const std::string file = kSource + "/tests/unit/data/bad/fault-unknown-agent.yaml";
+  const Result r = trustalloc("team run --scenario " + file + " --summary " + (temp_dir() / "bad.json").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file + ":23:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("faults[1].kill"), std::string::npos) << r.err;
+}
+
+TEST(Help, AServiceRejectsABadDiscoveryServerNamingTheKey) {
+  const std::string bin = std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
+  const fs::path config = temp_dir() / "bad-ds.yaml";
+  std::ofstream(config) << "scenario: " << scenario("default.yaml") << "\ndomain: 3\ndiscovery_server: 10.77.0.1\n";
+  FILE* pipe = popen((bin + "/task-source --config " + config.string() + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << out;
+  EXPECT_NE(out.find(config.string() + ":3:"), std::string::npos) << out;
+  EXPECT_NE(out.find("discovery_server"), std::string::npos) << out;
+  EXPECT_NE(out.find("IPv4:PORT"), std::string::npos) << out;
+}

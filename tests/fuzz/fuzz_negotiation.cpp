@@ -331,6 +331,8 @@ void run(const std::uint8_t* data, std::size_t size) {
       if (last_reply) reply(*last_reply);
     } else if (code == kLost) {
       const AgentIndex a = in.byte() % (n + 2);
+      // A lost non-party (or a party already dropped) only loses its candidacy: no entry.
+      if (a < n && !m.finished() && !(s.party[a] && s.active[a])) s.remove_candidate(a);
       step([&](Mediator::Output& out) { m.on_party_lost(a, now, out); }, a);
     } else if (code == kMalformed) {
       const std::uint8_t b = in.byte();

@@ -71,12 +71,24 @@ KillRun run_with_coordinator_kill(int domain, const std::string& name, bool rest
                                               (dir / "standby.log").string());
   others.push_back(test::spawn(args("task-source", {"--rate", "100"}), (dir / "task-source.log").string()));
   auto stop_all = [&] {
-    int status = 0;
+    if (finisher > 0) others.push_back(finisher);
     for (pid_t p : others) kill(p, SIGTERM);
-    for (pid_t p : others) waitpid(p, &status, 0);
-    if (finisher > 0) {
-      kill(finisher, SIGTERM);
-      waitpid(finisher, &status, 0);
+    // Known (docs/reliability.md): once, after a coordinator restart, the task source's Fast DDS
+    // event thread spun in StatefulWriter::add_gaps_for_holes_in_history_ and the process could
+    // not stop. It is killed after 10 s, said on the output, and its files removed.
+    const auto grace = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    for (pid_t p : others) {
+      int status = 0;
+      while (waitpid(p, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > grace) {
+          std::cout << "process " << p << " did not stop on SIGTERM within 10 s: killed\n";
+          kill(p, SIGKILL);
+          waitpid(p, &status, 0);
+          test::remove_shared_memory_of(p, domain);
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
     }
   };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);

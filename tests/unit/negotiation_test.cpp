@@ -247,3 +247,42 @@ TEST(Negotiation, TwentyPartiesInTwoCampsAgreeInFewRounds) {
   EXPECT_EQ(t.result->rounds, 2);  // a whole camp concedes at once
   EXPECT_EQ(t.result->assignee, 0u);  // products: 0.8^12 0.5^8 > 0.6^12 0.7^8: camp 1 concedes
 }
+
+TEST(Negotiation, ALostAgentThatIsNoPartyIsNoCandidateEither) {
+  // The coordinator leaves a lost agent out of the parties and reports it lost: the parties may
+  // both prefer it, but it must not be chosen (it would be reallocated at once, and an agent cut
+  // off but alive would execute a task that is no longer its own).
+  Settings settings;
+  settings.strategy = StrategyKind::Zeuthen;
+  settings.max_rounds = 3;
+  settings.round_timeout = 0.1;
+  settings.deadline = 1.0;
+  Context context;
+  context.kinds = {AgentKind::Robot, AgentKind::Robot, AgentKind::Robot};
+  context.assigned = {0, 0, 0};
+  Mediator m(settings, context, 7, Vector::Constant(2, 0.5), {0, 1}, {});
+  Mediator::Output out;
+  m.start(0.0, out);
+  m.on_party_lost(2, 0.0, out);
+  ASSERT_FALSE(m.finished());
+  double now = 0.0;
+  for (int round = 1; !m.finished() && round <= 3; ++round) {
+    for (AgentIndex p : {AgentIndex{0}, AgentIndex{1}}) {
+      Reply r;
+      r.task_id = 7;
+      r.round = m.round();
+      r.party = p;
+      r.proposal = 2;  // both want the lost agent
+      r.utilities = {0.2 + 0.1 * static_cast<double>(p), 0.3 - 0.1 * static_cast<double>(p), 0.9};
+      m.on_reply(r, now, out);
+    }
+    now += 0.2;
+    m.on_tick(now, out);
+  }
+  ASSERT_TRUE(m.finished());
+  ASSERT_TRUE(m.transcript().result);
+  EXPECT_NE(m.transcript().result->assignee, 2u);
+  // Every call, the first too (still unpublished when the loss was reported), leaves it out.
+  ASSERT_FALSE(out.calls.empty());
+  for (const auto& call : out.calls) EXPECT_FALSE(call.available[2]) << "round " << call.round;
+}

@@ -33,6 +33,15 @@ const BadScenario kBadScenarios[] = {
     {"bad-choice.yaml", 14, "agents[1].kind", "expected one of human | robot, got 'cyborg'"},
     {"bad-strategy.yaml", 10, "team.negotiation.strategy", "expected one of zeuthen | evidence, got 'haggle'"},
     {"unknown-observed.yaml", 16, "agents[1].observes[1]", "expected an agent id of this scenario, got 'r3'"},
+    {"fault-unknown-agent.yaml", 23, "faults[1].kill", "expected an agent id of this scenario (or coordinator for kill), got 'r9'"},
+    {"fault-negative-time.yaml", 22, "faults[0].at", "expected a finite number in [0, 86400], got '-1.5'"},
+    {"fault-kill-and-cut.yaml", 22, "faults[0]", "expected one of kill or cut in a fault, got both"},
+    {"fault-unknown-key.yaml", 22, "faults[0].restart_after", "got unknown key 'restart_after'"},
+    {"fault-cut-without-for.yaml", 22, "faults[0].for", "got nothing (the key is missing)"},
+    {"fault-kill-while-dead.yaml", 23, "faults[1].at", "expected a time after r1 restarts from its earlier kill (at 6 s)"},
+    {"fault-coordinator-restart.yaml", 22, "faults[0].restart_after", "expected no restart_after for the coordinator"},
+    {"security-unknown-key.yaml", 21, "security.credential", "got unknown key 'credential'"},
+    {"security-not-a-map.yaml", 21, "security", "expected a map"},
 };
 
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
@@ -101,6 +110,63 @@ TEST(ScenarioLoader, ReadsEveryPartOfAGoodScenario) {
   EXPECT_EQ(s.methods[1].kind, MethodKind::Threshold);
   EXPECT_DOUBLE_EQ(s.methods[1].threshold_offset[1][0], 0.1);
   EXPECT_DOUBLE_EQ(s.methods[1].threshold_offset[0][0], 0.0);
+}
+
+TEST(ScenarioLoader, ReadsFaultsInFileOrder) {
+  const std::string text = R"(name: f
+dimensions: 2
+tasks: {count: 10, distribution: uniform}
+outcome: {model: logistic}
+reward: {success: {weights: [0.5, 0.5]}}
+kinds: {robot: {cost: {weights: 0.125}}}
+agents:
+  - {id: r1, kind: robot, capabilities: [0.5, 0.5]}
+  - {id: r2, kind: robot, capabilities: [0.5, 0.5]}
+team: {standby_coordinator: true}
+faults:
+  - {kill: r1, at: 5.0, restart_after: 3.0}
+  - {kill: coordinator, at: 8}
+  - {cut: r2, at: 12.0, for: 10.0}
+  - {kill: r1, at: 20.0}
+)";
+  const Scenario s = trustalloc::config::parse_scenario(text, "f.yaml");
+  EXPECT_TRUE(s.team.standby_coordinator);
+  ASSERT_EQ(s.faults.size(), 4u);
+  EXPECT_EQ(s.faults[0].kind, FaultSpec::Kind::KillAgent);
+  EXPECT_EQ(s.faults[0].target, "r1");
+  EXPECT_DOUBLE_EQ(s.faults[0].at, 5.0);
+  ASSERT_TRUE(s.faults[0].restart_after);
+  EXPECT_DOUBLE_EQ(*s.faults[0].restart_after, 3.0);
+  EXPECT_EQ(s.faults[0].line, 12);
+  EXPECT_EQ(s.faults[1].kind, FaultSpec::Kind::KillCoordinator);
+  EXPECT_EQ(s.faults[1].target, "coordinator");
+  EXPECT_EQ(s.faults[2].kind, FaultSpec::Kind::CutLink);
+  EXPECT_EQ(s.faults[2].target, "r2");
+  EXPECT_DOUBLE_EQ(s.faults[2].duration, 10.0);
+  EXPECT_FALSE(s.faults[3].restart_after);
+  // No faults: nothing injected, no standby.
+  const Scenario none = load_scenario(kData + "/good.yaml");
+  EXPECT_TRUE(none.faults.empty());
+  EXPECT_FALSE(none.team.standby_coordinator);
+}
+
+TEST(ScenarioLoader, ReadsSecurityRelativeToTheScenarioFile) {
+  const std::string head = R"(name: s
+dimensions: 1
+tasks: {count: 10, distribution: uniform}
+outcome: {model: logistic}
+reward: {success: {weights: 0.5}}
+kinds: {robot: {cost: {weights: 0.125}}}
+agents: [{id: r1, kind: robot, capabilities: [0.5]}]
+)";
+  const Scenario relative =
+      trustalloc::config::parse_scenario(head + "security: {credentials: ../creds/team}\n", "s.yaml", "/etc/trustalloc/teams");
+  ASSERT_TRUE(relative.security);
+  EXPECT_EQ(relative.security->credentials, "/etc/trustalloc/creds/team");
+  const Scenario absolute = trustalloc::config::parse_scenario(head + "security: {credentials: /srv/creds}\n", "s.yaml", "/x");
+  EXPECT_EQ(absolute.security->credentials, "/srv/creds");
+  EXPECT_FALSE(trustalloc::config::parse_scenario(head, "s.yaml").security);
+  EXPECT_THROW(trustalloc::config::parse_scenario(head + "security: {}\n", "s.yaml"), ConfigError);
 }
 
 TEST(ScenarioLoader, ShippedScenariosAllLoad) {

@@ -353,3 +353,20 @@ TEST(Coordination, PublishesEveryFinalStateOnceAsAResult) {
   EXPECT_TRUE(out.results[0].success);
   for (const auto& agent : team.agents) EXPECT_EQ(agent.rejected_total(), 0u) << "a result was refused";
 }
+
+// A link cut: the agent's status stops, its loss is declared, then the same incarnation speaks
+// again. It is back (a candidate, waited for) — and its fault records when.
+TEST(TeamLogic, AnAgentCutOffAndHeardAgainWithTheSameIncarnationIsBack) {
+  const Scenario s = default_team();
+  Coordination c(s);
+  Coordination::Output out;
+  const AgentIndex arm = s.agent_index("arm");
+  c.on_agent_status(AgentStatus{arm, 7, 0, 0, 0, 0}, 0.0, out);
+  c.on_agent_lost(arm, 3.0, out);
+  EXPECT_TRUE(c.lost(arm));
+  c.on_agent_status(AgentStatus{arm, 7, 0, 0, 0, 0}, 13.0, out);
+  EXPECT_FALSE(c.lost(arm));
+  ASSERT_EQ(c.faults().size(), 1u);
+  ASSERT_TRUE(c.faults()[0].back_at.has_value());
+  EXPECT_DOUBLE_EQ(*c.faults()[0].back_at, 13.0);
+}

@@ -3,6 +3,7 @@
 
 #include "trustalloc/config/yaml_node.hpp"
 #include "trustalloc/core/negotiation.hpp"
+#include "trustalloc/core/scenario.hpp"
 #include "trustalloc/core/trustee_model.hpp"
 
 namespace trustalloc::config::detail {
@@ -13,5 +14,11 @@ TrustModelSpec parse_trust(const YamlNode& node, int n, TrustModelSpec spec);
 TrustModelSpec default_trust(int n);
 /// A `negotiation:` map (enabled unless it says otherwise).
 negotiation::Settings parse_negotiation(const YamlNode& node);
+/// A `faults:` list, its targets checked against `agents`.
+std::vector<FaultSpec> parse_faults(const YamlNode& node, const std::vector<AgentSpec>& agents);
+
+/// A `security:` map ({credentials: DIR}); a relative DIR is relative to `base_dir` (the
+/// scenario file's directory).
+SecuritySpec parse_security(const YamlNode& node, const std::string& base_dir);
 
 }  // namespace trustalloc::config::detail

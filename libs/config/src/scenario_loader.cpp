@@ -128,7 +128,8 @@ std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentS
 
 void parse_team(const YamlNode& node, int n, TeamSpec& team) {
   node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol",
-                   "decision_timeout", "negotiation", "reallocation_grace"});
+                   "decision_timeout", "negotiation", "reallocation_grace", "standby_coordinator"});
+  if (auto s = node.optional("standby_coordinator")) team.standby_coordinator = s->boolean();
   if (auto g = node.optional("reallocation_grace")) team.reallocation_grace = g->number(0.0, 3600.0);
   if (auto g = node.optional("negotiation")) team.negotiation = detail::parse_negotiation(*g);
   if (auto h = node.optional("human_trust")) {
@@ -229,7 +230,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   const YamlNode root = YamlNode::parse(text, name);
   root.expect_map();
   root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
-                   "reward", "allocation", "kinds", "agents", "methods", "convergence", "team"});
+                   "reward", "allocation", "kinds", "agents", "methods", "convergence", "team", "faults",
+                   "security"});
   Scenario s;
   s.name = root.required("name", "a scenario name").text();
   if (auto d = root.optional("description")) s.description = d->text();
@@ -352,6 +354,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   }
 
   if (auto t = root.optional("team")) parse_team(*t, n, s.team);
+  if (auto f = root.optional("faults")) s.faults = detail::parse_faults(*f, s.agents);
+  if (auto sec = root.optional("security")) s.security = detail::parse_security(*sec, base_dir);
 
   if (auto c = root.optional("convergence")) {
     c->allow_only({"trustee", "tasks", "checkpoints"});

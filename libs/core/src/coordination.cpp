@@ -170,7 +170,16 @@ void Coordination::on_agent_status(const AgentStatus& s, double now, Output& out
   if (s.agent >= incarnation_.size()) return;
   const bool restarted = incarnation_[s.agent] && *incarnation_[s.agent] != s.incarnation;
   incarnation_[s.agent] = s.incarnation;
-  if (!restarted) return;
+  if (!restarted) {
+    // The same incarnation heard again after its loss: it was cut off, not dead (its status is
+    // published every 0.5 s, the loss came after 2 s of silence). Back, with its state.
+    if (lost_since_[s.agent]) {
+      faults_[open_fault_[s.agent]].back_at = now;
+      lost_since_[s.agent].reset();
+      advance(now, out);
+    }
+    return;
+  }
   if (lost_since_[s.agent]) {
     faults_[open_fault_[s.agent]].back_at = now;
     lost_since_[s.agent].reset();

@@ -13,6 +13,7 @@ const char* rejection_key(Rejection r) {
     case Rejection::Duplicate: return "duplicate";
     case Rejection::Stale: return "stale";
     case Rejection::Undecodable: return "undecodable";
+    case Rejection::Impostor: return "impostor";
   }
   return "unknown";
 }

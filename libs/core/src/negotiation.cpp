@@ -217,10 +217,21 @@ void Mediator::on_malformed(std::optional<AgentIndex> who, const std::string& wh
 }
 
 void Mediator::on_party_lost(AgentIndex a, double now, Output& out) {
-  PartyState* p = party(a);
-  if (!p || !p->active || finished()) return;
-  p->active = false;
+  if (a >= available_.size() || finished()) return;
+  // A lost agent is no candidate any more, whether it is a party or not (the coordinator makes
+  // the lost agents of the team non-parties and reports each here; one candidate always stays).
+  // Were it one, the others could agree on it, and an agent cut off but alive would execute a
+  // task that the coordinator at once reallocates.
   if (available_[a] && std::count(available_.begin(), available_.end(), true) > 1) available_[a] = false;
+  // This round's call may not have left yet (the coordinator reports its lost agents right after
+  // start(), into the same output): correct it, or the parties would answer with proposals of a
+  // candidate gone since, malformed now, and the round would wait out its timeout.
+  for (auto& c : out.calls) {
+    if (c.task_id == task_id_ && c.round == round_) c.available = available_;
+  }
+  PartyState* p = party(a);
+  if (!p || !p->active) return;
+  p->active = false;
   record(now, a, Event::Dropped, std::nullopt, "liveliness lost");
   maybe_close(now, out);
 }

@@ -2,6 +2,7 @@
 
 #include "convert.hpp"
 #include "guarded_type.hpp"
+#include "security.hpp"
 #include "trustallocPubSubTypes.h"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -88,13 +89,15 @@ class ValidatingListener : public fdds::DataReaderListener {
   using LostHandler = std::function<void(const std::string&)>;
   using SeenHandler = std::function<void(const std::string& writer, const Core&)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
-                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost, SeenHandler seen = nullptr)
+                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost, SeenHandler seen = nullptr,
+                     const detail::Security* security = nullptr)
       : converter_(converter),
         handler_(std::move(handler)),
         reject_(reject),
         own_(own),
         lost_(std::move(lost)),
-        seen_(std::move(seen)) {}
+        seen_(std::move(seen)),
+        security_(security) {}
 
   void on_data_available(fdds::DataReader* reader) override {
     typename Idl<T>::Msg sample;
@@ -125,6 +128,10 @@ class ValidatingListener : public fdds::DataReaderListener {
 
   void deliver(const Checked<Core>& checked, const eprosima::fastrtps::rtps::GUID_t& writer) {
     if (auto* value = std::get_if<Core>(&checked)) {
+      if (security_ && !detail::authorised<T>(*security_, writer, *value)) {
+        if (reject_) reject_(Rejection::Impostor, T, to_text(writer));
+        return;
+      }
       if (seen_) seen_(to_text(writer), *value);
       handler_(*value);
     } else if (reject_) {
@@ -154,6 +161,7 @@ class ValidatingListener : public fdds::DataReaderListener {
   eprosima::fastrtps::rtps::GuidPrefix_t own_;
   LostHandler lost_;
   SeenHandler seen_;
+  const detail::Security* security_;
 };
 
 }  // namespace
@@ -229,14 +237,25 @@ struct Bus::Impl {
       discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
       discovery.m_DiscoveryServers.push_back(remote);
     }
-    participant = factory->create_participant(options.domain, qos);
+    security = detail::configure_security(team, options, qos);  // throws on bad credentials
+    participant = factory->create_participant(options.domain, qos, security.writers.get(),
+                                              fdds::StatusMask::none());
     if (!participant) {
       throw std::runtime_error("cannot create a DDS participant on domain " +
-                               std::to_string(options.domain));
+                               std::to_string(options.domain) +
+                               (security.enabled ? " with DDS Security (see Fast DDS's log above)" : ""));
     }
     publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (!publisher || !subscriber) {
+    if (security.enabled) {  // agent topics in per-agent partitions (security.hpp)
+      fdds::PublisherQos pq;
+      for (const auto& p : security.writer_partitions(Topic::Outcomes)) pq.partition().push_back(p.c_str());
+      fdds::SubscriberQos sq;
+      for (const auto& p : security.reader_partitions(Topic::Outcomes)) sq.partition().push_back(p.c_str());
+      agent_publisher = participant->create_publisher(pq);
+      agent_subscriber = participant->create_subscriber(sq);
+    }
+    if (!publisher || !subscriber || (security.enabled && (!agent_publisher || !agent_subscriber))) {
       participant->delete_contained_entities();
       factory->delete_participant(participant);  // the destructor will not run
       throw std::runtime_error("cannot create DDS publisher/subscriber");
@@ -277,7 +296,8 @@ struct Bus::Impl {
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
       qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
     }
-    e.writer = publisher->create_datawriter(topic<T>(), qos);
+    auto* pub = detail::is_agent_topic(T) && agent_publisher ? agent_publisher : publisher;
+    e.writer = pub->create_datawriter(topic<T>(), qos);
     if (!e.writer) throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
     return e.writer;
   }
@@ -321,10 +341,12 @@ struct Bus::Impl {
           }
           if (lost) lost(writer, agent);
         },
-        [this](const std::string& writer, const Core& value) { remember_writer(writer, value); });
+        [this](const std::string& writer, const Core& value) { remember_writer(writer, value); },
+        security.enabled ? &security : nullptr);
     auto* raw = listener.get();
     e.listener = std::move(listener);
-    e.reader = subscriber->create_datareader(topic<T>(), qos, raw);
+    auto* sub = detail::is_agent_topic(T) && agent_subscriber ? agent_subscriber : subscriber;
+    e.reader = sub->create_datareader(topic<T>(), qos, raw);
     if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
     return raw;
   }
@@ -345,9 +367,12 @@ struct Bus::Impl {
   BusOptions options;
   RejectionHandler reject;
   std::mutex mutex;
+  detail::Security security;  // outlives the participant, whose listener it holds
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
+  fdds::Publisher* agent_publisher = nullptr;    // security on: agent topics, own partition
+  fdds::Subscriber* agent_subscriber = nullptr;  // security on: agent topics, agent.*
   std::array<Endpoint, kTopics> endpoints;
   // Guards what reader callbacks use. Never held while calling into Fast DDS: a callback runs
   // under its reader's lock, and `mutex` is held around calls that take reader locks.

@@ -4,6 +4,9 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
 
 namespace trustalloc::service {
 namespace {
@@ -21,6 +24,22 @@ void install_stop_handlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
+  // A service that cannot start (say its DDS Security credentials are bad: the bus names the
+  // file) exits with the reason on one line and status 1, instead of an abort and a core dump.
+  std::set_terminate([] {
+    if (auto e = std::current_exception()) {
+      try {
+        std::rethrow_exception(e);
+      } catch (const std::exception& x) {
+        std::fprintf(stderr, "fatal: %s\n", x.what());
+      } catch (...) {
+        std::fprintf(stderr, "fatal: an unknown exception\n");
+      }
+      std::fflush(stderr);
+      std::_Exit(1);
+    }
+    std::abort();
+  });
 }
 
 bool stop_requested() { return g_stop.load(); }

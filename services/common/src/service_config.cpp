@@ -3,6 +3,8 @@
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/config/yaml_node.hpp"
 
+#include <arpa/inet.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,6 +19,23 @@ dds::Transport parse_transport(const std::string& value, const config::YamlNode*
   if (value == "udp") return dds::Transport::Udp;
   if (at) at->fail("default | udp");
   throw config::ConfigError("--transport", 0, 0, "transport", "default | udp", "'" + value + "'");
+}
+
+// "a.b.c.d:port", as fast-discovery-server listens (-l ADDRESS -p PORT).
+std::string parse_discovery_server(const std::string& value, const config::YamlNode* at) {
+  const char* expected = "IPv4:PORT of a Fast DDS discovery server, e.g. 10.77.0.1:11811";
+  const auto colon = value.rfind(':');
+  bool ok = colon != std::string::npos && colon > 0 && colon + 1 < value.size() && colon + 6 >= value.size();
+  if (ok) {
+    in_addr address{};
+    ok = inet_pton(AF_INET, value.substr(0, colon).c_str(), &address) == 1;
+    const std::string port = value.substr(colon + 1);
+    ok = ok && port.find_first_not_of("0123456789") == std::string::npos && std::stoi(port) >= 1 &&
+         std::stoi(port) <= 65535;
+  }
+  if (ok) return value;
+  if (at) at->fail(expected);
+  throw config::ConfigError("--discovery-server", 0, 0, "discovery_server", expected, "'" + value + "'");
 }
 
 // A path in a config file is relative to that file.
@@ -34,6 +53,8 @@ dds::BusOptions ServiceConfig::bus(const std::string& participant_name) const {
   o.qos_file = qos;
   o.participant_name = participant_name;
   o.transport = transport;
+  o.discovery_server = discovery_server;
+  o.security.credentials = security;
   return o;
 }
 
@@ -44,6 +65,12 @@ ConfigFlags::ConfigFlags(CLI::App& app) {
   app.add_option("--domain", domain_, "DDS domain id (overrides the config)")->check(CLI::Range(0, 232));
   app.add_option("--qos", qos_, "Fast DDS QoS profiles XML (overrides the config)");
   app.add_option("--transport", transport_, "default | udp (overrides the config)");
+  app.add_option("--discovery-server", discovery_server_,
+                 "IPv4:PORT of a Fast DDS discovery server to discover through, instead of multicast "
+                 "(overrides the config)");
+  app.add_option("--security", security_,
+                 "DDS Security: the credentials directory of `trustalloc security init` (overrides the "
+                 "config and the scenario's security.credentials)");
 }
 
 void ConfigFlags::add_agent_flag(CLI::App& app) {
@@ -66,7 +93,8 @@ ServiceConfig ConfigFlags::finish() const {
     std::stringstream text;
     text << in.rdbuf();
     const auto root = config::YamlNode::parse(text.str(), config_file_);
-    root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport", "state"});
+    root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport", "state", "discovery_server",
+                     "security"});
     if (auto s = root.optional("scenario")) c.scenario = resolve(s->text(), config_file_);
     if (auto d = root.optional("domain")) c.domain = static_cast<int>(d->integer(0, 232));
     if (auto q = root.optional("qos")) c.qos = resolve(q->text(), config_file_);
@@ -74,6 +102,8 @@ ServiceConfig ConfigFlags::finish() const {
     if (auto s = root.optional("summary")) c.summary = resolve(s->text(), config_file_);
     if (auto t = root.optional("transport")) c.transport = parse_transport(t->text(), &*t);
     if (auto s = root.optional("state")) c.state = resolve(s->text(), config_file_);
+    if (auto d = root.optional("discovery_server")) c.discovery_server = parse_discovery_server(d->text(), &*d);
+    if (auto d = root.optional("security")) c.security = resolve(d->text(), config_file_);
   }
   if (scenario_) c.scenario = *scenario_;
   if (domain_) c.domain = *domain_;
@@ -82,6 +112,8 @@ ServiceConfig ConfigFlags::finish() const {
   if (summary_) c.summary = *summary_;
   if (transport_) c.transport = parse_transport(*transport_, nullptr);
   if (state_) c.state = *state_;
+  if (discovery_server_) c.discovery_server = parse_discovery_server(*discovery_server_, nullptr);
+  if (security_) c.security = *security_;
   if (c.scenario.empty()) {
     throw config::ConfigError(config_file_.empty() ? "(command line)" : config_file_, 0, 0,
                               "scenario", "a scenario file (--scenario or scenario: in --config)",

@@ -113,8 +113,9 @@ class Coordination {
   /// negotiation under way goes on without it; after `team.reallocation_grace` the tasks it
   /// holds are reallocated (the new decision supersedes: a late outcome from it is rejected).
   void on_agent_lost(AgentIndex agent, double now, Output& out);
-  /// An agent's status. A new incarnation of a lost agent brings it back; a restarted agent that
-  /// holds none of the tasks it was given (it kept no state) has them reallocated at once.
+  /// An agent's status. A lost agent heard again is back (the same incarnation: it was cut off;
+  /// a new one: it restarted); a restarted agent that holds none of the tasks it was given (it
+  /// kept no state) has them reallocated at once.
   void on_agent_status(const AgentStatus& status, double now, Output& out);
   /// Time passes: decides tasks whose wait has run out.
   void on_tick(double now, Output& out);

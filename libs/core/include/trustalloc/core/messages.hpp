@@ -102,11 +102,14 @@ enum class Rejection {
   Duplicate,        ///< a second outcome, request or preference for the same thing
   Stale,            ///< an old version or a previous incarnation
   Undecodable,      ///< bytes that do not decode as the topic's type (CDR)
+  /// DDS Security on: a sample in an agent's name from a writer outside that agent's partition
+  /// (which only that agent's permissions let it publish in): another agent posing as it.
+  Impostor,
 };
 
 /// "wrong_dimension", "not_finite", ... (summary keys).
 const char* rejection_key(Rejection r);
 /// Number of Rejection values.
-inline constexpr int kRejectionKinds = 9;
+inline constexpr int kRejectionKinds = 10;
 
 }  // namespace trustalloc

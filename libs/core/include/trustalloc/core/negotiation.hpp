@@ -158,7 +158,8 @@ class Mediator {
   void on_reply(const Reply& reply, double now, Output& out);
   /// A message that could not be read (dropped by validation before it got here).
   void on_malformed(std::optional<AgentIndex> party, const std::string& what, double now);
-  /// A party is gone (liveliness lost): the negotiation goes on without it.
+  /// A team member is gone (liveliness lost): no candidate any more (unless it is the last one),
+  /// and, when it is a party, the negotiation goes on without it.
   void on_party_lost(AgentIndex party, double now, Output& out);
   /// Time passes: closes a round whose timeout has run out, or the negotiation at its deadline.
   void on_tick(double now, Output& out);

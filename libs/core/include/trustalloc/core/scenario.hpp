@@ -52,6 +52,33 @@ struct TeamSpec {
   double reallocation_grace = 1.0;
   /// When the agents' preferred assignees differ: negotiate (enabled) or apply the fallback rule.
   negotiation::Settings negotiation;
+  /// `team run` also starts a hot-standby coordinator (it always does when a fault kills the
+  /// coordinator).
+  bool standby_coordinator = false;
+};
+
+/// A fault that `team run` injects: kill -9 a process (and perhaps restart it), or cut the
+/// network link of the host an agent runs on. Times are seconds after `team run` started the
+/// team's processes.
+struct FaultSpec {
+  enum class Kind {
+    KillAgent,        ///< SIGKILL the agent `target`; restart it after `restart_after` if set
+    KillCoordinator,  ///< SIGKILL the primary coordinator (a standby takes over)
+    CutLink,          ///< take the link of `target`'s host down for `duration` seconds
+  };
+  Kind kind = Kind::KillAgent;          ///< what happens
+  std::string target;                   ///< an agent id; "coordinator" for KillCoordinator
+  double at = 0.0;                      ///< when, in seconds
+  std::optional<double> restart_after;  ///< KillAgent: seconds until the restart; unset: never
+  double duration = 0.0;                ///< CutLink: seconds until the link is restored
+  int line = 0;                         ///< where it was written (1-based; 0 when unknown)
+};
+
+/// DDS Security of a team (docs/security.md): every service joins with its own credentials.
+struct SecuritySpec {
+  /// What `trustalloc security init` wrote: identity_ca.pem, permissions_ca.pem,
+  /// governance.p7s and one directory per participant (cert.pem, key.pem, permissions.p7s).
+  std::string credentials;
 };
 
 /// An allocation method to compare.
@@ -103,6 +130,8 @@ struct Scenario {
   std::vector<MethodSpec> methods;  ///< what `simulate` compares
   std::optional<ConvergenceSpec> convergence;  ///< what `converge` learns
   TeamSpec team;                   ///< what `team run` and the services use
+  std::vector<FaultSpec> faults;   ///< what `team run` injects, in file order
+  std::optional<SecuritySpec> security;  ///< DDS Security; unset: a plain (unprotected) team
 
   /// Index of the agent called `id`, or agents.size() when there is none.
   std::size_t agent_index(const std::string& id) const;

@@ -45,6 +45,21 @@ enum class Transport {
   Udp,      ///< UDPv4 only, data sharing off (containers, or measuring the network path)
 };
 
+/// DDS Security of a bus (docs/security.md): PKI-DH authentication, Access-Permissions,
+/// AES-GCM-GMAC encryption, with the files `trustalloc security init` writes.
+struct SecurityOptions {
+  /// That directory; empty: the team's (`security.credentials` of the scenario), if it has one.
+  std::string credentials;
+  /// Join without security even when the team has it (a rogue participant, in tests).
+  bool none = false;
+  /// Whose credentials (DIR/<identity>/); empty: the participant name ("trustalloc-status" is
+  /// `status`).
+  std::string identity;
+  /// Tests and `trustalloc rogue` only: publish agent topics in this agent's partition instead
+  /// of the identity's own (which access control then refuses).
+  std::string partition_of;
+};
+
 /// How to build the bus.
 struct BusOptions {
   int domain = 0;                        ///< DDS domain id
@@ -59,6 +74,7 @@ struct BusOptions {
   /// coordinator publishes): readers take the strongest live writer. The primary coordinator's
   /// is above the hot standby's.
   int ownership_strength = 0;
+  SecurityOptions security;  ///< see SecurityOptions
 };
 
 /// Called for every dropped sample: why, on which topic, and the writer's GUID.

@@ -22,12 +22,17 @@ struct ServiceConfig {
   std::string summary;   ///< coordinator: where the summary goes
   std::string state;     ///< trust-agent: its SQLite state database; empty: nothing persists
   dds::Transport transport = dds::Transport::Default;  ///< see dds::Transport
+  /// "IPv4:PORT" of a Fast DDS discovery server (`fast-discovery-server`): the participant is its
+  /// client instead of discovering by multicast. Empty: multicast discovery.
+  std::string discovery_server;
+  /// DDS Security credentials (`trustalloc security init`); empty: the scenario's, if any.
+  std::string security;
 
   /// The bus options these settings describe.
   dds::BusOptions bus(const std::string& participant_name) const;
 };
 
-/// Registers --config, --scenario, --domain, --qos, --transport (and the extra flags the
+/// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security (and the extra flags the
 /// service adds itself) on `app`; the returned object is filled by finish().
 class ConfigFlags {
  public:
@@ -44,7 +49,8 @@ class ConfigFlags {
 
  private:
   std::string config_file_;
-  std::optional<std::string> scenario_, qos_, agent_, summary_, transport_, state_;
+  std::optional<std::string> scenario_, qos_, agent_, summary_, transport_, state_, discovery_server_,
+      security_;
   std::optional<int> domain_;
 };
 

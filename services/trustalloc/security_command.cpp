@@ -1,0 +1,295 @@
+// `trustalloc security init`: a team's DDS Security credentials, made with the openssl command
+// (docs/security.md). Two CAs (identity, permissions), a key and certificate per participant,
+// the signed governance document and signed least-privilege permissions per participant.
+#include "commands.hpp"
+#include "process.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace trustalloc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct InitOptions {
+  std::string team;
+  std::string out;
+  int days = 365;
+  std::vector<std::string> only;
+  std::string organisation = "trustalloc";
+  std::string country = "ES";
+};
+
+// The participants that are not agents, with what they publish.
+const char* const kCoordinator = "coordinator";
+const char* const kStandby = "coordinator-standby";
+const char* const kTaskSource = "task-source";
+const char* const kStatus = "status";
+
+// Topics in the default partition (the coordinator's and the task source's) and topics an agent
+// publishes in its own partition agent.<id>.
+const std::vector<std::string> kCoordinatorTopics = {
+    "trustalloc/announcements", "trustalloc/assignments", "trustalloc/coordinator_status",
+    "trustalloc/negotiation_calls", "trustalloc/negotiation_transcripts", "trustalloc/results",
+    "trustalloc/task_requests"};
+const std::vector<std::string> kAgentTopics = {"trustalloc/outcomes", "trustalloc/preferences",
+                                               "trustalloc/beliefs", "trustalloc/agent_status",
+                                               "trustalloc/negotiation_replies"};
+
+// Runs openssl with `args` (no shell), its output appended to `log`; throws on failure.
+void openssl(const std::vector<std::string>& args, const fs::path& log) {
+  Child c = spawn("openssl", "openssl", args, log, true);
+  reap(c, true);
+  if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) {
+    std::string line = "openssl";
+    for (const auto& a : args) line += " " + a;
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string tail = text.str();
+    if (tail.size() > 600) tail = tail.substr(tail.size() - 600);
+    throw std::runtime_error("security init: `" + line + "` failed:\n" + tail);
+  }
+}
+
+void write(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error("security init: cannot write " + file.string());
+}
+
+// "/C=ES/O=trustalloc/CN=alice" for openssl -subj, "CN=alice, O=trustalloc, C=ES" (RFC 2253
+// order: Fast DDS fails with only "initialization error" on any other) for permissions.
+std::string subj(const InitOptions& o, const std::string& cn) {
+  return "/C=" + o.country + "/O=" + o.organisation + "/CN=" + cn;
+}
+std::string rfc2253(const InitOptions& o, const std::string& cn) {
+  return "CN=" + cn + ", O=" + o.organisation + ", C=" + o.country;
+}
+
+std::string utc(std::chrono::system_clock::time_point t) {
+  const std::time_t time = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&time, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
+  return text;
+}
+
+std::string topics(const std::vector<std::string>& names, const char* indent) {
+  std::string x;
+  for (const auto& n : names) x += fmt::format("{}  <topic>{}</topic>\n", indent, n);
+  return x;
+}
+
+// One <publish> or <subscribe> criteria: topics, in the default partition or in `partition`.
+std::string criteria(const char* kind, const std::vector<std::string>& names, const std::string& partition = {}) {
+  if (names.empty()) return "";
+  const char* in = "          ";
+  std::string x = fmt::format("        <{}>\n{}<topics>\n{}{}</topics>\n", kind, in, topics(names, in), in);
+  if (!partition.empty()) {
+    x += fmt::format("{}<partitions>\n{}  <partition>{}</partition>\n{}</partitions>\n", in, in, partition, in);
+  }
+  return x + fmt::format("        </{}>\n", kind);
+}
+
+std::string governance_xml() {
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- trustalloc: written by `trustalloc security init` (docs/security.md). Every domain, every
+     topic: only authenticated participants join, discovery, liveliness and data are encrypted,
+     reading and writing need a grant in the participant's permissions. -->
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      <domains>
+        <id_range><min>0</min><max>232</max></id_range>
+      </domains>
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+)";
+}
+
+// Least privilege (docs/security.md): what `name` may publish and read.
+std::string permissions_xml(const InitOptions& o, const std::string& name, bool is_agent) {
+  std::string rules;
+  if (name == kCoordinator || name == kStandby) {
+    rules = criteria("publish", kCoordinatorTopics) + criteria("subscribe", kCoordinatorTopics) +
+            criteria("subscribe", kAgentTopics, "agent.*");
+  } else if (name == kTaskSource) {
+    rules = criteria("publish", {"trustalloc/task_requests"}) +
+            criteria("subscribe", {"trustalloc/coordinator_status"});
+  } else if (name == kStatus) {
+    rules = criteria("subscribe", {"trustalloc/coordinator_status"}) +
+            criteria("subscribe", {"trustalloc/agent_status", "trustalloc/beliefs"}, "agent.*");
+  } else if (is_agent) {
+    std::vector<std::string> heard = kCoordinatorTopics;
+    heard.erase(std::remove(heard.begin(), heard.end(), "trustalloc/task_requests"), heard.end());
+    rules = criteria("publish", kAgentTopics, "agent." + name) + criteria("subscribe", heard) +
+            criteria("subscribe", kAgentTopics, "agent.*");
+  }
+  const auto now = std::chrono::system_clock::now();
+  const auto day = std::chrono::hours(24);
+  return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- trustalloc: the permissions of {name}, written by `trustalloc security init`. -->
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_permissions.xsd">
+  <permissions>
+    <grant name="{name}">
+      <subject_name>{subject}</subject_name>
+      <validity>
+        <not_before>{from}</not_before>
+        <not_after>{until}</not_after>
+      </validity>
+      <allow_rule>
+        <domains>
+          <id_range><min>0</min><max>232</max></id_range>
+        </domains>
+{rules}      </allow_rule>
+      <default>DENY</default>
+    </grant>
+  </permissions>
+</dds>
+)",
+                     fmt::arg("name", name), fmt::arg("subject", rfc2253(o, name)),
+                     fmt::arg("from", utc(now - day)), fmt::arg("until", utc(now + o.days * day)),
+                     fmt::arg("rules", rules));
+}
+
+void new_key(const fs::path& key, const fs::path& log) {
+  openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", key.string()}, log);
+  fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
+}
+
+void sign(const fs::path& xml, const fs::path& p7s, const fs::path& ca, const fs::path& ca_key, const fs::path& log) {
+  openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer", ca.string(), "-inkey",
+           ca_key.string()},
+          log);
+}
+
+int run_init(const InitOptions& o) {
+  const Scenario team = config::load_scenario(o.team);
+  std::vector<std::string> agents;
+  for (const auto& a : team.agents) {
+    for (const char* reserved : {kCoordinator, kStandby, kTaskSource, kStatus}) {
+      if (a.id == reserved) throw std::runtime_error("security init: an agent is called '" + a.id + "', a name the services use");
+    }
+    if (a.id.find_first_of(",=+<>#;\"\\/ ") != std::string::npos) {
+      throw std::runtime_error("security init: agent id '" + a.id + "' cannot be a certificate's common name");
+    }
+    agents.push_back(a.id);
+  }
+  std::vector<std::string> everyone = agents;
+  for (const char* p : {kCoordinator, kStandby, kTaskSource, kStatus}) everyone.push_back(p);
+  for (const auto& id : o.only) {
+    if (std::find(everyone.begin(), everyone.end(), id) == everyone.end()) {
+      throw std::runtime_error("security init: --only " + id + ": not a participant of " + o.team);
+    }
+  }
+
+  const fs::path out(o.out);
+  const fs::path ca_dir = out / "ca";
+  fs::create_directories(ca_dir);
+  fs::permissions(ca_dir, fs::perms::owner_all);
+  const fs::path log = out / "openssl.log";
+  write(log, "");
+  const fs::path identity_ca = out / "identity_ca.pem", identity_key = ca_dir / "identity_ca_key.pem";
+  const fs::path permissions_ca = out / "permissions_ca.pem", permissions_key = ca_dir / "permissions_ca_key.pem";
+  const int ca_days = std::max(o.days, 1);
+  if (o.only.empty()) {
+    for (const auto& [cert, key, cn] : {std::tuple{identity_ca, identity_key, "trustalloc identity CA"},
+                                        std::tuple{permissions_ca, permissions_key, "trustalloc permissions CA"}}) {
+      new_key(key, log);
+      openssl({"req", "-x509", "-new", "-sha256", "-key", key.string(), "-out", cert.string(), "-days",
+               std::to_string(ca_days), "-subj", subj(o, cn)},
+              log);
+    }
+    write(out / "governance.xml", governance_xml());
+    sign(out / "governance.xml", out / "governance.p7s", permissions_ca, permissions_key, log);
+  } else {
+    for (const auto& f : {identity_ca, identity_key, permissions_ca, permissions_key}) {
+      if (!fs::exists(f)) throw std::runtime_error("security init --only: " + f.string() + " missing (run init without --only first)");
+    }
+  }
+
+  const auto& issue = o.only.empty() ? everyone : o.only;
+  std::uint64_t serial = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count() / 1000);
+  for (const auto& name : issue) {
+    const fs::path dir = out / name;
+    fs::create_directories(dir);
+    new_key(dir / "key.pem", log);
+    openssl({"req", "-new", "-sha256", "-key", (dir / "key.pem").string(), "-out", (dir / "cert.csr").string(),
+             "-subj", subj(o, name)},
+            log);
+    openssl({"x509", "-req", "-sha256", "-in", (dir / "cert.csr").string(), "-CA", identity_ca.string(), "-CAkey",
+             identity_key.string(), "-set_serial", std::to_string(++serial), "-days", std::to_string(o.days), "-out",
+             (dir / "cert.pem").string()},
+            log);
+    fs::remove(dir / "cert.csr");
+    const bool is_agent = std::find(agents.begin(), agents.end(), name) != agents.end();
+    write(dir / "permissions.xml", permissions_xml(o, name, is_agent));
+    sign(dir / "permissions.xml", dir / "permissions.p7s", permissions_ca, permissions_key, log);
+  }
+  std::cout << fmt::format("security init: {} participant(s) in {}: {}\n", issue.size(), out.string(),
+                           fmt::join(issue, ", "));
+  if (o.only.empty()) {
+    std::cout << "the CA keys are in " << ca_dir.string()
+              << "/: keep them off the team's machines (they are needed only to issue credentials)\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Action add_security(CLI::App& app) {
+  CLI::App* security = app.add_subcommand("security", "DDS Security credentials of a team (docs/security.md)");
+  security->require_subcommand(1);
+  auto o = std::make_shared<InitOptions>();
+  CLI::App* init = security->add_subcommand(
+      "init", "Create the identity and permissions CAs, a key and certificate per participant (every agent, "
+              "coordinator, coordinator-standby, task-source, status), the signed governance and the signed "
+              "least-privilege permissions of each, with the openssl command");
+  init->add_option("--team", o->team, "Team scenario file")->required()->check(CLI::ExistingFile);
+  init->add_option("--out", o->out, "Directory to write (created)")->required();
+  init->add_option("--days", o->days,
+                   "Validity of the certificates and grants in days (negative: already expired, for tests)")
+      ->capture_default_str()
+      ->check(CLI::Range(-3650, 36500));
+  init->add_option("--only", o->only,
+                   "Reissue only these participants' key, certificate and permissions with the existing CAs "
+                   "(repeatable)");
+  return [o] { return run_init(*o); };
+}
+
+}  // namespace trustalloc::cli

@@ -1,0 +1,13 @@
+# DDS Security (docs/security.md): credentials from `trustalloc security init` in a temporary
+# directory, secured buses and processes on private domains 193–199, a rogue and an impostor, a
+# capture of the loopback traffic. `ctest -L security`.
+add_executable(security_tests security_fixture.cpp secure_bus_test.cpp secure_capture_test.cpp
+                              secure_startup_test.cpp secure_team_test.cpp)
+target_compile_definitions(security_tests PRIVATE
+  TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRUSTALLOC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+target_include_directories(security_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/component)
+target_link_libraries(security_tests PRIVATE trustalloc::dds trustalloc::config nlohmann_json::nlohmann_json
+                                             GTest::gtest_main trustalloc_test_support trustalloc_warnings)
+add_dependencies(security_tests trustalloc coordinator trust-agent task-source)
+gtest_discover_tests(security_tests PROPERTIES LABELS security DISCOVERY_TIMEOUT 60)

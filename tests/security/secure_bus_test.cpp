@@ -1,0 +1,156 @@
+// Secured buses (DDS Security on): members exchange samples; a participant without credentials
+// neither reads nor writes; an agent with valid credentials can publish neither an assignment
+// nor in another agent's partition, and an outcome it publishes in another agent's name is
+// dropped and counted as `impostor`. Domains 193–196.
+#include "security_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+namespace trustalloc {
+namespace {
+
+using namespace test;
+
+class SecureBus : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("trustalloc-secure-bus");
+    make_credentials(dir_->path() / "team");
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static std::filesystem::path credentials() { return dir_->path() / "team"; }
+  static TempDir* dir_;
+};
+TempDir* SecureBus::dir_ = nullptr;
+
+Assignment assignment(std::uint64_t id, AgentIndex to) {
+  Assignment a;
+  a.task_id = id;
+  a.assignee = to;
+  a.requirements = Vector::Constant(2, 0.5);
+  a.sequence_number = id;
+  return a;
+}
+
+// A topic added to the bus needs a line in `trustalloc security init`'s permissions, or no one may
+// use it in a secured team: the coordinator's grant names every topic (up to the last, Results).
+TEST_F(SecureBus, TheCoordinatorsPermissionsNameEveryTopic) {
+  const std::string permissions = slurp(credentials() / "coordinator" / "permissions.xml");
+  for (int t = 0; t <= static_cast<int>(dds::Topic::Results); ++t) {
+    const std::string name = dds::topic_name(static_cast<dds::Topic>(t));
+    EXPECT_NE(permissions.find("<topic>" + name + "</topic>"), std::string::npos) << name;
+  }
+}
+
+TEST_F(SecureBus, TwoSecuredBusesExchangeSamplesBothWays) {
+  constexpr int kDomain = 193;
+  Inbox<Assignment> assignments;
+  Inbox<Outcome> outcomes;
+  RejectionLog rejections;
+  dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()),
+                       rejections.rejection_handler());
+  dds::Bus alice(default_team(), secure_options(kDomain, "alice", credentials()), rejections.rejection_handler());
+  subscribe(alice, assignments);
+  subscribe(coordinator, outcomes);
+  coordinator.advertise(dds::Topic::Assignments);
+  alice.advertise(dds::Topic::Outcomes);
+  ASSERT_TRUE(wait_matched(coordinator, alice, dds::Topic::Assignments));
+  ASSERT_TRUE(wait_matched(alice, coordinator, dds::Topic::Outcomes));
+
+  ASSERT_TRUE(coordinator.publish(assignment(7, 0)));
+  const auto a = assignments.pop();
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->task_id, 7u);
+  ASSERT_TRUE(alice.publish(Outcome{7, 0, true}));  // alice is agent 0
+  const auto o = outcomes.pop();
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->agent, 0u);
+  EXPECT_TRUE(o->success);
+  EXPECT_EQ(rejections.size(), 0u);
+}
+
+TEST_F(SecureBus, ARogueWithoutCredentialsNeitherReceivesNorIsDelivered) {
+  constexpr int kDomain = 194;
+  Inbox<Assignment> rogue_heard, alice_heard;
+  dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()), nullptr);
+  dds::Bus alice(default_team(), secure_options(kDomain, "alice", credentials()), nullptr);
+  dds::BusOptions plain = bus_options(kDomain, "rogue");
+  plain.security.none = true;
+  dds::Bus rogue(default_team(), plain, nullptr);
+  subscribe(rogue, rogue_heard);
+  subscribe(alice, alice_heard);
+  coordinator.advertise(dds::Topic::Assignments);
+  rogue.advertise(dds::Topic::Assignments);
+  ASSERT_TRUE(wait_matched(coordinator, alice, dds::Topic::Assignments));  // the team works
+  // The rogue's writer and reader match no one of the team.
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  // Only its own reader and writer match each other.
+  EXPECT_EQ(rogue.matched_readers(dds::Topic::Assignments), 1);
+  EXPECT_EQ(rogue.matched_writers(dds::Topic::Assignments), 1);
+  EXPECT_EQ(coordinator.matched_readers(dds::Topic::Assignments), 1);  // alice only
+  EXPECT_EQ(alice.matched_writers(dds::Topic::Assignments), 1);        // the coordinator only
+
+  for (std::uint64_t k = 1; k <= 5; ++k) {
+    ASSERT_TRUE(coordinator.publish(assignment(k, 0)));
+    rogue.publish(assignment(1000 + k, 1));
+  }
+  for (std::uint64_t k = 1; k <= 5; ++k) {
+    const auto a = alice_heard.pop();
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->task_id, k);  // the coordinator's, never the rogue's
+  }
+  EXPECT_FALSE(alice_heard.pop(kSilence));
+  EXPECT_FALSE(rogue_heard.pop(std::chrono::milliseconds(1000)));
+}
+
+TEST_F(SecureBus, AnAgentCanPublishNeitherAnAssignmentNorInAnotherAgentsPartition) {
+  constexpr int kDomain = 195;
+  dds::Bus alice(default_team(), secure_options(kDomain, "alice", credentials()), nullptr);
+  EXPECT_THROW(alice.advertise(dds::Topic::Assignments), std::runtime_error);
+  EXPECT_THROW(alice.advertise(dds::Topic::TaskRequests), std::runtime_error);
+  EXPECT_THROW(alice.advertise(dds::Topic::CoordinatorStatus), std::runtime_error);
+  EXPECT_NO_THROW(alice.advertise(dds::Topic::Outcomes));  // in its own partition
+
+  dds::BusOptions as_bob = secure_options(kDomain, "alice", credentials());
+  as_bob.security.partition_of = "bob";
+  dds::Bus forger(default_team(), as_bob, nullptr);
+  EXPECT_THROW(forger.advertise(dds::Topic::Outcomes), std::runtime_error);
+  EXPECT_THROW(forger.advertise(dds::Topic::Beliefs), std::runtime_error);
+
+  // The task source publishes tasks only.
+  dds::Bus source(default_team(), secure_options(kDomain, "task-source", credentials()), nullptr);
+  EXPECT_NO_THROW(source.advertise(dds::Topic::TaskRequests));
+  EXPECT_THROW(source.advertise(dds::Topic::Assignments), std::runtime_error);
+  EXPECT_THROW(source.advertise(dds::Topic::Outcomes), std::runtime_error);
+}
+
+TEST_F(SecureBus, AnOutcomeInAnotherAgentsNameIsDroppedAndCountedAsImpostor) {
+  constexpr int kDomain = 196;
+  Inbox<Outcome> heard;
+  RejectionLog rejections;
+  dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()),
+                       rejections.rejection_handler());
+  dds::Bus alice(default_team(), secure_options(kDomain, "alice", credentials()), nullptr);
+  subscribe(coordinator, heard);
+  alice.advertise(dds::Topic::Outcomes);
+  ASSERT_TRUE(wait_matched(alice, coordinator, dds::Topic::Outcomes));
+
+  ASSERT_TRUE(alice.publish(Outcome{3, 1, false}));  // bob (agent 1) failed task 3, says alice
+  ASSERT_TRUE(alice.publish(Outcome{4, 0, true}));   // her own: delivered
+  const auto r = rejections.pop();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->why, Rejection::Impostor);
+  EXPECT_EQ(r->topic, dds::Topic::Outcomes);
+  const auto o = heard.pop();
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->task_id, 4u);
+  EXPECT_EQ(o->agent, 0u);
+  EXPECT_FALSE(heard.pop(kSilence));
+  EXPECT_EQ(rejections.size(), 0u);
+}
+
+}  // namespace
+}  // namespace trustalloc
