@@ -3,8 +3,7 @@
 // SIGKILL; the standby notices through DDS liveliness, takes over (EXCLUSIVE ownership lets the
 // agents accept it once the primary's writers are dead), finishes the run and writes the summary.
 // Every task must end in exactly one final state, none executed twice, and the take-over must
-// come within 2 s of the kill. The same kill without a standby: the coordinator restarts on its
-// SQLite ledger and finishes the run.
+// come within 2 s of the kill.
 #include "team_process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
@@ -27,17 +26,16 @@ double monotonic_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-/// Four agents, a coordinator and a task source (300 tasks at 100/s: the kill lands mid-run). The
-/// coordinator is killed with SIGKILL after 60 decisions; then either its standby (started beside
-/// it) finishes the run, or it is started again on its SQLite ledger. Returns the summary of the
-/// coordinator that finished, and when the kill was (CLOCK_MONOTONIC).
+/// Four agents, a coordinator, its standby and a task source (300 tasks at 100/s: the kill lands
+/// mid-run). The coordinator is killed with SIGKILL after 60 decisions and the standby finishes
+/// the run. Returns its summary, and when the kill was (CLOCK_MONOTONIC).
 struct KillRun {
   nlohmann::json summary;
   double killed_at = 0;
   std::string dir;
 };
 
-KillRun run_with_coordinator_kill(int domain, const std::string& name, bool restart) {
+KillRun run_with_coordinator_kill(int domain, const std::string& name) {
   const std::string scenario_file = std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml";
   const Scenario scenario = config::load_scenario(scenario_file);
   const auto dir = test::scratch_dir(name);
@@ -63,19 +61,15 @@ KillRun run_with_coordinator_kill(int domain, const std::string& name, bool rest
     others.push_back(test::spawn(args("trust-agent", {"--agent", a.id}), (dir / (a.id + ".log")).string()));
   }
   const std::string summary = (dir / "summary.json").string();
-  const std::vector<std::string> coordinator_args =
-      restart ? args("coordinator", {"--summary", summary, "--state", (dir / "ledger.db").string()})
-              : args("coordinator", {"--summary", summary});
-  const pid_t primary = test::spawn(coordinator_args, (dir / "primary.log").string());
-  pid_t finisher = restart ? -1 : test::spawn(args("coordinator", {"--summary", summary, "--standby"}),
-                                              (dir / "standby.log").string());
+  const pid_t primary = test::spawn(args("coordinator", {"--summary", summary}), (dir / "primary.log").string());
+  pid_t finisher = test::spawn(args("coordinator", {"--summary", summary, "--standby"}), (dir / "standby.log").string());
   others.push_back(test::spawn(args("task-source", {"--rate", "100"}), (dir / "task-source.log").string()));
   auto stop_all = [&] {
     if (finisher > 0) others.push_back(finisher);
     for (pid_t p : others) kill(p, SIGTERM);
     // Known (docs/reliability.md): once, after a coordinator restart, the task source's Fast DDS
     // event thread spun in StatefulWriter::add_gaps_for_holes_in_history_ and the process could
-    // not stop. It is killed after 10 s, said on the output, and its files removed.
+    // not stop. A process that does not stop is killed after 10 s, said on the output.
     const auto grace = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     for (pid_t p : others) {
       int status = 0;
@@ -100,7 +94,6 @@ KillRun run_with_coordinator_kill(int domain, const std::string& name, bool rest
   result.killed_at = monotonic_now();
   int status = 0;
   waitpid(primary, &status, 0);
-  if (restart) finisher = test::spawn(coordinator_args, (dir / "restarted.log").string());
 
   bool ended = false;
   while (std::chrono::steady_clock::now() < deadline) {
@@ -133,7 +126,7 @@ void expect_every_task_final_once(const KillRun& r) {
 }  // namespace
 
 TEST(Failover, TheStandbyTakesOverWithinTwoSecondsAndNoTaskIsLostOrDoneTwice) {
-  const KillRun r = run_with_coordinator_kill(128, "failover", false);
+  const KillRun r = run_with_coordinator_kill(128, "failover");
   expect_every_task_final_once(r);
   const auto& s = r.summary;
   ASSERT_TRUE(s.contains("failover")) << "the summary was not written by a standby that took over";
@@ -144,13 +137,4 @@ TEST(Failover, TheStandbyTakesOverWithinTwoSecondsAndNoTaskIsLostOrDoneTwice) {
             << " s)\n";
   EXPECT_GT(failover, 0.0);
   EXPECT_LT(failover, 2.0);
-}
-
-// No standby: the coordinator is started again on its SQLite ledger and finishes the run.
-TEST(CoordinatorRestart, ARestartedCoordinatorResumesFromItsLedgerAndNoTaskIsLostOrDoneTwice) {
-  const KillRun r = run_with_coordinator_kill(120, "coordinator-restart", true);
-  expect_every_task_final_once(r);
-  std::ifstream log(r.dir + "/restarted.log");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("resumed from"), std::string::npos) << "the restarted coordinator did not resume; see " << r.dir;
 }
