@@ -5,6 +5,7 @@
 // late delays of at most 2 s on the 1 ms virtual clock, at most 16 agents): it must end in a
 // decision for one of its agents, within max_rounds. (Scripts read no other files.)
 #include "fuzz_support.hpp"
+#include "loader_fuzz.hpp"
 
 #include "trustalloc/config/negotiation_script_loader.hpp"
 
@@ -49,16 +50,6 @@ void check_accepted(const Script& s) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  // TRUSTALLOC_FUZZ_VERBOSE=1: says whether an input is accepted, and why not (triage).
-  static const bool verbose = std::getenv("TRUSTALLOC_FUZZ_VERBOSE") != nullptr;
-  try {
-    check_accepted(config::parse_negotiation_script(text, "fuzz.yaml"));
-    if (verbose) std::fprintf(stderr, "accepted\n");
-  } catch (const config::ConfigError& e) {
-    if (verbose) std::fprintf(stderr, "ConfigError: %s\n", e.what());  // expected: bad input, named
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "not a ConfigError: %s\n", e.what());
-    __builtin_trap();
-  }
+  fuzz::expect_only_config_errors([&] { check_accepted(config::parse_negotiation_script(text, "fuzz.yaml")); });
   return 0;
 }

@@ -12,6 +12,7 @@
 // backslash, or both "file" and '/'. (Otherwise the fuzzer could name /dev/zero or /dev/stdin
 // and hang.) A name without '/' stays inside the directory ("..", "." are directories: empty).
 #include "fuzz_support.hpp"
+#include "loader_fuzz.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/outcome_bins.hpp"
@@ -98,16 +99,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   if (could_name_an_outside_file(text)) return -1;  // -1: not added to the corpus
-  // TRUSTALLOC_FUZZ_VERBOSE=1: says whether an input is accepted, and why not (triage).
-  static const bool verbose = std::getenv("TRUSTALLOC_FUZZ_VERBOSE") != nullptr;
-  try {
-    check_accepted(config::parse_scenario(text, "fuzz.yaml", base_dir));
-    if (verbose) std::fprintf(stderr, "accepted\n");
-  } catch (const config::ConfigError& e) {
-    if (verbose) std::fprintf(stderr, "ConfigError: %s\n", e.what());  // expected: bad input, named
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "not a ConfigError: %s\n", e.what());
-    __builtin_trap();
-  }
+  fuzz::expect_only_config_errors([&] { check_accepted(config::parse_scenario(text, "fuzz.yaml", base_dir)); });
   return 0;
 }

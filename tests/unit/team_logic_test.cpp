@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 
 using namespace trustalloc;
 
@@ -330,14 +332,18 @@ TEST(AgentLogic, LearnsFromAResultWhatItMissedAndIgnoresWhatItKnows) {
 TEST(Coordination, PublishesEveryFinalStateOnceAsAResult) {
   const Scenario s = default_team();
   test::InMemoryTeam team(s, s.seed);
-  std::size_t results = 0;
-  // A whole team with results on the wire (agents hear each after the outcome it repeats).
+  // A whole team with results on the wire (agents hear each after the outcome it repeats): one
+  // result per task, matching the ledger.
   team.run();
-  for (std::uint64_t id : team.coordinator.order()) {
-    const auto st = team.coordinator.entry(id)->state;
-    results += st == TaskState::Succeeded || st == TaskState::Failed;
+  EXPECT_EQ(team.results.size(), static_cast<std::size_t>(s.tasks_per_run));
+  std::set<std::uint64_t> seen;
+  for (const auto& r : team.results) {
+    EXPECT_TRUE(seen.insert(r.decision.task_id).second) << "task " << r.decision.task_id << " twice";
+    const LedgerEntry* e = team.coordinator.entry(r.decision.task_id);
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(e->assignee, r.decision.assignee);
+    EXPECT_EQ(e->state, r.success ? TaskState::Succeeded : TaskState::Failed);
   }
-  EXPECT_EQ(results, static_cast<std::size_t>(s.tasks_per_run));
   Coordination c(s);
   Coordination::Output out;
   for (AgentIndex a = 0; a < s.agents.size(); ++a) c.on_snapshot(c.beliefs()[a], 0.0, out);

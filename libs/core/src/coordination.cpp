@@ -170,19 +170,16 @@ void Coordination::on_agent_status(const AgentStatus& s, double now, Output& out
   if (s.agent >= incarnation_.size()) return;
   const bool restarted = incarnation_[s.agent] && *incarnation_[s.agent] != s.incarnation;
   incarnation_[s.agent] = s.incarnation;
-  if (!restarted) {
-    // The same incarnation heard again after its loss: it was cut off, not dead (its status is
-    // published every 0.5 s, the loss came after 2 s of silence). Back, with its state.
-    if (lost_since_[s.agent]) {
-      faults_[open_fault_[s.agent]].back_at = now;
-      lost_since_[s.agent].reset();
-      advance(now, out);
-    }
-    return;
-  }
-  if (lost_since_[s.agent]) {
+  // Heard again after its loss: back. With the same incarnation it was cut off, not dead (its
+  // status is published every 0.5 s, the loss came after 2 s of silence) and kept its state.
+  const bool back = lost_since_[s.agent].has_value();
+  if (back) {
     faults_[open_fault_[s.agent]].back_at = now;
     lost_since_[s.agent].reset();
+  }
+  if (!restarted) {
+    if (back) advance(now, out);
+    return;
   }
   // A new incarnation that holds nothing (it kept no state) cannot finish what the old one held.
   if (s.load == 0) {

@@ -54,6 +54,7 @@ void TeamSimulation::pump() {
       send(agent, out);
     }
     if (auto* a = std::get_if<Assignment>(&m)) decisions.push_back(*a);
+    if (auto* r = std::get_if<TaskResult>(&m)) results.push_back(*r);
   }
 }
 

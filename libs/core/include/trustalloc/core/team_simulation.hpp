@@ -38,6 +38,7 @@ class TeamSimulation {
   std::deque<Message> wire;
   std::vector<Assignment> decisions;          ///< in decision order
   std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
+  std::vector<TaskResult> results;                   ///< the ledger's final states, as published
   double now = 0;
 
  private:
