@@ -376,3 +376,29 @@ TEST(TeamLogic, AnAgentCutOffAndHeardAgainWithTheSameIncarnationIsBack) {
   ASSERT_TRUE(c.faults()[0].back_at.has_value());
   EXPECT_DOUBLE_EQ(*c.faults()[0].back_at, 13.0);
 }
+
+// A decision that had no outcome for 2 s is published again (same sequence number: an agent that
+// holds it ignores it), unless its assignee is lost (then it is reallocated after the grace).
+TEST(Coordination, PublishesAnUnfinishedDecisionAgainAfterTwoSeconds) {
+  const Scenario s = default_team();
+  Coordination c(s);
+  Coordination::Output out;
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) c.on_snapshot(c.beliefs()[a], 0.0, out);
+  c.on_task(TaskRequest{1, test::make_task({0.5, 0.5})}, 0.0, out);
+  ASSERT_EQ(out.assignments.size(), 1u);
+  const Assignment d = out.assignments[0];
+  out.clear();
+  c.on_tick(1.9, out);
+  EXPECT_TRUE(out.assignments.empty());
+  c.on_tick(2.0, out);
+  ASSERT_EQ(out.assignments.size(), 1u);
+  EXPECT_EQ(out.assignments[0].sequence_number, d.sequence_number);
+  EXPECT_EQ(out.assignments[0].assignee, d.assignee);
+  out.clear();
+  c.on_tick(3.0, out);
+  EXPECT_TRUE(out.assignments.empty()) << "again only 2 s after the last time";
+  c.on_agent_lost(d.assignee, 3.5, out);
+  out.clear();
+  c.on_tick(3.5 + 0.9 * s.team.reallocation_grace, out);
+  EXPECT_TRUE(out.assignments.empty()) << "a lost agent's decision is not repeated";
+}

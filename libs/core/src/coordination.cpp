@@ -15,6 +15,10 @@ constexpr std::size_t kMaxEarlyOutcomes = 4096;
 // decisions its predecessor made but it never heard (the predecessor died while publishing)
 // stay below its own, so an agent holding one takes the new decision as the later.
 constexpr std::uint64_t kTakeOverSequenceGap = 1'000'000;
+// An unfinished decision is published again this long after it was last published: an agent that
+// holds it ignores it; one that never got it (measured: after a take-over, agents whose readers
+// still took the dead primary as the owner dropped every new decision, and the run stalled) gets it.
+constexpr double kRepublishAfter = 2.0;
 }  // namespace
 
 Coordination::Coordination(const Scenario& scenario, Role role)
@@ -248,7 +252,18 @@ void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
 
 void Coordination::on_tick(double now, Output& out) {
   reallocate(now, out);
+  republish(now, out);
   advance(now, out);
+}
+
+void Coordination::republish(double now, Output& out) {
+  if (role_ != Role::Active) return;
+  for (std::uint64_t id : in_flight_tasks_) {
+    LedgerEntry& e = ledger_.at(id);
+    if (lost_since_[e.assignee] || now - e.decided_at < kRepublishAfter) continue;  // lost: reallocated
+    e.decided_at = now;
+    out.assignments.push_back({id, e.assignee, e.requirements, e.agreed, e.sequence});
+  }
 }
 
 bool Coordination::ready(std::uint64_t task_id) const {

@@ -32,7 +32,7 @@ struct LedgerEntry {
   AgentIndex assignee = 0;           ///< valid from Assigned on
   bool agreed = true;                ///< the preferences agreed (at once, or by negotiation)
   int negotiation_rounds = 0;        ///< rounds of its negotiation (0: none held)
-  double decided_at = 0;             ///< time of the assignment
+  double decided_at = 0;             ///< when the decision in force was last published
   std::uint64_t sequence = 0;        ///< sequence number of the decision in force
 };
 
@@ -117,7 +117,8 @@ class Coordination {
   /// a new one: it restarted); a restarted agent that holds none of the tasks it was given (it
   /// kept no state) has them reallocated at once.
   void on_agent_status(const AgentStatus& status, double now, Output& out);
-  /// Time passes: decides tasks whose wait has run out.
+  /// Time passes: decides tasks whose wait has run out; publishes again a decision in force that
+  /// has had no outcome for 2 s (agents ignore one they hold).
   void on_tick(double now, Output& out);
 
   /// Standby only: a decision the active coordinator published. Applied to the ledger (a later
@@ -172,6 +173,7 @@ class Coordination {
   void finish(std::uint64_t task_id, bool success, Output& out);
   void collect(negotiation::Mediator::Output& m, Output& out);
   void reallocate(double now, Output& out);
+  void republish(double now, Output& out);
   void reassign(std::uint64_t task_id, double now, Output& out);
   std::vector<bool> alive() const;
   std::optional<Rejection> reject(Rejection r);
