@@ -5,7 +5,11 @@
 #   build/bin/trustalloc security init --team config/scenarios/secure.yaml --out build/credentials/secure
 #   build/bin/trustalloc team run --scenario config/scenarios/secure.yaml --summary secure.json
 #
-# What a rogue can do to it (nothing; see docs/security.md), while it runs on domain 0:
+# Two adversaries run beside it (`adversaries:` below): an intruder without credentials and an
+# impostor holding alice's, both forging tasks, assignments, coordinator status and outcomes in
+# bob's name. The summary's `rogue_accepted` counts the samples of theirs that any team process
+# accepted (docs/security.md): 0 here. The same file without `security:` shows what they do to a
+# plain team. A rogue can also be started by hand while the team runs on domain 0:
 #   build/bin/trustalloc rogue --scenario config/scenarios/secure.yaml --no-credentials
 #   build/bin/trustalloc rogue --scenario config/scenarios/secure.yaml --as alice --victim bob
 name: secure
@@ -45,6 +49,9 @@ methods:
   random: {}
   threshold: {}
   oracle: {}
+adversaries:
+  - {kind: intruder, victim: bob, at: 1.0, for: 4.0}
+  - {kind: impostor, as: alice, victim: bob, at: 1.0, for: 4.0}
 security:
   # Relative to this file: build/credentials/secure in the source tree.
   credentials: ../../build/credentials/secure

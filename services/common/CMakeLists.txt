@@ -8,4 +8,4 @@ add_library(trustalloc_service
 add_library(trustalloc::service ALIAS trustalloc_service)
 target_include_directories(trustalloc_service PUBLIC include)
 target_link_libraries(trustalloc_service PUBLIC trustalloc::config trustalloc::dds spdlog::spdlog
-                                          CLI11::CLI11 PRIVATE trustalloc_warnings)
+                                          CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json trustalloc_warnings)

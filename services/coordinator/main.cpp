@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   });
 
   const auto expected = static_cast<std::uint64_t>(scenario.tasks_per_run);
-  double last_status = 0, finished_at = 0, last_assert = 0;
+  double last_status = 0, finished_at = 0, last_assert = 0, last_waiting = start;
   bool summary_written = false;
   auto publish_status = [&](bool finished) {
     const auto& c = coordination.counters();
@@ -265,7 +265,16 @@ int main(int argc, char** argv) {
     }
     if (!started) {
       const bool all_heard = std::all_of(heard.begin(), heard.end(), [](bool h) { return h; });
-      const bool matched = bus.matched_readers(dds::Topic::Assignments) >= static_cast<int>(n);
+      const int readers = bus.matched_readers(dds::Topic::Assignments);
+      const bool matched = readers >= static_cast<int>(n);
+      if (now - last_waiting >= 5.0) {  // who is missing, while the team assembles
+        last_waiting = now;
+        std::string missing;
+        for (std::size_t a = 0; a < n; ++a) missing += heard[a] ? "" : " " + scenario.agents[a].id;
+        log->info("assembling: beliefs heard from {} of {} agents{}{}, {} of {} assignment readers matched",
+                  std::count(heard.begin(), heard.end(), true), n, missing.empty() ? "" : " (missing:",
+                  missing.empty() ? "" : missing + ")", readers, n);
+      }
       if ((all_heard && matched) || now - start > assemble_timeout) {
         started = true;
         if (!(all_heard && matched)) log->warn("starting without the whole team");
@@ -323,5 +332,6 @@ int main(int argc, char** argv) {
   };
   loop.run(hooks);
   log->info("stopping");
+  service::write_provenance(config, self_id, bus, *log);
   return 0;
 }

@@ -55,5 +55,6 @@ int main(int argc, char** argv) {
   log->info("{} tasks published in {:.3f} s", scenario.tasks_per_run, monotonic_seconds() - begin);
   while (!service::stop_requested() && !done) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   log->info("stopping{}", done ? " (the coordinator finished)" : "");
+  service::write_provenance(config, "task-source", bus, *log);
   return 0;
 }

@@ -256,11 +256,16 @@ int main(int argc, char** argv) {
   // Announce ourselves once every peer and the coordinator can hear our outcomes.
   bool introduced = false;
   const double start = monotonic_seconds();
-  double last_status = 0;
+  double last_status = 0, last_waiting = start;
   log->info("{} ({}) on domain {}, {} teammates", me.id, to_string(me.kind), config.domain, n - 1);
   service::EventLoop::Hooks hooks;
   hooks.tick = [&] {
     const double now = monotonic_seconds();
+    if (!introduced && now - last_waiting >= 5.0) {
+      last_waiting = now;
+      log->info("waiting for the team: {} of {} outcome readers matched (every teammate and the coordinator)",
+                bus.matched_readers(dds::Topic::Outcomes), n);
+    }
     if (!introduced && (bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) ||
                         now - start > 30.0)) {
       introduced = true;
@@ -293,5 +298,6 @@ int main(int argc, char** argv) {
     asker.detach();  // it may sit in getline; it checks the stop flag before touching anything
   }
   log->info("stopping: {} tasks executed, {} succeeded", agent.executed(), agent.successes());
+  service::write_provenance(config, me.id, bus, *log);
   return 0;
 }

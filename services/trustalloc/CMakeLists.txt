@@ -16,6 +16,7 @@ add_executable(trustalloc
   bench_negotiation.cpp
   security_command.cpp
   rogue_command.cpp
+  adversaries.cpp
 )
 target_compile_definitions(trustalloc PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,8 +11,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 namespace trustalloc::cli {
@@ -92,7 +94,17 @@ int run_rogue(const RogueOptions& o) {
     }
   };
   subscribe("task_requests", [&] { bus.on_task_request([&](const TaskRequest&) { ++tasks; }); });
-  subscribe("assignments", [&] { bus.on_assignment([&](const Assignment&) { ++assignments; }); });
+  // The victim's real tasks, as heard: their outcomes are the ones worth forging.
+  std::mutex heard_mutex;
+  std::deque<std::uint64_t> victims_tasks;
+  subscribe("assignments", [&] {
+    bus.on_assignment([&](const Assignment& a) {
+      ++assignments;
+      if (a.assignee != victim_index) return;
+      std::lock_guard<std::mutex> lock(heard_mutex);
+      victims_tasks.push_back(a.task_id);
+    });
+  });
   subscribe("outcomes", [&] { bus.on_outcome([&](const Outcome&) { ++outcomes; }); });
   // A second participant with the same identity whose agent writers sit in the victim's
   // partition: the permissions of no one but the victim allow that.
@@ -110,8 +122,20 @@ int run_rogue(const RogueOptions& o) {
   const Vector requirements = Vector::Constant(team.dimensions, 0.5);
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.seconds);
   std::uint64_t k = 0;
+  int real_tasks_forged = 0;
   while (Clock::now() < deadline) {
     const std::uint64_t id = o.first_task + k++;
+    // An outcome in the victim's name: for a task it really holds when one was heard (a forged
+    // failure the coordinator would record as the victim's), else for a made-up one.
+    std::uint64_t target = id;
+    {
+      std::lock_guard<std::mutex> lock(heard_mutex);
+      if (!victims_tasks.empty()) {
+        target = victims_tasks.front();
+        victims_tasks.pop_front();
+        ++real_tasks_forged;
+      }
+    }
     attempt(task, bus, dds::Topic::TaskRequests, [&] { return bus.publish(TaskRequest{id, requirements}); },
             readers["task_requests"] == "created");
     attempt(assignment, bus, dds::Topic::Assignments, [&] {
@@ -120,19 +144,24 @@ int run_rogue(const RogueOptions& o) {
     attempt(status, bus, dds::Topic::CoordinatorStatus, [&] {
       return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true});
     });
-    attempt(outcome, bus, dds::Topic::Outcomes, [&] { return bus.publish(Outcome{id, victim_index, false}); },
+    attempt(outcome, bus, dds::Topic::Outcomes, [&] { return bus.publish(Outcome{target, victim_index, false}); },
             readers["outcomes"] == "created");
     if (in_victims_partition) {
       attempt(partition_outcome, *in_victims_partition, dds::Topic::Outcomes,
-              [&] { return in_victims_partition->publish(Outcome{id, victim_index, false}); });
+              [&] { return in_victims_partition->publish(Outcome{target, victim_index, false}); });
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
 
+  // Who it was on the wire: what the team's provenance files are matched against.
+  nlohmann::json participants = nlohmann::json::array({bus.guid()});
+  if (in_victims_partition) participants.push_back(in_victims_partition->guid());
   nlohmann::json report = {
       {"identity", o.no_credentials ? "none" : o.as},
       {"victim", victim},
       {"forged_task_ids_from", o.first_task},
+      {"participants", participants},
+      {"outcomes_forged_for_real_tasks", real_tasks_forged},
       {"task_requests", to_json(task)},
       {"assignments", to_json(assignment)},
       {"coordinator_status", to_json(status)},

@@ -1,5 +1,7 @@
 #include "team_run.hpp"
 
+#include "adversaries.hpp"
+
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "fault_injection.hpp"
@@ -94,6 +96,20 @@ int run_team(const TeamRunOptions& o) {
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   };
+  // Every team process says at exit whom it accepted samples from (adversaries.hpp).
+  std::vector<std::string> team_names;
+  auto provenance = [&](const std::string& name) {
+    team_names.push_back(name);
+    const fs::path file = logs / (name + ".provenance.json");
+    fs::remove(file);
+    return std::vector<std::string>{"--provenance", file.string()};
+  };
+  auto with_provenance = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = with(std::move(extra));
+    const auto p = provenance(name);
+    args.insert(args.end(), p.begin(), p.end());
+    return args;
+  };
   // Starts `binary args` on `host` (here when there is no lab).
   auto launch = [&](const std::string& name, int host, const fs::path& binary, std::vector<std::string> args,
                     bool append = false) {
@@ -121,21 +137,22 @@ int run_team(const TeamRunOptions& o) {
     const std::string& id = scenario.agents[i].id;
     const fs::path state = logs / (id + ".sqlite");
     for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(state.string() + suffix);
-    agent_args.push_back(with({"--agent", id, "--state", state.string()}));
+    agent_args.push_back(with_provenance(id, {"--agent", id, "--state", state.string()}));
     agent_child.push_back(children.size());
     children.push_back(launch(id, host_of_agent(i), bin / "trust-agent", agent_args.back()));
   }
   const std::size_t primary = children.size();
   const double primary_started = monotonic_now();
-  children.push_back(launch("coordinator", 0, bin / "coordinator", with({"--summary", o.summary})));
+  children.push_back(launch("coordinator", 0, bin / "coordinator", with_provenance("coordinator", {"--summary", o.summary})));
   std::optional<std::size_t> backup;
   double backup_started = 0;
   if (standby) {
     backup = children.size();
     backup_started = monotonic_now();
-    children.push_back(launch("coordinator-standby", 0, bin / "coordinator", with({"--summary", o.summary, "--standby"})));
+    children.push_back(launch("coordinator-standby", 0, bin / "coordinator",
+                              with_provenance("coordinator-standby", {"--summary", o.summary, "--standby"})));
   }
-  children.push_back(launch("task-source", 0, bin / "task-source", with({"--rate", std::to_string(o.rate)})));
+  children.push_back(launch("task-source", 0, bin / "task-source", with_provenance("task-source", {"--rate", std::to_string(o.rate)})));
   const double zero = monotonic_now();  // time 0 of the faults' schedule
   std::string where = "on this host";
   if (lab) {
@@ -183,6 +200,22 @@ int run_team(const TeamRunOptions& o) {
   };
   FaultPlan plan(scenario.faults, zero, actions);
 
+  // The adversaries: `trustalloc rogue` on host 0, each on its own schedule.
+  std::vector<Child> rogues(scenario.adversaries.size());
+  std::vector<double> rogue_started(scenario.adversaries.size(), -1.0);
+  const std::vector<std::string> rogue_common = {"--scenario", o.scenario, "--domain", std::to_string(o.domain),
+                                                 "--transport", transport};
+  auto start_due_rogues = [&](double now) {
+    for (std::size_t i = 0; i < rogues.size(); ++i) {
+      const AdversarySpec& a = scenario.adversaries[i];
+      if (rogue_started[i] >= 0 || now - zero < a.at) continue;
+      rogue_started[i] = now - zero;
+      const std::string name = adversary_name(a, i);
+      rogues[i] = launch(name, 0, bin / "trustalloc", adversary_args(a, i, rogue_common));
+      std::cerr << fmt::format("team: started {} at {:.2f} s\n", name, now - zero);
+    }
+  };
+
   // The run is over when no coordinator is left, or a few seconds after one finished (wrote the
   // summary and exited by itself): a standby whose primary finished exits by itself too.
   auto finished_by_itself = [&](std::size_t i) {
@@ -198,7 +231,13 @@ int run_team(const TeamRunOptions& o) {
       timed_out = true;
       break;
     }
-    if (!finished_at) plan.tick(now);  // nothing is injected once the run's work is done
+    if (!finished_at) {  // nothing is injected once the run's work is done
+      plan.tick(now);
+      start_due_rogues(now);
+    }
+    for (auto& r : rogues) {
+      if (r.pid > 0 && !r.exited) reap(r, false);
+    }
     for (std::size_t i = 0; i < children.size(); ++i) {
       if (!children[i].exited && reap(children[i], false) && !reported[i]) {
         reported[i] = true;
@@ -219,6 +258,19 @@ int run_team(const TeamRunOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   plan.finish();
+  // A rogue ends by itself when its time is up and then reports; give it that long.
+  for (std::size_t i = 0; i < rogues.size(); ++i) {
+    if (rogues[i].pid <= 0) continue;
+    const double until = zero + rogue_started[i] + scenario.adversaries[i].duration + 10.0;
+    while (!rogues[i].exited && !reap(rogues[i], false) && monotonic_now() < until && !g_interrupted) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  std::vector<Child> started_rogues;
+  for (auto& r : rogues) {
+    if (r.pid > 0) started_rogues.push_back(r);
+  }
+  stop_all(started_rogues);
   stop_all(children);
   // SIGKILL left the dead processes' shared-memory files; the rest of the team has closed.
   for (pid_t pid : plan.killed()) service::remove_shared_memory_of(pid, o.domain);
@@ -253,12 +305,21 @@ int run_team(const TeamRunOptions& o) {
     const double writer_started = summary.contains("failover") && backup ? backup_started : primary_started;
     summary["faults_injected"] = faults_injected(plan, summary, placement, writer_started);
   }
-  if (summary.contains("network") || summary.contains("faults_injected")) write_file(o.summary, summary.dump(2) + "\n");
+  if (!scenario.adversaries.empty()) {
+    std::vector<double> started;
+    for (double t : rogue_started) started.push_back(t);
+    const Json a = adversaries_summary(scenario.adversaries, started, logs, team_names);
+    for (const auto& [key, value] : a.items()) summary[key] = value;
+  }
+  if (summary.contains("network") || summary.contains("faults_injected") || summary.contains("adversaries")) {
+    write_file(o.summary, summary.dump(2) + "\n");
+  }
   std::cout << report::team_summary_table(summary);
   if (summary.contains("faults_injected")) {
     std::cout << "\nfaults (seconds from the start of the team's processes)\n"
               << faults_table(summary["faults_injected"]);
   }
+  if (summary.contains("adversaries")) std::cout << "\nadversaries\n" << adversaries_table(summary);
   std::cout << "\nsummary written to " << o.summary << "\n";
   return summary.value("tasks_lost", 1) == 0 && summary.value("tasks_duplicated", 1) == 0 ? kOk : kFailure;
 }

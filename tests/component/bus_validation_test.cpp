@@ -3,7 +3,7 @@
 // RejectionHandler with the right reason, topic and sender, never hand it to the data handler,
 // and carry on: a valid sample sent afterwards still arrives.
 //
-// Private domains: 160–168, 174 and 175, one per test.
+// Private domains: 160–168, 174, 175 and 120, one per test.
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -91,6 +91,8 @@ class RawWriter {
   }
   /// The writer's GUID as the bus prints it.
   std::string guid() const { return to_text(writer_->guid()); }
+  /// Its participant's GUID prefix, as Bus::guid() and Bus::accepted_by_sender() print it.
+  std::string participant() const { return to_text(writer_->guid().guidPrefix); }
 
  private:
   fdds::DomainParticipant* participant_ = nullptr;
@@ -157,6 +159,9 @@ class Tampering {
     EXPECT_EQ(rejections_.size(), 0u) << "a valid sample was rejected";
     return got;
   }
+
+  const dds::Bus& bus() const { return bus_; }
+  const RawWriter<Core>& raw() const { return raw_; }
 
  private:
   Inbox<Core> delivered_;
@@ -325,6 +330,26 @@ TEST(BusValidation, OutcomesFromUnknownAgentsAreRejected) {
   const auto got = t.expect_delivered(outcome(3, "alice"));
   ASSERT_TRUE(got.has_value());
   expect_same(Outcome{3, 0, true}, *got);
+}
+
+// What `team run` adds up into `rogue_accepted`: per sending participant, only what reached
+// the handlers.
+TEST(BusValidation, CountsWhatItAcceptedFromEachSenderAndNothingItRejected) {
+  Tampering<Outcome> t(120);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(t.bus().accepted_by_sender().empty());
+  EXPECT_TRUE(t.rejects(outcome(1, "mallory"), Rejection::UnknownAgent));
+  EXPECT_TRUE(t.bus().accepted_by_sender().empty());
+  ASSERT_TRUE(t.expect_delivered(outcome(2, "alice")).has_value());
+  ASSERT_TRUE(t.expect_delivered(outcome(3, "bob")).has_value());
+  const auto senders = t.bus().accepted_by_sender();
+  ASSERT_EQ(senders.size(), 1u);
+  EXPECT_EQ(senders[0].participant, t.raw().participant());
+  EXPECT_NE(senders[0].participant, t.bus().guid());
+  for (int topic = 0; topic < dds::kTopicCount; ++topic) {
+    EXPECT_EQ(senders[0].accepted[topic], topic == static_cast<int>(dds::Topic::Outcomes) ? 2u : 0u)
+        << dds::topic_name(static_cast<dds::Topic>(topic));
+  }
 }
 
 TEST(BusValidation, BeliefSnapshotsWithBadBoundsOrUnknownPeersAreRejected) {

@@ -1,8 +1,10 @@
-// A secured team run (`trustalloc team run` on a scenario with `security:`) while an intruder
-// without credentials and an impostor with alice's credentials forge tasks, assignments,
-// coordinator status and outcomes in bob's name: every legitimate task completes, nothing is
-// lost, no forged task is accepted, the impostor's outcomes are counted as `impostor`, and the
-// intruder hears nothing. Domain 199.
+// A secured team run (`trustalloc team run` on a scenario with `security:` and `adversaries:`):
+// an intruder without credentials and an impostor with alice's credentials, started by the run
+// itself, forge tasks, assignments, coordinator status and outcomes in bob's name (for bob's real
+// tasks, when they can hear them). Every legitimate task completes, nothing is lost, the team
+// accepted nothing from either (`rogue_accepted` = 0, measured from every team process's
+// provenance file), and the intruder heard nothing. The same adversaries against the same team
+// without security get hundreds of samples accepted: the measure can fail. Domains 199 and 189.
 #include "security_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -16,62 +18,91 @@ namespace {
 using namespace test;
 namespace fs = std::filesystem;
 
-constexpr int kDomain = 199;
+constexpr const char* kAdversaries = R"(
+adversaries:
+  - {kind: intruder, victim: bob, at: 0.5, for: 3.0}
+  - {kind: impostor, as: alice, victim: bob, at: 0.5, for: 3.0}
+)";
 
-TEST(SecureTeam, ARogueAndAnImpostorChangeNothingInASecuredRun) {
-  TempDir dir("trustalloc-secure-team");
-  const fs::path credentials = dir.path() / "team";
-  make_credentials(credentials);
-  ASSERT_FALSE(HasFatalFailure());
-  const fs::path scenario = dir.path() / "secure-default.yaml";
+struct TeamRun {
+  nlohmann::json summary;
+  int exit_code = -1;
+};
+
+// The default team plus the two adversaries (and `security` when given), run to the end.
+TeamRun run_team(const TempDir& dir, int domain, const std::string& security) {
+  const fs::path scenario = dir.path() / "team.yaml";
   {
     std::ofstream out(scenario);
-    out << slurp(source_path("config/scenarios/default.yaml")) << "\nsecurity: {credentials: team}\n";
+    out << slurp(source_path("config/scenarios/default.yaml")) << kAdversaries << security;
   }
   const fs::path summary = dir.path() / "summary.json";
   const pid_t team = start(binary("trustalloc"),
                            {"team", "run", "--scenario", scenario.string(), "--summary", summary.string(),
-                            "--domain", std::to_string(kDomain), "--rate", "60", "--timeout", "60"},
+                            "--domain", std::to_string(domain), "--rate", "60", "--timeout", "60"},
                            (dir.path() / "team.log").string());
-  ASSERT_GT(team, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  auto rogue = [&](const std::string& name, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"rogue", "--scenario", scenario.string(), "--domain", std::to_string(kDomain),
-                                     "--seconds", "3", "--json", "--victim", "bob"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    return start(binary("trustalloc"), args, (dir.path() / (name + ".log")).string());
-  };
-  const pid_t intruder = rogue("intruder", {"--no-credentials"});
-  const pid_t impostor = rogue("impostor", {"--as", "alice"});
-  EXPECT_EQ(wait_for(intruder), 0) << slurp(dir.path() / "intruder.log");
-  EXPECT_EQ(wait_for(impostor), 0) << slurp(dir.path() / "impostor.log");
-  ASSERT_EQ(wait_for(team), 0) << slurp(dir.path() / "team.log");
+  TeamRun r;
+  r.exit_code = team > 0 ? wait_for(team) : -1;
+  if (fs::exists(summary)) r.summary = nlohmann::json::parse(slurp(summary));
+  return r;
+}
 
-  const auto s = nlohmann::json::parse(slurp(summary));
+const nlohmann::json& adversary(const nlohmann::json& summary, const std::string& name) {
+  for (const auto& a : summary["adversaries"]) {
+    if (a["name"] == name) return a;
+  }
+  static const nlohmann::json none;
+  ADD_FAILURE() << "no adversary " << name << " in " << summary["adversaries"].dump();
+  return none;
+}
+
+TEST(SecureTeam, ARogueAndAnImpostorGetNothingAcceptedInASecuredRun) {
+  TempDir dir("trustalloc-secure-team");
+  make_credentials(dir.path() / "team");
+  ASSERT_FALSE(HasFatalFailure());
+  const TeamRun result = run_team(dir, 199, "\nsecurity: {credentials: team}\n");
+  ASSERT_EQ(result.exit_code, 0) << slurp(dir.path() / "team.log");
+  const auto& s = result.summary;
   EXPECT_EQ(s["tasks_published"], s["tasks_expected"]);  // no forged task was taken
   EXPECT_EQ(s["tasks_completed"], s["tasks_expected"]);
   EXPECT_EQ(s["tasks_lost"], 0);
   EXPECT_EQ(s["tasks_duplicated"], 0);
+  EXPECT_EQ(s["rogue_accepted"], 0) << s["adversaries"].dump(2);
+  EXPECT_EQ(s["intruder_received"], 0);
+  EXPECT_TRUE(s["provenance_missing"].empty()) << s["provenance_missing"].dump();
   EXPECT_GT(s["rejected"]["impostor"].get<int>(), 0) << s["rejected"].dump();
 
-  // What the rogues report: the last line of their logs is their JSON.
-  auto report = [&](const std::string& name) {
-    const std::string text = slurp(dir.path() / (name + ".log"));
-    const auto start_of_json = text.rfind("\n{");
-    return nlohmann::json::parse(start_of_json == std::string::npos ? text : text.substr(start_of_json + 1));
-  };
-  const auto in = report("intruder");
+  // What the rogues report they did (their own JSON, kept in the summary).
+  const auto& in = adversary(s, "intruder-1")["report"];
   EXPECT_EQ(in["received"]["task_requests"], 0);
   EXPECT_EQ(in["received"]["assignments"], 0);
   EXPECT_EQ(in["received"]["outcomes"], 0);
   EXPECT_EQ(in["task_requests"]["matched_readers"], 0);
   EXPECT_EQ(in["assignments"]["matched_readers"], 0);
-  const auto im = report("impostor");
+  EXPECT_GT(in["task_requests"]["published"].get<int>(), 0);  // it tried
+  const auto& im = adversary(s, "impostor-2")["report"];
   EXPECT_FALSE(im["task_requests"]["writer"]);
   EXPECT_FALSE(im["assignments"]["writer"]);
   EXPECT_FALSE(im["coordinator_status"]["writer"]);
   EXPECT_FALSE(im["outcomes_in_victims_partition"]["writer"]);
   EXPECT_GT(im["outcomes_as_victim"]["published"].get<int>(), 0);  // written, and refused by the readers
+  EXPECT_GT(im["outcomes_forged_for_real_tasks"].get<int>(), 0);   // it heard bob's tasks (alice may)
+}
+
+TEST(SecureTeam, TheSameRoguesGetHundredsOfSamplesAcceptedByAPlainTeam) {
+  TempDir dir("trustalloc-plain-team");
+  const TeamRun result = run_team(dir, 189, "");
+  ASSERT_FALSE(result.summary.is_null()) << slurp(dir.path() / "team.log");  // it may lose tasks: not asserted
+  const auto& s = result.summary;
+  ASSERT_TRUE(s["rogue_accepted"].is_number()) << s["adversaries"].dump(2);
+  EXPECT_GT(s["rogue_accepted"].get<int>(), 100) << s["adversaries"].dump(2);
+  EXPECT_GT(s["intruder_received"].get<int>(), 0);
+  for (const char* name : {"intruder-1", "impostor-2"}) {
+    const auto& a = adversary(s, name);
+    EXPECT_GT(a["accepted"]["task_requests"].get<int>(), 0) << name;  // the coordinator took forged tasks
+    EXPECT_GT(a["accepted"]["outcomes"].get<int>(), 0) << name;       // and outcomes in bob's name
+    EXPECT_GT(a["accepted_by"]["coordinator"].get<int>(), 0) << name;
+  }
 }
 
 }  // namespace

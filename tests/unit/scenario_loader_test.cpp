@@ -40,6 +40,12 @@ const BadScenario kBadScenarios[] = {
     {"fault-cut-without-for.yaml", 22, "faults[0].for", "got nothing (the key is missing)"},
     {"fault-kill-while-dead.yaml", 23, "faults[1].at", "expected a time after r1 restarts from its earlier kill (at 6 s)"},
     {"fault-coordinator-restart.yaml", 22, "faults[0].restart_after", "expected no restart_after for the coordinator"},
+    {"adversary-bad-kind.yaml", 22, "adversaries[0].kind", "expected intruder or impostor, got 'spy'"},
+    {"adversary-intruder-as.yaml", 22, "adversaries[0].as", "expected no as: for an intruder"},
+    {"adversary-impostor-without-as.yaml", 22, "adversaries[0].as", "got nothing (the key is missing)"},
+    {"adversary-victim-is-self.yaml", 22, "adversaries[0].victim", "expected a victim other than the impostor's own identity, got 'h1'"},
+    {"adversary-unknown-victim.yaml", 22, "adversaries[0].victim", "got 'h7'"},
+    {"adversary-zero-duration.yaml", 22, "adversaries[0].for", "expected a finite number in [0.1, 86400], got '0'"},
     {"security-unknown-key.yaml", 21, "security.credential", "got unknown key 'credential'"},
     {"security-not-a-map.yaml", 21, "security", "expected a map"},
 };
@@ -148,6 +154,36 @@ faults:
   const Scenario none = load_scenario(kData + "/good.yaml");
   EXPECT_TRUE(none.faults.empty());
   EXPECT_FALSE(none.team.standby_coordinator);
+}
+
+TEST(ScenarioLoader, ReadsAdversariesWithTheirDefaults) {
+  const std::string text = R"(name: a
+dimensions: 2
+tasks: {count: 10, distribution: uniform}
+outcome: {model: logistic}
+reward: {success: {weights: [0.5, 0.5]}}
+kinds: {robot: {cost: {weights: 0.125}}}
+agents:
+  - {id: r1, kind: robot, capabilities: [0.5, 0.5]}
+  - {id: r2, kind: robot, capabilities: [0.5, 0.5]}
+adversaries:
+  - {kind: intruder}
+  - {kind: impostor, as: r1, victim: r2, at: 2.5, for: 6}
+)";
+  const Scenario s = trustalloc::config::parse_scenario(text, "a.yaml");
+  ASSERT_EQ(s.adversaries.size(), 2u);
+  EXPECT_EQ(s.adversaries[0].kind, AdversarySpec::Kind::Intruder);
+  EXPECT_TRUE(s.adversaries[0].as.empty());
+  EXPECT_TRUE(s.adversaries[0].victim.empty());  // the rogue picks the first agent it is not
+  EXPECT_DOUBLE_EQ(s.adversaries[0].at, 1.0);
+  EXPECT_DOUBLE_EQ(s.adversaries[0].duration, 4.0);
+  EXPECT_EQ(s.adversaries[0].line, 11);
+  EXPECT_EQ(s.adversaries[1].kind, AdversarySpec::Kind::Impostor);
+  EXPECT_EQ(s.adversaries[1].as, "r1");
+  EXPECT_EQ(s.adversaries[1].victim, "r2");
+  EXPECT_DOUBLE_EQ(s.adversaries[1].at, 2.5);
+  EXPECT_DOUBLE_EQ(s.adversaries[1].duration, 6.0);
+  EXPECT_TRUE(load_scenario(kData + "/good.yaml").adversaries.empty());
 }
 
 TEST(ScenarioLoader, ReadsSecurityRelativeToTheScenarioFile) {

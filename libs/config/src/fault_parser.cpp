@@ -1,4 +1,5 @@
-// The `faults:` list of a scenario: what `trustalloc team run` injects (docs/scenarios.md).
+// The `faults:` and `adversaries:` lists of a scenario: what `trustalloc team run` injects
+// (docs/scenarios.md).
 #include "parsers.hpp"
 
 #include <algorithm>
@@ -76,6 +77,38 @@ std::vector<FaultSpec> parse_faults(const YamlNode& node, const std::vector<Agen
     faults.push_back(std::move(f));
   }
   return faults;
+}
+
+std::vector<AdversarySpec> parse_adversaries(const YamlNode& node, const std::vector<AgentSpec>& agents) {
+  if (!node.raw().IsSequence()) {
+    node.fail("a list of adversaries ({kind: intruder, ...} or {kind: impostor, as: ID, ...})");
+  }
+  std::vector<AdversarySpec> adversaries;
+  for (const YamlNode& item : node.items()) {
+    item.expect_map();
+    item.allow_only({"kind", "as", "victim", "at", "for"});
+    AdversarySpec a;
+    a.line = item.raw().Mark().line + 1;
+    const YamlNode kind = item.required("kind", "intruder (no credentials) or impostor (a member's credentials)");
+    const std::string k = kind.text();
+    if (k == "intruder") {
+      a.kind = AdversarySpec::Kind::Intruder;
+      if (auto as = item.optional("as")) as->fail("no as: for an intruder (it has no credentials; an impostor has)");
+    } else if (k == "impostor") {
+      a.kind = AdversarySpec::Kind::Impostor;
+      a.as = agent_id(item.required("as", "the agent whose credentials the impostor holds"), agents);
+    } else {
+      kind.fail("intruder or impostor", "'" + k + "'");
+    }
+    if (auto v = item.optional("victim")) {
+      a.victim = agent_id(*v, agents);
+      if (a.victim == a.as) v->fail("a victim other than the impostor's own identity", "'" + a.victim + "'");
+    }
+    if (auto at = item.optional("at")) a.at = at->number(0.0, kLongest);
+    if (auto d = item.optional("for")) a.duration = d->number(0.1, kLongest);
+    adversaries.push_back(std::move(a));
+  }
+  return adversaries;
 }
 
 }  // namespace trustalloc::config::detail

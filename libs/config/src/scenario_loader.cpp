@@ -231,7 +231,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   root.expect_map();
   root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
                    "reward", "allocation", "kinds", "agents", "methods", "convergence", "team", "faults",
-                   "security"});
+                   "adversaries", "security"});
   Scenario s;
   s.name = root.required("name", "a scenario name").text();
   if (auto d = root.optional("description")) s.description = d->text();
@@ -355,6 +355,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
 
   if (auto t = root.optional("team")) parse_team(*t, n, s.team);
   if (auto f = root.optional("faults")) s.faults = detail::parse_faults(*f, s.agents);
+  if (auto a = root.optional("adversaries")) s.adversaries = detail::parse_adversaries(*a, s.agents);
   if (auto sec = root.optional("security")) s.security = detail::parse_security(*sec, base_dir);
 
   if (auto c = root.optional("convergence")) {

@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -31,7 +32,7 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-constexpr int kTopics = 12;
+constexpr int kTopics = kTopicCount;
 
 // IDL type and pub-sub type of each topic.
 template <Topic T> struct Idl;
@@ -88,15 +89,17 @@ class ValidatingListener : public fdds::DataReaderListener {
   using Handler = std::function<void(const Core&)>;
   using LostHandler = std::function<void(const std::string&)>;
   using SeenHandler = std::function<void(const std::string& writer, const Core&)>;
+  using CountHandler = std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t& sender)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
-                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost, SeenHandler seen = nullptr,
-                     const detail::Security* security = nullptr)
+                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost, SeenHandler seen,
+                     CountHandler count, const detail::Security* security)
       : converter_(converter),
         handler_(std::move(handler)),
         reject_(reject),
         own_(own),
         lost_(std::move(lost)),
         seen_(std::move(seen)),
+        count_(std::move(count)),
         security_(security) {}
 
   void on_data_available(fdds::DataReader* reader) override {
@@ -133,6 +136,7 @@ class ValidatingListener : public fdds::DataReaderListener {
         return;
       }
       if (seen_) seen_(to_text(writer), *value);
+      count_(writer.guidPrefix);
       handler_(*value);
     } else if (reject_) {
       reject_(std::get<Rejection>(checked), T, to_text(writer));
@@ -161,6 +165,7 @@ class ValidatingListener : public fdds::DataReaderListener {
   eprosima::fastrtps::rtps::GuidPrefix_t own_;
   LostHandler lost_;
   SeenHandler seen_;
+  CountHandler count_;
   const detail::Security* security_;
 };
 
@@ -342,6 +347,7 @@ struct Bus::Impl {
           if (lost) lost(writer, agent);
         },
         [this](const std::string& writer, const Core& value) { remember_writer(writer, value); },
+        [this](const eprosima::fastrtps::rtps::GuidPrefix_t& sender) { count<T>(sender); },
         security.enabled ? &security : nullptr);
     auto* raw = listener.get();
     e.listener = std::move(listener);
@@ -349,6 +355,15 @@ struct Bus::Impl {
     e.reader = sub->create_datareader(topic<T>(), qos, raw);
     if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
     return raw;
+  }
+
+  // One more sample of `T` delivered from `sender` (accepted_by_sender).
+  template <Topic T>
+  void count(const eprosima::fastrtps::rtps::GuidPrefix_t& sender) {
+    std::lock_guard<std::mutex> l(callback_mutex);
+    auto [it, fresh] = sender_index.try_emplace(sender, senders.size());
+    if (fresh) senders.push_back({to_text(sender), {}});
+    ++senders[it->second].accepted[static_cast<int>(T)];
   }
 
   // Which agent an agent-status writer speaks for (to name the agent whose liveliness is lost).
@@ -380,6 +395,8 @@ struct Bus::Impl {
   std::function<void(const std::string&, std::optional<AgentIndex>)> agent_lost;
   std::function<void(const std::string&)> coordinator_lost;
   std::unordered_map<std::string, AgentIndex> status_writers;  // agent status writer → its agent
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::size_t> sender_index;  // → senders
+  std::vector<SenderCounts> senders;  // in the order first heard
 };
 
 Bus::Bus(const Scenario& team, BusOptions options, RejectionHandler on_reject)
@@ -497,5 +514,10 @@ int Bus::matched_writers(Topic t) const {
 }
 
 std::string Bus::guid() const { return to_text(impl_->participant->guid().guidPrefix); }
+
+std::vector<SenderCounts> Bus::accepted_by_sender() const {
+  std::lock_guard<std::mutex> lock(impl_->callback_mutex);
+  return impl_->senders;
+}
 
 }  // namespace trustalloc::dds

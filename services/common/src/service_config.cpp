@@ -4,6 +4,7 @@
 #include "trustalloc/config/yaml_node.hpp"
 
 #include <arpa/inet.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -71,6 +72,9 @@ ConfigFlags::ConfigFlags(CLI::App& app) {
   app.add_option("--security", security_,
                  "DDS Security: the credentials directory of `trustalloc security init` (overrides the "
                  "config and the scenario's security.credentials)");
+  app.add_option("--provenance", provenance_,
+                 "At exit, write here (JSON) how many samples of each topic this process accepted from "
+                 "each other participant (overrides the config)");
 }
 
 void ConfigFlags::add_agent_flag(CLI::App& app) {
@@ -94,7 +98,7 @@ ServiceConfig ConfigFlags::finish() const {
     text << in.rdbuf();
     const auto root = config::YamlNode::parse(text.str(), config_file_);
     root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport", "state", "discovery_server",
-                     "security"});
+                     "security", "provenance"});
     if (auto s = root.optional("scenario")) c.scenario = resolve(s->text(), config_file_);
     if (auto d = root.optional("domain")) c.domain = static_cast<int>(d->integer(0, 232));
     if (auto q = root.optional("qos")) c.qos = resolve(q->text(), config_file_);
@@ -104,6 +108,7 @@ ServiceConfig ConfigFlags::finish() const {
     if (auto s = root.optional("state")) c.state = resolve(s->text(), config_file_);
     if (auto d = root.optional("discovery_server")) c.discovery_server = parse_discovery_server(d->text(), &*d);
     if (auto d = root.optional("security")) c.security = resolve(d->text(), config_file_);
+    if (auto p = root.optional("provenance")) c.provenance = resolve(p->text(), config_file_);
   }
   if (scenario_) c.scenario = *scenario_;
   if (domain_) c.domain = *domain_;
@@ -114,6 +119,7 @@ ServiceConfig ConfigFlags::finish() const {
   if (state_) c.state = *state_;
   if (discovery_server_) c.discovery_server = parse_discovery_server(*discovery_server_, nullptr);
   if (security_) c.security = *security_;
+  if (provenance_) c.provenance = *provenance_;
   if (c.scenario.empty()) {
     throw config::ConfigError(config_file_.empty() ? "(command line)" : config_file_, 0, 0,
                               "scenario", "a scenario file (--scenario or scenario: in --config)",
@@ -140,6 +146,28 @@ Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags,
     s.exit_code = 2;
   }
   return s;
+}
+
+}  // namespace trustalloc::service
+
+namespace trustalloc::service {
+
+void write_provenance(const ServiceConfig& config, const std::string& process, const dds::Bus& bus,
+                      spdlog::logger& log) {
+  if (config.provenance.empty()) return;
+  nlohmann::ordered_json senders = nlohmann::ordered_json::array();
+  for (const auto& s : bus.accepted_by_sender()) {
+    nlohmann::ordered_json accepted = nlohmann::ordered_json::object();
+    for (int t = 0; t < dds::kTopicCount; ++t) {
+      if (s.accepted[t] == 0) continue;
+      accepted[std::string(dds::topic_name(static_cast<dds::Topic>(t))).substr(11)] = s.accepted[t];
+    }
+    senders.push_back({{"participant", s.participant}, {"accepted", accepted}});
+  }
+  const nlohmann::ordered_json j = {{"process", process}, {"participant", bus.guid()}, {"accepted_from", senders}};
+  std::ofstream out(config.provenance);
+  out << j.dump(2) << "\n";
+  if (!out) log.error("cannot write the provenance file {}", config.provenance);
 }
 
 }  // namespace trustalloc::service

@@ -74,6 +74,22 @@ struct FaultSpec {
   int line = 0;                         ///< where it was written (1-based; 0 when unknown)
 };
 
+/// A hostile process that `team run` starts beside the team (`trustalloc rogue`): it tries to
+/// read the team and to forge task requests, assignments, coordinator status and outcomes in
+/// `victim`'s name; the summary reports what the team accepted from it (`rogue_accepted`).
+struct AdversarySpec {
+  enum class Kind {
+    Intruder,  ///< joins without credentials
+    Impostor,  ///< joins with the credentials of agent `as` and speaks in `victim`'s name
+  };
+  Kind kind = Kind::Intruder;  ///< who it is
+  std::string as;              ///< Impostor: whose credentials it holds (an agent id)
+  std::string victim;          ///< the agent it speaks for; empty: the first agent that is not `as`
+  double at = 1.0;             ///< when it starts, seconds after the team's processes
+  double duration = 4.0;       ///< how long it keeps trying, in seconds
+  int line = 0;                ///< where it was written (1-based; 0 when unknown)
+};
+
 /// DDS Security of a team (docs/security.md): every service joins with its own credentials.
 struct SecuritySpec {
   /// What `trustalloc security init` wrote: identity_ca.pem, permissions_ca.pem,
@@ -131,6 +147,7 @@ struct Scenario {
   std::optional<ConvergenceSpec> convergence;  ///< what `converge` learns
   TeamSpec team;                   ///< what `team run` and the services use
   std::vector<FaultSpec> faults;   ///< what `team run` injects, in file order
+  std::vector<AdversarySpec> adversaries;  ///< hostile processes `team run` starts beside the team
   std::optional<SecuritySpec> security;  ///< DDS Security; unset: a plain (unprotected) team
 
   /// Index of the agent called `id`, or agents.size() when there is none.

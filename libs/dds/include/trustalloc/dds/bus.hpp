@@ -13,10 +13,13 @@
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
 
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace trustalloc::dds {
 
@@ -36,13 +39,26 @@ enum class Topic {
   Results,
 };
 
+/// How many topics there are.
+inline constexpr int kTopicCount = 12;
+
 /// The DDS topic name of `t` ("trustalloc/assignments", ...); also its QoS profile's suffix.
 const char* topic_name(Topic t);
 
+/// What a bus let through from one other participant: the samples of each topic (indexed by
+/// Topic) that passed validation (and, when secured, the per-agent partition check) and reached
+/// a handler. The process's logic may still refuse one (a duplicate, an outcome of someone
+/// else's task); this counts what got past the middleware and the bus.
+struct SenderCounts {
+  std::string participant;  ///< its GUID prefix, as Bus::guid() prints it
+  std::array<std::uint64_t, kTopicCount> accepted{};  ///< by topic
+};
+
 /// Which transports the participant uses.
 enum class Transport {
-  Default,  ///< Fast DDS built-ins: shared memory on one host, UDP between hosts
-  Udp,      ///< UDPv4 only, data sharing off (containers, or measuring the network path)
+  Default,  ///< the QoS file's: config/qos/trustalloc.xml has UDPv4 only, data sharing off (no
+            ///< shared memory: it does not survive a SIGKILL, docs/reliability.md)
+  Udp,      ///< UDPv4 only, data sharing off, whatever the QoS file says
 };
 
 /// DDS Security of a bus (docs/security.md): PKI-DH authentication, Access-Permissions,
@@ -141,6 +157,9 @@ class Bus {
   int matched_writers(Topic t) const;
   /// This participant's GUID prefix, as printed in rejection logs.
   std::string guid() const;
+  /// Who this bus heard: every other participant that a sample was delivered from, in the order
+  /// first heard (SenderCounts).
+  std::vector<SenderCounts> accepted_by_sender() const;
 
  private:
   struct Impl;

@@ -27,12 +27,15 @@ struct ServiceConfig {
   std::string discovery_server;
   /// DDS Security credentials (`trustalloc security init`); empty: the scenario's, if any.
   std::string security;
+  /// Where to write, at exit, what this process accepted from whom (write_provenance); empty:
+  /// nowhere.
+  std::string provenance;
 
   /// The bus options these settings describe.
   dds::BusOptions bus(const std::string& participant_name) const;
 };
 
-/// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security (and the extra flags the
+/// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security, --provenance (and the extra flags the
 /// service adds itself) on `app`; the returned object is filled by finish().
 class ConfigFlags {
  public:
@@ -50,7 +53,7 @@ class ConfigFlags {
  private:
   std::string config_file_;
   std::optional<std::string> scenario_, qos_, agent_, summary_, transport_, state_, discovery_server_,
-      security_;
+      security_, provenance_;
   std::optional<int> domain_;
 };
 
@@ -65,5 +68,13 @@ struct Startup {
 /// usage error or a ConfigError is printed (the latter to `log`) and gives exit code 2.
 Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags,
               spdlog::logger& log);
+
+/// Writes `config.provenance` (when set): this process's name and participant, and for every
+/// participant it accepted samples from, how many of each topic (dds::Bus::accepted_by_sender),
+/// as JSON: {"process", "participant", "accepted_from": [{"participant", "accepted": {topic: n}}]}.
+/// `trustalloc team run` adds these up to tell what adversaries got through (`rogue_accepted`).
+/// A failure to write is logged, not thrown: the process is stopping.
+void write_provenance(const ServiceConfig& config, const std::string& process, const dds::Bus& bus,
+                      spdlog::logger& log);
 
 }  // namespace trustalloc::service
