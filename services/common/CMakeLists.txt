@@ -1,6 +1,7 @@
 # What every service main shares: config flags, signals, logging, the event loop.
 find_package(spdlog REQUIRED)
 add_library(trustalloc_service
+  src/handshake_watch.cpp
   src/runtime.cpp
   src/service_config.cpp
   src/shared_memory.cpp

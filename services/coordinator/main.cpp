@@ -5,6 +5,7 @@
 #include "trustalloc/core/team_simulation.hpp"
 #include "trustalloc/report/negotiation_report.hpp"
 #include "trustalloc/report/team_summary.hpp"
+#include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
 #include "trustalloc/store/ledger_store.hpp"
@@ -229,6 +230,7 @@ int main(int argc, char** argv) {
   };
   log->info("coordinating {} agents on domain {}, {} tasks expected", n, config.domain, expected);
 
+  service::HandshakeWatch handshakes;
   service::EventLoop::Hooks hooks;
   hooks.tick_period = std::chrono::milliseconds(20);
   hooks.after_jobs = flush;  // every decision of a burst of inputs in one sample
@@ -238,6 +240,9 @@ int main(int argc, char** argv) {
       last_assert = now;
       bus.assert_liveliness();
     }
+    // DDS Security: a stalled handshake, while the team assembles. The task requests heard so
+    // far come again from the task source's durable history: dropped here, not counted twice.
+    if (!started && now - start < assemble_timeout && handshakes.check(bus, now, *log)) early.clear();
     if (resuming && !started && coordination.role() == Coordination::Role::Standby) {
       const bool all_heard = std::all_of(heard.begin(), heard.end(), [](bool h) { return h; });
       if ((all_heard && bus.matched_readers(dds::Topic::Assignments) >= static_cast<int>(n)) ||

@@ -1,6 +1,7 @@
 // task-source — feeds the scenario's tasks to the coordinator: the same stream, task for task,
 // as run 1 of `trustalloc simulate` with the same seed.
 #include "trustalloc/core/simulation.hpp"
+#include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
 
@@ -33,7 +34,9 @@ int main(int argc, char** argv) {
   });
 
   const double start = monotonic_seconds();
+  service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake with the coordinator
   while (!service::stop_requested() && bus.matched_readers(dds::Topic::TaskRequests) < 1) {
+    handshakes.check(bus, monotonic_seconds(), *log);
     if (monotonic_seconds() - start > 60.0) {
       log->error("no coordinator after 60 s");
       return 1;

@@ -3,6 +3,7 @@
 // publishes how they went. The logic is trustalloc::AgentLogic (libs/core).
 #include "trustalloc/core/agent_logic.hpp"
 #include "trustalloc/core/simulation.hpp"
+#include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
 #include "trustalloc/store/agent_store.hpp"
@@ -257,10 +258,12 @@ int main(int argc, char** argv) {
   bool introduced = false;
   const double start = monotonic_seconds();
   double last_status = 0, last_waiting = start;
+  service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake, while the team assembles
   log->info("{} ({}) on domain {}, {} teammates", me.id, to_string(me.kind), config.domain, n - 1);
   service::EventLoop::Hooks hooks;
   hooks.tick = [&] {
     const double now = monotonic_seconds();
+    if (!introduced) handshakes.check(bus, now, *log);
     if (!introduced && now - last_waiting >= 5.0) {
       last_waiting = now;
       log->info("waiting for the team: {} of {} outcome readers matched (every teammate and the coordinator)",

@@ -23,6 +23,9 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <shared_mutex>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -91,7 +94,7 @@ class ValidatingListener : public fdds::DataReaderListener {
   using SeenHandler = std::function<void(const std::string& writer, const Core&)>;
   using CountHandler = std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t& sender)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
-                     eprosima::fastrtps::rtps::GuidPrefix_t own, LostHandler lost, SeenHandler seen,
+                     const eprosima::fastrtps::rtps::GuidPrefix_t& own, LostHandler lost, SeenHandler seen,
                      CountHandler count, const detail::Security* security)
       : converter_(converter),
         handler_(std::move(handler)),
@@ -162,7 +165,7 @@ class ValidatingListener : public fdds::DataReaderListener {
   const Converter& converter_;
   Handler handler_;
   const RejectionHandler& reject_;
-  eprosima::fastrtps::rtps::GuidPrefix_t own_;
+  const eprosima::fastrtps::rtps::GuidPrefix_t& own_;  // the bus's: a rejoin changes it
   LostHandler lost_;
   SeenHandler seen_;
   CountHandler count_;
@@ -243,7 +246,14 @@ struct Bus::Impl {
       discovery.m_DiscoveryServers.push_back(remote);
     }
     security = detail::configure_security(team, options, qos);  // throws on bad credentials
-    participant = factory->create_participant(options.domain, qos, security.writers.get(),
+    participant_qos = qos;
+    join();
+  }
+
+  // The participant, its publishers and subscribers (not the topics, writers and readers).
+  void join() {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    participant = factory->create_participant(options.domain, participant_qos, security.writers.get(),
                                               fdds::StatusMask::none());
     if (!participant) {
       throw std::runtime_error("cannot create a DDS participant on domain " +
@@ -263,8 +273,39 @@ struct Bus::Impl {
     if (!publisher || !subscriber || (security.enabled && (!agent_publisher || !agent_subscriber))) {
       participant->delete_contained_entities();
       factory->delete_participant(participant);  // the destructor will not run
+      participant = nullptr;
       throw std::runtime_error("cannot create DDS publisher/subscriber");
     }
+    own = participant->guid().guidPrefix;
+  }
+
+  // Leaves the domain and joins it again as a new participant, with the same writers and
+  // readers (and listeners). What the old writers had not delivered is gone: only for a
+  // process that has not started its work (Bus::rejoin).
+  void rejoin() {
+    std::unique_lock<std::shared_mutex> exclusive(entities);
+    std::array<bool, kTopics> had_writer{};
+    for (int t = 0; t < kTopics; ++t) had_writer[t] = endpoints[t].writer != nullptr;
+    participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    participant = nullptr;
+    publisher = agent_publisher = nullptr;
+    subscriber = agent_subscriber = nullptr;
+    for (auto& e : endpoints) e.topic = nullptr, e.writer = nullptr, e.reader = nullptr;
+    join();
+    recreate(had_writer, std::make_index_sequence<kTopics>{});
+    ++rejoins;
+  }
+
+  template <std::size_t... I>
+  void recreate(const std::array<bool, kTopics>& had_writer, std::index_sequence<I...>) {
+    (recreate_endpoint<static_cast<Topic>(I)>(had_writer[I]), ...);
+  }
+
+  template <Topic T>
+  void recreate_endpoint(bool had_writer) {
+    if (had_writer) writer<T>();
+    if (endpoints[static_cast<int>(T)].listener) create_reader<T>();
   }
 
   ~Impl() {
@@ -311,11 +352,13 @@ struct Bus::Impl {
   bool publish(const Core& value) {
     typename Idl<T>::Msg sample;
     converter.to_idl(value, sample);
+    std::shared_lock<std::shared_mutex> shared(entities);
     return writer<T>()->write(&sample);
   }
 
   template <Topic T, typename Core>
   ValidatingListener<T, Core>* subscribe(std::function<void(const Core&)> handler) {
+    std::shared_lock<std::shared_mutex> shared(entities);
     std::lock_guard<std::mutex> lock(mutex);
     Endpoint& e = endpoints[static_cast<int>(T)];
     if (e.reader) throw std::logic_error(std::string("subscribed twice to ") + topic_name(T));
@@ -325,7 +368,7 @@ struct Bus::Impl {
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
     auto listener = std::make_unique<ValidatingListener<T, Core>>(
-        converter, std::move(handler), reject, participant->guid().guidPrefix,
+        converter, std::move(handler), reject, own,
         [this](const std::string& writer) {
           if constexpr (T == Topic::CoordinatorStatus) {
             std::function<void(const std::string&)> lost;
@@ -351,10 +394,23 @@ struct Bus::Impl {
         security.enabled ? &security : nullptr);
     auto* raw = listener.get();
     e.listener = std::move(listener);
-    auto* sub = detail::is_agent_topic(T) && agent_subscriber ? agent_subscriber : subscriber;
-    e.reader = sub->create_datareader(topic<T>(), qos, raw);
-    if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
+    create_reader<T>(qos);
     return raw;
+  }
+
+  template <Topic T>
+  void create_reader(std::optional<fdds::DataReaderQos> given = std::nullopt) {
+    fdds::DataReaderQos qos;
+    if (given) {
+      qos = *given;
+    } else {
+      subscriber->get_datareader_qos_from_profile(profile_of(T), qos);  // checked when subscribing
+      if (options.transport == Transport::Udp) qos.data_sharing().off();
+    }
+    Endpoint& e = endpoints[static_cast<int>(T)];
+    auto* sub = detail::is_agent_topic(T) && agent_subscriber ? agent_subscriber : subscriber;
+    e.reader = sub->create_datareader(topic<T>(), qos, e.listener.get());
+    if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
   }
 
   // One more sample of `T` delivered from `sender` (accepted_by_sender).
@@ -381,7 +437,12 @@ struct Bus::Impl {
   Converter converter;
   BusOptions options;
   RejectionHandler reject;
+  // Held shared by whoever uses the entities, exclusively by rejoin(); taken before `mutex`.
+  std::shared_mutex entities;
   std::mutex mutex;
+  fdds::DomainParticipantQos participant_qos;
+  eprosima::fastrtps::rtps::GuidPrefix_t own;  // this participant's GUID prefix
+  int rejoins = 0;
   detail::Security security;  // outlives the participant, whose listener it holds
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
@@ -405,6 +466,7 @@ Bus::Bus(const Scenario& team, BusOptions options, RejectionHandler on_reject)
 Bus::~Bus() = default;
 
 void Bus::advertise(Topic t) {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
   switch (t) {
     case Topic::TaskRequests: impl_->writer<Topic::TaskRequests>(); break;
     case Topic::Announcements: impl_->writer<Topic::Announcements>(); break;
@@ -487,6 +549,7 @@ void Bus::on_coordinator_lost(std::function<void(const std::string&)> handler) {
 }
 
 void Bus::assert_liveliness() {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   for (auto& e : impl_->endpoints) {
     if (e.writer && e.writer->get_qos().liveliness().kind == fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS) {
@@ -496,6 +559,7 @@ void Bus::assert_liveliness() {
 }
 
 int Bus::matched_readers(Topic t) const {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   const auto& e = impl_->endpoints[static_cast<int>(t)];
   if (!e.writer) return 0;
@@ -505,6 +569,7 @@ int Bus::matched_readers(Topic t) const {
 }
 
 int Bus::matched_writers(Topic t) const {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   const auto& e = impl_->endpoints[static_cast<int>(t)];
   if (!e.reader) return 0;
@@ -513,7 +578,20 @@ int Bus::matched_writers(Topic t) const {
   return status.current_count;
 }
 
-std::string Bus::guid() const { return to_text(impl_->participant->guid().guidPrefix); }
+std::string Bus::guid() const {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  return to_text(impl_->own);
+}
+
+std::size_t Bus::stalled_handshakes(double patience_s, bool only_smaller) const {
+  if (!impl_->security.enabled) return 0;
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  return impl_->security.writers->stalled(patience_s, only_smaller ? &impl_->own : nullptr);
+}
+
+void Bus::rejoin() { impl_->rejoin(); }
+
+int Bus::rejoins() const { return impl_->rejoins; }
 
 std::vector<SenderCounts> Bus::accepted_by_sender() const {
   std::lock_guard<std::mutex> lock(impl_->callback_mutex);

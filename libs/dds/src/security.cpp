@@ -2,6 +2,8 @@
 
 #include "credentials.hpp"
 
+#include <chrono>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
@@ -44,6 +46,42 @@ void WriterPartitions::on_publisher_discovery(eprosima::fastdds::dds::DomainPart
   if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) return;
   std::lock_guard<std::mutex> lock(mutex_);
   partitions_[info.info.guid()] = info.info.m_qos.m_partition.getNames();
+}
+
+namespace {
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void WriterPartitions::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                                rtps::ParticipantDiscoveryInfo&& info) {
+  const auto prefix = info.info.m_guid.guidPrefix;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
+    if (!settled_.count(prefix)) pending_.emplace(prefix, steady_seconds());
+  } else if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
+             info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
+    pending_.erase(prefix);
+    settled_.erase(prefix);
+  }
+}
+
+void WriterPartitions::onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                                   rtps::ParticipantAuthenticationInfo&& info) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_.erase(info.guid.guidPrefix);
+  settled_.insert(info.guid.guidPrefix);
+}
+
+std::size_t WriterPartitions::stalled(double patience_s, const rtps::GuidPrefix_t* below) const {
+  const double now = steady_seconds();
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::size_t n = 0;
+  for (const auto& [prefix, since] : pending_) {
+    if (now - since >= patience_s && (!below || prefix < *below)) ++n;
+  }
+  return n;
 }
 
 std::optional<std::vector<std::string>> WriterPartitions::of(const rtps::GUID_t& writer) const {

@@ -15,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,18 +26,29 @@ bool is_agent_topic(Topic t);
 /// "agent.<id>": the partition only agent `id`'s permissions let it publish in.
 std::string agent_partition(const std::string& id);
 
-/// Remembers the partitions of every remote writer as discovery reports it, so that a reader
-/// can tell in whose partition a sample was written.
+/// The secured participant's listener. Remembers the partitions of every remote writer as
+/// discovery reports it, so that a reader can tell in whose partition a sample was written; and
+/// which discovered participants have not finished authentication (Bus::stalled_handshakes).
 class WriterPartitions : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant* participant,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
   /// The partitions of `writer`, when it was discovered.
   std::optional<std::vector<std::string>> of(const eprosima::fastrtps::rtps::GUID_t& writer) const;
+  /// Participants discovered at least `patience_s` ago whose authentication has neither passed
+  /// nor failed; with `below`, only those whose GUID prefix is smaller than it.
+  std::size_t stalled(double patience_s, const eprosima::fastrtps::rtps::GuidPrefix_t* below) const;
 
  private:
   mutable std::mutex mutex_;
   std::map<eprosima::fastrtps::rtps::GUID_t, std::vector<std::string>> partitions_;
+  // Discovered and not yet authenticated (nor refused): when it was discovered (steady clock).
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, double> pending_;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> settled_;  // authenticated or refused
 };
 
 /// What a secured bus does differently; `enabled` false: nothing.

@@ -14,6 +14,7 @@
 #include "trustalloc/core/scenario.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -160,6 +161,21 @@ class Bus {
   /// Who this bus heard: every other participant that a sample was delivered from, in the order
   /// first heard (SenderCounts).
   std::vector<SenderCounts> accepted_by_sender() const;
+
+  /// DDS Security only (0 otherwise): how many participants were discovered at least
+  /// `patience_s` seconds ago and have neither passed nor failed authentication. With Fast DDS
+  /// 2.9 a handshake whose messages were lost (several participants starting at once on a busy
+  /// machine) is never completed: the pair stays unauthenticated for good (docs/security.md).
+  /// `only_smaller`: count only peers whose GUID prefix is below this participant's, so that of
+  /// two participants that both see their handshake stalled, one acts first.
+  std::size_t stalled_handshakes(double patience_s, bool only_smaller = false) const;
+  /// Leaves the domain and joins it again as a new participant (a new GUID), with the same
+  /// writers, readers and handlers; every handshake starts afresh. Samples the old writers had
+  /// not delivered are lost: call it only before the process has started its work (while its
+  /// team assembles). Not from a handler.
+  void rejoin();
+  /// How many times rejoin() ran.
+  int rejoins() const;
 
  private:
   struct Impl;
