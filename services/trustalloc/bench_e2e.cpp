@@ -7,6 +7,8 @@
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
+#include "trustalloc/service/handshake_watch.hpp"
+#include "trustalloc/service/runtime.hpp"
 #include "trustalloc/dds/ping.hpp"
 
 #include <fmt/format.h>
@@ -141,7 +143,10 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, in
     seen.introduced[b.agent] = true;
   });
   const auto deadline = Clock::now() + std::chrono::seconds(60);
+  service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake (docs/security.md)
+  const auto log = service::make_logger("bench");
   for (;;) {
+    handshakes.check(*bus, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(), *log);
     bool all = bus->matched_readers(dds::Topic::TaskRequests) >= 1;
     {
       std::lock_guard<std::mutex> l(seen.mutex);

@@ -75,8 +75,10 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& log)
   return pid;
 }
 
-// SIGKILL leaves the killed process's Fast DDS shared-memory files in /dev/shm; the helper that
-// removes them is shared with `trustalloc team run` (services/common).
+// SIGKILL leaves the killed process's Fast DDS shared-memory files in /dev/shm (when a QoS file
+// turns shared memory on; the project's does not); the helpers that find and remove them are
+// shared with `trustalloc team run` (services/common).
 using service::remove_shared_memory_of;
+using service::shared_memory_files_of;
 
 }  // namespace trustalloc::test

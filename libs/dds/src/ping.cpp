@@ -42,6 +42,7 @@ struct PingEndpoint::Impl : public fdds::DataReaderListener {
     qos.name(role == Role::Ping ? "trustalloc-ping" : "trustalloc-pong");
     if (options.transport == Transport::Udp) {
       qos.transport().use_builtin_transports = false;
+      qos.transport().user_transports.clear();  // instead of the QoS file's, not beside them
       qos.transport().user_transports.push_back(
           std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
     }

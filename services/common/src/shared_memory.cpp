@@ -11,11 +11,12 @@
 
 namespace trustalloc::service {
 
-void remove_shared_memory_of(pid_t pid, int domain) {
+std::vector<std::string> shared_memory_files_of(pid_t pid, int domain) {
   namespace fs = std::filesystem;
   const int first_port = 7400 + 250 * domain, last_port = first_port + 250;
   char pid_bytes[8];
   std::snprintf(pid_bytes, sizeof pid_bytes, "%02x.%02x", pid & 0xff, (pid >> 8) & 0xff);
+  std::vector<std::string> files;
   std::error_code ec;
   for (const auto& f : fs::directory_iterator("/dev/shm", ec)) {
     const std::string name = f.path().filename().string();
@@ -27,8 +28,15 @@ void remove_shared_memory_of(pid_t pid, int domain) {
     } else if (name.rfind("fast_datasharing_", 0) == 0) {
       ours = name.compare(17 + 12, 5, pid_bytes) == 0;  // "01.0f.hh.hh." then the pid bytes
     }
-    if (ours) fs::remove(f.path(), ec);
+    if (ours) files.push_back(name);
   }
+  return files;
+}
+
+void remove_shared_memory_of(pid_t pid, int domain) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const auto& name : shared_memory_files_of(pid, domain)) fs::remove("/dev/shm/" + name, ec);
   // Its global segment: `fastrtps_<id>` with a lock file `fastrtps_<id>_el` that a live owner
   // holds locked. A lock we can take is a dead owner's.
   for (const auto& f : fs::directory_iterator("/dev/shm", ec)) {

@@ -4,12 +4,20 @@
 
 #include <sys/types.h>
 
+#include <string>
+#include <vector>
+
 namespace trustalloc::service {
 
-/// Removes the Fast DDS files of the dead process `pid`: the shared-memory ports of DDS domain
-/// `domain` (every other participant of that domain must have closed: the ports are shared),
-/// its data-sharing segments (named by its GUID prefix, whose bytes 4–5 are its pid,
-/// little-endian), and global segments whose lock file no live process holds.
+/// The Fast DDS files in /dev/shm (names) of the process `pid` and of DDS domain `domain`: the
+/// shared-memory ports of the domain (also its other participants': the ports are shared) and
+/// the data-sharing segments of `pid` (named by its GUID prefix, whose bytes 4–5 are its pid,
+/// little-endian). With the project's QoS (UDPv4 only, data sharing off) there are none.
+std::vector<std::string> shared_memory_files_of(pid_t pid, int domain);
+
+/// Removes the Fast DDS files of the dead process `pid`: shared_memory_files_of(pid, domain)
+/// (every other participant of that domain must have closed) and global segments whose lock
+/// file no live process holds.
 void remove_shared_memory_of(pid_t pid, int domain);
 
 }  // namespace trustalloc::service
