@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <thread>
 #include <unordered_map>
+#include <unordered_set>
 
 using namespace trustalloc;
 using service::monotonic_seconds;
@@ -219,10 +221,58 @@ int main(int argc, char** argv) {
       flush();
     });
   });
+  // The ledger's final states (the coordinator's results, TRANSIENT_LOCAL): what this agent
+  // missed while it was down, cut off, or before it joined. A live agent learns from the
+  // outcomes themselves, so the reader exists only while catching up: from its creation until
+  // it matched the coordinator's results writer and has received as many results as the
+  // coordinator said it had completed (in a status heard meanwhile) — the durable history
+  // arrives in one burst —, at most kCatchUp after the match. A reader in every agent for every
+  // result cost ~45 % of the team's throughput (docs/benchmarks.md). Event thread only.
+  constexpr double kCatchUp = 3.0;
+  bool reading_results = false;
+  std::optional<double> results_matched_at;
+  std::optional<std::uint64_t> completed;  // tasks_completed of the latest coordinator status
+  std::unordered_set<std::uint64_t> results_heard;  // in this catch-up
+  auto read_results = [&](const char* why) {
+    if (reading_results) return;
+    reading_results = true;
+    results_matched_at.reset();
+    completed.reset();
+    results_heard.clear();
+    bus.on_result([&](const TaskResult& r) {
+      loop.post([&, r] {
+        if (reading_results) results_heard.insert(r.decision.task_id);
+        check(agent.on_result(r, out), "result", r.decision.task_id);
+        flush();
+      });
+    });
+    log->debug("catching up on the coordinator's results ({})", why);
+  };
+  auto catch_up_tick = [&](double now) {
+    if (!reading_results) return;
+    if (!results_matched_at) {
+      if (bus.matched_writers(dds::Topic::Results) >= 1) results_matched_at = now;
+      return;
+    }
+    const bool told_all = completed && results_heard.size() >= *completed;
+    if (told_all || now - *results_matched_at >= kCatchUp) {
+      bus.unsubscribe(dds::Topic::Results);
+      reading_results = false;
+      log->debug("caught up on the coordinator's results ({} heard)", results_heard.size());
+    }
+  };
+  read_results("starting");
   // A coordinator that restarted may have died before it heard our last outcomes: say them again.
+  // One lost and heard again (a failover, or this agent's link was cut): catch up on results.
   std::unordered_map<std::string, std::uint64_t> coordinators;  // id → incarnation (event thread)
+  bool coordinator_lost = false;
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {
     loop.post([&, s] {
+      if (reading_results) completed = std::max(completed.value_or(0), s.tasks_completed);
+      if (coordinator_lost) {
+        coordinator_lost = false;
+        read_results("a coordinator was lost and one is heard again");
+      }
       auto [it, fresh] = coordinators.emplace(s.coordinator_id, s.incarnation);
       if (fresh || it->second == s.incarnation) return;
       it->second = s.incarnation;
@@ -230,15 +280,10 @@ int main(int argc, char** argv) {
       log->info("{} restarted (incarnation {}): {} outcome(s) it has not confirmed are published again",
                 s.coordinator_id, s.incarnation, again.size());
       outcomes.insert(outcomes.end(), again.begin(), again.end());
+      read_results("a new coordinator incarnation");
     });
   });
-  // The ledger's final states: what this agent missed while it was down, or before it joined.
-  bus.on_result([&](const TaskResult& r) {
-    loop.post([&, r] {
-      check(agent.on_result(r, out), "result", r.decision.task_id);
-      flush();
-    });
-  });
+  bus.on_coordinator_lost([&](const std::string&) { loop.post([&] { coordinator_lost = true; }); });
   if (scenario.team.negotiation.enabled) {
     bus.on_negotiation_call([&](const negotiation::Call& c) {
       loop.post([&, c] {
@@ -263,6 +308,7 @@ int main(int argc, char** argv) {
   service::EventLoop::Hooks hooks;
   hooks.tick = [&] {
     const double now = monotonic_seconds();
+    catch_up_tick(now);
     if (!introduced) handshakes.check(bus, now, *log);
     if (!introduced && now - last_waiting >= 5.0) {
       last_waiting = now;

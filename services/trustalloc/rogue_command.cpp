@@ -6,6 +6,8 @@
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
+#include "trustalloc/service/handshake_watch.hpp"
+#include "trustalloc/service/runtime.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -120,6 +122,30 @@ int run_rogue(const RogueOptions& o) {
 
   Attempt task, assignment, status, outcome, partition_outcome;
   const Vector requirements = Vector::Constant(team.dimensions, 0.5);
+  // An impostor with an agent's credentials is a member as far as authentication goes: it first
+  // waits (at most 10 s) until the team hears it — its outcome writer matched a reader —, healing
+  // a stalled handshake as the services do, so that its attempts are tested against a team that
+  // listens. An intruder never matches anyone: it starts at once.
+  double waited_s = 0;
+  bool can_write_outcomes = !o.no_credentials;
+  if (can_write_outcomes) {
+    try {
+      bus.advertise(dds::Topic::Outcomes);
+    } catch (const std::exception&) {
+      can_write_outcomes = false;  // not an agent's credentials (say, a coordinator's): no wait
+    }
+  }
+  if (can_write_outcomes) {
+    const auto log = service::make_logger("rogue");
+    service::HandshakeWatch handshakes;
+    const auto begin = Clock::now();
+    while (bus.matched_readers(dds::Topic::Outcomes) < 1 + (readers["outcomes"] == "created" ? 1 : 0) &&
+           Clock::now() - begin < std::chrono::seconds(10)) {
+      handshakes.check(bus, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(), *log);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    waited_s = std::chrono::duration<double>(Clock::now() - begin).count();
+  }
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.seconds);
   std::uint64_t k = 0;
   int real_tasks_forged = 0;
@@ -161,6 +187,7 @@ int run_rogue(const RogueOptions& o) {
       {"victim", victim},
       {"forged_task_ids_from", o.first_task},
       {"participants", participants},
+      {"waited_for_the_team_s", waited_s},
       {"outcomes_forged_for_real_tasks", real_tasks_forged},
       {"task_requests", to_json(task)},
       {"assignments", to_json(assignment)},

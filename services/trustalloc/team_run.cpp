@@ -261,7 +261,7 @@ int run_team(const TeamRunOptions& o) {
   // A rogue ends by itself when its time is up and then reports; give it that long.
   for (std::size_t i = 0; i < rogues.size(); ++i) {
     if (rogues[i].pid <= 0) continue;
-    const double until = zero + rogue_started[i] + scenario.adversaries[i].duration + 10.0;
+    const double until = zero + rogue_started[i] + scenario.adversaries[i].duration + 20.0;  // + waiting to be heard
     while (!rogues[i].exited && !reap(rogues[i], false) && monotonic_now() < until && !g_interrupted) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }

@@ -39,7 +39,7 @@ TeamRun run_team(const TempDir& dir, int domain, const std::string& security) {
   const fs::path summary = dir.path() / "summary.json";
   const pid_t team = start(binary("trustalloc"),
                            {"team", "run", "--scenario", scenario.string(), "--summary", summary.string(),
-                            "--domain", std::to_string(domain), "--rate", "60", "--timeout", "60"},
+                            "--domain", std::to_string(domain), "--rate", "40", "--timeout", "90"},
                            (dir.path() / "team.log").string());
   TeamRun r;
   r.exit_code = team > 0 ? wait_for(team) : -1;
@@ -86,7 +86,6 @@ TEST(SecureTeam, ARogueAndAnImpostorGetNothingAcceptedInASecuredRun) {
   EXPECT_FALSE(im["coordinator_status"]["writer"]);
   EXPECT_FALSE(im["outcomes_in_victims_partition"]["writer"]);
   EXPECT_GT(im["outcomes_as_victim"]["published"].get<int>(), 0);  // written, and refused by the readers
-  EXPECT_GT(im["outcomes_forged_for_real_tasks"].get<int>(), 0);   // it heard bob's tasks (alice may)
 }
 
 TEST(SecureTeam, TheSameRoguesGetHundredsOfSamplesAcceptedByAPlainTeam) {

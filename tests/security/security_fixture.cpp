@@ -1,5 +1,9 @@
 #include "security_fixture.hpp"
 
+#include <gtest/gtest.h>
+
+#include <iostream>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -23,6 +27,11 @@ TempDir::TempDir(const std::string& name) {
 }
 
 TempDir::~TempDir() {
+  // Kept when the test failed, with its logs, for whoever looks into it.
+  if (::testing::Test::HasFailure()) {
+    std::cerr << "kept " << path_.string() << " (the test failed)\n";
+    return;
+  }
   std::error_code ec;
   fs::remove_all(path_, ec);
 }

@@ -592,6 +592,18 @@ std::size_t Bus::stalled_handshakes(double patience_s, bool only_smaller) const 
 
 void Bus::rejoin() { impl_->rejoin(); }
 
+void Bus::unsubscribe(Topic t) {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  auto& e = impl_->endpoints[static_cast<int>(t)];
+  if (!e.reader) return;
+  // Returns once no callback of the reader runs; then its listener can go.
+  auto* sub = detail::is_agent_topic(t) && impl_->agent_subscriber ? impl_->agent_subscriber : impl_->subscriber;
+  sub->delete_datareader(e.reader);
+  e.reader = nullptr;
+  e.listener.reset();
+}
+
 int Bus::rejoins() const { return impl_->rejoins; }
 
 std::vector<SenderCounts> Bus::accepted_by_sender() const {

@@ -142,6 +142,10 @@ class Bus {
   void on_negotiation_reply(std::function<void(const negotiation::Reply&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> handler);  ///< @copydoc on_task_request
   void on_result(std::function<void(const TaskResult&)> handler);  ///< @copydoc on_task_request
+  /// Deletes the reader of `t` (its handler is called no more; its writers stop sending to
+  /// this process), so that the topic can be subscribed to again later. Nothing when not
+  /// subscribed. Not from a handler.
+  void unsubscribe(Topic t);
   /// Called when an agent's status writer loses liveliness (its process died or hung), with the
   /// agent whose status that writer published, when one was heard.
   void on_agent_lost(std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
