@@ -66,7 +66,8 @@ void expect_nothing_lost(const test::TeamRun& run, int tasks) {
   EXPECT_EQ(s["tasks_duplicated"], 0) << run.output;
 }
 
-// A 10 s cut of host 1 (alice and arm) of a team on 3 hosts, then restored.
+// A 10 s cut of host 1 (alice and arm) of a team on 3 hosts, then restored: both are declared
+// lost within the lease and taken back after the restore.
 void cut_for_ten_seconds(int domain, const std::string& name, const std::string& extra) {
   NamespaceGuard guard(domain);
   const auto run = test::run_team(kData + "faults-cut.yaml", domain, name, "--hosts 3 --rate 4 " + extra);
@@ -92,6 +93,10 @@ void cut_for_ten_seconds(int domain, const std::string& name, const std::string&
     EXPECT_EQ(saw["declared_lost"], true) << agent << " " << cut.dump();
     EXPECT_GT(number(saw, "detected_after_s"), 0.0) << agent;
     EXPECT_LT(number(saw, "detected_after_s"), 2.0 + 0.5) << agent;
+    // ... and took it back (same incarnation) once the link was up again.
+    ASSERT_TRUE(saw.contains("back_at_s") && saw["back_at_s"].is_number()) << agent << " " << cut.dump();
+    EXPECT_GE(number(saw, "back_at_s"), number(cut, "restored_at_s")) << agent;
+    EXPECT_LT(number(saw, "back_at_s"), number(cut, "restored_at_s") + 5.0) << agent;
   }
   EXPECT_TRUE(namespaces(guard.prefix).empty()) << "team run left its network namespaces";
 }
