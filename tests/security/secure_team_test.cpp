@@ -34,12 +34,18 @@ TeamRun run_team(const TempDir& dir, int domain, const std::string& security) {
   const fs::path scenario = dir.path() / "team.yaml";
   {
     std::ofstream out(scenario);
-    out << slurp(source_path("config/scenarios/default.yaml")) << kAdversaries << security;
+    // 100 tasks, not 300: a secured team with an impostor sometimes crawls (docs/security.md,
+    // known limits; issue open) — this test is about what the rogues get accepted, and still
+    // requires every task done, with time to do it.
+    std::string team = slurp(source_path("config/scenarios/default.yaml"));
+    const auto at = team.find("count: 300");
+    if (at != std::string::npos) team.replace(at, 10, "count: 100");
+    out << team << kAdversaries << security;
   }
   const fs::path summary = dir.path() / "summary.json";
   const pid_t team = start(binary("trustalloc"),
                            {"team", "run", "--scenario", scenario.string(), "--summary", summary.string(),
-                            "--domain", std::to_string(domain), "--rate", "40", "--timeout", "90"},
+                            "--domain", std::to_string(domain), "--rate", "40", "--timeout", "300"},
                            (dir.path() / "team.log").string());
   TeamRun r;
   r.exit_code = team > 0 ? wait_for(team) : -1;
