@@ -84,7 +84,7 @@ Json adversaries_summary(const std::vector<AdversarySpec>& adversaries, const st
     Json entry = {{"name", name},
                   {"kind", a.kind == AdversarySpec::Kind::Intruder ? "intruder" : "impostor"},
                   {"as", a.kind == AdversarySpec::Kind::Impostor ? Json(a.as) : Json(nullptr)},
-                  {"started_at_s", i < started_at_s.size() ? Json(started_at_s[i]) : Json(nullptr)},
+                  {"started_at_s", i < started_at_s.size() && started_at_s[i] >= 0 ? Json(started_at_s[i]) : Json(nullptr)},
                   {"for_s", a.duration}};
     const auto report = rogue_report(logs / (name + ".log"));
     if (!report) {

@@ -29,7 +29,8 @@ std::string adversary_name(const AdversarySpec& a, std::size_t index);
 std::vector<std::string> adversary_args(const AdversarySpec& a, std::size_t index, std::vector<std::string> common);
 
 /// The summary's `adversaries` (one entry per adversary: who, when, what it tried and read — its
-/// own report — and what the team accepted from it, by topic and by team process), and the
+/// own report — and what the team accepted from it (`started_at_s`: seconds after the team
+/// started, negative for one that never started: null), by topic and by team process), and the
 /// totals `rogue_accepted` (over every adversary) and `intruder_received` (what adversaries
 /// without credentials read; an impostor holds a member's keys and reads what that member may). `team` names the team processes whose
 /// provenance files (`<logs>/<name>.provenance.json`) are read; one that is missing (a process

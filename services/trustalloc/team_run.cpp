@@ -306,9 +306,7 @@ int run_team(const TeamRunOptions& o) {
     summary["faults_injected"] = faults_injected(plan, summary, placement, writer_started);
   }
   if (!scenario.adversaries.empty()) {
-    std::vector<double> started;
-    for (double t : rogue_started) started.push_back(t);
-    const Json a = adversaries_summary(scenario.adversaries, started, logs, team_names);
+    const Json a = adversaries_summary(scenario.adversaries, rogue_started, logs, team_names);
     for (const auto& [key, value] : a.items()) summary[key] = value;
   }
   if (summary.contains("network") || summary.contains("faults_injected") || summary.contains("adversaries")) {

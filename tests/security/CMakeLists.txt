@@ -11,6 +11,6 @@ target_link_libraries(security_tests PRIVATE trustalloc::dds trustalloc::config 
                                              GTest::gtest_main trustalloc_test_support trustalloc_warnings)
 add_dependencies(security_tests trustalloc coordinator trust-agent task-source)
 # RUN_SERIAL: a secured team shares the two cores with nothing else. Under load, a secured team
-# with an impostor present was seen to crawl (45 of 300 tasks in 90 s; docs/security.md, known
+# with an impostor present was seen to crawl (5 of ~24 runs; 45 of 300 tasks in 90 s; docs/security.md, known
 # limits) — measured, not hidden: the test still requires every task done.
 gtest_discover_tests(security_tests PROPERTIES LABELS security RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)

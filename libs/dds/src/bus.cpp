@@ -306,7 +306,7 @@ struct Bus::Impl {
   template <Topic T>
   void recreate_endpoint(bool had_writer) {
     if (had_writer) writer<T>();
-    if (endpoints[static_cast<int>(T)].listener) create_reader<T>();
+    if (endpoints[static_cast<int>(T)].listener) create_reader<T>(reader_qos<T>());
   }
 
   ~Impl() {
@@ -363,11 +363,7 @@ struct Bus::Impl {
     std::lock_guard<std::mutex> lock(mutex);
     Endpoint& e = endpoints[static_cast<int>(T)];
     if (e.reader) throw std::logic_error(std::string("subscribed twice to ") + topic_name(T));
-    fdds::DataReaderQos qos;
-    if (subscriber->get_datareader_qos_from_profile(profile_of(T), qos) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " + options.qos_file);
-    }
-    if (options.transport == Transport::Udp) qos.data_sharing().off();
+    const fdds::DataReaderQos qos = reader_qos<T>();
     auto listener = std::make_unique<ValidatingListener<T, Core>>(
         converter, std::move(handler), reject, own,
         [this](const std::string& writer) {
@@ -400,17 +396,24 @@ struct Bus::Impl {
   }
 
   template <Topic T>
-  void create_reader(std::optional<fdds::DataReaderQos> given = std::nullopt) {
+  fdds::DataReaderQos reader_qos() {
     fdds::DataReaderQos qos;
-    if (given) {
-      qos = *given;
-    } else {
-      subscriber->get_datareader_qos_from_profile(profile_of(T), qos);  // checked when subscribing
-      if (options.transport == Transport::Udp) qos.data_sharing().off();
+    if (subscriber->get_datareader_qos_from_profile(profile_of(T), qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " + options.qos_file);
     }
+    if (options.transport == Transport::Udp) qos.data_sharing().off();
+    return qos;
+  }
+
+  // Agent topics go through the per-agent partitions when secured.
+  fdds::Subscriber* subscriber_for(Topic t) {
+    return detail::is_agent_topic(t) && agent_subscriber ? agent_subscriber : subscriber;
+  }
+
+  template <Topic T>
+  void create_reader(const fdds::DataReaderQos& qos) {
     Endpoint& e = endpoints[static_cast<int>(T)];
-    auto* sub = detail::is_agent_topic(T) && agent_subscriber ? agent_subscriber : subscriber;
-    e.reader = sub->create_datareader(topic<T>(), qos, e.listener.get());
+    e.reader = subscriber_for(T)->create_datareader(topic<T>(), qos, e.listener.get());
     if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
   }
 
@@ -598,8 +601,7 @@ void Bus::unsubscribe(Topic t) {
   auto& e = impl_->endpoints[static_cast<int>(t)];
   if (!e.reader) return;
   // Returns once no callback of the reader runs; then its listener can go.
-  auto* sub = detail::is_agent_topic(t) && impl_->agent_subscriber ? impl_->agent_subscriber : impl_->subscriber;
-  sub->delete_datareader(e.reader);
+  impl_->subscriber_for(t)->delete_datareader(e.reader);
   e.reader = nullptr;
   e.listener.reset();
 }
