@@ -158,7 +158,11 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
     return test::run_team(scenario_file, kDomain, "rogue", "--rate 100");
   });
 
-  // Wait until there is something to replay and everyone can hear us.
+  // Wait until there is something to replay and everyone can hear us: our outcomes writer
+  // matches the coordinator, the four agents and our own outcomes reader (a writer matches the
+  // readers of its own participant too; waiting for 5 once let bob miss the bad outcomes). Our
+  // beliefs writer likewise matches the coordinator and our own beliefs reader.
+  constexpr int kOutcomeReaders = 6, kBeliefReaders = 2;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   auto ready = [&] {
     std::lock_guard<std::mutex> l(mutex);
@@ -166,7 +170,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
     // coordinator holds a newer version than the v we replay.
     return first && outcomes_seen.count(first->task_id()) && old_beliefs &&
            last_assigned >= old_beliefs->version() + 2 &&
-           matched(tasks) >= 1 && matched(outcomes) >= 5 && matched(beliefs) >= 1 &&
+           matched(tasks) >= 1 && matched(outcomes) >= kOutcomeReaders && matched(beliefs) >= kBeliefReaders &&
            matched(preferences) >= 1;
   };
   while (!ready() && std::chrono::steady_clock::now() < deadline) {
