@@ -2,6 +2,7 @@
 // executes the tasks assigned to it (simulated, asked at the terminal, or read from stdin) and
 // publishes how they went. The logic is trustalloc::AgentLogic (libs/core).
 #include "trustalloc/core/agent_logic.hpp"
+#include "trustalloc/core/ledger_lag.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
@@ -154,6 +155,10 @@ int main(int argc, char** argv) {
                  r.kind == negotiation::ReplyKind::Refuse ? "refuses" : "proposes " + scenario.agents[r.proposal].id);
     }
     beliefs_dirty = beliefs_dirty || out.beliefs_changed;
+    for (const auto& o : out.to_republish) {
+      log->info("task {}: the coordinator is still waiting for our outcome; published again", o.task_id);
+      outcomes.push_back(o);
+    }
     for (const auto& task : out.to_execute) {
       if (mode == Mode::Simulated) {
         const double p = scenario.outcome.success_probability(me.capabilities, task.requirements);
@@ -248,7 +253,14 @@ int main(int argc, char** argv) {
     });
     log->debug("catching up on the coordinator's results ({})", why);
   };
+  // Behind the coordinator's ledger (a missed outcome: core/ledger_lag.hpp): catch up on results.
+  LedgerLag lag;
   auto catch_up_tick = [&](double now) {
+    if (!reading_results && lag.check(now, agent.outcomes_processed())) {
+      log->info("behind the coordinator's ledger ({} outcomes processed, {} tasks completed): catching up",
+                agent.outcomes_processed(), lag.ledger());
+      read_results("behind the ledger");
+    }
     if (!reading_results) return;
     if (!results_matched_at) {
       if (bus.matched_writers(dds::Topic::Results) >= 1) results_matched_at = now;
@@ -269,6 +281,7 @@ int main(int argc, char** argv) {
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {
     loop.post([&, s] {
       if (reading_results) completed = std::max(completed.value_or(0), s.tasks_completed);
+      lag.on_ledger(s.tasks_completed);
       if (coordinator_lost) {
         coordinator_lost = false;
         read_results("a coordinator was lost and one is heard again");

@@ -111,7 +111,10 @@ std::string governance_xml() {
   return R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- trustalloc: written by `trustalloc security init` (docs/security.md). Every domain, every
      topic: only authenticated participants join, discovery, liveliness and data are encrypted,
-     reading and writing need a grant in the participant's permissions. -->
+     reading and writing need a grant in the participant's permissions. Every submessage and
+     every payload is encrypted; the RTPS message as a whole is not (rtps_protection_kind NONE):
+     Fast DDS 2.9.1 leaves too little room for that encryption in a full message, fails to send
+     it and at the boundary aborts the process (docs/security.md, known limits). -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
   <domain_access_rules>
@@ -123,7 +126,7 @@ std::string governance_xml() {
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>

@@ -1,10 +1,14 @@
 // Secured buses (DDS Security on): members exchange samples; a participant without credentials
 // neither reads nor writes; an agent with valid credentials can publish neither an assignment
 // nor in another agent's partition, and an outcome it publishes in another agent's name is
-// dropped and counted as `impostor`. Domains 193–196.
+// dropped and counted as `impostor`; a late coordinator gets the whole durable history of tasks.
+// Domains 193–196 and 188.
 #include "security_fixture.hpp"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
 
 namespace trustalloc {
 namespace {
@@ -152,5 +156,53 @@ TEST_F(SecureBus, AnOutcomeInAnotherAgentsNameIsDroppedAndCountedAsImpostor) {
   EXPECT_EQ(rejections.size(), 0u);
 }
 
+// A coordinator that joins late (or rejoins) gets the task source's whole durable history, which
+// Fast DDS packs into large RTPS messages. With whole-message (RTPS) protection Fast DDS 2.9.1
+// leaves too little room for the encryption's overhead: it fails to encode full messages
+// ("Error encoding rtps message", the history then trickles in) and at the boundary aborts the
+// writer's process (an assertion in add_statistics_submessage) — seen as a task source dead of
+// SIGABRT after the coordinator healed a handshake, and a team that crawled. The governance
+// protects every submessage and payload instead: the history must arrive whole, and the task
+// source (a process of its own, so that nothing is delivered within one process) must live.
+TEST_F(SecureBus, ALateCoordinatorGetsTheWholeDurableHistoryOfTasks) {
+  constexpr int kDomain = 188;
+  constexpr int kTasks = 1500;
+  TempDir dir("trustalloc-late-coordinator");
+  const auto scenario = dir.path() / "team.yaml";
+  {
+    std::string team = slurp(source_path("config/scenarios/default.yaml"));
+    const auto at = team.find("count: 300");
+    ASSERT_NE(at, std::string::npos);
+    team.replace(at, 10, "count: " + std::to_string(kTasks));
+    std::ofstream(scenario) << team << "\nsecurity: {credentials: " << credentials().string() << "}\n";
+  }
+  // Two readers, as after a coordinator's rejoin (its old participant not yet gone) or beside a
+  // standby: the first takes the tasks as they come, the second joins once they are all out.
+  Inbox<TaskRequest> live, late;
+  RejectionLog rejections;
+  dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()),
+                       rejections.rejection_handler());
+  subscribe(coordinator, live);
+  const pid_t source = start(binary("task-source"),
+                             {"--scenario", scenario.string(), "--domain", std::to_string(kDomain), "--rate", "0"},
+                             (dir.path() / "task-source.log").string());
+  ASSERT_GT(source, 0);
+  auto drain = [](Inbox<TaskRequest>& inbox) {
+    std::set<std::uint64_t> ids;
+    while (ids.size() < static_cast<std::size_t>(kTasks)) {
+      const auto t = inbox.pop(std::chrono::seconds(10));
+      if (!t) break;
+      ids.insert(t->task_id);
+    }
+    return ids.size();
+  };
+  EXPECT_EQ(drain(live), static_cast<std::size_t>(kTasks));
+  dds::Bus standby(default_team(), secure_options(kDomain, "coordinator-standby", credentials()),
+                   rejections.rejection_handler());
+  subscribe(standby, late);
+  EXPECT_EQ(drain(late), static_cast<std::size_t>(kTasks));
+  EXPECT_EQ(stop(source), 0) << slurp(dir.path() / "task-source.log");  // not dead of SIGABRT
+  EXPECT_EQ(rejections.size(), 0u);
+}
 }  // namespace
 }  // namespace trustalloc

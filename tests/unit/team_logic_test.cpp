@@ -4,6 +4,7 @@
 #include "in_memory_team.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/ledger_lag.hpp"
 #include "trustalloc/core/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -401,4 +402,61 @@ TEST(Coordination, PublishesAnUnfinishedDecisionAgainAfterTwoSeconds) {
   out.clear();
   c.on_tick(3.5 + 0.9 * s.team.reallocation_grace, out);
   EXPECT_TRUE(out.assignments.empty()) << "a lost agent's decision is not repeated";
+}
+
+// The coordinator publishes an unfinished decision again every 2 s: when the assignee finished
+// it already, the ledger never got the outcome (its reader was not matched when it was sent).
+TEST(AgentLogic, PublishesItsOutcomeAgainWhenItsFinishedDecisionComesAgain) {
+  const Scenario s = default_team();
+  const AgentIndex arm = s.agent_index("arm"), bob = s.agent_index("bob");
+  AgentLogic agent(s, arm);
+  AgentLogic::Output out;
+  const Assignment mine{1, arm, test::make_task({0.3, 0.3}), true, 1};
+  const Assignment theirs{2, bob, test::make_task({0.4, 0.1}), true, 2};
+  agent.on_assignment(mine, out);
+  agent.on_assignment(theirs, out);
+  out = {};
+  EXPECT_FALSE(agent.on_assignment(mine, out));  // still in hand: nothing to say yet
+  EXPECT_TRUE(out.to_republish.empty());
+  EXPECT_TRUE(out.to_execute.empty());
+  agent.complete(1, false, out);
+  out = {};
+  EXPECT_FALSE(agent.on_assignment(mine, out));
+  ASSERT_EQ(out.to_republish.size(), 1u);
+  EXPECT_EQ(out.to_republish[0].task_id, 1u);
+  EXPECT_EQ(out.to_republish[0].agent, arm);
+  EXPECT_FALSE(out.to_republish[0].success);
+  EXPECT_TRUE(out.to_execute.empty()) << "not executed twice";
+  out = {};
+  agent.on_outcome({2, bob, true}, out);
+  EXPECT_FALSE(agent.on_assignment(theirs, out));  // a peer's: not ours to answer
+  EXPECT_TRUE(out.to_republish.empty());
+  EXPECT_FALSE(agent.on_result({mine, false}, out));  // confirmed by the ledger: nothing more
+  out = {};
+  EXPECT_FALSE(agent.on_assignment(mine, out));
+  EXPECT_TRUE(out.to_republish.empty());
+  EXPECT_EQ(agent.rejected_total(), 0u);
+}
+
+TEST(LedgerLag, CatchesUpOnlyWhenBehindWithoutProgressAndNotTooOften) {
+  LedgerLag lag(0.5, 5.0);
+  EXPECT_FALSE(lag.check(10.0, 0));
+  lag.on_ledger(3);
+  EXPECT_FALSE(lag.check(10.1, 1));  // behind, but it just made progress
+  EXPECT_FALSE(lag.check(10.4, 2));
+  EXPECT_FALSE(lag.check(10.8, 3));  // level with the ledger
+  EXPECT_FALSE(lag.check(20.0, 3));
+  lag.on_ledger(4);                  // one the agent never gets
+  EXPECT_FALSE(lag.check(20.2, 3));  // behind from here on: the outcome may be on its way
+  EXPECT_FALSE(lag.check(20.5, 3));
+  EXPECT_TRUE(lag.check(20.8, 3));   // behind for over 0.5 s without progress: catch up
+  EXPECT_FALSE(lag.check(21.0, 3)) << "not again within the retry period";
+  EXPECT_FALSE(lag.check(25.5, 3));
+  EXPECT_TRUE(lag.check(25.9, 3));   // still behind 5 s later: once more
+  lag.on_ledger(5);
+  EXPECT_FALSE(lag.check(40.0, 5));  // caught up
+  EXPECT_FALSE(lag.check(45.0, 5));
+  // A busy agent that is late but keeps processing is left alone.
+  lag.on_ledger(100);
+  for (int k = 0; k < 50; ++k) EXPECT_FALSE(lag.check(50.0 + 0.1 * k, 6 + static_cast<std::uint64_t>(k)));
 }

@@ -57,7 +57,14 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     Known& k = it->second;
     // The decision we hold, delivered again (a coordinator taking over publishes every decision
     // in force): nothing to do.
-    if (a.sequence_number == k.assignment.sequence_number && a.assignee == k.assignment.assignee) return std::nullopt;
+    if (a.sequence_number == k.assignment.sequence_number && a.assignee == k.assignment.assignee) {
+      if (a.assignee == self_ && k.outcome_seen) {
+        if (auto u = unconfirmed_.find(a.task_id); u != unconfirmed_.end()) {
+          out.to_republish.push_back({a.task_id, self_, u->second});
+        }
+      }
+      return std::nullopt;
+    }
     // A reallocation (a later decision about an unfinished task) supersedes the earlier one.
     if (a.sequence_number <= k.assignment.sequence_number || k.outcome_seen) return reject(Rejection::Duplicate);
     const bool was_mine = k.assignment.assignee == self_;

@@ -44,8 +44,12 @@ class AgentLogic {
     std::vector<negotiation::Reply> replies;  ///< answers to negotiation rounds
     std::vector<Assignment> accepted;         ///< assignments taken in (to persist)
     std::vector<LearnedOutcome> learned;      ///< outcomes processed (to persist)
+    /// Own outcomes to publish again: the coordinator published again a decision this agent
+    /// had finished, so its ledger never got the outcome (a reader it had not matched yet).
+    std::vector<Outcome> to_republish;
     void clear() {
       preferences.clear();
+      to_republish.clear();
       replies.clear();
       accepted.clear();
       learned.clear();
@@ -60,7 +64,9 @@ class AgentLogic {
   /// A task announcement; answered now, or once the agent has seen `outcomes_before` outcomes.
   std::optional<Rejection> on_announcement(const TaskAnnouncement& a, Output& out);
   /// A decision. A later decision about an unfinished task (a reallocation, with a higher
-  /// sequence number) supersedes the earlier one; any other repeat is a duplicate.
+  /// sequence number) supersedes the earlier one; any other repeat is a duplicate. The decision
+  /// in force again is no news, except for one of our own tasks that we finished: then the
+  /// coordinator is still waiting for its outcome, which comes back in `out.to_republish`.
   std::optional<Rejection> on_assignment(const Assignment& a, Output& out);
   /// A peer's outcome: learned from once, only from the task's assignee. An outcome that
   /// arrives before its assignment waits for it.
@@ -107,6 +113,9 @@ class AgentLogic {
   std::uint64_t rejected_total() const;
   /// Outcomes waiting for their assignment.
   std::size_t waiting_outcomes() const { return early_.size(); }
+  /// Outcomes processed (learned from or only counted): what the coordinator compares with its
+  /// ledger's completed tasks before it decides (the snapshot's version).
+  std::uint64_t outcomes_processed() const { return beliefs_.version(); }
 
  private:
   struct Known {
