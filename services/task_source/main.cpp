@@ -45,18 +45,34 @@ int main(int argc, char** argv) {
   }
   TaskGenerator generator = scenario.tasks;
   Rng rng(task_stream_seed(scenario.seed, 0));
+  std::vector<TaskRequest> published;  // the durable history, to write again after a rejoin
+  // No coordinator hears us any more and a handshake is stalled (a coordinator that rejoined the
+  // domain, whose handshake with us never completed): join again. With no reader matched nothing
+  // is lost; the new writer gets the history again, for the coordinator's new participant.
+  double last_heal = 0;
+  auto heal = [&] {
+    const double now = monotonic_seconds();
+    if (now - last_heal < 0.1) return;
+    last_heal = now;
+    if (bus.matched_readers(dds::Topic::TaskRequests) > 0 || !handshakes.check(bus, now, *log)) return;
+    for (const auto& t : published) bus.publish(t);
+    log->info("the {} tasks published so far, published again", published.size());
+  };
   const double begin = monotonic_seconds();
   for (int t = 0; t < scenario.tasks_per_run && !service::stop_requested(); ++t) {
     if (rate > 0) {
       const double due = begin + t / rate;
       while (monotonic_seconds() < due) std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
-    if (!bus.publish(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)})) {
-      log->error("task {} was refused by the middleware", t);
-    }
+    heal();
+    published.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
+    if (!bus.publish(published.back())) log->error("task {} was refused by the middleware", t);
   }
   log->info("{} tasks published in {:.3f} s", scenario.tasks_per_run, monotonic_seconds() - begin);
-  while (!service::stop_requested() && !done) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (!service::stop_requested() && !done) {
+    heal();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   log->info("stopping{}", done ? " (the coordinator finished)" : "");
   service::write_provenance(config, "task-source", bus, *log);
   return 0;

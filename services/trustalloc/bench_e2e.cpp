@@ -96,6 +96,11 @@ struct Team {
   ~Team() { stop_all(children); }
 };
 
+// SIGINT/SIGTERM: unwind, so that every Team stops its processes (they were left running).
+void stop_if_asked() {
+  if (service::stop_requested()) throw std::runtime_error("interrupted: the benchmark's processes were stopped");
+}
+
 // `credentials` (DDS Security) empty: a plain team.
 Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
                 const std::string& transport, const fs::path& logs, const std::string& credentials) {
@@ -153,6 +158,7 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, in
       all = all && std::all_of(seen.introduced.begin(), seen.introduced.end(), [](bool b) { return b; });
     }
     if (all) break;
+    stop_if_asked();
     if (Clock::now() > deadline) throw std::runtime_error("the benchmark team did not assemble in 60 s");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -210,6 +216,7 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     // that each pays the same wake-ups (a warm round trip right after activity is ~5× faster).
     auto quiet = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
     for (int t = 0; t < o.samples + warmup; ++t) {
+      stop_if_asked();
       quiet();
       const auto round_trip = ping.measure(1, 2.0);
       quiet();
@@ -255,8 +262,14 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     const auto begin = Clock::now();
     for (int t = 0; t < o.throughput_tasks; ++t) bus->publish(TaskRequest{static_cast<std::uint64_t>(t), tasks.next(rng)});
     std::unique_lock<std::mutex> lock(seen.mutex);
-    seen.cv.wait_for(lock, std::chrono::seconds(120),
-                     [&] { return seen.done.size() >= static_cast<std::size_t>(o.throughput_tasks); });
+    const auto deadline = Clock::now() + std::chrono::seconds(120);
+    while (Clock::now() < deadline &&
+           !seen.cv.wait_for(lock, std::chrono::milliseconds(200),
+                             [&] { return seen.done.size() >= static_cast<std::size_t>(o.throughput_tasks); })) {
+      lock.unlock();
+      stop_if_asked();
+      lock.lock();
+    }
     const double seconds = std::chrono::duration<double>(seen.last_done - begin).count();
     out["throughput_agents"] = o.throughput_agents;
     out["throughput_tasks"] = o.throughput_tasks;
@@ -279,6 +292,7 @@ void print(const E2eOptions& o, const nlohmann::ordered_json& out) {
 }
 
 int run_e2e(const E2eOptions& o) {
+  service::install_stop_handlers();
   const fs::path dir = fs::temp_directory_path() / fmt::format("trustalloc-bench-{}", getpid());
   nlohmann::ordered_json out;
   if (!o.security) {
