@@ -273,6 +273,50 @@ int run_init(const InitOptions& o) {
   return kOk;
 }
 
+struct RevokeOptions {
+  std::string credentials;
+  std::vector<std::string> ids;
+  int days = 365;
+};
+
+// `security revoke`: the identity CA revokes the members' certificates and signs a new list,
+// DIR/identity_crl.pem, that every service then loads (libs/dds: a revoked member's handshakes
+// fail against it; a revoked member of its own fails at startup). openssl's CA database lives
+// in DIR/ca/ beside the CA keys.
+int run_revoke(const RevokeOptions& o) {
+  const fs::path dir(o.credentials);
+  const fs::path ca_dir = dir / "ca";
+  const fs::path identity_ca = dir / "identity_ca.pem", identity_key = ca_dir / "identity_ca_key.pem";
+  for (const auto& f : {identity_ca, identity_key}) {
+    if (!fs::exists(f)) throw std::runtime_error("security revoke: " + f.string() + " missing (the CA of `security init`)");
+  }
+  for (const auto& id : o.ids) {
+    if (!fs::exists(dir / id / "cert.pem")) {
+      throw std::runtime_error("security revoke: " + (dir / id / "cert.pem").string() + " missing: no member '" + id + "'");
+    }
+  }
+  const fs::path log = dir / "openssl.log";
+  const fs::path index = ca_dir / "index.txt", crlnumber = ca_dir / "crlnumber", config = ca_dir / "revoke.cnf";
+  if (!fs::exists(index)) write(index, "");
+  if (!fs::exists(crlnumber)) write(crlnumber, "01\n");
+  write(config, "[ ca ]\ndefault_ca = trustalloc\n[ trustalloc ]\ndatabase = " + index.string() +
+                    "\ncrlnumber = " + crlnumber.string() + "\ndefault_md = sha256\nunique_subject = no\n");
+  for (const auto& id : o.ids) {
+    openssl({"ca", "-batch", "-config", config.string(), "-keyfile", identity_key.string(), "-cert",
+             identity_ca.string(), "-revoke", (dir / id / "cert.pem").string()},
+            log);
+  }
+  const fs::path crl = dir / "identity_crl.pem";
+  openssl({"ca", "-batch", "-config", config.string(), "-keyfile", identity_key.string(), "-cert",
+           identity_ca.string(), "-gencrl", "-crldays", std::to_string(std::max(o.days, 1)), "-out", crl.string()},
+          log);
+  std::cout << fmt::format("security revoke: {} revoked; {} now lists every certificate revoked so far.\n"
+                           "Copy it into the credentials directory of every member and restart them: from then "
+                           "on they refuse the revoked ones. Issue a replacement with `security init --only ID`.\n",
+                           fmt::join(o.ids, ", "), crl.string());
+  return kOk;
+}
+
 }  // namespace
 
 Action add_security(CLI::App& app) {
@@ -292,7 +336,16 @@ Action add_security(CLI::App& app) {
   init->add_option("--only", o->only,
                    "Reissue only these participants' key, certificate and permissions with the existing CAs "
                    "(repeatable)");
-  return [o] { return run_init(*o); };
+  auto r = std::make_shared<RevokeOptions>();
+  CLI::App* revoke = security->add_subcommand(
+      "revoke", "Revoke members' certificates with the identity CA of `security init` and write the signed "
+                "revocation list DIR/identity_crl.pem, which every service loads at start");
+  revoke->add_option("--credentials", r->credentials, "Credentials directory of `security init` (with its ca/)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  revoke->add_option("--id", r->ids, "Member to revoke (repeatable)")->required();
+  revoke->add_option("--days", r->days, "Validity of the revocation list in days")->capture_default_str()->check(CLI::Range(1, 36500));
+  return [o, r, revoke] { return revoke->parsed() ? run_revoke(*r) : run_init(*o); };
 }
 
 }  // namespace trustalloc::cli

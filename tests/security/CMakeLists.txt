@@ -1,8 +1,8 @@
 # DDS Security (docs/security.md): credentials from `trustalloc security init` in a temporary
-# directory, secured buses and processes on private domains 193–199 and 189, a rogue and an impostor, a
+# directory, secured buses and processes on private domains 193–199, 186, 188 and 189, a rogue and an impostor, a
 # capture of the loopback traffic. `ctest -L security`.
 add_executable(security_tests security_fixture.cpp secure_bus_test.cpp secure_capture_test.cpp
-                              secure_startup_test.cpp secure_team_test.cpp)
+                              secure_revocation_test.cpp secure_startup_test.cpp secure_team_test.cpp)
 target_compile_definitions(security_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRUSTALLOC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

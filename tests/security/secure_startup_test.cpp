@@ -1,10 +1,12 @@
 // A participant with bad credentials does not start, and says which file is wrong and how
 // (Fast DDS alone says "initialization error"): missing, expired, key not the certificate's,
 // certificate not signed by the team's identity CA, permissions not signed by its permissions
-// CA. Also a service process exits 1 with the message. Domain 198.
+// CA, a revocation list of another CA. Also a service process exits 1 with the message. Domain 198.
 #include "security_fixture.hpp"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 namespace trustalloc {
 namespace {
@@ -73,6 +75,21 @@ TEST_F(SecureStartup, AKeyThatIsNotTheCertificatesIsNamed) {
   const std::string e = startup_error(bad(), "alice");
   EXPECT_NE(e.find((bad() / "alice" / "key.pem").string()), std::string::npos) << e;
   EXPECT_NE(e.find("does not match the certificate"), std::string::npos) << e;
+}
+
+TEST_F(SecureStartup, ARevocationListOfAnotherTeamIsNamed) {
+  make_credentials(dir_.path() / "other");
+  ASSERT_EQ(run(binary("trustalloc"),
+                {"security", "revoke", "--credentials", (dir_.path() / "other").string(), "--id", "bob"},
+                (dir_.path() / "revoke.log").string()),
+            0)
+      << slurp(dir_.path() / "revoke.log");
+  fs::copy_file(dir_.path() / "other" / "identity_crl.pem", bad() / "identity_crl.pem");
+  const std::string e = startup_error(bad(), "alice");
+  EXPECT_NE(e.find("identity_crl.pem: not signed by the identity CA"), std::string::npos) << e;
+  std::ofstream(bad() / "identity_crl.pem") << "not a list\n";
+  const std::string g = startup_error(bad(), "alice");
+  EXPECT_NE(g.find("identity_crl.pem: not a PEM certificate revocation list"), std::string::npos) << g;
 }
 
 TEST_F(SecureStartup, ACertificateOfAnotherTeamIsNamed) {

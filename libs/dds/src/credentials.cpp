@@ -27,6 +27,7 @@ using Cert = std::unique_ptr<X509, Deleter<X509, X509_free>>;
 using Key = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
 using Pkcs7 = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
 using Store = std::unique_ptr<X509_STORE, Deleter<X509_STORE, X509_STORE_free>>;
+using Crl = std::unique_ptr<X509_CRL, Deleter<X509_CRL, X509_CRL_free>>;
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) {
   throw std::runtime_error("DDS Security: " + file + ": " + what);
@@ -119,8 +120,10 @@ std::string without_spaces_after_commas(const std::string& s) {
 
 CredentialFiles credential_files(const std::string& dir, const std::string& identity) {
   const std::string own = dir + "/" + identity + "/";
+  const std::string crl = dir + "/identity_crl.pem";
+  std::ifstream probe(crl);
   return {dir + "/identity_ca.pem", dir + "/permissions_ca.pem", dir + "/governance.p7s",
-          own + "cert.pem", own + "key.pem", own + "permissions.p7s"};
+          own + "cert.pem", own + "key.pem", own + "permissions.p7s", probe ? crl : std::string()};
 }
 
 void check_credentials(const CredentialFiles& f) {
@@ -145,6 +148,20 @@ void check_credentials(const CredentialFiles& f) {
     fail(f.private_key, "does not match the certificate " + f.certificate);
   }
 
+  if (!f.crl.empty()) {
+    const std::string text = read_all(f.crl);
+    Crl crl(PEM_read_bio_X509_CRL(memory(text).get(), nullptr, nullptr, nullptr));
+    if (!crl) fail(f.crl, "not a PEM certificate revocation list" + openssl_error());
+    if (X509_CRL_verify(crl.get(), ca_key.get()) != 1) {
+      ERR_clear_error();
+      fail(f.crl, "not signed by the identity CA " + f.identity_ca);
+    }
+    X509_REVOKED* revoked = nullptr;
+    if (X509_CRL_get0_by_cert(crl.get(), &revoked, cert.get()) == 1) {
+      fail(f.certificate, "revoked (listed in " + f.crl + "): issue new credentials with `trustalloc security "
+                          "init --only`");
+    }
+  }
   verify_signed(f.governance, f.permissions_ca, permissions_ca.get());
   const std::string permissions = verify_signed(f.permissions, f.permissions_ca, permissions_ca.get());
   const std::string subject = rfc2253(X509_get_subject_name(cert.get()));

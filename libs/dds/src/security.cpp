@@ -142,6 +142,8 @@ Security configure_security(const Scenario& team, const BusOptions& options,
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", absolute(f.identity_ca));
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", absolute(f.certificate));
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", absolute(f.private_key));
+  // Revoked members (`trustalloc security revoke`): their handshakes fail against us.
+  if (!f.crl.empty()) props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", absolute(f.crl));
   props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
   props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", absolute(f.permissions_ca));
   props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", absolute(f.governance));
