@@ -30,15 +30,6 @@ class SecureBus : public ::testing::Test {
 };
 TempDir* SecureBus::dir_ = nullptr;
 
-Assignment assignment(std::uint64_t id, AgentIndex to) {
-  Assignment a;
-  a.task_id = id;
-  a.assignee = to;
-  a.requirements = Vector::Constant(2, 0.5);
-  a.sequence_number = id;
-  return a;
-}
-
 // A topic added to the bus needs a line in `trustalloc security init`'s permissions, or no one may
 // use it in a secured team: the coordinator's grant names every topic (up to the last, Results).
 TEST_F(SecureBus, TheCoordinatorsPermissionsNameEveryTopic) {
@@ -64,7 +55,7 @@ TEST_F(SecureBus, TwoSecuredBusesExchangeSamplesBothWays) {
   ASSERT_TRUE(wait_matched(coordinator, alice, dds::Topic::Assignments));
   ASSERT_TRUE(wait_matched(alice, coordinator, dds::Topic::Outcomes));
 
-  ASSERT_TRUE(coordinator.publish(assignment(7, 0)));
+  ASSERT_TRUE(coordinator.publish(make_assignment(7, 0)));
   const auto a = assignments.pop();
   ASSERT_TRUE(a);
   EXPECT_EQ(a->task_id, 7u);
@@ -98,8 +89,8 @@ TEST_F(SecureBus, ARogueWithoutCredentialsNeitherReceivesNorIsDelivered) {
   EXPECT_EQ(alice.matched_writers(dds::Topic::Assignments), 1);        // the coordinator only
 
   for (std::uint64_t k = 1; k <= 5; ++k) {
-    ASSERT_TRUE(coordinator.publish(assignment(k, 0)));
-    rogue.publish(assignment(1000 + k, 1));
+    ASSERT_TRUE(coordinator.publish(make_assignment(k, 0)));
+    rogue.publish(make_assignment(1000 + k, 1));
   }
   for (std::uint64_t k = 1; k <= 5; ++k) {
     const auto a = alice_heard.pop();

@@ -16,15 +16,6 @@ namespace fs = std::filesystem;
 
 constexpr int kDomain = 186;
 
-Assignment assignment(std::uint64_t id, AgentIndex to) {
-  Assignment a;
-  a.task_id = id;
-  a.assignee = to;
-  a.requirements = Vector::Constant(2, 0.5);
-  a.sequence_number = id;
-  return a;
-}
-
 TEST(SecureRevocation, ARevokedMemberMatchesNobodyCannotStartAndItsReplacementJoins) {
   TempDir dir("trustalloc-secure-revocation");
   const fs::path team = dir.path() / "team", old = dir.path() / "bobs-old-copy";
@@ -57,7 +48,7 @@ TEST(SecureRevocation, ARevokedMemberMatchesNobodyCannotStartAndItsReplacementJo
   std::this_thread::sleep_for(std::chrono::seconds(3));  // time for bob's handshakes to fail
   EXPECT_EQ(coordinator.matched_readers(dds::Topic::Assignments), 1) << "only alice";
   EXPECT_EQ(bob.matched_writers(dds::Topic::Assignments), 0);
-  ASSERT_TRUE(coordinator.publish(assignment(7, 0)));
+  ASSERT_TRUE(coordinator.publish(make_assignment(7, 0)));
   const auto a = alice_heard.pop();
   ASSERT_TRUE(a);
   EXPECT_EQ(a->task_id, 7u);
@@ -74,7 +65,7 @@ TEST(SecureRevocation, ARevokedMemberMatchesNobodyCannotStartAndItsReplacementJo
   dds::Bus new_bob(default_team(), secure_options(kDomain, "bob", team), nullptr);
   subscribe(new_bob, new_bob_heard);
   ASSERT_TRUE(wait_matched(coordinator, new_bob, dds::Topic::Assignments, 2));
-  ASSERT_TRUE(coordinator.publish(assignment(8, 1)));
+  ASSERT_TRUE(coordinator.publish(make_assignment(8, 1)));
   const auto b = new_bob_heard.pop();
   ASSERT_TRUE(b);
   EXPECT_EQ(b->task_id, 8u);

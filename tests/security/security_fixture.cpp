@@ -93,4 +93,13 @@ dds::BusOptions secure_options(int domain, const std::string& name, const fs::pa
   return o;
 }
 
+Assignment make_assignment(std::uint64_t id, AgentIndex to) {
+  Assignment a;
+  a.task_id = id;
+  a.assignee = to;
+  a.requirements = Vector::Constant(2, 0.5);
+  a.sequence_number = id;
+  return a;
+}
+
 }  // namespace trustalloc::test

@@ -46,6 +46,9 @@ void make_credentials(const std::filesystem::path& dir, const std::vector<std::s
 /// The whole text of `file`.
 std::string slurp(const std::filesystem::path& file);
 
+/// A decision for the tests: task `id` to agent `to`, requirements (0.5, 0.5), sequence `id`.
+Assignment make_assignment(std::uint64_t id, AgentIndex to);
+
 /// Bus options of participant `name` secured with `credentials`.
 dds::BusOptions secure_options(int domain, const std::string& name, const std::filesystem::path& credentials);
 
