@@ -10,6 +10,7 @@
 #include "trustalloc/store/agent_store.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -54,6 +55,10 @@ int main(int argc, char** argv) {
   app.add_flag("--interactive", interactive, "Ask a person at the terminal how each task went");
   app.add_flag("--outcomes-from-stdin", from_stdin,
                "Read one outcome per assigned task from stdin (s/f, success/failure, 1/0)");
+  std::string receipts_file;
+  app.add_option("--receipts", receipts_file,
+                 "At exit, write here when each of this agent's assignments arrived: a line `TASK SECONDS` "
+                 "(monotonic clock, as the process's DDS listener had it; for `trustalloc bench e2e`)");
   auto log = service::make_logger("trust-agent");
   auto startup = service::start(app, argc, argv, flags, *log);
   if (startup.exit_code) return *startup.exit_code;
@@ -214,7 +219,16 @@ int main(int argc, char** argv) {
     status_dirty = true;
     log->warn("dropped {} of task {}: {}", what, task_id, rejection_key(*r));
   };
+  // Arrival of our own assignments (--receipts), from the DDS listener thread: kept in memory,
+  // written at exit, nothing on the path itself but a clock read and a push.
+  std::mutex receipts_mutex;
+  std::vector<std::pair<std::uint64_t, double>> receipts;
   bus.on_assignment([&](const Assignment& a) {
+    if (!receipts_file.empty() && a.assignee == self) {
+      const double at = monotonic_seconds();
+      std::lock_guard<std::mutex> lock(receipts_mutex);
+      receipts.emplace_back(a.task_id, at);
+    }
     loop.post([&, a] {
       check(agent.on_assignment(a, out), "assignment", a.task_id);
       flush();
@@ -375,5 +389,11 @@ int main(int argc, char** argv) {
   }
   log->info("stopping: {} tasks executed, {} succeeded", agent.executed(), agent.successes());
   service::write_provenance(config, me.id, bus, *log);
+  if (!receipts_file.empty()) {
+    std::lock_guard<std::mutex> lock(receipts_mutex);
+    std::ofstream file(receipts_file);
+    for (const auto& [task, at] : receipts) file << task << ' ' << fmt::format("{:.9f}", at) << '\n';
+    if (!file) log->error("cannot write the receipts to {}", receipts_file);
+  }
   return 0;
 }

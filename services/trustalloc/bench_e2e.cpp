@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -102,8 +103,10 @@ void stop_if_asked() {
 }
 
 // `credentials` (DDS Security) empty: a plain team.
+// `receipts`: each agent writes when its assignments arrived into logs/<agent>.receipts.
 Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
-                const std::string& transport, const fs::path& logs, const std::string& credentials) {
+                const std::string& transport, const fs::path& logs, const std::string& credentials,
+                bool receipts = false) {
   Team team;
   const fs::path bin = own_directory();
   std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain),
@@ -112,6 +115,7 @@ Team start_team(const std::string& scenario_file, const Scenario& scenario, int 
   for (const auto& agent : scenario.agents) {
     auto args = common;
     args.insert(args.end(), {"--agent", agent.id});
+    if (receipts) args.insert(args.end(), {"--receipts", (logs / (agent.id + ".receipts")).string()});
     team.children.push_back(spawn(agent.id, bin / "trust-agent", args, logs / (agent.id + ".log")));
   }
   team.children.push_back(spawn("coordinator", bin / "coordinator", common, logs / "coordinator.log"));
@@ -201,7 +205,7 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
     const Scenario scenario = config::load_scenario(file);
     fs::create_directories(dir / "latency");
-    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir / "latency", credentials);
+    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir / "latency", credentials, true);
     team.children.push_back(spawn("pong", bin / "trustalloc",
                                   {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
                                   dir / "pong.log"));
@@ -212,6 +216,7 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     TaskGenerator tasks = scenario.tasks;
     Rng rng(7);
     std::vector<double> rtt, latency;
+    std::map<std::uint64_t, double> sent_at;  // measured tasks: when published (steady clock, s)
     // Both measurements start from the same state: 2 ms of quiet after the previous task, so
     // that each pays the same wake-ups (a warm round trip right after activity is ~5× faster).
     auto quiet = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
@@ -229,7 +234,10 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
       if (!seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.assigned.count(id) > 0; })) {
         throw std::runtime_error(fmt::format("task {} was never assigned", id));
       }
-      if (t >= warmup) latency.push_back(std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
+      if (t >= warmup) {
+        latency.push_back(std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
+        sent_at[id] = std::chrono::duration<double>(sent.time_since_epoch()).count();
+      }
       if (std::getenv("TRUSTALLOC_BENCH_KEEP")) {
         std::fprintf(stderr, "task %llu sent at %.6f, assignment heard at %.6f\n",
                      static_cast<unsigned long long>(id),
@@ -242,10 +250,32 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     out["rtt_p99_us"] = percentile(rtt, 0.99);
     out["rtt_samples"] = rtt.size();
     out["agents"] = o.agents;
-    out["alloc_p50_us"] = percentile(latency, 0.5);
-    out["alloc_p99_us"] = percentile(latency, 0.99);
-    out["alloc_samples"] = latency.size();
+    // Until the assignment reached the assignee: the agents' receipts, written as they stop (the
+    // same monotonic clock in every process). The bench's own reader, the last one a writer
+    // sends to (it joined last), is kept as `alloc_observer_*` for comparison.
+    bus.reset();
+    stop_all(team.children);
+    std::map<std::uint64_t, double> arrived;
+    for (const auto& agent : scenario.agents) {
+      std::ifstream in(dir / "latency" / (agent.id + ".receipts"));
+      std::uint64_t task = 0;
+      double at = 0;
+      while (in >> task >> at) arrived.emplace(task, at);  // the first arrival counts
+    }
+    std::vector<double> at_assignee;
+    for (const auto& [task, sent] : sent_at) {
+      if (auto it = arrived.find(task); it != arrived.end()) at_assignee.push_back((it->second - sent) * 1e6);
+    }
+    if (at_assignee.size() != sent_at.size()) {
+      throw std::runtime_error(fmt::format("receipts of {} of {} measured tasks missing", sent_at.size() - at_assignee.size(),
+                                           sent_at.size()));
+    }
+    out["alloc_p50_us"] = percentile(at_assignee, 0.5);
+    out["alloc_p99_us"] = percentile(at_assignee, 0.99);
+    out["alloc_samples"] = at_assignee.size();
     out["alloc_over_rtt_p50"] = out["alloc_p50_us"].get<double>() / out["rtt_p50_us"].get<double>();
+    out["alloc_observer_p50_us"] = percentile(latency, 0.5);
+    out["alloc_observer_p99_us"] = percentile(latency, 0.99);
   }
 
   // 3. Sustained throughput with 10 agents: every task published at once, pipelined decisions.
