@@ -271,10 +271,8 @@ int main(int argc, char** argv) {
     if (!started) {
       const bool all_heard = std::all_of(heard.begin(), heard.end(), [](bool h) { return h; });
       const int readers = bus.matched_readers(dds::Topic::Assignments);
-      // (DDS Security) and no handshake still open for the first 10 s: a tool's or a rogue's
-      // reader counts too (not longer: in a team of 10 some handshakes stay open for good).
-      const bool matched = readers >= static_cast<int>(n) &&
-                           (bus.stalled_handshakes(0.0) == 0 || now - start > 10.0);
+      // Every agent's reader, and the handshakes settled: a tool's or a rogue's reader counts too.
+      const bool matched = readers >= static_cast<int>(n) && handshakes.settled(bus, now);
       if (now - last_waiting >= 5.0) {  // who is missing, while the team assembles
         last_waiting = now;
         std::string missing;

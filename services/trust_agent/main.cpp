@@ -267,24 +267,20 @@ int main(int argc, char** argv) {
     });
     log->debug("catching up on the coordinator's results ({})", why);
   };
-  // Behind the coordinator's ledger (a missed outcome: core/ledger_lag.hpp): catch up on results.
+  // Behind the coordinator's ledger (a missed outcome: core/ledger_lag.hpp): catch up on
+  // results; behind twice (a peer's writer that never matched us): results for good.
   LedgerLag lag;
-  // Behind twice: some peer's outcomes never reach us (its writer never matched our reader: a
-  // DDS Security handshake that stalled after the team started). Results from then on, for good.
-  int behind = 0;
-  bool results_for_good = false;
   auto catch_up_tick = [&](double now) {
     if (!reading_results && lag.check(now, agent.outcomes_processed())) {
       log->info("behind the coordinator's ledger ({} outcomes processed, {} tasks completed): catching up",
                 agent.outcomes_processed(), lag.ledger());
       read_results("behind the ledger");
-      if (++behind == 2) {
-        results_for_good = true;
+      if (lag.for_good()) {
         log->warn("behind the ledger twice: some peer's outcomes do not reach this agent; reading the "
                   "coordinator's results from now on");
       }
     }
-    if (!reading_results || results_for_good) return;
+    if (!reading_results || lag.for_good()) return;
     if (!results_matched_at) {
       if (bus.matched_writers(dds::Topic::Results) >= 1) results_matched_at = now;
       return;
@@ -351,12 +347,11 @@ int main(int argc, char** argv) {
       log->info("waiting for the team: {} of {} outcome readers matched (every teammate and the coordinator)",
                 bus.matched_readers(dds::Topic::Outcomes), n);
     }
-    // Every teammate's reader and the coordinator's, and (DDS Security) no handshake still
-    // open for the first 10 s: a rogue's or a tool's reader also counts as matched, and an
-    // outcome sent before a teammate's reader matched never reaches it (it then falls behind
-    // the ledger). Not longer: in a team of 10, Fast DDS leaves some handshakes open for good.
-    const bool settled = bus.stalled_handshakes(0.0) == 0 || now - start > 10.0;
-    if (!introduced && ((bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) && settled) ||
+    // Every teammate's reader and the coordinator's, and the handshakes settled: a rogue's or a
+    // tool's reader also counts as matched, and an outcome sent before a teammate's reader
+    // matched never reaches it (it then falls behind the ledger).
+    if (!introduced && ((bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) &&
+                         handshakes.settled(bus, now)) ||
                         now - start > 30.0)) {
       introduced = true;
       bus.publish(agent.snapshot());

@@ -450,9 +450,11 @@ TEST(LedgerLag, CatchesUpOnlyWhenBehindWithoutProgressAndNotTooOften) {
   EXPECT_FALSE(lag.check(20.2, 3));  // behind from here on: the outcome may be on its way
   EXPECT_FALSE(lag.check(20.5, 3));
   EXPECT_TRUE(lag.check(20.8, 3));   // behind for over 0.5 s without progress: catch up
+  EXPECT_FALSE(lag.for_good());
   EXPECT_FALSE(lag.check(21.0, 3)) << "not again within the retry period";
   EXPECT_FALSE(lag.check(25.5, 3));
   EXPECT_TRUE(lag.check(25.9, 3));   // still behind 5 s later: once more
+  EXPECT_TRUE(lag.for_good()) << "behind twice: read the results from now on";
   lag.on_ledger(5);
   EXPECT_FALSE(lag.check(40.0, 5));  // caught up
   EXPECT_FALSE(lag.check(45.0, 5));

@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -121,9 +122,9 @@ std::string without_spaces_after_commas(const std::string& s) {
 CredentialFiles credential_files(const std::string& dir, const std::string& identity) {
   const std::string own = dir + "/" + identity + "/";
   const std::string crl = dir + "/identity_crl.pem";
-  std::ifstream probe(crl);
   return {dir + "/identity_ca.pem", dir + "/permissions_ca.pem", dir + "/governance.p7s",
-          own + "cert.pem", own + "key.pem", own + "permissions.p7s", probe ? crl : std::string()};
+          own + "cert.pem", own + "key.pem", own + "permissions.p7s",
+          std::filesystem::exists(crl) ? crl : std::string()};
 }
 
 void check_credentials(const CredentialFiles& f) {

@@ -3,7 +3,7 @@
 namespace trustalloc::service {
 
 bool HandshakeWatch::check(dds::Bus& bus, double now, spdlog::logger& log) {
-  if (since_ < 0) since_ = now;
+  if (first_ < 0) first_ = since_ = now;
   if (bus.rejoins() >= max_rejoins_ || now - since_ < patience_) return false;
   const std::size_t mine = bus.stalled_handshakes(patience_, true);  // peers below us: ours to act on
   const std::size_t any = mine ? mine : bus.stalled_handshakes(2 * patience_, false);

@@ -8,7 +8,9 @@
 /// then waits `decision_timeout` before every decision. The missed outcome is in the results
 /// stream: LedgerLag says when to read it. Behind means fewer outcomes processed than the
 /// ledger's completed tasks, with no progress for `quiet` seconds (a busy agent that is merely
-/// late keeps processing); at most once per `retry` seconds.
+/// late keeps processing); at most once per `retry` seconds. Behind a second time, some peer's
+/// outcomes never reach this agent at all (its writer never matched our reader): then the agent
+/// should read the results for good (`for_good()`).
 ///
 /// Usage, from the agent's event thread:
 ///   LedgerLag lag;
@@ -46,8 +48,11 @@ class LedgerLag {
     if (now - std::max(progress_at_, *behind_since_) < quiet_) return false;
     if (caught_up_at_ && now - *caught_up_at_ < retry_) return false;
     caught_up_at_ = now;
+    ++catch_ups_;
     return true;
   }
+  /// True once check() said so twice: read the results from now on.
+  bool for_good() const { return catch_ups_ >= 2; }
 
  private:
   double quiet_, retry_;
@@ -57,6 +62,7 @@ class LedgerLag {
   double progress_at_ = 0;
   std::optional<double> behind_since_;  // first check that found it behind
   std::optional<double> caught_up_at_;
+  int catch_ups_ = 0;
 };
 
 }  // namespace trustalloc

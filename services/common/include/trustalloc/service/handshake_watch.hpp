@@ -22,11 +22,17 @@ class HandshakeWatch {
   /// Call from the service's event thread (not a DDS handler) while it has not started its
   /// work; `now` in seconds (monotonic). True when it rejoined.
   bool check(dds::Bus& bus, double now, spdlog::logger& log);
+  /// True when no handshake is open, or `wait` seconds after the first check() (in a team of
+  /// 10, Fast DDS leaves some open for good). Always true without DDS Security.
+  bool settled(const dds::Bus& bus, double now, double wait = 10.0) const {
+    return bus.stalled_handshakes(0.0) == 0 || (first_ >= 0 && now - first_ > wait);
+  }
 
  private:
   double patience_;
   int max_rejoins_;
   double since_ = -1.0;  // the last rejoin, or the first check
+  double first_ = -1.0;  // the first check
 };
 
 }  // namespace trustalloc::service
