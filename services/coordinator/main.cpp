@@ -112,7 +112,12 @@ int main(int argc, char** argv) {
                 t.result->rounds, t.result->rounds == 1 ? "" : "s");
       log->debug("transcript of task {}:\n{}", t.task_id, report::transcript_text(t, ids));
     }
-    if (!out.assignments.empty()) bus.publish(out.assignments);  // one sample for a burst
+    // Every decision goes to the whole team on the broadcast, one sample for a burst. A lone
+    // decision (the coordinator was idle: latency, not throughput, is what counts) first goes
+    // to its assignee alone, which then hears it after one send instead of behind every
+    // teammate's copy (docs/architecture.md, "Direct delivery").
+    if (out.assignments.size() == 1) bus.publish_direct(out.assignments.front().assignee, out.assignments);
+    if (!out.assignments.empty()) bus.publish(out.assignments);
     for (const auto& r : out.results) bus.publish(r);
     for (const auto& a : out.assignments) {
       log->debug("task {} → {}{} (published at {:.6f})", a.task_id, scenario.agents[a.assignee].id,
@@ -124,8 +129,8 @@ int main(int argc, char** argv) {
   auto check = [&](std::optional<Rejection> r, const char* what, std::uint64_t id) {
     if (r) log->warn("dropped {} for task {}: {}", what, id, rejection_key(*r));
   };
-  for (auto t : {dds::Topic::Assignments, dds::Topic::Announcements, dds::Topic::CoordinatorStatus,
-                 dds::Topic::Results}) {
+  for (auto t : {dds::Topic::Assignments, dds::Topic::DirectAssignments, dds::Topic::Announcements,
+                 dds::Topic::CoordinatorStatus, dds::Topic::Results}) {
     bus.advertise(t);
   }
   if (scenario.team.negotiation.enabled) {
@@ -137,9 +142,11 @@ int main(int argc, char** argv) {
       });
     });
   }
+  // A task request is decided on the DDS thread that delivered it when the event thread is idle
+  // (EventLoop::run_or_post): the decision goes out without waking another thread.
   bus.on_task_request([&](const TaskRequest& t) {
     const double heard_at = monotonic_seconds();
-    loop.post([&, t, heard_at] {
+    loop.run_or_post([&, t, heard_at] {
       log->debug("task {} heard at {:.6f}, handled at {:.6f}", t.task_id, heard_at, monotonic_seconds());
       if (!started) {
         early.push_back(t);

@@ -223,14 +223,27 @@ int main(int argc, char** argv) {
   // written at exit, nothing on the path itself but a clock read and a push.
   std::mutex receipts_mutex;
   std::vector<std::pair<std::uint64_t, double>> receipts;
-  bus.on_assignment([&](const Assignment& a) {
+  auto receipt = [&](const Assignment& a) {
     if (!receipts_file.empty() && a.assignee == self) {
       const double at = monotonic_seconds();
       std::lock_guard<std::mutex> lock(receipts_mutex);
       receipts.emplace_back(a.task_id, at);
     }
+  };
+  bus.on_assignment([&](const Assignment& a) {
+    receipt(a);
     loop.post([&, a] {
       check(agent.on_assignment(a, out), "assignment", a.task_id);
+      flush();
+    });
+  });
+  // Our own decisions, sent to us alone ahead of the broadcast: handled on the DDS thread when
+  // the event thread is idle (EventLoop::run_or_post), so a simulated task is done and its
+  // outcome sent without waking it.
+  bus.on_direct_assignment(self, [&](const Assignment& a) {
+    receipt(a);
+    loop.run_or_post([&, a] {
+      check(agent.on_direct_assignment(a, out), "direct assignment", a.task_id);
       flush();
     });
   });

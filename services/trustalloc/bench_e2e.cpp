@@ -218,7 +218,7 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     std::vector<double> rtt, latency;
     std::map<std::uint64_t, double> sent_at;  // measured tasks: when published (steady clock, s)
     // Both measurements start from the same state: 2 ms of quiet after the previous task, so
-    // that each pays the same wake-ups (a warm round trip right after activity is ~5× faster).
+    // that each pays the same wake-ups from idle.
     auto quiet = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
     for (int t = 0; t < o.samples + warmup; ++t) {
       stop_if_asked();
@@ -260,7 +260,10 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
       std::ifstream in(dir / "latency" / (agent.id + ".receipts"));
       std::uint64_t task = 0;
       double at = 0;
-      while (in >> task >> at) arrived.emplace(task, at);  // the first arrival counts
+      while (in >> task >> at) {  // the first arrival counts (direct or broadcast)
+        auto [it, fresh] = arrived.emplace(task, at);
+        if (!fresh) it->second = std::min(it->second, at);
+      }
     }
     std::vector<double> at_assignee;
     for (const auto& [task, sent] : sent_at) {
@@ -287,6 +290,11 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     Team team = start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput", credentials);
     Observer seen;
     auto bus = join(scenario, o, o.domain + 2, seen, credentials);
+    // The bench is the task source here and counts outcomes; the beliefs (read to know the team
+    // assembled) and the assignments it no longer needs would make it one more process woken on
+    // every broadcast, measured at −15 to −20 % of the team's throughput on this 2-CPU machine.
+    bus->unsubscribe(dds::Topic::Beliefs);
+    bus->unsubscribe(dds::Topic::Assignments);
     TaskGenerator tasks = scenario.tasks;
     Rng rng(11);
     const auto begin = Clock::now();

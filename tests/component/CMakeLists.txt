@@ -4,10 +4,12 @@ add_executable(component_tests
   bus_round_trip_test.cpp
   bus_validation_test.cpp
   bus_undecodable_test.cpp
+  bus_direct_test.cpp
+  event_loop_test.cpp
 )
 target_compile_definitions(component_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(component_tests PRIVATE trustalloc::dds trustalloc::config trustalloc_idl
+target_link_libraries(component_tests PRIVATE trustalloc::dds trustalloc::config trustalloc::service trustalloc_idl
                                               fastrtps fastcdr GTest::gtest_main
                                               trustalloc_test_support trustalloc_warnings)
 gtest_discover_tests(component_tests PROPERTIES LABELS component DISCOVERY_TIMEOUT 60)

@@ -31,10 +31,10 @@ class SecureBus : public ::testing::Test {
 TempDir* SecureBus::dir_ = nullptr;
 
 // A topic added to the bus needs a line in `trustalloc security init`'s permissions, or no one may
-// use it in a secured team: the coordinator's grant names every topic (up to the last, Results).
+// use it in a secured team: the coordinator's grant names every topic.
 TEST_F(SecureBus, TheCoordinatorsPermissionsNameEveryTopic) {
   const std::string permissions = slurp(credentials() / "coordinator" / "permissions.xml");
-  for (int t = 0; t <= static_cast<int>(dds::Topic::Results); ++t) {
+  for (int t = 0; t < dds::kTopicCount; ++t) {
     const std::string name = dds::topic_name(static_cast<dds::Topic>(t));
     EXPECT_NE(permissions.find("<topic>" + name + "</topic>"), std::string::npos) << name;
   }

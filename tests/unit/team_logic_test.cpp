@@ -438,6 +438,48 @@ TEST(AgentLogic, PublishesItsOutcomeAgainWhenItsFinishedDecisionComesAgain) {
   EXPECT_EQ(agent.rejected_total(), 0u);
 }
 
+// The coordinator sends each decision to its assignee directly, then broadcasts it: the agent
+// acts on the first copy, and the second is no news (not a coordinator asking again).
+TEST(AgentLogic, ActsOnADirectDecisionOnceAndTakesItsBroadcastAsTheSameNews) {
+  const Scenario s = default_team();
+  const AgentIndex arm = s.agent_index("arm"), bob = s.agent_index("bob");
+  AgentLogic agent(s, arm);
+  AgentLogic::Output out;
+  const Assignment mine{1, arm, test::make_task({0.3, 0.3}), true, 1};
+  EXPECT_FALSE(agent.on_direct_assignment(mine, out));
+  ASSERT_EQ(out.to_execute.size(), 1u);
+  EXPECT_EQ(out.to_execute[0].task_id, 1u);
+  EXPECT_EQ(agent.load(), 1u);
+  agent.complete(1, true, out);  // executed before the broadcast copy came
+  out = {};
+  EXPECT_FALSE(agent.on_assignment(mine, out));
+  EXPECT_TRUE(out.to_execute.empty()) << "not executed twice";
+  EXPECT_TRUE(out.to_republish.empty()) << "the broadcast of a direct decision is not a repeat";
+  EXPECT_TRUE(out.accepted.empty());
+  // From now on a copy is a coordinator asking again: the outcome is said again.
+  EXPECT_FALSE(agent.on_assignment(mine, out));
+  EXPECT_EQ(out.to_republish.size(), 1u);
+  out = {};
+  // The broadcast first, then the direct copy: the direct copy is no news either.
+  const Assignment next{2, arm, test::make_task({0.2, 0.6}), true, 2};
+  EXPECT_FALSE(agent.on_assignment(next, out));
+  EXPECT_EQ(out.to_execute.size(), 1u);
+  out = {};
+  EXPECT_FALSE(agent.on_direct_assignment(next, out));
+  EXPECT_TRUE(out.to_execute.empty());
+  EXPECT_TRUE(out.accepted.empty());
+  EXPECT_EQ(agent.load(), 1u);
+  agent.complete(2, false, out);
+  out = {};
+  EXPECT_FALSE(agent.on_direct_assignment(next, out));
+  EXPECT_TRUE(out.to_republish.empty()) << "a direct copy never republishes";
+  EXPECT_EQ(agent.rejected_total(), 0u);
+  // A decision for bob sent to arm directly is forged or misrouted: refused, and nothing known.
+  EXPECT_EQ(agent.on_direct_assignment({3, bob, test::make_task({0.1, 0.1}), true, 3}, out), Rejection::NotAssignee);
+  EXPECT_TRUE(out.accepted.empty());
+  EXPECT_EQ(agent.rejected_total(), 1u);
+}
+
 TEST(LedgerLag, CatchesUpOnlyWhenBehindWithoutProgressAndNotTooOften) {
   LedgerLag lag(0.5, 5.0);
   EXPECT_FALSE(lag.check(10.0, 0));

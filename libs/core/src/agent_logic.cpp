@@ -58,6 +58,10 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     // The decision we hold, delivered again (a coordinator taking over publishes every decision
     // in force): nothing to do.
     if (a.sequence_number == k.assignment.sequence_number && a.assignee == k.assignment.assignee) {
+      if (k.direct_first) {  // the broadcast of what we heard directly: the same news
+        k.direct_first = false;
+        return std::nullopt;
+      }
       if (a.assignee == self_ && k.outcome_seen) {
         if (auto u = unconfirmed_.find(a.task_id); u != unconfirmed_.end()) {
           out.to_republish.push_back({a.task_id, self_, u->second});
@@ -96,6 +100,17 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     on_outcome(o, out);
   }
   return std::nullopt;
+}
+
+std::optional<Rejection> AgentLogic::on_direct_assignment(const Assignment& a, Output& out) {
+  if (a.assignee != self_) return reject(Rejection::NotAssignee);
+  if (auto it = known_.find(a.task_id); it != known_.end() && a.sequence_number == it->second.assignment.sequence_number &&
+                                        a.assignee == it->second.assignment.assignee) {
+    return std::nullopt;  // the broadcast came first
+  }
+  const auto r = on_assignment(a, out);
+  if (!r) known_.at(a.task_id).direct_first = true;
+  return r;
 }
 
 std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {

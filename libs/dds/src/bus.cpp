@@ -51,6 +51,10 @@ template <> struct Idl<Topic::NegotiationCalls> { using Msg = msg::NegotiationCa
 template <> struct Idl<Topic::NegotiationReplies> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
 template <> struct Idl<Topic::NegotiationTranscripts> { using Msg = msg::NegotiationTranscript; using PubSub = msg::NegotiationTranscriptPubSubType; };
 template <> struct Idl<Topic::Results> { using Msg = msg::TaskResult; using PubSub = msg::TaskResultPubSubType; };
+template <> struct Idl<Topic::DirectAssignments> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
+
+// The partition of the decisions sent directly to agent `id` (Topic::DirectAssignments).
+std::string direct_partition(const std::string& id) { return "to." + id; }
 
 // The QoS profile of a topic is its name without the "trustalloc/" prefix.
 std::string profile_of(Topic t) { return std::string(topic_name(t)).substr(11); }
@@ -188,6 +192,7 @@ const char* topic_name(Topic t) {
     case Topic::NegotiationReplies: return "trustalloc/negotiation_replies";
     case Topic::NegotiationTranscripts: return "trustalloc/negotiation_transcripts";
     case Topic::Results: return "trustalloc/results";
+    case Topic::DirectAssignments: return "trustalloc/direct_assignments";
   }
   return "trustalloc/unknown";
 }
@@ -200,8 +205,8 @@ struct Bus::Impl {
     std::unique_ptr<fdds::DataReaderListener> listener;
   };
 
-  Impl(const Scenario& team, BusOptions opts, RejectionHandler on_reject)
-      : converter(team), options(std::move(opts)), reject(std::move(on_reject)) {
+  Impl(const Scenario& t, BusOptions opts, RejectionHandler on_reject)
+      : team(t), converter(t), options(std::move(opts)), reject(std::move(on_reject)) {
     if (options.qos_file.empty()) options.qos_file = default_qos_file();
     load_profiles(options.qos_file);
     auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -271,7 +276,13 @@ struct Bus::Impl {
       agent_publisher = participant->create_publisher(pq);
       agent_subscriber = participant->create_subscriber(sq);
     }
-    if (!publisher || !subscriber || (security.enabled && (!agent_publisher || !agent_subscriber))) {
+    if (direct_self) {  // a reader of the decisions sent to this agent only
+      fdds::SubscriberQos sq;
+      sq.partition().push_back(direct_partition(team.agents[*direct_self].id).c_str());
+      direct_subscriber = participant->create_subscriber(sq);
+    }
+    if (!publisher || !subscriber || (security.enabled && (!agent_publisher || !agent_subscriber)) ||
+        (direct_self && !direct_subscriber)) {
       participant->delete_contained_entities();
       factory->delete_participant(participant);  // the destructor will not run
       participant = nullptr;
@@ -291,10 +302,16 @@ struct Bus::Impl {
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
     participant = nullptr;
     publisher = agent_publisher = nullptr;
-    subscriber = agent_subscriber = nullptr;
+    subscriber = agent_subscriber = direct_subscriber = nullptr;
     for (auto& e : endpoints) e.topic = nullptr, e.writer = nullptr, e.reader = nullptr;
+    std::vector<bool> had_direct(direct.size());
+    for (std::size_t a = 0; a < direct.size(); ++a) had_direct[a] = direct[a].writer != nullptr;
+    direct.assign(direct.size(), DirectWriter{});
     join();
     recreate(had_writer, std::make_index_sequence<kTopics>{});
+    for (std::size_t a = 0; a < had_direct.size(); ++a) {
+      if (had_direct[a]) direct_writer(static_cast<AgentIndex>(a));
+    }
     ++rejoins;
   }
 
@@ -357,6 +374,40 @@ struct Bus::Impl {
     return writer<T>()->write(&sample);
   }
 
+  // The writer of the decisions sent to `assignee` only: in its own publisher, in the partition
+  // only that agent's reader is in.
+  fdds::DataWriter* direct_writer(AgentIndex assignee) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto& agents = team.agents;
+    if (assignee >= agents.size()) throw std::out_of_range("publish_direct: no agent " + std::to_string(assignee));
+    if (direct.size() < agents.size()) direct.resize(agents.size());
+    DirectWriter& d = direct[assignee];
+    if (d.writer) return d.writer;
+    fdds::DataWriterQos qos;
+    if (publisher->get_datawriter_qos_from_profile(profile_of(Topic::DirectAssignments), qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile " + profile_of(Topic::DirectAssignments) + " missing from " + options.qos_file);
+    }
+    if (options.transport == Transport::Udp) qos.data_sharing().off();
+    if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
+      qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
+    }
+    fdds::PublisherQos pq;
+    pq.partition().push_back(direct_partition(agents[assignee].id).c_str());
+    d.publisher = participant->create_publisher(pq);
+    if (!d.publisher) throw std::runtime_error("cannot create the publisher of direct assignments to " + agents[assignee].id);
+    d.writer = d.publisher->create_datawriter(topic<Topic::DirectAssignments>(), qos);
+    if (!d.writer) throw std::runtime_error("cannot create the writer of direct assignments to " + agents[assignee].id);
+    return d.writer;
+  }
+
+  bool publish_direct(AgentIndex assignee, const std::vector<Assignment>& part) {
+    msg::AssignmentBatch sample;
+    converter.to_idl(part, sample);
+    std::shared_lock<std::shared_mutex> shared(entities);
+    return direct_writer(assignee)->write(&sample);
+  }
+
+
   template <Topic T, typename Core>
   ValidatingListener<T, Core>* subscribe(std::function<void(const Core&)> handler) {
     std::shared_lock<std::shared_mutex> shared(entities);
@@ -407,6 +458,7 @@ struct Bus::Impl {
 
   // Agent topics go through the per-agent partitions when secured.
   fdds::Subscriber* subscriber_for(Topic t) {
+    if (t == Topic::DirectAssignments) return direct_subscriber;
     return detail::is_agent_topic(t) && agent_subscriber ? agent_subscriber : subscriber;
   }
 
@@ -438,6 +490,7 @@ struct Bus::Impl {
     }
   }
 
+  const Scenario& team;
   Converter converter;
   BusOptions options;
   RejectionHandler reject;
@@ -454,6 +507,15 @@ struct Bus::Impl {
   fdds::Publisher* agent_publisher = nullptr;    // security on: agent topics, own partition
   fdds::Subscriber* agent_subscriber = nullptr;  // security on: agent topics, agent.*
   std::array<Endpoint, kTopics> endpoints;
+  // Topic::DirectAssignments: a writer per assignee (coordinator), by agent index; a reader in
+  // a subscriber of partition "to.<self>" (agent), in endpoints[DirectAssignments].
+  struct DirectWriter {
+    fdds::Publisher* publisher = nullptr;
+    fdds::DataWriter* writer = nullptr;
+  };
+  std::vector<DirectWriter> direct;
+  std::optional<AgentIndex> direct_self;
+  fdds::Subscriber* direct_subscriber = nullptr;
   // Guards what reader callbacks use. Never held while calling into Fast DDS: a callback runs
   // under its reader's lock, and `mutex` is held around calls that take reader locks.
   std::mutex callback_mutex;
@@ -484,6 +546,9 @@ void Bus::advertise(Topic t) {
     case Topic::NegotiationReplies: impl_->writer<Topic::NegotiationReplies>(); break;
     case Topic::NegotiationTranscripts: impl_->writer<Topic::NegotiationTranscripts>(); break;
     case Topic::Results: impl_->writer<Topic::Results>(); break;
+    case Topic::DirectAssignments:  // one writer per assignee, so that readers match before the first task
+      for (std::size_t a = 0; a < impl_->team.agents.size(); ++a) impl_->direct_writer(static_cast<AgentIndex>(a));
+      break;
   }
 }
 
@@ -495,15 +560,15 @@ bool Bus::publish(const Outcome& m) { return publish(std::vector<Outcome>{m}); }
 
 namespace {
 
-// Splits a batch at the IDL bound of its sequence.
-template <Topic T, typename Core, typename Impl>
-bool publish_in_parts(Impl& impl, const std::vector<Core>& batch) {
+// Splits a batch at the IDL bound of its sequence; `publish` sends one part.
+template <typename Core, typename Publish>
+bool in_parts(const std::vector<Core>& batch, Publish publish) {
   constexpr std::size_t kMax = 64;  // sequence<..., 64> in idl/trustalloc.idl
   bool ok = true;
   for (std::size_t k = 0; k < batch.size(); k += kMax) {
     const std::vector<Core> part(batch.begin() + static_cast<std::ptrdiff_t>(k),
                                  batch.begin() + static_cast<std::ptrdiff_t>(std::min(batch.size(), k + kMax)));
-    ok = impl.template publish<T>(part) && ok;
+    ok = publish(part) && ok;
   }
   return ok;
 }
@@ -511,11 +576,15 @@ bool publish_in_parts(Impl& impl, const std::vector<Core>& batch) {
 }  // namespace
 
 bool Bus::publish(const std::vector<Assignment>& batch) {
-  return publish_in_parts<Topic::Assignments>(*impl_, batch);
+  return in_parts(batch, [this](const auto& part) { return impl_->publish<Topic::Assignments>(part); });
 }
 
 bool Bus::publish(const std::vector<Outcome>& batch) {
-  return publish_in_parts<Topic::Outcomes>(*impl_, batch);
+  return in_parts(batch, [this](const auto& part) { return impl_->publish<Topic::Outcomes>(part); });
+}
+
+bool Bus::publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch) {
+  return in_parts(batch, [this, assignee](const auto& part) { return impl_->publish_direct(assignee, part); });
 }
 bool Bus::publish(const BeliefSnapshot& m) { return impl_->publish<Topic::Beliefs>(m); }
 bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }
@@ -537,6 +606,20 @@ void Bus::on_negotiation_call(std::function<void(const negotiation::Call&)> h) {
 void Bus::on_negotiation_reply(std::function<void(const negotiation::Reply&)> h) { impl_->subscribe<Topic::NegotiationReplies>(std::move(h)); }
 void Bus::on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> h) { impl_->subscribe<Topic::NegotiationTranscripts>(std::move(h)); }
 void Bus::on_result(std::function<void(const TaskResult&)> h) { impl_->subscribe<Topic::Results>(std::move(h)); }
+
+void Bus::on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> h) {
+  if (self >= impl_->team.agents.size()) throw std::out_of_range("on_direct_assignment: no agent " + std::to_string(self));
+  {
+    std::unique_lock<std::shared_mutex> exclusive(impl_->entities);
+    if (impl_->direct_self) throw std::logic_error("subscribed twice to trustalloc/direct_assignments");
+    impl_->direct_self = self;
+    fdds::SubscriberQos sq;
+    sq.partition().push_back(direct_partition(impl_->team.agents[self].id).c_str());
+    impl_->direct_subscriber = impl_->participant->create_subscriber(sq);
+    if (!impl_->direct_subscriber) throw std::runtime_error("cannot create the subscriber of direct assignments");
+  }
+  impl_->subscribe<Topic::DirectAssignments>(std::move(h));
+}
 
 void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
   impl_->subscribe<Topic::AgentStatus>(std::move(h));
@@ -565,6 +648,14 @@ void Bus::assert_liveliness() {
 int Bus::matched_readers(Topic t) const {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (t == Topic::DirectAssignments) {
+    int sum = 0;
+    for (const auto& d : impl_->direct) {
+      fdds::PublicationMatchedStatus status;
+      if (d.writer && d.writer->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK) sum += status.current_count;
+    }
+    return sum;
+  }
   const auto& e = impl_->endpoints[static_cast<int>(t)];
   if (!e.writer) return 0;
   fdds::PublicationMatchedStatus status;

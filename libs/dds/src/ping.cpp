@@ -14,6 +14,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
@@ -81,7 +82,7 @@ struct PingEndpoint::Impl : public fdds::DataReaderListener {
         writer->write(&sample);
       } else {
         std::lock_guard<std::mutex> lock(mutex);
-        answered = sample.number();
+        answered = std::max(answered, sample.number());
         cv.notify_one();
       }
     }
@@ -93,7 +94,8 @@ struct PingEndpoint::Impl : public fdds::DataReaderListener {
   fdds::DataReader* reader = nullptr;
   std::mutex mutex;
   std::condition_variable cv;
-  std::uint64_t answered = 0;
+  std::uint64_t answered = 0;  // the highest number answered (guarded by mutex)
+  std::uint64_t pinged = 0;    // the last number sent (measure's thread)
 };
 
 PingEndpoint::PingEndpoint(Role role, const BusOptions& options)
@@ -118,12 +120,16 @@ std::vector<double> PingEndpoint::measure(int samples, double timeout_seconds) {
   msg::Ping ping;
   ping.payload(std::vector<double>(2, 0.5));  // a task's worth of data
   for (int k = 1; k <= samples; ++k) {
-    ping.number(static_cast<std::uint64_t>(k));
+    // Numbered across calls: the answer awaited is this ping's, never an earlier one's (numbered
+    // per call, every call after the first took the first call's answer for its own and timed
+    // only the write).
+    const std::uint64_t number = ++impl_->pinged;
+    ping.number(number);
     const auto sent = Clock::now();
     impl_->writer->write(&ping);
     std::unique_lock<std::mutex> lock(impl_->mutex);
     if (!impl_->cv.wait_for(lock, std::chrono::duration<double>(timeout_seconds),
-                            [&] { return impl_->answered >= static_cast<std::uint64_t>(k); })) {
+                            [&] { return impl_->answered >= number; })) {
       break;
     }
     rtts.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());

@@ -74,11 +74,57 @@ void EventLoop::quit() {
   ready_.notify_one();
 }
 
+bool EventLoop::run_or_post(std::function<void()> job) {
+  if (owner_.load() == std::this_thread::get_id()) {  // inside the loop's work already
+    post(std::move(job));
+    return false;
+  }
+  std::unique_lock<std::mutex> state(state_, std::try_to_lock);
+  if (!state.owns_lock() || !hooks_) {
+    state = {};
+    post(std::move(job));
+    return false;
+  }
+  std::deque<std::function<void()>> batch;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (quit_) return false;  // as a post would: never run
+    batch.swap(jobs_);  // what was queued first runs first
+  }
+  owner_.store(std::this_thread::get_id());
+  run_batch(batch, &job);
+  owner_.store(std::thread::id{});
+  const bool poke = coalesced_pending_ && hooks_->coalesced;
+  state.unlock();
+  if (poke) {  // the loop thread runs the coalesced hook when its gap allows
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      poked_ = true;
+    }
+    ready_.notify_one();
+  }
+  return true;
+}
+
+void EventLoop::run_batch(std::deque<std::function<void()>>& batch, std::function<void()>* extra) {
+  for (auto& job : batch) job();
+  if (extra) (*extra)();
+  if (!batch.empty() || extra) {
+    if (hooks_->after_jobs) hooks_->after_jobs();
+    coalesced_pending_ = true;
+  }
+}
+
 void EventLoop::run(const Hooks& hooks) {
   using clock = std::chrono::steady_clock;
+  {
+    std::lock_guard<std::mutex> state(state_);
+    hooks_ = &hooks;
+    coalesced_pending_ = false;
+  }
   auto next_tick = clock::now() + hooks.tick_period;
   auto last_coalesced = clock::now() - hooks.coalesce_gap;
-  bool coalesced_pending = false;
+  bool coalesced_pending = false;  // a copy of coalesced_pending_ for the wait
   while (!stop_requested()) {
     std::deque<std::function<void()>> batch;
     {
@@ -86,26 +132,29 @@ void EventLoop::run(const Hooks& hooks) {
       // A pending coalesced hook that must wait out its gap bounds the sleep.
       const auto wake =
           coalesced_pending ? std::min(next_tick, last_coalesced + hooks.coalesce_gap) : next_tick;
-      ready_.wait_until(lock, wake, [&] { return quit_ || !jobs_.empty(); });
-      if (quit_) return;
+      ready_.wait_until(lock, wake, [&] { return quit_ || poked_ || !jobs_.empty(); });
+      if (quit_) break;
+      poked_ = false;
       batch.swap(jobs_);
     }
-    for (auto& job : batch) job();
-    if (!batch.empty()) {
-      if (hooks.after_jobs) hooks.after_jobs();
-      coalesced_pending = true;
-    }
+    std::lock_guard<std::mutex> state(state_);
+    owner_.store(std::this_thread::get_id());
+    run_batch(batch, nullptr);
     const auto now = clock::now();
-    if (coalesced_pending && now - last_coalesced >= hooks.coalesce_gap) {
+    if (coalesced_pending_ && now - last_coalesced >= hooks.coalesce_gap) {
       if (hooks.coalesced) hooks.coalesced();
-      coalesced_pending = false;
+      coalesced_pending_ = false;
       last_coalesced = now;
     }
     if (now >= next_tick) {
       if (hooks.tick) hooks.tick();
       next_tick = clock::now() + hooks.tick_period;
     }
+    owner_.store(std::thread::id{});
+    coalesced_pending = coalesced_pending_;
   }
+  std::lock_guard<std::mutex> state(state_);
+  hooks_ = nullptr;
 }
 
 }  // namespace trustalloc::service

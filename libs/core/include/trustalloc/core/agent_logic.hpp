@@ -68,6 +68,12 @@ class AgentLogic {
   /// in force again is no news, except for one of our own tasks that we finished: then the
   /// coordinator is still waiting for its outcome, which comes back in `out.to_republish`.
   std::optional<Rejection> on_assignment(const Assignment& a, Output& out);
+  /// A decision sent to this agent alone, ahead of the broadcast (the direct delivery of
+  /// docs/architecture.md): acted on as by on_assignment. Whichever copy comes second is no
+  /// news: the broadcast copy of a decision first heard directly is not a coordinator asking
+  /// again, so a finished task is not republished for it; a direct copy never republishes. A
+  /// direct decision for another agent is refused (not_assignee).
+  std::optional<Rejection> on_direct_assignment(const Assignment& a, Output& out);
   /// A peer's outcome: learned from once, only from the task's assignee. An outcome that
   /// arrives before its assignment waits for it.
   std::optional<Rejection> on_outcome(const Outcome& o, Output& out);
@@ -122,6 +128,7 @@ class AgentLogic {
     Assignment assignment;
     bool outcome_seen = false;
     std::optional<bool> from_result;  ///< learned from the ledger's result, with this outcome
+    bool direct_first = false;  ///< this decision came directly; its broadcast copy is still to come
   };
   std::optional<Rejection> reject(Rejection r);
   void learn(Known& task, bool success, Output& out);

@@ -41,11 +41,11 @@ class LedgerLag {
       progress_at_ = now;
     }
     if (processed_ >= ledger_) {
-      behind_since_.reset();
+      behind_ = false;
       return false;
     }
-    if (!behind_since_) behind_since_ = now;
-    if (now - std::max(progress_at_, *behind_since_) < quiet_) return false;
+    if (!behind_) behind_ = true, behind_since_ = now;
+    if (now - std::max(progress_at_, behind_since_) < quiet_) return false;
     if (caught_up_at_ && now - *caught_up_at_ < retry_) return false;
     caught_up_at_ = now;
     ++catch_ups_;
@@ -60,7 +60,8 @@ class LedgerLag {
   bool started_ = false;
   std::uint64_t processed_ = 0;
   double progress_at_ = 0;
-  std::optional<double> behind_since_;  // first check that found it behind
+  bool behind_ = false;
+  double behind_since_ = 0;  // when behind_: the first check that found it behind
   std::optional<double> caught_up_at_;
   int catch_ups_ = 0;
 };

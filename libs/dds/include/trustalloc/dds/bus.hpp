@@ -24,7 +24,7 @@
 
 namespace trustalloc::dds {
 
-/// The topics, in idl/trustalloc.idl order.
+/// The topics (idl/trustalloc.idl).
 enum class Topic {
   TaskRequests,
   Announcements,
@@ -38,10 +38,14 @@ enum class Topic {
   NegotiationReplies,
   NegotiationTranscripts,
   Results,
+  /// The coordinator's decisions again, each sent only to its assignee (partition "to.<id>"):
+  /// the assignee hears its task after one send instead of behind every teammate's copy of the
+  /// broadcast (docs/architecture.md, "Direct delivery"). The broadcast stays authoritative.
+  DirectAssignments,
 };
 
 /// How many topics there are.
-inline constexpr int kTopicCount = 12;
+inline constexpr int kTopicCount = 13;
 
 /// The DDS topic name of `t` ("trustalloc/assignments", ...); also its QoS profile's suffix.
 const char* topic_name(Topic t);
@@ -127,6 +131,9 @@ class Bus {
   bool publish(const negotiation::Reply& m);       ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Transcript& m);  ///< @copydoc publish(const TaskRequest&)
   bool publish(const TaskResult& m);               ///< @copydoc publish(const TaskRequest&)
+  /// Decisions that all go to agent `assignee`, on Topic::DirectAssignments: only that agent's
+  /// reader (partition "to.<id>") receives them. Its writer is created on first use.
+  bool publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch);
 
   /// Subscribes; `handler` runs on a middleware thread for every valid sample from another
   /// participant (own samples are not delivered back).
@@ -142,6 +149,8 @@ class Bus {
   void on_negotiation_reply(std::function<void(const negotiation::Reply&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> handler);  ///< @copydoc on_task_request
   void on_result(std::function<void(const TaskResult&)> handler);  ///< @copydoc on_task_request
+  /// The decisions sent directly to agent `self` (publish_direct to it).
+  void on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> handler);
   /// Deletes the reader of `t` (its handler is called no more; its writers stop sending to
   /// this process), so that the topic can be subscribed to again later. Nothing when not
   /// subscribed. Not from a handler.
@@ -156,7 +165,8 @@ class Bus {
   /// writers have a 1 s lease (config/qos/trustalloc.xml): call it well within that.
   void assert_liveliness();
 
-  /// Readers matched with this bus's writer of `t` (0 when not advertised).
+  /// Readers matched with this bus's writer of `t` (0 when not advertised); for
+  /// Topic::DirectAssignments, summed over the writers to every assignee.
   int matched_readers(Topic t) const;
   /// Writers matched with this bus's reader of `t` (0 when not subscribed).
   int matched_writers(Topic t) const;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 namespace trustalloc::service {
 
@@ -36,6 +37,14 @@ class EventLoop {
  public:
   /// Queues a job for the loop thread; callable from any thread.
   void post(std::function<void()> job);
+  /// Runs `job` at once on the calling thread when the loop is idle (run() started, no job
+  /// running, none queued), followed by the after-jobs hook, exactly as the loop thread would
+  /// have run them; otherwise posts it. It saves waking the loop thread for an input that
+  /// arrives alone and is on the latency path (a task request at the coordinator). It never
+  /// waits for the loop — a DDS callback must not block on service state (above) — and from a
+  /// thread already running the loop's work (an in-process delivery during a publish) it posts.
+  /// Returns true when the job ran here.
+  bool run_or_post(std::function<void()> job);
   /// What the loop calls besides the jobs.
   struct Hooks {
     std::chrono::milliseconds tick_period{50};  ///< tick runs at least this often
@@ -53,10 +62,19 @@ class EventLoop {
   void quit();
 
  private:
-  std::mutex mutex_;  // guards the queue and the quit flag
+  // Runs a batch of jobs (and `extra` after them), then the after-jobs hook; state_ held.
+  void run_batch(std::deque<std::function<void()>>& batch, std::function<void()>* extra);
+
+  std::mutex mutex_;  // guards the queue, the quit flag and poked_; never held while a job runs
   std::condition_variable ready_;
   std::deque<std::function<void()>> jobs_;
   bool quit_ = false;
+  bool poked_ = false;  // a job ran inline and left the coalesced hook pending
+  // Held while jobs or hooks run (by the loop thread, or by run_or_post's caller).
+  std::mutex state_;
+  std::atomic<std::thread::id> owner_{};  // the thread holding state_, if any
+  const Hooks* hooks_ = nullptr;          // while run() runs; guarded by state_
+  bool coalesced_pending_ = false;        // guarded by state_
 };
 
 }  // namespace trustalloc::service

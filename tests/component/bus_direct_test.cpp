@@ -1,0 +1,65 @@
+// Topic::DirectAssignments routes each decision to its assignee only; and the raw round trip
+// that `bench e2e` compares against times a real answer.
+//
+// Private domains: 169 (direct assignments), 170 (ping-pong).
+
+#include "builders.hpp"
+#include "bus_fixture.hpp"
+
+#include "trustalloc/dds/ping.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <thread>
+
+namespace trustalloc::test {
+namespace {
+
+TEST(BusDirect, ADecisionSentDirectlyReachesItsAssigneeAndNoOtherAgent) {
+  constexpr int kDomain = 169;
+  const Scenario& team = default_team();
+  const AgentIndex arm = team.agent_index("arm"), bob = team.agent_index("bob");
+  RejectionLog rejections;
+  Inbox<Assignment> to_arm, to_bob;
+  dds::Bus coordinator(team, bus_options(kDomain, "coordinator"), rejections.rejection_handler());
+  dds::Bus arm_bus(team, bus_options(kDomain, "arm"), rejections.rejection_handler());
+  dds::Bus bob_bus(team, bus_options(kDomain, "bob"), rejections.rejection_handler());
+  arm_bus.on_direct_assignment(arm, to_arm.handler());
+  bob_bus.on_direct_assignment(bob, to_bob.handler());
+  coordinator.advertise(dds::Topic::DirectAssignments);  // a writer per agent, each in its partition
+  ASSERT_TRUE(eventually([&] {
+    return arm_bus.matched_writers(dds::Topic::DirectAssignments) >= 1 &&
+           bob_bus.matched_writers(dds::Topic::DirectAssignments) >= 1;
+  }));
+  // Each agent's reader matches the writer to it and no other: one match per reader in all.
+  std::this_thread::sleep_for(kSilence);
+  EXPECT_EQ(coordinator.matched_readers(dds::Topic::DirectAssignments), 2);
+  EXPECT_EQ(arm_bus.matched_writers(dds::Topic::DirectAssignments), 1);
+
+  const Assignment mine{41, arm, make_task({0.2, 0.7}), true, 9};
+  ASSERT_TRUE(coordinator.publish_direct(arm, {mine}));
+  const auto got = to_arm.pop();
+  ASSERT_TRUE(got.has_value()) << "the assignee did not receive its decision";
+  expect_same(mine, *got);
+  EXPECT_FALSE(to_bob.pop(kSilence).has_value()) << "another agent received arm's decision";
+  EXPECT_EQ(rejections.size(), 0u);
+}
+
+TEST(PingEndpoint, EveryRoundTripWaitsForItsOwnAnswer) {
+  constexpr int kDomain = 170;
+  dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(kDomain, "ping"));
+  auto pong = std::make_unique<dds::PingEndpoint>(dds::PingEndpoint::Role::Pong, bus_options(kDomain, "pong"));
+  ASSERT_TRUE(ping.wait_matched(10));
+  for (int call = 0; call < 3; ++call) {  // one sample per call, as `bench e2e` measures
+    const auto rtt = ping.measure(1, 5.0);
+    ASSERT_EQ(rtt.size(), 1u) << "call " << call;
+    EXPECT_GT(rtt.front(), 0.0);
+  }
+  // Nobody answers any more: no round trip, whatever earlier calls were answered.
+  pong.reset();
+  EXPECT_TRUE(ping.measure(1, 0.3).empty()) << "a ping without an answer was timed as a round trip";
+}
+
+}  // namespace
+}  // namespace trustalloc::test

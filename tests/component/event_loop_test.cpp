@@ -1,0 +1,128 @@
+// service::EventLoop::run_or_post: a lone input runs on the caller's thread when the loop is
+// idle, and is posted otherwise (never waits for the loop, never runs inside the loop's work).
+#include "trustalloc/service/runtime.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace trustalloc::service {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A loop on its own thread that records, in order, what ran where.
+struct RunningLoop {
+  EventLoop loop;
+  std::mutex mutex;
+  std::vector<std::pair<std::string, std::thread::id>> ran;  // job name or "after", and where
+  EventLoop::Hooks hooks;
+  std::thread thread;
+
+  RunningLoop() {
+    hooks.tick_period = 5ms;
+    hooks.after_jobs = [this] { note("after"); };
+    thread = std::thread([this] { loop.run(hooks); });
+    // Started once a posted job has run (run() has its hooks by then).
+    std::promise<void> started;
+    loop.post([&] { started.set_value(); });
+    started.get_future().wait();
+    wait_for("after");  // the hook of that first batch
+    std::lock_guard<std::mutex> l(mutex);
+    ran.clear();
+  }
+  ~RunningLoop() {
+    loop.quit();
+    thread.join();
+  }
+  void note(const std::string& what) {
+    std::lock_guard<std::mutex> l(mutex);
+    ran.emplace_back(what, std::this_thread::get_id());
+  }
+  std::function<void()> job(const std::string& name) {
+    return [this, name] { note(name); };
+  }
+  void wait_for(const std::string& what, std::size_t count = 1) {
+    for (int i = 0; i < 2000; ++i) {
+      {
+        std::lock_guard<std::mutex> l(mutex);
+        std::size_t n = 0;
+        for (const auto& r : ran) n += r.first == what;
+        if (n >= count) return;
+      }
+      std::this_thread::sleep_for(1ms);
+    }
+    FAIL() << "'" << what << "' never ran";
+  }
+};
+
+TEST(EventLoop, AJobForAnIdleLoopRunsOnTheCallersThreadFollowedByTheAfterJobsHook) {
+  RunningLoop l;
+  EXPECT_TRUE(l.loop.run_or_post(l.job("task")));
+  std::lock_guard<std::mutex> lock(l.mutex);
+  ASSERT_EQ(l.ran.size(), 2u);
+  EXPECT_EQ(l.ran[0].first, "task");
+  EXPECT_EQ(l.ran[0].second, std::this_thread::get_id());
+  EXPECT_EQ(l.ran[1].first, "after");
+  EXPECT_EQ(l.ran[1].second, std::this_thread::get_id());
+}
+
+TEST(EventLoop, AJobForABusyLoopIsPostedAndRunsAfterWhatWasBeforeIt) {
+  RunningLoop l;
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  std::atomic<bool> busy{false};
+  l.loop.post([&] {
+    busy = true;
+    released.wait();
+    l.note("slow");
+  });
+  while (!busy) std::this_thread::sleep_for(1ms);
+  const auto caller = std::this_thread::get_id();
+  EXPECT_FALSE(l.loop.run_or_post(l.job("task")));  // returns at once: never waits for the loop
+  release.set_value();
+  l.wait_for("task");
+  std::lock_guard<std::mutex> lock(l.mutex);
+  ASSERT_GE(l.ran.size(), 3u);
+  EXPECT_EQ(l.ran[0].first, "slow");
+  EXPECT_EQ(l.ran[1].first, "after");
+  EXPECT_EQ(l.ran[2].first, "task");
+  EXPECT_NE(l.ran[2].second, caller) << "posted: the loop thread ran it";
+}
+
+TEST(EventLoop, FromInsideTheLoopsWorkAJobIsPostedNotRunInPlace) {
+  RunningLoop l;
+  std::atomic<int> inline_runs{0};
+  l.loop.post([&] {
+    // As a publish that Fast DDS delivers in-process to a reader of this very process would.
+    inline_runs += l.loop.run_or_post(l.job("nested"));
+    l.note("outer");
+  });
+  l.wait_for("nested");
+  EXPECT_EQ(inline_runs, 0);
+  std::lock_guard<std::mutex> lock(l.mutex);
+  ASSERT_GE(l.ran.size(), 3u);
+  EXPECT_EQ(l.ran[0].first, "outer");
+  EXPECT_EQ(l.ran[1].first, "after");
+  EXPECT_EQ(l.ran[2].first, "nested");
+}
+
+TEST(EventLoop, BeforeTheLoopRunsAJobIsPosted) {
+  EventLoop loop;
+  bool ran = false;
+  EXPECT_FALSE(loop.run_or_post([&] { ran = true; }));
+  EXPECT_FALSE(ran);
+  EventLoop::Hooks hooks;
+  hooks.tick_period = 1ms;
+  hooks.after_jobs = [&] { loop.quit(); };
+  loop.run(hooks);  // runs the posted job, then quits
+  EXPECT_TRUE(ran);
+}
+
+}  // namespace
+}  // namespace trustalloc::service
