@@ -116,12 +116,13 @@ void measure_incremental(benchmark::State& state, const TrustModelSpec& spec) {
     auto [task, success] = stream.next();
     state.ResumeTiming();
     model.observe(task, success);
+    benchmark::DoNotOptimize(model.bounds());  // the Fit rule refits when the belief is read
   }
   state.counters["cells"] = static_cast<double>(model.bins()->cells().size());
 }
 
-// The exact fit: bin the outcome and refit, warm-started. Its cost depends on the non-empty
-// cells, not on N.
+// The exact fit: bin the outcome and refit (from the initial belief, when it is read). Its cost
+// depends on the non-empty cells, not on N.
 void BM_IncrementalUpdate(benchmark::State& state) {
   measure_incremental(state, TrustModelSpec::artificial_learned(25));
 }

@@ -130,6 +130,36 @@ TEST(BoundFit, IncrementalUpdatesMatchAFitFromScratch) {
   EXPECT_EQ(model.observations(), 400);
 }
 
+// The Fit rule fits when the belief is read, from the initial belief: the belief is a function of
+// the evidence alone. Read after every outcome or once after a burst, it is the same to the bit
+// (what lets an agent fit once per burst, and one restarted from its journal hold exactly the
+// beliefs it had).
+TEST(BoundFit, TheBeliefIsTheSameWhetherReadAfterEveryOutcomeOrOnceAfterABurst) {
+  const Vector truth = make_vec({0.6, 0.3});
+  const Bounds initial{make_vec({0.55, 0.25}), make_vec({0.65, 0.35})};  // a configured belief
+  for (const Bounds& start : {Bounds::uninformed(2), initial}) {
+    TrusteeModel every(start, TrustModelSpec::artificial_learned(25));
+    TrusteeModel burst(start, TrustModelSpec::artificial_learned(25));
+    OutcomeModel outcome;
+    outcome.eta = 0.02;
+    TaskGenerator tasks = TaskGenerator::uniform(2);
+    Rng rng(21);
+    for (int t = 0; t < 300; ++t) {
+      const Vector task = tasks.next(rng);
+      const bool success = outcome.succeeds(truth, task, rng.uniform());
+      every.observe(task, success);
+      (void)every.bounds();  // read: fitted now
+      burst.observe(task, success);
+      if (t % 37 == 36) (void)burst.bounds();  // read now and then
+    }
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(burst.bounds().lower[i], every.bounds().lower[i]);
+      EXPECT_EQ(burst.bounds().upper[i], every.bounds().upper[i]);
+    }
+    EXPECT_EQ(burst.loss(), every.loss());
+  }
+}
+
 TEST(TrustForUnseenTasks, FollowsFromLearnedCapabilities) {
   // Learn from tasks in the lower-left half of the square only, then ask about tasks that were
   // never drawn: trust transfers through the capability bounds.

@@ -32,14 +32,22 @@ double trust_of(const TrustModelSpec& spec, const Bounds& bounds, const Vector& 
 }
 
 TrusteeModel::TrusteeModel(Bounds initial, TrustModelSpec spec)
-    : spec_(std::move(spec)), bounds_(std::move(initial)) {
+    : spec_(std::move(spec)), initial_(initial), bounds_(std::move(initial)) {
   if (spec_.update == UpdateRule::Fit || spec_.update == UpdateRule::Adam) {
     bins_.emplace(bounds_.dimensions(), spec_.bins);
   }
 }
 
 double TrusteeModel::trust(const Vector& requirements) const {
-  return trust_of(spec_, bounds_, requirements);
+  return trust_of(spec_, bounds(), requirements);
+}
+
+void TrusteeModel::refresh() const {
+  if (!fit_pending_) return;
+  fit_pending_ = false;
+  FitResult fit = fit_bounds(*bins_, initial_);
+  bounds_ = std::move(fit.bounds);
+  loss_ = fit.loss;
 }
 
 void TrusteeModel::observe(const Vector& requirements, bool success) {
@@ -50,16 +58,10 @@ void TrusteeModel::observe(const Vector& requirements, bool success) {
     case UpdateRule::Natural:
       natural_update(bounds_, requirements, success);
       return;
-    case UpdateRule::Fit: {
+    case UpdateRule::Fit:
       bins_->add(requirements, success);
-      // Warm start from the current belief: one outcome moves the optimum little. The restart
-      // from the prior guards against a warm start stuck where a later outcome changed the
-      // best piece.
-      FitResult fit = fit_bounds(*bins_, bounds_);
-      bounds_ = std::move(fit.bounds);
-      loss_ = fit.loss;
+      fit_pending_ = true;  // fitted when next read (refresh)
       return;
-    }
     case UpdateRule::Adam: {
       bins_->add(requirements, success);
       FitResult fit = adam_fit(*bins_, spec_.adam, &bounds_);

@@ -56,23 +56,32 @@ class TrusteeModel {
 
   /// τ = P(success) on a task with `requirements`.
   double trust(const Vector& requirements) const;
-  /// Learns from one outcome of this trustee.
+  /// Learns from one outcome of this trustee. For the Fit rule the outcome goes into the bins
+  /// at once and the belief is fitted again when it is next read (bounds(), trust(), loss()),
+  /// always from the initial belief: the belief is a function of the initial belief and the
+  /// evidence alone, the same to the bit whether read after every outcome or once after a
+  /// burst (which then costs one fit, not one per outcome).
   void observe(const Vector& requirements, bool success);
 
-  const Bounds& bounds() const { return bounds_; }  ///< the current belief
+  const Bounds& bounds() const { refresh(); return bounds_; }  ///< the current belief
   const TrustModelSpec& spec() const { return spec_; }  ///< the model's settings
   long observations() const { return observations_; }  ///< outcomes seen
   /// The bin objective at the current belief (0 for rules without bins).
-  double loss() const { return loss_; }
+  double loss() const { refresh(); return loss_; }
   /// The binned history (present for Fit and Adam).
   const std::optional<OutcomeBins>& bins() const { return bins_; }
 
  private:
+  void refresh() const;  // the pending fit, if any
+
   TrustModelSpec spec_;
-  Bounds bounds_;
+  Bounds initial_;  // where every fit starts (Fit rule)
+  // The belief is a cache of the fit of bins_ (Fit rule): refreshed on read, hence mutable.
+  mutable Bounds bounds_;
   std::optional<OutcomeBins> bins_;
   long observations_ = 0;
-  double loss_ = 0.0;
+  mutable double loss_ = 0.0;
+  mutable bool fit_pending_ = false;
 };
 
 }  // namespace trustalloc
