@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
                });
   std::vector<std::string> ids;
   for (const auto& a : scenario.agents) ids.push_back(a.id);
+  bool direct = false;  // decisions also sent to their assignee alone (set once advertised)
   auto flush = [&] {
     const auto changed = coordination.take_changed();
     if (db) db->save(coordination.records(changed));
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
     // decision (the coordinator was idle: latency, not throughput, is what counts) first goes
     // to its assignee alone, which then hears it after one send instead of behind every
     // teammate's copy (docs/architecture.md, "Direct delivery").
-    if (out.assignments.size() == 1) bus.publish_direct(out.assignments.front().assignee, out.assignments);
+    if (direct && out.assignments.size() == 1) bus.publish_direct(out.assignments.front().assignee, out.assignments);
     if (!out.assignments.empty()) bus.publish(out.assignments);
     for (const auto& r : out.results) bus.publish(r);
     for (const auto& a : out.assignments) {
@@ -129,9 +130,20 @@ int main(int argc, char** argv) {
   auto check = [&](std::optional<Rejection> r, const char* what, std::uint64_t id) {
     if (r) log->warn("dropped {} for task {}: {}", what, id, rejection_key(*r));
   };
-  for (auto t : {dds::Topic::Assignments, dds::Topic::DirectAssignments, dds::Topic::Announcements,
-                 dds::Topic::CoordinatorStatus, dds::Topic::Results}) {
+  for (auto t : {dds::Topic::Assignments, dds::Topic::Announcements, dds::Topic::CoordinatorStatus,
+                 dds::Topic::Results}) {
     bus.advertise(t);
+  }
+  // Direct delivery is an optimisation: without it (credentials whose permissions predate the
+  // topic) the team runs on the broadcast alone.
+  try {
+    bus.advertise(dds::Topic::DirectAssignments);
+    direct = true;
+  } catch (const std::exception& e) {
+    log->warn("direct delivery of decisions is off ({}); decisions go on the broadcast only. With DDS "
+              "Security, credentials made before trustalloc/direct_assignments existed lack it: run "
+              "`trustalloc security init` again",
+              e.what());
   }
   if (scenario.team.negotiation.enabled) {
     bus.advertise(dds::Topic::NegotiationCalls);

@@ -240,13 +240,19 @@ int main(int argc, char** argv) {
   // Our own decisions, sent to us alone ahead of the broadcast: handled on the DDS thread when
   // the event thread is idle (EventLoop::run_or_post), so a simulated task is done and its
   // outcome sent without waking it.
-  bus.on_direct_assignment(self, [&](const Assignment& a) {
-    receipt(a);
-    loop.run_or_post([&, a] {
-      check(agent.on_direct_assignment(a, out), "direct assignment", a.task_id);
-      flush();
+  try {
+    bus.on_direct_assignment(self, [&](const Assignment& a) {
+      receipt(a);
+      loop.run_or_post([&, a] {
+        check(agent.on_direct_assignment(a, out), "direct assignment", a.task_id);
+        flush();
+      });
     });
-  });
+  } catch (const std::exception& e) {  // an optimisation: the broadcast carries every decision
+    log->warn("direct delivery of decisions is off ({}): with DDS Security, credentials made before "
+              "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again",
+              e.what());
+  }
   bus.on_outcome([&](const Outcome& o) {
     loop.post([&, o] {
       check(agent.on_outcome(o, out), "outcome", o.task_id);

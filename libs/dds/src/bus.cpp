@@ -396,7 +396,11 @@ struct Bus::Impl {
     d.publisher = participant->create_publisher(pq);
     if (!d.publisher) throw std::runtime_error("cannot create the publisher of direct assignments to " + agents[assignee].id);
     d.writer = d.publisher->create_datawriter(topic<Topic::DirectAssignments>(), qos);
-    if (!d.writer) throw std::runtime_error("cannot create the writer of direct assignments to " + agents[assignee].id);
+    if (!d.writer) {
+      participant->delete_publisher(d.publisher);
+      d.publisher = nullptr;
+      throw std::runtime_error("cannot create the writer of direct assignments to " + agents[assignee].id);
+    }
     return d.writer;
   }
 
@@ -616,9 +620,23 @@ void Bus::on_direct_assignment(AgentIndex self, std::function<void(const Assignm
     fdds::SubscriberQos sq;
     sq.partition().push_back(direct_partition(impl_->team.agents[self].id).c_str());
     impl_->direct_subscriber = impl_->participant->create_subscriber(sq);
-    if (!impl_->direct_subscriber) throw std::runtime_error("cannot create the subscriber of direct assignments");
+    if (!impl_->direct_subscriber) {
+      impl_->direct_self.reset();
+      throw std::runtime_error("cannot create the subscriber of direct assignments");
+    }
   }
-  impl_->subscribe<Topic::DirectAssignments>(std::move(h));
+  try {
+    impl_->subscribe<Topic::DirectAssignments>(std::move(h));
+  } catch (...) {
+    // Refused (DDS Security: credentials whose permissions predate the topic): as if never
+    // subscribed, so that a rejoin does not try again.
+    std::unique_lock<std::shared_mutex> exclusive(impl_->entities);
+    impl_->endpoints[static_cast<int>(Topic::DirectAssignments)].listener.reset();
+    impl_->participant->delete_subscriber(impl_->direct_subscriber);
+    impl_->direct_subscriber = nullptr;
+    impl_->direct_self.reset();
+    throw;
+  }
 }
 
 void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
