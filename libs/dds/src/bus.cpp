@@ -276,11 +276,7 @@ struct Bus::Impl {
       agent_publisher = participant->create_publisher(pq);
       agent_subscriber = participant->create_subscriber(sq);
     }
-    if (direct_self) {  // a reader of the decisions sent to this agent only
-      fdds::SubscriberQos sq;
-      sq.partition().push_back(direct_partition(team.agents[*direct_self].id).c_str());
-      direct_subscriber = participant->create_subscriber(sq);
-    }
+    if (direct_self) direct_subscriber = create_direct_subscriber();  // this agent's decisions only
     if (!publisher || !subscriber || (security.enabled && (!agent_publisher || !agent_subscriber)) ||
         (direct_self && !direct_subscriber)) {
       participant->delete_contained_entities();
@@ -289,6 +285,13 @@ struct Bus::Impl {
       throw std::runtime_error("cannot create DDS publisher/subscriber");
     }
     own = participant->guid().guidPrefix;
+  }
+
+  // The subscriber of the decisions sent to agent `direct_self` alone: its partition "to.<id>".
+  fdds::Subscriber* create_direct_subscriber() {
+    fdds::SubscriberQos sq;
+    sq.partition().push_back(direct_partition(team.agents[*direct_self].id).c_str());
+    return participant->create_subscriber(sq);
   }
 
   // Leaves the domain and joins it again as a new participant, with the same writers and
@@ -347,19 +350,25 @@ struct Bus::Impl {
     return e.topic;
   }
 
-  template <Topic T>
-  fdds::DataWriter* writer() {
-    std::lock_guard<std::mutex> lock(mutex);
-    Endpoint& e = endpoints[static_cast<int>(T)];
-    if (e.writer) return e.writer;
+  // The writer QoS of `t`: its profile, data sharing off on UDP, this bus's ownership strength.
+  fdds::DataWriterQos writer_qos(Topic t) {
     fdds::DataWriterQos qos;
-    if (publisher->get_datawriter_qos_from_profile(profile_of(T), qos) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " + options.qos_file);
+    if (publisher->get_datawriter_qos_from_profile(profile_of(t), qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile " + profile_of(t) + " missing from " + options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
       qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
     }
+    return qos;
+  }
+
+  template <Topic T>
+  fdds::DataWriter* writer() {
+    std::lock_guard<std::mutex> lock(mutex);
+    Endpoint& e = endpoints[static_cast<int>(T)];
+    if (e.writer) return e.writer;
+    const fdds::DataWriterQos qos = writer_qos(T);
     auto* pub = detail::is_agent_topic(T) && agent_publisher ? agent_publisher : publisher;
     e.writer = pub->create_datawriter(topic<T>(), qos);
     if (!e.writer) throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
@@ -383,14 +392,7 @@ struct Bus::Impl {
     if (direct.size() < agents.size()) direct.resize(agents.size());
     DirectWriter& d = direct[assignee];
     if (d.writer) return d.writer;
-    fdds::DataWriterQos qos;
-    if (publisher->get_datawriter_qos_from_profile(profile_of(Topic::DirectAssignments), qos) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("QoS profile " + profile_of(Topic::DirectAssignments) + " missing from " + options.qos_file);
-    }
-    if (options.transport == Transport::Udp) qos.data_sharing().off();
-    if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
-      qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
-    }
+    const fdds::DataWriterQos qos = writer_qos(Topic::DirectAssignments);
     fdds::PublisherQos pq;
     pq.partition().push_back(direct_partition(agents[assignee].id).c_str());
     d.publisher = participant->create_publisher(pq);
@@ -617,9 +619,7 @@ void Bus::on_direct_assignment(AgentIndex self, std::function<void(const Assignm
     std::unique_lock<std::shared_mutex> exclusive(impl_->entities);
     if (impl_->direct_self) throw std::logic_error("subscribed twice to trustalloc/direct_assignments");
     impl_->direct_self = self;
-    fdds::SubscriberQos sq;
-    sq.partition().push_back(direct_partition(impl_->team.agents[self].id).c_str());
-    impl_->direct_subscriber = impl_->participant->create_subscriber(sq);
+    impl_->direct_subscriber = impl_->create_direct_subscriber();
     if (!impl_->direct_subscriber) {
       impl_->direct_self.reset();
       throw std::runtime_error("cannot create the subscriber of direct assignments");
