@@ -57,7 +57,7 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     Known& k = it->second;
     // The decision we hold, delivered again (a coordinator taking over publishes every decision
     // in force): nothing to do.
-    if (a.sequence_number == k.assignment.sequence_number && a.assignee == k.assignment.assignee) {
+    if (k.holds(a)) {
       if (k.direct_first) {  // the broadcast of what we heard directly: the same news
         k.direct_first = false;
         return std::nullopt;
@@ -104,8 +104,7 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
 
 std::optional<Rejection> AgentLogic::on_direct_assignment(const Assignment& a, Output& out) {
   if (a.assignee != self_) return reject(Rejection::NotAssignee);
-  if (auto it = known_.find(a.task_id); it != known_.end() && a.sequence_number == it->second.assignment.sequence_number &&
-                                        a.assignee == it->second.assignment.assignee) {
+  if (auto it = known_.find(a.task_id); it != known_.end() && it->second.holds(a)) {
     return std::nullopt;  // the broadcast came first
   }
   const auto r = on_assignment(a, out);

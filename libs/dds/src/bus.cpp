@@ -570,6 +570,8 @@ namespace {
 template <typename Core, typename Publish>
 bool in_parts(const std::vector<Core>& batch, Publish publish) {
   constexpr std::size_t kMax = 64;  // sequence<..., 64> in idl/trustalloc.idl
+  if (batch.empty()) return true;
+  if (batch.size() <= kMax) return publish(batch);  // one part: no copy
   bool ok = true;
   for (std::size_t k = 0; k < batch.size(); k += kMax) {
     const std::vector<Core> part(batch.begin() + static_cast<std::ptrdiff_t>(k),

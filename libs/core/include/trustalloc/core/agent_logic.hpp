@@ -129,6 +129,10 @@ class AgentLogic {
     bool outcome_seen = false;
     std::optional<bool> from_result;  ///< learned from the ledger's result, with this outcome
     bool direct_first = false;  ///< this decision came directly; its broadcast copy is still to come
+    /// `a` is the decision held (a copy of it, not a later one).
+    bool holds(const Assignment& a) const {
+      return a.sequence_number == assignment.sequence_number && a.assignee == assignment.assignee;
+    }
   };
   std::optional<Rejection> reject(Rejection r);
   void learn(Known& task, bool success, Output& out);
