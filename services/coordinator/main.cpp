@@ -167,10 +167,10 @@ int main(int argc, char** argv) {
       check(coordination.on_task(t, monotonic_seconds(), out), "a task request", t.task_id);
     });
   });
-  bus.on_beliefs([&](const BeliefSnapshot& s) {
+  bus.on_beliefs([&](const BeliefUpdate& s) {
     loop.post([&, s] {
       heard[s.agent] = true;
-      if (auto r = coordination.on_snapshot(s, monotonic_seconds(), out)) {
+      if (auto r = coordination.on_beliefs(s, monotonic_seconds(), out)) {
         log->warn("dropped beliefs of {} at version {}: {}", scenario.agents[s.agent].id, s.version,
                   rejection_key(*r));
       }

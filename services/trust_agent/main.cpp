@@ -109,8 +109,9 @@ int main(int argc, char** argv) {
     o.accepted.clear();
     o.learned.clear();
   };
-  // Beliefs and status are published once per batch of inputs, not once per outcome.
-  bool beliefs_dirty = false, status_dirty = false;
+  // Beliefs and status are published once per batch of inputs, not once per outcome; beliefs as
+  // what changed since the previous update, all of them when a reader joined since.
+  bool beliefs_dirty = false, status_dirty = false, beliefs_full = false;
 
   dds::Bus bus(scenario, config.bus(me.id),
                [&](Rejection r, dds::Topic t, const std::string& sender) {
@@ -121,6 +122,11 @@ int main(int argc, char** argv) {
                              rejection_key(r));
                  });
                });
+  // A reader of our beliefs that joins late (a standby or restarted coordinator, `team status`)
+  // missed the deltas so far: the next update carries every belief.
+  bus.on_reader_matched(dds::Topic::Beliefs, [&] {
+    loop.post([&] { beliefs_full = beliefs_dirty = true; });
+  });
   for (auto t : {dds::Topic::Outcomes, dds::Topic::Beliefs, dds::Topic::Preferences,
                  dds::Topic::AgentStatus}) {
     bus.advertise(t);
@@ -178,7 +184,9 @@ int main(int argc, char** argv) {
   };
   auto publish_outcomes = [&] {
     if (db && (!accepted.empty() || !learned.empty())) {
-      db->save(accepted, learned, agent.snapshot());
+      std::vector<AgentIndex> touched;
+      for (const auto& l : learned) touched.push_back(l.assignee);
+      db->save(accepted, learned, agent.beliefs().beliefs_of(touched));
       accepted.clear();
       learned.clear();
     }
@@ -373,7 +381,8 @@ int main(int argc, char** argv) {
                          handshakes.settled(bus, now)) ||
                         now - start > 30.0)) {
       introduced = true;
-      bus.publish(agent.snapshot());
+      bus.publish(agent.take_belief_update(true));
+      beliefs_full = false;
       if (!to_republish.empty() || !resumed.to_execute.empty()) {
         // A restart: what the previous incarnation may not have said, then the tasks it held.
         outcomes.insert(outcomes.end(), to_republish.begin(), to_republish.end());
@@ -391,7 +400,10 @@ int main(int argc, char** argv) {
   };
   hooks.after_jobs = publish_outcomes;  // every task of a burst in one sample
   hooks.coalesced = [&] {
-    if (beliefs_dirty && introduced) bus.publish(agent.snapshot());
+    if (beliefs_dirty && introduced) {
+      bus.publish(agent.take_belief_update(beliefs_full));
+      beliefs_full = false;
+    }
     if (status_dirty) publish_status();
     beliefs_dirty = status_dirty = false;
   };

@@ -147,7 +147,7 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, in
     seen.cv.notify_all();
   });
   seen.introduced.assign(scenario.agents.size(), false);
-  bus->on_beliefs([&seen](const BeliefSnapshot& b) {
+  bus->on_beliefs([&seen](const BeliefUpdate& b) {
     std::lock_guard<std::mutex> l(seen.mutex);
     seen.introduced[b.agent] = true;
   });
@@ -380,7 +380,7 @@ Action add_bench_e2e(CLI::App& bench) {
   auto o = std::make_shared<E2eOptions>();
   CLI::App* cmd = bench.add_subcommand(
       "e2e", "Raw DDS round trip, team allocation latency and throughput, in one run");
-  cmd->add_option("--agents", o->agents, "Agents in the latency team")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--agents", o->agents, "Agents in the latency team")->capture_default_str()->check(CLI::Range(1, 128));
   cmd->add_option("--samples", o->samples, "Round trips and allocations measured")->capture_default_str()->check(CLI::Range(10, 1000000));
   cmd->add_option("--throughput-tasks", o->throughput_tasks, "Tasks in the throughput run")->capture_default_str()->check(CLI::Range(10, 100000));
   cmd->add_option("--domain", o->domain, "First of three DDS domain ids used")->capture_default_str()->check(CLI::Range(0, 230));

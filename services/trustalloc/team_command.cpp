@@ -3,6 +3,7 @@
 #include "team_run.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/team_beliefs.hpp"
 #include "trustalloc/dds/bus.hpp"
 #include "trustalloc/report/json_report.hpp"
 #include "trustalloc/report/team_summary.hpp"
@@ -45,7 +46,14 @@ int run_status(const TeamStatusOptions& o) {
   bus_options.discovery_server = o.discovery_server;
   dds::Bus bus(scenario, bus_options, nullptr);
   bus.on_agent_status([&](const AgentStatus& s) { std::lock_guard<std::mutex> l(mutex); status[s.agent] = s; });
-  bus.on_beliefs([&](const BeliefSnapshot& s) { std::lock_guard<std::mutex> l(mutex); beliefs[s.agent] = s; });
+  // Every agent sends its full beliefs to a reader that joins (this one); deltas apply on top.
+  bus.on_beliefs([&](const BeliefUpdate& u) {
+    std::lock_guard<std::mutex> l(mutex);
+    auto& held = beliefs[u.agent];
+    if (!held && !u.full) return;
+    if (!held) held.emplace();
+    apply_update(u, *held);
+  });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) { std::lock_guard<std::mutex> l(mutex); coordinator = s; });
   bus.on_agent_lost([&](const std::string&, std::optional<AgentIndex>) { std::lock_guard<std::mutex> l(mutex); ++lost; });
   // Listen until the coordinator and every agent have been heard, or the time is up (discovery

@@ -170,7 +170,7 @@ TRUSTALLOC_BUS_TOPIC(TaskAnnouncement, Announcements, on_announcement)
 TRUSTALLOC_BUS_TOPIC(Preference, Preferences, on_preference)
 TRUSTALLOC_BUS_TOPIC(Assignment, Assignments, on_assignment)
 TRUSTALLOC_BUS_TOPIC(Outcome, Outcomes, on_outcome)
-TRUSTALLOC_BUS_TOPIC(BeliefSnapshot, Beliefs, on_beliefs)
+TRUSTALLOC_BUS_TOPIC(BeliefUpdate, Beliefs, on_beliefs)
 TRUSTALLOC_BUS_TOPIC(AgentStatus, AgentStatus, on_agent_status)
 TRUSTALLOC_BUS_TOPIC(CoordinatorStatus, CoordinatorStatus, on_coordinator_status)
 TRUSTALLOC_BUS_TOPIC(negotiation::Call, NegotiationCalls, on_negotiation_call)
@@ -249,11 +249,18 @@ inline void expect_same(const negotiation::Evidence& expected, const negotiation
   EXPECT_EQ(expected.observations, actual.observations);
 }
 
-inline void expect_same(const BeliefSnapshot& expected, const BeliefSnapshot& actual) {
+inline void expect_same(const BeliefUpdate& expected, const BeliefUpdate& actual) {
   EXPECT_EQ(expected.agent, actual.agent);
   EXPECT_EQ(expected.version, actual.version);
-  expect_same(negotiation::Evidence{expected.beliefs, expected.observations},
-              negotiation::Evidence{actual.beliefs, actual.observations});
+  EXPECT_EQ(expected.full, actual.full);
+  EXPECT_EQ(expected.base_version, actual.base_version);
+  ASSERT_EQ(expected.beliefs.size(), actual.beliefs.size());
+  for (std::size_t k = 0; k < expected.beliefs.size(); ++k) {
+    EXPECT_EQ(expected.beliefs[k].peer, actual.beliefs[k].peer);
+    EXPECT_EQ(values(expected.beliefs[k].bounds.lower), values(actual.beliefs[k].bounds.lower));
+    EXPECT_EQ(values(expected.beliefs[k].bounds.upper), values(actual.beliefs[k].bounds.upper));
+    EXPECT_EQ(expected.beliefs[k].observations, actual.beliefs[k].observations);
+  }
 }
 
 inline void expect_same(const AgentStatus& expected, const AgentStatus& actual) {

@@ -73,16 +73,17 @@ struct RoundTrip<Outcome> {
 };
 
 template <>
-struct RoundTrip<BeliefSnapshot> {
+struct RoundTrip<BeliefUpdate> {
   static constexpr int domain = 155;
-  static constexpr const char* name = "BeliefSnapshot";
-  static BeliefSnapshot sample() {
-    BeliefSnapshot b;
+  static constexpr const char* name = "BeliefUpdate";
+  // A delta: only what changed since version 19 (bob and rover).
+  static BeliefUpdate sample() {
+    BeliefUpdate b;
     b.agent = 3;  // rover
     b.version = 21;
-    b.beliefs = {make_bounds({0.0, 0.1}, {0.5, 0.6}), make_bounds({0.2, 0.3}, {0.2, 0.9}),
-                 make_bounds({0.55, 0.25}, {0.65, 0.35}), make_bounds({0.25, 0.5}, {1.0, 1.0})};
-    b.observations = {1, 2, 30, 4};
+    b.full = false;
+    b.base_version = 19;
+    b.beliefs = {{1, make_bounds({0.2, 0.3}, {0.2, 0.9}), 2}, {3, make_bounds({0.25, 0.5}, {1.0, 1.0}), 4}};
     return b;
   }
 };
@@ -185,7 +186,7 @@ struct RoundTrip<TaskResult> {
 };
 
 using Messages = ::testing::Types<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
-                                  BeliefSnapshot, AgentStatus, CoordinatorStatus, negotiation::Call,
+                                  BeliefUpdate, AgentStatus, CoordinatorStatus, negotiation::Call,
                                   negotiation::Reply, negotiation::Transcript, TaskResult>;
 
 struct MessageName {

@@ -44,7 +44,7 @@ template <> struct Idl<TaskAnnouncement> { using Msg = msg::TaskAnnouncement; us
 template <> struct Idl<Preference> { using Msg = msg::Preference; using PubSub = msg::PreferencePubSubType; };
 template <> struct Idl<Assignment> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
 template <> struct Idl<Outcome> { using Msg = msg::OutcomeBatch; using PubSub = msg::OutcomeBatchPubSubType; };
-template <> struct Idl<BeliefSnapshot> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
+template <> struct Idl<BeliefUpdate> { using Msg = msg::BeliefUpdate; using PubSub = msg::BeliefUpdatePubSubType; };
 template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 template <> struct Idl<negotiation::Reply> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
 template <> struct Idl<negotiation::Call> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
@@ -244,10 +244,13 @@ std::vector<msg::PeerBelief> team_beliefs() {
           peer("arm", {0.55, 0.25}, {0.65, 0.35}, 3), peer("rover", {0.25, 0.5}, {0.35, 0.6}, 4)};
 }
 
-msg::BeliefSnapshot beliefs(const std::string& agent, std::vector<msg::PeerBelief> peers) {
-  msg::BeliefSnapshot m;
+/// Every belief of `agent` at version 8; `full` false: a delta from version 6.
+msg::BeliefUpdate beliefs(const std::string& agent, std::vector<msg::PeerBelief> peers, bool full = true) {
+  msg::BeliefUpdate m;
   m.agent_id(agent);
   m.version(8);
+  m.full(full);
+  m.base_version(full ? 0 : 6);
   m.beliefs(std::move(peers));
   return m;
 }
@@ -352,8 +355,8 @@ TEST(BusValidation, CountsWhatItAcceptedFromEachSenderAndNothingItRejected) {
   }
 }
 
-TEST(BusValidation, BeliefSnapshotsWithBadBoundsOrUnknownPeersAreRejected) {
-  Tampering<BeliefSnapshot> t(165);
+TEST(BusValidation, BeliefUpdatesWithBadBoundsOrUnknownPeersAreRejected) {
+  Tampering<BeliefUpdate> t(165);
   ASSERT_TRUE(t.connected());
   auto inverted = team_beliefs();
   inverted[1] = peer("bob", {0.6, 0.1}, {0.5, 0.4}, 2);  // lower > upper in dimension 0
@@ -377,14 +380,26 @@ TEST(BusValidation, BeliefSnapshotsWithBadBoundsOrUnknownPeersAreRejected) {
   std::swap(shuffled[0], shuffled[3]);
   const auto got = t.expect_delivered(beliefs("arm", shuffled));
   ASSERT_TRUE(got.has_value());
-  BeliefSnapshot expected;
+  BeliefUpdate expected;
   expected.agent = 2;
   expected.version = 8;
-  expected.beliefs = {make_bounds({0.1, 0.2}, {0.5, 0.6}), make_bounds({0.3, 0.1}, {0.9, 0.4}),
-                      make_bounds({0.55, 0.25}, {0.65, 0.35}),
-                      make_bounds({0.25, 0.5}, {0.35, 0.6})};
-  expected.observations = {1, 2, 3, 4};
+  expected.beliefs = {{0, make_bounds({0.1, 0.2}, {0.5, 0.6}), 1}, {1, make_bounds({0.3, 0.1}, {0.9, 0.4}), 2},
+                      {2, make_bounds({0.55, 0.25}, {0.65, 0.35}), 3},
+                      {3, make_bounds({0.25, 0.5}, {0.35, 0.6}), 4}};
   expect_same(expected, *got);
+
+  // A delta carries only what changed, each member at most once, and follows an older version.
+  const auto delta = t.expect_delivered(beliefs("arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)}, false));
+  ASSERT_TRUE(delta.has_value());
+  EXPECT_FALSE(delta->full);
+  EXPECT_EQ(delta->base_version, 6u);
+  ASSERT_EQ(delta->beliefs.size(), 1u);
+  EXPECT_EQ(delta->beliefs[0].peer, 1u);
+  auto repeated = beliefs("arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2), peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)}, false);
+  EXPECT_TRUE(t.rejects(repeated, Rejection::Duplicate));
+  auto ahead = beliefs("arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)}, false);
+  ahead.base_version(9);  // follows a version after its own
+  EXPECT_TRUE(t.rejects(ahead, Rejection::OutOfRange));
 }
 
 TEST(BusValidation, AgentStatusFromUnknownAgentsIsRejected) {

@@ -87,9 +87,17 @@ void check(const Assignment& v) {
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
 }
 void check(const Outcome& v) { FUZZ_CHECK(v.agent < n(), "an agent of the team"); }
-void check(const BeliefSnapshot& v, const msg::BeliefSnapshot&) {
+void check(const BeliefUpdate& v, const msg::BeliefUpdate&) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");
-  check_beliefs(v.beliefs, v.observations);
+  FUZZ_CHECK(v.full ? v.beliefs.size() == n() : v.beliefs.size() <= n(), "every member once, or a delta");
+  FUZZ_CHECK(v.full || v.base_version <= v.version, "a delta follows an older version");
+  std::vector<bool> seen(n(), false);
+  for (const auto& b : v.beliefs) {
+    FUZZ_CHECK(b.peer < n() && !seen[b.peer], "each member at most once");
+    seen[b.peer] = true;
+    FUZZ_CHECK(valid_point(b.bounds.lower) && valid_point(b.bounds.upper), "bounds in [0,1]^n");
+    FUZZ_CHECK((b.bounds.lower.array() <= b.bounds.upper.array()).all(), "bounds ordered");
+  }
 }
 void check(const AgentStatus& v, const msg::AgentStatus&) { FUZZ_CHECK(v.agent < n(), "an agent of the team"); }
 void check(const CoordinatorStatus& v, const msg::CoordinatorStatus&) {
@@ -218,7 +226,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case fuzz::Type::Preference: read<msg::Preference, msg::PreferencePubSubType>(data, size, prefilled, variant); break;
       case fuzz::Type::AssignmentBatch: read<msg::AssignmentBatch, msg::AssignmentBatchPubSubType>(data, size, prefilled, variant); break;
       case fuzz::Type::OutcomeBatch: read<msg::OutcomeBatch, msg::OutcomeBatchPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::BeliefSnapshot: read<msg::BeliefSnapshot, msg::BeliefSnapshotPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::BeliefSnapshot: read<msg::BeliefUpdate, msg::BeliefUpdatePubSubType>(data, size, prefilled, variant); break;
       case fuzz::Type::AgentStatus: read<msg::AgentStatus, msg::AgentStatusPubSubType>(data, size, prefilled, variant); break;
       case fuzz::Type::CoordinatorStatus: read<msg::CoordinatorStatus, msg::CoordinatorStatusPubSubType>(data, size, prefilled, variant); break;
       case fuzz::Type::NegotiationCall: read<msg::NegotiationCall, msg::NegotiationCallPubSubType>(data, size, prefilled, variant); break;

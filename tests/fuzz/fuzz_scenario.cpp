@@ -45,7 +45,7 @@ bool could_name_an_outside_file(const std::string& text) {
 void check_accepted(const Scenario& s) {
   const int n = s.dimensions;
   FUZZ_CHECK(n >= 1 && n <= 64, "1 to 64 dimensions");
-  FUZZ_CHECK(!s.agents.empty() && s.agents.size() <= 64, "1 to 64 agents");
+  FUZZ_CHECK(!s.agents.empty() && s.agents.size() <= 128, "1 to 128 agents");
   FUZZ_CHECK(s.tasks_per_run >= 1 && s.runs >= 1, "tasks and runs");
   FUZZ_CHECK(s.tolerance >= 0 && s.tolerance <= 1e9, "tolerance in range");
   FUZZ_CHECK(s.reward.success.weights.size() == n && s.reward.failure.weights.size() == n,

@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
   sample_seeds<msg::Preference, msg::PreferencePubSubType>(Type::Preference, 1);
   sample_seeds<msg::AssignmentBatch, msg::AssignmentBatchPubSubType>(Type::AssignmentBatch, 1);
   sample_seeds<msg::OutcomeBatch, msg::OutcomeBatchPubSubType>(Type::OutcomeBatch, 1);
-  sample_seeds<msg::BeliefSnapshot, msg::BeliefSnapshotPubSubType>(Type::BeliefSnapshot, 1);
+  sample_seeds<msg::BeliefUpdate, msg::BeliefUpdatePubSubType>(Type::BeliefSnapshot, 1);
   sample_seeds<msg::AgentStatus, msg::AgentStatusPubSubType>(Type::AgentStatus, 1);
   sample_seeds<msg::CoordinatorStatus, msg::CoordinatorStatusPubSubType>(Type::CoordinatorStatus, 1);
   sample_seeds<msg::NegotiationCall, msg::NegotiationCallPubSubType>(Type::NegotiationCall, 2);

@@ -12,6 +12,7 @@
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/negotiation.hpp"
+#include "trustalloc/core/team_beliefs.hpp"
 
 #include <cstdint>
 
@@ -94,9 +95,9 @@ inline void valid_sample(msg::OutcomeBatch& out, int = 0) {
   converter().to_idl(std::vector<Outcome>{{17, 2, true}, {21, 2, false}}, out);
   out.agent_incarnation(3);
 }
-inline void valid_sample(msg::BeliefSnapshot& out, int = 0) {
+inline void valid_sample(msg::BeliefUpdate& out, int = 0) {
   const auto e = detail::evidence(0.05);
-  converter().to_idl(BeliefSnapshot{1, 40, e.beliefs, e.observations}, out);
+  converter().to_idl(full_update(BeliefSnapshot{1, 40, e.beliefs, e.observations}), out);
   out.agent_incarnation(3);
 }
 inline void valid_sample(msg::AgentStatus& out, int = 0) {

@@ -4,6 +4,7 @@
 #include "team_process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/team_beliefs.hpp"
 #include "trustalloc/core/random.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/dds/bus.hpp"
@@ -42,7 +43,7 @@ bool eventually(const std::function<bool()>& condition) {
   return true;
 }
 
-// The latest beliefs the agent published.
+// The agent's beliefs as last published (since the last reset).
 struct Heard {
   std::mutex mutex;
   std::condition_variable cv;
@@ -78,10 +79,13 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   coordinator.advertise(dds::Topic::Assignments);
   coordinator.advertise(dds::Topic::Outcomes);
   coordinator.advertise(dds::Topic::Results);
-  coordinator.on_beliefs([&](const BeliefSnapshot& b) {
+  // The agent's beliefs as a reader holds them: its full update, then the deltas on top.
+  coordinator.on_beliefs([&](const BeliefUpdate& b) {
     if (b.agent != arm) return;
     std::lock_guard<std::mutex> l(heard.mutex);
-    heard.latest = b;
+    if (!heard.latest && !b.full) return;
+    if (!heard.latest) heard.latest.emplace();
+    apply_update(b, *heard.latest);
     heard.cv.notify_all();
   });
 

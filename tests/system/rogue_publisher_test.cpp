@@ -129,7 +129,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   std::mutex mutex;
   std::optional<msg::AssignmentEntry> first;
   std::map<std::uint64_t, msg::OutcomeBatch> outcomes_seen;  // outcomes may arrive before assignments
-  std::optional<msg::BeliefSnapshot> old_beliefs;  // the first beliefs of arm we hear
+  std::optional<msg::BeliefUpdate> old_beliefs;  // the first beliefs of arm we hear
   std::uint64_t last_assigned = 0;
   rogue.read<msg::AssignmentBatchPubSubType, msg::AssignmentBatch>("assignments", [&](const msg::AssignmentBatch& a) {
     std::lock_guard<std::mutex> l(mutex);
@@ -144,13 +144,13 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
       outcomes_seen.emplace(e.task_id(), one);
     }
   });
-  rogue.read<msg::BeliefSnapshotPubSubType, msg::BeliefSnapshot>("beliefs", [&](const msg::BeliefSnapshot& b) {
+  rogue.read<msg::BeliefUpdatePubSubType, msg::BeliefUpdate>("beliefs", [&](const msg::BeliefUpdate& b) {
     std::lock_guard<std::mutex> l(mutex);
     if (b.agent_id().to_string() == "arm" && !old_beliefs) old_beliefs = b;
   });
   auto* tasks = rogue.writer<msg::TaskRequestPubSubType>("task_requests");
   auto* outcomes = rogue.writer<msg::OutcomeBatchPubSubType>("outcomes");
-  auto* beliefs = rogue.writer<msg::BeliefSnapshotPubSubType>("beliefs");
+  auto* beliefs = rogue.writer<msg::BeliefUpdatePubSubType>("beliefs");
   auto* preferences = rogue.writer<msg::PreferencePubSubType>("preferences");
   ASSERT_TRUE(tasks && outcomes && beliefs && preferences);
 

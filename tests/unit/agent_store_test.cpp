@@ -43,7 +43,7 @@ void feed(AgentLogic& agent, store::AgentStore& db, const Scenario& s, int tasks
     } else {
       agent.on_outcome({a.task_id, assignee, success}, out);
     }
-    db.save(out.accepted, out.learned, agent.snapshot());
+    db.save(out.accepted, out.learned, full_update(agent.snapshot()));
   }
 }
 

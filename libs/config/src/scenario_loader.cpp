@@ -1,5 +1,7 @@
 #include "trustalloc/config/scenario_loader.hpp"
 
+#include "trustalloc/core/limits.hpp"
+
 #include "trustalloc/config/yaml_node.hpp"
 #include "parsers.hpp"
 
@@ -235,7 +237,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   Scenario s;
   s.name = root.required("name", "a scenario name").text();
   if (auto d = root.optional("description")) s.description = d->text();
-  s.dimensions = static_cast<int>(root.required("dimensions", "the number of capability dimensions").integer(1, 64));
+  s.dimensions = static_cast<int>(root.required("dimensions", "the number of capability dimensions").integer(1, static_cast<long long>(kMaxDimensions)));
   const int n = s.dimensions;
   s.team.natural = detail::default_trust(n).natural;
   if (auto r = root.optional("runs")) s.runs = static_cast<int>(r->integer(1, 100000));
@@ -320,8 +322,10 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     }
   }
   if (s.agents.empty()) agents.fail("at least one agent", "an empty list");
-  // The DDS messages carry one entry per team member, bounded at 64 (idl/trustalloc.idl).
-  if (s.agents.size() > 64) agents.fail("at most 64 agents", std::to_string(s.agents.size()) + " agents");
+  // The DDS messages carry one entry per team member, bounded (core/limits.hpp, idl/trustalloc.idl).
+  if (s.agents.size() > kMaxAgents) {
+    agents.fail("at most " + std::to_string(kMaxAgents) + " agents", std::to_string(s.agents.size()) + " agents");
+  }
 
   if (auto methods = root.optional("methods")) {
     for (const auto& [method_name, options] : methods->entries()) {

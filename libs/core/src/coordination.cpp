@@ -61,11 +61,12 @@ std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double n
   return std::nullopt;
 }
 
-std::optional<Rejection> Coordination::on_snapshot(const BeliefSnapshot& snapshot, double now,
-                                                   Output& out) {
-  BeliefSnapshot& held = mirror_[snapshot.agent];
-  if (snapshot.version < held.version) return reject(Rejection::Stale);
-  held = snapshot;
+std::optional<Rejection> Coordination::on_beliefs(const BeliefUpdate& update, double now, Output& out) {
+  switch (apply_update(update, mirror_[update.agent])) {
+    case BeliefApply::Stale: return reject(Rejection::Stale);
+    case BeliefApply::Gap: ++counters_.belief_gaps; return std::nullopt;
+    case BeliefApply::Applied: break;
+  }
   advance(now, out);
   return std::nullopt;
 }

@@ -59,8 +59,37 @@ negotiation::Context decision_context(const Scenario& scenario, const std::vecto
   return context;
 }
 
+BeliefApply apply_update(const BeliefUpdate& update, BeliefSnapshot& held) {
+  if (update.version < held.version) return BeliefApply::Stale;
+  if (update.full) {
+    held.beliefs.resize(update.beliefs.size());
+    held.observations.resize(update.beliefs.size());
+  } else if (update.base_version > held.version) {
+    return BeliefApply::Gap;
+  }
+  for (const auto& b : update.beliefs) {
+    if (b.peer >= held.beliefs.size()) continue;  // checked by libs/dds before it gets here
+    held.beliefs[b.peer] = b.bounds;
+    held.observations[b.peer] = b.observations;
+  }
+  held.agent = update.agent;
+  held.version = update.version;
+  return BeliefApply::Applied;
+}
+
+BeliefUpdate full_update(const BeliefSnapshot& snapshot) {
+  BeliefUpdate u;
+  u.agent = snapshot.agent;
+  u.version = snapshot.version;
+  u.full = true;
+  for (AgentIndex p = 0; p < snapshot.beliefs.size(); ++p) {
+    u.beliefs.push_back({p, snapshot.beliefs[p], p < snapshot.observations.size() ? snapshot.observations[p] : 0});
+  }
+  return u;
+}
+
 TeamBeliefs::TeamBeliefs(const Scenario& scenario, AgentIndex trustor)
-    : scenario_(scenario), trustor_(trustor) {
+    : scenario_(scenario), trustor_(trustor), changed_(scenario.agents.size(), false) {
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
     specs_.push_back(trustor_model(scenario, trustor, a));
     models_.emplace_back(scenario.agents[a].belief, specs_.back());
@@ -69,6 +98,7 @@ TeamBeliefs::TeamBeliefs(const Scenario& scenario, AgentIndex trustor)
 
 void TeamBeliefs::observe(AgentIndex trustee, const Vector& requirements, bool success) {
   models_[trustee].observe(requirements, success);
+  changed_[trustee] = true;
   ++version_;
 }
 
@@ -89,6 +119,37 @@ BeliefSnapshot TeamBeliefs::snapshot() const {
     s.observations.push_back(static_cast<std::uint64_t>(m.observations()));
   }
   return s;
+}
+
+BeliefUpdate TeamBeliefs::take_update(bool full) {
+  BeliefUpdate u;
+  u.agent = trustor_;
+  u.version = version_;
+  u.full = full;
+  u.base_version = published_;
+  for (AgentIndex p = 0; p < models_.size(); ++p) {
+    if (full || changed_[p]) {
+      u.beliefs.push_back({p, models_[p].bounds(), static_cast<std::uint64_t>(models_[p].observations())});
+    }
+  }
+  changed_.assign(models_.size(), false);
+  published_ = version_;
+  return u;
+}
+
+BeliefUpdate TeamBeliefs::beliefs_of(const std::vector<AgentIndex>& peers) const {
+  BeliefUpdate u;
+  u.agent = trustor_;
+  u.version = version_;
+  u.full = false;
+  u.base_version = version_;
+  std::vector<bool> seen(models_.size(), false);
+  for (AgentIndex p : peers) {
+    if (p >= models_.size() || seen[p]) continue;
+    seen[p] = true;
+    u.beliefs.push_back({p, models_[p].bounds(), static_cast<std::uint64_t>(models_[p].observations())});
+  }
+  return u;
 }
 
 }  // namespace trustalloc

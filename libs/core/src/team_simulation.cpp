@@ -7,7 +7,7 @@ namespace trustalloc {
 TeamSimulation::TeamSimulation(const Scenario& s, std::uint64_t sd) : scenario(s), seed(sd), coordinator(s) {
   agents.reserve(s.agents.size());
   for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
-  for (auto& agent : agents) wire.push_back(agent.snapshot());
+  for (auto& agent : agents) wire.push_back(agent.take_belief_update(true));
 }
 
 void TeamSimulation::send(const Coordination::Output& out) {
@@ -30,7 +30,7 @@ void TeamSimulation::send(AgentLogic& agent, AgentLogic::Output& out) {
     out.beliefs_changed = out.beliefs_changed || after.beliefs_changed;
     for (const auto& pref : after.preferences) wire.push_back(pref);
   }
-  if (out.beliefs_changed) wire.push_back(agent.snapshot());
+  if (out.beliefs_changed) wire.push_back(agent.take_belief_update(false));
 }
 
 void TeamSimulation::pump() {
@@ -39,7 +39,7 @@ void TeamSimulation::pump() {
     wire.pop_front();
     Coordination::Output c;
     if (auto* t = std::get_if<TaskRequest>(&m)) coordinator.on_task(*t, now, c);
-    if (auto* s = std::get_if<BeliefSnapshot>(&m)) coordinator.on_snapshot(*s, now, c);
+    if (auto* u = std::get_if<BeliefUpdate>(&m)) coordinator.on_beliefs(*u, now, c);
     if (auto* p = std::get_if<Preference>(&m)) coordinator.on_preference(*p, now, c);
     if (auto* o = std::get_if<Outcome>(&m)) coordinator.on_outcome(*o, now, c);
     if (auto* r = std::get_if<negotiation::Reply>(&m)) coordinator.on_negotiation_reply(*r, now, c);

@@ -1,5 +1,7 @@
 #include "trustalloc/dds/bus.hpp"
 
+#include "trustalloc/core/limits.hpp"
+
 #include "convert.hpp"
 #include "guarded_type.hpp"
 #include "security.hpp"
@@ -44,7 +46,7 @@ template <> struct Idl<Topic::Announcements> { using Msg = msg::TaskAnnouncement
 template <> struct Idl<Topic::Preferences> { using Msg = msg::Preference; using PubSub = msg::PreferencePubSubType; };
 template <> struct Idl<Topic::Assignments> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
 template <> struct Idl<Topic::Outcomes> { using Msg = msg::OutcomeBatch; using PubSub = msg::OutcomeBatchPubSubType; };
-template <> struct Idl<Topic::Beliefs> { using Msg = msg::BeliefSnapshot; using PubSub = msg::BeliefSnapshotPubSubType; };
+template <> struct Idl<Topic::Beliefs> { using Msg = msg::BeliefUpdate; using PubSub = msg::BeliefUpdatePubSubType; };
 template <> struct Idl<Topic::AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 template <> struct Idl<Topic::CoordinatorStatus> { using Msg = msg::CoordinatorStatus; using PubSub = msg::CoordinatorStatusPubSubType; };
 template <> struct Idl<Topic::NegotiationCalls> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
@@ -203,6 +205,16 @@ struct Bus::Impl {
     fdds::DataWriter* writer = nullptr;
     fdds::DataReader* reader = nullptr;
     std::unique_ptr<fdds::DataReaderListener> listener;
+    std::unique_ptr<fdds::DataWriterListener> writer_listener;  // on_reader_matched
+  };
+
+  // Tells its handler when the writer matches one more reader.
+  struct MatchListener : fdds::DataWriterListener {
+    explicit MatchListener(std::function<void()> h) : handler(std::move(h)) {}
+    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+      if (s.current_count_change > 0) handler();
+    }
+    std::function<void()> handler;
   };
 
   Impl(const Scenario& t, BusOptions opts, RejectionHandler on_reject)
@@ -370,7 +382,10 @@ struct Bus::Impl {
     if (e.writer) return e.writer;
     const fdds::DataWriterQos qos = writer_qos(T);
     auto* pub = detail::is_agent_topic(T) && agent_publisher ? agent_publisher : publisher;
-    e.writer = pub->create_datawriter(topic<T>(), qos);
+    e.writer = e.writer_listener
+                   ? pub->create_datawriter(topic<T>(), qos, e.writer_listener.get(),
+                                            fdds::StatusMask::publication_matched())
+                   : pub->create_datawriter(topic<T>(), qos);
     if (!e.writer) throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
     return e.writer;
   }
@@ -558,6 +573,14 @@ void Bus::advertise(Topic t) {
   }
 }
 
+void Bus::on_reader_matched(Topic t, std::function<void()> handler) {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  auto& e = impl_->endpoints[static_cast<int>(t)];
+  e.writer_listener = std::make_unique<Impl::MatchListener>(std::move(handler));
+  if (e.writer) e.writer->set_listener(e.writer_listener.get(), fdds::StatusMask::publication_matched());
+}
+
 bool Bus::publish(const TaskRequest& m) { return impl_->publish<Topic::TaskRequests>(m); }
 bool Bus::publish(const TaskAnnouncement& m) { return impl_->publish<Topic::Announcements>(m); }
 bool Bus::publish(const Preference& m) { return impl_->publish<Topic::Preferences>(m); }
@@ -569,7 +592,7 @@ namespace {
 // Splits a batch at the IDL bound of its sequence; `publish` sends one part.
 template <typename Core, typename Publish>
 bool in_parts(const std::vector<Core>& batch, Publish publish) {
-  constexpr std::size_t kMax = 64;  // sequence<..., 64> in idl/trustalloc.idl
+  constexpr std::size_t kMax = kMaxBatch;  // sequence<..., 64> in idl/trustalloc.idl
   if (batch.empty()) return true;
   if (batch.size() <= kMax) return publish(batch);  // one part: no copy
   bool ok = true;
@@ -594,7 +617,7 @@ bool Bus::publish(const std::vector<Outcome>& batch) {
 bool Bus::publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch) {
   return in_parts(batch, [this, assignee](const auto& part) { return impl_->publish_direct(assignee, part); });
 }
-bool Bus::publish(const BeliefSnapshot& m) { return impl_->publish<Topic::Beliefs>(m); }
+bool Bus::publish(const BeliefUpdate& m) { return impl_->publish<Topic::Beliefs>(m); }
 bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }
 bool Bus::publish(const CoordinatorStatus& m) { return impl_->publish<Topic::CoordinatorStatus>(m); }
 bool Bus::publish(const negotiation::Call& m) { return impl_->publish<Topic::NegotiationCalls>(m); }
@@ -607,7 +630,7 @@ void Bus::on_announcement(std::function<void(const TaskAnnouncement&)> h) { impl
 void Bus::on_preference(std::function<void(const Preference&)> h) { impl_->subscribe<Topic::Preferences>(std::move(h)); }
 void Bus::on_assignment(std::function<void(const Assignment&)> h) { impl_->subscribe<Topic::Assignments>(std::move(h)); }
 void Bus::on_outcome(std::function<void(const Outcome&)> h) { impl_->subscribe<Topic::Outcomes>(std::move(h)); }
-void Bus::on_beliefs(std::function<void(const BeliefSnapshot&)> h) { impl_->subscribe<Topic::Beliefs>(std::move(h)); }
+void Bus::on_beliefs(std::function<void(const BeliefUpdate&)> h) { impl_->subscribe<Topic::Beliefs>(std::move(h)); }
 void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h) { impl_->subscribe<Topic::CoordinatorStatus>(std::move(h)); }
 
 void Bus::on_negotiation_call(std::function<void(const negotiation::Call&)> h) { impl_->subscribe<Topic::NegotiationCalls>(std::move(h)); }

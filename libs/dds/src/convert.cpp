@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace trustalloc::dds {
@@ -83,10 +84,20 @@ void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) c
   out.entries(std::move(entries));
 }
 
-void Converter::to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const {
+void Converter::to_idl(const BeliefUpdate& in, msg::BeliefUpdate& out) const {
   out.agent_id(team_.agents[in.agent].id);
   out.version(in.version);
-  to_idl(in.beliefs, in.observations, out.beliefs());
+  out.full(in.full);
+  out.base_version(in.base_version);
+  auto& beliefs = out.beliefs();
+  beliefs.resize(in.beliefs.size());
+  for (std::size_t k = 0; k < in.beliefs.size(); ++k) {
+    const PeerBelief& b = in.beliefs[k];
+    beliefs[k].peer_id(id_of(b.peer));
+    beliefs[k].lower(to_std(b.bounds.lower));
+    beliefs[k].upper(to_std(b.bounds.upper));
+    beliefs[k].observations(b.observations);
+  }
 }
 
 void Converter::to_idl(const AgentStatus& in, msg::AgentStatus& out) const {
@@ -201,16 +212,37 @@ std::vector<Checked<Outcome>> Converter::from_idl(const msg::OutcomeBatch& in) c
   return out;
 }
 
-Checked<BeliefSnapshot> Converter::from_idl(const msg::BeliefSnapshot& in) const {
-  BeliefSnapshot out;
+Checked<BeliefUpdate> Converter::from_idl(const msg::BeliefUpdate& in) const {
+  BeliefUpdate out;
   const auto agent = index(in.agent_id().to_string());
   if (!agent) return Rejection::UnknownAgent;
   out.agent = *agent;
   out.version = in.version();
-  negotiation::Evidence evidence;  // the same per-peer list as a negotiation's evidence
-  if (auto r = from_idl(in.beliefs(), evidence)) return *r;
-  out.beliefs = std::move(evidence.beliefs);
-  out.observations = std::move(evidence.observations);
+  out.full = in.full();
+  out.base_version = in.base_version();
+  if (!out.full && out.base_version > out.version) return Rejection::OutOfRange;
+  const std::size_t n = team_.agents.size();
+  // Full: every member once (in any order; held in team order). A delta: each at most once.
+  if (out.full ? in.beliefs().size() != n : in.beliefs().size() > n) return Rejection::WrongDimension;
+  std::vector<bool> seen(n, false);
+  out.beliefs.reserve(in.beliefs().size());
+  for (const auto& peer : in.beliefs()) {
+    const auto p = index(peer.peer_id().to_string());
+    if (!p) return Rejection::UnknownAgent;
+    if (seen[*p]) return Rejection::Duplicate;
+    seen[*p] = true;
+    PeerBelief b;
+    b.peer = *p;
+    if (auto r = check_point(peer.lower(), b.bounds.lower)) return *r;
+    if (auto r = check_point(peer.upper(), b.bounds.upper)) return *r;
+    if ((b.bounds.lower.array() > b.bounds.upper.array()).any()) return Rejection::OutOfRange;
+    b.observations = peer.observations();
+    out.beliefs.push_back(std::move(b));
+  }
+  if (out.full) {
+    std::sort(out.beliefs.begin(), out.beliefs.end(),
+              [](const PeerBelief& a, const PeerBelief& b) { return a.peer < b.peer; });
+  }
   return out;
 }
 

@@ -26,7 +26,7 @@ class Converter {
   void to_idl(const std::vector<Assignment>& in, msg::AssignmentBatch& out) const;
   /// All of `in` must be outcomes of the same agent.
   void to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) const;
-  void to_idl(const BeliefSnapshot& in, msg::BeliefSnapshot& out) const;
+  void to_idl(const BeliefUpdate& in, msg::BeliefUpdate& out) const;
   void to_idl(const AgentStatus& in, msg::AgentStatus& out) const;
   void to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const;
   void to_idl(const TaskResult& in, msg::TaskResult& out) const;
@@ -38,7 +38,7 @@ class Converter {
   std::vector<Checked<Assignment>> from_idl(const msg::AssignmentBatch& in) const;
   /// An unknown sender rejects the whole batch, once.
   std::vector<Checked<Outcome>> from_idl(const msg::OutcomeBatch& in) const;
-  Checked<BeliefSnapshot> from_idl(const msg::BeliefSnapshot& in) const;
+  Checked<BeliefUpdate> from_idl(const msg::BeliefUpdate& in) const;
   Checked<AgentStatus> from_idl(const msg::AgentStatus& in) const;
   Checked<CoordinatorStatus> from_idl(const msg::CoordinatorStatus& in) const;
   Checked<TaskResult> from_idl(const msg::TaskResult& in) const;

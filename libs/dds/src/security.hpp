@@ -82,7 +82,7 @@ namespace trustalloc::dds::detail {
 /// In whose name a sample of an agent topic speaks.
 inline AgentIndex speaker(const Outcome& v) { return v.agent; }
 inline AgentIndex speaker(const Preference& v) { return v.agent; }            ///< @copydoc speaker(const Outcome&)
-inline AgentIndex speaker(const BeliefSnapshot& v) { return v.agent; }        ///< @copydoc speaker(const Outcome&)
+inline AgentIndex speaker(const BeliefUpdate& v) { return v.agent; }        ///< @copydoc speaker(const Outcome&)
 inline AgentIndex speaker(const AgentStatus& v) { return v.agent; }           ///< @copydoc speaker(const Outcome&)
 inline AgentIndex speaker(const negotiation::Reply& v) { return v.party; }    ///< @copydoc speaker(const Outcome&)
 

@@ -96,7 +96,7 @@ AgentStore::Saved AgentStore::load() const {
 }
 
 void AgentStore::save(const std::vector<Assignment>& accepted, const std::vector<LearnedOutcome>& learned,
-                      const BeliefSnapshot& beliefs) {
+                      const BeliefUpdate& changed) {
   const auto& agents = impl_->scenario.agents;
   sql::Transaction tx(impl_->db);
   sql::Statement a(impl_->db,
@@ -125,12 +125,12 @@ void AgentStore::save(const std::vector<Assignment>& accepted, const std::vector
   sql::Statement b(impl_->db,
                    "INSERT OR REPLACE INTO beliefs (trustee, lower, upper, observations, version) "
                    "VALUES (?, ?, ?, ?, ?)");
-  for (std::size_t p = 0; p < beliefs.beliefs.size(); ++p) {
-    b.bind(1, agents[p].id)
-        .bind(2, to_json(beliefs.beliefs[p].lower))
-        .bind(3, to_json(beliefs.beliefs[p].upper))
-        .bind(4, static_cast<std::int64_t>(p < beliefs.observations.size() ? beliefs.observations[p] : 0))
-        .bind(5, static_cast<std::int64_t>(beliefs.version))
+  for (const auto& belief : changed.beliefs) {
+    b.bind(1, agents[belief.peer].id)
+        .bind(2, to_json(belief.bounds.lower))
+        .bind(3, to_json(belief.bounds.upper))
+        .bind(4, static_cast<std::int64_t>(belief.observations))
+        .bind(5, static_cast<std::int64_t>(changed.version))
         .run();
   }
   tx.commit();

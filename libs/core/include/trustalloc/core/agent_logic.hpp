@@ -108,6 +108,8 @@ class AgentLogic {
 
   /// The current beliefs.
   BeliefSnapshot snapshot() const { return beliefs_.snapshot(); }
+  /// What to publish of them: all (`full`), or what changed since the previous update taken.
+  BeliefUpdate take_belief_update(bool full) { return beliefs_.take_update(full); }
   const TeamBeliefs& beliefs() const { return beliefs_; }  ///< the learning models
   AgentIndex self() const { return self_; }                ///< this agent
   std::uint64_t executed() const { return executed_; }     ///< own tasks finished

@@ -12,6 +12,7 @@
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
+#include "trustalloc/core/team_beliefs.hpp"
 
 #include <array>
 #include <deque>
@@ -58,6 +59,7 @@ struct CoordinationCounters {
   std::uint64_t timeouts = 0;         ///< decisions made without every agent's current view
   std::uint64_t asked = 0;            ///< preferences received as answers
   std::uint64_t predicted = 0;        ///< preferences evaluated from belief snapshots
+  std::uint64_t belief_gaps = 0;      ///< belief deltas that did not follow the beliefs held
   std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
 };
 
@@ -99,8 +101,14 @@ class Coordination {
 
   /// A task to allocate. Duplicate ids are rejected.
   std::optional<Rejection> on_task(const TaskRequest& task, double now, Output& out);
-  /// An agent's beliefs; an older version than the one held is rejected as stale.
-  std::optional<Rejection> on_snapshot(const BeliefSnapshot& snapshot, double now, Output& out);
+  /// An agent's beliefs, all or what changed (BeliefUpdate); an older version than the one held
+  /// is rejected as stale. A delta that does not follow what is held waits for the agent's next
+  /// full update (it sends one when a reader of its beliefs joins), counted in `belief_gaps`.
+  std::optional<Rejection> on_beliefs(const BeliefUpdate& update, double now, Output& out);
+  /// on_beliefs with every belief of an agent.
+  std::optional<Rejection> on_snapshot(const BeliefSnapshot& snapshot, double now, Output& out) {
+    return on_beliefs(full_update(snapshot), now, out);
+  }
   /// An agent's answer to an announced task.
   std::optional<Rejection> on_preference(const Preference& preference, double now, Output& out);
   /// An executed task: accepted once, and only from its assignee.

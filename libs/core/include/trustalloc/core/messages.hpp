@@ -69,6 +69,24 @@ struct BeliefSnapshot {
   std::vector<std::uint64_t> observations;  ///< outcomes learned from, per team member
 };
 
+/// One trustor's belief about one team member.
+struct PeerBelief {
+  AgentIndex peer = 0;              ///< whom it is about
+  Bounds bounds;                    ///< the belief
+  std::uint64_t observations = 0;   ///< outcomes learned from
+};
+
+/// What an agent publishes about its beliefs after `version` outcomes: every one of them
+/// (`full`: at introduction, and when a new reader joins), or only those that changed since its
+/// previous update, so that a sample does not grow with the team (docs/architecture.md, "Beliefs").
+struct BeliefUpdate {
+  AgentIndex agent = 0;
+  std::uint64_t version = 0;       ///< outcomes processed
+  bool full = true;                ///< every member, in team order; else only those that changed
+  std::uint64_t base_version = 0;  ///< a delta: the version of the update it follows
+  std::vector<PeerBelief> beliefs;
+};
+
 /// An agent's health and workload, for tools (`trustalloc team status`).
 struct AgentStatus {
   AgentIndex agent = 0;

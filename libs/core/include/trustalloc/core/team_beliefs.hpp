@@ -28,6 +28,20 @@ Preference preference_from(const Scenario& scenario, AgentIndex trustor,
 /// counts so far (for negotiation, reallocation and the fallback rule).
 negotiation::Context decision_context(const Scenario& scenario, const std::vector<int>& assigned);
 
+/// What applying a BeliefUpdate to the beliefs held did.
+enum class BeliefApply {
+  Applied,  ///< the held beliefs are now the update's version
+  Stale,    ///< older than what is held: nothing changed
+  Gap,      ///< a delta that follows an update never held: nothing changed until a full one comes
+};
+
+/// Applies `update` to `held`, the same agent's beliefs. A delta carries every member changed
+/// since its base version, so it applies to any state between that base and its own version.
+BeliefApply apply_update(const BeliefUpdate& update, BeliefSnapshot& held);
+
+/// `snapshot` as a full update.
+BeliefUpdate full_update(const BeliefSnapshot& snapshot);
+
 /// A trustor's learning models of every team member.
 class TeamBeliefs {
  public:
@@ -43,6 +57,11 @@ class TeamBeliefs {
                         const std::vector<int>& assigned) const;
   /// The current beliefs, tagged with the number of outcomes processed.
   BeliefSnapshot snapshot() const;
+  /// What to publish: every belief (`full`), or those changed since the previous update taken.
+  /// Either way the next delta starts from here.
+  BeliefUpdate take_update(bool full);
+  /// The beliefs about `peers` (each once), at the current version: what to persist.
+  BeliefUpdate beliefs_of(const std::vector<AgentIndex>& peers) const;
 
   std::uint64_t version() const { return version_; }  ///< outcomes processed
   const TrusteeModel& model(AgentIndex trustee) const { return models_[trustee]; }  ///< one belief
@@ -53,6 +72,8 @@ class TeamBeliefs {
   std::vector<TrustModelSpec> specs_;
   std::vector<TrusteeModel> models_;
   std::uint64_t version_ = 0;
+  std::vector<bool> changed_;        // since the last take_update
+  std::uint64_t published_ = 0;      // version of the last take_update
 };
 
 }  // namespace trustalloc

@@ -20,7 +20,7 @@ namespace trustalloc {
 /// The team of `scenario` in one process, on a frozen clock (nothing times out).
 class TeamSimulation {
  public:
-  using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome, BeliefSnapshot,
+  using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome, BeliefUpdate,
                                negotiation::Call, negotiation::Reply, TaskResult>;
 
   /// `scenario` is referenced and must outlive this.

@@ -114,13 +114,17 @@ class Bus {
 
   /// Creates the writer of `t` now, so that readers can match before the first sample.
   void advertise(Topic t);
+  /// `handler` runs (on a middleware thread) each time this bus's writer of `t` matches one more
+  /// reader: how an agent knows to send its full beliefs to a reader that joined late. Not for
+  /// Topic::DirectAssignments.
+  void on_reader_matched(Topic t, std::function<void()> handler);
   /// Publishes; false when the middleware refused the sample.
   bool publish(const TaskRequest& m);
   bool publish(const TaskAnnouncement& m);   ///< @copydoc publish(const TaskRequest&)
   bool publish(const Preference& m);         ///< @copydoc publish(const TaskRequest&)
   bool publish(const Assignment& m);         ///< @copydoc publish(const TaskRequest&)
   bool publish(const Outcome& m);            ///< @copydoc publish(const TaskRequest&)
-  bool publish(const BeliefSnapshot& m);     ///< @copydoc publish(const TaskRequest&)
+  bool publish(const BeliefUpdate& m);     ///< @copydoc publish(const TaskRequest&)
   /// Decisions in order, as few samples as the IDL bound allows.
   bool publish(const std::vector<Assignment>& batch);
   /// Outcomes of one agent, as few samples as the IDL bound allows.
@@ -142,7 +146,7 @@ class Bus {
   void on_preference(std::function<void(const Preference&)> handler);            ///< @copydoc on_task_request
   void on_assignment(std::function<void(const Assignment&)> handler);            ///< @copydoc on_task_request
   void on_outcome(std::function<void(const Outcome&)> handler);                  ///< @copydoc on_task_request
-  void on_beliefs(std::function<void(const BeliefSnapshot&)> handler);           ///< @copydoc on_task_request
+  void on_beliefs(std::function<void(const BeliefUpdate&)> handler);           ///< @copydoc on_task_request
   void on_agent_status(std::function<void(const AgentStatus&)> handler);         ///< @copydoc on_task_request
   void on_coordinator_status(std::function<void(const CoordinatorStatus&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_call(std::function<void(const negotiation::Call&)> handler);  ///< @copydoc on_task_request

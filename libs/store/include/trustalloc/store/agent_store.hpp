@@ -8,7 +8,7 @@
 ///   store::AgentStore db("arm.db", scenario, arm);
 ///   auto saved = db.load();                      // previous incarnation, if any
 ///   agent.restore(saved.accepted, saved.learned, out);
-///   db.save(out.accepted, out.learned, agent.snapshot());   // after every burst
+///   db.save(out.accepted, out.learned, changed_beliefs);   // after every burst
 
 #include "trustalloc/core/agent_logic.hpp"
 #include "trustalloc/core/scenario.hpp"
@@ -45,9 +45,10 @@ class AgentStore {
 
   /// Everything saved so far.
   Saved load() const;
-  /// Appends a burst and replaces the current beliefs, in one transaction.
+  /// Appends a burst and replaces the beliefs it changed (`changed`: those about the members whose
+  /// outcomes it learned from, TeamBeliefs::beliefs_of), in one transaction.
   void save(const std::vector<Assignment>& accepted, const std::vector<LearnedOutcome>& learned,
-            const BeliefSnapshot& beliefs);
+            const BeliefUpdate& changed);
   /// Marks own outcomes as published (after the publish returned).
   void mark_published(const std::vector<std::uint64_t>& task_ids);
 
