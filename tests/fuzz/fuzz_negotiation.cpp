@@ -144,7 +144,8 @@ void check(Shadow& s, const Mediator& m, const Mediator::Output& out, std::optio
     FUZZ_CHECK(c.parties == active, "a call names the active parties");
     for (const Position& pos : c.positions) {
       FUZZ_CHECK(pos.party < s.n && s.party[pos.party], "positions of parties");
-      FUZZ_CHECK(pos.proposal < s.n && pos.utilities.size() == s.n, "well-formed positions");
+      FUZZ_CHECK(pos.proposal < s.n && c.slot(pos.proposal) && pos.utilities.size() == c.in_play.size(),
+                 "well-formed positions: a utility per candidate in play");
     }
   }
 }

@@ -27,6 +27,7 @@
 #include <fastcdr/exceptions/Exception.h>
 #include <fastrtps/rtps/common/SerializedPayload.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -135,14 +136,26 @@ void check(const negotiation::Call& v, const msg::NegotiationCall&) {
   FUZZ_CHECK(v.available.size() == n(), "availability per member");
   for (AgentIndex p : v.parties) FUZZ_CHECK(p < n(), "parties of the team");
   FUZZ_CHECK(v.positions.size() <= n() && v.evidence.size() <= n(), "at most one entry per member");
+  FUZZ_CHECK(v.in_play.size() <= n() && std::is_sorted(v.in_play.begin(), v.in_play.end()), "candidates in play, ascending");
+  for (AgentIndex c : v.in_play) FUZZ_CHECK(c < n(), "candidates of the team");
+  FUZZ_CHECK(v.silent_log_utility.empty() || (v.silent_log_utility.size() == v.in_play.size() &&
+                                              v.silent_members.size() == v.in_play.size() &&
+                                              all_finite(v.silent_log_utility)),
+             "one finite sum per candidate in play");
   for (const auto& pos : v.positions) {
     FUZZ_CHECK(pos.party < n() && pos.proposal < n(), "positions name team members");
-    check_utilities(pos.utilities);
+    FUZZ_CHECK(v.slot(pos.proposal).has_value(), "every proposal in play");
+    FUZZ_CHECK(pos.utilities.size() == v.in_play.size() && all_finite(pos.utilities), "a utility per candidate in play");
     for (AgentIndex c : pos.conceded) FUZZ_CHECK(c < n(), "conceded team members");
   }
   for (const auto& [party, e] : v.evidence) {
     FUZZ_CHECK(party < n(), "evidence of team members");
-    check_beliefs(e.beliefs, e.observations);
+    FUZZ_CHECK(e.beliefs.size() == n() && e.observations.size() == n(), "a slot per team member");
+    for (const Bounds& b : e.beliefs) {
+      if (b.lower.size() == 0) continue;  // not held by this party
+      FUZZ_CHECK(valid_point(b.lower) && valid_point(b.upper), "bounds in [0,1]^n");
+      FUZZ_CHECK(!check_bounds(b, fuzz::team().dimensions), "lower <= upper");
+    }
   }
   answer_as_a_party(v);
 }

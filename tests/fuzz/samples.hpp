@@ -123,7 +123,10 @@ inline void valid_sample(msg::NegotiationCall& out, int variant = 0) {
     c.round = 3;
     c.parties = {0, 2, 3};
     c.available = {true, false, true, true};
-    c.positions = {{0, 2, {0.3, 0.1, 0.5, 0.2}, {0}}, {2, 3, {0.2, 0.1, 0.3, 0.4}, {}}};
+    c.positions = {{0, 2, {0.5, 0.2}, {0}}, {2, 3, {0.3, 0.4}, {}}};  // utilities for arm, rover
+    c.in_play = {2, 3};
+    c.silent_log_utility = {-1.2, -0.7};  // bob, not a party
+    c.silent_members = {1, 0};
     c.evidence = {{0, detail::evidence(0.0)}, {3, detail::evidence(0.1)}};
   }
   converter().to_idl(c, out);

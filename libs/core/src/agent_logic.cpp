@@ -1,5 +1,7 @@
 #include "trustalloc/core/agent_logic.hpp"
 
+#include <algorithm>
+
 namespace trustalloc {
 
 AgentLogic::AgentLogic(const Scenario& scenario, AgentIndex self)
@@ -203,6 +205,8 @@ void AgentLogic::restore(const std::vector<Assignment>& accepted, const std::vec
 
 std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call, Output& out) {
   if (known_.count(call.task_id)) return reject(Rejection::Stale);  // decided already
+  // Not a party: counted as agreeing (docs/negotiation.md, "Who takes part"); nothing to say.
+  if (std::find(call.parties.begin(), call.parties.end(), self_) == call.parties.end()) return std::nullopt;
   // Round 1 opens a negotiation: one under way for this task was given up (its coordinator is
   // gone) and this party starts afresh.
   if (call.round == 1) parties_.erase(call.task_id);

@@ -329,6 +329,7 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   // latest beliefs — the same function the agent itself runs.
   std::vector<double> total(n, 0.0);
   std::vector<std::vector<double>> views(n);
+  std::vector<AgentIndex> preferred(n, 0);
   bool agreed = true;
   std::optional<AgentIndex> first;
   // A lost agent has no say and takes nothing (unless every agent is lost: then all count).
@@ -347,6 +348,7 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     }
     if (!first) first = p.preferred;
     agreed = agreed && p.preferred == *first && voters[p.preferred];
+    preferred[a] = p.preferred;
     for (AgentIndex c = 0; c < n; ++c) total[c] += p.expected_rewards[c];
     views[a] = p.expected_rewards;
   }
@@ -357,14 +359,14 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   }
   ++counters_.disagreements;
   if (scenario_.team.negotiation.enabled) {
-    // The agents are the parties; the views above are the fallback's estimate of a party that
-    // never answers.
-    std::vector<AgentIndex> parties;
-    for (AgentIndex a = 0; a < n; ++a) {
-      if (voters[a]) parties.push_back(a);
-    }
+    // The parties: the agents that disagree with the largest camp, and every candidate some
+    // agent prefers; the rest of the largest camp is counted as agreeing with its preference
+    // (docs/negotiation.md, "Who takes part"). The views above are the fallback's estimate of a
+    // party that never answers.
+    std::vector<AgentIndex> parties, silent;
+    split_parties(views, preferred, voters, parties, silent);
     negotiation_.emplace(scenario_.team.negotiation, decision_context(scenario_, assigned_), task_id,
-                         e.requirements, parties, views);
+                         e.requirements, parties, views, silent);
     ++counters_.negotiations;
     negotiation::Mediator::Output m;
     negotiation_->start(now, m);
@@ -386,6 +388,30 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     assign(task_id, negotiation::best_candidate(mean, voters, decision_context(scenario_, assigned_)), false, now, out);
   }
   return true;
+}
+
+void split_parties(const std::vector<std::vector<double>>& views, const std::vector<AgentIndex>& preferred,
+                   const std::vector<bool>& voters, std::vector<AgentIndex>& parties,
+                   std::vector<AgentIndex>& silent) {
+  const std::size_t n = voters.size();
+  // The largest camp (on a tie, the one whose candidate has the lower index).
+  std::vector<std::size_t> size(n, 0);
+  for (AgentIndex a = 0; a < n; ++a) {
+    if (voters[a] && !views[a].empty()) ++size[preferred[a]];
+  }
+  const auto largest = static_cast<AgentIndex>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<bool> candidate(n, false);
+  for (AgentIndex a = 0; a < n; ++a) {
+    if (voters[a] && !views[a].empty()) candidate[preferred[a]] = true;
+  }
+  for (AgentIndex a = 0; a < n; ++a) {
+    if (!voters[a]) continue;
+    if (candidate[a] || views[a].empty() || preferred[a] != largest) {
+      parties.push_back(a);
+    } else {
+      silent.push_back(a);
+    }
+  }
 }
 
 void Coordination::conclude(std::uint64_t task_id, double now, Output& out) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -37,6 +38,19 @@ std::optional<Event> event_from(const std::string& name) {
   }
   return std::nullopt;
 }
+
+std::optional<std::size_t> Call::slot(AgentIndex candidate) const {
+  const auto it = std::lower_bound(in_play.begin(), in_play.end(), candidate);
+  if (it == in_play.end() || *it != candidate) return std::nullopt;
+  return static_cast<std::size_t>(it - in_play.begin());
+}
+
+namespace {
+
+// The log utility designated_camp counts: a utility ≤ 0 counts as 1e-12 (conflict is worth 0).
+double log_utility(double u) { return std::log(std::max(u, 1e-12)); }
+
+}  // namespace
 
 AgentIndex best_candidate(const std::vector<double>& utilities, const std::vector<bool>& available,
                           const Context& context) {
@@ -78,7 +92,8 @@ std::optional<std::string> malformed(const Reply& reply, std::size_t team_size) 
 // Mediator
 
 Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Vector requirements,
-                   std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted)
+                   std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted,
+                   std::vector<AgentIndex> silent)
     : settings_(settings),
       context_(std::move(context)),
       task_id_(task_id),
@@ -91,6 +106,9 @@ Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Ve
     PartyState s;
     s.index = a;
     parties_.push_back(s);
+  }
+  for (AgentIndex a : silent) {
+    if (a < context_.size() && predicted_[a].size() == context_.size() && !party(a)) silent_.push_back(a);
   }
   transcript_.task_id = task_id;
 }
@@ -131,13 +149,59 @@ void Mediator::open_round(double now, Output& out) {
     // A party that missed the last round anchors no camp: nobody concedes to a silent party.
     if (p.position && p.missed == 0) call.positions.push_back(*p.position);
   }
-  if (settings_.strategy == StrategyKind::Evidence && round_ == 2) {
-    for (const auto& p : parties_) {
-      if (p.evidence) call.evidence.emplace_back(p.index, *p.evidence);
+  // Utilities only for the candidates proposed: all that the parties read of each other's.
+  for (const auto& p : call.positions) call.in_play.push_back(p.proposal);
+  std::sort(call.in_play.begin(), call.in_play.end());
+  call.in_play.erase(std::unique(call.in_play.begin(), call.in_play.end()), call.in_play.end());
+  for (auto& p : call.positions) {
+    std::vector<double> in_play;
+    for (AgentIndex c : call.in_play) in_play.push_back(p.utilities[c]);
+    p.utilities = std::move(in_play);
+  }
+  if (!silent_.empty()) {
+    call.silent_log_utility.assign(call.in_play.size(), 0.0);
+    call.silent_members.assign(call.in_play.size(), 0);
+    for (AgentIndex s : silent_) {
+      const auto& u = predicted_[s];
+      for (std::size_t k = 0; k < call.in_play.size(); ++k) call.silent_log_utility[k] += log_utility(u[call.in_play[k]]);
+      if (auto k = call.slot(best_candidate(u, available_, context_))) ++call.silent_members[*k];
     }
   }
-  evidence_round_ = !call.evidence.empty();
+  if (settings_.strategy == StrategyKind::Evidence && round_ == 2) share_evidence(call);
+  evidence_round_ = call.evidence_round;
   out.calls.push_back(std::move(call));
+}
+
+void Mediator::share_evidence(Call& call) const {
+  // What merge_evidence would pick for a party from everyone's evidence, that party's own
+  // included: the belief of whoever saw the candidate most, its own on a tie. So one belief per
+  // candidate is all a party needs — and none where every sharer saw it equally often.
+  const std::size_t n = context_.size();
+  std::vector<const PartyState*> sharers;
+  for (const auto& p : parties_) {
+    if (p.evidence) sharers.push_back(&p);
+  }
+  call.evidence_round = !sharers.empty();
+  std::map<AgentIndex, Evidence> by_holder;
+  for (std::size_t c = 0; c < n; ++c) {
+    const PartyState* best = nullptr;
+    std::uint64_t least = std::numeric_limits<std::uint64_t>::max();
+    for (const PartyState* p : sharers) {
+      const std::uint64_t obs = p->evidence->observations[c];
+      least = std::min(least, obs);
+      const std::uint64_t held = best ? best->evidence->observations[c] : 0;
+      if (!best || obs > held || (obs == held && p->index < best->index)) best = p;
+    }
+    if (!best || best->evidence->observations[c] == least) continue;
+    Evidence& e = by_holder[best->index];
+    if (e.beliefs.empty()) {
+      e.beliefs.assign(n, Bounds{});
+      e.observations.assign(n, 0);
+    }
+    e.beliefs[c] = best->evidence->beliefs[c];
+    e.observations[c] = best->evidence->observations[c];
+  }
+  for (auto& [holder, e] : by_holder) call.evidence.emplace_back(holder, std::move(e));
 }
 
 bool Mediator::all_replied() const {
@@ -290,6 +354,10 @@ void Mediator::fallback(double now, const std::string& reason, Output& out) {
     for (std::size_t c = 0; c < n; ++c) mean[c] += (*u)[c];
     ++views;
   }
+  for (AgentIndex a : silent_) {  // counted as agreeing with their own views
+    for (std::size_t c = 0; c < n; ++c) mean[c] += predicted_[a][c];
+    ++views;
+  }
   if (views > 0) {
     for (double& m : mean) m /= views;
   }
@@ -328,7 +396,9 @@ std::optional<AgentIndex> designated_camp(const Call& call, const Context& conte
   // Camps: the available proposals and who makes them.
   std::map<AgentIndex, std::vector<const Position*>> camps;
   for (const auto& p : call.positions) {
-    if (p.proposal < call.available.size() && call.available[p.proposal]) camps[p.proposal].push_back(&p);
+    if (p.proposal < call.available.size() && call.available[p.proposal] && call.slot(p.proposal)) {
+      camps[p.proposal].push_back(&p);
+    }
   }
   if (camps.size() < 2) return std::nullopt;
   struct Standing {
@@ -349,10 +419,15 @@ std::optional<AgentIndex> designated_camp(const Call& call, const Context& conte
     }
     if (!can_move) continue;
     // Zeuthen's rule in Harsanyi's form: the proposal with the smallest product of every party's
-    // utility (conflict being worth 0) concedes. In logs; a utility ≤ 0 counts as 1e-12.
+    // utility (conflict being worth 0) concedes. In logs; a utility ≤ 0 counts as 1e-12. The
+    // silent members count as parties that hold their own preference.
+    const std::size_t k = *call.slot(proposal);
     double score = 0;
-    for (const auto& p : call.positions) score += std::log(std::max(p.utilities[proposal], 1e-12));
-    eligible.push_back({proposal, score, members.size()});
+    for (const auto& p : call.positions) score += log_utility(k < p.utilities.size() ? p.utilities[k] : 0.0);
+    std::size_t size = members.size();
+    if (k < call.silent_log_utility.size()) score += call.silent_log_utility[k];
+    if (k < call.silent_members.size()) size += call.silent_members[k];
+    eligible.push_back({proposal, score, size});
   }
   if (eligible.empty()) return std::nullopt;
   // On a tie the smaller camp concedes, then the camp whose candidate loses the allocation rule's
@@ -477,12 +552,14 @@ Reply Party::on_call(const Call& call) {
     return r;
   }
   PartyView view{self_, &context_, utilities_, proposal_};
-  if (strategy_.shares_evidence() && !memory_.reevaluated && !call.evidence.empty()) {
+  if (strategy_.shares_evidence() && !memory_.reevaluated && call.evidence_round) {
     // Re-evaluate every candidate on the best-founded beliefs the team holds (its own unless a
     // party has seen strictly more of that candidate), read with this party's own trust model;
     // then propose afresh (not a concession).
     memory_.reevaluated = true;
-    auto merged = merge_evidence(call.evidence, context_.size(), self_);
+    auto shared = call.evidence;
+    if (evidence_) shared.emplace_back(self_, *evidence_);  // the call holds only the winners
+    auto merged = merge_evidence(shared, context_.size(), self_);
     if (evidence_) {
       for (std::size_t c = 0; c < merged.size(); ++c) {
         if (merged[c].lower.size() == 0) merged[c] = evidence_->beliefs[c];

@@ -56,10 +56,12 @@ class Converter {
   std::optional<Rejection> check_point(const std::vector<double>& v, Vector& out) const;
   std::optional<AgentIndex> index(const std::string& id) const;
   std::string id_of(AgentIndex a) const;
-  std::optional<Rejection> check_utilities(const std::vector<double>& u) const;
+  std::optional<Rejection> check_utilities(const std::vector<double>& u, std::size_t size) const;
   void to_idl(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations,
               std::vector<msg::PeerBelief>& out) const;
-  std::optional<Rejection> from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out) const;
+  /// Every member once; `partial`: each at most once (the others: empty bounds, 0 observations).
+  std::optional<Rejection> from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out,
+                                    bool partial = false) const;
 
   const Scenario& team_;
   std::unordered_map<std::string, AgentIndex> ids_;

@@ -13,8 +13,8 @@ std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.siz
 
 std::string Converter::id_of(AgentIndex a) const { return a < team_.agents.size() ? team_.agents[a].id : ""; }
 
-std::optional<Rejection> Converter::check_utilities(const std::vector<double>& u) const {
-  if (u.size() != team_.agents.size()) return Rejection::WrongDimension;
+std::optional<Rejection> Converter::check_utilities(const std::vector<double>& u, std::size_t size) const {
+  if (u.size() != size) return Rejection::WrongDimension;
   for (double x : u) {
     if (!std::isfinite(x)) return Rejection::NotFinite;
   }
@@ -32,9 +32,10 @@ void Converter::to_idl(const std::vector<Bounds>& beliefs, const std::vector<std
   }
 }
 
-std::optional<Rejection> Converter::from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out) const {
+std::optional<Rejection> Converter::from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out,
+                                             bool partial) const {
   const std::size_t n = team_.agents.size();
-  if (in.size() != n) return Rejection::WrongDimension;
+  if (partial ? in.size() > n : in.size() != n) return Rejection::WrongDimension;
   out.beliefs.assign(n, Bounds{});
   out.observations.assign(n, 0);
   for (const auto& peer : in) {
@@ -73,10 +74,25 @@ void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) c
     positions[k].conceded(conceded);
   }
   out.positions(std::move(positions));
+  std::vector<std::string> in_play;
+  for (AgentIndex c : in.in_play) in_play.emplace_back(id_of(c));
+  out.in_play(in_play);
+  out.silent_log_utility(in.silent_log_utility);
+  out.silent_members(in.silent_members);
+  out.evidence_round(in.evidence_round);
   std::vector<msg::NegotiationEvidence> evidence(in.evidence.size());
   for (std::size_t k = 0; k < in.evidence.size(); ++k) {
     evidence[k].party_id(id_of(in.evidence[k].first));
-    to_idl(in.evidence[k].second.beliefs, in.evidence[k].second.observations, evidence[k].beliefs());
+    const negotiation::Evidence& e = in.evidence[k].second;
+    for (AgentIndex c = 0; c < e.beliefs.size(); ++c) {  // only the candidates it holds
+      if (e.beliefs[c].lower.size() == 0) continue;
+      msg::PeerBelief b;
+      b.peer_id(id_of(c));
+      b.lower(to_std(e.beliefs[c].lower));
+      b.upper(to_std(e.beliefs[c].upper));
+      b.observations(c < e.observations.size() ? e.observations[c] : 0);
+      evidence[k].beliefs().push_back(std::move(b));
+    }
   }
   out.evidence(std::move(evidence));
 }
@@ -103,7 +119,23 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
   // A mediator always keeps one candidate (the last refusal is overruled); a call without any is
   // not one a mediator sent (found by fuzzing: a party could not answer it).
   if (std::find(out.available.begin(), out.available.end(), true) == out.available.end()) return Rejection::OutOfRange;
-  if (in.positions().size() > n || in.evidence().size() > n) return Rejection::WrongDimension;
+  if (in.positions().size() > n || in.evidence().size() > n || in.in_play().size() > n) {
+    return Rejection::WrongDimension;
+  }
+  for (const auto& id : in.in_play()) {
+    const auto c = index(id);
+    if (!c) return Rejection::UnknownAgent;
+    if (!out.in_play.empty() && *c <= out.in_play.back()) return Rejection::OutOfRange;  // ascending, once
+    out.in_play.push_back(*c);
+  }
+  const std::size_t playing = out.in_play.size();
+  if (!in.silent_log_utility().empty() || !in.silent_members().empty()) {
+    if (auto r = check_utilities(in.silent_log_utility(), playing)) return *r;
+    if (in.silent_members().size() != playing) return Rejection::WrongDimension;
+    out.silent_log_utility = in.silent_log_utility();
+    out.silent_members = in.silent_members();
+  }
+  out.evidence_round = in.evidence_round();
   for (const auto& p : in.positions()) {
     negotiation::Position pos;
     const auto party = index(p.party_id().to_string());
@@ -111,7 +143,8 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
     if (!party || !proposal) return Rejection::UnknownAgent;
     pos.party = *party;
     pos.proposal = *proposal;
-    if (auto r = check_utilities(p.utilities())) return *r;
+    if (!out.slot(pos.proposal)) return Rejection::OutOfRange;  // every proposal is in play
+    if (auto r = check_utilities(p.utilities(), playing)) return *r;
     pos.utilities = p.utilities();
     if (p.conceded().size() > n) return Rejection::WrongDimension;
     for (const auto& id : p.conceded()) {
@@ -125,7 +158,7 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
     const auto party = index(e.party_id().to_string());
     if (!party) return Rejection::UnknownAgent;
     negotiation::Evidence ev;
-    if (auto r = from_idl(e.beliefs(), ev)) return *r;
+    if (auto r = from_idl(e.beliefs(), ev, true)) return *r;
     out.evidence.emplace_back(*party, std::move(ev));
   }
   return out;
@@ -155,7 +188,7 @@ Checked<negotiation::Reply> Converter::from_idl(const msg::NegotiationReply& in)
     out.kind = negotiation::ReplyKind::Refuse;
     return out;
   }
-  if (auto r = check_utilities(in.utilities())) return *r;
+  if (auto r = check_utilities(in.utilities(), team_.agents.size())) return *r;
   const auto proposal = index(in.proposal().to_string());
   if (!proposal) return Rejection::UnknownAgent;
   out.proposal = *proposal;

@@ -72,6 +72,14 @@ struct FaultEvent {
   std::optional<double> reallocated_at;    ///< when the first was reallocated
 };
 
+/// Who takes part in the negotiation of a disagreement (docs/negotiation.md): given every
+/// voter's view (E per candidate) and preferred candidate, the parties are the voters outside the
+/// largest camp and every candidate some voter prefers; the other voters of the largest camp are
+/// `silent`, counted as agreeing with their own preference. Both ascending.
+void split_parties(const std::vector<std::vector<double>>& views, const std::vector<AgentIndex>& preferred,
+                   const std::vector<bool>& voters, std::vector<AgentIndex>& parties,
+                   std::vector<AgentIndex>& silent);
+
 /// The coordinator's logic.
 class Coordination {
  public:

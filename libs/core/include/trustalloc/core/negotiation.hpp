@@ -66,15 +66,35 @@ struct Position {
   std::vector<AgentIndex> conceded;     ///< candidates it gave up: never proposed again
 };
 
-/// Mediator → parties: the state after the previous round; asks for this round's replies.
+/// Mediator → parties: the state after the previous round; asks for this round's replies. Its
+/// size does not grow with the team beyond the parties and the candidates in play: positions
+/// carry utilities for the candidates proposed only, the non-parties come as one sum per such
+/// candidate, and the evidence as one belief per candidate at most.
 struct Call {
   std::uint64_t task_id = 0;
   int round = 1;                       ///< from 1
   Vector requirements;                 ///< of the task
   std::vector<AgentIndex> parties;     ///< still taking part
   std::vector<bool> available;         ///< per candidate; false once refused
-  std::vector<Position> positions;     ///< latest, of the parties that answered the last round
-  std::vector<std::pair<AgentIndex, Evidence>> evidence;  ///< shared (Evidence strategy, round 2)
+  /// Latest, of the parties that answered the last round; each one's utilities are for the
+  /// candidates of `in_play`, in that order.
+  std::vector<Position> positions;
+  std::vector<AgentIndex> in_play;     ///< the candidates the positions propose, ascending
+  /// Team members that are not parties, counted as agreeing with their own preference: per
+  /// `in_play` candidate, the sum of their log utilities (as designated_camp counts them) and
+  /// how many of them prefer it. Empty: every member is a party.
+  std::vector<double> silent_log_utility;
+  std::vector<std::uint32_t> silent_members;
+  /// Evidence strategy, round 2: the parties re-evaluate on the shared evidence (which may be
+  /// empty: nobody has seen more of any candidate than anybody else).
+  bool evidence_round = false;
+  /// The shared evidence, reduced to what can change a party's mind: for each candidate that
+  /// some sharer has seen more often than another, the belief of the one that saw it most (the
+  /// lowest index on a tie), under that party's entry. A party's entry holds only the
+  /// candidates it wins (the others have empty bounds and 0 observations).
+  std::vector<std::pair<AgentIndex, Evidence>> evidence;
+  /// The slot of `candidate` in `in_play`, if it is in play.
+  std::optional<std::size_t> slot(AgentIndex candidate) const;
 };
 
 /// What a party can answer.
@@ -148,9 +168,12 @@ class Mediator {
   };
 
   /// A negotiation of `task_id` among `parties` (team indices). `predicted[p]`, when not empty,
-  /// is the coordinator's estimate of party p's utilities, used by the fallback until p speaks.
+  /// is the coordinator's estimate of member p's utilities, used by the fallback until p speaks.
+  /// `silent`: members that are not parties, counted as agreeing with their own preference (from
+  /// `predicted`): in every camp's score, in the camps' sizes and in the fallback's mean.
   Mediator(Settings settings, Context context, std::uint64_t task_id, Vector requirements,
-           std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted);
+           std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted,
+           std::vector<AgentIndex> silent = {});
 
   /// Opens round 1.
   void start(double now, Output& out);
@@ -186,6 +209,7 @@ class Mediator {
   void close_round(double now, Output& out);
   void finish(double now, AgentIndex assignee, bool agreed, const std::string& reason, Output& out);
   void fallback(double now, const std::string& reason, Output& out);
+  void share_evidence(Call& call) const;
   bool all_replied() const;
 
   Settings settings_;
@@ -194,6 +218,7 @@ class Mediator {
   Vector requirements_;
   std::vector<PartyState> parties_;
   std::vector<std::vector<double>> predicted_;  // per team member
+  std::vector<AgentIndex> silent_;              // non-parties with a prediction
   std::vector<bool> available_;
   Transcript transcript_;
   int round_ = 0;
@@ -234,9 +259,9 @@ class Strategy {
 std::unique_ptr<Strategy> make_strategy(StrategyKind kind);
 
 /// Which camp (a proposal and the parties proposing it) should concede in this call: the one
-/// whose proposal has the smallest product of the parties' utilities (Zeuthen's rule as Harsanyi
-/// stated it, for any number of camps; docs/negotiation.md), skipping `holdouts`; nothing when
-/// no camp can.
+/// whose proposal has the smallest product of the parties' utilities, the silent members'
+/// included (Zeuthen's rule as Harsanyi stated it, for any number of camps; docs/negotiation.md),
+/// skipping `holdouts`; nothing when no camp can.
 std::optional<AgentIndex> designated_camp(const Call& call, const Context& context,
                                           const std::set<AgentIndex>& holdouts);
 
