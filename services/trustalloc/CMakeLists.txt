@@ -10,6 +10,7 @@ add_executable(trustalloc
   fault_injection.cpp
   netns.cpp
   process.cpp
+  bench_team.cpp
   bench_e2e.cpp
   negotiate_command.cpp
   negotiate_dds.cpp

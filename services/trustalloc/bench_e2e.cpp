@@ -1,13 +1,13 @@
 // `trustalloc bench e2e`: in one run on one transport, a raw Fast DDS ping-pong between two
 // processes interleaved with the team's allocation latency (task published → assignment
 // received) with N agent processes, then sustained throughput with 10 agents.
+#include "bench_team.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
-#include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/dds/ping.hpp"
 
@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -27,8 +26,6 @@
 #include <memory>
 #include <mutex>
 #include <thread>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace trustalloc::cli {
 namespace {
@@ -51,125 +48,6 @@ struct PongOptions {
   int domain = 140;
   std::string transport = "default";
 };
-
-dds::BusOptions bus_options(int domain, const std::string& transport, const std::string& name) {
-  dds::BusOptions o;
-  o.domain = domain;
-  o.participant_name = name;
-  o.transport = transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
-  return o;
-}
-
-// A team of `agents` (alternately robots and humans) for the benchmark, as a scenario file.
-std::string write_bench_scenario(const fs::path& dir, const std::string& name, int agents, int tasks,
-                                 int in_flight) {
-  std::string yaml = fmt::format(
-      "name: {}\ndimensions: 2\nseed: 3\n"
-      "tasks: {{count: {}, distribution: half_normal, sigma: [0.40, 0.495]}}\n"
-      "outcome: {{model: logistic, eta: 0.02}}\n"
-      "reward: {{success: {{weights: 0.5}}}}\n"
-      "kinds:\n  human: {{cost: {{weights: 0.25}}, trust: {{update: fit, bins: 25}}}}\n"
-      "  robot: {{cost: {{weights: 0.125}}, trust: {{update: fit, bins: 25}}}}\n"
-      "team: {{max_in_flight: {}, staleness: {}}}\nagents:\n",
-      name, tasks, in_flight, in_flight > 1 ? in_flight : 0);
-  for (int a = 0; a < agents; ++a) {
-    yaml += fmt::format("  - {{id: a{}, kind: {}, capabilities: [{:.2f}, {:.2f}]}}\n", a,
-                        a % 2 ? "human" : "robot", 0.3 + 0.6 * ((a * 37) % 10) / 10.0,
-                        0.3 + 0.6 * ((a * 53) % 10) / 10.0);
-  }
-  const fs::path file = dir / (name + ".yaml");
-  std::ofstream(file) << yaml;
-  return file.string();
-}
-
-// Watches assignments and outcomes from the bench's own participant.
-struct Observer {
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::unordered_map<std::uint64_t, Clock::time_point> assigned;
-  std::unordered_set<std::uint64_t> done;
-  Clock::time_point last_done;
-  std::vector<bool> introduced;  // an agent's beliefs were heard
-};
-
-struct Team {
-  std::vector<Child> children;
-  ~Team() { stop_all(children); }
-};
-
-// SIGINT/SIGTERM: unwind, so that every Team stops its processes (they were left running).
-void stop_if_asked() {
-  if (service::stop_requested()) throw std::runtime_error("interrupted: the benchmark's processes were stopped");
-}
-
-// `credentials` (DDS Security) empty: a plain team.
-// `receipts`: each agent writes when its assignments arrived into logs/<agent>.receipts.
-Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
-                const std::string& transport, const fs::path& logs, const std::string& credentials,
-                bool receipts = false) {
-  Team team;
-  const fs::path bin = own_directory();
-  std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain),
-                                     "--transport", transport};
-  if (!credentials.empty()) common.insert(common.end(), {"--security", credentials});
-  for (const auto& agent : scenario.agents) {
-    auto args = common;
-    args.insert(args.end(), {"--agent", agent.id});
-    if (receipts) args.insert(args.end(), {"--receipts", (logs / (agent.id + ".receipts")).string()});
-    team.children.push_back(spawn(agent.id, bin / "trust-agent", args, logs / (agent.id + ".log")));
-  }
-  team.children.push_back(spawn("coordinator", bin / "coordinator", common, logs / "coordinator.log"));
-  return team;
-}
-
-// Joins the team as its task source and waits until the coordinator takes tasks and every agent
-// has introduced itself (their beliefs are on the bus).
-std::unique_ptr<dds::Bus> join(const Scenario& scenario, const E2eOptions& o, int domain, Observer& seen,
-                               const std::string& credentials) {
-  dds::BusOptions options = bus_options(domain, o.transport, "bench-source");
-  if (!credentials.empty()) {
-    // Publishes tasks and reads assignments, outcomes and beliefs: a coordinator's grant.
-    options.security.credentials = credentials;
-    options.security.identity = "coordinator-standby";
-  }
-  auto bus = std::make_unique<dds::Bus>(scenario, options, nullptr);
-  bus->advertise(dds::Topic::TaskRequests);
-  bus->on_assignment([&seen](const Assignment& a) {
-    const auto now = Clock::now();
-    std::lock_guard<std::mutex> l(seen.mutex);
-    seen.assigned.emplace(a.task_id, now);
-    seen.cv.notify_all();
-  });
-  bus->on_outcome([&seen](const Outcome& out) {
-    const auto now = Clock::now();
-    std::lock_guard<std::mutex> l(seen.mutex);
-    if (seen.done.insert(out.task_id).second) seen.last_done = now;
-    seen.cv.notify_all();
-  });
-  seen.introduced.assign(scenario.agents.size(), false);
-  bus->on_beliefs([&seen](const BeliefUpdate& b) {
-    std::lock_guard<std::mutex> l(seen.mutex);
-    seen.introduced[b.agent] = true;
-  });
-  const auto deadline = Clock::now() + std::chrono::seconds(60);
-  service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake (docs/security.md)
-  const auto log = service::make_logger("bench");
-  for (;;) {
-    handshakes.check(*bus, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(), *log);
-    bool all = bus->matched_readers(dds::Topic::TaskRequests) >= 1;
-    {
-      std::lock_guard<std::mutex> l(seen.mutex);
-      all = all && std::all_of(seen.introduced.begin(), seen.introduced.end(), [](bool b) { return b; });
-    }
-    if (all) break;
-    stop_if_asked();
-    if (Clock::now() > deadline) throw std::runtime_error("the benchmark team did not assemble in 60 s");
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  // The coordinator starts deciding once it has heard everyone; give discovery a moment.
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  return bus;
-}
 
 // `trustalloc security init` for a bench scenario; returns the credentials directory.
 std::string make_credentials(const std::string& scenario_file, const fs::path& out) {
@@ -212,7 +90,7 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
     if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
     Observer seen;
-    auto bus = join(scenario, o, o.domain + 1, seen, credentials);
+    auto bus = join(scenario, o.transport, o.domain + 1, seen, credentials);
     TaskGenerator tasks = scenario.tasks;
     Rng rng(7);
     std::vector<double> rtt, latency;
@@ -255,16 +133,7 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     // sends to (it joined last), is kept as `alloc_observer_*` for comparison.
     bus.reset();
     stop_all(team.children);
-    std::map<std::uint64_t, double> arrived;
-    for (const auto& agent : scenario.agents) {
-      std::ifstream in(dir / "latency" / (agent.id + ".receipts"));
-      std::uint64_t task = 0;
-      double at = 0;
-      while (in >> task >> at) {  // the first arrival counts (direct or broadcast)
-        auto [it, fresh] = arrived.emplace(task, at);
-        if (!fresh) it->second = std::min(it->second, at);
-      }
-    }
+    const std::map<std::uint64_t, double> arrived = read_receipts(scenario, dir / "latency");
     std::vector<double> at_assignee;
     for (const auto& [task, sent] : sent_at) {
       if (auto it = arrived.find(task); it != arrived.end()) at_assignee.push_back((it->second - sent) * 1e6);
@@ -289,7 +158,7 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     fs::create_directories(dir / "throughput");
     Team team = start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput", credentials);
     Observer seen;
-    auto bus = join(scenario, o, o.domain + 2, seen, credentials);
+    auto bus = join(scenario, o.transport, o.domain + 2, seen, credentials);
     // The bench is the task source here and counts outcomes; the beliefs (read to know the team
     // assembled) and the assignments it no longer needs would make it one more process woken on
     // every broadcast, measured at −15 to −20 % of the team's throughput on this 2-CPU machine.
