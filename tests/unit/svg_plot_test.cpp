@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -174,6 +175,72 @@ TEST(SvgConvergence, EmptyTrajectoryStillHasAxes) {
   EXPECT_EQ(count(svg, "<polyline"), 0u);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
   EXPECT_EQ(svg.find("inf"), std::string::npos);
+}
+
+LogLogPlot cpu_per_task_plot() {
+  LogLogPlot plot;
+  plot.title = "CPU per task";
+  plot.x_label = "agents";
+  plot.y_label = "CPU s per task";
+  plot.series = {{"measured", {{10, 0.004}, {20, 0.009}, {50, 0.03}, {100, 0.07}}, false},
+                 {"linear in N", {{10, 0.004}, {100, 0.04}}, true}};
+  return plot;
+}
+
+TEST(SvgLogLog, DrawsEverySeriesWithMarkersAndADashedReference) {
+  const std::string svg = log_log_svg(cpu_per_task_plot());
+  EXPECT_TRUE(starts_with(svg, "<svg"));
+  EXPECT_TRUE(ends_with(svg, "</svg>"));
+  EXPECT_EQ(count(svg, "<g "), count(svg, "</g>"));
+  EXPECT_EQ(count(svg, "<text"), count(svg, "</text>"));
+  EXPECT_EQ(count(svg, "<polyline"), 2u);
+  EXPECT_EQ(count(svg, "class=\"point series-0\""), 4u);
+  EXPECT_EQ(count(svg, "class=\"point series-1\""), 0u);  // a reference has no markers
+  EXPECT_NE(svg.find("class=\"series series-1\""), std::string::npos);
+  EXPECT_EQ(count(svg, "stroke-dasharray"), 2u);  // the reference line and its legend swatch
+  EXPECT_NE(svg.find(">measured</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">linear in N</text>"), std::string::npos);
+}
+
+TEST(SvgLogLog, AxesRunFromStepToStepAroundTheData) {
+  const std::string svg = log_log_svg(cpu_per_task_plot());
+  // x: 10..100, ticked at 1, 2, 5; y: 0.004..0.07 lies in [0.002, 0.1].
+  for (const char* tick : {">10</text>", ">20</text>", ">50</text>", ">100</text>", ">0.002</text>",
+                           ">0.005</text>", ">0.01</text>", ">0.05</text>", ">0.1</text>"}) {
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  }
+  for (const char* tick : {">5</text>", ">200</text>", ">0.001</text>", ">0.2</text>"}) {
+    EXPECT_EQ(svg.find(tick), std::string::npos) << tick;
+  }
+  // Equal steps on the page for equal ratios: 10 → 100 spans the whole plot's width.
+  const auto x_of = [&](const std::string& label) {
+    const auto at = svg.rfind("<text x=\"", svg.find(">" + label + "</text>"));
+    return std::stod(svg.substr(at + 9));
+  };
+  EXPECT_NEAR(x_of("100") - x_of("10"), 380.0, 0.2);
+  EXPECT_NEAR((x_of("20") - x_of("10")) / 380.0, std::log10(2.0), 1e-3);
+}
+
+TEST(SvgLogLog, LeavesOutPointsALogAxisCannotShow) {
+  LogLogPlot plot = cpu_per_task_plot();
+  plot.series[0].points.push_back({0, 1});
+  plot.series[0].points.push_back({5, -1});
+  plot.series[0].points.push_back({5, std::nan("")});
+  const std::string svg = log_log_svg(plot);
+  EXPECT_EQ(count(svg, "class=\"point series-0\""), 4u);
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_EQ(svg.find("inf"), std::string::npos);
+  // Three decades and more: ticks at powers of ten only.
+  LogLogPlot wide;
+  wide.series = {{"wide", {{1, 1}, {5000, 2}}, false}};
+  const std::string many = log_log_svg(wide);
+  EXPECT_NE(many.find(">1000</text>"), std::string::npos);
+  EXPECT_EQ(many.find(">20</text>"), std::string::npos);
+  EXPECT_EQ(many.find(">5000</text>"), std::string::npos);
+  const std::string empty = log_log_svg(LogLogPlot{});
+  EXPECT_TRUE(ends_with(empty, "</svg>"));
+  EXPECT_EQ(count(empty, "class=\"axes\""), 1u);
+  EXPECT_EQ(empty.find("nan"), std::string::npos);
 }
 
 TEST(SvgEscaping, EscapesXmlSpecialCharactersInData) {

@@ -93,9 +93,10 @@ std::vector<Tick> log_ticks(long last) {
   return ticks;
 }
 
+// `y_label_gap`: from the frame to the y label, room for the tick labels.
 std::string axes(const Frame& f, const std::vector<Tick>& x_ticks,
                  const std::vector<Tick>& y_ticks, std::string_view x_label,
-                 std::string_view y_label) {
+                 std::string_view y_label, double y_label_gap = 38) {
   std::string out = fmt::format(
       "<g class=\"axes\">\n<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
       "fill=\"none\" stroke=\"{}\"/>\n",
@@ -110,7 +111,7 @@ std::string axes(const Frame& f, const std::vector<Tick>& x_ticks,
     out += text(f.left - 7, f.py(t.at) + 4, t.label, "text-anchor=\"end\"");
   }
   out += text(f.px(0.5), bottom + 34, x_label, "text-anchor=\"middle\"");
-  const double label_x = f.left - 38;
+  const double label_x = f.left - y_label_gap;
   out += text(label_x, f.py(0.5), y_label,
               fmt::format("text-anchor=\"middle\" transform=\"rotate(-90 {:.1f} {:.1f})\"",
                           label_x, f.py(0.5)));
@@ -280,7 +281,110 @@ std::string convergence_legend(double x, double y) {
   return out + "</g>\n";
 }
 
+// Log–log plot geometry.
+constexpr double kLogLeft = 80;
+constexpr double kLogTop = 50;
+constexpr double kLogPlotWidth = 380;
+constexpr double kLogPlotHeight = 300;
+constexpr double kLogWidth = 780;
+constexpr double kLogHeight = 410;
+
+bool plottable(const std::pair<double, double>& p) {
+  return std::isfinite(p.first) && std::isfinite(p.second) && p.first > 0 && p.second > 0;
+}
+
+// The steps of a log axis: 1, 2 and 5 in every decade.
+constexpr double kMantissas[] = {1, 2, 5};
+
+// The largest step at or below `v` (`up`: the smallest at or above it), as its log10.
+double log_step(double v, bool up) {
+  const double decade = std::floor(std::log10(v));
+  const double m = v / std::pow(10.0, decade);  // in [1, 10)
+  if (up) {
+    for (double step : kMantissas) {
+      if (step >= m * (1 - 1e-9)) return std::log10(step) + decade;
+    }
+    return decade + 1;
+  }
+  double below = 1;
+  for (double step : kMantissas) {
+    if (step <= m * (1 + 1e-9)) below = step;
+  }
+  return std::log10(below) + decade;
+}
+
+// A log10 axis from the step at or below the smallest value to the one at or above the largest.
+struct LogAxis {
+  double lo = 0, hi = 1;
+  explicit LogAxis(const std::vector<double>& values) {
+    if (values.empty()) return;
+    const auto [min, max] = std::minmax_element(values.begin(), values.end());
+    lo = log_step(*min, false);
+    hi = log_step(*max, true);
+    if (hi - lo < 0.1) hi = log_step(std::pow(10.0, hi) * 1.01, true);  // one value: one step wide
+  }
+  double fraction(double value) const { return (std::log10(value) - lo) / (hi - lo); }
+  // Every step when the axis spans at most two decades, powers of ten otherwise.
+  std::vector<Tick> ticks() const {
+    const bool dense = hi - lo <= 2 + 1e-9;
+    std::vector<Tick> out;
+    for (double e = std::floor(lo); e <= hi; ++e) {
+      for (double m : kMantissas) {
+        if (!dense && m != 1) continue;
+        const double value = m * std::pow(10.0, e);
+        const double at = fraction(value);
+        if (at >= -1e-9 && at <= 1 + 1e-9) out.push_back({at, fmt::format("{:g}", value)});
+      }
+    }
+    return out;
+  }
+};
+
+std::string log_log_series(const PlotSeries& series, std::size_t index, const Frame& f, const LogAxis& x,
+                           const LogAxis& y) {
+  const char* colour = agent_colour(index);
+  std::string points, markers;
+  for (const auto& p : series.points) {
+    if (!plottable(p)) continue;
+    const double px = f.px(x.fraction(p.first)), py = f.py(y.fraction(p.second));
+    points += fmt::format("{}{:.1f},{:.1f}", points.empty() ? "" : " ", px, py);
+    if (!series.dashed) markers += success_marker(px, py, colour, fmt::format("point series-{}", index));
+  }
+  return fmt::format(
+      "<polyline class=\"series series-{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" "
+      "stroke-width=\"1.5\"{}{}/>\n{}",
+      index, points, colour, series.dashed ? " " : "", series.dashed ? kDashes : "", markers);
+}
+
 }  // namespace
+
+std::string log_log_svg(const LogLogPlot& plot) {
+  std::vector<double> xs, ys;
+  for (const auto& series : plot.series) {
+    for (const auto& p : series.points) {
+      if (!plottable(p)) continue;
+      xs.push_back(p.first);
+      ys.push_back(p.second);
+    }
+  }
+  const LogAxis x(xs), y(ys);
+  const Frame f{kLogLeft, kLogTop, kLogPlotWidth, kLogPlotHeight};
+  std::string body = text(f.px(0.5), 28, plot.title, "text-anchor=\"middle\" font-size=\"13\"");
+  body += axes(f, x.ticks(), y.ticks(), plot.x_label, plot.y_label, 52);
+  std::string legend = "<g class=\"legend\">\n";
+  double ly = f.top + 6;
+  const double lx = f.left + f.width + 24;
+  for (std::size_t i = 0; i < plot.series.size(); ++i, ly += kLegendRow) {
+    const PlotSeries& series = plot.series[i];
+    body += log_log_series(series, i, f, x, y);
+    const char* colour = agent_colour(i);
+    legend += legend_entry(lx, ly, fmt::format("series-{}", i),
+                           line(lx - 8, ly, lx + 8, ly, colour,
+                                series.dashed ? fmt::format("stroke-width=\"1.5\" {}", kDashes) : "stroke-width=\"1.5\""),
+                           series.name);
+  }
+  return document(kLogWidth, kLogHeight, body + legend + "</g>\n");
+}
 
 std::string allocation_map_svg(const Scenario& scenario, const MethodResult& method) {
   return document(kMapWidth, kMapHeight, allocation_panel(scenario, method, 0));

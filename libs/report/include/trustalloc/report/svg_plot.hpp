@@ -5,6 +5,8 @@
 #include "trustalloc/core/simulation.hpp"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace trustalloc::report {
 
@@ -19,5 +21,23 @@ std::string allocation_maps_svg(const Scenario& scenario, const SimulationResult
 /// Bound convergence (Figure 1 of [AIHRI]): per dimension, ℓ and u against the number of
 /// observed tasks (log-scaled axis), with the true capability as a dashed line.
 std::string convergence_svg(const ConvergenceResult& result);
+
+/// One line of a log–log plot.
+struct PlotSeries {
+  std::string name;                               ///< its legend label
+  std::vector<std::pair<double, double>> points;  ///< (x, y); a point with x or y ≤ 0 (or not finite) is left out
+  bool dashed = false;                            ///< a reference line rather than measurements: dashed, no markers
+};
+
+/// A line plot whose axes are both log10-scaled.
+struct LogLogPlot {
+  std::string title, x_label, y_label;
+  std::vector<PlotSeries> series;  ///< drawn in order, coloured by position
+};
+
+/// The plot as a standalone SVG document: each axis runs from the step of 1, 2 or 5 × 10^k at or
+/// below the data to the one at or above it, ticked at every such step when it spans at most two
+/// decades, at powers of ten otherwise.
+std::string log_log_svg(const LogLogPlot& plot);
 
 }  // namespace trustalloc::report
