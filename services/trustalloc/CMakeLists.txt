@@ -12,6 +12,7 @@ add_executable(trustalloc
   process.cpp
   bench_team.cpp
   bench_e2e.cpp
+  bench_scale.cpp
   negotiate_command.cpp
   negotiate_dds.cpp
   bench_negotiation.cpp

@@ -110,10 +110,13 @@ Action add_bench(CLI::App& app) {
       ->capture_default_str();
   fit->add_flag("--json", o->json, "Print one JSON object");
   const Action others = add_bench_e2e(*bench);
+  const Action scale = add_bench_scale(*bench);
+  CLI::App* scale_cmd = bench->get_subcommand("scale");
   const Action negotiation = add_bench_negotiation(*bench);
   CLI::App* negotiation_cmd = bench->get_subcommand("negotiation");
-  return [o, fit, others, negotiation, negotiation_cmd] {
+  return [o, fit, others, scale, scale_cmd, negotiation, negotiation_cmd] {
     if (fit->parsed()) return run_bench_fit(*o);
+    if (scale_cmd->parsed()) return scale();
     if (negotiation_cmd->parsed()) return negotiation();
     return others();
   };

@@ -22,6 +22,8 @@ Action add_converge(CLI::App& app);
 Action add_bench(CLI::App& app);
 /// `trustalloc bench e2e` (and its internal `bench pong`), registered under `bench`.
 Action add_bench_e2e(CLI::App& bench);
+/// `trustalloc bench scale`, registered under `bench`.
+Action add_bench_scale(CLI::App& bench);
 /// `trustalloc bench negotiation`, registered under `bench`.
 Action add_bench_negotiation(CLI::App& bench);
 /// `trustalloc negotiate`.

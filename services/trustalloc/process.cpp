@@ -6,6 +6,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <csignal>
 #include <cstring>
 #include <iostream>
@@ -46,6 +50,22 @@ bool reap(Child& c, bool block) {
   const pid_t r = waitpid(c.pid, &c.status, block ? 0 : WNOHANG);
   if (r == c.pid) c.exited = true;
   return c.exited;
+}
+
+double cpu_seconds(const Child& c) {
+  if (c.exited) return std::nan("");
+  std::ifstream in("/proc/" + std::to_string(c.pid) + "/stat");
+  const std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Fields after the command name (which may hold spaces, hence the last ')'): state is field
+  // 3, utime and stime fields 14 and 15, in clock ticks.
+  const auto paren = stat.rfind(')');
+  if (paren == std::string::npos) return std::nan("");
+  std::istringstream fields(stat.substr(paren + 1));
+  std::string skip;
+  for (int field = 3; field <= 13; ++field) fields >> skip;
+  unsigned long long utime = 0, stime = 0;
+  if (!(fields >> utime >> stime)) return std::nan("");
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 // SIGTERM, a grace period, then SIGKILL for whoever is left.

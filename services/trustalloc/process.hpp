@@ -29,6 +29,10 @@ Child spawn(const std::string& name, const std::filesystem::path& binary,
 /// True once the child has exited (waits for it when `block`).
 bool reap(Child& child, bool block);
 
+/// CPU seconds (user + system) the child has used so far, from /proc/PID/stat; NaN once it
+/// was reaped (or when the file cannot be read).
+double cpu_seconds(const Child& child);
+
 /// SIGTERM to every child still running, 5 s of grace, then SIGKILL.
 void stop_all(std::vector<Child>& children);
 

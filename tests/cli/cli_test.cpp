@@ -157,6 +157,19 @@ TEST(Bench, FitPrintsTheContractJson) {
 
 std::string negotiation_script(const std::string& name) { return kSource + "/tests/negotiation/" + name; }
 
+TEST(Bench, ScaleRefusesATeamSizeOutOfRange) {
+  // Each size is checked before any process starts: 1 is below a team, 200 above the DDS bound.
+  for (const char* sizes : {"1,200", "10,200", "1"}) {
+    const Result r = trustalloc(std::string("bench scale --agents ") + sizes);
+    EXPECT_EQ(r.exit_code, 2) << sizes << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("--agents"), std::string::npos) << r.err;
+  }
+  const Result help = trustalloc("bench scale --help");
+  EXPECT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_NE(help.out.find("--pipelined-tasks"), std::string::npos) << help.out;
+}
+
 TEST(Negotiate, PrintsTheRoundsTheTranscriptAndTheVerdict) {
   const Result r = trustalloc("negotiate --script " + negotiation_script("concede-after-k.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -205,7 +218,7 @@ TEST(Negotiate, ABadScriptExitsTwoNamingLineAndKey) {
 }
 
 TEST(Help, EveryCommandHasHelp) {
-  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "bench negotiation",
+  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "bench negotiation", "bench scale",
                           "team", "team run", "team status", "negotiate"}) {
     const Result r = trustalloc(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
