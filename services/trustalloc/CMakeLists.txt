@@ -10,7 +10,9 @@ add_executable(trustalloc
   fault_injection.cpp
   netns.cpp
   process.cpp
+  bench_team.cpp
   bench_e2e.cpp
+  bench_scale.cpp
   negotiate_command.cpp
   negotiate_dds.cpp
   bench_negotiation.cpp
