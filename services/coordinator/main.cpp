@@ -100,11 +100,19 @@ int main(int argc, char** argv) {
   std::vector<std::string> ids;
   for (const auto& a : scenario.agents) ids.push_back(a.id);
   bool direct = false;  // decisions also sent to their assignee alone (set once advertised)
+  bool direct_calls = false;  // negotiation rounds sent to each party alone (set once advertised)
   auto flush = [&] {
     const auto changed = coordination.take_changed();
     if (db) db->save(coordination.records(changed));
     for (const auto& a : out.announcements) bus.publish(a);
-    for (const auto& c : out.calls) bus.publish(c);
+    // A round goes to its parties only: the agents counted as agreeing hear nothing of it.
+    for (const auto& c : out.calls) {
+      if (!direct_calls) {
+        bus.publish(c);
+        continue;
+      }
+      for (AgentIndex party : c.parties) bus.publish_direct(party, c);
+    }
     for (const auto& t : out.transcripts) {
       bus.publish(t);
       log->info("task {} negotiated: {} after {} round{}", t.task_id,
@@ -146,7 +154,16 @@ int main(int argc, char** argv) {
               e.what());
   }
   if (scenario.team.negotiation.enabled) {
-    bus.advertise(dds::Topic::NegotiationCalls);
+    try {
+      bus.advertise(dds::Topic::DirectCalls);
+      direct_calls = true;
+    } catch (const std::exception& e) {  // as for direct delivery: the broadcast does it all
+      log->warn("negotiation rounds go to every agent, not only the parties ({}). With DDS Security, "
+                "credentials made before trustalloc/direct_negotiation_calls existed lack it: run "
+                "`trustalloc security init` again",
+                e.what());
+      bus.advertise(dds::Topic::NegotiationCalls);
+    }
     bus.advertise(dds::Topic::NegotiationTranscripts);
     bus.on_negotiation_reply([&](const negotiation::Reply& r) {
       loop.post([&, r] {

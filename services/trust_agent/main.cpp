@@ -344,12 +344,22 @@ int main(int argc, char** argv) {
   });
   bus.on_coordinator_lost([&](const std::string&) { loop.post([&] { coordinator_lost = true; }); });
   if (scenario.team.negotiation.enabled) {
-    bus.on_negotiation_call([&](const negotiation::Call& c) {
+    // Rounds come to this agent alone when it is a party (a coordinator whose credentials lack
+    // the direct topic broadcasts them instead).
+    auto on_call = [&](const negotiation::Call& c) {
       loop.post([&, c] {
         check(agent.on_negotiation_call(c, out), "negotiation call", c.task_id);
         flush();
       });
-    });
+    };
+    bus.on_negotiation_call(on_call);
+    try {
+      bus.on_direct_call(self, on_call);
+    } catch (const std::exception& e) {
+      log->warn("negotiation rounds sent to this agent alone are off ({}): with DDS Security, credentials "
+                "made before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc security init` again",
+                e.what());
+    }
   }
   bus.on_announcement([&](const TaskAnnouncement& a) {
     loop.post([&, a] {

@@ -46,9 +46,9 @@ const std::vector<std::string> kCoordinatorTopics = {
     "trustalloc/announcements", "trustalloc/assignments", "trustalloc/coordinator_status",
     "trustalloc/negotiation_calls", "trustalloc/negotiation_transcripts", "trustalloc/results",
     "trustalloc/task_requests"};
-// The coordinator's decisions sent to one agent each, in partition to.<id>: only that agent may
-// read them.
-const char* const kDirectTopic = "trustalloc/direct_assignments";
+// The coordinator's decisions and negotiation rounds sent to one agent each, in partition
+// to.<id>: only that agent may read them.
+const std::vector<std::string> kDirectTopics = {"trustalloc/direct_assignments", "trustalloc/direct_negotiation_calls"};
 const std::vector<std::string> kAgentTopics = {"trustalloc/outcomes", "trustalloc/preferences",
                                                "trustalloc/beliefs", "trustalloc/agent_status",
                                                "trustalloc/negotiation_replies"};
@@ -152,7 +152,7 @@ std::string permissions_xml(const InitOptions& o, const std::string& name, bool 
   std::string rules;
   if (name == kCoordinator || name == kStandby) {
     rules = criteria("publish", kCoordinatorTopics) + criteria("subscribe", kCoordinatorTopics) +
-            criteria("publish", {kDirectTopic}, "to.*") + criteria("subscribe", kAgentTopics, "agent.*");
+            criteria("publish", kDirectTopics, "to.*") + criteria("subscribe", kAgentTopics, "agent.*");
   } else if (name == kTaskSource) {
     rules = criteria("publish", {"trustalloc/task_requests"}) +
             criteria("subscribe", {"trustalloc/coordinator_status"});
@@ -163,7 +163,7 @@ std::string permissions_xml(const InitOptions& o, const std::string& name, bool 
     std::vector<std::string> heard = kCoordinatorTopics;
     heard.erase(std::remove(heard.begin(), heard.end(), "trustalloc/task_requests"), heard.end());
     rules = criteria("publish", kAgentTopics, "agent." + name) + criteria("subscribe", heard) +
-            criteria("subscribe", {kDirectTopic}, "to." + name) + criteria("subscribe", kAgentTopics, "agent.*");
+            criteria("subscribe", kDirectTopics, "to." + name) + criteria("subscribe", kAgentTopics, "agent.*");
   }
   const auto now = std::chrono::system_clock::now();
   const auto day = std::chrono::hours(24);

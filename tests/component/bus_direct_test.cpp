@@ -1,7 +1,7 @@
-// Topic::DirectAssignments routes each decision to its assignee only; and the raw round trip
-// that `bench e2e` compares against times a real answer.
+// The direct topics route each decision to its assignee only and each negotiation round to its
+// parties only; and the raw round trip that `bench e2e` compares against times a real answer.
 //
-// Private domains: 169 (direct assignments), 170 (ping-pong).
+// Private domains: 169 (direct assignments), 170 (ping-pong), 174 (direct calls).
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -43,6 +43,39 @@ TEST(BusDirect, ADecisionSentDirectlyReachesItsAssigneeAndNoOtherAgent) {
   ASSERT_TRUE(got.has_value()) << "the assignee did not receive its decision";
   expect_same(mine, *got);
   EXPECT_FALSE(to_bob.pop(kSilence).has_value()) << "another agent received arm's decision";
+  EXPECT_EQ(rejections.size(), 0u);
+}
+
+TEST(BusDirect, ANegotiationRoundReachesItsPartiesAndNoOtherAgent) {
+  constexpr int kDomain = 174;
+  const Scenario& team = default_team();
+  const AgentIndex arm = team.agent_index("arm"), bob = team.agent_index("bob");
+  RejectionLog rejections;
+  Inbox<negotiation::Call> to_arm, to_bob;
+  Inbox<Assignment> decisions;
+  dds::Bus coordinator(team, bus_options(kDomain, "coordinator"), rejections.rejection_handler());
+  dds::Bus arm_bus(team, bus_options(kDomain, "arm"), rejections.rejection_handler());
+  dds::Bus bob_bus(team, bus_options(kDomain, "bob"), rejections.rejection_handler());
+  arm_bus.on_direct_assignment(arm, decisions.handler());  // both direct topics in one subscriber
+  arm_bus.on_direct_call(arm, to_arm.handler());
+  bob_bus.on_direct_call(bob, to_bob.handler());
+  coordinator.advertise(dds::Topic::DirectCalls);
+  ASSERT_TRUE(eventually([&] {
+    return arm_bus.matched_writers(dds::Topic::DirectCalls) >= 1 && bob_bus.matched_writers(dds::Topic::DirectCalls) >= 1;
+  }));
+  std::this_thread::sleep_for(kSilence);
+  EXPECT_EQ(coordinator.matched_readers(dds::Topic::DirectCalls), 2);
+
+  negotiation::Call call;  // arm is a party, bob is counted as agreeing
+  call.task_id = 8;
+  call.requirements = make_task({0.4, 0.2});
+  call.parties = {0, arm};
+  call.available = {true, true, true, true};
+  ASSERT_TRUE(coordinator.publish_direct(arm, call));
+  const auto got = to_arm.pop();
+  ASSERT_TRUE(got.has_value()) << "the party did not receive its round";
+  expect_same(call, *got);
+  EXPECT_FALSE(to_bob.pop(kSilence).has_value()) << "an agent that is no party received the round";
   EXPECT_EQ(rejections.size(), 0u);
 }
 

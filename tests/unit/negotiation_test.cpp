@@ -1,9 +1,11 @@
 // The negotiation state machines (mediator, party, strategies) on a virtual clock.
+#include "trustalloc/core/coordination.hpp"
 #include "trustalloc/core/negotiation_script.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace trustalloc;
 using namespace trustalloc::negotiation;
@@ -285,4 +287,68 @@ TEST(Negotiation, ALostAgentThatIsNoPartyIsNoCandidateEither) {
   // Every call, the first too (still unpublished when the loss was reported), leaves it out.
   ASSERT_FALSE(out.calls.empty());
   for (const auto& call : out.calls) EXPECT_FALSE(call.available[2]) << "round " << call.round;
+}
+
+// Who takes part (docs/negotiation.md): the agents outside the largest camp and every candidate
+// some agent prefers; the rest of the largest camp is counted as agreeing.
+TEST(NegotiationParties, TheLargestCampSpeaksThroughItsCandidate) {
+  // Agents 0..5 prefer 2, 2, 2, 2, 0, 0: the camp of 2 is the largest; 0 and 2 are candidates.
+  const std::vector<AgentIndex> preferred = {2, 2, 2, 2, 0, 0};
+  const std::vector<std::vector<double>> views(6, std::vector<double>(6, 0.5));
+  std::vector<AgentIndex> parties, silent;
+  split_parties(views, preferred, std::vector<bool>(6, true), parties, silent);
+  EXPECT_EQ(parties, (std::vector<AgentIndex>{0, 2, 4, 5}));
+  EXPECT_EQ(silent, (std::vector<AgentIndex>{1, 3}));
+  // A lost agent (no voter) is neither.
+  std::vector<bool> voters(6, true);
+  voters[3] = false;
+  parties.clear();
+  silent.clear();
+  split_parties(views, preferred, voters, parties, silent);
+  EXPECT_EQ(silent, (std::vector<AgentIndex>{1}));
+}
+
+TEST(NegotiationParties, SilentMembersWeighTheirCampsScore) {
+  // Two camps of one party each: alone, camp 1 has the smaller product (0.3 × 0.6 < 0.8 × 0.5)
+  // and concedes; three silent members behind it (who value 1 at 0.9 and 0 at 0.1) turn it round.
+  Call call;
+  call.available = {true, true};
+  call.positions = {{0, 0, {0.8, 0.3}, {}}, {1, 1, {0.5, 0.6}, {}}};
+  call.in_play = {0, 1};
+  Context context{{AgentKind::Robot, AgentKind::Robot}, {0, 0}, 0.0};
+  ASSERT_EQ(designated_camp(call, context, {}), std::optional<AgentIndex>(1));  // 0.3·0.6 < 0.8·0.5
+  call.silent_log_utility = {3 * std::log(0.1), 3 * std::log(0.9)};
+  call.silent_members = {0, 3};
+  EXPECT_EQ(designated_camp(call, context, {}), std::optional<AgentIndex>(0));
+}
+
+TEST(NegotiationParties, ACallCarriesUtilitiesOnlyForTheCandidatesInPlay) {
+  // Ten candidates, two proposed: each position holds two utilities, whatever the team's size.
+  const std::size_t n = 10;
+  Settings settings;
+  settings.enabled = true;
+  settings.strategy = StrategyKind::Zeuthen;
+  Context context{std::vector<AgentKind>(n, AgentKind::Robot), std::vector<int>(n, 0), 0.0};
+  std::vector<std::vector<double>> views(n, std::vector<double>(n, 0.1));
+  views[7][7] = 0.9;  // a silent member's view
+  Mediator m(settings, context, 5, Vector::Constant(2, 0.5), {3, 4}, views, {7});
+  Mediator::Output out;
+  m.start(0.0, out);
+  for (AgentIndex p : {3u, 4u}) {
+    Reply r;
+    r.task_id = 5;
+    r.round = 1;
+    r.party = p;
+    r.proposal = p == 3 ? 3 : 4;
+    r.utilities.assign(n, 0.2);
+    r.utilities[r.proposal] = 0.6;
+    m.on_reply(r, 0.01, out);
+  }
+  ASSERT_EQ(out.calls.size(), 2u);
+  const Call& second = out.calls.back();
+  EXPECT_EQ(second.in_play, (std::vector<AgentIndex>{3, 4}));
+  for (const auto& p : second.positions) EXPECT_EQ(p.utilities.size(), 2u);
+  ASSERT_EQ(second.silent_members.size(), 2u);
+  EXPECT_EQ(second.silent_members[0] + second.silent_members[1], 0u);  // 7 prefers itself: not in play
+  EXPECT_DOUBLE_EQ(second.silent_log_utility[0], std::log(0.1));
 }

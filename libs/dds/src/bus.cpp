@@ -54,8 +54,14 @@ template <> struct Idl<Topic::NegotiationReplies> { using Msg = msg::Negotiation
 template <> struct Idl<Topic::NegotiationTranscripts> { using Msg = msg::NegotiationTranscript; using PubSub = msg::NegotiationTranscriptPubSubType; };
 template <> struct Idl<Topic::Results> { using Msg = msg::TaskResult; using PubSub = msg::TaskResultPubSubType; };
 template <> struct Idl<Topic::DirectAssignments> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
+template <> struct Idl<Topic::DirectCalls> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
 
-// The partition of the decisions sent directly to agent `id` (Topic::DirectAssignments).
+// Topics whose samples go to one agent each: a writer per agent in its partition "to.<id>".
+constexpr bool is_direct(Topic t) { return t == Topic::DirectAssignments || t == Topic::DirectCalls; }
+constexpr std::size_t direct_slot(Topic t) { return t == Topic::DirectAssignments ? 0 : 1; }
+constexpr Topic kDirectTopics[] = {Topic::DirectAssignments, Topic::DirectCalls};
+
+// The partition of what is sent directly to agent `id` (the direct topics).
 std::string direct_partition(const std::string& id) { return "to." + id; }
 
 // The QoS profile of a topic is its name without the "trustalloc/" prefix.
@@ -195,6 +201,7 @@ const char* topic_name(Topic t) {
     case Topic::NegotiationTranscripts: return "trustalloc/negotiation_transcripts";
     case Topic::Results: return "trustalloc/results";
     case Topic::DirectAssignments: return "trustalloc/direct_assignments";
+    case Topic::DirectCalls: return "trustalloc/direct_negotiation_calls";
   }
   return "trustalloc/unknown";
 }
@@ -319,13 +326,13 @@ struct Bus::Impl {
     publisher = agent_publisher = nullptr;
     subscriber = agent_subscriber = direct_subscriber = nullptr;
     for (auto& e : endpoints) e.topic = nullptr, e.writer = nullptr, e.reader = nullptr;
-    std::vector<bool> had_direct(direct.size());
-    for (std::size_t a = 0; a < direct.size(); ++a) had_direct[a] = direct[a].writer != nullptr;
+    const std::vector<DirectWriter> had_direct = direct;
     direct.assign(direct.size(), DirectWriter{});
     join();
     recreate(had_writer, std::make_index_sequence<kTopics>{});
     for (std::size_t a = 0; a < had_direct.size(); ++a) {
-      if (had_direct[a]) direct_writer(static_cast<AgentIndex>(a));
+      if (had_direct[a].writers[0]) direct_writer<Topic::DirectAssignments>(static_cast<AgentIndex>(a));
+      if (had_direct[a].writers[1]) direct_writer<Topic::DirectCalls>(static_cast<AgentIndex>(a));
     }
     ++rejoins;
   }
@@ -398,34 +405,71 @@ struct Bus::Impl {
     return writer<T>()->write(&sample);
   }
 
-  // The writer of the decisions sent to `assignee` only: in its own publisher, in the partition
+  // The writer of direct topic T to agent `to` only: in that agent's publisher, in the partition
   // only that agent's reader is in.
-  fdds::DataWriter* direct_writer(AgentIndex assignee) {
+  template <Topic T>
+  fdds::DataWriter* direct_writer(AgentIndex to) {
     std::lock_guard<std::mutex> lock(mutex);
     const auto& agents = team.agents;
-    if (assignee >= agents.size()) throw std::out_of_range("publish_direct: no agent " + std::to_string(assignee));
+    if (to >= agents.size()) throw std::out_of_range("publish_direct: no agent " + std::to_string(to));
     if (direct.size() < agents.size()) direct.resize(agents.size());
-    DirectWriter& d = direct[assignee];
-    if (d.writer) return d.writer;
-    const fdds::DataWriterQos qos = writer_qos(Topic::DirectAssignments);
-    fdds::PublisherQos pq;
-    pq.partition().push_back(direct_partition(agents[assignee].id).c_str());
-    d.publisher = participant->create_publisher(pq);
-    if (!d.publisher) throw std::runtime_error("cannot create the publisher of direct assignments to " + agents[assignee].id);
-    d.writer = d.publisher->create_datawriter(topic<Topic::DirectAssignments>(), qos);
-    if (!d.writer) {
-      participant->delete_publisher(d.publisher);
-      d.publisher = nullptr;
-      throw std::runtime_error("cannot create the writer of direct assignments to " + agents[assignee].id);
+    DirectWriter& d = direct[to];
+    fdds::DataWriter*& w = d.writers[direct_slot(T)];
+    if (w) return w;
+    const fdds::DataWriterQos qos = writer_qos(T);
+    if (!d.publisher) {
+      fdds::PublisherQos pq;
+      pq.partition().push_back(direct_partition(agents[to].id).c_str());
+      d.publisher = participant->create_publisher(pq);
+      if (!d.publisher) throw std::runtime_error("cannot create the publisher of what is sent to " + agents[to].id);
     }
-    return d.writer;
+    w = d.publisher->create_datawriter(topic<T>(), qos);
+    if (!w) throw std::runtime_error(std::string("cannot create the writer of ") + topic_name(T) + " to " + agents[to].id);
+    return w;
   }
 
-  bool publish_direct(AgentIndex assignee, const std::vector<Assignment>& part) {
-    msg::AssignmentBatch sample;
-    converter.to_idl(part, sample);
+  template <Topic T, typename Core>
+  bool publish_direct(AgentIndex to, const Core& value) {
+    typename Idl<T>::Msg sample;
+    converter.to_idl(value, sample);
     std::shared_lock<std::shared_mutex> shared(entities);
-    return direct_writer(assignee)->write(&sample);
+    return direct_writer<T>(to)->write(&sample);
+  }
+
+  // The subscriber of what is sent to agent `self` alone (partition "to.<id>"), made once.
+  void direct_subscriber_for(AgentIndex self) {
+    if (self >= team.agents.size()) throw std::out_of_range("direct subscription: no agent " + std::to_string(self));
+    std::unique_lock<std::shared_mutex> exclusive(entities);
+    if (direct_self && *direct_self != self) throw std::logic_error("direct subscriptions for two agents");
+    if (direct_subscriber) return;
+    direct_self = self;
+    direct_subscriber = create_direct_subscriber();
+    if (!direct_subscriber) {
+      direct_self.reset();
+      throw std::runtime_error("cannot create the subscriber of what is sent to " + team.agents[self].id);
+    }
+  }
+
+  // Subscribes to direct topic T; refused (DDS Security: credentials whose permissions predate
+  // the topic), as if never subscribed, so that a rejoin does not try again.
+  template <Topic T, typename Handler>
+  void subscribe_direct(AgentIndex self, Handler h) {
+    direct_subscriber_for(self);
+    if (endpoints[static_cast<int>(T)].reader) throw std::logic_error(std::string("subscribed twice to ") + topic_name(T));
+    try {
+      subscribe<T>(std::move(h));
+    } catch (...) {
+      std::unique_lock<std::shared_mutex> exclusive(entities);
+      endpoints[static_cast<int>(T)].listener.reset();
+      const bool other = std::any_of(std::begin(kDirectTopics), std::end(kDirectTopics),
+                                     [&](Topic d) { return d != T && endpoints[static_cast<int>(d)].reader; });
+      if (!other) {
+        participant->delete_subscriber(direct_subscriber);
+        direct_subscriber = nullptr;
+        direct_self.reset();
+      }
+      throw;
+    }
   }
 
 
@@ -479,7 +523,7 @@ struct Bus::Impl {
 
   // Agent topics go through the per-agent partitions when secured.
   fdds::Subscriber* subscriber_for(Topic t) {
-    if (t == Topic::DirectAssignments) return direct_subscriber;
+    if (is_direct(t)) return direct_subscriber;
     return detail::is_agent_topic(t) && agent_subscriber ? agent_subscriber : subscriber;
   }
 
@@ -528,11 +572,11 @@ struct Bus::Impl {
   fdds::Publisher* agent_publisher = nullptr;    // security on: agent topics, own partition
   fdds::Subscriber* agent_subscriber = nullptr;  // security on: agent topics, agent.*
   std::array<Endpoint, kTopics> endpoints;
-  // Topic::DirectAssignments: a writer per assignee (coordinator), by agent index; a reader in
-  // a subscriber of partition "to.<self>" (agent), in endpoints[DirectAssignments].
+  // The direct topics: a writer per agent (coordinator), by agent index; a reader in a subscriber
+  // of partition "to.<self>" (agent), in endpoints[topic].
   struct DirectWriter {
     fdds::Publisher* publisher = nullptr;
-    fdds::DataWriter* writer = nullptr;
+    std::array<fdds::DataWriter*, 2> writers{};  // by direct_slot
   };
   std::vector<DirectWriter> direct;
   std::optional<AgentIndex> direct_self;
@@ -567,8 +611,15 @@ void Bus::advertise(Topic t) {
     case Topic::NegotiationReplies: impl_->writer<Topic::NegotiationReplies>(); break;
     case Topic::NegotiationTranscripts: impl_->writer<Topic::NegotiationTranscripts>(); break;
     case Topic::Results: impl_->writer<Topic::Results>(); break;
-    case Topic::DirectAssignments:  // one writer per assignee, so that readers match before the first task
-      for (std::size_t a = 0; a < impl_->team.agents.size(); ++a) impl_->direct_writer(static_cast<AgentIndex>(a));
+    case Topic::DirectAssignments:  // one writer per agent, so that readers match before the first sample
+      for (std::size_t a = 0; a < impl_->team.agents.size(); ++a) {
+        impl_->direct_writer<Topic::DirectAssignments>(static_cast<AgentIndex>(a));
+      }
+      break;
+    case Topic::DirectCalls:
+      for (std::size_t a = 0; a < impl_->team.agents.size(); ++a) {
+        impl_->direct_writer<Topic::DirectCalls>(static_cast<AgentIndex>(a));
+      }
       break;
   }
 }
@@ -615,7 +666,13 @@ bool Bus::publish(const std::vector<Outcome>& batch) {
 }
 
 bool Bus::publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch) {
-  return in_parts(batch, [this, assignee](const auto& part) { return impl_->publish_direct(assignee, part); });
+  return in_parts(batch, [this, assignee](const auto& part) {
+    return impl_->publish_direct<Topic::DirectAssignments>(assignee, part);
+  });
+}
+
+bool Bus::publish_direct(AgentIndex party, const negotiation::Call& call) {
+  return impl_->publish_direct<Topic::DirectCalls>(party, call);
 }
 bool Bus::publish(const BeliefUpdate& m) { return impl_->publish<Topic::Beliefs>(m); }
 bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }
@@ -639,29 +696,11 @@ void Bus::on_negotiation_transcript(std::function<void(const negotiation::Transc
 void Bus::on_result(std::function<void(const TaskResult&)> h) { impl_->subscribe<Topic::Results>(std::move(h)); }
 
 void Bus::on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> h) {
-  if (self >= impl_->team.agents.size()) throw std::out_of_range("on_direct_assignment: no agent " + std::to_string(self));
-  {
-    std::unique_lock<std::shared_mutex> exclusive(impl_->entities);
-    if (impl_->direct_self) throw std::logic_error("subscribed twice to trustalloc/direct_assignments");
-    impl_->direct_self = self;
-    impl_->direct_subscriber = impl_->create_direct_subscriber();
-    if (!impl_->direct_subscriber) {
-      impl_->direct_self.reset();
-      throw std::runtime_error("cannot create the subscriber of direct assignments");
-    }
-  }
-  try {
-    impl_->subscribe<Topic::DirectAssignments>(std::move(h));
-  } catch (...) {
-    // Refused (DDS Security: credentials whose permissions predate the topic): as if never
-    // subscribed, so that a rejoin does not try again.
-    std::unique_lock<std::shared_mutex> exclusive(impl_->entities);
-    impl_->endpoints[static_cast<int>(Topic::DirectAssignments)].listener.reset();
-    impl_->participant->delete_subscriber(impl_->direct_subscriber);
-    impl_->direct_subscriber = nullptr;
-    impl_->direct_self.reset();
-    throw;
-  }
+  impl_->subscribe_direct<Topic::DirectAssignments>(self, std::move(h));
+}
+
+void Bus::on_direct_call(AgentIndex self, std::function<void(const negotiation::Call&)> h) {
+  impl_->subscribe_direct<Topic::DirectCalls>(self, std::move(h));
 }
 
 void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
@@ -691,11 +730,12 @@ void Bus::assert_liveliness() {
 int Bus::matched_readers(Topic t) const {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (t == Topic::DirectAssignments) {
+  if (is_direct(t)) {
     int sum = 0;
     for (const auto& d : impl_->direct) {
       fdds::PublicationMatchedStatus status;
-      if (d.writer && d.writer->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK) sum += status.current_count;
+      fdds::DataWriter* w = d.writers[direct_slot(t)];
+      if (w && w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK) sum += status.current_count;
     }
     return sum;
   }

@@ -42,10 +42,13 @@ enum class Topic {
   /// the assignee hears its task after one send instead of behind every teammate's copy of the
   /// broadcast (docs/architecture.md, "Direct delivery"). The broadcast stays authoritative.
   DirectAssignments,
+  /// A negotiation round, sent to each of its parties alone (partition "to.<id>", as above): an
+  /// agent that is not a party hears nothing of it (docs/negotiation.md, "Who takes part").
+  DirectCalls,
 };
 
 /// How many topics there are.
-inline constexpr int kTopicCount = 13;
+inline constexpr int kTopicCount = 14;
 
 /// The DDS topic name of `t` ("trustalloc/assignments", ...); also its QoS profile's suffix.
 const char* topic_name(Topic t);
@@ -138,6 +141,8 @@ class Bus {
   /// Decisions that all go to agent `assignee`, on Topic::DirectAssignments: only that agent's
   /// reader (partition "to.<id>") receives them. Its writer is created on first use.
   bool publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch);
+  /// A negotiation round for party `party` alone, on Topic::DirectCalls (as publish_direct).
+  bool publish_direct(AgentIndex party, const negotiation::Call& call);
 
   /// Subscribes; `handler` runs on a middleware thread for every valid sample from another
   /// participant (own samples are not delivered back).
@@ -155,6 +160,8 @@ class Bus {
   void on_result(std::function<void(const TaskResult&)> handler);  ///< @copydoc on_task_request
   /// The decisions sent directly to agent `self` (publish_direct to it).
   void on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> handler);
+  /// The negotiation rounds sent directly to agent `self` (publish_direct to it).
+  void on_direct_call(AgentIndex self, std::function<void(const negotiation::Call&)> handler);
   /// Deletes the reader of `t` (its handler is called no more; its writers stop sending to
   /// this process), so that the topic can be subscribed to again later. Nothing when not
   /// subscribed. Not from a handler.
@@ -169,8 +176,8 @@ class Bus {
   /// writers have a 1 s lease (config/qos/trustalloc.xml): call it well within that.
   void assert_liveliness();
 
-  /// Readers matched with this bus's writer of `t` (0 when not advertised); for
-  /// Topic::DirectAssignments, summed over the writers to every assignee.
+  /// Readers matched with this bus's writer of `t` (0 when not advertised); for the direct
+  /// topics, summed over the writers to every agent.
   int matched_readers(Topic t) const;
   /// Writers matched with this bus's reader of `t` (0 when not subscribed).
   int matched_writers(Topic t) const;
