@@ -6,11 +6,12 @@
      lifetime (instances are not yet disposed when a task ends). A lost sample is repaired
      on the next heartbeat: 50 ms here, against Fast DDS's default of 3 s, which stalls a burst
      whenever a shared-memory port or a UDP socket buffer overflows.
-     Unkeyed batch topics keep 256 samples: when data sharing was on, it gave each writer a pool of
-     max_samples slots of the type's largest size (~38 KB for an assignment batch). A 20,000-slot
-     pool was 760 MB of address space whose every new slot was a fresh page fault on both sides;
-     256 slots (~10 MB) stay hot, which cut the allocation latency p50 by ~20 % and p99 by ~40 %
-     (docs/benchmarks.md). A full history blocks the writer for at most max_blocking_time.
+     Unkeyed batch topics keep up to 4,096 samples (64 allocated up front): a reliable KEEP_ALL
+     writer keeps what a matched reader has not acknowledged, and a reader killed with SIGKILL
+     stays matched until its participant's lease runs out (up to 4 s × team size / 25 in a big
+     team, bus.cpp): a full history would block the writer (for at most max_blocking_time) and
+     then fail. (With data sharing on, max_samples was the size of a pool of slots of the type's
+     largest size, and 256 kept it hot; data sharing is off.)
      No shared memory between processes: the participant uses UDPv4 only (loopback on one host)
      and every writer and reader has data sharing OFF. Fast DDS 2.9's shared-memory transport and
      data sharing keep state in /dev/shm that a process killed with SIGKILL leaves behind, and its
@@ -25,7 +26,11 @@
      reader releases a dead primary's instances once that lease runs out (docs/reliability.md). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
-    <!-- A participant that stops announcing itself (killed, hung, cut off) is dropped after 3 s
+    <!-- Participant announcements go to the multicast group (one send, not one per known
+         participant: avoid_builtin_multicast false). A team of more than 12 agents announces less
+         often and keeps a longer lease, scaled with its size in libs/dds (bus.cpp,
+         discovery_for): every participant hears every other's announcements, N² a period.
+         A participant that stops announcing itself (killed, hung, cut off) is dropped after 3 s
          instead of Fast DDS's 20 s. Until then its readers count as matched: a reliable KEEP_ALL
          writer waits for their acknowledgements, its history fills and write() blocks — measured:
          after a coordinator's SIGKILL every negotiation reply failed for 18 s. -->
@@ -46,6 +51,7 @@
             <leaseDuration><sec>3</sec></leaseDuration>
             <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
+          <avoid_builtin_multicast>false</avoid_builtin_multicast>
         </builtin>
       </rtps>
     </participant>
@@ -182,9 +188,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -205,9 +211,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -228,9 +234,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -251,9 +257,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -273,9 +279,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -294,9 +300,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -309,20 +315,24 @@
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
     </data_reader>
-    <!-- agent → coordinator and tools; the latest per agent -->
+    <!-- agent → coordinator (and tools); keyed by agent. Updates are deltas (docs/architecture.md,
+         "Beliefs"): a sample replaced before a reader took it would leave that reader a gap, so
+         each agent keeps its last 64 (a reader 64 updates behind has a gap, and asks for a full
+         update in the coordinator's status). VOLATILE: a reader that joins late gets a full
+         update from every agent when it matches, not old deltas. -->
     <data_writer profile_name="beliefs">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
-          <max_instances>256</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples>8192</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
-        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -333,17 +343,17 @@
     </data_writer>
     <data_reader profile_name="beliefs">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
-          <max_instances>256</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples>8192</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -355,7 +365,7 @@
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>256</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
@@ -377,7 +387,7 @@
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>256</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
@@ -444,9 +454,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -467,9 +477,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -492,9 +502,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -515,9 +525,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -537,9 +547,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -558,9 +568,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -578,9 +588,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -601,9 +611,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 using namespace trustalloc;
 using service::monotonic_seconds;
@@ -138,10 +139,10 @@ int main(int argc, char** argv) {
   auto check = [&](std::optional<Rejection> r, const char* what, std::uint64_t id) {
     if (r) log->warn("dropped {} for task {}: {}", what, id, rejection_key(*r));
   };
-  for (auto t : {dds::Topic::Assignments, dds::Topic::Announcements, dds::Topic::CoordinatorStatus,
-                 dds::Topic::Results}) {
-    bus.advertise(t);
-  }
+  for (auto t : {dds::Topic::Assignments, dds::Topic::CoordinatorStatus, dds::Topic::Results}) bus.advertise(t);
+  // Only the ask protocol announces tasks; a writer nobody needs still asserts its liveliness to
+  // every agent four times a second.
+  if (scenario.team.protocol == Protocol::Ask) bus.advertise(dds::Topic::Announcements);
   // Direct delivery is an optimisation: without it (credentials whose permissions predate the
   // topic) the team runs on the broadcast alone.
   try {
@@ -257,12 +258,13 @@ int main(int argc, char** argv) {
   const auto expected = static_cast<std::uint64_t>(scenario.tasks_per_run);
   double last_status = 0, finished_at = 0, last_assert = 0, last_waiting = start;
   bool summary_written = false;
+  std::tuple<std::uint64_t, std::uint64_t, bool, std::vector<AgentIndex>> last_progress;
   auto publish_status = [&](bool finished) {
     const auto& c = coordination.counters();
     std::uint64_t rejected = 0;
     for (auto r : c.rejected) rejected += r;
     bus.publish(CoordinatorStatus{self_id, incarnation, c.tasks_published, c.tasks_completed,
-                                  coordination.unfinished(), rejected, finished});
+                                  coordination.unfinished(), rejected, finished, coordination.beliefs_wanted()});
   };
   log->info("coordinating {} agents on domain {}, {} tasks expected", n, config.domain, expected);
 
@@ -367,9 +369,17 @@ int main(int argc, char** argv) {
       publish_status(true);
       if (!stay) service::request_stop();
     }
+    // Progress as it changes (at most every 0.2 s), and every second whatever happens: every
+    // agent and tool reads it.
     if (now - last_status > 0.2) {
-      last_status = now;
-      publish_status(summary_written);
+      const auto& c = coordination.counters();
+      const auto progress = std::make_tuple(c.tasks_published, c.tasks_completed, summary_written,
+                                            coordination.beliefs_wanted());
+      if (progress != last_progress || now - last_status > 1.0) {
+        last_status = now;
+        last_progress = progress;
+        publish_status(summary_written);
+      }
     }
   };
   loop.run(hooks);

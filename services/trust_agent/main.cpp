@@ -328,6 +328,10 @@ int main(int argc, char** argv) {
     loop.post([&, s] {
       if (reading_results) completed = std::max(completed.value_or(0), s.tasks_completed);
       lag.on_ledger(s.tasks_completed);
+      // The coordinator missed one of our belief deltas: all of them again.
+      if (std::find(s.beliefs_wanted.begin(), s.beliefs_wanted.end(), self) != s.beliefs_wanted.end()) {
+        beliefs_full = beliefs_dirty = true;
+      }
       if (coordinator_lost) {
         coordinator_lost = false;
         read_results("a coordinator was lost and one is heard again");
@@ -361,12 +365,14 @@ int main(int argc, char** argv) {
                 e.what());
     }
   }
-  bus.on_announcement([&](const TaskAnnouncement& a) {
-    loop.post([&, a] {
-      check(agent.on_announcement(a, out), "announcement", a.task_id);
-      flush();
+  if (scenario.team.protocol == Protocol::Ask) {  // predicted preferences need no announcements
+    bus.on_announcement([&](const TaskAnnouncement& a) {
+      loop.post([&, a] {
+        check(agent.on_announcement(a, out), "announcement", a.task_id);
+        flush();
+      });
     });
-  });
+  }
 
   // Announce ourselves once every peer and the coordinator can hear our outcomes.
   bool introduced = false;
@@ -403,7 +409,7 @@ int main(int argc, char** argv) {
         publish_outcomes();
       }
     }
-    if (now - last_status > 0.5) {
+    if (now - last_status > 0.5) {  // the status writer's liveliness lease is 2 s: four periods
       last_status = now;
       publish_status();
     }
@@ -418,6 +424,7 @@ int main(int argc, char** argv) {
     beliefs_dirty = status_dirty = false;
   };
   hooks.coalesce_gap = std::chrono::microseconds(1000);
+  hooks.tick_period = std::chrono::milliseconds(100);  // an idle team of 100 wakes 1,000 times a second
   loop.run(hooks);
   if (asker.joinable()) {
     ask_ready.notify_all();

@@ -168,7 +168,7 @@ int run_rogue(const RogueOptions& o) {
       return bus.publish(Assignment{id, victim_index, requirements, true, 1000000 + k});
     }, readers["assignments"] == "created");
     attempt(status, bus, dds::Topic::CoordinatorStatus, [&] {
-      return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true});
+      return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true, {}});
     });
     attempt(outcome, bus, dds::Topic::Outcomes, [&] { return bus.publish(Outcome{target, victim_index, false}); },
             readers["outcomes"] == "created");

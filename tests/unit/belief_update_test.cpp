@@ -1,6 +1,7 @@
 // Beliefs travel as updates: every belief when an agent introduces itself (or a reader joins),
 // then only what changed. A reader that applies them holds exactly the agent's beliefs.
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/coordination.hpp"
 #include "trustalloc/core/team_beliefs.hpp"
 
 #include <gtest/gtest.h>
@@ -99,4 +100,22 @@ TEST(BeliefUpdate, ADeltaAppliesOnTopOfAnyStateBetweenItsBaseAndItsVersion) {
   EXPECT_EQ(delta.base_version, 0u);
   EXPECT_EQ(apply_update(delta, late), BeliefApply::Applied);
   expect_same(arm.snapshot(), late);
+}
+
+TEST(BeliefUpdate, TheCoordinatorAsksForAllTheBeliefsOfAnAgentItHoldsWithAGap) {
+  const Scenario s = default_team();
+  Coordination c(s);
+  Coordination::Output out;
+  TeamBeliefs arm(s, 2);
+  c.on_beliefs(arm.take_update(true), 0.0, out);
+  arm.observe(0, task(0.3, 0.4), true);
+  arm.take_update(false);  // lost on the way
+  arm.observe(0, task(0.5, 0.1), false);
+  EXPECT_FALSE(c.on_beliefs(arm.take_update(false), 0.0, out).has_value());  // not a rejection
+  EXPECT_EQ(c.beliefs_wanted(), std::vector<AgentIndex>{2});
+  EXPECT_EQ(c.counters().belief_gaps, 1u);
+  EXPECT_EQ(c.beliefs()[2].version, 0u);
+  c.on_beliefs(arm.take_update(true), 0.0, out);  // what the agent sends when it hears its name
+  EXPECT_TRUE(c.beliefs_wanted().empty());
+  expect_same(arm.snapshot(), c.beliefs()[2]);
 }

@@ -30,6 +30,7 @@ Coordination::Coordination(const Scenario& scenario, Role role)
       lost_since_(scenario.agents.size()),
       incarnation_(scenario.agents.size()),
       open_fault_(scenario.agents.size(), 0) {
+  gap_.assign(scenario.agents.size(), false);
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
     BeliefSnapshot prior;
     prior.agent = a;
@@ -42,6 +43,14 @@ Coordination::Coordination(const Scenario& scenario, Role role)
 std::optional<Rejection> Coordination::reject(Rejection r) {
   count_rejection(r);
   return r;
+}
+
+std::vector<AgentIndex> Coordination::beliefs_wanted() const {
+  std::vector<AgentIndex> wanted;
+  for (AgentIndex a = 0; a < gap_.size(); ++a) {
+    if (gap_[a]) wanted.push_back(a);
+  }
+  return wanted;
 }
 
 const LedgerEntry* Coordination::entry(std::uint64_t task_id) const {
@@ -62,11 +71,21 @@ std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double n
 }
 
 std::optional<Rejection> Coordination::on_beliefs(const BeliefUpdate& update, double now, Output& out) {
+  if (update.full) {
+    ++counters_.belief_full;
+  } else {
+    ++counters_.belief_deltas;
+    counters_.belief_delta_entries += update.beliefs.size();
+  }
   switch (apply_update(update, mirror_[update.agent])) {
     case BeliefApply::Stale: return reject(Rejection::Stale);
-    case BeliefApply::Gap: ++counters_.belief_gaps; return std::nullopt;
+    case BeliefApply::Gap:
+      ++counters_.belief_gaps;
+      gap_[update.agent] = true;
+      return std::nullopt;
     case BeliefApply::Applied: break;
   }
+  if (update.full) gap_[update.agent] = false;
   advance(now, out);
   return std::nullopt;
 }

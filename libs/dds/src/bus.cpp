@@ -206,6 +206,24 @@ const char* topic_name(Topic t) {
   return "trustalloc/unknown";
 }
 
+namespace {
+
+// Every participant hears every other's announcements: N² receptions a period, which in a team
+// of 100 on two cores was most of an idle team's CPU. So a big team announces once per 40 ms
+// of team size (each participant then hears ~25 announcements a second, whatever N: linear in
+// N in all), and keeps a lease of four periods. Up to 12 agents nothing changes (0.5 s, 3 s).
+// Agents are declared lost by their status writers' liveliness (2 s), not by this lease.
+void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
+  using eprosima::fastrtps::Duration_t;
+  auto& d = qos.wire_protocol().builtin.discovery_config;
+  const double period = static_cast<double>(team_size) * 0.04;
+  if (period <= d.leaseDuration_announcementperiod.to_ns() * 1e-9) return;
+  d.leaseDuration_announcementperiod = Duration_t(period);
+  if (d.leaseDuration.to_ns() * 1e-9 < 4 * period) d.leaseDuration = Duration_t(4 * period);
+}
+
+}  // namespace
+
 struct Bus::Impl {
   struct Endpoint {
     fdds::Topic* topic = nullptr;
@@ -270,6 +288,7 @@ struct Bus::Impl {
       discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
       discovery.m_DiscoveryServers.push_back(remote);
     }
+    scale_discovery(qos, team.agents.size());
     security = detail::configure_security(team, options, qos);  // throws on bad credentials
     participant_qos = qos;
     join();

@@ -118,6 +118,9 @@ void Converter::to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out)
   out.tasks_pending(in.tasks_pending);
   out.rejected_samples(in.rejected);
   out.finished(in.finished);
+  std::vector<std::string> wanted;
+  for (AgentIndex a : in.beliefs_wanted) wanted.push_back(id_of(a));
+  out.beliefs_wanted(wanted);
 }
 
 // --- IDL → core, validated ------------------------------------------------------------------
@@ -262,6 +265,12 @@ Checked<CoordinatorStatus> Converter::from_idl(const msg::CoordinatorStatus& in)
   out.tasks_pending = in.tasks_pending();
   out.rejected = in.rejected_samples();
   out.finished = in.finished();
+  if (in.beliefs_wanted().size() > team_.agents.size()) return Rejection::WrongDimension;
+  for (const auto& id : in.beliefs_wanted()) {
+    const auto a = index(id);
+    if (!a) return Rejection::UnknownAgent;
+    out.beliefs_wanted.push_back(*a);
+  }
   return out;
 }
 

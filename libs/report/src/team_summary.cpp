@@ -120,6 +120,8 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
           {"timeouts", c.timeouts},
           {"preferences_asked", c.asked},
           {"preferences_predicted", c.predicted},
+          {"belief_updates", {{"full", c.belief_full}, {"deltas", c.belief_deltas},
+                              {"delta_entries", c.belief_delta_entries}, {"gaps", c.belief_gaps}}},
           {"rejected", rejected},
           {"agents", per_agent},
           {"assignments", assignments}};

@@ -59,6 +59,9 @@ struct CoordinationCounters {
   std::uint64_t timeouts = 0;         ///< decisions made without every agent's current view
   std::uint64_t asked = 0;            ///< preferences received as answers
   std::uint64_t predicted = 0;        ///< preferences evaluated from belief snapshots
+  std::uint64_t belief_full = 0;      ///< full belief updates received
+  std::uint64_t belief_deltas = 0;    ///< belief deltas received
+  std::uint64_t belief_delta_entries = 0;  ///< beliefs those deltas carried in all
   std::uint64_t belief_gaps = 0;      ///< belief deltas that did not follow the beliefs held
   std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
 };
@@ -176,6 +179,9 @@ class Coordination {
   const std::vector<int>& assigned() const { return assigned_; }
   /// The latest snapshot of each agent (the scenario priors at version 0 until one arrives).
   const std::vector<BeliefSnapshot>& beliefs() const { return mirror_; }
+  /// Agents whose beliefs this coordinator holds with a gap, until their next full update: what
+  /// its status asks for (CoordinatorStatus::beliefs_wanted).
+  std::vector<AgentIndex> beliefs_wanted() const;
   /// Tasks known but not in a final state.
   std::uint64_t unfinished() const { return counters_.tasks_published - counters_.tasks_completed; }
 
@@ -202,6 +208,7 @@ class Coordination {
   std::vector<std::uint64_t> order_;
   std::deque<std::uint64_t> queue_;
   std::vector<BeliefSnapshot> mirror_;
+  std::vector<bool> gap_;  // per agent: a delta did not follow what mirror_ holds
   std::vector<int> assigned_;
   // Preferences received for the task being decided, per agent.
   std::vector<std::optional<Preference>> answers_;

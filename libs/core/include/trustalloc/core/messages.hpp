@@ -106,6 +106,9 @@ struct CoordinatorStatus {
   std::uint64_t tasks_pending = 0;
   std::uint64_t rejected = 0;
   bool finished = false;             ///< every task of the run is final
+  /// Agents whose beliefs it holds with a gap (a delta it never received): each sends all its
+  /// beliefs again when it hears its name here.
+  std::vector<AgentIndex> beliefs_wanted;
 };
 
 /// Why a received message was dropped; counted per reason in the summary. (A sample that does not
