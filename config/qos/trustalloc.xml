@@ -26,10 +26,12 @@
      reader releases a dead primary's instances once that lease runs out (docs/reliability.md). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
-    <!-- Participant announcements go to the multicast group (one send, not one per known
-         participant: avoid_builtin_multicast false). A team of more than 12 agents announces less
-         often and keeps a longer lease, scaled with its size in libs/dds (bus.cpp,
-         discovery_for): every participant hears every other's announcements, N² a period.
+    <!-- A team of more than 12 agents announces itself less often and keeps a longer lease,
+         scaled with its size in libs/dds (bus.cpp, scale_discovery): every participant hears
+         every other's announcements, N² a period. (avoid_builtin_multicast false, which would
+         send each announcement once to the multicast group, trips an assertion in Debian's Fast
+         DDS 2.9 statistics module, OutputTrafficManager.hpp:87, when several participants share
+         a process: seen in the negotiation tests.)
          A participant that stops announcing itself (killed, hung, cut off) is dropped after 3 s
          instead of Fast DDS's 20 s. Until then its readers count as matched: a reliable KEEP_ALL
          writer waits for their acknowledgements, its history fills and write() blocks — measured:
@@ -51,7 +53,6 @@
             <leaseDuration><sec>3</sec></leaseDuration>
             <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
-          <avoid_builtin_multicast>false</avoid_builtin_multicast>
         </builtin>
       </rtps>
     </participant>
