@@ -306,6 +306,13 @@ TEST(NegotiationParties, TheLargestCampSpeaksThroughItsCandidate) {
   silent.clear();
   split_parties(views, preferred, voters, parties, silent);
   EXPECT_EQ(silent, (std::vector<AgentIndex>{1}));
+  // Two camps of two: no majority to speak for the rest, everyone takes part.
+  parties.clear();
+  silent.clear();
+  split_parties(std::vector<std::vector<double>>(4, std::vector<double>(4, 0.5)), {2, 2, 0, 0},
+                std::vector<bool>(4, true), parties, silent);
+  EXPECT_EQ(parties, (std::vector<AgentIndex>{0, 1, 2, 3}));
+  EXPECT_TRUE(silent.empty());
 }
 
 TEST(NegotiationParties, SilentMembersWeighTheirCampsScore) {

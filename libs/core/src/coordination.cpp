@@ -378,8 +378,8 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   }
   ++counters_.disagreements;
   if (scenario_.team.negotiation.enabled) {
-    // The parties: the agents that disagree with the largest camp, and every candidate some
-    // agent prefers; the rest of the largest camp is counted as agreeing with its preference
+    // The parties: the agents outside a majority camp, and every candidate some
+    // agent prefers; the rest of the majority is counted as agreeing with its preference
     // (docs/negotiation.md, "Who takes part"). The views above are the fallback's estimate of a
     // party that never answers.
     std::vector<AgentIndex> parties, silent;
@@ -419,13 +419,16 @@ void split_parties(const std::vector<std::vector<double>>& views, const std::vec
     if (voters[a] && !views[a].empty()) ++size[preferred[a]];
   }
   const auto largest = static_cast<AgentIndex>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::size_t voting = 0;
   std::vector<bool> candidate(n, false);
   for (AgentIndex a = 0; a < n; ++a) {
-    if (voters[a] && !views[a].empty()) candidate[preferred[a]] = true;
+    if (voters[a] && !views[a].empty()) candidate[preferred[a]] = true, ++voting;
   }
+  // Without a majority there is no rest of the team to speak for: every voter takes part.
+  const bool majority = 2 * size[largest] > voting;
   for (AgentIndex a = 0; a < n; ++a) {
     if (!voters[a]) continue;
-    if (candidate[a] || views[a].empty() || preferred[a] != largest) {
+    if (!majority || candidate[a] || views[a].empty() || preferred[a] != largest) {
       parties.push_back(a);
     } else {
       silent.push_back(a);

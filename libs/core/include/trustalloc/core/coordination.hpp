@@ -76,9 +76,10 @@ struct FaultEvent {
 };
 
 /// Who takes part in the negotiation of a disagreement (docs/negotiation.md): given every
-/// voter's view (E per candidate) and preferred candidate, the parties are the voters outside the
-/// largest camp and every candidate some voter prefers; the other voters of the largest camp are
-/// `silent`, counted as agreeing with their own preference. Both ascending.
+/// voter's view (E per candidate) and preferred candidate, when one camp holds a majority, the
+/// parties are the voters outside it and every candidate some voter prefers, and the other
+/// voters of the majority are `silent`, counted as agreeing with their own preference; without a
+/// majority every voter is a party. Both ascending.
 void split_parties(const std::vector<std::vector<double>>& views, const std::vector<AgentIndex>& preferred,
                    const std::vector<bool>& voters, std::vector<AgentIndex>& parties,
                    std::vector<AgentIndex>& silent);
