@@ -2,7 +2,6 @@
 // executes the tasks assigned to it (simulated, asked at the terminal, or read from stdin) and
 // publishes how they went. The logic is trustalloc::AgentLogic (libs/core).
 #include "trustalloc/core/agent_logic.hpp"
-#include "trustalloc/core/ledger_lag.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
@@ -261,80 +260,25 @@ int main(int argc, char** argv) {
               "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again",
               e.what());
   }
-  bus.on_outcome([&](const Outcome& o) {
-    loop.post([&, o] {
-      check(agent.on_outcome(o, out), "outcome", o.task_id);
+  // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
+  // learns its peers. One writer, the coordinator, instead of every teammate's outcomes: an
+  // agent discovers and matches only the coordinator's endpoints, so a team of N makes O(N)
+  // matches, not N² (docs/architecture.md, "Who reads what"). The durable history is also the
+  // catch-up of an agent that starts, restarts or was cut off: what it missed arrives at once.
+  bus.on_result([&](const TaskResult& r) {
+    loop.post([&, r] {
+      check(agent.on_result(r, out), "result", r.decision.task_id);
       flush();
     });
   });
-  // The ledger's final states (the coordinator's results, TRANSIENT_LOCAL): what this agent
-  // missed while it was down, cut off, or before it joined. A live agent learns from the
-  // outcomes themselves, so the reader exists only while catching up: from its creation until
-  // it matched the coordinator's results writer and has received as many results as the
-  // coordinator said it had completed (in a status heard meanwhile) — the durable history
-  // arrives in one burst —, at most kCatchUp after the match. A reader in every agent for every
-  // result cost ~45 % of the team's throughput (docs/benchmarks.md). Event thread only.
-  constexpr double kCatchUp = 3.0;
-  bool reading_results = false;
-  std::optional<double> results_matched_at;
-  std::optional<std::uint64_t> completed;  // tasks_completed of the latest coordinator status
-  std::unordered_set<std::uint64_t> results_heard;  // in this catch-up
-  auto read_results = [&](const char* why) {
-    if (reading_results) return;
-    reading_results = true;
-    results_matched_at.reset();
-    completed.reset();
-    results_heard.clear();
-    bus.on_result([&](const TaskResult& r) {
-      loop.post([&, r] {
-        if (reading_results) results_heard.insert(r.decision.task_id);
-        check(agent.on_result(r, out), "result", r.decision.task_id);
-        flush();
-      });
-    });
-    log->debug("catching up on the coordinator's results ({})", why);
-  };
-  // Behind the coordinator's ledger (a missed outcome: core/ledger_lag.hpp): catch up on
-  // results; behind twice (a peer's writer that never matched us): results for good.
-  LedgerLag lag;
-  auto catch_up_tick = [&](double now) {
-    if (!reading_results && lag.check(now, agent.outcomes_processed())) {
-      log->info("behind the coordinator's ledger ({} outcomes processed, {} tasks completed): catching up",
-                agent.outcomes_processed(), lag.ledger());
-      read_results("behind the ledger");
-      if (lag.for_good()) {
-        log->warn("behind the ledger twice: some peer's outcomes do not reach this agent; reading the "
-                  "coordinator's results from now on");
-      }
-    }
-    if (!reading_results || lag.for_good()) return;
-    if (!results_matched_at) {
-      if (bus.matched_writers(dds::Topic::Results) >= 1) results_matched_at = now;
-      return;
-    }
-    const bool told_all = completed && results_heard.size() >= *completed;
-    if (told_all || now - *results_matched_at >= kCatchUp) {
-      bus.unsubscribe(dds::Topic::Results);
-      reading_results = false;
-      log->debug("caught up on the coordinator's results ({} heard)", results_heard.size());
-    }
-  };
-  read_results("starting");
   // A coordinator that restarted may have died before it heard our last outcomes: say them again.
-  // One lost and heard again (a failover, or this agent's link was cut): catch up on results.
+  // (What this agent missed meanwhile comes in the new incarnation's results.)
   std::unordered_map<std::string, std::uint64_t> coordinators;  // id → incarnation (event thread)
-  bool coordinator_lost = false;
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {
     loop.post([&, s] {
-      if (reading_results) completed = std::max(completed.value_or(0), s.tasks_completed);
-      lag.on_ledger(s.tasks_completed);
       // The coordinator missed one of our belief deltas: all of them again.
       if (std::find(s.beliefs_wanted.begin(), s.beliefs_wanted.end(), self) != s.beliefs_wanted.end()) {
         beliefs_full = beliefs_dirty = true;
-      }
-      if (coordinator_lost) {
-        coordinator_lost = false;
-        read_results("a coordinator was lost and one is heard again");
       }
       auto [it, fresh] = coordinators.emplace(s.coordinator_id, s.incarnation);
       if (fresh || it->second == s.incarnation) return;
@@ -343,10 +287,8 @@ int main(int argc, char** argv) {
       log->info("{} restarted (incarnation {}): {} outcome(s) it has not confirmed are published again",
                 s.coordinator_id, s.incarnation, again.size());
       outcomes.insert(outcomes.end(), again.begin(), again.end());
-      read_results("a new coordinator incarnation");
     });
   });
-  bus.on_coordinator_lost([&](const std::string&) { loop.post([&] { coordinator_lost = true; }); });
   if (scenario.team.negotiation.enabled) {
     // Rounds come to this agent alone when it is a party (a coordinator whose credentials lack
     // the direct topic broadcasts them instead).
@@ -374,28 +316,30 @@ int main(int argc, char** argv) {
     });
   }
 
-  // Announce ourselves once every peer and the coordinator can hear our outcomes.
+  // Announce ourselves once the coordinator hears our outcomes and beliefs and we hear its
+  // decisions and results: an agent needs no other process (a tool's reader may count too; the
+  // coordinator's own assembly waits for every agent's beliefs).
   bool introduced = false;
   const double start = monotonic_seconds();
   double last_status = 0, last_waiting = start;
   service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake, while the team assembles
   log->info("{} ({}) on domain {}, {} teammates", me.id, to_string(me.kind), config.domain, n - 1);
+  const auto coordinator_matched = [&] {
+    return bus.matched_readers(dds::Topic::Outcomes) >= 1 && bus.matched_readers(dds::Topic::Beliefs) >= 1 &&
+           bus.matched_writers(dds::Topic::Assignments) >= 1 && bus.matched_writers(dds::Topic::Results) >= 1;
+  };
   service::EventLoop::Hooks hooks;
   hooks.tick = [&] {
     const double now = monotonic_seconds();
-    catch_up_tick(now);
     if (!introduced) handshakes.check(bus, now, *log);
     if (!introduced && now - last_waiting >= 5.0) {
       last_waiting = now;
-      log->info("waiting for the team: {} of {} outcome readers matched (every teammate and the coordinator)",
-                bus.matched_readers(dds::Topic::Outcomes), n);
+      log->info("waiting for the coordinator: outcomes {} and beliefs {} readers, assignments {} and results {} "
+                "writers matched",
+                bus.matched_readers(dds::Topic::Outcomes), bus.matched_readers(dds::Topic::Beliefs),
+                bus.matched_writers(dds::Topic::Assignments), bus.matched_writers(dds::Topic::Results));
     }
-    // Every teammate's reader and the coordinator's, and the handshakes settled: a rogue's or a
-    // tool's reader also counts as matched, and an outcome sent before a teammate's reader
-    // matched never reaches it (it then falls behind the ledger).
-    if (!introduced && ((bus.matched_readers(dds::Topic::Outcomes) >= static_cast<int>(n) &&
-                         handshakes.settled(bus, now)) ||
-                        now - start > 30.0)) {
+    if (!introduced && ((coordinator_matched() && handshakes.settled(bus, now)) || now - start > 30.0)) {
       introduced = true;
       bus.publish(agent.take_belief_update(true));
       beliefs_full = false;

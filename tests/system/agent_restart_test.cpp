@@ -65,8 +65,8 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   const std::vector<std::string> args = {std::string(TRUSTALLOC_BIN_DIR) + "/trust-agent", "--scenario", scenario_file,
                                          "--domain", std::to_string(kDomain), "--agent", "arm", "--state", db};
   Heard heard;
-  // The rest of the team: one participant per other member, so that arm, which introduces itself
-  // once every member can hear its outcomes, starts at once.
+  // The rest of the team: one participant per other member (arm introduces itself once the
+  // coordinator, the first of them, hears it).
   std::vector<std::unique_ptr<dds::Bus>> team;
   for (const auto& a : scenario.agents) {
     dds::BusOptions o;
@@ -94,7 +94,8 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot& b) { return b.version == 0; })) << "see " << dir;
   ASSERT_TRUE(eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
 
-  // 24 tasks: every other one to arm, which executes it; the rest to peers, whose outcomes we send.
+  // 24 tasks: every other one to arm, which executes it; the rest to peers, whose results (what
+  // the coordinator's ledger recorded) we send: agents learn their peers from results.
   Rng rng(5);
   TaskGenerator generator = scenario.tasks;
   const int tasks = 24;
@@ -103,7 +104,7 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
     const Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true, static_cast<std::uint64_t>(t + 1)};
     ASSERT_TRUE(coordinator.publish(a));
     if (assignee != arm) {
-      ASSERT_TRUE(coordinator.publish(Outcome{a.task_id, assignee, outcome_draw(2, 0, a.task_id) < 0.5}));
+      ASSERT_TRUE(coordinator.publish(TaskResult{a, outcome_draw(2, 0, a.task_id) < 0.5}));
     }
   }
   ASSERT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks); }))

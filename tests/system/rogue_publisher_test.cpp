@@ -158,11 +158,10 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
     return test::run_team(scenario_file, kDomain, "rogue", "--rate 100");
   });
 
-  // Wait until there is something to replay and everyone can hear us: our outcomes writer
-  // matches the coordinator, the four agents and our own outcomes reader (a writer matches the
-  // readers of its own participant too; waiting for 5 once let bob miss the bad outcomes). Our
-  // beliefs writer likewise matches the coordinator and our own beliefs reader.
-  constexpr int kOutcomeReaders = 6, kBeliefReaders = 2;
+  // Wait until there is something to replay and the coordinator can hear us: our outcomes and
+  // beliefs writers match the coordinator's reader and our own (a writer matches the readers of
+  // its own participant too). Agents read no outcomes: they learn from the coordinator's results.
+  constexpr int kOutcomeReaders = 2, kBeliefReaders = 2;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   auto ready = [&] {
     std::lock_guard<std::mutex> l(mutex);
@@ -212,8 +211,8 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   EXPECT_EQ(rejected["stale"], 1) << rejected;
   EXPECT_EQ(rejected["total"], 9) << rejected;
   for (const auto& [id, agent] : s["agents"].items()) {
-    // Each agent heard the three bad outcomes: unknown agent, not the assignee, a replay.
-    EXPECT_EQ(agent["rejected_samples"], 3) << id;
+    // The bad outcomes reach the coordinator only: no agent reads outcomes.
+    EXPECT_EQ(agent["rejected_samples"], 0) << id;
   }
 
   // Unaffected: every task done once, and the same decisions as without the rogue.

@@ -4,7 +4,6 @@
 #include "in_memory_team.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
-#include "trustalloc/core/ledger_lag.hpp"
 #include "trustalloc/core/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -480,27 +479,3 @@ TEST(AgentLogic, ActsOnADirectDecisionOnceAndTakesItsBroadcastAsTheSameNews) {
   EXPECT_EQ(agent.rejected_total(), 1u);
 }
 
-TEST(LedgerLag, CatchesUpOnlyWhenBehindWithoutProgressAndNotTooOften) {
-  LedgerLag lag(0.5, 5.0);
-  EXPECT_FALSE(lag.check(10.0, 0));
-  lag.on_ledger(3);
-  EXPECT_FALSE(lag.check(10.1, 1));  // behind, but it just made progress
-  EXPECT_FALSE(lag.check(10.4, 2));
-  EXPECT_FALSE(lag.check(10.8, 3));  // level with the ledger
-  EXPECT_FALSE(lag.check(20.0, 3));
-  lag.on_ledger(4);                  // one the agent never gets
-  EXPECT_FALSE(lag.check(20.2, 3));  // behind from here on: the outcome may be on its way
-  EXPECT_FALSE(lag.check(20.5, 3));
-  EXPECT_TRUE(lag.check(20.8, 3));   // behind for over 0.5 s without progress: catch up
-  EXPECT_FALSE(lag.for_good());
-  EXPECT_FALSE(lag.check(21.0, 3)) << "not again within the retry period";
-  EXPECT_FALSE(lag.check(25.5, 3));
-  EXPECT_TRUE(lag.check(25.9, 3));   // still behind 5 s later: once more
-  EXPECT_TRUE(lag.for_good()) << "behind twice: read the results from now on";
-  lag.on_ledger(5);
-  EXPECT_FALSE(lag.check(40.0, 5));  // caught up
-  EXPECT_FALSE(lag.check(45.0, 5));
-  // A busy agent that is late but keeps processing is left alone.
-  lag.on_ledger(100);
-  for (int k = 0; k < 50; ++k) EXPECT_FALSE(lag.check(50.0 + 0.1 * k, 6 + static_cast<std::uint64_t>(k)));
-}

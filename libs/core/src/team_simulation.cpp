@@ -48,7 +48,6 @@ void TeamSimulation::pump() {
       AgentLogic::Output out;
       if (auto* a = std::get_if<TaskAnnouncement>(&m)) agent.on_announcement(*a, out);
       if (auto* a = std::get_if<Assignment>(&m)) agent.on_assignment(*a, out);
-      if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, out);
       if (auto* call = std::get_if<negotiation::Call>(&m)) agent.on_negotiation_call(*call, out);
       if (auto* r = std::get_if<TaskResult>(&m)) agent.on_result(*r, out);
       send(agent, out);
