@@ -40,6 +40,7 @@ struct ScaleOptions {
   int pipelined_tasks = 1000;
   double idle_seconds = 5;
   std::string negotiation = "on";
+  bool discovery_server = false;  // each team through a Fast DDS Discovery Server of its own
   int domain = 160;
   bool json = false;
   std::string plot;
@@ -115,6 +116,7 @@ Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 class ScaleTeam {
   // Members in the order they are made (and unmade backwards: the bus, then the processes).
   std::string file_;
+  std::string discovery_;  // IPv4:PORT of the team's discovery server; empty: multicast
 
  public:
   Scenario scenario;
@@ -131,8 +133,9 @@ class ScaleTeam {
   double assembly_s = 0;          // from the first process started until the coordinator takes tasks
 
   ScaleTeam(const fs::path& dir, const std::string& name, int agents, int tasks, const std::string& team, int domain,
-            bool receipts)
+            bool receipts, bool discovery_server)
       : file_(write_bench_scenario(dir, name, tasks, team, fleet_agents(agents))),
+        discovery_(discovery_server ? fmt::format("127.0.0.1:{}", 11811 + domain) : std::string()),
         scenario(config::load_scenario(file_)),
         logs(dir / name),
         summary_(logs / "summary.json"),
@@ -146,7 +149,7 @@ class ScaleTeam {
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       return text.find("team assembled in") != std::string::npos;
     };
-    bus = join(scenario, "default", domain, seen, "", kAssembleTimeout, coordinator_started);
+    bus = join(scenario, "default", domain, seen, "", kAssembleTimeout, coordinator_started, discovery_);
     assembly_s = seconds(seen.assembled - started_);
     // The beliefs were read to know the team assembled; N snapshots per outcome would make the
     // bench one more busy process on the machine it measures.
@@ -213,7 +216,7 @@ class ScaleTeam {
     fs::create_directories(logs);
     const std::vector<std::string> coordinator_args = {
         "--summary", summary_.string(), "--assemble-timeout", std::to_string(kAssembleTimeout.count())};
-    return start_team(file_, scenario, domain, "default", logs, "", receipts, coordinator_args);
+    return start_team(file_, scenario, domain, "default", logs, "", receipts, coordinator_args, discovery_);
   }
 
   // Waits for the coordinator to write its summary and exit (when the run completed), then
@@ -337,7 +340,7 @@ Json measure(const ScaleOptions& o, const fs::path& dir, int agents, int domain)
   const bool negotiation = o.negotiation == "on";
   Json lock = guarded([&] {
     ScaleTeam team(dir, fmt::format("lockstep-{}", agents), agents, o.tasks, team_block(1, 0, negotiation), domain,
-                   true);
+                   true, o.discovery_server);
     row["assembly_s"] = team.assembly_s;
     if (o.idle_seconds > 0) row["idle_cpu_cores"] = idle_cpu(team, o.idle_seconds);
     return lockstep(team, o.tasks);
@@ -346,7 +349,8 @@ Json measure(const ScaleOptions& o, const fs::path& dir, int agents, int domain)
   if (o.pipelined_tasks > 0) {
     row["pipelined"] = guarded([&] {
       ScaleTeam team(dir, fmt::format("pipelined-{}", agents), agents, o.pipelined_tasks,
-                     team_block(kPipelinedInFlight, kPipelinedInFlight, negotiation), domain + 1, false);
+                     team_block(kPipelinedInFlight, kPipelinedInFlight, negotiation), domain + 1, false,
+                     o.discovery_server);
       Json out = pipelined(team, o.pipelined_tasks);
       out["assembly_s"] = team.assembly_s;
       return out;
@@ -509,6 +513,8 @@ Action add_bench_scale(CLI::App& bench) {
   cmd->add_option("--domain", o->domain, "First DDS domain id; each size uses two more")
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxDomain - 1));
+  cmd->add_flag("--discovery-server", o->discovery_server,
+                "Discover through a Fast DDS Discovery Server (one per team, fast-discovery-server) instead of multicast");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_option("--plot", o->plot, "Write CPU per task against team size (log–log) as SVG to this file");
   return [o] { return run_scale(*o); };

@@ -57,11 +57,20 @@ void stop_if_asked() {
 
 Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
                 const std::string& transport, const fs::path& logs, const std::string& credentials,
-                bool receipts, const std::vector<std::string>& coordinator_args) {
+                bool receipts, const std::vector<std::string>& coordinator_args,
+                const std::string& discovery_server) {
   Team team;
   const fs::path bin = own_directory();
   std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain),
                                      "--transport", transport};
+  if (!discovery_server.empty()) {  // IPv4:PORT: a fast-discovery-server of the team's own, first
+    const auto colon = discovery_server.rfind(':');
+    team.children.push_back(spawn("discovery-server", "fast-discovery-server",
+                                  {"-i", "0", "-l", discovery_server.substr(0, colon), "-p",
+                                   discovery_server.substr(colon + 1)},
+                                  logs / "discovery-server.log"));
+    common.insert(common.end(), {"--discovery-server", discovery_server});
+  }
   if (!credentials.empty()) common.insert(common.end(), {"--security", credentials});
   for (const auto& agent : scenario.agents) {
     auto args = common;
@@ -77,8 +86,9 @@ Team start_team(const std::string& scenario_file, const Scenario& scenario, int 
 
 std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& transport, int domain, Observer& seen,
                                const std::string& credentials, std::chrono::seconds timeout,
-                               const std::function<bool()>& ready) {
+                               const std::function<bool()>& ready, const std::string& discovery_server) {
   dds::BusOptions options = bus_options(domain, transport, "bench-source");
+  options.discovery_server = discovery_server;
   if (!credentials.empty()) {
     // Publishes tasks and reads assignments, outcomes and beliefs: a coordinator's grant.
     options.security.credentials = credentials;

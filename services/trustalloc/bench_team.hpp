@@ -66,7 +66,8 @@ void stop_if_asked();
 /// `coordinator_args` go to the coordinator only (e.g. --summary FILE).
 Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
                 const std::string& transport, const std::filesystem::path& logs, const std::string& credentials,
-                bool receipts = false, const std::vector<std::string>& coordinator_args = {});
+                bool receipts = false, const std::vector<std::string>& coordinator_args = {},
+                const std::string& discovery_server = {});
 
 /// Joins the team as its task source and waits until the coordinator's task reader matched,
 /// every agent introduced itself (its beliefs are on the bus) and `ready` (when given) holds;
@@ -74,7 +75,7 @@ Team start_team(const std::string& scenario_file, const Scenario& scenario, int 
 std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& transport, int domain, Observer& seen,
                                const std::string& credentials,
                                std::chrono::seconds timeout = std::chrono::seconds(60),
-                               const std::function<bool()>& ready = {});
+                               const std::function<bool()>& ready = {}, const std::string& discovery_server = {});
 
 /// When each task's assignment first reached its assignee (monotonic seconds), from the agents'
 /// receipts in `logs` (written as they stop).

@@ -215,7 +215,14 @@ namespace {
 // Agents are declared lost by their status writers' liveliness (2 s), not by this lease.
 void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   using eprosima::fastrtps::Duration_t;
-  auto& d = qos.wire_protocol().builtin.discovery_config;
+  // Each participant of a process tries ports from participant id 0 up, `mutation_tries` of them
+  // (Fast DDS: 100): on one host the 101st participant of a domain found no port and was never
+  // discovered (a team of 100 with its coordinator and task source). A team's processes, its
+  // tools and a discovery server fit in team size + 20; past ~119 on one host the ports reach
+  // the next domain's (250 per domain, 2 per participant).
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.mutation_tries = std::max<std::uint32_t>(builtin.mutation_tries, static_cast<std::uint32_t>(team_size) + 20);
+  auto& d = builtin.discovery_config;
   const double period = static_cast<double>(team_size) * 0.04;
   if (period <= d.leaseDuration_announcementperiod.to_ns() * 1e-9) return;
   d.leaseDuration_announcementperiod = Duration_t(period);
