@@ -14,7 +14,6 @@
 #include <optional>
 #include <thread>
 #include <unordered_map>
-#include <unordered_set>
 
 using namespace trustalloc;
 using service::monotonic_seconds;

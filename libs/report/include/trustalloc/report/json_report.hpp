@@ -1,5 +1,5 @@
 #pragma once
-/// Results as JSON, with the keys of the contract in docs/ and shared/spec/system.md.
+/// Results as JSON, with the keys other tooling relies on: keep them stable.
 
 #include "trustalloc/core/convergence.hpp"
 #include "trustalloc/core/simulation.hpp"
