@@ -479,3 +479,33 @@ TEST(AgentLogic, ActsOnADirectDecisionOnceAndTakesItsBroadcastAsTheSameNews) {
   EXPECT_EQ(agent.rejected_total(), 1u);
 }
 
+
+// With an agent lost, the live agents may all prefer it: no live agent disagrees, so the
+// negotiation has no parties and ends in the fallback before its first round. The lost agent is
+// no candidate there either (it was, once: a task given to an agent cut off, executed by it after
+// the link came back and by the agent it was reallocated to).
+TEST(TeamLogic, ATaskEveryLiveAgentWouldGiveALostAgentGoesToALiveOne) {
+  Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  s.team.negotiation.enabled = true;
+  Coordination c(s);
+  Coordination::Output out;
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) c.on_snapshot(c.beliefs()[a], 0.0, out);
+  const AgentIndex arm = s.agent_index("arm");
+  c.on_agent_lost(arm, 1.0, out);
+  out.clear();
+  // Tasks around arm's capabilities, which every live agent would give it.
+  std::uint64_t fallbacks_before = c.counters().fallbacks;
+  for (std::uint64_t t = 1; t <= 20; ++t) {
+    const double x = 0.05 * static_cast<double>(t % 10);
+    const double now = 10.0 * static_cast<double>(t);  // past any wait for beliefs
+    c.on_task(TaskRequest{t, test::make_task({0.45 + x * 0.3, 0.2 + x * 0.2})}, now, out);
+    c.on_tick(now + 5.0, out);
+    for (const auto& a : out.assignments) {
+      EXPECT_NE(a.assignee, arm) << "task " << a.task_id;
+      c.on_outcome({a.task_id, a.assignee, true}, now + 5.0, out);
+    }
+    out.clear();
+  }
+  EXPECT_EQ(c.counters().tasks_completed, 20u);
+  EXPECT_GT(c.counters().fallbacks, fallbacks_before) << "no task was one every live agent would give arm";
+}

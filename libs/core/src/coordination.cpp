@@ -385,13 +385,10 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     std::vector<AgentIndex> parties, silent;
     split_parties(views, preferred, voters, parties, silent);
     negotiation_.emplace(scenario_.team.negotiation, decision_context(scenario_, assigned_), task_id,
-                         e.requirements, parties, views, silent);
+                         e.requirements, parties, views, silent, voters);  // a lost agent is no candidate
     ++counters_.negotiations;
     negotiation::Mediator::Output m;
     negotiation_->start(now, m);
-    for (AgentIndex a = 0; a < n; ++a) {
-      if (!voters[a]) negotiation_->on_party_lost(a, now, m);  // not a candidate either
-    }
     collect(m, out);
     if (!negotiation_->finished()) return false;
     conclude(task_id, now, out);

@@ -93,7 +93,7 @@ std::optional<std::string> malformed(const Reply& reply, std::size_t team_size) 
 
 Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Vector requirements,
                    std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted,
-                   std::vector<AgentIndex> silent)
+                   std::vector<AgentIndex> silent, std::vector<bool> available)
     : settings_(settings),
       context_(std::move(context)),
       task_id_(task_id),
@@ -101,6 +101,11 @@ Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Ve
       predicted_(std::move(predicted)),
       available_(context_.size(), true) {
   predicted_.resize(context_.size());
+  if (!available.empty()) {
+    if (available.size() != context_.size()) throw std::invalid_argument("Mediator: availability of another team");
+    // One candidate always stays (as on_party_lost keeps one).
+    if (std::find(available.begin(), available.end(), true) != available.end()) available_ = std::move(available);
+  }
   for (AgentIndex a : parties) {
     if (a >= context_.size()) throw std::invalid_argument("Mediator: party outside the team");
     PartyState s;
@@ -282,14 +287,14 @@ void Mediator::on_malformed(std::optional<AgentIndex> who, const std::string& wh
 
 void Mediator::on_party_lost(AgentIndex a, double now, Output& out) {
   if (a >= available_.size() || finished()) return;
-  // A lost agent is no candidate any more, whether it is a party or not (the coordinator makes
-  // the lost agents of the team non-parties and reports each here; one candidate always stays).
-  // Were it one, the others could agree on it, and an agent cut off but alive would execute a
-  // task that the coordinator at once reallocates.
+  // A lost agent is no candidate any more, whether it is a party or not (one candidate always
+  // stays). Were it one, the others could agree on it, and an agent cut off but alive would
+  // execute a task that the coordinator at once reallocates. (Agents lost before the negotiation
+  // began are left out by the constructor's `available`.)
   if (available_[a] && std::count(available_.begin(), available_.end(), true) > 1) available_[a] = false;
-  // This round's call may not have left yet (the coordinator reports its lost agents right after
-  // start(), into the same output): correct it, or the parties would answer with proposals of a
-  // candidate gone since, malformed now, and the round would wait out its timeout.
+  // This round's call may not have left yet (lost in the same burst of inputs as start()):
+  // correct it, or the parties would answer with proposals of a candidate gone since, malformed
+  // now, and the round would wait out its timeout.
   for (auto& c : out.calls) {
     if (c.task_id == task_id_ && c.round == round_) c.available = available_;
   }

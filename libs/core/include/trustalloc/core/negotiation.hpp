@@ -171,9 +171,11 @@ class Mediator {
   /// is the coordinator's estimate of member p's utilities, used by the fallback until p speaks.
   /// `silent`: members that are not parties, counted as agreeing with their own preference (from
   /// `predicted`): in every camp's score, in the camps' sizes and in the fallback's mean.
+  /// `available[c]` false: c is no candidate from the start (a lost agent; empty: every member
+  /// is one), also for a negotiation that ends before its first round (no parties).
   Mediator(Settings settings, Context context, std::uint64_t task_id, Vector requirements,
            std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted,
-           std::vector<AgentIndex> silent = {});
+           std::vector<AgentIndex> silent = {}, std::vector<bool> available = {});
 
   /// Opens round 1.
   void start(double now, Output& out);
