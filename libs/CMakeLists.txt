@@ -1,6 +1,8 @@
-# Dependencies point one way: core ← config, core ← report, core ← dds, core ← store; services use them all.
+# Dependencies point one way: core ← config, core ← report, core ← dds, core ← store ← node;
+# services use them all.
 add_subdirectory(core)
 add_subdirectory(config)
 add_subdirectory(report)
 add_subdirectory(dds)
 add_subdirectory(store)
+add_subdirectory(node)

@@ -1,6 +1,7 @@
 # What every service main shares: config flags, signals, logging, the event loop.
 find_package(spdlog REQUIRED)
 add_library(trustalloc_service
+  src/agent_service.cpp
   src/handshake_watch.cpp
   src/runtime.cpp
   src/service_config.cpp
@@ -8,5 +9,5 @@ add_library(trustalloc_service
 )
 add_library(trustalloc::service ALIAS trustalloc_service)
 target_include_directories(trustalloc_service PUBLIC include)
-target_link_libraries(trustalloc_service PUBLIC trustalloc::config trustalloc::dds spdlog::spdlog
+target_link_libraries(trustalloc_service PUBLIC trustalloc::config trustalloc::dds trustalloc::node spdlog::spdlog
                                           CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json trustalloc_warnings)

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -24,15 +25,21 @@ struct RunningLoop {
   EventLoop::Hooks hooks;
   std::thread thread;
 
-  RunningLoop() {
+  // With a gap, a coalesced hook is recorded too ("coalesced").
+  explicit RunningLoop(std::optional<std::chrono::microseconds> coalesce_gap = std::nullopt) {
     hooks.tick_period = 5ms;
     hooks.after_jobs = [this] { note("after"); };
+    if (coalesce_gap) {
+      hooks.coalesce_gap = *coalesce_gap;
+      hooks.coalesced = [this] { note("coalesced"); };
+    }
     thread = std::thread([this] { loop.run(hooks); });
     // Started once a posted job has run (run() has its hooks by then).
     std::promise<void> started;
     loop.post([&] { started.set_value(); });
     started.get_future().wait();
-    wait_for("after");  // the hook of that first batch
+    wait_for("after");  // the hooks of that first batch
+    if (coalesce_gap) wait_for("coalesced");
     std::lock_guard<std::mutex> l(mutex);
     ran.clear();
   }
@@ -70,6 +77,23 @@ TEST(EventLoop, AJobForAnIdleLoopRunsOnTheCallersThreadFollowedByTheAfterJobsHoo
   EXPECT_EQ(l.ran[0].second, std::this_thread::get_id());
   EXPECT_EQ(l.ran[1].first, "after");
   EXPECT_EQ(l.ran[1].second, std::this_thread::get_id());
+}
+
+// The state snapshot of a lone input goes out on the caller's thread too (an agent answering a
+// result wakes no second thread); within the gap of the previous one it waits for the loop.
+TEST(EventLoop, TheCoalescedHookRunsInPlaceWhenItsGapAllowsAndOnTheLoopThreadOtherwise) {
+  RunningLoop l(200ms);
+  std::this_thread::sleep_for(250ms);  // the gap since the first batch's snapshot
+  const auto caller = std::this_thread::get_id();
+  EXPECT_TRUE(l.loop.run_or_post(l.job("first")));
+  EXPECT_TRUE(l.loop.run_or_post(l.job("second")));  // within 200 ms of the first's snapshot
+  l.wait_for("coalesced", 2);
+  std::lock_guard<std::mutex> lock(l.mutex);
+  ASSERT_EQ(l.ran.size(), 6u);
+  const std::vector<std::string> order = {"first", "after", "coalesced", "second", "after", "coalesced"};
+  for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(l.ran[i].first, order[i]) << i;
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(l.ran[i].second, caller) << l.ran[i].first;
+  EXPECT_NE(l.ran[5].second, caller) << "the second snapshot waited out its gap on the loop thread";
 }
 
 TEST(EventLoop, AJobForABusyLoopIsPostedAndRunsAfterWhatWasBeforeIt) {

@@ -1,5 +1,6 @@
 # Unit tests: no network, no processes, milliseconds. `ctest -L unit`.
 add_executable(unit_tests
+  agent_node_test.cpp
   agent_store_test.cpp
   allocation_test.cpp
   belief_update_test.cpp
@@ -17,7 +18,7 @@ add_executable(unit_tests
 target_compile_definitions(unit_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRUSTALLOC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(unit_tests PRIVATE trustalloc::core trustalloc::config trustalloc::report trustalloc::store
+target_link_libraries(unit_tests PRIVATE trustalloc::core trustalloc::config trustalloc::report trustalloc::store trustalloc::node
                                          trustalloc_test_support GTest::gtest_main
                                          trustalloc_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -37,6 +37,22 @@ int count(const Transcript& t, Event e, std::optional<AgentIndex> party = std::n
   }));
 }
 
+// Zeuthen's rule with these limits; a context of n robots with nothing assigned yet.
+Settings zeuthen(int max_rounds, double round_timeout, double deadline) {
+  Settings settings;
+  settings.strategy = StrategyKind::Zeuthen;
+  settings.max_rounds = max_rounds;
+  settings.round_timeout = round_timeout;
+  settings.deadline = deadline;
+  return settings;
+}
+Context robots(std::size_t n) {
+  Context context;
+  context.kinds.assign(n, AgentKind::Robot);
+  context.assigned.assign(n, 0);
+  return context;
+}
+
 }  // namespace
 
 TEST(Negotiation, UnanimousOpeningsAgreeInTheFirstRound) {
@@ -254,14 +270,8 @@ TEST(Negotiation, ALostAgentThatIsNoPartyIsNoCandidateEither) {
   // The coordinator leaves a lost agent out of the parties and reports it lost: the parties may
   // both prefer it, but it must not be chosen (it would be reallocated at once, and an agent cut
   // off but alive would execute a task that is no longer its own).
-  Settings settings;
-  settings.strategy = StrategyKind::Zeuthen;
-  settings.max_rounds = 3;
-  settings.round_timeout = 0.1;
-  settings.deadline = 1.0;
-  Context context;
-  context.kinds = {AgentKind::Robot, AgentKind::Robot, AgentKind::Robot};
-  context.assigned = {0, 0, 0};
+  const Settings settings = zeuthen(3, 0.1, 1.0);
+  const Context context = robots(3);
   Mediator m(settings, context, 7, Vector::Constant(2, 0.5), {0, 1}, {});
   Mediator::Output out;
   m.start(0.0, out);
@@ -358,4 +368,31 @@ TEST(NegotiationParties, ACallCarriesUtilitiesOnlyForTheCandidatesInPlay) {
   ASSERT_EQ(second.silent_members.size(), 2u);
   EXPECT_EQ(second.silent_members[0] + second.silent_members[1], 0u);  // 7 prefers itself: not in play
   EXPECT_DOUBLE_EQ(second.silent_log_utility[0], std::log(0.1));
+}
+
+// Over DDS the other party's reply can close a round between the two copies of a reply: the
+// second copy is still a duplicate, not a late answer (the transcript must not depend on the
+// order of arrival).
+TEST(Negotiation, ASecondCopyOfAReplyIsADuplicateAlsoAfterItsRoundClosed) {
+  const Settings settings = zeuthen(6, 1.0, 10.0);
+  const Context context = robots(2);
+  Mediator m(settings, context, 1, Vector::Constant(2, 0.5), {0, 1}, {});
+  Mediator::Output out;
+  m.start(0.0, out);
+  auto reply = [](AgentIndex party, AgentIndex proposal, int round) {
+    Reply r;
+    r.task_id = 1;
+    r.round = round;
+    r.party = party;
+    r.proposal = proposal;
+    r.utilities = party == 0 ? std::vector<double>{0.8, 0.5} : std::vector<double>{0.3, 0.6};
+    return r;
+  };
+  m.on_reply(reply(0, 0, 1), 0.1, out);
+  m.on_reply(reply(1, 1, 1), 0.1, out);  // closes round 1
+  ASSERT_EQ(m.round(), 2);
+  m.on_reply(reply(0, 0, 1), 0.2, out);  // arm's second copy, after the close
+  ASSERT_FALSE(m.transcript().entries.empty());
+  EXPECT_EQ(m.transcript().entries.back().event, Event::Duplicate);
+  EXPECT_EQ(m.transcript().entries.back().party, std::optional<AgentIndex>(0));
 }

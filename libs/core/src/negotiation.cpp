@@ -219,6 +219,11 @@ void Mediator::on_reply(const Reply& r, double now, Output& out) {
   PartyState* p = party(r.party);
   if (r.task_id != task_id_) return record(now, who, Event::Malformed, std::nullopt, "for another task");
   if (!p) return record(now, who, Event::Malformed, std::nullopt, "not a party to this negotiation");
+  // A second reply to a round is a duplicate whenever it arrives: before or after the round
+  // closed (over DDS the other parties' replies may close it between the two copies).
+  if (r.round == p->replied_round) {
+    return record(now, who, Event::Duplicate, std::nullopt, "second reply to round " + std::to_string(r.round));
+  }
   if (finished()) return record(now, who, Event::Late, std::nullopt, "after the decision");
   if (!p->active) return record(now, who, Event::Late, std::nullopt, "after being dropped");
   if (r.round < round_) {
@@ -228,7 +233,6 @@ void Mediator::on_reply(const Reply& r, double now, Output& out) {
     return record(now, who, Event::Malformed, std::nullopt,
                   "answers round " + std::to_string(r.round) + ", not yet called");
   }
-  if (p->replied) return record(now, who, Event::Duplicate, std::nullopt, "second reply this round");
   if (auto why = malformed(r, context_.size())) return record(now, who, Event::Malformed, std::nullopt, *why);
 
   if (r.kind == ReplyKind::Refuse) {
@@ -236,6 +240,7 @@ void Mediator::on_reply(const Reply& r, double now, Output& out) {
       return record(now, who, Event::Malformed, std::nullopt, "only a human can refuse a task");
     }
     p->replied = true;
+    p->replied_round = r.round;
     p->missed = 0;
     if (!available_[r.party]) {
       record(now, who, Event::Refusal, r.party, "refused already");
@@ -276,6 +281,7 @@ void Mediator::on_reply(const Reply& r, double now, Output& out) {
   if (r.evidence && round_ == 1) p->evidence = r.evidence;
   p->position = std::move(next);
   p->replied = true;
+  p->replied_round = r.round;
   p->missed = 0;
   record(now, who, event, r.proposal, detail);
   maybe_close(now, out);

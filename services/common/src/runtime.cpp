@@ -93,6 +93,12 @@ bool EventLoop::run_or_post(std::function<void()> job) {
   }
   owner_.store(std::this_thread::get_id());
   run_batch(batch, &job);
+  // The coalesced hook too, when its gap allows: the loop thread is not woken at all.
+  if (coalesced_pending_ && std::chrono::steady_clock::now() - last_coalesced_ >= hooks_->coalesce_gap) {
+    if (hooks_->coalesced) hooks_->coalesced();
+    coalesced_pending_ = false;
+    last_coalesced_ = std::chrono::steady_clock::now();
+  }
   owner_.store(std::thread::id{});
   const bool poke = coalesced_pending_ && hooks_->coalesced;
   state.unlock();
@@ -121,10 +127,11 @@ void EventLoop::run(const Hooks& hooks) {
     std::lock_guard<std::mutex> state(state_);
     hooks_ = &hooks;
     coalesced_pending_ = false;
+    last_coalesced_ = clock::now() - hooks.coalesce_gap;
   }
   auto next_tick = clock::now() + hooks.tick_period;
+  bool coalesced_pending = false;  // copies of coalesced_pending_ and last_coalesced_ for the wait
   auto last_coalesced = clock::now() - hooks.coalesce_gap;
-  bool coalesced_pending = false;  // a copy of coalesced_pending_ for the wait
   while (!stop_requested()) {
     std::deque<std::function<void()>> batch;
     {
@@ -141,10 +148,10 @@ void EventLoop::run(const Hooks& hooks) {
     owner_.store(std::this_thread::get_id());
     run_batch(batch, nullptr);
     const auto now = clock::now();
-    if (coalesced_pending_ && now - last_coalesced >= hooks.coalesce_gap) {
+    if (coalesced_pending_ && now - last_coalesced_ >= hooks.coalesce_gap) {
       if (hooks.coalesced) hooks.coalesced();
       coalesced_pending_ = false;
-      last_coalesced = now;
+      last_coalesced_ = now;
     }
     if (now >= next_tick) {
       if (hooks.tick) hooks.tick();
@@ -152,6 +159,7 @@ void EventLoop::run(const Hooks& hooks) {
     }
     owner_.store(std::thread::id{});
     coalesced_pending = coalesced_pending_;
+    last_coalesced = last_coalesced_;
   }
   std::lock_guard<std::mutex> state(state_);
   hooks_ = nullptr;

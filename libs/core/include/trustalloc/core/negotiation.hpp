@@ -199,6 +199,7 @@ class Mediator {
     AgentIndex index = 0;
     bool active = true;
     bool replied = false;          // in the current round
+    int replied_round = 0;         // the last round it replied to (0: none)
     int missed = 0;                // consecutive rounds without a reply
     std::optional<Position> position;
     std::optional<Evidence> evidence;

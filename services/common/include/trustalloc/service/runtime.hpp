@@ -38,8 +38,8 @@ class EventLoop {
   /// Queues a job for the loop thread; callable from any thread.
   void post(std::function<void()> job);
   /// Runs `job` at once on the calling thread when the loop is idle (run() started, no job
-  /// running, none queued), followed by the after-jobs hook, exactly as the loop thread would
-  /// have run them; otherwise posts it. It saves waking the loop thread for an input that
+  /// running, none queued), followed by the after-jobs hook and, when its gap allows, the
+  /// coalesced hook, exactly as the loop thread would have run them; otherwise posts it. It saves waking the loop thread for an input that
   /// arrives alone and is on the latency path (a task request at the coordinator). It never
   /// waits for the loop — a DDS callback must not block on service state (above) — and from a
   /// thread already running the loop's work (an in-process delivery during a publish) it posts.
@@ -75,6 +75,7 @@ class EventLoop {
   std::atomic<std::thread::id> owner_{};  // the thread holding state_, if any
   const Hooks* hooks_ = nullptr;          // while run() runs; guarded by state_
   bool coalesced_pending_ = false;        // guarded by state_
+  std::chrono::steady_clock::time_point last_coalesced_{};  // guarded by state_
 };
 
 }  // namespace trustalloc::service

@@ -1,0 +1,117 @@
+#pragma once
+/// One team member's process, without its transport: an AgentLogic (libs/core) plus the rules
+/// that make it a service — when to introduce itself, what it resumes from its database, that a
+/// burst is saved before its outcomes are published, what it says again to a restarted
+/// coordinator, when its beliefs and status go out. Everything it sends goes through an
+/// AgentPort: Fast DDS in the trust-agent process (services/common), a recorder in the tests.
+///
+/// Usage (inputs on one thread, e.g. a service::EventLoop's):
+///   node::AgentNode node(scenario, self, incarnation, port, log, options);
+///   node.on_direct_assignment(a);   // simulated: executed at once, its outcome queued
+///   node.after_inputs();            // saved, then published, in one sample
+///   node.publish_state();           // beliefs (what changed) and status, when they changed
+///   node.tick(now);                 // introduction, periodic status
+
+#include "trustalloc/core/agent_logic.hpp"
+#include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/scenario.hpp"
+
+#include <spdlog/logger.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace trustalloc::store {
+class AgentStore;
+}
+
+namespace trustalloc::node {
+
+/// What an agent node sends, and the one thing it asks of its transport.
+class AgentPort {
+ public:
+  virtual ~AgentPort() = default;
+  virtual void publish(const std::vector<Outcome>& outcomes) = 0;  ///< one sample, a burst's
+  virtual void publish(const BeliefUpdate& update) = 0;
+  virtual void publish(const Preference& preference) = 0;
+  virtual void publish(const negotiation::Reply& reply) = 0;
+  virtual void publish(const AgentStatus& status) = 0;
+  /// True once the coordinator hears this agent and it hears the coordinator (over DDS: the
+  /// coordinator's readers of outcomes and beliefs and its writers of assignments and results
+  /// matched, and no DDS Security handshake left open). Asked on every tick until then.
+  virtual bool coordinator_ready(double now) = 0;
+  /// What is still missing, for the log while the node waits.
+  virtual std::string waiting_for() const = 0;
+};
+
+struct AgentOptions {
+  std::string state;  ///< SQLite database (store::AgentStore); empty: none
+  /// How a task gets done: empty, simulated at once (the outcome model's draw); otherwise
+  /// handed to this function, which reports back through AgentNode::finish (a person, later).
+  std::function<void(const Assignment&)> execute;
+  double introduction_timeout = 30.0;  ///< introduce itself anyway after this long (seconds)
+  double status_period = 0.45;         ///< at least this often (the status writer's lease is 2 s)
+};
+
+class AgentNode {
+ public:
+  /// Resumes from `options.state` when it holds a previous incarnation (throws
+  /// store::StoreError when that database cannot be used).
+  AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t incarnation, AgentPort& port,
+            spdlog::logger& log, AgentOptions options);
+  ~AgentNode();
+  AgentNode(const AgentNode&) = delete;
+  AgentNode& operator=(const AgentNode&) = delete;
+
+  // Inputs.
+  void on_assignment(const Assignment& a);         ///< a decision, broadcast
+  void on_direct_assignment(const Assignment& a);  ///< a decision sent to this agent alone
+  void on_result(const TaskResult& r);             ///< a task's final state: how it learns its peers
+  void on_coordinator_status(const CoordinatorStatus& s);
+  void on_call(const negotiation::Call& c);        ///< a negotiation round
+  void on_announcement(const TaskAnnouncement& a); ///< the Ask protocol's question
+  void on_beliefs_reader_joined();                 ///< a late reader missed the deltas so far
+  /// A sample the transport dropped before it got here (undecodable, an impostor, ...).
+  void on_rejected(Rejection r, const std::string& topic, const std::string& sender);
+  /// A task handed to options.execute is done; not reported when it was reallocated meanwhile.
+  void finish(const Assignment& task, bool success);
+
+  // The event loop's hooks.
+  void tick(double now);   ///< introduction while not introduced; status every status_period
+  void after_inputs();     ///< saves the burst (one transaction), then publishes its outcomes
+  void publish_state();    ///< beliefs (what changed, or all when asked) and status, if changed
+
+  bool introduced() const { return introduced_; }
+  const AgentLogic& logic() const { return agent_; }
+  std::size_t resumed_tasks() const { return resumed_.to_execute.size(); }  ///< held at resume
+
+ private:
+  void check(std::optional<Rejection> r, const char* what, std::uint64_t task_id);
+  void flush();  // acts on out_: publishes answers, executes tasks
+  void journal(AgentLogic::Output& o);
+  void publish_status();
+
+  const Scenario& scenario_;
+  const AgentIndex self_;
+  const std::uint64_t incarnation_;
+  AgentPort& port_;
+  spdlog::logger& log_;
+  AgentOptions options_;
+  AgentLogic agent_;
+  AgentLogic::Output out_;
+  std::unique_ptr<store::AgentStore> db_;
+  std::vector<Assignment> accepted_;       // to save with the next burst
+  std::vector<LearnedOutcome> learned_;    // to save with the next burst
+  std::vector<Outcome> outcomes_;          // to publish at the end of the burst
+  std::vector<Outcome> to_republish_;      // saved by the previous incarnation, perhaps unpublished
+  AgentLogic::Output resumed_;             // the previous incarnation's tasks in hand
+  std::unordered_map<std::string, std::uint64_t> coordinators_;  // id → incarnation
+  bool introduced_ = false;
+  bool beliefs_dirty_ = false, status_dirty_ = false, beliefs_full_ = false;
+  double started_ = -1.0, last_status_ = -1e9, last_waiting_ = -1.0;
+};
+
+}  // namespace trustalloc::node

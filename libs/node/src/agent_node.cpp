@@ -1,0 +1,198 @@
+#include "trustalloc/node/agent_node.hpp"
+
+#include "trustalloc/core/simulation.hpp"
+#include "trustalloc/store/agent_store.hpp"
+
+#include <algorithm>
+
+namespace trustalloc::node {
+
+AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t incarnation, AgentPort& port,
+                     spdlog::logger& log, AgentOptions options)
+    : scenario_(scenario),
+      self_(self),
+      incarnation_(incarnation),
+      port_(port),
+      log_(log),
+      options_(std::move(options)),
+      agent_(scenario, self) {
+  if (options_.state.empty()) return;
+  db_ = std::make_unique<store::AgentStore>(options_.state, scenario, self);
+  const auto saved = db_->load();
+  agent_.restore(saved.accepted, saved.learned, resumed_);
+  for (const auto& l : saved.learned) {
+    if (l.own && std::count(saved.unpublished.begin(), saved.unpublished.end(), l.task_id)) {
+      to_republish_.push_back({l.task_id, self, l.success});
+    }
+  }
+  log_.info("resumed from {}: {} assignments, {} outcomes processed, {} tasks in hand", options_.state,
+            saved.accepted.size(), saved.learned.size(), resumed_.to_execute.size());
+}
+
+AgentNode::~AgentNode() = default;
+
+void AgentNode::check(std::optional<Rejection> r, const char* what, std::uint64_t task_id) {
+  if (!r) return;
+  status_dirty_ = true;
+  log_.warn("dropped {} of task {}: {}", what, task_id, rejection_key(*r));
+}
+
+void AgentNode::journal(AgentLogic::Output& o) {
+  accepted_.insert(accepted_.end(), o.accepted.begin(), o.accepted.end());
+  learned_.insert(learned_.end(), o.learned.begin(), o.learned.end());
+  o.accepted.clear();
+  o.learned.clear();
+}
+
+void AgentNode::flush() {
+  journal(out_);
+  for (const auto& p : out_.preferences) port_.publish(p);
+  for (const auto& r : out_.replies) {
+    port_.publish(r);
+    log_.debug("negotiation of task {}, round {}: {}", r.task_id, r.round,
+               r.kind == negotiation::ReplyKind::Refuse ? "refuses" : "proposes " + scenario_.agents[r.proposal].id);
+  }
+  beliefs_dirty_ = beliefs_dirty_ || out_.beliefs_changed;
+  for (const auto& o : out_.to_republish) {
+    log_.info("task {}: the coordinator is still waiting for our outcome; published again", o.task_id);
+    outcomes_.push_back(o);
+  }
+  const auto to_execute = std::move(out_.to_execute);
+  out_.clear();
+  const AgentSpec& me = scenario_.agents[self_];
+  for (const auto& task : to_execute) {
+    if (options_.execute) {
+      options_.execute(task);
+    } else {
+      const double p = scenario_.outcome.success_probability(me.capabilities, task.requirements);
+      finish(task, outcome_draw(scenario_.seed, 0, task.task_id) <= p);
+    }
+  }
+}
+
+void AgentNode::finish(const Assignment& task, bool success) {
+  if (!agent_.holds(task.task_id)) {
+    log_.info("task {} was reallocated while in hand; its outcome is not reported", task.task_id);
+    return;
+  }
+  AgentLogic::Output done;
+  outcomes_.push_back(agent_.complete(task.task_id, success, done));
+  journal(done);
+  for (const auto& p : done.preferences) port_.publish(p);
+  beliefs_dirty_ = beliefs_dirty_ || done.beliefs_changed;
+  status_dirty_ = true;
+  log_.debug("task {}: {}", task.task_id, success ? "success" : "failure");
+}
+
+void AgentNode::on_assignment(const Assignment& a) {
+  check(agent_.on_assignment(a, out_), "assignment", a.task_id);
+  flush();
+}
+
+void AgentNode::on_direct_assignment(const Assignment& a) {
+  check(agent_.on_direct_assignment(a, out_), "direct assignment", a.task_id);
+  flush();
+}
+
+void AgentNode::on_result(const TaskResult& r) {
+  check(agent_.on_result(r, out_), "result", r.decision.task_id);
+  flush();
+}
+
+void AgentNode::on_call(const negotiation::Call& c) {
+  check(agent_.on_negotiation_call(c, out_), "negotiation call", c.task_id);
+  flush();
+}
+
+void AgentNode::on_announcement(const TaskAnnouncement& a) {
+  check(agent_.on_announcement(a, out_), "announcement", a.task_id);
+  flush();
+}
+
+void AgentNode::on_coordinator_status(const CoordinatorStatus& s) {
+  // The coordinator missed one of our belief deltas: all of them again.
+  if (std::find(s.beliefs_wanted.begin(), s.beliefs_wanted.end(), self_) != s.beliefs_wanted.end()) {
+    beliefs_full_ = beliefs_dirty_ = true;
+  }
+  // A coordinator that restarted may have died before it heard our last outcomes: say them
+  // again. (What this agent missed meanwhile comes in the new incarnation's results.)
+  auto [it, fresh] = coordinators_.emplace(s.coordinator_id, s.incarnation);
+  if (fresh || it->second == s.incarnation) return;
+  it->second = s.incarnation;
+  const auto again = agent_.unconfirmed();
+  log_.info("{} restarted (incarnation {}): {} outcome(s) it has not confirmed are published again",
+            s.coordinator_id, s.incarnation, again.size());
+  outcomes_.insert(outcomes_.end(), again.begin(), again.end());
+}
+
+void AgentNode::on_beliefs_reader_joined() { beliefs_full_ = beliefs_dirty_ = true; }
+
+void AgentNode::on_rejected(Rejection r, const std::string& topic, const std::string& sender) {
+  agent_.count_rejection(r);
+  status_dirty_ = true;
+  log_.warn("dropped a sample on {} from {}: {}", topic, sender, rejection_key(r));
+}
+
+void AgentNode::tick(double now) {
+  if (started_ < 0) started_ = last_waiting_ = now;
+  if (!introduced_ && now - last_waiting_ >= 5.0) {
+    last_waiting_ = now;
+    log_.info("waiting for the coordinator: {}", port_.waiting_for());
+  }
+  // Introduce ourselves once the coordinator hears our outcomes and beliefs and we hear its
+  // decisions and results: an agent needs no other process.
+  if (!introduced_ && (port_.coordinator_ready(now) || now - started_ > options_.introduction_timeout)) {
+    introduced_ = true;
+    port_.publish(agent_.take_belief_update(true));
+    beliefs_full_ = false;
+    if (!to_republish_.empty() || !resumed_.to_execute.empty()) {
+      // A restart: what the previous incarnation may not have said, then the tasks it held.
+      outcomes_.insert(outcomes_.end(), to_republish_.begin(), to_republish_.end());
+      to_republish_.clear();
+      out_.to_execute = resumed_.to_execute;
+      resumed_.clear();
+      flush();
+      after_inputs();
+    }
+  }
+  if (now - last_status_ >= options_.status_period) {
+    last_status_ = now;
+    publish_status();
+  }
+}
+
+void AgentNode::after_inputs() {
+  // Saved first: a process killed after the publish restarts knowing what it told the team.
+  if (db_ && (!accepted_.empty() || !learned_.empty())) {
+    std::vector<AgentIndex> touched;
+    for (const auto& l : learned_) touched.push_back(l.assignee);
+    db_->save(accepted_, learned_, agent_.beliefs().beliefs_of(touched));
+    accepted_.clear();
+    learned_.clear();
+  }
+  if (outcomes_.empty()) return;
+  port_.publish(outcomes_);
+  if (db_) {
+    std::vector<std::uint64_t> ids;
+    for (const auto& o : outcomes_) ids.push_back(o.task_id);
+    db_->mark_published(ids);
+  }
+  outcomes_.clear();
+}
+
+void AgentNode::publish_state() {
+  // Beliefs once introduced (the introduction carries all of them first).
+  if (beliefs_dirty_ && introduced_) {
+    port_.publish(agent_.take_belief_update(beliefs_full_));
+    beliefs_full_ = false;
+  }
+  if (status_dirty_) publish_status();
+  beliefs_dirty_ = status_dirty_ = false;
+}
+
+void AgentNode::publish_status() {
+  port_.publish(AgentStatus{self_, incarnation_, agent_.load(), agent_.executed(), agent_.successes(),
+                            agent_.rejected_total()});
+}
+
+}  // namespace trustalloc::node

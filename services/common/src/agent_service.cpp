@@ -1,0 +1,170 @@
+#include "trustalloc/service/agent_service.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+namespace trustalloc::service {
+
+bool DdsAgentPort::coordinator_ready(double now) {
+  handshakes_.check(bus_, now, log_);
+  return bus_.matched_readers(dds::Topic::Outcomes) >= 1 && bus_.matched_readers(dds::Topic::Beliefs) >= 1 &&
+         bus_.matched_writers(dds::Topic::Assignments) >= 1 && bus_.matched_writers(dds::Topic::Results) >= 1 &&
+         handshakes_.settled(bus_, now);
+}
+
+std::string DdsAgentPort::waiting_for() const {
+  return fmt::format("outcomes {} and beliefs {} readers, assignments {} and results {} writers matched",
+                     bus_.matched_readers(dds::Topic::Outcomes), bus_.matched_readers(dds::Topic::Beliefs),
+                     bus_.matched_writers(dds::Topic::Assignments), bus_.matched_writers(dds::Topic::Results));
+}
+
+dds::RejectionHandler agent_rejections(EventLoop& loop, node::AgentNode* const& node) {
+  return [&loop, &node](Rejection r, dds::Topic t, const std::string& sender) {
+    loop.post([&node, r, t, sender] {
+      if (node) node->on_rejected(r, dds::topic_name(t), sender);
+    });
+  };
+}
+
+void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario, AgentIndex self,
+               spdlog::logger& log, std::function<void(const Assignment&)> receipt) {
+  // A late reader of our beliefs (a standby or restarted coordinator, `team status`) missed the
+  // deltas so far: the next update carries every belief.
+  bus.on_reader_matched(dds::Topic::Beliefs, [&] { loop.post([&] { node.on_beliefs_reader_joined(); }); });
+  for (auto t : {dds::Topic::Outcomes, dds::Topic::Beliefs, dds::Topic::Preferences, dds::Topic::AgentStatus}) {
+    bus.advertise(t);
+  }
+  if (scenario.team.negotiation.enabled) bus.advertise(dds::Topic::NegotiationReplies);
+  // Every input that comes alone is handled on the DDS thread when the event thread is idle
+  // (EventLoop::run_or_post): in a team of 100 each task reaches every agent, and waking a
+  // second thread for it was a third of an agent's CPU. Our own decisions also come to us alone
+  // ahead of the broadcast: a simulated task is done and its outcome sent from that thread.
+  bus.on_assignment([&, receipt](const Assignment& a) {
+    if (receipt) receipt(a);
+    loop.run_or_post([&node, a] { node.on_assignment(a); });
+  });
+  try {
+    bus.on_direct_assignment(self, [&, receipt](const Assignment& a) {
+      if (receipt) receipt(a);
+      loop.run_or_post([&node, a] { node.on_direct_assignment(a); });
+    });
+  } catch (const std::exception& e) {  // an optimisation: the broadcast carries every decision
+    log.warn("direct delivery of decisions is off ({}): with DDS Security, credentials made before "
+             "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again",
+             e.what());
+  }
+  // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
+  // learns its peers, from one writer instead of every teammate's (docs/architecture.md, "Who
+  // reads what"); also the catch-up of an agent that starts, restarts or was cut off.
+  bus.on_result([&](const TaskResult& r) { loop.run_or_post([&node, r] { node.on_result(r); }); });
+  bus.on_coordinator_status([&](const CoordinatorStatus& s) { loop.post([&node, s] { node.on_coordinator_status(s); }); });
+  if (scenario.team.negotiation.enabled) {
+    // Rounds come to this agent alone when it is a party (a coordinator whose credentials lack
+    // the direct topic broadcasts them instead).
+    auto on_call = [&](const negotiation::Call& c) { loop.post([&node, c] { node.on_call(c); }); };
+    bus.on_negotiation_call(on_call);
+    try {
+      bus.on_direct_call(self, on_call);
+    } catch (const std::exception& e) {
+      log.warn("negotiation rounds sent to this agent alone are off ({}): with DDS Security, credentials "
+               "made before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc security init` again",
+               e.what());
+    }
+  }
+  if (scenario.team.protocol == Protocol::Ask) {  // predicted preferences need no announcements
+    bus.on_announcement([&](const TaskAnnouncement& a) { loop.post([&node, a] { node.on_announcement(a); }); });
+  }
+  EventLoop::Hooks hooks;
+  hooks.tick = [&] {
+    const bool was_introduced = node.introduced();
+    node.tick(monotonic_seconds());
+    // Until introduced the tick watches the assembly; then it only times the status.
+    if (!was_introduced && node.introduced()) hooks.tick_period = std::chrono::milliseconds(250);
+  };
+  hooks.after_jobs = [&] { node.after_inputs(); };  // every task of a burst in one sample
+  hooks.coalesced = [&] { node.publish_state(); };
+  hooks.coalesce_gap = std::chrono::microseconds(1000);
+  hooks.tick_period = std::chrono::milliseconds(100);
+  loop.run(hooks);
+}
+
+namespace {
+
+// One outcome for `task` from a person or a script; nullopt at the end of the input.
+std::optional<bool> read_answer(const Assignment& task, const std::string& self, bool prompt) {
+  if (prompt) {
+    std::cout << "\n" << self << ": task " << task.task_id << " needs";
+    for (Eigen::Index i = 0; i < task.requirements.size(); ++i) {
+      std::cout << " λ̄" << i + 1 << "=" << task.requirements[i];
+    }
+    std::cout << "\n  did it succeed? [s]uccess / [f]ailure: " << std::flush;
+  }
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    for (auto& c : line) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (line == "s" || line == "success" || line == "1" || line == "y" || line == "yes") return true;
+    if (line == "f" || line == "failure" || line == "0" || line == "n" || line == "no") return false;
+    if (line.empty() || line[0] == '#') continue;
+    std::cerr << "  please answer s or f (got '" << line << "')\n";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::string self, bool prompt) {
+  // The loop and the node outlive every use: after a stop the thread touches nothing.
+  thread_ = std::thread([q = queue_, &loop, &node, self = std::move(self), prompt] {
+    for (;;) {
+      Assignment task;
+      {
+        std::unique_lock<std::mutex> lock(q->mutex);
+        q->ready.wait(lock, [&] { return !q->tasks.empty() || stop_requested(); });
+        if (stop_requested()) return;
+        task = q->tasks.front();
+        q->tasks.pop_front();
+      }
+      const auto success = read_answer(task, self, prompt);
+      if (stop_requested()) return;
+      if (!success) {
+        spdlog::warn("{}: no more outcomes on stdin; task {} stays unfinished", self, task.task_id);
+        return;
+      }
+      loop.post([&node, task, s = *success] {
+        if (node) node->finish(task, s);
+      });
+    }
+  });
+}
+
+PersonAnswers::~PersonAnswers() {
+  queue_->ready.notify_all();
+  thread_.detach();  // it may sit in getline; it checks the stop flag before touching anything
+}
+
+void PersonAnswers::ask(const Assignment& task) {
+  std::lock_guard<std::mutex> lock(queue_->mutex);
+  queue_->tasks.push_back(task);
+  queue_->ready.notify_one();
+}
+
+void Receipts::note(const Assignment& a) {
+  if (file_.empty() || a.assignee != self_) return;
+  const double at = monotonic_seconds();
+  std::lock_guard<std::mutex> lock(mutex_);
+  arrivals_.emplace_back(a.task_id, at);
+}
+
+void Receipts::write(spdlog::logger& log) const {
+  if (file_.empty()) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::ofstream out(file_);
+  for (const auto& [task, at] : arrivals_) out << task << ' ' << fmt::format("{:.9f}", at) << '\n';
+  if (!out) log.error("cannot write the receipts to {}", file_);
+}
+
+}  // namespace trustalloc::service

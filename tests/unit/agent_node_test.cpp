@@ -1,0 +1,237 @@
+// node::AgentNode: the trust-agent's lifecycle rules on an in-memory port — introduction,
+// persist-before-publish, resume after a restart, what it says again, when its beliefs go out.
+#include "builders.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/node/agent_node.hpp"
+#include "trustalloc/store/agent_store.hpp"
+
+#include <gtest/gtest.h>
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+using namespace trustalloc;
+
+namespace {
+
+// Records what the node sends; `ready` says whether the coordinator can be heard.
+struct RecordingPort : node::AgentPort {
+  bool ready = false;
+  std::vector<std::vector<Outcome>> outcomes;
+  std::vector<BeliefUpdate> beliefs;
+  std::vector<AgentStatus> statuses;
+  std::vector<Preference> preferences;
+  std::vector<negotiation::Reply> replies;
+  std::function<void(const std::vector<Outcome>&)> on_outcomes;  // called before recording
+  void publish(const std::vector<Outcome>& o) override {
+    if (on_outcomes) on_outcomes(o);
+    outcomes.push_back(o);
+  }
+  void publish(const BeliefUpdate& u) override { beliefs.push_back(u); }
+  void publish(const Preference& p) override { preferences.push_back(p); }
+  void publish(const negotiation::Reply& r) override { replies.push_back(r); }
+  void publish(const AgentStatus& s) override { statuses.push_back(s); }
+  bool coordinator_ready(double) override { return ready; }
+  std::string waiting_for() const override { return "the test"; }
+  std::vector<std::uint64_t> published_tasks() const {
+    std::vector<std::uint64_t> ids;
+    for (const auto& batch : outcomes) {
+      for (const auto& o : batch) ids.push_back(o.task_id);
+    }
+    return ids;
+  }
+};
+
+spdlog::logger& quiet() {
+  static spdlog::logger log("agent-node-test", std::make_shared<spdlog::sinks::null_sink_mt>());
+  return log;
+}
+
+struct AgentNodeTest : ::testing::Test {
+  Scenario scenario = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  AgentIndex arm = scenario.agent_index("arm");
+  AgentIndex rover = scenario.agent_index("rover");
+  RecordingPort port;
+  std::filesystem::path dir;
+
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          ("agent-node-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+  std::unique_ptr<node::AgentNode> make(node::AgentOptions options = {}, std::uint64_t incarnation = 1) {
+    return std::make_unique<node::AgentNode>(scenario, arm, incarnation, port, quiet(), std::move(options));
+  }
+  Assignment decision(std::uint64_t task, AgentIndex to, std::uint64_t sequence) const {
+    Assignment a;
+    a.task_id = task;
+    a.assignee = to;
+    a.requirements = test::make_task({0.3, 0.2});
+    a.sequence_number = sequence;
+    return a;
+  }
+  void introduce(node::AgentNode& n) {
+    port.ready = true;
+    n.tick(0.0);
+    ASSERT_TRUE(n.introduced());
+  }
+};
+
+TEST_F(AgentNodeTest, IntroducesItselfWithEveryBeliefOnceTheCoordinatorIsReady) {
+  auto n = make();
+  n->tick(0.0);
+  n->tick(1.0);
+  EXPECT_FALSE(n->introduced());
+  EXPECT_TRUE(port.beliefs.empty()) << "no beliefs before the coordinator hears them";
+  EXPECT_FALSE(port.statuses.empty()) << "the status goes out from the start (its liveliness)";
+  port.ready = true;
+  n->tick(1.1);
+  ASSERT_TRUE(n->introduced());
+  ASSERT_EQ(port.beliefs.size(), 1u);
+  EXPECT_TRUE(port.beliefs[0].full);
+  EXPECT_EQ(port.beliefs[0].beliefs.size(), scenario.agents.size());
+  n->tick(1.2);
+  n->publish_state();
+  EXPECT_EQ(port.beliefs.size(), 1u) << "nothing changed since";
+}
+
+TEST_F(AgentNodeTest, IntroducesItselfAnywayOnceTheTimeoutHasPassed) {
+  auto n = make();
+  n->tick(100.0);
+  n->tick(129.0);
+  EXPECT_FALSE(n->introduced());
+  n->tick(130.5);
+  EXPECT_TRUE(n->introduced());
+  ASSERT_EQ(port.beliefs.size(), 1u);
+  EXPECT_TRUE(port.beliefs[0].full);
+}
+
+TEST_F(AgentNodeTest, ADirectDecisionIsDoneAtOnceAndItsBroadcastCopyIsNoNews) {
+  auto n = make();
+  introduce(*n);
+  n->on_direct_assignment(decision(1, arm, 1));
+  n->after_inputs();
+  ASSERT_EQ(port.outcomes.size(), 1u);
+  EXPECT_EQ(port.published_tasks(), std::vector<std::uint64_t>{1});
+  n->on_assignment(decision(1, arm, 1));
+  n->after_inputs();
+  EXPECT_EQ(port.outcomes.size(), 1u);
+  EXPECT_EQ(n->logic().executed(), 1u);
+}
+
+TEST_F(AgentNodeTest, SavesABurstBeforeItPublishesItsOutcomes) {
+  node::AgentOptions options;
+  options.state = (dir / "arm.sqlite").string();
+  auto n = make(options);
+  introduce(*n);
+  bool checked = false;
+  port.on_outcomes = [&](const std::vector<Outcome>&) {
+    store::AgentStore reader(options.state, scenario, arm);
+    const auto saved = reader.load();
+    ASSERT_EQ(saved.learned.size(), 1u);
+    EXPECT_EQ(saved.learned[0].task_id, 7u);
+    EXPECT_EQ(saved.unpublished, std::vector<std::uint64_t>{7}) << "not marked published before the publish";
+    checked = true;
+  };
+  n->on_direct_assignment(decision(7, arm, 1));
+  n->after_inputs();
+  EXPECT_TRUE(checked);
+  store::AgentStore reader(options.state, scenario, arm);
+  EXPECT_TRUE(reader.load().unpublished.empty()) << "marked published after it";
+}
+
+TEST_F(AgentNodeTest, ARestartSaysAgainWhatItMayNotHaveSaidThenDoesWhatItHeld) {
+  node::AgentOptions held;
+  held.state = (dir / "arm.sqlite").string();
+  std::vector<Assignment> handed;
+  held.execute = [&](const Assignment& a) { handed.push_back(a); };  // a person, slow to answer
+  {
+    auto first = make(held, 1);
+    introduce(*first);
+    first->on_direct_assignment(decision(1, arm, 1));
+    first->on_direct_assignment(decision(2, arm, 2));
+    ASSERT_EQ(handed.size(), 2u);
+    first->finish(handed[0], true);  // task 1 done; task 2 still in hand
+    port.on_outcomes = [](const std::vector<Outcome>&) { throw std::runtime_error("killed"); };
+    EXPECT_THROW(first->after_inputs(), std::runtime_error);  // saved, then killed in the publish
+  }
+  port = RecordingPort{};
+  node::AgentOptions simulated;
+  simulated.state = held.state;
+  auto second = make(simulated, 2);
+  EXPECT_EQ(second->resumed_tasks(), 1u);
+  second->tick(0.0);
+  EXPECT_TRUE(port.outcomes.empty()) << "nothing before the coordinator can hear it";
+  port.ready = true;
+  second->tick(0.1);
+  EXPECT_EQ(port.published_tasks(), (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_EQ(second->logic().executed(), 2u);
+}
+
+TEST_F(AgentNodeTest, SaysItsUnconfirmedOutcomesAgainToACoordinatorThatRestarted) {
+  auto n = make();
+  introduce(*n);
+  n->on_direct_assignment(decision(1, arm, 1));
+  n->on_direct_assignment(decision(2, arm, 2));
+  n->after_inputs();
+  TaskResult confirmed{decision(2, arm, 2), true};
+  confirmed.success = port.outcomes.back().back().success;
+  n->on_result(confirmed);  // the ledger has task 2
+  CoordinatorStatus status;
+  status.coordinator_id = "coordinator";
+  status.incarnation = 10;
+  n->on_coordinator_status(status);
+  n->after_inputs();
+  EXPECT_EQ(port.outcomes.size(), 1u) << "the first status of a coordinator is no restart";
+  status.incarnation = 11;
+  n->on_coordinator_status(status);
+  n->after_inputs();
+  ASSERT_EQ(port.outcomes.size(), 2u);
+  EXPECT_EQ(port.outcomes[1].size(), 1u);
+  EXPECT_EQ(port.outcomes[1][0].task_id, 1u) << "only what the ledger has not confirmed";
+}
+
+TEST_F(AgentNodeTest, SendsEveryBeliefToALateReaderAndWhenTheCoordinatorAsks) {
+  auto n = make();
+  introduce(*n);
+  n->on_beliefs_reader_joined();
+  n->publish_state();
+  ASSERT_EQ(port.beliefs.size(), 2u);
+  EXPECT_TRUE(port.beliefs[1].full);
+  n->on_result({decision(3, rover, 1), true});
+  n->publish_state();
+  ASSERT_EQ(port.beliefs.size(), 3u);
+  EXPECT_FALSE(port.beliefs[2].full) << "what changed: rover";
+  EXPECT_EQ(port.beliefs[2].beliefs.size(), 1u);
+  CoordinatorStatus status;
+  status.coordinator_id = "coordinator";
+  status.beliefs_wanted = {rover, arm};
+  n->on_coordinator_status(status);
+  n->publish_state();
+  ASSERT_EQ(port.beliefs.size(), 4u);
+  EXPECT_TRUE(port.beliefs[3].full);
+}
+
+TEST_F(AgentNodeTest, APersonsAnswerForATaskReallocatedMeanwhileIsNotReported) {
+  node::AgentOptions options;
+  std::vector<Assignment> handed;
+  options.execute = [&](const Assignment& a) { handed.push_back(a); };
+  auto n = make(options);
+  introduce(*n);
+  n->on_direct_assignment(decision(4, arm, 1));
+  ASSERT_EQ(handed.size(), 1u);
+  n->on_assignment(decision(4, rover, 2));  // reallocated while the person was deciding
+  n->finish(handed[0], true);
+  n->after_inputs();
+  EXPECT_TRUE(port.outcomes.empty());
+  EXPECT_EQ(n->logic().executed(), 0u);
+}
+
+}  // namespace
