@@ -2,7 +2,7 @@
 add_subdirectory(common)
 
 add_executable(coordinator coordinator/main.cpp)
-target_link_libraries(coordinator PRIVATE trustalloc::service trustalloc::report trustalloc::store trustalloc_warnings)
+target_link_libraries(coordinator PRIVATE trustalloc::service trustalloc::node trustalloc_warnings)
 
 add_executable(trust-agent trust_agent/main.cpp)
 target_link_libraries(trust-agent PRIVATE trustalloc::service trustalloc::node trustalloc_warnings)

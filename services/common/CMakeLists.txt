@@ -2,6 +2,7 @@
 find_package(spdlog REQUIRED)
 add_library(trustalloc_service
   src/agent_service.cpp
+  src/coordinator_service.cpp
   src/handshake_watch.cpp
   src/runtime.cpp
   src/service_config.cpp

@@ -1,0 +1,293 @@
+#include "trustalloc/node/coordinator_node.hpp"
+
+#include "trustalloc/core/team_simulation.hpp"
+#include "trustalloc/report/negotiation_report.hpp"
+#include "trustalloc/store/ledger_store.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+namespace trustalloc::node {
+
+namespace {
+
+std::unique_ptr<store::LedgerStore> open_ledger(const std::string& path, const Scenario& scenario) {
+  return path.empty() ? nullptr : std::make_unique<store::LedgerStore>(path, scenario);
+}
+
+}  // namespace
+
+CoordinatorNode::CoordinatorNode(const Scenario& scenario, CoordinatorPort& port, spdlog::logger& log,
+                                 CoordinatorOptions options, double now)
+    : scenario_(scenario),
+      port_(port),
+      log_(log),
+      options_(std::move(options)),
+      db_(open_ledger(options_.state, scenario)),
+      saved_(db_ ? db_->load() : std::vector<LedgerRecord>{}),
+      // A coordinator that finds a ledger resumes from it: as a standby (it follows the traffic,
+      // sends nothing) until the team is there, then it takes over from itself.
+      resuming_(!options_.standby && !saved_.empty()),
+      coordination_(scenario, options_.standby || resuming_ ? Coordination::Role::Standby : Coordination::Role::Active),
+      reports_(scenario.agents.size()),
+      heard_(scenario.agents.size(), false),
+      started_(options_.standby),  // a standby decides nothing: it records tasks as they come
+      start_(now),
+      last_waiting_(now) {
+  if (!saved_.empty()) {
+    Coordination::Output none;  // a standby's restore publishes nothing
+    coordination_.restore(saved_, now, none);
+    log_.info("resumed from {}: {} tasks, {} final", options_.state, saved_.size(),
+              coordination_.counters().tasks_completed);
+    saved_.clear();
+  }
+}
+
+CoordinatorNode::~CoordinatorNode() = default;
+
+void CoordinatorNode::check(std::optional<Rejection> r, const char* what, std::uint64_t id) {
+  if (r) log_.warn("dropped {} for task {}: {}", what, id, rejection_key(*r));
+}
+
+void CoordinatorNode::on_task(const TaskRequest& t, double now) {
+  if (!started_) {
+    early_.push_back(t);
+    return;
+  }
+  check(coordination_.on_task(t, now, out_), "a task request", t.task_id);
+}
+
+void CoordinatorNode::on_beliefs(const BeliefUpdate& b, double now) {
+  if (b.agent < heard_.size()) heard_[b.agent] = true;
+  if (auto r = coordination_.on_beliefs(b, now, out_)) {
+    log_.warn("dropped beliefs of {} at version {}: {}", scenario_.agents[b.agent].id, b.version, rejection_key(*r));
+  }
+}
+
+void CoordinatorNode::on_preference(const Preference& p, double now) {
+  check(coordination_.on_preference(p, now, out_), "a preference", p.task_id);
+}
+
+void CoordinatorNode::on_outcome(const Outcome& o, double now) {
+  check(coordination_.on_outcome(o, now, out_), "an outcome", o.task_id);
+}
+
+void CoordinatorNode::on_reply(const negotiation::Reply& r, double now) {
+  check(coordination_.on_negotiation_reply(r, now, out_), "a negotiation reply", r.task_id);
+}
+
+void CoordinatorNode::on_agent_status(const AgentStatus& s, double now) {
+  if (s.agent >= reports_.size()) return;
+  reports_[s.agent].status = s;
+  const bool was_lost = coordination_.lost(s.agent);
+  coordination_.on_agent_status(s, now, out_);
+  if (was_lost && !coordination_.lost(s.agent)) {
+    log_.info("{} is back (incarnation {})", scenario_.agents[s.agent].id, s.incarnation);
+  }
+}
+
+void CoordinatorNode::on_agent_lost(const std::string& writer, std::optional<AgentIndex> agent, double now) {
+  if (!agent || *agent >= reports_.size()) {
+    log_.warn("a writer's liveliness expired ({}), not an agent this coordinator had heard", writer);
+    return;
+  }
+  reports_[*agent].lost = true;
+  log_.warn("{} lost (liveliness expired, writer {}); its tasks are reallocated in {:.1f} s unless it returns",
+            scenario_.agents[*agent].id, writer, scenario_.team.reallocation_grace);
+  coordination_.on_agent_lost(*agent, now, out_);
+}
+
+void CoordinatorNode::on_decision(const Assignment& a, double now) {
+  if (coordination_.role() != Coordination::Role::Standby) return;  // ours now
+  check(coordination_.on_decision(a, now), "a decision of the primary", a.task_id);
+}
+
+void CoordinatorNode::on_result(const TaskResult& r, double now) {
+  if (coordination_.role() != Coordination::Role::Standby) return;
+  check(coordination_.on_result(r, now), "a result of the primary", r.decision.task_id);
+}
+
+void CoordinatorNode::on_primary_status(const CoordinatorStatus& s) {
+  if (!s.finished || coordination_.role() != Coordination::Role::Standby) return;
+  log_.info("the primary coordinator finished the run; the standby stops");
+  if (options_.stop) options_.stop();
+}
+
+void CoordinatorNode::on_primary_lost(const std::string& writer, double now) {
+  if (coordination_.role() != Coordination::Role::Standby || primary_lost_at_) return;
+  primary_lost_at_ = now;
+  log_.warn("the primary coordinator's liveliness expired (writer {}); taking over in {:.2f} s", writer,
+            options_.take_over_margin);
+}
+
+void CoordinatorNode::on_rejected(Rejection r, const std::string& topic, const std::string& sender,
+                                  bool negotiation_reply, double now) {
+  coordination_.count_rejection(r);
+  if (negotiation_reply) {
+    coordination_.on_negotiation_malformed(
+        std::string("a reply dropped by validation (") + rejection_key(r) + ") from " + sender, now);
+  }
+  log_.warn("dropped a sample on {} from {}: {}", topic, sender, rejection_key(r));
+}
+
+void CoordinatorNode::after_inputs() {
+  // Saved first: a coordinator killed after the publish restarts with what it told the team.
+  const auto changed = coordination_.take_changed();
+  if (db_) db_->save(coordination_.records(changed));
+  for (const auto& a : out_.announcements) port_.publish(a);
+  for (const auto& c : out_.calls) port_.publish(c);
+  for (const auto& t : out_.transcripts) {
+    port_.publish(t);
+    const std::string& to = scenario_.agents[t.result->assignee].id;
+    log_.info("task {} negotiated: {} after {} round{}", t.task_id,
+              t.result->agreed ? "agreed on " + to : "fallback to " + to + " (" + t.result->reason + ")",
+              t.result->rounds, t.result->rounds == 1 ? "" : "s");
+    if (log_.should_log(spdlog::level::debug)) {
+      std::vector<std::string> ids;
+      for (const auto& a : scenario_.agents) ids.push_back(a.id);
+      log_.debug("transcript of task {}:\n{}", t.task_id, report::transcript_text(t, ids));
+    }
+  }
+  if (!out_.assignments.empty()) port_.publish(out_.assignments);  // every decision of a burst in one sample
+  for (const auto& r : out_.results) port_.publish(r);
+  for (const auto& a : out_.assignments) {
+    log_.debug("task {} → {}{}", a.task_id, scenario_.agents[a.assignee].id,
+               a.agreed ? "" : " (disagreement, settled by the rule)");
+  }
+  out_.clear();
+}
+
+bool CoordinatorNode::all_heard() const {
+  return std::all_of(heard_.begin(), heard_.end(), [](bool h) { return h; });
+}
+
+void CoordinatorNode::start_deciding(double now) {
+  started_ = true;
+  for (const auto& t : early_) check(coordination_.on_task(t, now, out_), "a task request", t.task_id);
+  early_.clear();
+}
+
+void CoordinatorNode::assemble(double now) {
+  const std::size_t n = scenario_.agents.size();
+  const int readers = port_.decision_readers();
+  // Every agent's reader, and the handshakes settled: a tool's or a rogue's reader counts too.
+  const bool matched = readers >= static_cast<int>(n) && port_.handshakes_settled(now);
+  if (now - last_waiting_ >= 5.0) {  // who is missing, while the team assembles
+    last_waiting_ = now;
+    std::string missing;
+    for (std::size_t a = 0; a < n; ++a) missing += heard_[a] ? "" : " " + scenario_.agents[a].id;
+    log_.info("assembling: beliefs heard from {} of {} agents{}{}, {} of {} assignment readers matched",
+              std::count(heard_.begin(), heard_.end(), true), n, missing.empty() ? "" : " (missing:",
+              missing.empty() ? "" : missing + ")", readers, n);
+  }
+  if ((all_heard() && matched) || now - start_ > options_.assemble_timeout) {
+    if (!(all_heard() && matched)) log_.warn("starting without the whole team");
+    log_.info("team assembled in {:.2f} s", now - start_);
+    start_deciding(now);
+  }
+}
+
+void CoordinatorNode::tick(double now) {
+  if (now - last_assert_ >= 0.25) {  // the coordinator's writers have a 1 s liveliness lease
+    last_assert_ = now;
+    port_.assert_liveliness();
+  }
+  // The task requests heard so far come again from the task source's durable history after a
+  // rejoin: dropped here, not counted twice.
+  if (!started_ && now - start_ < options_.assemble_timeout && port_.check_handshakes(now)) early_.clear();
+  if (coordination_.role() == Coordination::Role::Standby) {
+    if (resuming_ && !started_) {
+      if ((all_heard() && port_.decision_readers() >= static_cast<int>(scenario_.agents.size())) ||
+          now - start_ > options_.assemble_timeout) {
+        coordination_.take_over(now, out_);
+        log_.info("team assembled in {:.2f} s; resumed as the active coordinator: {} tasks unfinished, "
+                  "{} decisions in force published again",
+                  now - start_, coordination_.unfinished(), out_.assignments.size());
+        start_deciding(now);
+        after_inputs();
+      }
+    } else if (primary_lost_at_ && now - *primary_lost_at_ >= options_.take_over_margin) {
+      took_over_at_ = now;
+      coordination_.take_over(now, out_);
+      log_.warn("took over as the active coordinator {:.3f} s after the primary was lost: {} tasks "
+                "unfinished, {} decisions in force published again",
+                now - *primary_lost_at_, coordination_.unfinished(), out_.assignments.size());
+      after_inputs();
+    }
+    return;  // a standby publishes nothing, not even its status
+  }
+  if (!started_) assemble(now);
+  coordination_.on_tick(now, out_);
+  after_inputs();
+  maybe_summarise(now);
+  maybe_publish_status(now);
+}
+
+void CoordinatorNode::maybe_summarise(double now) {
+  const auto expected = static_cast<std::uint64_t>(scenario_.tasks_per_run);
+  const bool done = coordination_.counters().tasks_completed >= expected;
+  if (done && finished_at_ == 0) finished_at_ = now;
+  if (!done || summary_written_) return;
+  // Give the agents a moment to report their last beliefs and status before summarising.
+  std::uint64_t executed = 0;
+  for (const auto& r : reports_) executed += r.status ? r.status->executed : 0;
+  const bool settled = executed >= expected &&
+                       std::all_of(coordination_.beliefs().begin(), coordination_.beliefs().end(),
+                                   [&](const BeliefSnapshot& b) { return b.version >= expected; });
+  if (!settled && now - finished_at_ <= 2.0) return;
+  summary_written_ = true;
+  if (!options_.summary.empty()) {
+    const std::string tmp = options_.summary + ".tmp";
+    std::ofstream(tmp) << summary(now).dump(2) << "\n";
+    std::filesystem::rename(tmp, options_.summary);
+    log_.info("summary written to {}", options_.summary);
+  }
+  log_.info("{} tasks completed, {} lost", coordination_.counters().tasks_completed, coordination_.unfinished());
+  publish_status(true);
+  if (!options_.stay && options_.stop) options_.stop();
+}
+
+nlohmann::ordered_json CoordinatorNode::summary(double) const {
+  // The same seed with the coordinator deciding alone, for comparison: in memory, in a blink.
+  std::optional<report::Baseline> baseline;
+  if (scenario_.team.negotiation.enabled) {
+    Scenario alone = scenario_;
+    alone.team.negotiation.enabled = false;
+    TeamSimulation team(alone, alone.seed);
+    team.run();
+    baseline = report::Baseline{"the same seed, negotiation off (the coordinator decides by the fallback rule)",
+                                team_total_reward(alone, team.coordinator), team.coordinator.counters().successes};
+  }
+  auto s = report::team_summary_json(scenario_, coordination_, reports_, finished_at_ - start_, baseline, start_);
+  if (took_over_at_) {
+    s["failover"] = {{"primary_lost_at_s", *primary_lost_at_ - start_},
+                     {"took_over_at_s", *took_over_at_ - start_},
+                     {"took_over_after_s", *took_over_at_ - *primary_lost_at_}};
+  }
+  return s;
+}
+
+void CoordinatorNode::publish_status(bool finished) {
+  const auto& c = coordination_.counters();
+  std::uint64_t rejected = 0;
+  for (auto r : c.rejected) rejected += r;
+  port_.publish(CoordinatorStatus{options_.id, options_.incarnation, c.tasks_published, c.tasks_completed,
+                                  coordination_.unfinished(), rejected, finished, coordination_.beliefs_wanted()});
+}
+
+void CoordinatorNode::maybe_publish_status(double now) {
+  // Progress as it changes (at most every 0.2 s), and every second whatever happens: every
+  // agent and tool reads it.
+  if (now - last_status_ <= 0.2) return;
+  const auto& c = coordination_.counters();
+  const auto progress =
+      std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_, coordination_.beliefs_wanted());
+  if (progress != last_progress_ || now - last_status_ > 1.0) {
+    last_status_ = now;
+    last_progress_ = progress;
+    publish_status(summary_written_);
+  }
+}
+
+}  // namespace trustalloc::node

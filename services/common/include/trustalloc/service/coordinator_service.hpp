@@ -1,0 +1,51 @@
+#pragma once
+/// The coordinator process around a node::CoordinatorNode: its Fast DDS port (which decides
+/// what goes on the broadcast and what to one agent alone) and the wiring of the bus's inputs to
+/// the node on the event loop. The rules of the process's life are the node's (libs/node).
+
+#include "trustalloc/dds/bus.hpp"
+#include "trustalloc/node/coordinator_node.hpp"
+#include "trustalloc/service/handshake_watch.hpp"
+#include "trustalloc/service/runtime.hpp"
+
+#include <spdlog/logger.h>
+
+namespace trustalloc::service {
+
+/// A coordinator node's port on the team's bus. Advertises the coordinator's topics.
+class DdsCoordinatorPort : public node::CoordinatorPort {
+ public:
+  DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, spdlog::logger& log);
+  void publish(const TaskAnnouncement& announcement) override { bus_.publish(announcement); }
+  /// To each party alone (DirectCalls), or on the broadcast when the credentials lack that topic.
+  void publish(const negotiation::Call& call) override;
+  void publish(const negotiation::Transcript& transcript) override { bus_.publish(transcript); }
+  /// On the broadcast, one sample; a lone decision (the coordinator was idle: latency is what
+  /// counts) first to its assignee alone, which then hears it after one send instead of behind
+  /// every teammate's copy (docs/architecture.md, "Direct delivery").
+  void publish(const std::vector<Assignment>& decisions) override;
+  void publish(const TaskResult& result) override { bus_.publish(result); }
+  void publish(const CoordinatorStatus& status) override { bus_.publish(status); }
+  void assert_liveliness() override { bus_.assert_liveliness(); }
+  int decision_readers() const override { return bus_.matched_readers(dds::Topic::Assignments); }
+  bool check_handshakes(double now) override { return handshakes_.check(bus_, now, log_); }
+  bool handshakes_settled(double now) const override { return handshakes_.settled(bus_, now); }
+
+ private:
+  dds::Bus& bus_;
+  spdlog::logger& log_;
+  HandshakeWatch handshakes_;
+  bool direct_ = false;        // decisions also sent to their assignee alone
+  bool direct_calls_ = false;  // negotiation rounds sent to each party alone
+};
+
+/// The bus's rejection handler for a coordinator: handed to `node` on the event loop (`node` is
+/// set before the loop runs, after the bus exists).
+dds::RejectionHandler coordinator_rejections(EventLoop& loop, node::CoordinatorNode* const& node);
+
+/// Subscribes the coordinator's inputs (each handed to `node` on `loop`; a task request on the
+/// DDS thread when the loop is idle) and runs the loop until a stop is requested.
+void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node, const Scenario& scenario,
+                     bool standby, spdlog::logger& log);
+
+}  // namespace trustalloc::service

@@ -1,0 +1,215 @@
+// node::CoordinatorNode: the coordinator's lifecycle rules on an in-memory port — assembly,
+// the ledger saved before a decision goes out, resuming from it, the standby's take-over, the
+// summary.
+#include "builders.hpp"
+
+#include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/node/coordinator_node.hpp"
+#include "trustalloc/store/ledger_store.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+using namespace trustalloc;
+
+namespace {
+
+// Records what the node sends; `readers`: the agents' readers of decisions matched.
+struct RecordingPort : node::CoordinatorPort {
+  int readers = 0;
+  int liveliness = 0;
+  std::vector<Assignment> decisions;
+  std::vector<TaskResult> results;
+  std::vector<CoordinatorStatus> statuses;
+  std::function<void(const std::vector<Assignment>&)> on_decisions;  // called before recording
+  void publish(const TaskAnnouncement&) override {}
+  void publish(const negotiation::Call&) override {}
+  void publish(const negotiation::Transcript&) override {}
+  void publish(const std::vector<Assignment>& d) override {
+    if (on_decisions) on_decisions(d);
+    decisions.insert(decisions.end(), d.begin(), d.end());
+  }
+  void publish(const TaskResult& r) override { results.push_back(r); }
+  void publish(const CoordinatorStatus& s) override { statuses.push_back(s); }
+  void assert_liveliness() override { ++liveliness; }
+  int decision_readers() const override { return readers; }
+  bool check_handshakes(double) override { return false; }
+  bool handshakes_settled(double) const override { return true; }
+};
+
+spdlog::logger& quiet() {
+  static spdlog::logger log("coordinator-node-test", std::make_shared<spdlog::sinks::null_sink_mt>());
+  return log;
+}
+
+struct CoordinatorNodeTest : ::testing::Test {
+  Scenario scenario = [] {
+    Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+    s.team.negotiation.enabled = false;
+    s.tasks_per_run = 2;
+    return s;
+  }();
+  RecordingPort port;
+  std::filesystem::path dir;
+  int stops = 0;
+
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          ("coordinator-node-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+  node::CoordinatorOptions options() {
+    node::CoordinatorOptions o;
+    o.stop = [this] { ++stops; };
+    return o;
+  }
+  std::unique_ptr<node::CoordinatorNode> make(node::CoordinatorOptions o, double now = 0.0) {
+    return std::make_unique<node::CoordinatorNode>(scenario, port, quiet(), std::move(o), now);
+  }
+  // Every agent's introduction (all its beliefs, as in the scenario) and every reader matched.
+  void assemble(node::CoordinatorNode& n, double now) {
+    for (AgentIndex a = 0; a < scenario.agents.size(); ++a) n.on_beliefs(full_update(n.coordination().beliefs()[a]), now);
+    port.readers = static_cast<int>(scenario.agents.size());
+    n.tick(now);
+    ASSERT_TRUE(n.started());
+  }
+  static TaskRequest task(std::uint64_t id) { return {id, test::make_task({0.4, 0.3})}; }
+};
+
+TEST_F(CoordinatorNodeTest, DecidesNothingBeforeTheTeamHasAssembledThenWhatCameEarly) {
+  auto n = make(options());
+  n->on_task(task(1), 0.1);
+  n->after_inputs();
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) n->on_beliefs(full_update(n->coordination().beliefs()[a]), 0.2);
+  n->tick(0.3);
+  EXPECT_FALSE(n->started()) << "beliefs heard, but no agent's reader of decisions matched yet";
+  EXPECT_TRUE(port.decisions.empty());
+  port.readers = 4;
+  n->tick(0.4);
+  EXPECT_TRUE(n->started());
+  ASSERT_EQ(port.decisions.size(), 1u);
+  EXPECT_EQ(port.decisions[0].task_id, 1u);
+  EXPECT_GT(port.liveliness, 0) << "liveliness is asserted from the first tick";
+}
+
+TEST_F(CoordinatorNodeTest, DecidesWithoutTheWholeTeamOnceTheAssemblyTimesOut) {
+  auto n = make(options(), 100.0);
+  n->on_task(task(1), 100.1);
+  n->tick(129.0);
+  EXPECT_FALSE(n->started());
+  n->tick(130.5);
+  EXPECT_TRUE(n->started());
+  EXPECT_EQ(port.decisions.size(), 1u);
+}
+
+TEST_F(CoordinatorNodeTest, SavesTheLedgerBeforeADecisionGoesOut) {
+  auto o = options();
+  o.state = (dir / "ledger.sqlite").string();
+  auto n = make(o);
+  assemble(*n, 0.0);
+  bool checked = false;
+  port.on_decisions = [&](const std::vector<Assignment>& d) {
+    store::LedgerStore reader(o.state, scenario);
+    const auto saved = reader.load();
+    ASSERT_EQ(saved.size(), 1u);
+    EXPECT_EQ(saved[0].task_id, d[0].task_id);
+    EXPECT_EQ(saved[0].entry.state, TaskState::Assigned);
+    EXPECT_EQ(saved[0].entry.assignee, d[0].assignee);
+    checked = true;
+  };
+  n->on_task(task(1), 0.5);
+  n->after_inputs();
+  EXPECT_TRUE(checked);
+}
+
+TEST_F(CoordinatorNodeTest, ARestartResumesFromTheLedgerAndPublishesTheDecisionsInForceOnceTheTeamIsBack) {
+  auto o = options();
+  o.state = (dir / "ledger.sqlite").string();
+  Assignment first;
+  {
+    auto n = make(o);
+    assemble(*n, 0.0);
+    n->on_task(task(1), 0.5);
+    n->after_inputs();
+    ASSERT_EQ(port.decisions.size(), 1u);
+    first = port.decisions[0];
+  }
+  port = RecordingPort{};
+  auto again = make(o, 10.0);
+  EXPECT_EQ(again->coordination().role(), Coordination::Role::Standby) << "its own standby until the team is back";
+  again->tick(10.1);
+  EXPECT_TRUE(port.decisions.empty());
+  assemble(*again, 10.2);
+  EXPECT_EQ(again->coordination().role(), Coordination::Role::Active);
+  ASSERT_EQ(port.decisions.size(), 1u) << "the decision in force, for an agent that missed it";
+  EXPECT_EQ(port.decisions[0].task_id, first.task_id);
+  EXPECT_EQ(port.decisions[0].assignee, first.assignee);
+}
+
+TEST_F(CoordinatorNodeTest, AStandbyFollowsThePrimaryAndTakesOverAMarginAfterItIsLost) {
+  auto o = options();
+  o.standby = true;
+  o.summary = (dir / "summary.json").string();
+  auto n = make(o);
+  Assignment decided;
+  decided.task_id = 1;
+  decided.assignee = scenario.agent_index("arm");
+  decided.requirements = task(1).requirements;
+  decided.sequence_number = 1;
+  n->on_task(task(1), 0.1);
+  n->on_decision(decided, 0.2);
+  n->tick(1.0);
+  EXPECT_TRUE(port.decisions.empty()) << "a standby publishes nothing";
+  EXPECT_TRUE(port.statuses.empty()) << "not even its status";
+  n->on_primary_lost("primary-writer", 5.0);
+  n->tick(5.1);
+  EXPECT_TRUE(port.decisions.empty()) << "within the margin the agents may still hold the primary";
+  n->tick(5.31);
+  EXPECT_EQ(n->coordination().role(), Coordination::Role::Active);
+  ASSERT_EQ(port.decisions.size(), 1u);
+  EXPECT_EQ(port.decisions[0].assignee, decided.assignee);
+  // It finishes the run and says when it took over.
+  n->on_outcome({1, decided.assignee, true}, 5.4);
+  n->on_task(task(2), 5.5);
+  double now = 5.5;
+  while (port.decisions.size() < 2 && now < 20.0) n->tick(now += 0.1);  // past the wait for beliefs
+  ASSERT_EQ(port.decisions.size(), 2u);
+  n->on_outcome({2, port.decisions[1].assignee, false}, now);
+  n->tick(now + 0.1);
+  n->tick(now + 2.5);  // 2 s for the agents' last words
+  ASSERT_TRUE(n->summary_written());
+  std::ifstream in(o.summary);
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["tasks_completed"], 2);
+  ASSERT_TRUE(s.contains("failover"));
+  EXPECT_NEAR(s["failover"]["took_over_after_s"].get<double>(), 0.31, 1e-9);
+  EXPECT_EQ(stops, 1);
+}
+
+TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndEverySecondOtherwise) {
+  auto n = make(options());
+  assemble(*n, 0.0);
+  const auto after_assembly = port.statuses.size();
+  n->tick(0.1);
+  EXPECT_EQ(port.statuses.size(), after_assembly) << "at most every 0.2 s";
+  n->tick(0.5);
+  n->tick(0.8);
+  EXPECT_EQ(port.statuses.size(), after_assembly) << "nothing changed, within the second";
+  n->on_task(task(1), 0.9);
+  n->tick(1.0);
+  ASSERT_EQ(port.statuses.size(), after_assembly + 1);
+  EXPECT_EQ(port.statuses.back().tasks_published, 1u);
+  n->tick(2.5);
+  EXPECT_EQ(port.statuses.size(), after_assembly + 2) << "every second whatever happens";
+}
+
+}  // namespace
