@@ -238,17 +238,38 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   if (std::find(available.begin(), available.end(), true) == available.end()) return;  // nobody to take it
   // The fallback rule over the views of the agents still alive, among them.
   const std::size_t n = scenario_.agents.size();
-  std::vector<double> mean(n, 0.0);
-  int views = 0;
+  std::vector<std::vector<double>> rewards;
   for (AgentIndex a = 0; a < n; ++a) {
     if (!available[a]) continue;
-    const Preference p = preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id, e.requirements, assigned_);
-    for (AgentIndex c = 0; c < n; ++c) mean[c] += p.expected_rewards[c];
-    ++views;
+    rewards.push_back(
+        preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id, e.requirements, assigned_).expected_rewards);
   }
-  for (double& m : mean) m /= views;
+  std::vector<const std::vector<double>*> views;
+  for (const auto& r : rewards) views.push_back(&r);
+  const AgentIndex to = negotiation::fallback_choice(views, available, decision_context(scenario_, assigned_));
+  reallocated(task_id, to, false, ++sequence_, now);
+  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence});
+}
+
+// Transitions of the ledger. Queued or deciding → assigned: a decision.
+void Coordination::decided(std::uint64_t task_id, AgentIndex assignee, bool agreed, std::uint64_t sequence, double now) {
+  LedgerEntry& e = ledger_.at(task_id);
+  e.state = TaskState::Assigned;
+  e.assignee = assignee;
+  e.agreed = agreed;
+  e.decided_at = now;
+  e.sequence = sequence;
+  ++assigned_[assignee];
+  ++in_flight_;
+  in_flight_tasks_.insert(task_id);
+  changed_.push_back(task_id);
+}
+
+// Assigned → assigned to another: a reallocation (of a lost agent's task, by this coordinator
+// or, followed by a standby, by the active one).
+void Coordination::reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence, double now) {
+  LedgerEntry& e = ledger_.at(task_id);
   const AgentIndex from = e.assignee;
-  const AgentIndex to = negotiation::best_candidate(mean, available, decision_context(scenario_, assigned_));
   if (lost_since_[from]) {
     FaultEvent& f = faults_[open_fault_[from]];
     f.reallocated.push_back(task_id);
@@ -257,12 +278,11 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   --assigned_[from];
   ++assigned_[to];
   e.assignee = to;
-  e.agreed = false;
+  e.agreed = agreed;
   e.decided_at = now;
+  e.sequence = sequence;
   ++counters_.reallocations;
   changed_.push_back(task_id);
-  e.sequence = ++sequence_;
-  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence});
 }
 
 void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
@@ -346,7 +366,6 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   const std::size_t n = scenario_.agents.size();
   // One view per agent: its answer when it gave one, else its preference evaluated from its
   // latest beliefs — the same function the agent itself runs.
-  std::vector<double> total(n, 0.0);
   std::vector<std::vector<double>> views(n);
   std::vector<AgentIndex> preferred(n, 0);
   bool agreed = true;
@@ -368,7 +387,6 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     if (!first) first = p.preferred;
     agreed = agreed && p.preferred == *first && voters[p.preferred];
     preferred[a] = p.preferred;
-    for (AgentIndex c = 0; c < n; ++c) total[c] += p.expected_rewards[c];
     views[a] = p.expected_rewards;
   }
   if (agreed) {
@@ -396,12 +414,13 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   }
   {
     // Negotiation off: the fallback rule at once — the candidate with the largest mean expected
-    // reward over every agent's view, with the usual tolerance and tie-break.
-    const auto counted = static_cast<double>(std::count(voters.begin(), voters.end(), true));
-    std::vector<double> mean(n);
-    for (AgentIndex c = 0; c < n; ++c) mean[c] = total[c] / counted;
+    // reward over every voter's view, with the usual tolerance and tie-break.
+    std::vector<const std::vector<double>*> counted;
+    for (AgentIndex a = 0; a < n; ++a) {
+      if (voters[a]) counted.push_back(&views[a]);
+    }
     ++counters_.fallbacks;
-    assign(task_id, negotiation::best_candidate(mean, voters, decision_context(scenario_, assigned_)), false, now, out);
+    assign(task_id, negotiation::fallback_choice(counted, voters, decision_context(scenario_, assigned_)), false, now, out);
   }
   return true;
 }
@@ -447,16 +466,8 @@ void Coordination::conclude(std::uint64_t task_id, double now, Output& out) {
 }
 
 void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out) {
-  LedgerEntry& e = ledger_.at(task_id);
-  e.state = TaskState::Assigned;
-  e.assignee = assignee;
-  e.agreed = agreed;
-  e.decided_at = now;
-  ++assigned_[assignee];
-  ++in_flight_;
-  in_flight_tasks_.insert(task_id);
-  changed_.push_back(task_id);
-  e.sequence = ++sequence_;
+  decided(task_id, assignee, agreed, ++sequence_, now);
+  const LedgerEntry& e = ledger_.at(task_id);
   out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence});
 }
 
@@ -475,27 +486,12 @@ std::optional<Rejection> Coordination::on_decision(const Assignment& d, double n
   if (e.state == TaskState::Succeeded || e.state == TaskState::Failed) return reject(Rejection::Stale);
   if (e.state == TaskState::Assigned) {
     if (d.sequence_number <= e.sequence) return reject(Rejection::Duplicate);
-    // A reallocation by the active coordinator.
-    --assigned_[e.assignee];
-    if (lost_since_[e.assignee]) {
-      FaultEvent& f = faults_[open_fault_[e.assignee]];
-      f.reallocated.push_back(d.task_id);
-      if (!f.reallocated_at) f.reallocated_at = now;
-    }
-    ++counters_.reallocations;
+    reallocated(d.task_id, d.assignee, d.agreed, d.sequence_number, now);  // by the active coordinator
   } else {
     queue_.erase(std::remove(queue_.begin(), queue_.end(), d.task_id), queue_.end());
-    e.state = TaskState::Assigned;
-    ++in_flight_;
-    in_flight_tasks_.insert(d.task_id);
     ++(d.agreed ? counters_.agreements : counters_.disagreements);
+    decided(d.task_id, d.assignee, d.agreed, d.sequence_number, now);
   }
-  ++assigned_[d.assignee];
-  changed_.push_back(d.task_id);
-  e.assignee = d.assignee;
-  e.agreed = d.agreed;
-  e.decided_at = now;
-  e.sequence = d.sequence_number;
   if (auto early = early_outcomes_.find(d.task_id); early != early_outcomes_.end()) {
     const Outcome o = early->second;
     early_outcomes_.erase(early);
@@ -514,15 +510,8 @@ void Coordination::take_over(double now, Output& out) {
   for (const auto& [id, o] : early_outcomes_) {
     auto it = ledger_.find(id);
     if (it == ledger_.end() || o.agent >= assigned_.size()) continue;  // unknown: nothing to finish
-    LedgerEntry& e = it->second;
     queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
-    e.state = TaskState::Assigned;
-    e.assignee = o.agent;
-    e.agreed = false;
-    e.decided_at = now;
-    ++assigned_[o.agent];
-    ++in_flight_;
-    in_flight_tasks_.insert(id);
+    decided(id, o.agent, false, it->second.sequence, now);
     Output none;
     on_outcome(o, now, none);
   }

@@ -356,23 +356,27 @@ void Mediator::fallback(double now, const std::string& reason, Output& out) {
   // The rule the coordinator applies alone: the largest mean expected total reward over every
   // party's latest utilities (the coordinator's estimate for a party that never spoke).
   const std::size_t n = context_.size();
-  std::vector<double> mean(n, 0.0);
-  int views = 0;
+  std::vector<const std::vector<double>*> views;
   for (const auto& p : parties_) {
     const std::vector<double>* u = p.position ? &p.position->utilities
                                               : (predicted_[p.index].size() == n ? &predicted_[p.index] : nullptr);
-    if (!u) continue;
-    for (std::size_t c = 0; c < n; ++c) mean[c] += (*u)[c];
-    ++views;
+    if (u) views.push_back(u);
   }
-  for (AgentIndex a : silent_) {  // counted as agreeing with their own views
-    for (std::size_t c = 0; c < n; ++c) mean[c] += predicted_[a][c];
-    ++views;
+  for (AgentIndex a : silent_) views.push_back(&predicted_[a]);  // counted as agreeing with their own views
+  finish(now, fallback_choice(views, available_, context_), false, reason, out);
+}
+
+AgentIndex fallback_choice(const std::vector<const std::vector<double>*>& views, const std::vector<bool>& available,
+                           const Context& context) {
+  const std::size_t n = context.size();
+  std::vector<double> mean(n, 0.0);
+  for (const auto* v : views) {
+    for (std::size_t c = 0; c < n; ++c) mean[c] += (*v)[c];
   }
-  if (views > 0) {
-    for (double& m : mean) m /= views;
+  if (!views.empty()) {
+    for (double& m : mean) m /= static_cast<double>(views.size());
   }
-  finish(now, best_candidate(mean, available_, context_), false, reason, out);
+  return best_candidate(mean, available, context);
 }
 
 void Mediator::finish(double now, AgentIndex assignee, bool agreed, const std::string& reason,

@@ -198,6 +198,9 @@ class Coordination {
   void reallocate(double now, Output& out);
   void republish(double now, Output& out);
   void reassign(std::uint64_t task_id, double now, Output& out);
+  // The ledger's transitions to Assigned: a decision (from Queued or Deciding), a reallocation.
+  void decided(std::uint64_t task_id, AgentIndex assignee, bool agreed, std::uint64_t sequence, double now);
+  void reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence, double now);
   std::vector<bool> alive() const;
   std::optional<Rejection> reject(Rejection r);
 

@@ -155,6 +155,13 @@ struct Transcript {
 AgentIndex best_candidate(const std::vector<double>& utilities, const std::vector<bool>& available,
                           const Context& context);
 
+/// The fallback rule, wherever a decision is made without agreement (negotiation off, a
+/// negotiation that ends without one, a reallocation): the best candidate (best_candidate) by
+/// the mean of `views`, each one member's expected total reward for every candidate, summed in
+/// the order given. No views: every candidate counts zero.
+AgentIndex fallback_choice(const std::vector<const std::vector<double>*>& views, const std::vector<bool>& available,
+                           const Context& context);
+
 /// Checks a reply's shape against a team of `team_size`; a reason when it is malformed.
 std::optional<std::string> malformed(const Reply& reply, std::size_t team_size);
 
