@@ -58,5 +58,5 @@ int main(int argc, char** argv) {
   service::run_coordinator(bus, loop, *coordinator, scenario, options.standby, *log);
   log->info("stopping");
   service::write_provenance(config, options.id, bus, *log);
-  return 0;
+  return loop.failure().empty() ? 0 : 1;
 }

@@ -69,5 +69,5 @@ int main(int argc, char** argv) {
   log->info("stopping: {} tasks executed, {} succeeded", agent->logic().executed(), agent->logic().successes());
   service::write_provenance(config, me.id, bus, *log);
   receipts.write(*log);
-  return 0;
+  return loop.failure().empty() ? 0 : 1;
 }

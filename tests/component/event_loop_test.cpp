@@ -9,6 +9,7 @@
 #include <future>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -146,6 +147,46 @@ TEST(EventLoop, BeforeTheLoopRunsAJobIsPosted) {
   hooks.after_jobs = [&] { loop.quit(); };
   loop.run(hooks);  // runs the posted job, then quits
   EXPECT_TRUE(ran);
+}
+
+}  // namespace
+}  // namespace trustalloc::service
+
+namespace trustalloc::service {
+namespace {
+
+// A job that throws (on the loop thread or on the DDS thread that ran it in place) ends the loop
+// with what failed: the main can then delete its DDS entities and exit with failure.
+TEST(EventLoop, AJobThatThrowsEndsTheLoopWithWhatFailedAndNothingReachesTheCaller) {
+  EventLoop loop;
+  EventLoop::Hooks hooks;
+  hooks.tick_period = 5ms;
+  std::atomic<bool> after_ran{false};
+  hooks.after_jobs = [&] { after_ran = true; };
+  std::thread thread([&] { loop.run(hooks); });
+  // Wait until it runs, then throw from an inline job, as a DDS listener thread would run it.
+  std::promise<void> started;
+  loop.post([&] { started.set_value(); });
+  started.get_future().wait();
+  while (!after_ran) std::this_thread::sleep_for(1ms);
+  bool ran_here = false;
+  for (int i = 0; i < 1000 && !ran_here; ++i) {
+    ran_here = loop.run_or_post([] { throw std::runtime_error("database is locked"); });
+    if (!ran_here) std::this_thread::sleep_for(1ms);
+  }
+  thread.join();  // run() returned by itself
+  EXPECT_TRUE(ran_here);
+  EXPECT_EQ(loop.failure(), "an input: database is locked");
+  EXPECT_FALSE(stop_requested()) << "the loop ends; the process-wide stop flag is the signals'";
+}
+
+TEST(EventLoop, AHookThatThrowsEndsTheLoopToo) {
+  EventLoop loop;
+  EventLoop::Hooks hooks;
+  hooks.tick_period = 1ms;
+  hooks.tick = [] { throw std::invalid_argument("no agent 7"); };
+  loop.run(hooks);  // returns
+  EXPECT_EQ(loop.failure(), "the periodic tick: no agent 7");
 }
 
 }  // namespace

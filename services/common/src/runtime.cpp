@@ -95,7 +95,7 @@ bool EventLoop::run_or_post(std::function<void()> job) {
   run_batch(batch, &job);
   // The coalesced hook too, when its gap allows: the loop thread is not woken at all.
   if (coalesced_pending_ && std::chrono::steady_clock::now() - last_coalesced_ >= hooks_->coalesce_gap) {
-    if (hooks_->coalesced) hooks_->coalesced();
+    if (hooks_->coalesced) guarded("publishing the state", hooks_->coalesced);
     coalesced_pending_ = false;
     last_coalesced_ = std::chrono::steady_clock::now();
   }
@@ -112,11 +112,30 @@ bool EventLoop::run_or_post(std::function<void()> job) {
   return true;
 }
 
+void EventLoop::guarded(const char* what, const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    {
+      std::lock_guard<std::mutex> lock(failure_mutex_);
+      if (failure_.empty()) failure_ = std::string(what) + ": " + e.what();
+    }
+    spdlog::error("{} failed: {}; stopping", what, e.what());
+    // quit() takes mutex_, never held while a job runs.
+    quit();
+  }
+}
+
+std::string EventLoop::failure() const {
+  std::lock_guard<std::mutex> lock(failure_mutex_);
+  return failure_;
+}
+
 void EventLoop::run_batch(std::deque<std::function<void()>>& batch, std::function<void()>* extra) {
-  for (auto& job : batch) job();
-  if (extra) (*extra)();
+  for (auto& job : batch) guarded("an input", job);
+  if (extra) guarded("an input", *extra);
   if (!batch.empty() || extra) {
-    if (hooks_->after_jobs) hooks_->after_jobs();
+    if (hooks_->after_jobs) guarded("publishing what the inputs decided", hooks_->after_jobs);
     coalesced_pending_ = true;
   }
 }
@@ -149,12 +168,12 @@ void EventLoop::run(const Hooks& hooks) {
     run_batch(batch, nullptr);
     const auto now = clock::now();
     if (coalesced_pending_ && now - last_coalesced_ >= hooks.coalesce_gap) {
-      if (hooks.coalesced) hooks.coalesced();
+      if (hooks.coalesced) guarded("publishing the state", hooks.coalesced);
       coalesced_pending_ = false;
       last_coalesced_ = now;
     }
     if (now >= next_tick) {
-      if (hooks.tick) hooks.tick();
+      if (hooks.tick) guarded("the periodic tick", hooks.tick);
       next_tick = clock::now() + hooks.tick_period;
     }
     owner_.store(std::thread::id{});

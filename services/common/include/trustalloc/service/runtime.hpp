@@ -56,14 +56,21 @@ class EventLoop {
     std::function<void()> coalesced;
     std::chrono::microseconds coalesce_gap{0};  ///< see coalesced
   };
-  /// Runs jobs and hooks until stop_requested() or quit().
+  /// Runs jobs and hooks until stop_requested() or quit(). A job or hook that throws (a
+  /// database that cannot be written, a bug in core) is logged with what it was and ends run()
+  /// as quit() would: the main then deletes its DDS entities and exits with failure(). Nothing
+  /// thrown reaches a DDS thread that ran a job through run_or_post.
   void run(const Hooks& hooks);
   /// Makes run() return after the current job.
   void quit();
+  /// What failed, when a job or hook threw (the first one); empty otherwise.
+  std::string failure() const;
 
  private:
   // Runs a batch of jobs (and `extra` after them), then the after-jobs hook; state_ held.
   void run_batch(std::deque<std::function<void()>>& batch, std::function<void()>* extra);
+  // Runs `f`; what it throws is logged as from `what`, kept in failure_, and stops the process.
+  void guarded(const char* what, const std::function<void()>& f);
 
   std::mutex mutex_;  // guards the queue, the quit flag and poked_; never held while a job runs
   std::condition_variable ready_;
@@ -75,6 +82,8 @@ class EventLoop {
   std::atomic<std::thread::id> owner_{};  // the thread holding state_, if any
   const Hooks* hooks_ = nullptr;          // while run() runs; guarded by state_
   bool coalesced_pending_ = false;        // guarded by state_
+  mutable std::mutex failure_mutex_;
+  std::string failure_;                   // guarded by failure_mutex_
   std::chrono::steady_clock::time_point last_coalesced_{};  // guarded by state_
 };
 
