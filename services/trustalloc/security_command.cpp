@@ -5,6 +5,7 @@
 #include "process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/dds/topics.hpp"
 
 #include <fmt/format.h>
 #include <sys/stat.h>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -40,18 +42,20 @@ const char* const kStandby = "coordinator-standby";
 const char* const kTaskSource = "task-source";
 const char* const kStatus = "status";
 
-// Topics in the default partition (the coordinator's and the task source's) and topics an agent
-// publishes in its own partition agent.<id>.
-const std::vector<std::string> kCoordinatorTopics = {
-    "trustalloc/announcements", "trustalloc/assignments", "trustalloc/coordinator_status",
-    "trustalloc/negotiation_calls", "trustalloc/negotiation_transcripts", "trustalloc/results",
-    "trustalloc/task_requests"};
-// The coordinator's decisions and negotiation rounds sent to one agent each, in partition
-// to.<id>: only that agent may read them.
-const std::vector<std::string> kDirectTopics = {"trustalloc/direct_assignments", "trustalloc/direct_negotiation_calls"};
-const std::vector<std::string> kAgentTopics = {"trustalloc/outcomes", "trustalloc/preferences",
-                                               "trustalloc/beliefs", "trustalloc/agent_status",
-                                               "trustalloc/negotiation_replies"};
+// The topics of each partition kind (dds::kTopics): the default partition's (the coordinator's
+// and the task source's), those sent to one agent each in to.<id> (only that agent may read
+// them), and those an agent publishes in its own partition agent.<id>.
+std::vector<std::string> topics_of(dds::Partition p, std::optional<dds::Publisher> publisher = std::nullopt) {
+  std::vector<std::string> names;
+  for (const auto& t : dds::kTopics) {
+    if (t.partition == p && (!publisher || t.publisher == *publisher)) names.push_back(t.name);
+  }
+  return names;
+}
+const std::vector<std::string> kCoordinatorTopics = topics_of(dds::Partition::Shared);
+const std::vector<std::string> kDirectTopics = topics_of(dds::Partition::Direct);
+const std::vector<std::string> kAgentTopics = topics_of(dds::Partition::Agent);
+const std::string kStatusTopic = dds::topic_name(dds::Topic::CoordinatorStatus);
 
 // Runs openssl with `args` (no shell), its output appended to `log`; throws on failure.
 void openssl(const std::vector<std::string>& args, const fs::path& log) {
@@ -154,14 +158,14 @@ std::string permissions_xml(const InitOptions& o, const std::string& name, bool 
     rules = criteria("publish", kCoordinatorTopics) + criteria("subscribe", kCoordinatorTopics) +
             criteria("publish", kDirectTopics, "to.*") + criteria("subscribe", kAgentTopics, "agent.*");
   } else if (name == kTaskSource) {
-    rules = criteria("publish", {"trustalloc/task_requests"}) +
-            criteria("subscribe", {"trustalloc/coordinator_status"});
+    rules = criteria("publish", topics_of(dds::Partition::Shared, dds::Publisher::TaskSource)) +
+            criteria("subscribe", {kStatusTopic});
   } else if (name == kStatus) {
-    rules = criteria("subscribe", {"trustalloc/coordinator_status"}) +
-            criteria("subscribe", {"trustalloc/agent_status", "trustalloc/beliefs"}, "agent.*");
+    rules = criteria("subscribe", {kStatusTopic}) +
+            criteria("subscribe", {dds::topic_name(dds::Topic::AgentStatus), dds::topic_name(dds::Topic::Beliefs)},
+                     "agent.*");
   } else if (is_agent) {
-    std::vector<std::string> heard = kCoordinatorTopics;
-    heard.erase(std::remove(heard.begin(), heard.end(), "trustalloc/task_requests"), heard.end());
+    const auto heard = topics_of(dds::Partition::Shared, dds::Publisher::Coordinator);
     rules = criteria("publish", kAgentTopics, "agent." + name) + criteria("subscribe", heard) +
             criteria("subscribe", kDirectTopics, "to." + name) + criteria("subscribe", kAgentTopics, "agent.*");
   }

@@ -6,6 +6,7 @@ add_executable(component_tests
   bus_undecodable_test.cpp
   bus_direct_test.cpp
   event_loop_test.cpp
+  topics_test.cpp
 )
 target_compile_definitions(component_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

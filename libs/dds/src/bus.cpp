@@ -37,7 +37,6 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-constexpr int kTopics = kTopicCount;
 
 // IDL type and pub-sub type of each topic.
 template <Topic T> struct Idl;
@@ -57,9 +56,9 @@ template <> struct Idl<Topic::DirectAssignments> { using Msg = msg::AssignmentBa
 template <> struct Idl<Topic::DirectCalls> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
 
 // Topics whose samples go to one agent each: a writer per agent in its partition "to.<id>".
-constexpr bool is_direct(Topic t) { return t == Topic::DirectAssignments || t == Topic::DirectCalls; }
-constexpr std::size_t direct_slot(Topic t) { return t == Topic::DirectAssignments ? 0 : 1; }
-constexpr Topic kDirectTopics[] = {Topic::DirectAssignments, Topic::DirectCalls};
+constexpr bool is_direct(Topic t) { return topic_info(t).partition == Partition::Direct; }
+constexpr std::size_t direct_slot(Topic t) { return static_cast<std::size_t>(index_within(t)); }
+constexpr int kDirectCount = count_of(Partition::Direct);
 
 // The partition of what is sent directly to agent `id` (the direct topics).
 std::string direct_partition(const std::string& id) { return "to." + id; }
@@ -186,25 +185,6 @@ class ValidatingListener : public fdds::DataReaderListener {
 
 }  // namespace
 
-const char* topic_name(Topic t) {
-  switch (t) {
-    case Topic::TaskRequests: return "trustalloc/task_requests";
-    case Topic::Announcements: return "trustalloc/announcements";
-    case Topic::Preferences: return "trustalloc/preferences";
-    case Topic::Assignments: return "trustalloc/assignments";
-    case Topic::Outcomes: return "trustalloc/outcomes";
-    case Topic::Beliefs: return "trustalloc/beliefs";
-    case Topic::AgentStatus: return "trustalloc/agent_status";
-    case Topic::CoordinatorStatus: return "trustalloc/coordinator_status";
-    case Topic::NegotiationCalls: return "trustalloc/negotiation_calls";
-    case Topic::NegotiationReplies: return "trustalloc/negotiation_replies";
-    case Topic::NegotiationTranscripts: return "trustalloc/negotiation_transcripts";
-    case Topic::Results: return "trustalloc/results";
-    case Topic::DirectAssignments: return "trustalloc/direct_assignments";
-    case Topic::DirectCalls: return "trustalloc/direct_negotiation_calls";
-  }
-  return "trustalloc/unknown";
-}
 
 namespace {
 
@@ -344,8 +324,8 @@ struct Bus::Impl {
   // process that has not started its work (Bus::rejoin).
   void rejoin() {
     std::unique_lock<std::shared_mutex> exclusive(entities);
-    std::array<bool, kTopics> had_writer{};
-    for (int t = 0; t < kTopics; ++t) had_writer[t] = endpoints[t].writer != nullptr;
+    std::array<bool, kTopicCount> had_writer{};
+    for (int t = 0; t < kTopicCount; ++t) had_writer[t] = endpoints[t].writer != nullptr;
     participant->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
     participant = nullptr;
@@ -355,16 +335,26 @@ struct Bus::Impl {
     const std::vector<DirectWriter> had_direct = direct;
     direct.assign(direct.size(), DirectWriter{});
     join();
-    recreate(had_writer, std::make_index_sequence<kTopics>{});
+    recreate(had_writer, std::make_index_sequence<kTopicCount>{});
     for (std::size_t a = 0; a < had_direct.size(); ++a) {
-      if (had_direct[a].writers[0]) direct_writer<Topic::DirectAssignments>(static_cast<AgentIndex>(a));
-      if (had_direct[a].writers[1]) direct_writer<Topic::DirectCalls>(static_cast<AgentIndex>(a));
+      recreate_direct(static_cast<AgentIndex>(a), had_direct[a], std::make_index_sequence<kTopicCount>{});
     }
     ++rejoins;
   }
 
+  template <typename Had, std::size_t... I>  // Had: DirectWriter, declared below
+  void recreate_direct(AgentIndex a, const Had& had, std::index_sequence<I...>) {
+    (recreate_direct_writer<static_cast<Topic>(I)>(a, had), ...);
+  }
+  template <Topic T, typename Had>
+  void recreate_direct_writer(AgentIndex a, const Had& had) {
+    if constexpr (is_direct(T)) {
+      if (had.writers[direct_slot(T)]) direct_writer<T>(a);
+    }
+  }
+
   template <std::size_t... I>
-  void recreate(const std::array<bool, kTopics>& had_writer, std::index_sequence<I...>) {
+  void recreate(const std::array<bool, kTopicCount>& had_writer, std::index_sequence<I...>) {
     (recreate_endpoint<static_cast<Topic>(I)>(had_writer[I]), ...);
   }
 
@@ -454,6 +444,21 @@ struct Bus::Impl {
     return w;
   }
 
+  // The writer of topic T: one, or for a direct topic one per agent, so that readers match
+  // before the first sample.
+  template <Topic T>
+  void advertise_one() {
+    if constexpr (is_direct(T)) {
+      for (std::size_t a = 0; a < team.agents.size(); ++a) direct_writer<T>(static_cast<AgentIndex>(a));
+    } else {
+      writer<T>();
+    }
+  }
+  template <std::size_t... I>
+  void advertise(Topic t, std::index_sequence<I...>) {
+    ((t == static_cast<Topic>(I) ? advertise_one<static_cast<Topic>(I)>() : void()), ...);
+  }
+
   template <Topic T, typename Core>
   bool publish_direct(AgentIndex to, const Core& value) {
     typename Idl<T>::Msg sample;
@@ -487,8 +492,8 @@ struct Bus::Impl {
     } catch (...) {
       std::unique_lock<std::shared_mutex> exclusive(entities);
       endpoints[static_cast<int>(T)].listener.reset();
-      const bool other = std::any_of(std::begin(kDirectTopics), std::end(kDirectTopics),
-                                     [&](Topic d) { return d != T && endpoints[static_cast<int>(d)].reader; });
+      bool other = false;
+      for (const auto& d : kTopics) other = other || (is_direct(d.topic) && d.topic != T && endpoints[static_cast<int>(d.topic)].reader);
       if (!other) {
         participant->delete_subscriber(direct_subscriber);
         direct_subscriber = nullptr;
@@ -597,12 +602,12 @@ struct Bus::Impl {
   fdds::Subscriber* subscriber = nullptr;
   fdds::Publisher* agent_publisher = nullptr;    // security on: agent topics, own partition
   fdds::Subscriber* agent_subscriber = nullptr;  // security on: agent topics, agent.*
-  std::array<Endpoint, kTopics> endpoints;
+  std::array<Endpoint, kTopicCount> endpoints;
   // The direct topics: a writer per agent (coordinator), by agent index; a reader in a subscriber
   // of partition "to.<self>" (agent), in endpoints[topic].
   struct DirectWriter {
     fdds::Publisher* publisher = nullptr;
-    std::array<fdds::DataWriter*, 2> writers{};  // by direct_slot
+    std::array<fdds::DataWriter*, kDirectCount> writers{};  // by direct_slot
   };
   std::vector<DirectWriter> direct;
   std::optional<AgentIndex> direct_self;
@@ -624,30 +629,7 @@ Bus::~Bus() = default;
 
 void Bus::advertise(Topic t) {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
-  switch (t) {
-    case Topic::TaskRequests: impl_->writer<Topic::TaskRequests>(); break;
-    case Topic::Announcements: impl_->writer<Topic::Announcements>(); break;
-    case Topic::Preferences: impl_->writer<Topic::Preferences>(); break;
-    case Topic::Assignments: impl_->writer<Topic::Assignments>(); break;
-    case Topic::Outcomes: impl_->writer<Topic::Outcomes>(); break;
-    case Topic::Beliefs: impl_->writer<Topic::Beliefs>(); break;
-    case Topic::AgentStatus: impl_->writer<Topic::AgentStatus>(); break;
-    case Topic::CoordinatorStatus: impl_->writer<Topic::CoordinatorStatus>(); break;
-    case Topic::NegotiationCalls: impl_->writer<Topic::NegotiationCalls>(); break;
-    case Topic::NegotiationReplies: impl_->writer<Topic::NegotiationReplies>(); break;
-    case Topic::NegotiationTranscripts: impl_->writer<Topic::NegotiationTranscripts>(); break;
-    case Topic::Results: impl_->writer<Topic::Results>(); break;
-    case Topic::DirectAssignments:  // one writer per agent, so that readers match before the first sample
-      for (std::size_t a = 0; a < impl_->team.agents.size(); ++a) {
-        impl_->direct_writer<Topic::DirectAssignments>(static_cast<AgentIndex>(a));
-      }
-      break;
-    case Topic::DirectCalls:
-      for (std::size_t a = 0; a < impl_->team.agents.size(); ++a) {
-        impl_->direct_writer<Topic::DirectCalls>(static_cast<AgentIndex>(a));
-      }
-      break;
-  }
+  impl_->advertise(t, std::make_index_sequence<kTopicCount>{});
 }
 
 void Bus::on_reader_matched(Topic t, std::function<void()> handler) {

@@ -24,18 +24,7 @@ std::string identity_of(const BusOptions& o) {
 
 }  // namespace
 
-bool is_agent_topic(Topic t) {
-  switch (t) {
-    case Topic::Outcomes:
-    case Topic::Preferences:
-    case Topic::Beliefs:
-    case Topic::AgentStatus:
-    case Topic::NegotiationReplies:
-      return true;
-    default:
-      return false;
-  }
-}
+bool is_agent_topic(Topic t) { return topic_info(t).partition == Partition::Agent; }
 
 std::string agent_partition(const std::string& id) { return "agent." + id; }
 

@@ -12,6 +12,7 @@
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
+#include "trustalloc/dds/topics.hpp"
 
 #include <array>
 #include <cstddef>
@@ -24,34 +25,6 @@
 
 namespace trustalloc::dds {
 
-/// The topics (idl/trustalloc.idl).
-enum class Topic {
-  TaskRequests,
-  Announcements,
-  Preferences,
-  Assignments,
-  Outcomes,
-  Beliefs,
-  AgentStatus,
-  CoordinatorStatus,
-  NegotiationCalls,
-  NegotiationReplies,
-  NegotiationTranscripts,
-  Results,
-  /// The coordinator's decisions again, each sent only to its assignee (partition "to.<id>"):
-  /// the assignee hears its task after one send instead of behind every teammate's copy of the
-  /// broadcast (docs/architecture.md, "Direct delivery"). The broadcast stays authoritative.
-  DirectAssignments,
-  /// A negotiation round, sent to each of its parties alone (partition "to.<id>", as above): an
-  /// agent that is not a party hears nothing of it (docs/negotiation.md, "Who takes part").
-  DirectCalls,
-};
-
-/// How many topics there are.
-inline constexpr int kTopicCount = 14;
-
-/// The DDS topic name of `t` ("trustalloc/assignments", ...); also its QoS profile's suffix.
-const char* topic_name(Topic t);
 
 /// What a bus let through from one other participant: the samples of each topic (indexed by
 /// Topic) that passed validation (and, when secured, the per-agent partition check) and reached
