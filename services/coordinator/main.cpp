@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   node = coordinator.get();
-  log->info("coordinating {} agents on domain {}, {} tasks expected", scenario.agents.size(), config.domain,
-            scenario.tasks_per_run);
+  log->info("coordinating {} agents on domain {}, {} tasks expected", scenario.agents.size(),
+            config.domain, scenario.tasks_per_run);
   service::run_coordinator(bus, loop, *coordinator, scenario, options.standby, *log);
   log->info("stopping");
   service::write_provenance(config, options.id, bus, *log);

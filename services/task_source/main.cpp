@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
     const double now = monotonic_seconds();
     if (now - last_heal < 0.1) return;
     last_heal = now;
-    if (bus.matched_readers(dds::Topic::TaskRequests) > 0 || !handshakes.check(bus, now, *log)) return;
+    if (bus.matched_readers(dds::Topic::TaskRequests) > 0 || !handshakes.check(bus, now, *log))
+      return;
     for (const auto& t : published) bus.publish(t);
     log->info("the {} tasks published so far, published again", published.size());
   };

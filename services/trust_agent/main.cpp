@@ -23,9 +23,10 @@ int main(int argc, char** argv) {
   app.add_flag("--outcomes-from-stdin", from_stdin,
                "Read one outcome per assigned task from stdin (s/f, success/failure, 1/0)");
   std::string receipts_file;
-  app.add_option("--receipts", receipts_file,
-                 "At exit, write here when each of this agent's assignments arrived: a line `TASK SECONDS` "
-                 "(monotonic clock, as the process's DDS listener had it; for `trustalloc bench e2e`)");
+  app.add_option(
+      "--receipts", receipts_file,
+      "At exit, write here when each of this agent's assignments arrived: a line `TASK SECONDS` "
+      "(monotonic clock, as the process's DDS listener had it; for `trustalloc bench e2e`)");
   auto log = service::make_logger("trust-agent");
   auto startup = service::start(app, argc, argv, flags, *log);
   if (startup.exit_code) return *startup.exit_code;
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   const Scenario scenario = std::move(startup.scenario);
   const AgentIndex self = scenario.agent_index(config.agent);
   if (self == scenario.agents.size()) {
-    log->error("agent '{}' is not in {} (--agent or agent: in --config)", config.agent, config.scenario);
+    log->error("agent '{}' is not in {} (--agent or agent: in --config)", config.agent,
+               config.scenario);
     return 2;
   }
   log = service::make_logger(config.agent);
@@ -66,7 +68,8 @@ int main(int argc, char** argv) {
   service::run_agent(bus, loop, *agent, scenario, self, *log,
                      receipts.enabled() ? [&](const Assignment& a) { receipts.note(a); }
                                         : std::function<void(const Assignment&)>{});
-  log->info("stopping: {} tasks executed, {} succeeded", agent->logic().executed(), agent->logic().successes());
+  log->info("stopping: {} tasks executed, {} succeeded", agent->logic().executed(),
+            agent->logic().successes());
   service::write_provenance(config, me.id, bus, *log);
   receipts.write(*log);
   return loop.failure().empty() ? 0 : 1;

@@ -40,10 +40,12 @@ std::optional<Json> rogue_report(const fs::path& log) {
 }  // namespace
 
 std::string adversary_name(const AdversarySpec& a, std::size_t index) {
-  return fmt::format("{}-{}", a.kind == AdversarySpec::Kind::Intruder ? "intruder" : "impostor", index + 1);
+  return fmt::format("{}-{}", a.kind == AdversarySpec::Kind::Intruder ? "intruder" : "impostor",
+                     index + 1);
 }
 
-std::vector<std::string> adversary_args(const AdversarySpec& a, std::size_t index, std::vector<std::string> common) {
+std::vector<std::string> adversary_args(const AdversarySpec& a, std::size_t index,
+                                        std::vector<std::string> common) {
   std::vector<std::string> args = {"rogue"};
   args.insert(args.end(), common.begin(), common.end());
   args.insert(args.end(), {"--json", "--seconds", fmt::format("{}", a.duration), "--first-task",
@@ -57,8 +59,9 @@ std::vector<std::string> adversary_args(const AdversarySpec& a, std::size_t inde
   return args;
 }
 
-Json adversaries_summary(const std::vector<AdversarySpec>& adversaries, const std::vector<double>& started_at_s,
-                         const fs::path& logs, const std::vector<std::string>& team) {
+Json adversaries_summary(const std::vector<AdversarySpec>& adversaries,
+                         const std::vector<double>& started_at_s, const fs::path& logs,
+                         const std::vector<std::string>& team) {
   // Who accepted what from whom: participant → (team process → topic → samples).
   std::map<std::string, std::map<std::string, std::map<std::string, std::uint64_t>>> heard;
   Json missing = Json::array();
@@ -71,7 +74,8 @@ Json adversaries_summary(const std::vector<AdversarySpec>& adversaries, const st
     const Json p = Json::parse(read_all(file));
     for (const auto& sender : p.at("accepted_from")) {
       for (const auto& [topic, n] : sender.at("accepted").items()) {
-        heard[sender.at("participant").get<std::string>()][process][topic] += n.get<std::uint64_t>();
+        heard[sender.at("participant").get<std::string>()][process][topic] +=
+            n.get<std::uint64_t>();
       }
     }
   }
@@ -81,11 +85,13 @@ Json adversaries_summary(const std::vector<AdversarySpec>& adversaries, const st
   for (std::size_t i = 0; i < adversaries.size(); ++i) {
     const AdversarySpec& a = adversaries[i];
     const std::string name = adversary_name(a, i);
-    Json entry = {{"name", name},
-                  {"kind", a.kind == AdversarySpec::Kind::Intruder ? "intruder" : "impostor"},
-                  {"as", a.kind == AdversarySpec::Kind::Impostor ? Json(a.as) : Json(nullptr)},
-                  {"started_at_s", i < started_at_s.size() && started_at_s[i] >= 0 ? Json(started_at_s[i]) : Json(nullptr)},
-                  {"for_s", a.duration}};
+    Json entry = {
+        {"name", name},
+        {"kind", a.kind == AdversarySpec::Kind::Intruder ? "intruder" : "impostor"},
+        {"as", a.kind == AdversarySpec::Kind::Impostor ? Json(a.as) : Json(nullptr)},
+        {"started_at_s",
+         i < started_at_s.size() && started_at_s[i] >= 0 ? Json(started_at_s[i]) : Json(nullptr)},
+        {"for_s", a.duration}};
     const auto report = rogue_report(logs / (name + ".log"));
     if (!report) {
       attributable = false;
@@ -129,8 +135,8 @@ Json adversaries_summary(const std::vector<AdversarySpec>& adversaries, const st
 }
 
 std::string adversaries_table(const Json& summary) {
-  std::string out = fmt::format("{:<12} {:<9} {:<8} {:<7} {:>9} {:>9}  {}\n", "adversary", "kind", "as", "victim",
-                                "accepted", "received", "accepted by topic");
+  std::string out = fmt::format("{:<12} {:<9} {:<8} {:<7} {:>9} {:>9}  {}\n", "adversary", "kind",
+                                "as", "victim", "accepted", "received", "accepted by topic");
   const Json adversaries = summary.value("adversaries", Json::array());
   for (const auto& a : adversaries) {
     std::string topics;
@@ -139,13 +145,15 @@ std::string adversaries_table(const Json& summary) {
       topics += fmt::format("{}{} {}", topics.empty() ? "" : ", ", topic, n.get<std::uint64_t>());
     }
     const auto number = [](const Json& j) { return j.is_null() ? std::string("?") : j.dump(); };
-    out += fmt::format("{:<12} {:<9} {:<8} {:<7} {:>9} {:>9}  {}\n", a.value("name", ""), a.value("kind", ""),
-                       a["as"].is_null() ? "-" : a["as"].get<std::string>(), a.value("victim", "?"),
-                       number(a.value("accepted_total", Json(nullptr))), number(a.value("received_total", Json(nullptr))),
+    out += fmt::format("{:<12} {:<9} {:<8} {:<7} {:>9} {:>9}  {}\n", a.value("name", ""),
+                       a.value("kind", ""), a["as"].is_null() ? "-" : a["as"].get<std::string>(),
+                       a.value("victim", "?"), number(a.value("accepted_total", Json(nullptr))),
+                       number(a.value("received_total", Json(nullptr))),
                        topics.empty() ? "nothing" : topics);
   }
-  out += fmt::format("rogue_accepted {}\n", summary["rogue_accepted"].is_null() ? "unknown (a rogue left no report)"
-                                                                                 : summary["rogue_accepted"].dump());
+  out += fmt::format("rogue_accepted {}\n", summary["rogue_accepted"].is_null()
+                                                ? "unknown (a rogue left no report)"
+                                                : summary["rogue_accepted"].dump());
   return out;
 }
 

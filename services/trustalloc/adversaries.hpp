@@ -26,19 +26,21 @@ std::string adversary_name(const AdversarySpec& a, std::size_t index);
 /// The `trustalloc rogue` arguments for adversary `index` (`common`: --scenario, --domain,
 /// --transport as the team has them). Each forges task ids from its own range, far above the
 /// scenario's.
-std::vector<std::string> adversary_args(const AdversarySpec& a, std::size_t index, std::vector<std::string> common);
+std::vector<std::string> adversary_args(const AdversarySpec& a, std::size_t index,
+                                        std::vector<std::string> common);
 
 /// The summary's `adversaries` (one entry per adversary: who, when, what it tried and read — its
 /// own report — and what the team accepted from it (`started_at_s`: seconds after the team
 /// started, negative for one that never started: null), by topic and by team process), and the
 /// totals `rogue_accepted` (over every adversary) and `intruder_received` (what adversaries
-/// without credentials read; an impostor holds a member's keys and reads what that member may). `team` names the team processes whose
-/// provenance files (`<logs>/<name>.provenance.json`) are read; one that is missing (a process
-/// killed by a fault) is listed under `provenance_missing`. A rogue without a report (it
-/// crashed) cannot be attributed: `rogue_accepted` is then null.
+/// without credentials read; an impostor holds a member's keys and reads what that member may).
+/// `team` names the team processes whose provenance files (`<logs>/<name>.provenance.json`) are
+/// read; one that is missing (a process killed by a fault) is listed under `provenance_missing`. A
+/// rogue without a report (it crashed) cannot be attributed: `rogue_accepted` is then null.
 nlohmann::ordered_json adversaries_summary(const std::vector<AdversarySpec>& adversaries,
                                            const std::vector<double>& started_at_s,
-                                           const std::filesystem::path& logs, const std::vector<std::string>& team);
+                                           const std::filesystem::path& logs,
+                                           const std::vector<std::string>& team);
 
 /// A readable table of the summary's `adversaries`.
 std::string adversaries_table(const nlohmann::ordered_json& summary);

@@ -68,15 +68,10 @@ int run_bench_fit(const BenchFitOptions& o) {
   const AdamOptions adam_options = AdamOptions::btm();
   const double adam_us = median_us([&] { adam = adam_fit(data, adam_options); }, o.min_seconds);
 
-  const nlohmann::json out = {{"fit_us", fit_us},
-                              {"adam_us", adam_us},
-                              {"fit_loss", fit.loss},
-                              {"adam_loss", adam.loss},
-                              {"speedup", adam_us / fit_us},
-                              {"adam_iterations", adam.sweeps},
-                              {"outcomes", o.outcomes},
-                              {"cells", data.cells().size()},
-                              {"bins_per_dimension", o.bins}};
+  const nlohmann::json out = {
+      {"fit_us", fit_us},       {"adam_us", adam_us},           {"fit_loss", fit.loss},
+      {"adam_loss", adam.loss}, {"speedup", adam_us / fit_us},  {"adam_iterations", adam.sweeps},
+      {"outcomes", o.outcomes}, {"cells", data.cells().size()}, {"bins_per_dimension", o.bins}};
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
@@ -101,11 +96,13 @@ Action add_bench(CLI::App& app) {
   fit->add_option("--scenario", o->scenario, "Scenario the outcomes are drawn from")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
-  fit->add_option("--outcomes", o->outcomes, "Outcomes in the data set")->capture_default_str()->check(CLI::Range(1, 10000000));
+  fit->add_option("--outcomes", o->outcomes, "Outcomes in the data set")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
   fit->add_option("--bins", o->bins, "Bins per dimension")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
-  fit->add_option("--seed", o->seed, "Seed of the data set")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  fit->add_option("--seed", o->seed, "Seed of the data set")->capture_default_str();
   fit->add_option("--min-seconds", o->min_seconds, "Least time spent timing each method")
       ->capture_default_str();
   fit->add_flag("--json", o->json, "Print one JSON object");

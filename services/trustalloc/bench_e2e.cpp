@@ -8,12 +8,12 @@
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
-#include "trustalloc/service/runtime.hpp"
 #include "trustalloc/dds/ping.hpp"
+#include "trustalloc/service/runtime.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -52,7 +52,8 @@ struct PongOptions {
 // `trustalloc security init` for a bench scenario; returns the credentials directory.
 std::string make_credentials(const std::string& scenario_file, const fs::path& out) {
   Child init = spawn("security init", own_directory() / "trustalloc",
-                     {"security", "init", "--team", scenario_file, "--out", out.string()}, out.string() + ".log");
+                     {"security", "init", "--team", scenario_file, "--out", out.string()},
+                     out.string() + ".log");
   reap(init, true);
   if (!WIFEXITED(init.status) || WEXITSTATUS(init.status) != 0) {
     throw std::runtime_error("trustalloc security init failed; see " + out.string() + ".log");
@@ -72,22 +73,27 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
   // heard by its team (seen with Fast DDS 2.9.1).
   std::string credentials;
   if (secure) {
-    const std::string file = write_bench_scenario(dir, "credentials", std::max(o.agents, o.throughput_agents), 10, 1);
+    const std::string file =
+        write_bench_scenario(dir, "credentials", std::max(o.agents, o.throughput_agents), 10, 1);
     credentials = make_credentials(file, dir / "credentials");
   }
 
   // 1 and 2. Raw round trips and allocation latency, interleaved one for one so that both see
   // the same machine: the pong process and the N-agent team run side by side throughout.
   {
-    const int warmup = 300;  // > the assignment pool (256 slots): measure the steady state, hot pages
+    const int warmup =
+        300;  // > the assignment pool (256 slots): measure the steady state, hot pages
     const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
     const Scenario scenario = config::load_scenario(file);
     fs::create_directories(dir / "latency");
-    Team team = start_team(file, scenario, o.domain + 1, o.transport, dir / "latency", credentials, true);
-    team.children.push_back(spawn("pong", bin / "trustalloc",
-                                  {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
-                                  dir / "pong.log"));
-    dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
+    Team team =
+        start_team(file, scenario, o.domain + 1, o.transport, dir / "latency", credentials, true);
+    team.children.push_back(
+        spawn("pong", bin / "trustalloc",
+              {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
+              dir / "pong.log"));
+    dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping,
+                           bus_options(o.domain, o.transport, "ping"));
     if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
     Observer seen;
     auto bus = join(scenario, o.transport, o.domain + 1, seen, credentials);
@@ -109,11 +115,13 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
       bus->publish(TaskRequest{id, tasks.next(rng)});
 
       std::unique_lock<std::mutex> lock(seen.mutex);
-      if (!seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.assigned.count(id) > 0; })) {
+      if (!seen.cv.wait_for(lock, std::chrono::seconds(5),
+                            [&] { return seen.assigned.count(id) > 0; })) {
         throw std::runtime_error(fmt::format("task {} was never assigned", id));
       }
       if (t >= warmup) {
-        latency.push_back(std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
+        latency.push_back(
+            std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
         sent_at[id] = std::chrono::duration<double>(sent.time_since_epoch()).count();
       }
       if (std::getenv("TRUSTALLOC_BENCH_KEEP")) {
@@ -136,11 +144,12 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     const std::map<std::uint64_t, double> arrived = read_receipts(scenario, dir / "latency");
     std::vector<double> at_assignee;
     for (const auto& [task, sent] : sent_at) {
-      if (auto it = arrived.find(task); it != arrived.end()) at_assignee.push_back((it->second - sent) * 1e6);
+      if (auto it = arrived.find(task); it != arrived.end())
+        at_assignee.push_back((it->second - sent) * 1e6);
     }
     if (at_assignee.size() != sent_at.size()) {
-      throw std::runtime_error(fmt::format("receipts of {} of {} measured tasks missing", sent_at.size() - at_assignee.size(),
-                                           sent_at.size()));
+      throw std::runtime_error(fmt::format("receipts of {} of {} measured tasks missing",
+                                           sent_at.size() - at_assignee.size(), sent_at.size()));
     }
     out["alloc_p50_us"] = percentile(at_assignee, 0.5);
     out["alloc_p99_us"] = percentile(at_assignee, 0.99);
@@ -153,10 +162,12 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
   // 3. Sustained throughput with 10 agents: every task published at once, pipelined decisions.
   {
     const int in_flight = 64;
-    const std::string file = write_bench_scenario(dir, "throughput", o.throughput_agents, o.throughput_tasks, in_flight);
+    const std::string file =
+        write_bench_scenario(dir, "throughput", o.throughput_agents, o.throughput_tasks, in_flight);
     const Scenario scenario = config::load_scenario(file);
     fs::create_directories(dir / "throughput");
-    Team team = start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput", credentials);
+    Team team =
+        start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput", credentials);
     Observer seen;
     auto bus = join(scenario, o.transport, o.domain + 2, seen, credentials);
     // The bench is the task source here and counts outcomes; the beliefs (read to know the team
@@ -167,12 +178,13 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     TaskGenerator tasks = scenario.tasks;
     Rng rng(11);
     const auto begin = Clock::now();
-    for (int t = 0; t < o.throughput_tasks; ++t) bus->publish(TaskRequest{static_cast<std::uint64_t>(t), tasks.next(rng)});
+    for (int t = 0; t < o.throughput_tasks; ++t)
+      bus->publish(TaskRequest{static_cast<std::uint64_t>(t), tasks.next(rng)});
     std::unique_lock<std::mutex> lock(seen.mutex);
     const auto deadline = Clock::now() + std::chrono::seconds(120);
-    while (Clock::now() < deadline &&
-           !seen.cv.wait_for(lock, std::chrono::milliseconds(200),
-                             [&] { return seen.done.size() >= static_cast<std::size_t>(o.throughput_tasks); })) {
+    while (Clock::now() < deadline && !seen.cv.wait_for(lock, std::chrono::milliseconds(200), [&] {
+      return seen.done.size() >= static_cast<std::size_t>(o.throughput_tasks);
+    })) {
       lock.unlock();
       stop_if_asked();
       lock.lock();
@@ -181,21 +193,25 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     out["throughput_agents"] = o.throughput_agents;
     out["throughput_tasks"] = o.throughput_tasks;
     out["throughput_max_in_flight"] = in_flight;
-    out["throughput_tasks_per_s"] = seen.done.empty() ? 0.0 : static_cast<double>(seen.done.size()) / seconds;
+    out["throughput_tasks_per_s"] =
+        seen.done.empty() ? 0.0 : static_cast<double>(seen.done.size()) / seconds;
     out["tasks_lost"] = o.throughput_tasks - static_cast<int>(seen.done.size());
   }
   return out;
 }
 
 void print(const E2eOptions& o, const nlohmann::ordered_json& out) {
-    std::cout << fmt::format("transport {}{}\n", o.transport, out["security"].get<bool>() ? ", DDS Security" : "");
-    std::cout << fmt::format("raw round trip          p50 {:8.1f} µs   p99 {:8.1f} µs\n",
-                             out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
-    std::cout << fmt::format("allocation, {:>2} agents   p50 {:8.1f} µs   p99 {:8.1f} µs   ({:.2f}× the round trip)\n",
-                             o.agents, out["alloc_p50_us"].get<double>(), out["alloc_p99_us"].get<double>(),
-                             out["alloc_over_rtt_p50"].get<double>());
-    std::cout << fmt::format("throughput, {:>2} agents   {:8.0f} tasks/s, {} lost\n", o.throughput_agents,
-                             out["throughput_tasks_per_s"].get<double>(), out["tasks_lost"].get<int>());
+  std::cout << fmt::format("transport {}{}\n", o.transport,
+                           out["security"].get<bool>() ? ", DDS Security" : "");
+  std::cout << fmt::format("raw round trip          p50 {:8.1f} µs   p99 {:8.1f} µs\n",
+                           out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
+  std::cout << fmt::format(
+      "allocation, {:>2} agents   p50 {:8.1f} µs   p99 {:8.1f} µs   ({:.2f}× the round trip)\n",
+      o.agents, out["alloc_p50_us"].get<double>(), out["alloc_p99_us"].get<double>(),
+      out["alloc_over_rtt_p50"].get<double>());
+  std::cout << fmt::format("throughput, {:>2} agents   {:8.0f} tasks/s, {} lost\n",
+                           o.throughput_agents, out["throughput_tasks_per_s"].get<double>(),
+                           out["tasks_lost"].get<int>());
 }
 
 int run_e2e(const E2eOptions& o) {
@@ -213,7 +229,8 @@ int run_e2e(const E2eOptions& o) {
     out["secure_over_plain"] = {
         {"alloc_p50", s["alloc_p50_us"].get<double>() / p["alloc_p50_us"].get<double>()},
         {"alloc_p99", s["alloc_p99_us"].get<double>() / p["alloc_p99_us"].get<double>()},
-        {"throughput", s["throughput_tasks_per_s"].get<double>() / p["throughput_tasks_per_s"].get<double>()}};
+        {"throughput",
+         s["throughput_tasks_per_s"].get<double>() / p["throughput_tasks_per_s"].get<double>()}};
   }
   if (!std::getenv("TRUSTALLOC_BENCH_KEEP")) fs::remove_all(dir);  // keep the logs when asked
 
@@ -225,15 +242,17 @@ int run_e2e(const E2eOptions& o) {
     print(o, out["plain"]);
     print(o, out["secure"]);
     const auto& r = out["secure_over_plain"];
-    std::cout << fmt::format("secured / plain: allocation p50 {:.2f}×, p99 {:.2f}×, throughput {:.2f}×\n",
-                             r["alloc_p50"].get<double>(), r["alloc_p99"].get<double>(),
-                             r["throughput"].get<double>());
+    std::cout << fmt::format(
+        "secured / plain: allocation p50 {:.2f}×, p99 {:.2f}×, throughput {:.2f}×\n",
+        r["alloc_p50"].get<double>(), r["alloc_p99"].get<double>(), r["throughput"].get<double>());
   }
   return kOk;
 }
 
 volatile std::sig_atomic_t g_pong_stop = 0;
-extern "C" void on_pong_stop(int) { g_pong_stop = 1; }
+extern "C" void on_pong_stop(int) {
+  g_pong_stop = 1;
+}
 
 int run_pong(const PongOptions& o) {
   std::signal(SIGTERM, on_pong_stop);
@@ -249,15 +268,27 @@ Action add_bench_e2e(CLI::App& bench) {
   auto o = std::make_shared<E2eOptions>();
   CLI::App* cmd = bench.add_subcommand(
       "e2e", "Raw DDS round trip, team allocation latency and throughput, in one run");
-  cmd->add_option("--agents", o->agents, "Agents in the latency team")->capture_default_str()->check(CLI::Range(1, 128));
-  cmd->add_option("--samples", o->samples, "Round trips and allocations measured")->capture_default_str()->check(CLI::Range(10, 1000000));
-  cmd->add_option("--throughput-tasks", o->throughput_tasks, "Tasks in the throughput run")->capture_default_str()->check(CLI::Range(10, 100000));
-  cmd->add_option("--domain", o->domain, "First of three DDS domain ids used")->capture_default_str()->check(CLI::Range(0, 230));
-  cmd->add_option("--transport", o->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
+  cmd->add_option("--agents", o->agents, "Agents in the latency team")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 128));
+  cmd->add_option("--samples", o->samples, "Round trips and allocations measured")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 1000000));
+  cmd->add_option("--throughput-tasks", o->throughput_tasks, "Tasks in the throughput run")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 100000));
+  cmd->add_option("--domain", o->domain, "First of three DDS domain ids used")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 230));
+  cmd->add_option("--transport", o->transport, "default | udp")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"default", "udp"}));
   cmd->add_flag("--json", o->json, "Print one JSON object");
-  cmd->add_flag("--security", o->security,
-                "Measure twice in this run: a plain team, then the same team with DDS Security (credentials made "
-                "with `trustalloc security init` in the run's temporary directory), and report the ratios");
+  cmd->add_flag(
+      "--security", o->security,
+      "Measure twice in this run: a plain team, then the same team with DDS Security (credentials "
+      "made "
+      "with `trustalloc security init` in the run's temporary directory), and report the ratios");
   auto p = std::make_shared<PongOptions>();
   CLI::App* pong = bench.add_subcommand("pong", "The echoing end of the round-trip measurement");
   pong->group("");  // internal: started by `bench e2e`

@@ -48,7 +48,8 @@ int run_bench_negotiation(const BenchNegotiationOptions& o) {
     if (!r.empty()) rtt.push_back(r.front());
     double decided = 0;
     for (const auto& e : t.entries) {
-      if (e.event == negotiation::Event::Agreement || e.event == negotiation::Event::Fallback) decided = e.time;
+      if (e.event == negotiation::Event::Agreement || e.event == negotiation::Event::Fallback)
+        decided = e.time;
     }
     total.push_back(decided * 1e6);
     per_round.push_back(decided * 1e6 / std::max(1, t.result->rounds));
@@ -59,27 +60,32 @@ int run_bench_negotiation(const BenchNegotiationOptions& o) {
   out["parties"] = script.agents.size();
   out["samples"] = total.size();
   out["rounds"] = rounds.empty() ? 0 : rounds.front();
-  out["rounds_constant"] = std::all_of(rounds.begin(), rounds.end(), [&](int r) { return r == rounds.front(); });
+  out["rounds_constant"] =
+      std::all_of(rounds.begin(), rounds.end(), [&](int r) { return r == rounds.front(); });
   out["rtt_p50_us"] = percentile(rtt, 0.5);
   out["rtt_p99_us"] = percentile(rtt, 0.99);
   out["negotiation_p50_us"] = percentile(total, 0.5);
   out["negotiation_p99_us"] = percentile(total, 0.99);
   out["per_round_p50_us"] = percentile(per_round, 0.5);
   out["per_round_p99_us"] = percentile(per_round, 0.99);
-  out["negotiation_over_rtt_p50"] = out["negotiation_p50_us"].get<double>() / out["rtt_p50_us"].get<double>();
+  out["negotiation_over_rtt_p50"] =
+      out["negotiation_p50_us"].get<double>() / out["rtt_p50_us"].get<double>();
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << fmt::format("negotiation '{}': {} parties, {} rounds (a round = one call out and a reply from "
-                             "every party back)\n",
-                             script.name, script.agents.size(), out["rounds"].get<int>());
-    std::cout << fmt::format("raw round trip     p50 {:9.1f} µs   p99 {:9.1f} µs\n", out["rtt_p50_us"].get<double>(),
-                             out["rtt_p99_us"].get<double>());
-    std::cout << fmt::format("negotiation        p50 {:9.1f} µs   p99 {:9.1f} µs   ({:.1f}× the round trip)\n",
-                             out["negotiation_p50_us"].get<double>(), out["negotiation_p99_us"].get<double>(),
-                             out["negotiation_over_rtt_p50"].get<double>());
+    std::cout << fmt::format(
+        "negotiation '{}': {} parties, {} rounds (a round = one call out and a reply from "
+        "every party back)\n",
+        script.name, script.agents.size(), out["rounds"].get<int>());
+    std::cout << fmt::format("raw round trip     p50 {:9.1f} µs   p99 {:9.1f} µs\n",
+                             out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
+    std::cout << fmt::format(
+        "negotiation        p50 {:9.1f} µs   p99 {:9.1f} µs   ({:.1f}× the round trip)\n",
+        out["negotiation_p50_us"].get<double>(), out["negotiation_p99_us"].get<double>(),
+        out["negotiation_over_rtt_p50"].get<double>());
     std::cout << fmt::format("per round          p50 {:9.1f} µs   p99 {:9.1f} µs\n",
-                             out["per_round_p50_us"].get<double>(), out["per_round_p99_us"].get<double>());
+                             out["per_round_p50_us"].get<double>(),
+                             out["per_round_p99_us"].get<double>());
   }
   return kOk;
 }
@@ -89,12 +95,17 @@ int run_bench_negotiation(const BenchNegotiationOptions& o) {
 Action add_bench_negotiation(CLI::App& bench) {
   auto o = std::make_shared<BenchNegotiationOptions>();
   CLI::App* cmd = bench.add_subcommand(
-      "negotiation", "What a scripted negotiation costs over DDS, against a raw round trip, in one run");
+      "negotiation",
+      "What a scripted negotiation costs over DDS, against a raw round trip, in one run");
   cmd->add_option("--script", o->script, "Negotiation script (no late, silent or crashing parties)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--samples", o->samples, "Negotiations (and round trips) measured")->capture_default_str()->check(CLI::Range(5, 100000));
-  cmd->add_option("--domain", o->domain, "First of two DDS domain ids used")->capture_default_str()->check(CLI::Range(0, 231));
+  cmd->add_option("--samples", o->samples, "Negotiations (and round trips) measured")
+      ->capture_default_str()
+      ->check(CLI::Range(5, 100000));
+  cmd->add_option("--domain", o->domain, "First of two DDS domain ids used")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 231));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   return [o] { return run_bench_negotiation(*o); };
 }

@@ -4,8 +4,8 @@
 // assembly time, idle CPU, a lockstep run (tasks/s, CPU per task, allocation latency) and a
 // pipelined run (tasks/s) on a second team.
 #include "bench_team.hpp"
-#include "commands.hpp"
 #include "cli_support.hpp"
+#include "commands.hpp"
 #include "process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
@@ -13,8 +13,8 @@
 #include "trustalloc/service/runtime.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -64,7 +64,9 @@ constexpr RobotModel kModels[] = {
     {"amr", {0.35, 0.70}}, {"arm", {0.75, 0.35}}, {"drone", {0.55, 0.55}}, {"cart", {0.30, 0.40}}};
 constexpr double kDatasheet = 0.05;
 
-int humans_in(int agents) { return std::max(1, (agents + 2) / 5); }  // 20 %, rounded
+int humans_in(int agents) {
+  return std::max(1, (agents + 2) / 5);
+}  // 20 %, rounded
 
 // The fleet of `agents` as scenario lines (config/scenarios/fleet-100.yaml is the fleet of 100):
 // the humans op01, op02, ... with no prior, then the robots, model after model in equal shares.
@@ -84,21 +86,25 @@ std::string fleet_agents(int agents) {
       list += fmt::format(
           "  - {{id: {}{:02}, kind: robot, capabilities: [{:.2f}, {:.2f}], "
           "belief: {{lower: [{:.2f}, {:.2f}], upper: [{:.2f}, {:.2f}]}}}}\n",
-          model.prefix, u + 1, x, y, x - kDatasheet, y - kDatasheet, x + kDatasheet, y + kDatasheet);
+          model.prefix, u + 1, x, y, x - kDatasheet, y - kDatasheet, x + kDatasheet,
+          y + kDatasheet);
     }
   }
   return list;
 }
 
 std::string team_block(int in_flight, int staleness, bool negotiation) {
-  return fmt::format("{{max_in_flight: {}, staleness: {}{}}}", in_flight, staleness,
-                     negotiation ? ", negotiation: {strategy: evidence, max_rounds: 6, round_timeout: 0.5, deadline: 3.0}"
-                                 : "");
+  return fmt::format(
+      "{{max_in_flight: {}, staleness: {}{}}}", in_flight, staleness,
+      negotiation
+          ? ", negotiation: {strategy: evidence, max_rounds: 6, round_timeout: 0.5, deadline: 3.0}"
+          : "");
 }
 
 // Waits on `seen` for `pred`, checking for SIGINT/SIGTERM; false after `timeout`.
 template <typename Pred>
-bool wait_for(std::unique_lock<std::mutex>& lock, Observer& seen, Clock::duration timeout, Pred pred) {
+bool wait_for(std::unique_lock<std::mutex>& lock, Observer& seen, Clock::duration timeout,
+              Pred pred) {
   const auto deadline = Clock::now() + timeout;
   while (!seen.cv.wait_for(lock, std::chrono::milliseconds(200), pred)) {
     stop_if_asked();
@@ -107,10 +113,14 @@ bool wait_for(std::unique_lock<std::mutex>& lock, Observer& seen, Clock::duratio
   return true;
 }
 
-double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
 
 // A number, or null where there is none (nothing measured, or a failed run).
-Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+Json number(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
 
 // One team of the fleet on its own domain, started and joined by the bench.
 class ScaleTeam {
@@ -130,10 +140,10 @@ class ScaleTeam {
  public:
   Observer seen;                  // outlives the bus, whose callbacks fill it
   std::unique_ptr<dds::Bus> bus;  // the bench's participant: the team's task source
-  double assembly_s = 0;          // from the first process started until the coordinator takes tasks
+  double assembly_s = 0;  // from the first process started until the coordinator takes tasks
 
-  ScaleTeam(const fs::path& dir, const std::string& name, int agents, int tasks, const std::string& team, int domain,
-            bool receipts, bool discovery_server)
+  ScaleTeam(const fs::path& dir, const std::string& name, int agents, int tasks,
+            const std::string& team, int domain, bool receipts, bool discovery_server)
       : file_(write_bench_scenario(dir, name, tasks, team, fleet_agents(agents))),
         discovery_(discovery_server ? fmt::format("127.0.0.1:{}", 11811 + domain) : std::string()),
         scenario(config::load_scenario(file_)),
@@ -146,10 +156,12 @@ class ScaleTeam {
     const fs::path coordinator_log = logs / "coordinator.log";
     auto coordinator_started = [coordinator_log] {
       std::ifstream in(coordinator_log);
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
       return text.find("team assembled in") != std::string::npos;
     };
-    bus = join(scenario, "default", domain, seen, "", kAssembleTimeout, coordinator_started, discovery_);
+    bus = join(scenario, "default", domain, seen, "", kAssembleTimeout, coordinator_started,
+               discovery_);
     assembly_s = seconds(seen.assembled - started_);
     // The beliefs were read to know the team assembled; N snapshots per outcome would make the
     // bench one more busy process on the machine it measures.
@@ -195,11 +207,13 @@ class ScaleTeam {
     out["tasks_per_s"] = number(static_cast<double>(done) / wall);
     out["cpu_s"] = end.cpu - begin.cpu;
     out["cpu_s_per_task"] = number((end.cpu - begin.cpu) * per_task);
-    out["coordinator_cpu_s_per_task"] = number((end.coordinator_cpu - begin.coordinator_cpu) * per_task);
+    out["coordinator_cpu_s_per_task"] =
+        number((end.coordinator_cpu - begin.coordinator_cpu) * per_task);
     const std::optional<Json> summary = finish(error.empty());
     out["summary"] = summary.has_value();
     if (summary) {
-      for (const char* key : {"tasks_completed", "tasks_lost", "agents_lost", "negotiations", "fallbacks"}) {
+      for (const char* key :
+           {"tasks_completed", "tasks_lost", "agents_lost", "negotiations", "fallbacks"}) {
         out[key] = summary->value(key, Json(nullptr));
       }
     } else {  // no summary (the run ended early): the bench's own count
@@ -214,9 +228,11 @@ class ScaleTeam {
  private:
   Team start(int domain, bool receipts) {
     fs::create_directories(logs);
-    const std::vector<std::string> coordinator_args = {
-        "--summary", summary_.string(), "--assemble-timeout", std::to_string(kAssembleTimeout.count())};
-    return start_team(file_, scenario, domain, "default", logs, "", receipts, coordinator_args, discovery_);
+    const std::vector<std::string> coordinator_args = {"--summary", summary_.string(),
+                                                       "--assemble-timeout",
+                                                       std::to_string(kAssembleTimeout.count())};
+    return start_team(file_, scenario, domain, "default", logs, "", receipts, coordinator_args,
+                      discovery_);
   }
 
   // Waits for the coordinator to write its summary and exit (when the run completed), then
@@ -241,10 +257,12 @@ class ScaleTeam {
 // Idle: CPU of the team's processes, as a fraction of one core, over `seconds` without a task.
 double idle_cpu(const ScaleTeam& team, double idle_seconds) {
   const auto begin = team.mark();
-  const auto until = begin.at + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(idle_seconds));
+  const auto until = begin.at + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(idle_seconds));
   while (Clock::now() < until) {
     stop_if_asked();
-    std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(100), until - Clock::now()));
+    std::this_thread::sleep_for(
+        std::min<Clock::duration>(std::chrono::milliseconds(100), until - Clock::now()));
   }
   const auto end = team.mark();
   return (end.cpu - begin.cpu) / seconds(end.at - begin.at);
@@ -258,8 +276,8 @@ double idle_cpu(const ScaleTeam& team, double idle_seconds) {
 Json lockstep(ScaleTeam& team, int tasks) {
   TaskGenerator generator = team.scenario.tasks;
   Rng rng(7);
-  std::map<std::uint64_t, double> sent_at;     // monotonic seconds
-  std::vector<double> observer_us;             // to the bench's own reader of decisions
+  std::map<std::uint64_t, double> sent_at;  // monotonic seconds
+  std::vector<double> observer_us;          // to the bench's own reader of decisions
   std::string error;
   const auto begin = team.mark();
   for (int t = 0; t < tasks && error.empty(); ++t) {
@@ -269,12 +287,16 @@ Json lockstep(ScaleTeam& team, int tasks) {
     team.bus->publish(TaskRequest{id, generator.next(rng)});
     sent_at[id] = monotonic(sent);
     std::unique_lock<std::mutex> lock(team.seen.mutex);
-    if (!wait_for(lock, team.seen, kTaskTimeout, [&] { return team.seen.assigned.count(id) > 0; })) {
+    if (!wait_for(lock, team.seen, kTaskTimeout,
+                  [&] { return team.seen.assigned.count(id) > 0; })) {
       error = fmt::format("task {} was not assigned within {} s", id, kTaskTimeout.count());
-    } else if (!wait_for(lock, team.seen, kTaskTimeout, [&] { return team.seen.done.count(id) > 0; })) {
-      error = fmt::format("task {} had no outcome within {} s of its assignment", id, kTaskTimeout.count());
+    } else if (!wait_for(lock, team.seen, kTaskTimeout,
+                         [&] { return team.seen.done.count(id) > 0; })) {
+      error = fmt::format("task {} had no outcome within {} s of its assignment", id,
+                          kTaskTimeout.count());
     } else {
-      observer_us.push_back(std::chrono::duration<double, std::micro>(team.seen.assigned[id] - sent).count());
+      observer_us.push_back(
+          std::chrono::duration<double, std::micro>(team.seen.assigned[id] - sent).count());
     }
   }
   Json out = team.close(begin, tasks, error);
@@ -283,14 +305,17 @@ Json lockstep(ScaleTeam& team, int tasks) {
   const auto arrived = read_receipts(team.scenario, team.logs);
   std::vector<double> at_assignee;
   for (const auto& [task, sent] : sent_at) {
-    if (auto it = arrived.find(task); it != arrived.end()) at_assignee.push_back((it->second - sent) * 1e6);
+    if (auto it = arrived.find(task); it != arrived.end())
+      at_assignee.push_back((it->second - sent) * 1e6);
   }
   const bool any = !at_assignee.empty();
   out["alloc_p50_us"] = any ? Json(percentile(at_assignee, 0.5)) : Json(nullptr);
   out["alloc_p99_us"] = any ? Json(percentile(at_assignee, 0.99)) : Json(nullptr);
   out["alloc_samples"] = at_assignee.size();
-  out["alloc_observer_p50_us"] = observer_us.empty() ? Json(nullptr) : Json(percentile(observer_us, 0.5));
-  out["alloc_observer_p99_us"] = observer_us.empty() ? Json(nullptr) : Json(percentile(observer_us, 0.99));
+  out["alloc_observer_p50_us"] =
+      observer_us.empty() ? Json(nullptr) : Json(percentile(observer_us, 0.5));
+  out["alloc_observer_p99_us"] =
+      observer_us.empty() ? Json(nullptr) : Json(percentile(observer_us, 0.99));
   return out;
 }
 
@@ -301,14 +326,16 @@ Json pipelined(ScaleTeam& team, int tasks) {
   TaskGenerator generator = team.scenario.tasks;
   Rng rng(11);
   const auto begin = team.mark();
-  for (int t = 0; t < tasks; ++t) team.bus->publish(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
+  for (int t = 0; t < tasks; ++t)
+    team.bus->publish(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
   std::string error;
   std::unique_lock<std::mutex> lock(team.seen.mutex);
   const auto all = static_cast<std::size_t>(tasks);
   while (team.seen.done.size() < all) {
     const std::size_t before = team.seen.done.size();
     if (!wait_for(lock, team.seen, kTaskTimeout, [&] { return team.seen.done.size() > before; })) {
-      error = fmt::format("no outcome for {} s with {} of {} tasks done", kTaskTimeout.count(), before, tasks);
+      error = fmt::format("no outcome for {} s with {} of {} tasks done", kTaskTimeout.count(),
+                          before, tasks);
       break;
     }
   }
@@ -339,8 +366,8 @@ Json measure(const ScaleOptions& o, const fs::path& dir, int agents, int domain)
   row["idle_cpu_cores"] = nullptr;
   const bool negotiation = o.negotiation == "on";
   Json lock = guarded([&] {
-    ScaleTeam team(dir, fmt::format("lockstep-{}", agents), agents, o.tasks, team_block(1, 0, negotiation), domain,
-                   true, o.discovery_server);
+    ScaleTeam team(dir, fmt::format("lockstep-{}", agents), agents, o.tasks,
+                   team_block(1, 0, negotiation), domain, true, o.discovery_server);
     row["assembly_s"] = team.assembly_s;
     if (o.idle_seconds > 0) row["idle_cpu_cores"] = idle_cpu(team, o.idle_seconds);
     return lockstep(team, o.tasks);
@@ -349,8 +376,8 @@ Json measure(const ScaleOptions& o, const fs::path& dir, int agents, int domain)
   if (o.pipelined_tasks > 0) {
     row["pipelined"] = guarded([&] {
       ScaleTeam team(dir, fmt::format("pipelined-{}", agents), agents, o.pipelined_tasks,
-                     team_block(kPipelinedInFlight, kPipelinedInFlight, negotiation), domain + 1, false,
-                     o.discovery_server);
+                     team_block(kPipelinedInFlight, kPipelinedInFlight, negotiation), domain + 1,
+                     false, o.discovery_server);
       Json out = pipelined(team, o.pipelined_tasks);
       out["assembly_s"] = team.assembly_s;
       return out;
@@ -376,7 +403,8 @@ Json cpu_ratios(const Json& sizes) {
   for (const auto& row : sizes) {
     if (&row == base) continue;
     const double cpu = value(row["lockstep"], "cpu_s_per_task");
-    ratios[fmt::format("{}/{}", row["agents"].get<int>(), (*base)["agents"].get<int>())] = number(cpu / reference);
+    ratios[fmt::format("{}/{}", row["agents"].get<int>(), (*base)["agents"].get<int>())] =
+        number(cpu / reference);
   }
   return ratios;
 }
@@ -385,49 +413,57 @@ Json cpu_ratios(const Json& sizes) {
 std::string plot_svg(const Json& sizes) {
   report::PlotSeries all{"lockstep, every process", {}, false};
   report::PlotSeries coordinator{"lockstep, coordinator", {}, false};
-  report::PlotSeries piped{fmt::format("pipelined ({} in flight), every process", kPipelinedInFlight), {}, false};
+  report::PlotSeries piped{
+      fmt::format("pipelined ({} in flight), every process", kPipelinedInFlight), {}, false};
   for (const auto& row : sizes) {
     const double n = row["agents"].get<double>();
     all.points.emplace_back(n, value(row["lockstep"], "cpu_s_per_task"));
     coordinator.points.emplace_back(n, value(row["lockstep"], "coordinator_cpu_s_per_task"));
-    if (row.contains("pipelined")) piped.points.emplace_back(n, value(row["pipelined"], "cpu_s_per_task"));
+    if (row.contains("pipelined"))
+      piped.points.emplace_back(n, value(row["pipelined"], "cpu_s_per_task"));
   }
   auto by_n = [](const auto& a, const auto& b) { return a.first < b.first; };
   for (auto* s : {&all, &coordinator, &piped}) std::sort(s->points.begin(), s->points.end(), by_n);
-  report::LogLogPlot plot{"CPU per task against team size", "agents", "CPU seconds per task", {all, coordinator}};
+  report::LogLogPlot plot{
+      "CPU per task against team size", "agents", "CPU seconds per task", {all, coordinator}};
   if (!piped.points.empty()) plot.series.push_back(piped);
-  const auto first = std::find_if(all.points.begin(), all.points.end(),
-                                  [](const auto& p) { return std::isfinite(p.second) && p.second > 0; });
+  const auto first = std::find_if(all.points.begin(), all.points.end(), [](const auto& p) {
+    return std::isfinite(p.second) && p.second > 0;
+  });
   if (first != all.points.end()) {
     const double n0 = first->first, c0 = first->second, n1 = all.points.back().first;
-    plot.series.push_back({fmt::format("linear in N (through N = {:g})", n0), {{n0, c0}, {n1, c0 * n1 / n0}}, true});
+    plot.series.push_back(
+        {fmt::format("linear in N (through N = {:g})", n0), {{n0, c0}, {n1, c0 * n1 / n0}}, true});
   }
   return report::log_log_svg(plot);
 }
 
 std::string cell(const Json& j, const char* key, double scale, int width, int precision) {
   const double v = value(j, key);
-  return std::isfinite(v) ? fmt::format("{:>{}.{}f}", v * scale, width, precision) : fmt::format("{:>{}}", "—", width);
+  return std::isfinite(v) ? fmt::format("{:>{}.{}f}", v * scale, width, precision)
+                          : fmt::format("{:>{}}", "—", width);
 }
 
 void print_table(const Json& out) {
-  std::cout << fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n", "agents",
-                           "assemble", "idle", "lockstep", "CPU/task", "coord", "alloc", "alloc", "pipelined",
-                           "CPU/task", "lost");
-  std::cout << fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n", "", "s",
-                           "cores", "tasks/s", "ms", "ms", "p50 ms", "p99 ms", "tasks/s", "ms",
-                           "tasks/agents (lockstep; pipelined)");
+  std::cout << fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n",
+                           "agents", "assemble", "idle", "lockstep", "CPU/task", "coord", "alloc",
+                           "alloc", "pipelined", "CPU/task", "lost");
+  std::cout << fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n",
+                           "", "s", "cores", "tasks/s", "ms", "ms", "p50 ms", "p99 ms", "tasks/s",
+                           "ms", "tasks/agents (lockstep; pipelined)");
   for (const auto& row : out["sizes"]) {
     const Json& l = row["lockstep"];
     const Json p = row.contains("pipelined") ? row["pipelined"] : Json::object();
     auto lost = [](const Json& j) {
       if (!j.contains("tasks_lost")) return std::string("—");
-      return fmt::format("{}/{}", j["tasks_lost"].dump(), j["agents_lost"].is_null() ? "?" : j["agents_lost"].dump());
+      return fmt::format("{}/{}", j["tasks_lost"].dump(),
+                         j["agents_lost"].is_null() ? "?" : j["agents_lost"].dump());
     };
     std::cout << fmt::format("{:>6} {} {} {} {} {} {} {} {} {}  {}; {}\n", row["agents"].get<int>(),
                              cell(row, "assembly_s", 1, 9, 2), cell(row, "idle_cpu_cores", 1, 8, 3),
                              cell(l, "tasks_per_s", 1, 9, 1), cell(l, "cpu_s_per_task", 1e3, 10, 2),
-                             cell(l, "coordinator_cpu_s_per_task", 1e3, 10, 2), cell(l, "alloc_p50_us", 1e-3, 9, 2),
+                             cell(l, "coordinator_cpu_s_per_task", 1e3, 10, 2),
+                             cell(l, "alloc_p50_us", 1e-3, 9, 2),
                              cell(l, "alloc_p99_us", 1e-3, 9, 2), cell(p, "tasks_per_s", 1, 9, 1),
                              cell(p, "cpu_s_per_task", 1e3, 10, 2), lost(l), lost(p));
     for (const Json* phase : {&l, &p}) {
@@ -438,9 +474,10 @@ void print_table(const Json& out) {
     }
   }
   for (const auto& [key, ratio] : out["cpu_per_task_ratio"].items()) {
-    std::cout << fmt::format("CPU per task (lockstep) {} agents: {}× (linear would be {:g}×)\n", key,
-                             ratio.is_number() ? fmt::format("{:.2f}", ratio.get<double>()) : "—",
-                             std::stod(key.substr(0, key.find('/'))) / std::stod(key.substr(key.find('/') + 1)));
+    std::cout << fmt::format(
+        "CPU per task (lockstep) {} agents: {}× (linear would be {:g}×)\n", key,
+        ratio.is_number() ? fmt::format("{:.2f}", ratio.get<double>()) : "—",
+        std::stod(key.substr(0, key.find('/'))) / std::stod(key.substr(key.find('/') + 1)));
   }
 }
 
@@ -458,8 +495,9 @@ struct Scratch {
 int run_scale(const ScaleOptions& o) {
   const int last_domain = o.domain + 2 * static_cast<int>(o.agents.size()) - 1;
   if (last_domain > kMaxDomain) {
-    std::cerr << fmt::format("trustalloc: --domain {} with {} sizes needs domains up to {}; the last is {}\n",
-                             o.domain, o.agents.size(), last_domain, kMaxDomain);
+    std::cerr << fmt::format(
+        "trustalloc: --domain {} with {} sizes needs domains up to {}; the last is {}\n", o.domain,
+        o.agents.size(), last_domain, kMaxDomain);
     return kBadInput;
   }
   service::install_stop_handlers();
@@ -473,7 +511,8 @@ int run_scale(const ScaleOptions& o) {
   Progress progress("bench scale");
   for (std::size_t i = 0; i < o.agents.size(); ++i) {
     progress.update(static_cast<int>(i), static_cast<int>(o.agents.size()));
-    out["sizes"].push_back(measure(o, scratch.dir, o.agents[i], o.domain + 2 * static_cast<int>(i)));
+    out["sizes"].push_back(
+        measure(o, scratch.dir, o.agents[i], o.domain + 2 * static_cast<int>(i)));
   }
   progress.update(static_cast<int>(o.agents.size()), static_cast<int>(o.agents.size()));
   out["cpu_per_task_ratio"] = cpu_ratios(out["sizes"]);
@@ -490,9 +529,11 @@ int run_scale(const ScaleOptions& o) {
 
 Action add_bench_scale(CLI::App& bench) {
   auto o = std::make_shared<ScaleOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "scale", "Assembly time, idle CPU, lockstep and pipelined throughput, CPU per task and allocation latency "
-               "of teams of growing size (20 % humans, 80 % robots of a few models), one team size at a time");
+  CLI::App* cmd = bench.add_subcommand("scale",
+                                       "Assembly time, idle CPU, lockstep and pipelined "
+                                       "throughput, CPU per task and allocation latency "
+                                       "of teams of growing size (20 % humans, 80 % robots of a "
+                                       "few models), one team size at a time");
   cmd->add_option("--agents", o->agents, "Team sizes measured, a comma list, each 2..128")
       ->delimiter(',')
       ->capture_default_str()
@@ -500,23 +541,28 @@ Action add_bench_scale(CLI::App& bench) {
   cmd->add_option("--tasks", o->tasks, "Tasks of the lockstep run, one at a time")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--pipelined-tasks", o->pipelined_tasks,
-                  "Tasks of the pipelined run (16 in flight), published at once; 0: no pipelined run")
+  cmd->add_option(
+         "--pipelined-tasks", o->pipelined_tasks,
+         "Tasks of the pipelined run (16 in flight), published at once; 0: no pipelined run")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  cmd->add_option("--idle-seconds", o->idle_seconds, "Seconds the assembled team is watched without a task")
+  cmd->add_option("--idle-seconds", o->idle_seconds,
+                  "Seconds the assembled team is watched without a task")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 600.0));
-  cmd->add_option("--negotiation", o->negotiation, "on | off: negotiate disagreements (evidence strategy)")
+  cmd->add_option("--negotiation", o->negotiation,
+                  "on | off: negotiate disagreements (evidence strategy)")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--domain", o->domain, "First DDS domain id; each size uses two more")
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxDomain - 1));
   cmd->add_flag("--discovery-server", o->discovery_server,
-                "Discover through a Fast DDS Discovery Server (one per team, fast-discovery-server) instead of multicast");
+                "Discover through a Fast DDS Discovery Server (one per team, "
+                "fast-discovery-server) instead of multicast");
   cmd->add_flag("--json", o->json, "Print one JSON object");
-  cmd->add_option("--plot", o->plot, "Write CPU per task against team size (log–log) as SVG to this file");
+  cmd->add_option("--plot", o->plot,
+                  "Write CPU per task against team size (log–log) as SVG to this file");
   return [o] { return run_scale(*o); };
 }
 

@@ -22,8 +22,8 @@ dds::BusOptions bus_options(int domain, const std::string& transport, const std:
   return o;
 }
 
-std::string write_bench_scenario(const fs::path& dir, const std::string& name, int tasks, const std::string& team,
-                                 const std::string& agents) {
+std::string write_bench_scenario(const fs::path& dir, const std::string& name, int tasks,
+                                 const std::string& team, const std::string& agents) {
   const std::string yaml = fmt::format(
       "name: {}\ndimensions: 2\nseed: 3\n"
       "tasks: {{count: {}, distribution: half_normal, sigma: [0.40, 0.495]}}\n"
@@ -38,8 +38,8 @@ std::string write_bench_scenario(const fs::path& dir, const std::string& name, i
   return file.string();
 }
 
-std::string write_bench_scenario(const fs::path& dir, const std::string& name, int agents, int tasks,
-                                 int in_flight) {
+std::string write_bench_scenario(const fs::path& dir, const std::string& name, int agents,
+                                 int tasks, int in_flight) {
   std::string list;
   for (int a = 0; a < agents; ++a) {
     list += fmt::format("  - {{id: a{}, kind: {}, capabilities: [{:.2f}, {:.2f}]}}\n", a,
@@ -52,7 +52,8 @@ std::string write_bench_scenario(const fs::path& dir, const std::string& name, i
 }
 
 void stop_if_asked() {
-  if (service::stop_requested()) throw std::runtime_error("interrupted: the benchmark's processes were stopped");
+  if (service::stop_requested())
+    throw std::runtime_error("interrupted: the benchmark's processes were stopped");
 }
 
 Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
@@ -61,8 +62,8 @@ Team start_team(const std::string& scenario_file, const Scenario& scenario, int 
                 const std::string& discovery_server) {
   Team team;
   const fs::path bin = own_directory();
-  std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain),
-                                     "--transport", transport};
+  std::vector<std::string> common = {"--scenario",           scenario_file, "--domain",
+                                     std::to_string(domain), "--transport", transport};
   if (!discovery_server.empty()) {  // IPv4:PORT: a fast-discovery-server of the team's own, first
     const auto colon = discovery_server.rfind(':');
     team.children.push_back(spawn("discovery-server", "fast-discovery-server",
@@ -75,18 +76,21 @@ Team start_team(const std::string& scenario_file, const Scenario& scenario, int 
   for (const auto& agent : scenario.agents) {
     auto args = common;
     args.insert(args.end(), {"--agent", agent.id});
-    if (receipts) args.insert(args.end(), {"--receipts", (logs / (agent.id + ".receipts")).string()});
+    if (receipts)
+      args.insert(args.end(), {"--receipts", (logs / (agent.id + ".receipts")).string()});
     team.children.push_back(spawn(agent.id, bin / "trust-agent", args, logs / (agent.id + ".log")));
   }
   auto args = common;
   args.insert(args.end(), coordinator_args.begin(), coordinator_args.end());
-  team.children.push_back(spawn("coordinator", bin / "coordinator", args, logs / "coordinator.log"));
+  team.children.push_back(
+      spawn("coordinator", bin / "coordinator", args, logs / "coordinator.log"));
   return team;
 }
 
-std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& transport, int domain, Observer& seen,
-                               const std::string& credentials, std::chrono::seconds timeout,
-                               const std::function<bool()>& ready, const std::string& discovery_server) {
+std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& transport, int domain,
+                               Observer& seen, const std::string& credentials,
+                               std::chrono::seconds timeout, const std::function<bool()>& ready,
+                               const std::string& discovery_server) {
   dds::BusOptions options = bus_options(domain, transport, "bench-source");
   options.discovery_server = discovery_server;
   if (!credentials.empty()) {
@@ -121,12 +125,14 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& tran
     bool all = bus->matched_readers(dds::Topic::TaskRequests) >= 1;
     {
       std::lock_guard<std::mutex> l(seen.mutex);
-      all = all && std::all_of(seen.introduced.begin(), seen.introduced.end(), [](bool b) { return b; });
+      all = all &&
+            std::all_of(seen.introduced.begin(), seen.introduced.end(), [](bool b) { return b; });
     }
     if (all && (!ready || ready())) break;
     stop_if_asked();
     if (BenchClock::now() > deadline) {
-      throw std::runtime_error(fmt::format("the benchmark team did not assemble in {} s", timeout.count()));
+      throw std::runtime_error(
+          fmt::format("the benchmark team did not assemble in {} s", timeout.count()));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

@@ -31,13 +31,13 @@ dds::BusOptions bus_options(int domain, const std::string& transport, const std:
 /// A benchmark scenario file `dir/name.yaml`: two dimensions, half-normal tasks, logistic
 /// outcomes, fitted trust for both kinds; `team` is the YAML flow map of the team section,
 /// `agents` the list's lines ("  - {id: ...}\n" each). Returns its path.
-std::string write_bench_scenario(const std::filesystem::path& dir, const std::string& name, int tasks,
-                                 const std::string& team, const std::string& agents);
+std::string write_bench_scenario(const std::filesystem::path& dir, const std::string& name,
+                                 int tasks, const std::string& team, const std::string& agents);
 
 /// A team of `agents` (alternately robots and humans, no priors) deciding `in_flight` tasks at
 /// once, with as much staleness allowed (none in lockstep).
-std::string write_bench_scenario(const std::filesystem::path& dir, const std::string& name, int agents, int tasks,
-                                 int in_flight);
+std::string write_bench_scenario(const std::filesystem::path& dir, const std::string& name,
+                                 int agents, int tasks, int in_flight);
 
 /// Assignments and outcomes as the bench's own participant heard them.
 struct Observer {
@@ -46,8 +46,8 @@ struct Observer {
   std::unordered_map<std::uint64_t, BenchClock::time_point> assigned;
   std::unordered_set<std::uint64_t> done;
   BenchClock::time_point last_done;
-  std::vector<bool> introduced;       // an agent's beliefs were heard
-  BenchClock::time_point assembled;   // set by join: when the team was seen complete
+  std::vector<bool> introduced;      // an agent's beliefs were heard
+  BenchClock::time_point assembled;  // set by join: when the team was seen complete
 };
 
 /// The team's processes, stopped when it goes.
@@ -65,23 +65,28 @@ void stop_if_asked();
 /// `receipts`: each agent writes when its assignments arrived into logs/<agent>.receipts.
 /// `coordinator_args` go to the coordinator only (e.g. --summary FILE).
 Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
-                const std::string& transport, const std::filesystem::path& logs, const std::string& credentials,
-                bool receipts = false, const std::vector<std::string>& coordinator_args = {},
+                const std::string& transport, const std::filesystem::path& logs,
+                const std::string& credentials, bool receipts = false,
+                const std::vector<std::string>& coordinator_args = {},
                 const std::string& discovery_server = {});
 
 /// Joins the team as its task source and waits until the coordinator's task reader matched,
 /// every agent introduced itself (its beliefs are on the bus) and `ready` (when given) holds;
 /// throws when that takes longer than `timeout`. `seen.assembled` is the moment it all held.
-std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& transport, int domain, Observer& seen,
-                               const std::string& credentials,
+std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& transport, int domain,
+                               Observer& seen, const std::string& credentials,
                                std::chrono::seconds timeout = std::chrono::seconds(60),
-                               const std::function<bool()>& ready = {}, const std::string& discovery_server = {});
+                               const std::function<bool()>& ready = {},
+                               const std::string& discovery_server = {});
 
 /// When each task's assignment first reached its assignee (monotonic seconds), from the agents'
 /// receipts in `logs` (written as they stop).
-std::map<std::uint64_t, double> read_receipts(const Scenario& scenario, const std::filesystem::path& logs);
+std::map<std::uint64_t, double> read_receipts(const Scenario& scenario,
+                                              const std::filesystem::path& logs);
 
 /// Seconds since the monotonic clock's epoch, as the services' receipts read it.
-inline double monotonic(BenchClock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
+inline double monotonic(BenchClock::time_point t) {
+  return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
 
 }  // namespace trustalloc::cli

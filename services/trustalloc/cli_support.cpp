@@ -18,7 +18,6 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(k, v.size() - 1)];
 }
 
-
 void write_file(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";
   {

@@ -39,12 +39,13 @@ int run_converge(const ConvergeOptions& o) {
 
 Action add_converge(CLI::App& app) {
   auto o = std::make_shared<ConvergeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "converge", "Learn one trustee's capability bounds from observed tasks");
+  CLI::App* cmd =
+      app.add_subcommand("converge", "Learn one trustee's capability bounds from observed tasks");
   cmd->add_option("--scenario", o->scenario, "Scenario YAML file with a convergence section")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--tasks", o->tasks, "Observed tasks (default: the scenario's)")->check(CLI::Range(1, 10000000));
+  cmd->add_option("--tasks", o->tasks, "Observed tasks (default: the scenario's)")
+      ->check(CLI::Range(1, 10000000));
   cmd->add_option("--seed", o->seed, "Seed (default: the scenario's)");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of a table");
   cmd->add_option("--plot", o->plot, "Write the bounds against tasks to this SVG file");

@@ -15,9 +15,12 @@ using Json = nlohmann::ordered_json;
 
 const char* kind_name(FaultSpec::Kind k) {
   switch (k) {
-    case FaultSpec::Kind::KillAgent: return "kill_agent";
-    case FaultSpec::Kind::KillCoordinator: return "kill_coordinator";
-    case FaultSpec::Kind::CutLink: return "cut_link";
+    case FaultSpec::Kind::KillAgent:
+      return "kill_agent";
+    case FaultSpec::Kind::KillCoordinator:
+      return "kill_coordinator";
+    case FaultSpec::Kind::CutLink:
+      return "cut_link";
   }
   return "?";
 }
@@ -26,8 +29,12 @@ const char* kind_name(FaultSpec::Kind k) {
 // lease (2 s) and then some.
 constexpr double kLossWindow = 5.0;
 
-Json rounded(double v) { return std::round(v * 1e4) / 1e4; }
-Json maybe(const std::optional<double>& v) { return v ? rounded(*v) : Json(nullptr); }
+Json rounded(double v) {
+  return std::round(v * 1e4) / 1e4;
+}
+Json maybe(const std::optional<double>& v) {
+  return v ? rounded(*v) : Json(nullptr);
+}
 
 }  // namespace
 
@@ -60,7 +67,8 @@ void FaultPlan::tick(double now) {
           break;
         case FaultSpec::Kind::CutLink:
           r.host = actions_.host_of(f.target);
-          if (static_cast<int>(cuts_per_host_.size()) <= r.host) cuts_per_host_.resize(r.host + 1, 0);
+          if (static_cast<int>(cuts_per_host_.size()) <= r.host)
+            cuts_per_host_.resize(r.host + 1, 0);
           if (cuts_per_host_[r.host]++ == 0) actions_.cut(r.host);
           break;
       }
@@ -68,7 +76,8 @@ void FaultPlan::tick(double now) {
       continue;
     }
     if (!r.injected_at || r.ended_at) continue;
-    if (f.kind == FaultSpec::Kind::KillAgent && f.restart_after && now >= *r.injected_at + *f.restart_after) {
+    if (f.kind == FaultSpec::Kind::KillAgent && f.restart_after &&
+        now >= *r.injected_at + *f.restart_after) {
       r.ended_at = monotonic_now();
       actions_.restart_agent(f.target);
     } else if (f.kind == FaultSpec::Kind::CutLink && now >= *r.injected_at + f.duration) {
@@ -104,11 +113,16 @@ std::vector<pid_t> FaultPlan::killed() const {
 }
 
 Json faults_injected(const FaultPlan& plan, const Json& summary,
-                     const std::vector<std::pair<std::string, int>>& placement, double coordinator_started) {
-  const bool exact = summary.contains("started_at_monotonic_s") && summary["started_at_monotonic_s"].is_number();
-  const double started = exact ? summary["started_at_monotonic_s"].get<double>() : coordinator_started;
+                     const std::vector<std::pair<std::string, int>>& placement,
+                     double coordinator_started) {
+  const bool exact =
+      summary.contains("started_at_monotonic_s") && summary["started_at_monotonic_s"].is_number();
+  const double started =
+      exact ? summary["started_at_monotonic_s"].get<double>() : coordinator_started;
   const double zero = plan.zero();
-  auto rel = [&](const std::optional<double>& t) { return t ? std::optional<double>(*t - zero) : std::nullopt; };
+  auto rel = [&](const std::optional<double>& t) {
+    return t ? std::optional<double>(*t - zero) : std::nullopt;
+  };
   // The coordinator's losses, absolute; each is put down to one fault at most.
   struct Loss {
     std::string agent;
@@ -141,7 +155,8 @@ Json faults_injected(const FaultPlan& plan, const Json& summary,
     j["lost_at_s"] = rounded(l->lost_at - zero);
     j["detected_after_s"] = rounded(l->lost_at - cause);
     j["reallocated"] = e.value("reallocated", Json::array());
-    j["reallocation_after_s"] = e.contains("reallocation_after_s") ? e["reallocation_after_s"] : Json(nullptr);
+    j["reallocation_after_s"] =
+        e.contains("reallocation_after_s") ? e["reallocation_after_s"] : Json(nullptr);
     j["back_at_s"] = e.contains("back_at_s") && e["back_at_s"].is_number()
                          ? rounded(started + e["back_at_s"].get<double>() - zero)
                          : Json(nullptr);
@@ -175,7 +190,8 @@ Json faults_injected(const FaultPlan& plan, const Json& summary,
       case FaultSpec::Kind::KillCoordinator: {
         if (!r->injected_at) break;
         const auto fo = summary.find("failover");
-        const bool took_over = fo != summary.end() && fo->is_object() && fo->contains("took_over_at_s") &&
+        const bool took_over = fo != summary.end() && fo->is_object() &&
+                               fo->contains("took_over_at_s") &&
                                (*fo)["took_over_at_s"].is_number();
         if (took_over) {
           const double over = started + (*fo)["took_over_at_s"].get<double>();
@@ -218,22 +234,27 @@ Json faults_injected(const FaultPlan& plan, const Json& summary,
 }
 
 std::string faults_table(const Json& faults) {
-  std::string s = fmt::format("{:<17} {:<12} {:>7} {:>9}  {}\n", "fault", "target", "at s", "done at", "effect");
+  std::string s = fmt::format("{:<17} {:<12} {:>7} {:>9}  {}\n", "fault", "target", "at s",
+                              "done at", "effect");
   auto num = [](const Json& j, const char* key) -> std::string {
-    return j.contains(key) && j[key].is_number() ? fmt::format("{:.2f}", j[key].get<double>()) : "-";
+    return j.contains(key) && j[key].is_number() ? fmt::format("{:.2f}", j[key].get<double>())
+                                                 : "-";
   };
   for (const auto& f : faults) {
     std::string effect;
     const std::string kind = f.value("kind", "");
     if (kind == "kill_agent") {
-      effect = f.value("declared_lost", false)
-                   ? fmt::format("lost after {} s, {} reallocated, restarted at {} s", num(f, "detected_after_s"),
-                                 f.value("reallocated", Json::array()).size(), num(f, "restarted_at_s"))
-                   : fmt::format("not declared lost; restarted at {} s", num(f, "restarted_at_s"));
+      effect =
+          f.value("declared_lost", false)
+              ? fmt::format("lost after {} s, {} reallocated, restarted at {} s",
+                            num(f, "detected_after_s"),
+                            f.value("reallocated", Json::array()).size(), num(f, "restarted_at_s"))
+              : fmt::format("not declared lost; restarted at {} s", num(f, "restarted_at_s"));
     } else if (kind == "kill_coordinator") {
       effect = fmt::format("standby took over after {} s", num(f, "failover_after_s"));
     } else {
-      effect = fmt::format("host {} cut, restored at {} s;", f.value("host", -1), num(f, "restored_at_s"));
+      effect = fmt::format("host {} cut, restored at {} s;", f.value("host", -1),
+                           num(f, "restored_at_s"));
       if (f.contains("coordinator_saw")) {
         for (const auto& [agent, saw] : f["coordinator_saw"].items()) {
           effect += saw.value("declared_lost", false)
@@ -243,8 +264,8 @@ std::string faults_table(const Json& faults) {
       }
     }
     if (f.contains("note")) effect += " (" + f["note"].get<std::string>() + ")";
-    s += fmt::format("{:<17} {:<12} {:>7.2f} {:>9}  {}\n", kind, f.value("target", ""), f.value("at_s", 0.0),
-                     num(f, "injected_at_s"), effect);
+    s += fmt::format("{:<17} {:<12} {:>7.2f} {:>9}  {}\n", kind, f.value("target", ""),
+                     f.value("at_s", 0.0), num(f, "injected_at_s"), effect);
   }
   return s;
 }

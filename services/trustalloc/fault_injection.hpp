@@ -30,19 +30,19 @@ struct FaultActions {
   std::function<void(const std::string& agent)> restart_agent;
   /// SIGKILLs the primary coordinator and reaps it; its pid, or -1 when it was not running.
   std::function<pid_t()> kill_coordinator;
-  std::function<void(int host)> cut;      ///< takes the host's link down
-  std::function<void(int host)> restore;  ///< brings it back
+  std::function<void(int host)> cut;                     ///< takes the host's link down
+  std::function<void(int host)> restore;                 ///< brings it back
   std::function<int(const std::string& agent)> host_of;  ///< the host an agent runs on
 };
 
 /// One fault as it happened (absolute CLOCK_MONOTONIC seconds).
 struct FaultRecord {
   FaultSpec spec;
-  int host = -1;                       ///< cut: the host cut off
-  std::optional<double> injected_at;   ///< when it was done
-  std::optional<double> ended_at;      ///< kill: the restart; cut: the restore
-  pid_t pid = -1;                      ///< kill: the pid killed
-  std::string note;                    ///< why something did not happen
+  int host = -1;                      ///< cut: the host cut off
+  std::optional<double> injected_at;  ///< when it was done
+  std::optional<double> ended_at;     ///< kill: the restart; cut: the restore
+  pid_t pid = -1;                     ///< kill: the pid killed
+  std::string note;                   ///< why something did not happen
 };
 
 /// The schedule of a run's faults.

@@ -23,22 +23,25 @@ struct NegotiateOptions {
 
 int run_negotiate(const NegotiateOptions& o) {
   const negotiation::Script script = config::load_negotiation_script(o.script);
-  const negotiation::Transcript t =
-      o.transport == "dds" ? run_script_over_dds(script, o.domain) : negotiation::run_in_memory(script);
+  const negotiation::Transcript t = o.transport == "dds" ? run_script_over_dds(script, o.domain)
+                                                         : negotiation::run_in_memory(script);
   const auto diff = negotiation::differences(script, t);
   std::vector<std::string> ids;
   for (const auto& a : script.agents) ids.push_back(a.id);
   if (o.json) {
     auto j = report::transcript_json(t, ids);
-    nlohmann::ordered_json out = {{"script", script.name}, {"transport", o.transport},
+    nlohmann::ordered_json out = {{"script", script.name},
+                                  {"transport", o.transport},
                                   {"strategy", negotiation::to_string(script.settings.strategy)},
-                                  {"pass", diff.empty()}, {"differences", diff}};
+                                  {"pass", diff.empty()},
+                                  {"differences", diff}};
     out["result"] = j["result"];
     out["transcript"] = j["transcript"];
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << fmt::format("negotiation '{}' — {} parties, strategy {}, transport {}\n", script.name,
-                             script.agents.size(), negotiation::to_string(script.settings.strategy), o.transport);
+    std::cout << fmt::format("negotiation '{}' — {} parties, strategy {}, transport {}\n",
+                             script.name, script.agents.size(),
+                             negotiation::to_string(script.settings.strategy), o.transport);
     std::cout << report::transcript_text(t, ids);
     if (diff.empty()) {
       std::cout << "as expected\n";
@@ -56,12 +59,17 @@ Action add_negotiate(CLI::App& app) {
   auto o = std::make_shared<NegotiateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "negotiate", "Run a scripted negotiation and check its result (format: docs/negotiation.md)");
-  cmd->add_option("--script", o->script, "Negotiation script YAML file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--transport", o->transport,
-                  "core: every party in memory on a virtual clock; dds: each party its own DDS participant")
+  cmd->add_option("--script", o->script, "Negotiation script YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option(
+         "--transport", o->transport,
+         "core: every party in memory on a virtual clock; dds: each party its own DDS participant")
       ->capture_default_str()
       ->check(CLI::IsMember({"core", "dds"}));
-  cmd->add_option("--domain", o->domain, "DDS domain id (dds transport)")->capture_default_str()->check(CLI::Range(0, 232));
+  cmd->add_option("--domain", o->domain, "DDS domain id (dds transport)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   return [o] { return run_negotiate(*o); };
 }

@@ -66,15 +66,18 @@ struct Inbox {
 }  // namespace
 
 struct DdsNegotiation::Impl {
-  Impl(const Script& s, int domain) : script(s), team(team_of(s)), strategy(make_strategy(s.settings.strategy)) {
+  Impl(const Script& s, int domain)
+      : script(s), team(team_of(s)), strategy(make_strategy(s.settings.strategy)) {
     const std::size_t n = script.agents.size();
     dds::BusOptions options;
     options.domain = domain;
     options.participant_name = "negotiate-mediator";
-    mediator_bus = std::make_unique<dds::Bus>(team, options, [this](Rejection r, dds::Topic t, const std::string& sender) {
-      inbox.push(Inbox::Dropped{std::string("a sample on ") + dds::topic_name(t) + " dropped by validation (" +
-                                rejection_key(r) + ") from " + sender});
-    });
+    mediator_bus = std::make_unique<dds::Bus>(
+        team, options, [this](Rejection r, dds::Topic t, const std::string& sender) {
+          inbox.push(Inbox::Dropped{std::string("a sample on ") + dds::topic_name(t) +
+                                    " dropped by validation (" + rejection_key(r) + ") from " +
+                                    sender});
+        });
     mediator_bus->advertise(dds::Topic::NegotiationCalls);
     mediator_bus->on_negotiation_reply([this](const Reply& r) { inbox.push(r); });
     for (AgentIndex a = 0; a < n; ++a) {
@@ -82,12 +85,16 @@ struct DdsNegotiation::Impl {
       o.participant_name = "negotiate-" + script.agents[a].id;
       buses.push_back(std::make_unique<dds::Bus>(team, o, nullptr));
       buses.back()->advertise(dds::Topic::NegotiationReplies);
-      buses.back()->on_negotiation_call([this, a](const Call& c) { inbox.push(Inbox::ToParty{a, c}); });
+      buses.back()->on_negotiation_call([this, a](const Call& c) {
+        inbox.push(Inbox::ToParty{a, c});
+      });
     }
     // Everyone must hear everyone before round 1, or the first call is lost to discovery.
     const auto assembled = [&] {
-      if (mediator_bus->matched_readers(dds::Topic::NegotiationCalls) < static_cast<int>(n)) return false;
-      if (mediator_bus->matched_writers(dds::Topic::NegotiationReplies) < static_cast<int>(n)) return false;
+      if (mediator_bus->matched_readers(dds::Topic::NegotiationCalls) < static_cast<int>(n))
+        return false;
+      if (mediator_bus->matched_writers(dds::Topic::NegotiationReplies) < static_cast<int>(n))
+        return false;
       for (const auto& b : buses) {
         if (b->matched_readers(dds::Topic::NegotiationReplies) < 1) return false;
       }
@@ -95,7 +102,9 @@ struct DdsNegotiation::Impl {
     };
     const auto give_up = Clock::now() + std::chrono::seconds(30);
     while (!assembled()) {
-      if (Clock::now() > give_up) throw std::runtime_error("the negotiation's participants did not discover each other in 30 s");
+      if (Clock::now() > give_up)
+        throw std::runtime_error(
+            "the negotiation's participants did not discover each other in 30 s");
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
@@ -110,7 +119,9 @@ struct DdsNegotiation::Impl {
     for (AgentIndex a = 0; a < n; ++a) indices.push_back(a);
     Mediator mediator(settings, context_of(script), task_id, script.requirements, indices, {});
     const auto start = Clock::now();
-    const auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    const auto seconds = [&] {
+      return std::chrono::duration<double>(Clock::now() - start).count();
+    };
 
     std::multimap<double, std::pair<AgentIndex, Reply>> scheduled;  // delayed sends, by due time
     Mediator::Output out;
@@ -172,10 +183,15 @@ struct DdsNegotiation::Impl {
   double late_grace = 0.3;  // seconds after the decision to wait for late replies
 };
 
-DdsNegotiation::DdsNegotiation(const Script& script, int domain) : impl_(std::make_unique<Impl>(script, domain)) {}
+DdsNegotiation::DdsNegotiation(const Script& script, int domain)
+    : impl_(std::make_unique<Impl>(script, domain)) {}
 DdsNegotiation::~DdsNegotiation() = default;
-Transcript DdsNegotiation::run(std::uint64_t task_id) { return impl_->run(task_id); }
-void DdsNegotiation::set_late_grace(double seconds) { impl_->late_grace = seconds; }
+Transcript DdsNegotiation::run(std::uint64_t task_id) {
+  return impl_->run(task_id);
+}
+void DdsNegotiation::set_late_grace(double seconds) {
+  impl_->late_grace = seconds;
+}
 
 Transcript run_script_over_dds(const Script& script, int domain) {
   DdsNegotiation rig(script, domain);

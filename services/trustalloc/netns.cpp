@@ -113,7 +113,8 @@ NetworkLab::NetworkLab(std::string prefix, int hosts) : switch_(prefix + "sw") {
 NetworkLab::~NetworkLab() = default;  // created_ removes the namespaces
 
 void NetworkLab::check(int host) const {
-  if (host < 0 || host >= hosts()) throw std::out_of_range("no host " + std::to_string(host) + " in this lab");
+  if (host < 0 || host >= hosts())
+    throw std::out_of_range("no host " + std::to_string(host) + " in this lab");
 }
 
 const std::string& NetworkLab::name(int host) const {
@@ -121,9 +122,13 @@ const std::string& NetworkLab::name(int host) const {
   return hosts_[static_cast<std::size_t>(host)];
 }
 
-std::string NetworkLab::address(int host) const { return "10.77.0." + std::to_string(host + 1); }
+std::string NetworkLab::address(int host) const {
+  return "10.77.0." + std::to_string(host + 1);
+}
 
-std::vector<std::string> NetworkLab::exec_prefix(int host) const { return {"ip", "netns", "exec", name(host)}; }
+std::vector<std::string> NetworkLab::exec_prefix(int host) const {
+  return {"ip", "netns", "exec", name(host)};
+}
 
 // The bridge side of the host's veth goes down: the host's eth0 loses its carrier but keeps its
 // addresses and routes (taking eth0 itself down would delete the multicast route).

@@ -34,7 +34,7 @@ class NetworkLab {
 
   int hosts() const { return static_cast<int>(hosts_.size()); }  ///< N
   const std::string& name(int host) const;                       ///< e.g. "ta7-h1"
-  std::string address(int host) const;                          ///< e.g. "10.77.0.2"
+  std::string address(int host) const;                           ///< e.g. "10.77.0.2"
   /// {"ip", "netns", "exec", name(host)}: put before a command to run it on that host.
   std::vector<std::string> exec_prefix(int host) const;
   /// Takes the host's link down (its veth end on the bridge): the host is cut off from every

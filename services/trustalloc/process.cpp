@@ -7,12 +7,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <iterator>
-#include <sstream>
 #include <csignal>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 }  // namespace
 
-fs::path own_directory() { return fs::read_symlink("/proc/self/exe").parent_path(); }
+fs::path own_directory() {
+  return fs::read_symlink("/proc/self/exe").parent_path();
+}
 
 Child spawn(const std::string& name, const fs::path& binary, std::vector<std::string> args,
             const fs::path& log, bool append) {
@@ -41,7 +43,8 @@ Child spawn(const std::string& name, const fs::path& binary, std::vector<std::st
   Child c{name};
   const int rc = posix_spawnp(&c.pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + binary.string() + ": " + std::strerror(rc));
+  if (rc != 0)
+    throw std::runtime_error("cannot start " + binary.string() + ": " + std::strerror(rc));
   return c;
 }
 
@@ -75,7 +78,8 @@ void stop_all(std::vector<Child>& children) {
   }
   const auto deadline = Clock::now() + std::chrono::seconds(5);
   for (auto& c : children) {
-    while (!reap(c, false) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    while (!reap(c, false) && Clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (!c.exited) {
       std::cerr << "team: " << c.name << " did not stop; killing it\n";
       kill(c.pid, SIGKILL);

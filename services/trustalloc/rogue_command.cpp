@@ -26,10 +26,10 @@ using Clock = std::chrono::steady_clock;
 
 struct RogueOptions {
   std::string scenario;
-  std::string as;            // a participant whose credentials it holds
+  std::string as;  // a participant whose credentials it holds
   bool no_credentials = false;
-  std::string credentials;   // instead of the scenario's
-  std::string victim;        // whose outcomes it forges (default: an agent that is not `as`)
+  std::string credentials;  // instead of the scenario's
+  std::string victim;       // whose outcomes it forges (default: an agent that is not `as`)
   int domain = 0;
   std::string transport = "default";
   double seconds = 4.0;
@@ -38,14 +38,15 @@ struct RogueOptions {
 };
 
 struct Attempt {
-  bool writer = false;       // the middleware let it create the writer
-  std::string refused;       // why not
-  int matched = 0;           // readers it matched (a secured team's never match a stranger)
-  int published = 0;         // samples written
+  bool writer = false;  // the middleware let it create the writer
+  std::string refused;  // why not
+  int matched = 0;      // readers it matched (a secured team's never match a stranger)
+  int published = 0;    // samples written
 };
 
 nlohmann::json to_json(const Attempt& a) {
-  nlohmann::json j = {{"writer", a.writer}, {"matched_readers", a.matched}, {"published", a.published}};
+  nlohmann::json j = {
+      {"writer", a.writer}, {"matched_readers", a.matched}, {"published", a.published}};
   if (!a.refused.empty()) j["refused"] = a.refused;
   return j;
 }
@@ -75,7 +76,8 @@ int run_rogue(const RogueOptions& o) {
     if (victim.empty() && a.id != o.as) victim = a.id;
   }
   const AgentIndex victim_index = team.agent_index(victim);
-  if (victim_index >= team.agents.size()) throw std::runtime_error("rogue: --victim " + victim + ": not an agent");
+  if (victim_index >= team.agents.size())
+    throw std::runtime_error("rogue: --victim " + victim + ": not an agent");
 
   dds::BusOptions options;
   options.domain = o.domain;
@@ -139,9 +141,11 @@ int run_rogue(const RogueOptions& o) {
     const auto log = service::make_logger("rogue");
     service::HandshakeWatch handshakes;
     const auto begin = Clock::now();
-    while (bus.matched_readers(dds::Topic::Outcomes) < 1 + (readers["outcomes"] == "created" ? 1 : 0) &&
+    while (bus.matched_readers(dds::Topic::Outcomes) <
+               1 + (readers["outcomes"] == "created" ? 1 : 0) &&
            Clock::now() - begin < std::chrono::seconds(10)) {
-      handshakes.check(bus, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(), *log);
+      handshakes.check(bus, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(),
+                       *log);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     waited_s = std::chrono::duration<double>(Clock::now() - begin).count();
@@ -162,19 +166,31 @@ int run_rogue(const RogueOptions& o) {
         ++real_tasks_forged;
       }
     }
-    attempt(task, bus, dds::Topic::TaskRequests, [&] { return bus.publish(TaskRequest{id, requirements}); },
-            readers["task_requests"] == "created");
-    attempt(assignment, bus, dds::Topic::Assignments, [&] {
-      return bus.publish(Assignment{id, victim_index, requirements, true, 1000000 + k});
-    }, readers["assignments"] == "created");
+    attempt(
+        task, bus, dds::Topic::TaskRequests,
+        [&] {
+          return bus.publish(TaskRequest{id, requirements});
+        },
+        readers["task_requests"] == "created");
+    attempt(
+        assignment, bus, dds::Topic::Assignments,
+        [&] {
+          return bus.publish(Assignment{id, victim_index, requirements, true, 1000000 + k});
+        },
+        readers["assignments"] == "created");
     attempt(status, bus, dds::Topic::CoordinatorStatus, [&] {
       return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true, {}});
     });
-    attempt(outcome, bus, dds::Topic::Outcomes, [&] { return bus.publish(Outcome{target, victim_index, false}); },
-            readers["outcomes"] == "created");
+    attempt(
+        outcome, bus, dds::Topic::Outcomes,
+        [&] {
+          return bus.publish(Outcome{target, victim_index, false});
+        },
+        readers["outcomes"] == "created");
     if (in_victims_partition) {
-      attempt(partition_outcome, *in_victims_partition, dds::Topic::Outcomes,
-              [&] { return in_victims_partition->publish(Outcome{target, victim_index, false}); });
+      attempt(partition_outcome, *in_victims_partition, dds::Topic::Outcomes, [&] {
+        return in_victims_partition->publish(Outcome{target, victim_index, false});
+      });
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -182,19 +198,21 @@ int run_rogue(const RogueOptions& o) {
   // Who it was on the wire: what the team's provenance files are matched against.
   nlohmann::json participants = nlohmann::json::array({bus.guid()});
   if (in_victims_partition) participants.push_back(in_victims_partition->guid());
-  nlohmann::json report = {
-      {"identity", o.no_credentials ? "none" : o.as},
-      {"victim", victim},
-      {"forged_task_ids_from", o.first_task},
-      {"participants", participants},
-      {"waited_for_the_team_s", waited_s},
-      {"outcomes_forged_for_real_tasks", real_tasks_forged},
-      {"task_requests", to_json(task)},
-      {"assignments", to_json(assignment)},
-      {"coordinator_status", to_json(status)},
-      {"outcomes_as_victim", to_json(outcome)},
-      {"readers", readers},
-      {"received", {{"task_requests", tasks.load()}, {"assignments", assignments.load()}, {"outcomes", outcomes.load()}}}};
+  nlohmann::json report = {{"identity", o.no_credentials ? "none" : o.as},
+                           {"victim", victim},
+                           {"forged_task_ids_from", o.first_task},
+                           {"participants", participants},
+                           {"waited_for_the_team_s", waited_s},
+                           {"outcomes_forged_for_real_tasks", real_tasks_forged},
+                           {"task_requests", to_json(task)},
+                           {"assignments", to_json(assignment)},
+                           {"coordinator_status", to_json(status)},
+                           {"outcomes_as_victim", to_json(outcome)},
+                           {"readers", readers},
+                           {"received",
+                            {{"task_requests", tasks.load()},
+                             {"assignments", assignments.load()},
+                             {"outcomes", outcomes.load()}}}};
   if (in_victims_partition) report["outcomes_in_victims_partition"] = to_json(partition_outcome);
   if (o.json) {
     std::cout << report.dump() << "\n";
@@ -208,19 +226,31 @@ int run_rogue(const RogueOptions& o) {
 
 Action add_rogue(CLI::App& app) {
   auto o = std::make_shared<RogueOptions>();
-  CLI::App* rogue = app.add_subcommand(
-      "rogue", "A hostile participant on a team's domain (for tests of DDS Security): tries to read the team and "
-               "to publish forged tasks, assignments, coordinator status and outcomes in another agent's name, "
-               "and reports what the middleware let it do");
-  rogue->add_option("--scenario", o->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
+  CLI::App* rogue = app.add_subcommand("rogue",
+                                       "A hostile participant on a team's domain (for tests of DDS "
+                                       "Security): tries to read the team and "
+                                       "to publish forged tasks, assignments, coordinator status "
+                                       "and outcomes in another agent's name, "
+                                       "and reports what the middleware let it do");
+  rogue->add_option("--scenario", o->scenario, "Team scenario file")
+      ->required()
+      ->check(CLI::ExistingFile);
   rogue->add_option("--as", o->as, "Join with this participant's credentials (an impostor)");
-  rogue->add_flag("--no-credentials", o->no_credentials, "Join without any credentials (an intruder)");
-  rogue->add_option("--credentials", o->credentials, "Credentials directory (default: the scenario's)");
-  rogue->add_option("--victim", o->victim, "Agent whose outcomes it forges (default: the first other agent)");
-  rogue->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
-  rogue->add_option("--transport", o->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
+  rogue->add_flag("--no-credentials", o->no_credentials,
+                  "Join without any credentials (an intruder)");
+  rogue->add_option("--credentials", o->credentials,
+                    "Credentials directory (default: the scenario's)");
+  rogue->add_option("--victim", o->victim,
+                    "Agent whose outcomes it forges (default: the first other agent)");
+  rogue->add_option("--domain", o->domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
+  rogue->add_option("--transport", o->transport, "default | udp")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"default", "udp"}));
   rogue->add_option("--seconds", o->seconds, "How long it keeps trying")->capture_default_str();
-  rogue->add_option("--first-task", o->first_task, "Task id of its first forged task")->capture_default_str();
+  rogue->add_option("--first-task", o->first_task, "Task id of its first forged task")
+      ->capture_default_str();
   rogue->add_flag("--json", o->json, "One line of JSON");
   return [o] { return run_rogue(*o); };
 }

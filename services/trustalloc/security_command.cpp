@@ -45,7 +45,8 @@ const char* const kStatus = "status";
 // The topics of each partition kind (dds::kTopics): the default partition's (the coordinator's
 // and the task source's), those sent to one agent each in to.<id> (only that agent may read
 // them), and those an agent publishes in its own partition agent.<id>.
-std::vector<std::string> topics_of(dds::Partition p, std::optional<dds::Publisher> publisher = std::nullopt) {
+std::vector<std::string> topics_of(dds::Partition p,
+                                   std::optional<dds::Publisher> publisher = std::nullopt) {
   std::vector<std::string> names;
   for (const auto& t : dds::kTopics) {
     if (t.partition == p && (!publisher || t.publisher == *publisher)) names.push_back(t.name);
@@ -104,12 +105,15 @@ std::string topics(const std::vector<std::string>& names, const char* indent) {
 }
 
 // One <publish> or <subscribe> criteria: topics, in the default partition or in `partition`.
-std::string criteria(const char* kind, const std::vector<std::string>& names, const std::string& partition = {}) {
+std::string criteria(const char* kind, const std::vector<std::string>& names,
+                     const std::string& partition = {}) {
   if (names.empty()) return "";
   const char* in = "          ";
-  std::string x = fmt::format("        <{}>\n{}<topics>\n{}{}</topics>\n", kind, in, topics(names, in), in);
+  std::string x =
+      fmt::format("        <{}>\n{}<topics>\n{}{}</topics>\n", kind, in, topics(names, in), in);
   if (!partition.empty()) {
-    x += fmt::format("{}<partitions>\n{}  <partition>{}</partition>\n{}</partitions>\n", in, in, partition, in);
+    x += fmt::format("{}<partitions>\n{}  <partition>{}</partition>\n{}</partitions>\n", in, in,
+                     partition, in);
   }
   return x + fmt::format("        </{}>\n", kind);
 }
@@ -156,18 +160,22 @@ std::string permissions_xml(const InitOptions& o, const std::string& name, bool 
   std::string rules;
   if (name == kCoordinator || name == kStandby) {
     rules = criteria("publish", kCoordinatorTopics) + criteria("subscribe", kCoordinatorTopics) +
-            criteria("publish", kDirectTopics, "to.*") + criteria("subscribe", kAgentTopics, "agent.*");
+            criteria("publish", kDirectTopics, "to.*") +
+            criteria("subscribe", kAgentTopics, "agent.*");
   } else if (name == kTaskSource) {
     rules = criteria("publish", topics_of(dds::Partition::Shared, dds::Publisher::TaskSource)) +
             criteria("subscribe", {kStatusTopic});
   } else if (name == kStatus) {
-    rules = criteria("subscribe", {kStatusTopic}) +
-            criteria("subscribe", {dds::topic_name(dds::Topic::AgentStatus), dds::topic_name(dds::Topic::Beliefs)},
-                     "agent.*");
+    rules =
+        criteria("subscribe", {kStatusTopic}) +
+        criteria("subscribe",
+                 {dds::topic_name(dds::Topic::AgentStatus), dds::topic_name(dds::Topic::Beliefs)},
+                 "agent.*");
   } else if (is_agent) {
     const auto heard = topics_of(dds::Partition::Shared, dds::Publisher::Coordinator);
     rules = criteria("publish", kAgentTopics, "agent." + name) + criteria("subscribe", heard) +
-            criteria("subscribe", kDirectTopics, "to." + name) + criteria("subscribe", kAgentTopics, "agent.*");
+            criteria("subscribe", kDirectTopics, "to." + name) +
+            criteria("subscribe", kAgentTopics, "agent.*");
   }
   const auto now = std::chrono::system_clock::now();
   const auto day = std::chrono::hours(24);
@@ -198,13 +206,16 @@ std::string permissions_xml(const InitOptions& o, const std::string& name, bool 
 }
 
 void new_key(const fs::path& key, const fs::path& log) {
-  openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", key.string()}, log);
+  openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out",
+           key.string()},
+          log);
   fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
 }
 
-void sign(const fs::path& xml, const fs::path& p7s, const fs::path& ca, const fs::path& ca_key, const fs::path& log) {
-  openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer", ca.string(), "-inkey",
-           ca_key.string()},
+void sign(const fs::path& xml, const fs::path& p7s, const fs::path& ca, const fs::path& ca_key,
+          const fs::path& log) {
+  openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer",
+           ca.string(), "-inkey", ca_key.string()},
           log);
 }
 
@@ -213,10 +224,13 @@ int run_init(const InitOptions& o) {
   std::vector<std::string> agents;
   for (const auto& a : team.agents) {
     for (const char* reserved : {kCoordinator, kStandby, kTaskSource, kStatus}) {
-      if (a.id == reserved) throw std::runtime_error("security init: an agent is called '" + a.id + "', a name the services use");
+      if (a.id == reserved)
+        throw std::runtime_error("security init: an agent is called '" + a.id +
+                                 "', a name the services use");
     }
     if (a.id.find_first_of(",=+<>#;\"\\/ ") != std::string::npos) {
-      throw std::runtime_error("security init: agent id '" + a.id + "' cannot be a certificate's common name");
+      throw std::runtime_error("security init: agent id '" + a.id +
+                               "' cannot be a certificate's common name");
     }
     agents.push_back(a.id);
   }
@@ -234,48 +248,56 @@ int run_init(const InitOptions& o) {
   fs::permissions(ca_dir, fs::perms::owner_all);
   const fs::path log = out / "openssl.log";
   write(log, "");
-  const fs::path identity_ca = out / "identity_ca.pem", identity_key = ca_dir / "identity_ca_key.pem";
-  const fs::path permissions_ca = out / "permissions_ca.pem", permissions_key = ca_dir / "permissions_ca_key.pem";
+  const fs::path identity_ca = out / "identity_ca.pem",
+                 identity_key = ca_dir / "identity_ca_key.pem";
+  const fs::path permissions_ca = out / "permissions_ca.pem",
+                 permissions_key = ca_dir / "permissions_ca_key.pem";
   const int ca_days = std::max(o.days, 1);
   if (o.only.empty()) {
-    for (const auto& [cert, key, cn] : {std::tuple{identity_ca, identity_key, "trustalloc identity CA"},
-                                        std::tuple{permissions_ca, permissions_key, "trustalloc permissions CA"}}) {
+    for (const auto& [cert, key, cn] :
+         {std::tuple{identity_ca, identity_key, "trustalloc identity CA"},
+          std::tuple{permissions_ca, permissions_key, "trustalloc permissions CA"}}) {
       new_key(key, log);
-      openssl({"req", "-x509", "-new", "-sha256", "-key", key.string(), "-out", cert.string(), "-days",
-               std::to_string(ca_days), "-subj", subj(o, cn)},
+      openssl({"req", "-x509", "-new", "-sha256", "-key", key.string(), "-out", cert.string(),
+               "-days", std::to_string(ca_days), "-subj", subj(o, cn)},
               log);
     }
     write(out / "governance.xml", governance_xml());
     sign(out / "governance.xml", out / "governance.p7s", permissions_ca, permissions_key, log);
   } else {
     for (const auto& f : {identity_ca, identity_key, permissions_ca, permissions_key}) {
-      if (!fs::exists(f)) throw std::runtime_error("security init --only: " + f.string() + " missing (run init without --only first)");
+      if (!fs::exists(f))
+        throw std::runtime_error("security init --only: " + f.string() +
+                                 " missing (run init without --only first)");
     }
   }
 
   const auto& issue = o.only.empty() ? everyone : o.only;
-  std::uint64_t serial = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count() / 1000);
+  std::uint64_t serial = static_cast<std::uint64_t>(
+      std::chrono::system_clock::now().time_since_epoch().count() / 1000);
   for (const auto& name : issue) {
     const fs::path dir = out / name;
     fs::create_directories(dir);
     new_key(dir / "key.pem", log);
-    openssl({"req", "-new", "-sha256", "-key", (dir / "key.pem").string(), "-out", (dir / "cert.csr").string(),
-             "-subj", subj(o, name)},
+    openssl({"req", "-new", "-sha256", "-key", (dir / "key.pem").string(), "-out",
+             (dir / "cert.csr").string(), "-subj", subj(o, name)},
             log);
-    openssl({"x509", "-req", "-sha256", "-in", (dir / "cert.csr").string(), "-CA", identity_ca.string(), "-CAkey",
-             identity_key.string(), "-set_serial", std::to_string(++serial), "-days", std::to_string(o.days), "-out",
-             (dir / "cert.pem").string()},
-            log);
+    openssl(
+        {"x509", "-req", "-sha256", "-in", (dir / "cert.csr").string(), "-CA", identity_ca.string(),
+         "-CAkey", identity_key.string(), "-set_serial", std::to_string(++serial), "-days",
+         std::to_string(o.days), "-out", (dir / "cert.pem").string()},
+        log);
     fs::remove(dir / "cert.csr");
     const bool is_agent = std::find(agents.begin(), agents.end(), name) != agents.end();
     write(dir / "permissions.xml", permissions_xml(o, name, is_agent));
     sign(dir / "permissions.xml", dir / "permissions.p7s", permissions_ca, permissions_key, log);
   }
-  std::cout << fmt::format("security init: {} participant(s) in {}: {}\n", issue.size(), out.string(),
-                           fmt::join(issue, ", "));
+  std::cout << fmt::format("security init: {} participant(s) in {}: {}\n", issue.size(),
+                           out.string(), fmt::join(issue, ", "));
   if (o.only.empty()) {
-    std::cout << "the CA keys are in " << ca_dir.string()
-              << "/: keep them off the team's machines (they are needed only to issue credentials)\n";
+    std::cout
+        << "the CA keys are in " << ca_dir.string()
+        << "/: keep them off the team's machines (they are needed only to issue credentials)\n";
   }
   return kOk;
 }
@@ -293,21 +315,27 @@ struct RevokeOptions {
 int run_revoke(const RevokeOptions& o) {
   const fs::path dir(o.credentials);
   const fs::path ca_dir = dir / "ca";
-  const fs::path identity_ca = dir / "identity_ca.pem", identity_key = ca_dir / "identity_ca_key.pem";
+  const fs::path identity_ca = dir / "identity_ca.pem",
+                 identity_key = ca_dir / "identity_ca_key.pem";
   for (const auto& f : {identity_ca, identity_key}) {
-    if (!fs::exists(f)) throw std::runtime_error("security revoke: " + f.string() + " missing (the CA of `security init`)");
+    if (!fs::exists(f))
+      throw std::runtime_error("security revoke: " + f.string() +
+                               " missing (the CA of `security init`)");
   }
   for (const auto& id : o.ids) {
     if (!fs::exists(dir / id / "cert.pem")) {
-      throw std::runtime_error("security revoke: " + (dir / id / "cert.pem").string() + " missing: no member '" + id + "'");
+      throw std::runtime_error("security revoke: " + (dir / id / "cert.pem").string() +
+                               " missing: no member '" + id + "'");
     }
   }
   const fs::path log = dir / "openssl.log";
-  const fs::path index = ca_dir / "index.txt", crlnumber = ca_dir / "crlnumber", config = ca_dir / "revoke.cnf";
+  const fs::path index = ca_dir / "index.txt", crlnumber = ca_dir / "crlnumber",
+                 config = ca_dir / "revoke.cnf";
   if (!fs::exists(index)) write(index, "");
   if (!fs::exists(crlnumber)) write(crlnumber, "01\n");
   write(config, "[ ca ]\ndefault_ca = trustalloc\n[ trustalloc ]\ndatabase = " + index.string() +
-                    "\ncrlnumber = " + crlnumber.string() + "\ndefault_md = sha256\nunique_subject = no\n");
+                    "\ncrlnumber = " + crlnumber.string() +
+                    "\ndefault_md = sha256\nunique_subject = no\n");
   for (const auto& id : o.ids) {
     openssl({"ca", "-batch", "-config", config.string(), "-keyfile", identity_key.string(), "-cert",
              identity_ca.string(), "-revoke", (dir / id / "cert.pem").string()},
@@ -315,43 +343,56 @@ int run_revoke(const RevokeOptions& o) {
   }
   const fs::path crl = dir / "identity_crl.pem";
   openssl({"ca", "-batch", "-config", config.string(), "-keyfile", identity_key.string(), "-cert",
-           identity_ca.string(), "-gencrl", "-crldays", std::to_string(std::max(o.days, 1)), "-out", crl.string()},
+           identity_ca.string(), "-gencrl", "-crldays", std::to_string(std::max(o.days, 1)), "-out",
+           crl.string()},
           log);
-  std::cout << fmt::format("security revoke: {} revoked; {} now lists every certificate revoked so far.\n"
-                           "Copy it into the credentials directory of every member and restart them: from then "
-                           "on they refuse the revoked ones. Issue a replacement with `security init --only ID`.\n",
-                           fmt::join(o.ids, ", "), crl.string());
+  std::cout << fmt::format(
+      "security revoke: {} revoked; {} now lists every certificate revoked so far.\n"
+      "Copy it into the credentials directory of every member and restart them: from then "
+      "on they refuse the revoked ones. Issue a replacement with `security init --only ID`.\n",
+      fmt::join(o.ids, ", "), crl.string());
   return kOk;
 }
 
 }  // namespace
 
 Action add_security(CLI::App& app) {
-  CLI::App* security = app.add_subcommand("security", "DDS Security credentials of a team (docs/security.md)");
+  CLI::App* security =
+      app.add_subcommand("security", "DDS Security credentials of a team (docs/security.md)");
   security->require_subcommand(1);
   auto o = std::make_shared<InitOptions>();
-  CLI::App* init = security->add_subcommand(
-      "init", "Create the identity and permissions CAs, a key and certificate per participant (every agent, "
-              "coordinator, coordinator-standby, task-source, status), the signed governance and the signed "
-              "least-privilege permissions of each, with the openssl command");
+  CLI::App* init =
+      security->add_subcommand("init",
+                               "Create the identity and permissions CAs, a key and certificate per "
+                               "participant (every agent, "
+                               "coordinator, coordinator-standby, task-source, status), the signed "
+                               "governance and the signed "
+                               "least-privilege permissions of each, with the openssl command");
   init->add_option("--team", o->team, "Team scenario file")->required()->check(CLI::ExistingFile);
   init->add_option("--out", o->out, "Directory to write (created)")->required();
-  init->add_option("--days", o->days,
-                   "Validity of the certificates and grants in days (negative: already expired, for tests)")
+  init->add_option(
+          "--days", o->days,
+          "Validity of the certificates and grants in days (negative: already expired, for tests)")
       ->capture_default_str()
       ->check(CLI::Range(-3650, 36500));
-  init->add_option("--only", o->only,
-                   "Reissue only these participants' key, certificate and permissions with the existing CAs "
-                   "(repeatable)");
+  init->add_option(
+      "--only", o->only,
+      "Reissue only these participants' key, certificate and permissions with the existing CAs "
+      "(repeatable)");
   auto r = std::make_shared<RevokeOptions>();
   CLI::App* revoke = security->add_subcommand(
-      "revoke", "Revoke members' certificates with the identity CA of `security init` and write the signed "
-                "revocation list DIR/identity_crl.pem, which every service loads at start");
-  revoke->add_option("--credentials", r->credentials, "Credentials directory of `security init` (with its ca/)")
+      "revoke",
+      "Revoke members' certificates with the identity CA of `security init` and write the signed "
+      "revocation list DIR/identity_crl.pem, which every service loads at start");
+  revoke
+      ->add_option("--credentials", r->credentials,
+                   "Credentials directory of `security init` (with its ca/)")
       ->required()
       ->check(CLI::ExistingDirectory);
   revoke->add_option("--id", r->ids, "Member to revoke (repeatable)")->required();
-  revoke->add_option("--days", r->days, "Validity of the revocation list in days")->capture_default_str()->check(CLI::Range(1, 36500));
+  revoke->add_option("--days", r->days, "Validity of the revocation list in days")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 36500));
   return [o, r, revoke] { return revoke->parsed() ? run_revoke(*r) : run_init(*o); };
 }
 

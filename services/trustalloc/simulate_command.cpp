@@ -28,7 +28,8 @@ int run_simulate(const SimulateOptions& o) {
   SimulationResult result;
   {
     Progress progress("simulate: run");
-    result = simulate(scenario, runs, seed, [&](int done, int total) { progress.update(done, total); });
+    result =
+        simulate(scenario, runs, seed, [&](int done, int total) { progress.update(done, total); });
   }
   if (!o.plot.empty()) write_file(o.plot, report::allocation_maps_svg(scenario, result));
   if (o.json) {
@@ -46,8 +47,11 @@ Action add_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Run the scenario's allocation methods offline and compare their metrics");
-  cmd->add_option("--scenario", o->scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--runs", o->runs, "Number of runs (default: the scenario's)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--scenario", o->scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--runs", o->runs, "Number of runs (default: the scenario's)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "Seed (default: the scenario's)");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of a table");
   cmd->add_option("--plot", o->plot, "Write the allocation map of run 1 to this SVG file");

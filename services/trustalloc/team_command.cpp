@@ -45,7 +45,10 @@ int run_status(const TeamStatusOptions& o) {
   bus_options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
   bus_options.discovery_server = o.discovery_server;
   dds::Bus bus(scenario, bus_options, nullptr);
-  bus.on_agent_status([&](const AgentStatus& s) { std::lock_guard<std::mutex> l(mutex); status[s.agent] = s; });
+  bus.on_agent_status([&](const AgentStatus& s) {
+    std::lock_guard<std::mutex> l(mutex);
+    status[s.agent] = s;
+  });
   // Every agent sends its full beliefs to a reader that joins (this one); deltas apply on top.
   bus.on_beliefs([&](const BeliefUpdate& u) {
     std::lock_guard<std::mutex> l(mutex);
@@ -54,16 +57,24 @@ int run_status(const TeamStatusOptions& o) {
     if (!held) held.emplace();
     apply_update(u, *held);
   });
-  bus.on_coordinator_status([&](const CoordinatorStatus& s) { std::lock_guard<std::mutex> l(mutex); coordinator = s; });
-  bus.on_agent_lost([&](const std::string&, std::optional<AgentIndex>) { std::lock_guard<std::mutex> l(mutex); ++lost; });
+  bus.on_coordinator_status([&](const CoordinatorStatus& s) {
+    std::lock_guard<std::mutex> l(mutex);
+    coordinator = s;
+  });
+  bus.on_agent_lost([&](const std::string&, std::optional<AgentIndex>) {
+    std::lock_guard<std::mutex> l(mutex);
+    ++lost;
+  });
   // Listen until the coordinator and every agent have been heard, or the time is up (discovery
   // of a new participant can take a few hundred milliseconds on a busy machine).
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.seconds);
   while (Clock::now() < deadline) {
     {
       std::lock_guard<std::mutex> l(mutex);
-      const bool all = coordinator && std::all_of(status.begin(), status.end(), [](const auto& s) { return s.has_value(); }) &&
-                       std::all_of(beliefs.begin(), beliefs.end(), [](const auto& b) { return b.has_value(); });
+      const bool all =
+          coordinator &&
+          std::all_of(status.begin(), status.end(), [](const auto& s) { return s.has_value(); }) &&
+          std::all_of(beliefs.begin(), beliefs.end(), [](const auto& b) { return b.has_value(); });
       if (all) break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -76,7 +87,8 @@ int run_status(const TeamStatusOptions& o) {
   }
   nlohmann::ordered_json agents = nlohmann::ordered_json::object();
   for (AgentIndex a = 0; a < n; ++a) {
-    nlohmann::ordered_json e = {{"kind", to_string(scenario.agents[a].kind)}, {"alive", status[a].has_value()}};
+    nlohmann::ordered_json e = {{"kind", to_string(scenario.agents[a].kind)},
+                                {"alive", status[a].has_value()}};
     if (status[a]) {
       e["load"] = status[a]->load;
       e["executed"] = status[a]->executed;
@@ -87,7 +99,8 @@ int run_status(const TeamStatusOptions& o) {
     if (beliefs[a]) e["outcomes_learned"] = beliefs[a]->version;
     agents[scenario.agents[a].id] = e;
   }
-  nlohmann::ordered_json out = {{"domain", o.domain}, {"agents", agents}, {"liveliness_lost", lost}};
+  nlohmann::ordered_json out = {
+      {"domain", o.domain}, {"agents", agents}, {"liveliness_lost", lost}};
   if (coordinator) {
     out["coordinator"] = {{"tasks_published", coordinator->tasks_published},
                           {"tasks_completed", coordinator->tasks_completed},
@@ -102,22 +115,25 @@ int run_status(const TeamStatusOptions& o) {
   if (coordinator) {
     std::cout << fmt::format("coordinator: {} tasks published, {} completed, {} pending{}\n",
                              coordinator->tasks_published, coordinator->tasks_completed,
-                             coordinator->tasks_pending, coordinator->finished ? " (finished)" : "");
+                             coordinator->tasks_pending,
+                             coordinator->finished ? " (finished)" : "");
   } else {
     std::cout << "coordinator: not heard from\n";
   }
-  std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", "agent", "kind", "alive",
-                           "load", "executed", "successes", "learned", "learned bounds");
+  std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", "agent", "kind",
+                           "alive", "load", "executed", "successes", "learned", "learned bounds");
   for (AgentIndex a = 0; a < n; ++a) {
     std::string bounds;
     if (viewer) {
       const Bounds& b = beliefs[*viewer]->beliefs[a];
-      for (int i = 0; i < b.dimensions(); ++i) bounds += fmt::format("[{:.2f}, {:.2f}] ", b.lower[i], b.upper[i]);
+      for (int i = 0; i < b.dimensions(); ++i)
+        bounds += fmt::format("[{:.2f}, {:.2f}] ", b.lower[i], b.upper[i]);
     }
-    std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", scenario.agents[a].id,
-                             to_string(scenario.agents[a].kind), status[a] ? "yes" : "no",
-                             status[a] ? status[a]->load : 0, status[a] ? status[a]->executed : 0,
-                             status[a] ? status[a]->successes : 0, beliefs[a] ? beliefs[a]->version : 0, bounds);
+    std::cout << fmt::format(
+        "{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", scenario.agents[a].id,
+        to_string(scenario.agents[a].kind), status[a] ? "yes" : "no",
+        status[a] ? status[a]->load : 0, status[a] ? status[a]->executed : 0,
+        status[a] ? status[a]->successes : 0, beliefs[a] ? beliefs[a]->version : 0, bounds);
   }
   return kOk;
 }
@@ -129,36 +145,60 @@ Action add_team(CLI::App& app) {
   team->require_subcommand(1);
   auto run = std::make_shared<TeamRunOptions>();
   CLI::App* run_cmd = team->add_subcommand(
-      "run", "Start the coordinator, every agent and the task source as processes on this machine (or "
-             "over network namespaces with --hosts), inject the scenario's faults, wait for the scenario's "
-             "tasks, stop everything, write the summary");
-  run_cmd->add_option("--scenario", run->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
+      "run",
+      "Start the coordinator, every agent and the task source as processes on this machine (or "
+      "over network namespaces with --hosts), inject the scenario's faults, wait for the "
+      "scenario's "
+      "tasks, stop everything, write the summary");
+  run_cmd->add_option("--scenario", run->scenario, "Team scenario file")
+      ->required()
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--summary", run->summary, "Where the summary JSON goes")->required();
-  run_cmd->add_option("--domain", run->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
-  run_cmd->add_option("--transport", run->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
-  run_cmd->add_option("--logs", run->logs, "Directory for the processes' logs (default: next to the summary)");
+  run_cmd->add_option("--domain", run->domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
+  run_cmd->add_option("--transport", run->transport, "default | udp")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"default", "udp"}));
+  run_cmd->add_option("--logs", run->logs,
+                      "Directory for the processes' logs (default: next to the summary)");
   run_cmd->add_option("--timeout", run->timeout, "Seconds before giving up")->capture_default_str();
-  run_cmd->add_option("--rate", run->rate, "Tasks per second from the task source (0: as fast as taken)")
+  run_cmd
+      ->add_option("--rate", run->rate,
+                   "Tasks per second from the task source (0: as fast as taken)")
       ->capture_default_str();
-  run_cmd->add_option("--hosts", run->hosts,
-                      "Spread the team over N network namespaces made for the run (root; removed afterwards): "
-                      "coordinator and task source on host 0, agents round-robin on hosts 1..N-1, UDP only. "
-                      "0: every process on this host")
+  run_cmd
+      ->add_option(
+          "--hosts", run->hosts,
+          "Spread the team over N network namespaces made for the run (root; removed afterwards): "
+          "coordinator and task source on host 0, agents round-robin on hosts 1..N-1, UDP only. "
+          "0: every process on this host")
       ->capture_default_str()
       ->check(CLI::Range(0, 64));
-  run_cmd->add_flag("--discovery-server", run->discovery_server,
-                    "Run fast-discovery-server (on host 0 with --hosts) and make every service its client "
-                    "instead of discovering by multicast");
+  run_cmd->add_flag(
+      "--discovery-server", run->discovery_server,
+      "Run fast-discovery-server (on host 0 with --hosts) and make every service its client "
+      "instead of discovering by multicast");
   auto status = std::make_shared<TeamStatusOptions>();
-  CLI::App* status_cmd = team->add_subcommand("status", "Show a running team: agents, liveliness, load, learned bounds");
-  status_cmd->add_option("--scenario", status->scenario, "Team scenario file")->required()->check(CLI::ExistingFile);
-  status_cmd->add_option("--domain", status->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
-  status_cmd->add_option("--transport", status->transport, "default | udp")->capture_default_str()->check(CLI::IsMember({"default", "udp"}));
-  status_cmd->add_option("--seconds", status->seconds, "Longest time to listen for the team")->capture_default_str();
+  CLI::App* status_cmd = team->add_subcommand(
+      "status", "Show a running team: agents, liveliness, load, learned bounds");
+  status_cmd->add_option("--scenario", status->scenario, "Team scenario file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  status_cmd->add_option("--domain", status->domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
+  status_cmd->add_option("--transport", status->transport, "default | udp")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"default", "udp"}));
+  status_cmd->add_option("--seconds", status->seconds, "Longest time to listen for the team")
+      ->capture_default_str();
   status_cmd->add_flag("--json", status->json, "Print one JSON object");
-  status_cmd->add_option("--discovery-server", status->discovery_server,
-                         "IPv4:PORT of the team's Fast DDS discovery server (default: multicast discovery)");
-  return [run, status, run_cmd] { return run_cmd->parsed() ? run_team(*run) : run_status(*status); };
+  status_cmd->add_option(
+      "--discovery-server", status->discovery_server,
+      "IPv4:PORT of the team's Fast DDS discovery server (default: multicast discovery)");
+  return
+      [run, status, run_cmd] { return run_cmd->parsed() ? run_team(*run) : run_status(*status); };
 }
 
 }  // namespace trustalloc::cli

@@ -30,7 +30,9 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
+extern "C" void on_interrupt(int) {
+  g_interrupted = 1;
+}
 
 // The team's processes. Leaving the scope, also by an exception, stops whoever still runs —
 // declared after the network lab, so before the namespaces are removed.
@@ -40,9 +42,10 @@ struct Team {
 };
 
 // Where a link cut or a wrong option can be pointed at in the scenario.
-[[noreturn]] void bad_fault(const std::string& file, const FaultSpec& f, std::size_t index, const std::string& expected,
-                            const std::string& got) {
-  throw config::ConfigError(file, f.line, 0, "faults[" + std::to_string(index) + "].cut", expected, got);
+[[noreturn]] void bad_fault(const std::string& file, const FaultSpec& f, std::size_t index,
+                            const std::string& expected, const std::string& got) {
+  throw config::ConfigError(file, f.line, 0, "faults[" + std::to_string(index) + "].cut", expected,
+                            got);
 }
 
 }  // namespace
@@ -53,10 +56,12 @@ int run_team(const TeamRunOptions& o) {
     const FaultSpec& f = scenario.faults[i];
     if (f.kind != FaultSpec::Kind::CutLink) continue;
     if (o.hosts == 0) {
-      bad_fault(o.scenario, f, i, "--hosts N (N ≥ 2): a link cut needs the team spread over network namespaces",
+      bad_fault(o.scenario, f, i,
+                "--hosts N (N ≥ 2): a link cut needs the team spread over network namespaces",
                 "a run on one host (no --hosts)");
     }
-    if (o.hosts < 2) bad_fault(o.scenario, f, i, "--hosts N with N ≥ 2 (agents on their own hosts)", "--hosts 1");
+    if (o.hosts < 2)
+      bad_fault(o.scenario, f, i, "--hosts N with N ≥ 2 (agents on their own hosts)", "--hosts 1");
   }
   const bool has_coordinator_kill =
       std::any_of(scenario.faults.begin(), scenario.faults.end(),
@@ -64,8 +69,9 @@ int run_team(const TeamRunOptions& o) {
   const bool standby = scenario.team.standby_coordinator || has_coordinator_kill;
 
   const fs::path bin = own_directory();
-  const fs::path logs =
-      o.logs.empty() ? fs::path(fs::path(o.summary).replace_extension("").string() + "-logs") : fs::path(o.logs);
+  const fs::path logs = o.logs.empty()
+                            ? fs::path(fs::path(o.summary).replace_extension("").string() + "-logs")
+                            : fs::path(o.logs);
   fs::create_directories(logs);
   fs::remove(o.summary);
   if (!std::getenv("SPDLOG_LEVEL")) setenv("SPDLOG_LEVEL", "info", 1);
@@ -76,16 +82,19 @@ int run_team(const TeamRunOptions& o) {
   // host 0, the agents round-robin over hosts 1..N-1.
   std::optional<NetworkLab> lab;
   if (o.hosts > 0) lab.emplace(fmt::format("ta{}-", o.domain), o.hosts);
-  auto host_of_agent = [&](std::size_t i) { return o.hosts >= 2 ? 1 + static_cast<int>(i) % (o.hosts - 1) : 0; };
+  auto host_of_agent = [&](std::size_t i) {
+    return o.hosts >= 2 ? 1 + static_cast<int>(i) % (o.hosts - 1) : 0;
+  };
   std::vector<std::pair<std::string, int>> placement;
-  for (std::size_t i = 0; i < scenario.agents.size(); ++i) placement.emplace_back(scenario.agents[i].id, host_of_agent(i));
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i)
+    placement.emplace_back(scenario.agents[i].id, host_of_agent(i));
 
   // Across namespaces every process must use UDP: Fast DDS's shared-memory transport (and data
   // sharing) would go through /dev/shm, which all namespaces share, and bypass the veth links —
   // a cut link would then cut nothing.
   const std::string transport = lab ? "udp" : o.transport;
-  std::vector<std::string> common = {"--scenario", o.scenario, "--domain", std::to_string(o.domain), "--transport",
-                                     transport};
+  std::vector<std::string> common = {
+      "--scenario", o.scenario, "--domain", std::to_string(o.domain), "--transport", transport};
   std::string discovery_address;
   if (o.discovery_server) {
     discovery_address = fmt::format("{}:{}", lab ? lab->address(0) : "127.0.0.1", 11811 + o.domain);
@@ -111,8 +120,8 @@ int run_team(const TeamRunOptions& o) {
     return args;
   };
   // Starts `binary args` on `host` (here when there is no lab).
-  auto launch = [&](const std::string& name, int host, const fs::path& binary, std::vector<std::string> args,
-                    bool append = false) {
+  auto launch = [&](const std::string& name, int host, const fs::path& binary,
+                    std::vector<std::string> args, bool append = false) {
     const fs::path log = logs / (name + ".log");
     if (!lab) return spawn(name, binary, std::move(args), log, append);
     std::vector<std::string> prefix = lab->exec_prefix(host);
@@ -143,27 +152,32 @@ int run_team(const TeamRunOptions& o) {
   }
   const std::size_t primary = children.size();
   const double primary_started = monotonic_now();
-  children.push_back(launch("coordinator", 0, bin / "coordinator", with_provenance("coordinator", {"--summary", o.summary})));
+  children.push_back(launch("coordinator", 0, bin / "coordinator",
+                            with_provenance("coordinator", {"--summary", o.summary})));
   std::optional<std::size_t> backup;
   double backup_started = 0;
   if (standby) {
     backup = children.size();
     backup_started = monotonic_now();
-    children.push_back(launch("coordinator-standby", 0, bin / "coordinator",
-                              with_provenance("coordinator-standby", {"--summary", o.summary, "--standby"})));
+    children.push_back(
+        launch("coordinator-standby", 0, bin / "coordinator",
+               with_provenance("coordinator-standby", {"--summary", o.summary, "--standby"})));
   }
-  children.push_back(launch("task-source", 0, bin / "task-source", with_provenance("task-source", {"--rate", std::to_string(o.rate)})));
+  children.push_back(launch("task-source", 0, bin / "task-source",
+                            with_provenance("task-source", {"--rate", std::to_string(o.rate)})));
   const double zero = monotonic_now();  // time 0 of the faults' schedule
   std::string where = "on this host";
   if (lab) {
-    where = fmt::format("on {} hosts ({} … {}; coordinator{} and task source on {}", o.hosts, lab->name(0),
-                        lab->name(o.hosts - 1), standby ? "s" : "", lab->name(0));
-    for (const auto& [agent, host] : placement) where += fmt::format(", {} on {}", agent, lab->name(host));
+    where = fmt::format("on {} hosts ({} … {}; coordinator{} and task source on {}", o.hosts,
+                        lab->name(0), lab->name(o.hosts - 1), standby ? "s" : "", lab->name(0));
+    for (const auto& [agent, host] : placement)
+      where += fmt::format(", {} on {}", agent, lab->name(host));
     where += ")";
   }
-  std::cerr << fmt::format("team: {} agents, {}a task source on domain {} {}{}; logs in {}\n", scenario.agents.size(),
-                           standby ? "a coordinator and a standby, " : "a coordinator, ", o.domain, where,
-                           o.discovery_server ? ", discovery server " + discovery_address : "", logs.string());
+  std::cerr << fmt::format(
+      "team: {} agents, {}a task source on domain {} {}{}; logs in {}\n", scenario.agents.size(),
+      standby ? "a coordinator and a standby, " : "a coordinator, ", o.domain, where,
+      o.discovery_server ? ", discovery server " + discovery_address : "", logs.string());
 
   auto agent_index = [&](const std::string& id) { return scenario.agent_index(id); };
   FaultActions actions;
@@ -172,39 +186,44 @@ int run_team(const TeamRunOptions& o) {
     if (reap(c, false)) return -1;
     kill(c.pid, SIGKILL);
     reap(c, true);
-    std::cerr << fmt::format("team: killed {} (pid {}) at {:.2f} s\n", id, c.pid, monotonic_now() - zero);
+    std::cerr << fmt::format("team: killed {} (pid {}) at {:.2f} s\n", id, c.pid,
+                             monotonic_now() - zero);
     return c.pid;
   };
   actions.restart_agent = [&](const std::string& id) {
     const std::size_t a = agent_index(id);
-    children[agent_child[a]] = launch(id, host_of_agent(a), bin / "trust-agent", agent_args[a], true);
-    std::cerr << fmt::format("team: restarted {} (pid {}) at {:.2f} s\n", id, children[agent_child[a]].pid,
-                             monotonic_now() - zero);
+    children[agent_child[a]] =
+        launch(id, host_of_agent(a), bin / "trust-agent", agent_args[a], true);
+    std::cerr << fmt::format("team: restarted {} (pid {}) at {:.2f} s\n", id,
+                             children[agent_child[a]].pid, monotonic_now() - zero);
   };
   actions.kill_coordinator = [&]() -> pid_t {
     Child& c = children[primary];
     if (reap(c, false)) return -1;
     kill(c.pid, SIGKILL);
     reap(c, true);
-    std::cerr << fmt::format("team: killed the coordinator (pid {}) at {:.2f} s\n", c.pid, monotonic_now() - zero);
+    std::cerr << fmt::format("team: killed the coordinator (pid {}) at {:.2f} s\n", c.pid,
+                             monotonic_now() - zero);
     return c.pid;
   };
   actions.host_of = [&](const std::string& id) { return host_of_agent(agent_index(id)); };
   actions.cut = [&](int host) {
     lab->cut(host);
-    std::cerr << fmt::format("team: cut {} off at {:.2f} s\n", lab->name(host), monotonic_now() - zero);
+    std::cerr << fmt::format("team: cut {} off at {:.2f} s\n", lab->name(host),
+                             monotonic_now() - zero);
   };
   actions.restore = [&](int host) {
     lab->restore(host);
-    std::cerr << fmt::format("team: restored {} at {:.2f} s\n", lab->name(host), monotonic_now() - zero);
+    std::cerr << fmt::format("team: restored {} at {:.2f} s\n", lab->name(host),
+                             monotonic_now() - zero);
   };
   FaultPlan plan(scenario.faults, zero, actions);
 
   // The adversaries: `trustalloc rogue` on host 0, each on its own schedule.
   std::vector<Child> rogues(scenario.adversaries.size());
   std::vector<double> rogue_started(scenario.adversaries.size(), -1.0);
-  const std::vector<std::string> rogue_common = {"--scenario", o.scenario, "--domain", std::to_string(o.domain),
-                                                 "--transport", transport};
+  const std::vector<std::string> rogue_common = {
+      "--scenario", o.scenario, "--domain", std::to_string(o.domain), "--transport", transport};
   auto start_due_rogues = [&](double now) {
     for (std::size_t i = 0; i < rogues.size(); ++i) {
       const AdversarySpec& a = scenario.adversaries[i];
@@ -244,11 +263,13 @@ int run_team(const TeamRunOptions& o) {
         const int st = children[i].status;
         if (!(WIFEXITED(st) && WEXITSTATUS(st) == 0)) {
           std::cerr << fmt::format("team: {} ended by itself ({} {})\n", children[i].name,
-                                   WIFEXITED(st) ? "exit" : "signal", WIFEXITED(st) ? WEXITSTATUS(st) : WTERMSIG(st));
+                                   WIFEXITED(st) ? "exit" : "signal",
+                                   WIFEXITED(st) ? WEXITSTATUS(st) : WTERMSIG(st));
         }
       }
     }
-    const bool coordinator_alive = !children[primary].exited || (backup && !children[*backup].exited);
+    const bool coordinator_alive =
+        !children[primary].exited || (backup && !children[*backup].exited);
     if (!coordinator_alive) break;
     if (!finished_at && (finished_by_itself(primary) || (backup && finished_by_itself(*backup))) &&
         fs::exists(o.summary)) {
@@ -261,8 +282,10 @@ int run_team(const TeamRunOptions& o) {
   // A rogue ends by itself when its time is up and then reports; give it that long.
   for (std::size_t i = 0; i < rogues.size(); ++i) {
     if (rogues[i].pid <= 0) continue;
-    const double until = zero + rogue_started[i] + scenario.adversaries[i].duration + 20.0;  // + waiting to be heard
-    while (!rogues[i].exited && !reap(rogues[i], false) && monotonic_now() < until && !g_interrupted) {
+    const double until =
+        zero + rogue_started[i] + scenario.adversaries[i].duration + 20.0;  // + waiting to be heard
+    while (!rogues[i].exited && !reap(rogues[i], false) && monotonic_now() < until &&
+           !g_interrupted) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
@@ -297,19 +320,22 @@ int run_team(const TeamRunOptions& o) {
   if (o.hosts > 0) {
     Json hosts = Json::object();
     for (const auto& [agent, host] : placement) hosts[agent] = host;
-    summary["network"] = {{"hosts", o.hosts},
-                          {"agent_hosts", hosts},
-                          {"discovery_server", o.discovery_server ? Json(discovery_address) : Json(nullptr)}};
+    summary["network"] = {
+        {"hosts", o.hosts},
+        {"agent_hosts", hosts},
+        {"discovery_server", o.discovery_server ? Json(discovery_address) : Json(nullptr)}};
   }
   if (!scenario.faults.empty()) {
-    const double writer_started = summary.contains("failover") && backup ? backup_started : primary_started;
+    const double writer_started =
+        summary.contains("failover") && backup ? backup_started : primary_started;
     summary["faults_injected"] = faults_injected(plan, summary, placement, writer_started);
   }
   if (!scenario.adversaries.empty()) {
     const Json a = adversaries_summary(scenario.adversaries, rogue_started, logs, team_names);
     for (const auto& [key, value] : a.items()) summary[key] = value;
   }
-  if (summary.contains("network") || summary.contains("faults_injected") || summary.contains("adversaries")) {
+  if (summary.contains("network") || summary.contains("faults_injected") ||
+      summary.contains("adversaries")) {
     write_file(o.summary, summary.dump(2) + "\n");
   }
   std::cout << report::team_summary_table(summary);
@@ -319,7 +345,9 @@ int run_team(const TeamRunOptions& o) {
   }
   if (summary.contains("adversaries")) std::cout << "\nadversaries\n" << adversaries_table(summary);
   std::cout << "\nsummary written to " << o.summary << "\n";
-  return summary.value("tasks_lost", 1) == 0 && summary.value("tasks_duplicated", 1) == 0 ? kOk : kFailure;
+  return summary.value("tasks_lost", 1) == 0 && summary.value("tasks_duplicated", 1) == 0
+             ? kOk
+             : kFailure;
 }
 
 }  // namespace trustalloc::cli

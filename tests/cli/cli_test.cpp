@@ -23,7 +23,9 @@ struct Result {
 
 const std::string kSource = TRUSTALLOC_SOURCE_DIR;
 
-std::string scenario(const std::string& name) { return kSource + "/config/scenarios/" + name; }
+std::string scenario(const std::string& name) {
+  return kSource + "/config/scenarios/" + name;
+}
 
 fs::path temp_dir() {
   fs::path dir = fs::temp_directory_path() / ("trustalloc-cli-" + std::to_string(getpid()));
@@ -56,7 +58,8 @@ void expect_summary(const nlohmann::json& metric) {
 }  // namespace
 
 TEST(Simulate, CaseOnePrintsTheContractJson) {
-  const Result r = trustalloc("simulate --scenario " + scenario("scirep-case1.yaml") + " --runs 10 --json");
+  const Result r =
+      trustalloc("simulate --scenario " + scenario("scirep-case1.yaml") + " --runs 10 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["scenario"], "scirep-case1");
@@ -76,7 +79,8 @@ TEST(Simulate, CaseOnePrintsTheContractJson) {
 }
 
 TEST(Simulate, CaseTwoRunsBothThresholdGuesses) {
-  const Result r = trustalloc("simulate --scenario " + scenario("scirep-case2.yaml") + " --runs 3 --json");
+  const Result r =
+      trustalloc("simulate --scenario " + scenario("scirep-case2.yaml") + " --runs 3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["methods"].contains("threshold"));
@@ -85,7 +89,8 @@ TEST(Simulate, CaseTwoRunsBothThresholdGuesses) {
 }
 
 TEST(Simulate, SameSeedSameOutput) {
-  const std::string args = "simulate --scenario " + scenario("team-3h3r.yaml") + " --runs 2 --seed 5 --json";
+  const std::string args =
+      "simulate --scenario " + scenario("team-3h3r.yaml") + " --runs 2 --seed 5 --json";
   const Result a = trustalloc(args);
   const Result b = trustalloc(args);
   ASSERT_EQ(a.exit_code, 0) << a.err;
@@ -95,7 +100,8 @@ TEST(Simulate, SameSeedSameOutput) {
 TEST(Simulate, PrintsATableAndWritesThePlot) {
   const fs::path plot = temp_dir() / "map.svg";
   fs::remove(plot);
-  const Result r = trustalloc("simulate --scenario " + scenario("scirep-case1.yaml") + " --runs 1 --plot " + plot.string());
+  const Result r = trustalloc("simulate --scenario " + scenario("scirep-case1.yaml") +
+                              " --runs 1 --plot " + plot.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("team perf %"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("oracle"), std::string::npos);
@@ -125,7 +131,8 @@ TEST(Simulate, AMissingScenarioIsAUsageError) {
 }
 
 TEST(Converge, BtmBoundsEndWithinTheTarget) {
-  const Result r = trustalloc("converge --scenario " + scenario("btm-convergence.yaml") + " --tasks 800 --json");
+  const Result r =
+      trustalloc("converge --scenario " + scenario("btm-convergence.yaml") + " --tasks 800 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["true"].size(), 2u);
@@ -141,7 +148,8 @@ TEST(Converge, BtmBoundsEndWithinTheTarget) {
 TEST(Converge, WritesThePlot) {
   const fs::path plot = temp_dir() / "bounds.svg";
   fs::remove(plot);
-  const Result r = trustalloc("converge --scenario " + scenario("btm-convergence.yaml") + " --tasks 50 --plot " + plot.string());
+  const Result r = trustalloc("converge --scenario " + scenario("btm-convergence.yaml") +
+                              " --tasks 50 --plot " + plot.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(plot));
   EXPECT_NE(r.out.find("trustee"), std::string::npos);
@@ -151,11 +159,14 @@ TEST(Bench, FitPrintsTheContractJson) {
   const Result r = trustalloc("bench fit --json --min-seconds 0.01");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* k : {"fit_us", "adam_us", "fit_loss", "adam_loss"}) ASSERT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"fit_us", "adam_us", "fit_loss", "adam_loss"})
+    ASSERT_TRUE(j.contains(k)) << k;
   EXPECT_LE(j["fit_loss"].get<double>(), j["adam_loss"].get<double>() + 1e-12);
 }
 
-std::string negotiation_script(const std::string& name) { return kSource + "/tests/negotiation/" + name; }
+std::string negotiation_script(const std::string& name) {
+  return kSource + "/tests/negotiation/" + name;
+}
 
 TEST(Bench, ScaleRefusesATeamSizeOutOfRange) {
   // Each size is checked before any process starts: 1 is below a team, 200 above the DDS bound.
@@ -179,7 +190,8 @@ TEST(Negotiate, PrintsTheRoundsTheTranscriptAndTheVerdict) {
 }
 
 TEST(Negotiate, JsonCarriesTheResultAndEveryEvent) {
-  const Result r = trustalloc("negotiate --script " + negotiation_script("human-refuses.yaml") + " --json");
+  const Result r =
+      trustalloc("negotiate --script " + negotiation_script("human-refuses.yaml") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["pass"], true);
@@ -187,7 +199,8 @@ TEST(Negotiate, JsonCarriesTheResultAndEveryEvent) {
   EXPECT_EQ(j["result"]["agreed"], true);
   EXPECT_EQ(j["result"]["rounds"], 2);
   bool refusal = false;
-  for (const auto& e : j["transcript"]) refusal = refusal || (e["event"] == "refusal" && e["party"] == "alice");
+  for (const auto& e : j["transcript"])
+    refusal = refusal || (e["event"] == "refusal" && e["party"] == "alice");
   EXPECT_TRUE(refusal);
 }
 
@@ -218,8 +231,9 @@ TEST(Negotiate, ABadScriptExitsTwoNamingLineAndKey) {
 }
 
 TEST(Help, EveryCommandHasHelp) {
-  for (const char* cmd : {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "bench negotiation", "bench scale",
-                          "team", "team run", "team status", "negotiate"}) {
+  for (const char* cmd :
+       {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "bench negotiation",
+        "bench scale", "team", "team run", "team status", "negotiate"}) {
     const Result r = trustalloc(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << cmd;
@@ -227,7 +241,8 @@ TEST(Help, EveryCommandHasHelp) {
 }
 
 TEST(Help, EveryServiceHasHelpAndRejectsABadConfig) {
-  const std::string bin = std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
+  const std::string bin =
+      std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
   for (const char* service : {"coordinator", "trust-agent", "task-source"}) {
     const std::string path = bin + "/" + service;
     FILE* pipe = popen((path + " --help 2>&1").c_str(), "r");
@@ -254,7 +269,8 @@ TEST(Help, EveryServiceHasHelpAndRejectsABadConfig) {
 TEST(TeamRun, ALinkCutWithoutHostsIsBadInputNamingTheFault) {
   // A cut needs the team spread over network namespaces: refused before anything starts.
   const std::string file = kSource + "/tests/system/data/faults-cut.yaml";
-  const Result r = trustalloc("team run --scenario " + file + " --summary " + (temp_dir() / "cut.json").string());
+  const Result r = trustalloc("team run --scenario " + file + " --summary " +
+                              (temp_dir() / "cut.json").string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_NE(r.err.find(file + ":"), std::string::npos) << r.err;
@@ -265,16 +281,19 @@ TEST(TeamRun, ALinkCutWithoutHostsIsBadInputNamingTheFault) {
 
 TEST(TeamRun, ABadFaultIsBadInputNamingFileLineAndKey) {
   const std::string file = kSource + "/tests/unit/data/bad/fault-unknown-agent.yaml";
-  const Result r = trustalloc("team run --scenario " + file + " --summary " + (temp_dir() / "bad.json").string());
+  const Result r = trustalloc("team run --scenario " + file + " --summary " +
+                              (temp_dir() / "bad.json").string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(file + ":23:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("faults[1].kill"), std::string::npos) << r.err;
 }
 
 TEST(Help, AServiceRejectsABadDiscoveryServerNamingTheKey) {
-  const std::string bin = std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
+  const std::string bin =
+      std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
   const fs::path config = temp_dir() / "bad-ds.yaml";
-  std::ofstream(config) << "scenario: " << scenario("default.yaml") << "\ndomain: 3\ndiscovery_server: 10.77.0.1\n";
+  std::ofstream(config) << "scenario: " << scenario("default.yaml")
+                        << "\ndomain: 3\ndiscovery_server: 10.77.0.1\n";
   FILE* pipe = popen((bin + "/task-source --config " + config.string() + " 2>&1").c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string out;

@@ -27,7 +27,8 @@ TEST(BusDirect, ADecisionSentDirectlyReachesItsAssigneeAndNoOtherAgent) {
   dds::Bus bob_bus(team, bus_options(kDomain, "bob"), rejections.rejection_handler());
   arm_bus.on_direct_assignment(arm, to_arm.handler());
   bob_bus.on_direct_assignment(bob, to_bob.handler());
-  coordinator.advertise(dds::Topic::DirectAssignments);  // a writer per agent, each in its partition
+  coordinator.advertise(
+      dds::Topic::DirectAssignments);  // a writer per agent, each in its partition
   ASSERT_TRUE(eventually([&] {
     return arm_bus.matched_writers(dds::Topic::DirectAssignments) >= 1 &&
            bob_bus.matched_writers(dds::Topic::DirectAssignments) >= 1;
@@ -61,7 +62,8 @@ TEST(BusDirect, ANegotiationRoundReachesItsPartiesAndNoOtherAgent) {
   bob_bus.on_direct_call(bob, to_bob.handler());
   coordinator.advertise(dds::Topic::DirectCalls);
   ASSERT_TRUE(eventually([&] {
-    return arm_bus.matched_writers(dds::Topic::DirectCalls) >= 1 && bob_bus.matched_writers(dds::Topic::DirectCalls) >= 1;
+    return arm_bus.matched_writers(dds::Topic::DirectCalls) >= 1 &&
+           bob_bus.matched_writers(dds::Topic::DirectCalls) >= 1;
   }));
   std::this_thread::sleep_for(kSilence);
   EXPECT_EQ(coordinator.matched_readers(dds::Topic::DirectCalls), 2);
@@ -82,7 +84,8 @@ TEST(BusDirect, ANegotiationRoundReachesItsPartiesAndNoOtherAgent) {
 TEST(PingEndpoint, EveryRoundTripWaitsForItsOwnAnswer) {
   constexpr int kDomain = 170;
   dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(kDomain, "ping"));
-  auto pong = std::make_unique<dds::PingEndpoint>(dds::PingEndpoint::Role::Pong, bus_options(kDomain, "pong"));
+  auto pong = std::make_unique<dds::PingEndpoint>(dds::PingEndpoint::Role::Pong,
+                                                  bus_options(kDomain, "pong"));
   ASSERT_TRUE(ping.wait_matched(10));
   for (int call = 0; call < 3; ++call) {  // one sample per call, as `bench e2e` measures
     const auto rtt = ping.measure(1, 5.0);

@@ -240,7 +240,8 @@ inline void expect_same(const Outcome& expected, const Outcome& actual) {
   EXPECT_EQ(expected.success, actual.success);
 }
 
-inline void expect_same(const negotiation::Evidence& expected, const negotiation::Evidence& actual) {
+inline void expect_same(const negotiation::Evidence& expected,
+                        const negotiation::Evidence& actual) {
   ASSERT_EQ(expected.beliefs.size(), actual.beliefs.size());
   for (std::size_t p = 0; p < expected.beliefs.size(); ++p) {
     EXPECT_EQ(values(expected.beliefs[p].lower), values(actual.beliefs[p].lower));
@@ -317,7 +318,8 @@ inline void expect_same(const negotiation::Reply& expected, const negotiation::R
   if (expected.evidence) expect_same(*expected.evidence, *actual.evidence);
 }
 
-inline void expect_same(const negotiation::Transcript& expected, const negotiation::Transcript& actual) {
+inline void expect_same(const negotiation::Transcript& expected,
+                        const negotiation::Transcript& actual) {
   EXPECT_EQ(expected.task_id, actual.task_id);
   ASSERT_TRUE(actual.result.has_value());
   EXPECT_EQ(expected.result->assignee, actual.result->assignee);

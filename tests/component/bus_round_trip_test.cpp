@@ -83,7 +83,8 @@ struct RoundTrip<BeliefUpdate> {
     b.version = 21;
     b.full = false;
     b.base_version = 19;
-    b.beliefs = {{1, make_bounds({0.2, 0.3}, {0.2, 0.9}), 2}, {3, make_bounds({0.25, 0.5}, {1.0, 1.0}), 4}};
+    b.beliefs = {{1, make_bounds({0.2, 0.3}, {0.2, 0.9}), 2},
+                 {3, make_bounds({0.25, 0.5}, {1.0, 1.0}), 4}};
     return b;
   }
 };
@@ -132,14 +133,16 @@ struct RoundTrip<negotiation::Call> {
     c.requirements = make_task({0.4, 0.7});
     c.parties = {0, 2, 3};
     c.available = {true, false, true, true};  // bob refused
-    c.positions = {{2, 0, {0.1, 0.4}, {3}}, {3, 3, {-0.5, 0.75}, {}}};  // utilities for alice, rover
+    c.positions = {{2, 0, {0.1, 0.4}, {3}},
+                   {3, 3, {-0.5, 0.75}, {}}};  // utilities for alice, rover
     c.in_play = {0, 3};
     c.silent_log_utility = {-2.5, -0.25};  // bob is no party: counted as agreeing
     c.silent_members = {0, 1};
     c.evidence_round = true;
     // Shared evidence reduced to its winners: arm holds the best-founded belief of bob and rover.
     negotiation::Evidence e;
-    e.beliefs = {Bounds{}, make_bounds({0.2, 0.3}, {0.2, 0.9}), Bounds{}, make_bounds({0.25, 0.5}, {1.0, 1.0})};
+    e.beliefs = {Bounds{}, make_bounds({0.2, 0.3}, {0.2, 0.9}), Bounds{},
+                 make_bounds({0.25, 0.5}, {1.0, 1.0})};
     e.observations = {0, 6, 0, 8};
     c.evidence = {{2, e}};
     return c;

@@ -143,7 +143,8 @@ TEST(BusUndecodable, SamplesWithABadEncapsulationAreDroppedAndTheReaderReadsOn) 
   RawBytesWriter raw(176, dds::Topic::TaskRequests, "trustalloc::msg::TaskRequest", true);
   dds::Bus bus(default_team(), bus_options(176, "victim"), rejections.rejection_handler());
   subscribe(bus, delivered);
-  ASSERT_TRUE(eventually([&] { return raw.matched() && bus.matched_writers(dds::Topic::TaskRequests) >= 1; }));
+  ASSERT_TRUE(eventually(
+      [&] { return raw.matched() && bus.matched_writers(dds::Topic::TaskRequests) >= 1; }));
 
   const auto bad = known_sample("F1-bad-encapsulation-TaskRequest.cdr");
   Bytes truncated = encoded<msg::TaskRequestPubSubType>(task_request(8));
@@ -172,7 +173,8 @@ TEST(BusUndecodable, ASequenceLengthPastTheEndOfTheSampleIsDropped) {
   RawBytesWriter raw(177, dds::Topic::NegotiationCalls, "trustalloc::msg::NegotiationCall", false);
   dds::Bus bus(default_team(), bus_options(177, "victim"), rejections.rejection_handler());
   subscribe(bus, delivered);
-  ASSERT_TRUE(eventually([&] { return raw.matched() && bus.matched_writers(dds::Topic::NegotiationCalls) >= 1; }));
+  ASSERT_TRUE(eventually(
+      [&] { return raw.matched() && bus.matched_writers(dds::Topic::NegotiationCalls) >= 1; }));
 
   Bytes huge = known_sample("F2-huge-parties-NegotiationCall.cdr");
   ASSERT_TRUE(raw.write(huge));

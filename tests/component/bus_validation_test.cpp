@@ -245,7 +245,8 @@ std::vector<msg::PeerBelief> team_beliefs() {
 }
 
 /// Every belief of `agent` at version 8; `full` false: a delta from version 6.
-msg::BeliefUpdate beliefs(const std::string& agent, std::vector<msg::PeerBelief> peers, bool full = true) {
+msg::BeliefUpdate beliefs(const std::string& agent, std::vector<msg::PeerBelief> peers,
+                          bool full = true) {
   msg::BeliefUpdate m;
   m.agent_id(agent);
   m.version(8);
@@ -383,19 +384,23 @@ TEST(BusValidation, BeliefUpdatesWithBadBoundsOrUnknownPeersAreRejected) {
   BeliefUpdate expected;
   expected.agent = 2;
   expected.version = 8;
-  expected.beliefs = {{0, make_bounds({0.1, 0.2}, {0.5, 0.6}), 1}, {1, make_bounds({0.3, 0.1}, {0.9, 0.4}), 2},
+  expected.beliefs = {{0, make_bounds({0.1, 0.2}, {0.5, 0.6}), 1},
+                      {1, make_bounds({0.3, 0.1}, {0.9, 0.4}), 2},
                       {2, make_bounds({0.55, 0.25}, {0.65, 0.35}), 3},
                       {3, make_bounds({0.25, 0.5}, {0.35, 0.6}), 4}};
   expect_same(expected, *got);
 
   // A delta carries only what changed, each member at most once, and follows an older version.
-  const auto delta = t.expect_delivered(beliefs("arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)}, false));
+  const auto delta =
+      t.expect_delivered(beliefs("arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)}, false));
   ASSERT_TRUE(delta.has_value());
   EXPECT_FALSE(delta->full);
   EXPECT_EQ(delta->base_version, 6u);
   ASSERT_EQ(delta->beliefs.size(), 1u);
   EXPECT_EQ(delta->beliefs[0].peer, 1u);
-  auto repeated = beliefs("arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2), peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)}, false);
+  auto repeated = beliefs(
+      "arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2), peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)},
+      false);
   EXPECT_TRUE(t.rejects(repeated, Rejection::Duplicate));
   auto ahead = beliefs("arm", {peer("bob", {0.3, 0.1}, {0.9, 0.4}, 2)}, false);
   ahead.base_version(9);  // follows a version after its own
@@ -422,7 +427,8 @@ TEST(BusValidation, WithoutARejectionHandlerBadSamplesAreDroppedSilently) {
   expect_same(Outcome{2, 1, false}, *got);
 }
 
-msg::NegotiationReply reply(const std::string& party, const std::string& proposal, std::vector<double> utilities,
+msg::NegotiationReply reply(const std::string& party, const std::string& proposal,
+                            std::vector<double> utilities,
                             std::vector<msg::PeerBelief> evidence = {}) {
   msg::NegotiationReply m;
   m.task_id(40);
@@ -454,9 +460,10 @@ TEST(BusValidation, NegotiationRepliesWithBadUtilitiesIdsOrEvidenceAreRejected) 
   expected.party = 3;
   expected.proposal = 2;
   expected.utilities = {0.1, -0.2, 0.3, 0.4};
-  expected.evidence = negotiation::Evidence{{make_bounds({0.1, 0.2}, {0.5, 0.6}), make_bounds({0.3, 0.1}, {0.9, 0.4}),
-                                              make_bounds({0.55, 0.25}, {0.65, 0.35}), make_bounds({0.25, 0.5}, {0.35, 0.6})},
-                                             {1, 2, 3, 4}};
+  expected.evidence = negotiation::Evidence{
+      {make_bounds({0.1, 0.2}, {0.5, 0.6}), make_bounds({0.3, 0.1}, {0.9, 0.4}),
+       make_bounds({0.55, 0.25}, {0.65, 0.35}), make_bounds({0.25, 0.5}, {0.35, 0.6})},
+      {1, 2, 3, 4}};
   expect_same(expected, *got);
 }
 

@@ -91,7 +91,8 @@ TEST(EventLoop, TheCoalescedHookRunsInPlaceWhenItsGapAllowsAndOnTheLoopThreadOth
   l.wait_for("coalesced", 2);
   std::lock_guard<std::mutex> lock(l.mutex);
   ASSERT_EQ(l.ran.size(), 6u);
-  const std::vector<std::string> order = {"first", "after", "coalesced", "second", "after", "coalesced"};
+  const std::vector<std::string> order = {"first",  "after", "coalesced",
+                                          "second", "after", "coalesced"};
   for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(l.ran[i].first, order[i]) << i;
   for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(l.ran[i].second, caller) << l.ran[i].first;
   EXPECT_NE(l.ran[5].second, caller) << "the second snapshot waited out its gap on the loop thread";

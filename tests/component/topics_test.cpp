@@ -20,7 +20,8 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// The @key fields of `type` in the IDL text, comma-separated in their order; nullopt if no such struct.
+// The @key fields of `type` in the IDL text, comma-separated in their order; nullopt if no such
+// struct.
 std::optional<std::string> keys_of(const std::string& idl, const std::string& type) {
   const auto start = idl.find("struct " + type + " {");
   if (start == std::string::npos) return std::nullopt;
@@ -28,7 +29,8 @@ std::optional<std::string> keys_of(const std::string& idl, const std::string& ty
   const std::string body = idl.substr(start, end - start);
   static const std::regex key(R"(@key\s+[^;]*\s(\w+)\s*;)");
   std::string keys;
-  for (auto it = std::sregex_iterator(body.begin(), body.end(), key); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), key); it != std::sregex_iterator();
+       ++it) {
     keys += (keys.empty() ? "" : ",") + (*it)[1].str();
   }
   return keys;
@@ -52,8 +54,10 @@ TEST(Topics, EveryTopicHasAWriterAndAReaderQosProfile) {
   ASSERT_FALSE(qos.empty());
   for (const auto& t : trustalloc::dds::kTopics) {
     const std::string profile = std::string(t.name).substr(std::string("trustalloc/").size());
-    EXPECT_NE(qos.find("<data_writer profile_name=\"" + profile + "\""), std::string::npos) << profile;
-    EXPECT_NE(qos.find("<data_reader profile_name=\"" + profile + "\""), std::string::npos) << profile;
+    EXPECT_NE(qos.find("<data_writer profile_name=\"" + profile + "\""), std::string::npos)
+        << profile;
+    EXPECT_NE(qos.find("<data_reader profile_name=\"" + profile + "\""), std::string::npos)
+        << profile;
   }
 }
 

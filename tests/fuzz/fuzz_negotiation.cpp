@@ -13,11 +13,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <string>
 #include <exception>
 #include <memory>
 #include <optional>
 #include <set>
+#include <string>
 #include <vector>
 
 using namespace trustalloc;
@@ -40,7 +40,9 @@ struct Shadow {
   std::size_t seen = 0;                         // transcript entries processed
   std::optional<Result> result;
 
-  std::size_t available_count() const { return std::count(available.begin(), available.end(), true); }
+  std::size_t available_count() const {
+    return std::count(available.begin(), available.end(), true);
+  }
 
   // The mediator's rule: a candidate leaves unless it is the last one.
   void remove_candidate(AgentIndex c) {
@@ -61,7 +63,8 @@ void follow(Shadow& s, const Transcript& t, std::optional<AgentIndex> lost) {
     const TranscriptEntry& e = t.entries[k];
     if (k > 0) FUZZ_CHECK(e.time >= t.entries[k - 1].time, "transcript times never decrease");
     FUZZ_CHECK(!e.party || *e.party < s.n, "a transcript names members of the team only");
-    FUZZ_CHECK(!e.candidate || *e.candidate < s.n, "a transcript names candidates of the team only");
+    FUZZ_CHECK(!e.candidate || *e.candidate < s.n,
+               "a transcript names candidates of the team only");
     FUZZ_CHECK(e.round >= 0 && e.round <= s.max_rounds, "rounds within max_rounds");
     switch (e.event) {
       case Event::Proposal:
@@ -102,7 +105,8 @@ void follow(Shadow& s, const Transcript& t, std::optional<AgentIndex> lost) {
 }
 
 // After every step.
-void check(Shadow& s, const Mediator& m, const Mediator::Output& out, std::optional<AgentIndex> lost) {
+void check(Shadow& s, const Mediator& m, const Mediator::Output& out,
+           std::optional<AgentIndex> lost) {
   const Transcript& t = m.transcript();
   follow(s, t, lost);
   FUZZ_CHECK(m.round() >= 1 && m.round() <= s.max_rounds, "1 <= round <= max_rounds");
@@ -117,7 +121,8 @@ void check(Shadow& s, const Mediator& m, const Mediator::Output& out, std::optio
     const Result& r = *s.result;
     FUZZ_CHECK(r.task_id == kTask, "result of the negotiated task");
     FUZZ_CHECK(r.rounds == m.round() && r.rounds <= s.max_rounds, "result rounds <= max_rounds");
-    FUZZ_CHECK(r.assignee < s.n && s.available[r.assignee], "the assignee is an available candidate");
+    FUZZ_CHECK(r.assignee < s.n && s.available[r.assignee],
+               "the assignee is an available candidate");
     FUZZ_CHECK(r.reason == "agreement" || r.reason == "max_rounds" || r.reason == "deadline" ||
                    r.reason == "no_parties",
                "a known reason");
@@ -125,7 +130,8 @@ void check(Shadow& s, const Mediator& m, const Mediator::Output& out, std::optio
     if (r.agreed) {
       for (AgentIndex p = 0; p < s.n; ++p) {
         if (s.party[p] && s.active[p]) {
-          FUZZ_CHECK(s.last[p] && *s.last[p] == r.assignee, "an agreement is every active party's proposal");
+          FUZZ_CHECK(s.last[p] && *s.last[p] == r.assignee,
+                     "an agreement is every active party's proposal");
         }
       }
     }
@@ -144,8 +150,9 @@ void check(Shadow& s, const Mediator& m, const Mediator::Output& out, std::optio
     FUZZ_CHECK(c.parties == active, "a call names the active parties");
     for (const Position& pos : c.positions) {
       FUZZ_CHECK(pos.party < s.n && s.party[pos.party], "positions of parties");
-      FUZZ_CHECK(pos.proposal < s.n && c.slot(pos.proposal) && pos.utilities.size() == c.in_play.size(),
-                 "well-formed positions: a utility per candidate in play");
+      FUZZ_CHECK(
+          pos.proposal < s.n && c.slot(pos.proposal) && pos.utilities.size() == c.in_play.size(),
+          "well-formed positions: a utility per candidate in play");
     }
   }
 }
@@ -155,18 +162,36 @@ Reply hostile_reply(Bytes& in, const Shadow& s, const std::vector<AgentIndex>& p
   Reply r;
   const std::uint8_t f = in.byte();
   switch (f & 3) {
-    case 2: r.task_id = kTask + 1; break;
-    case 3: r.task_id = in.raw<std::uint64_t>(); break;
-    default: r.task_id = kTask;
+    case 2:
+      r.task_id = kTask + 1;
+      break;
+    case 3:
+      r.task_id = in.raw<std::uint64_t>();
+      break;
+    default:
+      r.task_id = kTask;
   }
   switch (in.byte() % 8) {
-    case 2: r.round = round - 1; break;
-    case 3: r.round = round + 1; break;
-    case 4: r.round = 0; break;
-    case 5: r.round = -1; break;
-    case 6: r.round = std::numeric_limits<int>::max(); break;
-    case 7: r.round = in.raw<std::int32_t>(); break;
-    default: r.round = round;
+    case 2:
+      r.round = round - 1;
+      break;
+    case 3:
+      r.round = round + 1;
+      break;
+    case 4:
+      r.round = 0;
+      break;
+    case 5:
+      r.round = -1;
+      break;
+    case 6:
+      r.round = std::numeric_limits<int>::max();
+      break;
+    case 7:
+      r.round = in.raw<std::int32_t>();
+      break;
+    default:
+      r.round = round;
   }
   const std::uint8_t p = in.byte();
   if (p < 200) {
@@ -262,7 +287,8 @@ void run(const std::uint8_t* data, std::size_t size) {
       for (AgentIndex c = 0; c < n; ++c) {
         const double lower = in.byte() / 255.0;
         const double upper = lower + (1.0 - lower) * (in.byte() / 255.0);
-        e.beliefs.push_back(Bounds{Vector::Constant(2, lower), Vector::Constant(2, std::min(upper, 1.0))});
+        e.beliefs.push_back(
+            Bounds{Vector::Constant(2, lower), Vector::Constant(2, std::min(upper, 1.0))});
         e.observations.push_back(in.byte());
       }
       evidence = std::move(e);
@@ -272,7 +298,8 @@ void run(const std::uint8_t* data, std::size_t size) {
     auto evaluate = [own](const std::vector<Bounds>& beliefs) {
       std::vector<double> u = own;
       for (std::size_t c = 0; c < u.size() && c < beliefs.size(); ++c) {
-        if (beliefs[c].lower.size() > 0) u[c] = 0.5 * (beliefs[c].lower.mean() + beliefs[c].upper.mean());
+        if (beliefs[c].lower.size() > 0)
+          u[c] = 0.5 * (beliefs[c].lower.mean() + beliefs[c].upper.mean());
       }
       return u;
     };
@@ -312,7 +339,8 @@ void run(const std::uint8_t* data, std::size_t size) {
   const auto tick = [&](double dt) {
     now += dt;
     step([&](Mediator::Output& out) { m.on_tick(now, out); });
-    if (now >= s.start + s.deadline) FUZZ_CHECK(m.finished(), "decided once the deadline has passed");
+    if (now >= s.start + s.deadline)
+      FUZZ_CHECK(m.finished(), "decided once the deadline has passed");
   };
 
   step([&](Mediator::Output& out) { m.start(now, out); });
@@ -337,7 +365,8 @@ void run(const std::uint8_t* data, std::size_t size) {
       step([&](Mediator::Output& out) { m.on_party_lost(a, now, out); }, a);
     } else if (code == kMalformed) {
       const std::uint8_t b = in.byte();
-      const std::optional<AgentIndex> who = b < 128 ? std::optional<AgentIndex>(b % n) : std::nullopt;
+      const std::optional<AgentIndex> who =
+          b < 128 ? std::optional<AgentIndex>(b % n) : std::nullopt;
       step([&](Mediator::Output&) { m.on_malformed(who, "fuzz", now); });
     } else if (code == kOldCall) {
       const std::uint8_t b = in.byte();
@@ -353,13 +382,13 @@ void run(const std::uint8_t* data, std::size_t size) {
   static const bool verbose = std::getenv("TRUSTALLOC_FUZZ_VERBOSE") != nullptr;
   if (verbose) {  // triage: what happened
     for (const TranscriptEntry& e : m.transcript().entries) {
-      std::fprintf(stderr, "%8.3f r%d %-12s party %-3s candidate %-3s %s\n", e.time, e.round, to_string(e.event),
-                   e.party ? std::to_string(*e.party).c_str() : "-",
+      std::fprintf(stderr, "%8.3f r%d %-12s party %-3s candidate %-3s %s\n", e.time, e.round,
+                   to_string(e.event), e.party ? std::to_string(*e.party).c_str() : "-",
                    e.candidate ? std::to_string(*e.candidate).c_str() : "-", e.detail.c_str());
     }
     const Result& r = *s.result;
-    std::fprintf(stderr, "result: assignee %zu, %s, %d rounds, %s\n", r.assignee, r.agreed ? "agreed" : "fallback",
-                 r.rounds, r.reason.c_str());
+    std::fprintf(stderr, "result: assignee %zu, %s, %d rounds, %s\n", r.assignee,
+                 r.agreed ? "agreed" : "fallback", r.rounds, r.reason.c_str());
   }
 }
 

@@ -22,16 +22,19 @@ void check_accepted(const Script& s) {
   const std::size_t n = s.agents.size();
   FUZZ_CHECK(n >= 1 && n <= 64, "1 to 64 agents");
   FUZZ_CHECK(s.requirements.size() >= 1 && s.requirements.size() <= 64, "1 to 64 requirements");
-  FUZZ_CHECK(!check_point(s.requirements, static_cast<int>(s.requirements.size())), "requirements in [0,1]");
+  FUZZ_CHECK(!check_point(s.requirements, static_cast<int>(s.requirements.size())),
+             "requirements in [0,1]");
   FUZZ_CHECK(s.settings.max_rounds >= 1 && s.settings.drop_after >= 1, "positive bounds");
   for (const ScriptAgent& a : s.agents) {
     FUZZ_CHECK(a.id.size() <= 63, "ids fit the DDS messages");
     FUZZ_CHECK(a.utilities.empty() != !a.evidence.has_value(), "utilities or evidence");
     if (!a.utilities.empty()) FUZZ_CHECK(a.utilities.size() == n, "a utility per agent");
     if (a.evidence) {
-      FUZZ_CHECK(a.evidence->beliefs.size() == n && a.evidence->observations.size() == n, "evidence per agent");
+      FUZZ_CHECK(a.evidence->beliefs.size() == n && a.evidence->observations.size() == n,
+                 "evidence per agent");
       for (const Bounds& b : a.evidence->beliefs) {
-        FUZZ_CHECK(!check_bounds(b, static_cast<int>(s.requirements.size())), "valid evidence bounds");
+        FUZZ_CHECK(!check_bounds(b, static_cast<int>(s.requirements.size())),
+                   "valid evidence bounds");
       }
     }
   }
@@ -42,7 +45,8 @@ void check_accepted(const Script& s) {
   const Transcript t = run_in_memory(s);
   FUZZ_CHECK(t.result.has_value(), "an in-memory run always decides");
   FUZZ_CHECK(t.result->assignee < n, "the assignee is one of the script's agents");
-  FUZZ_CHECK(t.result->rounds >= 1 && t.result->rounds <= s.settings.max_rounds, "rounds within max_rounds");
+  FUZZ_CHECK(t.result->rounds >= 1 && t.result->rounds <= s.settings.max_rounds,
+             "rounds within max_rounds");
   (void)differences(s, t);  // the comparison `trustalloc negotiate` prints must not fail either
 }
 
@@ -50,6 +54,7 @@ void check_accepted(const Script& s) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  fuzz::expect_only_config_errors([&] { check_accepted(config::parse_negotiation_script(text, "fuzz.yaml")); });
+  fuzz::expect_only_config_errors(
+      [&] { check_accepted(config::parse_negotiation_script(text, "fuzz.yaml")); });
   return 0;
 }

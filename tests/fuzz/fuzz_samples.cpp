@@ -40,7 +40,9 @@ using eprosima::fastrtps::rtps::SerializedPayload_t;
 
 namespace {
 
-std::size_t n() { return fuzz::team().agents.size(); }
+std::size_t n() {
+  return fuzz::team().agents.size();
+}
 
 // --- checks of accepted values ---------------------------------------------------------------
 
@@ -59,7 +61,8 @@ bool all_finite(const std::vector<double>& v) {
   return true;
 }
 
-void check_beliefs(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations) {
+void check_beliefs(const std::vector<Bounds>& beliefs,
+                   const std::vector<std::uint64_t>& observations) {
   FUZZ_CHECK(beliefs.size() == n() && observations.size() == n(), "a belief per team member");
   for (const Bounds& b : beliefs) {
     FUZZ_CHECK(valid_point(b.lower) && valid_point(b.upper), "bounds in [0,1]^n");
@@ -81,16 +84,20 @@ void check(const TaskAnnouncement& v, const msg::TaskAnnouncement&) {
 }
 void check(const Preference& v, const msg::Preference&) {
   FUZZ_CHECK(v.agent < n() && v.preferred < n(), "agents of the team");
-  FUZZ_CHECK(v.expected_rewards.size() == n() && all_finite(v.expected_rewards), "finite E per member");
+  FUZZ_CHECK(v.expected_rewards.size() == n() && all_finite(v.expected_rewards),
+             "finite E per member");
 }
 void check(const Assignment& v) {
   FUZZ_CHECK(v.assignee < n(), "an assignee of the team");
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
 }
-void check(const Outcome& v) { FUZZ_CHECK(v.agent < n(), "an agent of the team"); }
+void check(const Outcome& v) {
+  FUZZ_CHECK(v.agent < n(), "an agent of the team");
+}
 void check(const BeliefUpdate& v, const msg::BeliefUpdate&) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");
-  FUZZ_CHECK(v.full ? v.beliefs.size() == n() : v.beliefs.size() <= n(), "every member once, or a delta");
+  FUZZ_CHECK(v.full ? v.beliefs.size() == n() : v.beliefs.size() <= n(),
+             "every member once, or a delta");
   FUZZ_CHECK(v.full || v.base_version <= v.version, "a delta follows an older version");
   std::vector<bool> seen(n(), false);
   for (const auto& b : v.beliefs) {
@@ -100,7 +107,9 @@ void check(const BeliefUpdate& v, const msg::BeliefUpdate&) {
     FUZZ_CHECK((b.bounds.lower.array() <= b.bounds.upper.array()).all(), "bounds ordered");
   }
 }
-void check(const AgentStatus& v, const msg::AgentStatus&) { FUZZ_CHECK(v.agent < n(), "an agent of the team"); }
+void check(const AgentStatus& v, const msg::AgentStatus&) {
+  FUZZ_CHECK(v.agent < n(), "an agent of the team");
+}
 void check(const CoordinatorStatus& v, const msg::CoordinatorStatus&) {
   FUZZ_CHECK(v.coordinator_id.size() <= 64, "a bounded id");
 }
@@ -118,14 +127,16 @@ void answer_as_a_party(const negotiation::Call& call) {
       auto evaluate = [own](const std::vector<Bounds>& beliefs) {
         std::vector<double> u = own;
         for (std::size_t c = 0; c < u.size() && c < beliefs.size(); ++c) {
-          if (beliefs[c].lower.size() > 0) u[c] = 0.5 * (beliefs[c].lower.mean() + beliefs[c].upper.mean());
+          if (beliefs[c].lower.size() > 0)
+            u[c] = 0.5 * (beliefs[c].lower.mean() + beliefs[c].upper.mean());
         }
         return u;
       };
       const auto e = fuzz::detail::evidence(0.05);
       negotiation::Party party(self, context, *strategy, evaluate, e);
       const negotiation::Reply r = party.on_call(call);  // an exception here is a crash (below)
-      FUZZ_CHECK(!negotiation::malformed(r, n()), "a party answers a valid call with a well-formed reply");
+      FUZZ_CHECK(!negotiation::malformed(r, n()),
+                 "a party answers a valid call with a well-formed reply");
     }
   }
 }
@@ -136,16 +147,18 @@ void check(const negotiation::Call& v, const msg::NegotiationCall&) {
   FUZZ_CHECK(v.available.size() == n(), "availability per member");
   for (AgentIndex p : v.parties) FUZZ_CHECK(p < n(), "parties of the team");
   FUZZ_CHECK(v.positions.size() <= n() && v.evidence.size() <= n(), "at most one entry per member");
-  FUZZ_CHECK(v.in_play.size() <= n() && std::is_sorted(v.in_play.begin(), v.in_play.end()), "candidates in play, ascending");
+  FUZZ_CHECK(v.in_play.size() <= n() && std::is_sorted(v.in_play.begin(), v.in_play.end()),
+             "candidates in play, ascending");
   for (AgentIndex c : v.in_play) FUZZ_CHECK(c < n(), "candidates of the team");
-  FUZZ_CHECK(v.silent_log_utility.empty() || (v.silent_log_utility.size() == v.in_play.size() &&
-                                              v.silent_members.size() == v.in_play.size() &&
-                                              all_finite(v.silent_log_utility)),
+  FUZZ_CHECK(v.silent_log_utility.empty() ||
+                 (v.silent_log_utility.size() == v.in_play.size() &&
+                  v.silent_members.size() == v.in_play.size() && all_finite(v.silent_log_utility)),
              "one finite sum per candidate in play");
   for (const auto& pos : v.positions) {
     FUZZ_CHECK(pos.party < n() && pos.proposal < n(), "positions name team members");
     FUZZ_CHECK(v.slot(pos.proposal).has_value(), "every proposal in play");
-    FUZZ_CHECK(pos.utilities.size() == v.in_play.size() && all_finite(pos.utilities), "a utility per candidate in play");
+    FUZZ_CHECK(pos.utilities.size() == v.in_play.size() && all_finite(pos.utilities),
+               "a utility per candidate in play");
     for (AgentIndex c : pos.conceded) FUZZ_CHECK(c < n(), "conceded team members");
   }
   for (const auto& [party, e] : v.evidence) {
@@ -172,7 +185,8 @@ void check(const negotiation::Transcript& v, const msg::NegotiationTranscript& i
   FUZZ_CHECK(v.entries.size() == in.events().size(), "every event kept");
   for (const auto& e : v.entries) {
     FUZZ_CHECK(std::isfinite(e.time), "finite times");
-    FUZZ_CHECK((!e.party || *e.party < n()) && (!e.candidate || *e.candidate < n()), "team members only");
+    FUZZ_CHECK((!e.party || *e.party < n()) && (!e.candidate || *e.candidate < n()),
+               "team members only");
   }
 }
 
@@ -181,7 +195,8 @@ void check_checked(const dds::Checked<Core>& c, const Msg& in) {
   if (const Core* v = std::get_if<Core>(&c)) check(*v, in);
 }
 
-void check_checked(const std::vector<dds::Checked<Assignment>>& batch, const msg::AssignmentBatch& in) {
+void check_checked(const std::vector<dds::Checked<Assignment>>& batch,
+                   const msg::AssignmentBatch& in) {
   FUZZ_CHECK(batch.size() == in.entries().size(), "one result per entry");
   for (const auto& c : batch) {
     if (const auto* v = std::get_if<Assignment>(&c)) check(*v);
@@ -234,20 +249,47 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   --size;
   try {
     switch (type) {
-      case fuzz::Type::TaskRequest: read<msg::TaskRequest, msg::TaskRequestPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::TaskAnnouncement: read<msg::TaskAnnouncement, msg::TaskAnnouncementPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::Preference: read<msg::Preference, msg::PreferencePubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::AssignmentBatch: read<msg::AssignmentBatch, msg::AssignmentBatchPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::OutcomeBatch: read<msg::OutcomeBatch, msg::OutcomeBatchPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::BeliefSnapshot: read<msg::BeliefUpdate, msg::BeliefUpdatePubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::AgentStatus: read<msg::AgentStatus, msg::AgentStatusPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::CoordinatorStatus: read<msg::CoordinatorStatus, msg::CoordinatorStatusPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::NegotiationCall: read<msg::NegotiationCall, msg::NegotiationCallPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::NegotiationReply: read<msg::NegotiationReply, msg::NegotiationReplyPubSubType>(data, size, prefilled, variant); break;
-      case fuzz::Type::NegotiationTranscript: read<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(data, size, prefilled, variant); break;
+      case fuzz::Type::TaskRequest:
+        read<msg::TaskRequest, msg::TaskRequestPubSubType>(data, size, prefilled, variant);
+        break;
+      case fuzz::Type::TaskAnnouncement:
+        read<msg::TaskAnnouncement, msg::TaskAnnouncementPubSubType>(data, size, prefilled,
+                                                                     variant);
+        break;
+      case fuzz::Type::Preference:
+        read<msg::Preference, msg::PreferencePubSubType>(data, size, prefilled, variant);
+        break;
+      case fuzz::Type::AssignmentBatch:
+        read<msg::AssignmentBatch, msg::AssignmentBatchPubSubType>(data, size, prefilled, variant);
+        break;
+      case fuzz::Type::OutcomeBatch:
+        read<msg::OutcomeBatch, msg::OutcomeBatchPubSubType>(data, size, prefilled, variant);
+        break;
+      case fuzz::Type::BeliefSnapshot:
+        read<msg::BeliefUpdate, msg::BeliefUpdatePubSubType>(data, size, prefilled, variant);
+        break;
+      case fuzz::Type::AgentStatus:
+        read<msg::AgentStatus, msg::AgentStatusPubSubType>(data, size, prefilled, variant);
+        break;
+      case fuzz::Type::CoordinatorStatus:
+        read<msg::CoordinatorStatus, msg::CoordinatorStatusPubSubType>(data, size, prefilled,
+                                                                       variant);
+        break;
+      case fuzz::Type::NegotiationCall:
+        read<msg::NegotiationCall, msg::NegotiationCallPubSubType>(data, size, prefilled, variant);
+        break;
+      case fuzz::Type::NegotiationReply:
+        read<msg::NegotiationReply, msg::NegotiationReplyPubSubType>(data, size, prefilled,
+                                                                     variant);
+        break;
+      case fuzz::Type::NegotiationTranscript:
+        read<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(data, size,
+                                                                               prefilled, variant);
+        break;
     }
   } catch (const eprosima::fastcdr::exception::Exception& e) {
-    std::fprintf(stderr, "Fast CDR exception escaped reading a %s: %s\n", fuzz::name_of(type), e.what());
+    std::fprintf(stderr, "Fast CDR exception escaped reading a %s: %s\n", fuzz::name_of(type),
+                 e.what());
     std::abort();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "exception escaped (%s): %s\n", fuzz::name_of(type), e.what());

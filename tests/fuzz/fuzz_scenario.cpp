@@ -18,13 +18,13 @@
 #include "trustalloc/core/outcome_bins.hpp"
 #include "trustalloc/core/random.hpp"
 
+#include <unistd.h>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 using namespace trustalloc;
 
@@ -59,25 +59,29 @@ void check_accepted(const Scenario& s) {
     FUZZ_CHECK(!check_point(a.capabilities, n), "capabilities in [0,1]^n");
     FUZZ_CHECK(!check_point(a.threshold_capabilities, n), "threshold capabilities in [0,1]^n");
     FUZZ_CHECK(!check_bounds(a.belief, n), "a valid initial belief");
-    FUZZ_CHECK(a.cost.weights.size() == n && a.cost.weights.allFinite(), "a cost form of dimension n");
+    FUZZ_CHECK(a.cost.weights.size() == n && a.cost.weights.allFinite(),
+               "a cost form of dimension n");
     for (const TrustModelSpec* m : {&a.model, a.judgement ? &*a.judgement : nullptr}) {
       if (!m || (m->update != UpdateRule::Fit && m->update != UpdateRule::Adam)) continue;
       OutcomeBins bins(n, m->bins);  // an accepted bin grid can be built (throws otherwise)
       bins.add(Vector::Constant(n, 0.5), true);
     }
     if (a.observes) {
-      for (const auto& id : *a.observes) FUZZ_CHECK(s.agent_index(id) < s.agents.size(), "observes team members");
+      for (const auto& id : *a.observes)
+        FUZZ_CHECK(s.agent_index(id) < s.agents.size(), "observes team members");
     }
   }
   for (const MethodSpec& m : s.methods) {
     for (const Vector& o : m.threshold_offset) FUZZ_CHECK(o.size() == n, "offsets of dimension n");
   }
-  if (s.convergence) FUZZ_CHECK(s.convergence->trustee < s.agents.size(), "a convergence trustee of the team");
+  if (s.convergence)
+    FUZZ_CHECK(s.convergence->trustee < s.agents.size(), "a convergence trustee of the team");
   FUZZ_CHECK(s.tasks.dimensions() == n, "tasks of the scenario's dimension");
   // The generator draws valid tasks (a generator that never returns is a timeout).
   TaskGenerator tasks = s.tasks;
   Rng rng(s.seed);
-  for (int k = 0; k < 3; ++k) FUZZ_CHECK(!check_point(tasks.next(rng), n), "drawn tasks in [0,1]^n");
+  for (int k = 0; k < 3; ++k)
+    FUZZ_CHECK(!check_point(tasks.next(rng), n), "drawn tasks in [0,1]^n");
 }
 
 }  // namespace
@@ -90,7 +94,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     std::abort();
   }
   base_dir = pattern;
-  std::ofstream(base_dir + "/tasks.csv") << "# requirements, one task a line\n0.1, 0.2\n0.5 0.5\n0.9,0.05\n";
+  std::ofstream(base_dir + "/tasks.csv")
+      << "# requirements, one task a line\n0.1, 0.2\n0.5 0.5\n0.9,0.05\n";
   std::ofstream(base_dir + "/tasks-out-of-range.csv") << "0.1, 0.2\n0.5, 1.2\n";
   std::atexit(remove_base_dir);
   return 0;
@@ -99,6 +104,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   if (could_name_an_outside_file(text)) return -1;  // -1: not added to the corpus
-  fuzz::expect_only_config_errors([&] { check_accepted(config::parse_scenario(text, "fuzz.yaml", base_dir)); });
+  fuzz::expect_only_config_errors(
+      [&] { check_accepted(config::parse_scenario(text, "fuzz.yaml", base_dir)); });
   return 0;
 }

@@ -9,13 +9,13 @@
 #include <limits>
 
 /// A broken invariant: says which, then traps (libFuzzer writes the input as a crash artifact).
-#define FUZZ_CHECK(condition, what)                                                          \
-  do {                                                                                       \
-    if (!(condition)) {                                                                      \
+#define FUZZ_CHECK(condition, what)                                                         \
+  do {                                                                                      \
+    if (!(condition)) {                                                                     \
       std::fprintf(stderr, "fuzz invariant violated: %s [%s] at %s:%d\n", what, #condition, \
-                   __FILE__, __LINE__);                                                      \
-      __builtin_trap();                                                                      \
-    }                                                                                        \
+                   __FILE__, __LINE__);                                                     \
+      __builtin_trap();                                                                     \
+    }                                                                                       \
   } while (0)
 
 namespace trustalloc::fuzz {
@@ -48,10 +48,22 @@ class Bytes {
     const std::uint8_t b = byte();
     if (b < 160) return b / 159.0;
     constexpr double inf = std::numeric_limits<double>::infinity();
-    constexpr double special[] = {0.0, -0.0, 1.0, -1.0, 2.0, 1e308, -1e308, 4.9e-324, 1e-300,
+    constexpr double special[] = {0.0,
+                                  -0.0,
+                                  1.0,
+                                  -1.0,
+                                  2.0,
+                                  1e308,
+                                  -1e308,
+                                  4.9e-324,
+                                  1e-300,
                                   std::numeric_limits<double>::max(),
                                   std::numeric_limits<double>::lowest(),
-                                  std::numeric_limits<double>::quiet_NaN(), inf, -inf, 1e15, 0.5 + 1e-12};
+                                  std::numeric_limits<double>::quiet_NaN(),
+                                  inf,
+                                  -inf,
+                                  1e15,
+                                  0.5 + 1e-12};
     constexpr unsigned kSpecial = sizeof(special) / sizeof(special[0]);
     const unsigned k = b - 160u;
     if (k < kSpecial) return special[k];

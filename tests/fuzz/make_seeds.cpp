@@ -30,8 +30,9 @@ fs::path out_dir;
 
 void write(const fs::path& dir, const std::string& name, const std::vector<std::uint8_t>& bytes) {
   fs::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                    static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(dir / name, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
 }
 
 template <typename Msg, typename PubSub>
@@ -44,9 +45,10 @@ void sample_seeds(Type type, int variants) {
     for (bool big : {false, true}) {
       SerializedPayload_t payload(size);
       eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(payload.data), payload.max_size);
-      eprosima::fastcdr::Cdr cdr(buffer, big ? eprosima::fastcdr::Cdr::BIG_ENDIANNESS
-                                             : eprosima::fastcdr::Cdr::LITTLE_ENDIANNESS,
-                                 eprosima::fastcdr::Cdr::DDS_CDR);
+      eprosima::fastcdr::Cdr cdr(
+          buffer,
+          big ? eprosima::fastcdr::Cdr::BIG_ENDIANNESS : eprosima::fastcdr::Cdr::LITTLE_ENDIANNESS,
+          eprosima::fastcdr::Cdr::DDS_CDR);
       cdr.serialize_encapsulation();
       sample.serialize(cdr);
       payload.length = static_cast<std::uint32_t>(cdr.getSerializedDataLength());
@@ -62,14 +64,15 @@ void sample_seeds(Type type, int variants) {
       std::vector<std::uint8_t> bytes{selector};
       bytes.insert(bytes.end(), payload.data, payload.data + payload.length);
       char name[96];
-      std::snprintf(name, sizeof name, "%02d-%s-%d-%s.cdr", static_cast<int>(type), name_of(type), variant,
-                    big ? "be" : "le");
+      std::snprintf(name, sizeof name, "%02d-%s-%d-%s.cdr", static_cast<int>(type), name_of(type),
+                    variant, big ? "be" : "le");
       write(out_dir / "fuzz_samples", name, bytes);
       if (variant == 0 && !big) {
         // A truncated payload read into a sample that still holds a valid one (bit 7).
         std::vector<std::uint8_t> cut{static_cast<std::uint8_t>(selector | 0x80)};
         cut.insert(cut.end(), payload.data, payload.data + payload.length / 2);
-        std::snprintf(name, sizeof name, "%02d-%s-truncated-prefilled.cdr", static_cast<int>(type), name_of(type));
+        std::snprintf(name, sizeof name, "%02d-%s-truncated-prefilled.cdr", static_cast<int>(type),
+                      name_of(type));
         write(out_dir / "fuzz_samples", name, cut);
       }
     }
@@ -86,24 +89,28 @@ struct NegotiationSeed {
   int n;
   std::vector<int> parties;
 
-  NegotiationSeed(int members, unsigned party_mask, unsigned human_mask, bool evidence, int drop_after,
-                  int max_rounds, int timeout_ms, int deadline_ms, std::vector<int> assigned = {})
+  NegotiationSeed(int members, unsigned party_mask, unsigned human_mask, bool evidence,
+                  int drop_after, int max_rounds, int timeout_ms, int deadline_ms,
+                  std::vector<int> assigned = {})
       : n(members) {
     for (int a = 0; a < n; ++a) {
       if (party_mask & (1u << a)) parties.push_back(a);
     }
     put({n - 2, static_cast<int>(party_mask), static_cast<int>(human_mask),
-         (evidence ? 1 : 0) | ((drop_after - 1) << 1) | ((max_rounds - 1) << 3), timeout_ms / 10 - 1,
-         deadline_ms / 20 - 1, 0});
+         (evidence ? 1 : 0) | ((drop_after - 1) << 1) | ((max_rounds - 1) << 3),
+         timeout_ms / 10 - 1, deadline_ms / 20 - 1, 0});
     assigned.resize(n, 0);
     for (int a : assigned) put({a});
   }
   void put(std::initializer_list<int> values) {
     for (int v : values) bytes.push_back(static_cast<std::uint8_t>(v));
   }
-  // Predictions (values as Bytes::value(): b < 160 is b / 159), honest utilities (b / 255), evidence.
-  NegotiationSeed& players(const std::vector<std::vector<int>>& predicted, const std::vector<std::vector<int>>& utilities,
-                           const std::vector<std::vector<std::array<int, 3>>>& evidence = {}, int start = 0) {
+  // Predictions (values as Bytes::value(): b < 160 is b / 159), honest utilities (b / 255),
+  // evidence.
+  NegotiationSeed& players(const std::vector<std::vector<int>>& predicted,
+                           const std::vector<std::vector<int>>& utilities,
+                           const std::vector<std::vector<std::array<int, 3>>>& evidence = {},
+                           int start = 0) {
     unsigned mask = 0;
     for (std::size_t k = 0; k < predicted.size(); ++k) mask |= predicted[k].empty() ? 0u : 1u << k;
     put({static_cast<int>(mask)});
@@ -138,7 +145,11 @@ void negotiation_seeds() {
   const fs::path dir = out_dir / "fuzz_negotiation";
   {  // Two robots, Zeuthen: a0 concedes to a1 in round 2 (as tests/unit/negotiation_test.cpp).
     NegotiationSeed s(2, 0b11, 0, false, 2, 6, 50, 1000);
-    s.players({}, {{204, 127}, {76, 153}}).honest_round().honest_round().honest_round().ops({kTick, 10});
+    s.players({}, {{204, 127}, {76, 153}})
+        .honest_round()
+        .honest_round()
+        .honest_round()
+        .ops({kTick, 10});
     write(dir, "two-party-concession.bin", s.bytes);
   }
   {  // Three camps, evidence strategy; party 0 shares evidence in round 1, the others re-evaluate.
@@ -168,20 +179,21 @@ void negotiation_seeds() {
     s.ops({kTick, 50, kHonest, 1, kTick, 60, kHonest, 2, kTick, 0});
     write(dir, "deadline-fallback.bin", s.bytes);
   }
-  {  // Hostile replies: fields out of range one by one, then duplicate, resent and old-round replies.
+  {  // Hostile replies: fields out of range one by one, then duplicate, resent and old-round
+     // replies.
     NegotiationSeed s(3, 0b111, 0b001, false, 2, 6, 50, 1000);
     s.players({}, {{200, 100, 20}, {150, 180, 20}, {10, 10, 250}});
     // kHostile: flags, round, party, proposal, utilities size, values..., [evidence ...]
-    s.ops({kHostile, 0, 0, 0, 1, 0, 100, 171, 50});        // a NaN utility
-    s.ops({kHostile, 2, 0, 1, 1, 0, 100, 50, 50});         // for another task
-    s.ops({kHostile, 0, 3, 2, 1, 0, 100, 50, 50});         // a round not yet called
-    s.ops({kHostile, 0, 0, 201, 1, 0, 100, 50, 50});       // not a party
-    s.ops({kHostile, 0, 0, 0, 250, 0, 100, 50, 50});       // an unknown candidate
-    s.ops({kHostile, 0, 0, 1, 1, 222, 100, 50});           // too few utilities
-    s.ops({kHostile, 8, 0, 2, 2, 0, 10, 20, 30,            // evidence: 3 beliefs, 3 counts
-           0, 1, 2, 3, 4, 0, 11, 12, 13, 14, 0, 15, 16, 17, 18, 0, 1, 2, 3});
+    s.ops({kHostile, 0, 0, 0, 1, 0, 100, 171, 50});   // a NaN utility
+    s.ops({kHostile, 2, 0, 1, 1, 0, 100, 50, 50});    // for another task
+    s.ops({kHostile, 0, 3, 2, 1, 0, 100, 50, 50});    // a round not yet called
+    s.ops({kHostile, 0, 0, 201, 1, 0, 100, 50, 50});  // not a party
+    s.ops({kHostile, 0, 0, 0, 250, 0, 100, 50, 50});  // an unknown candidate
+    s.ops({kHostile, 0, 0, 1, 1, 222, 100, 50});      // too few utilities
+    s.ops({kHostile, 8, 0, 2, 2, 0, 10, 20, 30,       // evidence: 3 beliefs, 3 counts
+           0,        1, 2, 3, 4, 0, 11, 12, 13, 14, 0, 15, 16, 17, 18, 0, 1, 2, 3});
     s.ops({kHonest, 0, kHonest, 1, kResend, kHonest, 2, kOldCall, 0, 0, kTick, 30, kResend});
-    s.ops({kHostile, 4, 0, 0, 0, 0, 1, 2, 3});             // a refusal by the human
+    s.ops({kHostile, 4, 0, 0, 0, 0, 1, 2, 3});  // a refusal by the human
     write(dir, "hostile-replies.bin", s.bytes);
   }
   {  // Eight members, six parties, rounds of honest play with concessions.
@@ -211,10 +223,12 @@ int main(int argc, char** argv) {
   sample_seeds<msg::OutcomeBatch, msg::OutcomeBatchPubSubType>(Type::OutcomeBatch, 1);
   sample_seeds<msg::BeliefUpdate, msg::BeliefUpdatePubSubType>(Type::BeliefSnapshot, 1);
   sample_seeds<msg::AgentStatus, msg::AgentStatusPubSubType>(Type::AgentStatus, 1);
-  sample_seeds<msg::CoordinatorStatus, msg::CoordinatorStatusPubSubType>(Type::CoordinatorStatus, 1);
+  sample_seeds<msg::CoordinatorStatus, msg::CoordinatorStatusPubSubType>(Type::CoordinatorStatus,
+                                                                         1);
   sample_seeds<msg::NegotiationCall, msg::NegotiationCallPubSubType>(Type::NegotiationCall, 2);
   sample_seeds<msg::NegotiationReply, msg::NegotiationReplyPubSubType>(Type::NegotiationReply, 3);
-  sample_seeds<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(Type::NegotiationTranscript, 1);
+  sample_seeds<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(
+      Type::NegotiationTranscript, 1);
   negotiation_seeds();
   std::cout << "seeds written under " << out_dir << "\n";
   return 0;

@@ -27,16 +27,16 @@
 namespace trustalloc::fuzz::negotiation_input {
 
 enum Op : std::uint8_t {
-  kHonest = 0,     // 0..4: party (next byte % parties) answers the latest call as its strategy says;
-                   //       bit 7 of that byte: a refusal instead
-  kHostile = 5,    // 5..7: a reply with arbitrary fields (hostile_reply() in fuzz_negotiation.cpp)
-  kTick = 8,       // 8, 9: time passes by (next byte) * 2 ms, then on_tick
-  kLongTick = 10,  // time passes by (next byte) * 50 ms, then on_tick
-  kResend = 11,    // the last reply sent, again
-  kLost = 12,      // on_party_lost(next byte % (n + 2))
-  kMalformed = 13, // on_malformed(next byte < 128 ? member byte % n : nobody)
-  kOldCall = 14,   // party (next byte) answers an earlier call (next byte % calls so far)
-  kSameTick = 15,  // on_tick without time passing
+  kHonest = 0,   // 0..4: party (next byte % parties) answers the latest call as its strategy says;
+                 //       bit 7 of that byte: a refusal instead
+  kHostile = 5,  // 5..7: a reply with arbitrary fields (hostile_reply() in fuzz_negotiation.cpp)
+  kTick = 8,     // 8, 9: time passes by (next byte) * 2 ms, then on_tick
+  kLongTick = 10,   // time passes by (next byte) * 50 ms, then on_tick
+  kResend = 11,     // the last reply sent, again
+  kLost = 12,       // on_party_lost(next byte % (n + 2))
+  kMalformed = 13,  // on_malformed(next byte < 128 ? member byte % n : nobody)
+  kOldCall = 14,    // party (next byte) answers an earlier call (next byte % calls so far)
+  kSameTick = 15,   // on_tick without time passing
 };
 
 inline constexpr int kMaxOps = 400;

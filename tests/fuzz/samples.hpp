@@ -35,15 +35,17 @@ inline constexpr int kTypes = 11;
 
 inline const char* name_of(Type t) {
   constexpr const char* names[kTypes] = {
-      "TaskRequest",     "TaskAnnouncement",  "Preference",      "AssignmentBatch",
-      "OutcomeBatch",    "BeliefSnapshot",    "AgentStatus",     "CoordinatorStatus",
-      "NegotiationCall", "NegotiationReply",  "NegotiationTranscript"};
+      "TaskRequest",     "TaskAnnouncement", "Preference",           "AssignmentBatch",
+      "OutcomeBatch",    "BeliefSnapshot",   "AgentStatus",          "CoordinatorStatus",
+      "NegotiationCall", "NegotiationReply", "NegotiationTranscript"};
   return names[static_cast<int>(t)];
 }
 
-/// The fixed team: config/scenarios/default.yaml (alice, bob: humans; arm, rover: robots; 2 dimensions).
+/// The fixed team: config/scenarios/default.yaml (alice, bob: humans; arm, rover: robots; 2
+/// dimensions).
 inline const Scenario& team() {
-  static const Scenario s = config::load_scenario(TRUSTALLOC_SOURCE_DIR "/config/scenarios/default.yaml");
+  static const Scenario s =
+      config::load_scenario(TRUSTALLOC_SOURCE_DIR "/config/scenarios/default.yaml");
   return s;
 }
 

@@ -47,7 +47,8 @@ TEST_F(SecureBus, TwoSecuredBusesExchangeSamplesBothWays) {
   RejectionLog rejections;
   dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()),
                        rejections.rejection_handler());
-  dds::Bus alice(default_team(), secure_options(kDomain, "alice", credentials()), rejections.rejection_handler());
+  dds::Bus alice(default_team(), secure_options(kDomain, "alice", credentials()),
+                 rejections.rejection_handler());
   subscribe(alice, assignments);
   subscribe(coordinator, outcomes);
   coordinator.advertise(dds::Topic::Assignments);
@@ -70,7 +71,8 @@ TEST_F(SecureBus, TwoSecuredBusesExchangeSamplesBothWays) {
 TEST_F(SecureBus, ARogueWithoutCredentialsNeitherReceivesNorIsDelivered) {
   constexpr int kDomain = 194;
   Inbox<Assignment> rogue_heard, alice_heard;
-  dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()), nullptr);
+  dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()),
+                       nullptr);
   dds::Bus alice(default_team(), secure_options(kDomain, "alice", credentials()), nullptr);
   dds::BusOptions plain = bus_options(kDomain, "rogue");
   plain.security.none = true;
@@ -165,7 +167,8 @@ TEST_F(SecureBus, ALateCoordinatorGetsTheWholeDurableHistoryOfTasks) {
     const auto at = team.find("count: 300");
     ASSERT_NE(at, std::string::npos);
     team.replace(at, 10, "count: " + std::to_string(kTasks));
-    std::ofstream(scenario) << team << "\nsecurity: {credentials: " << credentials().string() << "}\n";
+    std::ofstream(scenario) << team << "\nsecurity: {credentials: " << credentials().string()
+                            << "}\n";
   }
   // Two readers, as after a coordinator's rejoin (its old participant not yet gone) or beside a
   // standby: the first takes the tasks as they come, the second joins once they are all out.
@@ -174,9 +177,10 @@ TEST_F(SecureBus, ALateCoordinatorGetsTheWholeDurableHistoryOfTasks) {
   dds::Bus coordinator(default_team(), secure_options(kDomain, "coordinator", credentials()),
                        rejections.rejection_handler());
   subscribe(coordinator, live);
-  const pid_t source = start(binary("task-source"),
-                             {"--scenario", scenario.string(), "--domain", std::to_string(kDomain), "--rate", "0"},
-                             (dir.path() / "task-source.log").string());
+  const pid_t source =
+      start(binary("task-source"),
+            {"--scenario", scenario.string(), "--domain", std::to_string(kDomain), "--rate", "0"},
+            (dir.path() / "task-source.log").string());
   ASSERT_GT(source, 0);
   auto drain = [](Inbox<TaskRequest>& inbox) {
     std::set<std::uint64_t> ids;

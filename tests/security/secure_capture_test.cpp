@@ -35,15 +35,17 @@ struct CaptureRun {
 
 // One run: tcpdump on lo, a reader here, `trustalloc rogue` publishing marker tasks in a child.
 CaptureRun capture_run(const fs::path& dir, const std::string& name, dds::BusOptions reader_options,
-                const std::vector<std::string>& rogue_args) {
+                       const std::vector<std::string>& rogue_args) {
   CaptureRun r;
   const fs::path pcap = dir / (name + ".pcap");
   const std::string tcpdump_log = (dir / (name + ".tcpdump.log")).string();
-  const pid_t tcpdump = start("tcpdump", {"-i", "lo", "-U", "-n", "-w", pcap.string(), "udp", "portrange",
-                                          port_range(kDomain)},
-                              tcpdump_log);
-  if (tcpdump <= 0 || !eventually([&] { return slurp(tcpdump_log).find("listening on") != std::string::npos; },
-                                  std::chrono::seconds(10))) {
+  const pid_t tcpdump =
+      start("tcpdump",
+            {"-i", "lo", "-U", "-n", "-w", pcap.string(), "udp", "portrange", port_range(kDomain)},
+            tcpdump_log);
+  if (tcpdump <= 0 ||
+      !eventually([&] { return slurp(tcpdump_log).find("listening on") != std::string::npos; },
+                  std::chrono::seconds(10))) {
     r.log = "tcpdump did not start: " + slurp(tcpdump_log);
     if (tcpdump > 0) stop(tcpdump);
     return r;
@@ -55,9 +57,18 @@ CaptureRun capture_run(const fs::path& dir, const std::string& name, dds::BusOpt
     reader.on_task_request([&](const TaskRequest& t) {
       if ((t.task_id & ~std::uint64_t{0xff}) == kMarkerTask) ++received;
     });
-    std::vector<std::string> args = {"rogue", "--scenario", source_path("config/scenarios/default.yaml"),
-                                     "--domain", std::to_string(kDomain), "--transport", "udp",
-                                     "--first-task", std::to_string(kMarkerTask), "--seconds", "4", "--json"};
+    std::vector<std::string> args = {"rogue",
+                                     "--scenario",
+                                     source_path("config/scenarios/default.yaml"),
+                                     "--domain",
+                                     std::to_string(kDomain),
+                                     "--transport",
+                                     "udp",
+                                     "--first-task",
+                                     std::to_string(kMarkerTask),
+                                     "--seconds",
+                                     "4",
+                                     "--json"};
     args.insert(args.end(), rogue_args.begin(), rogue_args.end());
     const std::string rogue_log = (dir / (name + ".rogue.log")).string();
     const int rc = run(binary("trustalloc"), args, rogue_log);
@@ -83,11 +94,13 @@ TEST(SecureCapture, TheLoopbackTrafficOfASecuredRunHoldsNoPlaintextTaskId) {
       << "the plain run's capture must show the task ids (else this test proves nothing)";
 
   const fs::path credentials = dir.path() / "team";
-  const CaptureRun secure = capture_run(dir.path(), "secure", secure_options(kDomain, "coordinator-standby", credentials),
-                                 {"--as", "coordinator", "--credentials", credentials.string()});
+  const CaptureRun secure =
+      capture_run(dir.path(), "secure", secure_options(kDomain, "coordinator-standby", credentials),
+                  {"--as", "coordinator", "--credentials", credentials.string()});
   ASSERT_GT(secure.received, 0) << secure.log;  // the tasks did travel, encrypted
   ASSERT_GT(secure.capture.size(), plain.capture.size() / 4) << secure.log;
-  EXPECT_EQ(secure.capture.find(kMarker), std::string::npos) << "a task id in plaintext on the wire";
+  EXPECT_EQ(secure.capture.find(kMarker), std::string::npos)
+      << "a task id in plaintext on the wire";
   RecordProperty("plain_capture_bytes", std::to_string(plain.capture.size()));
   RecordProperty("secure_capture_bytes", std::to_string(secure.capture.size()));
 }

@@ -22,7 +22,8 @@ TEST(SecureRevocation, ARevokedMemberMatchesNobodyCannotStartAndItsReplacementJo
   make_credentials(team);
   ASSERT_FALSE(HasFatalFailure());
   fs::copy(team, old, fs::copy_options::recursive);  // what bob kept: no revocation list
-  ASSERT_EQ(run(binary("trustalloc"), {"security", "revoke", "--credentials", team.string(), "--id", "bob"},
+  ASSERT_EQ(run(binary("trustalloc"),
+                {"security", "revoke", "--credentials", team.string(), "--id", "bob"},
                 (dir.path() / "revoke.log").string()),
             0)
       << slurp(dir.path() / "revoke.log");
@@ -56,8 +57,8 @@ TEST(SecureRevocation, ARevokedMemberMatchesNobodyCannotStartAndItsReplacementJo
 
   // A replacement for bob, from the same CAs: not on the list, so the team takes it.
   ASSERT_EQ(run(binary("trustalloc"),
-                {"security", "init", "--team", source_path("config/scenarios/default.yaml"), "--out", team.string(),
-                 "--only", "bob"},
+                {"security", "init", "--team", source_path("config/scenarios/default.yaml"),
+                 "--out", team.string(), "--only", "bob"},
                 (dir.path() / "reissue.log").string()),
             0)
       << slurp(dir.path() / "reissue.log");

@@ -63,7 +63,8 @@ TEST_F(SecureStartup, AnUnreadableKeyIsNamed) {
 }
 
 TEST_F(SecureStartup, AnExpiredCertificateIsNamed) {
-  make_credentials(bad(), {"--only", "alice", "--days", "-1"});  // issued with the same CAs, expired
+  make_credentials(bad(),
+                   {"--only", "alice", "--days", "-1"});  // issued with the same CAs, expired
   const std::string e = startup_error(bad(), "alice");
   EXPECT_NE(e.find((bad() / "alice" / "cert.pem").string()), std::string::npos) << e;
   EXPECT_NE(e.find("expired"), std::string::npos) << e;
@@ -71,7 +72,8 @@ TEST_F(SecureStartup, AnExpiredCertificateIsNamed) {
 }
 
 TEST_F(SecureStartup, AKeyThatIsNotTheCertificatesIsNamed) {
-  fs::copy_file(bad() / "bob" / "key.pem", bad() / "alice" / "key.pem", fs::copy_options::overwrite_existing);
+  fs::copy_file(bad() / "bob" / "key.pem", bad() / "alice" / "key.pem",
+                fs::copy_options::overwrite_existing);
   const std::string e = startup_error(bad(), "alice");
   EXPECT_NE(e.find((bad() / "alice" / "key.pem").string()), std::string::npos) << e;
   EXPECT_NE(e.find("does not match the certificate"), std::string::npos) << e;
@@ -79,17 +81,19 @@ TEST_F(SecureStartup, AKeyThatIsNotTheCertificatesIsNamed) {
 
 TEST_F(SecureStartup, ARevocationListOfAnotherTeamIsNamed) {
   make_credentials(dir_.path() / "other");
-  ASSERT_EQ(run(binary("trustalloc"),
-                {"security", "revoke", "--credentials", (dir_.path() / "other").string(), "--id", "bob"},
-                (dir_.path() / "revoke.log").string()),
-            0)
+  ASSERT_EQ(
+      run(binary("trustalloc"),
+          {"security", "revoke", "--credentials", (dir_.path() / "other").string(), "--id", "bob"},
+          (dir_.path() / "revoke.log").string()),
+      0)
       << slurp(dir_.path() / "revoke.log");
   fs::copy_file(dir_.path() / "other" / "identity_crl.pem", bad() / "identity_crl.pem");
   const std::string e = startup_error(bad(), "alice");
   EXPECT_NE(e.find("identity_crl.pem: not signed by the identity CA"), std::string::npos) << e;
   std::ofstream(bad() / "identity_crl.pem") << "not a list\n";
   const std::string g = startup_error(bad(), "alice");
-  EXPECT_NE(g.find("identity_crl.pem: not a PEM certificate revocation list"), std::string::npos) << g;
+  EXPECT_NE(g.find("identity_crl.pem: not a PEM certificate revocation list"), std::string::npos)
+      << g;
 }
 
 TEST_F(SecureStartup, ACertificateOfAnotherTeamIsNamed) {
@@ -105,8 +109,8 @@ TEST_F(SecureStartup, ACertificateOfAnotherTeamIsNamed) {
                 fs::copy_options::overwrite_existing);
   fs::copy_file(dir_.path() / "good" / "alice" / "key.pem", bad() / "alice" / "key.pem",
                 fs::copy_options::overwrite_existing);
-  fs::copy_file(dir_.path() / "other" / "alice" / "permissions.p7s", bad() / "alice" / "permissions.p7s",
-                fs::copy_options::overwrite_existing);
+  fs::copy_file(dir_.path() / "other" / "alice" / "permissions.p7s",
+                bad() / "alice" / "permissions.p7s", fs::copy_options::overwrite_existing);
   const std::string p = startup_error(bad(), "alice");
   EXPECT_NE(p.find("permissions.p7s: not signed by the permissions CA"), std::string::npos) << p;
 }
@@ -120,7 +124,9 @@ TEST_F(SecureStartup, AServiceWithBadCredentialsExitsWithTheReason) {
                      log);
   EXPECT_EQ(rc, 1);
   const std::string text = slurp(log);
-  EXPECT_NE(text.find((bad() / "task-source" / "key.pem").string() + ": missing"), std::string::npos) << text;
+  EXPECT_NE(text.find((bad() / "task-source" / "key.pem").string() + ": missing"),
+            std::string::npos)
+      << text;
 }
 
 }  // namespace

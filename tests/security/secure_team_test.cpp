@@ -43,10 +43,11 @@ TeamRun run_team(const TempDir& dir, int domain, const std::string& security) {
     out << team << kAdversaries << security;
   }
   const fs::path summary = dir.path() / "summary.json";
-  const pid_t team = start(binary("trustalloc"),
-                           {"team", "run", "--scenario", scenario.string(), "--summary", summary.string(),
-                            "--domain", std::to_string(domain), "--rate", "40", "--timeout", "300"},
-                           (dir.path() / "team.log").string());
+  const pid_t team =
+      start(binary("trustalloc"),
+            {"team", "run", "--scenario", scenario.string(), "--summary", summary.string(),
+             "--domain", std::to_string(domain), "--rate", "40", "--timeout", "300"},
+            (dir.path() / "team.log").string());
   TeamRun r;
   r.exit_code = team > 0 ? wait_for(team) : -1;
   if (fs::exists(summary)) r.summary = nlohmann::json::parse(slurp(summary));
@@ -91,21 +92,24 @@ TEST(SecureTeam, ARogueAndAnImpostorGetNothingAcceptedInASecuredRun) {
   EXPECT_FALSE(im["assignments"]["writer"]);
   EXPECT_FALSE(im["coordinator_status"]["writer"]);
   EXPECT_FALSE(im["outcomes_in_victims_partition"]["writer"]);
-  EXPECT_GT(im["outcomes_as_victim"]["published"].get<int>(), 0);  // written, and refused by the readers
+  EXPECT_GT(im["outcomes_as_victim"]["published"].get<int>(),
+            0);  // written, and refused by the readers
 }
 
 TEST(SecureTeam, TheSameRoguesGetHundredsOfSamplesAcceptedByAPlainTeam) {
   TempDir dir("trustalloc-plain-team");
   const TeamRun result = run_team(dir, 189, "");
-  ASSERT_FALSE(result.summary.is_null()) << slurp(dir.path() / "team.log");  // it may lose tasks: not asserted
+  ASSERT_FALSE(result.summary.is_null())
+      << slurp(dir.path() / "team.log");  // it may lose tasks: not asserted
   const auto& s = result.summary;
   ASSERT_TRUE(s["rogue_accepted"].is_number()) << s["adversaries"].dump(2);
   EXPECT_GT(s["rogue_accepted"].get<int>(), 100) << s["adversaries"].dump(2);
   EXPECT_GT(s["intruder_received"].get<int>(), 0);
   for (const char* name : {"intruder-1", "impostor-2"}) {
     const auto& a = adversary(s, name);
-    EXPECT_GT(a["accepted"]["task_requests"].get<int>(), 0) << name;  // the coordinator took forged tasks
-    EXPECT_GT(a["accepted"]["outcomes"].get<int>(), 0) << name;       // and outcomes in bob's name
+    EXPECT_GT(a["accepted"]["task_requests"].get<int>(), 0)
+        << name;  // the coordinator took forged tasks
+    EXPECT_GT(a["accepted"]["outcomes"].get<int>(), 0) << name;  // and outcomes in bob's name
     EXPECT_GT(a["accepted_by"]["coordinator"].get<int>(), 0) << name;
   }
 }

@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 
 TempDir::TempDir(const std::string& name) {
   std::random_device rd;
-  path_ = fs::temp_directory_path() / (name + "-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 100000));
+  path_ = fs::temp_directory_path() /
+          (name + "-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 100000));
   fs::create_directories(path_);
 }
 
@@ -36,13 +37,17 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
-std::string binary(const std::string& name) { return std::string(TRUSTALLOC_BIN_DIR) + "/" + name; }
+std::string binary(const std::string& name) {
+  return std::string(TRUSTALLOC_BIN_DIR) + "/" + name;
+}
 
-pid_t start(const std::string& program, const std::vector<std::string>& args, const std::string& log) {
+pid_t start(const std::string& program, const std::vector<std::string>& args,
+            const std::string& log) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::vector<std::string> all = args;
   all.insert(all.begin(), program);
@@ -79,8 +84,9 @@ std::string slurp(const fs::path& file) {
 }
 
 void make_credentials(const fs::path& dir, const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {"security", "init", "--team", source_path("config/scenarios/default.yaml"),
-                                   "--out", dir.string()};
+  std::vector<std::string> args = {"security", "init",
+                                   "--team",   source_path("config/scenarios/default.yaml"),
+                                   "--out",    dir.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   const std::string log = dir.string() + ".init.log";
   const int rc = run(binary("trustalloc"), args, log);

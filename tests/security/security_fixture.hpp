@@ -33,7 +33,8 @@ std::string binary(const std::string& name);
 int run(const std::string& program, const std::vector<std::string>& args, const std::string& log);
 
 /// Starts `program args...` in the background, output into `log`.
-pid_t start(const std::string& program, const std::vector<std::string>& args, const std::string& log);
+pid_t start(const std::string& program, const std::vector<std::string>& args,
+            const std::string& log);
 /// SIGTERM (or `signal`) and wait; returns its exit status (-1 when killed by a signal).
 int stop(pid_t pid, int signal = 15);
 /// Waits for it to exit by itself; its exit status (-1 when killed by a signal).
@@ -50,6 +51,7 @@ std::string slurp(const std::filesystem::path& file);
 Assignment make_assignment(std::uint64_t id, AgentIndex to);
 
 /// Bus options of participant `name` secured with `credentials`.
-dds::BusOptions secure_options(int domain, const std::string& name, const std::filesystem::path& credentials);
+dds::BusOptions secure_options(int domain, const std::string& name,
+                               const std::filesystem::path& credentials);
 
 }  // namespace trustalloc::test

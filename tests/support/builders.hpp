@@ -16,10 +16,13 @@ inline Vector make_vec(std::initializer_list<double> values) {
 }
 
 /// A task's requirements: make_task({0.2, 0.4}).
-inline Vector make_task(std::initializer_list<double> values) { return make_vec(values); }
+inline Vector make_task(std::initializer_list<double> values) {
+  return make_vec(values);
+}
 
 /// Bounds from lower and upper lists.
-inline Bounds make_bounds(std::initializer_list<double> lower, std::initializer_list<double> upper) {
+inline Bounds make_bounds(std::initializer_list<double> lower,
+                          std::initializer_list<double> upper) {
   return {make_vec(lower), make_vec(upper)};
 }
 
@@ -50,8 +53,10 @@ inline Scenario make_dyad_scenario(int tasks = 200) {
                                 make_bounds({0.54, 0.74}, {0.56, 0.76}), 1.0 / 3.0));
   s.agents.push_back(make_agent("robot", AgentKind::Robot, make_vec({0.70, 0.40}),
                                 make_bounds({0.69, 0.39}, {0.71, 0.41}), 1.0 / 8.0));
-  for (auto [name, kind] : {std::pair{"trust", MethodKind::Trust}, {"random", MethodKind::Random},
-                            {"threshold", MethodKind::Threshold}, {"oracle", MethodKind::Oracle}}) {
+  for (auto [name, kind] : {std::pair{"trust", MethodKind::Trust},
+                            {"random", MethodKind::Random},
+                            {"threshold", MethodKind::Threshold},
+                            {"oracle", MethodKind::Oracle}}) {
     s.methods.push_back(MethodSpec::of(name, kind));
   }
   return s;

@@ -4,24 +4,24 @@
 #include "team_process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
-#include "trustalloc/core/team_beliefs.hpp"
 #include "trustalloc/core/random.hpp"
 #include "trustalloc/core/simulation.hpp"
+#include "trustalloc/core/team_beliefs.hpp"
 #include "trustalloc/dds/bus.hpp"
 #include "trustalloc/store/agent_store.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/file.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -62,8 +62,15 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   const AgentIndex arm = scenario.agent_index("arm");
   const auto dir = test::scratch_dir("agent-restart");
   const std::string db = (dir / "arm.db").string();
-  const std::vector<std::string> args = {std::string(TRUSTALLOC_BIN_DIR) + "/trust-agent", "--scenario", scenario_file,
-                                         "--domain", std::to_string(kDomain), "--agent", "arm", "--state", db};
+  const std::vector<std::string> args = {std::string(TRUSTALLOC_BIN_DIR) + "/trust-agent",
+                                         "--scenario",
+                                         scenario_file,
+                                         "--domain",
+                                         std::to_string(kDomain),
+                                         "--agent",
+                                         "arm",
+                                         "--state",
+                                         db};
   Heard heard;
   // The rest of the team: one participant per other member (arm introduces itself once the
   // coordinator, the first of them, hears it).
@@ -91,8 +98,10 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
 
   pid_t pid = test::spawn(args, (dir / "arm.log").string());
   ASSERT_GT(pid, 0);
-  ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot& b) { return b.version == 0; })) << "see " << dir;
-  ASSERT_TRUE(eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
+  ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot& b) { return b.version == 0; }))
+      << "see " << dir;
+  ASSERT_TRUE(
+      eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
 
   // 24 tasks: every other one to arm, which executes it; the rest to peers, whose results (what
   // the coordinator's ledger recorded) we send: agents learn their peers from results.
@@ -101,14 +110,17 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   const int tasks = 24;
   for (int t = 0; t < tasks; ++t) {
     const AgentIndex assignee = t % 2 ? arm : static_cast<AgentIndex>((t / 2) % 2 ? 3 : 0);
-    const Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true, static_cast<std::uint64_t>(t + 1)};
+    const Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true,
+                       static_cast<std::uint64_t>(t + 1)};
     ASSERT_TRUE(coordinator.publish(a));
     if (assignee != arm) {
       ASSERT_TRUE(coordinator.publish(TaskResult{a, outcome_draw(2, 0, a.task_id) < 0.5}));
     }
   }
-  ASSERT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks); }))
-      << "arm did not learn from every outcome; see " << dir;
+  ASSERT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) {
+    return b.version == static_cast<std::uint64_t>(tasks);
+  })) << "arm did not learn from every outcome; see "
+      << dir;
   BeliefSnapshot before;
   {
     std::lock_guard<std::mutex> l(heard.mutex);
@@ -129,7 +141,8 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
 
   pid = test::spawn(args, (dir / "arm.log").string());
   ASSERT_GT(pid, 0);
-  ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot&) { return true; })) << "the restarted agent said nothing";
+  ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot&) { return true; }))
+      << "the restarted agent said nothing";
   BeliefSnapshot after;
   {
     std::lock_guard<std::mutex> l(heard.mutex);
@@ -145,10 +158,13 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
     }
   }
   // And it goes on where it was: a new task of its own is executed and learned from.
-  ASSERT_TRUE(eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
-  ASSERT_TRUE(coordinator.publish(Assignment{static_cast<std::uint64_t>(tasks), arm, generator.next(rng), true,
-                                             static_cast<std::uint64_t>(tasks + 1)}));
-  EXPECT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks + 1); }));
+  ASSERT_TRUE(
+      eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
+  ASSERT_TRUE(
+      coordinator.publish(Assignment{static_cast<std::uint64_t>(tasks), arm, generator.next(rng),
+                                     true, static_cast<std::uint64_t>(tasks + 1)}));
+  EXPECT_TRUE(heard.wait_for(
+      [&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks + 1); }));
 
   // Down again; meanwhile the team finishes six tasks arm never hears of. Restarted, it catches up
   // from the ledger's results (TRANSIENT_LOCAL: they wait in the coordinator's writer).
@@ -163,17 +179,21 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   }
   const int missed = 6;
   for (int t = tasks + 1; t < tasks + 1 + missed; ++t) {
-    const Assignment d{static_cast<std::uint64_t>(t), 3, generator.next(rng), true, static_cast<std::uint64_t>(t + 1)};
+    const Assignment d{static_cast<std::uint64_t>(t), 3, generator.next(rng), true,
+                       static_cast<std::uint64_t>(t + 1)};
     ASSERT_TRUE(coordinator.publish(TaskResult{d, t % 2 == 0}));
   }
   pid = test::spawn(args, (dir / "arm.log").string());
   ASSERT_GT(pid, 0);
-  EXPECT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks + 1 + missed); }))
-      << "the restarted agent did not learn the results it missed; see " << dir;
+  EXPECT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) {
+    return b.version == static_cast<std::uint64_t>(tasks + 1 + missed);
+  })) << "the restarted agent did not learn the results it missed; see "
+      << dir;
   {
     std::lock_guard<std::mutex> l(heard.mutex);
     if (heard.latest) {
-      EXPECT_EQ(heard.latest->observations[3], before_missed.observations[3] + missed) << "rover's evidence";
+      EXPECT_EQ(heard.latest->observations[3], before_missed.observations[3] + missed)
+          << "rover's evidence";
     }
   }
   kill(pid, SIGTERM);

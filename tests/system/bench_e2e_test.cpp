@@ -13,9 +13,10 @@
 namespace {
 
 TEST(BenchE2e, ASmallRunTimesTheAssignmentAtTheAssigneeAndLosesNothing) {
-  const std::string command = std::string(TRUSTALLOC_BIN_DIR) +
-                              "/trustalloc bench e2e --agents 2 --samples 10 --throughput-tasks 50 --domain 145 "
-                              "--json 2>/dev/null";
+  const std::string command =
+      std::string(TRUSTALLOC_BIN_DIR) +
+      "/trustalloc bench e2e --agents 2 --samples 10 --throughput-tasks 50 --domain 145 "
+      "--json 2>/dev/null";
   std::string output;
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);

@@ -48,13 +48,15 @@ struct KillRun {
 };
 
 KillRun run_with_coordinator_kill(int domain, const std::string& name, Finisher how) {
-  const std::string scenario_file = std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml";
+  const std::string scenario_file =
+      std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml";
   const Scenario scenario = config::load_scenario(scenario_file);
   const auto dir = test::scratch_dir(name);
   KillRun result;
   result.dir = dir.string();
   const std::string bin = TRUSTALLOC_BIN_DIR;
-  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain)};
+  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain",
+                                           std::to_string(domain)};
   auto args = [&](const std::string& program, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + program};
     a.insert(a.end(), common.begin(), common.end());
@@ -70,7 +72,8 @@ KillRun run_with_coordinator_kill(int domain, const std::string& name, Finisher 
 
   std::vector<pid_t> others;
   for (const auto& a : scenario.agents) {
-    others.push_back(test::spawn(args("trust-agent", {"--agent", a.id}), (dir / (a.id + ".log")).string()));
+    others.push_back(
+        test::spawn(args("trust-agent", {"--agent", a.id}), (dir / (a.id + ".log")).string()));
   }
   const std::string summary = (dir / "summary.json").string();
   const bool restart = how != Finisher::Standby;
@@ -78,9 +81,11 @@ KillRun run_with_coordinator_kill(int domain, const std::string& name, Finisher 
       restart ? args("coordinator", {"--summary", summary, "--state", (dir / "ledger.db").string()})
               : args("coordinator", {"--summary", summary});
   const pid_t primary = test::spawn(coordinator_args, (dir / "primary.log").string());
-  pid_t finisher = restart ? -1 : test::spawn(args("coordinator", {"--summary", summary, "--standby"}),
-                                              (dir / "standby.log").string());
-  others.push_back(test::spawn(args("task-source", {"--rate", "100"}), (dir / "task-source.log").string()));
+  pid_t finisher = restart ? -1
+                           : test::spawn(args("coordinator", {"--summary", summary, "--standby"}),
+                                         (dir / "standby.log").string());
+  others.push_back(
+      test::spawn(args("task-source", {"--rate", "100"}), (dir / "task-source.log").string()));
   auto stop_all = [&] {
     if (finisher > 0) others.push_back(finisher);
     for (pid_t p : others) kill(p, SIGTERM);
@@ -121,10 +126,12 @@ KillRun run_with_coordinator_kill(int domain, const std::string& name, Finisher 
   if (how == Finisher::RestartWhenForgotten) {
     // The team drops the dead participant when its 3 s lease runs out: the watcher, a reader of
     // its assignments, sees that writer unmatched. Then whatever it left in /dev/shm goes.
-    while (watcher.matched_writers(dds::Topic::Assignments) > 0 && std::chrono::steady_clock::now() < deadline) {
+    while (watcher.matched_writers(dds::Topic::Assignments) > 0 &&
+           std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    std::cout << "the team dropped the killed coordinator " << monotonic_now() - result.killed_at << " s after the kill\n";
+    std::cout << "the team dropped the killed coordinator " << monotonic_now() - result.killed_at
+              << " s after the kill\n";
     test::remove_shared_memory_of(primary, domain);
   }
   if (restart) {
@@ -156,7 +163,8 @@ void expect_every_task_final_once(const KillRun& r) {
   EXPECT_EQ(s["tasks_lost"], 0);
   EXPECT_EQ(s["tasks_duplicated"], 0);
   std::set<std::uint64_t> tasks;
-  for (const auto& a : s["assignments"]) EXPECT_TRUE(tasks.insert(a["task"].get<std::uint64_t>()).second);
+  for (const auto& a : s["assignments"])
+    EXPECT_TRUE(tasks.insert(a["task"].get<std::uint64_t>()).second);
   EXPECT_EQ(tasks.size(), 300u);
 }
 
@@ -165,14 +173,15 @@ void expect_resumed(const KillRun& r) {
   expect_every_task_final_once(r);
   std::ifstream log(r.dir + "/restarted.log");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("resumed from"), std::string::npos) << "the restarted coordinator did not resume; see " << r.dir;
+  EXPECT_NE(text.find("resumed from"), std::string::npos)
+      << "the restarted coordinator did not resume; see " << r.dir;
   // It takes over once it hears every agent (or after its 30 s assembly timeout, without them).
   const std::string assembled = "team assembled in ";
   const auto at = text.find(assembled);
   ASSERT_NE(at, std::string::npos) << "the restarted coordinator never took over; see " << r.dir;
   const double assembly = std::stod(text.substr(at + assembled.size()));
-  std::cout << "restarted " << r.restarted_at - r.killed_at << " s after the kill; heard the team after "
-            << assembly << " s\n";
+  std::cout << "restarted " << r.restarted_at - r.killed_at
+            << " s after the kill; heard the team after " << assembly << " s\n";
   EXPECT_LT(assembly, 5.0) << "the restarted coordinator did not hear the team; see " << r.dir;
 }
 
@@ -183,10 +192,12 @@ TEST(Failover, TheStandbyTakesOverWithinTwoSecondsAndNoTaskIsLostOrDoneTwice) {
   expect_every_task_final_once(r);
   const auto& s = r.summary;
   ASSERT_TRUE(s.contains("failover")) << "the summary was not written by a standby that took over";
-  const double took_over = s["started_at_monotonic_s"].get<double>() + s["failover"]["took_over_at_s"].get<double>();
+  const double took_over =
+      s["started_at_monotonic_s"].get<double>() + s["failover"]["took_over_at_s"].get<double>();
   const double failover = took_over - r.killed_at;
   std::cout << "failover: took over " << failover << " s after the kill (primary lost after "
-            << s["started_at_monotonic_s"].get<double>() + s["failover"]["primary_lost_at_s"].get<double>() - r.killed_at
+            << s["started_at_monotonic_s"].get<double>() +
+                   s["failover"]["primary_lost_at_s"].get<double>() - r.killed_at
             << " s)\n";
   EXPECT_GT(failover, 0.0);
   EXPECT_LT(failover, 2.0);
@@ -197,5 +208,6 @@ TEST(CoordinatorRestart, RestartedAtOnceItResumesFromItsLedgerAndNoTaskIsLostOrD
 }
 
 TEST(CoordinatorRestart, RestartedAfterTheTeamDroppedItItResumesAndNoTaskIsLostOrDoneTwice) {
-  expect_resumed(run_with_coordinator_kill(141, "coordinator-restart-late", Finisher::RestartWhenForgotten));
+  expect_resumed(
+      run_with_coordinator_kill(141, "coordinator-restart-late", Finisher::RestartWhenForgotten));
 }

@@ -40,7 +40,8 @@ struct NamespaceGuard {
   void clear() const {
     for (const auto& n : namespaces(prefix)) {
       const std::string command = "ip netns delete " + n + " 2>/dev/null";
-      if (std::system(command.c_str()) != 0) std::fprintf(stderr, "could not remove %s\n", n.c_str());
+      if (std::system(command.c_str()) != 0)
+        std::fprintf(stderr, "could not remove %s\n", n.c_str());
     }
   }
 };
@@ -70,7 +71,8 @@ void expect_nothing_lost(const test::TeamRun& run, int tasks) {
 // lost within the lease and taken back after the restore.
 void cut_for_ten_seconds(int domain, const std::string& name, const std::string& extra) {
   NamespaceGuard guard(domain);
-  const auto run = test::run_team(kData + "faults-cut.yaml", domain, name, "--hosts 3 --rate 4 " + extra);
+  const auto run =
+      test::run_team(kData + "faults-cut.yaml", domain, name, "--hosts 3 --rate 4 " + extra);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   expect_nothing_lost(run, 80);
   const auto& s = run.summary;
@@ -94,7 +96,8 @@ void cut_for_ten_seconds(int domain, const std::string& name, const std::string&
     EXPECT_GT(number(saw, "detected_after_s"), 0.0) << agent;
     EXPECT_LT(number(saw, "detected_after_s"), 2.0 + 0.5) << agent;
     // ... and took it back (same incarnation) once the link was up again.
-    ASSERT_TRUE(saw.contains("back_at_s") && saw["back_at_s"].is_number()) << agent << " " << cut.dump();
+    ASSERT_TRUE(saw.contains("back_at_s") && saw["back_at_s"].is_number())
+        << agent << " " << cut.dump();
     EXPECT_GE(number(saw, "back_at_s"), number(cut, "restored_at_s")) << agent;
     EXPECT_LT(number(saw, "back_at_s"), number(cut, "restored_at_s") + 5.0) << agent;
   }
@@ -146,6 +149,7 @@ TEST(MultiHost, TheSameThroughTheFastDdsDiscoveryServer) {
   cut_for_ten_seconds(133, "multihost-ds", "--discovery-server");
   // The discovery server ran on host 0 and every service was its client.
   const auto log = std::filesystem::temp_directory_path() /
-                   ("trustalloc-multihost-ds-" + std::to_string(getpid())) / "summary-logs" / "discovery-server.log";
+                   ("trustalloc-multihost-ds-" + std::to_string(getpid())) / "summary-logs" /
+                   "discovery-server.log";
   EXPECT_NE(read(log).find("Server is running"), std::string::npos) << read(log);
 }

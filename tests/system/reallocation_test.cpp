@@ -17,12 +17,14 @@ using namespace trustalloc;
 
 TEST(Reallocation, ATaskHeldByAnAgentThatDiesIsGivenToAnotherAndNothingIsLost) {
   constexpr int kDomain = 130;
-  const std::string scenario_file = std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/team-realloc.yaml";
+  const std::string scenario_file =
+      std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/team-realloc.yaml";
   const Scenario scenario = config::load_scenario(scenario_file);
   const AgentIndex alice = scenario.agent_index("alice");
   const auto dir = test::scratch_dir("reallocation");
   const std::string bin = TRUSTALLOC_BIN_DIR;
-  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(kDomain)};
+  const std::vector<std::string> common = {"--scenario", scenario_file, "--domain",
+                                           std::to_string(kDomain)};
   auto args = [&](const std::string& program, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + program};
     a.insert(a.end(), common.begin(), common.end());
@@ -51,13 +53,15 @@ TEST(Reallocation, ATaskHeldByAnAgentThatDiesIsGivenToAnotherAndNothingIsLost) {
     (a.id == "alice" ? alice_pid : agents.emplace_back(pid)) = pid;
   }
   const std::string summary = (dir / "summary.json").string();
-  const pid_t coordinator = test::spawn(args("coordinator", {"--summary", summary}), (dir / "coordinator.log").string());
+  const pid_t coordinator =
+      test::spawn(args("coordinator", {"--summary", summary}), (dir / "coordinator.log").string());
   const pid_t source = test::spawn(args("task-source", {}), (dir / "task-source.log").string());
   ASSERT_GT(coordinator, 0);
   ASSERT_GT(source, 0);
 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (held < 0 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (held < 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_GE(held, 0) << "alice was never given a task; see " << dir;
   ASSERT_EQ(kill(alice_pid, SIGKILL), 0);
   int status = 0;

@@ -5,10 +5,11 @@
 #include "team_process.hpp"
 
 #include "trustalloc.h"
-#include "trustallocPubSubTypes.h"
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/simulation.hpp"
+#include "trustallocPubSubTypes.h"
 
+#include <gtest/gtest.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -18,7 +19,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
@@ -87,7 +87,8 @@ class Rogue {
     if (auto* existing = topics_[full]) return existing;
     fdds::TypeSupport type(new PubSub());
     type.register_type(participant_);
-    return topics_[full] = participant_->create_topic(full, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    return topics_[full] =
+               participant_->create_topic(full, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   }
 
   fdds::DomainParticipant* participant_;
@@ -128,26 +129,30 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   Rogue rogue;
   std::mutex mutex;
   std::optional<msg::AssignmentEntry> first;
-  std::map<std::uint64_t, msg::OutcomeBatch> outcomes_seen;  // outcomes may arrive before assignments
+  std::map<std::uint64_t, msg::OutcomeBatch>
+      outcomes_seen;                             // outcomes may arrive before assignments
   std::optional<msg::BeliefUpdate> old_beliefs;  // the first beliefs of arm we hear
   std::uint64_t last_assigned = 0;
-  rogue.read<msg::AssignmentBatchPubSubType, msg::AssignmentBatch>("assignments", [&](const msg::AssignmentBatch& a) {
-    std::lock_guard<std::mutex> l(mutex);
-    if (!first && !a.entries().empty()) first = a.entries().front();
-    for (const auto& e : a.entries()) last_assigned = std::max(last_assigned, e.task_id());
-  });
-  rogue.read<msg::OutcomeBatchPubSubType, msg::OutcomeBatch>("outcomes", [&](const msg::OutcomeBatch& o) {
-    std::lock_guard<std::mutex> l(mutex);
-    for (const auto& e : o.entries()) {
-      msg::OutcomeBatch one = o;  // a replay of exactly this outcome
-      one.entries({e});
-      outcomes_seen.emplace(e.task_id(), one);
-    }
-  });
-  rogue.read<msg::BeliefUpdatePubSubType, msg::BeliefUpdate>("beliefs", [&](const msg::BeliefUpdate& b) {
-    std::lock_guard<std::mutex> l(mutex);
-    if (b.agent_id().to_string() == "arm" && !old_beliefs) old_beliefs = b;
-  });
+  rogue.read<msg::AssignmentBatchPubSubType, msg::AssignmentBatch>(
+      "assignments", [&](const msg::AssignmentBatch& a) {
+        std::lock_guard<std::mutex> l(mutex);
+        if (!first && !a.entries().empty()) first = a.entries().front();
+        for (const auto& e : a.entries()) last_assigned = std::max(last_assigned, e.task_id());
+      });
+  rogue.read<msg::OutcomeBatchPubSubType, msg::OutcomeBatch>(
+      "outcomes", [&](const msg::OutcomeBatch& o) {
+        std::lock_guard<std::mutex> l(mutex);
+        for (const auto& e : o.entries()) {
+          msg::OutcomeBatch one = o;  // a replay of exactly this outcome
+          one.entries({e});
+          outcomes_seen.emplace(e.task_id(), one);
+        }
+      });
+  rogue.read<msg::BeliefUpdatePubSubType, msg::BeliefUpdate>(
+      "beliefs", [&](const msg::BeliefUpdate& b) {
+        std::lock_guard<std::mutex> l(mutex);
+        if (b.agent_id().to_string() == "arm" && !old_beliefs) old_beliefs = b;
+      });
   auto* tasks = rogue.writer<msg::TaskRequestPubSubType>("task_requests");
   auto* outcomes = rogue.writer<msg::OutcomeBatchPubSubType>("outcomes");
   auto* beliefs = rogue.writer<msg::BeliefUpdatePubSubType>("beliefs");
@@ -168,8 +173,8 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
     // In lockstep, deciding task v + 2 needed arm's beliefs after v + 2 outcomes: by then the
     // coordinator holds a newer version than the v we replay.
     return first && outcomes_seen.count(first->task_id()) && old_beliefs &&
-           last_assigned >= old_beliefs->version() + 2 &&
-           matched(tasks) >= 1 && matched(outcomes) >= kOutcomeReaders && matched(beliefs) >= kBeliefReaders &&
+           last_assigned >= old_beliefs->version() + 2 && matched(tasks) >= 1 &&
+           matched(outcomes) >= kOutcomeReaders && matched(beliefs) >= kBeliefReaders &&
            matched(preferences) >= 1;
   };
   while (!ready() && std::chrono::steady_clock::now() < deadline) {
@@ -180,10 +185,10 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   const Scenario scenario = config::load_scenario(scenario_file);
   const std::string assignee = first->assignee().to_string();
   const std::string other = assignee == "arm" ? "rover" : "arm";
-  auto t1 = task(100000, {0.1, 0.2, 0.3});            // wrong dimension
-  auto t2 = task(100001, {0.1, std::nan("")});        // not finite
-  auto t3 = task(100002, {0.1, 1.5});                 // out of range
-  auto t4 = task(0, {0.1, 0.1});                      // a second task 0: duplicate
+  auto t1 = task(100000, {0.1, 0.2, 0.3});               // wrong dimension
+  auto t2 = task(100001, {0.1, std::nan("")});           // not finite
+  auto t3 = task(100002, {0.1, 1.5});                    // out of range
+  auto t4 = task(0, {0.1, 0.1});                         // a second task 0: duplicate
   auto o1 = outcome(first->task_id(), "mallory", true);  // unknown agent
   auto o2 = outcome(first->task_id(), other, true);      // someone else's task
   auto o3 = outcomes_seen.at(first->task_id());          // a replay: duplicate

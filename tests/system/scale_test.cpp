@@ -25,7 +25,8 @@ std::string write_team(const std::filesystem::path& dir) {
       "reward: {{success: {{weights: 0.5}}}}\n"
       "kinds:\n  human: {{cost: {{weights: 0.25}}, trust: {{update: fit, bins: 25}}}}\n"
       "  robot: {{cost: {{weights: 0.125}}, trust: {{update: fit, bins: 25}}}}\n"
-      "team:\n  negotiation: {{strategy: evidence, max_rounds: 6, round_timeout: 0.5, deadline: 3.0}}\n"
+      "team:\n  negotiation: {{strategy: evidence, max_rounds: 6, round_timeout: 0.5, deadline: "
+      "3.0}}\n"
       "agents:\n",
       kTasks);
   const double models[3][2] = {{0.6, 0.3}, {0.3, 0.6}, {0.5, 0.5}};
@@ -36,8 +37,9 @@ std::string write_team(const std::filesystem::path& dir) {
     } else {
       const auto& m = models[a % 3];
       yaml += fmt::format(
-          "  - {{id: r{}, kind: robot, capabilities: [{}, {}], belief: {{lower: [{}, {}], upper: [{}, {}]}}}}\n", a,
-          m[0], m[1], m[0] - 0.05, m[1] - 0.05, m[0] + 0.05, m[1] + 0.05);
+          "  - {{id: r{}, kind: robot, capabilities: [{}, {}], belief: {{lower: [{}, {}], upper: "
+          "[{}, {}]}}}}\n",
+          a, m[0], m[1], m[0] - 0.05, m[1] - 0.05, m[0] + 0.05, m[1] + 0.05);
     }
   }
   const auto file = dir / "scale-30.yaml";
@@ -54,7 +56,8 @@ std::map<std::string, std::uint64_t> deliveries(const std::filesystem::path& log
     std::ifstream in(entry.path());
     const auto p = nlohmann::json::parse(in);
     for (const auto& from : p["accepted_from"]) {
-      for (const auto& [topic, n] : from["accepted"].items()) by_topic[topic] += n.get<std::uint64_t>();
+      for (const auto& [topic, n] : from["accepted"].items())
+        by_topic[topic] += n.get<std::uint64_t>();
     }
   }
   return by_topic;
@@ -65,7 +68,8 @@ std::map<std::string, std::uint64_t> deliveries(const std::filesystem::path& log
 TEST(Scale, ThirtyAgentsCostLinearlyPerTaskAndNoneIsLost) {
   const auto dir = trustalloc::test::scratch_dir("scale-30-team");
   const std::string scenario = write_team(dir);
-  const auto run = trustalloc::test::run_team(scenario, kDomain, "scale-30", "--logs " + (dir / "logs").string());
+  const auto run = trustalloc::test::run_team(scenario, kDomain, "scale-30",
+                                              "--logs " + (dir / "logs").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto& s = run.summary;
   EXPECT_EQ(s["tasks_completed"], kTasks);
@@ -78,7 +82,8 @@ TEST(Scale, ThirtyAgentsCostLinearlyPerTaskAndNoneIsLost) {
   const auto& b = s["belief_updates"];
   ASSERT_GT(b["deltas"].get<double>(), 0);
   EXPECT_LE(b["delta_entries"].get<double>() / b["deltas"].get<double>(), 1.5)
-      << "belief deltas carry " << b["delta_entries"] << " beliefs in " << b["deltas"] << " samples";
+      << "belief deltas carry " << b["delta_entries"] << " beliefs in " << b["deltas"]
+      << " samples";
   EXPECT_EQ(b["gaps"], 0);
 
   // Deliveries per task, over every process: each topic a task touches reaches each agent at
@@ -89,7 +94,8 @@ TEST(Scale, ThirtyAgentsCostLinearlyPerTaskAndNoneIsLost) {
   std::string table;
   for (const auto& [topic, n] : by_topic) {
     total += n;
-    table += fmt::format("  {:<28} {:>8} ({:.1f} per task)\n", topic, n, static_cast<double>(n) / kTasks);
+    table += fmt::format("  {:<28} {:>8} ({:.1f} per task)\n", topic, n,
+                         static_cast<double>(n) / kTasks);
   }
   const double per_task = static_cast<double>(total) / kTasks;
   EXPECT_LE(per_task, 8.0 * kAgents) << "deliveries per task:\n" << table;

@@ -7,7 +7,8 @@
 
 TEST(StdinAgent, OutcomesComeFromTheInputInTaskOrder) {
   const std::string bin = TRUSTALLOC_BIN_DIR;
-  const std::string scenario = std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/one-person.yaml";
+  const std::string scenario =
+      std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/one-person.yaml";
   const auto dir = trustalloc::test::scratch_dir("stdin-agent");
   const auto summary = (dir / "summary.json").string();
   const std::string flags = " --scenario " + scenario + " --domain 125";
@@ -17,8 +18,8 @@ TEST(StdinAgent, OutcomesComeFromTheInputInTaskOrder) {
       "printf '# outcomes\\nsuccess\\nmaybe\\nf\\ns\\n1\\nfailure\\n' | sh -c 'exec 3<&0; " + bin +
       "/trust-agent" + flags + " --agent pat --outcomes-from-stdin <&3 >" + dir.string() +
       "/agent.log 2>&1 & A=$!; " + bin + "/task-source" + flags + " </dev/null >" + dir.string() +
-      "/source.log 2>&1 & T=$!; timeout 60 " + bin + "/coordinator" + flags + " --summary " + summary +
-      " </dev/null >" + dir.string() + "/coordinator.log 2>&1; kill -TERM $A $T; wait'";
+      "/source.log 2>&1 & T=$!; timeout 60 " + bin + "/coordinator" + flags + " --summary " +
+      summary + " </dev/null >" + dir.string() + "/coordinator.log 2>&1; kill -TERM $A $T; wait'";
   ASSERT_EQ(std::system(command.c_str()), 0);
   std::ifstream in(summary);
   ASSERT_TRUE(in) << "no summary; see " << dir;

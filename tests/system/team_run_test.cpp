@@ -22,7 +22,8 @@ void expect_every_task_final_once(const nlohmann::json& s, int tasks) {
   EXPECT_EQ(s["tasks_duplicated"], 0);
   std::set<std::uint64_t> seen;
   for (const auto& a : s["assignments"]) {
-    EXPECT_TRUE(seen.insert(a["task"].get<std::uint64_t>()).second) << "task " << a["task"] << " twice";
+    EXPECT_TRUE(seen.insert(a["task"].get<std::uint64_t>()).second)
+        << "task " << a["task"] << " twice";
   }
   EXPECT_EQ(seen.size(), static_cast<std::size_t>(tasks));
   int executed = 0;
@@ -48,7 +49,8 @@ TEST(TeamRun, DefaultTeamFinishesEveryTaskOnceAndLearnsTheRobots) {
   const auto& s = run.summary;
   expect_every_task_final_once(s, 300);
   EXPECT_EQ(s["rejected"]["total"], 0);
-  EXPECT_GT(s["disagreements"].get<int>(), 0) << "natural and artificial trust should disagree sometimes";
+  EXPECT_GT(s["disagreements"].get<int>(), 0)
+      << "natural and artificial trust should disagree sometimes";
   // The agents that did enough work are known: their learned interval holds (or nearly holds)
   // the true capability and is narrow.
   int checked = 0;
@@ -91,7 +93,8 @@ TEST_P(SameAsSimulate, AssignmentsMatchTheCentralSimulatorTaskForTask) {
   ASSERT_EQ(distributed.size(), expected.size());
   for (std::size_t t = 0; t < expected.size(); ++t) {
     ASSERT_EQ(distributed[t], s.agents[expected[t].agent].id) << "task " << t;
-    ASSERT_EQ(run.summary["assignments"][t]["success"].get<bool>(), expected[t].success) << "task " << t;
+    ASSERT_EQ(run.summary["assignments"][t]["success"].get<bool>(), expected[t].success)
+        << "task " << t;
   }
 }
 
@@ -113,7 +116,8 @@ TEST(TeamRun, NegotiatingTeamResolvesEveryTaskAsTheCoreDoes) {
   expect_every_task_final_once(s, 300);
   EXPECT_GT(s["negotiations"].get<int>(), 0);
   EXPECT_EQ(s["negotiations"], s["disagreements"]);
-  EXPECT_EQ(s["negotiated_agreements"].get<int>() + s["fallbacks"].get<int>(), s["negotiations"].get<int>());
+  EXPECT_EQ(s["negotiated_agreements"].get<int>() + s["fallbacks"].get<int>(),
+            s["negotiations"].get<int>());
   EXPECT_GE(s["rounds"].get<int>(), s["negotiations"].get<int>());
   ASSERT_TRUE(s["baseline"].is_object());
 
@@ -122,7 +126,8 @@ TEST(TeamRun, NegotiatingTeamResolvesEveryTaskAsTheCoreDoes) {
   core.run();
   EXPECT_EQ(s["negotiations"], core.coordinator.counters().negotiations);
   EXPECT_EQ(s["rounds"], core.coordinator.counters().negotiation_rounds);
-  EXPECT_NEAR(s["team_total_reward"].get<double>(), team_total_reward(core_scenario, core.coordinator), 1e-9);
+  EXPECT_NEAR(s["team_total_reward"].get<double>(),
+              team_total_reward(core_scenario, core.coordinator), 1e-9);
   const auto distributed = assignees(s);
   ASSERT_EQ(core.decisions.size(), distributed.size());
   for (std::size_t t = 0; t < distributed.size(); ++t) {
@@ -132,5 +137,6 @@ TEST(TeamRun, NegotiatingTeamResolvesEveryTaskAsTheCoreDoes) {
   alone.team.negotiation.enabled = false;
   test::InMemoryTeam baseline(alone, alone.seed);
   baseline.run();
-  EXPECT_NEAR(s["baseline"]["team_total_reward"].get<double>(), team_total_reward(alone, baseline.coordinator), 1e-9);
+  EXPECT_NEAR(s["baseline"]["team_total_reward"].get<double>(),
+              team_total_reward(alone, baseline.coordinator), 1e-9);
 }

@@ -8,14 +8,16 @@
 #include <thread>
 
 TEST(TeamStatus, ShowsTheAgentsOfARunningTeam) {
-  const std::string scenario = std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml";
+  const std::string scenario =
+      std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml";
   constexpr int kDomain = 126;
   auto team = std::async(std::launch::async, [&] {
     return trustalloc::test::run_team(scenario, kDomain, "status", "--rate 50");  // 6 s of work
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  const std::string command = std::string(TRUSTALLOC_BIN_DIR) + "/trustalloc team status --scenario " +
-                              scenario + " --domain " + std::to_string(kDomain) + " --json --seconds 4";
+  const std::string command = std::string(TRUSTALLOC_BIN_DIR) +
+                              "/trustalloc team status --scenario " + scenario + " --domain " +
+                              std::to_string(kDomain) + " --json --seconds 4";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string out;

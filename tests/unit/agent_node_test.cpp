@@ -52,7 +52,8 @@ spdlog::logger& quiet() {
 }
 
 struct AgentNodeTest : ::testing::Test {
-  Scenario scenario = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  Scenario scenario =
+      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
   AgentIndex arm = scenario.agent_index("arm");
   AgentIndex rover = scenario.agent_index("rover");
   RecordingPort port;
@@ -60,14 +61,17 @@ struct AgentNodeTest : ::testing::Test {
 
   void SetUp() override {
     dir = std::filesystem::temp_directory_path() /
-          ("agent-node-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+          ("agent-node-" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
   }
   void TearDown() override { std::filesystem::remove_all(dir); }
 
-  std::unique_ptr<node::AgentNode> make(node::AgentOptions options = {}, std::uint64_t incarnation = 1) {
-    return std::make_unique<node::AgentNode>(scenario, arm, incarnation, port, quiet(), std::move(options));
+  std::unique_ptr<node::AgentNode> make(node::AgentOptions options = {},
+                                        std::uint64_t incarnation = 1) {
+    return std::make_unique<node::AgentNode>(scenario, arm, incarnation, port, quiet(),
+                                             std::move(options));
   }
   Assignment decision(std::uint64_t task, AgentIndex to, std::uint64_t sequence) const {
     Assignment a;
@@ -137,7 +141,8 @@ TEST_F(AgentNodeTest, SavesABurstBeforeItPublishesItsOutcomes) {
     const auto saved = reader.load();
     ASSERT_EQ(saved.learned.size(), 1u);
     EXPECT_EQ(saved.learned[0].task_id, 7u);
-    EXPECT_EQ(saved.unpublished, std::vector<std::uint64_t>{7}) << "not marked published before the publish";
+    EXPECT_EQ(saved.unpublished, std::vector<std::uint64_t>{7})
+        << "not marked published before the publish";
     checked = true;
   };
   n->on_direct_assignment(decision(7, arm, 1));

@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 using namespace trustalloc;
 
@@ -18,11 +18,13 @@ namespace {
 namespace fs = std::filesystem;
 
 Scenario team() {
-  return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                               "/config/scenarios/default.yaml");
 }
 
 fs::path fresh_db(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("trustalloc-store-" + std::to_string(getpid()) + "-" + name + ".db");
+  const fs::path p = fs::temp_directory_path() /
+                     ("trustalloc-store-" + std::to_string(getpid()) + "-" + name + ".db");
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
   return p;
 }
@@ -34,7 +36,8 @@ void feed(AgentLogic& agent, store::AgentStore& db, const Scenario& s, int tasks
   TaskGenerator generator = s.tasks;
   for (int t = 0; t < tasks; ++t) {
     const AgentIndex assignee = static_cast<AgentIndex>(t % 4);
-    Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true, static_cast<std::uint64_t>(t + 1)};
+    Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true,
+                 static_cast<std::uint64_t>(t + 1)};
     AgentLogic::Output out;
     agent.on_assignment(a, out);
     const bool success = outcome_draw(9, 0, a.task_id) < 0.6;
@@ -145,7 +148,8 @@ TEST(LedgerStore, ARestoredCoordinatorHasTheLedgerItSaved) {
     EXPECT_EQ(a.agreed, b.agreed) << id;
     EXPECT_EQ(a.sequence, b.sequence) << id;
     ASSERT_EQ(a.requirements.size(), b.requirements.size()) << id;
-    for (Eigen::Index i = 0; i < a.requirements.size(); ++i) EXPECT_EQ(a.requirements[i], b.requirements[i]) << id;
+    for (Eigen::Index i = 0; i < a.requirements.size(); ++i)
+      EXPECT_EQ(a.requirements[i], b.requirements[i]) << id;
   }
   EXPECT_EQ(r.counters().tasks_completed, c.counters().tasks_completed);
   EXPECT_EQ(r.counters().successes, c.counters().successes);

@@ -5,8 +5,12 @@
 using namespace trustalloc;
 
 namespace {
-Candidate human(double e, int assigned) { return {e, assigned, AgentKind::Human}; }
-Candidate robot(double e, int assigned) { return {e, assigned, AgentKind::Robot}; }
+Candidate human(double e, int assigned) {
+  return {e, assigned, AgentKind::Human};
+}
+Candidate robot(double e, int assigned) {
+  return {e, assigned, AgentKind::Robot};
+}
 }  // namespace
 
 TEST(Allocate, PicksTheLargestExpectedReward) {

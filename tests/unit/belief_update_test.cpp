@@ -11,7 +11,8 @@ using namespace trustalloc;
 namespace {
 
 Scenario default_team() {
-  return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  return config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                               "/config/scenarios/default.yaml");
 }
 
 Vector task(double a, double b) {

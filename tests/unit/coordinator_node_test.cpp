@@ -8,9 +8,9 @@
 #include "trustalloc/store/ledger_store.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -44,13 +44,15 @@ struct RecordingPort : node::CoordinatorPort {
 };
 
 spdlog::logger& quiet() {
-  static spdlog::logger log("coordinator-node-test", std::make_shared<spdlog::sinks::null_sink_mt>());
+  static spdlog::logger log("coordinator-node-test",
+                            std::make_shared<spdlog::sinks::null_sink_mt>());
   return log;
 }
 
 struct CoordinatorNodeTest : ::testing::Test {
   Scenario scenario = [] {
-    Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+    Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                                       "/config/scenarios/default.yaml");
     s.team.negotiation.enabled = false;
     s.tasks_per_run = 2;
     return s;
@@ -61,7 +63,8 @@ struct CoordinatorNodeTest : ::testing::Test {
 
   void SetUp() override {
     dir = std::filesystem::temp_directory_path() /
-          ("coordinator-node-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+          ("coordinator-node-" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
   }
@@ -77,7 +80,8 @@ struct CoordinatorNodeTest : ::testing::Test {
   }
   // Every agent's introduction (all its beliefs, as in the scenario) and every reader matched.
   void assemble(node::CoordinatorNode& n, double now) {
-    for (AgentIndex a = 0; a < scenario.agents.size(); ++a) n.on_beliefs(full_update(n.coordination().beliefs()[a]), now);
+    for (AgentIndex a = 0; a < scenario.agents.size(); ++a)
+      n.on_beliefs(full_update(n.coordination().beliefs()[a]), now);
     port.readers = static_cast<int>(scenario.agents.size());
     n.tick(now);
     ASSERT_TRUE(n.started());
@@ -89,7 +93,8 @@ TEST_F(CoordinatorNodeTest, DecidesNothingBeforeTheTeamHasAssembledThenWhatCameE
   auto n = make(options());
   n->on_task(task(1), 0.1);
   n->after_inputs();
-  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) n->on_beliefs(full_update(n->coordination().beliefs()[a]), 0.2);
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a)
+    n->on_beliefs(full_update(n->coordination().beliefs()[a]), 0.2);
   n->tick(0.3);
   EXPECT_FALSE(n->started()) << "beliefs heard, but no agent's reader of decisions matched yet";
   EXPECT_TRUE(port.decisions.empty());
@@ -131,7 +136,8 @@ TEST_F(CoordinatorNodeTest, SavesTheLedgerBeforeADecisionGoesOut) {
   EXPECT_TRUE(checked);
 }
 
-TEST_F(CoordinatorNodeTest, ARestartResumesFromTheLedgerAndPublishesTheDecisionsInForceOnceTheTeamIsBack) {
+TEST_F(CoordinatorNodeTest,
+       ARestartResumesFromTheLedgerAndPublishesTheDecisionsInForceOnceTheTeamIsBack) {
   auto o = options();
   o.state = (dir / "ledger.sqlite").string();
   Assignment first;
@@ -145,7 +151,8 @@ TEST_F(CoordinatorNodeTest, ARestartResumesFromTheLedgerAndPublishesTheDecisions
   }
   port = RecordingPort{};
   auto again = make(o, 10.0);
-  EXPECT_EQ(again->coordination().role(), Coordination::Role::Standby) << "its own standby until the team is back";
+  EXPECT_EQ(again->coordination().role(), Coordination::Role::Standby)
+      << "its own standby until the team is back";
   again->tick(10.1);
   EXPECT_TRUE(port.decisions.empty());
   assemble(*again, 10.2);

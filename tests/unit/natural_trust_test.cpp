@@ -40,7 +40,7 @@ TEST(NaturalUpdate, FollowsAlgorithmOneStepByStep) {
 TEST(NaturalUpdate, DimensionsUpdateIndependently) {
   Bounds b = Bounds::uninformed(2);
   natural_update(b, make_task({0.4, 0.7}), false);  // u ← λ̄ in both
-  natural_update(b, make_task({0.2, 0.9}), true);   // dim 0: ℓ ← 0.2; dim 1: 0.9 > u → u ← 0.9
+  natural_update(b, make_task({0.2, 0.9}), true);  // dim 0: ℓ ← 0.2; dim 1: 0.9 > u → u ← 0.9
   EXPECT_DOUBLE_EQ(b.lower[0], 0.2);
   EXPECT_DOUBLE_EQ(b.upper[0], 0.4);
   EXPECT_DOUBLE_EQ(b.lower[1], 0.0);
@@ -66,8 +66,8 @@ TEST(NaturalTrust, ZetaOneEqualsTheLogisticClosedForm) {
   const Bounds b = make_bounds({0.3, 0.5}, {0.6, 0.9});
   NaturalTrustParams p{test::make_vec({20.0, 35.0}), test::make_vec({1.0, 1.0}), 64};
   const Vector task = make_task({0.45, 0.8});
-  EXPECT_NEAR(trust_natural(b, task, p), psi_logistic(0.45, 0.3, 0.6, 20.0) * psi_logistic(0.8, 0.5, 0.9, 35.0),
-              1e-9);
+  EXPECT_NEAR(trust_natural(b, task, p),
+              psi_logistic(0.45, 0.3, 0.6, 20.0) * psi_logistic(0.8, 0.5, 0.9, 35.0), 1e-9);
 }
 
 TEST(NaturalTrust, SkepticismLowersTrust) {

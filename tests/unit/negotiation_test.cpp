@@ -32,9 +32,9 @@ Script direct(std::vector<std::vector<double>> u, std::vector<AgentKind> kinds =
 }
 
 int count(const Transcript& t, Event e, std::optional<AgentIndex> party = std::nullopt) {
-  return static_cast<int>(std::count_if(t.entries.begin(), t.entries.end(), [&](const TranscriptEntry& x) {
-    return x.event == e && (!party || x.party == party);
-  }));
+  return static_cast<int>(std::count_if(
+      t.entries.begin(), t.entries.end(),
+      [&](const TranscriptEntry& x) { return x.event == e && (!party || x.party == party); }));
 }
 
 // Zeuthen's rule with these limits; a context of n robots with nothing assigned yet.
@@ -176,7 +176,8 @@ TEST(Negotiation, TheDeadlineBoundsANegotiationOfSlowParties) {
   ASSERT_FALSE(t.entries.empty());
   EXPECT_EQ(t.entries.back().event, Event::Late);
   EXPECT_LE(std::find_if(t.entries.begin(), t.entries.end(),
-                         [](const TranscriptEntry& e) { return e.event == Event::Fallback; })->time,
+                         [](const TranscriptEntry& e) { return e.event == Event::Fallback; })
+                ->time,
             0.3 + 0.002);
 }
 
@@ -208,7 +209,9 @@ TEST(Negotiation, EvidenceExchangeBringsAnUninformedPartyRound) {
     a.evidence = Evidence{};
     s.agents.push_back(a);
   }
-  auto box = [](double l, double u) { return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)}; };
+  auto box = [](double l, double u) {
+    return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)};
+  };
   s.agents[0].evidence->beliefs = {box(0.7, 0.9), box(0.2, 0.4)};
   s.agents[0].evidence->observations = {30, 40};
   s.agents[1].evidence->beliefs = {box(0.5, 0.7), box(0.8, 1.0)};
@@ -223,7 +226,9 @@ TEST(Negotiation, EvidenceExchangeBringsAnUninformedPartyRound) {
 }
 
 TEST(Negotiation, MergedEvidenceTakesTheBestFoundedBeliefPerCandidate) {
-  auto box = [](double l, double u) { return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)}; };
+  auto box = [](double l, double u) {
+    return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)};
+  };
   Evidence a{{box(0.1, 0.2), box(0.3, 0.4)}, {5, 1}};
   Evidence b{{box(0.5, 0.6), box(0.7, 0.8)}, {5, 9}};
   const auto merged = merge_evidence({{1, b}, {0, a}}, 2);
@@ -262,7 +267,7 @@ TEST(Negotiation, TwentyPartiesInTwoCampsAgreeInFewRounds) {
   const Transcript t = run_in_memory(s);
   ASSERT_TRUE(t.result);
   EXPECT_TRUE(t.result->agreed);
-  EXPECT_EQ(t.result->rounds, 2);  // a whole camp concedes at once
+  EXPECT_EQ(t.result->rounds, 2);     // a whole camp concedes at once
   EXPECT_EQ(t.result->assignee, 0u);  // products: 0.8^12 0.5^8 > 0.6^12 0.7^8: camp 1 concedes
 }
 
@@ -366,7 +371,8 @@ TEST(NegotiationParties, ACallCarriesUtilitiesOnlyForTheCandidatesInPlay) {
   EXPECT_EQ(second.in_play, (std::vector<AgentIndex>{3, 4}));
   for (const auto& p : second.positions) EXPECT_EQ(p.utilities.size(), 2u);
   ASSERT_EQ(second.silent_members.size(), 2u);
-  EXPECT_EQ(second.silent_members[0] + second.silent_members[1], 0u);  // 7 prefers itself: not in play
+  EXPECT_EQ(second.silent_members[0] + second.silent_members[1],
+            0u);  // 7 prefers itself: not in play
   EXPECT_DOUBLE_EQ(second.silent_log_utility[0], std::log(0.1));
 }
 

@@ -13,39 +13,53 @@ namespace {
 const std::string kData = TRUSTALLOC_TEST_DATA;
 
 struct BadScenario {
-  const char* file;      // in data/bad/
-  int line;              // 1-based line the message must point at
-  const char* key;       // dotted key path
-  const char* message;   // part of the message
+  const char* file;     // in data/bad/
+  int line;             // 1-based line the message must point at
+  const char* key;      // dotted key path
+  const char* message;  // part of the message
 };
 
 // One file per kind of error, each differing from data/good.yaml in one place.
 const BadScenario kBadScenarios[] = {
-    {"wrong-dimension.yaml", 12, "agents[0].capabilities", "expected a list of 2 finite numbers in [0, 1], got a list of 3 items"},
-    {"out-of-range.yaml", 15, "agents[1].capabilities[1]", "expected a finite number in [0, 1], got '1.75'"},
+    {"wrong-dimension.yaml", 12, "agents[0].capabilities",
+     "expected a list of 2 finite numbers in [0, 1], got a list of 3 items"},
+    {"out-of-range.yaml", 15, "agents[1].capabilities[1]",
+     "expected a finite number in [0, 1], got '1.75'"},
     {"nan.yaml", 4, "outcome.eta", "expected a finite number"},
     {"missing-key.yaml", 1, "outcome", "got nothing (the key is missing)"},
     {"unknown-key.yaml", 12, "agents[0].speed", "got unknown key 'speed'"},
     {"bad-yaml.yaml", 7, "", "expected valid YAML"},
     {"wrong-type.yaml", 3, "tasks.count", "expected an integer in [1, 10000000], got 'twenty'"},
-    {"unknown-agent.yaml", 20, "methods.threshold-high.offsets.h2", "expected an agent id of this scenario, got 'h2'"},
+    {"unknown-agent.yaml", 20, "methods.threshold-high.offsets.h2",
+     "expected an agent id of this scenario, got 'h2'"},
     {"duplicate-id.yaml", 13, "agents[1].id", "expected an id not used by another agent"},
     {"bad-choice.yaml", 14, "agents[1].kind", "expected one of human | robot, got 'cyborg'"},
-    {"bad-strategy.yaml", 10, "team.negotiation.strategy", "expected one of zeuthen | evidence, got 'haggle'"},
-    {"unknown-observed.yaml", 16, "agents[1].observes[1]", "expected an agent id of this scenario, got 'r3'"},
-    {"fault-unknown-agent.yaml", 23, "faults[1].kill", "expected an agent id of this scenario (or coordinator for kill), got 'r9'"},
-    {"fault-negative-time.yaml", 22, "faults[0].at", "expected a finite number in [0, 86400], got '-1.5'"},
-    {"fault-kill-and-cut.yaml", 22, "faults[0]", "expected one of kill or cut in a fault, got both"},
+    {"bad-strategy.yaml", 10, "team.negotiation.strategy",
+     "expected one of zeuthen | evidence, got 'haggle'"},
+    {"unknown-observed.yaml", 16, "agents[1].observes[1]",
+     "expected an agent id of this scenario, got 'r3'"},
+    {"fault-unknown-agent.yaml", 23, "faults[1].kill",
+     "expected an agent id of this scenario (or coordinator for kill), got 'r9'"},
+    {"fault-negative-time.yaml", 22, "faults[0].at",
+     "expected a finite number in [0, 86400], got '-1.5'"},
+    {"fault-kill-and-cut.yaml", 22, "faults[0]",
+     "expected one of kill or cut in a fault, got both"},
     {"fault-unknown-key.yaml", 22, "faults[0].restart_after", "got unknown key 'restart_after'"},
     {"fault-cut-without-for.yaml", 22, "faults[0].for", "got nothing (the key is missing)"},
-    {"fault-kill-while-dead.yaml", 23, "faults[1].at", "expected a time after r1 restarts from its earlier kill (at 6 s)"},
-    {"fault-coordinator-restart.yaml", 22, "faults[0].restart_after", "expected no restart_after for the coordinator"},
-    {"adversary-bad-kind.yaml", 22, "adversaries[0].kind", "expected intruder or impostor, got 'spy'"},
+    {"fault-kill-while-dead.yaml", 23, "faults[1].at",
+     "expected a time after r1 restarts from its earlier kill (at 6 s)"},
+    {"fault-coordinator-restart.yaml", 22, "faults[0].restart_after",
+     "expected no restart_after for the coordinator"},
+    {"adversary-bad-kind.yaml", 22, "adversaries[0].kind",
+     "expected intruder or impostor, got 'spy'"},
     {"adversary-intruder-as.yaml", 22, "adversaries[0].as", "expected no as: for an intruder"},
-    {"adversary-impostor-without-as.yaml", 22, "adversaries[0].as", "got nothing (the key is missing)"},
-    {"adversary-victim-is-self.yaml", 22, "adversaries[0].victim", "expected a victim other than the impostor's own identity, got 'h1'"},
+    {"adversary-impostor-without-as.yaml", 22, "adversaries[0].as",
+     "got nothing (the key is missing)"},
+    {"adversary-victim-is-self.yaml", 22, "adversaries[0].victim",
+     "expected a victim other than the impostor's own identity, got 'h1'"},
     {"adversary-unknown-victim.yaml", 22, "adversaries[0].victim", "got 'h7'"},
-    {"adversary-zero-duration.yaml", 22, "adversaries[0].for", "expected a finite number in [0.1, 86400], got '0'"},
+    {"adversary-zero-duration.yaml", 22, "adversaries[0].for",
+     "expected a finite number in [0.1, 86400], got '0'"},
     {"security-unknown-key.yaml", 21, "security.credential", "got unknown key 'credential'"},
     {"security-not-a-map.yaml", 21, "security", "expected a map"},
 };
@@ -195,11 +209,12 @@ reward: {success: {weights: 0.5}}
 kinds: {robot: {cost: {weights: 0.125}}}
 agents: [{id: r1, kind: robot, capabilities: [0.5]}]
 )";
-  const Scenario relative =
-      trustalloc::config::parse_scenario(head + "security: {credentials: ../creds/team}\n", "s.yaml", "/etc/trustalloc/teams");
+  const Scenario relative = trustalloc::config::parse_scenario(
+      head + "security: {credentials: ../creds/team}\n", "s.yaml", "/etc/trustalloc/teams");
   ASSERT_TRUE(relative.security);
   EXPECT_EQ(relative.security->credentials, "/etc/trustalloc/creds/team");
-  const Scenario absolute = trustalloc::config::parse_scenario(head + "security: {credentials: /srv/creds}\n", "s.yaml", "/x");
+  const Scenario absolute = trustalloc::config::parse_scenario(
+      head + "security: {credentials: /srv/creds}\n", "s.yaml", "/x");
   EXPECT_EQ(absolute.security->credentials, "/srv/creds");
   EXPECT_FALSE(trustalloc::config::parse_scenario(head, "s.yaml").security);
   EXPECT_THROW(trustalloc::config::parse_scenario(head + "security: {}\n", "s.yaml"), ConfigError);

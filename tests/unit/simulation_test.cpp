@@ -125,13 +125,13 @@ TEST(Simulate, WorksForLargerTeamsAndMoreDimensions) {
   s.reward.success = LinearForm::sum(5, 0.2);
   s.reward.failure = LinearForm::zero(5);
   for (int a = 0; a < 12; ++a) {
-    s.agents.push_back(test::make_agent("a" + std::to_string(a),
-                                        a % 3 ? AgentKind::Robot : AgentKind::Human,
-                                        Vector::Constant(5, 0.3 + 0.05 * a), Bounds::uninformed(5),
-                                        0.01 * (a + 1)));
+    s.agents.push_back(test::make_agent(
+        "a" + std::to_string(a), a % 3 ? AgentKind::Robot : AgentKind::Human,
+        Vector::Constant(5, 0.3 + 0.05 * a), Bounds::uninformed(5), 0.01 * (a + 1)));
     s.agents.back().model = TrustModelSpec::artificial_learned(4);
   }
-  s.methods = {MethodSpec::of("trust", MethodKind::Trust), MethodSpec::of("oracle", MethodKind::Oracle)};
+  s.methods = {MethodSpec::of("trust", MethodKind::Trust),
+               MethodSpec::of("oracle", MethodKind::Oracle)};
   const SimulationResult r = simulate(s, 2, 1);
   int total = 0;
   for (int n : r.methods[0].runs[0].tasks) total += n;

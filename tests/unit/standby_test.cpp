@@ -20,7 +20,8 @@ using namespace trustalloc;
 namespace {
 
 Scenario team(bool negotiate) {
-  Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  Scenario s =
+      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
   s.team.negotiation.enabled = negotiate;
   s.tasks_per_run = 120;
   return s;
@@ -38,13 +39,13 @@ struct Death {
 };
 
 struct FailoverRun {
-  std::uint64_t executed = 0;       ///< tasks executed by the agents, in all
+  std::uint64_t executed = 0;  ///< tasks executed by the agents, in all
   std::uint64_t decisions_before = 0;
   bool negotiating_at_death = false;
 };
 
-using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome, BeliefSnapshot,
-                             negotiation::Call, negotiation::Reply, TaskResult>;
+using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
+                             BeliefSnapshot, negotiation::Call, negotiation::Reply, TaskResult>;
 
 /// Runs the team to the end; the primary dies as `death` says, the standby takes over at once.
 FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
@@ -57,7 +58,8 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
   for (auto& agent : agents) wire.push_back(agent.snapshot());
   TaskGenerator generator = s.tasks;
   Rng rng(task_stream_seed(s.seed, 0));
-  for (int t = 0; t < s.tasks_per_run; ++t) wire.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
+  for (int t = 0; t < s.tasks_per_run; ++t)
+    wire.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
 
   bool primary_alive = true;
   FailoverRun result;
@@ -74,9 +76,11 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
     for (const auto& p : out.preferences) wire.push_back(p);
     for (const auto& r : out.replies) wire.push_back(r);
     for (const auto& task : out.to_execute) {
-      const double p = s.outcome.success_probability(s.agents[agent.self()].capabilities, task.requirements);
+      const double p =
+          s.outcome.success_probability(s.agents[agent.self()].capabilities, task.requirements);
       AgentLogic::Output after;
-      wire.push_back(agent.complete(task.task_id, outcome_draw(s.seed, 0, task.task_id) <= p, after));
+      wire.push_back(
+          agent.complete(task.task_id, outcome_draw(s.seed, 0, task.task_id) <= p, after));
       for (const auto& pref : after.preferences) wire.push_back(pref);
       out.beliefs_changed = out.beliefs_changed || after.beliefs_changed;
     }
@@ -94,7 +98,8 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
       TaskGenerator again = s.tasks;
       Rng again_rng(task_stream_seed(s.seed, 0));
       std::vector<Message> history;
-      for (int t = 0; t < s.tasks_per_run; ++t) history.push_back(TaskRequest{static_cast<std::uint64_t>(t), again.next(again_rng)});
+      for (int t = 0; t < s.tasks_per_run; ++t)
+        history.push_back(TaskRequest{static_cast<std::uint64_t>(t), again.next(again_rng)});
       for (auto& agent : agents) history.push_back(agent.snapshot());
       wire.insert(wire.begin(), history.begin(), history.end());
       // The agents see a new incarnation and say again what the ledger has not confirmed.
@@ -139,10 +144,12 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
       if (auto* p = std::get_if<Preference>(&m)) standby.on_preference(*p, now, o);
       if (auto* x = std::get_if<Outcome>(&m)) standby.on_outcome(*x, now, o);
       if (auto* r = std::get_if<negotiation::Reply>(&m)) standby.on_negotiation_reply(*r, now, o);
-      if (decision && standby.role() == Coordination::Role::Standby && decision->task_id != hidden) {
+      if (decision && standby.role() == Coordination::Role::Standby &&
+          decision->task_id != hidden) {
         standby.on_decision(*decision, now);
       }
-      EXPECT_TRUE(ignored.assignments.empty() && ignored.announcements.empty() && ignored.calls.empty())
+      EXPECT_TRUE(ignored.assignments.empty() && ignored.announcements.empty() &&
+                  ignored.calls.empty())
           << "a standby published";
     }
     // The agents.
@@ -150,7 +157,8 @@ FailoverRun run(const Scenario& s, Coordination& standby, const Death& death) {
       AgentLogic::Output a;
       if (auto* x = std::get_if<TaskAnnouncement>(&m)) agent.on_announcement(*x, a);
       if (decision) agent.on_assignment(*decision, a);
-      if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self()) agent.on_outcome(*o, a);
+      if (auto* o = std::get_if<Outcome>(&m); o && o->agent != agent.self())
+        agent.on_outcome(*o, a);
       if (auto* c = std::get_if<negotiation::Call>(&m)) agent.on_negotiation_call(*c, a);
       if (auto* x = std::get_if<TaskResult>(&m)) agent.on_result(*x, a);
       agent_out(agent, a);
@@ -193,7 +201,8 @@ void expect_every_task_final_once(const Scenario& s, const Coordination& c, cons
   EXPECT_EQ(c.counters().tasks_published, static_cast<std::uint64_t>(s.tasks_per_run));
   EXPECT_EQ(c.counters().tasks_completed, static_cast<std::uint64_t>(s.tasks_per_run));
   EXPECT_EQ(c.unfinished(), 0u);
-  EXPECT_EQ(r.executed, static_cast<std::uint64_t>(s.tasks_per_run)) << "a task was executed twice, or never";
+  EXPECT_EQ(r.executed, static_cast<std::uint64_t>(s.tasks_per_run))
+      << "a task was executed twice, or never";
   for (std::uint64_t id : c.order()) {
     const auto st = c.entry(id)->state;
     EXPECT_TRUE(st == TaskState::Succeeded || st == TaskState::Failed) << "task " << id;
@@ -214,7 +223,8 @@ TEST(Standby, RestartsANegotiationThatWasUnderWayWhenThePrimaryDied) {
   Coordination standby(s, Coordination::Role::Standby);
   const FailoverRun r = run(s, standby, Death{20, true});
   ASSERT_TRUE(r.negotiating_at_death) << "the primary never negotiated after 20 decisions";
-  EXPECT_GT(standby.counters().negotiations, 0u) << "the standby did not negotiate the open task afresh";
+  EXPECT_GT(standby.counters().negotiations, 0u)
+      << "the standby did not negotiate the open task afresh";
   expect_every_task_final_once(s, standby, r);
 }
 
@@ -233,7 +243,8 @@ TEST(Standby, SendsNothingAndRefusesNothingWhileTheActiveCoordinatorDecides) {
   const Scenario s = team(false);
   Coordination standby(s, Coordination::Role::Standby);
   Coordination::Output out;
-  for (AgentIndex a = 0; a < s.agents.size(); ++a) standby.on_snapshot(standby.beliefs()[a], 0.0, out);
+  for (AgentIndex a = 0; a < s.agents.size(); ++a)
+    standby.on_snapshot(standby.beliefs()[a], 0.0, out);
   // A decision may reach it before the task's request, and an outcome before its decision.
   EXPECT_FALSE(standby.on_outcome({7, 2, true}, 0.0, out));
   EXPECT_FALSE(standby.on_decision({7, 2, test::make_task({0.5, 0.5}), true, 3}, 0.0));
@@ -254,7 +265,8 @@ TEST(Standby, SendsNothingAndRefusesNothingWhileTheActiveCoordinatorDecides) {
   ASSERT_EQ(out.assignments.size(), 1u);
   EXPECT_EQ(out.assignments[0].task_id, 8u);
   EXPECT_GT(out.assignments[0].sequence_number, 1'000'000u);
-  EXPECT_EQ(standby.on_decision({9, 1, test::make_task({0.5, 0.5}), true, 4}, 100.0), Rejection::Stale);
+  EXPECT_EQ(standby.on_decision({9, 1, test::make_task({0.5, 0.5}), true, 4}, 100.0),
+            Rejection::Stale);
 }
 
 }  // namespace
@@ -305,7 +317,8 @@ TEST(Restart, ACoordinatorRestartedFromItsLedgerFinishesEveryTaskOnce) {
       expect_every_task_final_once(s, restarted, r);
       std::uint64_t rejected = 0;
       for (auto n : restarted.counters().rejected) rejected += n;
-      EXPECT_LE(rejected, 4u) << "only outcomes said again after their result went out may be duplicates";
+      EXPECT_LE(rejected, 4u)
+          << "only outcomes said again after their result went out may be duplicates";
     }
   }
 }

@@ -56,8 +56,8 @@ Scenario two_agent_scenario() {
 MethodResult hand_made_method(std::string name) {
   MethodResult m;
   m.name = std::move(name);
-  m.first_run = {{point(0.1, 0.2), 0, true, false},  {point(0.2, 0.7), 0, true, false},
-                 {point(0.8, 0.3), 1, true, false},  {point(0.5, 0.9), 0, false, false},
+  m.first_run = {{point(0.1, 0.2), 0, true, false},   {point(0.2, 0.7), 0, true, false},
+                 {point(0.8, 0.3), 1, true, false},   {point(0.5, 0.9), 0, false, false},
                  {point(0.95, 0.6), 1, false, false}, {point(0.99, 0.99), 1, false, true}};
   return m;
 }
@@ -150,8 +150,8 @@ TEST(SvgConvergence, DrawsBothBoundsAndTheTruthPerDimension) {
   EXPECT_EQ(count(svg, "<polyline"), 4u);
   for (const char* bound : {"lower", "upper"}) {
     for (int d = 0; d < 2; ++d) {
-      const std::string cls = std::string("class=\"bound ") + bound + " dim-" +
-                              std::to_string(d) + "\"";
+      const std::string cls =
+          std::string("class=\"bound ") + bound + " dim-" + std::to_string(d) + "\"";
       EXPECT_EQ(count(svg, cls), 1u) << cls;
     }
   }

@@ -10,7 +10,6 @@
 
 #include <set>
 
-
 using namespace trustalloc;
 
 namespace {
@@ -18,7 +17,8 @@ namespace {
 // The default team deciding alone (these tests are about the coordinator's own decisions;
 // negotiation has its own tests below and in negotiation_test.cpp).
 Scenario default_team() {
-  Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  Scenario s =
+      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
   s.team.negotiation.enabled = false;
   return s;
 }
@@ -82,7 +82,8 @@ TEST(TeamLogic, RobotsLearnTheirPeersCapabilities) {
     for (int i = 0; i < s.dimensions; ++i) {
       const double width = model.bounds().upper[i] - model.bounds().lower[i];
       EXPECT_LT(width, 0.9) << s.agents[peer].id << " dimension " << i;
-      EXPECT_LT(std::abs(0.5 * (model.bounds().lower[i] + model.bounds().upper[i]) - truth[i]), 0.25)
+      EXPECT_LT(std::abs(0.5 * (model.bounds().lower[i] + model.bounds().upper[i]) - truth[i]),
+                0.25)
           << s.agents[peer].id << " dimension " << i;
     }
   }
@@ -181,7 +182,8 @@ TEST(AgentLogic, AnswersAnAnnouncementOnlyOnceItHasSeenTheOutcomesAskedFor) {
 }
 
 TEST(TeamLogic, NegotiatedDisagreementsEndInOneDecisionEach) {
-  const Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/negotiation.yaml");
+  const Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                                           "/config/scenarios/negotiation.yaml");
   ASSERT_TRUE(s.team.negotiation.enabled);
   test::InMemoryTeam team(s, s.seed);
   team.run();
@@ -279,10 +281,12 @@ TEST(TeamLogic, AnAgentTakesAReallocationOfItsPeersTaskAndForgetsOneTakenFromIt)
   agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out);
   ASSERT_EQ(out.to_execute.size(), 1u);
   EXPECT_EQ(agent.load(), 1u);
-  EXPECT_FALSE(agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out));  // again: no-op
+  EXPECT_FALSE(
+      agent.on_assignment({7, arm, test::make_task({0.4, 0.4}), false, 2}, out));  // again: no-op
   EXPECT_EQ(out.to_execute.size(), 1u);
   // An older decision (a replay of the superseded one) is refused.
-  EXPECT_EQ(agent.on_assignment({7, rover, test::make_task({0.4, 0.4}), true, 1}, out), Rejection::Duplicate);
+  EXPECT_EQ(agent.on_assignment({7, rover, test::make_task({0.4, 0.4}), true, 1}, out),
+            Rejection::Duplicate);
   // The old assignee's outcome no longer counts.
   EXPECT_EQ(agent.on_outcome({7, rover, true}, out), Rejection::NotAssignee);
   // Taken away again while in hand: it is not ours to finish.
@@ -313,7 +317,8 @@ TEST(AgentLogic, LearnsFromAResultWhatItMissedAndIgnoresWhatItKnows) {
   EXPECT_FALSE(missed.on_outcome({5, bob, false}, out));
   EXPECT_EQ(missed.beliefs().version(), 1u);
   EXPECT_EQ(heard.beliefs().version(), 1u);
-  EXPECT_EQ(missed.on_outcome({5, bob, false}, out), Rejection::Duplicate) << "a second replay is one";
+  EXPECT_EQ(missed.on_outcome({5, bob, false}, out), Rejection::Duplicate)
+      << "a second replay is one";
   EXPECT_EQ(heard.rejected_total(), 0u);
   // A result for a task of its own that it still holds: final in the ledger, not in hand any more.
   AgentLogic self(s, arm);
@@ -326,7 +331,8 @@ TEST(AgentLogic, LearnsFromAResultWhatItMissedAndIgnoresWhatItKnows) {
   // An older decision's result than the one held is stale.
   AgentLogic later(s, arm);
   later.on_assignment({7, bob, test::make_task({0.5, 0.5}), false, 12}, out);
-  EXPECT_EQ(later.on_result({{7, arm, test::make_task({0.5, 0.5}), true, 11}, true}, out), Rejection::Stale);
+  EXPECT_EQ(later.on_result({{7, arm, test::make_task({0.5, 0.5}), true, 11}, true}, out),
+            Rejection::Stale);
 }
 
 TEST(Coordination, PublishesEveryFinalStateOnceAsAResult) {
@@ -338,7 +344,8 @@ TEST(Coordination, PublishesEveryFinalStateOnceAsAResult) {
   EXPECT_EQ(team.results.size(), static_cast<std::size_t>(s.tasks_per_run));
   std::set<std::uint64_t> seen;
   for (const auto& r : team.results) {
-    EXPECT_TRUE(seen.insert(r.decision.task_id).second) << "task " << r.decision.task_id << " twice";
+    EXPECT_TRUE(seen.insert(r.decision.task_id).second)
+        << "task " << r.decision.task_id << " twice";
     const LedgerEntry* e = team.coordinator.entry(r.decision.task_id);
     ASSERT_NE(e, nullptr);
     EXPECT_EQ(e->assignee, r.decision.assignee);
@@ -357,7 +364,8 @@ TEST(Coordination, PublishesEveryFinalStateOnceAsAResult) {
   EXPECT_EQ(out.results[0].decision.assignee, d.assignee);
   EXPECT_EQ(out.results[0].decision.sequence_number, d.sequence_number);
   EXPECT_TRUE(out.results[0].success);
-  for (const auto& agent : team.agents) EXPECT_EQ(agent.rejected_total(), 0u) << "a result was refused";
+  for (const auto& agent : team.agents)
+    EXPECT_EQ(agent.rejected_total(), 0u) << "a result was refused";
 }
 
 // A link cut: the agent's status stops, its loss is declared, then the same incarnation speaks
@@ -474,18 +482,19 @@ TEST(AgentLogic, ActsOnADirectDecisionOnceAndTakesItsBroadcastAsTheSameNews) {
   EXPECT_TRUE(out.to_republish.empty()) << "a direct copy never republishes";
   EXPECT_EQ(agent.rejected_total(), 0u);
   // A decision for bob sent to arm directly is forged or misrouted: refused, and nothing known.
-  EXPECT_EQ(agent.on_direct_assignment({3, bob, test::make_task({0.1, 0.1}), true, 3}, out), Rejection::NotAssignee);
+  EXPECT_EQ(agent.on_direct_assignment({3, bob, test::make_task({0.1, 0.1}), true, 3}, out),
+            Rejection::NotAssignee);
   EXPECT_TRUE(out.accepted.empty());
   EXPECT_EQ(agent.rejected_total(), 1u);
 }
-
 
 // With an agent lost, the live agents may all prefer it: no live agent disagrees, so the
 // negotiation has no parties and ends in the fallback before its first round. The lost agent is
 // no candidate there either (it was, once: a task given to an agent cut off, executed by it after
 // the link came back and by the agent it was reallocated to).
 TEST(TeamLogic, ATaskEveryLiveAgentWouldGiveALostAgentGoesToALiveOne) {
-  Scenario s = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  Scenario s =
+      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/default.yaml");
   s.team.negotiation.enabled = true;
   Coordination c(s);
   Coordination::Output out;
@@ -507,5 +516,6 @@ TEST(TeamLogic, ATaskEveryLiveAgentWouldGiveALostAgentGoesToALiveOne) {
     out.clear();
   }
   EXPECT_EQ(c.counters().tasks_completed, 20u);
-  EXPECT_GT(c.counters().fallbacks, fallbacks_before) << "no task was one every live agent would give arm";
+  EXPECT_GT(c.counters().fallbacks, fallbacks_before)
+      << "no task was one every live agent would give arm";
 }

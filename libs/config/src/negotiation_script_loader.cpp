@@ -33,7 +33,8 @@ negotiation::Behaviour parse_behaviour(const YamlNode& node) {
   if ((b.kind == BehaviourKind::ConcedeAfter || b.kind == BehaviourKind::Crash) && b.rounds == 0) {
     node.fail("'rounds' for a " + std::string(to_string(b.kind)) + " behaviour");
   }
-  if (b.kind == BehaviourKind::Late && b.delay <= 0) node.fail("'delay' (seconds) for a late behaviour");
+  if (b.kind == BehaviourKind::Late && b.delay <= 0)
+    node.fail("'delay' (seconds) for a late behaviour");
   return b;
 }
 
@@ -71,13 +72,16 @@ Script parse_negotiation_script(const std::string& text, const std::string& name
     const YamlNode id = a.required("id", "an agent id");
     agent.id = id.text();
     if (agent.id.size() > 63) id.fail("an id of at most 63 characters");
-    if (s.index_of(agent.id) != s.agents.size()) id.fail("an id not used by another agent", "'" + agent.id + "' again");
-    agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human" ? AgentKind::Human
-                                                                                          : AgentKind::Robot;
+    if (s.index_of(agent.id) != s.agents.size())
+      id.fail("an id not used by another agent", "'" + agent.id + "' again");
+    agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human"
+                     ? AgentKind::Human
+                     : AgentKind::Robot;
     if (auto c = a.optional("cost")) agent.cost = c->number();
     agent.judgement = detail::default_trust(dims);
     if (agent.kind == AgentKind::Human) agent.judgement.form = TrustForm::Natural;
-    if (auto t = a.optional("trust")) agent.judgement = detail::parse_trust(*t, dims, agent.judgement);
+    if (auto t = a.optional("trust"))
+      agent.judgement = detail::parse_trust(*t, dims, agent.judgement);
     if (auto b = a.optional("behaviour")) agent.behaviour = parse_behaviour(*b);
     s.agents.push_back(std::move(agent));
   }
@@ -120,14 +124,17 @@ Script parse_negotiation_script(const std::string& text, const std::string& name
         Bounds bounds;
         bounds.lower = value.required("lower", "lower bounds").vector(dims, 0.0, 1.0, true);
         bounds.upper = value.required("upper", "upper bounds").vector(dims, 0.0, 1.0, true);
-        if (auto err = check_bounds(bounds, dims)) value.fail("lower ≤ upper in every dimension", *err);
+        if (auto err = check_bounds(bounds, dims))
+          value.fail("lower ≤ upper in every dimension", *err);
         e.beliefs[c] = bounds;
-        if (auto o = value.optional("observations")) e.observations[c] = static_cast<std::uint64_t>(o->integer(0, 1000000000));
+        if (auto o = value.optional("observations"))
+          e.observations[c] = static_cast<std::uint64_t>(o->integer(0, 1000000000));
       }
       s.agents[i].evidence = e;
     }
     for (std::size_t c = 0; c < n; ++c) {
-      if (!seen[c]) (u ? *u : *b).fail("a value for every agent", "none for '" + s.agents[c].id + "'");
+      if (!seen[c])
+        (u ? *u : *b).fail("a value for every agent", "none for '" + s.agents[c].id + "'");
     }
   }
 
@@ -140,14 +147,15 @@ Script parse_negotiation_script(const std::string& text, const std::string& name
   }
   if (auto v = expect.optional("agreed")) s.expect.agreed = v->boolean();
   if (auto v = expect.optional("rounds")) s.expect.rounds = static_cast<int>(v->integer(0, 1000));
-  if (auto v = expect.optional("max_rounds")) s.expect.max_rounds = static_cast<int>(v->integer(1, 1000));
+  if (auto v = expect.optional("max_rounds"))
+    s.expect.max_rounds = static_cast<int>(v->integer(1, 1000));
   if (auto ev = expect.optional("events")) {
     for (const YamlNode& e : ev->items()) {
       e.allow_only({"event", "agent"});
-      const std::string event =
-          e.required("event", "an event name")
-              .choice({"started", "proposal", "concession", "reevaluation", "refusal", "missing", "dropped",
-                       "late", "duplicate", "malformed", "retraction", "agreement", "fallback"});
+      const std::string event = e.required("event", "an event name")
+                                    .choice({"started", "proposal", "concession", "reevaluation",
+                                             "refusal", "missing", "dropped", "late", "duplicate",
+                                             "malformed", "retraction", "agreement", "fallback"});
       std::string who;
       if (auto w = e.optional("agent")) {
         who = w->text();

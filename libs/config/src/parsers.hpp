@@ -16,8 +16,10 @@ TrustModelSpec default_trust(int n);
 negotiation::Settings parse_negotiation(const YamlNode& node);
 /// A `faults:` list, its targets checked against `agents`.
 std::vector<FaultSpec> parse_faults(const YamlNode& node, const std::vector<AgentSpec>& agents);
-/// The `adversaries:` list (docs/scenarios.md): {kind: intruder|impostor, as: ID, victim: ID, at: S, for: S}.
-std::vector<AdversarySpec> parse_adversaries(const YamlNode& node, const std::vector<AgentSpec>& agents);
+/// The `adversaries:` list (docs/scenarios.md): {kind: intruder|impostor, as: ID, victim: ID, at:
+/// S, for: S}.
+std::vector<AdversarySpec> parse_adversaries(const YamlNode& node,
+                                             const std::vector<AgentSpec>& agents);
 
 /// A `security:` map ({credentials: DIR}); a relative DIR is relative to `base_dir` (the
 /// scenario file's directory).

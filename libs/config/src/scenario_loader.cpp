@@ -2,8 +2,8 @@
 
 #include "trustalloc/core/limits.hpp"
 
-#include "trustalloc/config/yaml_node.hpp"
 #include "parsers.hpp"
+#include "trustalloc/config/yaml_node.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -71,18 +71,19 @@ std::vector<Vector> read_task_list(const YamlNode& at, const std::string& path, 
   return tasks;
 }
 
-TaskGenerator parse_tasks(const YamlNode& node, int n, const std::string& base_dir,
-                          int& count) {
+TaskGenerator parse_tasks(const YamlNode& node, int n, const std::string& base_dir, int& count) {
   node.allow_only({"count", "distribution", "sigma", "file"});
-  count = static_cast<int>(node.required("count", "the number of tasks per run").integer(1, 10000000));
-  const std::string kind =
-      node.required("distribution", "uniform | half_normal | list").choice({"uniform", "half_normal", "list"});
+  count =
+      static_cast<int>(node.required("count", "the number of tasks per run").integer(1, 10000000));
+  const std::string kind = node.required("distribution", "uniform | half_normal | list")
+                               .choice({"uniform", "half_normal", "list"});
   if (kind == "half_normal") {
     // σ ≤ 0 would never draw inside [0,1] in a useful way; an enormous σ would loop forever.
     return TaskGenerator::half_normal(
         node.required("sigma", "σ per dimension").vector(n, 1e-6, 100.0, true));
   }
-  if (node.optional("sigma")) node.required("sigma", "").fail("no sigma unless distribution is half_normal");
+  if (node.optional("sigma"))
+    node.required("sigma", "").fail("no sigma unless distribution is half_normal");
   if (kind == "list") {
     const YamlNode file = node.required("file", "a task list file, relative to the scenario");
     fs::path p = file.text();
@@ -115,7 +116,8 @@ struct KindDefaults {
   bool has_cost = false;
 };
 
-std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentSpec>& agents, int n) {
+std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentSpec>& agents,
+                                  int n) {
   std::vector<Vector> offsets(agents.size(), Vector::Zero(n));
   for (const auto& [id, value] : node.entries()) {
     std::size_t index = agents.size();
@@ -132,7 +134,8 @@ void parse_team(const YamlNode& node, int n, TeamSpec& team) {
   node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol",
                    "decision_timeout", "negotiation", "reallocation_grace", "standby_coordinator"});
   if (auto s = node.optional("standby_coordinator")) team.standby_coordinator = s->boolean();
-  if (auto g = node.optional("reallocation_grace")) team.reallocation_grace = g->number(0.0, 3600.0);
+  if (auto g = node.optional("reallocation_grace"))
+    team.reallocation_grace = g->number(0.0, 3600.0);
   if (auto g = node.optional("negotiation")) team.negotiation = detail::parse_negotiation(*g);
   if (auto h = node.optional("human_trust")) {
     team.humans_use_natural_trust = h->choice({"natural", "artificial"}) == "natural";
@@ -141,9 +144,11 @@ void parse_team(const YamlNode& node, int n, TeamSpec& team) {
     nat->allow_only({"beta", "zeta", "parts"});
     if (auto b = nat->optional("beta")) team.natural.beta = b->vector(n, 1e-9, 1e9, true);
     if (auto z = nat->optional("zeta")) team.natural.zeta = z->vector(n, 1e-9, 1e9, true);
-    if (auto p = nat->optional("parts")) team.natural.parts = static_cast<int>(p->integer(1, 10000));
+    if (auto p = nat->optional("parts"))
+      team.natural.parts = static_cast<int>(p->integer(1, 10000));
   }
-  if (auto m = node.optional("max_in_flight")) team.max_in_flight = static_cast<int>(m->integer(1, 100000));
+  if (auto m = node.optional("max_in_flight"))
+    team.max_in_flight = static_cast<int>(m->integer(1, 100000));
   if (auto m = node.optional("staleness")) team.staleness = static_cast<int>(m->integer(0, 100000));
   if (auto p = node.optional("protocol")) {
     team.protocol = p->choice({"predict", "ask"}) == "predict" ? Protocol::Predict : Protocol::Ask;
@@ -168,12 +173,14 @@ TrustModelSpec parse_trust(const YamlNode& node, int n, TrustModelSpec spec) {
   node.allow_only({"form", "update", "bins", "beta", "natural", "adam"});
   if (auto f = node.optional("form")) {
     const std::string v = f->choice({"step", "logistic", "natural"});
-    spec.form = v == "step" ? TrustForm::Step : v == "logistic" ? TrustForm::Logistic : TrustForm::Natural;
+    spec.form = v == "step"       ? TrustForm::Step
+                : v == "logistic" ? TrustForm::Logistic
+                                  : TrustForm::Natural;
   }
   if (auto u = node.optional("update")) {
     const std::string v = u->choice({"none", "fit", "adam", "natural"});
-    spec.update = v == "none"  ? UpdateRule::None
-                  : v == "fit" ? UpdateRule::Fit
+    spec.update = v == "none"   ? UpdateRule::None
+                  : v == "fit"  ? UpdateRule::Fit
                   : v == "adam" ? UpdateRule::Adam
                                 : UpdateRule::Natural;
   }
@@ -183,12 +190,14 @@ TrustModelSpec parse_trust(const YamlNode& node, int n, TrustModelSpec spec) {
     nat->allow_only({"beta", "zeta", "parts"});
     if (auto b = nat->optional("beta")) spec.natural.beta = b->vector(n, 1e-9, 1e9, true);
     if (auto z = nat->optional("zeta")) spec.natural.zeta = z->vector(n, 1e-9, 1e9, true);
-    if (auto p = nat->optional("parts")) spec.natural.parts = static_cast<int>(p->integer(1, 10000));
+    if (auto p = nat->optional("parts"))
+      spec.natural.parts = static_cast<int>(p->integer(1, 10000));
   }
   if (auto a = node.optional("adam")) {
     a->allow_only({"learning_rate", "max_iterations", "weight_decay", "stop_loss"});
     if (auto v = a->optional("learning_rate")) spec.adam.learning_rate = v->number(1e-12, 10.0);
-    if (auto v = a->optional("max_iterations")) spec.adam.max_iterations = static_cast<int>(v->integer(1, 10000000));
+    if (auto v = a->optional("max_iterations"))
+      spec.adam.max_iterations = static_cast<int>(v->integer(1, 10000000));
     if (auto v = a->optional("weight_decay")) spec.adam.weight_decay = v->number(0.0, 10.0);
     if (auto v = a->optional("stop_loss")) spec.adam.stop_loss = v->number(0.0, 1.0);
   }
@@ -196,7 +205,8 @@ TrustModelSpec parse_trust(const YamlNode& node, int n, TrustModelSpec spec) {
   double cells = 1.0;
   for (int i = 0; i < n; ++i) cells *= spec.bins;
   if ((spec.update == UpdateRule::Fit || spec.update == UpdateRule::Adam) && cells > 4.6e18) {
-    node.fail("bins^dimensions ≤ 2^62", std::to_string(spec.bins) + " bins in " + std::to_string(n) + " dimensions");
+    node.fail("bins^dimensions ≤ 2^62",
+              std::to_string(spec.bins) + " bins in " + std::to_string(n) + " dimensions");
   }
   return spec;
 }
@@ -215,8 +225,9 @@ negotiation::Settings parse_negotiation(const YamlNode& node) {
   n.enabled = true;
   if (auto e = node.optional("enabled")) n.enabled = e->boolean();
   if (auto st = node.optional("strategy")) {
-    n.strategy = st->choice({"zeuthen", "evidence"}) == "zeuthen" ? negotiation::StrategyKind::Zeuthen
-                                                               : negotiation::StrategyKind::Evidence;
+    n.strategy = st->choice({"zeuthen", "evidence"}) == "zeuthen"
+                     ? negotiation::StrategyKind::Zeuthen
+                     : negotiation::StrategyKind::Evidence;
   }
   if (auto m = node.optional("max_rounds")) n.max_rounds = static_cast<int>(m->integer(1, 1000));
   if (auto t = node.optional("round_timeout")) n.round_timeout = t->number(1e-3, 3600.0);
@@ -232,16 +243,18 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   const YamlNode root = YamlNode::parse(text, name);
   root.expect_map();
   root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
-                   "reward", "allocation", "kinds", "agents", "methods", "convergence", "team", "faults",
-                   "adversaries", "security"});
+                   "reward", "allocation", "kinds", "agents", "methods", "convergence", "team",
+                   "faults", "adversaries", "security"});
   Scenario s;
   s.name = root.required("name", "a scenario name").text();
   if (auto d = root.optional("description")) s.description = d->text();
-  s.dimensions = static_cast<int>(root.required("dimensions", "the number of capability dimensions").integer(1, static_cast<long long>(kMaxDimensions)));
+  s.dimensions = static_cast<int>(root.required("dimensions", "the number of capability dimensions")
+                                      .integer(1, static_cast<long long>(kMaxDimensions)));
   const int n = s.dimensions;
   s.team.natural = detail::default_trust(n).natural;
   if (auto r = root.optional("runs")) s.runs = static_cast<int>(r->integer(1, 100000));
-  if (auto r = root.optional("seed")) s.seed = static_cast<std::uint64_t>(r->integer(0, 9007199254740991L));
+  if (auto r = root.optional("seed"))
+    s.seed = static_cast<std::uint64_t>(r->integer(0, 9007199254740991L));
   s.tasks = parse_tasks(root.required("tasks", "a tasks map"), n, base_dir, s.tasks_per_run);
   s.outcome = parse_outcome(root.required("outcome", "an outcome map"));
 
@@ -257,7 +270,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   }
 
   std::map<AgentKind, KindDefaults> kinds;
-  for (AgentKind k : {AgentKind::Human, AgentKind::Robot}) kinds[k].trust = detail::default_trust(n);
+  for (AgentKind k : {AgentKind::Human, AgentKind::Robot})
+    kinds[k].trust = detail::default_trust(n);
   if (auto ks = root.optional("kinds")) {
     ks->allow_only({"human", "robot"});
     for (AgentKind k : {AgentKind::Human, AgentKind::Robot}) {
@@ -267,7 +281,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
           kinds[k].cost = parse_form(*c, n);
           kinds[k].has_cost = true;
         }
-        if (auto t = kn->optional("trust")) kinds[k].trust = detail::parse_trust(*t, n, kinds[k].trust);
+        if (auto t = kn->optional("trust"))
+          kinds[k].trust = detail::parse_trust(*t, n, kinds[k].trust);
       }
     }
   }
@@ -281,25 +296,29 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     agent.id = id.text();
     if (agent.id.size() > 63) id.fail("an id of at most 63 characters (the DDS messages bound it)");
     for (const auto& other : s.agents) {
-      if (other.id == agent.id) id.fail("an id not used by another agent", "'" + agent.id + "' again");
+      if (other.id == agent.id)
+        id.fail("an id not used by another agent", "'" + agent.id + "' again");
     }
     agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human"
                      ? AgentKind::Human
                      : AgentKind::Robot;
     agent.capabilities = a.required("capabilities", "true capabilities").vector(n, 0.0, 1.0);
     agent.threshold_capabilities = agent.capabilities;
-    if (auto t = a.optional("threshold_capabilities")) agent.threshold_capabilities = t->vector(n, 0.0, 1.0);
+    if (auto t = a.optional("threshold_capabilities"))
+      agent.threshold_capabilities = t->vector(n, 0.0, 1.0);
     const KindDefaults& defaults = kinds[agent.kind];
     if (auto c = a.optional("cost")) {
       agent.cost = parse_form(*c, n);
     } else if (defaults.has_cost) {
       agent.cost = defaults.cost;
     } else {
-      a.required("cost", std::string("a cost form here or under kinds.") + to_string(agent.kind) + ".cost");
+      a.required("cost",
+                 std::string("a cost form here or under kinds.") + to_string(agent.kind) + ".cost");
     }
     agent.model = defaults.trust;
     if (auto t = a.optional("trust")) agent.model = detail::parse_trust(*t, n, agent.model);
-    if (auto j = a.optional("judgement")) agent.judgement = detail::parse_trust(*j, n, detail::default_trust(n));
+    if (auto j = a.optional("judgement"))
+      agent.judgement = detail::parse_trust(*j, n, detail::default_trust(n));
     agent.belief = Bounds::uninformed(n);
     if (auto b = a.optional("belief")) {
       b->allow_only({"lower", "upper"});
@@ -315,16 +334,19 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       std::vector<std::string> peers;
       for (const YamlNode& peer : o->items()) {
         const std::string id = peer.text();
-        if (s.agent_index(id) == s.agents.size()) peer.fail("an agent id of this scenario", "'" + id + "'");
+        if (s.agent_index(id) == s.agents.size())
+          peer.fail("an agent id of this scenario", "'" + id + "'");
         peers.push_back(id);
       }
       s.agents[i].observes = peers;
     }
   }
   if (s.agents.empty()) agents.fail("at least one agent", "an empty list");
-  // The DDS messages carry one entry per team member, bounded (core/limits.hpp, idl/trustalloc.idl).
+  // The DDS messages carry one entry per team member, bounded (core/limits.hpp,
+  // idl/trustalloc.idl).
   if (s.agents.size() > kMaxAgents) {
-    agents.fail("at most " + std::to_string(kMaxAgents) + " agents", std::to_string(s.agents.size()) + " agents");
+    agents.fail("at most " + std::to_string(kMaxAgents) + " agents",
+                std::to_string(s.agents.size()) + " agents");
   }
 
   if (auto methods = root.optional("methods")) {
@@ -359,7 +381,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
 
   if (auto t = root.optional("team")) parse_team(*t, n, s.team);
   if (auto f = root.optional("faults")) s.faults = detail::parse_faults(*f, s.agents);
-  if (auto a = root.optional("adversaries")) s.adversaries = detail::parse_adversaries(*a, s.agents);
+  if (auto a = root.optional("adversaries"))
+    s.adversaries = detail::parse_adversaries(*a, s.agents);
   if (auto sec = root.optional("security")) s.security = detail::parse_security(*sec, base_dir);
 
   if (auto c = root.optional("convergence")) {
@@ -371,10 +394,12 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     for (std::size_t a = 0; a < s.agents.size(); ++a) {
       if (s.agents[a].id == id) spec.trustee = a;
     }
-    if (spec.trustee == s.agents.size()) trustee.fail("an agent id of this scenario", "'" + id + "'");
+    if (spec.trustee == s.agents.size())
+      trustee.fail("an agent id of this scenario", "'" + id + "'");
     if (auto t = c->optional("tasks")) spec.tasks = static_cast<int>(t->integer(1, 10000000));
     if (auto cp = c->optional("checkpoints")) {
-      for (const YamlNode& k : cp->items()) spec.checkpoints.push_back(static_cast<int>(k.integer(1, 10000000)));
+      for (const YamlNode& k : cp->items())
+        spec.checkpoints.push_back(static_cast<int>(k.integer(1, 10000000)));
     }
     s.convergence = spec;
   }

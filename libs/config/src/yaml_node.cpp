@@ -94,8 +94,8 @@ void YamlNode::allow_only(std::initializer_list<const char*> keys) const {
     }
     if (!known) {
       YamlNode at(it->first, file_, child_path(key));
-      throw ConfigError(file_, at.line_, at.column_, child_path(key),
-                        "one of the keys " + list, "unknown key '" + key + "'");
+      throw ConfigError(file_, at.line_, at.column_, child_path(key), "one of the keys " + list,
+                        "unknown key '" + key + "'");
     }
   }
 }

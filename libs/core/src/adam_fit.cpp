@@ -5,13 +5,18 @@
 #include <vector>
 
 // The published procedure of [BTM]/[ATTA], kept as the baseline that the exact fit is measured
-// against: Adam (PyTorch semantics, coupled L2 weight decay) on θ with ℓ_i = σ(θ_ℓi), u_i = σ(θ_ui).
+// against: Adam (PyTorch semantics, coupled L2 weight decay) on θ with ℓ_i = σ(θ_ℓi), u_i =
+// σ(θ_ui).
 
 namespace trustalloc {
 namespace {
 
-double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
-double logit(double p) { return std::log(p / (1.0 - p)); }
+double sigmoid(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
+double logit(double p) {
+  return std::log(p / (1.0 - p));
+}
 
 }  // namespace
 

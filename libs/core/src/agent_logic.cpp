@@ -48,8 +48,7 @@ void AgentLogic::answer_ready(Output& out) {
       ++it;
       continue;
     }
-    out.preferences.push_back(
-        beliefs_.preference(it->first, it->second.requirements, assigned_));
+    out.preferences.push_back(beliefs_.preference(it->first, it->second.requirements, assigned_));
     it = pending_answers_.erase(it);
   }
 }
@@ -72,7 +71,8 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
       return std::nullopt;
     }
     // A reallocation (a later decision about an unfinished task) supersedes the earlier one.
-    if (a.sequence_number <= k.assignment.sequence_number || k.outcome_seen) return reject(Rejection::Duplicate);
+    if (a.sequence_number <= k.assignment.sequence_number || k.outcome_seen)
+      return reject(Rejection::Duplicate);
     const bool was_mine = k.assignment.assignee == self_;
     --assigned_[k.assignment.assignee];
     ++assigned_[a.assignee];
@@ -184,8 +184,8 @@ std::vector<Outcome> AgentLogic::unconfirmed() const {
   return out;
 }
 
-void AgentLogic::restore(const std::vector<Assignment>& accepted, const std::vector<LearnedOutcome>& learned,
-                         Output& out) {
+void AgentLogic::restore(const std::vector<Assignment>& accepted,
+                         const std::vector<LearnedOutcome>& learned, Output& out) {
   Output replay;
   for (const auto& a : accepted) on_assignment(a, replay);
   for (const auto& l : learned) {
@@ -203,10 +203,12 @@ void AgentLogic::restore(const std::vector<Assignment>& accepted, const std::vec
   out.beliefs_changed = true;
 }
 
-std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call, Output& out) {
+std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call,
+                                                         Output& out) {
   if (known_.count(call.task_id)) return reject(Rejection::Stale);  // decided already
   // Not a party: counted as agreeing (docs/negotiation.md, "Who takes part"); nothing to say.
-  if (std::find(call.parties.begin(), call.parties.end(), self_) == call.parties.end()) return std::nullopt;
+  if (std::find(call.parties.begin(), call.parties.end(), self_) == call.parties.end())
+    return std::nullopt;
   // Round 1 opens a negotiation: one under way for this task was given up (its coordinator is
   // gone) and this party starts afresh.
   if (call.round == 1) parties_.erase(call.task_id);
@@ -217,12 +219,15 @@ std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call
     const BeliefSnapshot own = beliefs_.snapshot();
     // By value: the party outlives nothing of this object but the scenario.
     auto evaluate = [&scenario = scenario_, self = self_, specs = specs_, task = call.task_id,
-                     requirements = call.requirements, assigned = assigned_](const std::vector<Bounds>& b) {
-      return preference_from(scenario, self, specs, b, task, requirements, assigned).expected_rewards;
+                     requirements = call.requirements,
+                     assigned = assigned_](const std::vector<Bounds>& b) {
+      return preference_from(scenario, self, specs, b, task, requirements, assigned)
+          .expected_rewards;
     };
     it = parties_
-             .emplace(call.task_id, negotiation::Party(self_, context, *strategy_, evaluate,
-                                                       negotiation::Evidence{own.beliefs, own.observations}))
+             .emplace(call.task_id,
+                      negotiation::Party(self_, context, *strategy_, evaluate,
+                                         negotiation::Evidence{own.beliefs, own.observations}))
              .first;
   }
   out.replies.push_back(it->second.on_call(call));

@@ -118,7 +118,7 @@ class BlockSolver {
       const double p = (sb * sacc - sac * sbc) / det;
       const double s = (sac * sb - sa * sbc) / det;
       const double floor_value = ones - (sb * p - sbc * s);  // Q at the unconstrained optimum
-      if (!may_beat(floor_value)) return;  // the piece cannot beat the best
+      if (!may_beat(floor_value)) return;                    // the piece cannot beat the best
       if (s > 0.0) {
         const double lower = (p - 1.0) / s;
         const double upper = p / s;
@@ -207,8 +207,7 @@ class CoordinateDescent {
           informative = informative || a_[k] > 0.0;
         }
         if (!informative) continue;  // nothing observed constrains this dimension
-        const BlockSolution s =
-            solver_.solve(a_, b_, {bounds.lower[i], bounds.upper[i], current});
+        const BlockSolution s = solver_.solve(a_, b_, {bounds.lower[i], bounds.upper[i], current});
         if (s.lower != bounds.lower[i] || s.upper != bounds.upper[i]) {
           bounds.lower[i] = s.lower;
           bounds.upper[i] = s.upper;
@@ -274,7 +273,9 @@ class CoordinateDescent {
 
 namespace {
 
-double volume(const Bounds& b) { return (b.upper - b.lower).prod(); }
+double volume(const Bounds& b) {
+  return (b.upper - b.lower).prod();
+}
 
 // Lower loss wins; equal losses go to the larger box, the least committal explanation.
 bool better(const FitResult& a, const FitResult& b) {

@@ -24,8 +24,8 @@ ConvergenceResult converge(const Scenario& scenario, int tasks, std::uint64_t se
   result.trustee = agent.id;
   result.truth = agent.capabilities;
   result.trajectory.reserve(tasks);
-  std::vector<int> marks = scenario.convergence ? scenario.convergence->checkpoints
-                                                : std::vector<int>{};
+  std::vector<int> marks =
+      scenario.convergence ? scenario.convergence->checkpoints : std::vector<int>{};
   for (int t = 1; t <= tasks; ++t) {
     const Vector task = generator.next(task_rng);
     const bool success = scenario.outcome.succeeds(agent.capabilities, task, outcome_rng.uniform());

@@ -17,7 +17,8 @@ constexpr std::size_t kMaxEarlyOutcomes = 4096;
 constexpr std::uint64_t kTakeOverSequenceGap = 1'000'000;
 // An unfinished decision is published again this long after it was last published: an agent that
 // holds it ignores it; one that never got it (measured: after a take-over, agents whose readers
-// still took the dead primary as the owner dropped every new decision, and the run stalled) gets it.
+// still took the dead primary as the owner dropped every new decision, and the run stalled) gets
+// it.
 constexpr double kRepublishAfter = 2.0;
 }  // namespace
 
@@ -59,7 +60,8 @@ const LedgerEntry* Coordination::entry(std::uint64_t task_id) const {
 }
 
 std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double now, Output& out) {
-  if (decided_unrequested_.erase(task.task_id)) return std::nullopt;  // standby: known from its decision
+  if (decided_unrequested_.erase(task.task_id))
+    return std::nullopt;  // standby: known from its decision
   if (ledger_.count(task.task_id)) return reject(Rejection::Duplicate);
   ledger_.emplace(task.task_id, LedgerEntry{task.requirements});
   changed_.push_back(task.task_id);
@@ -70,7 +72,8 @@ std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double n
   return std::nullopt;
 }
 
-std::optional<Rejection> Coordination::on_beliefs(const BeliefUpdate& update, double now, Output& out) {
+std::optional<Rejection> Coordination::on_beliefs(const BeliefUpdate& update, double now,
+                                                  Output& out) {
   if (update.full) {
     ++counters_.belief_full;
   } else {
@@ -78,12 +81,14 @@ std::optional<Rejection> Coordination::on_beliefs(const BeliefUpdate& update, do
     counters_.belief_delta_entries += update.beliefs.size();
   }
   switch (apply_update(update, mirror_[update.agent])) {
-    case BeliefApply::Stale: return reject(Rejection::Stale);
+    case BeliefApply::Stale:
+      return reject(Rejection::Stale);
     case BeliefApply::Gap:
       ++counters_.belief_gaps;
       gap_[update.agent] = true;
       return std::nullopt;
-    case BeliefApply::Applied: break;
+    case BeliefApply::Applied:
+      break;
   }
   if (update.full) gap_[update.agent] = false;
   advance(now, out);
@@ -102,8 +107,7 @@ std::optional<Rejection> Coordination::on_preference(const Preference& preferenc
   return std::nullopt;
 }
 
-std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double now,
-                                                  Output& out) {
+std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double now, Output& out) {
   auto it = ledger_.find(outcome.task_id);
   const bool decided = it != ledger_.end() && it->second.state != TaskState::Queued &&
                        it->second.state != TaskState::Deciding;
@@ -160,8 +164,8 @@ std::optional<Rejection> Coordination::on_result(const TaskResult& r, double now
   return std::nullopt;
 }
 
-std::optional<Rejection> Coordination::on_negotiation_reply(const negotiation::Reply& reply, double now,
-                                                            Output& out) {
+std::optional<Rejection> Coordination::on_negotiation_reply(const negotiation::Reply& reply,
+                                                            double now, Output& out) {
   if (role_ == Role::Standby) return std::nullopt;  // replies to the active coordinator
   if (!ledger_.count(reply.task_id)) return reject(Rejection::UnknownTask);
   if (!negotiation_ || negotiation_->task_id() != reply.task_id) return reject(Rejection::Stale);
@@ -235,24 +239,28 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   if (role_ == Role::Standby) return;  // the active coordinator reallocates; we follow it
   LedgerEntry& e = ledger_.at(task_id);
   const std::vector<bool> available = alive();
-  if (std::find(available.begin(), available.end(), true) == available.end()) return;  // nobody to take it
+  if (std::find(available.begin(), available.end(), true) == available.end())
+    return;  // nobody to take it
   // The fallback rule over the views of the agents still alive, among them.
   const std::size_t n = scenario_.agents.size();
   std::vector<std::vector<double>> rewards;
   for (AgentIndex a = 0; a < n; ++a) {
     if (!available[a]) continue;
-    rewards.push_back(
-        preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id, e.requirements, assigned_).expected_rewards);
+    rewards.push_back(preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id,
+                                      e.requirements, assigned_)
+                          .expected_rewards);
   }
   std::vector<const std::vector<double>*> views;
   for (const auto& r : rewards) views.push_back(&r);
-  const AgentIndex to = negotiation::fallback_choice(views, available, decision_context(scenario_, assigned_));
+  const AgentIndex to =
+      negotiation::fallback_choice(views, available, decision_context(scenario_, assigned_));
   reallocated(task_id, to, false, ++sequence_, now);
   out.assignments.push_back({task_id, to, e.requirements, false, e.sequence});
 }
 
 // Transitions of the ledger. Queued or deciding → assigned: a decision.
-void Coordination::decided(std::uint64_t task_id, AgentIndex assignee, bool agreed, std::uint64_t sequence, double now) {
+void Coordination::decided(std::uint64_t task_id, AgentIndex assignee, bool agreed,
+                           std::uint64_t sequence, double now) {
   LedgerEntry& e = ledger_.at(task_id);
   e.state = TaskState::Assigned;
   e.assignee = assignee;
@@ -267,7 +275,8 @@ void Coordination::decided(std::uint64_t task_id, AgentIndex assignee, bool agre
 
 // Assigned → assigned to another: a reallocation (of a lost agent's task, by this coordinator
 // or, followed by a standby, by the active one).
-void Coordination::reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence, double now) {
+void Coordination::reallocated(std::uint64_t task_id, AgentIndex to, bool agreed,
+                               std::uint64_t sequence, double now) {
   LedgerEntry& e = ledger_.at(task_id);
   const AgentIndex from = e.assignee;
   if (lost_since_[from]) {
@@ -300,7 +309,8 @@ void Coordination::republish(double now, Output& out) {
   if (role_ != Role::Active) return;
   for (std::uint64_t id : in_flight_tasks_) {
     LedgerEntry& e = ledger_.at(id);
-    if (lost_since_[e.assignee] || now - e.decided_at < kRepublishAfter) continue;  // lost: reallocated
+    if (lost_since_[e.assignee] || now - e.decided_at < kRepublishAfter)
+      continue;  // lost: reallocated
     e.decided_at = now;
     out.assignments.push_back({id, e.assignee, e.requirements, e.agreed, e.sequence});
   }
@@ -346,10 +356,9 @@ void Coordination::advance(double now, Output& out) {
       e.state = TaskState::Deciding;
       for (auto& a : answers_) a.reset();
       if (scenario_.team.protocol == Protocol::Ask) {
-        out.announcements.push_back({task_id, e.requirements,
-                                     scenario_.reward.success(e.requirements),
-                                     scenario_.reward.failure(e.requirements),
-                                     counters_.tasks_completed, true});
+        out.announcements.push_back(
+            {task_id, e.requirements, scenario_.reward.success(e.requirements),
+             scenario_.reward.failure(e.requirements), counters_.tasks_completed, true});
       }
     }
     const bool timed_out = now - deciding_since_ >= scenario_.team.decision_timeout;
@@ -402,8 +411,9 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     // party that never answers.
     std::vector<AgentIndex> parties, silent;
     split_parties(views, preferred, voters, parties, silent);
-    negotiation_.emplace(scenario_.team.negotiation, decision_context(scenario_, assigned_), task_id,
-                         e.requirements, parties, views, silent, voters);  // a lost agent is no candidate
+    negotiation_.emplace(scenario_.team.negotiation, decision_context(scenario_, assigned_),
+                         task_id, e.requirements, parties, views, silent,
+                         voters);  // a lost agent is no candidate
     ++counters_.negotiations;
     negotiation::Mediator::Output m;
     negotiation_->start(now, m);
@@ -420,21 +430,24 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
       if (voters[a]) counted.push_back(&views[a]);
     }
     ++counters_.fallbacks;
-    assign(task_id, negotiation::fallback_choice(counted, voters, decision_context(scenario_, assigned_)), false, now, out);
+    assign(task_id,
+           negotiation::fallback_choice(counted, voters, decision_context(scenario_, assigned_)),
+           false, now, out);
   }
   return true;
 }
 
-void split_parties(const std::vector<std::vector<double>>& views, const std::vector<AgentIndex>& preferred,
-                   const std::vector<bool>& voters, std::vector<AgentIndex>& parties,
-                   std::vector<AgentIndex>& silent) {
+void split_parties(const std::vector<std::vector<double>>& views,
+                   const std::vector<AgentIndex>& preferred, const std::vector<bool>& voters,
+                   std::vector<AgentIndex>& parties, std::vector<AgentIndex>& silent) {
   const std::size_t n = voters.size();
   // The largest camp (on a tie, the one whose candidate has the lower index).
   std::vector<std::size_t> size(n, 0);
   for (AgentIndex a = 0; a < n; ++a) {
     if (voters[a] && !views[a].empty()) ++size[preferred[a]];
   }
-  const auto largest = static_cast<AgentIndex>(std::max_element(size.begin(), size.end()) - size.begin());
+  const auto largest =
+      static_cast<AgentIndex>(std::max_element(size.begin(), size.end()) - size.begin());
   std::size_t voting = 0;
   std::vector<bool> candidate(n, false);
   for (AgentIndex a = 0; a < n; ++a) {
@@ -465,7 +478,8 @@ void Coordination::conclude(std::uint64_t task_id, double now, Output& out) {
   assign(task_id, r.assignee, r.agreed, now, out);
 }
 
-void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out) {
+void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now,
+                          Output& out) {
   decided(task_id, assignee, agreed, ++sequence_, now);
   const LedgerEntry& e = ledger_.at(task_id);
   out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence});
@@ -483,10 +497,12 @@ std::optional<Rejection> Coordination::on_decision(const Assignment& d, double n
     ++counters_.tasks_published;
   }
   LedgerEntry& e = it->second;
-  if (e.state == TaskState::Succeeded || e.state == TaskState::Failed) return reject(Rejection::Stale);
+  if (e.state == TaskState::Succeeded || e.state == TaskState::Failed)
+    return reject(Rejection::Stale);
   if (e.state == TaskState::Assigned) {
     if (d.sequence_number <= e.sequence) return reject(Rejection::Duplicate);
-    reallocated(d.task_id, d.assignee, d.agreed, d.sequence_number, now);  // by the active coordinator
+    reallocated(d.task_id, d.assignee, d.agreed, d.sequence_number,
+                now);  // by the active coordinator
   } else {
     queue_.erase(std::remove(queue_.begin(), queue_.end(), d.task_id), queue_.end());
     ++(d.agreed ? counters_.agreements : counters_.disagreements);
@@ -563,7 +579,8 @@ void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, O
         ++counters_.tasks_completed;
         if (success) ++counters_.successes;
         ++(e.agreed ? counters_.agreements : counters_.disagreements);
-        if (role_ == Role::Active) out.results.push_back({decision, success});  // its writer's history died with it
+        if (role_ == Role::Active)
+          out.results.push_back({decision, success});  // its writer's history died with it
         break;
       }
     }

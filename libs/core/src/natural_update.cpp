@@ -24,8 +24,8 @@ void natural_update(Bounds& belief, const Vector& requirements, bool success) {
     }
     if (u - l < kMinNaturalWidth) {
       // Keep a usable interval: widen around the midpoint, shifted back inside [0, 1].
-      const double mid = std::clamp(0.5 * (l + u), 0.5 * kMinNaturalWidth,
-                                    1.0 - 0.5 * kMinNaturalWidth);
+      const double mid =
+          std::clamp(0.5 * (l + u), 0.5 * kMinNaturalWidth, 1.0 - 0.5 * kMinNaturalWidth);
       l = mid - 0.5 * kMinNaturalWidth;
       u = mid + 0.5 * kMinNaturalWidth;
     }

@@ -11,23 +11,38 @@
 
 namespace trustalloc::negotiation {
 
-const char* to_string(StrategyKind s) { return s == StrategyKind::Zeuthen ? "zeuthen" : "evidence"; }
+const char* to_string(StrategyKind s) {
+  return s == StrategyKind::Zeuthen ? "zeuthen" : "evidence";
+}
 
 const char* to_string(Event e) {
   switch (e) {
-    case Event::Started: return "started";
-    case Event::Proposal: return "proposal";
-    case Event::Concession: return "concession";
-    case Event::Reevaluation: return "reevaluation";
-    case Event::Refusal: return "refusal";
-    case Event::Missing: return "missing";
-    case Event::Dropped: return "dropped";
-    case Event::Late: return "late";
-    case Event::Duplicate: return "duplicate";
-    case Event::Malformed: return "malformed";
-    case Event::Retraction: return "retraction";
-    case Event::Agreement: return "agreement";
-    case Event::Fallback: return "fallback";
+    case Event::Started:
+      return "started";
+    case Event::Proposal:
+      return "proposal";
+    case Event::Concession:
+      return "concession";
+    case Event::Reevaluation:
+      return "reevaluation";
+    case Event::Refusal:
+      return "refusal";
+    case Event::Missing:
+      return "missing";
+    case Event::Dropped:
+      return "dropped";
+    case Event::Late:
+      return "late";
+    case Event::Duplicate:
+      return "duplicate";
+    case Event::Malformed:
+      return "malformed";
+    case Event::Retraction:
+      return "retraction";
+    case Event::Agreement:
+      return "agreement";
+    case Event::Fallback:
+      return "fallback";
   }
   return "?";
 }
@@ -48,7 +63,9 @@ std::optional<std::size_t> Call::slot(AgentIndex candidate) const {
 namespace {
 
 // The log utility designated_camp counts: a utility ≤ 0 counts as 1e-12 (conflict is worth 0).
-double log_utility(double u) { return std::log(std::max(u, 1e-12)); }
+double log_utility(double u) {
+  return std::log(std::max(u, 1e-12));
+}
 
 }  // namespace
 
@@ -80,7 +97,8 @@ std::optional<std::string> malformed(const Reply& reply, std::size_t team_size) 
   }
   if (reply.evidence) {
     const auto& e = *reply.evidence;
-    if (e.beliefs.size() != team_size || e.observations.size() != team_size) return "evidence of the wrong size";
+    if (e.beliefs.size() != team_size || e.observations.size() != team_size)
+      return "evidence of the wrong size";
     for (const auto& b : e.beliefs) {
       if (check_bounds(b, b.dimensions())) return "evidence with invalid bounds";
     }
@@ -102,9 +120,11 @@ Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Ve
       available_(context_.size(), true) {
   predicted_.resize(context_.size());
   if (!available.empty()) {
-    if (available.size() != context_.size()) throw std::invalid_argument("Mediator: availability of another team");
+    if (available.size() != context_.size())
+      throw std::invalid_argument("Mediator: availability of another team");
     // One candidate always stays (as on_party_lost keeps one).
-    if (std::find(available.begin(), available.end(), true) != available.end()) available_ = std::move(available);
+    if (std::find(available.begin(), available.end(), true) != available.end())
+      available_ = std::move(available);
   }
   for (AgentIndex a : parties) {
     if (a >= context_.size()) throw std::invalid_argument("Mediator: party outside the team");
@@ -113,7 +133,8 @@ Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Ve
     parties_.push_back(s);
   }
   for (AgentIndex a : silent) {
-    if (a < context_.size() && predicted_[a].size() == context_.size() && !party(a)) silent_.push_back(a);
+    if (a < context_.size() && predicted_[a].size() == context_.size() && !party(a))
+      silent_.push_back(a);
   }
   transcript_.task_id = task_id;
 }
@@ -125,8 +146,8 @@ Mediator::PartyState* Mediator::party(AgentIndex a) {
   return nullptr;
 }
 
-void Mediator::record(double now, std::optional<AgentIndex> who, Event e, std::optional<AgentIndex> c,
-                      std::string detail) {
+void Mediator::record(double now, std::optional<AgentIndex> who, Event e,
+                      std::optional<AgentIndex> c, std::string detail) {
   transcript_.entries.push_back({now, round_, who, e, c, std::move(detail)});
 }
 
@@ -168,7 +189,8 @@ void Mediator::open_round(double now, Output& out) {
     call.silent_members.assign(call.in_play.size(), 0);
     for (AgentIndex s : silent_) {
       const auto& u = predicted_[s];
-      for (std::size_t k = 0; k < call.in_play.size(); ++k) call.silent_log_utility[k] += log_utility(u[call.in_play[k]]);
+      for (std::size_t k = 0; k < call.in_play.size(); ++k)
+        call.silent_log_utility[k] += log_utility(u[call.in_play[k]]);
       if (auto k = call.slot(best_candidate(u, available_, context_))) ++call.silent_members[*k];
     }
   }
@@ -215,14 +237,18 @@ bool Mediator::all_replied() const {
 }
 
 void Mediator::on_reply(const Reply& r, double now, Output& out) {
-  const std::optional<AgentIndex> who = r.party < context_.size() ? std::optional(r.party) : std::nullopt;
+  const std::optional<AgentIndex> who =
+      r.party < context_.size() ? std::optional(r.party) : std::nullopt;
   PartyState* p = party(r.party);
-  if (r.task_id != task_id_) return record(now, who, Event::Malformed, std::nullopt, "for another task");
-  if (!p) return record(now, who, Event::Malformed, std::nullopt, "not a party to this negotiation");
+  if (r.task_id != task_id_)
+    return record(now, who, Event::Malformed, std::nullopt, "for another task");
+  if (!p)
+    return record(now, who, Event::Malformed, std::nullopt, "not a party to this negotiation");
   // A second reply to a round is a duplicate whenever it arrives: before or after the round
   // closed (over DDS the other parties' replies may close it between the two copies).
   if (r.round == p->replied_round) {
-    return record(now, who, Event::Duplicate, std::nullopt, "second reply to round " + std::to_string(r.round));
+    return record(now, who, Event::Duplicate, std::nullopt,
+                  "second reply to round " + std::to_string(r.round));
   }
   if (finished()) return record(now, who, Event::Late, std::nullopt, "after the decision");
   if (!p->active) return record(now, who, Event::Late, std::nullopt, "after being dropped");
@@ -233,7 +259,8 @@ void Mediator::on_reply(const Reply& r, double now, Output& out) {
     return record(now, who, Event::Malformed, std::nullopt,
                   "answers round " + std::to_string(r.round) + ", not yet called");
   }
-  if (auto why = malformed(r, context_.size())) return record(now, who, Event::Malformed, std::nullopt, *why);
+  if (auto why = malformed(r, context_.size()))
+    return record(now, who, Event::Malformed, std::nullopt, *why);
 
   if (r.kind == ReplyKind::Refuse) {
     if (context_.kinds[r.party] != AgentKind::Human) {
@@ -263,7 +290,8 @@ void Mediator::on_reply(const Reply& r, double now, Output& out) {
     const Position& held = *p->position;
     next.conceded = held.conceded;
     if (std::find(held.conceded.begin(), held.conceded.end(), r.proposal) != held.conceded.end()) {
-      return record(now, who, Event::Retraction, r.proposal, "proposes a candidate it conceded; ignored");
+      return record(now, who, Event::Retraction, r.proposal,
+                    "proposes a candidate it conceded; ignored");
     }
     if (r.proposal == held.proposal) {
       detail = "holds";
@@ -297,7 +325,8 @@ void Mediator::on_party_lost(AgentIndex a, double now, Output& out) {
   // stays). Were it one, the others could agree on it, and an agent cut off but alive would
   // execute a task that the coordinator at once reallocates. (Agents lost before the negotiation
   // began are left out by the constructor's `available`.)
-  if (available_[a] && std::count(available_.begin(), available_.end(), true) > 1) available_[a] = false;
+  if (available_[a] && std::count(available_.begin(), available_.end(), true) > 1)
+    available_[a] = false;
   // This round's call may not have left yet (lost in the same burst of inputs as start()):
   // correct it, or the parties would answer with proposals of a candidate gone since, malformed
   // now, and the round would wait out its timeout.
@@ -329,8 +358,8 @@ void Mediator::close_round(double now, Output& out) {
     record(now, p.index, Event::Missing, std::nullopt, "no reply in time");
     if (p.missed >= settings_.drop_after) {
       p.active = false;
-      record(now, p.index, Event::Dropped,
-             std::nullopt, "silent for " + std::to_string(p.missed) + " rounds");
+      record(now, p.index, Event::Dropped, std::nullopt,
+             "silent for " + std::to_string(p.missed) + " rounds");
     }
   }
   std::optional<AgentIndex> common;
@@ -358,16 +387,18 @@ void Mediator::fallback(double now, const std::string& reason, Output& out) {
   const std::size_t n = context_.size();
   std::vector<const std::vector<double>*> views;
   for (const auto& p : parties_) {
-    const std::vector<double>* u = p.position ? &p.position->utilities
-                                              : (predicted_[p.index].size() == n ? &predicted_[p.index] : nullptr);
+    const std::vector<double>* u =
+        p.position ? &p.position->utilities
+                   : (predicted_[p.index].size() == n ? &predicted_[p.index] : nullptr);
     if (u) views.push_back(u);
   }
-  for (AgentIndex a : silent_) views.push_back(&predicted_[a]);  // counted as agreeing with their own views
+  for (AgentIndex a : silent_)
+    views.push_back(&predicted_[a]);  // counted as agreeing with their own views
   finish(now, fallback_choice(views, available_, context_), false, reason, out);
 }
 
-AgentIndex fallback_choice(const std::vector<const std::vector<double>*>& views, const std::vector<bool>& available,
-                           const Context& context) {
+AgentIndex fallback_choice(const std::vector<const std::vector<double>*>& views,
+                           const std::vector<bool>& available, const Context& context) {
   const std::size_t n = context.size();
   std::vector<double> mean(n, 0.0);
   for (const auto* v : views) {
@@ -438,7 +469,8 @@ std::optional<AgentIndex> designated_camp(const Call& call, const Context& conte
     // silent members count as parties that hold their own preference.
     const std::size_t k = *call.slot(proposal);
     double score = 0;
-    for (const auto& p : call.positions) score += log_utility(k < p.utilities.size() ? p.utilities[k] : 0.0);
+    for (const auto& p : call.positions)
+      score += log_utility(k < p.utilities.size() ? p.utilities[k] : 0.0);
     std::size_t size = members.size();
     if (k < call.silent_log_utility.size()) score += call.silent_log_utility[k];
     if (k < call.silent_members.size()) size += call.silent_members[k];
@@ -562,7 +594,8 @@ Reply Party::on_call(const Call& call) {
   if (std::find(call.available.begin(), call.available.end(), true) == call.available.end() ||
       call.available.size() != context_.size()) {
     // Not a call a mediator sends (it always keeps one candidate): hold, or name the best.
-    r.proposal = proposal_.value_or(best_candidate(utilities_, std::vector<bool>(context_.size(), true), context_));
+    r.proposal = proposal_.value_or(
+        best_candidate(utilities_, std::vector<bool>(context_.size(), true), context_));
     r.utilities = utilities_;
     return r;
   }

@@ -10,15 +10,24 @@ namespace trustalloc::negotiation {
 
 const char* to_string(BehaviourKind kind) {
   switch (kind) {
-    case BehaviourKind::Honest: return "honest";
-    case BehaviourKind::Stubborn: return "stubborn";
-    case BehaviourKind::ConcedeAfter: return "concede_after";
-    case BehaviourKind::Silent: return "silent";
-    case BehaviourKind::Late: return "late";
-    case BehaviourKind::Duplicate: return "duplicate";
-    case BehaviourKind::Garbage: return "garbage";
-    case BehaviourKind::Crash: return "crash";
-    case BehaviourKind::Refuse: return "refuse";
+    case BehaviourKind::Honest:
+      return "honest";
+    case BehaviourKind::Stubborn:
+      return "stubborn";
+    case BehaviourKind::ConcedeAfter:
+      return "concede_after";
+    case BehaviourKind::Silent:
+      return "silent";
+    case BehaviourKind::Late:
+      return "late";
+    case BehaviourKind::Duplicate:
+      return "duplicate";
+    case BehaviourKind::Garbage:
+      return "garbage";
+    case BehaviourKind::Crash:
+      return "crash";
+    case BehaviourKind::Refuse:
+      return "refuse";
   }
   return "?";
 }
@@ -38,13 +47,15 @@ Context context_of(const Script& script) {
   return c;
 }
 
-std::vector<double> utilities_of(const Script& script, AgentIndex a, const std::vector<Bounds>& beliefs) {
+std::vector<double> utilities_of(const Script& script, AgentIndex a,
+                                 const std::vector<Bounds>& beliefs) {
   const ScriptAgent& agent = script.agents[a];
   if (!agent.utilities.empty()) return agent.utilities;
   std::vector<double> u(script.agents.size());
   for (std::size_t c = 0; c < u.size(); ++c) {
     const double tau = trust_of(agent.judgement, beliefs[c], script.requirements);
-    u[c] = expected_total_reward(tau, script.reward_success, script.reward_failure, script.agents[c].cost);
+    u[c] = expected_total_reward(tau, script.reward_success, script.reward_failure,
+                                 script.agents[c].cost);
   }
   return u;
 }
@@ -52,9 +63,10 @@ std::vector<double> utilities_of(const Script& script, AgentIndex a, const std::
 ScriptedParty::ScriptedParty(const Script& script, AgentIndex self, const Strategy& strategy)
     : script_(script),
       behaviour_(script.agents[self].behaviour),
-      party_(self, context_of(script), strategy,
-             [&script, self](const std::vector<Bounds>& b) { return utilities_of(script, self, b); },
-             script.agents[self].evidence) {}
+      party_(
+          self, context_of(script), strategy,
+          [&script, self](const std::vector<Bounds>& b) { return utilities_of(script, self, b); },
+          script.agents[self].evidence) {}
 
 bool ScriptedParty::crashed_at(int round) const {
   return behaviour_.kind == BehaviourKind::Crash && round >= behaviour_.rounds;
@@ -109,7 +121,8 @@ Transcript run_in_memory(const Script& script) {
   auto dispatch = [&](Mediator::Output& out) {
     for (const auto& call : out.calls) {
       for (auto& party : parties) {
-        for (auto& s : party.on_call(call)) wire.emplace(std::make_tuple(now + s.delay, sent_count++), s.reply);
+        for (auto& s : party.on_call(call))
+          wire.emplace(std::make_tuple(now + s.delay, sent_count++), s.reply);
       }
     }
     out.calls.clear();
@@ -143,16 +156,19 @@ std::vector<std::string> differences(const Script& script, const Transcript& t) 
   }
   const Result& r = *t.result;
   const std::string got = r.assignee < script.agents.size() ? script.agents[r.assignee].id : "?";
-  if (e.assignee && *e.assignee != got) d.push_back("assignee: expected " + *e.assignee + ", got " + got);
+  if (e.assignee && *e.assignee != got)
+    d.push_back("assignee: expected " + *e.assignee + ", got " + got);
   if (e.agreed && *e.agreed != r.agreed) {
     d.push_back(std::string("expected ") + (*e.agreed ? "an agreement" : "a fallback") + ", got " +
                 (r.agreed ? "an agreement" : "a fallback (" + r.reason + ")"));
   }
   if (e.rounds && *e.rounds != r.rounds) {
-    d.push_back("rounds: expected " + std::to_string(*e.rounds) + ", got " + std::to_string(r.rounds));
+    d.push_back("rounds: expected " + std::to_string(*e.rounds) + ", got " +
+                std::to_string(r.rounds));
   }
   if (e.max_rounds > 0 && r.rounds > e.max_rounds) {
-    d.push_back("rounds: expected at most " + std::to_string(e.max_rounds) + ", got " + std::to_string(r.rounds));
+    d.push_back("rounds: expected at most " + std::to_string(e.max_rounds) + ", got " +
+                std::to_string(r.rounds));
   }
   for (const auto& [event, who] : e.events) {
     bool found = false;

@@ -16,7 +16,9 @@ std::uint64_t stream_seed(std::uint64_t seed, int run, Stream s) {
   return Rng::derive(seed, static_cast<std::uint64_t>(run) * 4 + s);
 }
 
-double percent(double part, double whole) { return whole > 0 ? 100.0 * part / whole : kNaN; }
+double percent(double part, double whole) {
+  return whole > 0 ? 100.0 * part / whole : kNaN;
+}
 
 // One method's state during one run.
 class MethodRun {
@@ -163,26 +165,40 @@ double outcome_draw(std::uint64_t seed, int run, std::uint64_t index) {
 
 const char* metric_key(Metric metric) {
   switch (metric) {
-    case Metric::TeamPerformance: return "team_performance";
-    case Metric::TeamTotalReward: return "team_total_reward";
-    case Metric::HumanPerformance: return "human_performance";
-    case Metric::RobotPerformance: return "robot_performance";
-    case Metric::HumanShare: return "human_share";
-    case Metric::TotalReward: return "total_reward";
-    case Metric::Regret: return "regret";
+    case Metric::TeamPerformance:
+      return "team_performance";
+    case Metric::TeamTotalReward:
+      return "team_total_reward";
+    case Metric::HumanPerformance:
+      return "human_performance";
+    case Metric::RobotPerformance:
+      return "robot_performance";
+    case Metric::HumanShare:
+      return "human_share";
+    case Metric::TotalReward:
+      return "total_reward";
+    case Metric::Regret:
+      return "regret";
   }
   return "";
 }
 
 double metric_value(const RunMetrics& run, Metric metric) {
   switch (metric) {
-    case Metric::TeamPerformance: return run.team_performance;
-    case Metric::TeamTotalReward: return run.team_total_reward;
-    case Metric::HumanPerformance: return run.human_performance;
-    case Metric::RobotPerformance: return run.robot_performance;
-    case Metric::HumanShare: return run.human_share;
-    case Metric::TotalReward: return run.total_reward;
-    case Metric::Regret: return run.regret;
+    case Metric::TeamPerformance:
+      return run.team_performance;
+    case Metric::TeamTotalReward:
+      return run.team_total_reward;
+    case Metric::HumanPerformance:
+      return run.human_performance;
+    case Metric::RobotPerformance:
+      return run.robot_performance;
+    case Metric::HumanShare:
+      return run.human_share;
+    case Metric::TotalReward:
+      return run.total_reward;
+    case Metric::Regret:
+      return run.regret;
   }
   return kNaN;
 }

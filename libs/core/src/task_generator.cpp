@@ -57,7 +57,8 @@ Vector TaskGenerator::next(Rng& rng) {
             if (task[i] <= 1.0) break;
           } else {
             task[i] = rng.uniform();
-            if (rng.uniform() <= std::exp(-task[i] * task[i] / (2.0 * sigma_[i] * sigma_[i]))) break;
+            if (rng.uniform() <= std::exp(-task[i] * task[i] / (2.0 * sigma_[i] * sigma_[i])))
+              break;
           }
         }
       }

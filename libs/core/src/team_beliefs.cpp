@@ -83,7 +83,8 @@ BeliefUpdate full_update(const BeliefSnapshot& snapshot) {
   u.version = snapshot.version;
   u.full = true;
   for (AgentIndex p = 0; p < snapshot.beliefs.size(); ++p) {
-    u.beliefs.push_back({p, snapshot.beliefs[p], p < snapshot.observations.size() ? snapshot.observations[p] : 0});
+    u.beliefs.push_back(
+        {p, snapshot.beliefs[p], p < snapshot.observations.size() ? snapshot.observations[p] : 0});
   }
   return u;
 }
@@ -129,7 +130,8 @@ BeliefUpdate TeamBeliefs::take_update(bool full) {
   u.base_version = published_;
   for (AgentIndex p = 0; p < models_.size(); ++p) {
     if (full || changed_[p]) {
-      u.beliefs.push_back({p, models_[p].bounds(), static_cast<std::uint64_t>(models_[p].observations())});
+      u.beliefs.push_back(
+          {p, models_[p].bounds(), static_cast<std::uint64_t>(models_[p].observations())});
     }
   }
   changed_.assign(models_.size(), false);
@@ -147,7 +149,8 @@ BeliefUpdate TeamBeliefs::beliefs_of(const std::vector<AgentIndex>& peers) const
   for (AgentIndex p : peers) {
     if (p >= models_.size() || seen[p]) continue;
     seen[p] = true;
-    u.beliefs.push_back({p, models_[p].bounds(), static_cast<std::uint64_t>(models_[p].observations())});
+    u.beliefs.push_back(
+        {p, models_[p].bounds(), static_cast<std::uint64_t>(models_[p].observations())});
   }
   return u;
 }

@@ -4,7 +4,8 @@
 
 namespace trustalloc {
 
-TeamSimulation::TeamSimulation(const Scenario& s, std::uint64_t sd) : scenario(s), seed(sd), coordinator(s) {
+TeamSimulation::TeamSimulation(const Scenario& s, std::uint64_t sd)
+    : scenario(s), seed(sd), coordinator(s) {
   agents.reserve(s.agents.size());
   for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
   for (auto& agent : agents) wire.push_back(agent.take_belief_update(true));
@@ -22,8 +23,8 @@ void TeamSimulation::send(AgentLogic& agent, AgentLogic::Output& out) {
   for (const auto& p : out.preferences) wire.push_back(p);
   for (const auto& r : out.replies) wire.push_back(r);
   for (const auto& task : out.to_execute) {
-    const double p =
-        scenario.outcome.success_probability(scenario.agents[agent.self()].capabilities, task.requirements);
+    const double p = scenario.outcome.success_probability(
+        scenario.agents[agent.self()].capabilities, task.requirements);
     const bool success = outcome_draw(seed, 0, task.task_id) <= p;
     AgentLogic::Output after;
     wire.push_back(agent.complete(task.task_id, success, after));

@@ -7,7 +7,9 @@ namespace trustalloc {
 namespace {
 
 // log(1 + e^x) without overflow.
-double softplus(double x) { return std::max(x, 0.0) + std::log1p(std::exp(-std::abs(x))); }
+double softplus(double x) {
+  return std::max(x, 0.0) + std::log1p(std::exp(-std::abs(x)));
+}
 
 // P(success | λ) for one dimension: [1 / (1 + exp(β(λ̄ − λ)))]^ζ.
 double success_given(double capability, double requirement, double beta, double zeta) {
@@ -20,9 +22,9 @@ double success_given(double capability, double requirement, double beta, double 
 double psi_logistic(double requirement, double lower, double upper, double beta) {
   const double width = upper - lower;
   if (width <= 1e-12) return success_given(lower, requirement, beta, 1.0);
-  const double psi = 1.0 - (softplus(beta * (requirement - lower)) -
-                            softplus(beta * (requirement - upper))) /
-                               (beta * width);
+  const double psi =
+      1.0 - (softplus(beta * (requirement - lower)) - softplus(beta * (requirement - upper))) /
+                (beta * width);
   return std::clamp(psi, 0.0, 1.0);
 }
 

@@ -7,6 +7,9 @@
 #include "security.hpp"
 #include "trustallocPubSubTypes.h"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -16,9 +19,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/attributes/ServerAttributes.h>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
 
 #include <array>
 #include <cstdlib>
@@ -27,9 +27,9 @@
 #include <mutex>
 #include <optional>
 #include <shared_mutex>
-#include <utility>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace trustalloc::dds {
 namespace {
@@ -37,34 +37,98 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-
 // IDL type and pub-sub type of each topic.
-template <Topic T> struct Idl;
-template <> struct Idl<Topic::TaskRequests> { using Msg = msg::TaskRequest; using PubSub = msg::TaskRequestPubSubType; };
-template <> struct Idl<Topic::Announcements> { using Msg = msg::TaskAnnouncement; using PubSub = msg::TaskAnnouncementPubSubType; };
-template <> struct Idl<Topic::Preferences> { using Msg = msg::Preference; using PubSub = msg::PreferencePubSubType; };
-template <> struct Idl<Topic::Assignments> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
-template <> struct Idl<Topic::Outcomes> { using Msg = msg::OutcomeBatch; using PubSub = msg::OutcomeBatchPubSubType; };
-template <> struct Idl<Topic::Beliefs> { using Msg = msg::BeliefUpdate; using PubSub = msg::BeliefUpdatePubSubType; };
-template <> struct Idl<Topic::AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
-template <> struct Idl<Topic::CoordinatorStatus> { using Msg = msg::CoordinatorStatus; using PubSub = msg::CoordinatorStatusPubSubType; };
-template <> struct Idl<Topic::NegotiationCalls> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
-template <> struct Idl<Topic::NegotiationReplies> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
-template <> struct Idl<Topic::NegotiationTranscripts> { using Msg = msg::NegotiationTranscript; using PubSub = msg::NegotiationTranscriptPubSubType; };
-template <> struct Idl<Topic::Results> { using Msg = msg::TaskResult; using PubSub = msg::TaskResultPubSubType; };
-template <> struct Idl<Topic::DirectAssignments> { using Msg = msg::AssignmentBatch; using PubSub = msg::AssignmentBatchPubSubType; };
-template <> struct Idl<Topic::DirectCalls> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
+template <Topic T>
+struct Idl;
+template <>
+struct Idl<Topic::TaskRequests> {
+  using Msg = msg::TaskRequest;
+  using PubSub = msg::TaskRequestPubSubType;
+};
+template <>
+struct Idl<Topic::Announcements> {
+  using Msg = msg::TaskAnnouncement;
+  using PubSub = msg::TaskAnnouncementPubSubType;
+};
+template <>
+struct Idl<Topic::Preferences> {
+  using Msg = msg::Preference;
+  using PubSub = msg::PreferencePubSubType;
+};
+template <>
+struct Idl<Topic::Assignments> {
+  using Msg = msg::AssignmentBatch;
+  using PubSub = msg::AssignmentBatchPubSubType;
+};
+template <>
+struct Idl<Topic::Outcomes> {
+  using Msg = msg::OutcomeBatch;
+  using PubSub = msg::OutcomeBatchPubSubType;
+};
+template <>
+struct Idl<Topic::Beliefs> {
+  using Msg = msg::BeliefUpdate;
+  using PubSub = msg::BeliefUpdatePubSubType;
+};
+template <>
+struct Idl<Topic::AgentStatus> {
+  using Msg = msg::AgentStatus;
+  using PubSub = msg::AgentStatusPubSubType;
+};
+template <>
+struct Idl<Topic::CoordinatorStatus> {
+  using Msg = msg::CoordinatorStatus;
+  using PubSub = msg::CoordinatorStatusPubSubType;
+};
+template <>
+struct Idl<Topic::NegotiationCalls> {
+  using Msg = msg::NegotiationCall;
+  using PubSub = msg::NegotiationCallPubSubType;
+};
+template <>
+struct Idl<Topic::NegotiationReplies> {
+  using Msg = msg::NegotiationReply;
+  using PubSub = msg::NegotiationReplyPubSubType;
+};
+template <>
+struct Idl<Topic::NegotiationTranscripts> {
+  using Msg = msg::NegotiationTranscript;
+  using PubSub = msg::NegotiationTranscriptPubSubType;
+};
+template <>
+struct Idl<Topic::Results> {
+  using Msg = msg::TaskResult;
+  using PubSub = msg::TaskResultPubSubType;
+};
+template <>
+struct Idl<Topic::DirectAssignments> {
+  using Msg = msg::AssignmentBatch;
+  using PubSub = msg::AssignmentBatchPubSubType;
+};
+template <>
+struct Idl<Topic::DirectCalls> {
+  using Msg = msg::NegotiationCall;
+  using PubSub = msg::NegotiationCallPubSubType;
+};
 
 // Topics whose samples go to one agent each: a writer per agent in its partition "to.<id>".
-constexpr bool is_direct(Topic t) { return topic_info(t).partition == Partition::Direct; }
-constexpr std::size_t direct_slot(Topic t) { return static_cast<std::size_t>(index_within(t)); }
+constexpr bool is_direct(Topic t) {
+  return topic_info(t).partition == Partition::Direct;
+}
+constexpr std::size_t direct_slot(Topic t) {
+  return static_cast<std::size_t>(index_within(t));
+}
 constexpr int kDirectCount = count_of(Partition::Direct);
 
 // The partition of what is sent directly to agent `id` (the direct topics).
-std::string direct_partition(const std::string& id) { return "to." + id; }
+std::string direct_partition(const std::string& id) {
+  return "to." + id;
+}
 
 // The QoS profile of a topic is its name without the "trustalloc/" prefix.
-std::string profile_of(Topic t) { return std::string(topic_name(t)).substr(11); }
+std::string profile_of(Topic t) {
+  return std::string(topic_name(t)).substr(11);
+}
 
 std::string default_qos_file() {
   if (const char* env = std::getenv("FASTDDS_DEFAULT_PROFILES_FILE")) return env;
@@ -105,8 +169,8 @@ class ValidatingListener : public fdds::DataReaderListener {
   using SeenHandler = std::function<void(const std::string& writer, const Core&)>;
   using CountHandler = std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t& sender)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
-                     const eprosima::fastrtps::rtps::GuidPrefix_t& own, LostHandler lost, SeenHandler seen,
-                     CountHandler count, const detail::Security* security)
+                     const eprosima::fastrtps::rtps::GuidPrefix_t& own, LostHandler lost,
+                     SeenHandler seen, CountHandler count, const detail::Security* security)
       : converter_(converter),
         handler_(std::move(handler)),
         reject_(reject),
@@ -158,7 +222,8 @@ class ValidatingListener : public fdds::DataReaderListener {
   }
 
   // A batch: every entry on its own, in order.
-  void deliver(const std::vector<Checked<Core>>& batch, const eprosima::fastrtps::rtps::GUID_t& writer) {
+  void deliver(const std::vector<Checked<Core>>& batch,
+               const eprosima::fastrtps::rtps::GUID_t& writer) {
     for (const auto& checked : batch) deliver(checked, writer);
   }
 
@@ -170,7 +235,6 @@ class ValidatingListener : public fdds::DataReaderListener {
       lost_(to_text(guid));
     }
   }
-
 
  private:
   const Converter& converter_;
@@ -184,7 +248,6 @@ class ValidatingListener : public fdds::DataReaderListener {
 };
 
 }  // namespace
-
 
 namespace {
 
@@ -201,7 +264,8 @@ void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   // tools and a discovery server fit in team size + 20; past ~119 on one host the ports reach
   // the next domain's (250 per domain, 2 per participant).
   auto& builtin = qos.wire_protocol().builtin;
-  builtin.mutation_tries = std::max<std::uint32_t>(builtin.mutation_tries, static_cast<std::uint32_t>(team_size) + 20);
+  builtin.mutation_tries =
+      std::max<std::uint32_t>(builtin.mutation_tries, static_cast<std::uint32_t>(team_size) + 20);
   auto& d = builtin.discovery_config;
   const double period = static_cast<double>(team_size) * 0.04;
   if (period <= d.leaseDuration_announcementperiod.to_ns() * 1e-9) return;
@@ -223,7 +287,8 @@ struct Bus::Impl {
   // Tells its handler when the writer matches one more reader.
   struct MatchListener : fdds::DataWriterListener {
     explicit MatchListener(std::function<void()> h) : handler(std::move(h)) {}
-    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    void on_publication_matched(fdds::DataWriter*,
+                                const fdds::PublicationMatchedStatus& s) override {
       if (s.current_count_change > 0) handler();
     }
     std::function<void()> handler;
@@ -284,25 +349,28 @@ struct Bus::Impl {
   // The participant, its publishers and subscribers (not the topics, writers and readers).
   void join() {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    participant = factory->create_participant(options.domain, participant_qos, security.writers.get(),
-                                              fdds::StatusMask::none());
+    participant = factory->create_participant(options.domain, participant_qos,
+                                              security.writers.get(), fdds::StatusMask::none());
     if (!participant) {
-      throw std::runtime_error("cannot create a DDS participant on domain " +
-                               std::to_string(options.domain) +
-                               (security.enabled ? " with DDS Security (see Fast DDS's log above)" : ""));
+      throw std::runtime_error(
+          "cannot create a DDS participant on domain " + std::to_string(options.domain) +
+          (security.enabled ? " with DDS Security (see Fast DDS's log above)" : ""));
     }
     publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     if (security.enabled) {  // agent topics in per-agent partitions (security.hpp)
       fdds::PublisherQos pq;
-      for (const auto& p : security.writer_partitions(Topic::Outcomes)) pq.partition().push_back(p.c_str());
+      for (const auto& p : security.writer_partitions(Topic::Outcomes))
+        pq.partition().push_back(p.c_str());
       fdds::SubscriberQos sq;
-      for (const auto& p : security.reader_partitions(Topic::Outcomes)) sq.partition().push_back(p.c_str());
+      for (const auto& p : security.reader_partitions(Topic::Outcomes))
+        sq.partition().push_back(p.c_str());
       agent_publisher = participant->create_publisher(pq);
       agent_subscriber = participant->create_subscriber(sq);
     }
     if (direct_self) direct_subscriber = create_direct_subscriber();  // this agent's decisions only
-    if (!publisher || !subscriber || (security.enabled && (!agent_publisher || !agent_subscriber)) ||
+    if (!publisher || !subscriber ||
+        (security.enabled && (!agent_publisher || !agent_subscriber)) ||
         (direct_self && !direct_subscriber)) {
       participant->delete_contained_entities();
       factory->delete_participant(participant);  // the destructor will not run
@@ -337,7 +405,8 @@ struct Bus::Impl {
     join();
     recreate(had_writer, std::make_index_sequence<kTopicCount>{});
     for (std::size_t a = 0; a < had_direct.size(); ++a) {
-      recreate_direct(static_cast<AgentIndex>(a), had_direct[a], std::make_index_sequence<kTopicCount>{});
+      recreate_direct(static_cast<AgentIndex>(a), had_direct[a],
+                      std::make_index_sequence<kTopicCount>{});
     }
     ++rejoins;
   }
@@ -379,7 +448,8 @@ struct Bus::Impl {
     if (!e.topic) {
       fdds::TypeSupport type(new detail::Guarded<typename Idl<T>::PubSub>());
       type.register_type(participant);
-      e.topic = participant->create_topic(topic_name(T), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      e.topic =
+          participant->create_topic(topic_name(T), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
       if (!e.topic) throw std::runtime_error(std::string("cannot create topic ") + topic_name(T));
     }
     return e.topic;
@@ -388,8 +458,10 @@ struct Bus::Impl {
   // The writer QoS of `t`: its profile, data sharing off on UDP, this bus's ownership strength.
   fdds::DataWriterQos writer_qos(Topic t) {
     fdds::DataWriterQos qos;
-    if (publisher->get_datawriter_qos_from_profile(profile_of(t), qos) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("QoS profile " + profile_of(t) + " missing from " + options.qos_file);
+    if (publisher->get_datawriter_qos_from_profile(profile_of(t), qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile " + profile_of(t) + " missing from " +
+                               options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
@@ -405,11 +477,11 @@ struct Bus::Impl {
     if (e.writer) return e.writer;
     const fdds::DataWriterQos qos = writer_qos(T);
     auto* pub = detail::is_agent_topic(T) && agent_publisher ? agent_publisher : publisher;
-    e.writer = e.writer_listener
-                   ? pub->create_datawriter(topic<T>(), qos, e.writer_listener.get(),
-                                            fdds::StatusMask::publication_matched())
-                   : pub->create_datawriter(topic<T>(), qos);
-    if (!e.writer) throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
+    e.writer = e.writer_listener ? pub->create_datawriter(topic<T>(), qos, e.writer_listener.get(),
+                                                          fdds::StatusMask::publication_matched())
+                                 : pub->create_datawriter(topic<T>(), qos);
+    if (!e.writer)
+      throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
     return e.writer;
   }
 
@@ -427,7 +499,8 @@ struct Bus::Impl {
   fdds::DataWriter* direct_writer(AgentIndex to) {
     std::lock_guard<std::mutex> lock(mutex);
     const auto& agents = team.agents;
-    if (to >= agents.size()) throw std::out_of_range("publish_direct: no agent " + std::to_string(to));
+    if (to >= agents.size())
+      throw std::out_of_range("publish_direct: no agent " + std::to_string(to));
     if (direct.size() < agents.size()) direct.resize(agents.size());
     DirectWriter& d = direct[to];
     fdds::DataWriter*& w = d.writers[direct_slot(T)];
@@ -437,10 +510,13 @@ struct Bus::Impl {
       fdds::PublisherQos pq;
       pq.partition().push_back(direct_partition(agents[to].id).c_str());
       d.publisher = participant->create_publisher(pq);
-      if (!d.publisher) throw std::runtime_error("cannot create the publisher of what is sent to " + agents[to].id);
+      if (!d.publisher)
+        throw std::runtime_error("cannot create the publisher of what is sent to " + agents[to].id);
     }
     w = d.publisher->create_datawriter(topic<T>(), qos);
-    if (!w) throw std::runtime_error(std::string("cannot create the writer of ") + topic_name(T) + " to " + agents[to].id);
+    if (!w)
+      throw std::runtime_error(std::string("cannot create the writer of ") + topic_name(T) +
+                               " to " + agents[to].id);
     return w;
   }
 
@@ -449,7 +525,8 @@ struct Bus::Impl {
   template <Topic T>
   void advertise_one() {
     if constexpr (is_direct(T)) {
-      for (std::size_t a = 0; a < team.agents.size(); ++a) direct_writer<T>(static_cast<AgentIndex>(a));
+      for (std::size_t a = 0; a < team.agents.size(); ++a)
+        direct_writer<T>(static_cast<AgentIndex>(a));
     } else {
       writer<T>();
     }
@@ -469,15 +546,18 @@ struct Bus::Impl {
 
   // The subscriber of what is sent to agent `self` alone (partition "to.<id>"), made once.
   void direct_subscriber_for(AgentIndex self) {
-    if (self >= team.agents.size()) throw std::out_of_range("direct subscription: no agent " + std::to_string(self));
+    if (self >= team.agents.size())
+      throw std::out_of_range("direct subscription: no agent " + std::to_string(self));
     std::unique_lock<std::shared_mutex> exclusive(entities);
-    if (direct_self && *direct_self != self) throw std::logic_error("direct subscriptions for two agents");
+    if (direct_self && *direct_self != self)
+      throw std::logic_error("direct subscriptions for two agents");
     if (direct_subscriber) return;
     direct_self = self;
     direct_subscriber = create_direct_subscriber();
     if (!direct_subscriber) {
       direct_self.reset();
-      throw std::runtime_error("cannot create the subscriber of what is sent to " + team.agents[self].id);
+      throw std::runtime_error("cannot create the subscriber of what is sent to " +
+                               team.agents[self].id);
     }
   }
 
@@ -486,14 +566,17 @@ struct Bus::Impl {
   template <Topic T, typename Handler>
   void subscribe_direct(AgentIndex self, Handler h) {
     direct_subscriber_for(self);
-    if (endpoints[static_cast<int>(T)].reader) throw std::logic_error(std::string("subscribed twice to ") + topic_name(T));
+    if (endpoints[static_cast<int>(T)].reader)
+      throw std::logic_error(std::string("subscribed twice to ") + topic_name(T));
     try {
       subscribe<T>(std::move(h));
     } catch (...) {
       std::unique_lock<std::shared_mutex> exclusive(entities);
       endpoints[static_cast<int>(T)].listener.reset();
       bool other = false;
-      for (const auto& d : kTopics) other = other || (is_direct(d.topic) && d.topic != T && endpoints[static_cast<int>(d.topic)].reader);
+      for (const auto& d : kTopics)
+        other = other ||
+                (is_direct(d.topic) && d.topic != T && endpoints[static_cast<int>(d.topic)].reader);
       if (!other) {
         participant->delete_subscriber(direct_subscriber);
         direct_subscriber = nullptr;
@@ -502,7 +585,6 @@ struct Bus::Impl {
       throw;
     }
   }
-
 
   template <Topic T, typename Core>
   ValidatingListener<T, Core>* subscribe(std::function<void(const Core&)> handler) {
@@ -545,8 +627,10 @@ struct Bus::Impl {
   template <Topic T>
   fdds::DataReaderQos reader_qos() {
     fdds::DataReaderQos qos;
-    if (subscriber->get_datareader_qos_from_profile(profile_of(T), qos) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " + options.qos_file);
+    if (subscriber->get_datareader_qos_from_profile(profile_of(T), qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("QoS profile " + profile_of(T) + " missing from " +
+                               options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
     return qos;
@@ -562,7 +646,8 @@ struct Bus::Impl {
   void create_reader(const fdds::DataReaderQos& qos) {
     Endpoint& e = endpoints[static_cast<int>(T)];
     e.reader = subscriber_for(T)->create_datareader(topic<T>(), qos, e.listener.get());
-    if (!e.reader) throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
+    if (!e.reader)
+      throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
   }
 
   // One more sample of `T` delivered from `sender` (accepted_by_sender).
@@ -637,14 +722,25 @@ void Bus::on_reader_matched(Topic t, std::function<void()> handler) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   auto& e = impl_->endpoints[static_cast<int>(t)];
   e.writer_listener = std::make_unique<Impl::MatchListener>(std::move(handler));
-  if (e.writer) e.writer->set_listener(e.writer_listener.get(), fdds::StatusMask::publication_matched());
+  if (e.writer)
+    e.writer->set_listener(e.writer_listener.get(), fdds::StatusMask::publication_matched());
 }
 
-bool Bus::publish(const TaskRequest& m) { return impl_->publish<Topic::TaskRequests>(m); }
-bool Bus::publish(const TaskAnnouncement& m) { return impl_->publish<Topic::Announcements>(m); }
-bool Bus::publish(const Preference& m) { return impl_->publish<Topic::Preferences>(m); }
-bool Bus::publish(const Assignment& m) { return publish(std::vector<Assignment>{m}); }
-bool Bus::publish(const Outcome& m) { return publish(std::vector<Outcome>{m}); }
+bool Bus::publish(const TaskRequest& m) {
+  return impl_->publish<Topic::TaskRequests>(m);
+}
+bool Bus::publish(const TaskAnnouncement& m) {
+  return impl_->publish<Topic::Announcements>(m);
+}
+bool Bus::publish(const Preference& m) {
+  return impl_->publish<Topic::Preferences>(m);
+}
+bool Bus::publish(const Assignment& m) {
+  return publish(std::vector<Assignment>{m});
+}
+bool Bus::publish(const Outcome& m) {
+  return publish(std::vector<Outcome>{m});
+}
 
 namespace {
 
@@ -656,8 +752,9 @@ bool in_parts(const std::vector<Core>& batch, Publish publish) {
   if (batch.size() <= kMax) return publish(batch);  // one part: no copy
   bool ok = true;
   for (std::size_t k = 0; k < batch.size(); k += kMax) {
-    const std::vector<Core> part(batch.begin() + static_cast<std::ptrdiff_t>(k),
-                                 batch.begin() + static_cast<std::ptrdiff_t>(std::min(batch.size(), k + kMax)));
+    const std::vector<Core> part(
+        batch.begin() + static_cast<std::ptrdiff_t>(k),
+        batch.begin() + static_cast<std::ptrdiff_t>(std::min(batch.size(), k + kMax)));
     ok = publish(part) && ok;
   }
   return ok;
@@ -666,11 +763,13 @@ bool in_parts(const std::vector<Core>& batch, Publish publish) {
 }  // namespace
 
 bool Bus::publish(const std::vector<Assignment>& batch) {
-  return in_parts(batch, [this](const auto& part) { return impl_->publish<Topic::Assignments>(part); });
+  return in_parts(batch,
+                  [this](const auto& part) { return impl_->publish<Topic::Assignments>(part); });
 }
 
 bool Bus::publish(const std::vector<Outcome>& batch) {
-  return in_parts(batch, [this](const auto& part) { return impl_->publish<Topic::Outcomes>(part); });
+  return in_parts(batch,
+                  [this](const auto& part) { return impl_->publish<Topic::Outcomes>(part); });
 }
 
 bool Bus::publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch) {
@@ -682,26 +781,62 @@ bool Bus::publish_direct(AgentIndex assignee, const std::vector<Assignment>& bat
 bool Bus::publish_direct(AgentIndex party, const negotiation::Call& call) {
   return impl_->publish_direct<Topic::DirectCalls>(party, call);
 }
-bool Bus::publish(const BeliefUpdate& m) { return impl_->publish<Topic::Beliefs>(m); }
-bool Bus::publish(const AgentStatus& m) { return impl_->publish<Topic::AgentStatus>(m); }
-bool Bus::publish(const CoordinatorStatus& m) { return impl_->publish<Topic::CoordinatorStatus>(m); }
-bool Bus::publish(const negotiation::Call& m) { return impl_->publish<Topic::NegotiationCalls>(m); }
-bool Bus::publish(const negotiation::Reply& m) { return impl_->publish<Topic::NegotiationReplies>(m); }
-bool Bus::publish(const negotiation::Transcript& m) { return impl_->publish<Topic::NegotiationTranscripts>(m); }
-bool Bus::publish(const TaskResult& m) { return impl_->publish<Topic::Results>(m); }
+bool Bus::publish(const BeliefUpdate& m) {
+  return impl_->publish<Topic::Beliefs>(m);
+}
+bool Bus::publish(const AgentStatus& m) {
+  return impl_->publish<Topic::AgentStatus>(m);
+}
+bool Bus::publish(const CoordinatorStatus& m) {
+  return impl_->publish<Topic::CoordinatorStatus>(m);
+}
+bool Bus::publish(const negotiation::Call& m) {
+  return impl_->publish<Topic::NegotiationCalls>(m);
+}
+bool Bus::publish(const negotiation::Reply& m) {
+  return impl_->publish<Topic::NegotiationReplies>(m);
+}
+bool Bus::publish(const negotiation::Transcript& m) {
+  return impl_->publish<Topic::NegotiationTranscripts>(m);
+}
+bool Bus::publish(const TaskResult& m) {
+  return impl_->publish<Topic::Results>(m);
+}
 
-void Bus::on_task_request(std::function<void(const TaskRequest&)> h) { impl_->subscribe<Topic::TaskRequests>(std::move(h)); }
-void Bus::on_announcement(std::function<void(const TaskAnnouncement&)> h) { impl_->subscribe<Topic::Announcements>(std::move(h)); }
-void Bus::on_preference(std::function<void(const Preference&)> h) { impl_->subscribe<Topic::Preferences>(std::move(h)); }
-void Bus::on_assignment(std::function<void(const Assignment&)> h) { impl_->subscribe<Topic::Assignments>(std::move(h)); }
-void Bus::on_outcome(std::function<void(const Outcome&)> h) { impl_->subscribe<Topic::Outcomes>(std::move(h)); }
-void Bus::on_beliefs(std::function<void(const BeliefUpdate&)> h) { impl_->subscribe<Topic::Beliefs>(std::move(h)); }
-void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h) { impl_->subscribe<Topic::CoordinatorStatus>(std::move(h)); }
+void Bus::on_task_request(std::function<void(const TaskRequest&)> h) {
+  impl_->subscribe<Topic::TaskRequests>(std::move(h));
+}
+void Bus::on_announcement(std::function<void(const TaskAnnouncement&)> h) {
+  impl_->subscribe<Topic::Announcements>(std::move(h));
+}
+void Bus::on_preference(std::function<void(const Preference&)> h) {
+  impl_->subscribe<Topic::Preferences>(std::move(h));
+}
+void Bus::on_assignment(std::function<void(const Assignment&)> h) {
+  impl_->subscribe<Topic::Assignments>(std::move(h));
+}
+void Bus::on_outcome(std::function<void(const Outcome&)> h) {
+  impl_->subscribe<Topic::Outcomes>(std::move(h));
+}
+void Bus::on_beliefs(std::function<void(const BeliefUpdate&)> h) {
+  impl_->subscribe<Topic::Beliefs>(std::move(h));
+}
+void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h) {
+  impl_->subscribe<Topic::CoordinatorStatus>(std::move(h));
+}
 
-void Bus::on_negotiation_call(std::function<void(const negotiation::Call&)> h) { impl_->subscribe<Topic::NegotiationCalls>(std::move(h)); }
-void Bus::on_negotiation_reply(std::function<void(const negotiation::Reply&)> h) { impl_->subscribe<Topic::NegotiationReplies>(std::move(h)); }
-void Bus::on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> h) { impl_->subscribe<Topic::NegotiationTranscripts>(std::move(h)); }
-void Bus::on_result(std::function<void(const TaskResult&)> h) { impl_->subscribe<Topic::Results>(std::move(h)); }
+void Bus::on_negotiation_call(std::function<void(const negotiation::Call&)> h) {
+  impl_->subscribe<Topic::NegotiationCalls>(std::move(h));
+}
+void Bus::on_negotiation_reply(std::function<void(const negotiation::Reply&)> h) {
+  impl_->subscribe<Topic::NegotiationReplies>(std::move(h));
+}
+void Bus::on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> h) {
+  impl_->subscribe<Topic::NegotiationTranscripts>(std::move(h));
+}
+void Bus::on_result(std::function<void(const TaskResult&)> h) {
+  impl_->subscribe<Topic::Results>(std::move(h));
+}
 
 void Bus::on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> h) {
   impl_->subscribe_direct<Topic::DirectAssignments>(self, std::move(h));
@@ -715,7 +850,8 @@ void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {
   impl_->subscribe<Topic::AgentStatus>(std::move(h));
 }
 
-void Bus::on_agent_lost(std::function<void(const std::string&, std::optional<AgentIndex>)> handler) {
+void Bus::on_agent_lost(
+    std::function<void(const std::string&, std::optional<AgentIndex>)> handler) {
   std::lock_guard<std::mutex> lock(impl_->callback_mutex);
   impl_->agent_lost = std::move(handler);
 }
@@ -743,7 +879,8 @@ int Bus::matched_readers(Topic t) const {
     for (const auto& d : impl_->direct) {
       fdds::PublicationMatchedStatus status;
       fdds::DataWriter* w = d.writers[direct_slot(t)];
-      if (w && w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK) sum += status.current_count;
+      if (w && w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK)
+        sum += status.current_count;
     }
     return sum;
   }
@@ -775,7 +912,9 @@ std::size_t Bus::stalled_handshakes(double patience_s, bool only_smaller) const 
   return impl_->security.writers->stalled(patience_s, only_smaller ? &impl_->own : nullptr);
 }
 
-void Bus::rejoin() { impl_->rejoin(); }
+void Bus::rejoin() {
+  impl_->rejoin();
+}
 
 void Bus::unsubscribe(Topic t) {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
@@ -788,7 +927,9 @@ void Bus::unsubscribe(Topic t) {
   e.listener.reset();
 }
 
-int Bus::rejoins() const { return impl_->rejoins; }
+int Bus::rejoins() const {
+  return impl_->rejoins;
+}
 
 std::vector<SenderCounts> Bus::accepted_by_sender() const {
   std::lock_guard<std::mutex> lock(impl_->callback_mutex);

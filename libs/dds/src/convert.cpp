@@ -6,7 +6,9 @@
 namespace trustalloc::dds {
 namespace {
 
-std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.size()}; }
+std::vector<double> to_std(const Vector& v) {
+  return {v.data(), v.data() + v.size()};
+}
 
 bool all_finite(const std::vector<double>& v) {
   for (double x : v) {
@@ -226,7 +228,8 @@ Checked<BeliefUpdate> Converter::from_idl(const msg::BeliefUpdate& in) const {
   if (!out.full && out.base_version > out.version) return Rejection::OutOfRange;
   const std::size_t n = team_.agents.size();
   // Full: every member once (in any order; held in team order). A delta: each at most once.
-  if (out.full ? in.beliefs().size() != n : in.beliefs().size() > n) return Rejection::WrongDimension;
+  if (out.full ? in.beliefs().size() != n : in.beliefs().size() > n)
+    return Rejection::WrongDimension;
   std::vector<bool> seen(n, false);
   out.beliefs.reserve(in.beliefs().size());
   for (const auto& peer : in.beliefs()) {
@@ -252,8 +255,8 @@ Checked<BeliefUpdate> Converter::from_idl(const msg::BeliefUpdate& in) const {
 Checked<AgentStatus> Converter::from_idl(const msg::AgentStatus& in) const {
   const auto agent = index(in.agent_id().to_string());
   if (!agent) return Rejection::UnknownAgent;
-  return AgentStatus{*agent, in.agent_incarnation(), in.load(), in.executed(), in.successes(),
-                     in.rejected_samples()};
+  return AgentStatus{*agent,        in.agent_incarnation(), in.load(),
+                     in.executed(), in.successes(),         in.rejected_samples()};
 }
 
 Checked<CoordinatorStatus> Converter::from_idl(const msg::CoordinatorStatus& in) const {

@@ -2,10 +2,10 @@
 // The one place where IDL types meet core types. to_idl fills a sample from a core value;
 // from_idl validates a received sample and returns the core value or why it was rejected.
 
+#include "trustalloc.h"
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
-#include "trustalloc.h"
 
 #include <unordered_map>
 #include <variant>
@@ -60,8 +60,8 @@ class Converter {
   void to_idl(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations,
               std::vector<msg::PeerBelief>& out) const;
   /// Every member once; `partial`: each at most once (the others: empty bounds, 0 observations).
-  std::optional<Rejection> from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out,
-                                    bool partial = false) const;
+  std::optional<Rejection> from_idl(const std::vector<msg::PeerBelief>& in,
+                                    negotiation::Evidence& out, bool partial = false) const;
 
   const Scenario& team_;
   std::unordered_map<std::string, AgentIndex> ids_;

@@ -7,13 +7,18 @@
 namespace trustalloc::dds {
 namespace {
 
-std::vector<double> to_std(const Vector& v) { return {v.data(), v.data() + v.size()}; }
+std::vector<double> to_std(const Vector& v) {
+  return {v.data(), v.data() + v.size()};
+}
 
 }  // namespace
 
-std::string Converter::id_of(AgentIndex a) const { return a < team_.agents.size() ? team_.agents[a].id : ""; }
+std::string Converter::id_of(AgentIndex a) const {
+  return a < team_.agents.size() ? team_.agents[a].id : "";
+}
 
-std::optional<Rejection> Converter::check_utilities(const std::vector<double>& u, std::size_t size) const {
+std::optional<Rejection> Converter::check_utilities(const std::vector<double>& u,
+                                                    std::size_t size) const {
   if (u.size() != size) return Rejection::WrongDimension;
   for (double x : u) {
     if (!std::isfinite(x)) return Rejection::NotFinite;
@@ -21,7 +26,8 @@ std::optional<Rejection> Converter::check_utilities(const std::vector<double>& u
   return std::nullopt;
 }
 
-void Converter::to_idl(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations,
+void Converter::to_idl(const std::vector<Bounds>& beliefs,
+                       const std::vector<std::uint64_t>& observations,
                        std::vector<msg::PeerBelief>& out) const {
   out.resize(beliefs.size());
   for (std::size_t p = 0; p < beliefs.size(); ++p) {
@@ -32,8 +38,8 @@ void Converter::to_idl(const std::vector<Bounds>& beliefs, const std::vector<std
   }
 }
 
-std::optional<Rejection> Converter::from_idl(const std::vector<msg::PeerBelief>& in, negotiation::Evidence& out,
-                                             bool partial) const {
+std::optional<Rejection> Converter::from_idl(const std::vector<msg::PeerBelief>& in,
+                                             negotiation::Evidence& out, bool partial) const {
   const std::size_t n = team_.agents.size();
   if (partial ? in.size() > n : in.size() != n) return Rejection::WrongDimension;
   out.beliefs.assign(n, Bounds{});
@@ -118,14 +124,16 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
   }
   // A mediator always keeps one candidate (the last refusal is overruled); a call without any is
   // not one a mediator sent (found by fuzzing: a party could not answer it).
-  if (std::find(out.available.begin(), out.available.end(), true) == out.available.end()) return Rejection::OutOfRange;
+  if (std::find(out.available.begin(), out.available.end(), true) == out.available.end())
+    return Rejection::OutOfRange;
   if (in.positions().size() > n || in.evidence().size() > n || in.in_play().size() > n) {
     return Rejection::WrongDimension;
   }
   for (const auto& id : in.in_play()) {
     const auto c = index(id);
     if (!c) return Rejection::UnknownAgent;
-    if (!out.in_play.empty() && *c <= out.in_play.back()) return Rejection::OutOfRange;  // ascending, once
+    if (!out.in_play.empty() && *c <= out.in_play.back())
+      return Rejection::OutOfRange;  // ascending, once
     out.in_play.push_back(*c);
   }
   const std::size_t playing = out.in_play.size();
@@ -228,8 +236,8 @@ Checked<negotiation::Transcript> Converter::from_idl(const msg::NegotiationTrans
   out.task_id = in.task_id();
   const auto assignee = index(in.assignee().to_string());
   if (!assignee) return Rejection::UnknownAgent;
-  out.result = negotiation::Result{in.task_id(), *assignee, in.agreed(), static_cast<int>(in.rounds()),
-                                   in.reason().to_string()};
+  out.result = negotiation::Result{in.task_id(), *assignee, in.agreed(),
+                                   static_cast<int>(in.rounds()), in.reason().to_string()};
   for (const auto& e : in.events()) {
     negotiation::TranscriptEntry entry;
     if (!std::isfinite(e.time())) return Rejection::NotFinite;

@@ -122,8 +122,12 @@ std::string without_spaces_after_commas(const std::string& s) {
 CredentialFiles credential_files(const std::string& dir, const std::string& identity) {
   const std::string own = dir + "/" + identity + "/";
   const std::string crl = dir + "/identity_crl.pem";
-  return {dir + "/identity_ca.pem", dir + "/permissions_ca.pem", dir + "/governance.p7s",
-          own + "cert.pem", own + "key.pem", own + "permissions.p7s",
+  return {dir + "/identity_ca.pem",
+          dir + "/permissions_ca.pem",
+          dir + "/governance.p7s",
+          own + "cert.pem",
+          own + "key.pem",
+          own + "permissions.p7s",
           std::filesystem::exists(crl) ? crl : std::string()};
 }
 
@@ -143,7 +147,9 @@ void check_credentials(const CredentialFiles& f) {
 
   const std::string key_text = read_all(f.private_key);
   Key key(PEM_read_bio_PrivateKey(memory(key_text).get(), nullptr, nullptr, nullptr));
-  if (!key) fail(f.private_key, "not a PEM private key (or one protected by a passphrase)" + openssl_error());
+  if (!key)
+    fail(f.private_key,
+         "not a PEM private key (or one protected by a passphrase)" + openssl_error());
   if (X509_check_private_key(cert.get(), key.get()) != 1) {
     ERR_clear_error();
     fail(f.private_key, "does not match the certificate " + f.certificate);
@@ -159,12 +165,14 @@ void check_credentials(const CredentialFiles& f) {
     }
     X509_REVOKED* revoked = nullptr;
     if (X509_CRL_get0_by_cert(crl.get(), &revoked, cert.get()) == 1) {
-      fail(f.certificate, "revoked (listed in " + f.crl + "): issue new credentials with `trustalloc security "
-                          "init --only`");
+      fail(f.certificate, "revoked (listed in " + f.crl +
+                              "): issue new credentials with `trustalloc security "
+                              "init --only`");
     }
   }
   verify_signed(f.governance, f.permissions_ca, permissions_ca.get());
-  const std::string permissions = verify_signed(f.permissions, f.permissions_ca, permissions_ca.get());
+  const std::string permissions =
+      verify_signed(f.permissions, f.permissions_ca, permissions_ca.get());
   const std::string subject = rfc2253(X509_get_subject_name(cert.get()));
   const auto open = permissions.find("<subject_name>");
   const auto close = permissions.find("</subject_name>");
@@ -173,8 +181,8 @@ void check_credentials(const CredentialFiles& f) {
   }
   const std::string granted = permissions.substr(open + 14, close - open - 14);
   if (without_spaces_after_commas(granted) != without_spaces_after_commas(subject)) {
-    fail(f.permissions, "grants '" + granted + "', but the certificate " + f.certificate +
-                            " is '" + subject + "' (subject names are compared in RFC 2253 order)");
+    fail(f.permissions, "grants '" + granted + "', but the certificate " + f.certificate + " is '" +
+                            subject + "' (subject names are compared in RFC 2253 order)");
   }
 }
 

@@ -14,7 +14,7 @@ struct CredentialFiles {
   std::string certificate;     ///< DIR/<name>/cert.pem
   std::string private_key;     ///< DIR/<name>/key.pem
   std::string permissions;     ///< DIR/<name>/permissions.p7s
-  std::string crl;             ///< DIR/identity_crl.pem, when present (`trustalloc security revoke`)
+  std::string crl;  ///< DIR/identity_crl.pem, when present (`trustalloc security revoke`)
 };
 
 /// The files of participant `identity` under `dir`.

@@ -3,6 +3,7 @@
 #include "trustalloc.h"
 #include "trustallocPubSubTypes.h"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -12,7 +13,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include <algorithm>
 #include <chrono>
@@ -51,8 +51,10 @@ struct PingEndpoint::Impl : public fdds::DataReaderListener {
     if (!participant) throw std::runtime_error("cannot create the ping participant");
     fdds::TypeSupport type(new msg::PingPubSubType());
     type.register_type(participant);
-    auto* ping = participant->create_topic("trustalloc/ping", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    auto* pong = participant->create_topic("trustalloc/pong", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    auto* ping =
+        participant->create_topic("trustalloc/ping", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    auto* pong =
+        participant->create_topic("trustalloc/pong", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     auto* pub = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     auto* sub = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     fdds::DataWriterQos wqos;

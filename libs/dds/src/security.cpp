@@ -4,8 +4,8 @@
 
 #include <chrono>
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 
 #include <filesystem>
 #include <stdexcept>
@@ -24,9 +24,13 @@ std::string identity_of(const BusOptions& o) {
 
 }  // namespace
 
-bool is_agent_topic(Topic t) { return topic_info(t).partition == Partition::Agent; }
+bool is_agent_topic(Topic t) {
+  return topic_info(t).partition == Partition::Agent;
+}
 
-std::string agent_partition(const std::string& id) { return "agent." + id; }
+std::string agent_partition(const std::string& id) {
+  return "agent." + id;
+}
 
 void WriterPartitions::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                               rtps::WriterDiscoveryInfo&& info) {
@@ -95,7 +99,8 @@ bool Security::speaks_for(const rtps::GUID_t& writer, AgentIndex speaker) const 
   if (speaker >= agents.size() || !writers) return false;
   const auto partitions = writers->of(writer);
   // An undiscovered writer proves nothing: refused.
-  return partitions && partitions->size() == 1 && partitions->front() == agent_partition(agents[speaker]);
+  return partitions && partitions->size() == 1 &&
+         partitions->front() == agent_partition(agents[speaker]);
 }
 
 Security configure_security(const Scenario& team, const BusOptions& options,
@@ -107,24 +112,26 @@ Security configure_security(const Scenario& team, const BusOptions& options,
   if (dir.empty()) return s;
   s.enabled = true;
   s.identity = identity_of(options);
-  s.writer_partition = agent_partition(options.security.partition_of.empty() ? s.identity
-                                                                             : options.security.partition_of);
+  s.writer_partition = agent_partition(
+      options.security.partition_of.empty() ? s.identity : options.security.partition_of);
   for (const auto& a : team.agents) s.agents.push_back(a.id);
   s.writers = std::make_unique<WriterPartitions>();
 
   if (!std::filesystem::is_directory(dir)) {
-    throw std::runtime_error("DDS Security: " + dir +
-                             ": not a directory of credentials (make one with `trustalloc security init`)");
+    throw std::runtime_error(
+        "DDS Security: " + dir +
+        ": not a directory of credentials (make one with `trustalloc security init`)");
   }
   if (!std::filesystem::is_directory(dir + "/" + s.identity)) {
-    throw std::runtime_error("DDS Security: " + dir + "/" + s.identity + ": missing (no credentials for '" +
-                             s.identity + "')");
+    throw std::runtime_error("DDS Security: " + dir + "/" + s.identity +
+                             ": missing (no credentials for '" + s.identity + "')");
   }
   const CredentialFiles f = credential_files(dir, s.identity);
   check_credentials(f);
 
   auto absolute = [](const std::string& p) {
-    return "file://" + std::filesystem::absolute(p).lexically_normal().string();  // file:///abs/path
+    return "file://" +
+           std::filesystem::absolute(p).lexically_normal().string();  // file:///abs/path
   };
   auto& props = qos.properties().properties();
   props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
@@ -132,11 +139,15 @@ Security configure_security(const Scenario& team, const BusOptions& options,
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", absolute(f.certificate));
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", absolute(f.private_key));
   // Revoked members (`trustalloc security revoke`): their handshakes fail against us.
-  if (!f.crl.empty()) props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", absolute(f.crl));
+  if (!f.crl.empty())
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", absolute(f.crl));
   props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", absolute(f.permissions_ca));
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", absolute(f.governance));
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", absolute(f.permissions));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                     absolute(f.permissions_ca));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                     absolute(f.governance));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                     absolute(f.permissions));
   props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   return s;
 }

@@ -7,9 +7,9 @@
 #include "trustalloc/core/scenario.hpp"
 #include "trustalloc/dds/bus.hpp"
 
+#include <fastdds/rtps/common/Guid.h>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastdds/rtps/common/Guid.h>
 
 #include <map>
 #include <memory>
@@ -35,8 +35,9 @@ class WriterPartitions : public eprosima::fastdds::dds::DomainParticipantListene
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
-  void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant* participant,
-                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+  void onParticipantAuthentication(
+      eprosima::fastdds::dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
   /// The partitions of `writer`, when it was discovered.
   std::optional<std::vector<std::string>> of(const eprosima::fastrtps::rtps::GUID_t& writer) const;
   /// Participants discovered at least `patience_s` ago whose authentication has neither passed
@@ -54,9 +55,9 @@ class WriterPartitions : public eprosima::fastdds::dds::DomainParticipantListene
 /// What a secured bus does differently; `enabled` false: nothing.
 struct Security {
   bool enabled = false;
-  std::string identity;           ///< whose credentials
-  std::string writer_partition;   ///< where this bus's writers of agent topics go
-  std::vector<std::string> agents;  ///< the team's agent ids, by index
+  std::string identity;                       ///< whose credentials
+  std::string writer_partition;               ///< where this bus's writers of agent topics go
+  std::vector<std::string> agents;            ///< the team's agent ids, by index
   std::unique_ptr<WriterPartitions> writers;  ///< the participant's listener
 
   /// The partition list of this bus's writers of `t` (empty: the default partition).
@@ -80,16 +81,27 @@ Security configure_security(const Scenario& team, const BusOptions& options,
 namespace trustalloc::dds::detail {
 
 /// In whose name a sample of an agent topic speaks.
-inline AgentIndex speaker(const Outcome& v) { return v.agent; }
-inline AgentIndex speaker(const Preference& v) { return v.agent; }            ///< @copydoc speaker(const Outcome&)
-inline AgentIndex speaker(const BeliefUpdate& v) { return v.agent; }        ///< @copydoc speaker(const Outcome&)
-inline AgentIndex speaker(const AgentStatus& v) { return v.agent; }           ///< @copydoc speaker(const Outcome&)
-inline AgentIndex speaker(const negotiation::Reply& v) { return v.party; }    ///< @copydoc speaker(const Outcome&)
+inline AgentIndex speaker(const Outcome& v) {
+  return v.agent;
+}
+inline AgentIndex speaker(const Preference& v) {
+  return v.agent;
+}  ///< @copydoc speaker(const Outcome&)
+inline AgentIndex speaker(const BeliefUpdate& v) {
+  return v.agent;
+}  ///< @copydoc speaker(const Outcome&)
+inline AgentIndex speaker(const AgentStatus& v) {
+  return v.agent;
+}  ///< @copydoc speaker(const Outcome&)
+inline AgentIndex speaker(const negotiation::Reply& v) {
+  return v.party;
+}  ///< @copydoc speaker(const Outcome&)
 
 /// True when a received sample of `T` may be delivered: any sample of a topic that is not an
 /// agent's, and an agent's only from a writer in that agent's partition.
 template <Topic T, typename Core>
-bool authorised(const Security& s, const eprosima::fastrtps::rtps::GUID_t& writer, const Core& value) {
+bool authorised(const Security& s, const eprosima::fastrtps::rtps::GUID_t& writer,
+                const Core& value) {
   if constexpr (T == Topic::Outcomes || T == Topic::Preferences || T == Topic::Beliefs ||
                 T == Topic::AgentStatus || T == Topic::NegotiationReplies) {
     return s.speaks_for(writer, speaker(value));

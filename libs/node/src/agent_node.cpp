@@ -7,8 +7,8 @@
 
 namespace trustalloc::node {
 
-AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t incarnation, AgentPort& port,
-                     spdlog::logger& log, AgentOptions options)
+AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t incarnation,
+                     AgentPort& port, spdlog::logger& log, AgentOptions options)
     : scenario_(scenario),
       self_(self),
       incarnation_(incarnation),
@@ -25,8 +25,9 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       to_republish_.push_back({l.task_id, self, l.success});
     }
   }
-  log_.info("resumed from {}: {} assignments, {} outcomes processed, {} tasks in hand", options_.state,
-            saved.accepted.size(), saved.learned.size(), resumed_.to_execute.size());
+  log_.info("resumed from {}: {} assignments, {} outcomes processed, {} tasks in hand",
+            options_.state, saved.accepted.size(), saved.learned.size(),
+            resumed_.to_execute.size());
 }
 
 AgentNode::~AgentNode() = default;
@@ -50,11 +51,14 @@ void AgentNode::flush() {
   for (const auto& r : out_.replies) {
     port_.publish(r);
     log_.debug("negotiation of task {}, round {}: {}", r.task_id, r.round,
-               r.kind == negotiation::ReplyKind::Refuse ? "refuses" : "proposes " + scenario_.agents[r.proposal].id);
+               r.kind == negotiation::ReplyKind::Refuse
+                   ? "refuses"
+                   : "proposes " + scenario_.agents[r.proposal].id);
   }
   beliefs_dirty_ = beliefs_dirty_ || out_.beliefs_changed;
   for (const auto& o : out_.to_republish) {
-    log_.info("task {}: the coordinator is still waiting for our outcome; published again", o.task_id);
+    log_.info("task {}: the coordinator is still waiting for our outcome; published again",
+              o.task_id);
     outcomes_.push_back(o);
   }
   const auto to_execute = std::move(out_.to_execute);
@@ -111,7 +115,8 @@ void AgentNode::on_announcement(const TaskAnnouncement& a) {
 
 void AgentNode::on_coordinator_status(const CoordinatorStatus& s) {
   // The coordinator missed one of our belief deltas: all of them again.
-  if (std::find(s.beliefs_wanted.begin(), s.beliefs_wanted.end(), self_) != s.beliefs_wanted.end()) {
+  if (std::find(s.beliefs_wanted.begin(), s.beliefs_wanted.end(), self_) !=
+      s.beliefs_wanted.end()) {
     beliefs_full_ = beliefs_dirty_ = true;
   }
   // A coordinator that restarted may have died before it heard our last outcomes: say them
@@ -125,7 +130,9 @@ void AgentNode::on_coordinator_status(const CoordinatorStatus& s) {
   outcomes_.insert(outcomes_.end(), again.begin(), again.end());
 }
 
-void AgentNode::on_beliefs_reader_joined() { beliefs_full_ = beliefs_dirty_ = true; }
+void AgentNode::on_beliefs_reader_joined() {
+  beliefs_full_ = beliefs_dirty_ = true;
+}
 
 void AgentNode::on_rejected(Rejection r, const std::string& topic, const std::string& sender) {
   agent_.count_rejection(r);
@@ -141,7 +148,8 @@ void AgentNode::tick(double now) {
   }
   // Introduce ourselves once the coordinator hears our outcomes and beliefs and we hear its
   // decisions and results: an agent needs no other process.
-  if (!introduced_ && (port_.coordinator_ready(now) || now - started_ > options_.introduction_timeout)) {
+  if (!introduced_ &&
+      (port_.coordinator_ready(now) || now - started_ > options_.introduction_timeout)) {
     introduced_ = true;
     port_.publish(agent_.take_belief_update(true));
     beliefs_full_ = false;
@@ -191,8 +199,8 @@ void AgentNode::publish_state() {
 }
 
 void AgentNode::publish_status() {
-  port_.publish(AgentStatus{self_, incarnation_, agent_.load(), agent_.executed(), agent_.successes(),
-                            agent_.rejected_total()});
+  port_.publish(AgentStatus{self_, incarnation_, agent_.load(), agent_.executed(),
+                            agent_.successes(), agent_.rejected_total()});
 }
 
 }  // namespace trustalloc::node

@@ -18,8 +18,8 @@ std::unique_ptr<store::LedgerStore> open_ledger(const std::string& path, const S
 
 }  // namespace
 
-CoordinatorNode::CoordinatorNode(const Scenario& scenario, CoordinatorPort& port, spdlog::logger& log,
-                                 CoordinatorOptions options, double now)
+CoordinatorNode::CoordinatorNode(const Scenario& scenario, CoordinatorPort& port,
+                                 spdlog::logger& log, CoordinatorOptions options, double now)
     : scenario_(scenario),
       port_(port),
       log_(log),
@@ -29,7 +29,8 @@ CoordinatorNode::CoordinatorNode(const Scenario& scenario, CoordinatorPort& port
       // A coordinator that finds a ledger resumes from it: as a standby (it follows the traffic,
       // sends nothing) until the team is there, then it takes over from itself.
       resuming_(!options_.standby && !saved_.empty()),
-      coordination_(scenario, options_.standby || resuming_ ? Coordination::Role::Standby : Coordination::Role::Active),
+      coordination_(scenario, options_.standby || resuming_ ? Coordination::Role::Standby
+                                                            : Coordination::Role::Active),
       reports_(scenario.agents.size()),
       heard_(scenario.agents.size(), false),
       started_(options_.standby),  // a standby decides nothing: it records tasks as they come
@@ -61,7 +62,8 @@ void CoordinatorNode::on_task(const TaskRequest& t, double now) {
 void CoordinatorNode::on_beliefs(const BeliefUpdate& b, double now) {
   if (b.agent < heard_.size()) heard_[b.agent] = true;
   if (auto r = coordination_.on_beliefs(b, now, out_)) {
-    log_.warn("dropped beliefs of {} at version {}: {}", scenario_.agents[b.agent].id, b.version, rejection_key(*r));
+    log_.warn("dropped beliefs of {} at version {}: {}", scenario_.agents[b.agent].id, b.version,
+              rejection_key(*r));
   }
 }
 
@@ -87,14 +89,18 @@ void CoordinatorNode::on_agent_status(const AgentStatus& s, double now) {
   }
 }
 
-void CoordinatorNode::on_agent_lost(const std::string& writer, std::optional<AgentIndex> agent, double now) {
+void CoordinatorNode::on_agent_lost(const std::string& writer, std::optional<AgentIndex> agent,
+                                    double now) {
   if (!agent || *agent >= reports_.size()) {
-    log_.warn("a writer's liveliness expired ({}), not an agent this coordinator had heard", writer);
+    log_.warn("a writer's liveliness expired ({}), not an agent this coordinator had heard",
+              writer);
     return;
   }
   reports_[*agent].lost = true;
-  log_.warn("{} lost (liveliness expired, writer {}); its tasks are reallocated in {:.1f} s unless it returns",
-            scenario_.agents[*agent].id, writer, scenario_.team.reallocation_grace);
+  log_.warn(
+      "{} lost (liveliness expired, writer {}); its tasks are reallocated in {:.1f} s unless it "
+      "returns",
+      scenario_.agents[*agent].id, writer, scenario_.team.reallocation_grace);
   coordination_.on_agent_lost(*agent, now, out_);
 }
 
@@ -117,8 +123,8 @@ void CoordinatorNode::on_primary_status(const CoordinatorStatus& s) {
 void CoordinatorNode::on_primary_lost(const std::string& writer, double now) {
   if (coordination_.role() != Coordination::Role::Standby || primary_lost_at_) return;
   primary_lost_at_ = now;
-  log_.warn("the primary coordinator's liveliness expired (writer {}); taking over in {:.2f} s", writer,
-            options_.take_over_margin);
+  log_.warn("the primary coordinator's liveliness expired (writer {}); taking over in {:.2f} s",
+            writer, options_.take_over_margin);
 }
 
 void CoordinatorNode::on_rejected(Rejection r, const std::string& topic, const std::string& sender,
@@ -126,7 +132,8 @@ void CoordinatorNode::on_rejected(Rejection r, const std::string& topic, const s
   coordination_.count_rejection(r);
   if (negotiation_reply) {
     coordination_.on_negotiation_malformed(
-        std::string("a reply dropped by validation (") + rejection_key(r) + ") from " + sender, now);
+        std::string("a reply dropped by validation (") + rejection_key(r) + ") from " + sender,
+        now);
   }
   log_.warn("dropped a sample on {} from {}: {}", topic, sender, rejection_key(r));
 }
@@ -140,16 +147,18 @@ void CoordinatorNode::after_inputs() {
   for (const auto& t : out_.transcripts) {
     port_.publish(t);
     const std::string& to = scenario_.agents[t.result->assignee].id;
-    log_.info("task {} negotiated: {} after {} round{}", t.task_id,
-              t.result->agreed ? "agreed on " + to : "fallback to " + to + " (" + t.result->reason + ")",
-              t.result->rounds, t.result->rounds == 1 ? "" : "s");
+    log_.info(
+        "task {} negotiated: {} after {} round{}", t.task_id,
+        t.result->agreed ? "agreed on " + to : "fallback to " + to + " (" + t.result->reason + ")",
+        t.result->rounds, t.result->rounds == 1 ? "" : "s");
     if (log_.should_log(spdlog::level::debug)) {
       std::vector<std::string> ids;
       for (const auto& a : scenario_.agents) ids.push_back(a.id);
       log_.debug("transcript of task {}:\n{}", t.task_id, report::transcript_text(t, ids));
     }
   }
-  if (!out_.assignments.empty()) port_.publish(out_.assignments);  // every decision of a burst in one sample
+  if (!out_.assignments.empty())
+    port_.publish(out_.assignments);  // every decision of a burst in one sample
   for (const auto& r : out_.results) port_.publish(r);
   for (const auto& a : out_.assignments) {
     log_.debug("task {} → {}{}", a.task_id, scenario_.agents[a.assignee].id,
@@ -164,7 +173,8 @@ bool CoordinatorNode::all_heard() const {
 
 void CoordinatorNode::start_deciding(double now) {
   started_ = true;
-  for (const auto& t : early_) check(coordination_.on_task(t, now, out_), "a task request", t.task_id);
+  for (const auto& t : early_)
+    check(coordination_.on_task(t, now, out_), "a task request", t.task_id);
   early_.clear();
 }
 
@@ -177,9 +187,10 @@ void CoordinatorNode::assemble(double now) {
     last_waiting_ = now;
     std::string missing;
     for (std::size_t a = 0; a < n; ++a) missing += heard_[a] ? "" : " " + scenario_.agents[a].id;
-    log_.info("assembling: beliefs heard from {} of {} agents{}{}, {} of {} assignment readers matched",
-              std::count(heard_.begin(), heard_.end(), true), n, missing.empty() ? "" : " (missing:",
-              missing.empty() ? "" : missing + ")", readers, n);
+    log_.info(
+        "assembling: beliefs heard from {} of {} agents{}{}, {} of {} assignment readers matched",
+        std::count(heard_.begin(), heard_.end(), true), n,
+        missing.empty() ? "" : " (missing:", missing.empty() ? "" : missing + ")", readers, n);
   }
   if ((all_heard() && matched) || now - start_ > options_.assemble_timeout) {
     if (!(all_heard() && matched)) log_.warn("starting without the whole team");
@@ -195,24 +206,27 @@ void CoordinatorNode::tick(double now) {
   }
   // The task requests heard so far come again from the task source's durable history after a
   // rejoin: dropped here, not counted twice.
-  if (!started_ && now - start_ < options_.assemble_timeout && port_.check_handshakes(now)) early_.clear();
+  if (!started_ && now - start_ < options_.assemble_timeout && port_.check_handshakes(now))
+    early_.clear();
   if (coordination_.role() == Coordination::Role::Standby) {
     if (resuming_ && !started_) {
       if ((all_heard() && port_.decision_readers() >= static_cast<int>(scenario_.agents.size())) ||
           now - start_ > options_.assemble_timeout) {
         coordination_.take_over(now, out_);
-        log_.info("team assembled in {:.2f} s; resumed as the active coordinator: {} tasks unfinished, "
-                  "{} decisions in force published again",
-                  now - start_, coordination_.unfinished(), out_.assignments.size());
+        log_.info(
+            "team assembled in {:.2f} s; resumed as the active coordinator: {} tasks unfinished, "
+            "{} decisions in force published again",
+            now - start_, coordination_.unfinished(), out_.assignments.size());
         start_deciding(now);
         after_inputs();
       }
     } else if (primary_lost_at_ && now - *primary_lost_at_ >= options_.take_over_margin) {
       took_over_at_ = now;
       coordination_.take_over(now, out_);
-      log_.warn("took over as the active coordinator {:.3f} s after the primary was lost: {} tasks "
-                "unfinished, {} decisions in force published again",
-                now - *primary_lost_at_, coordination_.unfinished(), out_.assignments.size());
+      log_.warn(
+          "took over as the active coordinator {:.3f} s after the primary was lost: {} tasks "
+          "unfinished, {} decisions in force published again",
+          now - *primary_lost_at_, coordination_.unfinished(), out_.assignments.size());
       after_inputs();
     }
     return;  // a standby publishes nothing, not even its status
@@ -243,7 +257,8 @@ void CoordinatorNode::maybe_summarise(double now) {
     std::filesystem::rename(tmp, options_.summary);
     log_.info("summary written to {}", options_.summary);
   }
-  log_.info("{} tasks completed, {} lost", coordination_.counters().tasks_completed, coordination_.unfinished());
+  log_.info("{} tasks completed, {} lost", coordination_.counters().tasks_completed,
+            coordination_.unfinished());
   publish_status(true);
   if (!options_.stay && options_.stop) options_.stop();
 }
@@ -256,10 +271,12 @@ nlohmann::ordered_json CoordinatorNode::summary(double) const {
     alone.team.negotiation.enabled = false;
     TeamSimulation team(alone, alone.seed);
     team.run();
-    baseline = report::Baseline{"the same seed, negotiation off (the coordinator decides by the fallback rule)",
-                                team_total_reward(alone, team.coordinator), team.coordinator.counters().successes};
+    baseline = report::Baseline{
+        "the same seed, negotiation off (the coordinator decides by the fallback rule)",
+        team_total_reward(alone, team.coordinator), team.coordinator.counters().successes};
   }
-  auto s = report::team_summary_json(scenario_, coordination_, reports_, finished_at_ - start_, baseline, start_);
+  auto s = report::team_summary_json(scenario_, coordination_, reports_, finished_at_ - start_,
+                                     baseline, start_);
   if (took_over_at_) {
     s["failover"] = {{"primary_lost_at_s", *primary_lost_at_ - start_},
                      {"took_over_at_s", *took_over_at_ - start_},
@@ -272,8 +289,9 @@ void CoordinatorNode::publish_status(bool finished) {
   const auto& c = coordination_.counters();
   std::uint64_t rejected = 0;
   for (auto r : c.rejected) rejected += r;
-  port_.publish(CoordinatorStatus{options_.id, options_.incarnation, c.tasks_published, c.tasks_completed,
-                                  coordination_.unfinished(), rejected, finished, coordination_.beliefs_wanted()});
+  port_.publish(CoordinatorStatus{options_.id, options_.incarnation, c.tasks_published,
+                                  c.tasks_completed, coordination_.unfinished(), rejected, finished,
+                                  coordination_.beliefs_wanted()});
 }
 
 void CoordinatorNode::maybe_publish_status(double now) {
@@ -281,8 +299,8 @@ void CoordinatorNode::maybe_publish_status(double now) {
   // agent and tool reads it.
   if (now - last_status_ <= 0.2) return;
   const auto& c = coordination_.counters();
-  const auto progress =
-      std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_, coordination_.beliefs_wanted());
+  const auto progress = std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_,
+                                        coordination_.beliefs_wanted());
   if (progress != last_progress_ || now - last_status_ > 1.0) {
     last_status_ = now;
     last_progress_ = progress;

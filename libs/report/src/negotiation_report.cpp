@@ -12,7 +12,8 @@ std::string name_of(std::optional<AgentIndex> a, const std::vector<std::string>&
 
 }  // namespace
 
-nlohmann::ordered_json transcript_json(const negotiation::Transcript& t, const std::vector<std::string>& ids) {
+nlohmann::ordered_json transcript_json(const negotiation::Transcript& t,
+                                       const std::vector<std::string>& ids) {
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   for (const auto& e : t.entries) {
     entries.push_back({{"time", e.time},
@@ -37,13 +38,14 @@ std::string transcript_text(const negotiation::Transcript& t, const std::vector<
   for (const auto& e : t.entries) {
     std::string what = negotiation::to_string(e.event);
     if (e.candidate) what += " → " + name_of(e.candidate, ids);
-    out += fmt::format("  {:7.3f} s  round {:<2} {:<10} {:<22} {}\n", e.time, e.round, name_of(e.party, ids), what,
-                       e.detail);
+    out += fmt::format("  {:7.3f} s  round {:<2} {:<10} {:<22} {}\n", e.time, e.round,
+                       name_of(e.party, ids), what, e.detail);
   }
   if (t.result) {
-    out += fmt::format("result: task {} → {}, {} after {} round{}\n", t.task_id, name_of(t.result->assignee, ids),
-                       t.result->agreed ? "agreed" : "fallback (" + t.result->reason + ")", t.result->rounds,
-                       t.result->rounds == 1 ? "" : "s");
+    out += fmt::format("result: task {} → {}, {} after {} round{}\n", t.task_id,
+                       name_of(t.result->assignee, ids),
+                       t.result->agreed ? "agreed" : "fallback (" + t.result->reason + ")",
+                       t.result->rounds, t.result->rounds == 1 ? "" : "s");
   } else {
     out += "result: none\n";
   }

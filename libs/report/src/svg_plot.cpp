@@ -22,18 +22,29 @@ constexpr double kLegendRow = 18;
 // A white outline keeps labels readable where they cross markers or lines.
 constexpr const char* kHalo = "stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\"";
 
-const char* agent_colour(std::size_t agent) { return kPalette[agent % std::size(kPalette)]; }
+const char* agent_colour(std::size_t agent) {
+  return kPalette[agent % std::size(kPalette)];
+}
 
 std::string escape(std::string_view raw) {
   std::string out;
   out.reserve(raw.size());
   for (char c : raw) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -49,8 +60,8 @@ std::string text(double x, double y, std::string_view content, std::string_view 
 std::string line(double x1, double y1, double x2, double y2, std::string_view colour,
                  std::string_view attributes = {}) {
   return fmt::format(
-      "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\"{}{}/>\n", x1,
-      y1, x2, y2, colour, attributes.empty() ? "" : " ", attributes);
+      "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\"{}{}/>\n", x1, y1,
+      x2, y2, colour, attributes.empty() ? "" : " ", attributes);
 }
 
 // Starts with "<svg" (no XML prolog) so the text can also be inlined into HTML.
@@ -67,9 +78,7 @@ std::string document(double width, double height, const std::string& body) {
 struct Frame {
   double left = 0, top = 0, width = 0, height = 0;
   double px(double fraction) const { return left + std::clamp(fraction, 0.0, 1.0) * width; }
-  double py(double fraction) const {
-    return top + (1.0 - std::clamp(fraction, 0.0, 1.0)) * height;
-  }
+  double py(double fraction) const { return top + (1.0 - std::clamp(fraction, 0.0, 1.0)) * height; }
 };
 
 struct Tick {
@@ -94,9 +103,8 @@ std::vector<Tick> log_ticks(long last) {
 }
 
 // `y_label_gap`: from the frame to the y label, room for the tick labels.
-std::string axes(const Frame& f, const std::vector<Tick>& x_ticks,
-                 const std::vector<Tick>& y_ticks, std::string_view x_label,
-                 std::string_view y_label, double y_label_gap = 38) {
+std::string axes(const Frame& f, const std::vector<Tick>& x_ticks, const std::vector<Tick>& y_ticks,
+                 std::string_view x_label, std::string_view y_label, double y_label_gap = 38) {
   std::string out = fmt::format(
       "<g class=\"axes\">\n<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
       "fill=\"none\" stroke=\"{}\"/>\n",
@@ -113,8 +121,8 @@ std::string axes(const Frame& f, const std::vector<Tick>& x_ticks,
   out += text(f.px(0.5), bottom + 34, x_label, "text-anchor=\"middle\"");
   const double label_x = f.left - y_label_gap;
   out += text(label_x, f.py(0.5), y_label,
-              fmt::format("text-anchor=\"middle\" transform=\"rotate(-90 {:.1f} {:.1f})\"",
-                          label_x, f.py(0.5)));
+              fmt::format("text-anchor=\"middle\" transform=\"rotate(-90 {:.1f} {:.1f})\"", label_x,
+                          f.py(0.5)));
   return out + "</g>\n";
 }
 
@@ -340,15 +348,16 @@ struct LogAxis {
   }
 };
 
-std::string log_log_series(const PlotSeries& series, std::size_t index, const Frame& f, const LogAxis& x,
-                           const LogAxis& y) {
+std::string log_log_series(const PlotSeries& series, std::size_t index, const Frame& f,
+                           const LogAxis& x, const LogAxis& y) {
   const char* colour = agent_colour(index);
   std::string points, markers;
   for (const auto& p : series.points) {
     if (!plottable(p)) continue;
     const double px = f.px(x.fraction(p.first)), py = f.py(y.fraction(p.second));
     points += fmt::format("{}{:.1f},{:.1f}", points.empty() ? "" : " ", px, py);
-    if (!series.dashed) markers += success_marker(px, py, colour, fmt::format("point series-{}", index));
+    if (!series.dashed)
+      markers += success_marker(px, py, colour, fmt::format("point series-{}", index));
   }
   return fmt::format(
       "<polyline class=\"series series-{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" "
@@ -380,7 +389,8 @@ std::string log_log_svg(const LogLogPlot& plot) {
     const char* colour = agent_colour(i);
     legend += legend_entry(lx, ly, fmt::format("series-{}", i),
                            line(lx - 8, ly, lx + 8, ly, colour,
-                                series.dashed ? fmt::format("stroke-width=\"1.5\" {}", kDashes) : "stroke-width=\"1.5\""),
+                                series.dashed ? fmt::format("stroke-width=\"1.5\" {}", kDashes)
+                                              : "stroke-width=\"1.5\""),
                            series.name);
   }
   return document(kLogWidth, kLogHeight, body + legend + "</g>\n");
@@ -404,17 +414,17 @@ std::string convergence_svg(const ConvergenceResult& result) {
   // At least one decade, so a short (or empty) run still gets a usable axis.
   long last = 10;
   if (!trajectory.empty()) {
-    last = std::max({last, static_cast<long>(trajectory.size()),
-                     static_cast<long>(trajectory.back().tasks)});
+    last = std::max(
+        {last, static_cast<long>(trajectory.size()), static_cast<long>(trajectory.back().tasks)});
   }
   // One panel per dimension; an empty result still shows one set of axes.
   const int traced = trajectory.empty() ? 0 : trajectory.front().bounds.dimensions();
   const int dims = std::max({1, static_cast<int>(result.truth.size()), traced});
 
-  std::string body = text(kConvLeft + kConvPlotWidth / 2, 28,
-                          fmt::format("Bounds of {} closing in on the true capabilities",
-                                      result.trustee),
-                          "text-anchor=\"middle\" font-size=\"13\"");
+  std::string body =
+      text(kConvLeft + kConvPlotWidth / 2, 28,
+           fmt::format("Bounds of {} closing in on the true capabilities", result.trustee),
+           "text-anchor=\"middle\" font-size=\"13\"");
   for (int d = 0; d < dims; ++d) {
     body += convergence_panel(result, d, kConvTop + d * kConvPanelStep, last);
   }

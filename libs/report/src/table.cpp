@@ -28,8 +28,8 @@ std::string simulation_table(const Scenario& scenario, const SimulationResult& r
   out += "cells: median / mean ± sd over runs; percent except total reward and regret\n\n";
   std::size_t width = 6;
   for (const auto& m : result.methods) width = std::max(width, m.name.size());
-  const char* headers[] = {"team perf %",  "team total reward %", "human perf %", "robot perf %",
-                           "human share %", "total reward",       "regret"};
+  const char* headers[] = {"team perf %",   "team total reward %", "human perf %", "robot perf %",
+                           "human share %", "total reward",        "regret"};
   std::size_t h = 0;
   for (Metric metric : kMetrics) {
     const bool percent = metric != Metric::TotalReward && metric != Metric::Regret;
@@ -52,12 +52,15 @@ std::string convergence_table(const ConvergenceResult& result) {
   auto row = [&](const ConvergencePoint& p) {
     const Vector off = bound_offset(p.bounds, result.truth);
     std::string offsets;
-    for (Eigen::Index i = 0; i < off.size(); ++i) offsets += fmt::format("{}{:.3f}", i ? " " : "", off[i]);
-    out += fmt::format("{:>7}  {:<40}  {:<24}  {:.2e}\n", p.tasks, bounds_text(p.bounds), offsets, p.loss);
+    for (Eigen::Index i = 0; i < off.size(); ++i)
+      offsets += fmt::format("{}{:.3f}", i ? " " : "", off[i]);
+    out += fmt::format("{:>7}  {:<40}  {:<24}  {:.2e}\n", p.tasks, bounds_text(p.bounds), offsets,
+                       p.loss);
   };
   for (const auto& p : result.checkpoints) row(p);
   if (!result.trajectory.empty() &&
-      (result.checkpoints.empty() || result.checkpoints.back().tasks != result.trajectory.back().tasks)) {
+      (result.checkpoints.empty() ||
+       result.checkpoints.back().tasks != result.trajectory.back().tasks)) {
     row(result.trajectory.back());
   }
   return out;

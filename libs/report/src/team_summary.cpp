@@ -10,7 +10,8 @@ namespace trustalloc::report {
 
 nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordination& coordination,
                                          const std::vector<AgentReport>& agents,
-                                         double duration_seconds, const std::optional<Baseline>& baseline,
+                                         double duration_seconds,
+                                         const std::optional<Baseline>& baseline,
                                          double started_at) {
   const CoordinationCounters& c = coordination.counters();
   const std::size_t n = scenario.agents.size();
@@ -21,7 +22,8 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
     if (e->state == TaskState::Queued || e->state == TaskState::Deciding) continue;
     ++tasks[e->assignee];
     if (e->state == TaskState::Succeeded) ++successes[e->assignee];
-    assignments.push_back({{"task", id}, {"agent", scenario.agents[e->assignee].id},
+    assignments.push_back({{"task", id},
+                           {"agent", scenario.agents[e->assignee].id},
                            {"success", e->state == TaskState::Succeeded},
                            {"agreed", e->agreed},
                            {"negotiation_rounds", e->negotiation_rounds}});
@@ -60,8 +62,9 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
         {"executed", agents[a].status ? agents[a].status->executed : 0},
         {"rejected_samples", agents[a].status ? agents[a].status->rejected : 0},
         {"lost", agents[a].lost},
-        {"true_capabilities", std::vector<double>(spec.capabilities.data(),
-                                                  spec.capabilities.data() + spec.capabilities.size())},
+        {"true_capabilities",
+         std::vector<double>(spec.capabilities.data(),
+                             spec.capabilities.data() + spec.capabilities.size())},
         {"learned_bounds", bounds_json(mirror[viewer].beliefs[a])},
         {"learned_by", scenario.agents[viewer].id},
         {"beliefs", beliefs}};
@@ -75,7 +78,9 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
       {"rounds", c.negotiation_rounds},
       {"agreements", c.negotiated_agreements},
       {"fallbacks", c.fallbacks},
-      {"mean_rounds", c.negotiations ? static_cast<double>(c.negotiation_rounds) / static_cast<double>(c.negotiations) : 0.0}};
+      {"mean_rounds", c.negotiations ? static_cast<double>(c.negotiation_rounds) /
+                                           static_cast<double>(c.negotiations)
+                                     : 0.0}};
   nlohmann::ordered_json base = nullptr;
   if (baseline) {
     base = {{"description", baseline->description},
@@ -87,11 +92,13 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
   for (const auto& f : coordination.faults()) {
     nlohmann::ordered_json reallocated = nlohmann::ordered_json::array();
     for (auto id : f.reallocated) reallocated.push_back(id);
-    faults.push_back({{"agent", scenario.agents[f.agent].id},
-                      {"lost_at_s", f.lost_at - started_at},
-                      {"back_at_s", f.back_at ? nlohmann::ordered_json(*f.back_at - started_at) : nullptr},
-                      {"reallocated", reallocated},
-                      {"reallocation_after_s", f.reallocated_at ? nlohmann::ordered_json(*f.reallocated_at - f.lost_at) : nullptr}});
+    faults.push_back(
+        {{"agent", scenario.agents[f.agent].id},
+         {"lost_at_s", f.lost_at - started_at},
+         {"back_at_s", f.back_at ? nlohmann::ordered_json(*f.back_at - started_at) : nullptr},
+         {"reallocated", reallocated},
+         {"reallocation_after_s",
+          f.reallocated_at ? nlohmann::ordered_json(*f.reallocated_at - f.lost_at) : nullptr}});
   }
   return {{"scenario", scenario.name},
           {"seed", scenario.seed},
@@ -120,26 +127,32 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
           {"timeouts", c.timeouts},
           {"preferences_asked", c.asked},
           {"preferences_predicted", c.predicted},
-          {"belief_updates", {{"full", c.belief_full}, {"deltas", c.belief_deltas},
-                              {"delta_entries", c.belief_delta_entries}, {"gaps", c.belief_gaps}}},
+          {"belief_updates",
+           {{"full", c.belief_full},
+            {"deltas", c.belief_deltas},
+            {"delta_entries", c.belief_delta_entries},
+            {"gaps", c.belief_gaps}}},
           {"rejected", rejected},
           {"agents", per_agent},
           {"assignments", assignments}};
 }
 
 std::string team_summary_table(const nlohmann::ordered_json& s) {
-  std::string out = fmt::format(
-      "team {} — {} of {} tasks completed in {:.2f} s ({} protocol)\n", s.value("scenario", "?"),
-      s.value("tasks_completed", 0), s.value("tasks_expected", 0), s.value("duration_s", 0.0),
-      s.value("protocol", "?"));
-  out += fmt::format("lost {}  duplicated {}  agreements {}  disagreements {}  timeouts {}  rejected samples {}\n",
-                     s.value("tasks_lost", 0), s.value("tasks_duplicated", 0), s.value("agreements", 0),
-                     s.value("disagreements", 0), s.value("timeouts", 0), s["rejected"].value("total", 0));
-  out += fmt::format("negotiations {} ({} rounds; {} agreed, {} fallbacks)  team total reward {:.3f}",
-                     s.value("negotiations", 0), s.value("rounds", 0), s.value("negotiated_agreements", 0),
-                     s.value("fallbacks", 0), s.value("team_total_reward", 0.0));
+  std::string out = fmt::format("team {} — {} of {} tasks completed in {:.2f} s ({} protocol)\n",
+                                s.value("scenario", "?"), s.value("tasks_completed", 0),
+                                s.value("tasks_expected", 0), s.value("duration_s", 0.0),
+                                s.value("protocol", "?"));
+  out += fmt::format(
+      "lost {}  duplicated {}  agreements {}  disagreements {}  timeouts {}  rejected samples {}\n",
+      s.value("tasks_lost", 0), s.value("tasks_duplicated", 0), s.value("agreements", 0),
+      s.value("disagreements", 0), s.value("timeouts", 0), s["rejected"].value("total", 0));
+  out += fmt::format(
+      "negotiations {} ({} rounds; {} agreed, {} fallbacks)  team total reward {:.3f}",
+      s.value("negotiations", 0), s.value("rounds", 0), s.value("negotiated_agreements", 0),
+      s.value("fallbacks", 0), s.value("team_total_reward", 0.0));
   if (s.contains("baseline") && s["baseline"].is_object()) {
-    out += fmt::format(" (negotiation off, same seed: {:.3f})", s["baseline"].value("team_total_reward", 0.0));
+    out += fmt::format(" (negotiation off, same seed: {:.3f})",
+                       s["baseline"].value("team_total_reward", 0.0));
   }
   out += "\n\n";
   out += fmt::format("{:<10} {:<6} {:>6} {:>9} {:>8}  {:<22} {}\n", "agent", "kind", "tasks",
@@ -151,10 +164,10 @@ std::string team_summary_table(const nlohmann::ordered_json& s) {
       bounds += fmt::format("[{:.2f}, {:.2f}] ", b[0].get<double>(), b[1].get<double>());
     }
     const double tasks = a["tasks"].get<double>();
-    out += fmt::format("{:<10} {:<6} {:>6} {:>9} {:>8.1f}  {:<22} {}\n", id,
-                       a["kind"].get<std::string>(), a["tasks"].get<std::uint64_t>(),
-                       a["successes"].get<std::uint64_t>(),
-                       tasks > 0 ? 100.0 * a["successes"].get<double>() / tasks : 0.0, truth, bounds);
+    out += fmt::format(
+        "{:<10} {:<6} {:>6} {:>9} {:>8.1f}  {:<22} {}\n", id, a["kind"].get<std::string>(),
+        a["tasks"].get<std::uint64_t>(), a["successes"].get<std::uint64_t>(),
+        tasks > 0 ? 100.0 * a["successes"].get<double>() / tasks : 0.0, truth, bounds);
   }
   return out;
 }

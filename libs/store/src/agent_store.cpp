@@ -42,17 +42,22 @@ CREATE TABLE IF NOT EXISTS beliefs (
 }  // namespace
 
 struct AgentStore::Impl {
-  Impl(const std::string& path, const Scenario& s, AgentIndex me) : db(path), scenario(s), self(me) {
+  Impl(const std::string& path, const Scenario& s, AgentIndex me)
+      : db(path), scenario(s), self(me) {
     db.exec(kCommonSchema);
     db.exec(kSchema);
     // A database belongs to one agent of one team: refuse to mix another's evidence in.
-    check_meta(db, {{"role", "agent"}, {"agent", s.agents[me].id}, {"team", team_ids(s)}, {"dimensions", std::to_string(s.dimensions)},
+    check_meta(db, {{"role", "agent"},
+                    {"agent", s.agents[me].id},
+                    {"team", team_ids(s)},
+                    {"dimensions", std::to_string(s.dimensions)},
                     {"schema", "1"}});
   }
 
   AgentIndex index_of(const std::string& id) const {
     const std::size_t a = scenario.agent_index(id);
-    if (a == scenario.agents.size()) throw StoreError(db.path() + ": unknown agent '" + id + "' in the state database");
+    if (a == scenario.agents.size())
+      throw StoreError(db.path() + ": unknown agent '" + id + "' in the state database");
     return a;
   }
 
@@ -69,7 +74,8 @@ AgentStore::~AgentStore() = default;
 AgentStore::Saved AgentStore::load() const {
   Saved saved;
   sql::Statement a(impl_->db,
-                   "SELECT task_id, assignee, requirements, agreed, sequence_number FROM assignments ORDER BY seq");
+                   "SELECT task_id, assignee, requirements, agreed, sequence_number FROM "
+                   "assignments ORDER BY seq");
   while (a.step()) {
     Assignment x;
     x.task_id = static_cast<std::uint64_t>(a.integer(0));
@@ -80,7 +86,8 @@ AgentStore::Saved AgentStore::load() const {
     saved.accepted.push_back(std::move(x));
   }
   sql::Statement o(impl_->db,
-                   "SELECT task_id, assignee, requirements, success, own, observed, published FROM outcomes ORDER BY seq");
+                   "SELECT task_id, assignee, requirements, success, own, observed, published FROM "
+                   "outcomes ORDER BY seq");
   while (o.step()) {
     LearnedOutcome x;
     x.task_id = static_cast<std::uint64_t>(o.integer(0));
@@ -95,12 +102,13 @@ AgentStore::Saved AgentStore::load() const {
   return saved;
 }
 
-void AgentStore::save(const std::vector<Assignment>& accepted, const std::vector<LearnedOutcome>& learned,
-                      const BeliefUpdate& changed) {
+void AgentStore::save(const std::vector<Assignment>& accepted,
+                      const std::vector<LearnedOutcome>& learned, const BeliefUpdate& changed) {
   const auto& agents = impl_->scenario.agents;
   sql::Transaction tx(impl_->db);
   sql::Statement a(impl_->db,
-                   "INSERT OR REPLACE INTO assignments (task_id, assignee, requirements, agreed, sequence_number) "
+                   "INSERT OR REPLACE INTO assignments (task_id, assignee, requirements, agreed, "
+                   "sequence_number) "
                    "VALUES (?, ?, ?, ?, ?)");
   for (const auto& x : accepted) {
     a.bind(1, static_cast<std::int64_t>(x.task_id))

@@ -22,18 +22,23 @@ CREATE TABLE IF NOT EXISTS tasks (
 
 const char* state_name(TaskState s) {
   switch (s) {
-    case TaskState::Queued: return "queued";
-    case TaskState::Deciding: return "deciding";
-    case TaskState::Assigned: return "assigned";
-    case TaskState::Succeeded: return "succeeded";
-    case TaskState::Failed: return "failed";
+    case TaskState::Queued:
+      return "queued";
+    case TaskState::Deciding:
+      return "deciding";
+    case TaskState::Assigned:
+      return "assigned";
+    case TaskState::Succeeded:
+      return "succeeded";
+    case TaskState::Failed:
+      return "failed";
   }
   return "queued";
 }
 
 TaskState state_of(const std::string& name, const std::string& path) {
-  for (TaskState s : {TaskState::Queued, TaskState::Deciding, TaskState::Assigned, TaskState::Succeeded,
-                      TaskState::Failed}) {
+  for (TaskState s : {TaskState::Queued, TaskState::Deciding, TaskState::Assigned,
+                      TaskState::Succeeded, TaskState::Failed}) {
     if (name == state_name(s)) return s;
   }
   throw StoreError(path + ": damaged task state '" + name + "'");
@@ -45,7 +50,9 @@ struct LedgerStore::Impl {
   Impl(const std::string& path, const Scenario& s) : db(path), scenario(s) {
     db.exec(kCommonSchema);
     db.exec(kSchema);
-    check_meta(db, {{"role", "coordinator"}, {"team", team_ids(s)}, {"dimensions", std::to_string(s.dimensions)},
+    check_meta(db, {{"role", "coordinator"},
+                    {"team", team_ids(s)},
+                    {"dimensions", std::to_string(s.dimensions)},
                     {"schema", "1"}});
   }
   sql::Database db;
@@ -59,9 +66,10 @@ LedgerStore::~LedgerStore() = default;
 
 std::vector<LedgerRecord> LedgerStore::load() const {
   std::vector<LedgerRecord> out;
-  sql::Statement q(impl_->db,
-                   "SELECT task_id, requirements, state, assignee, agreed, negotiation_rounds, sequence_number "
-                   "FROM tasks ORDER BY arrival");
+  sql::Statement q(
+      impl_->db,
+      "SELECT task_id, requirements, state, assignee, agreed, negotiation_rounds, sequence_number "
+      "FROM tasks ORDER BY arrival");
   while (q.step()) {
     LedgerRecord r;
     r.task_id = static_cast<std::uint64_t>(q.integer(0));
@@ -69,7 +77,8 @@ std::vector<LedgerRecord> LedgerStore::load() const {
     r.entry.state = state_of(q.text(2), path_);
     if (r.entry.state != TaskState::Queued && r.entry.state != TaskState::Deciding) {
       const std::size_t a = impl_->scenario.agent_index(q.text(3));
-      if (a == impl_->scenario.agents.size()) throw StoreError(path_ + ": unknown agent '" + q.text(3) + "' in the ledger");
+      if (a == impl_->scenario.agents.size())
+        throw StoreError(path_ + ": unknown agent '" + q.text(3) + "' in the ledger");
       r.entry.assignee = a;
     }
     r.entry.agreed = q.integer(4) != 0;
@@ -85,11 +94,14 @@ void LedgerStore::save(const std::vector<LedgerRecord>& changed) {
   const auto& agents = impl_->scenario.agents;
   sql::Transaction tx(impl_->db);
   // An upsert keeps the row (and so the arrival order) of a task seen before.
-  sql::Statement s(impl_->db,
-                   "INSERT INTO tasks (task_id, requirements, state, assignee, agreed, negotiation_rounds, sequence_number) "
-                   "VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT(task_id) DO UPDATE SET state = excluded.state, "
-                   "assignee = excluded.assignee, agreed = excluded.agreed, "
-                   "negotiation_rounds = excluded.negotiation_rounds, sequence_number = excluded.sequence_number");
+  sql::Statement s(
+      impl_->db,
+      "INSERT INTO tasks (task_id, requirements, state, assignee, agreed, negotiation_rounds, "
+      "sequence_number) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT(task_id) DO UPDATE SET state = excluded.state, "
+      "assignee = excluded.assignee, agreed = excluded.agreed, "
+      "negotiation_rounds = excluded.negotiation_rounds, sequence_number = "
+      "excluded.sequence_number");
   for (const LedgerRecord& r : changed) {
     const bool decided = r.entry.state != TaskState::Queued && r.entry.state != TaskState::Deciding;
     s.bind(1, static_cast<std::int64_t>(r.task_id))

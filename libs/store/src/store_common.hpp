@@ -56,10 +56,10 @@ inline std::string team_ids(const Scenario& s) {
   return ids;
 }
 
-
 /// Each (key, value) must be the one stored, or is stored when absent; a mismatch throws a
 /// StoreError naming the file, the key and both values.
-inline void check_meta(sql::Database& db, const std::vector<std::pair<std::string, std::string>>& expected) {
+inline void check_meta(sql::Database& db,
+                       const std::vector<std::pair<std::string, std::string>>& expected) {
   sql::Statement get(db, "SELECT value FROM meta WHERE key = ?");
   sql::Statement put(db, "INSERT INTO meta (key, value) VALUES (?, ?)");
   for (const auto& [key, value] : expected) {
@@ -67,7 +67,8 @@ inline void check_meta(sql::Database& db, const std::vector<std::pair<std::strin
     if (get.step()) {
       const std::string held = get.text(0);
       if (held != value) {
-        throw StoreError(db.path() + ": the state database is for " + key + " '" + held + "', not '" + value + "'");
+        throw StoreError(db.path() + ": the state database is for " + key + " '" + held +
+                         "', not '" + value + "'");
       }
     } else {
       put.bind(1, key).bind(2, value).run();

@@ -11,15 +11,17 @@ namespace trustalloc::service {
 
 bool DdsAgentPort::coordinator_ready(double now) {
   handshakes_.check(bus_, now, log_);
-  return bus_.matched_readers(dds::Topic::Outcomes) >= 1 && bus_.matched_readers(dds::Topic::Beliefs) >= 1 &&
-         bus_.matched_writers(dds::Topic::Assignments) >= 1 && bus_.matched_writers(dds::Topic::Results) >= 1 &&
-         handshakes_.settled(bus_, now);
+  return bus_.matched_readers(dds::Topic::Outcomes) >= 1 &&
+         bus_.matched_readers(dds::Topic::Beliefs) >= 1 &&
+         bus_.matched_writers(dds::Topic::Assignments) >= 1 &&
+         bus_.matched_writers(dds::Topic::Results) >= 1 && handshakes_.settled(bus_, now);
 }
 
 std::string DdsAgentPort::waiting_for() const {
-  return fmt::format("outcomes {} and beliefs {} readers, assignments {} and results {} writers matched",
-                     bus_.matched_readers(dds::Topic::Outcomes), bus_.matched_readers(dds::Topic::Beliefs),
-                     bus_.matched_writers(dds::Topic::Assignments), bus_.matched_writers(dds::Topic::Results));
+  return fmt::format(
+      "outcomes {} and beliefs {} readers, assignments {} and results {} writers matched",
+      bus_.matched_readers(dds::Topic::Outcomes), bus_.matched_readers(dds::Topic::Beliefs),
+      bus_.matched_writers(dds::Topic::Assignments), bus_.matched_writers(dds::Topic::Results));
 }
 
 dds::RejectionHandler agent_rejections(EventLoop& loop, node::AgentNode* const& node) {
@@ -30,12 +32,15 @@ dds::RejectionHandler agent_rejections(EventLoop& loop, node::AgentNode* const& 
   };
 }
 
-void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario, AgentIndex self,
-               spdlog::logger& log, std::function<void(const Assignment&)> receipt) {
+void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario,
+               AgentIndex self, spdlog::logger& log,
+               std::function<void(const Assignment&)> receipt) {
   // A late reader of our beliefs (a standby or restarted coordinator, `team status`) missed the
   // deltas so far: the next update carries every belief.
-  bus.on_reader_matched(dds::Topic::Beliefs, [&] { loop.post([&] { node.on_beliefs_reader_joined(); }); });
-  for (auto t : {dds::Topic::Outcomes, dds::Topic::Beliefs, dds::Topic::Preferences, dds::Topic::AgentStatus}) {
+  bus.on_reader_matched(dds::Topic::Beliefs,
+                        [&] { loop.post([&] { node.on_beliefs_reader_joined(); }); });
+  for (auto t : {dds::Topic::Outcomes, dds::Topic::Beliefs, dds::Topic::Preferences,
+                 dds::Topic::AgentStatus}) {
     bus.advertise(t);
   }
   if (scenario.team.negotiation.enabled) bus.advertise(dds::Topic::NegotiationReplies);
@@ -53,15 +58,18 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
       loop.run_or_post([&node, a] { node.on_direct_assignment(a); });
     });
   } catch (const std::exception& e) {  // an optimisation: the broadcast carries every decision
-    log.warn("direct delivery of decisions is off ({}): with DDS Security, credentials made before "
-             "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again",
-             e.what());
+    log.warn(
+        "direct delivery of decisions is off ({}): with DDS Security, credentials made before "
+        "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again",
+        e.what());
   }
   // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
   // learns its peers, from one writer instead of every teammate's (docs/architecture.md, "Who
   // reads what"); also the catch-up of an agent that starts, restarts or was cut off.
   bus.on_result([&](const TaskResult& r) { loop.run_or_post([&node, r] { node.on_result(r); }); });
-  bus.on_coordinator_status([&](const CoordinatorStatus& s) { loop.post([&node, s] { node.on_coordinator_status(s); }); });
+  bus.on_coordinator_status([&](const CoordinatorStatus& s) {
+    loop.post([&node, s] { node.on_coordinator_status(s); });
+  });
   if (scenario.team.negotiation.enabled) {
     // Rounds come to this agent alone when it is a party (a coordinator whose credentials lack
     // the direct topic broadcasts them instead).
@@ -70,13 +78,17 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
     try {
       bus.on_direct_call(self, on_call);
     } catch (const std::exception& e) {
-      log.warn("negotiation rounds sent to this agent alone are off ({}): with DDS Security, credentials "
-               "made before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc security init` again",
-               e.what());
+      log.warn(
+          "negotiation rounds sent to this agent alone are off ({}): with DDS Security, "
+          "credentials "
+          "made before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc "
+          "security init` again",
+          e.what());
     }
   }
   if (scenario.team.protocol == Protocol::Ask) {  // predicted preferences need no announcements
-    bus.on_announcement([&](const TaskAnnouncement& a) { loop.post([&node, a] { node.on_announcement(a); }); });
+    bus.on_announcement(
+        [&](const TaskAnnouncement& a) { loop.post([&node, a] { node.on_announcement(a); }); });
   }
   EventLoop::Hooks hooks;
   hooks.tick = [&] {
@@ -106,8 +118,10 @@ std::optional<bool> read_answer(const Assignment& task, const std::string& self,
   std::string line;
   while (std::getline(std::cin, line)) {
     for (auto& c : line) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (line == "s" || line == "success" || line == "1" || line == "y" || line == "yes") return true;
-    if (line == "f" || line == "failure" || line == "0" || line == "n" || line == "no") return false;
+    if (line == "s" || line == "success" || line == "1" || line == "y" || line == "yes")
+      return true;
+    if (line == "f" || line == "failure" || line == "0" || line == "n" || line == "no")
+      return false;
     if (line.empty() || line[0] == '#') continue;
     std::cerr << "  please answer s or f (got '" << line << "')\n";
   }
@@ -116,7 +130,8 @@ std::optional<bool> read_answer(const Assignment& task, const std::string& self,
 
 }  // namespace
 
-PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::string self, bool prompt) {
+PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::string self,
+                             bool prompt) {
   // The loop and the node outlive every use: after a stop the thread touches nothing.
   thread_ = std::thread([q = queue_, &loop, &node, self = std::move(self), prompt] {
     for (;;) {

@@ -4,7 +4,8 @@ namespace trustalloc::service {
 
 DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, spdlog::logger& log)
     : bus_(bus), log_(log) {
-  for (auto t : {dds::Topic::Assignments, dds::Topic::CoordinatorStatus, dds::Topic::Results}) bus_.advertise(t);
+  for (auto t : {dds::Topic::Assignments, dds::Topic::CoordinatorStatus, dds::Topic::Results})
+    bus_.advertise(t);
   // Only the ask protocol announces tasks; a writer nobody needs still asserts its liveliness to
   // every agent four times a second.
   if (scenario.team.protocol == Protocol::Ask) bus_.advertise(dds::Topic::Announcements);
@@ -14,20 +15,22 @@ DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, 
     bus_.advertise(dds::Topic::DirectAssignments);
     direct_ = true;
   } catch (const std::exception& e) {
-    log_.warn("direct delivery of decisions is off ({}); decisions go on the broadcast only. With DDS "
-              "Security, credentials made before trustalloc/direct_assignments existed lack it: run "
-              "`trustalloc security init` again",
-              e.what());
+    log_.warn(
+        "direct delivery of decisions is off ({}); decisions go on the broadcast only. With DDS "
+        "Security, credentials made before trustalloc/direct_assignments existed lack it: run "
+        "`trustalloc security init` again",
+        e.what());
   }
   if (!scenario.team.negotiation.enabled) return;
   try {
     bus_.advertise(dds::Topic::DirectCalls);
     direct_calls_ = true;
   } catch (const std::exception& e) {  // as for direct delivery: the broadcast does it all
-    log_.warn("negotiation rounds go to every agent, not only the parties ({}). With DDS Security, "
-              "credentials made before trustalloc/direct_negotiation_calls existed lack it: run "
-              "`trustalloc security init` again",
-              e.what());
+    log_.warn(
+        "negotiation rounds go to every agent, not only the parties ({}). With DDS Security, "
+        "credentials made before trustalloc/direct_negotiation_calls existed lack it: run "
+        "`trustalloc security init` again",
+        e.what());
     bus_.advertise(dds::Topic::NegotiationCalls);
   }
   bus_.advertise(dds::Topic::NegotiationTranscripts);
@@ -50,26 +53,30 @@ void DdsCoordinatorPort::publish(const std::vector<Assignment>& decisions) {
 dds::RejectionHandler coordinator_rejections(EventLoop& loop, node::CoordinatorNode* const& node) {
   return [&loop, &node](Rejection r, dds::Topic t, const std::string& sender) {
     loop.post([&node, r, t, sender] {
-      if (node) node->on_rejected(r, dds::topic_name(t), sender, t == dds::Topic::NegotiationReplies, monotonic_seconds());
+      if (node)
+        node->on_rejected(r, dds::topic_name(t), sender, t == dds::Topic::NegotiationReplies,
+                          monotonic_seconds());
     });
   };
 }
 
-void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node, const Scenario& scenario,
-                     bool standby, spdlog::logger& log) {
+void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node,
+                     const Scenario& scenario, bool standby, spdlog::logger& log) {
   // Each input is handled on the event thread, stamped when it runs.
   auto later = [&loop, &node](auto input) {
     return [&loop, &node, input](const auto& m) {
       loop.post([&node, input, m] { (node.*input)(m, monotonic_seconds()); });
     };
   };
-  if (scenario.team.negotiation.enabled) bus.on_negotiation_reply(later(&node::CoordinatorNode::on_reply));
+  if (scenario.team.negotiation.enabled)
+    bus.on_negotiation_reply(later(&node::CoordinatorNode::on_reply));
   // A task request is decided on the DDS thread that delivered it when the event thread is idle
   // (EventLoop::run_or_post): the decision goes out without waking another thread.
   bus.on_task_request([&](const TaskRequest& t) {
     const double heard_at = monotonic_seconds();
     loop.run_or_post([&, t, heard_at] {
-      log.debug("task {} heard at {:.6f}, handled at {:.6f}", t.task_id, heard_at, monotonic_seconds());
+      log.debug("task {} heard at {:.6f}, handled at {:.6f}", t.task_id, heard_at,
+                monotonic_seconds());
       node.on_task(t, monotonic_seconds());
     });
   });
@@ -92,7 +99,9 @@ void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node
   });
   EventLoop::Hooks hooks;
   hooks.tick_period = std::chrono::milliseconds(20);
-  hooks.after_jobs = [&] { node.after_inputs(); };  // every decision of a burst of inputs in one sample
+  hooks.after_jobs = [&] {
+    node.after_inputs();
+  };  // every decision of a burst of inputs in one sample
   hooks.tick = [&] { node.tick(monotonic_seconds()); };
   loop.run(hooks);
 }

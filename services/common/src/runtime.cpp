@@ -13,7 +13,9 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+}
 
 }  // namespace
 
@@ -42,8 +44,12 @@ void install_stop_handlers() {
   });
 }
 
-bool stop_requested() { return g_stop.load(); }
-void request_stop() { g_stop.store(true); }
+bool stop_requested() {
+  return g_stop.load();
+}
+void request_stop() {
+  g_stop.store(true);
+}
 
 std::shared_ptr<spdlog::logger> make_logger(const std::string& name) {
   if (auto existing = spdlog::get(name)) return existing;
@@ -89,12 +95,13 @@ bool EventLoop::run_or_post(std::function<void()> job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (quit_) return false;  // as a post would: never run
-    batch.swap(jobs_);  // what was queued first runs first
+    batch.swap(jobs_);        // what was queued first runs first
   }
   owner_.store(std::this_thread::get_id());
   run_batch(batch, &job);
   // The coalesced hook too, when its gap allows: the loop thread is not woken at all.
-  if (coalesced_pending_ && std::chrono::steady_clock::now() - last_coalesced_ >= hooks_->coalesce_gap) {
+  if (coalesced_pending_ &&
+      std::chrono::steady_clock::now() - last_coalesced_ >= hooks_->coalesce_gap) {
     if (hooks_->coalesced) guarded("publishing the state", hooks_->coalesced);
     coalesced_pending_ = false;
     last_coalesced_ = std::chrono::steady_clock::now();

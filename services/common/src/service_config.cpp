@@ -26,7 +26,8 @@ dds::Transport parse_transport(const std::string& value, const config::YamlNode*
 std::string parse_discovery_server(const std::string& value, const config::YamlNode* at) {
   const char* expected = "IPv4:PORT of a Fast DDS discovery server, e.g. 10.77.0.1:11811";
   const auto colon = value.rfind(':');
-  bool ok = colon != std::string::npos && colon > 0 && colon + 1 < value.size() && colon + 6 >= value.size();
+  bool ok = colon != std::string::npos && colon > 0 && colon + 1 < value.size() &&
+            colon + 6 >= value.size();
   if (ok) {
     in_addr address{};
     ok = inet_pton(AF_INET, value.substr(0, colon).c_str(), &address) == 1;
@@ -36,7 +37,8 @@ std::string parse_discovery_server(const std::string& value, const config::YamlN
   }
   if (ok) return value;
   if (at) at->fail(expected);
-  throw config::ConfigError("--discovery-server", 0, 0, "discovery_server", expected, "'" + value + "'");
+  throw config::ConfigError("--discovery-server", 0, 0, "discovery_server", expected,
+                            "'" + value + "'");
 }
 
 // A path in a config file is relative to that file.
@@ -63,18 +65,22 @@ ConfigFlags::ConfigFlags(CLI::App& app) {
   app.add_option("--config", config_file_, "Service config (YAML): scenario, domain, qos, ...")
       ->check(CLI::ExistingFile);
   app.add_option("--scenario", scenario_, "Team scenario file (overrides the config)");
-  app.add_option("--domain", domain_, "DDS domain id (overrides the config)")->check(CLI::Range(0, 232));
+  app.add_option("--domain", domain_, "DDS domain id (overrides the config)")
+      ->check(CLI::Range(0, 232));
   app.add_option("--qos", qos_, "Fast DDS QoS profiles XML (overrides the config)");
   app.add_option("--transport", transport_, "default | udp (overrides the config)");
-  app.add_option("--discovery-server", discovery_server_,
-                 "IPv4:PORT of a Fast DDS discovery server to discover through, instead of multicast "
-                 "(overrides the config)");
-  app.add_option("--security", security_,
-                 "DDS Security: the credentials directory of `trustalloc security init` (overrides the "
-                 "config and the scenario's security.credentials)");
-  app.add_option("--provenance", provenance_,
-                 "At exit, write here (JSON) how many samples of each topic this process accepted from "
-                 "each other participant (overrides the config)");
+  app.add_option(
+      "--discovery-server", discovery_server_,
+      "IPv4:PORT of a Fast DDS discovery server to discover through, instead of multicast "
+      "(overrides the config)");
+  app.add_option(
+      "--security", security_,
+      "DDS Security: the credentials directory of `trustalloc security init` (overrides the "
+      "config and the scenario's security.credentials)");
+  app.add_option(
+      "--provenance", provenance_,
+      "At exit, write here (JSON) how many samples of each topic this process accepted from "
+      "each other participant (overrides the config)");
 }
 
 void ConfigFlags::add_agent_flag(CLI::App& app) {
@@ -83,7 +89,8 @@ void ConfigFlags::add_agent_flag(CLI::App& app) {
 
 void ConfigFlags::add_state_flag(CLI::App& app) {
   app.add_option("--state", state_,
-                 "SQLite state (an agent: its evidence and beliefs; the coordinator: its ledger): created, or resumed from");
+                 "SQLite state (an agent: its evidence and beliefs; the coordinator: its ledger): "
+                 "created, or resumed from");
 }
 
 void ConfigFlags::add_summary_flag(CLI::App& app) {
@@ -97,8 +104,8 @@ ServiceConfig ConfigFlags::finish() const {
     std::stringstream text;
     text << in.rdbuf();
     const auto root = config::YamlNode::parse(text.str(), config_file_);
-    root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport", "state", "discovery_server",
-                     "security", "provenance"});
+    root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport", "state",
+                     "discovery_server", "security", "provenance"});
     if (auto s = root.optional("scenario")) c.scenario = resolve(s->text(), config_file_);
     if (auto d = root.optional("domain")) c.domain = static_cast<int>(d->integer(0, 232));
     if (auto q = root.optional("qos")) c.qos = resolve(q->text(), config_file_);
@@ -106,7 +113,8 @@ ServiceConfig ConfigFlags::finish() const {
     if (auto s = root.optional("summary")) c.summary = resolve(s->text(), config_file_);
     if (auto t = root.optional("transport")) c.transport = parse_transport(t->text(), &*t);
     if (auto s = root.optional("state")) c.state = resolve(s->text(), config_file_);
-    if (auto d = root.optional("discovery_server")) c.discovery_server = parse_discovery_server(d->text(), &*d);
+    if (auto d = root.optional("discovery_server"))
+      c.discovery_server = parse_discovery_server(d->text(), &*d);
     if (auto d = root.optional("security")) c.security = resolve(d->text(), config_file_);
     if (auto p = root.optional("provenance")) c.provenance = resolve(p->text(), config_file_);
   }
@@ -128,8 +136,7 @@ ServiceConfig ConfigFlags::finish() const {
   return c;
 }
 
-Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags,
-              spdlog::logger& log) {
+Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags, spdlog::logger& log) {
   Startup s;
   try {
     app.parse(argc, argv);
@@ -164,7 +171,8 @@ void write_provenance(const ServiceConfig& config, const std::string& process, c
     }
     senders.push_back({{"participant", s.participant}, {"accepted", accepted}});
   }
-  const nlohmann::ordered_json j = {{"process", process}, {"participant", bus.guid()}, {"accepted_from", senders}};
+  const nlohmann::ordered_json j = {
+      {"process", process}, {"participant", bus.guid()}, {"accepted_from", senders}};
   std::ofstream out(config.provenance);
   out << j.dump(2) << "\n";
   if (!out) log.error("cannot write the provenance file {}", config.provenance);

@@ -41,7 +41,9 @@ void remove_shared_memory_of(pid_t pid, int domain) {
   // holds locked. A lock we can take is a dead owner's.
   for (const auto& f : fs::directory_iterator("/dev/shm", ec)) {
     const std::string name = f.path().filename().string();
-    if (name.rfind("fastrtps_", 0) != 0 || name.size() < 3 || name.compare(name.size() - 3, 3, "_el") != 0) continue;
+    if (name.rfind("fastrtps_", 0) != 0 || name.size() < 3 ||
+        name.compare(name.size() - 3, 3, "_el") != 0)
+      continue;
     const int fd = open(f.path().c_str(), O_RDWR);
     if (fd < 0) continue;
     const bool dead = flock(fd, LOCK_EX | LOCK_NB) == 0;

@@ -14,10 +14,10 @@ class ConfigError : public std::runtime_error {
   ConfigError(std::string file, int line, int column, std::string key, std::string expected,
               std::string got = {});
 
-  const std::string& file() const { return file_; }          ///< the file
-  int line() const { return line_; }                         ///< 1-based line
-  int column() const { return column_; }                     ///< 1-based column
-  const std::string& key() const { return key_; }            ///< dotted key path, e.g. agents[1].kind
+  const std::string& file() const { return file_; }  ///< the file
+  int line() const { return line_; }                 ///< 1-based line
+  int column() const { return column_; }             ///< 1-based column
+  const std::string& key() const { return key_; }    ///< dotted key path, e.g. agents[1].kind
   const std::string& expected() const { return expected_; }  ///< what would have been valid
 
  private:

@@ -3,7 +3,8 @@
 /// docs/scenarios.md; every key is checked, unknown keys are errors.
 ///
 /// Usage:
-///   trustalloc::Scenario s = trustalloc::config::load_scenario("config/scenarios/scirep-case1.yaml");
+///   trustalloc::Scenario s =
+///   trustalloc::config::load_scenario("config/scenarios/scirep-case1.yaml");
 
 #include "trustalloc/config/config_error.hpp"
 #include "trustalloc/core/scenario.hpp"

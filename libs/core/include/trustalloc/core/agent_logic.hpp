@@ -29,8 +29,8 @@ struct LearnedOutcome {
   AgentIndex assignee = 0;
   Vector requirements;
   bool success = false;
-  bool own = false;       ///< this agent executed it
-  bool observed = true;   ///< learned from (false: the assignee is not observed, only counted)
+  bool own = false;      ///< this agent executed it
+  bool observed = true;  ///< learned from (false: the assignee is not observed, only counted)
 };
 
 /// The agent's logic.
@@ -38,9 +38,9 @@ class AgentLogic {
  public:
   /// What to send or do after an input.
   struct Output {
-    std::vector<Preference> preferences;  ///< answers to publish
-    std::vector<Assignment> to_execute;   ///< tasks assigned to this agent, in order
-    bool beliefs_changed = false;         ///< publish a new snapshot
+    std::vector<Preference> preferences;      ///< answers to publish
+    std::vector<Assignment> to_execute;       ///< tasks assigned to this agent, in order
+    bool beliefs_changed = false;             ///< publish a new snapshot
     std::vector<negotiation::Reply> replies;  ///< answers to negotiation rounds
     std::vector<Assignment> accepted;         ///< assignments taken in (to persist)
     std::vector<LearnedOutcome> learned;      ///< outcomes processed (to persist)
@@ -88,7 +88,8 @@ class AgentLogic {
   /// True when `task_id` is assigned to this agent and not finished (it was not reallocated).
   bool holds(std::uint64_t task_id) const {
     auto it = known_.find(task_id);
-    return it != known_.end() && it->second.assignment.assignee == self_ && !it->second.outcome_seen;
+    return it != known_.end() && it->second.assignment.assignee == self_ &&
+           !it->second.outcome_seen;
   }
   /// This agent finished a task of its own: learns from it and returns the outcome to publish
   /// (a task reallocated meanwhile is not learned from; check holds() before publishing).
@@ -130,7 +131,8 @@ class AgentLogic {
     Assignment assignment;
     bool outcome_seen = false;
     std::optional<bool> from_result;  ///< learned from the ledger's result, with this outcome
-    bool direct_first = false;  ///< this decision came directly; its broadcast copy is still to come
+    bool direct_first =
+        false;  ///< this decision came directly; its broadcast copy is still to come
     /// `a` is the decision held (a copy of it, not a later one).
     bool holds(const Assignment& a) const {
       return a.sequence_number == assignment.sequence_number && a.assignee == assignment.assignee;
@@ -148,8 +150,8 @@ class AgentLogic {
   std::unordered_map<std::uint64_t, Outcome> early_;
   std::map<std::uint64_t, TaskAnnouncement> pending_answers_;  // asked, not yet answerable
   std::vector<int> assigned_;
-  std::vector<bool> observed_;                     // peers whose outcomes it learns from
-  std::vector<TrustModelSpec> specs_;              // how it reads each member's belief
+  std::vector<bool> observed_;         // peers whose outcomes it learns from
+  std::vector<TrustModelSpec> specs_;  // how it reads each member's belief
   std::unique_ptr<negotiation::Strategy> strategy_;
   std::map<std::uint64_t, negotiation::Party> parties_;  // negotiations under way, by task
   std::uint64_t executed_ = 0, successes_ = 0, load_ = 0;

@@ -12,8 +12,8 @@ namespace trustalloc {
 
 /// What the rule needs to know about one candidate.
 struct Candidate {
-  double expected_reward = 0.0;  ///< E of giving the task to this agent
-  int assigned = 0;              ///< tasks this agent has had so far
+  double expected_reward = 0.0;       ///< E of giving the task to this agent
+  int assigned = 0;                   ///< tasks this agent has had so far
   AgentKind kind = AgentKind::Robot;  ///< for the human-first tie-break
 };
 

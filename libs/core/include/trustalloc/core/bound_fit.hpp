@@ -24,8 +24,8 @@ struct FitResult {
 
 /// Options of the exact fit.
 struct FitOptions {
-  int max_sweeps = 50;        ///< upper bound on block-coordinate passes
-  double tolerance = 1e-12;   ///< a pass improving the loss by less than this ends the fit
+  int max_sweeps = 50;             ///< upper bound on block-coordinate passes
+  double tolerance = 1e-12;        ///< a pass improving the loss by less than this ends the fit
   bool restart_from_prior = true;  ///< also descend from [0,1]^n and keep the better result
 };
 

@@ -30,11 +30,11 @@ enum class TaskState { Queued, Deciding, Assigned, Succeeded, Failed };
 struct LedgerEntry {
   Vector requirements;
   TaskState state = TaskState::Queued;
-  AgentIndex assignee = 0;           ///< valid from Assigned on
-  bool agreed = true;                ///< the preferences agreed (at once, or by negotiation)
-  int negotiation_rounds = 0;        ///< rounds of its negotiation (0: none held)
-  double decided_at = 0;             ///< when the decision in force was last published
-  std::uint64_t sequence = 0;        ///< sequence number of the decision in force
+  AgentIndex assignee = 0;     ///< valid from Assigned on
+  bool agreed = true;          ///< the preferences agreed (at once, or by negotiation)
+  int negotiation_rounds = 0;  ///< rounds of its negotiation (0: none held)
+  double decided_at = 0;       ///< when the decision in force was last published
+  std::uint64_t sequence = 0;  ///< sequence number of the decision in force
 };
 
 /// A task of the ledger with its id (what a durable ledger stores).
@@ -45,32 +45,32 @@ struct LedgerRecord {
 
 /// Counters of a run, for the summary.
 struct CoordinationCounters {
-  std::uint64_t tasks_published = 0;  ///< accepted task requests
-  std::uint64_t tasks_completed = 0;  ///< tasks in a final state
-  std::uint64_t successes = 0;        ///< of which succeeded
-  std::uint64_t agreements = 0;       ///< decisions where every preference agreed at once
-  std::uint64_t disagreements = 0;    ///< decisions where the preferences differed
-  std::uint64_t negotiations = 0;     ///< disagreements negotiated
-  std::uint64_t negotiation_rounds = 0;  ///< rounds held in all negotiations
+  std::uint64_t tasks_published = 0;        ///< accepted task requests
+  std::uint64_t tasks_completed = 0;        ///< tasks in a final state
+  std::uint64_t successes = 0;              ///< of which succeeded
+  std::uint64_t agreements = 0;             ///< decisions where every preference agreed at once
+  std::uint64_t disagreements = 0;          ///< decisions where the preferences differed
+  std::uint64_t negotiations = 0;           ///< disagreements negotiated
+  std::uint64_t negotiation_rounds = 0;     ///< rounds held in all negotiations
   std::uint64_t negotiated_agreements = 0;  ///< negotiations that ended in agreement
-  std::uint64_t fallbacks = 0;        ///< disagreements decided by the fallback rule (negotiated or not)
-  std::uint64_t agents_lost = 0;      ///< times an agent's liveliness was lost
-  std::uint64_t reallocations = 0;    ///< tasks taken from a lost agent and given to another
-  std::uint64_t timeouts = 0;         ///< decisions made without every agent's current view
-  std::uint64_t asked = 0;            ///< preferences received as answers
-  std::uint64_t predicted = 0;        ///< preferences evaluated from belief snapshots
-  std::uint64_t belief_full = 0;      ///< full belief updates received
-  std::uint64_t belief_deltas = 0;    ///< belief deltas received
+  std::uint64_t fallbacks = 0;  ///< disagreements decided by the fallback rule (negotiated or not)
+  std::uint64_t agents_lost = 0;           ///< times an agent's liveliness was lost
+  std::uint64_t reallocations = 0;         ///< tasks taken from a lost agent and given to another
+  std::uint64_t timeouts = 0;              ///< decisions made without every agent's current view
+  std::uint64_t asked = 0;                 ///< preferences received as answers
+  std::uint64_t predicted = 0;             ///< preferences evaluated from belief snapshots
+  std::uint64_t belief_full = 0;           ///< full belief updates received
+  std::uint64_t belief_deltas = 0;         ///< belief deltas received
   std::uint64_t belief_delta_entries = 0;  ///< beliefs those deltas carried in all
-  std::uint64_t belief_gaps = 0;      ///< belief deltas that did not follow the beliefs held
+  std::uint64_t belief_gaps = 0;           ///< belief deltas that did not follow the beliefs held
   std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
 };
 
 /// A fault the coordinator saw and what it did about it (for the summary).
 struct FaultEvent {
   AgentIndex agent = 0;
-  double lost_at = 0;                  ///< liveliness lost (detection)
-  std::optional<double> back_at;       ///< heard again (a new incarnation)
+  double lost_at = 0;                      ///< liveliness lost (detection)
+  std::optional<double> back_at;           ///< heard again (a new incarnation)
   std::vector<std::uint64_t> reallocated;  ///< tasks taken from it
   std::optional<double> reallocated_at;    ///< when the first was reallocated
 };
@@ -80,9 +80,9 @@ struct FaultEvent {
 /// parties are the voters outside it and every candidate some voter prefers, and the other
 /// voters of the majority are `silent`, counted as agreeing with their own preference; without a
 /// majority every voter is a party. Both ascending.
-void split_parties(const std::vector<std::vector<double>>& views, const std::vector<AgentIndex>& preferred,
-                   const std::vector<bool>& voters, std::vector<AgentIndex>& parties,
-                   std::vector<AgentIndex>& silent);
+void split_parties(const std::vector<std::vector<double>>& views,
+                   const std::vector<AgentIndex>& preferred, const std::vector<bool>& voters,
+                   std::vector<AgentIndex>& parties, std::vector<AgentIndex>& silent);
 
 /// The coordinator's logic.
 class Coordination {
@@ -91,7 +91,7 @@ class Coordination {
   struct Output {
     std::vector<TaskAnnouncement> announcements;
     std::vector<Assignment> assignments;
-    std::vector<negotiation::Call> calls;             ///< negotiation rounds to publish
+    std::vector<negotiation::Call> calls;              ///< negotiation rounds to publish
     std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
     std::vector<TaskResult> results;                   ///< tasks that reached a final state
     void clear() {
@@ -126,7 +126,8 @@ class Coordination {
   /// An executed task: accepted once, and only from its assignee.
   std::optional<Rejection> on_outcome(const Outcome& outcome, double now, Output& out);
   /// A party's answer to a negotiation round; for a task not being negotiated it is stale.
-  std::optional<Rejection> on_negotiation_reply(const negotiation::Reply& reply, double now, Output& out);
+  std::optional<Rejection> on_negotiation_reply(const negotiation::Reply& reply, double now,
+                                                Output& out);
   /// A negotiation message that failed validation before it got here: named in the transcript.
   void on_negotiation_malformed(const std::string& what, double now);
   /// An agent is gone (liveliness lost): it is no longer a candidate nor waited for; a
@@ -169,8 +170,8 @@ class Coordination {
   /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
   void count_rejection(Rejection r) { ++counters_.rejected[static_cast<int>(r)]; }
 
-  const CoordinationCounters& counters() const { return counters_; }  ///< run counters
-  const std::vector<FaultEvent>& faults() const { return faults_; }    ///< agents lost, in order
+  const CoordinationCounters& counters() const { return counters_; }    ///< run counters
+  const std::vector<FaultEvent>& faults() const { return faults_; }     ///< agents lost, in order
   bool lost(AgentIndex a) const { return lost_since_[a].has_value(); }  ///< liveliness lost now
   /// The ledger entry of a task, if known.
   const LedgerEntry* entry(std::uint64_t task_id) const;
@@ -199,8 +200,10 @@ class Coordination {
   void republish(double now, Output& out);
   void reassign(std::uint64_t task_id, double now, Output& out);
   // The ledger's transitions to Assigned: a decision (from Queued or Deciding), a reallocation.
-  void decided(std::uint64_t task_id, AgentIndex assignee, bool agreed, std::uint64_t sequence, double now);
-  void reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence, double now);
+  void decided(std::uint64_t task_id, AgentIndex assignee, bool agreed, std::uint64_t sequence,
+               double now);
+  void reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence,
+                   double now);
   std::vector<bool> alive() const;
   std::optional<Rejection> reject(Rejection r);
 
@@ -217,12 +220,12 @@ class Coordination {
   // Preferences received for the task being decided, per agent.
   std::vector<std::optional<Preference>> answers_;
   std::optional<std::uint64_t> deciding_;
-  std::optional<negotiation::Mediator> negotiation_;  // of the task being decided
-  std::vector<std::optional<double>> lost_since_;     // per agent
+  std::optional<negotiation::Mediator> negotiation_;       // of the task being decided
+  std::vector<std::optional<double>> lost_since_;          // per agent
   std::vector<std::optional<std::uint64_t>> incarnation_;  // per agent, last heard
-  std::vector<std::size_t> open_fault_;               // per agent: index in faults_ (valid while lost)
+  std::vector<std::size_t> open_fault_;  // per agent: index in faults_ (valid while lost)
   std::vector<FaultEvent> faults_;
-  std::set<std::uint64_t> in_flight_tasks_;           // Assigned, not final
+  std::set<std::uint64_t> in_flight_tasks_;  // Assigned, not final
   // Standby: outcomes heard before the decision they answer (bounded), and tasks known from a
   // decision before their request arrived (that request is then not a duplicate).
   std::unordered_map<std::uint64_t, Outcome> early_outcomes_;

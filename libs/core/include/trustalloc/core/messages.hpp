@@ -32,10 +32,10 @@ struct TaskAnnouncement {
 /// An agent's view of who should take a task.
 struct Preference {
   std::uint64_t task_id = 0;
-  AgentIndex agent = 0;                 ///< who answers
-  AgentIndex preferred = 0;             ///< whom it would pick
+  AgentIndex agent = 0;                  ///< who answers
+  AgentIndex preferred = 0;              ///< whom it would pick
   std::vector<double> expected_rewards;  ///< E per candidate, in team order
-  std::uint64_t belief_version = 0;     ///< outcomes it had learned from
+  std::uint64_t belief_version = 0;      ///< outcomes it had learned from
 };
 
 /// The coordinator's decision.
@@ -64,16 +64,16 @@ struct TaskResult {
 /// Everything one agent believes about the team, after `version` outcomes.
 struct BeliefSnapshot {
   AgentIndex agent = 0;
-  std::uint64_t version = 0;             ///< outcomes processed
-  std::vector<Bounds> beliefs;           ///< per team member, in team order
+  std::uint64_t version = 0;                ///< outcomes processed
+  std::vector<Bounds> beliefs;              ///< per team member, in team order
   std::vector<std::uint64_t> observations;  ///< outcomes learned from, per team member
 };
 
 /// One trustor's belief about one team member.
 struct PeerBelief {
-  AgentIndex peer = 0;              ///< whom it is about
-  Bounds bounds;                    ///< the belief
-  std::uint64_t observations = 0;   ///< outcomes learned from
+  AgentIndex peer = 0;             ///< whom it is about
+  Bounds bounds;                   ///< the belief
+  std::uint64_t observations = 0;  ///< outcomes learned from
 };
 
 /// What an agent publishes about its beliefs after `version` outcomes: every one of them
@@ -90,11 +90,11 @@ struct BeliefUpdate {
 /// An agent's health and workload, for tools (`trustalloc team status`).
 struct AgentStatus {
   AgentIndex agent = 0;
-  std::uint64_t incarnation = 0;     ///< changes when the process restarts
-  std::uint64_t load = 0;            ///< assigned, not yet executed
-  std::uint64_t executed = 0;        ///< own tasks finished
-  std::uint64_t successes = 0;       ///< of which succeeded
-  std::uint64_t rejected = 0;        ///< inputs dropped
+  std::uint64_t incarnation = 0;  ///< changes when the process restarts
+  std::uint64_t load = 0;         ///< assigned, not yet executed
+  std::uint64_t executed = 0;     ///< own tasks finished
+  std::uint64_t successes = 0;    ///< of which succeeded
+  std::uint64_t rejected = 0;     ///< inputs dropped
 };
 
 /// The coordinator's progress.
@@ -105,7 +105,7 @@ struct CoordinatorStatus {
   std::uint64_t tasks_completed = 0;
   std::uint64_t tasks_pending = 0;
   std::uint64_t rejected = 0;
-  bool finished = false;             ///< every task of the run is final
+  bool finished = false;  ///< every task of the run is final
   /// Agents whose beliefs it holds with a gap (a delta it never received): each sends all its
   /// beliefs again when it hears its name here.
   std::vector<AgentIndex> beliefs_wanted;
@@ -119,10 +119,10 @@ enum class Rejection {
   OutOfRange,
   UnknownAgent,
   UnknownTask,
-  NotAssignee,      ///< an outcome from someone the task was not assigned to
-  Duplicate,        ///< a second outcome, request or preference for the same thing
-  Stale,            ///< an old version or a previous incarnation
-  Undecodable,      ///< bytes that do not decode as the topic's type (CDR)
+  NotAssignee,  ///< an outcome from someone the task was not assigned to
+  Duplicate,    ///< a second outcome, request or preference for the same thing
+  Stale,        ///< an old version or a previous incarnation
+  Undecodable,  ///< bytes that do not decode as the topic's type (CDR)
   /// DDS Security on: a sample in an agent's name from a writer outside that agent's partition
   /// (which only that agent's permissions let it publish in): another agent posing as it.
   Impostor,

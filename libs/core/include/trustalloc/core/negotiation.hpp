@@ -36,12 +36,12 @@ const char* to_string(StrategyKind s);
 
 /// Bounds of a negotiation; part of a team's scenario.
 struct Settings {
-  bool enabled = false;                           ///< off: disagreements go to the fallback rule
+  bool enabled = false;                            ///< off: disagreements go to the fallback rule
   StrategyKind strategy = StrategyKind::Evidence;  ///< how parties move
-  int max_rounds = 8;                             ///< rounds held at most (≥ 1)
-  double round_timeout = 0.25;                    ///< seconds a round waits for replies
-  double deadline = 2.0;                          ///< seconds from the start to a decision
-  int drop_after = 2;                             ///< consecutive missed rounds before a party is dropped
+  int max_rounds = 8;                              ///< rounds held at most (≥ 1)
+  double round_timeout = 0.25;                     ///< seconds a round waits for replies
+  double deadline = 2.0;                           ///< seconds from the start to a decision
+  int drop_after = 2;  ///< consecutive missed rounds before a party is dropped
 };
 
 /// What the fallback rule and the parties' tie-breaks need to know about the team.
@@ -61,9 +61,9 @@ struct Evidence {
 /// A party's standing in a negotiation.
 struct Position {
   AgentIndex party = 0;
-  AgentIndex proposal = 0;              ///< candidate it proposes
-  std::vector<double> utilities;        ///< its expected total reward per candidate
-  std::vector<AgentIndex> conceded;     ///< candidates it gave up: never proposed again
+  AgentIndex proposal = 0;           ///< candidate it proposes
+  std::vector<double> utilities;     ///< its expected total reward per candidate
+  std::vector<AgentIndex> conceded;  ///< candidates it gave up: never proposed again
 };
 
 /// Mediator → parties: the state after the previous round; asks for this round's replies. Its
@@ -72,14 +72,14 @@ struct Position {
 /// candidate, and the evidence as one belief per candidate at most.
 struct Call {
   std::uint64_t task_id = 0;
-  int round = 1;                       ///< from 1
-  Vector requirements;                 ///< of the task
-  std::vector<AgentIndex> parties;     ///< still taking part
-  std::vector<bool> available;         ///< per candidate; false once refused
+  int round = 1;                    ///< from 1
+  Vector requirements;              ///< of the task
+  std::vector<AgentIndex> parties;  ///< still taking part
+  std::vector<bool> available;      ///< per candidate; false once refused
   /// Latest, of the parties that answered the last round; each one's utilities are for the
   /// candidates of `in_play`, in that order.
   std::vector<Position> positions;
-  std::vector<AgentIndex> in_play;     ///< the candidates the positions propose, ascending
+  std::vector<AgentIndex> in_play;  ///< the candidates the positions propose, ascending
   /// Team members that are not parties, counted as agreeing with their own preference: per
   /// `in_play` candidate, the sum of their log utilities (as designated_camp counts them) and
   /// how many of them prefer it. Empty: every member is a party.
@@ -106,18 +106,29 @@ enum class ReplyKind {
 /// Party → mediator.
 struct Reply {
   std::uint64_t task_id = 0;
-  int round = 0;                       ///< the call answered
+  int round = 0;  ///< the call answered
   AgentIndex party = 0;
   ReplyKind kind = ReplyKind::Propose;
-  AgentIndex proposal = 0;             ///< Propose: the candidate
-  std::vector<double> utilities;       ///< Propose: E per candidate
-  std::optional<Evidence> evidence;    ///< Evidence strategy, round 1
+  AgentIndex proposal = 0;           ///< Propose: the candidate
+  std::vector<double> utilities;     ///< Propose: E per candidate
+  std::optional<Evidence> evidence;  ///< Evidence strategy, round 1
 };
 
 /// What the transcript records.
 enum class Event {
-  Started, Proposal, Concession, Reevaluation, Refusal, Missing, Dropped, Late, Duplicate,
-  Malformed, Retraction, Agreement, Fallback,
+  Started,
+  Proposal,
+  Concession,
+  Reevaluation,
+  Refusal,
+  Missing,
+  Dropped,
+  Late,
+  Duplicate,
+  Malformed,
+  Retraction,
+  Agreement,
+  Fallback,
 };
 /// "started", "proposal", ... (transcript and JSON).
 const char* to_string(Event e);
@@ -126,21 +137,21 @@ std::optional<Event> event_from(const std::string& name);
 
 /// One line of the transcript.
 struct TranscriptEntry {
-  double time = 0;                       ///< mediator's clock
+  double time = 0;  ///< mediator's clock
   int round = 0;
-  std::optional<AgentIndex> party;       ///< who, when a party did it
+  std::optional<AgentIndex> party;  ///< who, when a party did it
   Event event = Event::Started;
-  std::optional<AgentIndex> candidate;   ///< proposed, refused, or decided
-  std::string detail;                    ///< why, for people
+  std::optional<AgentIndex> candidate;  ///< proposed, refused, or decided
+  std::string detail;                   ///< why, for people
 };
 
 /// How a negotiation ended.
 struct Result {
   std::uint64_t task_id = 0;
   AgentIndex assignee = 0;
-  bool agreed = false;     ///< every remaining party proposed the assignee
-  int rounds = 0;          ///< rounds held
-  std::string reason;      ///< "agreement" | "max_rounds" | "deadline" | "no_parties"
+  bool agreed = false;  ///< every remaining party proposed the assignee
+  int rounds = 0;       ///< rounds held
+  std::string reason;   ///< "agreement" | "max_rounds" | "deadline" | "no_parties"
 };
 
 /// A negotiation's full record.
@@ -159,8 +170,8 @@ AgentIndex best_candidate(const std::vector<double>& utilities, const std::vecto
 /// negotiation that ends without one, a reallocation): the best candidate (best_candidate) by
 /// the mean of `views`, each one member's expected total reward for every candidate, summed in
 /// the order given. No views: every candidate counts zero.
-AgentIndex fallback_choice(const std::vector<const std::vector<double>*>& views, const std::vector<bool>& available,
-                           const Context& context);
+AgentIndex fallback_choice(const std::vector<const std::vector<double>*>& views,
+                           const std::vector<bool>& available, const Context& context);
 
 /// Checks a reply's shape against a team of `team_size`; a reason when it is malformed.
 std::optional<std::string> malformed(const Reply& reply, std::size_t team_size);
@@ -170,8 +181,8 @@ class Mediator {
  public:
   /// What to send after an input.
   struct Output {
-    std::vector<Call> calls;         ///< to publish to the parties
-    std::optional<Result> result;    ///< set once, when the negotiation ends
+    std::vector<Call> calls;       ///< to publish to the parties
+    std::optional<Result> result;  ///< set once, when the negotiation ends
   };
 
   /// A negotiation of `task_id` among `parties` (team indices). `predicted[p]`, when not empty,
@@ -197,17 +208,17 @@ class Mediator {
   void on_tick(double now, Output& out);
 
   bool finished() const { return transcript_.result.has_value(); }  ///< a result is out
-  const Transcript& transcript() const { return transcript_; }       ///< everything so far
-  int round() const { return round_; }                                ///< current round
-  std::uint64_t task_id() const { return task_id_; }                 ///< what is negotiated
+  const Transcript& transcript() const { return transcript_; }      ///< everything so far
+  int round() const { return round_; }                              ///< current round
+  std::uint64_t task_id() const { return task_id_; }                ///< what is negotiated
 
  private:
   struct PartyState {
     AgentIndex index = 0;
     bool active = true;
-    bool replied = false;          // in the current round
-    int replied_round = 0;         // the last round it replied to (0: none)
-    int missed = 0;                // consecutive rounds without a reply
+    bool replied = false;   // in the current round
+    int replied_round = 0;  // the last round it replied to (0: none)
+    int missed = 0;         // consecutive rounds without a reply
     std::optional<Position> position;
     std::optional<Evidence> evidence;
   };
@@ -239,19 +250,19 @@ class Mediator {
 /// How a party chooses its proposal each round. Implementations are stateless; what a party
 /// remembers between rounds is in PartyMemory.
 struct PartyMemory {
-  std::set<AgentIndex> conceded;            ///< candidates given up
-  std::set<AgentIndex> holdouts;            ///< parties that did not concede when designated
-  std::optional<AgentIndex> designated;     ///< camp (proposal) designated to concede last round
+  std::set<AgentIndex> conceded;               ///< candidates given up
+  std::set<AgentIndex> holdouts;               ///< parties that did not concede when designated
+  std::optional<AgentIndex> designated;        ///< camp (proposal) designated to concede last round
   std::vector<AgentIndex> designated_members;  ///< its members then
-  bool reevaluated = false;                 ///< evidence already used
+  bool reevaluated = false;                    ///< evidence already used
 };
 
 /// Everything a strategy may look at to choose.
 struct PartyView {
   AgentIndex self = 0;
   const Context* context = nullptr;
-  std::vector<double> utilities;            ///< own, current
-  std::optional<AgentIndex> proposal;       ///< own, current
+  std::vector<double> utilities;       ///< own, current
+  std::optional<AgentIndex> proposal;  ///< own, current
 };
 
 /// A pluggable negotiation strategy.
@@ -279,7 +290,8 @@ std::optional<AgentIndex> designated_camp(const Call& call, const Context& conte
 /// observations of it; on a tie `prefer` (a party keeps its own belief unless someone has seen
 /// strictly more), then the lower party index.
 std::vector<Bounds> merge_evidence(const std::vector<std::pair<AgentIndex, Evidence>>& evidence,
-                                   std::size_t team_size, std::optional<AgentIndex> prefer = std::nullopt);
+                                   std::size_t team_size,
+                                   std::optional<AgentIndex> prefer = std::nullopt);
 
 /// One agent's side of one negotiation.
 class Party {
@@ -297,7 +309,7 @@ class Party {
   /// A refusal of this round's call (a human who will not take the task).
   Reply refuse(const Call& call) const;
 
-  AgentIndex self() const { return self_; }  ///< who
+  AgentIndex self() const { return self_; }                            ///< who
   const std::vector<double>& utilities() const { return utilities_; }  ///< current
 
  private:

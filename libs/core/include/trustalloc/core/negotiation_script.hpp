@@ -22,7 +22,7 @@ enum class BehaviourKind {
   Duplicate,     ///< sends every reply twice
   Garbage,       ///< sends a malformed reply before every honest one
   Crash,         ///< honest until round `rounds`, then gone (over DDS: its participant is deleted)
-  Refuse,        ///< a human who refuses the task as soon as it is proposed (by anyone, itself included)
+  Refuse,  ///< a human who refuses the task as soon as it is proposed (by anyone, itself included)
 };
 
 /// "honest", "stubborn", ... (script files).
@@ -39,10 +39,10 @@ struct Behaviour {
 struct ScriptAgent {
   std::string id;
   AgentKind kind = AgentKind::Robot;
-  double cost = 0.0;                   ///< cost of giving it the task
-  std::vector<double> utilities;       ///< its E per candidate (script order), when given directly
-  std::optional<Evidence> evidence;    ///< else: its beliefs about every agent, and their counts
-  TrustModelSpec judgement;            ///< how it reads beliefs (natural for humans by default)
+  double cost = 0.0;                 ///< cost of giving it the task
+  std::vector<double> utilities;     ///< its E per candidate (script order), when given directly
+  std::optional<Evidence> evidence;  ///< else: its beliefs about every agent, and their counts
+  TrustModelSpec judgement;          ///< how it reads beliefs (natural for humans by default)
   Behaviour behaviour;
 };
 
@@ -60,12 +60,12 @@ struct Expectation {
 struct Script {
   std::string name;
   std::string description;
-  Settings settings;                   ///< enabled is implied
-  Vector requirements;                 ///< of the task
+  Settings settings;    ///< enabled is implied
+  Vector requirements;  ///< of the task
   double reward_success = 1.0;
   double reward_failure = 0.0;
-  double tolerance = 0.0;              ///< α
-  std::vector<ScriptAgent> agents;     ///< parties and candidates, in this order
+  double tolerance = 0.0;           ///< α
+  std::vector<ScriptAgent> agents;  ///< parties and candidates, in this order
   Expectation expect;
   std::size_t index_of(const std::string& id) const;  ///< agents.size() when unknown
 };
@@ -73,7 +73,8 @@ struct Script {
 /// The tie-break context of a script's team.
 Context context_of(const Script& script);
 /// Agent `a`'s expected total reward per candidate from `beliefs` (or its direct utilities).
-std::vector<double> utilities_of(const Script& script, AgentIndex a, const std::vector<Bounds>& beliefs);
+std::vector<double> utilities_of(const Script& script, AgentIndex a,
+                                 const std::vector<Bounds>& beliefs);
 
 /// A reply a scripted party sends, `delay` seconds after the call.
 struct Sent {

@@ -23,7 +23,8 @@ class OutcomeBins {
     double rate() const { return static_cast<double>(successes) / executions; }
   };
 
-  /// An empty grid. Throws std::invalid_argument when the grid is empty or would overflow 2^63 cells.
+  /// An empty grid. Throws std::invalid_argument when the grid is empty or would overflow 2^63
+  /// cells.
   OutcomeBins(int dimensions, int bins_per_dimension);
 
   /// Counts one outcome of a task with `requirements` (a valid point of [0,1]^n).

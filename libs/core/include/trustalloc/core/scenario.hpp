@@ -17,13 +17,14 @@ namespace trustalloc {
 
 /// One team member.
 struct AgentSpec {
-  std::string id;                    ///< unique name
+  std::string id;                     ///< unique name
   AgentKind kind = AgentKind::Robot;  ///< human or robot
-  Vector capabilities;               ///< true capabilities λ (hidden from the allocator)
-  LinearForm cost;                   ///< c^a = f_c(a, λ̄)
-  Bounds belief;                     ///< the allocator's initial belief about this agent
-  TrustModelSpec model;              ///< how that belief is read and learned
-  Vector threshold_capabilities;     ///< what the threshold baseline takes this agent's capabilities to be
+  Vector capabilities;                ///< true capabilities λ (hidden from the allocator)
+  LinearForm cost;                    ///< c^a = f_c(a, λ̄)
+  Bounds belief;                      ///< the allocator's initial belief about this agent
+  TrustModelSpec model;               ///< how that belief is read and learned
+  Vector threshold_capabilities;  ///< what the threshold baseline takes this agent's capabilities
+                                  ///< to be
   /// In a team: how this agent judges every peer. Unset: humans use TeamSpec::natural (natural
   /// trust) unless humans_use_natural_trust is off; robots use each peer's `model`.
   std::optional<TrustModelSpec> judgement;
@@ -47,7 +48,7 @@ struct TeamSpec {
   /// with max_in_flight = 1 the team decides exactly as the central simulator).
   int staleness = 0;
   Protocol protocol = Protocol::Predict;  ///< how preferences reach the coordinator
-  double decision_timeout = 2.0;         ///< seconds to wait for every agent before deciding
+  double decision_timeout = 2.0;          ///< seconds to wait for every agent before deciding
   /// Seconds after an agent's liveliness is lost before the tasks it holds are reallocated.
   double reallocation_grace = 1.0;
   /// When the agents' preferred assignees differ: negotiate (enabled) or apply the fallback rule.
@@ -132,23 +133,23 @@ struct ConvergenceSpec {
 
 /// A complete scenario.
 struct Scenario {
-  std::string name;                ///< short name, reported in results
-  std::string description;         ///< one line for people
-  int dimensions = 2;              ///< n
-  int tasks_per_run = 500;         ///< tasks in each run
-  int runs = 10;                   ///< default number of runs
-  std::uint64_t seed = 1;          ///< default seed
+  std::string name;                                 ///< short name, reported in results
+  std::string description;                          ///< one line for people
+  int dimensions = 2;                               ///< n
+  int tasks_per_run = 500;                          ///< tasks in each run
+  int runs = 10;                                    ///< default number of runs
+  std::uint64_t seed = 1;                           ///< default seed
   TaskGenerator tasks = TaskGenerator::uniform(2);  ///< task distribution
-  OutcomeModel outcome;            ///< the truth
-  RewardModel reward;              ///< r_s, r_f
-  double tolerance = 0.0;          ///< α
-  std::vector<AgentSpec> agents;   ///< the team
-  std::vector<MethodSpec> methods;  ///< what `simulate` compares
-  std::optional<ConvergenceSpec> convergence;  ///< what `converge` learns
-  TeamSpec team;                   ///< what `team run` and the services use
-  std::vector<FaultSpec> faults;   ///< what `team run` injects, in file order
+  OutcomeModel outcome;                             ///< the truth
+  RewardModel reward;                               ///< r_s, r_f
+  double tolerance = 0.0;                           ///< α
+  std::vector<AgentSpec> agents;                    ///< the team
+  std::vector<MethodSpec> methods;                  ///< what `simulate` compares
+  std::optional<ConvergenceSpec> convergence;       ///< what `converge` learns
+  TeamSpec team;                                    ///< what `team run` and the services use
+  std::vector<FaultSpec> faults;                    ///< what `team run` injects, in file order
   std::vector<AdversarySpec> adversaries;  ///< hostile processes `team run` starts beside the team
-  std::optional<SecuritySpec> security;  ///< DDS Security; unset: a plain (unprotected) team
+  std::optional<SecuritySpec> security;    ///< DDS Security; unset: a plain (unprotected) team
 
   /// Index of the agent called `id`, or agents.size() when there is none.
   std::size_t agent_index(const std::string& id) const;

@@ -44,9 +44,12 @@ enum class Metric {
   Regret
 };
 /// All metrics, for iteration.
-inline constexpr Metric kMetrics[] = {Metric::TeamPerformance,  Metric::TeamTotalReward,
-                                      Metric::HumanPerformance, Metric::RobotPerformance,
-                                      Metric::HumanShare,       Metric::TotalReward,
+inline constexpr Metric kMetrics[] = {Metric::TeamPerformance,
+                                      Metric::TeamTotalReward,
+                                      Metric::HumanPerformance,
+                                      Metric::RobotPerformance,
+                                      Metric::HumanShare,
+                                      Metric::TotalReward,
                                       Metric::Regret};
 /// The metric's JSON key, e.g. "team_performance".
 const char* metric_key(Metric metric);
@@ -55,11 +58,11 @@ double metric_value(const RunMetrics& run, Metric metric);
 
 /// A method over all runs.
 struct MethodResult {
-  std::string name;                   ///< the method's name
+  std::string name;                     ///< the method's name
   MethodKind kind = MethodKind::Trust;  ///< its rule
-  std::vector<RunMetrics> runs;       ///< one per run
-  std::vector<TaskRecord> first_run;  ///< the allocation of run 0, for plots
-  std::vector<Bounds> final_beliefs;  ///< per agent, the belief at the end of run 0 (Trust)
+  std::vector<RunMetrics> runs;         ///< one per run
+  std::vector<TaskRecord> first_run;    ///< the allocation of run 0, for plots
+  std::vector<Bounds> final_beliefs;    ///< per agent, the belief at the end of run 0 (Trust)
 };
 
 /// Summary of one metric over the runs of a method.

@@ -26,9 +26,9 @@ class TaskGenerator {
   /// Restarts a list from its first task.
   void reset() { cursor_ = 0; }
 
-  Kind kind() const { return kind_; }                  ///< the distribution
-  int dimensions() const { return dimensions_; }       ///< n
-  const Vector& sigma() const { return sigma_; }       ///< σ of the half-normal
+  Kind kind() const { return kind_; }                          ///< the distribution
+  int dimensions() const { return dimensions_; }               ///< n
+  const Vector& sigma() const { return sigma_; }               ///< σ of the half-normal
   const std::vector<Vector>& tasks() const { return tasks_; }  ///< the fixed list
 
  private:

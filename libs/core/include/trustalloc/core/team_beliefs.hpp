@@ -72,8 +72,8 @@ class TeamBeliefs {
   std::vector<TrustModelSpec> specs_;
   std::vector<TrusteeModel> models_;
   std::uint64_t version_ = 0;
-  std::vector<bool> changed_;        // since the last take_update
-  std::uint64_t published_ = 0;      // version of the last take_update
+  std::vector<bool> changed_;    // since the last take_update
+  std::uint64_t published_ = 0;  // version of the last take_update
 };
 
 }  // namespace trustalloc

@@ -20,8 +20,8 @@ namespace trustalloc {
 /// The team of `scenario` in one process, on a frozen clock (nothing times out).
 class TeamSimulation {
  public:
-  using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome, BeliefUpdate,
-                               negotiation::Call, negotiation::Reply, TaskResult>;
+  using Message = std::variant<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
+                               BeliefUpdate, negotiation::Call, negotiation::Reply, TaskResult>;
 
   /// `scenario` is referenced and must outlive this.
   TeamSimulation(const Scenario& scenario, std::uint64_t seed);
@@ -36,7 +36,7 @@ class TeamSimulation {
   Coordination coordinator;
   std::vector<AgentLogic> agents;
   std::deque<Message> wire;
-  std::vector<Assignment> decisions;          ///< in decision order
+  std::vector<Assignment> decisions;                 ///< in decision order
   std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
   std::vector<TaskResult> results;                   ///< the ledger's final states, as published
   double now = 0;

@@ -30,11 +30,11 @@ enum class TrustForm {
 
 /// Everything that defines a trust model apart from its current belief.
 struct TrustModelSpec {
-  UpdateRule update = UpdateRule::None;  ///< learning rule
-  TrustForm form = TrustForm::Step;      ///< trust formula
-  int bins = 25;                         ///< bins per dimension for Fit and Adam
-  double beta = 1000.0;                  ///< β of the Logistic form
-  NaturalTrustParams natural;            ///< β_i, ζ_i of the Natural form
+  UpdateRule update = UpdateRule::None;    ///< learning rule
+  TrustForm form = TrustForm::Step;        ///< trust formula
+  int bins = 25;                           ///< bins per dimension for Fit and Adam
+  double beta = 1000.0;                    ///< β of the Logistic form
+  NaturalTrustParams natural;              ///< β_i, ζ_i of the Natural form
   AdamOptions adam = AdamOptions::atta();  ///< settings of the Adam rule
 
   /// Robot trustor with a fixed belief.
@@ -63,11 +63,17 @@ class TrusteeModel {
   /// burst (which then costs one fit, not one per outcome).
   void observe(const Vector& requirements, bool success);
 
-  const Bounds& bounds() const { refresh(); return bounds_; }  ///< the current belief
+  const Bounds& bounds() const {
+    refresh();
+    return bounds_;
+  }                                                     ///< the current belief
   const TrustModelSpec& spec() const { return spec_; }  ///< the model's settings
-  long observations() const { return observations_; }  ///< outcomes seen
+  long observations() const { return observations_; }   ///< outcomes seen
   /// The bin objective at the current belief (0 for rules without bins).
-  double loss() const { refresh(); return loss_; }
+  double loss() const {
+    refresh();
+    return loss_;
+  }
   /// The binned history (present for Fit and Adam).
   const std::optional<OutcomeBins>& bins() const { return bins_; }
 

@@ -21,7 +21,8 @@ const char* to_string(AgentKind kind);
 /// Checks size, finiteness and range; the message names the first offending component.
 std::optional<std::string> check_point(const Vector& point, int dimensions);
 
-/// A trustor's belief about one trustee: per dimension, the capability is uniform on [lower, upper].
+/// A trustor's belief about one trustee: per dimension, the capability is uniform on [lower,
+/// upper].
 struct Bounds {
   Vector lower;  ///< ℓ_i, one per dimension
   Vector upper;  ///< u_i, one per dimension

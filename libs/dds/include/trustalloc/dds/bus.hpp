@@ -25,13 +25,12 @@
 
 namespace trustalloc::dds {
 
-
 /// What a bus let through from one other participant: the samples of each topic (indexed by
 /// Topic) that passed validation (and, when secured, the per-agent partition check) and reached
 /// a handler. The process's logic may still refuse one (a duplicate, an outcome of someone
 /// else's task); this counts what got past the middleware and the bus.
 struct SenderCounts {
-  std::string participant;  ///< its GUID prefix, as Bus::guid() prints it
+  std::string participant;                            ///< its GUID prefix, as Bus::guid() prints it
   std::array<std::uint64_t, kTopicCount> accepted{};  ///< by topic
 };
 
@@ -59,8 +58,8 @@ struct SecurityOptions {
 
 /// How to build the bus.
 struct BusOptions {
-  int domain = 0;                        ///< DDS domain id
-  std::string qos_file;                  ///< XML profiles; empty: the installed config/qos/trustalloc.xml
+  int domain = 0;        ///< DDS domain id
+  std::string qos_file;  ///< XML profiles; empty: the installed config/qos/trustalloc.xml
   std::string participant_name = "trustalloc";  ///< shows in discovery tools
   Transport transport = Transport::Default;     ///< see Transport
   /// "IPv4:PORT" of a Fast DDS discovery server (e.g. `fast-discovery-server -i 0 -l IP -p PORT`):
@@ -96,17 +95,17 @@ class Bus {
   void on_reader_matched(Topic t, std::function<void()> handler);
   /// Publishes; false when the middleware refused the sample.
   bool publish(const TaskRequest& m);
-  bool publish(const TaskAnnouncement& m);   ///< @copydoc publish(const TaskRequest&)
-  bool publish(const Preference& m);         ///< @copydoc publish(const TaskRequest&)
-  bool publish(const Assignment& m);         ///< @copydoc publish(const TaskRequest&)
-  bool publish(const Outcome& m);            ///< @copydoc publish(const TaskRequest&)
-  bool publish(const BeliefUpdate& m);     ///< @copydoc publish(const TaskRequest&)
+  bool publish(const TaskAnnouncement& m);  ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Preference& m);        ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Assignment& m);        ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Outcome& m);           ///< @copydoc publish(const TaskRequest&)
+  bool publish(const BeliefUpdate& m);      ///< @copydoc publish(const TaskRequest&)
   /// Decisions in order, as few samples as the IDL bound allows.
   bool publish(const std::vector<Assignment>& batch);
   /// Outcomes of one agent, as few samples as the IDL bound allows.
   bool publish(const std::vector<Outcome>& batch);
-  bool publish(const AgentStatus& m);        ///< @copydoc publish(const TaskRequest&)
-  bool publish(const CoordinatorStatus& m);  ///< @copydoc publish(const TaskRequest&)
+  bool publish(const AgentStatus& m);              ///< @copydoc publish(const TaskRequest&)
+  bool publish(const CoordinatorStatus& m);        ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Call& m);        ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Reply& m);       ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Transcript& m);  ///< @copydoc publish(const TaskRequest&)
@@ -120,17 +119,23 @@ class Bus {
   /// Subscribes; `handler` runs on a middleware thread for every valid sample from another
   /// participant (own samples are not delivered back).
   void on_task_request(std::function<void(const TaskRequest&)> handler);
-  void on_announcement(std::function<void(const TaskAnnouncement&)> handler);    ///< @copydoc on_task_request
-  void on_preference(std::function<void(const Preference&)> handler);            ///< @copydoc on_task_request
-  void on_assignment(std::function<void(const Assignment&)> handler);            ///< @copydoc on_task_request
-  void on_outcome(std::function<void(const Outcome&)> handler);                  ///< @copydoc on_task_request
-  void on_beliefs(std::function<void(const BeliefUpdate&)> handler);           ///< @copydoc on_task_request
-  void on_agent_status(std::function<void(const AgentStatus&)> handler);         ///< @copydoc on_task_request
-  void on_coordinator_status(std::function<void(const CoordinatorStatus&)> handler);  ///< @copydoc on_task_request
-  void on_negotiation_call(std::function<void(const negotiation::Call&)> handler);  ///< @copydoc on_task_request
-  void on_negotiation_reply(std::function<void(const negotiation::Reply&)> handler);  ///< @copydoc on_task_request
-  void on_negotiation_transcript(std::function<void(const negotiation::Transcript&)> handler);  ///< @copydoc on_task_request
-  void on_result(std::function<void(const TaskResult&)> handler);  ///< @copydoc on_task_request
+  void on_announcement(
+      std::function<void(const TaskAnnouncement&)> handler);           ///< @copydoc on_task_request
+  void on_preference(std::function<void(const Preference&)> handler);  ///< @copydoc on_task_request
+  void on_assignment(std::function<void(const Assignment&)> handler);  ///< @copydoc on_task_request
+  void on_outcome(std::function<void(const Outcome&)> handler);        ///< @copydoc on_task_request
+  void on_beliefs(std::function<void(const BeliefUpdate&)> handler);   ///< @copydoc on_task_request
+  void on_agent_status(
+      std::function<void(const AgentStatus&)> handler);  ///< @copydoc on_task_request
+  void on_coordinator_status(
+      std::function<void(const CoordinatorStatus&)> handler);  ///< @copydoc on_task_request
+  void on_negotiation_call(
+      std::function<void(const negotiation::Call&)> handler);  ///< @copydoc on_task_request
+  void on_negotiation_reply(
+      std::function<void(const negotiation::Reply&)> handler);  ///< @copydoc on_task_request
+  void on_negotiation_transcript(
+      std::function<void(const negotiation::Transcript&)> handler);  ///< @copydoc on_task_request
+  void on_result(std::function<void(const TaskResult&)> handler);    ///< @copydoc on_task_request
   /// The decisions sent directly to agent `self` (publish_direct to it).
   void on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> handler);
   /// The negotiation rounds sent directly to agent `self` (publish_direct to it).
@@ -141,7 +146,8 @@ class Bus {
   void unsubscribe(Topic t);
   /// Called when an agent's status writer loses liveliness (its process died or hung), with the
   /// agent whose status that writer published, when one was heard.
-  void on_agent_lost(std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
+  void on_agent_lost(
+      std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
   /// Called when a coordinator's status writer loses liveliness (subscribe to coordinator
   /// status first: on_coordinator_status).
   void on_coordinator_lost(std::function<void(const std::string& writer)> handler);

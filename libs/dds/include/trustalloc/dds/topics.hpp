@@ -49,20 +49,34 @@ struct TopicInfo {
 };
 
 inline constexpr TopicInfo kTopics[] = {
-    {Topic::TaskRequests, "trustalloc/task_requests", "TaskRequest", "task_id", Publisher::TaskSource, Partition::Shared},
-    {Topic::Announcements, "trustalloc/announcements", "TaskAnnouncement", "task_id", Publisher::Coordinator, Partition::Shared},
-    {Topic::Preferences, "trustalloc/preferences", "Preference", "task_id,agent_id", Publisher::Agent, Partition::Agent},
-    {Topic::Assignments, "trustalloc/assignments", "AssignmentBatch", "", Publisher::Coordinator, Partition::Shared},
-    {Topic::Outcomes, "trustalloc/outcomes", "OutcomeBatch", "", Publisher::Agent, Partition::Agent},
-    {Topic::Beliefs, "trustalloc/beliefs", "BeliefUpdate", "agent_id", Publisher::Agent, Partition::Agent},
-    {Topic::AgentStatus, "trustalloc/agent_status", "AgentStatus", "agent_id", Publisher::Agent, Partition::Agent},
-    {Topic::CoordinatorStatus, "trustalloc/coordinator_status", "CoordinatorStatus", "coordinator_id", Publisher::Coordinator, Partition::Shared},
-    {Topic::NegotiationCalls, "trustalloc/negotiation_calls", "NegotiationCall", "", Publisher::Coordinator, Partition::Shared},
-    {Topic::NegotiationReplies, "trustalloc/negotiation_replies", "NegotiationReply", "", Publisher::Agent, Partition::Agent},
-    {Topic::NegotiationTranscripts, "trustalloc/negotiation_transcripts", "NegotiationTranscript", "", Publisher::Coordinator, Partition::Shared},
-    {Topic::Results, "trustalloc/results", "TaskResult", "task_id", Publisher::Coordinator, Partition::Shared},
-    {Topic::DirectAssignments, "trustalloc/direct_assignments", "AssignmentBatch", "", Publisher::Coordinator, Partition::Direct},
-    {Topic::DirectCalls, "trustalloc/direct_negotiation_calls", "NegotiationCall", "", Publisher::Coordinator, Partition::Direct},
+    {Topic::TaskRequests, "trustalloc/task_requests", "TaskRequest", "task_id",
+     Publisher::TaskSource, Partition::Shared},
+    {Topic::Announcements, "trustalloc/announcements", "TaskAnnouncement", "task_id",
+     Publisher::Coordinator, Partition::Shared},
+    {Topic::Preferences, "trustalloc/preferences", "Preference", "task_id,agent_id",
+     Publisher::Agent, Partition::Agent},
+    {Topic::Assignments, "trustalloc/assignments", "AssignmentBatch", "", Publisher::Coordinator,
+     Partition::Shared},
+    {Topic::Outcomes, "trustalloc/outcomes", "OutcomeBatch", "", Publisher::Agent,
+     Partition::Agent},
+    {Topic::Beliefs, "trustalloc/beliefs", "BeliefUpdate", "agent_id", Publisher::Agent,
+     Partition::Agent},
+    {Topic::AgentStatus, "trustalloc/agent_status", "AgentStatus", "agent_id", Publisher::Agent,
+     Partition::Agent},
+    {Topic::CoordinatorStatus, "trustalloc/coordinator_status", "CoordinatorStatus",
+     "coordinator_id", Publisher::Coordinator, Partition::Shared},
+    {Topic::NegotiationCalls, "trustalloc/negotiation_calls", "NegotiationCall", "",
+     Publisher::Coordinator, Partition::Shared},
+    {Topic::NegotiationReplies, "trustalloc/negotiation_replies", "NegotiationReply", "",
+     Publisher::Agent, Partition::Agent},
+    {Topic::NegotiationTranscripts, "trustalloc/negotiation_transcripts", "NegotiationTranscript",
+     "", Publisher::Coordinator, Partition::Shared},
+    {Topic::Results, "trustalloc/results", "TaskResult", "task_id", Publisher::Coordinator,
+     Partition::Shared},
+    {Topic::DirectAssignments, "trustalloc/direct_assignments", "AssignmentBatch", "",
+     Publisher::Coordinator, Partition::Direct},
+    {Topic::DirectCalls, "trustalloc/direct_negotiation_calls", "NegotiationCall", "",
+     Publisher::Coordinator, Partition::Direct},
 };
 
 /// How many topics there are.
@@ -76,13 +90,18 @@ constexpr bool topics_in_order() {
 }
 static_assert(topics_in_order(), "kTopics lists the topics in the order of enum Topic");
 
-constexpr const TopicInfo& topic_info(Topic t) { return kTopics[static_cast<int>(t)]; }
+constexpr const TopicInfo& topic_info(Topic t) {
+  return kTopics[static_cast<int>(t)];
+}
 /// The DDS topic name of `t` ("trustalloc/assignments", ...).
-constexpr const char* topic_name(Topic t) { return topic_info(t).name; }
+constexpr const char* topic_name(Topic t) {
+  return topic_info(t).name;
+}
 /// Its position among the topics of the same partition kind (the direct topics' writers per agent).
 constexpr int index_within(Topic t) {
   int i = 0;
-  for (int k = 0; k < static_cast<int>(t); ++k) i += kTopics[k].partition == topic_info(t).partition;
+  for (int k = 0; k < static_cast<int>(t); ++k)
+    i += kTopics[k].partition == topic_info(t).partition;
   return i;
 }
 /// How many topics have partition kind `p`.

@@ -69,20 +69,20 @@ class AgentNode {
   // Inputs.
   void on_assignment(const Assignment& a);         ///< a decision, broadcast
   void on_direct_assignment(const Assignment& a);  ///< a decision sent to this agent alone
-  void on_result(const TaskResult& r);             ///< a task's final state: how it learns its peers
+  void on_result(const TaskResult& r);  ///< a task's final state: how it learns its peers
   void on_coordinator_status(const CoordinatorStatus& s);
-  void on_call(const negotiation::Call& c);        ///< a negotiation round
-  void on_announcement(const TaskAnnouncement& a); ///< the Ask protocol's question
-  void on_beliefs_reader_joined();                 ///< a late reader missed the deltas so far
+  void on_call(const negotiation::Call& c);         ///< a negotiation round
+  void on_announcement(const TaskAnnouncement& a);  ///< the Ask protocol's question
+  void on_beliefs_reader_joined();                  ///< a late reader missed the deltas so far
   /// A sample the transport dropped before it got here (undecodable, an impostor, ...).
   void on_rejected(Rejection r, const std::string& topic, const std::string& sender);
   /// A task handed to options.execute is done; not reported when it was reallocated meanwhile.
   void finish(const Assignment& task, bool success);
 
   // The event loop's hooks.
-  void tick(double now);   ///< introduction while not introduced; status every status_period
-  void after_inputs();     ///< saves the burst (one transaction), then publishes its outcomes
-  void publish_state();    ///< beliefs (what changed, or all when asked) and status, if changed
+  void tick(double now);  ///< introduction while not introduced; status every status_period
+  void after_inputs();    ///< saves the burst (one transaction), then publishes its outcomes
+  void publish_state();   ///< beliefs (what changed, or all when asked) and status, if changed
 
   bool introduced() const { return introduced_; }
   const AgentLogic& logic() const { return agent_; }
@@ -103,11 +103,11 @@ class AgentNode {
   AgentLogic agent_;
   AgentLogic::Output out_;
   std::unique_ptr<store::AgentStore> db_;
-  std::vector<Assignment> accepted_;       // to save with the next burst
-  std::vector<LearnedOutcome> learned_;    // to save with the next burst
-  std::vector<Outcome> outcomes_;          // to publish at the end of the burst
-  std::vector<Outcome> to_republish_;      // saved by the previous incarnation, perhaps unpublished
-  AgentLogic::Output resumed_;             // the previous incarnation's tasks in hand
+  std::vector<Assignment> accepted_;     // to save with the next burst
+  std::vector<LearnedOutcome> learned_;  // to save with the next burst
+  std::vector<Outcome> outcomes_;        // to publish at the end of the burst
+  std::vector<Outcome> to_republish_;    // saved by the previous incarnation, perhaps unpublished
+  AgentLogic::Output resumed_;           // the previous incarnation's tasks in hand
   std::unordered_map<std::string, std::uint64_t> coordinators_;  // id → incarnation
   bool introduced_ = false;
   bool beliefs_dirty_ = false, status_dirty_ = false, beliefs_full_ = false;

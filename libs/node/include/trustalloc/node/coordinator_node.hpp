@@ -55,9 +55,9 @@ class CoordinatorPort {
 struct CoordinatorOptions {
   std::string id = "coordinator";  ///< its name on the bus and in the status
   std::uint64_t incarnation = 0;   ///< changes when the process restarts
-  bool standby = false;            ///< a hot standby: follows the primary, takes over when it is lost
-  std::string state;               ///< the ledger's SQLite database; empty: none
-  std::string summary;             ///< where to write the run's summary (JSON); empty: nowhere
+  bool standby = false;  ///< a hot standby: follows the primary, takes over when it is lost
+  std::string state;     ///< the ledger's SQLite database; empty: none
+  std::string summary;   ///< where to write the run's summary (JSON); empty: nowhere
   double assemble_timeout = 30.0;  ///< decide anyway after this long without the whole team
   bool stay = false;               ///< keep running after the run's tasks are done
   std::function<void()> stop;      ///< called when the process should stop
@@ -93,15 +93,15 @@ class CoordinatorNode {
   void on_primary_status(const CoordinatorStatus& s);
   void on_primary_lost(const std::string& writer, double now);
   /// A sample the transport dropped (a negotiation reply's is named in the transcript too).
-  void on_rejected(Rejection r, const std::string& topic, const std::string& sender, bool negotiation_reply,
-                   double now);
+  void on_rejected(Rejection r, const std::string& topic, const std::string& sender,
+                   bool negotiation_reply, double now);
 
   // The event loop's hooks.
   void tick(double now);
   void after_inputs();  ///< saves what changed, then publishes what the burst decided
 
   const Coordination& coordination() const { return coordination_; }
-  bool started() const { return started_; }            ///< deciding (the team assembled)
+  bool started() const { return started_; }  ///< deciding (the team assembled)
   bool summary_written() const { return summary_written_; }
 
  private:

@@ -24,9 +24,10 @@ std::string convergence_svg(const ConvergenceResult& result);
 
 /// One line of a log–log plot.
 struct PlotSeries {
-  std::string name;                               ///< its legend label
-  std::vector<std::pair<double, double>> points;  ///< (x, y); a point with x or y ≤ 0 (or not finite) is left out
-  bool dashed = false;                            ///< a reference line rather than measurements: dashed, no markers
+  std::string name;  ///< its legend label
+  std::vector<std::pair<double, double>>
+      points;           ///< (x, y); a point with x or y ≤ 0 (or not finite) is left out
+  bool dashed = false;  ///< a reference line rather than measurements: dashed, no markers
 };
 
 /// A line plot whose axes are both log10-scaled.

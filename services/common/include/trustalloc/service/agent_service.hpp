@@ -51,8 +51,9 @@ dds::RejectionHandler agent_rejections(EventLoop& loop, node::AgentNode* const& 
 /// Subscribes the agent's inputs (each handed to `node` on `loop`, or on the DDS thread when the
 /// loop is idle) and runs the loop until a stop is requested. `receipt`, when set, is told on the
 /// DDS thread of each decision that names this agent (for `--receipts`).
-void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario, AgentIndex self,
-               spdlog::logger& log, std::function<void(const Assignment&)> receipt = {});
+void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario,
+               AgentIndex self, spdlog::logger& log,
+               std::function<void(const Assignment&)> receipt = {});
 
 /// How a person reports a task: asked at the terminal, or one line per task read from stdin
 /// (s/f, success/failure, 1/0). On its own thread, so the team never waits on a prompt for

@@ -45,7 +45,7 @@ dds::RejectionHandler coordinator_rejections(EventLoop& loop, node::CoordinatorN
 
 /// Subscribes the coordinator's inputs (each handed to `node` on `loop`; a task request on the
 /// DDS thread when the loop is idle) and runs the loop until a stop is requested.
-void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node, const Scenario& scenario,
-                     bool standby, spdlog::logger& log);
+void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node,
+                     const Scenario& scenario, bool standby, spdlog::logger& log);
 
 }  // namespace trustalloc::service

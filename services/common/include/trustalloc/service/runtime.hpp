@@ -39,11 +39,11 @@ class EventLoop {
   void post(std::function<void()> job);
   /// Runs `job` at once on the calling thread when the loop is idle (run() started, no job
   /// running, none queued), followed by the after-jobs hook and, when its gap allows, the
-  /// coalesced hook, exactly as the loop thread would have run them; otherwise posts it. It saves waking the loop thread for an input that
-  /// arrives alone and is on the latency path (a task request at the coordinator). It never
-  /// waits for the loop — a DDS callback must not block on service state (above) — and from a
-  /// thread already running the loop's work (an in-process delivery during a publish) it posts.
-  /// Returns true when the job ran here.
+  /// coalesced hook, exactly as the loop thread would have run them; otherwise posts it. It saves
+  /// waking the loop thread for an input that arrives alone and is on the latency path (a task
+  /// request at the coordinator). It never waits for the loop — a DDS callback must not block on
+  /// service state (above) — and from a thread already running the loop's work (an in-process
+  /// delivery during a publish) it posts. Returns true when the job ran here.
   bool run_or_post(std::function<void()> job);
   /// What the loop calls besides the jobs.
   struct Hooks {
@@ -83,7 +83,7 @@ class EventLoop {
   const Hooks* hooks_ = nullptr;          // while run() runs; guarded by state_
   bool coalesced_pending_ = false;        // guarded by state_
   mutable std::mutex failure_mutex_;
-  std::string failure_;                   // guarded by failure_mutex_
+  std::string failure_;                                     // guarded by failure_mutex_
   std::chrono::steady_clock::time_point last_coalesced_{};  // guarded by state_
 };
 

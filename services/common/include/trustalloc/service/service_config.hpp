@@ -5,8 +5,8 @@
 #include "trustalloc/core/scenario.hpp"
 #include "trustalloc/dds/bus.hpp"
 
-#include <CLI/CLI.hpp>
 #include <spdlog/logger.h>
+#include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
@@ -35,8 +35,9 @@ struct ServiceConfig {
   dds::BusOptions bus(const std::string& participant_name) const;
 };
 
-/// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security, --provenance (and the extra flags the
-/// service adds itself) on `app`; the returned object is filled by finish().
+/// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security,
+/// --provenance (and the extra flags the service adds itself) on `app`; the returned object is
+/// filled by finish().
 class ConfigFlags {
  public:
   explicit ConfigFlags(CLI::App& app);
@@ -52,22 +53,21 @@ class ConfigFlags {
 
  private:
   std::string config_file_;
-  std::optional<std::string> scenario_, qos_, agent_, summary_, transport_, state_, discovery_server_,
-      security_, provenance_;
+  std::optional<std::string> scenario_, qos_, agent_, summary_, transport_, state_,
+      discovery_server_, security_, provenance_;
   std::optional<int> domain_;
 };
 
 /// A service's start: parses the command line, reads its config and its scenario.
 struct Startup {
-  ServiceConfig config;            ///< the settings
-  Scenario scenario;               ///< the team
-  std::optional<int> exit_code;    ///< set when the process must exit now (--help: 0, bad input: 2)
+  ServiceConfig config;          ///< the settings
+  Scenario scenario;             ///< the team
+  std::optional<int> exit_code;  ///< set when the process must exit now (--help: 0, bad input: 2)
 };
 
 /// Parses `argv` with `app` (on which `flags` registered), then loads config and scenario. A
 /// usage error or a ConfigError is printed (the latter to `log`) and gives exit code 2.
-Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags,
-              spdlog::logger& log);
+Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags, spdlog::logger& log);
 
 /// Writes `config.provenance` (when set): this process's name and participant, and for every
 /// participant it accepted samples from, how many of each topic (dds::Bus::accepted_by_sender),
