@@ -16,6 +16,8 @@ TRUSTALLOC_PACKAGES=(
   # scripts/fuzz.sh: clang, its libFuzzer and sanitizer runtimes (only recommended by clang-14,
   # so named here), and llvm-symbolizer for readable crash stacks
   clang libclang-rt-14-dev llvm
+  # scripts/format.sh (checked by .ci/run)
+  clang-format
 )
 
 missing=()
