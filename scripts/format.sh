@@ -9,7 +9,8 @@ bash scripts/deps.sh
 mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h')
 if [ "${1:-}" = "--check" ]; then
   if ! clang-format --dry-run -Werror "${files[@]}" 2>/tmp/trustalloc-format.$$; then
-    grep -o '^[^:]*:[0-9]*' /tmp/trustalloc-format.$$ | cut -d: -f1 | sort -u | sed 's/^/not formatted: /' >&2
+    grep -oE '^[^ :]+:[0-9]+:[0-9]+: (warning|error)' /tmp/trustalloc-format.$$ | cut -d: -f1 | sort -u |
+      sed 's/^/not formatted: /' >&2
     rm -f /tmp/trustalloc-format.$$
     echo "format: run scripts/format.sh" >&2
     exit 1

@@ -9,6 +9,7 @@
 /// participants. `rogue_accepted` in the summary is that sum over every adversary: 0 for a
 /// secured team, and well above 0 for the same rogues against a plain one.
 
+#include "trustalloc/config/deployment.hpp"
 #include "trustalloc/core/scenario.hpp"
 
 #include <nlohmann/json.hpp>

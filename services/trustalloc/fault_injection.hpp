@@ -5,6 +5,7 @@
 /// Times: `at` counts from time 0 = the moment `team run` has started every process of the team
 /// (std::chrono::steady_clock, i.e. CLOCK_MONOTONIC, the clock the services stamp with).
 
+#include "trustalloc/config/deployment.hpp"
 #include "trustalloc/core/scenario.hpp"
 
 #include <nlohmann/json.hpp>

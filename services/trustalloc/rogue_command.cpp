@@ -67,7 +67,8 @@ void attempt(Attempt& a, dds::Bus& bus, dds::Topic t, Publish publish, bool own_
 }
 
 int run_rogue(const RogueOptions& o) {
-  const Scenario team = config::load_scenario(o.scenario);
+  const auto file = config::load_scenario_file(o.scenario);
+  const Scenario& team = file.scenario;
   if (o.no_credentials == !o.as.empty()) {
     throw std::runtime_error("rogue: give exactly one of --as ID or --no-credentials");
   }
@@ -85,6 +86,9 @@ int run_rogue(const RogueOptions& o) {
   options.participant_name = o.no_credentials ? "rogue" : o.as;
   options.security.none = o.no_credentials;
   options.security.credentials = o.credentials;
+  if (options.security.credentials.empty() && file.deployment.security) {
+    options.security.credentials = file.deployment.security->credentials;  // the scenario's
+  }
   dds::Bus bus(team, options, nullptr);
   // What it can read.
   std::atomic<int> tasks{0}, assignments{0}, outcomes{0};

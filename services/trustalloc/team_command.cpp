@@ -32,7 +32,8 @@ struct TeamStatusOptions {
 };
 
 int run_status(const TeamStatusOptions& o) {
-  const Scenario scenario = config::load_scenario(o.scenario);
+  const auto file = config::load_scenario_file(o.scenario);
+  const Scenario& scenario = file.scenario;
   const std::size_t n = scenario.agents.size();
   std::mutex mutex;
   std::vector<std::optional<AgentStatus>> status(n);
@@ -44,6 +45,9 @@ int run_status(const TeamStatusOptions& o) {
   bus_options.participant_name = "trustalloc-status";
   bus_options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
   bus_options.discovery_server = o.discovery_server;
+  // A secured team is read with the `status` credentials of its scenario's directory.
+  if (file.deployment.security)
+    bus_options.security.credentials = file.deployment.security->credentials;
   dds::Bus bus(scenario, bus_options, nullptr);
   bus.on_agent_status([&](const AgentStatus& s) {
     std::lock_guard<std::mutex> l(mutex);

@@ -51,9 +51,11 @@ struct Team {
 }  // namespace
 
 int run_team(const TeamRunOptions& o) {
-  const Scenario scenario = config::load_scenario(o.scenario);  // fail early on a bad file
-  for (std::size_t i = 0; i < scenario.faults.size(); ++i) {
-    const FaultSpec& f = scenario.faults[i];
+  const auto scenario_file = config::load_scenario_file(o.scenario);  // fail early on a bad file
+  const Scenario& scenario = scenario_file.scenario;
+  const Deployment& deployment = scenario_file.deployment;
+  for (std::size_t i = 0; i < deployment.faults.size(); ++i) {
+    const FaultSpec& f = deployment.faults[i];
     if (f.kind != FaultSpec::Kind::CutLink) continue;
     if (o.hosts == 0) {
       bad_fault(o.scenario, f, i,
@@ -64,7 +66,7 @@ int run_team(const TeamRunOptions& o) {
       bad_fault(o.scenario, f, i, "--hosts N with N ≥ 2 (agents on their own hosts)", "--hosts 1");
   }
   const bool has_coordinator_kill =
-      std::any_of(scenario.faults.begin(), scenario.faults.end(),
+      std::any_of(deployment.faults.begin(), deployment.faults.end(),
                   [](const FaultSpec& f) { return f.kind == FaultSpec::Kind::KillCoordinator; });
   const bool standby = scenario.team.standby_coordinator || has_coordinator_kill;
 
@@ -217,16 +219,16 @@ int run_team(const TeamRunOptions& o) {
     std::cerr << fmt::format("team: restored {} at {:.2f} s\n", lab->name(host),
                              monotonic_now() - zero);
   };
-  FaultPlan plan(scenario.faults, zero, actions);
+  FaultPlan plan(deployment.faults, zero, actions);
 
   // The adversaries: `trustalloc rogue` on host 0, each on its own schedule.
-  std::vector<Child> rogues(scenario.adversaries.size());
-  std::vector<double> rogue_started(scenario.adversaries.size(), -1.0);
+  std::vector<Child> rogues(deployment.adversaries.size());
+  std::vector<double> rogue_started(deployment.adversaries.size(), -1.0);
   const std::vector<std::string> rogue_common = {
       "--scenario", o.scenario, "--domain", std::to_string(o.domain), "--transport", transport};
   auto start_due_rogues = [&](double now) {
     for (std::size_t i = 0; i < rogues.size(); ++i) {
-      const AdversarySpec& a = scenario.adversaries[i];
+      const AdversarySpec& a = deployment.adversaries[i];
       if (rogue_started[i] >= 0 || now - zero < a.at) continue;
       rogue_started[i] = now - zero;
       const std::string name = adversary_name(a, i);
@@ -282,8 +284,8 @@ int run_team(const TeamRunOptions& o) {
   // A rogue ends by itself when its time is up and then reports; give it that long.
   for (std::size_t i = 0; i < rogues.size(); ++i) {
     if (rogues[i].pid <= 0) continue;
-    const double until =
-        zero + rogue_started[i] + scenario.adversaries[i].duration + 20.0;  // + waiting to be heard
+    const double until = zero + rogue_started[i] + deployment.adversaries[i].duration +
+                         20.0;  // + waiting to be heard
     while (!rogues[i].exited && !reap(rogues[i], false) && monotonic_now() < until &&
            !g_interrupted) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -325,13 +327,13 @@ int run_team(const TeamRunOptions& o) {
         {"agent_hosts", hosts},
         {"discovery_server", o.discovery_server ? Json(discovery_address) : Json(nullptr)}};
   }
-  if (!scenario.faults.empty()) {
+  if (!deployment.faults.empty()) {
     const double writer_started =
         summary.contains("failover") && backup ? backup_started : primary_started;
     summary["faults_injected"] = faults_injected(plan, summary, placement, writer_started);
   }
-  if (!scenario.adversaries.empty()) {
-    const Json a = adversaries_summary(scenario.adversaries, rogue_started, logs, team_names);
+  if (!deployment.adversaries.empty()) {
+    const Json a = adversaries_summary(deployment.adversaries, rogue_started, logs, team_names);
     for (const auto& [key, value] : a.items()) summary[key] = value;
   }
   if (summary.contains("network") || summary.contains("faults_injected") ||

@@ -149,8 +149,9 @@ faults:
   - {cut: r2, at: 12.0, for: 10.0}
   - {kill: r1, at: 20.0}
 )";
-  const Scenario s = trustalloc::config::parse_scenario(text, "f.yaml");
-  EXPECT_TRUE(s.team.standby_coordinator);
+  const auto file = trustalloc::config::parse_scenario_file(text, "f.yaml");
+  EXPECT_TRUE(file.scenario.team.standby_coordinator);
+  const Deployment& s = file.deployment;
   ASSERT_EQ(s.faults.size(), 4u);
   EXPECT_EQ(s.faults[0].kind, FaultSpec::Kind::KillAgent);
   EXPECT_EQ(s.faults[0].target, "r1");
@@ -165,9 +166,9 @@ faults:
   EXPECT_DOUBLE_EQ(s.faults[2].duration, 10.0);
   EXPECT_FALSE(s.faults[3].restart_after);
   // No faults: nothing injected, no standby.
-  const Scenario none = load_scenario(kData + "/good.yaml");
-  EXPECT_TRUE(none.faults.empty());
-  EXPECT_FALSE(none.team.standby_coordinator);
+  const auto none = trustalloc::config::load_scenario_file(kData + "/good.yaml");
+  EXPECT_TRUE(none.deployment.faults.empty());
+  EXPECT_FALSE(none.scenario.team.standby_coordinator);
 }
 
 TEST(ScenarioLoader, ReadsAdversariesWithTheirDefaults) {
@@ -184,7 +185,7 @@ adversaries:
   - {kind: intruder}
   - {kind: impostor, as: r1, victim: r2, at: 2.5, for: 6}
 )";
-  const Scenario s = trustalloc::config::parse_scenario(text, "a.yaml");
+  const Deployment s = trustalloc::config::parse_scenario_file(text, "a.yaml").deployment;
   ASSERT_EQ(s.adversaries.size(), 2u);
   EXPECT_EQ(s.adversaries[0].kind, AdversarySpec::Kind::Intruder);
   EXPECT_TRUE(s.adversaries[0].as.empty());
@@ -197,7 +198,8 @@ adversaries:
   EXPECT_EQ(s.adversaries[1].victim, "r2");
   EXPECT_DOUBLE_EQ(s.adversaries[1].at, 2.5);
   EXPECT_DOUBLE_EQ(s.adversaries[1].duration, 6.0);
-  EXPECT_TRUE(load_scenario(kData + "/good.yaml").adversaries.empty());
+  EXPECT_TRUE(
+      trustalloc::config::load_scenario_file(kData + "/good.yaml").deployment.adversaries.empty());
 }
 
 TEST(ScenarioLoader, ReadsSecurityRelativeToTheScenarioFile) {
@@ -209,14 +211,17 @@ reward: {success: {weights: 0.5}}
 kinds: {robot: {cost: {weights: 0.125}}}
 agents: [{id: r1, kind: robot, capabilities: [0.5]}]
 )";
-  const Scenario relative = trustalloc::config::parse_scenario(
-      head + "security: {credentials: ../creds/team}\n", "s.yaml", "/etc/trustalloc/teams");
+  using trustalloc::config::parse_scenario_file;
+  const Deployment relative = parse_scenario_file(head + "security: {credentials: ../creds/team}\n",
+                                                  "s.yaml", "/etc/trustalloc/teams")
+                                  .deployment;
   ASSERT_TRUE(relative.security);
   EXPECT_EQ(relative.security->credentials, "/etc/trustalloc/creds/team");
-  const Scenario absolute = trustalloc::config::parse_scenario(
-      head + "security: {credentials: /srv/creds}\n", "s.yaml", "/x");
+  const Deployment absolute =
+      parse_scenario_file(head + "security: {credentials: /srv/creds}\n", "s.yaml", "/x")
+          .deployment;
   EXPECT_EQ(absolute.security->credentials, "/srv/creds");
-  EXPECT_FALSE(trustalloc::config::parse_scenario(head, "s.yaml").security);
+  EXPECT_FALSE(parse_scenario_file(head, "s.yaml").deployment.security);
   EXPECT_THROW(trustalloc::config::parse_scenario(head + "security: {}\n", "s.yaml"), ConfigError);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Parsers shared by the loaders of libs/config (scenarios, negotiation scripts).
 
+#include "trustalloc/config/deployment.hpp"
 #include "trustalloc/config/yaml_node.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"

@@ -238,14 +238,16 @@ negotiation::Settings parse_negotiation(const YamlNode& node) {
 
 }  // namespace detail
 
-Scenario parse_scenario(const std::string& text, const std::string& name,
-                        const std::string& base_dir) {
+ScenarioFile parse_scenario_file(const std::string& text, const std::string& name,
+                                 const std::string& base_dir) {
   const YamlNode root = YamlNode::parse(text, name);
   root.expect_map();
   root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
                    "reward", "allocation", "kinds", "agents", "methods", "convergence", "team",
                    "faults", "adversaries", "security"});
-  Scenario s;
+  ScenarioFile file;
+  Scenario& s = file.scenario;
+  Deployment& deployment = file.deployment;
   s.name = root.required("name", "a scenario name").text();
   if (auto d = root.optional("description")) s.description = d->text();
   s.dimensions = static_cast<int>(root.required("dimensions", "the number of capability dimensions")
@@ -380,10 +382,11 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   }
 
   if (auto t = root.optional("team")) parse_team(*t, n, s.team);
-  if (auto f = root.optional("faults")) s.faults = detail::parse_faults(*f, s.agents);
+  if (auto f = root.optional("faults")) deployment.faults = detail::parse_faults(*f, s.agents);
   if (auto a = root.optional("adversaries"))
-    s.adversaries = detail::parse_adversaries(*a, s.agents);
-  if (auto sec = root.optional("security")) s.security = detail::parse_security(*sec, base_dir);
+    deployment.adversaries = detail::parse_adversaries(*a, s.agents);
+  if (auto sec = root.optional("security"))
+    deployment.security = detail::parse_security(*sec, base_dir);
 
   if (auto c = root.optional("convergence")) {
     c->allow_only({"trustee", "tasks", "checkpoints"});
@@ -403,12 +406,21 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     }
     s.convergence = spec;
   }
-  return s;
+  return file;
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& name,
+                        const std::string& base_dir) {
+  return parse_scenario_file(text, name, base_dir).scenario;
+}
+
+ScenarioFile load_scenario_file(const std::string& path) {
+  const std::string base = fs::path(path).parent_path().string();
+  return parse_scenario_file(read_file(path), path, base.empty() ? "." : base);
 }
 
 Scenario load_scenario(const std::string& path) {
-  const std::string base = fs::path(path).parent_path().string();
-  return parse_scenario(read_file(path), path, base.empty() ? "." : base);
+  return load_scenario_file(path).scenario;
 }
 
 }  // namespace trustalloc::config

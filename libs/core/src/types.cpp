@@ -5,7 +5,9 @@
 
 namespace trustalloc {
 
-const char* to_string(AgentKind kind) { return kind == AgentKind::Human ? "human" : "robot"; }
+const char* to_string(AgentKind kind) {
+  return kind == AgentKind::Human ? "human" : "robot";
+}
 
 std::optional<std::string> check_point(const Vector& point, int dimensions) {
   if (point.size() != dimensions) {

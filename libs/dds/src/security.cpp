@@ -108,7 +108,6 @@ Security configure_security(const Scenario& team, const BusOptions& options,
   Security s;
   if (options.security.none) return s;
   std::string dir = options.security.credentials;
-  if (dir.empty() && team.security) dir = team.security->credentials;
   if (dir.empty()) return s;
   s.enabled = true;
   s.identity = identity_of(options);

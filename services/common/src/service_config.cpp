@@ -147,7 +147,12 @@ Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags, sp
   }
   try {
     s.config = flags.finish();
-    s.scenario = config::load_scenario(s.config.scenario);
+    auto file = config::load_scenario_file(s.config.scenario);
+    s.scenario = std::move(file.scenario);
+    // Without --security or security: in the service config, the scenario's credentials.
+    if (s.config.security.empty() && file.deployment.security) {
+      s.config.security = file.deployment.security->credentials;
+    }
   } catch (const config::ConfigError& e) {
     log.error("{}", e.what());
     s.exit_code = 2;

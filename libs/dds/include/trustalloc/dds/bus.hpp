@@ -44,7 +44,8 @@ enum class Transport {
 /// DDS Security of a bus (docs/security.md): PKI-DH authentication, Access-Permissions,
 /// AES-GCM-GMAC encryption, with the files `trustalloc security init` writes.
 struct SecurityOptions {
-  /// That directory; empty: the team's (`security.credentials` of the scenario), if it has one.
+  /// That directory; empty: no DDS Security (the services take the scenario file's
+  /// `security.credentials` when no other is given: config::Deployment).
   std::string credentials;
   /// Join without security even when the team has it (a rogue participant, in tests).
   bool none = false;
