@@ -44,13 +44,15 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
     bus.advertise(t);
   }
   if (scenario.team.negotiation.enabled) bus.advertise(dds::Topic::NegotiationReplies);
-  // Every input that comes alone is handled on the DDS thread when the event thread is idle
-  // (EventLoop::run_or_post): in a team of 100 each task reaches every agent, and waking a
-  // second thread for it was a third of an agent's CPU. Our own decisions also come to us alone
-  // ahead of the broadcast: a simulated task is done and its outcome sent from that thread.
+  // Inputs go to the event thread, which takes a burst of them at once: one outcome sample, one
+  // belief update for the burst. (Handling a lone broadcast on the DDS thread instead, as the
+  // direct copy is, saved ~10 % CPU per task in a lockstep team of 100 but cost 20-45 % of the
+  // pipelined throughput of 10 agents: every sample then went out alone.) Our own decisions come
+  // to us alone ahead of the broadcast: a simulated task is done and its outcome sent from the
+  // DDS thread when the loop is idle (EventLoop::run_or_post).
   bus.on_assignment([&, receipt](const Assignment& a) {
     if (receipt) receipt(a);
-    loop.run_or_post([&node, a] { node.on_assignment(a); });
+    loop.post([&node, a] { node.on_assignment(a); });
   });
   try {
     bus.on_direct_assignment(self, [&, receipt](const Assignment& a) {
@@ -66,7 +68,7 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
   // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
   // learns its peers, from one writer instead of every teammate's (docs/architecture.md, "Who
   // reads what"); also the catch-up of an agent that starts, restarts or was cut off.
-  bus.on_result([&](const TaskResult& r) { loop.run_or_post([&node, r] { node.on_result(r); }); });
+  bus.on_result([&](const TaskResult& r) { loop.post([&node, r] { node.on_result(r); }); });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {
     loop.post([&node, s] { node.on_coordinator_status(s); });
   });
