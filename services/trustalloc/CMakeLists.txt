@@ -7,9 +7,6 @@ add_executable(trustalloc
   cli_support.cpp
   team_command.cpp
   team_run.cpp
-  fault_injection.cpp
-  netns.cpp
-  process.cpp
   bench_team.cpp
   bench_e2e.cpp
   bench_scale.cpp
@@ -18,9 +15,8 @@ add_executable(trustalloc
   bench_negotiation.cpp
   security_command.cpp
   rogue_command.cpp
-  adversaries.cpp
 )
 target_compile_definitions(trustalloc PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(trustalloc PRIVATE trustalloc::config trustalloc::report trustalloc::dds trustalloc::service CLI11::CLI11
+target_link_libraries(trustalloc PRIVATE trustalloc::config trustalloc::launch trustalloc::report trustalloc::dds trustalloc::service CLI11::CLI11
                                          trustalloc_warnings)

@@ -4,7 +4,7 @@
 #include "bench_team.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "process.hpp"
+#include "trustalloc/launch/process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
@@ -28,6 +28,7 @@
 #include <thread>
 
 namespace trustalloc::cli {
+using namespace trustalloc::launch;  // the CLI drives the launch library
 namespace {
 
 namespace fs = std::filesystem;

@@ -11,6 +11,7 @@
 #include <thread>
 
 namespace trustalloc::cli {
+using namespace trustalloc::launch;  // the CLI drives the launch library
 
 namespace fs = std::filesystem;
 

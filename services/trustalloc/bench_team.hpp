@@ -3,7 +3,7 @@
 /// the team started as child processes on a private domain, and the bench's own participant,
 /// which joins the team as its task source and watches assignments and outcomes.
 
-#include "process.hpp"
+#include "trustalloc/launch/process.hpp"
 
 #include "trustalloc/core/scenario.hpp"
 #include "trustalloc/dds/bus.hpp"
@@ -52,7 +52,7 @@ struct Observer {
 
 /// The team's processes, stopped when it goes.
 struct Team {
-  std::vector<Child> children;
+  std::vector<launch::Child> children;
   ~Team() { stop_all(children); }
 };
 

@@ -2,7 +2,7 @@
 // (docs/security.md). Two CAs (identity, permissions), a key and certificate per participant,
 // the signed governance document and signed least-privilege permissions per participant.
 #include "commands.hpp"
-#include "process.hpp"
+#include "trustalloc/launch/process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/topics.hpp"
@@ -23,6 +23,7 @@
 #include <stdexcept>
 
 namespace trustalloc::cli {
+using namespace trustalloc::launch;  // the CLI drives the launch library
 namespace {
 
 namespace fs = std::filesystem;

@@ -1,12 +1,12 @@
 #include "team_run.hpp"
 
-#include "adversaries.hpp"
+#include "trustalloc/launch/adversaries.hpp"
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "fault_injection.hpp"
-#include "netns.hpp"
-#include "process.hpp"
+#include "trustalloc/launch/fault_injection.hpp"
+#include "trustalloc/launch/netns.hpp"
+#include "trustalloc/launch/process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/report/team_summary.hpp"
@@ -24,6 +24,7 @@
 #include <thread>
 
 namespace trustalloc::cli {
+using namespace trustalloc::launch;  // the CLI drives the launch library
 namespace {
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "fault_injection.hpp"
+#include "trustalloc/launch/fault_injection.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <map>
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -270,4 +270,4 @@ std::string faults_table(const Json& faults) {
   return s;
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

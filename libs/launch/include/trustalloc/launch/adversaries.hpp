@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 
 /// The process name of adversary `index` ("intruder-1", "impostor-2", ...): its log is
 /// `<logs>/<name>.log`.
@@ -46,4 +46,4 @@ nlohmann::ordered_json adversaries_summary(const std::vector<AdversarySpec>& adv
 /// A readable table of the summary's `adversaries`.
 std::string adversaries_table(const nlohmann::ordered_json& summary);
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 
 /// A started child.
 struct Child {
@@ -36,4 +36,4 @@ double cpu_seconds(const Child& child);
 /// SIGTERM to every child still running, 5 s of grace, then SIGKILL.
 void stop_all(std::vector<Child>& children);
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 
 /// Seconds on CLOCK_MONOTONIC (steady_clock since its epoch), as the services' timestamps.
 double monotonic_now();
@@ -82,4 +82,4 @@ nlohmann::ordered_json faults_injected(const FaultPlan& plan, const nlohmann::or
 /// One line per injected fault, for people.
 std::string faults_table(const nlohmann::ordered_json& faults_injected);
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

@@ -1,4 +1,4 @@
-#include "netns.hpp"
+#include "trustalloc/launch/netns.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -12,7 +12,7 @@
 
 extern char** environ;
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 namespace {
 
 std::string joined(const std::vector<std::string>& args) {
@@ -142,4 +142,4 @@ void NetworkLab::restore(int host) {
   run_checked({"ip", "-n", switch_, "link", "set", "p" + std::to_string(host), "up"});
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

@@ -1,4 +1,4 @@
-#include "process.hpp"
+#include "trustalloc/launch/process.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -18,7 +18,7 @@
 
 extern char** environ;
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -88,4 +88,4 @@ void stop_all(std::vector<Child>& children) {
   }
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

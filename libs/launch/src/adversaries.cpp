@@ -1,4 +1,4 @@
-#include "adversaries.hpp"
+#include "trustalloc/launch/adversaries.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 namespace {
 
 namespace fs = std::filesystem;
@@ -157,4 +157,4 @@ std::string adversaries_table(const Json& summary) {
   return out;
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace trustalloc::cli {
+namespace trustalloc::launch {
 
 /// Runs `args` (args[0] looked up in PATH) and waits; throws std::runtime_error naming the
 /// command and quoting its stderr when it cannot start or exits non-zero. No shell is involved.
@@ -56,4 +56,4 @@ class NetworkLab {
   Created created_;
 };
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch
