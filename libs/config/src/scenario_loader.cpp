@@ -5,6 +5,7 @@
 #include "parsers.hpp"
 #include "trustalloc/config/yaml_node.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -238,6 +239,165 @@ negotiation::Settings parse_negotiation(const YamlNode& node) {
 
 }  // namespace detail
 
+namespace {
+
+// The per-kind defaults (kinds:): a cost form and a trust model for humans and robots.
+std::map<AgentKind, KindDefaults> parse_kinds(const YamlNode& root, int n) {
+  std::map<AgentKind, KindDefaults> kinds;
+  for (AgentKind k : {AgentKind::Human, AgentKind::Robot})
+    kinds[k].trust = detail::default_trust(n);
+  if (auto ks = root.optional("kinds")) {
+    ks->allow_only({"human", "robot"});
+    for (AgentKind k : {AgentKind::Human, AgentKind::Robot}) {
+      if (auto kn = ks->optional(to_string(k))) {
+        kn->allow_only({"cost", "trust"});
+        if (auto c = kn->optional("cost")) {
+          kinds[k].cost = parse_form(*c, n);
+          kinds[k].has_cost = true;
+        }
+        if (auto t = kn->optional("trust"))
+          kinds[k].trust = detail::parse_trust(*t, n, kinds[k].trust);
+      }
+    }
+  }
+
+  return kinds;
+}
+
+// One entry of agents:, over its kind's defaults; `team`: the agents read so far.
+AgentSpec parse_agent(const YamlNode& a, int n, const std::vector<AgentSpec>& team,
+                      const std::map<AgentKind, KindDefaults>& kinds) {
+  a.allow_only({"id", "kind", "capabilities", "belief", "cost", "trust", "threshold_capabilities",
+                "judgement", "observes"});
+  AgentSpec agent;
+  const YamlNode id = a.required("id", "an agent id");
+  agent.id = id.text();
+  if (agent.id.size() > 63) id.fail("an id of at most 63 characters (the DDS messages bound it)");
+  for (const auto& other : team) {
+    if (other.id == agent.id)
+      id.fail("an id not used by another agent", "'" + agent.id + "' again");
+  }
+  agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human"
+                   ? AgentKind::Human
+                   : AgentKind::Robot;
+  agent.capabilities = a.required("capabilities", "true capabilities").vector(n, 0.0, 1.0);
+  agent.threshold_capabilities = agent.capabilities;
+  if (auto t = a.optional("threshold_capabilities"))
+    agent.threshold_capabilities = t->vector(n, 0.0, 1.0);
+  const KindDefaults& defaults = kinds.at(agent.kind);
+  if (auto c = a.optional("cost")) {
+    agent.cost = parse_form(*c, n);
+  } else if (defaults.has_cost) {
+    agent.cost = defaults.cost;
+  } else {
+    a.required("cost",
+               std::string("a cost form here or under kinds.") + to_string(agent.kind) + ".cost");
+  }
+  agent.model = defaults.trust;
+  if (auto t = a.optional("trust")) agent.model = detail::parse_trust(*t, n, agent.model);
+  if (auto j = a.optional("judgement"))
+    agent.judgement = detail::parse_trust(*j, n, detail::default_trust(n));
+  agent.belief = Bounds::uninformed(n);
+  if (auto b = a.optional("belief")) {
+    b->allow_only({"lower", "upper"});
+    agent.belief.lower = b->required("lower", "lower bounds").vector(n, 0.0, 1.0, true);
+    agent.belief.upper = b->required("upper", "upper bounds").vector(n, 0.0, 1.0, true);
+    if (auto e = check_bounds(agent.belief, n)) b->fail("lower ≤ upper in every dimension", *e);
+  }
+  return agent;
+}
+
+// agents: every member, then whom each observes (ids of the whole team).
+std::vector<AgentSpec> parse_agents(const YamlNode& agents, int n,
+                                    const std::map<AgentKind, KindDefaults>& kinds) {
+  std::vector<AgentSpec> team;
+  for (const YamlNode& a : agents.items()) team.push_back(parse_agent(a, n, team, kinds));
+  auto known = [&](const std::string& id) {
+    return std::any_of(team.begin(), team.end(), [&](const AgentSpec& m) { return m.id == id; });
+  };
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    if (auto o = agents.items()[i].optional("observes")) {
+      std::vector<std::string> peers;
+      for (const YamlNode& peer : o->items()) {
+        const std::string id = peer.text();
+        if (!known(id)) peer.fail("an agent id of this scenario", "'" + id + "'");
+        peers.push_back(id);
+      }
+      team[i].observes = peers;
+    }
+  }
+  if (team.empty()) agents.fail("at least one agent", "an empty list");
+  // The DDS messages carry one entry per team member, bounded (core/limits.hpp,
+  // idl/trustalloc.idl).
+  if (team.size() > kMaxAgents) {
+    agents.fail("at most " + std::to_string(kMaxAgents) + " agents",
+                std::to_string(team.size()) + " agents");
+  }
+  return team;
+}
+
+// methods: what `simulate` compares (all four rules when absent).
+std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<AgentSpec>& agents,
+                                      int n) {
+  std::vector<MethodSpec> methods_out;
+  if (auto methods = root.optional("methods")) {
+    for (const auto& [method_name, options] : methods->entries()) {
+      MethodSpec m;
+      m.name = method_name;
+      if (!options.raw().IsNull() && options.raw().IsDefined()) {
+        options.allow_only({"kind", "offsets", "learning"});
+        const auto kind = options.optional("kind");
+        m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
+        if (auto o = options.optional("offsets")) {
+          if (m.kind != MethodKind::Threshold) o->fail("offsets only for a threshold method");
+          m.threshold_offset = parse_offsets(*o, agents, n);
+        }
+        if (auto l = options.optional("learning")) {
+          if (m.kind != MethodKind::Trust) l->fail("learning only for a trust method");
+          m.learning = l->choice({"fit", "adam"}) == "fit" ? UpdateRule::Fit : UpdateRule::Adam;
+        }
+      } else {
+        m.kind = method_kind(options, method_name);
+      }
+      methods_out.push_back(std::move(m));
+    }
+  } else {
+    for (const char* m : {"trust", "random", "threshold", "oracle"}) {
+      MethodSpec spec;
+      spec.name = m;
+      spec.kind = method_kind(root, m);
+      methods_out.push_back(spec);
+    }
+  }
+
+  return methods_out;
+}
+
+// convergence: what `trustalloc converge` learns.
+std::optional<ConvergenceSpec> parse_convergence(const YamlNode& root,
+                                                 const std::vector<AgentSpec>& agents) {
+  if (auto c = root.optional("convergence")) {
+    c->allow_only({"trustee", "tasks", "checkpoints"});
+    ConvergenceSpec spec;
+    const YamlNode trustee = c->required("trustee", "the id of the agent to learn");
+    const std::string id = trustee.text();
+    spec.trustee = agents.size();
+    for (std::size_t a = 0; a < agents.size(); ++a) {
+      if (agents[a].id == id) spec.trustee = a;
+    }
+    if (spec.trustee == agents.size()) trustee.fail("an agent id of this scenario", "'" + id + "'");
+    if (auto t = c->optional("tasks")) spec.tasks = static_cast<int>(t->integer(1, 10000000));
+    if (auto cp = c->optional("checkpoints")) {
+      for (const YamlNode& k : cp->items())
+        spec.checkpoints.push_back(static_cast<int>(k.integer(1, 10000000)));
+    }
+    return spec;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 ScenarioFile parse_scenario_file(const std::string& text, const std::string& name,
                                  const std::string& base_dir) {
   const YamlNode root = YamlNode::parse(text, name);
@@ -271,115 +431,10 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
     if (auto t = a->optional("tolerance")) s.tolerance = t->number(0.0, 1e9);
   }
 
-  std::map<AgentKind, KindDefaults> kinds;
-  for (AgentKind k : {AgentKind::Human, AgentKind::Robot})
-    kinds[k].trust = detail::default_trust(n);
-  if (auto ks = root.optional("kinds")) {
-    ks->allow_only({"human", "robot"});
-    for (AgentKind k : {AgentKind::Human, AgentKind::Robot}) {
-      if (auto kn = ks->optional(to_string(k))) {
-        kn->allow_only({"cost", "trust"});
-        if (auto c = kn->optional("cost")) {
-          kinds[k].cost = parse_form(*c, n);
-          kinds[k].has_cost = true;
-        }
-        if (auto t = kn->optional("trust"))
-          kinds[k].trust = detail::parse_trust(*t, n, kinds[k].trust);
-      }
-    }
-  }
+  const auto kinds = parse_kinds(root, n);
+  s.agents = parse_agents(root.required("agents", "a list of agents"), n, kinds);
 
-  const YamlNode agents = root.required("agents", "a list of agents");
-  for (const YamlNode& a : agents.items()) {
-    a.allow_only({"id", "kind", "capabilities", "belief", "cost", "trust", "threshold_capabilities",
-                  "judgement", "observes"});
-    AgentSpec agent;
-    const YamlNode id = a.required("id", "an agent id");
-    agent.id = id.text();
-    if (agent.id.size() > 63) id.fail("an id of at most 63 characters (the DDS messages bound it)");
-    for (const auto& other : s.agents) {
-      if (other.id == agent.id)
-        id.fail("an id not used by another agent", "'" + agent.id + "' again");
-    }
-    agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human"
-                     ? AgentKind::Human
-                     : AgentKind::Robot;
-    agent.capabilities = a.required("capabilities", "true capabilities").vector(n, 0.0, 1.0);
-    agent.threshold_capabilities = agent.capabilities;
-    if (auto t = a.optional("threshold_capabilities"))
-      agent.threshold_capabilities = t->vector(n, 0.0, 1.0);
-    const KindDefaults& defaults = kinds[agent.kind];
-    if (auto c = a.optional("cost")) {
-      agent.cost = parse_form(*c, n);
-    } else if (defaults.has_cost) {
-      agent.cost = defaults.cost;
-    } else {
-      a.required("cost",
-                 std::string("a cost form here or under kinds.") + to_string(agent.kind) + ".cost");
-    }
-    agent.model = defaults.trust;
-    if (auto t = a.optional("trust")) agent.model = detail::parse_trust(*t, n, agent.model);
-    if (auto j = a.optional("judgement"))
-      agent.judgement = detail::parse_trust(*j, n, detail::default_trust(n));
-    agent.belief = Bounds::uninformed(n);
-    if (auto b = a.optional("belief")) {
-      b->allow_only({"lower", "upper"});
-      agent.belief.lower = b->required("lower", "lower bounds").vector(n, 0.0, 1.0, true);
-      agent.belief.upper = b->required("upper", "upper bounds").vector(n, 0.0, 1.0, true);
-      if (auto e = check_bounds(agent.belief, n)) b->fail("lower ≤ upper in every dimension", *e);
-    }
-    s.agents.push_back(std::move(agent));
-  }
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    const YamlNode a = agents.items()[i];
-    if (auto o = a.optional("observes")) {
-      std::vector<std::string> peers;
-      for (const YamlNode& peer : o->items()) {
-        const std::string id = peer.text();
-        if (s.agent_index(id) == s.agents.size())
-          peer.fail("an agent id of this scenario", "'" + id + "'");
-        peers.push_back(id);
-      }
-      s.agents[i].observes = peers;
-    }
-  }
-  if (s.agents.empty()) agents.fail("at least one agent", "an empty list");
-  // The DDS messages carry one entry per team member, bounded (core/limits.hpp,
-  // idl/trustalloc.idl).
-  if (s.agents.size() > kMaxAgents) {
-    agents.fail("at most " + std::to_string(kMaxAgents) + " agents",
-                std::to_string(s.agents.size()) + " agents");
-  }
-
-  if (auto methods = root.optional("methods")) {
-    for (const auto& [method_name, options] : methods->entries()) {
-      MethodSpec m;
-      m.name = method_name;
-      if (!options.raw().IsNull() && options.raw().IsDefined()) {
-        options.allow_only({"kind", "offsets", "learning"});
-        const auto kind = options.optional("kind");
-        m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
-        if (auto o = options.optional("offsets")) {
-          if (m.kind != MethodKind::Threshold) o->fail("offsets only for a threshold method");
-          m.threshold_offset = parse_offsets(*o, s.agents, n);
-        }
-        if (auto l = options.optional("learning")) {
-          if (m.kind != MethodKind::Trust) l->fail("learning only for a trust method");
-          m.learning = l->choice({"fit", "adam"}) == "fit" ? UpdateRule::Fit : UpdateRule::Adam;
-        }
-      } else {
-        m.kind = method_kind(options, method_name);
-      }
-      s.methods.push_back(std::move(m));
-    }
-  } else {
-    for (const char* m : {"trust", "random", "threshold", "oracle"}) {
-      MethodSpec spec;
-      spec.name = m;
-      spec.kind = method_kind(root, m);
-      s.methods.push_back(spec);
-    }
-  }
+  s.methods = parse_methods(root, s.agents, n);
 
   if (auto t = root.optional("team")) parse_team(*t, n, s.team);
   if (auto f = root.optional("faults")) deployment.faults = detail::parse_faults(*f, s.agents);
@@ -388,24 +443,7 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   if (auto sec = root.optional("security"))
     deployment.security = detail::parse_security(*sec, base_dir);
 
-  if (auto c = root.optional("convergence")) {
-    c->allow_only({"trustee", "tasks", "checkpoints"});
-    ConvergenceSpec spec;
-    const YamlNode trustee = c->required("trustee", "the id of the agent to learn");
-    const std::string id = trustee.text();
-    spec.trustee = s.agents.size();
-    for (std::size_t a = 0; a < s.agents.size(); ++a) {
-      if (s.agents[a].id == id) spec.trustee = a;
-    }
-    if (spec.trustee == s.agents.size())
-      trustee.fail("an agent id of this scenario", "'" + id + "'");
-    if (auto t = c->optional("tasks")) spec.tasks = static_cast<int>(t->integer(1, 10000000));
-    if (auto cp = c->optional("checkpoints")) {
-      for (const YamlNode& k : cp->items())
-        spec.checkpoints.push_back(static_cast<int>(k.integer(1, 10000000)));
-    }
-    s.convergence = spec;
-  }
+  s.convergence = parse_convergence(root, s.agents);
   return file;
 }
 
