@@ -1,5 +1,7 @@
 #include "trustalloc/config/negotiation_script_loader.hpp"
 
+#include "trustalloc/core/limits.hpp"
+
 #include "parsers.hpp"
 
 #include <fstream>
@@ -40,52 +42,31 @@ negotiation::Behaviour parse_behaviour(const YamlNode& node) {
 
 }  // namespace
 
-Script parse_negotiation_script(const std::string& text, const std::string& name) {
-  const YamlNode root = YamlNode::parse(text, name);
-  root.expect_map();
-  root.allow_only({"name", "description", "negotiation", "task", "tolerance", "agents", "expect"});
-  Script s;
-  s.name = root.required("name", "a script name").text();
-  if (auto d = root.optional("description")) s.description = d->text();
-  if (auto g = root.optional("negotiation")) s.settings = detail::parse_negotiation(*g);
-  s.settings.enabled = true;
-  if (auto t = root.optional("tolerance")) s.tolerance = t->number(0.0, 1e9);
+namespace {
 
-  const YamlNode task = root.required("task", "a task map");
-  task.allow_only({"requirements", "reward"});
-  const YamlNode req = task.required("requirements", "the task's requirements, a list in [0, 1]");
-  const auto dims = static_cast<int>(req.items().size());
-  if (dims < 1 || dims > 64) req.fail("1 to 64 requirements");
-  s.requirements = req.vector(dims, 0.0, 1.0);
-  if (auto r = task.optional("reward")) {
-    r->allow_only({"success", "failure"});
-    if (auto v = r->optional("success")) s.reward_success = v->number();
-    if (auto v = r->optional("failure")) s.reward_failure = v->number();
-  }
+// One entry of agents: (its candidates' utilities or beliefs come after, by id).
+ScriptAgent parse_script_agent(const YamlNode& a, int dims, const Script& s) {
+  a.allow_only({"id", "kind", "cost", "utilities", "beliefs", "trust", "behaviour"});
+  ScriptAgent agent;
+  const YamlNode id = a.required("id", "an agent id");
+  agent.id = id.text();
+  if (agent.id.size() > 63) id.fail("an id of at most 63 characters");
+  if (s.index_of(agent.id) != s.agents.size())
+    id.fail("an id not used by another agent", "'" + agent.id + "' again");
+  agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human"
+                   ? AgentKind::Human
+                   : AgentKind::Robot;
+  if (auto c = a.optional("cost")) agent.cost = c->number();
+  agent.judgement = detail::default_trust(dims);
+  if (agent.kind == AgentKind::Human) agent.judgement.form = TrustForm::Natural;
+  if (auto t = a.optional("trust"))
+    agent.judgement = detail::parse_trust(*t, dims, agent.judgement);
+  if (auto b = a.optional("behaviour")) agent.behaviour = parse_behaviour(*b);
+  return agent;
+}
 
-  const YamlNode agents = root.required("agents", "a list of agents");
-  const auto items = agents.items();
-  if (items.size() < 1 || items.size() > 64) agents.fail("1 to 64 agents");
-  for (const YamlNode& a : items) {
-    a.allow_only({"id", "kind", "cost", "utilities", "beliefs", "trust", "behaviour"});
-    ScriptAgent agent;
-    const YamlNode id = a.required("id", "an agent id");
-    agent.id = id.text();
-    if (agent.id.size() > 63) id.fail("an id of at most 63 characters");
-    if (s.index_of(agent.id) != s.agents.size())
-      id.fail("an id not used by another agent", "'" + agent.id + "' again");
-    agent.kind = a.required("kind", "human | robot").choice({"human", "robot"}) == "human"
-                     ? AgentKind::Human
-                     : AgentKind::Robot;
-    if (auto c = a.optional("cost")) agent.cost = c->number();
-    agent.judgement = detail::default_trust(dims);
-    if (agent.kind == AgentKind::Human) agent.judgement.form = TrustForm::Natural;
-    if (auto t = a.optional("trust"))
-      agent.judgement = detail::parse_trust(*t, dims, agent.judgement);
-    if (auto b = a.optional("behaviour")) agent.behaviour = parse_behaviour(*b);
-    s.agents.push_back(std::move(agent));
-  }
-  // Utilities and beliefs name candidates by id: read them once every id is known.
+// Each agent's utilities or beliefs, which name candidates by id: read once every id is known.
+void parse_candidates(const std::vector<YamlNode>& items, int dims, Script& s) {
   const std::size_t n = s.agents.size();
   for (std::size_t i = 0; i < n; ++i) {
     const YamlNode& a = items[i];
@@ -137,7 +118,11 @@ Script parse_negotiation_script(const std::string& text, const std::string& name
         (u ? *u : *b).fail("a value for every agent", "none for '" + s.agents[c].id + "'");
     }
   }
+}
 
+// expect: what the run must come to.
+void parse_expect(const YamlNode& root, Script& s) {
+  const std::size_t n = s.agents.size();
   const YamlNode expect = root.required("expect", "the expected result");
   expect.allow_only({"assignee", "agreed", "rounds", "max_rounds", "events"});
   if (auto v = expect.optional("assignee")) {
@@ -164,6 +149,41 @@ Script parse_negotiation_script(const std::string& text, const std::string& name
       s.expect.events.emplace_back(event, who);
     }
   }
+}
+
+}  // namespace
+
+Script parse_negotiation_script(const std::string& text, const std::string& name) {
+  const YamlNode root = YamlNode::parse(text, name);
+  root.expect_map();
+  root.allow_only({"name", "description", "negotiation", "task", "tolerance", "agents", "expect"});
+  Script s;
+  s.name = root.required("name", "a script name").text();
+  if (auto d = root.optional("description")) s.description = d->text();
+  if (auto g = root.optional("negotiation")) s.settings = detail::parse_negotiation(*g);
+  s.settings.enabled = true;
+  if (auto t = root.optional("tolerance")) s.tolerance = t->number(0.0, 1e9);
+
+  const YamlNode task = root.required("task", "a task map");
+  task.allow_only({"requirements", "reward"});
+  const YamlNode req = task.required("requirements", "the task's requirements, a list in [0, 1]");
+  const auto dims = static_cast<int>(req.items().size());
+  if (dims < 1 || dims > static_cast<int>(kMaxDimensions))
+    req.fail("1 to " + std::to_string(kMaxDimensions) + " requirements");
+  s.requirements = req.vector(dims, 0.0, 1.0);
+  if (auto r = task.optional("reward")) {
+    r->allow_only({"success", "failure"});
+    if (auto v = r->optional("success")) s.reward_success = v->number();
+    if (auto v = r->optional("failure")) s.reward_failure = v->number();
+  }
+
+  const YamlNode agents = root.required("agents", "a list of agents");
+  const auto items = agents.items();
+  if (items.empty() || items.size() > kMaxAgents)
+    agents.fail("1 to " + std::to_string(kMaxAgents) + " agents");
+  for (const YamlNode& a : items) s.agents.push_back(parse_script_agent(a, dims, s));
+  parse_candidates(items, dims, s);
+  parse_expect(root, s);
   return s;
 }
 
