@@ -112,6 +112,122 @@ std::vector<pid_t> FaultPlan::killed() const {
   return pids;
 }
 
+namespace {
+
+// The coordinator's losses (summary "faults"), on the absolute clock; each is put down to one
+// fault at most.
+class Losses {
+ public:
+  struct Loss {
+    std::string agent;
+    double lost_at;
+    const Json* entry;
+    bool claimed = false;
+  };
+  Losses(const Json& summary, double started, double zero) : started_(started), zero_(zero) {
+    if (!summary.contains("faults") || !summary["faults"].is_array()) return;
+    for (const auto& e : summary["faults"]) {
+      if (!e.contains("lost_at_s") || !e["lost_at_s"].is_number()) continue;
+      losses_.push_back({e.value("agent", ""), started + e["lost_at_s"].get<double>(), &e});
+    }
+  }
+  // The first unclaimed loss of `agent` in [from, to].
+  const Loss* claim(const std::string& agent, double from, double to) {
+    for (auto& l : losses_) {
+      if (!l.claimed && l.agent == agent && l.lost_at >= from - 0.01 && l.lost_at <= to) {
+        l.claimed = true;
+        return &l;
+      }
+    }
+    return nullptr;
+  }
+  // What the coordinator saw of a loss caused at `cause`.
+  Json seen(const Loss* l, double cause) const {
+    Json j = Json::object();
+    j["declared_lost"] = l != nullptr;
+    if (!l) return j;
+    const Json& e = *l->entry;
+    j["lost_at_s"] = rounded(l->lost_at - zero_);
+    j["detected_after_s"] = rounded(l->lost_at - cause);
+    j["reallocated"] = e.value("reallocated", Json::array());
+    j["reallocation_after_s"] =
+        e.contains("reallocation_after_s") ? e["reallocation_after_s"] : Json(nullptr);
+    j["back_at_s"] = e.contains("back_at_s") && e["back_at_s"].is_number()
+                         ? rounded(started_ + e["back_at_s"].get<double>() - zero_)
+                         : Json(nullptr);
+    return j;
+  }
+
+ private:
+  double started_, zero_;
+  std::vector<Loss> losses_;
+};
+
+// A coordinator kill: when the standby took over, from the summary's "failover".
+void failover_effect(const Json& summary, double started, double zero, double injected, Json& j) {
+  const auto fo = summary.find("failover");
+  const bool took_over = fo != summary.end() && fo->is_object() && fo->contains("took_over_at_s") &&
+                         (*fo)["took_over_at_s"].is_number();
+  if (!took_over) {
+    j["failover_after_s"] = nullptr;
+    j["note"] = "the summary records no failover: no standby took over";
+    return;
+  }
+  const double over = started + (*fo)["took_over_at_s"].get<double>();
+  if (fo->contains("primary_lost_at_s") && (*fo)["primary_lost_at_s"].is_number()) {
+    const double lost = started + (*fo)["primary_lost_at_s"].get<double>();
+    j["primary_lost_at_s"] = rounded(lost - zero);
+    j["detected_after_s"] = rounded(lost - injected);
+  }
+  j["took_over_at_s"] = rounded(over - zero);
+  j["failover_after_s"] = rounded(over - injected);
+}
+
+// One fault as injected, with what the coordinator saw of it.
+Json fault_effect(const FaultRecord& r, const Json& summary, double started, double zero,
+                  const std::vector<std::pair<std::string, int>>& placement, Losses& losses) {
+  auto rel = [&](const std::optional<double>& t) {
+    return t ? std::optional<double>(*t - zero) : std::nullopt;
+  };
+  const FaultSpec& f = r.spec;
+  Json j = {{"kind", kind_name(f.kind)}, {"target", f.target}, {"at_s", f.at}};
+  j["injected_at_s"] = maybe(rel(r.injected_at));
+  if (!r.note.empty()) j["note"] = r.note;
+  const double inf = std::numeric_limits<double>::infinity();
+  switch (f.kind) {
+    case FaultSpec::Kind::KillAgent: {
+      j["restart_after_s"] = f.restart_after ? Json(*f.restart_after) : Json(nullptr);
+      j["restarted_at_s"] = maybe(rel(r.ended_at));
+      if (!r.injected_at) break;
+      const auto* l =
+          losses.claim(f.target, *r.injected_at, r.ended_at.value_or(inf) + kLossWindow);
+      const Json seen = losses.seen(l, *r.injected_at);
+      for (const auto& [k, v] : seen.items()) j[k] = v;
+      break;
+    }
+    case FaultSpec::Kind::KillCoordinator:
+      if (r.injected_at) failover_effect(summary, started, zero, *r.injected_at, j);
+      break;
+    case FaultSpec::Kind::CutLink: {
+      j["for_s"] = f.duration;
+      j["host"] = r.host;
+      j["restored_at_s"] = maybe(rel(r.ended_at));
+      if (!r.injected_at) break;
+      Json saw = Json::object();
+      for (const auto& [agent, host] : placement) {
+        if (host != r.host) continue;
+        const auto* l = losses.claim(agent, *r.injected_at, r.ended_at.value_or(inf) + kLossWindow);
+        saw[agent] = losses.seen(l, *r.injected_at);
+      }
+      j["coordinator_saw"] = saw;
+      break;
+    }
+  }
+  return j;
+}
+
+}  // namespace
+
 Json faults_injected(const FaultPlan& plan, const Json& summary,
                      const std::vector<std::pair<std::string, int>>& placement,
                      double coordinator_started) {
@@ -119,50 +235,7 @@ Json faults_injected(const FaultPlan& plan, const Json& summary,
       summary.contains("started_at_monotonic_s") && summary["started_at_monotonic_s"].is_number();
   const double started =
       exact ? summary["started_at_monotonic_s"].get<double>() : coordinator_started;
-  const double zero = plan.zero();
-  auto rel = [&](const std::optional<double>& t) {
-    return t ? std::optional<double>(*t - zero) : std::nullopt;
-  };
-  // The coordinator's losses, absolute; each is put down to one fault at most.
-  struct Loss {
-    std::string agent;
-    double lost_at;
-    const Json* entry;
-    bool claimed = false;
-  };
-  std::vector<Loss> losses;
-  if (summary.contains("faults") && summary["faults"].is_array()) {
-    for (const auto& e : summary["faults"]) {
-      if (!e.contains("lost_at_s") || !e["lost_at_s"].is_number()) continue;
-      losses.push_back({e.value("agent", ""), started + e["lost_at_s"].get<double>(), &e});
-    }
-  }
-  // The first unclaimed loss of `agent` in [from, to].
-  auto claim = [&](const std::string& agent, double from, double to) -> const Loss* {
-    for (auto& l : losses) {
-      if (!l.claimed && l.agent == agent && l.lost_at >= from - 0.01 && l.lost_at <= to) {
-        l.claimed = true;
-        return &l;
-      }
-    }
-    return nullptr;
-  };
-  auto seen = [&](const Loss* l, double cause) {
-    Json j = Json::object();
-    j["declared_lost"] = l != nullptr;
-    if (!l) return j;
-    const Json& e = *l->entry;
-    j["lost_at_s"] = rounded(l->lost_at - zero);
-    j["detected_after_s"] = rounded(l->lost_at - cause);
-    j["reallocated"] = e.value("reallocated", Json::array());
-    j["reallocation_after_s"] =
-        e.contains("reallocation_after_s") ? e["reallocation_after_s"] : Json(nullptr);
-    j["back_at_s"] = e.contains("back_at_s") && e["back_at_s"].is_number()
-                         ? rounded(started + e["back_at_s"].get<double>() - zero)
-                         : Json(nullptr);
-    return j;
-  };
-
+  Losses losses(summary, started, plan.zero());
   // Losses are claimed in the order the faults happened.
   std::vector<const FaultRecord*> order;
   for (const auto& r : plan.records()) order.push_back(&r);
@@ -171,60 +244,8 @@ Json faults_injected(const FaultPlan& plan, const Json& summary,
     return a->injected_at.value_or(inf) < b->injected_at.value_or(inf);
   });
   std::map<const FaultRecord*, Json> out;
-  for (const FaultRecord* r : order) {
-    const FaultSpec& f = r->spec;
-    Json j = {{"kind", kind_name(f.kind)}, {"target", f.target}, {"at_s", f.at}};
-    j["injected_at_s"] = maybe(rel(r->injected_at));
-    if (!r->note.empty()) j["note"] = r->note;
-    const double inf = std::numeric_limits<double>::infinity();
-    switch (f.kind) {
-      case FaultSpec::Kind::KillAgent: {
-        j["restart_after_s"] = f.restart_after ? Json(*f.restart_after) : Json(nullptr);
-        j["restarted_at_s"] = maybe(rel(r->ended_at));
-        if (!r->injected_at) break;
-        const Loss* l = claim(f.target, *r->injected_at, r->ended_at.value_or(inf) + kLossWindow);
-        const Json s = seen(l, *r->injected_at);
-        for (const auto& [k, v] : s.items()) j[k] = v;
-        break;
-      }
-      case FaultSpec::Kind::KillCoordinator: {
-        if (!r->injected_at) break;
-        const auto fo = summary.find("failover");
-        const bool took_over = fo != summary.end() && fo->is_object() &&
-                               fo->contains("took_over_at_s") &&
-                               (*fo)["took_over_at_s"].is_number();
-        if (took_over) {
-          const double over = started + (*fo)["took_over_at_s"].get<double>();
-          if (fo->contains("primary_lost_at_s") && (*fo)["primary_lost_at_s"].is_number()) {
-            const double lost = started + (*fo)["primary_lost_at_s"].get<double>();
-            j["primary_lost_at_s"] = rounded(lost - zero);
-            j["detected_after_s"] = rounded(lost - *r->injected_at);
-          }
-          j["took_over_at_s"] = rounded(over - zero);
-          j["failover_after_s"] = rounded(over - *r->injected_at);
-        } else {
-          j["failover_after_s"] = nullptr;
-          j["note"] = "the summary records no failover: no standby took over";
-        }
-        break;
-      }
-      case FaultSpec::Kind::CutLink: {
-        j["for_s"] = f.duration;
-        j["host"] = r->host;
-        j["restored_at_s"] = maybe(rel(r->ended_at));
-        if (!r->injected_at) break;
-        Json saw = Json::object();
-        for (const auto& [agent, host] : placement) {
-          if (host != r->host) continue;
-          const Loss* l = claim(agent, *r->injected_at, r->ended_at.value_or(inf) + kLossWindow);
-          saw[agent] = seen(l, *r->injected_at);
-        }
-        j["coordinator_saw"] = saw;
-        break;
-      }
-    }
-    out[r] = j;
-  }
+  for (const FaultRecord* r : order)
+    out[r] = fault_effect(*r, summary, started, plan.zero(), placement, losses);
   Json list = Json::array();
   for (const auto& r : plan.records()) list.push_back(out[&r]);
   if (!exact) {
