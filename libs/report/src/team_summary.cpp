@@ -8,14 +8,13 @@
 
 namespace trustalloc::report {
 
-nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordination& coordination,
-                                         const std::vector<AgentReport>& agents,
-                                         double duration_seconds,
-                                         const std::optional<Baseline>& baseline,
-                                         double started_at) {
-  const CoordinationCounters& c = coordination.counters();
-  const std::size_t n = scenario.agents.size();
-  std::vector<std::uint64_t> tasks(n, 0), successes(n, 0);
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Every decided task, in arrival order; counts each agent's tasks and successes.
+Json assignments_json(const Scenario& scenario, const Coordination& coordination,
+                      std::vector<std::uint64_t>& tasks, std::vector<std::uint64_t>& successes) {
   nlohmann::ordered_json assignments = nlohmann::ordered_json::array();
   for (std::uint64_t id : coordination.order()) {
     const LedgerEntry* e = coordination.entry(id);
@@ -28,11 +27,11 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
                            {"agreed", e->agreed},
                            {"negotiation_rounds", e->negotiation_rounds}});
   }
-  // Executions the agents report beyond what the ledger completed were done twice.
-  std::uint64_t executed = 0;
-  for (const auto& a : agents) executed += a.status ? a.status->executed : 0;
-  const std::uint64_t duplicated = executed > c.tasks_completed ? executed - c.tasks_completed : 0;
+  return assignments;
+}
 
+// Dropped samples by reason, and their total.
+Json rejected_json(const CoordinationCounters& c) {
   nlohmann::ordered_json rejected = nlohmann::ordered_json::object();
   std::uint64_t rejected_total = 0;
   for (int r = 0; r < kRejectionKinds; ++r) {
@@ -41,6 +40,14 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
   }
   rejected["total"] = rejected_total;
 
+  return rejected;
+}
+
+// Per agent: what it did, and what the team learned of it.
+Json agents_json(const Scenario& scenario, const Coordination& coordination,
+                 const std::vector<AgentReport>& agents, const std::vector<std::uint64_t>& tasks,
+                 const std::vector<std::uint64_t>& successes) {
+  const std::size_t n = scenario.agents.size();
   nlohmann::ordered_json per_agent = nlohmann::ordered_json::object();
   const auto& mirror = coordination.beliefs();
   // The learned bounds of an agent as a robot teammate sees it (artificial trust, fitted).
@@ -70,6 +77,44 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
         {"beliefs", beliefs}};
     per_agent[spec.id] = entry;
   }
+  return per_agent;
+}
+
+// The agents the coordinator lost, relative to `started_at`.
+Json faults_json(const Scenario& scenario, const Coordination& coordination, double started_at) {
+  nlohmann::ordered_json faults = nlohmann::ordered_json::array();
+  for (const auto& f : coordination.faults()) {
+    nlohmann::ordered_json reallocated = nlohmann::ordered_json::array();
+    for (auto id : f.reallocated) reallocated.push_back(id);
+    faults.push_back(
+        {{"agent", scenario.agents[f.agent].id},
+         {"lost_at_s", f.lost_at - started_at},
+         {"back_at_s", f.back_at ? nlohmann::ordered_json(*f.back_at - started_at) : nullptr},
+         {"reallocated", reallocated},
+         {"reallocation_after_s",
+          f.reallocated_at ? nlohmann::ordered_json(*f.reallocated_at - f.lost_at) : nullptr}});
+  }
+  return faults;
+}
+
+}  // namespace
+
+nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordination& coordination,
+                                         const std::vector<AgentReport>& agents,
+                                         double duration_seconds,
+                                         const std::optional<Baseline>& baseline,
+                                         double started_at) {
+  const CoordinationCounters& c = coordination.counters();
+  const std::size_t n = scenario.agents.size();
+  std::vector<std::uint64_t> tasks(n, 0), successes(n, 0);
+  const Json assignments = assignments_json(scenario, coordination, tasks, successes);
+  // Executions the agents report beyond what the ledger completed were done twice.
+  std::uint64_t executed = 0;
+  for (const auto& a : agents) executed += a.status ? a.status->executed : 0;
+  const std::uint64_t duplicated = executed > c.tasks_completed ? executed - c.tasks_completed : 0;
+
+  const Json rejected = rejected_json(c);
+  const Json per_agent = agents_json(scenario, coordination, agents, tasks, successes);
   const double reward = team_total_reward(scenario, coordination);
   nlohmann::ordered_json negotiation = {
       {"enabled", scenario.team.negotiation.enabled},
@@ -88,18 +133,7 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
             {"successes", baseline->successes},
             {"reward_difference", reward - baseline->team_total_reward}};
   }
-  nlohmann::ordered_json faults = nlohmann::ordered_json::array();
-  for (const auto& f : coordination.faults()) {
-    nlohmann::ordered_json reallocated = nlohmann::ordered_json::array();
-    for (auto id : f.reallocated) reallocated.push_back(id);
-    faults.push_back(
-        {{"agent", scenario.agents[f.agent].id},
-         {"lost_at_s", f.lost_at - started_at},
-         {"back_at_s", f.back_at ? nlohmann::ordered_json(*f.back_at - started_at) : nullptr},
-         {"reallocated", reallocated},
-         {"reallocation_after_s",
-          f.reallocated_at ? nlohmann::ordered_json(*f.reallocated_at - f.lost_at) : nullptr}});
-  }
+  const Json faults = faults_json(scenario, coordination, started_at);
   return {{"scenario", scenario.name},
           {"seed", scenario.seed},
           {"protocol", scenario.team.protocol == Protocol::Predict ? "predict" : "ask"},
