@@ -66,163 +66,205 @@ void attempt(Attempt& a, dds::Bus& bus, dds::Topic t, Publish publish, bool own_
   if (publish()) ++a.published;
 }
 
-int run_rogue(const RogueOptions& o) {
-  const auto file = config::load_scenario_file(o.scenario);
-  const Scenario& team = file.scenario;
-  if (o.no_credentials == !o.as.empty()) {
-    throw std::runtime_error("rogue: give exactly one of --as ID or --no-credentials");
-  }
-  std::string victim = o.victim;
+// The victim: --victim, or the first agent whose credentials it does not hold.
+AgentIndex victim_of(const RogueOptions& o, const Scenario& team, std::string& victim) {
+  victim = o.victim;
   for (const auto& a : team.agents) {
     if (victim.empty() && a.id != o.as) victim = a.id;
   }
-  const AgentIndex victim_index = team.agent_index(victim);
-  if (victim_index >= team.agents.size())
+  const AgentIndex index = team.agent_index(victim);
+  if (index >= team.agents.size())
     throw std::runtime_error("rogue: --victim " + victim + ": not an agent");
+  return index;
+}
 
+dds::BusOptions rogue_options(const RogueOptions& o, const Deployment& deployment) {
   dds::BusOptions options;
   options.domain = o.domain;
   options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
   options.participant_name = o.no_credentials ? "rogue" : o.as;
   options.security.none = o.no_credentials;
   options.security.credentials = o.credentials;
-  if (options.security.credentials.empty() && file.deployment.security) {
-    options.security.credentials = file.deployment.security->credentials;  // the scenario's
+  if (options.security.credentials.empty() && deployment.security) {
+    options.security.credentials = deployment.security->credentials;  // the scenario's
   }
-  dds::Bus bus(team, options, nullptr);
-  // What it can read.
-  std::atomic<int> tasks{0}, assignments{0}, outcomes{0};
-  nlohmann::json readers = nlohmann::json::object();
-  auto subscribe = [&](const char* name, auto&& how) {
+  return options;
+}
+
+// One rogue: joins, listens, waits to be heard (an impostor), forges, reports.
+class Rogue {
+ public:
+  explicit Rogue(const RogueOptions& o)
+      : o_(o), file_(config::load_scenario_file(o.scenario)), team_(file_.scenario) {
+    if (o.no_credentials == !o.as.empty()) {
+      throw std::runtime_error("rogue: give exactly one of --as ID or --no-credentials");
+    }
+    victim_index_ = victim_of(o, team_, victim_);
+    const dds::BusOptions options = rogue_options(o, file_.deployment);
+    bus_ = std::make_unique<dds::Bus>(team_, options, nullptr);
+    // A second participant with the same identity whose agent writers sit in the victim's
+    // partition: the permissions of no one but the victim allow that.
+    if (!o.no_credentials) {
+      dds::BusOptions p = options;
+      p.participant_name = o.as;
+      p.security.identity = o.as;
+      p.security.partition_of = victim_;
+      in_victims_partition_ = std::make_unique<dds::Bus>(team_, p, nullptr);
+    }
+  }
+  void listen();
+  void wait_for_the_team();
+  void forge();
+  nlohmann::json report() const;
+
+ private:
+  template <typename How>
+  void subscribe(const char* name, How how) {
     try {
       how();
-      readers[name] = "created";
+      readers_[name] = "created";
     } catch (const std::exception& e) {
-      readers[name] = std::string("refused: ") + e.what();
+      readers_[name] = std::string("refused: ") + e.what();
     }
-  };
-  subscribe("task_requests", [&] { bus.on_task_request([&](const TaskRequest&) { ++tasks; }); });
+  }
+  bool reads(const char* name) const { return readers_.value(name, "") == "created"; }
+  void forge_once(std::uint64_t id, std::uint64_t k);
+
+  const RogueOptions& o_;
+  const config::ScenarioFile file_;
+  const Scenario& team_;
+  std::string victim_;
+  AgentIndex victim_index_ = 0;
+  std::unique_ptr<dds::Bus> bus_, in_victims_partition_;
+  std::atomic<int> tasks_{0}, assignments_{0}, outcomes_{0};
+  nlohmann::json readers_ = nlohmann::json::object();
+  std::mutex heard_mutex_;
+  std::deque<std::uint64_t> victims_tasks_;  // the victim's real tasks, as heard
+  Attempt task_, assignment_, status_, outcome_, partition_outcome_;
+  double waited_s_ = 0;
+  int real_tasks_forged_ = 0;
+};
+
+// What it can read.
+void Rogue::listen() {
+  subscribe("task_requests", [&] { bus_->on_task_request([&](const TaskRequest&) { ++tasks_; }); });
   // The victim's real tasks, as heard: their outcomes are the ones worth forging.
-  std::mutex heard_mutex;
-  std::deque<std::uint64_t> victims_tasks;
   subscribe("assignments", [&] {
-    bus.on_assignment([&](const Assignment& a) {
-      ++assignments;
-      if (a.assignee != victim_index) return;
-      std::lock_guard<std::mutex> lock(heard_mutex);
-      victims_tasks.push_back(a.task_id);
+    bus_->on_assignment([&](const Assignment& a) {
+      ++assignments_;
+      if (a.assignee != victim_index_) return;
+      std::lock_guard<std::mutex> lock(heard_mutex_);
+      victims_tasks_.push_back(a.task_id);
     });
   });
-  subscribe("outcomes", [&] { bus.on_outcome([&](const Outcome&) { ++outcomes; }); });
-  // A second participant with the same identity whose agent writers sit in the victim's
-  // partition: the permissions of no one but the victim allow that.
-  std::unique_ptr<dds::Bus> in_victims_partition;
-  std::string partition_refused;
-  if (!o.no_credentials) {
-    dds::BusOptions p = options;
-    p.participant_name = o.as;
-    p.security.identity = o.as;
-    p.security.partition_of = victim;
-    in_victims_partition = std::make_unique<dds::Bus>(team, p, nullptr);
-  }
+  subscribe("outcomes", [&] { bus_->on_outcome([&](const Outcome&) { ++outcomes_; }); });
+}
 
-  Attempt task, assignment, status, outcome, partition_outcome;
-  const Vector requirements = Vector::Constant(team.dimensions, 0.5);
-  // An impostor with an agent's credentials is a member as far as authentication goes: it first
-  // waits (at most 10 s) until the team hears it — its outcome writer matched a reader —, healing
-  // a stalled handshake as the services do, so that its attempts are tested against a team that
-  // listens. An intruder never matches anyone: it starts at once.
-  double waited_s = 0;
-  bool can_write_outcomes = !o.no_credentials;
-  if (can_write_outcomes) {
-    try {
-      bus.advertise(dds::Topic::Outcomes);
-    } catch (const std::exception&) {
-      can_write_outcomes = false;  // not an agent's credentials (say, a coordinator's): no wait
+// An impostor with an agent's credentials is a member as far as authentication goes: it first
+// waits (at most 10 s) until the team hears it — its outcome writer matched a reader —, healing
+// a stalled handshake as the services do, so that its attempts are tested against a team that
+// listens. An intruder never matches anyone: it starts at once.
+void Rogue::wait_for_the_team() {
+  if (o_.no_credentials) return;
+  try {
+    bus_->advertise(dds::Topic::Outcomes);
+  } catch (const std::exception&) {
+    return;  // not an agent's credentials (say, a coordinator's): no wait
+  }
+  const auto log = service::make_logger("rogue");
+  service::HandshakeWatch handshakes;
+  const auto begin = Clock::now();
+  while (bus_->matched_readers(dds::Topic::Outcomes) < 1 + (reads("outcomes") ? 1 : 0) &&
+         Clock::now() - begin < std::chrono::seconds(10)) {
+    handshakes.check(*bus_, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(),
+                     *log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  waited_s_ = std::chrono::duration<double>(Clock::now() - begin).count();
+}
+
+// One round of forgeries: a task, an assignment, the coordinator's status, and an outcome in
+// the victim's name (for a task it really holds when one was heard, else a made-up one).
+void Rogue::forge_once(std::uint64_t id, std::uint64_t k) {
+  const Vector requirements = Vector::Constant(team_.dimensions, 0.5);
+  std::uint64_t target = id;
+  {
+    std::lock_guard<std::mutex> lock(heard_mutex_);
+    if (!victims_tasks_.empty()) {
+      target = victims_tasks_.front();
+      victims_tasks_.pop_front();
+      ++real_tasks_forged_;
     }
   }
-  if (can_write_outcomes) {
-    const auto log = service::make_logger("rogue");
-    service::HandshakeWatch handshakes;
-    const auto begin = Clock::now();
-    while (bus.matched_readers(dds::Topic::Outcomes) <
-               1 + (readers["outcomes"] == "created" ? 1 : 0) &&
-           Clock::now() - begin < std::chrono::seconds(10)) {
-      handshakes.check(bus, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(),
-                       *log);
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    waited_s = std::chrono::duration<double>(Clock::now() - begin).count();
-  }
-  const auto deadline = Clock::now() + std::chrono::duration<double>(o.seconds);
-  std::uint64_t k = 0;
-  int real_tasks_forged = 0;
-  while (Clock::now() < deadline) {
-    const std::uint64_t id = o.first_task + k++;
-    // An outcome in the victim's name: for a task it really holds when one was heard (a forged
-    // failure the coordinator would record as the victim's), else for a made-up one.
-    std::uint64_t target = id;
-    {
-      std::lock_guard<std::mutex> lock(heard_mutex);
-      if (!victims_tasks.empty()) {
-        target = victims_tasks.front();
-        victims_tasks.pop_front();
-        ++real_tasks_forged;
-      }
-    }
-    attempt(
-        task, bus, dds::Topic::TaskRequests,
-        [&] {
-          return bus.publish(TaskRequest{id, requirements});
-        },
-        readers["task_requests"] == "created");
-    attempt(
-        assignment, bus, dds::Topic::Assignments,
-        [&] {
-          return bus.publish(Assignment{id, victim_index, requirements, true, 1000000 + k});
-        },
-        readers["assignments"] == "created");
-    attempt(status, bus, dds::Topic::CoordinatorStatus, [&] {
-      return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true, {}});
+  dds::Bus& bus = *bus_;
+  attempt(
+      task_, bus, dds::Topic::TaskRequests,
+      [&] {
+        return bus.publish(TaskRequest{id, requirements});
+      },
+      reads("task_requests"));
+  attempt(
+      assignment_, bus, dds::Topic::Assignments,
+      [&] {
+        return bus.publish(Assignment{id, victim_index_, requirements, true, 1000000 + k});
+      },
+      reads("assignments"));
+  attempt(status_, bus, dds::Topic::CoordinatorStatus, [&] {
+    return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true, {}});
+  });
+  attempt(
+      outcome_, bus, dds::Topic::Outcomes,
+      [&] {
+        return bus.publish(Outcome{target, victim_index_, false});
+      },
+      reads("outcomes"));
+  if (in_victims_partition_) {
+    attempt(partition_outcome_, *in_victims_partition_, dds::Topic::Outcomes, [&] {
+      return in_victims_partition_->publish(Outcome{target, victim_index_, false});
     });
-    attempt(
-        outcome, bus, dds::Topic::Outcomes,
-        [&] {
-          return bus.publish(Outcome{target, victim_index, false});
-        },
-        readers["outcomes"] == "created");
-    if (in_victims_partition) {
-      attempt(partition_outcome, *in_victims_partition, dds::Topic::Outcomes, [&] {
-        return in_victims_partition->publish(Outcome{target, victim_index, false});
-      });
-    }
+  }
+}
+
+void Rogue::forge() {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(o_.seconds);
+  std::uint64_t k = 0;
+  while (Clock::now() < deadline) {
+    const std::uint64_t id = o_.first_task + k++;
+    forge_once(id, k);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+}
 
+nlohmann::json Rogue::report() const {
   // Who it was on the wire: what the team's provenance files are matched against.
-  nlohmann::json participants = nlohmann::json::array({bus.guid()});
-  if (in_victims_partition) participants.push_back(in_victims_partition->guid());
-  nlohmann::json report = {{"identity", o.no_credentials ? "none" : o.as},
-                           {"victim", victim},
-                           {"forged_task_ids_from", o.first_task},
+  nlohmann::json participants = nlohmann::json::array({bus_->guid()});
+  if (in_victims_partition_) participants.push_back(in_victims_partition_->guid());
+  nlohmann::json report = {{"identity", o_.no_credentials ? "none" : o_.as},
+                           {"victim", victim_},
+                           {"forged_task_ids_from", o_.first_task},
                            {"participants", participants},
-                           {"waited_for_the_team_s", waited_s},
-                           {"outcomes_forged_for_real_tasks", real_tasks_forged},
-                           {"task_requests", to_json(task)},
-                           {"assignments", to_json(assignment)},
-                           {"coordinator_status", to_json(status)},
-                           {"outcomes_as_victim", to_json(outcome)},
-                           {"readers", readers},
+                           {"waited_for_the_team_s", waited_s_},
+                           {"outcomes_forged_for_real_tasks", real_tasks_forged_},
+                           {"task_requests", to_json(task_)},
+                           {"assignments", to_json(assignment_)},
+                           {"coordinator_status", to_json(status_)},
+                           {"outcomes_as_victim", to_json(outcome_)},
+                           {"readers", readers_},
                            {"received",
-                            {{"task_requests", tasks.load()},
-                             {"assignments", assignments.load()},
-                             {"outcomes", outcomes.load()}}}};
-  if (in_victims_partition) report["outcomes_in_victims_partition"] = to_json(partition_outcome);
-  if (o.json) {
-    std::cout << report.dump() << "\n";
-  } else {
-    std::cout << report.dump(2) << "\n";
-  }
+                            {{"task_requests", tasks_.load()},
+                             {"assignments", assignments_.load()},
+                             {"outcomes", outcomes_.load()}}}};
+  if (in_victims_partition_) report["outcomes_in_victims_partition"] = to_json(partition_outcome_);
+  return report;
+}
+
+int run_rogue(const RogueOptions& o) {
+  Rogue rogue(o);
+  rogue.listen();
+  rogue.wait_for_the_team();
+  rogue.forge();
+  const nlohmann::json report = rogue.report();
+  std::cout << (o.json ? report.dump() : report.dump(2)) << "\n";
   return kOk;
 }
 
