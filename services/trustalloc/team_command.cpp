@@ -31,15 +31,129 @@ struct TeamStatusOptions {
   std::string discovery_server;
 };
 
+// What `team status` heard of a running team.
+struct Heard {
+  std::vector<std::optional<AgentStatus>> status;
+  std::vector<std::optional<BeliefSnapshot>> beliefs;
+  std::optional<CoordinatorStatus> coordinator;
+  int lost = 0;
+  std::optional<AgentIndex>
+      viewer;  // the first robot that reported: whose learned bounds are shown
+};
+
+// Listens until the coordinator and every agent have been heard, or `seconds` are up (discovery
+// of a new participant can take a few hundred milliseconds on a busy machine).
+Heard listen(const Scenario& scenario, dds::Bus& bus, double seconds) {
+  const std::size_t n = scenario.agents.size();
+  // Shared with the handlers, which may still run while the bus is being deleted.
+  struct Shared {
+    std::mutex mutex;
+    Heard heard;
+  };
+  auto shared = std::make_shared<Shared>();
+  shared->heard.status.resize(n);
+  shared->heard.beliefs.resize(n);
+  bus.on_agent_status([shared](const AgentStatus& s) {
+    std::lock_guard<std::mutex> l(shared->mutex);
+    shared->heard.status[s.agent] = s;
+  });
+  // Every agent sends its full beliefs to a reader that joins (this one); deltas apply on top.
+  bus.on_beliefs([shared](const BeliefUpdate& u) {
+    std::lock_guard<std::mutex> l(shared->mutex);
+    auto& held = shared->heard.beliefs[u.agent];
+    if (!held && !u.full) return;
+    if (!held) held.emplace();
+    apply_update(u, *held);
+  });
+  bus.on_coordinator_status([shared](const CoordinatorStatus& s) {
+    std::lock_guard<std::mutex> l(shared->mutex);
+    shared->heard.coordinator = s;
+  });
+  bus.on_agent_lost([shared](const std::string&, std::optional<AgentIndex>) {
+    std::lock_guard<std::mutex> l(shared->mutex);
+    ++shared->heard.lost;
+  });
+  const Heard& h = shared->heard;
+  auto all = [&] {
+    return h.coordinator &&
+           std::all_of(h.status.begin(), h.status.end(),
+                       [](const auto& s) { return s.has_value(); }) &&
+           std::all_of(h.beliefs.begin(), h.beliefs.end(),
+                       [](const auto& b) { return b.has_value(); });
+  };
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> l(shared->mutex);
+      if (all()) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::lock_guard<std::mutex> l(shared->mutex);
+  Heard copy = h;
+  for (AgentIndex a = 0; a < n && !copy.viewer; ++a) {
+    if (scenario.agents[a].kind == AgentKind::Robot && copy.beliefs[a]) copy.viewer = a;
+  }
+  return copy;
+}
+
+nlohmann::ordered_json status_json(const Scenario& scenario, const Heard& h, int domain) {
+  nlohmann::ordered_json agents = nlohmann::ordered_json::object();
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
+    nlohmann::ordered_json e = {{"kind", to_string(scenario.agents[a].kind)},
+                                {"alive", h.status[a].has_value()}};
+    if (h.status[a]) {
+      e["load"] = h.status[a]->load;
+      e["executed"] = h.status[a]->executed;
+      e["successes"] = h.status[a]->successes;
+      e["rejected_samples"] = h.status[a]->rejected;
+    }
+    if (h.viewer) e["learned_bounds"] = report::bounds_json(h.beliefs[*h.viewer]->beliefs[a]);
+    if (h.beliefs[a]) e["outcomes_learned"] = h.beliefs[a]->version;
+    agents[scenario.agents[a].id] = e;
+  }
+  nlohmann::ordered_json out = {
+      {"domain", domain}, {"agents", agents}, {"liveliness_lost", h.lost}};
+  if (h.coordinator) {
+    out["coordinator"] = {{"tasks_published", h.coordinator->tasks_published},
+                          {"tasks_completed", h.coordinator->tasks_completed},
+                          {"tasks_pending", h.coordinator->tasks_pending},
+                          {"finished", h.coordinator->finished}};
+  }
+  return out;
+}
+
+void print_status(const Scenario& scenario, const Heard& h, int domain) {
+  std::cout << fmt::format("team {} on domain {}\n", scenario.name, domain);
+  if (h.coordinator) {
+    std::cout << fmt::format("coordinator: {} tasks published, {} completed, {} pending{}\n",
+                             h.coordinator->tasks_published, h.coordinator->tasks_completed,
+                             h.coordinator->tasks_pending,
+                             h.coordinator->finished ? " (finished)" : "");
+  } else {
+    std::cout << "coordinator: not heard from\n";
+  }
+  std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", "agent", "kind",
+                           "alive", "load", "executed", "successes", "learned", "learned bounds");
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
+    std::string bounds;
+    if (h.viewer) {
+      const Bounds& b = h.beliefs[*h.viewer]->beliefs[a];
+      for (int i = 0; i < b.dimensions(); ++i)
+        bounds += fmt::format("[{:.2f}, {:.2f}] ", b.lower[i], b.upper[i]);
+    }
+    const auto& st = h.status[a];
+    std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n",
+                             scenario.agents[a].id, to_string(scenario.agents[a].kind),
+                             st ? "yes" : "no", st ? st->load : 0, st ? st->executed : 0,
+                             st ? st->successes : 0, h.beliefs[a] ? h.beliefs[a]->version : 0,
+                             bounds);
+  }
+}
+
 int run_status(const TeamStatusOptions& o) {
   const auto file = config::load_scenario_file(o.scenario);
   const Scenario& scenario = file.scenario;
-  const std::size_t n = scenario.agents.size();
-  std::mutex mutex;
-  std::vector<std::optional<AgentStatus>> status(n);
-  std::vector<std::optional<BeliefSnapshot>> beliefs(n);
-  std::optional<CoordinatorStatus> coordinator;
-  int lost = 0;
   dds::BusOptions bus_options;
   bus_options.domain = o.domain;
   bus_options.participant_name = "trustalloc-status";
@@ -49,95 +163,11 @@ int run_status(const TeamStatusOptions& o) {
   if (file.deployment.security)
     bus_options.security.credentials = file.deployment.security->credentials;
   dds::Bus bus(scenario, bus_options, nullptr);
-  bus.on_agent_status([&](const AgentStatus& s) {
-    std::lock_guard<std::mutex> l(mutex);
-    status[s.agent] = s;
-  });
-  // Every agent sends its full beliefs to a reader that joins (this one); deltas apply on top.
-  bus.on_beliefs([&](const BeliefUpdate& u) {
-    std::lock_guard<std::mutex> l(mutex);
-    auto& held = beliefs[u.agent];
-    if (!held && !u.full) return;
-    if (!held) held.emplace();
-    apply_update(u, *held);
-  });
-  bus.on_coordinator_status([&](const CoordinatorStatus& s) {
-    std::lock_guard<std::mutex> l(mutex);
-    coordinator = s;
-  });
-  bus.on_agent_lost([&](const std::string&, std::optional<AgentIndex>) {
-    std::lock_guard<std::mutex> l(mutex);
-    ++lost;
-  });
-  // Listen until the coordinator and every agent have been heard, or the time is up (discovery
-  // of a new participant can take a few hundred milliseconds on a busy machine).
-  const auto deadline = Clock::now() + std::chrono::duration<double>(o.seconds);
-  while (Clock::now() < deadline) {
-    {
-      std::lock_guard<std::mutex> l(mutex);
-      const bool all =
-          coordinator &&
-          std::all_of(status.begin(), status.end(), [](const auto& s) { return s.has_value(); }) &&
-          std::all_of(beliefs.begin(), beliefs.end(), [](const auto& b) { return b.has_value(); });
-      if (all) break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  std::lock_guard<std::mutex> l(mutex);
-  // Learned bounds as the first robot that reported sees each agent.
-  std::optional<AgentIndex> viewer;
-  for (AgentIndex a = 0; a < n && !viewer; ++a) {
-    if (scenario.agents[a].kind == AgentKind::Robot && beliefs[a]) viewer = a;
-  }
-  nlohmann::ordered_json agents = nlohmann::ordered_json::object();
-  for (AgentIndex a = 0; a < n; ++a) {
-    nlohmann::ordered_json e = {{"kind", to_string(scenario.agents[a].kind)},
-                                {"alive", status[a].has_value()}};
-    if (status[a]) {
-      e["load"] = status[a]->load;
-      e["executed"] = status[a]->executed;
-      e["successes"] = status[a]->successes;
-      e["rejected_samples"] = status[a]->rejected;
-    }
-    if (viewer) e["learned_bounds"] = report::bounds_json(beliefs[*viewer]->beliefs[a]);
-    if (beliefs[a]) e["outcomes_learned"] = beliefs[a]->version;
-    agents[scenario.agents[a].id] = e;
-  }
-  nlohmann::ordered_json out = {
-      {"domain", o.domain}, {"agents", agents}, {"liveliness_lost", lost}};
-  if (coordinator) {
-    out["coordinator"] = {{"tasks_published", coordinator->tasks_published},
-                          {"tasks_completed", coordinator->tasks_completed},
-                          {"tasks_pending", coordinator->tasks_pending},
-                          {"finished", coordinator->finished}};
-  }
+  const Heard heard = listen(scenario, bus, o.seconds);
   if (o.json) {
-    std::cout << out.dump(2) << "\n";
-    return kOk;
-  }
-  std::cout << fmt::format("team {} on domain {}\n", scenario.name, o.domain);
-  if (coordinator) {
-    std::cout << fmt::format("coordinator: {} tasks published, {} completed, {} pending{}\n",
-                             coordinator->tasks_published, coordinator->tasks_completed,
-                             coordinator->tasks_pending,
-                             coordinator->finished ? " (finished)" : "");
+    std::cout << status_json(scenario, heard, o.domain).dump(2) << "\n";
   } else {
-    std::cout << "coordinator: not heard from\n";
-  }
-  std::cout << fmt::format("{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", "agent", "kind",
-                           "alive", "load", "executed", "successes", "learned", "learned bounds");
-  for (AgentIndex a = 0; a < n; ++a) {
-    std::string bounds;
-    if (viewer) {
-      const Bounds& b = beliefs[*viewer]->beliefs[a];
-      for (int i = 0; i < b.dimensions(); ++i)
-        bounds += fmt::format("[{:.2f}, {:.2f}] ", b.lower[i], b.upper[i]);
-    }
-    std::cout << fmt::format(
-        "{:<10} {:<6} {:<6} {:>5} {:>9} {:>9} {:>8}  {}\n", scenario.agents[a].id,
-        to_string(scenario.agents[a].kind), status[a] ? "yes" : "no",
-        status[a] ? status[a]->load : 0, status[a] ? status[a]->executed : 0,
-        status[a] ? status[a]->successes : 0, beliefs[a] ? beliefs[a]->version : 0, bounds);
+    print_status(scenario, heard, o.domain);
   }
   return kOk;
 }
