@@ -220,8 +220,8 @@ void sign(const fs::path& xml, const fs::path& p7s, const fs::path& ca, const fs
           log);
 }
 
-int run_init(const InitOptions& o) {
-  const Scenario team = config::load_scenario(o.team);
+// The team's agents, checked: no agent takes a service's name, every id can be a common name.
+std::vector<std::string> checked_agents(const Scenario& team) {
   std::vector<std::string> agents;
   for (const auto& a : team.agents) {
     for (const char* reserved : {kCoordinator, kStandby, kTaskSource, kStatus}) {
@@ -235,6 +235,63 @@ int run_init(const InitOptions& o) {
     }
     agents.push_back(a.id);
   }
+  return agents;
+}
+
+// The two CAs and the files of the team's authorities.
+struct Authorities {
+  fs::path identity_ca, identity_key, permissions_ca, permissions_key;
+};
+
+// New CAs and the signed governance; with --only, the CAs already there.
+Authorities authorities(const InitOptions& o, const fs::path& out, const fs::path& ca_dir,
+                        const fs::path& log) {
+  const Authorities a{out / "identity_ca.pem", ca_dir / "identity_ca_key.pem",
+                      out / "permissions_ca.pem", ca_dir / "permissions_ca_key.pem"};
+  if (!o.only.empty()) {
+    for (const auto& f : {a.identity_ca, a.identity_key, a.permissions_ca, a.permissions_key}) {
+      if (!fs::exists(f))
+        throw std::runtime_error("security init --only: " + f.string() +
+                                 " missing (run init without --only first)");
+    }
+    return a;
+  }
+  const int ca_days = std::max(o.days, 1);
+  for (const auto& [cert, key, cn] :
+       {std::tuple{a.identity_ca, a.identity_key, "trustalloc identity CA"},
+        std::tuple{a.permissions_ca, a.permissions_key, "trustalloc permissions CA"}}) {
+    new_key(key, log);
+    openssl({"req", "-x509", "-new", "-sha256", "-key", key.string(), "-out", cert.string(),
+             "-days", std::to_string(ca_days), "-subj", subj(o, cn)},
+            log);
+  }
+  write(out / "governance.xml", governance_xml());
+  sign(out / "governance.xml", out / "governance.p7s", a.permissions_ca, a.permissions_key, log);
+  return a;
+}
+
+// A participant's key, certificate (serial `serial`) and signed permissions in out/<name>/.
+void issue_credentials(const InitOptions& o, const fs::path& out, const Authorities& a,
+                       const std::string& name, bool is_agent, std::uint64_t serial,
+                       const fs::path& log) {
+  const fs::path dir = out / name;
+  fs::create_directories(dir);
+  new_key(dir / "key.pem", log);
+  openssl({"req", "-new", "-sha256", "-key", (dir / "key.pem").string(), "-out",
+           (dir / "cert.csr").string(), "-subj", subj(o, name)},
+          log);
+  openssl(
+      {"x509", "-req", "-sha256", "-in", (dir / "cert.csr").string(), "-CA", a.identity_ca.string(),
+       "-CAkey", a.identity_key.string(), "-set_serial", std::to_string(serial), "-days",
+       std::to_string(o.days), "-out", (dir / "cert.pem").string()},
+      log);
+  fs::remove(dir / "cert.csr");
+  write(dir / "permissions.xml", permissions_xml(o, name, is_agent));
+  sign(dir / "permissions.xml", dir / "permissions.p7s", a.permissions_ca, a.permissions_key, log);
+}
+
+int run_init(const InitOptions& o) {
+  const std::vector<std::string> agents = checked_agents(config::load_scenario(o.team));
   std::vector<std::string> everyone = agents;
   for (const char* p : {kCoordinator, kStandby, kTaskSource, kStatus}) everyone.push_back(p);
   for (const auto& id : o.only) {
@@ -242,56 +299,19 @@ int run_init(const InitOptions& o) {
       throw std::runtime_error("security init: --only " + id + ": not a participant of " + o.team);
     }
   }
-
   const fs::path out(o.out);
   const fs::path ca_dir = out / "ca";
   fs::create_directories(ca_dir);
   fs::permissions(ca_dir, fs::perms::owner_all);
   const fs::path log = out / "openssl.log";
   write(log, "");
-  const fs::path identity_ca = out / "identity_ca.pem",
-                 identity_key = ca_dir / "identity_ca_key.pem";
-  const fs::path permissions_ca = out / "permissions_ca.pem",
-                 permissions_key = ca_dir / "permissions_ca_key.pem";
-  const int ca_days = std::max(o.days, 1);
-  if (o.only.empty()) {
-    for (const auto& [cert, key, cn] :
-         {std::tuple{identity_ca, identity_key, "trustalloc identity CA"},
-          std::tuple{permissions_ca, permissions_key, "trustalloc permissions CA"}}) {
-      new_key(key, log);
-      openssl({"req", "-x509", "-new", "-sha256", "-key", key.string(), "-out", cert.string(),
-               "-days", std::to_string(ca_days), "-subj", subj(o, cn)},
-              log);
-    }
-    write(out / "governance.xml", governance_xml());
-    sign(out / "governance.xml", out / "governance.p7s", permissions_ca, permissions_key, log);
-  } else {
-    for (const auto& f : {identity_ca, identity_key, permissions_ca, permissions_key}) {
-      if (!fs::exists(f))
-        throw std::runtime_error("security init --only: " + f.string() +
-                                 " missing (run init without --only first)");
-    }
-  }
-
+  const Authorities a = authorities(o, out, ca_dir, log);
   const auto& issue = o.only.empty() ? everyone : o.only;
   std::uint64_t serial = static_cast<std::uint64_t>(
       std::chrono::system_clock::now().time_since_epoch().count() / 1000);
   for (const auto& name : issue) {
-    const fs::path dir = out / name;
-    fs::create_directories(dir);
-    new_key(dir / "key.pem", log);
-    openssl({"req", "-new", "-sha256", "-key", (dir / "key.pem").string(), "-out",
-             (dir / "cert.csr").string(), "-subj", subj(o, name)},
-            log);
-    openssl(
-        {"x509", "-req", "-sha256", "-in", (dir / "cert.csr").string(), "-CA", identity_ca.string(),
-         "-CAkey", identity_key.string(), "-set_serial", std::to_string(++serial), "-days",
-         std::to_string(o.days), "-out", (dir / "cert.pem").string()},
-        log);
-    fs::remove(dir / "cert.csr");
     const bool is_agent = std::find(agents.begin(), agents.end(), name) != agents.end();
-    write(dir / "permissions.xml", permissions_xml(o, name, is_agent));
-    sign(dir / "permissions.xml", dir / "permissions.p7s", permissions_ca, permissions_key, log);
+    issue_credentials(o, out, a, name, is_agent, ++serial, log);
   }
   std::cout << fmt::format("security init: {} participant(s) in {}: {}\n", issue.size(),
                            out.string(), fmt::join(issue, ", "));
