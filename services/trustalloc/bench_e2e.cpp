@@ -63,9 +63,150 @@ std::string make_credentials(const std::string& scenario_file, const fs::path& o
 }
 
 // One measurement; secured with credentials made for it when `secure`.
+// Tasks sent before the measured ones: more than the assignment pool (256 slots), so that the
+// steady state is measured, with hot pages.
+constexpr int kWarmup = 300;
+
+// What the interleaved phase measured: round trips, the bench's own arrivals, and when each
+// measured task was published.
+struct LatencySamples {
+  std::vector<double> rtt, latency;
+  std::map<std::uint64_t, double> sent_at;  // measured tasks: when published (steady clock, s)
+};
+
+LatencySamples sample_latency(const E2eOptions& o, const Scenario& scenario,
+                              dds::PingEndpoint& ping, dds::Bus& bus, Observer& seen) {
+  LatencySamples samples;
+  auto& rtt = samples.rtt;
+  auto& latency = samples.latency;
+  auto& sent_at = samples.sent_at;
+  TaskGenerator tasks = scenario.tasks;
+  Rng rng(7);
+  // Both measurements start from the same state: 2 ms of quiet after the previous task, so
+  // that each pays the same wake-ups from idle.
+  auto quiet = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
+  for (int t = 0; t < o.samples + kWarmup; ++t) {
+    stop_if_asked();
+    quiet();
+    const auto round_trip = ping.measure(1, 2.0);
+    quiet();
+    if (t >= kWarmup && !round_trip.empty()) rtt.push_back(round_trip.front());
+    const auto id = static_cast<std::uint64_t>(t);
+    const auto sent = Clock::now();
+    bus.publish(TaskRequest{id, tasks.next(rng)});
+
+    std::unique_lock<std::mutex> lock(seen.mutex);
+    if (!seen.cv.wait_for(lock, std::chrono::seconds(5),
+                          [&] { return seen.assigned.count(id) > 0; })) {
+      throw std::runtime_error(fmt::format("task {} was never assigned", id));
+    }
+    if (t >= kWarmup) {
+      latency.push_back(
+          std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
+      sent_at[id] = std::chrono::duration<double>(sent.time_since_epoch()).count();
+    }
+    if (std::getenv("TRUSTALLOC_BENCH_KEEP")) {
+      std::fprintf(stderr, "task %llu sent at %.6f, assignment heard at %.6f\n",
+                   static_cast<unsigned long long>(id),
+                   std::chrono::duration<double>(sent.time_since_epoch()).count(),
+                   std::chrono::duration<double>(seen.assigned[id].time_since_epoch()).count());
+    }
+    seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.done.count(id) > 0; });
+  }
+  return samples;
+}
+
+// 1 and 2. Raw round trips and allocation latency, interleaved one for one so that both see the
+// same machine: the pong process and the N-agent team run side by side throughout.
+void measure_latency(const E2eOptions& o, const fs::path& dir, const std::string& credentials,
+                     nlohmann::ordered_json& out) {
+  const fs::path bin = own_directory();
+  const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + kWarmup, 1);
+  const Scenario scenario = config::load_scenario(file);
+  fs::create_directories(dir / "latency");
+  Team team =
+      start_team(file, scenario, o.domain + 1, o.transport, dir / "latency", credentials, true);
+  team.children.push_back(
+      spawn("pong", bin / "trustalloc",
+            {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
+            dir / "pong.log"));
+  dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
+  if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
+  Observer seen;
+  auto bus = join(scenario, o.transport, o.domain + 1, seen, credentials);
+  LatencySamples samples = sample_latency(o, scenario, ping, *bus, seen);
+  const auto& rtt = samples.rtt;
+  const auto& latency = samples.latency;
+  const auto& sent_at = samples.sent_at;
+  out["rtt_p50_us"] = percentile(rtt, 0.5);
+  out["rtt_p99_us"] = percentile(rtt, 0.99);
+  out["rtt_samples"] = rtt.size();
+  out["agents"] = o.agents;
+  // Until the assignment reached the assignee: the agents' receipts, written as they stop (the
+  // same monotonic clock in every process). The bench's own reader, the last one a writer
+  // sends to (it joined last), is kept as `alloc_observer_*` for comparison.
+  bus.reset();
+  stop_all(team.children);
+  const std::map<std::uint64_t, double> arrived = read_receipts(scenario, dir / "latency");
+  std::vector<double> at_assignee;
+  for (const auto& [task, sent] : sent_at) {
+    if (auto it = arrived.find(task); it != arrived.end())
+      at_assignee.push_back((it->second - sent) * 1e6);
+  }
+  if (at_assignee.size() != sent_at.size()) {
+    throw std::runtime_error(fmt::format("receipts of {} of {} measured tasks missing",
+                                         sent_at.size() - at_assignee.size(), sent_at.size()));
+  }
+  out["alloc_p50_us"] = percentile(at_assignee, 0.5);
+  out["alloc_p99_us"] = percentile(at_assignee, 0.99);
+  out["alloc_samples"] = at_assignee.size();
+  out["alloc_over_rtt_p50"] = out["alloc_p50_us"].get<double>() / out["rtt_p50_us"].get<double>();
+  out["alloc_observer_p50_us"] = percentile(latency, 0.5);
+  out["alloc_observer_p99_us"] = percentile(latency, 0.99);
+}
+
+// 3. Sustained throughput with 10 agents: every task published at once, pipelined decisions.
+void measure_throughput(const E2eOptions& o, const fs::path& dir, const std::string& credentials,
+                        nlohmann::ordered_json& out) {
+  const int in_flight = 64;
+  const std::string file =
+      write_bench_scenario(dir, "throughput", o.throughput_agents, o.throughput_tasks, in_flight);
+  const Scenario scenario = config::load_scenario(file);
+  fs::create_directories(dir / "throughput");
+  Team team =
+      start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput", credentials);
+  Observer seen;
+  auto bus = join(scenario, o.transport, o.domain + 2, seen, credentials);
+  // The bench is the task source here and counts outcomes; the beliefs (read to know the team
+  // assembled) and the assignments it no longer needs would make it one more process woken on
+  // every broadcast, measured at −15 to −20 % of the team's throughput on this 2-CPU machine.
+  bus->unsubscribe(dds::Topic::Beliefs);
+  bus->unsubscribe(dds::Topic::Assignments);
+  TaskGenerator tasks = scenario.tasks;
+  Rng rng(11);
+  const auto begin = Clock::now();
+  for (int t = 0; t < o.throughput_tasks; ++t)
+    bus->publish(TaskRequest{static_cast<std::uint64_t>(t), tasks.next(rng)});
+  std::unique_lock<std::mutex> lock(seen.mutex);
+  const auto deadline = Clock::now() + std::chrono::seconds(120);
+  while (Clock::now() < deadline && !seen.cv.wait_for(lock, std::chrono::milliseconds(200), [&] {
+    return seen.done.size() >= static_cast<std::size_t>(o.throughput_tasks);
+  })) {
+    lock.unlock();
+    stop_if_asked();
+    lock.lock();
+  }
+  const double seconds = std::chrono::duration<double>(seen.last_done - begin).count();
+  out["throughput_agents"] = o.throughput_agents;
+  out["throughput_tasks"] = o.throughput_tasks;
+  out["throughput_max_in_flight"] = in_flight;
+  out["throughput_tasks_per_s"] =
+      seen.done.empty() ? 0.0 : static_cast<double>(seen.done.size()) / seconds;
+  out["tasks_lost"] = o.throughput_tasks - static_cast<int>(seen.done.size());
+}
+
 nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool secure) {
   fs::create_directories(dir);
-  const fs::path bin = own_directory();
   nlohmann::ordered_json out;
   out["transport"] = o.transport;
   out["security"] = secure;
@@ -79,125 +220,8 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
     credentials = make_credentials(file, dir / "credentials");
   }
 
-  // 1 and 2. Raw round trips and allocation latency, interleaved one for one so that both see
-  // the same machine: the pong process and the N-agent team run side by side throughout.
-  {
-    const int warmup =
-        300;  // > the assignment pool (256 slots): measure the steady state, hot pages
-    const std::string file = write_bench_scenario(dir, "latency", o.agents, o.samples + warmup, 1);
-    const Scenario scenario = config::load_scenario(file);
-    fs::create_directories(dir / "latency");
-    Team team =
-        start_team(file, scenario, o.domain + 1, o.transport, dir / "latency", credentials, true);
-    team.children.push_back(
-        spawn("pong", bin / "trustalloc",
-              {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
-              dir / "pong.log"));
-    dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping,
-                           bus_options(o.domain, o.transport, "ping"));
-    if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
-    Observer seen;
-    auto bus = join(scenario, o.transport, o.domain + 1, seen, credentials);
-    TaskGenerator tasks = scenario.tasks;
-    Rng rng(7);
-    std::vector<double> rtt, latency;
-    std::map<std::uint64_t, double> sent_at;  // measured tasks: when published (steady clock, s)
-    // Both measurements start from the same state: 2 ms of quiet after the previous task, so
-    // that each pays the same wake-ups from idle.
-    auto quiet = [] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); };
-    for (int t = 0; t < o.samples + warmup; ++t) {
-      stop_if_asked();
-      quiet();
-      const auto round_trip = ping.measure(1, 2.0);
-      quiet();
-      if (t >= warmup && !round_trip.empty()) rtt.push_back(round_trip.front());
-      const auto id = static_cast<std::uint64_t>(t);
-      const auto sent = Clock::now();
-      bus->publish(TaskRequest{id, tasks.next(rng)});
-
-      std::unique_lock<std::mutex> lock(seen.mutex);
-      if (!seen.cv.wait_for(lock, std::chrono::seconds(5),
-                            [&] { return seen.assigned.count(id) > 0; })) {
-        throw std::runtime_error(fmt::format("task {} was never assigned", id));
-      }
-      if (t >= warmup) {
-        latency.push_back(
-            std::chrono::duration<double, std::micro>(seen.assigned[id] - sent).count());
-        sent_at[id] = std::chrono::duration<double>(sent.time_since_epoch()).count();
-      }
-      if (std::getenv("TRUSTALLOC_BENCH_KEEP")) {
-        std::fprintf(stderr, "task %llu sent at %.6f, assignment heard at %.6f\n",
-                     static_cast<unsigned long long>(id),
-                     std::chrono::duration<double>(sent.time_since_epoch()).count(),
-                     std::chrono::duration<double>(seen.assigned[id].time_since_epoch()).count());
-      }
-      seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.done.count(id) > 0; });
-    }
-    out["rtt_p50_us"] = percentile(rtt, 0.5);
-    out["rtt_p99_us"] = percentile(rtt, 0.99);
-    out["rtt_samples"] = rtt.size();
-    out["agents"] = o.agents;
-    // Until the assignment reached the assignee: the agents' receipts, written as they stop (the
-    // same monotonic clock in every process). The bench's own reader, the last one a writer
-    // sends to (it joined last), is kept as `alloc_observer_*` for comparison.
-    bus.reset();
-    stop_all(team.children);
-    const std::map<std::uint64_t, double> arrived = read_receipts(scenario, dir / "latency");
-    std::vector<double> at_assignee;
-    for (const auto& [task, sent] : sent_at) {
-      if (auto it = arrived.find(task); it != arrived.end())
-        at_assignee.push_back((it->second - sent) * 1e6);
-    }
-    if (at_assignee.size() != sent_at.size()) {
-      throw std::runtime_error(fmt::format("receipts of {} of {} measured tasks missing",
-                                           sent_at.size() - at_assignee.size(), sent_at.size()));
-    }
-    out["alloc_p50_us"] = percentile(at_assignee, 0.5);
-    out["alloc_p99_us"] = percentile(at_assignee, 0.99);
-    out["alloc_samples"] = at_assignee.size();
-    out["alloc_over_rtt_p50"] = out["alloc_p50_us"].get<double>() / out["rtt_p50_us"].get<double>();
-    out["alloc_observer_p50_us"] = percentile(latency, 0.5);
-    out["alloc_observer_p99_us"] = percentile(latency, 0.99);
-  }
-
-  // 3. Sustained throughput with 10 agents: every task published at once, pipelined decisions.
-  {
-    const int in_flight = 64;
-    const std::string file =
-        write_bench_scenario(dir, "throughput", o.throughput_agents, o.throughput_tasks, in_flight);
-    const Scenario scenario = config::load_scenario(file);
-    fs::create_directories(dir / "throughput");
-    Team team =
-        start_team(file, scenario, o.domain + 2, o.transport, dir / "throughput", credentials);
-    Observer seen;
-    auto bus = join(scenario, o.transport, o.domain + 2, seen, credentials);
-    // The bench is the task source here and counts outcomes; the beliefs (read to know the team
-    // assembled) and the assignments it no longer needs would make it one more process woken on
-    // every broadcast, measured at −15 to −20 % of the team's throughput on this 2-CPU machine.
-    bus->unsubscribe(dds::Topic::Beliefs);
-    bus->unsubscribe(dds::Topic::Assignments);
-    TaskGenerator tasks = scenario.tasks;
-    Rng rng(11);
-    const auto begin = Clock::now();
-    for (int t = 0; t < o.throughput_tasks; ++t)
-      bus->publish(TaskRequest{static_cast<std::uint64_t>(t), tasks.next(rng)});
-    std::unique_lock<std::mutex> lock(seen.mutex);
-    const auto deadline = Clock::now() + std::chrono::seconds(120);
-    while (Clock::now() < deadline && !seen.cv.wait_for(lock, std::chrono::milliseconds(200), [&] {
-      return seen.done.size() >= static_cast<std::size_t>(o.throughput_tasks);
-    })) {
-      lock.unlock();
-      stop_if_asked();
-      lock.lock();
-    }
-    const double seconds = std::chrono::duration<double>(seen.last_done - begin).count();
-    out["throughput_agents"] = o.throughput_agents;
-    out["throughput_tasks"] = o.throughput_tasks;
-    out["throughput_max_in_flight"] = in_flight;
-    out["throughput_tasks_per_s"] =
-        seen.done.empty() ? 0.0 : static_cast<double>(seen.done.size()) / seconds;
-    out["tasks_lost"] = o.throughput_tasks - static_cast<int>(seen.done.size());
-  }
+  measure_latency(o, dir, credentials, out);
+  measure_throughput(o, dir, credentials, out);
   return out;
 }
 
