@@ -56,7 +56,9 @@ int main(int argc, char** argv) {
   log->info("coordinating {} agents on domain {}, {} tasks expected", scenario.agents.size(),
             config.domain, scenario.tasks_per_run);
   service::run_coordinator(bus, loop, *coordinator, scenario, options.standby, *log);
+  const int code = loop.failure().empty() ? 0 : 1;
+  service::exit_if_teardown_hangs(10.0, code, options.id);
   log->info("stopping");
   service::write_provenance(config, options.id, bus, *log);
-  return loop.failure().empty() ? 0 : 1;
+  return code;
 }

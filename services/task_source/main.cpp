@@ -29,9 +29,7 @@ int main(int argc, char** argv) {
                });
   bus.advertise(dds::Topic::TaskRequests);
   std::atomic<bool> done{false};
-  bus.on_coordinator_status([&](const CoordinatorStatus& s) {
-    if (s.finished) done = true;
-  });
+  bus.on_coordinator_status([&](const CoordinatorStatus& s) { done = done || s.finished; });
 
   const double start = monotonic_seconds();
   service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake with the coordinator
@@ -74,6 +72,7 @@ int main(int argc, char** argv) {
     heal();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  service::exit_if_teardown_hangs(10.0, 0, "task-source");
   log->info("stopping{}", done ? " (the coordinator finished)" : "");
   service::write_provenance(config, "task-source", bus, *log);
   return 0;

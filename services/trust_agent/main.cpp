@@ -68,9 +68,11 @@ int main(int argc, char** argv) {
   service::run_agent(bus, loop, *agent, scenario, self, *log,
                      receipts.enabled() ? [&](const Assignment& a) { receipts.note(a); }
                                         : std::function<void(const Assignment&)>{});
+  const int code = loop.failure().empty() ? 0 : 1;
+  service::exit_if_teardown_hangs(10.0, code, me.id);
   log->info("stopping: {} tasks executed, {} succeeded", agent->logic().executed(),
             agent->logic().successes());
   service::write_provenance(config, me.id, bus, *log);
   receipts.write(*log);
-  return loop.failure().empty() ? 0 : 1;
+  return code;
 }

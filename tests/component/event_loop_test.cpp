@@ -3,6 +3,8 @@
 #include "trustalloc/service/runtime.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -188,6 +190,30 @@ TEST(EventLoop, AHookThatThrowsEndsTheLoopToo) {
   hooks.tick = [] { throw std::invalid_argument("no agent 7"); };
   loop.run(hooks);  // returns
   EXPECT_EQ(loop.failure(), "the periodic tick: no agent 7");
+}
+
+}  // namespace
+}  // namespace trustalloc::service
+
+namespace trustalloc::service {
+namespace {
+
+// A process whose teardown hangs (as Fast DDS 2.9's can, deleting a writer) still exits, with
+// the code it meant to exit with.
+TEST(Teardown, AProcessThatHangsAfterItsWorkExitsWithItsCodeAnyway) {
+  const auto started = std::chrono::steady_clock::now();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    exit_if_teardown_hangs(0.2, 7, "test");
+    std::this_thread::sleep_for(std::chrono::seconds(30));  // the hang
+    std::_Exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 7);
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(10));
 }
 
 }  // namespace

@@ -44,6 +44,17 @@ void install_stop_handlers() {
   });
 }
 
+void exit_if_teardown_hangs(double seconds, int code, const std::string& who) {
+  std::thread([seconds, code, who] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    std::fprintf(
+        stderr, "%s: still deleting its DDS entities after %.0f s (a Fast DDS 2.9 hang); exiting\n",
+        who.c_str(), seconds);
+    std::fflush(stderr);
+    std::_Exit(code);
+  }).detach();
+}
+
 bool stop_requested() {
   return g_stop.load();
 }

@@ -23,6 +23,14 @@ bool stop_requested();
 /// Asks the process to stop, as a signal would.
 void request_stop();
 
+/// Once a service's work is done: if the process has not exited `seconds` later, says so on
+/// stderr and exits with `code` at once. Fast DDS 2.9 can hang deleting a writer whose periodic
+/// heartbeat fires meanwhile: the heartbeat walks a history whose changes the writer's deinit()
+/// is releasing and never ends (seen: a coordinator's event thread in
+/// StatefulWriter::add_gaps_for_holes_in_history_, its main thread in
+/// RTPSWriter::release_change, a core at 100 % for minutes after the summary was written).
+void exit_if_teardown_hangs(double seconds, int code, const std::string& who);
+
 /// A named stderr logger; levels from SPDLOG_LEVEL (e.g. "coordinator=debug").
 std::shared_ptr<spdlog::logger> make_logger(const std::string& name);
 
