@@ -32,9 +32,9 @@ double monotonic_now() {
 }
 
 /// Who finishes the run after the kill: the standby started beside the primary, or the primary
-/// started again on its ledger at once, or started again once the team has dropped the dead
-/// process (its participant lease ran out) and its files are gone from /dev/shm.
-enum class Finisher { Standby, RestartAtOnce, RestartWhenForgotten };
+/// started again on its ledger once the team has dropped the dead process (its participant lease
+/// ran out) and its files are gone from /dev/shm.
+enum class Finisher { Standby, RestartWhenForgotten };
 
 /// Four agents, a coordinator and a task source (300 tasks at 100/s: the kill lands mid-run). The
 /// coordinator is killed with SIGKILL after 60 decisions; then `how` says who finishes the run.
@@ -203,10 +203,10 @@ TEST(Failover, TheStandbyTakesOverWithinTwoSecondsAndNoTaskIsLostOrDoneTwice) {
   EXPECT_LT(failover, 2.0);
 }
 
-TEST(CoordinatorRestart, RestartedAtOnceItResumesFromItsLedgerAndNoTaskIsLostOrDoneTwice) {
-  expect_resumed(run_with_coordinator_kill(140, "coordinator-restart", Finisher::RestartAtOnce));
-}
-
+// A coordinator restarted at once resumes from its ledger as its own standby and takes over
+// once the team is back: that rule is CoordinatorNodeTest.ARestartResumesFromTheLedgerAnd…
+// (tests/unit/coordinator_node_test.cpp). Here, the harder case with real processes: the team
+// had already dropped the dead coordinator when the new one came.
 TEST(CoordinatorRestart, RestartedAfterTheTeamDroppedItItResumesAndNoTaskIsLostOrDoneTwice) {
   expect_resumed(
       run_with_coordinator_kill(141, "coordinator-restart-late", Finisher::RestartWhenForgotten));
