@@ -159,8 +159,10 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   auto* preferences = rogue.writer<msg::PreferencePubSubType>("preferences");
   ASSERT_TRUE(tasks && outcomes && beliefs && preferences);
 
+  // 300 tasks at 25/s: 12 s, time enough for the rogue to be matched on a loaded machine (at
+  // 100/s the team once finished before it was, under ctest -j2, and the test never started).
   auto team = std::async(std::launch::async, [&] {
-    return test::run_team(scenario_file, kDomain, "rogue", "--rate 100");
+    return test::run_team(scenario_file, kDomain, "rogue", "--rate 25");
   });
 
   // Wait until there is something to replay and the coordinator can hear us: our outcomes and
