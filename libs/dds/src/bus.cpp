@@ -471,7 +471,7 @@ struct Bus::Impl {
   }
 
   template <Topic T>
-  fdds::DataWriter* writer() {
+  fdds::DataWriter* writer(bool required = true) {
     std::lock_guard<std::mutex> lock(mutex);
     Endpoint& e = endpoints[static_cast<int>(T)];
     if (e.writer) return e.writer;
@@ -480,7 +480,7 @@ struct Bus::Impl {
     e.writer = e.writer_listener ? pub->create_datawriter(topic<T>(), qos, e.writer_listener.get(),
                                                           fdds::StatusMask::publication_matched())
                                  : pub->create_datawriter(topic<T>(), qos);
-    if (!e.writer)
+    if (!e.writer && required)
       throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
     return e.writer;
   }
@@ -496,7 +496,7 @@ struct Bus::Impl {
   // The writer of direct topic T to agent `to` only: in that agent's publisher, in the partition
   // only that agent's reader is in.
   template <Topic T>
-  fdds::DataWriter* direct_writer(AgentIndex to) {
+  fdds::DataWriter* direct_writer(AgentIndex to, bool required = true) {
     std::lock_guard<std::mutex> lock(mutex);
     const auto& agents = team.agents;
     if (to >= agents.size())
@@ -510,11 +510,12 @@ struct Bus::Impl {
       fdds::PublisherQos pq;
       pq.partition().push_back(direct_partition(agents[to].id).c_str());
       d.publisher = participant->create_publisher(pq);
+      if (!d.publisher && !required) return nullptr;
       if (!d.publisher)
         throw std::runtime_error("cannot create the publisher of what is sent to " + agents[to].id);
     }
     w = d.publisher->create_datawriter(topic<T>(), qos);
-    if (!w)
+    if (!w && required)
       throw std::runtime_error(std::string("cannot create the writer of ") + topic_name(T) +
                                " to " + agents[to].id);
     return w;
@@ -522,18 +523,25 @@ struct Bus::Impl {
 
   // The writer of topic T: one, or for a direct topic one per agent, so that readers match
   // before the first sample.
+  // False when the middleware refused a writer and `required` is false.
   template <Topic T>
-  void advertise_one() {
+  bool advertise_one(bool required) {
     if constexpr (is_direct(T)) {
-      for (std::size_t a = 0; a < team.agents.size(); ++a)
-        direct_writer<T>(static_cast<AgentIndex>(a));
+      for (std::size_t a = 0; a < team.agents.size(); ++a) {
+        if (!direct_writer<T>(static_cast<AgentIndex>(a), required)) return false;
+      }
+      return true;
     } else {
-      writer<T>();
+      return writer<T>(required) != nullptr;
     }
   }
   template <std::size_t... I>
-  void advertise(Topic t, std::index_sequence<I...>) {
-    ((t == static_cast<Topic>(I) ? advertise_one<static_cast<Topic>(I)>() : void()), ...);
+  bool advertise(Topic t, bool required, std::index_sequence<I...>) {
+    bool ok = true;
+    ((t == static_cast<Topic>(I) ? (void)(ok = advertise_one<static_cast<Topic>(I)>(required))
+                                 : void()),
+     ...);
+    return ok;
   }
 
   template <Topic T, typename Core>
@@ -561,33 +569,45 @@ struct Bus::Impl {
     }
   }
 
-  // Subscribes to direct topic T; refused (DDS Security: credentials whose permissions predate
-  // the topic), as if never subscribed, so that a rejoin does not try again.
+  // Subscribes to direct topic T. Refused (DDS Security: credentials whose permissions predate
+  // the topic): as if never subscribed, so that a rejoin does not try again; false, or a throw
+  // when `required`.
   template <Topic T, typename Handler>
-  void subscribe_direct(AgentIndex self, Handler h) {
+  bool subscribe_direct(AgentIndex self, Handler h, bool required) {
     direct_subscriber_for(self);
     if (endpoints[static_cast<int>(T)].reader)
       throw std::logic_error(std::string("subscribed twice to ") + topic_name(T));
+    bool subscribed = false;
     try {
-      subscribe<T>(std::move(h));
+      subscribed = subscribe<T>(std::move(h), required) != nullptr;
     } catch (...) {
-      std::unique_lock<std::shared_mutex> exclusive(entities);
-      endpoints[static_cast<int>(T)].listener.reset();
-      bool other = false;
-      for (const auto& d : kTopics)
-        other = other ||
-                (is_direct(d.topic) && d.topic != T && endpoints[static_cast<int>(d.topic)].reader);
-      if (!other) {
-        participant->delete_subscriber(direct_subscriber);
-        direct_subscriber = nullptr;
-        direct_self.reset();
-      }
+      forget_direct<T>();
       throw;
+    }
+    if (!subscribed) forget_direct<T>();
+    return subscribed;
+  }
+
+  // A refused direct subscription: its listener, and the direct subscriber if nothing else uses it.
+  template <Topic T>
+  void forget_direct() {
+    std::unique_lock<std::shared_mutex> exclusive(entities);
+    endpoints[static_cast<int>(T)].listener.reset();
+    bool other = false;
+    for (const auto& d : kTopics)
+      other = other ||
+              (is_direct(d.topic) && d.topic != T && endpoints[static_cast<int>(d.topic)].reader);
+    if (!other) {
+      participant->delete_subscriber(direct_subscriber);
+      direct_subscriber = nullptr;
+      direct_self.reset();
     }
   }
 
+  // nullptr when `required` is false and the middleware refuses the reader.
   template <Topic T, typename Core>
-  ValidatingListener<T, Core>* subscribe(std::function<void(const Core&)> handler) {
+  ValidatingListener<T, Core>* subscribe(std::function<void(const Core&)> handler,
+                                         bool required = true) {
     std::shared_lock<std::shared_mutex> shared(entities);
     std::lock_guard<std::mutex> lock(mutex);
     Endpoint& e = endpoints[static_cast<int>(T)];
@@ -620,7 +640,10 @@ struct Bus::Impl {
         security.enabled ? &security : nullptr);
     auto* raw = listener.get();
     e.listener = std::move(listener);
-    create_reader<T>(qos);
+    if (!create_reader<T>(qos, required)) {
+      e.listener.reset();
+      return nullptr;
+    }
     return raw;
   }
 
@@ -642,12 +665,14 @@ struct Bus::Impl {
     return detail::is_agent_topic(t) && agent_subscriber ? agent_subscriber : subscriber;
   }
 
+  // `required`: a reader the middleware refuses throws; otherwise it returns false.
   template <Topic T>
-  void create_reader(const fdds::DataReaderQos& qos) {
+  bool create_reader(const fdds::DataReaderQos& qos, bool required = true) {
     Endpoint& e = endpoints[static_cast<int>(T)];
     e.reader = subscriber_for(T)->create_datareader(topic<T>(), qos, e.listener.get());
-    if (!e.reader)
+    if (!e.reader && required)
       throw std::runtime_error(std::string("cannot create a reader of ") + topic_name(T));
+    return e.reader != nullptr;
   }
 
   // One more sample of `T` delivered from `sender` (accepted_by_sender).
@@ -714,7 +739,12 @@ Bus::~Bus() = default;
 
 void Bus::advertise(Topic t) {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
-  impl_->advertise(t, std::make_index_sequence<kTopicCount>{});
+  impl_->advertise(t, true, std::make_index_sequence<kTopicCount>{});
+}
+
+bool Bus::try_advertise(Topic t) {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  return impl_->advertise(t, false, std::make_index_sequence<kTopicCount>{});
 }
 
 void Bus::on_reader_matched(Topic t, std::function<void()> handler) {
@@ -839,11 +869,19 @@ void Bus::on_result(std::function<void(const TaskResult&)> h) {
 }
 
 void Bus::on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> h) {
-  impl_->subscribe_direct<Topic::DirectAssignments>(self, std::move(h));
+  impl_->subscribe_direct<Topic::DirectAssignments>(self, std::move(h), true);
 }
 
 void Bus::on_direct_call(AgentIndex self, std::function<void(const negotiation::Call&)> h) {
-  impl_->subscribe_direct<Topic::DirectCalls>(self, std::move(h));
+  impl_->subscribe_direct<Topic::DirectCalls>(self, std::move(h), true);
+}
+
+bool Bus::try_on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> h) {
+  return impl_->subscribe_direct<Topic::DirectAssignments>(self, std::move(h), false);
+}
+
+bool Bus::try_on_direct_call(AgentIndex self, std::function<void(const negotiation::Call&)> h) {
+  return impl_->subscribe_direct<Topic::DirectCalls>(self, std::move(h), false);
 }
 
 void Bus::on_agent_status(std::function<void(const AgentStatus&)> h) {

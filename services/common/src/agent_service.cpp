@@ -54,16 +54,14 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
     if (receipt) receipt(a);
     loop.post([&node, a] { node.on_assignment(a); });
   });
-  try {
-    bus.on_direct_assignment(self, [&, receipt](const Assignment& a) {
-      if (receipt) receipt(a);
-      loop.run_or_post([&node, a] { node.on_direct_assignment(a); });
-    });
-  } catch (const std::exception& e) {  // an optimisation: the broadcast carries every decision
+  const bool direct = bus.try_on_direct_assignment(self, [&, receipt](const Assignment& a) {
+    if (receipt) receipt(a);
+    loop.run_or_post([&node, a] { node.on_direct_assignment(a); });
+  });
+  if (!direct) {  // an optimisation: the broadcast carries every decision
     log.warn(
-        "direct delivery of decisions is off ({}): with DDS Security, credentials made before "
-        "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again",
-        e.what());
+        "direct delivery of decisions is off: with DDS Security, credentials made before "
+        "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again");
   }
   // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
   // learns its peers, from one writer instead of every teammate's (docs/architecture.md, "Who
@@ -77,15 +75,13 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
     // the direct topic broadcasts them instead).
     auto on_call = [&](const negotiation::Call& c) { loop.post([&node, c] { node.on_call(c); }); };
     bus.on_negotiation_call(on_call);
-    try {
-      bus.on_direct_call(self, on_call);
-    } catch (const std::exception& e) {
+    if (!bus.try_on_direct_call(self, on_call)) {
       log.warn(
-          "negotiation rounds sent to this agent alone are off ({}): with DDS Security, "
-          "credentials "
-          "made before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc "
-          "security init` again",
-          e.what());
+          "negotiation rounds sent to this agent alone are off: with DDS Security, credentials "
+          "made "
+          "before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc security "
+          "init` "
+          "again");
     }
   }
   if (scenario.team.protocol == Protocol::Ask) {  // predicted preferences need no announcements

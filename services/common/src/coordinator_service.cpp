@@ -11,26 +11,20 @@ DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, 
   if (scenario.team.protocol == Protocol::Ask) bus_.advertise(dds::Topic::Announcements);
   // Direct delivery is an optimisation: without it (credentials whose permissions predate the
   // topic) the team runs on the broadcast alone.
-  try {
-    bus_.advertise(dds::Topic::DirectAssignments);
-    direct_ = true;
-  } catch (const std::exception& e) {
+  direct_ = bus_.try_advertise(dds::Topic::DirectAssignments);
+  if (!direct_) {
     log_.warn(
-        "direct delivery of decisions is off ({}); decisions go on the broadcast only. With DDS "
+        "direct delivery of decisions is off; decisions go on the broadcast only. With DDS "
         "Security, credentials made before trustalloc/direct_assignments existed lack it: run "
-        "`trustalloc security init` again",
-        e.what());
+        "`trustalloc security init` again");
   }
   if (!scenario.team.negotiation.enabled) return;
-  try {
-    bus_.advertise(dds::Topic::DirectCalls);
-    direct_calls_ = true;
-  } catch (const std::exception& e) {  // as for direct delivery: the broadcast does it all
+  direct_calls_ = bus_.try_advertise(dds::Topic::DirectCalls);
+  if (!direct_calls_) {  // as for direct delivery: the broadcast does it all
     log_.warn(
-        "negotiation rounds go to every agent, not only the parties ({}). With DDS Security, "
+        "negotiation rounds go to every agent, not only the parties. With DDS Security, "
         "credentials made before trustalloc/direct_negotiation_calls existed lack it: run "
-        "`trustalloc security init` again",
-        e.what());
+        "`trustalloc security init` again");
     bus_.advertise(dds::Topic::NegotiationCalls);
   }
   bus_.advertise(dds::Topic::NegotiationTranscripts);

@@ -90,6 +90,9 @@ class Bus {
 
   /// Creates the writer of `t` now, so that readers can match before the first sample.
   void advertise(Topic t);
+  /// As advertise, but a writer the middleware refuses (DDS Security: credentials whose
+  /// permissions predate the topic) is no error: false.
+  bool try_advertise(Topic t);
   /// `handler` runs (on a middleware thread) each time this bus's writer of `t` matches one more
   /// reader: how an agent knows to send its full beliefs to a reader that joined late. Not for
   /// Topic::DirectAssignments.
@@ -141,6 +144,11 @@ class Bus {
   void on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> handler);
   /// The negotiation rounds sent directly to agent `self` (publish_direct to it).
   void on_direct_call(AgentIndex self, std::function<void(const negotiation::Call&)> handler);
+  /// As on_direct_assignment and on_direct_call, but a reader the middleware refuses (DDS
+  /// Security: credentials whose permissions predate the topic) is no error: false, and the bus
+  /// is as if it had never tried.
+  bool try_on_direct_assignment(AgentIndex self, std::function<void(const Assignment&)> handler);
+  bool try_on_direct_call(AgentIndex self, std::function<void(const negotiation::Call&)> handler);
   /// Deletes the reader of `t` (its handler is called no more; its writers stop sending to
   /// this process), so that the topic can be subscribed to again later. Nothing when not
   /// subscribed. Not from a handler.
