@@ -84,10 +84,8 @@ dds::BusOptions rogue_options(const RogueOptions& o, const Deployment& deploymen
   options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
   options.participant_name = o.no_credentials ? "rogue" : o.as;
   options.security.none = o.no_credentials;
-  options.security.credentials = o.credentials;
-  if (options.security.credentials.empty() && deployment.security) {
-    options.security.credentials = deployment.security->credentials;  // the scenario's
-  }
+  // Without --credentials, the scenario's.
+  options.security.credentials = o.credentials.empty() ? deployment.credentials() : o.credentials;
   return options;
 }
 

@@ -160,8 +160,7 @@ int run_status(const TeamStatusOptions& o) {
   bus_options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
   bus_options.discovery_server = o.discovery_server;
   // A secured team is read with the `status` credentials of its scenario's directory.
-  if (file.deployment.security)
-    bus_options.security.credentials = file.deployment.security->credentials;
+  bus_options.security.credentials = file.deployment.credentials();
   dds::Bus bus(scenario, bus_options, nullptr);
   const Heard heard = listen(scenario, bus, o.seconds);
   if (o.json) {

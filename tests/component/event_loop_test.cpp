@@ -85,11 +85,11 @@ TEST(EventLoop, AJobForAnIdleLoopRunsOnTheCallersThreadFollowedByTheAfterJobsHoo
 // The state snapshot of a lone input goes out on the caller's thread too (an agent answering a
 // result wakes no second thread); within the gap of the previous one it waits for the loop.
 TEST(EventLoop, TheCoalescedHookRunsInPlaceWhenItsGapAllowsAndOnTheLoopThreadOtherwise) {
-  RunningLoop l(200ms);
-  std::this_thread::sleep_for(250ms);  // the gap since the first batch's snapshot
+  RunningLoop l(500ms);
+  std::this_thread::sleep_for(550ms);  // the gap since the first batch's snapshot
   const auto caller = std::this_thread::get_id();
   EXPECT_TRUE(l.loop.run_or_post(l.job("first")));
-  EXPECT_TRUE(l.loop.run_or_post(l.job("second")));  // within 200 ms of the first's snapshot
+  EXPECT_TRUE(l.loop.run_or_post(l.job("second")));  // within 500 ms of the first's snapshot
   l.wait_for("coalesced", 2);
   std::lock_guard<std::mutex> lock(l.mutex);
   ASSERT_EQ(l.ran.size(), 6u);

@@ -253,7 +253,7 @@ void CoordinatorNode::maybe_summarise(double now) {
   summary_written_ = true;
   if (!options_.summary.empty()) {
     const std::string tmp = options_.summary + ".tmp";
-    std::ofstream(tmp) << summary(now).dump(2) << "\n";
+    std::ofstream(tmp) << summary().dump(2) << "\n";
     std::filesystem::rename(tmp, options_.summary);
     log_.info("summary written to {}", options_.summary);
   }
@@ -263,7 +263,7 @@ void CoordinatorNode::maybe_summarise(double now) {
   if (!options_.stay && options_.stop) options_.stop();
 }
 
-nlohmann::ordered_json CoordinatorNode::summary(double) const {
+nlohmann::ordered_json CoordinatorNode::summary() const {
   // The same seed with the coordinator deciding alone, for comparison: in memory, in a blink.
   std::optional<report::Baseline> baseline;
   if (scenario_.team.negotiation.enabled) {

@@ -111,12 +111,7 @@ bool EventLoop::run_or_post(std::function<void()> job) {
   owner_.store(std::this_thread::get_id());
   run_batch(batch, &job);
   // The coalesced hook too, when its gap allows: the loop thread is not woken at all.
-  if (coalesced_pending_ &&
-      std::chrono::steady_clock::now() - last_coalesced_ >= hooks_->coalesce_gap) {
-    if (hooks_->coalesced) guarded("publishing the state", hooks_->coalesced);
-    coalesced_pending_ = false;
-    last_coalesced_ = std::chrono::steady_clock::now();
-  }
+  coalesce_if_due(std::chrono::steady_clock::now());
   owner_.store(std::thread::id{});
   const bool poke = coalesced_pending_ && hooks_->coalesced;
   state.unlock();
@@ -142,6 +137,13 @@ void EventLoop::guarded(const char* what, const std::function<void()>& f) {
     // quit() takes mutex_, never held while a job runs.
     quit();
   }
+}
+
+void EventLoop::coalesce_if_due(std::chrono::steady_clock::time_point now) {
+  if (!coalesced_pending_ || now - last_coalesced_ < hooks_->coalesce_gap) return;
+  if (hooks_->coalesced) guarded("publishing the state", hooks_->coalesced);
+  coalesced_pending_ = false;
+  last_coalesced_ = now;
 }
 
 std::string EventLoop::failure() const {
@@ -185,11 +187,7 @@ void EventLoop::run(const Hooks& hooks) {
     owner_.store(std::this_thread::get_id());
     run_batch(batch, nullptr);
     const auto now = clock::now();
-    if (coalesced_pending_ && now - last_coalesced_ >= hooks.coalesce_gap) {
-      if (hooks.coalesced) guarded("publishing the state", hooks.coalesced);
-      coalesced_pending_ = false;
-      last_coalesced_ = now;
-    }
+    coalesce_if_due(now);
     if (now >= next_tick) {
       if (hooks.tick) guarded("the periodic tick", hooks.tick);
       next_tick = clock::now() + hooks.tick_period;

@@ -150,9 +150,7 @@ Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags, sp
     auto file = config::load_scenario_file(s.config.scenario);
     s.scenario = std::move(file.scenario);
     // Without --security or security: in the service config, the scenario's credentials.
-    if (s.config.security.empty() && file.deployment.security) {
-      s.config.security = file.deployment.security->credentials;
-    }
+    if (s.config.security.empty()) s.config.security = file.deployment.credentials();
   } catch (const config::ConfigError& e) {
     log.error("{}", e.what());
     s.exit_code = 2;

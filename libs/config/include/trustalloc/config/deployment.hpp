@@ -54,6 +54,9 @@ struct Deployment {
   std::vector<FaultSpec> faults;           ///< what `team run` injects, in file order
   std::vector<AdversarySpec> adversaries;  ///< hostile processes `team run` starts beside the team
   std::optional<SecuritySpec> security;    ///< DDS Security; unset: a plain (unprotected) team
+
+  /// The credentials directory; empty for a plain team.
+  std::string credentials() const { return security ? security->credentials : std::string(); }
 };
 
 }  // namespace trustalloc

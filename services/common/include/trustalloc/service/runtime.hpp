@@ -77,7 +77,9 @@ class EventLoop {
  private:
   // Runs a batch of jobs (and `extra` after them), then the after-jobs hook; state_ held.
   void run_batch(std::deque<std::function<void()>>& batch, std::function<void()>* extra);
-  // Runs `f`; what it throws is logged as from `what`, kept in failure_, and stops the process.
+  // The coalesced hook, when one is pending and its gap has passed; state_ held.
+  void coalesce_if_due(std::chrono::steady_clock::time_point now);
+  // Runs `f`; what it throws is logged as from `what`, kept in failure_, and ends the loop.
   void guarded(const char* what, const std::function<void()>& f);
 
   std::mutex mutex_;  // guards the queue, the quit flag and poked_; never held while a job runs
