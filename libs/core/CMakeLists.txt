@@ -4,6 +4,8 @@ add_library(trustalloc_core
   src/agent_logic.cpp
   src/allocation.cpp
   src/bound_fit.cpp
+  src/capacity.cpp
+  src/capacity_filter.cpp
   src/coordination.cpp
   src/convergence.cpp
   src/messages.cpp
@@ -13,6 +15,7 @@ add_library(trustalloc_core
   src/outcome_bins.cpp
   src/outcome_model.cpp
   src/random.cpp
+  src/shift_simulation.cpp
   src/simulation.cpp
   src/statistics.cpp
   src/task_generator.cpp

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   options.state = config.state;
   options.summary = config.summary;
   options.stop = service::request_stop;
+  options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
   service::EventLoop loop;
   node::CoordinatorNode* node = nullptr;  // set before the loop runs, which is when inputs arrive
   dds::BusOptions bus_options = config.bus(options.id);

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   service::DdsAgentPort port(bus, *log);
   node::AgentOptions options;
   options.state = config.state;
+  options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
   std::optional<service::PersonAnswers> person;
   if (interactive || from_stdin) {
     person.emplace(loop, node, me.id, interactive);

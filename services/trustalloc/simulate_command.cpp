@@ -21,10 +21,31 @@ struct SimulateOptions {
   std::string plot;
 };
 
+// A scenario with time: tasks take time, people tire (docs/capacity.md).
+int run_shift(const Scenario& scenario, int runs, std::uint64_t seed, const SimulateOptions& o) {
+  if (!o.plot.empty()) {
+    std::cerr << "simulate: --plot draws allocation maps of scenarios without time\n";
+    return kBadInput;
+  }
+  ShiftResult result;
+  {
+    Progress progress("simulate: run");
+    result = simulate_shift(scenario, runs, seed,
+                            [&](int done, int total) { progress.update(done, total); });
+  }
+  if (o.json) {
+    std::cout << report::shift_json(scenario, result).dump(2) << "\n";
+  } else {
+    std::cout << report::shift_table(scenario, result);
+  }
+  return kOk;
+}
+
 int run_simulate(const SimulateOptions& o) {
   const Scenario scenario = config::load_scenario(o.scenario);
   const int runs = o.runs.value_or(scenario.runs);
   const std::uint64_t seed = o.seed.value_or(scenario.seed);
+  if (scenario.time) return run_shift(scenario, runs, seed, o);
   SimulationResult result;
   {
     Progress progress("simulate: run");

@@ -62,6 +62,10 @@ const BadScenario kBadScenarios[] = {
      "expected a finite number in [0.1, 86400], got '0'"},
     {"security-unknown-key.yaml", 21, "security.credential", "got unknown key 'credential'"},
     {"security-not-a-map.yaml", 21, "security", "expected a map"},
+    {"time-capacity-without-time.yaml", 20, "methods.capacity",
+     "expected a time block for method 'capacity', got a scenario without time"},
+    {"time-unknown-key.yaml", 24, "time.shiftminutes", "got unknown key 'shiftminutes'"},
+    {"time-robot-person.yaml", 16, "agents[1].person", "expected person traits for a human only"},
 };
 
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};

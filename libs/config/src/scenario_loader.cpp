@@ -162,7 +162,132 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
   if (name == "random") return MethodKind::Random;
   if (name == "threshold") return MethodKind::Threshold;
   if (name == "oracle") return MethodKind::Oracle;
-  at.fail("trust | random | threshold | oracle", "'" + name + "'");
+  if (name == "queue") return MethodKind::Queue;
+  if (name == "capacity-population") return MethodKind::CapacityPopulation;
+  if (name == "capacity") return MethodKind::Capacity;
+  if (name == "capacity-shadow") return MethodKind::CapacityShadow;
+  at.fail(
+      "trust | random | threshold | oracle | queue | capacity-population | capacity | "
+      "capacity-shadow",
+      "'" + name + "'");
+}
+
+DurationForm parse_duration(const YamlNode& node, DurationForm d) {
+  node.allow_only({"base", "slope"});
+  if (auto b = node.optional("base")) d.base = b->number(0.0, 1e6);
+  if (auto s = node.optional("slope")) d.slope = s->number(0.0, 1e6);
+  if (d.base + d.slope <= 0) node.fail("a duration above 0 for some task", "base + slope = 0");
+  return d;
+}
+
+PersonTraits parse_person(const YamlNode& node) {
+  node.allow_only({"m_lambda", "m_mu", "f0"});
+  PersonTraits p;
+  if (auto m = node.optional("m_lambda")) p.m_lambda = m->number(1e-3, 1e3);
+  if (auto m = node.optional("m_mu")) p.m_mu = m->number(1e-3, 1e3);
+  if (auto f = node.optional("f0")) p.f0 = f->number(0.0, 1.0);
+  return p;
+}
+
+void parse_capacity(const YamlNode& node, CapacityParams& c) {
+  node.allow_only({"lambda_f", "mu_f", "tau_u", "kappa_d", "sigma_d", "kappa_f", "epsilon0",
+                   "epsilon_max", "u_hi", "u_lo", "a_over", "a_under", "a_f", "intensity_base",
+                   "intensity_slope", "rate_spread", "f0_max"});
+  const std::pair<const char*, double*> positive[] = {
+      {"lambda_f", &c.lambda_f}, {"mu_f", &c.mu_f}, {"tau_u", &c.tau_u}};
+  for (auto [key, value] : positive) {
+    if (auto v = node.optional(key)) *value = v->number(1e-9, 1e6);
+  }
+  const std::pair<const char*, double*> fractions[] = {{"kappa_f", &c.kappa_f},
+                                                       {"epsilon0", &c.epsilon0},
+                                                       {"epsilon_max", &c.epsilon_max},
+                                                       {"f0_max", &c.f0_max}};
+  for (auto [key, value] : fractions) {
+    if (auto v = node.optional(key)) *value = v->number(0.0, 1.0);
+  }
+  if (auto v = node.optional("u_hi")) c.u_hi = v->number(0.0, 0.999);
+  if (auto v = node.optional("u_lo")) c.u_lo = v->number(0.001, 1.0);
+  const std::pair<const char*, double*> others[] = {{"kappa_d", &c.kappa_d},
+                                                    {"sigma_d", &c.sigma_d},
+                                                    {"a_over", &c.a_over},
+                                                    {"a_under", &c.a_under},
+                                                    {"a_f", &c.a_f},
+                                                    {"intensity_base", &c.intensity_base},
+                                                    {"intensity_slope", &c.intensity_slope},
+                                                    {"rate_spread", &c.rate_spread}};
+  for (auto [key, value] : others) {
+    if (auto v = node.optional(key)) *value = v->number(0.0, 1e3);
+  }
+}
+
+std::vector<LoadPhase> parse_phases(const YamlNode& node) {
+  std::vector<LoadPhase> phases;
+  for (const YamlNode& p : node.items()) {
+    p.allow_only({"minutes", "mean_gap"});
+    LoadPhase phase;
+    phase.minutes = p.required("minutes", "the phase's length in minutes").number(1e-6, 1e6);
+    phase.mean_gap = 0.0;  // a phase without tasks unless it says otherwise: a break
+    if (auto g = p.optional("mean_gap")) phase.mean_gap = g->number(0.0, 1e6);
+    phases.push_back(phase);
+  }
+  if (phases.empty()) node.fail("at least one phase", "an empty list");
+  return phases;
+}
+
+TimeSpec parse_time(const YamlNode& node) {
+  node.allow_only({"shift_minutes", "mean_gap", "phases", "max_wait", "durations", "capacity",
+                   "particles", "shadow_price", "caps", "workload_target", "self_report",
+                   "belief_offset_at", "tired_at"});
+  TimeSpec t;
+  if (auto p = node.optional("phases")) {
+    if (node.optional("shift_minutes") || node.optional("mean_gap"))
+      p->fail("either phases or shift_minutes and mean_gap, not both");
+    t.phases = parse_phases(*p);
+  } else {
+    if (auto m = node.optional("shift_minutes")) t.phases[0].minutes = m->number(1e-6, 1e6);
+    if (auto g = node.optional("mean_gap")) t.phases[0].mean_gap = g->number(1e-6, 1e6);
+  }
+  if (auto w = node.optional("max_wait")) t.max_wait = w->number(0.0, 1e6);
+  if (auto d = node.optional("durations")) {
+    d->allow_only({"human", "robot"});
+    if (auto h = d->optional("human")) t.human = parse_duration(*h, t.human);
+    if (auto r = d->optional("robot")) t.robot = parse_duration(*r, t.robot);
+  }
+  if (auto c = node.optional("capacity")) parse_capacity(*c, t.capacity);
+  if (auto p = node.optional("particles")) t.particles = static_cast<int>(p->integer(1, 100000));
+  if (auto s = node.optional("shadow_price")) t.shadow_price = s->number(0.0, 1e6);
+  if (auto c = node.optional("caps")) {
+    c->allow_only({"workload", "fatigue"});
+    if (auto u = c->optional("workload")) t.u_cap = u->number(0.0, 1.0);
+    if (auto f = c->optional("fatigue")) t.f_cap = f->number(0.0, 1.0);
+  }
+  if (auto u = node.optional("workload_target")) t.u_target = u->number(0.0, 1.0);
+  if (auto r = node.optional("self_report")) {
+    r->allow_only({"period", "sd"});
+    t.report_period = r->required("period", "minutes between reports").number(1e-3, 1e6);
+    if (auto sd = r->optional("sd")) t.report_sd = sd->number(1e-3, 1.0);
+  }
+  if (auto b = node.optional("belief_offset_at")) t.belief_offset_at = b->number(0.0, 1e6);
+  if (auto f = node.optional("tired_at")) t.tired_at = f->number(0.0, 1.0);
+  return t;
+}
+
+// Which methods need time, and which time cannot run.
+void check_methods_against_time(const YamlNode& root, const Scenario& s) {
+  for (const MethodSpec& m : s.methods) {
+    const bool needs_time = m.kind == MethodKind::Queue || estimates_capacity(m.kind);
+    const bool no_time = m.kind == MethodKind::Random || m.kind == MethodKind::Threshold;
+    auto methods = root.optional("methods");
+    const YamlNode at =
+        methods ? methods->optional(m.name).value_or(*methods) : root;  // the method's entry
+    if (needs_time && !s.time)
+      at.fail("a time block for method '" + m.name + "'", "a scenario without time");
+    if (no_time && s.time)
+      at.fail(
+          "trust | oracle | queue | capacity-population | capacity | capacity-shadow with "
+          "time",
+          "method '" + m.name + "'");
+  }
 }
 
 }  // namespace
@@ -268,7 +393,7 @@ std::map<AgentKind, KindDefaults> parse_kinds(const YamlNode& root, int n) {
 AgentSpec parse_agent(const YamlNode& a, int n, const std::vector<AgentSpec>& team,
                       const std::map<AgentKind, KindDefaults>& kinds) {
   a.allow_only({"id", "kind", "capabilities", "belief", "cost", "trust", "threshold_capabilities",
-                "judgement", "observes"});
+                "judgement", "observes", "person", "duration"});
   AgentSpec agent;
   const YamlNode id = a.required("id", "an agent id");
   agent.id = id.text();
@@ -304,6 +429,11 @@ AgentSpec parse_agent(const YamlNode& a, int n, const std::vector<AgentSpec>& te
     agent.belief.upper = b->required("upper", "upper bounds").vector(n, 0.0, 1.0, true);
     if (auto e = check_bounds(agent.belief, n)) b->fail("lower ≤ upper in every dimension", *e);
   }
+  if (auto p = a.optional("person")) {
+    if (agent.kind != AgentKind::Human) p->fail("person traits for a human only");
+    agent.person = parse_person(*p);
+  }
+  if (auto d = a.optional("duration")) agent.duration = parse_duration(*d, DurationForm{});
   return agent;
 }
 
@@ -338,14 +468,14 @@ std::vector<AgentSpec> parse_agents(const YamlNode& agents, int n,
 
 // methods: what `simulate` compares (all four rules when absent).
 std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<AgentSpec>& agents,
-                                      int n) {
+                                      int n, bool with_time) {
   std::vector<MethodSpec> methods_out;
   if (auto methods = root.optional("methods")) {
     for (const auto& [method_name, options] : methods->entries()) {
       MethodSpec m;
       m.name = method_name;
       if (!options.raw().IsNull() && options.raw().IsDefined()) {
-        options.allow_only({"kind", "offsets", "learning"});
+        options.allow_only({"kind", "offsets", "learning", "shadow_price"});
         const auto kind = options.optional("kind");
         m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
         if (auto o = options.optional("offsets")) {
@@ -356,13 +486,22 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
           if (m.kind != MethodKind::Trust) l->fail("learning only for a trust method");
           m.learning = l->choice({"fit", "adam"}) == "fit" ? UpdateRule::Fit : UpdateRule::Adam;
         }
+        if (auto sp = options.optional("shadow_price")) {
+          if (m.kind != MethodKind::CapacityShadow)
+            sp->fail("shadow_price only for a capacity-shadow method");
+          m.shadow_price = sp->number(0.0, 1e6);
+        }
       } else {
         m.kind = method_kind(options, method_name);
       }
       methods_out.push_back(std::move(m));
     }
   } else {
-    for (const char* m : {"trust", "random", "threshold", "oracle"}) {
+    const std::vector<const char*> defaults =
+        with_time ? std::vector<const char*>{"trust",    "queue",           "capacity-population",
+                                             "capacity", "capacity-shadow", "oracle"}
+                  : std::vector<const char*>{"trust", "random", "threshold", "oracle"};
+    for (const char* m : defaults) {
       MethodSpec spec;
       spec.name = m;
       spec.kind = method_kind(root, m);
@@ -404,7 +543,7 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   root.expect_map();
   root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
                    "reward", "allocation", "kinds", "agents", "methods", "convergence", "team",
-                   "faults", "adversaries", "security"});
+                   "faults", "adversaries", "security", "time"});
   ScenarioFile file;
   Scenario& s = file.scenario;
   Deployment& deployment = file.deployment;
@@ -434,7 +573,9 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   const auto kinds = parse_kinds(root, n);
   s.agents = parse_agents(root.required("agents", "a list of agents"), n, kinds);
 
-  s.methods = parse_methods(root, s.agents, n);
+  if (auto t = root.optional("time")) s.time = parse_time(*t);
+  s.methods = parse_methods(root, s.agents, n, s.time.has_value());
+  check_methods_against_time(root, s);
 
   if (auto t = root.optional("team")) parse_team(*t, n, s.team);
   if (auto f = root.optional("faults")) deployment.faults = detail::parse_faults(*f, s.agents);

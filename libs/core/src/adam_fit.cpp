@@ -68,8 +68,8 @@ FitResult adam_fit(const OutcomeBins& bins, const AdamOptions& options, const Bo
         }
         t *= psi[i];
       }
-      const double e = t - cell.rate();
-      loss += e * e;
+      const double e = cell.weight() * (t - cell.rate());  // the gradient's weight; whole: 1
+      loss += e * (t - cell.rate());
       for (int i = 0; i < n; ++i) {
         if (dpsi_dl[i] == 0.0 && dpsi_du[i] == 0.0) continue;
         double other = 1.0;

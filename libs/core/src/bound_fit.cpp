@@ -245,8 +245,8 @@ class CoordinateDescent {
       }
       if (other == 0.0) continue;
       const int k = cell.index[i];
-      a_[k] += other * other;
-      b_[k] += other * cell.rate();
+      a_[k] += cell.weight() * other * other;
+      b_[k] += cell.weight() * other * cell.rate();
     }
   }
 
@@ -257,7 +257,7 @@ class CoordinateDescent {
       double t = 1.0;
       for (int j = 0; j < n_; ++j) t *= psi_[idx(j, cell.index[j])];
       const double e = t - cell.rate();
-      sum += e * e;
+      sum += cell.weight() * e * e;
     }
     return sum / static_cast<double>(cells.size());
   }

@@ -21,6 +21,11 @@ OutcomeBins::OutcomeBins(int dimensions, int bins_per_dimension)
 }
 
 void OutcomeBins::add(const Vector& requirements, bool success) {
+  add(requirements, success, 1.0);
+}
+
+void OutcomeBins::add(const Vector& requirements, bool success, double weight) {
+  if (!(weight > 0)) return;
   std::uint64_t key = 0;
   std::vector<int> index(dimensions_);
   for (int i = 0; i < dimensions_; ++i) {
@@ -32,8 +37,8 @@ void OutcomeBins::add(const Vector& requirements, bool success) {
   auto [it, inserted] = slot_.try_emplace(key, cells_.size());
   if (inserted) cells_.push_back(Cell{std::move(index), 0, 0});
   Cell& cell = cells_[it->second];
-  ++cell.executions;
-  if (success) ++cell.successes;
+  cell.executions += weight;
+  if (success) cell.successes += weight;
   ++total_;
 }
 
@@ -53,7 +58,7 @@ double binned_loss(const OutcomeBins& bins, const Bounds& bounds) {
       t *= psi_step(bins.centre(cell.index[i]), bounds.lower[i], bounds.upper[i]);
     }
     const double e = t - cell.rate();
-    sum += e * e;
+    sum += cell.weight() * e * e;
   }
   return sum / static_cast<double>(cells.size());
 }

@@ -57,6 +57,10 @@ class MethodRun {
     bool discarded = false;
     switch (method_.kind) {
       case MethodKind::Trust:
+      case MethodKind::Queue:  // the capacity methods need time (shift_simulation.hpp):
+      case MethodKind::CapacityPopulation:  // without it they are Trust
+      case MethodKind::Capacity:
+      case MethodKind::CapacityShadow:
         expected_rewards(scenario_, models_, task, e_);
         chosen = choose(e_);
         break;

@@ -51,19 +51,23 @@ void TrusteeModel::refresh() const {
 }
 
 void TrusteeModel::observe(const Vector& requirements, bool success) {
+  observe(requirements, success, 1.0);
+}
+
+void TrusteeModel::observe(const Vector& requirements, bool success, double weight) {
   ++observations_;
   switch (spec_.update) {
     case UpdateRule::None:
       return;
     case UpdateRule::Natural:
-      natural_update(bounds_, requirements, success);
+      if (weight >= 0.5) natural_update(bounds_, requirements, success);
       return;
     case UpdateRule::Fit:
-      bins_->add(requirements, success);
+      bins_->add(requirements, success, weight);
       fit_pending_ = true;  // fitted when next read (refresh)
       return;
     case UpdateRule::Adam: {
-      bins_->add(requirements, success);
+      bins_->add(requirements, success, weight);
       FitResult fit = adam_fit(*bins_, spec_.adam, &bounds_);
       bounds_ = std::move(fit.bounds);
       loss_ = fit.loss;

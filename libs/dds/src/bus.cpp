@@ -255,7 +255,8 @@ namespace {
 // of 100 on two cores was most of an idle team's CPU. So a big team announces once per 40 ms
 // of team size (each participant then hears ~25 announcements a second, whatever N: linear in
 // N in all), and keeps a lease of four periods. Up to 12 agents nothing changes (0.5 s, 3 s).
-// Agents are declared lost by their status writers' liveliness (2 s), not by this lease.
+// Agents are declared lost by their status writers' liveliness (2 s, scaled the same way from
+// 25 agents: liveliness_scale), not by this lease.
 void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   using eprosima::fastrtps::Duration_t;
   // Each participant of a process tries ports from participant id 0 up, `mutation_tries` of them
@@ -273,7 +274,23 @@ void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   if (d.leaseDuration.to_ns() * 1e-9 < 4 * period) d.leaseDuration = Duration_t(4 * period);
 }
 
+// A finite liveliness lease and its assertion period, longer in a big team (liveliness_scale).
+template <typename Qos>
+void scale_liveliness(Qos& qos, double scale) {
+  auto& l = qos.liveliness();
+  if (scale <= 1.0 || l.lease_duration == eprosima::fastrtps::c_TimeInfinite) return;
+  l.lease_duration = eprosima::fastrtps::Duration_t(l.lease_duration.to_ns() * 1e-9 * scale);
+  if (l.announcement_period != eprosima::fastrtps::c_TimeInfinite) {
+    l.announcement_period =
+        eprosima::fastrtps::Duration_t(l.announcement_period.to_ns() * 1e-9 * scale);
+  }
+}
+
 }  // namespace
+
+double liveliness_scale(std::size_t team_size) {
+  return std::max(1.0, static_cast<double>(team_size) / 25.0);
+}
 
 struct Bus::Impl {
   struct Endpoint {
@@ -464,6 +481,7 @@ struct Bus::Impl {
                                options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
+    scale_liveliness(qos, liveliness_scale(team.agents.size()));
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
       qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
     }
@@ -656,6 +674,7 @@ struct Bus::Impl {
                                options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
+    scale_liveliness(qos, liveliness_scale(team.agents.size()));
     return qos;
   }
 

@@ -163,7 +163,7 @@ void AgentNode::tick(double now) {
       after_inputs();
     }
   }
-  if (now - last_status_ >= options_.status_period) {
+  if (now - last_status_ >= options_.status_period * options_.liveliness_scale) {
     last_status_ = now;
     publish_status();
   }

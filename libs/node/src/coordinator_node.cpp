@@ -124,7 +124,7 @@ void CoordinatorNode::on_primary_lost(const std::string& writer, double now) {
   if (coordination_.role() != Coordination::Role::Standby || primary_lost_at_) return;
   primary_lost_at_ = now;
   log_.warn("the primary coordinator's liveliness expired (writer {}); taking over in {:.2f} s",
-            writer, options_.take_over_margin);
+            writer, options_.take_over_margin * options_.liveliness_scale);
 }
 
 void CoordinatorNode::on_rejected(Rejection r, const std::string& topic, const std::string& sender,
@@ -200,7 +200,8 @@ void CoordinatorNode::assemble(double now) {
 }
 
 void CoordinatorNode::tick(double now) {
-  if (now - last_assert_ >= 0.25) {  // the coordinator's writers have a 1 s liveliness lease
+  // The coordinator's writers have a 1 s liveliness lease (times the scale).
+  if (now - last_assert_ >= 0.25 * options_.liveliness_scale) {
     last_assert_ = now;
     port_.assert_liveliness();
   }
@@ -220,7 +221,8 @@ void CoordinatorNode::tick(double now) {
         start_deciding(now);
         after_inputs();
       }
-    } else if (primary_lost_at_ && now - *primary_lost_at_ >= options_.take_over_margin) {
+    } else if (primary_lost_at_ &&
+               now - *primary_lost_at_ >= options_.take_over_margin * options_.liveliness_scale) {
       took_over_at_ = now;
       coordination_.take_over(now, out_);
       log_.warn(

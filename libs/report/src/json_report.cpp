@@ -38,6 +38,31 @@ nlohmann::ordered_json simulation_json(const Scenario& scenario, const Simulatio
           {"methods", methods}};
 }
 
+nlohmann::ordered_json shift_json(const Scenario& scenario, const ShiftResult& result) {
+  nlohmann::ordered_json methods = nlohmann::ordered_json::object();
+  for (const auto& m : result.methods) {
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+    for (ShiftMetric metric : kShiftMetrics)
+      metrics[metric_key(metric)] = summary_json(summarize(m, metric));
+    nlohmann::ordered_json quarters = nlohmann::ordered_json::array();
+    for (int q = 0; q < 4; ++q) quarters.push_back(summary_json(summarize_quarter(m, q)));
+    metrics["human_success_by_quarter"] = quarters;
+    nlohmann::ordered_json split = nlohmann::ordered_json::object();
+    for (std::size_t a = 0; a < scenario.agents.size(); ++a) {
+      std::vector<double> counts;
+      for (const auto& run : m.runs) counts.push_back(run.tasks_per_agent[a]);
+      split[scenario.agents[a].id] = summary_json(summarize(counts));
+    }
+    metrics["tasks_per_agent"] = split;
+    methods[m.name] = metrics;
+  }
+  return {{"scenario", scenario.name},
+          {"runs", result.runs},
+          {"seed", result.seed},
+          {"shift_minutes", scenario.time->shift_minutes()},
+          {"methods", methods}};
+}
+
 nlohmann::ordered_json convergence_json(const ConvergenceResult& result) {
   nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
   for (const auto& p : result.trajectory) trajectory.push_back(point_json(p));

@@ -41,6 +41,42 @@ std::string simulation_table(const Scenario& scenario, const SimulationResult& r
   return out;
 }
 
+std::string shift_table(const Scenario& scenario, const ShiftResult& result) {
+  std::string out =
+      fmt::format("scenario {} — {} runs × a {:.0f}-minute shift, seed {}\n", scenario.name,
+                  result.runs, scenario.time->shift_minutes(), result.seed);
+  if (!scenario.description.empty()) out += scenario.description + "\n";
+  out += "cells: median / mean ± sd over runs\n\n";
+  std::size_t width = 6;
+  for (const auto& m : result.methods) width = std::max(width, m.name.size());
+  const char* headers[] = {"total reward",
+                           "regret (myopic oracle − method)",
+                           "missed tasks",
+                           "team performance %",
+                           "human share %",
+                           "humans' workload U at task start",
+                           "fatigue estimate RMSE",
+                           "minutes until a tired person is detected",
+                           "belief offset (λ − belief centre), humans",
+                           "the same, learned from raw outcomes"};
+  std::size_t h = 0;
+  for (ShiftMetric metric : kShiftMetrics) {
+    out += fmt::format("{}\n", headers[h++]);
+    for (const auto& m : result.methods)
+      out += fmt::format("  {:<{}}  {}\n", m.name, width, cell(summarize(m, metric), false));
+  }
+  out += "human success % by quarter of the shift (medians)\n";
+  for (const auto& m : result.methods) {
+    out += fmt::format("  {:<{}} ", m.name, width);
+    for (int q = 0; q < 4; ++q) {
+      const Summary s = summarize_quarter(m, q);
+      out += s.count ? fmt::format(" {:6.1f}", s.median) : std::string("      —");
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 std::string convergence_table(const ConvergenceResult& result) {
   std::string truth;
   for (Eigen::Index i = 0; i < result.truth.size(); ++i) {

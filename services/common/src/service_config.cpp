@@ -149,6 +149,12 @@ Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags, sp
     s.config = flags.finish();
     auto file = config::load_scenario_file(s.config.scenario);
     s.scenario = std::move(file.scenario);
+    if (s.scenario.time) {  // docs/capacity.md: simulated only, for now
+      throw config::ConfigError(s.config.scenario, 0, 0, "time",
+                                "a scenario without time (a team over DDS does not keep time "
+                                "yet; run it with `trustalloc simulate`)",
+                                "a time block");
+    }
     // Without --security or security: in the service config, the scenario's credentials.
     if (s.config.security.empty()) s.config.security = file.deployment.credentials();
   } catch (const config::ConfigError& e) {

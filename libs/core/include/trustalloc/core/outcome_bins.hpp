@@ -17,10 +17,15 @@ class OutcomeBins {
   /// One non-empty cell.
   struct Cell {
     std::vector<int> index;  ///< cell index per dimension, in [0, bins_per_dimension)
-    int executions = 0;      ///< tasks observed in this cell
-    int successes = 0;       ///< of which succeeded
+    /// Tasks observed in this cell, and of which succeeded. Whole numbers unless outcomes were
+    /// added with a weight (a failure that was probably a lapse counts for less: capacity.hpp).
+    double executions = 0;
+    double successes = 0;
     /// Empirical success rate τ̂ = successes / executions.
-    double rate() const { return static_cast<double>(successes) / executions; }
+    double rate() const { return successes / executions; }
+    /// The cell's weight in the bin objective: 1 once it holds a whole observation, less for a
+    /// cell of fractional evidence only (for whole counts every cell weighs 1, as in [BTM]).
+    double weight() const { return executions < 1.0 ? executions : 1.0; }
   };
 
   /// An empty grid. Throws std::invalid_argument when the grid is empty or would overflow 2^63
@@ -29,6 +34,9 @@ class OutcomeBins {
 
   /// Counts one outcome of a task with `requirements` (a valid point of [0,1]^n).
   void add(const Vector& requirements, bool success);
+  /// Counts an outcome as `weight` executions (and as many successes when it succeeded); a
+  /// weight ≤ 0 adds nothing.
+  void add(const Vector& requirements, bool success, double weight);
   /// Forgets every outcome.
   void clear();
 
@@ -51,7 +59,8 @@ class OutcomeBins {
   std::unordered_map<std::uint64_t, std::size_t> slot_;
 };
 
-/// The bin objective of [BTM]/[ATTA]: mean over non-empty cells of (τ_step(cell centre) − τ̂)².
+/// The bin objective of [BTM]/[ATTA]: mean over non-empty cells of (τ_step(cell centre) − τ̂)²,
+/// each cell's term times its weight (1 for whole counts).
 double binned_loss(const OutcomeBins& bins, const Bounds& bounds);
 
 }  // namespace trustalloc

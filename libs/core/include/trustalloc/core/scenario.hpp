@@ -2,6 +2,7 @@
 /// A simulation scenario: team, tasks, rewards, truth, and the methods to compare.
 /// Built and validated by libs/config from YAML; plain values here.
 
+#include "trustalloc/core/capacity.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/outcome_model.hpp"
 #include "trustalloc/core/reward.hpp"
@@ -31,6 +32,43 @@ struct AgentSpec {
   /// In a team: the peers whose outcomes this agent observes and learns from (its own always).
   /// Unset: every peer. Partial observation is one way that agents come to disagree.
   std::optional<std::vector<std::string>> observes;
+  /// With time (Scenario::time): this person's fatigue rates and starting fatigue; unset, they
+  /// are drawn per run from the population (CapacityParams::rate_spread, f0_max). Humans only.
+  std::optional<PersonTraits> person;
+  /// With time: the nominal duration of this agent's tasks; unset, its kind's (TimeSpec).
+  std::optional<DurationForm> duration;
+};
+
+/// One stretch of a shift with its own task rate.
+struct LoadPhase {
+  double minutes = 480.0;  ///< how long it lasts
+  double mean_gap = 0.4;   ///< mean minutes between tasks (a Poisson stream); 0: none (a break)
+};
+
+/// Time and human capacity (docs/capacity.md). A scenario without it has instant tasks and
+/// nobody tires, exactly as before time existed.
+struct TimeSpec {
+  std::vector<LoadPhase> phases = {LoadPhase{}};  ///< the shift, phase after phase
+  double max_wait = 5.0;  ///< a task not started this many minutes after it arrived is missed
+  DurationForm human{0.4, 1.2};    ///< nominal durations of humans' tasks
+  DurationForm robot{0.15, 0.30};  ///< and robots'
+  CapacityParams capacity;         ///< the capacity model
+  int particles = 300;             ///< of each person's capacity filter
+  double shadow_price = 0.5;       ///< φ of `capacity-shadow` methods without their own
+  double u_cap = 1.0;      ///< a human above this predicted workload is offered a task only when
+  double f_cap = 1.0;      ///< every other E is negative; likewise above this fatigue (1: no cap)
+  double u_target = 0.55;  ///< ties go to the human whose predicted U is closest to this
+  double report_period = 0.0;      ///< minutes between a person's self-reports (0: none)
+  double report_sd = 0.15;         ///< their noise
+  double belief_offset_at = -1.0;  ///< minute of the belief-offset metric (< 0: shift's end)
+  double tired_at = 0.5;  ///< a person counts as tired from this F on (detection-delay metric)
+
+  /// The shift's length: the phases' sum.
+  double shift_minutes() const {
+    double t = 0;
+    for (const auto& p : phases) t += p.minutes;
+    return t;
+  }
 };
 
 /// How agents exchange what they know before the coordinator decides.
@@ -64,7 +102,18 @@ enum class MethodKind {
   Random,     ///< uniformly at random
   Threshold,  ///< capability threshold (Tsarouchi et al. 2017)
   Oracle,     ///< expected total reward with the true success probabilities
+  // With time only (Scenario::time):
+  Queue,               ///< Trust that knows queues and waits: E = 0 past max_wait
+  CapacityPopulation,  ///< Queue with fatigue estimated at the population's rates
+  Capacity,            ///< Queue with each person's capacity filter (F, m_λ, m_μ)
+  CapacityShadow,      ///< Capacity with a shadow price on the fatigue a task adds
 };
+
+/// True for the methods that estimate human capacity.
+inline bool estimates_capacity(MethodKind k) {
+  return k == MethodKind::CapacityPopulation || k == MethodKind::Capacity ||
+         k == MethodKind::CapacityShadow;
+}
 
 /// A named method and its options.
 struct MethodSpec {
@@ -74,6 +123,8 @@ struct MethodSpec {
   /// Trust: replaces the learning rule of every agent that learns from bins (Fit or Adam), so
   /// that the published Adam procedure can run beside the exact fit on the same draws.
   std::optional<UpdateRule> learning;
+  /// CapacityShadow: φ (default TimeSpec::shadow_price).
+  std::optional<double> shadow_price;
 
   /// A method with default options.
   static MethodSpec of(std::string name, MethodKind kind) {
@@ -107,6 +158,7 @@ struct Scenario {
   std::vector<MethodSpec> methods;                  ///< what `simulate` compares
   std::optional<ConvergenceSpec> convergence;       ///< what `converge` learns
   TeamSpec team;                                    ///< what `team run` and the services use
+  std::optional<TimeSpec> time;                     ///< tasks take time, people tire
 
   /// Index of the agent called `id`, or agents.size() when there is none.
   std::size_t agent_index(const std::string& id) const;

@@ -62,6 +62,9 @@ class TrusteeModel {
   /// evidence alone, the same to the bit whether read after every outcome or once after a
   /// burst (which then costs one fit, not one per outcome).
   void observe(const Vector& requirements, bool success);
+  /// The same with the outcome counted as `weight` observations in the bins (Fit and Adam); the
+  /// other rules take it whole when weight ≥ 0.5 and ignore it otherwise.
+  void observe(const Vector& requirements, bool success, double weight);
 
   const Bounds& bounds() const {
     refresh();

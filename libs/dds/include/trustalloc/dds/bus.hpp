@@ -75,6 +75,14 @@ struct BusOptions {
 };
 
 /// Called for every dropped sample: why, on which topic, and the writer's GUID.
+/// How much longer than in the QoS profiles the liveliness leases and assertion periods of a
+/// team of `team_size` agents are: 1 up to 25 agents, team size / 25 above. Every writer's
+/// assertions reach each of its readers, so an idle team's liveliness traffic grows with the
+/// team; scaled, each process hears about as many assertions a second whatever the team's size,
+/// and a loaded machine does not starve a live process's lease. Every process of a team derives
+/// the same factor from the same team, so readers and writers agree.
+double liveliness_scale(std::size_t team_size);
+
 using RejectionHandler = std::function<void(Rejection, Topic, const std::string& sender)>;
 
 /// One participant with typed publish and subscribe.
@@ -161,7 +169,8 @@ class Bus {
   /// status first: on_coordinator_status).
   void on_coordinator_lost(std::function<void(const std::string& writer)> handler);
   /// Asserts the liveliness of every MANUAL_BY_TOPIC writer created so far. The coordinator's
-  /// writers have a 1 s lease (config/qos/trustalloc.xml): call it well within that.
+  /// writers have a 1 s lease (config/qos/trustalloc.xml) times liveliness_scale: call it well
+  /// within that.
   void assert_liveliness();
 
   /// Readers matched with this bus's writer of `t` (0 when not advertised); for the direct

@@ -54,6 +54,9 @@ struct AgentOptions {
   std::function<void(const Assignment&)> execute;
   double introduction_timeout = 30.0;  ///< introduce itself anyway after this long (seconds)
   double status_period = 0.45;         ///< at least this often (the status writer's lease is 2 s)
+  /// The bus's liveliness scale for this team (dds::liveliness_scale): the status writer's lease
+  /// and so status_period are that much longer.
+  double liveliness_scale = 1.0;
 };
 
 class AgentNode {

@@ -66,6 +66,9 @@ struct CoordinatorOptions {
   /// them, at about the same moment but not exactly; a sample published before an agent let
   /// go of the primary is dropped by that agent.
   double take_over_margin = 0.3;
+  /// The bus's liveliness scale for this team (dds::liveliness_scale): the writers' 1 s lease
+  /// and so the 0.25 s between assertions are that much longer.
+  double liveliness_scale = 1.0;
 };
 
 class CoordinatorNode {

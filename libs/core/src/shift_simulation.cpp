@@ -1,0 +1,594 @@
+#include "trustalloc/core/shift_simulation.hpp"
+
+#include "trustalloc/core/allocation.hpp"
+#include "trustalloc/core/capacity_filter.hpp"
+#include "trustalloc/core/trustee_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <optional>
+
+namespace trustalloc {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Random streams of one run of a shift, shared by every method (the task stream and the outcome
+// draws are simulate()'s: a task and its draw are the same with and without time).
+enum ShiftStream : std::uint64_t {
+  kArrivals = 0,
+  kDurations = 1,
+  kPeople = 2,
+  kFilters = 3,
+  kReports = 4,
+};
+std::uint64_t shift_seed(std::uint64_t seed, int run, ShiftStream s) {
+  constexpr std::uint64_t kShift = 0x5348494654ULL;  // "SHIFT": apart from simulate()'s streams
+  return Rng::derive(Rng::derive(seed, kShift), static_cast<std::uint64_t>(run) * 8 + s);
+}
+
+// A standard normal draw fixed by (stream, index), whoever asks for it.
+double normal_draw(std::uint64_t stream, std::uint64_t index) {
+  Rng rng(Rng::derive(stream, index));
+  return rng.normal();
+}
+
+double percent(double part, double whole) {
+  return whole > 0 ? 100.0 * part / whole : kNaN;
+}
+
+// What every method of a run shares: the tasks with their arrival times, and the people.
+struct RunInputs {
+  std::vector<Vector> tasks;
+  std::vector<double> arrivals;
+  std::vector<PersonTraits> people;  // per agent (robots: unused)
+};
+
+RunInputs draw_inputs(const Scenario& scenario, int run, std::uint64_t seed) {
+  const TimeSpec& time = *scenario.time;
+  RunInputs in;
+  TaskGenerator generator = scenario.tasks;
+  generator.reset();
+  Rng task_rng(task_stream_seed(seed, run));
+  Rng arrivals(shift_seed(seed, run, kArrivals));
+  double start = 0;
+  for (const LoadPhase& phase : time.phases) {
+    double t = start;
+    while (phase.mean_gap > 0) {
+      t += -phase.mean_gap * std::log(1.0 - arrivals.uniform());
+      if (t >= start + phase.minutes) break;
+      in.arrivals.push_back(t);
+      in.tasks.push_back(generator.next(task_rng));
+    }
+    start += phase.minutes;
+  }
+  Rng people(shift_seed(seed, run, kPeople));
+  const CapacityParams& c = time.capacity;
+  for (const AgentSpec& a : scenario.agents) {
+    PersonTraits p;  // drawn for everyone, so that one person's draw does not move another's
+    p.m_lambda = std::exp(c.rate_spread * people.normal());
+    p.m_mu = std::exp(c.rate_spread * people.normal());
+    p.f0 = people.uniform() * c.f0_max;
+    in.people.push_back(a.person.value_or(p));
+  }
+  return in;
+}
+
+// A task in an agent's queue.
+struct Job {
+  std::size_t task = 0;
+  double arrival = 0;
+};
+
+// One agent during one method's run.
+struct AgentRun {
+  std::deque<Job> queue;
+  bool running = false;
+  Job current;
+  double started = 0, finish = 0, free_since = 0, nominal = 0, iota = 0;
+  bool success = false;
+  CapacityState truth;           // at `started` while running, else at `free_since`
+  CapacityState truth_at_start;  // of the running task
+  double f_hat_at_start = 0;
+  PersonTraits traits;
+  std::optional<CapacityFilter> filter;
+  std::optional<TrusteeModel> model, raw;  // raw: fed the outcomes unnormalised (diagnostic)
+  int assigned = 0;
+  double last_report = 0;
+  int reports = 0;
+  double tired_since = -1, detected_at = -1;
+};
+
+// When an agent could start a new task, and the workload and fatigue it would start it with
+// under a hypothesis (traits and a fatigue at the agent's last event).
+struct Forecast {
+  double start = 0;
+  double u = 0;
+};
+
+class ShiftRun {
+ public:
+  ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in, int run,
+           std::uint64_t seed);
+  void arrive(std::size_t k);
+  ShiftMetrics finish(double shift_end);
+
+ private:
+  void advance(std::size_t a, double t);
+  void start(std::size_t a, Job job, double s);
+  void complete(std::size_t a);
+  void learn(std::size_t a, const Vector& task);
+  void report(std::size_t a);
+  void snapshot_beliefs();
+  std::size_t choose(std::size_t k, double t);
+  double expected_reward(std::size_t a, const Vector& task, double t, double& u_start,
+                         double& f_start);
+  double rolled_fatigue(const AgentRun& r, double f, const PersonTraits& traits, double t,
+                        double& start, double& u) const;
+  double expected_duration(const AgentRun& r, std::size_t a, const Vector& task, double f) const;
+  double true_probability(std::size_t a, const Vector& task, CapacityState s) const;
+  bool is_human(std::size_t a) const { return scenario_.agents[a].kind == AgentKind::Human; }
+  double nominal(std::size_t a, const Vector& task) const;
+
+  const Scenario& scenario_;
+  const TimeSpec& time_;
+  const MethodSpec& method_;
+  const RunInputs& in_;
+  int run_;
+  std::uint64_t seed_, durations_, reports_;
+  double phi_ = 0;
+  double offset_at_;
+  bool offset_taken_ = false;
+  std::vector<AgentRun> agents_;
+  std::vector<Candidate> candidates_;
+  // Tallies.
+  double earned_ = 0;
+  int successes_ = 0, human_executed_ = 0, missed_ = 0, arrived_ = 0;
+  std::array<int, 4> quarter_tasks_{}, quarter_successes_{};
+  double u_sum_ = 0, f_error_sum_ = 0;
+  int starts_ = 0, filtered_starts_ = 0;
+  double offset_ = kNaN, offset_raw_ = kNaN;
+};
+
+ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in,
+                   int run, std::uint64_t seed)
+    : scenario_(scenario),
+      time_(*scenario.time),
+      method_(method),
+      in_(in),
+      run_(run),
+      seed_(seed),
+      durations_(shift_seed(seed, run, kDurations)),
+      reports_(shift_seed(seed, run, kReports)) {
+  if (method.kind == MethodKind::CapacityShadow)
+    phi_ = method.shadow_price.value_or(time_.shadow_price);
+  offset_at_ = time_.belief_offset_at >= 0 ? time_.belief_offset_at : time_.shift_minutes();
+  const std::size_t n = scenario.agents.size();
+  agents_.resize(n);
+  candidates_.resize(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    const AgentSpec& spec = scenario.agents[a];
+    AgentRun& r = agents_[a];
+    r.traits = in.people[a];
+    if (is_human(a)) r.truth.f = r.traits.f0;
+    r.model.emplace(spec.belief, spec.model);
+    candidates_[a].kind = spec.kind;
+    if (is_human(a) && estimates_capacity(method.kind)) {
+      const auto mode = method.kind == MethodKind::CapacityPopulation
+                            ? CapacityFilter::Mode::Population
+                            : CapacityFilter::Mode::Person;
+      r.filter.emplace(time_.capacity, mode, time_.particles,
+                       Rng::derive(shift_seed(seed, run, kFilters), a));
+      r.raw.emplace(spec.belief, spec.model);
+    }
+  }
+}
+
+double ShiftRun::nominal(std::size_t a, const Vector& task) const {
+  const AgentSpec& spec = scenario_.agents[a];
+  if (spec.duration) return (*spec.duration)(task);
+  return is_human(a) ? time_.human(task) : time_.robot(task);
+}
+
+double ShiftRun::true_probability(std::size_t a, const Vector& task, CapacityState s) const {
+  const AgentSpec& spec = scenario_.agents[a];
+  if (!is_human(a)) return scenario_.outcome.success_probability(spec.capabilities, task);
+  return capacity_success_probability(scenario_.outcome, time_.capacity, spec.capabilities, task,
+                                      s);
+}
+
+void ShiftRun::arrive(std::size_t k) {
+  const double t = in_.arrivals[k];
+  if (!offset_taken_ && t >= offset_at_) {
+    for (std::size_t a = 0; a < agents_.size(); ++a) advance(a, offset_at_);
+    snapshot_beliefs();
+  }
+  for (std::size_t a = 0; a < agents_.size(); ++a) advance(a, t);
+  ++arrived_;
+  const std::size_t a = choose(k, t);
+  ++agents_[a].assigned;
+  agents_[a].queue.push_back({k, t});
+  advance(a, t);
+}
+
+void ShiftRun::advance(std::size_t a, double t) {
+  AgentRun& r = agents_[a];
+  for (;;) {
+    if (r.running) {
+      if (r.finish > t) return;
+      complete(a);
+      continue;
+    }
+    if (r.queue.empty()) return;
+    const Job job = r.queue.front();
+    const double s = std::max(r.free_since, job.arrival);
+    if (s > t) return;
+    r.queue.pop_front();
+    if (s - job.arrival > time_.max_wait) {  // missed: a failure, its cost charged
+      const Vector& task = in_.tasks[job.task];
+      earned_ += scenario_.reward.failure(task) - scenario_.agents[a].cost(task);
+      ++missed_;
+      continue;
+    }
+    start(a, job, s);
+  }
+}
+
+void ShiftRun::start(std::size_t a, Job job, double s) {
+  AgentRun& r = agents_[a];
+  const Vector& task = in_.tasks[job.task];
+  const double idle = s - r.free_since;
+  if (is_human(a)) {
+    r.truth = after_idle(r.truth, idle, r.traits, time_.capacity);
+    if (r.filter) r.filter->idle(idle);
+  }
+  r.running = true;
+  r.current = job;
+  r.started = s;
+  r.truth_at_start = r.truth;
+  r.nominal = nominal(a, task);
+  r.iota = intensity(time_.capacity, task);
+  double d = r.nominal;
+  if (is_human(a)) {
+    d = human_duration(time_.capacity, r.nominal, r.truth.f, normal_draw(durations_, job.task));
+    u_sum_ += r.truth.u;
+    ++starts_;
+    const int q = std::clamp(static_cast<int>(4.0 * s / time_.shift_minutes()), 0, 3);
+    ++quarter_tasks_[q];
+    if (r.filter) {
+      r.f_hat_at_start = r.filter->mean_f();
+      f_error_sum_ += (r.f_hat_at_start - r.truth.f) * (r.f_hat_at_start - r.truth.f);
+      ++filtered_starts_;
+    }
+    if (r.tired_since < 0 && r.truth.f >= time_.tired_at) r.tired_since = s;
+    if (r.tired_since >= 0 && r.detected_at < 0 && r.filter && r.f_hat_at_start >= time_.tired_at)
+      r.detected_at = s;
+  }
+  r.finish = s + d;
+  r.success = outcome_draw(seed_, run_, job.task) <= true_probability(a, task, r.truth_at_start);
+}
+
+void ShiftRun::complete(std::size_t a) {
+  AgentRun& r = agents_[a];
+  const Vector& task = in_.tasks[r.current.task];
+  const double d = r.finish - r.started;
+  r.running = false;
+  r.free_since = r.finish;
+  earned_ += (r.success ? scenario_.reward.success(task) : scenario_.reward.failure(task)) -
+             scenario_.agents[a].cost(task);
+  if (r.success) ++successes_;
+  if (is_human(a)) {
+    ++human_executed_;
+    const int q = std::clamp(static_cast<int>(4.0 * r.started / time_.shift_minutes()), 0, 3);
+    if (r.success) ++quarter_successes_[q];
+    r.truth = after_busy(r.truth_at_start, d, r.iota, r.traits, time_.capacity);
+    if (r.filter) {
+      r.filter->busy(d, r.iota);
+      r.filter->observe_duration(d, r.nominal);
+    }
+  }
+  learn(a, task);
+  if (r.filter && time_.report_period > 0 && r.finish - r.last_report >= time_.report_period)
+    report(a);
+}
+
+// The outcome as evidence: raw, or (capacity methods, humans) at the rested-equivalent
+// requirement with a failure weighted by the chance that it was not a lapse.
+void ShiftRun::learn(std::size_t a, const Vector& task) {
+  AgentRun& r = agents_[a];
+  if (!r.filter) {
+    r.model->observe(task, r.success);
+    return;
+  }
+  const CapacityParams& c = time_.capacity;
+  const double u = r.truth_at_start.u;  // known exactly from the schedule
+  const TrusteeModel& belief = *r.model;
+  r.filter->observe_outcome(r.success, [&](double f) {
+    return (1.0 - lapse(c, u, f)) * belief.trust(rested_equivalent(c, task, f));
+  });
+  const double f = r.f_hat_at_start;
+  const Vector rested = rested_equivalent(c, task, f);
+  const double w = r.success ? 1.0 : failure_weight(lapse(c, u, f), r.model->trust(rested));
+  r.model->observe(rested, r.success, w);
+  r.raw->observe(task, r.success);
+}
+
+void ShiftRun::report(std::size_t a) {
+  AgentRun& r = agents_[a];
+  const double noise = normal_draw(Rng::derive(reports_, a), static_cast<std::uint64_t>(r.reports));
+  r.filter->observe_report(std::clamp(r.truth.f + time_.report_sd * noise, 0.0, 1.0),
+                           time_.report_sd);
+  r.last_report = r.finish;
+  ++r.reports;
+}
+
+void ShiftRun::snapshot_beliefs() {
+  offset_taken_ = true;
+  double sum = 0, raw = 0;
+  int count = 0;
+  for (std::size_t a = 0; a < agents_.size(); ++a) {
+    if (!is_human(a)) continue;
+    const Vector& truth = scenario_.agents[a].capabilities;
+    auto offset = [&](const TrusteeModel& m) {
+      const Bounds& b = m.bounds();
+      return (truth - 0.5 * (b.lower + b.upper)).mean();
+    };
+    sum += offset(*agents_[a].model);
+    raw += offset(agents_[a].raw ? *agents_[a].raw : *agents_[a].model);
+    ++count;
+  }
+  if (count > 0) {
+    offset_ = sum / count;
+    offset_raw_ = raw / count;
+  }
+}
+
+double ShiftRun::expected_duration(const AgentRun&, std::size_t a, const Vector& task,
+                                   double f) const {
+  const double d0 = nominal(a, task);
+  return is_human(a) ? expected_human_duration(time_.capacity, d0, f) : d0;
+}
+
+// Rolls a hypothesis (fatigue f at the agent's last event, `traits`) forward over what the agent
+// is doing and holds, with expected durations, to when it could start a task arriving at t.
+// Returns the fatigue then; `start` and `u` are that moment and the workload.
+double ShiftRun::rolled_fatigue(const AgentRun& r, double f, const PersonTraits& traits, double t,
+                                double& start, double& u) const {
+  const CapacityParams& c = time_.capacity;
+  const std::size_t a = static_cast<std::size_t>(&r - agents_.data());
+  CapacityState s{r.running ? r.truth_at_start.u : r.truth.u, f};
+  double clock = r.free_since;
+  if (r.running) {
+    const double d =
+        std::max(t - r.started, expected_duration(r, a, in_.tasks[r.current.task], f));
+    s = after_busy(s, d, r.iota, traits, c);
+    clock = r.started + d;
+  }
+  for (const Job& job : r.queue) {
+    const double st = std::max(clock, job.arrival);
+    if (st - job.arrival > time_.max_wait) continue;  // it will be missed: takes no time
+    s = after_idle(s, st - clock, traits, c);
+    const Vector& task = in_.tasks[job.task];
+    const double d = expected_duration(r, a, task, s.f);
+    s = after_busy(s, d, intensity(c, task), traits, c);
+    clock = st + d;
+  }
+  start = std::max(clock, t);
+  s = after_idle(s, start - clock, traits, c);
+  u = s.u;
+  return s.f;
+}
+
+double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, double& u_start,
+                                 double& f_start) {
+  const AgentRun& r = agents_[a];
+  const CapacityParams& c = time_.capacity;
+  const double rs = scenario_.reward.success(task), rf = scenario_.reward.failure(task);
+  const double cost = scenario_.agents[a].cost(task);
+  auto e_of = [&](double tau) { return expected_total_reward(tau, rs, rf, cost); };
+  double start = t;
+  u_start = r.truth.u;
+  f_start = 0;
+  switch (method_.kind) {
+    case MethodKind::Oracle: {
+      const double f0 = r.running ? r.truth_at_start.f : r.truth.f;
+      const double f = rolled_fatigue(r, is_human(a) ? f0 : 0.0, r.traits, t, start, u_start);
+      f_start = is_human(a) ? f : 0.0;
+      if (start - t > time_.max_wait) return e_of(0.0);
+      return e_of(true_probability(a, task, {u_start, f_start}));
+    }
+    case MethodKind::Queue:
+      rolled_fatigue(r, 0.0, PersonTraits{}, t, start, u_start);
+      return e_of(start - t > time_.max_wait ? 0.0 : r.model->trust(task));
+    case MethodKind::CapacityPopulation:
+    case MethodKind::Capacity:
+    case MethodKind::CapacityShadow:
+      break;
+    default:
+      return e_of(r.model->trust(task));
+  }
+  if (!r.filter) {  // a robot
+    rolled_fatigue(r, 0.0, PersonTraits{}, t, start, u_start);
+    return e_of(start - t > time_.max_wait ? 0.0 : r.model->trust(task));
+  }
+  double tau = 0, added = 0, u_mean = 0;
+  const double iota = intensity(c, task);
+  for (const auto& p : r.filter->particles()) {
+    double u = 0;
+    const double f = rolled_fatigue(r, p.f, p.traits, t, start, u);
+    u_mean += p.weight * u;
+    f_start += p.weight * f;
+    if (start - t > time_.max_wait) continue;
+    tau += p.weight * (1.0 - lapse(c, u, f)) * r.model->trust(rested_equivalent(c, task, f));
+    if (phi_ > 0) {
+      const double d = expected_human_duration(c, nominal(a, task), f);
+      added += p.weight * (after_busy({u, f}, d, iota, p.traits, c).f - f);
+    }
+  }
+  u_start = u_mean;
+  return e_of(tau) - phi_ * added;
+}
+
+std::size_t ShiftRun::choose(std::size_t k, double t) {
+  const Vector& task = in_.tasks[k];
+  const std::size_t n = agents_.size();
+  std::vector<double> u(n), f(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    candidates_[a].expected_reward = expected_reward(a, task, t, u[a], f[a]);
+    candidates_[a].assigned = agents_[a].assigned;
+  }
+  if (!estimates_capacity(method_.kind)) return allocate(candidates_, scenario_.tolerance).agent;
+  // Caps: a tired or overloaded person is offered the task only when nobody else earns.
+  auto capped = [&](std::size_t a) {
+    return is_human(a) && (u[a] > time_.u_cap || f[a] > time_.f_cap);
+  };
+  bool others_earn = false;
+  for (std::size_t a = 0; a < n; ++a)
+    others_earn |= !capped(a) && candidates_[a].expected_reward >= 0;
+  std::vector<Candidate> offered = candidates_;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (others_earn && capped(a))
+      offered[a].expected_reward = -std::numeric_limits<double>::infinity();
+  }
+  const Decision best = allocate(offered, scenario_.tolerance);
+  // Ties between people go to the one whose workload would be closest to the target.
+  std::optional<std::size_t> person;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!is_human(a) ||
+        offered[a].expected_reward < best.expected_reward - scenario_.tolerance)
+      continue;
+    if (!person ||
+        std::abs(u[a] - time_.u_target) < std::abs(u[*person] - time_.u_target))
+      person = a;
+  }
+  return person && is_human(best.agent) ? *person : best.agent;
+}
+
+ShiftMetrics ShiftRun::finish(double) {
+  const double end = std::numeric_limits<double>::infinity();
+  if (!offset_taken_) {
+    for (std::size_t a = 0; a < agents_.size(); ++a) advance(a, offset_at_);
+    snapshot_beliefs();
+  }
+  for (std::size_t a = 0; a < agents_.size(); ++a) advance(a, end);
+  ShiftMetrics m;
+  m.total_reward = earned_;
+  m.tasks = arrived_;
+  m.missed = missed_;
+  m.team_performance = percent(successes_, arrived_);
+  m.human_share = percent(human_executed_, arrived_);
+  for (int q = 0; q < 4; ++q) m.human_success_by_quarter[q] = percent(quarter_successes_[q], quarter_tasks_[q]);
+  m.utilisation_at_start = starts_ > 0 ? u_sum_ / starts_ : kNaN;
+  m.fatigue_rmse = filtered_starts_ > 0 ? std::sqrt(f_error_sum_ / filtered_starts_) : kNaN;
+  double delay = 0;
+  int tired = 0;
+  for (const AgentRun& r : agents_) {
+    if (!r.filter || r.tired_since < 0) continue;
+    delay += (r.detected_at >= 0 ? r.detected_at : time_.shift_minutes()) - r.tired_since;
+    ++tired;
+  }
+  m.detection_minutes = tired > 0 ? delay / tired : kNaN;
+  m.belief_offset = offset_;
+  m.belief_offset_raw = offset_raw_;
+  for (const AgentRun& r : agents_) m.tasks_per_agent.push_back(r.assigned);
+  return m;
+}
+
+}  // namespace
+
+const char* metric_key(ShiftMetric metric) {
+  switch (metric) {
+    case ShiftMetric::TotalReward:
+      return "total_reward";
+    case ShiftMetric::Regret:
+      return "regret";
+    case ShiftMetric::Missed:
+      return "missed";
+    case ShiftMetric::TeamPerformance:
+      return "team_performance";
+    case ShiftMetric::HumanShare:
+      return "human_share";
+    case ShiftMetric::UtilisationAtStart:
+      return "utilisation_at_start";
+    case ShiftMetric::FatigueRmse:
+      return "fatigue_rmse";
+    case ShiftMetric::DetectionMinutes:
+      return "detection_minutes";
+    case ShiftMetric::BeliefOffset:
+      return "belief_offset";
+    case ShiftMetric::BeliefOffsetRaw:
+      return "belief_offset_raw";
+  }
+  return "";
+}
+
+double metric_value(const ShiftMetrics& run, ShiftMetric metric) {
+  switch (metric) {
+    case ShiftMetric::TotalReward:
+      return run.total_reward;
+    case ShiftMetric::Regret:
+      return run.regret;
+    case ShiftMetric::Missed:
+      return run.missed;
+    case ShiftMetric::TeamPerformance:
+      return run.team_performance;
+    case ShiftMetric::HumanShare:
+      return run.human_share;
+    case ShiftMetric::UtilisationAtStart:
+      return run.utilisation_at_start;
+    case ShiftMetric::FatigueRmse:
+      return run.fatigue_rmse;
+    case ShiftMetric::DetectionMinutes:
+      return run.detection_minutes;
+    case ShiftMetric::BeliefOffset:
+      return run.belief_offset;
+    case ShiftMetric::BeliefOffsetRaw:
+      return run.belief_offset_raw;
+  }
+  return kNaN;
+}
+
+Summary summarize(const ShiftMethodResult& method, ShiftMetric metric) {
+  std::vector<double> values;
+  for (const auto& run : method.runs) values.push_back(metric_value(run, metric));
+  return summarize(values);
+}
+
+Summary summarize_quarter(const ShiftMethodResult& method, int quarter) {
+  std::vector<double> values;
+  for (const auto& run : method.runs) values.push_back(run.human_success_by_quarter[quarter]);
+  return summarize(values);
+}
+
+ShiftResult simulate_shift(const Scenario& scenario, int runs, std::uint64_t seed,
+                           const ProgressFn& progress) {
+  ShiftResult result;
+  result.runs = runs;
+  result.seed = seed;
+  std::optional<std::size_t> oracle;
+  for (std::size_t m = 0; m < scenario.methods.size(); ++m) {
+    result.methods.push_back({scenario.methods[m].name, scenario.methods[m].kind, {}});
+    if (!oracle && scenario.methods[m].kind == MethodKind::Oracle) oracle = m;
+  }
+  for (int run = 0; run < runs; ++run) {
+    const RunInputs in = draw_inputs(scenario, run, seed);
+    std::vector<ShiftRun> method_runs;
+    method_runs.reserve(scenario.methods.size());
+    for (const auto& m : scenario.methods) method_runs.emplace_back(scenario, m, in, run, seed);
+    for (std::size_t k = 0; k < in.tasks.size(); ++k) {
+      for (auto& m : method_runs) m.arrive(k);
+    }
+    std::vector<ShiftMetrics> metrics;
+    for (auto& m : method_runs) metrics.push_back(m.finish(scenario.time->shift_minutes()));
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      metrics[m].regret = oracle ? metrics[*oracle].total_reward - metrics[m].total_reward : kNaN;
+      result.methods[m].runs.push_back(metrics[m]);
+    }
+    if (progress) progress(run + 1, runs);
+  }
+  return result;
+}
+
+}  // namespace trustalloc
