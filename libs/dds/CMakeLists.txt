@@ -27,11 +27,13 @@ add_library(trustalloc_dds
   src/ping.cpp
   src/security.cpp
   src/credentials.cpp
+  src/handshake_watch.cpp
 )
 add_library(trustalloc::dds ALIAS trustalloc_dds)
 target_include_directories(trustalloc_dds PUBLIC include)
 target_compile_definitions(trustalloc_dds PRIVATE
   TRUSTALLOC_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/config/qos/trustalloc.xml")
 find_package(OpenSSL REQUIRED)  # the checks of DDS Security credentials (src/credentials.cpp)
-target_link_libraries(trustalloc_dds PUBLIC trustalloc::core PRIVATE trustalloc_idl fastrtps
+find_package(spdlog REQUIRED)   # HandshakeWatch logs its rejoins to the caller's logger
+target_link_libraries(trustalloc_dds PUBLIC trustalloc::core spdlog::spdlog PRIVATE trustalloc_idl fastrtps
                                       OpenSSL::Crypto trustalloc_warnings)

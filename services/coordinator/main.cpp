@@ -2,6 +2,7 @@
 // assigns, keeps the ledger, and writes the run summary. The process's rules are
 // node::CoordinatorNode (libs/node) over Coordination (libs/core); its transport is
 // service::run_coordinator (services/common).
+#include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/node/coordinator_node.hpp"
 #include "trustalloc/service/coordinator_service.hpp"
 #include "trustalloc/service/runtime.hpp"
@@ -25,19 +26,19 @@ int main(int argc, char** argv) {
   app.add_flag("--standby", options.standby,
                "Hot standby: keep the ledger from the traffic and the primary's decisions, publish "
                "nothing, take over when the primary's liveliness is lost");
-  auto log = service::make_logger("coordinator");
+  auto log = launch::make_logger("coordinator");
   auto startup = service::start(app, argc, argv, flags, *log);
   if (startup.exit_code) return *startup.exit_code;
   const service::ServiceConfig config = startup.config;
   const Scenario scenario = std::move(startup.scenario);
-  service::install_stop_handlers();
+  launch::install_stop_handlers();
 
   const double start = service::monotonic_seconds();
   options.id = options.standby ? "coordinator-standby" : "coordinator";
   options.incarnation = static_cast<std::uint64_t>(start * 1e6);
   options.state = config.state;
   options.summary = config.summary;
-  options.stop = service::request_stop;
+  options.stop = launch::request_stop;
   service::EventLoop loop;
   node::CoordinatorNode* node = nullptr;  // set before the loop runs, which is when inputs arrive
   dds::BusOptions bus_options = config.bus(options.id);

@@ -1,7 +1,8 @@
 // task-source — feeds the scenario's tasks to the coordinator: the same stream, task for task,
 // as run 1 of `trustalloc simulate` with the same seed.
 #include "trustalloc/core/simulation.hpp"
-#include "trustalloc/service/handshake_watch.hpp"
+#include "trustalloc/dds/handshake_watch.hpp"
+#include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/service/runtime.hpp"
 #include "trustalloc/service/service_config.hpp"
 
@@ -15,12 +16,12 @@ int main(int argc, char** argv) {
   service::ConfigFlags flags(app);
   double rate = 0.0;
   app.add_option("--rate", rate, "Tasks per second (0: as fast as the coordinator takes them)");
-  auto log = service::make_logger("task-source");
+  auto log = launch::make_logger("task-source");
   auto startup = service::start(app, argc, argv, flags, *log);
   if (startup.exit_code) return *startup.exit_code;
   const service::ServiceConfig config = startup.config;
   const Scenario scenario = std::move(startup.scenario);
-  service::install_stop_handlers();
+  launch::install_stop_handlers();
 
   dds::Bus bus(scenario, config.bus("task-source"),
                [&](Rejection r, dds::Topic t, const std::string& sender) {
@@ -32,8 +33,8 @@ int main(int argc, char** argv) {
   bus.on_coordinator_status([&](const CoordinatorStatus& s) { done = done || s.finished; });
 
   const double start = monotonic_seconds();
-  service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake with the coordinator
-  while (!service::stop_requested() && bus.matched_readers(dds::Topic::TaskRequests) < 1) {
+  dds::HandshakeWatch handshakes;  // DDS Security: a stalled handshake with the coordinator
+  while (!launch::stop_requested() && bus.matched_readers(dds::Topic::TaskRequests) < 1) {
     handshakes.check(bus, monotonic_seconds(), *log);
     if (monotonic_seconds() - start > 60.0) {
       log->error("no coordinator after 60 s");
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
     log->info("the {} tasks published so far, published again", published.size());
   };
   const double begin = monotonic_seconds();
-  for (int t = 0; t < scenario.tasks_per_run && !service::stop_requested(); ++t) {
+  for (int t = 0; t < scenario.tasks_per_run && !launch::stop_requested(); ++t) {
     if (rate > 0) {
       const double due = begin + t / rate;
       while (monotonic_seconds() < due) std::this_thread::sleep_for(std::chrono::microseconds(200));
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
     if (!bus.publish(published.back())) log->error("task {} was refused by the middleware", t);
   }
   log->info("{} tasks published in {:.3f} s", scenario.tasks_per_run, monotonic_seconds() - begin);
-  while (!service::stop_requested() && !done) {
+  while (!launch::stop_requested() && !done) {
     heal();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

@@ -2,6 +2,7 @@
 // executes the tasks assigned to it (simulated, asked at the terminal, or read from stdin) and
 // publishes how they went. The process's rules are node::AgentNode (libs/node) over
 // AgentLogic (libs/core); its transport is service::run_agent (services/common).
+#include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/node/agent_node.hpp"
 #include "trustalloc/service/agent_service.hpp"
 #include "trustalloc/service/runtime.hpp"
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
       "--receipts", receipts_file,
       "At exit, write here when each of this agent's assignments arrived: a line `TASK SECONDS` "
       "(monotonic clock, as the process's DDS listener had it; for `trustalloc bench e2e`)");
-  auto log = service::make_logger("trust-agent");
+  auto log = launch::make_logger("trust-agent");
   auto startup = service::start(app, argc, argv, flags, *log);
   if (startup.exit_code) return *startup.exit_code;
   const service::ServiceConfig config = startup.config;
@@ -38,8 +39,8 @@ int main(int argc, char** argv) {
                config.scenario);
     return 2;
   }
-  log = service::make_logger(config.agent);
-  service::install_stop_handlers();
+  log = launch::make_logger(config.agent);
+  launch::install_stop_handlers();
   const AgentSpec& me = scenario.agents[self];
 
   service::EventLoop loop;

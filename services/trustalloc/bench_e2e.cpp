@@ -9,7 +9,7 @@
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
 #include "trustalloc/dds/ping.hpp"
-#include "trustalloc/service/runtime.hpp"
+#include "trustalloc/launch/runtime.hpp"
 
 #include <fmt/format.h>
 #include <sys/wait.h>
@@ -240,7 +240,7 @@ void print(const E2eOptions& o, const nlohmann::ordered_json& out) {
 }
 
 int run_e2e(const E2eOptions& o) {
-  service::install_stop_handlers();
+  launch::install_stop_handlers();
   const fs::path dir = fs::temp_directory_path() / fmt::format("trustalloc-bench-{}", getpid());
   nlohmann::ordered_json out;
   if (!o.security) {

@@ -9,8 +9,8 @@
 #include "trustalloc/launch/process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/report/svg_plot.hpp"
-#include "trustalloc/service/runtime.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -352,7 +352,7 @@ Json guarded(Phase&& phase) {
   try {
     return phase();
   } catch (const std::exception& e) {
-    if (service::stop_requested()) throw;
+    if (launch::stop_requested()) throw;
     return Json{{"error", e.what()}};
   }
 }
@@ -501,7 +501,7 @@ int run_scale(const ScaleOptions& o) {
         o.agents.size(), last_domain, kMaxDomain);
     return kBadInput;
   }
-  service::install_stop_handlers();
+  launch::install_stop_handlers();
   Scratch scratch;
   Json out;
   out["negotiation"] = o.negotiation;

@@ -1,7 +1,7 @@
 #include "bench_team.hpp"
 
-#include "trustalloc/service/handshake_watch.hpp"
-#include "trustalloc/service/runtime.hpp"
+#include "trustalloc/dds/handshake_watch.hpp"
+#include "trustalloc/launch/runtime.hpp"
 
 #include <fmt/format.h>
 
@@ -53,7 +53,7 @@ std::string write_bench_scenario(const fs::path& dir, const std::string& name, i
 }
 
 void stop_if_asked() {
-  if (service::stop_requested())
+  if (launch::stop_requested())
     throw std::runtime_error("interrupted: the benchmark's processes were stopped");
 }
 
@@ -119,8 +119,8 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& tran
     seen.introduced[b.agent] = true;
   });
   const auto deadline = BenchClock::now() + timeout;
-  service::HandshakeWatch handshakes;  // DDS Security: a stalled handshake (docs/security.md)
-  const auto log = service::make_logger("bench");
+  dds::HandshakeWatch handshakes;  // DDS Security: a stalled handshake (docs/security.md)
+  const auto log = launch::make_logger("bench");
   for (;;) {
     handshakes.check(*bus, monotonic(BenchClock::now()), *log);
     bool all = bus->matched_readers(dds::Topic::TaskRequests) >= 1;

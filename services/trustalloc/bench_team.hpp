@@ -56,7 +56,7 @@ struct Team {
   ~Team() { stop_all(children); }
 };
 
-/// SIGINT/SIGTERM (service::install_stop_handlers): throws, so that every Team unwinds and
+/// SIGINT/SIGTERM (launch::install_stop_handlers): throws, so that every Team unwinds and
 /// stops its processes.
 void stop_if_asked();
 

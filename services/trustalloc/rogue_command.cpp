@@ -6,8 +6,8 @@
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
-#include "trustalloc/service/handshake_watch.hpp"
-#include "trustalloc/service/runtime.hpp"
+#include "trustalloc/dds/handshake_watch.hpp"
+#include "trustalloc/launch/runtime.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -169,8 +169,8 @@ void Rogue::wait_for_the_team() {
   } catch (const std::exception&) {
     return;  // not an agent's credentials (say, a coordinator's): no wait
   }
-  const auto log = service::make_logger("rogue");
-  service::HandshakeWatch handshakes;
+  const auto log = launch::make_logger("rogue");
+  dds::HandshakeWatch handshakes;
   const auto begin = Clock::now();
   while (bus_->matched_readers(dds::Topic::Outcomes) < 1 + (reads("outcomes") ? 1 : 0) &&
          Clock::now() - begin < std::chrono::seconds(10)) {

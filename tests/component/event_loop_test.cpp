@@ -1,5 +1,6 @@
 // service::EventLoop::run_or_post: a lone input runs on the caller's thread when the loop is
 // idle, and is posted otherwise (never waits for the loop, never runs inside the loop's work).
+#include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/service/runtime.hpp"
 
 #include <gtest/gtest.h>
@@ -180,7 +181,8 @@ TEST(EventLoop, AJobThatThrowsEndsTheLoopWithWhatFailedAndNothingReachesTheCalle
   thread.join();  // run() returned by itself
   EXPECT_TRUE(ran_here);
   EXPECT_EQ(loop.failure(), "an input: database is locked");
-  EXPECT_FALSE(stop_requested()) << "the loop ends; the process-wide stop flag is the signals'";
+  EXPECT_FALSE(launch::stop_requested())
+      << "the loop ends; the process-wide stop flag is the signals'";
 }
 
 TEST(EventLoop, AHookThatThrowsEndsTheLoopToo) {

@@ -1,5 +1,7 @@
 #include "trustalloc/service/agent_service.hpp"
 
+#include "trustalloc/launch/runtime.hpp"
+
 #include <fmt/format.h>
 
 #include <cctype>
@@ -136,13 +138,13 @@ PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::strin
       Assignment task;
       {
         std::unique_lock<std::mutex> lock(q->mutex);
-        q->ready.wait(lock, [&] { return !q->tasks.empty() || stop_requested(); });
-        if (stop_requested()) return;
+        q->ready.wait(lock, [&] { return !q->tasks.empty() || launch::stop_requested(); });
+        if (launch::stop_requested()) return;
         task = q->tasks.front();
         q->tasks.pop_front();
       }
       const auto success = read_answer(task, self, prompt);
-      if (stop_requested()) return;
+      if (launch::stop_requested()) return;
       if (!success) {
         spdlog::warn("{}: no more outcomes on stdin; task {} stays unfinished", self, task.task_id);
         return;

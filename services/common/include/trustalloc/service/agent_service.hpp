@@ -10,8 +10,8 @@
 ///   service::run_agent(bus, loop, node, scenario, self, *log);
 
 #include "trustalloc/dds/bus.hpp"
+#include "trustalloc/dds/handshake_watch.hpp"
 #include "trustalloc/node/agent_node.hpp"
-#include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
 
 #include <condition_variable>
@@ -41,7 +41,7 @@ class DdsAgentPort : public node::AgentPort {
  private:
   dds::Bus& bus_;
   spdlog::logger& log_;
-  HandshakeWatch handshakes_;  // DDS Security: a stalled handshake, while the team assembles
+  dds::HandshakeWatch handshakes_;  // DDS Security: a stalled handshake, while the team assembles
 };
 
 /// The bus's rejection handler for an agent: counted and logged by `node` on the event loop

@@ -4,8 +4,8 @@
 /// the node on the event loop. The rules of the process's life are the node's (libs/node).
 
 #include "trustalloc/dds/bus.hpp"
+#include "trustalloc/dds/handshake_watch.hpp"
 #include "trustalloc/node/coordinator_node.hpp"
-#include "trustalloc/service/handshake_watch.hpp"
 #include "trustalloc/service/runtime.hpp"
 
 #include <spdlog/logger.h>
@@ -34,7 +34,7 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
  private:
   dds::Bus& bus_;
   spdlog::logger& log_;
-  HandshakeWatch handshakes_;
+  dds::HandshakeWatch handshakes_;
   bool direct_ = false;        // decisions also sent to their assignee alone
   bool direct_calls_ = false;  // negotiation rounds sent to each party alone
 };

@@ -1,7 +1,7 @@
 #pragma once
-/// Process plumbing shared by the services: signals, logging, one event thread.
-
-#include <spdlog/spdlog.h>
+/// Process plumbing shared by the services: the teardown-hang exit, the clock, one event thread.
+/// Stopping on a signal and logging are launch/runtime.hpp's (the benches and `trustalloc rogue`
+/// use them too).
 
 #include <atomic>
 #include <chrono>
@@ -15,14 +15,6 @@
 
 namespace trustalloc::service {
 
-/// Installs SIGINT/SIGTERM handlers that only set a flag, so that the main thread can delete
-/// every DDS entity before exiting (a process killed mid-way leaves files in /dev/shm).
-void install_stop_handlers();
-/// True once SIGINT or SIGTERM arrived (or request_stop was called).
-bool stop_requested();
-/// Asks the process to stop, as a signal would.
-void request_stop();
-
 /// Once a service's work is done: if the process has not exited `seconds` later, says so on
 /// stderr and exits with `code` at once. Fast DDS 2.9 can hang deleting a writer whose periodic
 /// heartbeat fires meanwhile: the heartbeat walks a history whose changes the writer's deinit()
@@ -30,9 +22,6 @@ void request_stop();
 /// StatefulWriter::add_gaps_for_holes_in_history_, its main thread in
 /// RTPSWriter::release_change, a core at 100 % for minutes after the summary was written).
 void exit_if_teardown_hangs(double seconds, int code, const std::string& who);
-
-/// A named stderr logger; levels from SPDLOG_LEVEL (e.g. "coordinator=debug").
-std::shared_ptr<spdlog::logger> make_logger(const std::string& name);
 
 /// Seconds on a monotonic clock, as the core's `now` arguments.
 double monotonic_seconds();
@@ -64,7 +53,7 @@ class EventLoop {
     std::function<void()> coalesced;
     std::chrono::microseconds coalesce_gap{0};  ///< see coalesced
   };
-  /// Runs jobs and hooks until stop_requested() or quit(). A job or hook that throws (a
+  /// Runs jobs and hooks until launch::stop_requested() or quit(). A job or hook that throws (a
   /// database that cannot be written, a bug in core) is logged with what it was and ends run()
   /// as quit() would: the main then deletes its DDS entities and exits with failure(). Nothing
   /// thrown reaches a DDS thread that ran a job through run_or_post.

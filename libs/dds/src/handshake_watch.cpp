@@ -1,8 +1,8 @@
-#include "trustalloc/service/handshake_watch.hpp"
+#include "trustalloc/dds/handshake_watch.hpp"
 
-namespace trustalloc::service {
+namespace trustalloc::dds {
 
-bool HandshakeWatch::check(dds::Bus& bus, double now, spdlog::logger& log) {
+bool HandshakeWatch::check(Bus& bus, double now, spdlog::logger& log) {
   if (first_ < 0) first_ = since_ = now;
   if (bus.rejoins() >= max_rejoins_ || now - since_ < patience_) return false;
   const std::size_t mine =
@@ -19,4 +19,4 @@ bool HandshakeWatch::check(dds::Bus& bus, double now, spdlog::logger& log) {
   return true;
 }
 
-}  // namespace trustalloc::service
+}  // namespace trustalloc::dds
