@@ -1,4 +1,5 @@
-# Results for people and programs: JSON, text tables, SVG figures. No core logic here.
+# Results for people and programs: JSON, text tables, SVG figures, and the files they go to.
+# No core logic here.
 find_package(fmt REQUIRED)
 add_library(trustalloc_report
   src/json_report.cpp
@@ -6,6 +7,7 @@ add_library(trustalloc_report
   src/svg_plot.cpp
   src/table.cpp
   src/team_summary.cpp
+  src/write_file.cpp
 )
 add_library(trustalloc::report ALIAS trustalloc_report)
 target_include_directories(trustalloc_report PUBLIC include)

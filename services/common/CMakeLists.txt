@@ -6,7 +6,6 @@ add_library(trustalloc_service
   src/coordinator_service.cpp
   src/runtime.cpp
   src/service_config.cpp
-  src/shared_memory.cpp
 )
 add_library(trustalloc::service ALIAS trustalloc_service)
 target_include_directories(trustalloc_service PUBLIC include)

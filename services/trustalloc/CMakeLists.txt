@@ -6,7 +6,6 @@ add_executable(trustalloc
   simulate_command.cpp
   cli_support.cpp
   team_command.cpp
-  team_run.cpp
   bench_team.cpp
   bench_e2e.cpp
   bench_scale.cpp

@@ -11,6 +11,7 @@
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/report/svg_plot.hpp"
+#include "trustalloc/report/write_file.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -517,7 +518,7 @@ int run_scale(const ScaleOptions& o) {
   }
   progress.update(static_cast<int>(o.agents.size()), static_cast<int>(o.agents.size()));
   out["cpu_per_task_ratio"] = cpu_ratios(out["sizes"]);
-  if (!o.plot.empty()) write_file(o.plot, plot_svg(out["sizes"]));
+  if (!o.plot.empty()) report::write_file(o.plot, plot_svg(out["sizes"]));
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {

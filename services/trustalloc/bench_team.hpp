@@ -50,12 +50,6 @@ struct Observer {
   BenchClock::time_point assembled;  // set by join: when the team was seen complete
 };
 
-/// The team's processes, stopped when it goes.
-struct Team {
-  std::vector<launch::Child> children;
-  ~Team() { stop_all(children); }
-};
-
 /// SIGINT/SIGTERM (launch::install_stop_handlers): throws, so that every Team unwinds and
 /// stops its processes.
 void stop_if_asked();
@@ -64,11 +58,11 @@ void stop_if_asked();
 /// `credentials` (DDS Security) empty: a plain team.
 /// `receipts`: each agent writes when its assignments arrived into logs/<agent>.receipts.
 /// `coordinator_args` go to the coordinator only (e.g. --summary FILE).
-Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
-                const std::string& transport, const std::filesystem::path& logs,
-                const std::string& credentials, bool receipts = false,
-                const std::vector<std::string>& coordinator_args = {},
-                const std::string& discovery_server = {});
+launch::Team start_team(const std::string& scenario_file, const Scenario& scenario, int domain,
+                        const std::string& transport, const std::filesystem::path& logs,
+                        const std::string& credentials, bool receipts = false,
+                        const std::vector<std::string>& coordinator_args = {},
+                        const std::string& discovery_server = {});
 
 /// Joins the team as its task source and waits until the coordinator's task reader matched,
 /// every agent introduced itself (its beliefs are on the bus) and `ready` (when given) holds;

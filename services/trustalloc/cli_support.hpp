@@ -1,14 +1,10 @@
 #pragma once
-/// Small helpers shared by the subcommands: output files, progress on a terminal.
+/// Small helpers shared by the subcommands: progress on a terminal, percentiles, default files.
 
 #include <string>
 #include <vector>
 
 namespace trustalloc::cli {
-
-/// Writes `text` to `path` atomically (a temporary file renamed into place); throws
-/// std::runtime_error naming the path on failure.
-void write_file(const std::string& path, const std::string& text);
 
 /// Prints "label done/total" on stderr, overwriting itself, only when stderr is a terminal.
 class Progress {

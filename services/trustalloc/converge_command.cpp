@@ -5,6 +5,7 @@
 #include "trustalloc/report/json_report.hpp"
 #include "trustalloc/report/svg_plot.hpp"
 #include "trustalloc/report/table.hpp"
+#include "trustalloc/report/write_file.hpp"
 
 #include <iostream>
 #include <memory>
@@ -25,7 +26,7 @@ int run_converge(const ConvergeOptions& o) {
   const Scenario scenario = config::load_scenario(o.scenario);
   const int tasks = o.tasks.value_or(scenario.convergence ? scenario.convergence->tasks : 800);
   const ConvergenceResult result = converge(scenario, tasks, o.seed.value_or(scenario.seed));
-  if (!o.plot.empty()) write_file(o.plot, report::convergence_svg(result));
+  if (!o.plot.empty()) report::write_file(o.plot, report::convergence_svg(result));
   if (o.json) {
     std::cout << report::convergence_json(result).dump(2) << "\n";
   } else {

@@ -5,6 +5,7 @@
 #include "trustalloc/report/json_report.hpp"
 #include "trustalloc/report/svg_plot.hpp"
 #include "trustalloc/report/table.hpp"
+#include "trustalloc/report/write_file.hpp"
 
 #include <iostream>
 #include <memory>
@@ -31,7 +32,7 @@ int run_simulate(const SimulateOptions& o) {
     result =
         simulate(scenario, runs, seed, [&](int done, int total) { progress.update(done, total); });
   }
-  if (!o.plot.empty()) write_file(o.plot, report::allocation_maps_svg(scenario, result));
+  if (!o.plot.empty()) report::write_file(o.plot, report::allocation_maps_svg(scenario, result));
   if (o.json) {
     std::cout << report::simulation_json(scenario, result).dump(2) << "\n";
   } else {

@@ -1,10 +1,12 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "team_run.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/team_beliefs.hpp"
 #include "trustalloc/dds/bus.hpp"
+#include "trustalloc/launch/adversaries.hpp"
+#include "trustalloc/launch/fault_injection.hpp"
+#include "trustalloc/launch/team_run.hpp"
 #include "trustalloc/report/json_report.hpp"
 #include "trustalloc/report/team_summary.hpp"
 
@@ -171,12 +173,31 @@ int run_status(const TeamStatusOptions& o) {
   return kOk;
 }
 
+// `team run`: the run (launch::run_team), then the summary's tables, or why there is none.
+int run_and_report(const launch::TeamRunOptions& o) {
+  const launch::TeamRunResult r = launch::run_team(o);
+  if (!r.failure.empty()) {
+    std::cerr << "team: " << r.failure << "\n";
+    return kFailure;
+  }
+  const auto& summary = r.summary;
+  std::cout << report::team_summary_table(summary);
+  if (summary.contains("faults_injected")) {
+    std::cout << "\nfaults (seconds from the start of the team's processes)\n"
+              << launch::faults_table(summary["faults_injected"]);
+  }
+  if (summary.contains("adversaries"))
+    std::cout << "\nadversaries\n" << launch::adversaries_table(summary);
+  std::cout << "\nsummary written to " << o.summary << "\n";
+  return r.passed() ? kOk : kFailure;
+}
+
 }  // namespace
 
 Action add_team(CLI::App& app) {
   CLI::App* team = app.add_subcommand("team", "Run or inspect a distributed team over DDS");
   team->require_subcommand(1);
-  auto run = std::make_shared<TeamRunOptions>();
+  auto run = std::make_shared<launch::TeamRunOptions>();
   CLI::App* run_cmd = team->add_subcommand(
       "run",
       "Start the coordinator, every agent and the task source as processes on this machine (or "
@@ -230,8 +251,9 @@ Action add_team(CLI::App& app) {
   status_cmd->add_option(
       "--discovery-server", status->discovery_server,
       "IPv4:PORT of the team's Fast DDS discovery server (default: multicast discovery)");
-  return
-      [run, status, run_cmd] { return run_cmd->parsed() ? run_team(*run) : run_status(*status); };
+  return [run, status, run_cmd] {
+    return run_cmd->parsed() ? run_and_report(*run) : run_status(*status);
+  };
 }
 
 }  // namespace trustalloc::cli

@@ -1,7 +1,7 @@
 #pragma once
 // Runs `trustalloc team run` as a process and reads back its summary.
 
-#include "trustalloc/service/shared_memory.hpp"
+#include "trustalloc/launch/shared_memory.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -77,8 +77,8 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& log)
 
 // SIGKILL leaves the killed process's Fast DDS shared-memory files in /dev/shm (when a QoS file
 // turns shared memory on; the project's does not); the helpers that find and remove them are
-// shared with `trustalloc team run` (services/common).
-using service::remove_shared_memory_of;
-using service::shared_memory_files_of;
+// shared with `trustalloc team run` (libs/launch).
+using launch::remove_shared_memory_of;
+using launch::shared_memory_files_of;
 
 }  // namespace trustalloc::test

@@ -7,7 +7,7 @@ add_executable(system_tests team_run_test.cpp team_status_test.cpp rogue_publish
 target_compile_definitions(system_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRUSTALLOC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-target_link_libraries(system_tests PRIVATE trustalloc::core trustalloc::config trustalloc::dds trustalloc::store trustalloc::service trustalloc_idl fastrtps
+target_link_libraries(system_tests PRIVATE trustalloc::core trustalloc::config trustalloc::dds trustalloc::launch trustalloc::store trustalloc::service trustalloc_idl fastrtps
                                            fastcdr nlohmann_json::nlohmann_json trustalloc_test_support
                                            GTest::gtest_main trustalloc_warnings)
 add_dependencies(system_tests trustalloc coordinator trust-agent task-source)

@@ -1,5 +1,5 @@
 #pragma once
-/// Child processes of a command (`team run`, `bench e2e`): started with posix_spawn, output to
+/// Child processes of a command (`team run`, the benches): started with posix_spawn, output to
 /// a log file, stopped with SIGTERM and then SIGKILL.
 
 #include <sys/types.h>
@@ -35,5 +35,12 @@ double cpu_seconds(const Child& child);
 
 /// SIGTERM to every child still running, 5 s of grace, then SIGKILL.
 void stop_all(std::vector<Child>& children);
+
+/// A team's processes: whoever still runs is stopped (stop_all) when it goes, also by an
+/// exception.
+struct Team {
+  std::vector<Child> children;
+  ~Team() { stop_all(children); }
+};
 
 }  // namespace trustalloc::launch

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace trustalloc::service {
+namespace trustalloc::launch {
 
 /// The Fast DDS files in /dev/shm (names) of the process `pid` and of DDS domain `domain`: the
 /// shared-memory ports of the domain (also its other participants': the ports are shared) and
@@ -20,4 +20,4 @@ std::vector<std::string> shared_memory_files_of(pid_t pid, int domain);
 /// file no live process holds.
 void remove_shared_memory_of(pid_t pid, int domain);
 
-}  // namespace trustalloc::service
+}  // namespace trustalloc::launch

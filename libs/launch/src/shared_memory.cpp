@@ -1,4 +1,4 @@
-#include "trustalloc/service/shared_memory.hpp"
+#include "trustalloc/launch/shared_memory.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-namespace trustalloc::service {
+namespace trustalloc::launch {
 
 std::vector<std::string> shared_memory_files_of(pid_t pid, int domain) {
   namespace fs = std::filesystem;
@@ -55,4 +55,4 @@ void remove_shared_memory_of(pid_t pid, int domain) {
   }
 }
 
-}  // namespace trustalloc::service
+}  // namespace trustalloc::launch

@@ -1,16 +1,13 @@
-#include "team_run.hpp"
+#include "trustalloc/launch/team_run.hpp"
 
 #include "trustalloc/launch/adversaries.hpp"
-
-#include "cli_support.hpp"
-#include "commands.hpp"
 #include "trustalloc/launch/fault_injection.hpp"
 #include "trustalloc/launch/netns.hpp"
 #include "trustalloc/launch/process.hpp"
+#include "trustalloc/launch/shared_memory.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
-#include "trustalloc/report/team_summary.hpp"
-#include "trustalloc/service/shared_memory.hpp"
+#include "trustalloc/report/write_file.hpp"
 
 #include <fmt/format.h>
 #include <sys/wait.h>
@@ -23,8 +20,7 @@
 #include <optional>
 #include <thread>
 
-namespace trustalloc::cli {
-using namespace trustalloc::launch;  // the CLI drives the launch library
+namespace trustalloc::launch {
 namespace {
 
 namespace fs = std::filesystem;
@@ -34,13 +30,6 @@ volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void on_interrupt(int) {
   g_interrupted = 1;
 }
-
-// The team's processes. Leaving the scope, also by an exception, stops whoever still runs —
-// declared after the network lab, so before the namespaces are removed.
-struct Team {
-  std::vector<Child> children;
-  ~Team() { stop_all(children); }
-};
 
 // Where a link cut or a wrong option can be pointed at in the scenario.
 [[noreturn]] void bad_fault(const std::string& file, const FaultSpec& f, std::size_t index,
@@ -83,7 +72,7 @@ class TeamRunner {
   void start();
   void run_faults_and_wait();
   void stop();
-  int report();
+  TeamRunResult result();
 
  private:
   int host_of_agent(std::size_t i) const {
@@ -109,6 +98,8 @@ class TeamRunner {
   std::vector<std::pair<std::string, int>> placement_;
   std::string transport_, discovery_address_;
   std::vector<std::string> common_, team_names_;
+  // Leaving the scope, also by an exception, stops whoever still runs: declared after the
+  // network lab, so before the namespaces are removed.
   Team team_;
   std::vector<std::vector<std::string>> agent_args_;
   std::vector<std::size_t> agent_child_;
@@ -349,7 +340,7 @@ void TeamRunner::stop() {
   stop_all(started_rogues);
   stop_all(team_.children);
   // SIGKILL left the dead processes' shared-memory files; the rest of the team has closed.
-  for (pid_t pid : plan_->killed()) service::remove_shared_memory_of(pid, o_.domain);
+  for (pid_t pid : plan_->killed()) remove_shared_memory_of(pid, o_.domain);
   lab_.reset();  // the namespaces go now, before anyone looks at the result
 }
 
@@ -380,48 +371,40 @@ Json TeamRunner::completed_summary() {
   }
   if (summary.contains("network") || summary.contains("faults_injected") ||
       summary.contains("adversaries")) {
-    write_file(o_.summary, summary.dump(2) + "\n");
+    report::write_file(o_.summary, summary.dump(2) + "\n");
   }
   return summary;
 }
 
-int TeamRunner::report() {
+TeamRunResult TeamRunner::result() {
+  TeamRunResult r;
   if (g_interrupted) {
-    std::cerr << "team: interrupted\n";
-    return kFailure;
+    r.failure = "interrupted";
+  } else if (timed_out_) {
+    r.failure = fmt::format("no result after {} s; see {}", o_.timeout, logs_.string());
+  } else if (!fs::exists(o_.summary)) {
+    r.failure = "no coordinator wrote a summary; see " + (logs_ / "coordinator.log").string() +
+                (standby_ ? " and " + (logs_ / "coordinator-standby.log").string() : "");
+  } else {
+    r.summary = completed_summary();
   }
-  if (timed_out_) {
-    std::cerr << fmt::format("team: no result after {} s; see {}\n", o_.timeout, logs_.string());
-    return kFailure;
-  }
-  if (!fs::exists(o_.summary)) {
-    std::cerr << "team: no coordinator wrote a summary; see "
-              << (logs_ / "coordinator.log").string()
-              << (standby_ ? " and " + (logs_ / "coordinator-standby.log").string() : "") << "\n";
-    return kFailure;
-  }
-  const Json summary = completed_summary();
-  std::cout << report::team_summary_table(summary);
-  if (summary.contains("faults_injected")) {
-    std::cout << "\nfaults (seconds from the start of the team's processes)\n"
-              << faults_table(summary["faults_injected"]);
-  }
-  if (summary.contains("adversaries")) std::cout << "\nadversaries\n" << adversaries_table(summary);
-  std::cout << "\nsummary written to " << o_.summary << "\n";
-  return summary.value("tasks_lost", 1) == 0 && summary.value("tasks_duplicated", 1) == 0
-             ? kOk
-             : kFailure;
+  return r;
 }
 
 }  // namespace
 
-int run_team(const TeamRunOptions& o) {
+bool TeamRunResult::passed() const {
+  return failure.empty() && summary.value("tasks_lost", 1) == 0 &&
+         summary.value("tasks_duplicated", 1) == 0;
+}
+
+TeamRunResult run_team(const TeamRunOptions& o) {
   TeamRunner run(o);
   run.prepare();
   run.start();
   run.run_faults_and_wait();
   run.stop();
-  return run.report();
+  return run.result();
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::launch

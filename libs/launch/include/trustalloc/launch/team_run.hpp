@@ -1,0 +1,41 @@
+#pragma once
+/// `trustalloc team run`: the whole team as child processes, on this machine or spread over
+/// network namespaces, with the scenario's faults injected on schedule and its adversaries
+/// started; the coordinator's summary completed with what only the run knows.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace trustalloc::launch {
+
+/// What `team run` runs, and how.
+struct TeamRunOptions {
+  std::string scenario;  ///< the team's scenario file (its faults and adversaries too)
+  std::string summary;   ///< where the coordinator writes the summary
+  int domain = 0;
+  std::string transport = "default";  ///< default | udp (always udp across namespaces)
+  std::string logs;                   ///< the processes' logs; empty: next to the summary
+  double timeout = 600.0;             ///< seconds before giving up
+  double rate = 0.0;                  ///< tasks per second from the task source; 0: as taken
+  int hosts = 0;                      ///< 0: every process here; N: N network namespaces
+  bool discovery_server = false;      ///< discover through fast-discovery-server, not multicast
+};
+
+/// How a run ended.
+struct TeamRunResult {
+  /// Empty when a coordinator wrote its summary; otherwise why there is none, one line
+  /// ("interrupted", "no result after 600 s; see DIR", ...).
+  std::string failure;
+  /// The summary as written, with the network, the faults as injected and the adversaries.
+  nlohmann::ordered_json summary;
+  /// A summary, and no task lost or duplicated.
+  bool passed() const;
+};
+
+/// Runs the team to the end: progress (the processes started, the faults injected) on stderr,
+/// every process stopped and every namespace removed before it returns. Throws
+/// config::ConfigError for a bad scenario or a fault the run cannot carry out.
+TeamRunResult run_team(const TeamRunOptions& options);
+
+}  // namespace trustalloc::launch
