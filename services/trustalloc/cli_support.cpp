@@ -1,19 +1,10 @@
 #include "cli_support.hpp"
 
-#include <algorithm>
-
 #include <unistd.h>
 
 #include <cstdio>
 
 namespace trustalloc::cli {
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(k, v.size() - 1)];
-}
 
 Progress::Progress(std::string label) : label_(std::move(label)), enabled_(isatty(STDERR_FILENO)) {}
 

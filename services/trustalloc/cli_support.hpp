@@ -1,8 +1,9 @@
 #pragma once
-/// Small helpers shared by the subcommands: progress on a terminal, percentiles, default files.
+/// Small helpers shared by the subcommands: progress on a terminal, default files, a bench's
+/// options and its result printed.
 
+#include <iostream>
 #include <string>
-#include <vector>
 
 namespace trustalloc::cli {
 
@@ -24,10 +25,24 @@ class Progress {
   bool shown_ = false;
 };
 
-/// The q-quantile of `v` (nearest rank; 0 when empty).
-double percentile(std::vector<double> v, double q);
-
 /// The default scenario for a command, resolved against the source tree the binary came from.
 std::string default_scenario(const std::string& file_name);
+
+/// A bench's options (libs/bench) as its subcommand fills them, and `--json`.
+template <typename Options>
+struct BenchCommand {
+  Options bench;
+  bool json = false;
+};
+
+/// Prints `result` as one JSON object when `json`, else as `text()`.
+template <typename Json, typename Text>
+void print_result(const Json& result, bool json, Text&& text) {
+  if (json) {
+    std::cout << result.dump(2) << "\n";
+  } else {
+    std::cout << text();
+  }
+}
 
 }  // namespace trustalloc::cli

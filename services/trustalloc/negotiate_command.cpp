@@ -1,8 +1,8 @@
 // `trustalloc negotiate --script FILE [--transport core|dds] [--json]`: runs a scripted
 // negotiation and checks its result against the script's expectation.
 #include "commands.hpp"
-#include "negotiate_dds.hpp"
 
+#include "trustalloc/bench/dds_negotiation.hpp"
 #include "trustalloc/config/negotiation_script_loader.hpp"
 #include "trustalloc/report/negotiation_report.hpp"
 
@@ -23,8 +23,9 @@ struct NegotiateOptions {
 
 int run_negotiate(const NegotiateOptions& o) {
   const negotiation::Script script = config::load_negotiation_script(o.script);
-  const negotiation::Transcript t = o.transport == "dds" ? run_script_over_dds(script, o.domain)
-                                                         : negotiation::run_in_memory(script);
+  const negotiation::Transcript t = o.transport == "dds"
+                                        ? bench::run_script_over_dds(script, o.domain)
+                                        : negotiation::run_in_memory(script);
   const auto diff = negotiation::differences(script, t);
   std::vector<std::string> ids;
   for (const auto& a : script.agents) ids.push_back(a.id);

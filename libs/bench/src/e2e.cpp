@@ -1,54 +1,37 @@
-// `trustalloc bench e2e`: in one run on one transport, a raw Fast DDS ping-pong between two
-// processes interleaved with the team's allocation latency (task published → assignment
-// received) with N agent processes, then sustained throughput with 10 agents.
-#include "bench_team.hpp"
-#include "cli_support.hpp"
-#include "commands.hpp"
-#include "trustalloc/launch/process.hpp"
+#include "trustalloc/bench/e2e.hpp"
+
+#include "trustalloc/bench/percentile.hpp"
+#include "trustalloc/bench/team.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
 #include "trustalloc/dds/ping.hpp"
+#include "trustalloc/launch/process.hpp"
 #include "trustalloc/launch/runtime.hpp"
 
 #include <fmt/format.h>
 #include <sys/wait.h>
-#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
+#include <vector>
 
-namespace trustalloc::cli {
-using namespace trustalloc::launch;  // the CLI drives the launch library
+namespace trustalloc::bench {
+using namespace trustalloc::launch;  // the benches start their teams with the launch library
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-struct E2eOptions {
-  int agents = 10;
-  int samples = 500;
-  int throughput_tasks = 5000;
-  int throughput_agents = 10;
-  int domain = 140;
-  std::string transport = "default";
-  bool json = false;
-  bool security = false;  // measure a plain and a secured team, one after the other
-};
-
-struct PongOptions {
-  int domain = 140;
-  std::string transport = "default";
-};
 
 // `trustalloc security init` for a bench scenario; returns the credentials directory.
 std::string make_credentials(const std::string& scenario_file, const fs::path& out) {
@@ -225,22 +208,30 @@ nlohmann::ordered_json measure(const E2eOptions& o, const fs::path& dir, bool se
   return out;
 }
 
-void print(const E2eOptions& o, const nlohmann::ordered_json& out) {
-  std::cout << fmt::format("transport {}{}\n", o.transport,
-                           out["security"].get<bool>() ? ", DDS Security" : "");
-  std::cout << fmt::format("raw round trip          p50 {:8.1f} µs   p99 {:8.1f} µs\n",
-                           out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
-  std::cout << fmt::format(
+// One measurement's lines.
+std::string measurement_text(const E2eOptions& o, const nlohmann::ordered_json& out) {
+  std::string text = fmt::format("transport {}{}\n", o.transport,
+                                 out["security"].get<bool>() ? ", DDS Security" : "");
+  text += fmt::format("raw round trip          p50 {:8.1f} µs   p99 {:8.1f} µs\n",
+                      out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
+  text += fmt::format(
       "allocation, {:>2} agents   p50 {:8.1f} µs   p99 {:8.1f} µs   ({:.2f}× the round trip)\n",
       o.agents, out["alloc_p50_us"].get<double>(), out["alloc_p99_us"].get<double>(),
       out["alloc_over_rtt_p50"].get<double>());
-  std::cout << fmt::format("throughput, {:>2} agents   {:8.0f} tasks/s, {} lost\n",
-                           o.throughput_agents, out["throughput_tasks_per_s"].get<double>(),
-                           out["tasks_lost"].get<int>());
+  text += fmt::format("throughput, {:>2} agents   {:8.0f} tasks/s, {} lost\n", o.throughput_agents,
+                      out["throughput_tasks_per_s"].get<double>(), out["tasks_lost"].get<int>());
+  return text;
 }
 
-int run_e2e(const E2eOptions& o) {
-  launch::install_stop_handlers();
+volatile std::sig_atomic_t g_pong_stop = 0;
+extern "C" void on_pong_stop(int) {
+  g_pong_stop = 1;
+}
+
+}  // namespace
+
+nlohmann::ordered_json run_e2e(const E2eOptions& o) {
+  install_stop_handlers();
   const fs::path dir = fs::temp_directory_path() / fmt::format("trustalloc-bench-{}", getpid());
   nlohmann::ordered_json out;
   if (!o.security) {
@@ -258,68 +249,23 @@ int run_e2e(const E2eOptions& o) {
          s["throughput_tasks_per_s"].get<double>() / p["throughput_tasks_per_s"].get<double>()}};
   }
   if (!std::getenv("TRUSTALLOC_BENCH_KEEP")) fs::remove_all(dir);  // keep the logs when asked
-
-  if (o.json) {
-    std::cout << out.dump(2) << "\n";
-  } else if (!o.security) {
-    print(o, out);
-  } else {
-    print(o, out["plain"]);
-    print(o, out["secure"]);
-    const auto& r = out["secure_over_plain"];
-    std::cout << fmt::format(
-        "secured / plain: allocation p50 {:.2f}×, p99 {:.2f}×, throughput {:.2f}×\n",
-        r["alloc_p50"].get<double>(), r["alloc_p99"].get<double>(), r["throughput"].get<double>());
-  }
-  return kOk;
+  return out;
 }
 
-volatile std::sig_atomic_t g_pong_stop = 0;
-extern "C" void on_pong_stop(int) {
-  g_pong_stop = 1;
+std::string e2e_text(const E2eOptions& o, const nlohmann::ordered_json& out) {
+  if (!o.security) return measurement_text(o, out);
+  const auto& r = out["secure_over_plain"];
+  return measurement_text(o, out["plain"]) + measurement_text(o, out["secure"]) +
+         fmt::format("secured / plain: allocation p50 {:.2f}×, p99 {:.2f}×, throughput {:.2f}×\n",
+                     r["alloc_p50"].get<double>(), r["alloc_p99"].get<double>(),
+                     r["throughput"].get<double>());
 }
 
-int run_pong(const PongOptions& o) {
+void run_pong(const PongOptions& o) {
   std::signal(SIGTERM, on_pong_stop);
   std::signal(SIGINT, on_pong_stop);
   dds::PingEndpoint pong(dds::PingEndpoint::Role::Pong, bus_options(o.domain, o.transport, "pong"));
   while (!g_pong_stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  return kOk;
 }
 
-}  // namespace
-
-Action add_bench_e2e(CLI::App& bench) {
-  auto o = std::make_shared<E2eOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "e2e", "Raw DDS round trip, team allocation latency and throughput, in one run");
-  cmd->add_option("--agents", o->agents, "Agents in the latency team")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 128));
-  cmd->add_option("--samples", o->samples, "Round trips and allocations measured")
-      ->capture_default_str()
-      ->check(CLI::Range(10, 1000000));
-  cmd->add_option("--throughput-tasks", o->throughput_tasks, "Tasks in the throughput run")
-      ->capture_default_str()
-      ->check(CLI::Range(10, 100000));
-  cmd->add_option("--domain", o->domain, "First of three DDS domain ids used")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 230));
-  cmd->add_option("--transport", o->transport, "default | udp")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"default", "udp"}));
-  cmd->add_flag("--json", o->json, "Print one JSON object");
-  cmd->add_flag(
-      "--security", o->security,
-      "Measure twice in this run: a plain team, then the same team with DDS Security (credentials "
-      "made "
-      "with `trustalloc security init` in the run's temporary directory), and report the ratios");
-  auto p = std::make_shared<PongOptions>();
-  CLI::App* pong = bench.add_subcommand("pong", "The echoing end of the round-trip measurement");
-  pong->group("");  // internal: started by `bench e2e`
-  pong->add_option("--domain", p->domain, "DDS domain id");
-  pong->add_option("--transport", p->transport, "default | udp");
-  return [o, p, cmd] { return cmd->parsed() ? run_e2e(*o) : run_pong(*p); };
-}
-
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::bench

@@ -21,7 +21,7 @@
 #include <unordered_set>
 #include <vector>
 
-namespace trustalloc::cli {
+namespace trustalloc::bench {
 
 using BenchClock = std::chrono::steady_clock;
 
@@ -50,8 +50,8 @@ struct Observer {
   BenchClock::time_point assembled;  // set by join: when the team was seen complete
 };
 
-/// SIGINT/SIGTERM (launch::install_stop_handlers): throws, so that every Team unwinds and
-/// stops its processes.
+/// SIGINT/SIGTERM (launch::install_stop_handlers): throws, so that every launch::Team unwinds
+/// and stops its processes.
 void stop_if_asked();
 
 /// Starts one trust-agent per agent of `scenario`, then the coordinator, on `domain`.
@@ -83,4 +83,4 @@ inline double monotonic(BenchClock::time_point t) {
   return std::chrono::duration<double>(t.time_since_epoch()).count();
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::bench

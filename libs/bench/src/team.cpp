@@ -1,4 +1,4 @@
-#include "bench_team.hpp"
+#include "trustalloc/bench/team.hpp"
 
 #include "trustalloc/dds/handshake_watch.hpp"
 #include "trustalloc/launch/runtime.hpp"
@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
-namespace trustalloc::cli {
-using namespace trustalloc::launch;  // the CLI drives the launch library
+namespace trustalloc::bench {
+using namespace trustalloc::launch;  // the benches start their teams with the launch library
 
 namespace fs = std::filesystem;
 
@@ -53,7 +53,7 @@ std::string write_bench_scenario(const fs::path& dir, const std::string& name, i
 }
 
 void stop_if_asked() {
-  if (launch::stop_requested())
+  if (stop_requested())
     throw std::runtime_error("interrupted: the benchmark's processes were stopped");
 }
 
@@ -120,7 +120,7 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& tran
   });
   const auto deadline = BenchClock::now() + timeout;
   dds::HandshakeWatch handshakes;  // DDS Security: a stalled handshake (docs/security.md)
-  const auto log = launch::make_logger("bench");
+  const auto log = make_logger("bench");
   for (;;) {
     handshakes.check(*bus, monotonic(BenchClock::now()), *log);
     bool all = bus->matched_readers(dds::Topic::TaskRequests) >= 1;
@@ -157,4 +157,4 @@ std::map<std::uint64_t, double> read_receipts(const Scenario& scenario, const fs
   return arrived;
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::bench

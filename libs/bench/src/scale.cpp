@@ -1,52 +1,33 @@
-// `trustalloc bench scale`: how a team's costs grow with its size. For each team size N, a fleet
-// of N agent processes (20 % humans learned from scratch, 80 % robots of a few models with
-// datasheet priors) and a coordinator on a private domain, the bench joining as the task source:
-// assembly time, idle CPU, a lockstep run (tasks/s, CPU per task, allocation latency) and a
-// pipelined run (tasks/s) on a second team.
-#include "bench_team.hpp"
-#include "cli_support.hpp"
-#include "commands.hpp"
-#include "trustalloc/launch/process.hpp"
+#include "trustalloc/bench/scale.hpp"
+
+#include "trustalloc/bench/percentile.hpp"
+#include "trustalloc/bench/team.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/launch/process.hpp"
 #include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/report/svg_plot.hpp"
-#include "trustalloc/report/write_file.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <iostream>
 #include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
 #include <thread>
 
-namespace trustalloc::cli {
-using namespace trustalloc::launch;  // the CLI drives the launch library
+namespace trustalloc::bench {
+using namespace trustalloc::launch;  // the benches start their teams with the launch library
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = BenchClock;
 using Json = nlohmann::ordered_json;
-
-struct ScaleOptions {
-  std::vector<int> agents = {10, 20, 50, 100};
-  int tasks = 300;
-  int pipelined_tasks = 1000;
-  double idle_seconds = 5;
-  std::string negotiation = "on";
-  bool discovery_server = false;  // each team through a Fast DDS Discovery Server of its own
-  int domain = 160;
-  bool json = false;
-  std::string plot;
-};
 
 // A task not assigned (or not finished) this long after it was due counts as lost, and so does
 // every task after it in that run. A large team on a small machine takes longer to assemble.
@@ -54,7 +35,6 @@ constexpr auto kTaskTimeout = std::chrono::seconds(20);
 constexpr auto kAssembleTimeout = std::chrono::seconds(240);
 constexpr auto kSummaryTimeout = std::chrono::seconds(60);
 constexpr int kPipelinedInFlight = 16;
-constexpr int kMaxDomain = 232;  // the largest DDS domain id Fast DDS's port mapping allows
 
 // Robot models: every unit of a model has the same capabilities and comes with the same
 // datasheet, a narrow prior ±kDatasheet around them.
@@ -137,7 +117,7 @@ class ScaleTeam {
  private:
   fs::path summary_;
   Clock::time_point started_;
-  Team team_;
+  launch::Team team_;
 
  public:
   Observer seen;                  // outlives the bus, whose callbacks fill it
@@ -228,7 +208,7 @@ class ScaleTeam {
   }
 
  private:
-  Team start(int domain, bool receipts) {
+  launch::Team start(int domain, bool receipts) {
     fs::create_directories(logs);
     const std::vector<std::string> coordinator_args = {"--summary", summary_.string(),
                                                        "--assemble-timeout",
@@ -353,7 +333,7 @@ Json guarded(Phase&& phase) {
   try {
     return phase();
   } catch (const std::exception& e) {
-    if (launch::stop_requested()) throw;
+    if (stop_requested()) throw;
     return Json{{"error", e.what()}};
   }
 }
@@ -446,13 +426,15 @@ std::string cell(const Json& j, const char* key, double scale, int width, int pr
                           : fmt::format("{:>{}}", "—", width);
 }
 
-void print_table(const Json& out) {
-  std::cout << fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n",
-                           "agents", "assemble", "idle", "lockstep", "CPU/task", "coord", "alloc",
-                           "alloc", "pipelined", "CPU/task", "lost");
-  std::cout << fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n",
-                           "", "s", "cores", "tasks/s", "ms", "ms", "p50 ms", "p99 ms", "tasks/s",
-                           "ms", "tasks/agents (lockstep; pipelined)");
+// The header and one line per size (and its errors), then the ratios.
+std::string table(const Json& out) {
+  std::string text;
+  text += fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n",
+                      "agents", "assemble", "idle", "lockstep", "CPU/task", "coord", "alloc",
+                      "alloc", "pipelined", "CPU/task", "lost");
+  text += fmt::format("{:>6} {:>9} {:>8} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>10}  {}\n", "",
+                      "s", "cores", "tasks/s", "ms", "ms", "p50 ms", "p99 ms", "tasks/s", "ms",
+                      "tasks/agents (lockstep; pipelined)");
   for (const auto& row : out["sizes"]) {
     const Json& l = row["lockstep"];
     const Json p = row.contains("pipelined") ? row["pipelined"] : Json::object();
@@ -461,26 +443,27 @@ void print_table(const Json& out) {
       return fmt::format("{}/{}", j["tasks_lost"].dump(),
                          j["agents_lost"].is_null() ? "?" : j["agents_lost"].dump());
     };
-    std::cout << fmt::format("{:>6} {} {} {} {} {} {} {} {} {}  {}; {}\n", row["agents"].get<int>(),
-                             cell(row, "assembly_s", 1, 9, 2), cell(row, "idle_cpu_cores", 1, 8, 3),
-                             cell(l, "tasks_per_s", 1, 9, 1), cell(l, "cpu_s_per_task", 1e3, 10, 2),
-                             cell(l, "coordinator_cpu_s_per_task", 1e3, 10, 2),
-                             cell(l, "alloc_p50_us", 1e-3, 9, 2),
-                             cell(l, "alloc_p99_us", 1e-3, 9, 2), cell(p, "tasks_per_s", 1, 9, 1),
-                             cell(p, "cpu_s_per_task", 1e3, 10, 2), lost(l), lost(p));
+    text += fmt::format("{:>6} {} {} {} {} {} {} {} {} {}  {}; {}\n", row["agents"].get<int>(),
+                        cell(row, "assembly_s", 1, 9, 2), cell(row, "idle_cpu_cores", 1, 8, 3),
+                        cell(l, "tasks_per_s", 1, 9, 1), cell(l, "cpu_s_per_task", 1e3, 10, 2),
+                        cell(l, "coordinator_cpu_s_per_task", 1e3, 10, 2),
+                        cell(l, "alloc_p50_us", 1e-3, 9, 2), cell(l, "alloc_p99_us", 1e-3, 9, 2),
+                        cell(p, "tasks_per_s", 1, 9, 1), cell(p, "cpu_s_per_task", 1e3, 10, 2),
+                        lost(l), lost(p));
     for (const Json* phase : {&l, &p}) {
       if (phase->contains("error") && (*phase)["error"].is_string()) {
-        std::cout << fmt::format("       {}: {}\n", phase == &l ? "lockstep" : "pipelined",
-                                 (*phase)["error"].get<std::string>());
+        text += fmt::format("       {}: {}\n", phase == &l ? "lockstep" : "pipelined",
+                            (*phase)["error"].get<std::string>());
       }
     }
   }
   for (const auto& [key, ratio] : out["cpu_per_task_ratio"].items()) {
-    std::cout << fmt::format(
+    text += fmt::format(
         "CPU per task (lockstep) {} agents: {}× (linear would be {:g}×)\n", key,
         ratio.is_number() ? fmt::format("{:.2f}", ratio.get<double>()) : "—",
         std::stod(key.substr(0, key.find('/'))) / std::stod(key.substr(key.find('/') + 1)));
   }
+  return text;
 }
 
 // The run's scratch directory (scenarios, logs, receipts, summaries), removed at the end unless
@@ -494,15 +477,14 @@ struct Scratch {
   }
 };
 
-int run_scale(const ScaleOptions& o) {
-  const int last_domain = o.domain + 2 * static_cast<int>(o.agents.size()) - 1;
-  if (last_domain > kMaxDomain) {
-    std::cerr << fmt::format(
-        "trustalloc: --domain {} with {} sizes needs domains up to {}; the last is {}\n", o.domain,
-        o.agents.size(), last_domain, kMaxDomain);
-    return kBadInput;
-  }
-  launch::install_stop_handlers();
+}  // namespace
+
+int last_domain(const ScaleOptions& o) {
+  return o.domain + 2 * static_cast<int>(o.agents.size()) - 1;
+}
+
+Json run_scale(const ScaleOptions& o) {
+  install_stop_handlers();
   Scratch scratch;
   Json out;
   out["negotiation"] = o.negotiation;
@@ -510,62 +492,22 @@ int run_scale(const ScaleOptions& o) {
   out["pipelined_tasks"] = o.pipelined_tasks;
   out["idle_seconds"] = o.idle_seconds;
   out["sizes"] = Json::array();
-  Progress progress("bench scale");
-  for (std::size_t i = 0; i < o.agents.size(); ++i) {
-    progress.update(static_cast<int>(i), static_cast<int>(o.agents.size()));
-    out["sizes"].push_back(
-        measure(o, scratch.dir, o.agents[i], o.domain + 2 * static_cast<int>(i)));
+  const int sizes = static_cast<int>(o.agents.size());
+  for (int i = 0; i < sizes; ++i) {
+    if (o.progress) o.progress(i, sizes);
+    out["sizes"].push_back(measure(o, scratch.dir, o.agents[i], o.domain + 2 * i));
   }
-  progress.update(static_cast<int>(o.agents.size()), static_cast<int>(o.agents.size()));
+  if (o.progress) o.progress(sizes, sizes);
   out["cpu_per_task_ratio"] = cpu_ratios(out["sizes"]);
-  if (!o.plot.empty()) report::write_file(o.plot, plot_svg(out["sizes"]));
-  if (o.json) {
-    std::cout << out.dump(2) << "\n";
-  } else {
-    print_table(out);
-  }
-  return kOk;
+  return out;
 }
 
-}  // namespace
-
-Action add_bench_scale(CLI::App& bench) {
-  auto o = std::make_shared<ScaleOptions>();
-  CLI::App* cmd = bench.add_subcommand("scale",
-                                       "Assembly time, idle CPU, lockstep and pipelined "
-                                       "throughput, CPU per task and allocation latency "
-                                       "of teams of growing size (20 % humans, 80 % robots of a "
-                                       "few models), one team size at a time");
-  cmd->add_option("--agents", o->agents, "Team sizes measured, a comma list, each 2..128")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(CLI::Range(2, 128));
-  cmd->add_option("--tasks", o->tasks, "Tasks of the lockstep run, one at a time")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
-  cmd->add_option(
-         "--pipelined-tasks", o->pipelined_tasks,
-         "Tasks of the pipelined run (16 in flight), published at once; 0: no pipelined run")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 100000));
-  cmd->add_option("--idle-seconds", o->idle_seconds,
-                  "Seconds the assembled team is watched without a task")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 600.0));
-  cmd->add_option("--negotiation", o->negotiation,
-                  "on | off: negotiate disagreements (evidence strategy)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--domain", o->domain, "First DDS domain id; each size uses two more")
-      ->capture_default_str()
-      ->check(CLI::Range(0, kMaxDomain - 1));
-  cmd->add_flag("--discovery-server", o->discovery_server,
-                "Discover through a Fast DDS Discovery Server (one per team, "
-                "fast-discovery-server) instead of multicast");
-  cmd->add_flag("--json", o->json, "Print one JSON object");
-  cmd->add_option("--plot", o->plot,
-                  "Write CPU per task against team size (log–log) as SVG to this file");
-  return [o] { return run_scale(*o); };
+std::string scale_plot_svg(const Json& result) {
+  return plot_svg(result["sizes"]);
 }
 
-}  // namespace trustalloc::cli
+std::string scale_table(const Json& result) {
+  return table(result);
+}
+
+}  // namespace trustalloc::bench

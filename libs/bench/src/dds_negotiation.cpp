@@ -1,4 +1,4 @@
-#include "negotiate_dds.hpp"
+#include "trustalloc/bench/dds_negotiation.hpp"
 
 #include "trustalloc/dds/bus.hpp"
 
@@ -12,7 +12,7 @@
 #include <thread>
 #include <variant>
 
-namespace trustalloc::cli {
+namespace trustalloc::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -198,4 +198,4 @@ Transcript run_script_over_dds(const Script& script, int domain) {
   return rig.run(1);
 }
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::bench

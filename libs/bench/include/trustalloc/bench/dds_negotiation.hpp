@@ -1,12 +1,13 @@
 #pragma once
-// The DDS transport of `trustalloc negotiate`: the mediator and every party on their own DDS
-// participants in this process, on a private domain, in real time.
+/// The DDS transport of `trustalloc negotiate` (and the rig of `bench negotiation`): the mediator
+/// and every party on their own DDS participants in this process, on a private domain, in real
+/// time.
 
 #include "trustalloc/core/negotiation_script.hpp"
 
 #include <memory>
 
-namespace trustalloc::cli {
+namespace trustalloc::bench {
 
 /// The mediator and one participant per party of a script, discovered once; each run() is one
 /// negotiation of the script's task from fresh parties.
@@ -29,4 +30,4 @@ class DdsNegotiation {
 /// Runs `script` over DDS on `domain` and returns the mediator's transcript.
 negotiation::Transcript run_script_over_dds(const negotiation::Script& script, int domain);
 
-}  // namespace trustalloc::cli
+}  // namespace trustalloc::bench
