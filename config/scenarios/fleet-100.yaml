@@ -3,8 +3,8 @@
 # every view current: the same decisions as `simulate`), negotiating disagreements by the
 # evidence strategy. Robots of a model share capabilities and come with the same datasheet, a
 # narrow prior; the operators are learned from scratch. The agents are those that `trustalloc
-# bench scale` measures at N = 100 (services/trustalloc/bench_scale.cpp writes the same fleet for
-# any N); this file runs that fleet on its own, 101 processes:
+# bench scale` measures at N = 100 (libs/bench/src/scale.cpp writes the same fleet for any N);
+# this file runs that fleet on its own, 101 processes:
 #   build/bin/trustalloc team run --scenario config/scenarios/fleet-100.yaml --summary fleet.json
 name: fleet-100
 description: "20 humans + 80 robots of 4 models, datasheet priors, negotiating, lockstep"
