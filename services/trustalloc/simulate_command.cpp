@@ -20,7 +20,22 @@ struct SimulateOptions {
   std::optional<std::uint64_t> seed;
   bool json = false;
   std::string plot;
+  std::string plot_capacity;
 };
+
+// The methods the capacity plot compares: the first capacity-blind trust method and the first
+// that estimates capacity (the per-person filter preferred).
+std::optional<std::pair<std::string, std::string>> plotted_pair(const Scenario& scenario) {
+  std::optional<std::string> blind, aware, any_aware;
+  for (const auto& m : scenario.methods) {
+    if (!blind && m.kind == MethodKind::Trust) blind = m.name;
+    if (!aware && m.kind == MethodKind::Capacity) aware = m.name;
+    if (!any_aware && estimates_capacity(m.kind)) any_aware = m.name;
+  }
+  if (!aware) aware = any_aware;
+  if (!blind || !aware) return std::nullopt;
+  return std::pair{*blind, *aware};
+}
 
 // A scenario with time: tasks take time, people tire (docs/capacity.md).
 int run_shift(const Scenario& scenario, int runs, std::uint64_t seed, const SimulateOptions& o) {
@@ -28,11 +43,20 @@ int run_shift(const Scenario& scenario, int runs, std::uint64_t seed, const Simu
     std::cerr << "simulate: --plot draws allocation maps of scenarios without time\n";
     return kBadInput;
   }
+  const auto pair = plotted_pair(scenario);
+  if (!o.plot_capacity.empty() && !pair) {
+    std::cerr << "simulate: --plot-capacity needs a trust method and a capacity method\n";
+    return kBadInput;
+  }
   ShiftResult result;
   {
     Progress progress("simulate: run");
     result = simulate_shift(scenario, runs, seed,
                             [&](int done, int total) { progress.update(done, total); });
+  }
+  if (!o.plot_capacity.empty()) {
+    report::write_file(o.plot_capacity,
+                       report::capacity_svg(scenario, result, pair->first, pair->second));
   }
   if (o.json) {
     std::cout << report::shift_json(scenario, result).dump(2) << "\n";
@@ -77,6 +101,11 @@ Action add_simulate(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed (default: the scenario's)");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of a table");
   cmd->add_option("--plot", o->plot, "Write the allocation map of run 1 to this SVG file");
+  cmd->add_option(
+      "--plot-capacity", o->plot_capacity,
+      "With time: write run 1's workload and fatigue of each person (true and "
+      "estimated) and the success per quarter, capacity-blind beside capacity-aware, to "
+      "this SVG file");
   return [o] { return run_simulate(*o); };
 }
 

@@ -1,11 +1,12 @@
 // Time and human capacity: the closed-form dynamics against numerical integration, the lapse
 // model, fatigue-normalised evidence, the capacity filter, and the capacity-aware allocation on
 // the shipped scenarios.
-#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/capacity.hpp"
+#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/capacity_filter.hpp"
 #include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/trustee_model.hpp"
+#include "trustalloc/report/svg_plot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -117,8 +118,8 @@ TEST(Capacity, FractionalEvidenceMovesABeliefLessThanAWholeOutcome) {
   const Bounds b = Bounds::uninformed(2);
   const double t_easy = std::pow(psi_step(bins.centre(7), 0.0, 1.0), 2);
   const double t_hard = std::pow(psi_step(bins.centre(12), 0.0, 1.0), 2);
-  EXPECT_NEAR(binned_loss(bins, b),
-              (std::pow(t_hard - 1.0, 2) + 0.25 * std::pow(t_easy, 2)) / 2.0, 1e-12);
+  EXPECT_NEAR(binned_loss(bins, b), (std::pow(t_hard - 1.0, 2) + 0.25 * std::pow(t_easy, 2)) / 2.0,
+              1e-12);
 }
 
 TEST(CapacityFilter, TracksAPersonBetterThanThePopulationEstimate) {
@@ -155,7 +156,8 @@ TEST(CapacityFilter, TracksAPersonBetterThanThePopulationEstimate) {
 
 TEST(CapacityFilter, IsDeterministicForItsSeed) {
   const CapacityParams p;
-  CapacityFilter a(p, CapacityFilter::Mode::Person, 100, 3), b(p, CapacityFilter::Mode::Person, 100, 3);
+  CapacityFilter a(p, CapacityFilter::Mode::Person, 100, 3),
+      b(p, CapacityFilter::Mode::Person, 100, 3);
   for (CapacityFilter* f : {&a, &b}) {
     f->busy(20.0, 0.9);
     f->observe_duration(1.4, 1.0);
@@ -215,6 +217,40 @@ TEST(ShiftSimulation, IsDeterministicAndRunsThatDoNotTireDoNotNeedAFilter) {
   }
   EXPECT_TRUE(std::isnan(method(a, "trust").runs[0].fatigue_rmse));
   EXPECT_FALSE(std::isnan(method(a, "capacity").runs[0].fatigue_rmse));
+}
+
+}  // namespace
+}  // namespace trustalloc
+
+namespace trustalloc {
+namespace {
+
+std::size_t occurrences(const std::string& haystack, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto at = haystack.find(needle); at != std::string::npos;
+       at = haystack.find(needle, at + needle.size()))
+    ++n;
+  return n;
+}
+
+TEST(CapacityPlot, DrawsEachPersonForBothMethodsAndTheEstimateOnlyWhereThereIsOne) {
+  const Scenario s = config::load_scenario(kScenarios + "tired.yaml");
+  const ShiftResult r = simulate_shift(s, 1, s.seed);
+  const std::string svg = report::capacity_svg(s, r, "trust", "capacity");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_EQ(occurrences(svg, "class=\"panel person\""), 4u);  // two people, two methods
+  EXPECT_EQ(occurrences(svg, "class=\"fatigue\""), 4u);
+  EXPECT_EQ(occurrences(svg, "class=\"estimate\""), 2u);  // only the capacity method has F̂
+  EXPECT_EQ(occurrences(svg, "class=\"quarter\""), 8u);
+  EXPECT_THROW(report::capacity_svg(s, r, "trust", "nonesuch"), std::invalid_argument);
+}
+
+TEST(ShiftSimulation, TheLookAheadOracleEarnsAtLeastWhatTheMyopicOneDoes) {
+  const ShiftResult r = shift("shift.yaml", 2);
+  for (std::size_t run = 0; run < 2; ++run) {
+    EXPECT_GE(method(r, "oracle-lookahead").runs[run].total_reward,
+              method(r, "oracle").runs[run].total_reward - 1.0);
+  }
 }
 
 }  // namespace

@@ -166,9 +166,10 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
   if (name == "capacity-population") return MethodKind::CapacityPopulation;
   if (name == "capacity") return MethodKind::Capacity;
   if (name == "capacity-shadow") return MethodKind::CapacityShadow;
+  if (name == "oracle-lookahead") return MethodKind::OracleLookahead;
   at.fail(
       "trust | random | threshold | oracle | queue | capacity-population | capacity | "
-      "capacity-shadow",
+      "capacity-shadow | oracle-lookahead",
       "'" + name + "'");
 }
 
@@ -275,7 +276,8 @@ TimeSpec parse_time(const YamlNode& node) {
 // Which methods need time, and which time cannot run.
 void check_methods_against_time(const YamlNode& root, const Scenario& s) {
   for (const MethodSpec& m : s.methods) {
-    const bool needs_time = m.kind == MethodKind::Queue || estimates_capacity(m.kind);
+    const bool needs_time = m.kind == MethodKind::Queue || m.kind == MethodKind::OracleLookahead ||
+                            estimates_capacity(m.kind);
     const bool no_time = m.kind == MethodKind::Random || m.kind == MethodKind::Threshold;
     auto methods = root.optional("methods");
     const YamlNode at =
@@ -284,8 +286,8 @@ void check_methods_against_time(const YamlNode& root, const Scenario& s) {
       at.fail("a time block for method '" + m.name + "'", "a scenario without time");
     if (no_time && s.time)
       at.fail(
-          "trust | oracle | queue | capacity-population | capacity | capacity-shadow with "
-          "time",
+          "trust | oracle | queue | capacity-population | capacity | capacity-shadow | "
+          "oracle-lookahead with time",
           "method '" + m.name + "'");
   }
 }
@@ -475,7 +477,7 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
       MethodSpec m;
       m.name = method_name;
       if (!options.raw().IsNull() && options.raw().IsDefined()) {
-        options.allow_only({"kind", "offsets", "learning", "shadow_price"});
+        options.allow_only({"kind", "offsets", "learning", "shadow_price", "horizon"});
         const auto kind = options.optional("kind");
         m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
         if (auto o = options.optional("offsets")) {
@@ -491,6 +493,11 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
             sp->fail("shadow_price only for a capacity-shadow method");
           m.shadow_price = sp->number(0.0, 1e6);
         }
+        if (auto h = options.optional("horizon")) {
+          if (m.kind != MethodKind::OracleLookahead)
+            h->fail("horizon only for an oracle-lookahead method");
+          m.horizon = static_cast<int>(h->integer(1, 1000));
+        }
       } else {
         m.kind = method_kind(options, method_name);
       }
@@ -498,9 +505,11 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
     }
   } else {
     const std::vector<const char*> defaults =
-        with_time ? std::vector<const char*>{"trust",    "queue",           "capacity-population",
-                                             "capacity", "capacity-shadow", "oracle"}
-                  : std::vector<const char*>{"trust", "random", "threshold", "oracle"};
+        with_time
+            ? std::vector<const char*>{"trust",           "queue",           "capacity-population",
+                                       "capacity",        "capacity-shadow", "oracle",
+                                       "oracle-lookahead"}
+            : std::vector<const char*>{"trust", "random", "threshold", "oracle"};
     for (const char* m : defaults) {
       MethodSpec spec;
       spec.name = m;

@@ -101,11 +101,11 @@ struct AgentRun {
   double tired_since = -1, detected_at = -1;
 };
 
-// When an agent could start a new task, and the workload and fatigue it would start it with
-// under a hypothesis (traits and a fatigue at the agent's last event).
-struct Forecast {
-  double start = 0;
-  double u = 0;
+// An agent's expected course, from when it could next start a task: what the look-ahead oracle
+// rolls its choices out on.
+struct Projection {
+  double free_at = 0;
+  CapacityState state;
 };
 
 class ShiftRun {
@@ -114,6 +114,11 @@ class ShiftRun {
            std::uint64_t seed);
   void arrive(std::size_t k);
   ShiftMetrics finish(double shift_end);
+  /// Keeps every person's capacity at each task start and end (ShiftMethodResult::first_run_trace).
+  void record() { trace_.emplace(agents_.size()); }
+  std::vector<std::vector<CapacityPoint>> take_trace() {
+    return trace_ ? std::move(*trace_) : std::vector<std::vector<CapacityPoint>>{};
+  }
 
  private:
   void advance(std::size_t a, double t);
@@ -122,7 +127,10 @@ class ShiftRun {
   void learn(std::size_t a, const Vector& task);
   void report(std::size_t a);
   void snapshot_beliefs();
+  void trace(std::size_t a, double minute);
   std::size_t choose(std::size_t k, double t);
+  std::size_t choose_ahead(std::size_t k, double t);
+  double project(std::size_t a, Projection& p, std::size_t task, double t) const;
   double expected_reward(std::size_t a, const Vector& task, double t, double& u_start,
                          double& f_start);
   double rolled_fatigue(const AgentRun& r, double f, const PersonTraits& traits, double t,
@@ -150,10 +158,11 @@ class ShiftRun {
   double u_sum_ = 0, f_error_sum_ = 0;
   int starts_ = 0, filtered_starts_ = 0;
   double offset_ = kNaN, offset_raw_ = kNaN;
+  std::optional<std::vector<std::vector<CapacityPoint>>> trace_;
 };
 
-ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in,
-                   int run, std::uint64_t seed)
+ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in, int run,
+                   std::uint64_t seed)
     : scenario_(scenario),
       time_(*scenario.time),
       method_(method),
@@ -265,6 +274,7 @@ void ShiftRun::start(std::size_t a, Job job, double s) {
     if (r.tired_since < 0 && r.truth.f >= time_.tired_at) r.tired_since = s;
     if (r.tired_since >= 0 && r.detected_at < 0 && r.filter && r.f_hat_at_start >= time_.tired_at)
       r.detected_at = s;
+    trace(a, s);
   }
   r.finish = s + d;
   r.success = outcome_draw(seed_, run_, job.task) <= true_probability(a, task, r.truth_at_start);
@@ -290,6 +300,7 @@ void ShiftRun::complete(std::size_t a) {
     }
   }
   learn(a, task);
+  if (is_human(a)) trace(a, r.finish);
   if (r.filter && time_.report_period > 0 && r.finish - r.last_report >= time_.report_period)
     report(a);
 }
@@ -322,6 +333,12 @@ void ShiftRun::report(std::size_t a) {
                            time_.report_sd);
   r.last_report = r.finish;
   ++r.reports;
+}
+
+void ShiftRun::trace(std::size_t a, double minute) {
+  if (!trace_) return;
+  const AgentRun& r = agents_[a];
+  (*trace_)[a].push_back({minute, r.truth.u, r.truth.f, r.filter ? r.filter->mean_f() : kNaN});
 }
 
 void ShiftRun::snapshot_beliefs() {
@@ -361,8 +378,7 @@ double ShiftRun::rolled_fatigue(const AgentRun& r, double f, const PersonTraits&
   CapacityState s{r.running ? r.truth_at_start.u : r.truth.u, f};
   double clock = r.free_since;
   if (r.running) {
-    const double d =
-        std::max(t - r.started, expected_duration(r, a, in_.tasks[r.current.task], f));
+    const double d = std::max(t - r.started, expected_duration(r, a, in_.tasks[r.current.task], f));
     s = after_busy(s, d, r.iota, traits, c);
     clock = r.started + d;
   }
@@ -431,7 +447,66 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
   return e_of(tau) - phi_ * added;
 }
 
+// Task `task` arriving at t given to the projected agent, with the true model and expected
+// duration and outcome; returns its expected reward.
+double ShiftRun::project(std::size_t a, Projection& p, std::size_t task, double t) const {
+  const Vector& x = in_.tasks[task];
+  const CapacityParams& c = time_.capacity;
+  const double rs = scenario_.reward.success(x), rf = scenario_.reward.failure(x);
+  const double cost = scenario_.agents[a].cost(x);
+  const double start = std::max(p.free_at, t);
+  if (start - t > time_.max_wait) return rf - cost;
+  const PersonTraits& traits = agents_[a].traits;
+  if (is_human(a)) p.state = after_idle(p.state, start - p.free_at, traits, c);
+  const double q = true_probability(a, x, p.state);
+  const double d = expected_duration(agents_[a], a, x, p.state.f);
+  if (is_human(a)) p.state = after_busy(p.state, d, intensity(c, x), traits, c);
+  p.free_at = start + d;
+  return q * rs + (1.0 - q) * rf - cost;
+}
+
+// Each candidate for task k, then the next `horizon` tasks as the myopic oracle would give them,
+// all with the true model: the candidate whose roll-out earns most.
+std::size_t ShiftRun::choose_ahead(std::size_t k, double t) {
+  const std::size_t n = agents_.size();
+  std::vector<Projection> now(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    const AgentRun& r = agents_[a];
+    double start = t, u = 0;
+    const double f0 = is_human(a) ? (r.running ? r.truth_at_start.f : r.truth.f) : 0.0;
+    const double f = rolled_fatigue(r, f0, r.traits, t, start, u);
+    now[a] = {start, {u, is_human(a) ? f : 0.0}};
+  }
+  const std::size_t end =
+      std::min(in_.tasks.size(), k + 1 + static_cast<std::size_t>(method_.horizon));
+  std::size_t choice = 0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < n; ++a) {
+    std::vector<Projection> p = now;
+    double total = project(a, p[a], k, t);
+    for (std::size_t j = k + 1; j < end; ++j) {
+      std::size_t next = 0;
+      double next_e = -std::numeric_limits<double>::infinity();
+      for (std::size_t b = 0; b < n; ++b) {
+        Projection trial = p[b];
+        const double e = project(b, trial, j, in_.arrivals[j]);
+        if (e > next_e) {
+          next_e = e;
+          next = b;
+        }
+      }
+      total += project(next, p[next], j, in_.arrivals[j]);
+    }
+    if (total > best) {
+      best = total;
+      choice = a;
+    }
+  }
+  return choice;
+}
+
 std::size_t ShiftRun::choose(std::size_t k, double t) {
+  if (method_.kind == MethodKind::OracleLookahead) return choose_ahead(k, t);
   const Vector& task = in_.tasks[k];
   const std::size_t n = agents_.size();
   std::vector<double> u(n), f(n);
@@ -456,11 +531,9 @@ std::size_t ShiftRun::choose(std::size_t k, double t) {
   // Ties between people go to the one whose workload would be closest to the target.
   std::optional<std::size_t> person;
   for (std::size_t a = 0; a < n; ++a) {
-    if (!is_human(a) ||
-        offered[a].expected_reward < best.expected_reward - scenario_.tolerance)
+    if (!is_human(a) || offered[a].expected_reward < best.expected_reward - scenario_.tolerance)
       continue;
-    if (!person ||
-        std::abs(u[a] - time_.u_target) < std::abs(u[*person] - time_.u_target))
+    if (!person || std::abs(u[a] - time_.u_target) < std::abs(u[*person] - time_.u_target))
       person = a;
   }
   return person && is_human(best.agent) ? *person : best.agent;
@@ -479,7 +552,8 @@ ShiftMetrics ShiftRun::finish(double) {
   m.missed = missed_;
   m.team_performance = percent(successes_, arrived_);
   m.human_share = percent(human_executed_, arrived_);
-  for (int q = 0; q < 4; ++q) m.human_success_by_quarter[q] = percent(quarter_successes_[q], quarter_tasks_[q]);
+  for (int q = 0; q < 4; ++q)
+    m.human_success_by_quarter[q] = percent(quarter_successes_[q], quarter_tasks_[q]);
   m.utilisation_at_start = starts_ > 0 ? u_sum_ / starts_ : kNaN;
   m.fatigue_rmse = filtered_starts_ > 0 ? std::sqrt(f_error_sum_ / filtered_starts_) : kNaN;
   double delay = 0;
@@ -569,14 +643,17 @@ ShiftResult simulate_shift(const Scenario& scenario, int runs, std::uint64_t see
   result.seed = seed;
   std::optional<std::size_t> oracle;
   for (std::size_t m = 0; m < scenario.methods.size(); ++m) {
-    result.methods.push_back({scenario.methods[m].name, scenario.methods[m].kind, {}});
+    result.methods.push_back({scenario.methods[m].name, scenario.methods[m].kind, {}, {}});
     if (!oracle && scenario.methods[m].kind == MethodKind::Oracle) oracle = m;
   }
   for (int run = 0; run < runs; ++run) {
     const RunInputs in = draw_inputs(scenario, run, seed);
     std::vector<ShiftRun> method_runs;
     method_runs.reserve(scenario.methods.size());
-    for (const auto& m : scenario.methods) method_runs.emplace_back(scenario, m, in, run, seed);
+    for (const auto& m : scenario.methods) {
+      method_runs.emplace_back(scenario, m, in, run, seed);
+      if (run == 0) method_runs.back().record();
+    }
     for (std::size_t k = 0; k < in.tasks.size(); ++k) {
       for (auto& m : method_runs) m.arrive(k);
     }
@@ -585,6 +662,7 @@ ShiftResult simulate_shift(const Scenario& scenario, int runs, std::uint64_t see
     for (std::size_t m = 0; m < metrics.size(); ++m) {
       metrics[m].regret = oracle ? metrics[*oracle].total_reward - metrics[m].total_reward : kNaN;
       result.methods[m].runs.push_back(metrics[m]);
+      if (run == 0) result.methods[m].first_run_trace = method_runs[m].take_trace();
     }
     if (progress) progress(run + 1, runs);
   }

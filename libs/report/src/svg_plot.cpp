@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -394,6 +395,119 @@ std::string log_log_svg(const LogLogPlot& plot) {
                            series.name);
   }
   return document(kLogWidth, kLogHeight, body + legend + "</g>\n");
+}
+
+namespace {
+
+// Capacity plot geometry: a column per method (kCapColumn wide), a row per person (kCapRow
+// high), then the quarters; workload in the palette's blue, fatigue in its vermilion.
+constexpr double kCapLeft = 70, kCapTop = 50, kCapPlotWidth = 360, kCapPlotHeight = 150;
+constexpr double kCapRow = 210, kCapColumn = 470;
+const char* const kUColour = kPalette[0];
+const char* const kFColour = kPalette[3];
+
+std::vector<Tick> minute_ticks(double shift) {
+  std::vector<Tick> ticks;
+  const double step = shift > 240 ? 60 : shift > 60 ? 30 : 10;
+  for (double m = 0; m <= shift + 1e-9; m += step)
+    ticks.push_back({m / shift, fmt::format("{:g}", m)});
+  return ticks;
+}
+
+std::string capacity_line(const std::vector<CapacityPoint>& trace, const Frame& f, double shift,
+                          double CapacityPoint::*value, std::string_view colour,
+                          std::string_view cls, bool dashed) {
+  std::string points;
+  for (const CapacityPoint& p : trace) {
+    if (!std::isfinite(p.*value) || p.minute > shift) continue;
+    points += fmt::format("{}{:.1f},{:.1f}", points.empty() ? "" : " ", f.px(p.minute / shift),
+                          f.py(p.*value));
+  }
+  if (points.empty()) return {};
+  return fmt::format(
+      "<polyline class=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" "
+      "stroke-width=\"1.2\"{}{}/>\n",
+      cls, points, colour, dashed ? " " : "", dashed ? kDashes : "");
+}
+
+std::string person_panel(const std::string& who, const std::vector<CapacityPoint>& trace,
+                         const Frame& f, double shift) {
+  std::string out = "<g class=\"panel person\">\n";
+  out += axes(f, minute_ticks(shift), unit_ticks(), "minute of the shift", "U, F");
+  out += text(f.left + 6, f.top + 14, who, kHalo);
+  out += capacity_line(trace, f, shift, &CapacityPoint::u, kUColour, "workload", false);
+  out += capacity_line(trace, f, shift, &CapacityPoint::f, kFColour, "fatigue", false);
+  out += capacity_line(trace, f, shift, &CapacityPoint::f_hat, kFColour, "estimate", true);
+  return out + "</g>\n";
+}
+
+std::string quarter_panel(const ShiftMethodResult& m, const Frame& f) {
+  std::string out = "<g class=\"panel quarters\">\n";
+  std::vector<Tick> x;
+  for (int q = 0; q < 4; ++q) x.push_back({(q + 0.5) / 4.0, fmt::format("Q{}", q + 1)});
+  out += axes(f, x, unit_ticks(), "quarter of the shift (run 1)", "people's success");
+  if (m.runs.empty()) return out + "</g>\n";
+  for (int q = 0; q < 4; ++q) {
+    const double rate = m.runs[0].human_success_by_quarter[q] / 100.0;
+    if (!std::isfinite(rate)) continue;
+    const double x0 = f.px((q + 0.2) / 4.0), x1 = f.px((q + 0.8) / 4.0);
+    out += fmt::format(
+        "<rect class=\"quarter\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+        "fill=\"{}\"/>\n",
+        x0, f.py(rate), x1 - x0, f.py(0) - f.py(rate), kPalette[2]);
+    out += text((x0 + x1) / 2, f.py(rate) - 4, fmt::format("{:.0f} %", 100 * rate),
+                "text-anchor=\"middle\"");
+  }
+  return out + "</g>\n";
+}
+
+const ShiftMethodResult& method_named(const ShiftResult& result, const std::string& name) {
+  for (const auto& m : result.methods) {
+    if (m.name == name) return m;
+  }
+  throw std::invalid_argument("no method '" + name + "' in the results");
+}
+
+std::string capacity_column(const Scenario& scenario, const ShiftMethodResult& m, double left,
+                            double shift) {
+  std::string out = text(left + kCapPlotWidth / 2, kCapTop - 16, m.name,
+                         "text-anchor=\"middle\" font-size=\"13\"");
+  double top = kCapTop;
+  const std::vector<CapacityPoint> none;
+  for (std::size_t a = 0; a < scenario.agents.size(); ++a) {
+    if (scenario.agents[a].kind != AgentKind::Human) continue;
+    const auto& trace = a < m.first_run_trace.size() ? m.first_run_trace[a] : none;
+    out += person_panel(scenario.agents[a].id, trace, {left, top, kCapPlotWidth, kCapPlotHeight},
+                        shift);
+    top += kCapRow;
+  }
+  return out + quarter_panel(m, {left, top, kCapPlotWidth, kCapPlotHeight});
+}
+
+}  // namespace
+
+std::string capacity_svg(const Scenario& scenario, const ShiftResult& result,
+                         const std::string& blind, const std::string& aware) {
+  const double shift = scenario.time ? scenario.time->shift_minutes() : 1.0;
+  int people = 0;
+  for (const auto& a : scenario.agents) people += a.kind == AgentKind::Human;
+  std::string body = capacity_column(scenario, method_named(result, blind), kCapLeft, shift);
+  body += capacity_column(scenario, method_named(result, aware), kCapLeft + kCapColumn, shift);
+  const double legend_y = kCapTop + (people + 1) * kCapRow + 10;
+  struct Entry {
+    const char* colour;
+    bool dashed;
+    const char* label;
+  };
+  double x = kCapLeft;
+  for (const Entry& e :
+       {Entry{kUColour, false, "workload U"}, Entry{kFColour, false, "fatigue F (true)"},
+        Entry{kFColour, true, "F̂ (the method's estimate)"}}) {
+    body += line(x, legend_y, x + 24, legend_y, e.colour, e.dashed ? kDashes : "");
+    body += text(x + 30, legend_y + 4, e.label);
+    x += 200;
+  }
+  return document(kCapLeft + 2 * kCapColumn, legend_y + 20, body);
 }
 
 std::string allocation_map_svg(const Scenario& scenario, const MethodResult& method) {

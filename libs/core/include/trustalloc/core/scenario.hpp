@@ -107,6 +107,9 @@ enum class MethodKind {
   CapacityPopulation,  ///< Queue with fatigue estimated at the population's rates
   Capacity,            ///< Queue with each person's capacity filter (F, m_λ, m_μ)
   CapacityShadow,      ///< Capacity with a shadow price on the fatigue a task adds
+  /// The oracle that rolls each choice out over the next tasks (the actual ones) with the true
+  /// model, expected durations and outcomes, the myopic oracle deciding them.
+  OracleLookahead,
 };
 
 /// True for the methods that estimate human capacity.
@@ -125,6 +128,8 @@ struct MethodSpec {
   std::optional<UpdateRule> learning;
   /// CapacityShadow: φ (default TimeSpec::shadow_price).
   std::optional<double> shadow_price;
+  /// OracleLookahead: how many of the next tasks each choice is rolled out over.
+  int horizon = 20;
 
   /// A method with default options.
   static MethodSpec of(std::string name, MethodKind kind) {

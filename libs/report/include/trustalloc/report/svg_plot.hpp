@@ -2,6 +2,7 @@
 /// Figures as standalone SVG documents (no plotting library needed to view them).
 
 #include "trustalloc/core/convergence.hpp"
+#include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/simulation.hpp"
 
 #include <string>
@@ -21,6 +22,13 @@ std::string allocation_maps_svg(const Scenario& scenario, const SimulationResult
 /// Bound convergence (Figure 1 of [AIHRI]): per dimension, ℓ and u against the number of
 /// observed tasks (log-scaled axis), with the true capability as a dashed line.
 std::string convergence_svg(const ConvergenceResult& result);
+
+/// Capacity over a shift (docs/capacity.md), for run 0 of two methods side by side (`blind`, then
+/// `aware`, by name): per person, workload U and fatigue F (true, solid) and the method's F̂
+/// (dashed) against the minute of the shift; below, the people's success rate per quarter.
+/// Throws std::invalid_argument when a name is not one of `result`'s methods.
+std::string capacity_svg(const Scenario& scenario, const ShiftResult& result,
+                         const std::string& blind, const std::string& aware);
 
 /// One line of a log–log plot.
 struct PlotSeries {
