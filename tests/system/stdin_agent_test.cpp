@@ -4,26 +4,50 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <vector>
 
-TEST(StdinAgent, OutcomesComeFromTheInputInTaskOrder) {
+namespace {
+
+// Runs the team of `scenario_file` (tests/system/data) on `domain`: `person` reads `answers`
+// (printf format) from its stdin, every agent in `others` is simulated; returns the summary.
+nlohmann::json run_with_answers(const std::string& scenario_file, int domain,
+                                const std::string& person, const std::string& answers,
+                                const std::vector<std::string>& others, const std::string& name) {
   const std::string bin = TRUSTALLOC_BIN_DIR;
   const std::string scenario =
-      std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/one-person.yaml";
-  const auto dir = trustalloc::test::scratch_dir("stdin-agent");
+      std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/" + scenario_file;
+  const auto dir = trustalloc::test::scratch_dir(name);
   const auto summary = (dir / "summary.json").string();
-  const std::string flags = " --scenario " + scenario + " --domain 125";
-  // A comment and a bad line are skipped. The agent's stdin is the pipe, kept on fd 3: a
-  // background job's stdin is /dev/null before its own redirections apply.
-  const std::string command =
-      "printf '# outcomes\\nsuccess\\nmaybe\\nf\\ns\\n1\\nfailure\\n' | sh -c 'exec 3<&0; " + bin +
-      "/trust-agent" + flags + " --agent pat --outcomes-from-stdin <&3 >" + dir.string() +
-      "/agent.log 2>&1 & A=$!; " + bin + "/task-source" + flags + " </dev/null >" + dir.string() +
-      "/source.log 2>&1 & T=$!; timeout 60 " + bin + "/coordinator" + flags + " --summary " +
-      summary + " </dev/null >" + dir.string() + "/coordinator.log 2>&1; kill -TERM $A $T; wait'";
-  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string flags = " --scenario " + scenario + " --domain " + std::to_string(domain);
+  const std::string log = " >" + dir.string() + "/";
+  // The agent's stdin is the pipe, kept on fd 3: a background job's stdin is /dev/null before
+  // its own redirections apply.
+  std::string command = "printf '" + answers + "' | sh -c 'exec 3<&0; " + bin + "/trust-agent" +
+                        flags + " --agent " + person + " --outcomes-from-stdin <&3" + log + person +
+                        ".log 2>&1 & P=$!; ";
+  for (const auto& other : others) {
+    command += bin + "/trust-agent" + flags + " --agent " + other + " </dev/null" + log + other +
+               ".log 2>&1 & P=\"$P $!\"; ";
+  }
+  command += bin + "/task-source" + flags + " </dev/null" + log + "source.log 2>&1 & T=$!; " +
+             "timeout 60 " + bin + "/coordinator" + flags + " --summary " + summary +
+             " </dev/null" + log + "coordinator.log 2>&1; kill -TERM $P $T; wait'";
+  EXPECT_EQ(std::system(command.c_str()), 0);
   std::ifstream in(summary);
-  ASSERT_TRUE(in) << "no summary; see " << dir;
-  const auto s = nlohmann::json::parse(in);
+  if (!in) {
+    ADD_FAILURE() << "no summary; see " << dir;
+    return nlohmann::json::object();
+  }
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(StdinAgent, OutcomesComeFromTheInputInTaskOrder) {
+  // A comment and a bad line are skipped.
+  const auto s =
+      run_with_answers("one-person.yaml", 125, "pat",
+                       "# outcomes\\nsuccess\\nmaybe\\nf\\ns\\n1\\nfailure\\n", {}, "stdin-agent");
   EXPECT_EQ(s["tasks_completed"], 5);
   EXPECT_EQ(s["tasks_lost"], 0);
   const bool expected[] = {true, false, true, true, false};
@@ -33,4 +57,23 @@ TEST(StdinAgent, OutcomesComeFromTheInputInTaskOrder) {
     EXPECT_EQ(s["assignments"][t]["success"].get<bool>(), expected[t]) << "task " << t;
   }
   EXPECT_EQ(s["agents"]["pat"]["successes"], 3);
+}
+
+// A person refuses two of five tasks: the coordinator gives each to the robot, counts the
+// refusals, and the person's other answers apply to the tasks after them, in order.
+TEST(StdinAgent, ARefusedTaskGoesToTheRobotAndIsCounted) {
+  const auto s = run_with_answers("person-and-robot.yaml", 126, "pat", "s\\nr\\nf\\nrefuse\\ns\\n",
+                                  {"bot"}, "stdin-refusal");
+  EXPECT_EQ(s["tasks_completed"], 5);
+  EXPECT_EQ(s["tasks_lost"], 0);
+  EXPECT_EQ(s["refusals"], 2);
+  EXPECT_EQ(s["reallocations"], 0);
+  const char* expected_agent[] = {"pat", "bot", "pat", "bot", "pat"};
+  ASSERT_EQ(s["assignments"].size(), 5u);
+  for (int t = 0; t < 5; ++t)
+    EXPECT_EQ(s["assignments"][t]["agent"], expected_agent[t]) << "task " << t;
+  EXPECT_EQ(s["assignments"][0]["success"], true);
+  EXPECT_EQ(s["assignments"][2]["success"], false);
+  EXPECT_EQ(s["assignments"][4]["success"], true);
+  EXPECT_EQ(s["agents"]["pat"]["successes"], 2);
 }

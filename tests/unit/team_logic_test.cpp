@@ -23,6 +23,24 @@ Scenario default_team() {
   return s;
 }
 
+// The coordinator hears every agent's beliefs (at time 0): it can decide.
+void hear_every_agent(Coordination& c, const Scenario& s, Coordination::Output& out) {
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) {
+    BeliefSnapshot b = c.beliefs()[a];
+    c.on_snapshot(b, 0.0, out);
+  }
+}
+
+// Then task 1 (λ̄ = 0.5, 0.5) decided: its assignee (`out` cleared).
+AgentIndex decide_task_one(Coordination& c, const Scenario& s, Coordination::Output& out) {
+  hear_every_agent(c, s, out);
+  c.on_task(TaskRequest{1, test::make_task({0.5, 0.5})}, 0.0, out);
+  EXPECT_EQ(out.assignments.size(), 1u);
+  const AgentIndex first = out.assignments.empty() ? 0 : out.assignments[0].assignee;
+  out.clear();
+  return first;
+}
+
 }  // namespace
 
 TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
@@ -230,14 +248,7 @@ TEST(TeamLogic, ALostAgentsTaskIsReallocatedAfterTheGraceAndItsLateOutcomeIsRefu
   s.team.reallocation_grace = 1.0;
   Coordination c(s);
   Coordination::Output out;
-  for (AgentIndex a = 0; a < s.agents.size(); ++a) {
-    BeliefSnapshot b = c.beliefs()[a];
-    c.on_snapshot(b, 0.0, out);
-  }
-  c.on_task(TaskRequest{1, test::make_task({0.5, 0.5})}, 0.0, out);
-  ASSERT_EQ(out.assignments.size(), 1u);
-  const AgentIndex first = out.assignments[0].assignee;
-  out.clear();
+  const AgentIndex first = decide_task_one(c, s, out);
 
   c.on_agent_lost(first, 10.0, out);
   c.on_tick(10.5, out);
@@ -518,4 +529,69 @@ TEST(TeamLogic, ATaskEveryLiveAgentWouldGiveALostAgentGoesToALiveOne) {
   EXPECT_EQ(c.counters().tasks_completed, 20u);
   EXPECT_GT(c.counters().fallbacks, fallbacks_before)
       << "no task was one every live agent would give arm";
+}
+
+// A person may refuse a task: it goes to someone else, never back to a refuser, and a task every
+// live agent refused fails.
+TEST(Coordination, ARefusedTaskGoesToAnotherAgentAndIsCountedAsARefusal) {
+  const Scenario s = default_team();
+  Coordination c(s);
+  Coordination::Output out;
+  const AgentIndex first = decide_task_one(c, s, out);
+  EXPECT_FALSE(c.on_outcome({1, first, false, true}, 1.0, out));
+  ASSERT_EQ(out.assignments.size(), 1u);
+  const Assignment again = out.assignments[0];
+  EXPECT_NE(again.assignee, first);
+  EXPECT_GT(again.sequence_number, 1u);
+  EXPECT_EQ(c.counters().refusals, 1u);
+  EXPECT_EQ(c.counters().reallocations, 0u);
+  EXPECT_EQ(c.counters().tasks_completed, 0u);
+  // The refuser's word again is not news; its outcome no longer counts.
+  EXPECT_EQ(c.on_outcome({1, first, false, true}, 1.1, out), Rejection::NotAssignee);
+  // Every other agent refuses in turn: nobody is offered it twice, then it fails.
+  std::set<AgentIndex> offered{first, again.assignee};
+  AgentIndex holder = again.assignee;
+  for (std::size_t k = 2; k < s.agents.size(); ++k) {
+    out.clear();
+    EXPECT_FALSE(c.on_outcome({1, holder, false, true}, 2.0, out));
+    ASSERT_EQ(out.assignments.size(), 1u);
+    holder = out.assignments[0].assignee;
+    EXPECT_TRUE(offered.insert(holder).second) << "offered twice to agent " << holder;
+  }
+  out.clear();
+  EXPECT_FALSE(c.on_outcome({1, holder, false, true}, 3.0, out));
+  EXPECT_TRUE(out.assignments.empty());
+  EXPECT_EQ(c.entry(1)->state, TaskState::Failed);
+  EXPECT_EQ(c.counters().refusals, s.agents.size());
+  ASSERT_EQ(out.results.size(), 1u);
+  EXPECT_FALSE(out.results[0].success);
+}
+
+TEST(AgentLogic, ARefusedTaskIsNotHeldAndItsRefusalIsSaidAgainWhenTheDecisionComesAgain) {
+  const Scenario s = default_team();
+  const AgentIndex alice = s.agent_index("alice"), arm = s.agent_index("arm");
+  AgentLogic agent(s, alice);
+  AgentLogic::Output out;
+  const Vector task = test::make_task({0.4, 0.4});
+  agent.on_assignment({5, alice, task, true, 1}, out);
+  ASSERT_EQ(out.to_execute.size(), 1u);
+  EXPECT_EQ(agent.load(), 1u);
+  const Outcome refusal = agent.refuse(5);
+  EXPECT_TRUE(refusal.refused);
+  EXPECT_FALSE(agent.holds(5));
+  EXPECT_EQ(agent.load(), 0u);
+  EXPECT_EQ(agent.executed(), 0u);
+  // A coordinator that restarted hands out the same decision: the refusal again.
+  out.clear();
+  agent.on_assignment({5, alice, task, true, 1}, out);
+  ASSERT_EQ(out.to_republish.size(), 1u);
+  EXPECT_TRUE(out.to_republish[0].refused);
+  // Given to arm, then back to alice (nobody else could take it): executed after all.
+  out.clear();
+  agent.on_assignment({5, arm, task, false, 2}, out);
+  EXPECT_EQ(agent.load(), 0u);
+  agent.on_assignment({5, alice, task, false, 3}, out);
+  ASSERT_EQ(out.to_execute.size(), 1u);
+  EXPECT_TRUE(agent.holds(5));
+  EXPECT_EQ(agent.load(), 1u);
 }

@@ -63,6 +63,10 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
         k.direct_first = false;
         return std::nullopt;
       }
+      if (a.assignee == self_ && k.refused) {  // the coordinator did not hear our refusal
+        out.to_republish.push_back({a.task_id, self_, false, true});
+        return std::nullopt;
+      }
       if (a.assignee == self_ && k.outcome_seen) {
         if (auto u = unconfirmed_.find(a.task_id); u != unconfirmed_.end()) {
           out.to_republish.push_back({a.task_id, self_, u->second});
@@ -73,7 +77,8 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     // A reallocation (a later decision about an unfinished task) supersedes the earlier one.
     if (a.sequence_number <= k.assignment.sequence_number || k.outcome_seen)
       return reject(Rejection::Duplicate);
-    const bool was_mine = k.assignment.assignee == self_;
+    const bool was_mine = k.assignment.assignee == self_ && !k.refused;
+    k.refused = false;
     --assigned_[k.assignment.assignee];
     ++assigned_[a.assignee];
     k.assignment = a;
@@ -176,6 +181,15 @@ Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
     learn(k, success, out);
   }
   return {task_id, self_, success};
+}
+
+Outcome AgentLogic::refuse(std::uint64_t task_id) {
+  Known& k = known_.at(task_id);
+  if (!k.outcome_seen && k.assignment.assignee == self_ && !k.refused) {
+    k.refused = true;
+    --load_;
+  }
+  return {task_id, self_, false, true};
 }
 
 std::vector<Outcome> AgentLogic::unconfirmed() const {

@@ -122,7 +122,32 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   LedgerEntry& e = it->second;
   if (!decided || e.assignee != outcome.agent) return reject(Rejection::NotAssignee);
   if (e.state != TaskState::Assigned) return reject(Rejection::Duplicate);
+  if (outcome.refused) return on_refusal(e, outcome, now, out);
   finish(outcome.task_id, outcome.success, out);
+  advance(now, out);
+  return std::nullopt;
+}
+
+// A refused task goes to another agent, never again to one who refused it; when everyone still
+// alive has refused it, it fails.
+std::optional<Rejection> Coordination::on_refusal(LedgerEntry& e, const Outcome& refusal,
+                                                  double now, Output& out) {
+  if (std::find(e.refused_by.begin(), e.refused_by.end(), refusal.agent) != e.refused_by.end())
+    return reject(Rejection::Duplicate);
+  e.refused_by.push_back(refusal.agent);
+  ++counters_.refusals;
+  if (role_ == Role::Standby) return std::nullopt;  // the active coordinator decides; we follow
+  const std::vector<bool> available = alive();
+  bool someone = false;
+  for (AgentIndex a = 0; a < available.size(); ++a) {
+    someone = someone || (available[a] && std::find(e.refused_by.begin(), e.refused_by.end(), a) ==
+                                              e.refused_by.end());
+  }
+  if (!someone) {
+    finish(refusal.task_id, false, out);
+  } else {
+    reassign(refusal.task_id, now, out);
+  }
   advance(now, out);
   return std::nullopt;
 }
@@ -238,7 +263,8 @@ void Coordination::reallocate(double now, Output& out) {
 void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   if (role_ == Role::Standby) return;  // the active coordinator reallocates; we follow it
   LedgerEntry& e = ledger_.at(task_id);
-  const std::vector<bool> available = alive();
+  std::vector<bool> available = alive();
+  for (AgentIndex a : e.refused_by) available[a] = false;  // not offered to a refuser again
   if (std::find(available.begin(), available.end(), true) == available.end())
     return;  // nobody to take it
   // The fallback rule over the views of the agents still alive, among them.
@@ -290,7 +316,9 @@ void Coordination::reallocated(std::uint64_t task_id, AgentIndex to, bool agreed
   e.agreed = agreed;
   e.decided_at = now;
   e.sequence = sequence;
-  ++counters_.reallocations;
+  // A refused task moves too, but it is counted as a refusal (on_refusal), not a reallocation.
+  if (std::find(e.refused_by.begin(), e.refused_by.end(), from) == e.refused_by.end())
+    ++counters_.reallocations;
   changed_.push_back(task_id);
 }
 

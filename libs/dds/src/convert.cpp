@@ -82,6 +82,7 @@ void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) c
   for (std::size_t k = 0; k < in.size(); ++k) {
     entries[k].task_id(in[k].task_id);
     entries[k].success(in[k].success);
+    entries[k].refused(in[k].refused);
   }
   out.entries(std::move(entries));
 }
@@ -213,7 +214,8 @@ std::vector<Checked<Outcome>> Converter::from_idl(const msg::OutcomeBatch& in) c
   if (!agent) return {Rejection::UnknownAgent};
   std::vector<Checked<Outcome>> out;
   out.reserve(in.entries().size());
-  for (const auto& e : in.entries()) out.emplace_back(Outcome{e.task_id(), *agent, e.success()});
+  for (const auto& e : in.entries())
+    out.emplace_back(Outcome{e.task_id(), *agent, e.success(), e.refused()});
   return out;
 }
 

@@ -88,6 +88,16 @@ void AgentNode::finish(const Assignment& task, bool success) {
   log_.debug("task {}: {}", task.task_id, success ? "success" : "failure");
 }
 
+void AgentNode::refuse(const Assignment& task) {
+  if (!agent_.holds(task.task_id)) {
+    log_.info("task {} was reallocated while in hand; the refusal is not sent", task.task_id);
+    return;
+  }
+  outcomes_.push_back(agent_.refuse(task.task_id));
+  status_dirty_ = true;
+  log_.info("task {}: refused", task.task_id);
+}
+
 void AgentNode::on_assignment(const Assignment& a) {
   check(agent_.on_assignment(a, out_), "assignment", a.task_id);
   flush();

@@ -155,6 +155,7 @@ nlohmann::ordered_json team_summary_json(const Scenario& scenario, const Coordin
           {"team_total_reward", reward},
           {"agents_lost", c.agents_lost},
           {"reallocations", c.reallocations},
+          {"refusals", c.refusals},
           {"faults", faults},
           {"negotiation", negotiation},
           {"baseline", base},

@@ -109,24 +109,27 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
 
 namespace {
 
+enum class Answer { Success, Failure, Refused };
+
 // One outcome for `task` from a person or a script; nullopt at the end of the input.
-std::optional<bool> read_answer(const Assignment& task, const std::string& self, bool prompt) {
+std::optional<Answer> read_answer(const Assignment& task, const std::string& self, bool prompt) {
   if (prompt) {
     std::cout << "\n" << self << ": task " << task.task_id << " needs";
     for (Eigen::Index i = 0; i < task.requirements.size(); ++i) {
       std::cout << " λ̄" << i + 1 << "=" << task.requirements[i];
     }
-    std::cout << "\n  did it succeed? [s]uccess / [f]ailure: " << std::flush;
+    std::cout << "\n  did it succeed? [s]uccess / [f]ailure / [r]efuse the task: " << std::flush;
   }
   std::string line;
   while (std::getline(std::cin, line)) {
     for (auto& c : line) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (line == "s" || line == "success" || line == "1" || line == "y" || line == "yes")
-      return true;
+      return Answer::Success;
     if (line == "f" || line == "failure" || line == "0" || line == "n" || line == "no")
-      return false;
+      return Answer::Failure;
+    if (line == "r" || line == "refuse" || line == "refused") return Answer::Refused;
     if (line.empty() || line[0] == '#') continue;
-    std::cerr << "  please answer s or f (got '" << line << "')\n";
+    std::cerr << "  please answer s, f or r (got '" << line << "')\n";
   }
   return std::nullopt;
 }
@@ -146,14 +149,19 @@ PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::strin
         task = q->tasks.front();
         q->tasks.pop_front();
       }
-      const auto success = read_answer(task, self, prompt);
+      const auto answer = read_answer(task, self, prompt);
       if (launch::stop_requested()) return;
-      if (!success) {
+      if (!answer) {
         spdlog::warn("{}: no more outcomes on stdin; task {} stays unfinished", self, task.task_id);
         return;
       }
-      loop.post([&node, task, s = *success] {
-        if (node) node->finish(task, s);
+      loop.post([&node, task, a = *answer] {
+        if (!node) return;
+        if (a == Answer::Refused) {
+          node->refuse(task);
+        } else {
+          node->finish(task, a == Answer::Success);
+        }
       });
     }
   });

@@ -89,11 +89,16 @@ class AgentLogic {
   bool holds(std::uint64_t task_id) const {
     auto it = known_.find(task_id);
     return it != known_.end() && it->second.assignment.assignee == self_ &&
-           !it->second.outcome_seen;
+           !it->second.outcome_seen && !it->second.refused;
   }
   /// This agent finished a task of its own: learns from it and returns the outcome to publish
   /// (a task reallocated meanwhile is not learned from; check holds() before publishing).
   Outcome complete(std::uint64_t task_id, bool success, Output& out);
+  /// This agent (a person) refuses a task of its own: it no longer holds it and learns nothing;
+  /// returns the refusal to publish. When the coordinator hands the same decision out again (a
+  /// restart), the refusal comes back in `out.to_republish`; a later decision giving the task
+  /// back to this agent is executed again.
+  Outcome refuse(std::uint64_t task_id);
   /// Own outcomes the coordinator's ledger has not confirmed with a result yet: what to publish
   /// again when a coordinator restarts (it may have died before it heard them).
   std::vector<Outcome> unconfirmed() const;
@@ -132,7 +137,8 @@ class AgentLogic {
     bool outcome_seen = false;
     std::optional<bool> from_result;  ///< learned from the ledger's result, with this outcome
     bool direct_first =
-        false;  ///< this decision came directly; its broadcast copy is still to come
+        false;             ///< this decision came directly; its broadcast copy is still to come
+    bool refused = false;  ///< we refused the decision held
     /// `a` is the decision held (a copy of it, not a later one).
     bool holds(const Assignment& a) const {
       return a.sequence_number == assignment.sequence_number && a.assignee == assignment.assignee;

@@ -30,11 +30,12 @@ enum class TaskState { Queued, Deciding, Assigned, Succeeded, Failed };
 struct LedgerEntry {
   Vector requirements;
   TaskState state = TaskState::Queued;
-  AgentIndex assignee = 0;     ///< valid from Assigned on
-  bool agreed = true;          ///< the preferences agreed (at once, or by negotiation)
-  int negotiation_rounds = 0;  ///< rounds of its negotiation (0: none held)
-  double decided_at = 0;       ///< when the decision in force was last published
-  std::uint64_t sequence = 0;  ///< sequence number of the decision in force
+  AgentIndex assignee = 0;               ///< valid from Assigned on
+  bool agreed = true;                    ///< the preferences agreed (at once, or by negotiation)
+  int negotiation_rounds = 0;            ///< rounds of its negotiation (0: none held)
+  double decided_at = 0;                 ///< when the decision in force was last published
+  std::uint64_t sequence = 0;            ///< sequence number of the decision in force
+  std::vector<AgentIndex> refused_by{};  ///< who refused it (not offered it again)
 };
 
 /// A task of the ledger with its id (what a durable ledger stores).
@@ -56,6 +57,7 @@ struct CoordinationCounters {
   std::uint64_t fallbacks = 0;  ///< disagreements decided by the fallback rule (negotiated or not)
   std::uint64_t agents_lost = 0;           ///< times an agent's liveliness was lost
   std::uint64_t reallocations = 0;         ///< tasks taken from a lost agent and given to another
+  std::uint64_t refusals = 0;              ///< tasks an assignee refused (given to another)
   std::uint64_t timeouts = 0;              ///< decisions made without every agent's current view
   std::uint64_t asked = 0;                 ///< preferences received as answers
   std::uint64_t predicted = 0;             ///< preferences evaluated from belief snapshots
@@ -199,6 +201,8 @@ class Coordination {
   void reallocate(double now, Output& out);
   void republish(double now, Output& out);
   void reassign(std::uint64_t task_id, double now, Output& out);
+  std::optional<Rejection> on_refusal(LedgerEntry& e, const Outcome& refusal, double now,
+                                      Output& out);
   // The ledger's transitions to Assigned: a decision (from Queued or Deciding), a reallocation.
   void decided(std::uint64_t task_id, AgentIndex assignee, bool agreed, std::uint64_t sequence,
                double now);

@@ -52,6 +52,9 @@ struct Outcome {
   std::uint64_t task_id = 0;
   AgentIndex agent = 0;  ///< who executed it
   bool success = false;
+  /// The assignee (a person) refused the task instead of doing it: the coordinator gives it to
+  /// someone else; `success` means nothing then.
+  bool refused = false;
 };
 
 /// A task's final state as the coordinator's ledger recorded it: the decision in force and its

@@ -81,6 +81,9 @@ class AgentNode {
   void on_rejected(Rejection r, const std::string& topic, const std::string& sender);
   /// A task handed to options.execute is done; not reported when it was reallocated meanwhile.
   void finish(const Assignment& task, bool success);
+  /// The person refused `task` (AgentOptions::execute): the refusal goes to the coordinator,
+  /// which gives the task to someone else.
+  void refuse(const Assignment& task);
 
   // The event loop's hooks.
   void tick(double now);  ///< introduction while not introduced; status every status_period
