@@ -16,5 +16,6 @@ add_library(trustalloc_launch
 )
 add_library(trustalloc::launch ALIAS trustalloc_launch)
 target_include_directories(trustalloc_launch PUBLIC include)
-target_link_libraries(trustalloc_launch PUBLIC trustalloc::config nlohmann_json::nlohmann_json spdlog::spdlog
-                                        PRIVATE trustalloc::report fmt::fmt trustalloc_warnings)
+target_link_libraries(trustalloc_launch PUBLIC trustalloc::config trustalloc::report
+                                               nlohmann_json::nlohmann_json spdlog::spdlog
+                                        PRIVATE fmt::fmt trustalloc_warnings)

@@ -180,14 +180,14 @@ int run_and_report(const launch::TeamRunOptions& o) {
     std::cerr << "team: " << r.failure << "\n";
     return kFailure;
   }
-  const auto& summary = r.summary;
-  std::cout << report::team_summary_table(summary);
-  if (summary.contains("faults_injected")) {
+  std::cout << report::team_summary_table(r.summary);
+  const auto& extra = r.summary.extra;  // what team run added
+  if (extra.contains("faults_injected")) {
     std::cout << "\nfaults (seconds from the start of the team's processes)\n"
-              << launch::faults_table(summary["faults_injected"]);
+              << launch::faults_table(extra["faults_injected"]);
   }
-  if (summary.contains("adversaries"))
-    std::cout << "\nadversaries\n" << launch::adversaries_table(summary);
+  if (extra.contains("adversaries"))
+    std::cout << "\nadversaries\n" << launch::adversaries_table(extra);
   std::cout << "\nsummary written to " << o.summary << "\n";
   return r.passed() ? kOk : kFailure;
 }

@@ -11,6 +11,7 @@ add_executable(unit_tests
   negotiation_test.cpp
   scenario_loader_test.cpp
   team_logic_test.cpp
+  team_summary_test.cpp
   standby_test.cpp
   simulation_test.cpp
   svg_plot_test.cpp

@@ -7,6 +7,7 @@
 #include "trustalloc/launch/process.hpp"
 #include "trustalloc/launch/runtime.hpp"
 #include "trustalloc/report/svg_plot.hpp"
+#include "trustalloc/report/team_summary.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 namespace trustalloc::bench {
@@ -191,19 +193,22 @@ class ScaleTeam {
     out["cpu_s_per_task"] = number((end.cpu - begin.cpu) * per_task);
     out["coordinator_cpu_s_per_task"] =
         number((end.coordinator_cpu - begin.coordinator_cpu) * per_task);
-    const std::optional<Json> summary = finish(error.empty());
+    std::string refused;  // why a summary written is not one
+    const std::optional<report::TeamSummary> summary = finish(error.empty(), refused);
     out["summary"] = summary.has_value();
     if (summary) {
-      for (const char* key :
-           {"tasks_completed", "tasks_lost", "agents_lost", "negotiations", "fallbacks"}) {
-        out[key] = summary->value(key, Json(nullptr));
-      }
+      out["tasks_completed"] = summary->tasks_completed;
+      out["tasks_lost"] = summary->tasks_lost;
+      out["agents_lost"] = summary->agents_lost;
+      out["negotiations"] = summary->negotiations;
+      out["fallbacks"] = summary->fallbacks;
     } else {  // no summary (the run ended early): the bench's own count
       out["tasks_completed"] = done;
       out["tasks_lost"] = tasks - static_cast<int>(done);
       out["agents_lost"] = nullptr;
     }
-    out["error"] = error.empty() ? Json(nullptr) : Json(error);
+    const std::string& why = error.empty() ? refused : error;
+    out["error"] = why.empty() ? Json(nullptr) : Json(why);
     return out;
   }
 
@@ -218,8 +223,8 @@ class ScaleTeam {
   }
 
   // Waits for the coordinator to write its summary and exit (when the run completed), then
-  // stops the team. The summary, if there is one.
-  std::optional<Json> finish(bool completed) {
+  // stops the team. The summary, if there is one (`refused`: why the file written is not one).
+  std::optional<report::TeamSummary> finish(bool completed, std::string& refused) {
     Child& coordinator = team_.children.back();
     const auto deadline = Clock::now() + kSummaryTimeout;
     while (completed && !reap(coordinator, false) && Clock::now() < deadline) {
@@ -228,11 +233,13 @@ class ScaleTeam {
     }
     bus.reset();
     stop_all(team_.children);
-    std::ifstream in(summary_);
-    if (!in) return std::nullopt;
-    Json summary = Json::parse(in, nullptr, false);
-    if (!summary.is_object()) return std::nullopt;
-    return summary;
+    if (!fs::exists(summary_)) return std::nullopt;
+    try {
+      return report::read_team_summary(summary_.string());
+    } catch (const std::runtime_error& e) {
+      refused = e.what();
+      return std::nullopt;
+    }
   }
 };
 

@@ -121,15 +121,12 @@ class Losses {
   struct Loss {
     std::string agent;
     double lost_at;
-    const Json* entry;
+    const report::FaultSummary* entry;
     bool claimed = false;
   };
-  Losses(const Json& summary, double started, double zero) : started_(started), zero_(zero) {
-    if (!summary.contains("faults") || !summary["faults"].is_array()) return;
-    for (const auto& e : summary["faults"]) {
-      if (!e.contains("lost_at_s") || !e["lost_at_s"].is_number()) continue;
-      losses_.push_back({e.value("agent", ""), started + e["lost_at_s"].get<double>(), &e});
-    }
+  Losses(const report::TeamSummary& summary, double zero)
+      : started_(summary.started_at_monotonic_s), zero_(zero) {
+    for (const auto& e : summary.faults) losses_.push_back({e.agent, started_ + e.lost_at_s, &e});
   }
   // The first unclaimed loss of `agent` in [from, to].
   const Loss* claim(const std::string& agent, double from, double to) {
@@ -146,15 +143,13 @@ class Losses {
     Json j = Json::object();
     j["declared_lost"] = l != nullptr;
     if (!l) return j;
-    const Json& e = *l->entry;
+    const report::FaultSummary& e = *l->entry;
     j["lost_at_s"] = rounded(l->lost_at - zero_);
     j["detected_after_s"] = rounded(l->lost_at - cause);
-    j["reallocated"] = e.value("reallocated", Json::array());
+    j["reallocated"] = e.reallocated;
     j["reallocation_after_s"] =
-        e.contains("reallocation_after_s") ? e["reallocation_after_s"] : Json(nullptr);
-    j["back_at_s"] = e.contains("back_at_s") && e["back_at_s"].is_number()
-                         ? rounded(started_ + e["back_at_s"].get<double>() - zero_)
-                         : Json(nullptr);
+        e.reallocation_after_s ? Json(*e.reallocation_after_s) : Json(nullptr);
+    j["back_at_s"] = e.back_at_s ? rounded(started_ + *e.back_at_s - zero_) : Json(nullptr);
     return j;
   }
 
@@ -164,27 +159,23 @@ class Losses {
 };
 
 // A coordinator kill: when the standby took over, from the summary's "failover".
-void failover_effect(const Json& summary, double started, double zero, double injected, Json& j) {
-  const auto fo = summary.find("failover");
-  const bool took_over = fo != summary.end() && fo->is_object() && fo->contains("took_over_at_s") &&
-                         (*fo)["took_over_at_s"].is_number();
-  if (!took_over) {
+void failover_effect(const report::TeamSummary& summary, double zero, double injected, Json& j) {
+  if (!summary.failover) {
     j["failover_after_s"] = nullptr;
     j["note"] = "the summary records no failover: no standby took over";
     return;
   }
-  const double over = started + (*fo)["took_over_at_s"].get<double>();
-  if (fo->contains("primary_lost_at_s") && (*fo)["primary_lost_at_s"].is_number()) {
-    const double lost = started + (*fo)["primary_lost_at_s"].get<double>();
-    j["primary_lost_at_s"] = rounded(lost - zero);
-    j["detected_after_s"] = rounded(lost - injected);
-  }
+  const double started = summary.started_at_monotonic_s;
+  const double over = started + summary.failover->took_over_at_s;
+  const double lost = started + summary.failover->primary_lost_at_s;
+  j["primary_lost_at_s"] = rounded(lost - zero);
+  j["detected_after_s"] = rounded(lost - injected);
   j["took_over_at_s"] = rounded(over - zero);
   j["failover_after_s"] = rounded(over - injected);
 }
 
 // One fault as injected, with what the coordinator saw of it.
-Json fault_effect(const FaultRecord& r, const Json& summary, double started, double zero,
+Json fault_effect(const FaultRecord& r, const report::TeamSummary& summary, double zero,
                   const std::vector<std::pair<std::string, int>>& placement, Losses& losses) {
   auto rel = [&](const std::optional<double>& t) {
     return t ? std::optional<double>(*t - zero) : std::nullopt;
@@ -206,7 +197,7 @@ Json fault_effect(const FaultRecord& r, const Json& summary, double started, dou
       break;
     }
     case FaultSpec::Kind::KillCoordinator:
-      if (r.injected_at) failover_effect(summary, started, zero, *r.injected_at, j);
+      if (r.injected_at) failover_effect(summary, zero, *r.injected_at, j);
       break;
     case FaultSpec::Kind::CutLink: {
       j["for_s"] = f.duration;
@@ -228,14 +219,9 @@ Json fault_effect(const FaultRecord& r, const Json& summary, double started, dou
 
 }  // namespace
 
-Json faults_injected(const FaultPlan& plan, const Json& summary,
-                     const std::vector<std::pair<std::string, int>>& placement,
-                     double coordinator_started) {
-  const bool exact =
-      summary.contains("started_at_monotonic_s") && summary["started_at_monotonic_s"].is_number();
-  const double started =
-      exact ? summary["started_at_monotonic_s"].get<double>() : coordinator_started;
-  Losses losses(summary, started, plan.zero());
+Json faults_injected(const FaultPlan& plan, const report::TeamSummary& summary,
+                     const std::vector<std::pair<std::string, int>>& placement) {
+  Losses losses(summary, plan.zero());
   // Losses are claimed in the order the faults happened.
   std::vector<const FaultRecord*> order;
   for (const auto& r : plan.records()) order.push_back(&r);
@@ -245,12 +231,9 @@ Json faults_injected(const FaultPlan& plan, const Json& summary,
   });
   std::map<const FaultRecord*, Json> out;
   for (const FaultRecord* r : order)
-    out[r] = fault_effect(*r, summary, started, plan.zero(), placement, losses);
+    out[r] = fault_effect(*r, summary, plan.zero(), placement, losses);
   Json list = Json::array();
   for (const auto& r : plan.records()) list.push_back(out[&r]);
-  if (!exact) {
-    for (auto& j : list) j["clock"] = "approximate: the summary has no started_at_monotonic_s";
-  }
   return list;
 }
 

@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -86,7 +85,7 @@ class TeamRunner {
   FaultActions fault_actions();
   void start_due_rogues(double now);
   bool supervise(double now, std::vector<bool>& reported);
-  Json completed_summary();
+  report::TeamSummary completed_summary();
 
   const TeamRunOptions& o_;
   const config::ScenarioFile file_;
@@ -105,7 +104,7 @@ class TeamRunner {
   std::vector<std::size_t> agent_child_;
   std::size_t primary_ = 0;
   std::optional<std::size_t> backup_;
-  double primary_started_ = 0, backup_started_ = 0, zero_ = 0;
+  double zero_ = 0;
   std::optional<FaultPlan> plan_;
   std::vector<Child> rogues_;
   std::vector<double> rogue_started_;
@@ -185,12 +184,10 @@ void TeamRunner::start() {
     children.push_back(launch(id, host_of_agent(i), bin_ / "trust-agent", agent_args_.back()));
   }
   primary_ = children.size();
-  primary_started_ = monotonic_now();
   children.push_back(launch("coordinator", 0, bin_ / "coordinator",
                             with({"--summary", o_.summary}, "coordinator")));
   if (standby_) {
     backup_ = children.size();
-    backup_started_ = monotonic_now();
     children.push_back(launch("coordinator-standby", 0, bin_ / "coordinator",
                               with({"--summary", o_.summary, "--standby"}, "coordinator-standby")));
   }
@@ -345,34 +342,25 @@ void TeamRunner::stop() {
 }
 
 // The coordinator's summary with what only `team run` knows: the network, the faults as
-// injected, the adversaries.
-Json TeamRunner::completed_summary() {
-  Json summary;
-  {
-    std::ifstream in(o_.summary);
-    summary = Json::parse(in);
-  }
+// injected, the adversaries. Throws std::runtime_error for a summary that is not one.
+report::TeamSummary TeamRunner::completed_summary() {
+  report::TeamSummary summary = report::read_team_summary(o_.summary);
+  Json& extra = summary.extra;
   if (o_.hosts > 0) {
     Json hosts = Json::object();
     for (const auto& [agent, host] : placement_) hosts[agent] = host;
-    summary["network"] = {
+    extra["network"] = {
         {"hosts", o_.hosts},
         {"agent_hosts", hosts},
         {"discovery_server", o_.discovery_server ? Json(discovery_address_) : Json(nullptr)}};
   }
-  if (!deployment_.faults.empty()) {
-    const double writer_started =
-        summary.contains("failover") && backup_ ? backup_started_ : primary_started_;
-    summary["faults_injected"] = faults_injected(*plan_, summary, placement_, writer_started);
-  }
+  if (!deployment_.faults.empty())
+    extra["faults_injected"] = faults_injected(*plan_, summary, placement_);
   if (!deployment_.adversaries.empty()) {
     const Json a = adversaries_summary(deployment_.adversaries, rogue_started_, logs_, team_names_);
-    for (const auto& [key, value] : a.items()) summary[key] = value;
+    for (const auto& [key, value] : a.items()) extra[key] = value;
   }
-  if (summary.contains("network") || summary.contains("faults_injected") ||
-      summary.contains("adversaries")) {
-    report::write_file(o_.summary, summary.dump(2) + "\n");
-  }
+  if (!extra.empty()) report::write_file(o_.summary, report::to_json(summary).dump(2) + "\n");
   return summary;
 }
 
@@ -386,7 +374,11 @@ TeamRunResult TeamRunner::result() {
     r.failure = "no coordinator wrote a summary; see " + (logs_ / "coordinator.log").string() +
                 (standby_ ? " and " + (logs_ / "coordinator-standby.log").string() : "");
   } else {
-    r.summary = completed_summary();
+    try {
+      r.summary = completed_summary();
+    } catch (const std::runtime_error& e) {
+      r.failure = e.what();
+    }
   }
   return r;
 }
@@ -394,8 +386,7 @@ TeamRunResult TeamRunner::result() {
 }  // namespace
 
 bool TeamRunResult::passed() const {
-  return failure.empty() && summary.value("tasks_lost", 1) == 0 &&
-         summary.value("tasks_duplicated", 1) == 0;
+  return failure.empty() && summary.tasks_lost == 0 && summary.tasks_duplicated == 0;
 }
 
 TeamRunResult run_team(const TeamRunOptions& o) {

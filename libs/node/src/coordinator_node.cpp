@@ -255,7 +255,7 @@ void CoordinatorNode::maybe_summarise(double now) {
   summary_written_ = true;
   if (!options_.summary.empty()) {
     const std::string tmp = options_.summary + ".tmp";
-    std::ofstream(tmp) << summary().dump(2) << "\n";
+    std::ofstream(tmp) << report::to_json(summary()).dump(2) << "\n";
     std::filesystem::rename(tmp, options_.summary);
     log_.info("summary written to {}", options_.summary);
   }
@@ -265,7 +265,7 @@ void CoordinatorNode::maybe_summarise(double now) {
   if (!options_.stay && options_.stop) options_.stop();
 }
 
-nlohmann::ordered_json CoordinatorNode::summary() const {
+report::TeamSummary CoordinatorNode::summary() const {
   // The same seed with the coordinator deciding alone, for comparison: in memory, in a blink.
   std::optional<report::Baseline> baseline;
   if (scenario_.team.negotiation.enabled) {
@@ -277,12 +277,11 @@ nlohmann::ordered_json CoordinatorNode::summary() const {
         "the same seed, negotiation off (the coordinator decides by the fallback rule)",
         team_total_reward(alone, team.coordinator), team.coordinator.counters().successes};
   }
-  auto s = report::team_summary_json(scenario_, coordination_, reports_, finished_at_ - start_,
+  auto s = report::make_team_summary(scenario_, coordination_, reports_, finished_at_ - start_,
                                      baseline, start_);
   if (took_over_at_) {
-    s["failover"] = {{"primary_lost_at_s", *primary_lost_at_ - start_},
-                     {"took_over_at_s", *took_over_at_ - start_},
-                     {"took_over_after_s", *took_over_at_ - *primary_lost_at_}};
+    s.failover = report::FailoverSummary{*primary_lost_at_ - start_, *took_over_at_ - start_,
+                                         *took_over_at_ - *primary_lost_at_};
   }
   return s;
 }

@@ -43,7 +43,8 @@ nlohmann::ordered_json adversaries_summary(const std::vector<AdversarySpec>& adv
                                            const std::filesystem::path& logs,
                                            const std::vector<std::string>& team);
 
-/// A readable table of the summary's `adversaries`.
+/// A readable table of the summary's `adversaries` and `rogue_accepted` (`summary`: an object
+/// holding them, e.g. report::TeamSummary::extra).
 std::string adversaries_table(const nlohmann::ordered_json& summary);
 
 }  // namespace trustalloc::launch

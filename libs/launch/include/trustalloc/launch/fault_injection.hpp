@@ -7,6 +7,7 @@
 
 #include "trustalloc/config/deployment.hpp"
 #include "trustalloc/core/scenario.hpp"
+#include "trustalloc/report/team_summary.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -73,11 +74,9 @@ class FaultPlan {
 /// for an agent kill, `detected_after_s` (its `faults[]` loss minus the kill) and the tasks
 /// `reallocated`; for a coordinator kill, `failover_after_s` (take-over minus the kill); for a
 /// cut, what the coordinator saw of every agent on that host. The summary's times are converted
-/// with its `started_at_monotonic_s`; without it, with `coordinator_started` (when the writing
-/// coordinator was started), and the result says so.
-nlohmann::ordered_json faults_injected(const FaultPlan& plan, const nlohmann::ordered_json& summary,
-                                       const std::vector<std::pair<std::string, int>>& placement,
-                                       double coordinator_started);
+/// with its `started_at_monotonic_s`.
+nlohmann::ordered_json faults_injected(const FaultPlan& plan, const report::TeamSummary& summary,
+                                       const std::vector<std::pair<std::string, int>>& placement);
 
 /// One line per injected fault, for people.
 std::string faults_table(const nlohmann::ordered_json& faults_injected);

@@ -3,7 +3,7 @@
 /// network namespaces, with the scenario's faults injected on schedule and its adversaries
 /// started; the coordinator's summary completed with what only the run knows.
 
-#include <nlohmann/json.hpp>
+#include "trustalloc/report/team_summary.hpp"
 
 #include <string>
 
@@ -25,10 +25,11 @@ struct TeamRunOptions {
 /// How a run ended.
 struct TeamRunResult {
   /// Empty when a coordinator wrote its summary; otherwise why there is none, one line
-  /// ("interrupted", "no result after 600 s; see DIR", ...).
+  /// ("interrupted", "no result after 600 s; see DIR", "FILE: team summary: missing key ...").
   std::string failure;
-  /// The summary as written, with the network, the faults as injected and the adversaries.
-  nlohmann::ordered_json summary;
+  /// The summary as written, with the network, the faults as injected and the adversaries (in
+  /// `summary.extra`).
+  report::TeamSummary summary;
   /// A summary, and no task lost or duplicated.
   bool passed() const;
 };

@@ -112,7 +112,7 @@ class CoordinatorNode {
   void start_deciding(double now);
   void assemble(double now);
   void maybe_summarise(double now);
-  nlohmann::ordered_json summary() const;
+  report::TeamSummary summary() const;
   void publish_status(bool finished);
   void maybe_publish_status(double now);
   bool all_heard() const;
