@@ -105,13 +105,14 @@ TEST_F(TeamSummaryTest, TheCoordinatorsSummaryHasTheContractsKeysInOrder) {
   const Json j = report::to_json(s);
   std::string keys;
   for (const auto& [key, v] : j.items()) keys += key + " ";
-  EXPECT_EQ(keys,
-            "scenario seed protocol max_in_flight duration_s started_at_monotonic_s "
-            "tasks_expected tasks_published tasks_completed tasks_lost tasks_duplicated "
-            "successes agreements disagreements negotiations rounds negotiated_agreements "
-            "fallbacks team_total_reward agents_lost reallocations faults negotiation baseline "
-            "timeouts preferences_asked preferences_predicted belief_updates rejected agents "
-            "assignments ");
+  EXPECT_EQ(
+      keys,
+      "scenario seed protocol max_in_flight duration_s started_at_monotonic_s "
+      "tasks_expected tasks_published tasks_completed tasks_lost tasks_duplicated "
+      "successes agreements disagreements negotiations rounds negotiated_agreements "
+      "fallbacks team_total_reward agents_lost reallocations refusals faults negotiation baseline "
+      "timeouts preferences_asked preferences_predicted belief_updates rejected agents "
+      "assignments ");
   EXPECT_EQ(j["rejected"].size(), static_cast<std::size_t>(kRejectionKinds) + 1);
   EXPECT_TRUE(j["faults"][0]["back_at_s"].is_null()) << "never back: null, not absent";
   s.baseline.reset();
