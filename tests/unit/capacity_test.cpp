@@ -1,8 +1,8 @@
 // Time and human capacity: the closed-form dynamics against numerical integration, the lapse
 // model, fatigue-normalised evidence, the capacity filter, and the capacity-aware allocation on
 // the shipped scenarios.
-#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/capacity.hpp"
+#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/capacity_filter.hpp"
 #include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/trustee_model.hpp"
@@ -117,8 +117,8 @@ TEST(Capacity, FractionalEvidenceMovesABeliefLessThanAWholeOutcome) {
   const Bounds b = Bounds::uninformed(2);
   const double t_easy = std::pow(psi_step(bins.centre(7), 0.0, 1.0), 2);
   const double t_hard = std::pow(psi_step(bins.centre(12), 0.0, 1.0), 2);
-  EXPECT_NEAR(binned_loss(bins, b),
-              (std::pow(t_hard - 1.0, 2) + 0.25 * std::pow(t_easy, 2)) / 2.0, 1e-12);
+  EXPECT_NEAR(binned_loss(bins, b), (std::pow(t_hard - 1.0, 2) + 0.25 * std::pow(t_easy, 2)) / 2.0,
+              1e-12);
 }
 
 TEST(CapacityFilter, TracksAPersonBetterThanThePopulationEstimate) {
@@ -155,7 +155,8 @@ TEST(CapacityFilter, TracksAPersonBetterThanThePopulationEstimate) {
 
 TEST(CapacityFilter, IsDeterministicForItsSeed) {
   const CapacityParams p;
-  CapacityFilter a(p, CapacityFilter::Mode::Person, 100, 3), b(p, CapacityFilter::Mode::Person, 100, 3);
+  CapacityFilter a(p, CapacityFilter::Mode::Person, 100, 3),
+      b(p, CapacityFilter::Mode::Person, 100, 3);
   for (CapacityFilter* f : {&a, &b}) {
     f->busy(20.0, 0.9);
     f->observe_duration(1.4, 1.0);

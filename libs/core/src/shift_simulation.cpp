@@ -152,8 +152,8 @@ class ShiftRun {
   double offset_ = kNaN, offset_raw_ = kNaN;
 };
 
-ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in,
-                   int run, std::uint64_t seed)
+ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in, int run,
+                   std::uint64_t seed)
     : scenario_(scenario),
       time_(*scenario.time),
       method_(method),
@@ -361,8 +361,7 @@ double ShiftRun::rolled_fatigue(const AgentRun& r, double f, const PersonTraits&
   CapacityState s{r.running ? r.truth_at_start.u : r.truth.u, f};
   double clock = r.free_since;
   if (r.running) {
-    const double d =
-        std::max(t - r.started, expected_duration(r, a, in_.tasks[r.current.task], f));
+    const double d = std::max(t - r.started, expected_duration(r, a, in_.tasks[r.current.task], f));
     s = after_busy(s, d, r.iota, traits, c);
     clock = r.started + d;
   }
@@ -456,11 +455,9 @@ std::size_t ShiftRun::choose(std::size_t k, double t) {
   // Ties between people go to the one whose workload would be closest to the target.
   std::optional<std::size_t> person;
   for (std::size_t a = 0; a < n; ++a) {
-    if (!is_human(a) ||
-        offered[a].expected_reward < best.expected_reward - scenario_.tolerance)
+    if (!is_human(a) || offered[a].expected_reward < best.expected_reward - scenario_.tolerance)
       continue;
-    if (!person ||
-        std::abs(u[a] - time_.u_target) < std::abs(u[*person] - time_.u_target))
+    if (!person || std::abs(u[a] - time_.u_target) < std::abs(u[*person] - time_.u_target))
       person = a;
   }
   return person && is_human(best.agent) ? *person : best.agent;
@@ -479,7 +476,8 @@ ShiftMetrics ShiftRun::finish(double) {
   m.missed = missed_;
   m.team_performance = percent(successes_, arrived_);
   m.human_share = percent(human_executed_, arrived_);
-  for (int q = 0; q < 4; ++q) m.human_success_by_quarter[q] = percent(quarter_successes_[q], quarter_tasks_[q]);
+  for (int q = 0; q < 4; ++q)
+    m.human_success_by_quarter[q] = percent(quarter_successes_[q], quarter_tasks_[q]);
   m.utilisation_at_start = starts_ > 0 ? u_sum_ / starts_ : kNaN;
   m.fatigue_rmse = filtered_starts_ > 0 ? std::sqrt(f_error_sum_ / filtered_starts_) : kNaN;
   double delay = 0;

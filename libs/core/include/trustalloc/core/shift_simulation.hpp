@@ -27,11 +27,11 @@ struct ShiftMetrics {
   double human_share = 0;       ///< tasks executed by humans / tasks
   /// Human successes / human tasks started in each quarter of the shift.
   std::array<double, 4> human_success_by_quarter{};
-  double utilisation_at_start = 0;  ///< humans' mean workload U when a task starts
-  double fatigue_rmse = 0;          ///< of F̂ at the start of humans' tasks (capacity methods)
-  double detection_minutes = 0;     ///< from a person's F reaching tired_at to F̂ doing so
-  double belief_offset = 0;       ///< humans' mean λ − belief centre at belief_offset_at
-  double belief_offset_raw = 0;   ///< the same for a learner fed the raw outcomes
+  double utilisation_at_start = 0;   ///< humans' mean workload U when a task starts
+  double fatigue_rmse = 0;           ///< of F̂ at the start of humans' tasks (capacity methods)
+  double detection_minutes = 0;      ///< from a person's F reaching tired_at to F̂ doing so
+  double belief_offset = 0;          ///< humans' mean λ − belief centre at belief_offset_at
+  double belief_offset_raw = 0;      ///< the same for a learner fed the raw outcomes
   std::vector<int> tasks_per_agent;  ///< assigned to each agent (executed or missed)
 };
 
