@@ -1,4 +1,6 @@
-# The only code that sees Fast DDS or IDL-generated types.
+# The only code that sees Fast DDS or IDL-generated types, and the DDS Security set-up: the
+# checks of a participant's credentials, and the making of a team's (issue_credentials.hpp, with
+# the openssl command run through libs/launch, which has no DDS).
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
@@ -28,6 +30,7 @@ add_library(trustalloc_dds
   src/security.cpp
   src/credentials.cpp
   src/handshake_watch.cpp
+  src/issue_credentials.cpp
 )
 add_library(trustalloc::dds ALIAS trustalloc_dds)
 target_include_directories(trustalloc_dds PUBLIC include)
@@ -35,5 +38,6 @@ target_compile_definitions(trustalloc_dds PRIVATE
   TRUSTALLOC_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/config/qos/trustalloc.xml")
 find_package(OpenSSL REQUIRED)  # the checks of DDS Security credentials (src/credentials.cpp)
 find_package(spdlog REQUIRED)   # HandshakeWatch logs its rejoins to the caller's logger
+find_package(fmt REQUIRED)      # the documents of src/issue_credentials.cpp
 target_link_libraries(trustalloc_dds PUBLIC trustalloc::core spdlog::spdlog PRIVATE trustalloc_idl fastrtps
-                                      OpenSSL::Crypto trustalloc_warnings)
+                                      OpenSSL::Crypto trustalloc::launch fmt::fmt trustalloc_warnings)

@@ -30,7 +30,7 @@ Action add_bench_negotiation(CLI::App& bench);
 Action add_negotiate(CLI::App& app);
 /// `trustalloc team run` and `trustalloc team status`.
 Action add_team(CLI::App& app);
-/// `trustalloc security init`.
+/// `trustalloc security init` and `security revoke`.
 Action add_security(CLI::App& app);
 /// `trustalloc rogue`: a forger on a team's domain, for tests of DDS Security.
 Action add_rogue(CLI::App& app);

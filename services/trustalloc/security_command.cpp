@@ -1,372 +1,32 @@
-// `trustalloc security init`: a team's DDS Security credentials, made with the openssl command
-// (docs/security.md). Two CAs (identity, permissions), a key and certificate per participant,
-// the signed governance document and signed least-privilege permissions per participant.
+// `trustalloc security init` and `security revoke`: the options of dds::issue_credentials and
+// dds::revoke_credentials (libs/dds, docs/security.md), and what they print.
 #include "commands.hpp"
-#include "trustalloc/launch/process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
-#include "trustalloc/dds/topics.hpp"
+#include "trustalloc/dds/issue_credentials.hpp"
 
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 
-#include <algorithm>
-#include <chrono>
-#include <ctime>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <optional>
-#include <sstream>
-#include <stdexcept>
 
 namespace trustalloc::cli {
-using namespace trustalloc::launch;  // the CLI drives the launch library
 namespace {
 
-namespace fs = std::filesystem;
-
-struct InitOptions {
-  std::string team;
-  std::string out;
-  int days = 365;
-  std::vector<std::string> only;
-  std::string organisation = "trustalloc";
-  std::string country = "ES";
-};
-
-// The participants that are not agents, with what they publish.
-const char* const kCoordinator = "coordinator";
-const char* const kStandby = "coordinator-standby";
-const char* const kTaskSource = "task-source";
-const char* const kStatus = "status";
-
-// The topics of each partition kind (dds::kTopics): the default partition's (the coordinator's
-// and the task source's), those sent to one agent each in to.<id> (only that agent may read
-// them), and those an agent publishes in its own partition agent.<id>.
-std::vector<std::string> topics_of(dds::Partition p,
-                                   std::optional<dds::Publisher> publisher = std::nullopt) {
-  std::vector<std::string> names;
-  for (const auto& t : dds::kTopics) {
-    if (t.partition == p && (!publisher || t.publisher == *publisher)) names.push_back(t.name);
-  }
-  return names;
-}
-const std::vector<std::string> kCoordinatorTopics = topics_of(dds::Partition::Shared);
-const std::vector<std::string> kDirectTopics = topics_of(dds::Partition::Direct);
-const std::vector<std::string> kAgentTopics = topics_of(dds::Partition::Agent);
-const std::string kStatusTopic = dds::topic_name(dds::Topic::CoordinatorStatus);
-
-// Runs openssl with `args` (no shell), its output appended to `log`; throws on failure.
-void openssl(const std::vector<std::string>& args, const fs::path& log) {
-  Child c = spawn("openssl", "openssl", args, log, true);
-  reap(c, true);
-  if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) {
-    std::string line = "openssl";
-    for (const auto& a : args) line += " " + a;
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string tail = text.str();
-    if (tail.size() > 600) tail = tail.substr(tail.size() - 600);
-    throw std::runtime_error("security init: `" + line + "` failed:\n" + tail);
-  }
-}
-
-void write(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("security init: cannot write " + file.string());
-}
-
-// "/C=ES/O=trustalloc/CN=alice" for openssl -subj, "CN=alice, O=trustalloc, C=ES" (RFC 2253
-// order: Fast DDS fails with only "initialization error" on any other) for permissions.
-std::string subj(const InitOptions& o, const std::string& cn) {
-  return "/C=" + o.country + "/O=" + o.organisation + "/CN=" + cn;
-}
-std::string rfc2253(const InitOptions& o, const std::string& cn) {
-  return "CN=" + cn + ", O=" + o.organisation + ", C=" + o.country;
-}
-
-std::string utc(std::chrono::system_clock::time_point t) {
-  const std::time_t time = std::chrono::system_clock::to_time_t(t);
-  std::tm tm{};
-  gmtime_r(&time, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
-  return text;
-}
-
-std::string topics(const std::vector<std::string>& names, const char* indent) {
-  std::string x;
-  for (const auto& n : names) x += fmt::format("{}  <topic>{}</topic>\n", indent, n);
-  return x;
-}
-
-// One <publish> or <subscribe> criteria: topics, in the default partition or in `partition`.
-std::string criteria(const char* kind, const std::vector<std::string>& names,
-                     const std::string& partition = {}) {
-  if (names.empty()) return "";
-  const char* in = "          ";
-  std::string x =
-      fmt::format("        <{}>\n{}<topics>\n{}{}</topics>\n", kind, in, topics(names, in), in);
-  if (!partition.empty()) {
-    x += fmt::format("{}<partitions>\n{}  <partition>{}</partition>\n{}</partitions>\n", in, in,
-                     partition, in);
-  }
-  return x + fmt::format("        </{}>\n", kind);
-}
-
-std::string governance_xml() {
-  return R"(<?xml version="1.0" encoding="UTF-8"?>
-<!-- trustalloc: written by `trustalloc security init` (docs/security.md). Every domain, every
-     topic: only authenticated participants join, discovery, liveliness and data are encrypted,
-     reading and writing need a grant in the participant's permissions. Every submessage and
-     every payload is encrypted; the RTPS message as a whole is not (rtps_protection_kind NONE):
-     Fast DDS 2.9.1 leaves too little room for that encryption in a full message, fails to send
-     it and at the boundary aborts the process (docs/security.md, known limits). -->
-<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
-  <domain_access_rules>
-    <domain_rule>
-      <domains>
-        <id_range><min>0</min><max>232</max></id_range>
-      </domains>
-      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
-      <enable_join_access_control>true</enable_join_access_control>
-      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
-      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>NONE</rtps_protection_kind>
-      <topic_access_rules>
-        <topic_rule>
-          <topic_expression>*</topic_expression>
-          <enable_discovery_protection>true</enable_discovery_protection>
-          <enable_liveliness_protection>true</enable_liveliness_protection>
-          <enable_read_access_control>true</enable_read_access_control>
-          <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
-        </topic_rule>
-      </topic_access_rules>
-    </domain_rule>
-  </domain_access_rules>
-</dds>
-)";
-}
-
-// Least privilege (docs/security.md): what `name` may publish and read.
-std::string permissions_xml(const InitOptions& o, const std::string& name, bool is_agent) {
-  std::string rules;
-  if (name == kCoordinator || name == kStandby) {
-    rules = criteria("publish", kCoordinatorTopics) + criteria("subscribe", kCoordinatorTopics) +
-            criteria("publish", kDirectTopics, "to.*") +
-            criteria("subscribe", kAgentTopics, "agent.*");
-  } else if (name == kTaskSource) {
-    rules = criteria("publish", topics_of(dds::Partition::Shared, dds::Publisher::TaskSource)) +
-            criteria("subscribe", {kStatusTopic});
-  } else if (name == kStatus) {
-    rules =
-        criteria("subscribe", {kStatusTopic}) +
-        criteria("subscribe",
-                 {dds::topic_name(dds::Topic::AgentStatus), dds::topic_name(dds::Topic::Beliefs)},
-                 "agent.*");
-  } else if (is_agent) {
-    const auto heard = topics_of(dds::Partition::Shared, dds::Publisher::Coordinator);
-    rules = criteria("publish", kAgentTopics, "agent." + name) + criteria("subscribe", heard) +
-            criteria("subscribe", kDirectTopics, "to." + name) +
-            criteria("subscribe", kAgentTopics, "agent.*");
-  }
-  const auto now = std::chrono::system_clock::now();
-  const auto day = std::chrono::hours(24);
-  return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>
-<!-- trustalloc: the permissions of {name}, written by `trustalloc security init`. -->
-<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_permissions.xsd">
-  <permissions>
-    <grant name="{name}">
-      <subject_name>{subject}</subject_name>
-      <validity>
-        <not_before>{from}</not_before>
-        <not_after>{until}</not_after>
-      </validity>
-      <allow_rule>
-        <domains>
-          <id_range><min>0</min><max>232</max></id_range>
-        </domains>
-{rules}      </allow_rule>
-      <default>DENY</default>
-    </grant>
-  </permissions>
-</dds>
-)",
-                     fmt::arg("name", name), fmt::arg("subject", rfc2253(o, name)),
-                     fmt::arg("from", utc(now - day)), fmt::arg("until", utc(now + o.days * day)),
-                     fmt::arg("rules", rules));
-}
-
-void new_key(const fs::path& key, const fs::path& log) {
-  openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out",
-           key.string()},
-          log);
-  fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
-}
-
-void sign(const fs::path& xml, const fs::path& p7s, const fs::path& ca, const fs::path& ca_key,
-          const fs::path& log) {
-  openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer",
-           ca.string(), "-inkey", ca_key.string()},
-          log);
-}
-
-// The team's agents, checked: no agent takes a service's name, every id can be a common name.
-std::vector<std::string> checked_agents(const Scenario& team) {
-  std::vector<std::string> agents;
-  for (const auto& a : team.agents) {
-    for (const char* reserved : {kCoordinator, kStandby, kTaskSource, kStatus}) {
-      if (a.id == reserved)
-        throw std::runtime_error("security init: an agent is called '" + a.id +
-                                 "', a name the services use");
-    }
-    if (a.id.find_first_of(",=+<>#;\"\\/ ") != std::string::npos) {
-      throw std::runtime_error("security init: agent id '" + a.id +
-                               "' cannot be a certificate's common name");
-    }
-    agents.push_back(a.id);
-  }
-  return agents;
-}
-
-// The two CAs and the files of the team's authorities.
-struct Authorities {
-  fs::path identity_ca, identity_key, permissions_ca, permissions_key;
-};
-
-// New CAs and the signed governance; with --only, the CAs already there.
-Authorities authorities(const InitOptions& o, const fs::path& out, const fs::path& ca_dir,
-                        const fs::path& log) {
-  const Authorities a{out / "identity_ca.pem", ca_dir / "identity_ca_key.pem",
-                      out / "permissions_ca.pem", ca_dir / "permissions_ca_key.pem"};
-  if (!o.only.empty()) {
-    for (const auto& f : {a.identity_ca, a.identity_key, a.permissions_ca, a.permissions_key}) {
-      if (!fs::exists(f))
-        throw std::runtime_error("security init --only: " + f.string() +
-                                 " missing (run init without --only first)");
-    }
-    return a;
-  }
-  const int ca_days = std::max(o.days, 1);
-  for (const auto& [cert, key, cn] :
-       {std::tuple{a.identity_ca, a.identity_key, "trustalloc identity CA"},
-        std::tuple{a.permissions_ca, a.permissions_key, "trustalloc permissions CA"}}) {
-    new_key(key, log);
-    openssl({"req", "-x509", "-new", "-sha256", "-key", key.string(), "-out", cert.string(),
-             "-days", std::to_string(ca_days), "-subj", subj(o, cn)},
-            log);
-  }
-  write(out / "governance.xml", governance_xml());
-  sign(out / "governance.xml", out / "governance.p7s", a.permissions_ca, a.permissions_key, log);
-  return a;
-}
-
-// A participant's key, certificate (serial `serial`) and signed permissions in out/<name>/.
-void issue_credentials(const InitOptions& o, const fs::path& out, const Authorities& a,
-                       const std::string& name, bool is_agent, std::uint64_t serial,
-                       const fs::path& log) {
-  const fs::path dir = out / name;
-  fs::create_directories(dir);
-  new_key(dir / "key.pem", log);
-  openssl({"req", "-new", "-sha256", "-key", (dir / "key.pem").string(), "-out",
-           (dir / "cert.csr").string(), "-subj", subj(o, name)},
-          log);
-  openssl(
-      {"x509", "-req", "-sha256", "-in", (dir / "cert.csr").string(), "-CA", a.identity_ca.string(),
-       "-CAkey", a.identity_key.string(), "-set_serial", std::to_string(serial), "-days",
-       std::to_string(o.days), "-out", (dir / "cert.pem").string()},
-      log);
-  fs::remove(dir / "cert.csr");
-  write(dir / "permissions.xml", permissions_xml(o, name, is_agent));
-  sign(dir / "permissions.xml", dir / "permissions.p7s", a.permissions_ca, a.permissions_key, log);
-}
-
-int run_init(const InitOptions& o) {
-  const std::vector<std::string> agents = checked_agents(config::load_scenario(o.team));
-  std::vector<std::string> everyone = agents;
-  for (const char* p : {kCoordinator, kStandby, kTaskSource, kStatus}) everyone.push_back(p);
-  for (const auto& id : o.only) {
-    if (std::find(everyone.begin(), everyone.end(), id) == everyone.end()) {
-      throw std::runtime_error("security init: --only " + id + ": not a participant of " + o.team);
-    }
-  }
-  const fs::path out(o.out);
-  const fs::path ca_dir = out / "ca";
-  fs::create_directories(ca_dir);
-  fs::permissions(ca_dir, fs::perms::owner_all);
-  const fs::path log = out / "openssl.log";
-  write(log, "");
-  const Authorities a = authorities(o, out, ca_dir, log);
-  const auto& issue = o.only.empty() ? everyone : o.only;
-  std::uint64_t serial = static_cast<std::uint64_t>(
-      std::chrono::system_clock::now().time_since_epoch().count() / 1000);
-  for (const auto& name : issue) {
-    const bool is_agent = std::find(agents.begin(), agents.end(), name) != agents.end();
-    issue_credentials(o, out, a, name, is_agent, ++serial, log);
-  }
-  std::cout << fmt::format("security init: {} participant(s) in {}: {}\n", issue.size(),
-                           out.string(), fmt::join(issue, ", "));
+int run_init(const dds::CredentialsOptions& o) {
+  const dds::IssuedCredentials issued = dds::issue_credentials(config::load_scenario(o.team), o);
+  std::cout << fmt::format("security init: {} participant(s) in {}: {}\n",
+                           issued.participants.size(), o.out, fmt::join(issued.participants, ", "));
   if (o.only.empty()) {
     std::cout
-        << "the CA keys are in " << ca_dir.string()
+        << "the CA keys are in " << issued.ca_dir.string()
         << "/: keep them off the team's machines (they are needed only to issue credentials)\n";
   }
   return kOk;
 }
 
-struct RevokeOptions {
-  std::string credentials;
-  std::vector<std::string> ids;
-  int days = 365;
-};
-
-// `security revoke`: the identity CA revokes the members' certificates and signs a new list,
-// DIR/identity_crl.pem, that every service then loads (libs/dds: a revoked member's handshakes
-// fail against it; a revoked member of its own fails at startup). openssl's CA database lives
-// in DIR/ca/ beside the CA keys.
-int run_revoke(const RevokeOptions& o) {
-  const fs::path dir(o.credentials);
-  const fs::path ca_dir = dir / "ca";
-  const fs::path identity_ca = dir / "identity_ca.pem",
-                 identity_key = ca_dir / "identity_ca_key.pem";
-  for (const auto& f : {identity_ca, identity_key}) {
-    if (!fs::exists(f))
-      throw std::runtime_error("security revoke: " + f.string() +
-                               " missing (the CA of `security init`)");
-  }
-  for (const auto& id : o.ids) {
-    if (!fs::exists(dir / id / "cert.pem")) {
-      throw std::runtime_error("security revoke: " + (dir / id / "cert.pem").string() +
-                               " missing: no member '" + id + "'");
-    }
-  }
-  const fs::path log = dir / "openssl.log";
-  const fs::path index = ca_dir / "index.txt", crlnumber = ca_dir / "crlnumber",
-                 config = ca_dir / "revoke.cnf";
-  if (!fs::exists(index)) write(index, "");
-  if (!fs::exists(crlnumber)) write(crlnumber, "01\n");
-  write(config, "[ ca ]\ndefault_ca = trustalloc\n[ trustalloc ]\ndatabase = " + index.string() +
-                    "\ncrlnumber = " + crlnumber.string() +
-                    "\ndefault_md = sha256\nunique_subject = no\n");
-  for (const auto& id : o.ids) {
-    openssl({"ca", "-batch", "-config", config.string(), "-keyfile", identity_key.string(), "-cert",
-             identity_ca.string(), "-revoke", (dir / id / "cert.pem").string()},
-            log);
-  }
-  const fs::path crl = dir / "identity_crl.pem";
-  openssl({"ca", "-batch", "-config", config.string(), "-keyfile", identity_key.string(), "-cert",
-           identity_ca.string(), "-gencrl", "-crldays", std::to_string(std::max(o.days, 1)), "-out",
-           crl.string()},
-          log);
+int run_revoke(const dds::RevocationOptions& o) {
+  const auto crl = dds::revoke_credentials(o);
   std::cout << fmt::format(
       "security revoke: {} revoked; {} now lists every certificate revoked so far.\n"
       "Copy it into the credentials directory of every member and restart them: from then "
@@ -381,7 +41,7 @@ Action add_security(CLI::App& app) {
   CLI::App* security =
       app.add_subcommand("security", "DDS Security credentials of a team (docs/security.md)");
   security->require_subcommand(1);
-  auto o = std::make_shared<InitOptions>();
+  auto o = std::make_shared<dds::CredentialsOptions>();
   CLI::App* init =
       security->add_subcommand("init",
                                "Create the identity and permissions CAs, a key and certificate per "
@@ -400,7 +60,7 @@ Action add_security(CLI::App& app) {
       "--only", o->only,
       "Reissue only these participants' key, certificate and permissions with the existing CAs "
       "(repeatable)");
-  auto r = std::make_shared<RevokeOptions>();
+  auto r = std::make_shared<dds::RevocationOptions>();
   CLI::App* revoke = security->add_subcommand(
       "revoke",
       "Revoke members' certificates with the identity CA of `security init` and write the signed "
