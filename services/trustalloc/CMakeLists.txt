@@ -1,6 +1,6 @@
 # The `trustalloc` command line: simulate, converge, bench, team, negotiate, security, rogue.
-# Command wiring: options, parsing, printing, exit codes. The benches are libs/bench, `team run`
-# is libs/launch.
+# Command wiring: options, parsing, printing, exit codes. The benches, `rogue` and the listening
+# of `team status` are libs/bench, `team run` is libs/launch, `security` libs/dds.
 add_executable(trustalloc
   main.cpp
   bench_command.cpp

@@ -28,7 +28,8 @@ class Progress {
 /// The default scenario for a command, resolved against the source tree the binary came from.
 std::string default_scenario(const std::string& file_name);
 
-/// A bench's options (libs/bench) as its subcommand fills them, and `--json`.
+/// The options of a libs/bench function (a bench, `rogue`, `team status`) as its subcommand
+/// fills them, and `--json`.
 template <typename Options>
 struct BenchCommand {
   Options bench;

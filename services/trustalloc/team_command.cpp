@@ -1,9 +1,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 
-#include "trustalloc/config/scenario_loader.hpp"
-#include "trustalloc/core/team_beliefs.hpp"
-#include "trustalloc/dds/bus.hpp"
+#include "trustalloc/bench/team_status.hpp"
 #include "trustalloc/launch/adversaries.hpp"
 #include "trustalloc/launch/fault_injection.hpp"
 #include "trustalloc/launch/team_run.hpp"
@@ -12,94 +10,14 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <chrono>
 #include <iostream>
 #include <memory>
-#include <mutex>
-#include <thread>
 
 namespace trustalloc::cli {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-struct TeamStatusOptions {
-  std::string scenario;
-  int domain = 0;
-  std::string transport = "default";
-  double seconds = 3.0;
-  bool json = false;
-  std::string discovery_server;
-};
-
-// What `team status` heard of a running team.
-struct Heard {
-  std::vector<std::optional<AgentStatus>> status;
-  std::vector<std::optional<BeliefSnapshot>> beliefs;
-  std::optional<CoordinatorStatus> coordinator;
-  int lost = 0;
-  std::optional<AgentIndex>
-      viewer;  // the first robot that reported: whose learned bounds are shown
-};
-
-// Listens until the coordinator and every agent have been heard, or `seconds` are up (discovery
-// of a new participant can take a few hundred milliseconds on a busy machine).
-Heard listen(const Scenario& scenario, dds::Bus& bus, double seconds) {
-  const std::size_t n = scenario.agents.size();
-  // Shared with the handlers, which may still run while the bus is being deleted.
-  struct Shared {
-    std::mutex mutex;
-    Heard heard;
-  };
-  auto shared = std::make_shared<Shared>();
-  shared->heard.status.resize(n);
-  shared->heard.beliefs.resize(n);
-  bus.on_agent_status([shared](const AgentStatus& s) {
-    std::lock_guard<std::mutex> l(shared->mutex);
-    shared->heard.status[s.agent] = s;
-  });
-  // Every agent sends its full beliefs to a reader that joins (this one); deltas apply on top.
-  bus.on_beliefs([shared](const BeliefUpdate& u) {
-    std::lock_guard<std::mutex> l(shared->mutex);
-    auto& held = shared->heard.beliefs[u.agent];
-    if (!held && !u.full) return;
-    if (!held) held.emplace();
-    apply_update(u, *held);
-  });
-  bus.on_coordinator_status([shared](const CoordinatorStatus& s) {
-    std::lock_guard<std::mutex> l(shared->mutex);
-    shared->heard.coordinator = s;
-  });
-  bus.on_agent_lost([shared](const std::string&, std::optional<AgentIndex>) {
-    std::lock_guard<std::mutex> l(shared->mutex);
-    ++shared->heard.lost;
-  });
-  const Heard& h = shared->heard;
-  auto all = [&] {
-    return h.coordinator &&
-           std::all_of(h.status.begin(), h.status.end(),
-                       [](const auto& s) { return s.has_value(); }) &&
-           std::all_of(h.beliefs.begin(), h.beliefs.end(),
-                       [](const auto& b) { return b.has_value(); });
-  };
-  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
-  while (Clock::now() < deadline) {
-    {
-      std::lock_guard<std::mutex> l(shared->mutex);
-      if (all()) break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  std::lock_guard<std::mutex> l(shared->mutex);
-  Heard copy = h;
-  for (AgentIndex a = 0; a < n && !copy.viewer; ++a) {
-    if (scenario.agents[a].kind == AgentKind::Robot && copy.beliefs[a]) copy.viewer = a;
-  }
-  return copy;
-}
-
-nlohmann::ordered_json status_json(const Scenario& scenario, const Heard& h, int domain) {
+nlohmann::ordered_json status_json(const bench::TeamStatus& h, int domain) {
+  const Scenario& scenario = h.scenario;
   nlohmann::ordered_json agents = nlohmann::ordered_json::object();
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
     nlohmann::ordered_json e = {{"kind", to_string(scenario.agents[a].kind)},
@@ -125,7 +43,8 @@ nlohmann::ordered_json status_json(const Scenario& scenario, const Heard& h, int
   return out;
 }
 
-void print_status(const Scenario& scenario, const Heard& h, int domain) {
+void print_status(const bench::TeamStatus& h, int domain) {
+  const Scenario& scenario = h.scenario;
   std::cout << fmt::format("team {} on domain {}\n", scenario.name, domain);
   if (h.coordinator) {
     std::cout << fmt::format("coordinator: {} tasks published, {} completed, {} pending{}\n",
@@ -153,22 +72,12 @@ void print_status(const Scenario& scenario, const Heard& h, int domain) {
   }
 }
 
-int run_status(const TeamStatusOptions& o) {
-  const auto file = config::load_scenario_file(o.scenario);
-  const Scenario& scenario = file.scenario;
-  dds::BusOptions bus_options;
-  bus_options.domain = o.domain;
-  bus_options.participant_name = "trustalloc-status";
-  bus_options.transport = o.transport == "udp" ? dds::Transport::Udp : dds::Transport::Default;
-  bus_options.discovery_server = o.discovery_server;
-  // A secured team is read with the `status` credentials of its scenario's directory.
-  bus_options.security.credentials = file.deployment.credentials();
-  dds::Bus bus(scenario, bus_options, nullptr);
-  const Heard heard = listen(scenario, bus, o.seconds);
-  if (o.json) {
-    std::cout << status_json(scenario, heard, o.domain).dump(2) << "\n";
+int run_status(const BenchCommand<bench::TeamStatusOptions>& c) {
+  const bench::TeamStatus heard = bench::team_status(c.bench);
+  if (c.json) {
+    std::cout << status_json(heard, c.bench.domain).dump(2) << "\n";
   } else {
-    print_status(scenario, heard, o.domain);
+    print_status(heard, c.bench.domain);
   }
   return kOk;
 }
@@ -233,7 +142,8 @@ Action add_team(CLI::App& app) {
       "--discovery-server", run->discovery_server,
       "Run fast-discovery-server (on host 0 with --hosts) and make every service its client "
       "instead of discovering by multicast");
-  auto status = std::make_shared<TeamStatusOptions>();
+  auto status_command = std::make_shared<BenchCommand<bench::TeamStatusOptions>>();
+  bench::TeamStatusOptions* status = &status_command->bench;
   CLI::App* status_cmd = team->add_subcommand(
       "status", "Show a running team: agents, liveliness, load, learned bounds");
   status_cmd->add_option("--scenario", status->scenario, "Team scenario file")
@@ -247,12 +157,12 @@ Action add_team(CLI::App& app) {
       ->check(CLI::IsMember({"default", "udp"}));
   status_cmd->add_option("--seconds", status->seconds, "Longest time to listen for the team")
       ->capture_default_str();
-  status_cmd->add_flag("--json", status->json, "Print one JSON object");
+  status_cmd->add_flag("--json", status_command->json, "Print one JSON object");
   status_cmd->add_option(
       "--discovery-server", status->discovery_server,
       "IPv4:PORT of the team's Fast DDS discovery server (default: multicast discovery)");
-  return [run, status, run_cmd] {
-    return run_cmd->parsed() ? run_and_report(*run) : run_status(*status);
+  return [run, status_command, run_cmd] {
+    return run_cmd->parsed() ? run_and_report(*run) : run_status(*status_command);
   };
 }
 
