@@ -133,9 +133,9 @@ class ShiftRun {
   double project(std::size_t a, Projection& p, std::size_t task, double t) const;
   double expected_reward(std::size_t a, const Vector& task, double t, double& u_start,
                          double& f_start);
-  double rolled_fatigue(const AgentRun& r, double f, const PersonTraits& traits, double t,
+  double rolled_fatigue(std::size_t a, double f, const PersonTraits& traits, double t,
                         double& start, double& u) const;
-  double expected_duration(const AgentRun& r, std::size_t a, const Vector& task, double f) const;
+  double expected_duration(std::size_t a, const Vector& task, double f) const;
   double true_probability(std::size_t a, const Vector& task, CapacityState s) const;
   bool is_human(std::size_t a) const { return scenario_.agents[a].kind == AgentKind::Human; }
   double nominal(std::size_t a, const Vector& task) const;
@@ -362,8 +362,7 @@ void ShiftRun::snapshot_beliefs() {
   }
 }
 
-double ShiftRun::expected_duration(const AgentRun&, std::size_t a, const Vector& task,
-                                   double f) const {
+double ShiftRun::expected_duration(std::size_t a, const Vector& task, double f) const {
   const double d0 = nominal(a, task);
   return is_human(a) ? expected_human_duration(time_.capacity, d0, f) : d0;
 }
@@ -371,14 +370,14 @@ double ShiftRun::expected_duration(const AgentRun&, std::size_t a, const Vector&
 // Rolls a hypothesis (fatigue f at the agent's last event, `traits`) forward over what the agent
 // is doing and holds, with expected durations, to when it could start a task arriving at t.
 // Returns the fatigue then; `start` and `u` are that moment and the workload.
-double ShiftRun::rolled_fatigue(const AgentRun& r, double f, const PersonTraits& traits, double t,
+double ShiftRun::rolled_fatigue(std::size_t a, double f, const PersonTraits& traits, double t,
                                 double& start, double& u) const {
   const CapacityParams& c = time_.capacity;
-  const std::size_t a = static_cast<std::size_t>(&r - agents_.data());
+  const AgentRun& r = agents_[a];
   CapacityState s{r.running ? r.truth_at_start.u : r.truth.u, f};
   double clock = r.free_since;
   if (r.running) {
-    const double d = std::max(t - r.started, expected_duration(r, a, in_.tasks[r.current.task], f));
+    const double d = std::max(t - r.started, expected_duration(a, in_.tasks[r.current.task], f));
     s = after_busy(s, d, r.iota, traits, c);
     clock = r.started + d;
   }
@@ -387,7 +386,7 @@ double ShiftRun::rolled_fatigue(const AgentRun& r, double f, const PersonTraits&
     if (st - job.arrival > time_.max_wait) continue;  // it will be missed: takes no time
     s = after_idle(s, st - clock, traits, c);
     const Vector& task = in_.tasks[job.task];
-    const double d = expected_duration(r, a, task, s.f);
+    const double d = expected_duration(a, task, s.f);
     s = after_busy(s, d, intensity(c, task), traits, c);
     clock = st + d;
   }
@@ -410,13 +409,13 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
   switch (method_.kind) {
     case MethodKind::Oracle: {
       const double f0 = r.running ? r.truth_at_start.f : r.truth.f;
-      const double f = rolled_fatigue(r, is_human(a) ? f0 : 0.0, r.traits, t, start, u_start);
+      const double f = rolled_fatigue(a, is_human(a) ? f0 : 0.0, r.traits, t, start, u_start);
       f_start = is_human(a) ? f : 0.0;
       if (start - t > time_.max_wait) return e_of(0.0);
       return e_of(true_probability(a, task, {u_start, f_start}));
     }
     case MethodKind::Queue:
-      rolled_fatigue(r, 0.0, PersonTraits{}, t, start, u_start);
+      rolled_fatigue(a, 0.0, PersonTraits{}, t, start, u_start);
       return e_of(start - t > time_.max_wait ? 0.0 : r.model->trust(task));
     case MethodKind::CapacityPopulation:
     case MethodKind::Capacity:
@@ -426,14 +425,14 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
       return e_of(r.model->trust(task));
   }
   if (!r.filter) {  // a robot
-    rolled_fatigue(r, 0.0, PersonTraits{}, t, start, u_start);
+    rolled_fatigue(a, 0.0, PersonTraits{}, t, start, u_start);
     return e_of(start - t > time_.max_wait ? 0.0 : r.model->trust(task));
   }
   double tau = 0, added = 0, u_mean = 0;
   const double iota = intensity(c, task);
   for (const auto& p : r.filter->particles()) {
     double u = 0;
-    const double f = rolled_fatigue(r, p.f, p.traits, t, start, u);
+    const double f = rolled_fatigue(a, p.f, p.traits, t, start, u);
     u_mean += p.weight * u;
     f_start += p.weight * f;
     if (start - t > time_.max_wait) continue;
@@ -459,7 +458,7 @@ double ShiftRun::project(std::size_t a, Projection& p, std::size_t task, double 
   const PersonTraits& traits = agents_[a].traits;
   if (is_human(a)) p.state = after_idle(p.state, start - p.free_at, traits, c);
   const double q = true_probability(a, x, p.state);
-  const double d = expected_duration(agents_[a], a, x, p.state.f);
+  const double d = expected_duration(a, x, p.state.f);
   if (is_human(a)) p.state = after_busy(p.state, d, intensity(c, x), traits, c);
   p.free_at = start + d;
   return q * rs + (1.0 - q) * rf - cost;
@@ -474,7 +473,7 @@ std::size_t ShiftRun::choose_ahead(std::size_t k, double t) {
     const AgentRun& r = agents_[a];
     double start = t, u = 0;
     const double f0 = is_human(a) ? (r.running ? r.truth_at_start.f : r.truth.f) : 0.0;
-    const double f = rolled_fatigue(r, f0, r.traits, t, start, u);
+    const double f = rolled_fatigue(a, f0, r.traits, t, start, u);
     now[a] = {start, {u, is_human(a) ? f : 0.0}};
   }
   const std::size_t end =
