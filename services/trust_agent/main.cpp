@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
   std::optional<service::PersonAnswers> person;
   if (interactive || from_stdin) {
-    person.emplace(loop, node, me.id, interactive);
+    person.emplace(loop, node, scenario, me.id, interactive);
     options.execute = [&](const Assignment& task) { person->ask(task); };
   }
   std::unique_ptr<node::AgentNode> agent;

@@ -4,26 +4,33 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace {
 
 // Runs the team of `scenario_file` (tests/system/data) on `domain`: `person` reads `answers`
-// (printf format) from its stdin, every agent in `others` is simulated; returns the summary.
+// (printf format) from its stdin (`mode`: --outcomes-from-stdin or --interactive), every agent
+// in `others` is simulated; returns the summary. The person's output is in `dir`/PERSON.log.
 nlohmann::json run_with_answers(const std::string& scenario_file, int domain,
                                 const std::string& person, const std::string& answers,
-                                const std::vector<std::string>& others, const std::string& name) {
+                                const std::vector<std::string>& others, const std::string& name,
+                                const std::string& mode = "--outcomes-from-stdin",
+                                std::filesystem::path* out_dir = nullptr) {
   const std::string bin = TRUSTALLOC_BIN_DIR;
   const std::string scenario =
       std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/" + scenario_file;
   const auto dir = trustalloc::test::scratch_dir(name);
+  if (out_dir) *out_dir = dir;
   const auto summary = (dir / "summary.json").string();
   const std::string flags = " --scenario " + scenario + " --domain " + std::to_string(domain);
   const std::string log = " >" + dir.string() + "/";
   // The agent's stdin is the pipe, kept on fd 3: a background job's stdin is /dev/null before
   // its own redirections apply.
   std::string command = "printf '" + answers + "' | sh -c 'exec 3<&0; " + bin + "/trust-agent" +
-                        flags + " --agent " + person + " --outcomes-from-stdin <&3" + log + person +
+                        flags + " --agent " + person + " " + mode + " <&3" + log + person +
                         ".log 2>&1 & P=$!; ";
   for (const auto& other : others) {
     command += bin + "/trust-agent" + flags + " --agent " + other + " </dev/null" + log + other +
@@ -76,4 +83,21 @@ TEST(StdinAgent, ARefusedTaskGoesToTheRobotAndIsCounted) {
   EXPECT_EQ(s["assignments"][2]["success"], false);
   EXPECT_EQ(s["assignments"][4]["success"], true);
   EXPECT_EQ(s["agents"]["pat"]["successes"], 2);
+}
+
+// At the terminal the person sees the scenario's names for the dimensions and what each task is.
+TEST(StdinAgent, ThePromptNamesTheDimensionsAndTheTask) {
+  std::filesystem::path dir;
+  const auto s = run_with_answers("named-tasks.yaml", 134, "pat", "s\\nf\\ns\\n", {},
+                                  "interactive-prompt", "--interactive", &dir);
+  EXPECT_EQ(s["tasks_completed"], 3);
+  std::ifstream in(dir / "pat.log");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(log.find("pat: task 0 (sort the returns) needs precision 0.20, reach 0.30"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("pat: task 1 (label the pallets) needs precision 0.40, reach 0.10"),
+            std::string::npos);
+  EXPECT_NE(log.find("pat: task 2 (sort the returns) needs"), std::string::npos);  // cycled
+  EXPECT_NE(log.find("[r]efuse the task"), std::string::npos);
 }

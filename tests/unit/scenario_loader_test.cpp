@@ -254,3 +254,33 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_DOUBLE_EQ(s.methods[3].threshold_offset[0][1], 0.1);
   EXPECT_DOUBLE_EQ(s.methods[4].threshold_offset[0][1], -0.1);
 }
+
+TEST(ScenarioLoader, ReadsDimensionNamesAndWhatEachListedTaskIs) {
+  const std::string text = R"(name: named
+dimensions: 2
+dimension_names: [precision, strength]
+tasks: {count: 3, distribution: list, file: described-tasks.csv}
+outcome: {model: logistic}
+reward: {success: {weights: 0.5}}
+agents:
+  - {id: r1, kind: robot, capabilities: [0.5, 0.5], cost: {weights: 0.1}}
+)";
+  const Scenario s = trustalloc::config::parse_scenario(text, "named.yaml", kData);
+  ASSERT_EQ(s.dimension_names.size(), 2u);
+  EXPECT_EQ(s.dimension_names[1], "strength");
+  ASSERT_EQ(s.task_descriptions.size(), 3u);
+  EXPECT_EQ(s.task_descriptions[0], "lift the crate onto shelf B");
+  EXPECT_EQ(s.task_descriptions[1], "");
+  EXPECT_EQ(s.task_descriptions[2], "weld the frame");
+  ASSERT_EQ(s.tasks.tasks().size(), 3u);
+  EXPECT_DOUBLE_EQ(s.tasks.tasks()[2][1], 0.9);
+  // One name too few, and a name twice.
+  const std::string head = text.substr(0, text.find("dimension_names"));
+  const std::string tail = text.substr(text.find("tasks:"));
+  EXPECT_THROW(trustalloc::config::parse_scenario(head + "dimension_names: [precision]\n" + tail,
+                                                  "named.yaml", kData),
+               ConfigError);
+  EXPECT_THROW(trustalloc::config::parse_scenario(head + "dimension_names: [a, a]\n" + tail,
+                                                  "named.yaml", kData),
+               ConfigError);
+}

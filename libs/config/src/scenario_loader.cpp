@@ -34,9 +34,11 @@ LinearForm parse_form(const YamlNode& node, int n) {
   return f;
 }
 
-// Tasks from a CSV-like file: one task a line, numbers separated by commas or spaces; '#'
-// starts a comment.
-std::vector<Vector> read_task_list(const YamlNode& at, const std::string& path, int n) {
+// Tasks from a CSV-like file: one task a line, numbers separated by commas or spaces, then
+// optionally '|' and what the task is; '#' starts a comment. `descriptions`: one per task ("" for
+// none).
+std::vector<Vector> read_task_list(const YamlNode& at, const std::string& path, int n,
+                                   std::vector<std::string>& descriptions) {
   std::ifstream in(path);
   if (!in) at.fail("a readable task list file", "'" + path + "' cannot be opened");
   std::vector<Vector> tasks;
@@ -45,6 +47,14 @@ std::vector<Vector> read_task_list(const YamlNode& at, const std::string& path, 
   while (std::getline(in, line)) {
     ++number;
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::string description;
+    if (auto bar = line.find('|'); bar != std::string::npos) {
+      description = line.substr(bar + 1);
+      line.resize(bar);
+      const auto first = description.find_first_not_of(" \t");
+      const auto last = description.find_last_not_of(" \t\r");
+      description = first == std::string::npos ? "" : description.substr(first, last - first + 1);
+    }
     for (char& c : line) {
       if (c == ',' || c == ';' || c == '\t') c = ' ';
     }
@@ -67,12 +77,29 @@ std::vector<Vector> read_task_list(const YamlNode& at, const std::string& path, 
                         "a task that " + *e);
     }
     tasks.push_back(std::move(task));
+    descriptions.push_back(std::move(description));
   }
   if (tasks.empty()) at.fail("a task list file with at least one task", "an empty file");
   return tasks;
 }
 
-TaskGenerator parse_tasks(const YamlNode& node, int n, const std::string& base_dir, int& count) {
+// dimension_names: one short, distinct name per dimension.
+std::vector<std::string> parse_dimension_names(const YamlNode& node, int n) {
+  std::vector<std::string> names;
+  for (const YamlNode& item : node.items()) {
+    std::string name = item.text();
+    if (name.empty() || name.size() > 63) item.fail("a name of 1 to 63 characters");
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      item.fail("a name not used by another dimension", "'" + name + "' again");
+    names.push_back(std::move(name));
+  }
+  if (static_cast<int>(names.size()) != n)
+    node.fail("a list of " + std::to_string(n) + " names", std::to_string(names.size()) + " names");
+  return names;
+}
+
+TaskGenerator parse_tasks(const YamlNode& node, int n, const std::string& base_dir, int& count,
+                          std::vector<std::string>& descriptions) {
   node.allow_only({"count", "distribution", "sigma", "file"});
   count =
       static_cast<int>(node.required("count", "the number of tasks per run").integer(1, 10000000));
@@ -89,7 +116,11 @@ TaskGenerator parse_tasks(const YamlNode& node, int n, const std::string& base_d
     const YamlNode file = node.required("file", "a task list file, relative to the scenario");
     fs::path p = file.text();
     if (p.is_relative()) p = fs::path(base_dir) / p;
-    return TaskGenerator::list(read_task_list(file, p.string(), n));
+    auto tasks = read_task_list(file, p.string(), n, descriptions);
+    if (std::all_of(descriptions.begin(), descriptions.end(),
+                    [](const std::string& d) { return d.empty(); }))
+      descriptions.clear();
+    return TaskGenerator::list(std::move(tasks));
   }
   if (node.optional("file")) node.required("file", "").fail("no file unless distribution is list");
   return TaskGenerator::uniform(n);
@@ -552,7 +583,7 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   root.expect_map();
   root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
                    "reward", "allocation", "kinds", "agents", "methods", "convergence", "team",
-                   "faults", "adversaries", "security", "time"});
+                   "faults", "adversaries", "security", "time", "dimension_names"});
   ScenarioFile file;
   Scenario& s = file.scenario;
   Deployment& deployment = file.deployment;
@@ -565,7 +596,9 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   if (auto r = root.optional("runs")) s.runs = static_cast<int>(r->integer(1, 100000));
   if (auto r = root.optional("seed"))
     s.seed = static_cast<std::uint64_t>(r->integer(0, 9007199254740991L));
-  s.tasks = parse_tasks(root.required("tasks", "a tasks map"), n, base_dir, s.tasks_per_run);
+  s.tasks = parse_tasks(root.required("tasks", "a tasks map"), n, base_dir, s.tasks_per_run,
+                        s.task_descriptions);
+  if (auto d = root.optional("dimension_names")) s.dimension_names = parse_dimension_names(*d, n);
   s.outcome = parse_outcome(root.required("outcome", "an outcome map"));
 
   const YamlNode reward = root.required("reward", "a reward map");

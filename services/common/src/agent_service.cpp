@@ -111,14 +111,32 @@ namespace {
 
 enum class Answer { Success, Failure, Refused };
 
+// "task 23 (lift the crate onto shelf B) needs precision 0.71, reach 0.02": the scenario's
+// names for the dimensions (λ̄1, λ̄2, … without them) and, for a task of the scenario's list
+// (task ids count the list's tasks, cycling), its description.
+std::string task_line(const Scenario& scenario, const Assignment& task) {
+  std::string line = "task " + std::to_string(task.task_id);
+  const auto& d = scenario.task_descriptions;
+  if (!d.empty() && !d[task.task_id % d.size()].empty())
+    line += " (" + d[task.task_id % d.size()] + ")";
+  line += " needs";
+  for (Eigen::Index i = 0; i < task.requirements.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    line += (i ? ", " : " ") +
+            (k < scenario.dimension_names.size() ? scenario.dimension_names[k]
+                                                 : "λ̄" + std::to_string(i + 1)) +
+            fmt::format(" {:.2f}", task.requirements[i]);
+  }
+  return line;
+}
+
 // One outcome for `task` from a person or a script; nullopt at the end of the input.
-std::optional<Answer> read_answer(const Assignment& task, const std::string& self, bool prompt) {
+std::optional<Answer> read_answer(const Scenario& scenario, const Assignment& task,
+                                  const std::string& self, bool prompt) {
   if (prompt) {
-    std::cout << "\n" << self << ": task " << task.task_id << " needs";
-    for (Eigen::Index i = 0; i < task.requirements.size(); ++i) {
-      std::cout << " λ̄" << i + 1 << "=" << task.requirements[i];
-    }
-    std::cout << "\n  did it succeed? [s]uccess / [f]ailure / [r]efuse the task: " << std::flush;
+    std::cout << "\n"
+              << self << ": " << task_line(scenario, task)
+              << "\n  did it succeed? [s]uccess / [f]ailure / [r]efuse the task: " << std::flush;
   }
   std::string line;
   while (std::getline(std::cin, line)) {
@@ -136,10 +154,11 @@ std::optional<Answer> read_answer(const Assignment& task, const std::string& sel
 
 }  // namespace
 
-PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::string self,
-                             bool prompt) {
-  // The loop and the node outlive every use: after a stop the thread touches nothing.
-  thread_ = std::thread([q = queue_, &loop, &node, self = std::move(self), prompt] {
+PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, const Scenario& scenario,
+                             std::string self, bool prompt) {
+  // The loop, the node and the scenario outlive every use: after a stop the thread touches
+  // nothing.
+  thread_ = std::thread([q = queue_, &loop, &node, &scenario, self = std::move(self), prompt] {
     for (;;) {
       Assignment task;
       {
@@ -149,7 +168,7 @@ PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::strin
         task = q->tasks.front();
         q->tasks.pop_front();
       }
-      const auto answer = read_answer(task, self, prompt);
+      const auto answer = read_answer(scenario, task, self, prompt);
       if (launch::stop_requested()) return;
       if (!answer) {
         spdlog::warn("{}: no more outcomes on stdin; task {} stays unfinished", self, task.task_id);

@@ -149,9 +149,12 @@ struct ConvergenceSpec {
 
 /// A complete scenario.
 struct Scenario {
-  std::string name;                                 ///< short name, reported in results
-  std::string description;                          ///< one line for people
-  int dimensions = 2;                               ///< n
+  std::string name;                          ///< short name, reported in results
+  std::string description;                   ///< one line for people
+  int dimensions = 2;                        ///< n
+  std::vector<std::string> dimension_names;  ///< optional: what each dimension measures
+  /// Optional, with a task list: what each task of the list is (shown to a person), by position.
+  std::vector<std::string> task_descriptions;
   int tasks_per_run = 500;                          ///< tasks in each run
   int runs = 10;                                    ///< default number of runs
   std::uint64_t seed = 1;                           ///< default seed

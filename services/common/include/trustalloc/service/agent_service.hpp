@@ -56,11 +56,13 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
                std::function<void(const Assignment&)> receipt = {});
 
 /// How a person reports a task: asked at the terminal, or one line per task read from stdin
-/// (s/f, success/failure, 1/0). On its own thread, so the team never waits on a prompt for
-/// anything but that person's task; the answer goes back to the node on the loop.
+/// (s/f, success/failure, 1/0; r to refuse). On its own thread, so the team never waits on a
+/// prompt for anything but that person's task; the answer goes back to the node on the loop.
+/// The prompt names the scenario's dimensions and, for a task of its list, what the task is.
 class PersonAnswers {
  public:
-  PersonAnswers(EventLoop& loop, node::AgentNode*& node, std::string self, bool prompt);
+  PersonAnswers(EventLoop& loop, node::AgentNode*& node, const Scenario& scenario, std::string self,
+                bool prompt);
   ~PersonAnswers();  ///< leaves the thread behind if it sits in getline (it checks the stop flag)
   void ask(const Assignment& task);  ///< node::AgentOptions::execute
 
