@@ -255,3 +255,70 @@ TEST(ShiftSimulation, TheLookAheadOracleEarnsAtLeastWhatTheMyopicOneDoes) {
 
 }  // namespace
 }  // namespace trustalloc
+
+namespace trustalloc {
+namespace {
+
+// Two identical, rested people and nobody else, a task a minute: every choice between them is a
+// tie, or (with caps) one of them may be above the cap.
+Scenario two_people(const std::string& time_extra, double tolerance) {
+  const std::string text = R"(name: two
+dimensions: 2
+seed: 1
+tasks: {count: 1000, distribution: half_normal, sigma: [0.40, 0.495]}
+outcome: {model: logistic, eta: 0.02}
+reward: {success: {weights: [0.5, 0.5]}}
+allocation: {tolerance: )" +
+                           std::to_string(tolerance) +
+                           R"(}
+kinds:
+  human: {cost: {weights: [0.3333333333333333, 0.3333333333333333]}}
+agents:
+  - {id: ann, kind: human, capabilities: [0.55, 0.75], belief: {lower: [0.54, 0.74], upper: [0.56, 0.76]}, person: {f0: 0}}
+  - {id: ben, kind: human, capabilities: [0.55, 0.75], belief: {lower: [0.54, 0.74], upper: [0.56, 0.76]}, person: {f0: 0}}
+time: {shift_minutes: 240, mean_gap: 1.0)" +
+                           time_extra +
+                           R"(}
+methods: {capacity: {}}
+)";
+  return config::parse_scenario(text, "two.yaml");
+}
+
+TEST(CapacityAllocation, TiesBetweenPeopleKeepBothNearTheTargetWorkload) {
+  const Scenario s = two_people("", 100.0);  // every choice a tie
+  const ShiftResult r = simulate_shift(s, 1, 1);
+  const ShiftMetrics& m = r.methods[0].runs[0];
+  const int ann = m.tasks_per_agent[0], ben = m.tasks_per_agent[1];
+  EXPECT_GT(ann, 0.45 * (ann + ben));
+  EXPECT_GT(ben, 0.45 * (ann + ben));
+  EXPECT_NEAR(m.utilisation_at_start, 0.55, 0.1);
+}
+
+TEST(CapacityAllocation, APersonAboveTheWorkloadCapGetsNoTaskWhileTheRobotEarns) {
+  // The person is better and cheaper than the robot, which still earns on every task.
+  auto scenario = [](const std::string& caps) {
+    const std::string text = R"(name: capped
+dimensions: 2
+seed: 1
+tasks: {count: 1000, distribution: half_normal, sigma: [0.30, 0.30]}
+outcome: {model: logistic, eta: 0.02}
+reward: {success: {weights: [0.5, 0.5]}}
+agents:
+  - {id: pat, kind: human, capabilities: [0.95, 0.95], belief: {lower: [0.94, 0.94], upper: [0.96, 0.96]}, cost: {weights: 0.05}, person: {f0: 0}}
+  - {id: bot, kind: robot, capabilities: [0.9, 0.9], belief: {lower: [0.89, 0.89], upper: [0.91, 0.91]}, cost: {weights: 0.1}}
+time: {shift_minutes: 240, mean_gap: 0.5)" +
+                             caps + R"(}
+methods: {capacity: {}}
+)";
+    return config::parse_scenario(text, "capped.yaml");
+  };
+  const ShiftMetrics free = simulate_shift(scenario(""), 1, 1).methods[0].runs[0];
+  const ShiftMetrics capped =
+      simulate_shift(scenario(", caps: {workload: 0.3}"), 1, 1).methods[0].runs[0];
+  EXPECT_GT(free.utilisation_at_start, 0.5);
+  EXPECT_LT(capped.utilisation_at_start, 0.35);
+  EXPECT_LT(capped.tasks_per_agent[0], free.tasks_per_agent[0]);
+}
+
+}  // namespace
+}  // namespace trustalloc

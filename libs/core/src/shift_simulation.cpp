@@ -527,13 +527,21 @@ std::size_t ShiftRun::choose(std::size_t k, double t) {
       offered[a].expected_reward = -std::numeric_limits<double>::infinity();
   }
   const Decision best = allocate(offered, scenario_.tolerance);
-  // Ties between people go to the one whose workload would be closest to the target.
+  // Ties between people go to the one whose workload the task brings nearest the target: the
+  // largest drop in |U − target| from its start to its end. (Closest at the start alone would
+  // feed whoever is busiest once they pass the target: 0.95 is nearer 0.55 than an idle 0.)
   std::optional<std::size_t> person;
+  double best_gain = -std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < n; ++a) {
     if (!is_human(a) || offered[a].expected_reward < best.expected_reward - scenario_.tolerance)
       continue;
-    if (!person || std::abs(u[a] - time_.u_target) < std::abs(u[*person] - time_.u_target))
+    const double d = expected_human_duration(time_.capacity, nominal(a, task), f[a]);
+    const double u_end = after_busy({u[a], f[a]}, d, 1.0, PersonTraits{}, time_.capacity).u;
+    const double gain = std::abs(u[a] - time_.u_target) - std::abs(u_end - time_.u_target);
+    if (gain > best_gain) {
+      best_gain = gain;
       person = a;
+    }
   }
   return person && is_human(best.agent) ? *person : best.agent;
 }
