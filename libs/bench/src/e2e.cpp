@@ -5,6 +5,7 @@
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/dds/bus.hpp"
+#include "trustalloc/dds/issue_credentials.hpp"
 #include "trustalloc/dds/ping.hpp"
 #include "trustalloc/launch/process.hpp"
 #include "trustalloc/launch/runtime.hpp"
@@ -33,15 +34,13 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// `trustalloc security init` for a bench scenario; returns the credentials directory.
+// The credentials of a bench scenario's team (what `trustalloc security init` makes); returns
+// their directory.
 std::string make_credentials(const std::string& scenario_file, const fs::path& out) {
-  Child init = spawn("security init", own_directory() / "trustalloc",
-                     {"security", "init", "--team", scenario_file, "--out", out.string()},
-                     out.string() + ".log");
-  reap(init, true);
-  if (!WIFEXITED(init.status) || WEXITSTATUS(init.status) != 0) {
-    throw std::runtime_error("trustalloc security init failed; see " + out.string() + ".log");
-  }
+  dds::CredentialsOptions options;
+  options.team = scenario_file;
+  options.out = out.string();
+  dds::issue_credentials(config::load_scenario(scenario_file), options);
   return out.string();
 }
 
