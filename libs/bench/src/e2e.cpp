@@ -11,7 +11,6 @@
 #include "trustalloc/launch/runtime.hpp"
 
 #include <fmt/format.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
