@@ -1,6 +1,7 @@
 // dds::kTopics, the one table of topics, against what it describes: the IDL types and their
 // keys, and a writer and a reader QoS profile for each topic.
 #include "trustalloc/dds/topics.hpp"
+#include "trustalloc/dds/bus.hpp"
 
 #include <gtest/gtest.h>
 
@@ -62,3 +63,10 @@ TEST(Topics, EveryTopicHasAWriterAndAReaderQosProfile) {
 }
 
 }  // namespace
+
+TEST(Liveliness, LeasesGrowWithTheTeamAbove25Agents) {
+  EXPECT_EQ(trustalloc::dds::liveliness_scale(4), 1.0);
+  EXPECT_EQ(trustalloc::dds::liveliness_scale(25), 1.0);
+  EXPECT_EQ(trustalloc::dds::liveliness_scale(50), 2.0);
+  EXPECT_EQ(trustalloc::dds::liveliness_scale(100), 4.0);
+}

@@ -240,3 +240,17 @@ TEST_F(AgentNodeTest, APersonsAnswerForATaskReallocatedMeanwhileIsNotReported) {
 }
 
 }  // namespace
+
+// A big team's agent publishes its status as much less often as its status writer's lease is
+// longer (dds::liveliness_scale).
+TEST_F(AgentNodeTest, PublishesItsStatusWithinItsScaledLease) {
+  node::AgentOptions o;
+  o.liveliness_scale = 4.0;  // status every 4 × 0.45 s
+  auto n = make(o);
+  introduce(*n);
+  const std::size_t first = port.statuses.size();
+  for (double t = 0.1; t < 1.75; t += 0.1) n->tick(t);
+  EXPECT_EQ(port.statuses.size(), first) << "published again within 4 × 0.45 s";
+  n->tick(1.85);
+  EXPECT_EQ(port.statuses.size(), first + 1);
+}

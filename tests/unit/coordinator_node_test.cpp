@@ -220,3 +220,18 @@ TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndEverySecondO
 }
 
 }  // namespace
+
+// A big team's coordinator asserts its writers' liveliness as much less often as their lease is
+// longer (dds::liveliness_scale): 0.25 s × the scale.
+TEST_F(CoordinatorNodeTest, AssertsLivelinessEveryQuarterOfItsScaledLease) {
+  auto o = options();
+  o.liveliness_scale = 4.0;
+  auto n = make(o);
+  n->tick(0.0);
+  const int first = port.liveliness;
+  EXPECT_EQ(first, 1);
+  for (double t = 0.1; t < 0.95; t += 0.1) n->tick(t);
+  EXPECT_EQ(port.liveliness, first) << "asserted again within 4 × 0.25 s";
+  n->tick(1.0);
+  EXPECT_EQ(port.liveliness, first + 1);
+}
