@@ -132,18 +132,12 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
 // alive has refused it, it fails.
 std::optional<Rejection> Coordination::on_refusal(LedgerEntry& e, const Outcome& refusal,
                                                   double now, Output& out) {
-  if (std::find(e.refused_by.begin(), e.refused_by.end(), refusal.agent) != e.refused_by.end())
-    return reject(Rejection::Duplicate);
+  // (A refuser is never the assignee again: its refusal repeated is refused as NotAssignee.)
   e.refused_by.push_back(refusal.agent);
   ++counters_.refusals;
   if (role_ == Role::Standby) return std::nullopt;  // the active coordinator decides; we follow
-  const std::vector<bool> available = alive();
-  bool someone = false;
-  for (AgentIndex a = 0; a < available.size(); ++a) {
-    someone = someone || (available[a] && std::find(e.refused_by.begin(), e.refused_by.end(), a) ==
-                                              e.refused_by.end());
-  }
-  if (!someone) {
+  const std::vector<bool> others = offerable(e);
+  if (std::find(others.begin(), others.end(), true) == others.end()) {
     finish(refusal.task_id, false, out);
   } else {
     reassign(refusal.task_id, now, out);
@@ -251,6 +245,12 @@ std::vector<bool> Coordination::alive() const {
   return a;
 }
 
+std::vector<bool> Coordination::offerable(const LedgerEntry& e) const {
+  std::vector<bool> a = alive();
+  for (AgentIndex r : e.refused_by) a[r] = false;  // not offered to a refuser again
+  return a;
+}
+
 void Coordination::reallocate(double now, Output& out) {
   std::vector<std::uint64_t> due;
   for (std::uint64_t id : in_flight_tasks_) {
@@ -263,8 +263,7 @@ void Coordination::reallocate(double now, Output& out) {
 void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   if (role_ == Role::Standby) return;  // the active coordinator reallocates; we follow it
   LedgerEntry& e = ledger_.at(task_id);
-  std::vector<bool> available = alive();
-  for (AgentIndex a : e.refused_by) available[a] = false;  // not offered to a refuser again
+  const std::vector<bool> available = offerable(e);
   if (std::find(available.begin(), available.end(), true) == available.end())
     return;  // nobody to take it
   // The fallback rule over the views of the agents still alive, among them.

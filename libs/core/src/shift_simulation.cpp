@@ -113,7 +113,7 @@ class ShiftRun {
   ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in, int run,
            std::uint64_t seed);
   void arrive(std::size_t k);
-  ShiftMetrics finish(double shift_end);
+  ShiftMetrics finish();
   /// Keeps every person's capacity at each task start and end (ShiftMethodResult::first_run_trace).
   void record() { trace_.emplace(agents_.size()); }
   std::vector<std::vector<CapacityPoint>> take_trace() {
@@ -138,6 +138,10 @@ class ShiftRun {
   double expected_duration(std::size_t a, const Vector& task, double f) const;
   double true_probability(std::size_t a, const Vector& task, CapacityState s) const;
   bool is_human(std::size_t a) const { return scenario_.agents[a].kind == AgentKind::Human; }
+  /// The quarter of the shift in which minute `s` falls (after the shift: the last).
+  int quarter(double s) const {
+    return std::clamp(static_cast<int>(4.0 * s / time_.shift_minutes()), 0, 3);
+  }
   double nominal(std::size_t a, const Vector& task) const;
 
   const Scenario& scenario_;
@@ -264,8 +268,7 @@ void ShiftRun::start(std::size_t a, Job job, double s) {
     d = human_duration(time_.capacity, r.nominal, r.truth.f, normal_draw(durations_, job.task));
     u_sum_ += r.truth.u;
     ++starts_;
-    const int q = std::clamp(static_cast<int>(4.0 * s / time_.shift_minutes()), 0, 3);
-    ++quarter_tasks_[q];
+    ++quarter_tasks_[quarter(s)];
     if (r.filter) {
       r.f_hat_at_start = r.filter->mean_f();
       f_error_sum_ += (r.f_hat_at_start - r.truth.f) * (r.f_hat_at_start - r.truth.f);
@@ -291,8 +294,7 @@ void ShiftRun::complete(std::size_t a) {
   if (r.success) ++successes_;
   if (is_human(a)) {
     ++human_executed_;
-    const int q = std::clamp(static_cast<int>(4.0 * r.started / time_.shift_minutes()), 0, 3);
-    if (r.success) ++quarter_successes_[q];
+    if (r.success) ++quarter_successes_[quarter(r.started)];
     r.truth = after_busy(r.truth_at_start, d, r.iota, r.traits, time_.capacity);
     if (r.filter) {
       r.filter->busy(d, r.iota);
@@ -406,30 +408,21 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
   double start = t;
   u_start = r.truth.u;
   f_start = 0;
-  switch (method_.kind) {
-    case MethodKind::Oracle: {
-      const double f0 = r.running ? r.truth_at_start.f : r.truth.f;
-      const double f = rolled_fatigue(a, is_human(a) ? f0 : 0.0, r.traits, t, start, u_start);
-      f_start = is_human(a) ? f : 0.0;
-      if (start - t > time_.max_wait) return e_of(0.0);
-      return e_of(true_probability(a, task, {u_start, f_start}));
-    }
-    case MethodKind::Queue:
-      rolled_fatigue(a, 0.0, PersonTraits{}, t, start, u_start);
-      return e_of(start - t > time_.max_wait ? 0.0 : r.model->trust(task));
-    case MethodKind::CapacityPopulation:
-    case MethodKind::Capacity:
-    case MethodKind::CapacityShadow:
-      break;
-    default:
-      return e_of(r.model->trust(task));
+  if (method_.kind == MethodKind::Oracle) {
+    const double f0 = r.running ? r.truth_at_start.f : r.truth.f;
+    const double f = rolled_fatigue(a, is_human(a) ? f0 : 0.0, r.traits, t, start, u_start);
+    f_start = is_human(a) ? f : 0.0;
+    if (start - t > time_.max_wait) return e_of(0.0);
+    return e_of(true_probability(a, task, {u_start, f_start}));
   }
-  if (!r.filter) {  // a robot
+  if (method_.kind != MethodKind::Queue && !estimates_capacity(method_.kind))
+    return e_of(r.model->trust(task));  // blind to queues and capacity
+  if (!r.filter) {                      // queues and waits only: the queue method, and robots
     rolled_fatigue(a, 0.0, PersonTraits{}, t, start, u_start);
     return e_of(start - t > time_.max_wait ? 0.0 : r.model->trust(task));
   }
   double tau = 0, added = 0, u_mean = 0;
-  const double iota = intensity(c, task);
+  const double iota = intensity(c, task), d0 = nominal(a, task);
   for (const auto& p : r.filter->particles()) {
     double u = 0;
     const double f = rolled_fatigue(a, p.f, p.traits, t, start, u);
@@ -438,7 +431,7 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
     if (start - t > time_.max_wait) continue;
     tau += p.weight * (1.0 - lapse(c, u, f)) * r.model->trust(rested_equivalent(c, task, f));
     if (phi_ > 0) {
-      const double d = expected_human_duration(c, nominal(a, task), f);
+      const double d = expected_human_duration(c, d0, f);
       added += p.weight * (after_busy({u, f}, d, iota, p.traits, c).f - f);
     }
   }
@@ -461,7 +454,7 @@ double ShiftRun::project(std::size_t a, Projection& p, std::size_t task, double 
   const double d = expected_duration(a, x, p.state.f);
   if (is_human(a)) p.state = after_busy(p.state, d, intensity(c, x), traits, c);
   p.free_at = start + d;
-  return q * rs + (1.0 - q) * rf - cost;
+  return expected_total_reward(q, rs, rf, cost);
 }
 
 // Each candidate for task k, then the next `horizon` tasks as the myopic oracle would give them,
@@ -546,7 +539,7 @@ std::size_t ShiftRun::choose(std::size_t k, double t) {
   return person && is_human(best.agent) ? *person : best.agent;
 }
 
-ShiftMetrics ShiftRun::finish(double) {
+ShiftMetrics ShiftRun::finish() {
   const double end = std::numeric_limits<double>::infinity();
   if (!offset_taken_) {
     for (std::size_t a = 0; a < agents_.size(); ++a) advance(a, offset_at_);
@@ -665,7 +658,7 @@ ShiftResult simulate_shift(const Scenario& scenario, int runs, std::uint64_t see
       for (auto& m : method_runs) m.arrive(k);
     }
     std::vector<ShiftMetrics> metrics;
-    for (auto& m : method_runs) metrics.push_back(m.finish(scenario.time->shift_minutes()));
+    for (auto& m : method_runs) metrics.push_back(m.finish());
     for (std::size_t m = 0; m < metrics.size(); ++m) {
       metrics[m].regret = oracle ? metrics[*oracle].total_reward - metrics[m].total_reward : kNaN;
       result.methods[m].runs.push_back(metrics[m]);

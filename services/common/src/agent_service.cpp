@@ -96,8 +96,8 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
     node.tick(monotonic_seconds());
     // Until introduced the tick watches the assembly; then it only times the status.
     if (!was_introduced && node.introduced()) {
-      hooks.tick_period = std::chrono::milliseconds(
-          static_cast<int>(250 * dds::liveliness_scale(scenario.agents.size())));
+      hooks.tick_period =
+          std::chrono::milliseconds(static_cast<int>(250 * node.liveliness_scale()));
     }
   };
   hooks.after_jobs = [&] { node.after_inputs(); };  // every task of a burst in one sample

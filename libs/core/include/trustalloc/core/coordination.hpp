@@ -209,6 +209,8 @@ class Coordination {
   void reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence,
                    double now);
   std::vector<bool> alive() const;
+  /// alive() without the agents that refused task `e`: who may be offered it.
+  std::vector<bool> offerable(const LedgerEntry& e) const;
   std::optional<Rejection> reject(Rejection r);
 
   const Scenario& scenario_;

@@ -91,6 +91,10 @@ class AgentNode {
   void publish_state();   ///< beliefs (what changed, or all when asked) and status, if changed
 
   bool introduced() const { return introduced_; }
+
+  /// AgentOptions::liveliness_scale: the service times its tick by it.
+
+  double liveliness_scale() const { return options_.liveliness_scale; }
   const AgentLogic& logic() const { return agent_; }
   std::size_t resumed_tasks() const { return resumed_.to_execute.size(); }  ///< held at resume
 
