@@ -229,8 +229,10 @@
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
     </data_reader>
-    <!-- coordinator → one agent: the decisions of `assignments` again, each writer in the
-         partition "to.<agent>" that only that agent's reader is in (docs/architecture.md) -->
+    <!-- coordinator → one agent: that agent's decisions (those of `assignments`), each writer in
+         the partition "to.<agent>" that only that agent's reader is in (docs/architecture.md).
+         Reliable: an agent of the predict protocol reads its decisions here only, not on the
+         broadcast. -->
     <data_writer profile_name="direct_assignments">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -242,7 +244,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
@@ -265,7 +267,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>

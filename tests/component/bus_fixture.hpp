@@ -299,6 +299,7 @@ inline void expect_same(const negotiation::Call& expected, const negotiation::Ca
   EXPECT_EQ(expected.in_play, actual.in_play);
   EXPECT_EQ(expected.silent_log_utility, actual.silent_log_utility);
   EXPECT_EQ(expected.silent_members, actual.silent_members);
+  EXPECT_EQ(expected.assigned, actual.assigned);
   EXPECT_EQ(expected.evidence_round, actual.evidence_round);
   ASSERT_EQ(expected.evidence.size(), actual.evidence.size());
   for (std::size_t k = 0; k < expected.evidence.size(); ++k) {

@@ -139,6 +139,7 @@ struct RoundTrip<negotiation::Call> {
     c.silent_log_utility = {-2.5, -0.25};  // bob is no party: counted as agreeing
     c.silent_members = {0, 1};
     c.evidence_round = true;
+    c.assigned = {3, 0, 5, 1};
     // Shared evidence reduced to its winners: arm holds the best-founded belief of bob and rover.
     negotiation::Evidence e;
     e.beliefs = {Bounds{}, make_bounds({0.2, 0.3}, {0.2, 0.9}), Bounds{},

@@ -154,6 +154,8 @@ void check(const negotiation::Call& v, const msg::NegotiationCall&) {
                  (v.silent_log_utility.size() == v.in_play.size() &&
                   v.silent_members.size() == v.in_play.size() && all_finite(v.silent_log_utility)),
              "one finite sum per candidate in play");
+  FUZZ_CHECK(v.assigned.empty() || v.assigned.size() == n(), "a count per member, or none");
+  for (int a : v.assigned) FUZZ_CHECK(a >= 0, "counts of tasks");
   for (const auto& pos : v.positions) {
     FUZZ_CHECK(pos.party < n() && pos.proposal < n(), "positions name team members");
     FUZZ_CHECK(v.slot(pos.proposal).has_value(), "every proposal in play");

@@ -130,6 +130,7 @@ inline void valid_sample(msg::NegotiationCall& out, int variant = 0) {
     c.silent_log_utility = {-1.2, -0.7};  // bob, not a party
     c.silent_members = {1, 0};
     c.evidence = {{0, detail::evidence(0.0)}, {3, detail::evidence(0.1)}};
+    c.assigned = {4, 0, 7, 2};
   }
   converter().to_idl(c, out);
   out.coordinator_incarnation(99);

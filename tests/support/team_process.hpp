@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -74,6 +75,24 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& log)
   posix_spawn_file_actions_destroy(&actions);
   return pid;
 }
+
+/// Kills (SIGKILL) and reaps the process `pid` names when it goes out of scope, if it still runs:
+/// a test that fails half-way leaves no agent behind to talk into the next run on its domain.
+/// The test may kill, reap and respawn meanwhile (it holds `pid` by reference).
+class ChildGuard {
+ public:
+  explicit ChildGuard(pid_t& pid) : pid_(pid) {}
+  ChildGuard(const ChildGuard&) = delete;
+  ChildGuard& operator=(const ChildGuard&) = delete;
+  ~ChildGuard() {
+    if (pid_ <= 0 || waitpid(pid_, nullptr, WNOHANG) != 0) return;  // reaped already, or gone
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+
+ private:
+  pid_t& pid_;
+};
 
 // SIGKILL leaves the killed process's Fast DDS shared-memory files in /dev/shm (when a QoS file
 // turns shared memory on; the project's does not); the helpers that find and remove them are

@@ -52,6 +52,22 @@ struct Heard {
     std::unique_lock<std::mutex> l(mutex);
     return cv.wait_for(l, std::chrono::seconds(20), [&] { return latest && ok(*latest); });
   }
+  // As the coordinator does while it lacks an agent's beliefs: names it in its status, twice a
+  // second, until they come. (An introduction written before our reader matched the agent's
+  // writer never reaches this VOLATILE reader.)
+  bool wait_asking(dds::Bus& coordinator, AgentIndex agent,
+                   const std::function<bool(const BeliefSnapshot&)>& ok) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    std::unique_lock<std::mutex> l(mutex);
+    while (!(latest && ok(*latest))) {
+      if (std::chrono::steady_clock::now() >= deadline) return false;
+      l.unlock();
+      coordinator.publish(CoordinatorStatus{"test", 1, 0, 0, 0, 0, false, {agent}});
+      l.lock();
+      cv.wait_for(l, std::chrono::milliseconds(500), [&] { return latest && ok(*latest); });
+    }
+    return true;
+  }
 };
 
 }  // namespace
@@ -84,8 +100,10 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   }
   dds::Bus& coordinator = *team.front();
   coordinator.advertise(dds::Topic::Assignments);
+  coordinator.advertise(dds::Topic::DirectAssignments);
   coordinator.advertise(dds::Topic::Outcomes);
   coordinator.advertise(dds::Topic::Results);
+  coordinator.advertise(dds::Topic::CoordinatorStatus);
   // The agent's beliefs as a reader holds them: its full update, then the deltas on top.
   coordinator.on_beliefs([&](const BeliefUpdate& b) {
     if (b.agent != arm) return;
@@ -97,14 +115,18 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   });
 
   pid_t pid = test::spawn(args, (dir / "arm.log").string());
+  const test::ChildGuard guard(pid);
   ASSERT_GT(pid, 0);
-  ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot& b) { return b.version == 0; }))
+  ASSERT_TRUE(
+      heard.wait_asking(coordinator, arm, [](const BeliefSnapshot& b) { return b.version == 0; }))
       << "see " << dir;
   ASSERT_TRUE(
-      eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
+      eventually([&] { return coordinator.matched_readers(dds::Topic::DirectAssignments) >= 1; }));
 
   // 24 tasks: every other one to arm, which executes it; the rest to peers, whose results (what
-  // the coordinator's ledger recorded) we send: agents learn their peers from results.
+  // the coordinator's ledger recorded) we send: agents learn their peers from results. As the
+  // coordinator does, each decision goes to its assignee alone and on the broadcast, which arm
+  // does not read.
   Rng rng(5);
   TaskGenerator generator = scenario.tasks;
   const int tasks = 24;
@@ -112,6 +134,9 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
     const AgentIndex assignee = t % 2 ? arm : static_cast<AgentIndex>((t / 2) % 2 ? 3 : 0);
     const Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true,
                        static_cast<std::uint64_t>(t + 1)};
+    if (assignee == arm) {
+      ASSERT_TRUE(coordinator.publish_direct(arm, {a}));
+    }
     ASSERT_TRUE(coordinator.publish(a));
     if (assignee != arm) {
       ASSERT_TRUE(coordinator.publish(TaskResult{a, outcome_draw(2, 0, a.task_id) < 0.5}));
@@ -141,7 +166,7 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
 
   pid = test::spawn(args, (dir / "arm.log").string());
   ASSERT_GT(pid, 0);
-  ASSERT_TRUE(heard.wait_for([](const BeliefSnapshot&) { return true; }))
+  ASSERT_TRUE(heard.wait_asking(coordinator, arm, [](const BeliefSnapshot&) { return true; }))
       << "the restarted agent said nothing";
   BeliefSnapshot after;
   {
@@ -159,10 +184,10 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   }
   // And it goes on where it was: a new task of its own is executed and learned from.
   ASSERT_TRUE(
-      eventually([&] { return coordinator.matched_readers(dds::Topic::Assignments) >= 1; }));
-  ASSERT_TRUE(
-      coordinator.publish(Assignment{static_cast<std::uint64_t>(tasks), arm, generator.next(rng),
-                                     true, static_cast<std::uint64_t>(tasks + 1)}));
+      eventually([&] { return coordinator.matched_readers(dds::Topic::DirectAssignments) >= 1; }));
+  ASSERT_TRUE(coordinator.publish_direct(
+      arm, {Assignment{static_cast<std::uint64_t>(tasks), arm, generator.next(rng), true,
+                       static_cast<std::uint64_t>(tasks + 1)}}));
   EXPECT_TRUE(heard.wait_for(
       [&](const BeliefSnapshot& b) { return b.version == static_cast<std::uint64_t>(tasks + 1); }));
 
@@ -185,10 +210,12 @@ TEST(AgentRestart, KilledWithSigkillItResumesWithExactlyItsBeliefsAndEvidence) {
   }
   pid = test::spawn(args, (dir / "arm.log").string());
   ASSERT_GT(pid, 0);
-  EXPECT_TRUE(heard.wait_for([&](const BeliefSnapshot& b) {
-    return b.version == static_cast<std::uint64_t>(tasks + 1 + missed);
-  })) << "the restarted agent did not learn the results it missed; see "
-      << dir;
+  EXPECT_TRUE(heard.wait_asking(coordinator, arm,
+                                [&](const BeliefSnapshot& b) {
+                                  return b.version ==
+                                         static_cast<std::uint64_t>(tasks + 1 + missed);
+                                }))
+      << "the restarted agent did not learn the results it missed; see " << dir;
   {
     std::lock_guard<std::mutex> l(heard.mutex);
     if (heard.latest) {

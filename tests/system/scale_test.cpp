@@ -102,4 +102,14 @@ TEST(Scale, ThirtyAgentsCostLinearlyPerTaskAndNoneIsLost) {
   for (const auto& [topic, n] : by_topic) {
     EXPECT_LE(static_cast<double>(n) / kTasks, 2.5 * kAgents) << topic << "\n" << table;
   }
+  // An agent hears its own decisions directly and the others' in their results: the broadcast of
+  // decisions reaches the tools only, not the team.
+  const auto broadcast = by_topic.find("assignments");
+  const double per_task_broadcast =
+      broadcast == by_topic.end() ? 0.0 : static_cast<double>(broadcast->second) / kTasks;
+  EXPECT_LT(per_task_broadcast, 2.0) << table;
+  ASSERT_TRUE(by_topic.count("direct_assignments")) << table;
+  EXPECT_NEAR(static_cast<double>(by_topic.at("direct_assignments")) / kTasks, 1.0, 0.2)
+      << "each decision to its assignee once\n"
+      << table;
 }

@@ -219,6 +219,23 @@ TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndEverySecondO
   EXPECT_EQ(port.statuses.size(), after_assembly + 2) << "every second whatever happens";
 }
 
+// An agent's introduction written before the coordinator's reader matched its writer is lost:
+// while it has heard nothing from an agent, the coordinator's status asks that agent for all
+// its beliefs, as it does for an agent whose deltas have a gap.
+TEST_F(CoordinatorNodeTest, AsksForTheBeliefsOfEveryAgentItHasNotHeard) {
+  auto n = make(options());
+  n->tick(0.3);
+  ASSERT_FALSE(port.statuses.empty());
+  EXPECT_EQ(port.statuses.back().beliefs_wanted.size(), scenario.agents.size());
+  for (AgentIndex a = 1; a < scenario.agents.size(); ++a)
+    n->on_beliefs(full_update(n->coordination().beliefs()[a]), 0.4);
+  n->tick(0.6);
+  EXPECT_EQ(port.statuses.back().beliefs_wanted, std::vector<AgentIndex>{0}) << "only agent 0";
+  n->on_beliefs(full_update(n->coordination().beliefs()[0]), 0.7);
+  n->tick(0.9);
+  EXPECT_TRUE(port.statuses.back().beliefs_wanted.empty());
+}
+
 }  // namespace
 
 // A big team's coordinator asserts its writers' liveliness as much less often as their lease is

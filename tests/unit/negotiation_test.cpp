@@ -402,3 +402,30 @@ TEST(Negotiation, ASecondCopyOfAReplyIsADuplicateAlsoAfterItsRoundClosed) {
   EXPECT_EQ(m.transcript().entries.back().event, Event::Duplicate);
   EXPECT_EQ(m.transcript().entries.back().party, std::optional<AgentIndex>(0));
 }
+
+// A party that hears of others' decisions only in their results misses those in flight: it
+// breaks a near-tie with the mediator's counts, which the call carries, not with its own.
+TEST(NegotiationParties, APartyBreaksTiesWithTheMediatorsCounts) {
+  const std::size_t n = 3;
+  Settings settings;
+  settings.enabled = true;
+  settings.strategy = StrategyKind::Zeuthen;
+  Context mediator_view{std::vector<AgentKind>(n, AgentKind::Robot), {0, 4, 0}, 0.05};
+  const std::vector<std::vector<double>> views(n, {0.2, 0.5, 0.5});  // 1 and 2 tie
+  Mediator m(settings, mediator_view, 9, Vector::Constant(2, 0.5), {0}, views, {});
+  Mediator::Output out;
+  m.start(0.0, out);
+  ASSERT_EQ(out.calls.size(), 1u);
+  EXPECT_EQ(out.calls[0].assigned, mediator_view.assigned);
+
+  Context own_view = mediator_view;
+  own_view.assigned = {0, 0, 3};  // has not heard of candidate 1's four tasks
+  const auto strategy = make_strategy(StrategyKind::Zeuthen);
+  auto evaluate = [](const std::vector<Bounds>&) { return std::vector<double>{0.2, 0.5, 0.5}; };
+  Party with_counts(0, own_view, *strategy, evaluate, std::nullopt);
+  EXPECT_EQ(with_counts.on_call(out.calls[0]).proposal, 2u);  // 1 has more tasks: 2 wins the tie
+  Call without = out.calls[0];
+  without.assigned.clear();
+  Party on_its_own(0, own_view, *strategy, evaluate, std::nullopt);
+  EXPECT_EQ(on_its_own.on_call(without).proposal, 1u);  // its own counts: 2 has more
+}

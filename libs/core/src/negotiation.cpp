@@ -168,6 +168,7 @@ void Mediator::open_round(double now, Output& out) {
   call.round = round_;
   call.requirements = requirements_;
   call.available = available_;
+  call.assigned = context_.assigned;
   for (auto& p : parties_) {
     p.replied = false;
     if (!p.active) continue;
@@ -586,7 +587,9 @@ Reply Party::on_call(const Call& call) {
   r.task_id = call.task_id;
   r.round = call.round;
   r.party = self_;
-  // What the mediator holds for this party is authoritative (a reply of ours may have been lost).
+  // What the mediator holds for this party is authoritative (a reply of ours may have been lost),
+  // and so are its counts of who was given what.
+  if (call.assigned.size() == context_.size()) context_.assigned = call.assigned;
   if (const Position* mine = position_of(call, self_)) {
     proposal_ = mine->proposal;
     memory_.conceded.insert(mine->conceded.begin(), mine->conceded.end());

@@ -286,6 +286,19 @@ void scale_liveliness(Qos& qos, double scale) {
   }
 }
 
+// A reliable writer's heartbeat period, longer in a big team by the same factor. Each period in
+// which a writer holds unacknowledged samples, it sends a heartbeat to every matched reader and
+// every reader answers with an acknowledgement, each a timer on the reader's event thread and a
+// datagram back: with the coordinator writing to N agents and N agents writing to it, that is
+// ~4N wake-ups per period, most of what a lockstep task cost a 100-agent team (measured,
+// docs/benchmarks.md). Scaled, the acknowledgements of a busy team are shared by several
+// samples; a lost sample waits up to one period for its repair.
+void scale_heartbeat(fdds::DataWriterQos& qos, double scale) {
+  if (scale <= 1.0) return;
+  auto& period = qos.reliable_writer_qos().times.heartbeatPeriod;
+  period = eprosima::fastrtps::Duration_t(period.to_ns() * 1e-9 * scale);
+}
+
 }  // namespace
 
 double liveliness_scale(std::size_t team_size) {
@@ -482,6 +495,7 @@ struct Bus::Impl {
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
     scale_liveliness(qos, liveliness_scale(team.agents.size()));
+    scale_heartbeat(qos, liveliness_scale(team.agents.size()));
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
       qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
     }

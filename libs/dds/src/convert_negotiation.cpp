@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace trustalloc::dds {
 namespace {
@@ -101,6 +102,7 @@ void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) c
     }
   }
   out.evidence(std::move(evidence));
+  out.assigned(std::vector<std::uint32_t>(in.assigned.begin(), in.assigned.end()));
 }
 
 Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) const {
@@ -144,6 +146,14 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
     out.silent_members = in.silent_members();
   }
   out.evidence_round = in.evidence_round();
+  if (!in.assigned().empty()) {  // one count per member, each a task count a team can reach
+    if (in.assigned().size() != n) return Rejection::WrongDimension;
+    for (std::uint32_t a : in.assigned()) {
+      if (a > static_cast<std::uint32_t>(std::numeric_limits<int>::max()))
+        return Rejection::OutOfRange;
+      out.assigned.push_back(static_cast<int>(a));
+    }
+  }
   for (const auto& p : in.positions()) {
     negotiation::Position pos;
     const auto party = index(p.party_id().to_string());

@@ -286,13 +286,26 @@ report::TeamSummary CoordinatorNode::summary() const {
   return s;
 }
 
+std::vector<AgentIndex> CoordinatorNode::beliefs_wanted() const {
+  // A gap in an agent's deltas, or no word from it at all: its introduction can be lost when the
+  // agent wrote it before our reader had matched its writer (a VOLATILE reader drops what came
+  // before), and it sends everything again when it hears its name.
+  std::vector<AgentIndex> wanted = coordination_.beliefs_wanted();
+  for (AgentIndex a = 0; a < heard_.size(); ++a) {
+    if (!heard_[a] && std::find(wanted.begin(), wanted.end(), a) == wanted.end())
+      wanted.push_back(a);
+  }
+  std::sort(wanted.begin(), wanted.end());
+  return wanted;
+}
+
 void CoordinatorNode::publish_status(bool finished) {
   const auto& c = coordination_.counters();
   std::uint64_t rejected = 0;
   for (auto r : c.rejected) rejected += r;
   port_.publish(CoordinatorStatus{options_.id, options_.incarnation, c.tasks_published,
                                   c.tasks_completed, coordination_.unfinished(), rejected, finished,
-                                  coordination_.beliefs_wanted()});
+                                  beliefs_wanted()});
 }
 
 void CoordinatorNode::maybe_publish_status(double now) {
@@ -300,8 +313,8 @@ void CoordinatorNode::maybe_publish_status(double now) {
   // agent and tool reads it.
   if (now - last_status_ <= 0.2) return;
   const auto& c = coordination_.counters();
-  const auto progress = std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_,
-                                        coordination_.beliefs_wanted());
+  const auto progress =
+      std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_, beliefs_wanted());
   if (progress != last_progress_ || now - last_status_ > 1.0) {
     last_status_ = now;
     last_progress_ = progress;

@@ -13,17 +13,22 @@ namespace trustalloc::service {
 
 bool DdsAgentPort::coordinator_ready(double now) {
   handshakes_.check(bus_, now, log_);
+  // Our decisions come directly or on the broadcast (run_agent subscribes to one or both).
+  const int decisions = bus_.matched_writers(dds::Topic::DirectAssignments) +
+                        bus_.matched_writers(dds::Topic::Assignments);
   return bus_.matched_readers(dds::Topic::Outcomes) >= 1 &&
-         bus_.matched_readers(dds::Topic::Beliefs) >= 1 &&
-         bus_.matched_writers(dds::Topic::Assignments) >= 1 &&
+         bus_.matched_readers(dds::Topic::Beliefs) >= 1 && decisions >= 1 &&
          bus_.matched_writers(dds::Topic::Results) >= 1 && handshakes_.settled(bus_, now);
 }
 
 std::string DdsAgentPort::waiting_for() const {
   return fmt::format(
-      "outcomes {} and beliefs {} readers, assignments {} and results {} writers matched",
+      "outcomes {} and beliefs {} readers, assignments {} (direct {}) and results {} writers "
+      "matched",
       bus_.matched_readers(dds::Topic::Outcomes), bus_.matched_readers(dds::Topic::Beliefs),
-      bus_.matched_writers(dds::Topic::Assignments), bus_.matched_writers(dds::Topic::Results));
+      bus_.matched_writers(dds::Topic::Assignments),
+      bus_.matched_writers(dds::Topic::DirectAssignments),
+      bus_.matched_writers(dds::Topic::Results));
 }
 
 dds::RejectionHandler agent_rejections(EventLoop& loop, node::AgentNode* const& node) {
@@ -47,27 +52,35 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
   }
   if (scenario.team.negotiation.enabled) bus.advertise(dds::Topic::NegotiationReplies);
   // Inputs go to the event thread, which takes a burst of them at once: one outcome sample, one
-  // belief update for the burst. (Handling a lone broadcast on the DDS thread instead, as the
-  // direct copy is, saved ~10 % CPU per task in a lockstep team of 100 but cost 20-45 % of the
-  // pipelined throughput of 10 agents: every sample then went out alone.) Our own decisions come
-  // to us alone ahead of the broadcast: a simulated task is done and its outcome sent from the
-  // DDS thread when the loop is idle (EventLoop::run_or_post).
-  bus.on_assignment([&, receipt](const Assignment& a) {
-    if (receipt) receipt(a);
-    loop.post([&node, a] { node.on_assignment(a); });
-  });
+  // belief update for the burst. (Handling a lone broadcast on the DDS thread instead saved ~10 %
+  // CPU per task in a lockstep team of 100 but cost 20-45 % of the pipelined throughput of 10
+  // agents: every sample then went out alone.) Our own decisions come to us alone: a simulated
+  // task is done and its outcome sent from the DDS thread when the loop is idle
+  // (EventLoop::run_or_post).
   const bool direct = bus.try_on_direct_assignment(self, [&, receipt](const Assignment& a) {
     if (receipt) receipt(a);
     loop.run_or_post([&node, a] { node.on_direct_assignment(a); });
   });
-  if (!direct) {  // an optimisation: the broadcast carries every decision
+  if (!direct) {
     log.warn(
         "direct delivery of decisions is off: with DDS Security, credentials made before "
         "trustalloc/direct_assignments existed lack it; run `trustalloc security init` again");
   }
+  // The broadcast of every decision: what others were given is learned from the results (each
+  // carries its decision), so with direct delivery an agent of the predict protocol does not
+  // read it — one delivery per agent per task fewer (docs/architecture.md, "Who reads what").
+  // The ask protocol's answers count the tasks in flight, which only the broadcast tells.
+  if (!direct || scenario.team.protocol == Protocol::Ask) {
+    bus.on_assignment([&, receipt](const Assignment& a) {
+      if (receipt) receipt(a);
+      loop.post([&node, a] { node.on_assignment(a); });
+    });
+  }
   // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
   // learns its peers, from one writer instead of every teammate's (docs/architecture.md, "Who
   // reads what"); also the catch-up of an agent that starts, restarts or was cut off.
+  // In lockstep a result comes alone and the team waits for our belief delta: handled on the DDS
+  // thread when the loop is idle, as our own decisions are; a burst still queues and coalesces.
   bus.on_result([&](const TaskResult& r) { loop.post([&node, r] { node.on_result(r); }); });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {
     loop.post([&node, s] { node.on_coordinator_status(s); });

@@ -1,5 +1,7 @@
 #include "trustalloc/service/coordinator_service.hpp"
 
+#include <map>
+
 namespace trustalloc::service {
 
 DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, spdlog::logger& log)
@@ -40,7 +42,13 @@ void DdsCoordinatorPort::publish(const negotiation::Call& call) {
 }
 
 void DdsCoordinatorPort::publish(const std::vector<Assignment>& decisions) {
-  if (direct_ && decisions.size() == 1) bus_.publish_direct(decisions.front().assignee, decisions);
+  if (direct_ && decisions.size() == 1) {
+    bus_.publish_direct(decisions.front().assignee, decisions);
+  } else if (direct_) {  // a burst, or every decision in force after a take-over: per assignee
+    std::map<AgentIndex, std::vector<Assignment>> to;
+    for (const auto& d : decisions) to[d.assignee].push_back(d);
+    for (const auto& [assignee, own] : to) bus_.publish_direct(assignee, own);
+  }
   bus_.publish(decisions);
 }
 

@@ -93,6 +93,10 @@ struct Call {
   /// lowest index on a tie), under that party's entry. A party's entry holds only the
   /// candidates it wins (the others have empty bounds and 0 observations).
   std::vector<std::pair<AgentIndex, Evidence>> evidence;
+  /// The mediator's tasks assigned per team member, which break near-ties (Context::assigned):
+  /// a party reads them instead of its own, which lack the decisions in flight that it has not
+  /// heard of (an agent learns others' decisions from their results). Empty: the party's own.
+  std::vector<int> assigned;
   /// The slot of `candidate` in `in_play`, if it is in play.
   std::optional<std::size_t> slot(AgentIndex candidate) const;
 };

@@ -114,6 +114,8 @@ class CoordinatorNode {
   void maybe_summarise(double now);
   report::TeamSummary summary() const;
   void publish_status(bool finished);
+  // The agents whose beliefs it lacks: a gap, or nothing heard yet.
+  std::vector<AgentIndex> beliefs_wanted() const;
   void maybe_publish_status(double now);
   bool all_heard() const;
 

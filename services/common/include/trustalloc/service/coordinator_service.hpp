@@ -20,14 +20,19 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   /// To each party alone (DirectCalls), or on the broadcast when the credentials lack that topic.
   void publish(const negotiation::Call& call) override;
   void publish(const negotiation::Transcript& transcript) override { bus_.publish(transcript); }
-  /// On the broadcast, one sample; a lone decision (the coordinator was idle: latency is what
-  /// counts) first to its assignee alone, which then hears it after one send instead of behind
-  /// every teammate's copy (docs/architecture.md, "Direct delivery").
+  /// Each decision first to its assignee alone (DirectAssignments: an agent of the predict
+  /// protocol reads its decisions there only, and hears them after one send instead of behind
+  /// every teammate's copy), then all of them on the broadcast, one sample, for the tools and
+  /// the agents without direct delivery (docs/architecture.md, "Who reads what").
   void publish(const std::vector<Assignment>& decisions) override;
   void publish(const TaskResult& result) override { bus_.publish(result); }
   void publish(const CoordinatorStatus& status) override { bus_.publish(status); }
   void assert_liveliness() override { bus_.assert_liveliness(); }
-  int decision_readers() const override { return bus_.matched_readers(dds::Topic::Assignments); }
+  /// The agents' readers of their own decisions: one per agent in its own partition with direct
+  /// delivery (a tool's reader of the broadcast does not count), else the broadcast's readers.
+  int decision_readers() const override {
+    return bus_.matched_readers(direct_ ? dds::Topic::DirectAssignments : dds::Topic::Assignments);
+  }
   bool check_handshakes(double now) override { return handshakes_.check(bus_, now, log_); }
   bool handshakes_settled(double now) const override { return handshakes_.settled(bus_, now); }
 
