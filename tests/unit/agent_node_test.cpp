@@ -35,6 +35,8 @@ struct RecordingPort : node::AgentPort {
   void publish(const Preference& p) override { preferences.push_back(p); }
   void publish(const negotiation::Reply& r) override { replies.push_back(r); }
   void publish(const AgentStatus& s) override { statuses.push_back(s); }
+  void assert_liveliness() override { ++assertions; }
+  int assertions = 0;
   bool coordinator_ready(double) override { return ready; }
   std::string waiting_for() const override { return "the test"; }
   std::vector<std::uint64_t> published_tasks() const {
@@ -250,7 +252,25 @@ TEST_F(AgentNodeTest, PublishesItsStatusWithinItsScaledLease) {
   introduce(*n);
   const std::size_t first = port.statuses.size();
   for (double t = 0.1; t < 1.75; t += 0.1) n->tick(t);
-  EXPECT_EQ(port.statuses.size(), first) << "published again within 4 × 0.45 s";
+  EXPECT_EQ(port.statuses.size() + static_cast<std::size_t>(port.assertions), first)
+      << "published or asserted again within 4 × 0.45 s";
   n->tick(1.85);
-  EXPECT_EQ(port.statuses.size(), first + 1);
+  EXPECT_EQ(port.statuses.size() + static_cast<std::size_t>(port.assertions), first + 1);
+}
+
+// An unchanged status is not written again: its lease is renewed by a liveliness assertion,
+// which costs no acknowledgements. A changed one is published.
+TEST_F(AgentNodeTest, RenewsItsLeaseWithAnAssertionWhileItsStatusIsUnchanged) {
+  auto n = make();
+  introduce(*n);  // its first status
+  const std::size_t statuses = port.statuses.size();
+  ASSERT_GT(statuses, 0u);
+  n->tick(0.5);
+  n->tick(1.0);
+  EXPECT_EQ(port.statuses.size(), statuses) << "nothing changed";
+  EXPECT_EQ(port.assertions, 2);
+  n->on_direct_assignment(decision(1, arm, 1));  // executed at once (simulated)
+  n->tick(1.5);
+  EXPECT_GT(port.statuses.size(), statuses) << "its load changed";
+  EXPECT_EQ(port.statuses.back().executed, 1u);
 }

@@ -396,6 +396,25 @@ TEST(TeamLogic, AnAgentCutOffAndHeardAgainWithTheSameIncarnationIsBack) {
   EXPECT_DOUBLE_EQ(*c.faults()[0].back_at, 13.0);
 }
 
+// An agent whose status is unchanged renews its lease by liveliness assertions only: its lease
+// renewed after a loss is enough to be back, without a new status sample.
+TEST(TeamLogic, AnAgentWhoseLeaseIsRenewedAfterItsLossIsBack) {
+  const Scenario s = default_team();
+  Coordination c(s);
+  Coordination::Output out;
+  const AgentIndex arm = s.agent_index("arm");
+  EXPECT_FALSE(c.on_agent_back(arm, 0.5, out)) << "never lost: nothing to be back from";
+  c.on_agent_status(AgentStatus{arm, 7, 0, 0, 0, 0}, 0.0, out);
+  c.on_agent_lost(arm, 3.0, out);
+  ASSERT_TRUE(c.lost(arm));
+  EXPECT_TRUE(c.on_agent_back(arm, 12.5, out));
+  EXPECT_FALSE(c.lost(arm));
+  ASSERT_EQ(c.faults().size(), 1u);
+  ASSERT_TRUE(c.faults()[0].back_at.has_value());
+  EXPECT_DOUBLE_EQ(*c.faults()[0].back_at, 12.5);
+  EXPECT_FALSE(c.on_agent_back(arm, 13.0, out)) << "back once";
+}
+
 // A decision that had no outcome for 2 s is published again (same sequence number: an agent that
 // holds it ignores it), unless its assignee is lost (then it is reallocated after the grace).
 TEST(Coordination, PublishesAnUnfinishedDecisionAgainAfterTwoSeconds) {

@@ -213,21 +213,22 @@ void Coordination::on_agent_lost(AgentIndex agent, double now, Output& out) {
   advance(now, out);
 }
 
+bool Coordination::on_agent_back(AgentIndex agent, double now, Output& out) {
+  if (agent >= lost_since_.size() || !lost_since_[agent]) return false;
+  faults_[open_fault_[agent]].back_at = now;
+  lost_since_[agent].reset();
+  advance(now, out);
+  return true;
+}
+
 void Coordination::on_agent_status(const AgentStatus& s, double now, Output& out) {
   if (s.agent >= incarnation_.size()) return;
   const bool restarted = incarnation_[s.agent] && *incarnation_[s.agent] != s.incarnation;
   incarnation_[s.agent] = s.incarnation;
   // Heard again after its loss: back. With the same incarnation it was cut off, not dead (its
-  // status is published every 0.5 s, the loss came after 2 s of silence) and kept its state.
-  const bool back = lost_since_[s.agent].has_value();
-  if (back) {
-    faults_[open_fault_[s.agent]].back_at = now;
-    lost_since_[s.agent].reset();
-  }
-  if (!restarted) {
-    if (back) advance(now, out);
-    return;
-  }
+  // lease is renewed every 0.45 s, the loss came after 2 s of silence) and kept its state.
+  on_agent_back(s.agent, now, out);
+  if (!restarted) return;
   // A new incarnation that holds nothing (it kept no state) cannot finish what the old one held.
   if (s.load == 0) {
     std::vector<std::uint64_t> held;

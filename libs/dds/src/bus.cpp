@@ -165,7 +165,8 @@ template <Topic T, typename Core>
 class ValidatingListener : public fdds::DataReaderListener {
  public:
   using Handler = std::function<void(const Core&)>;
-  using LostHandler = std::function<void(const std::string&)>;
+  /// A writer's liveliness changed: lost (false) or alive again (true).
+  using LostHandler = std::function<void(const std::string& writer, bool alive)>;
   using SeenHandler = std::function<void(const std::string& writer, const Core&)>;
   using CountHandler = std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t& sender)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
@@ -229,10 +230,10 @@ class ValidatingListener : public fdds::DataReaderListener {
 
   void on_liveliness_changed(fdds::DataReader*,
                              const fdds::LivelinessChangedStatus& status) override {
-    if (status.not_alive_count_change > 0) {
+    if (status.not_alive_count_change > 0 || status.alive_count_change > 0) {
       eprosima::fastrtps::rtps::GUID_t guid;
       eprosima::fastrtps::rtps::iHandle2GUID(guid, status.last_publication_handle);
-      lost_(to_text(guid));
+      lost_(to_text(guid), status.alive_count_change > 0);
     }
   }
 
@@ -647,8 +648,9 @@ struct Bus::Impl {
     const fdds::DataReaderQos qos = reader_qos<T>();
     auto listener = std::make_unique<ValidatingListener<T, Core>>(
         converter, std::move(handler), reject, own,
-        [this](const std::string& writer) {
+        [this](const std::string& writer, bool alive) {
           if constexpr (T == Topic::CoordinatorStatus) {
+            if (alive) return;
             std::function<void(const std::string&)> lost;
             {
               std::lock_guard<std::mutex> l(callback_mutex);
@@ -661,7 +663,7 @@ struct Bus::Impl {
           std::optional<AgentIndex> agent;
           {
             std::lock_guard<std::mutex> l(callback_mutex);
-            lost = agent_lost;
+            lost = alive ? agent_back : agent_lost;
             auto it = status_writers.find(writer);
             if (it != status_writers.end()) agent = it->second;
           }
@@ -758,7 +760,7 @@ struct Bus::Impl {
   // Guards what reader callbacks use. Never held while calling into Fast DDS: a callback runs
   // under its reader's lock, and `mutex` is held around calls that take reader locks.
   std::mutex callback_mutex;
-  std::function<void(const std::string&, std::optional<AgentIndex>)> agent_lost;
+  std::function<void(const std::string&, std::optional<AgentIndex>)> agent_lost, agent_back;
   std::function<void(const std::string&)> coordinator_lost;
   std::unordered_map<std::string, AgentIndex> status_writers;  // agent status writer → its agent
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::size_t> sender_index;  // → senders
@@ -925,6 +927,12 @@ void Bus::on_agent_lost(
     std::function<void(const std::string&, std::optional<AgentIndex>)> handler) {
   std::lock_guard<std::mutex> lock(impl_->callback_mutex);
   impl_->agent_lost = std::move(handler);
+}
+
+void Bus::on_agent_back(
+    std::function<void(const std::string&, std::optional<AgentIndex>)> handler) {
+  std::lock_guard<std::mutex> lock(impl_->callback_mutex);
+  impl_->agent_back = std::move(handler);
 }
 
 void Bus::on_coordinator_lost(std::function<void(const std::string&)> handler) {

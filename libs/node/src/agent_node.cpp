@@ -175,7 +175,14 @@ void AgentNode::tick(double now) {
   }
   if (now - last_status_ >= options_.status_period * options_.liveliness_scale) {
     last_status_ = now;
-    publish_status();
+    // Unchanged, the status is already every reader's (TRANSIENT_LOCAL, last 1): only the lease
+    // needs renewing. A sample would cost its acknowledgement by every reader, and at 100
+    // agents that was a third of what an idle agent's threads woke for.
+    if (published_status_ && *published_status_ == current_status()) {
+      port_.assert_liveliness();
+    } else {
+      publish_status();
+    }
   }
 }
 
@@ -208,9 +215,18 @@ void AgentNode::publish_state() {
   beliefs_dirty_ = status_dirty_ = false;
 }
 
+AgentStatus AgentNode::current_status() const {
+  return AgentStatus{self_,
+                     incarnation_,
+                     agent_.load(),
+                     agent_.executed(),
+                     agent_.successes(),
+                     agent_.rejected_total()};
+}
+
 void AgentNode::publish_status() {
-  port_.publish(AgentStatus{self_, incarnation_, agent_.load(), agent_.executed(),
-                            agent_.successes(), agent_.rejected_total()});
+  published_status_ = current_status();
+  port_.publish(*published_status_);
 }
 
 }  // namespace trustalloc::node

@@ -89,6 +89,12 @@ void CoordinatorNode::on_agent_status(const AgentStatus& s, double now) {
   }
 }
 
+void CoordinatorNode::on_agent_back(std::optional<AgentIndex> agent, double now) {
+  if (!agent || *agent >= reports_.size()) return;  // a writer not yet heard: nobody lost
+  if (coordination_.on_agent_back(*agent, now, out_))
+    log_.info("{} is back (its liveliness renewed)", scenario_.agents[*agent].id);
+}
+
 void CoordinatorNode::on_agent_lost(const std::string& writer, std::optional<AgentIndex> agent,
                                     double now) {
   if (!agent || *agent >= reports_.size()) {
@@ -309,13 +315,14 @@ void CoordinatorNode::publish_status(bool finished) {
 }
 
 void CoordinatorNode::maybe_publish_status(double now) {
-  // Progress as it changes (at most every 0.2 s), and every second whatever happens: every
-  // agent and tool reads it.
+  // Progress as it changes (at most every 0.2 s), and every second (times the liveliness scale)
+  // whatever happens: every agent and tool reads it, and each sample costs an acknowledgement
+  // from each of them.
   if (now - last_status_ <= 0.2) return;
   const auto& c = coordination_.counters();
   const auto progress =
       std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_, beliefs_wanted());
-  if (progress != last_progress_ || now - last_status_ > 1.0) {
+  if (progress != last_progress_ || now - last_status_ > options_.liveliness_scale) {
     last_status_ = now;
     last_progress_ = progress;
     publish_status(summary_written_);

@@ -99,6 +99,11 @@ void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node
   bus.on_agent_lost([&](const std::string& writer, std::optional<AgentIndex> agent) {
     loop.post([&node, writer, agent] { node.on_agent_lost(writer, agent, monotonic_seconds()); });
   });
+  // An agent renews its lease by assertions while its status is unchanged: back is when its
+  // liveliness is, not only when a new status sample comes.
+  bus.on_agent_back([&](const std::string&, std::optional<AgentIndex> agent) {
+    loop.post([&node, agent] { node.on_agent_back(agent, monotonic_seconds()); });
+  });
   EventLoop::Hooks hooks;
   hooks.tick_period = std::chrono::milliseconds(20);
   hooks.after_jobs = [&] {

@@ -140,6 +140,9 @@ class Coordination {
   /// a new one: it restarted); a restarted agent that holds none of the tasks it was given (it
   /// kept no state) has them reallocated at once.
   void on_agent_status(const AgentStatus& status, double now, Output& out);
+  /// A lost agent's lease renewed (over DDS: its status writer alive again, by a sample or by a
+  /// liveliness assertion): it is back, as when its status is heard. True when it was lost.
+  bool on_agent_back(AgentIndex agent, double now, Output& out);
   /// Time passes: decides tasks whose wait has run out; publishes again a decision in force that
   /// has had no outcome for 2 s (agents ignore one they hold).
   void on_tick(double now, Output& out);

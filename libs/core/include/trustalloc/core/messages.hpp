@@ -99,6 +99,10 @@ struct AgentStatus {
   std::uint64_t successes = 0;    ///< of which succeeded
   std::uint64_t rejected = 0;     ///< inputs dropped
 };
+inline bool operator==(const AgentStatus& a, const AgentStatus& b) {
+  return a.agent == b.agent && a.incarnation == b.incarnation && a.load == b.load &&
+         a.executed == b.executed && a.successes == b.successes && a.rejected == b.rejected;
+}
 
 /// The coordinator's progress.
 struct CoordinatorStatus {

@@ -165,6 +165,11 @@ class Bus {
   /// agent whose status that writer published, when one was heard.
   void on_agent_lost(
       std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
+  /// Called when an agent's status writer is alive again (its lease renewed by a sample or a
+  /// liveliness assertion): after a loss, the agent is back (a cut healed); also when the writer
+  /// first becomes alive. With the agent whose status that writer published, when one was heard.
+  void on_agent_back(
+      std::function<void(const std::string& writer, std::optional<AgentIndex> agent)> handler);
   /// Called when a coordinator's status writer loses liveliness (subscribe to coordinator
   /// status first: on_coordinator_status).
   void on_coordinator_lost(std::function<void(const std::string& writer)> handler);

@@ -39,6 +39,9 @@ class AgentPort {
   virtual void publish(const Preference& preference) = 0;
   virtual void publish(const negotiation::Reply& reply) = 0;
   virtual void publish(const AgentStatus& status) = 0;
+  /// Tells the team this agent is alive without a sample (over DDS: the status writer's
+  /// MANUAL_BY_TOPIC liveliness, one heartbeat to each reader and no acknowledgement).
+  virtual void assert_liveliness() = 0;
   /// True once the coordinator hears this agent and it hears the coordinator (over DDS: the
   /// coordinator's readers of outcomes and beliefs and its writers of assignments and results
   /// matched, and no DDS Security handshake left open). Asked on every tick until then.
@@ -53,7 +56,9 @@ struct AgentOptions {
   /// handed to this function, which reports back through AgentNode::finish (a person, later).
   std::function<void(const Assignment&)> execute;
   double introduction_timeout = 30.0;  ///< introduce itself anyway after this long (seconds)
-  double status_period = 0.45;         ///< at least this often (the status writer's lease is 2 s)
+  /// The status, or when it has not changed a liveliness assertion, at least this often (the
+  /// status writer's lease is 2 s).
+  double status_period = 0.45;
   /// The bus's liveliness scale for this team (dds::liveliness_scale): the status writer's lease
   /// and so status_period are that much longer.
   double liveliness_scale = 1.0;
@@ -86,9 +91,11 @@ class AgentNode {
   void refuse(const Assignment& task);
 
   // The event loop's hooks.
-  void tick(double now);  ///< introduction while not introduced; status every status_period
-  void after_inputs();    ///< saves the burst (one transaction), then publishes its outcomes
-  void publish_state();   ///< beliefs (what changed, or all when asked) and status, if changed
+  /// Introduction while not introduced; every status_period the status, or a liveliness
+  /// assertion when it is the one published last.
+  void tick(double now);
+  void after_inputs();   ///< saves the burst (one transaction), then publishes its outcomes
+  void publish_state();  ///< beliefs (what changed, or all when asked) and status, if changed
 
   bool introduced() const { return introduced_; }
 
@@ -102,6 +109,7 @@ class AgentNode {
   void check(std::optional<Rejection> r, const char* what, std::uint64_t task_id);
   void flush();  // acts on out_: publishes answers, executes tasks
   void journal(AgentLogic::Output& o);
+  AgentStatus current_status() const;
   void publish_status();
 
   const Scenario& scenario_;
@@ -122,6 +130,7 @@ class AgentNode {
   bool introduced_ = false;
   bool beliefs_dirty_ = false, status_dirty_ = false, beliefs_full_ = false;
   double started_ = -1.0, last_status_ = -1e9, last_waiting_ = -1.0;
+  std::optional<AgentStatus> published_status_;  // the last one published
 };
 
 }  // namespace trustalloc::node

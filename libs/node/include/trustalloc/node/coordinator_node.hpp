@@ -90,6 +90,8 @@ class CoordinatorNode {
   void on_agent_status(const AgentStatus& s, double now);
   /// An agent status writer's liveliness expired (`agent`: whose, when it had been heard).
   void on_agent_lost(const std::string& writer, std::optional<AgentIndex> agent, double now);
+  /// The agent's status writer is alive again: a lost agent is back (a cut healed).
+  void on_agent_back(std::optional<AgentIndex> agent, double now);
   // A standby's inputs: the primary's decisions, results, status and liveliness.
   void on_decision(const Assignment& a, double now);
   void on_result(const TaskResult& r, double now);

@@ -35,6 +35,7 @@ class DdsAgentPort : public node::AgentPort {
   void publish(const Preference& preference) override { bus_.publish(preference); }
   void publish(const negotiation::Reply& reply) override { bus_.publish(reply); }
   void publish(const AgentStatus& status) override { bus_.publish(status); }
+  void assert_liveliness() override { bus_.assert_liveliness(); }
   bool coordinator_ready(double now) override;
   std::string waiting_for() const override;
 
