@@ -79,8 +79,6 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
   // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
   // learns its peers, from one writer instead of every teammate's (docs/architecture.md, "Who
   // reads what"); also the catch-up of an agent that starts, restarts or was cut off.
-  // In lockstep a result comes alone and the team waits for our belief delta: handled on the DDS
-  // thread when the loop is idle, as our own decisions are; a burst still queues and coalesces.
   bus.on_result([&](const TaskResult& r) { loop.post([&node, r] { node.on_result(r); }); });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {
     loop.post([&node, s] { node.on_coordinator_status(s); });
