@@ -166,17 +166,18 @@ class ValidatingListener : public fdds::DataReaderListener {
  public:
   using Handler = std::function<void(const Core&)>;
   /// A writer's liveliness changed: lost (false) or alive again (true).
-  using LostHandler = std::function<void(const std::string& writer, bool alive)>;
+  using LivelinessHandler = std::function<void(const std::string& writer, bool alive)>;
   using SeenHandler = std::function<void(const std::string& writer, const Core&)>;
   using CountHandler = std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t& sender)>;
   ValidatingListener(const Converter& converter, Handler handler, const RejectionHandler& reject,
-                     const eprosima::fastrtps::rtps::GuidPrefix_t& own, LostHandler lost,
-                     SeenHandler seen, CountHandler count, const detail::Security* security)
+                     const eprosima::fastrtps::rtps::GuidPrefix_t& own,
+                     LivelinessHandler liveliness, SeenHandler seen, CountHandler count,
+                     const detail::Security* security)
       : converter_(converter),
         handler_(std::move(handler)),
         reject_(reject),
         own_(own),
-        lost_(std::move(lost)),
+        liveliness_(std::move(liveliness)),
         seen_(std::move(seen)),
         count_(std::move(count)),
         security_(security) {}
@@ -233,7 +234,7 @@ class ValidatingListener : public fdds::DataReaderListener {
     if (status.not_alive_count_change > 0 || status.alive_count_change > 0) {
       eprosima::fastrtps::rtps::GUID_t guid;
       eprosima::fastrtps::rtps::iHandle2GUID(guid, status.last_publication_handle);
-      lost_(to_text(guid), status.alive_count_change > 0);
+      liveliness_(to_text(guid), status.alive_count_change > 0);
     }
   }
 
@@ -242,7 +243,7 @@ class ValidatingListener : public fdds::DataReaderListener {
   Handler handler_;
   const RejectionHandler& reject_;
   const eprosima::fastrtps::rtps::GuidPrefix_t& own_;  // the bus's: a rejoin changes it
-  LostHandler lost_;
+  LivelinessHandler liveliness_;
   SeenHandler seen_;
   CountHandler count_;
   const detail::Security* security_;
@@ -495,8 +496,9 @@ struct Bus::Impl {
                                options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
-    scale_liveliness(qos, liveliness_scale(team.agents.size()));
-    scale_heartbeat(qos, liveliness_scale(team.agents.size()));
+    const double scale = liveliness_scale(team.agents.size());
+    scale_liveliness(qos, scale);
+    scale_heartbeat(qos, scale);
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
       qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
     }
