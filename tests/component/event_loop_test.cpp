@@ -101,6 +101,33 @@ TEST(EventLoop, TheCoalescedHookRunsInPlaceWhenItsGapAllowsAndOnTheLoopThreadOth
   EXPECT_NE(l.ran[5].second, caller) << "the second snapshot waited out its gap on the loop thread";
 }
 
+// A coordinator ticks rarely while idle and often while something is timed: a job (posted, or
+// run on the caller's thread) that shortens the period brings the next tick forward.
+TEST(EventLoop, AJobThatShortensTheTickPeriodBringsTheNextTickForward) {
+  for (const bool in_place : {false, true}) {
+    EventLoop loop;
+    EventLoop::Hooks hooks;
+    hooks.tick_period = std::chrono::milliseconds(60000);
+    std::atomic<int> ticks{0};
+    hooks.tick = [&] { ++ticks; };
+    std::thread thread([&] { loop.run(hooks); });
+    std::promise<void> started;
+    loop.post([&] { started.set_value(); });
+    started.get_future().wait();
+    std::this_thread::sleep_for(20ms);  // the loop asleep until its next tick, a minute away
+    auto shorten = [&] { hooks.tick_period = 5ms; };
+    if (in_place) {
+      EXPECT_TRUE(loop.run_or_post(shorten));
+    } else {
+      loop.post(shorten);
+    }
+    for (int i = 0; i < 2000 && ticks.load() == 0; ++i) std::this_thread::sleep_for(1ms);
+    EXPECT_GT(ticks.load(), 0) << (in_place ? "run in place" : "posted");
+    loop.quit();
+    thread.join();
+  }
+}
+
 TEST(EventLoop, AJobForABusyLoopIsPostedAndRunsAfterWhatWasBeforeIt) {
   RunningLoop l;
   std::promise<void> release;

@@ -202,7 +202,7 @@ TEST_F(CoordinatorNodeTest, AStandbyFollowsThePrimaryAndTakesOverAMarginAfterItI
   EXPECT_EQ(stops, 1);
 }
 
-TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndEverySecondOtherwise) {
+TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndOnlyThen) {
   auto n = make(options());
   assemble(*n, 0.0);
   const auto after_assembly = port.statuses.size();
@@ -210,13 +210,30 @@ TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndEverySecondO
   EXPECT_EQ(port.statuses.size(), after_assembly) << "at most every 0.2 s";
   n->tick(0.5);
   n->tick(0.8);
-  EXPECT_EQ(port.statuses.size(), after_assembly) << "nothing changed, within the second";
+  EXPECT_EQ(port.statuses.size(), after_assembly) << "nothing changed";
   n->on_task(task(1), 0.9);
   n->tick(1.0);
   ASSERT_EQ(port.statuses.size(), after_assembly + 1);
   EXPECT_EQ(port.statuses.back().tasks_published, 1u);
+  const int asserted = port.liveliness;
   n->tick(2.5);
-  EXPECT_EQ(port.statuses.size(), after_assembly + 2) << "every second whatever happens";
+  n->tick(5.0);
+  EXPECT_EQ(port.statuses.size(), after_assembly + 1)
+      << "unchanged, the readers hold it already (TRANSIENT_LOCAL)";
+  EXPECT_GT(port.liveliness, asserted) << "its lease is renewed by assertions instead";
+}
+
+// A request for beliefs is repeated until it is answered: the answer can be lost.
+TEST_F(CoordinatorNodeTest, RepeatsAnUnansweredRequestForBeliefsEverySecond) {
+  auto n = make(options());
+  n->tick(0.3);
+  ASSERT_FALSE(port.statuses.empty());
+  const auto first = port.statuses.size();
+  n->tick(0.9);
+  EXPECT_EQ(port.statuses.size(), first) << "within the second";
+  n->tick(1.4);
+  ASSERT_EQ(port.statuses.size(), first + 1);
+  EXPECT_EQ(port.statuses.back().beliefs_wanted.size(), scenario.agents.size());
 }
 
 // An agent's introduction written before the coordinator's reader matched its writer is lost:
@@ -239,16 +256,16 @@ TEST_F(CoordinatorNodeTest, AsksForTheBeliefsOfEveryAgentItHasNotHeard) {
 }  // namespace
 
 // A big team's coordinator asserts its writers' liveliness as much less often as their lease is
-// longer (dds::liveliness_scale): 0.25 s × the scale.
-TEST_F(CoordinatorNodeTest, AssertsLivelinessEveryQuarterOfItsScaledLease) {
+// longer (dds::liveliness_scale): three times a lease, 1/3 s × the scale.
+TEST_F(CoordinatorNodeTest, AssertsLivelinessThreeTimesAScaledLease) {
   auto o = options();
   o.liveliness_scale = 4.0;
   auto n = make(o);
   n->tick(0.0);
   const int first = port.liveliness;
   EXPECT_EQ(first, 1);
-  for (double t = 0.1; t < 0.95; t += 0.1) n->tick(t);
-  EXPECT_EQ(port.liveliness, first) << "asserted again within 4 × 0.25 s";
-  n->tick(1.0);
+  for (double t = 0.1; t < 1.3; t += 0.1) n->tick(t);
+  EXPECT_EQ(port.liveliness, first) << "asserted again within 4 / 3 s";
+  n->tick(1.34);
   EXPECT_EQ(port.liveliness, first + 1);
 }

@@ -173,7 +173,7 @@ void AgentNode::tick(double now) {
       after_inputs();
     }
   }
-  if (now - last_status_ >= options_.status_period * options_.liveliness_scale) {
+  if (now - last_status_ >= status_period()) {
     last_status_ = now;
     // Unchanged, the status is already every reader's (TRANSIENT_LOCAL, last 1): only the lease
     // needs renewing. A sample would cost its acknowledgement by every reader, and at 100

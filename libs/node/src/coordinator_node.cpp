@@ -206,8 +206,9 @@ void CoordinatorNode::assemble(double now) {
 }
 
 void CoordinatorNode::tick(double now) {
-  // The coordinator's writers have a 1 s liveliness lease (times the scale).
-  if (now - last_assert_ >= 0.25 * options_.liveliness_scale) {
+  // The coordinator's writers have a 1 s liveliness lease (times the scale), renewed three times
+  // a lease: a renewal may come two thirds of a lease late.
+  if (now - last_assert_ >= options_.liveliness_scale / 3.0) {
     last_assert_ = now;
     port_.assert_liveliness();
   }
@@ -244,6 +245,11 @@ void CoordinatorNode::tick(double now) {
   after_inputs();
   maybe_summarise(now);
   maybe_publish_status(now);
+}
+
+bool CoordinatorNode::timing() const {
+  return !started_ || coordination_.unfinished() > 0 ||
+         coordination_.role() == Coordination::Role::Standby;
 }
 
 void CoordinatorNode::maybe_summarise(double now) {
@@ -315,14 +321,17 @@ void CoordinatorNode::publish_status(bool finished) {
 }
 
 void CoordinatorNode::maybe_publish_status(double now) {
-  // Progress as it changes (at most every 0.2 s), and every second (times the liveliness scale)
-  // whatever happens: every agent and tool reads it, and each sample costs an acknowledgement
-  // from each of them.
+  // Progress as it changes (at most every 0.2 s). Unchanged, it goes out again every second
+  // (times the liveliness scale) only while it asks agents for their beliefs: the request is
+  // repeated until they answer (an agent's answer can be lost to a reader not matched yet).
+  // Otherwise the readers hold it already (TRANSIENT_LOCAL) and the tick's assertion keeps its
+  // lease: each sample costs an acknowledgement from every agent and tool.
   if (now - last_status_ <= 0.2) return;
   const auto& c = coordination_.counters();
-  const auto progress =
+  auto progress =
       std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_, beliefs_wanted());
-  if (progress != last_progress_ || now - last_status_ > options_.liveliness_scale) {
+  const bool asking = !std::get<3>(progress).empty();
+  if (progress != last_progress_ || (asking && now - last_status_ > options_.liveliness_scale)) {
     last_status_ = now;
     last_progress_ = progress;
     publish_status(summary_written_);

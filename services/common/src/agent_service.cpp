@@ -105,10 +105,10 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
   hooks.tick = [&] {
     const bool was_introduced = node.introduced();
     node.tick(monotonic_seconds());
-    // Until introduced the tick watches the assembly; then it only times the status.
+    // Until introduced the tick watches the assembly; then it only times the status, so it
+    // comes once a status period (an idle agent of a big team wakes for little else).
     if (!was_introduced && node.introduced()) {
-      hooks.tick_period =
-          std::chrono::milliseconds(static_cast<int>(250 * node.liveliness_scale()));
+      hooks.tick_period = std::chrono::milliseconds(static_cast<int>(node.status_period() * 1000));
     }
   };
   hooks.after_jobs = [&] { node.after_inputs(); };  // every task of a burst in one sample

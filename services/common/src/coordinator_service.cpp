@@ -9,7 +9,7 @@ DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, 
   for (auto t : {dds::Topic::Assignments, dds::Topic::CoordinatorStatus, dds::Topic::Results})
     bus_.advertise(t);
   // Only the ask protocol announces tasks; a writer nobody needs still asserts its liveliness to
-  // every agent four times a second.
+  // every agent three times a second.
   if (scenario.team.protocol == Protocol::Ask) bus_.advertise(dds::Topic::Announcements);
   // Direct delivery is an optimisation: without it (credentials whose permissions predate the
   // topic) the team runs on the broadcast alone.
@@ -104,12 +104,21 @@ void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node
   bus.on_agent_back([&](const std::string&, std::optional<AgentIndex> agent) {
     loop.post([&node, agent] { node.on_agent_back(agent, monotonic_seconds()); });
   });
+  // 20 ms while something is timed (a negotiation round's deadline); an idle coordinator of a
+  // big team woke 50 times a second for nothing.
   EventLoop::Hooks hooks;
+  const auto period = [&] {
+    hooks.tick_period = std::chrono::milliseconds(node.timing() ? 20 : 250);
+  };
   hooks.tick_period = std::chrono::milliseconds(20);
   hooks.after_jobs = [&] {
-    node.after_inputs();
-  };  // every decision of a burst of inputs in one sample
-  hooks.tick = [&] { node.tick(monotonic_seconds()); };
+    node.after_inputs();  // every decision of a burst of inputs in one sample
+    period();
+  };
+  hooks.tick = [&] {
+    node.tick(monotonic_seconds());
+    period();
+  };
   loop.run(hooks);
 }
 

@@ -59,13 +59,16 @@ bool EventLoop::run_or_post(std::function<void()> job) {
     batch.swap(jobs_);        // what was queued first runs first
   }
   owner_.store(std::this_thread::get_id());
+  const auto period = hooks_->tick_period;
   run_batch(batch, &job);
   // The coalesced hook too, when its gap allows: the loop thread is not woken at all.
   coalesce_if_due(std::chrono::steady_clock::now());
   owner_.store(std::thread::id{});
-  const bool poke = coalesced_pending_ && hooks_->coalesced;
+  const bool poke = (coalesced_pending_ && hooks_->coalesced) || hooks_->tick_period < period;
   state.unlock();
-  if (poke) {  // the loop thread runs the coalesced hook when its gap allows
+  // The loop thread runs the coalesced hook when its gap allows, and times its next tick by a
+  // period the job shortened.
+  if (poke) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       poked_ = true;
@@ -137,6 +140,7 @@ void EventLoop::run(const Hooks& hooks) {
     owner_.store(std::this_thread::get_id());
     run_batch(batch, nullptr);
     const auto now = clock::now();
+    next_tick = std::min(next_tick, now + hooks.tick_period);  // a period the batch shortened
     coalesce_if_due(now);
     if (now >= next_tick) {
       if (hooks.tick) guarded("the periodic tick", hooks.tick);

@@ -99,9 +99,9 @@ class AgentNode {
 
   bool introduced() const { return introduced_; }
 
-  /// AgentOptions::liveliness_scale: the service times its tick by it.
-
-  double liveliness_scale() const { return options_.liveliness_scale; }
+  /// Seconds between two statuses (or renewals of an unchanged one): status_period times the
+  /// liveliness scale. The service times its tick by it once introduced.
+  double status_period() const { return options_.status_period * options_.liveliness_scale; }
   const AgentLogic& logic() const { return agent_; }
   std::size_t resumed_tasks() const { return resumed_.to_execute.size(); }  ///< held at resume
 

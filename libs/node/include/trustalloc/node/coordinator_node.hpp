@@ -107,6 +107,10 @@ class CoordinatorNode {
 
   const Coordination& coordination() const { return coordination_; }
   bool started() const { return started_; }  ///< deciding (the team assembled)
+  /// Something is timed by the tick: the assembly, a task not final (negotiation rounds,
+  /// republishing, reallocation), or a standby watching the primary. Otherwise the tick only
+  /// renews the liveliness and may write the summary: the service ticks less often.
+  bool timing() const;
   bool summary_written() const { return summary_written_; }
 
  private:

@@ -44,8 +44,10 @@ class EventLoop {
   bool run_or_post(std::function<void()> job);
   /// What the loop calls besides the jobs.
   struct Hooks {
-    std::chrono::milliseconds tick_period{50};  ///< tick runs at least this often
-    std::function<void()> tick;                 ///< timers, periodic status
+    /// The tick runs at least this often. The hooks may change it; a shorter period applies
+    /// from the next job or tick on.
+    std::chrono::milliseconds tick_period{50};
+    std::function<void()> tick;  ///< timers, periodic status
     /// After every batch of jobs: publish what the batch decided, in one go.
     std::function<void()> after_jobs;
     /// After jobs, at most once per coalesce_gap: state snapshots — at once when the service
