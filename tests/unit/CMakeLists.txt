@@ -7,6 +7,7 @@ add_executable(unit_tests
   belief_update_test.cpp
   bound_fit_test.cpp
   capacity_test.cpp
+  execution_queue_test.cpp
   natural_trust_test.cpp
   negotiation_test.cpp
   scenario_loader_test.cpp

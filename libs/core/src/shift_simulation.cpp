@@ -2,6 +2,7 @@
 
 #include "trustalloc/core/allocation.hpp"
 #include "trustalloc/core/capacity_filter.hpp"
+#include "trustalloc/core/execution_queue.hpp"
 #include "trustalloc/core/trustee_model.hpp"
 
 #include <algorithm>
@@ -76,23 +77,10 @@ RunInputs draw_inputs(const Scenario& scenario, int run, std::uint64_t seed) {
   return in;
 }
 
-// A task in an agent's queue.
-struct Job {
-  std::size_t task = 0;
-  double arrival = 0;
-};
-
-// One agent during one method's run.
+// One agent during one method's run: its work (the truth), and the method's estimates.
 struct AgentRun {
-  std::deque<Job> queue;
-  bool running = false;
-  Job current;
-  double started = 0, finish = 0, free_since = 0, nominal = 0, iota = 0;
-  bool success = false;
-  CapacityState truth;           // at `started` while running, else at `free_since`
-  CapacityState truth_at_start;  // of the running task
-  double f_hat_at_start = 0;
-  PersonTraits traits;
+  std::optional<ExecutionQueue> work;
+  double f_hat_at_start = 0;  // of the running task
   std::optional<CapacityFilter> filter;
   std::optional<TrusteeModel> model, raw;  // raw: fed the outcomes unnormalised (diagnostic)
   int assigned = 0;
@@ -122,12 +110,12 @@ class ShiftRun {
 
  private:
   void advance(std::size_t a, double t);
-  void start(std::size_t a, Job job, double s);
-  void complete(std::size_t a);
-  void learn(std::size_t a, const Vector& task);
-  void report(std::size_t a);
+  void started(std::size_t a, const ExecutionEvent& e);
+  void finished(std::size_t a, const ExecutionEvent& e);
+  void learn(std::size_t a, const TaskRun& run);
+  void report(std::size_t a, const ExecutionEvent& e);
   void snapshot_beliefs();
-  void trace(std::size_t a, double minute);
+  void trace(std::size_t a, double minute, CapacityState truth);
   std::size_t choose(std::size_t k, double t);
   std::size_t choose_ahead(std::size_t k, double t);
   double project(std::size_t a, Projection& p, std::size_t task, double t) const;
@@ -136,13 +124,12 @@ class ShiftRun {
   double rolled_fatigue(std::size_t a, double f, const PersonTraits& traits, double t,
                         double& start, double& u) const;
   double expected_duration(std::size_t a, const Vector& task, double f) const;
-  double true_probability(std::size_t a, const Vector& task, CapacityState s) const;
   bool is_human(std::size_t a) const { return scenario_.agents[a].kind == AgentKind::Human; }
   /// The quarter of the shift in which minute `s` falls (after the shift: the last).
   int quarter(double s) const {
     return std::clamp(static_cast<int>(4.0 * s / time_.shift_minutes()), 0, 3);
   }
-  double nominal(std::size_t a, const Vector& task) const;
+  double nominal(std::size_t a, const Vector& task) const { return agents_[a].work->nominal(task); }
 
   const Scenario& scenario_;
   const TimeSpec& time_;
@@ -184,8 +171,7 @@ ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const Run
   for (std::size_t a = 0; a < n; ++a) {
     const AgentSpec& spec = scenario.agents[a];
     AgentRun& r = agents_[a];
-    r.traits = in.people[a];
-    if (is_human(a)) r.truth.f = r.traits.f0;
+    r.work.emplace(scenario, a, in.people[a]);
     r.model.emplace(spec.belief, spec.model);
     candidates_[a].kind = spec.kind;
     if (is_human(a) && estimates_capacity(method.kind)) {
@@ -199,19 +185,6 @@ ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const Run
   }
 }
 
-double ShiftRun::nominal(std::size_t a, const Vector& task) const {
-  const AgentSpec& spec = scenario_.agents[a];
-  if (spec.duration) return (*spec.duration)(task);
-  return is_human(a) ? time_.human(task) : time_.robot(task);
-}
-
-double ShiftRun::true_probability(std::size_t a, const Vector& task, CapacityState s) const {
-  const AgentSpec& spec = scenario_.agents[a];
-  if (!is_human(a)) return scenario_.outcome.success_probability(spec.capabilities, task);
-  return capacity_success_probability(scenario_.outcome, time_.capacity, spec.capabilities, task,
-                                      s);
-}
-
 void ShiftRun::arrive(std::size_t k) {
   const double t = in_.arrivals[k];
   if (!offset_taken_ && t >= offset_at_) {
@@ -222,125 +195,107 @@ void ShiftRun::arrive(std::size_t k) {
   ++arrived_;
   const std::size_t a = choose(k, t);
   ++agents_[a].assigned;
-  agents_[a].queue.push_back({k, t});
+  agents_[a].work->push(
+      {k, in_.tasks[k], t, normal_draw(durations_, k), outcome_draw(seed_, run_, k)});
   advance(a, t);
 }
 
 void ShiftRun::advance(std::size_t a, double t) {
-  AgentRun& r = agents_[a];
-  for (;;) {
-    if (r.running) {
-      if (r.finish > t) return;
-      complete(a);
-      continue;
+  for (const ExecutionEvent& e : agents_[a].work->advance(t)) {
+    switch (e.kind) {
+      case ExecutionEvent::Kind::Missed: {  // a failure, its cost charged
+        const Vector& task = e.run.job.requirements;
+        earned_ += scenario_.reward.failure(task) - scenario_.agents[a].cost(task);
+        ++missed_;
+        break;
+      }
+      case ExecutionEvent::Kind::Started:
+        started(a, e);
+        break;
+      case ExecutionEvent::Kind::Finished:
+        finished(a, e);
+        break;
     }
-    if (r.queue.empty()) return;
-    const Job job = r.queue.front();
-    const double s = std::max(r.free_since, job.arrival);
-    if (s > t) return;
-    r.queue.pop_front();
-    if (s - job.arrival > time_.max_wait) {  // missed: a failure, its cost charged
-      const Vector& task = in_.tasks[job.task];
-      earned_ += scenario_.reward.failure(task) - scenario_.agents[a].cost(task);
-      ++missed_;
-      continue;
-    }
-    start(a, job, s);
   }
 }
 
-void ShiftRun::start(std::size_t a, Job job, double s) {
+void ShiftRun::started(std::size_t a, const ExecutionEvent& e) {
+  if (!is_human(a)) return;
   AgentRun& r = agents_[a];
-  const Vector& task = in_.tasks[job.task];
-  const double idle = s - r.free_since;
-  if (is_human(a)) {
-    r.truth = after_idle(r.truth, idle, r.traits, time_.capacity);
-    if (r.filter) r.filter->idle(idle);
+  const CapacityState truth = e.run.at_start;
+  if (r.filter) r.filter->idle(e.idle);
+  u_sum_ += truth.u;
+  ++starts_;
+  ++quarter_tasks_[quarter(e.at)];
+  if (r.filter) {
+    r.f_hat_at_start = r.filter->mean_f();
+    f_error_sum_ += (r.f_hat_at_start - truth.f) * (r.f_hat_at_start - truth.f);
+    ++filtered_starts_;
   }
-  r.running = true;
-  r.current = job;
-  r.started = s;
-  r.truth_at_start = r.truth;
-  r.nominal = nominal(a, task);
-  r.iota = intensity(time_.capacity, task);
-  double d = r.nominal;
-  if (is_human(a)) {
-    d = human_duration(time_.capacity, r.nominal, r.truth.f, normal_draw(durations_, job.task));
-    u_sum_ += r.truth.u;
-    ++starts_;
-    ++quarter_tasks_[quarter(s)];
-    if (r.filter) {
-      r.f_hat_at_start = r.filter->mean_f();
-      f_error_sum_ += (r.f_hat_at_start - r.truth.f) * (r.f_hat_at_start - r.truth.f);
-      ++filtered_starts_;
-    }
-    if (r.tired_since < 0 && r.truth.f >= time_.tired_at) r.tired_since = s;
-    if (r.tired_since >= 0 && r.detected_at < 0 && r.filter && r.f_hat_at_start >= time_.tired_at)
-      r.detected_at = s;
-    trace(a, s);
-  }
-  r.finish = s + d;
-  r.success = outcome_draw(seed_, run_, job.task) <= true_probability(a, task, r.truth_at_start);
+  if (r.tired_since < 0 && truth.f >= time_.tired_at) r.tired_since = e.at;
+  if (r.tired_since >= 0 && r.detected_at < 0 && r.filter && r.f_hat_at_start >= time_.tired_at)
+    r.detected_at = e.at;
+  trace(a, e.at, truth);
 }
 
-void ShiftRun::complete(std::size_t a) {
+void ShiftRun::finished(std::size_t a, const ExecutionEvent& e) {
   AgentRun& r = agents_[a];
-  const Vector& task = in_.tasks[r.current.task];
-  const double d = r.finish - r.started;
-  r.running = false;
-  r.free_since = r.finish;
-  earned_ += (r.success ? scenario_.reward.success(task) : scenario_.reward.failure(task)) -
+  const TaskRun& run = e.run;
+  const Vector& task = run.job.requirements;
+  const double d = e.at - run.started;
+  earned_ += (run.success ? scenario_.reward.success(task) : scenario_.reward.failure(task)) -
              scenario_.agents[a].cost(task);
-  if (r.success) ++successes_;
+  if (run.success) ++successes_;
   if (is_human(a)) {
     ++human_executed_;
-    if (r.success) ++quarter_successes_[quarter(r.started)];
-    r.truth = after_busy(r.truth_at_start, d, r.iota, r.traits, time_.capacity);
+    if (run.success) ++quarter_successes_[quarter(run.started)];
     if (r.filter) {
-      r.filter->busy(d, r.iota);
-      r.filter->observe_duration(d, r.nominal);
+      r.filter->busy(d, run.iota);
+      r.filter->observe_duration(d, run.nominal);
     }
   }
-  learn(a, task);
-  if (is_human(a)) trace(a, r.finish);
-  if (r.filter && time_.report_period > 0 && r.finish - r.last_report >= time_.report_period)
-    report(a);
+  learn(a, run);
+  if (is_human(a)) trace(a, e.at, e.after);
+  if (r.filter && time_.report_period > 0 && e.at - r.last_report >= time_.report_period)
+    report(a, e);
 }
 
 // The outcome as evidence: raw, or (capacity methods, humans) at the rested-equivalent
 // requirement with a failure weighted by the chance that it was not a lapse.
-void ShiftRun::learn(std::size_t a, const Vector& task) {
+void ShiftRun::learn(std::size_t a, const TaskRun& run) {
   AgentRun& r = agents_[a];
+  const Vector& task = run.job.requirements;
   if (!r.filter) {
-    r.model->observe(task, r.success);
+    r.model->observe(task, run.success);
     return;
   }
   const CapacityParams& c = time_.capacity;
-  const double u = r.truth_at_start.u;  // known exactly from the schedule
+  const double u = run.at_start.u;  // known exactly from the schedule
   const TrusteeModel& belief = *r.model;
-  r.filter->observe_outcome(r.success, [&](double f) {
+  r.filter->observe_outcome(run.success, [&](double f) {
     return (1.0 - lapse(c, u, f)) * belief.trust(rested_equivalent(c, task, f));
   });
   const double f = r.f_hat_at_start;
   const Vector rested = rested_equivalent(c, task, f);
-  const double w = r.success ? 1.0 : failure_weight(lapse(c, u, f), r.model->trust(rested));
-  r.model->observe(rested, r.success, w);
-  r.raw->observe(task, r.success);
+  const double w = run.success ? 1.0 : failure_weight(lapse(c, u, f), r.model->trust(rested));
+  r.model->observe(rested, run.success, w);
+  r.raw->observe(task, run.success);
 }
 
-void ShiftRun::report(std::size_t a) {
+// A self-report of the person's state after the task `e` finished.
+void ShiftRun::report(std::size_t a, const ExecutionEvent& e) {
   AgentRun& r = agents_[a];
   const double noise = normal_draw(Rng::derive(reports_, a), static_cast<std::uint64_t>(r.reports));
-  r.filter->observe_report(std::clamp(r.truth.f + time_.report_sd * noise, 0.0, 1.0),
+  r.filter->observe_report(std::clamp(e.after.f + time_.report_sd * noise, 0.0, 1.0),
                            time_.report_sd);
-  r.last_report = r.finish;
+  r.last_report = e.at;
   ++r.reports;
 }
 
-void ShiftRun::trace(std::size_t a, double minute) {
+void ShiftRun::trace(std::size_t a, double minute, CapacityState truth) {
   if (!trace_) return;
   const AgentRun& r = agents_[a];
-  (*trace_)[a].push_back({minute, r.truth.u, r.truth.f, r.filter ? r.filter->mean_f() : kNaN});
+  (*trace_)[a].push_back({minute, truth.u, truth.f, r.filter ? r.filter->mean_f() : kNaN});
 }
 
 void ShiftRun::snapshot_beliefs() {
@@ -376,18 +331,19 @@ double ShiftRun::rolled_fatigue(std::size_t a, double f, const PersonTraits& tra
                                 double& start, double& u) const {
   const CapacityParams& c = time_.capacity;
   const AgentRun& r = agents_[a];
-  CapacityState s{r.running ? r.truth_at_start.u : r.truth.u, f};
-  double clock = r.free_since;
-  if (r.running) {
-    const double d = std::max(t - r.started, expected_duration(a, in_.tasks[r.current.task], f));
-    s = after_busy(s, d, r.iota, traits, c);
-    clock = r.started + d;
+  const ExecutionQueue& w = *r.work;
+  CapacityState s{w.state().u, f};  // at the running task's start, else when it last finished
+  double clock = w.free_since();
+  if (const auto& run = w.running()) {
+    const double d = std::max(t - run->started, expected_duration(a, run->job.requirements, f));
+    s = after_busy(s, d, run->iota, traits, c);
+    clock = run->started + d;
   }
-  for (const Job& job : r.queue) {
+  for (const QueuedTask& job : w.queue()) {
     const double st = std::max(clock, job.arrival);
     if (st - job.arrival > time_.max_wait) continue;  // it will be missed: takes no time
     s = after_idle(s, st - clock, traits, c);
-    const Vector& task = in_.tasks[job.task];
+    const Vector& task = job.requirements;
     const double d = expected_duration(a, task, s.f);
     s = after_busy(s, d, intensity(c, task), traits, c);
     clock = st + d;
@@ -406,14 +362,14 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
   const double cost = scenario_.agents[a].cost(task);
   auto e_of = [&](double tau) { return expected_total_reward(tau, rs, rf, cost); };
   double start = t;
-  u_start = r.truth.u;
+  u_start = r.work->state().u;
   f_start = 0;
   if (method_.kind == MethodKind::Oracle) {
-    const double f0 = r.running ? r.truth_at_start.f : r.truth.f;
-    const double f = rolled_fatigue(a, is_human(a) ? f0 : 0.0, r.traits, t, start, u_start);
+    const double f0 = r.work->state().f;
+    const double f = rolled_fatigue(a, is_human(a) ? f0 : 0.0, r.work->traits(), t, start, u_start);
     f_start = is_human(a) ? f : 0.0;
     if (start - t > time_.max_wait) return e_of(0.0);
-    return e_of(true_probability(a, task, {u_start, f_start}));
+    return e_of(r.work->success_probability(task, {u_start, f_start}));
   }
   if (method_.kind != MethodKind::Queue && !estimates_capacity(method_.kind))
     return e_of(r.model->trust(task));  // blind to queues and capacity
@@ -448,9 +404,9 @@ double ShiftRun::project(std::size_t a, Projection& p, std::size_t task, double 
   const double cost = scenario_.agents[a].cost(x);
   const double start = std::max(p.free_at, t);
   if (start - t > time_.max_wait) return rf - cost;
-  const PersonTraits& traits = agents_[a].traits;
+  const PersonTraits& traits = agents_[a].work->traits();
   if (is_human(a)) p.state = after_idle(p.state, start - p.free_at, traits, c);
-  const double q = true_probability(a, x, p.state);
+  const double q = agents_[a].work->success_probability(x, p.state);
   const double d = expected_duration(a, x, p.state.f);
   if (is_human(a)) p.state = after_busy(p.state, d, intensity(c, x), traits, c);
   p.free_at = start + d;
@@ -465,8 +421,8 @@ std::size_t ShiftRun::choose_ahead(std::size_t k, double t) {
   for (std::size_t a = 0; a < n; ++a) {
     const AgentRun& r = agents_[a];
     double start = t, u = 0;
-    const double f0 = is_human(a) ? (r.running ? r.truth_at_start.f : r.truth.f) : 0.0;
-    const double f = rolled_fatigue(a, f0, r.traits, t, start, u);
+    const double f0 = is_human(a) ? r.work->state().f : 0.0;
+    const double f = rolled_fatigue(a, f0, r.work->traits(), t, start, u);
     now[a] = {start, {u, is_human(a) ? f : 0.0}};
   }
   const std::size_t end =
