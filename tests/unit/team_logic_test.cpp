@@ -4,6 +4,7 @@
 #include "in_memory_team.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -61,6 +62,33 @@ TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
     }
     EXPECT_EQ(team.coordinator.counters().tasks_completed, expected.size());
     EXPECT_EQ(team.coordinator.counters().disagreements, 0u);
+  }
+}
+
+// With time (docs/capacity.md): tasks arrive over the shift and wait in the agents' queues; the
+// team decides each on arrival with what has finished by then, as the central shift simulator's
+// capacity-blind `trust` method does, task for task, and misses the same tasks.
+TEST(TeamLogic, OverAShiftMakesTheSameAssignmentsAsTheShiftSimulator) {
+  for (const char* file : {"shift.yaml", "tired.yaml"}) {
+    Scenario s =
+        config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/" + file);
+    s.team.negotiation.enabled = false;
+    s.team.humans_use_natural_trust = false;  // everyone judges as the central allocator does
+    s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
+    test::InMemoryTeam team(s, 7);
+    team.run();
+    const ShiftMetrics central = simulate_shift(s, 1, 7).methods[0].runs[0];
+    ASSERT_EQ(team.decisions.size(), central.assignees.size()) << file;
+    for (std::size_t t = 0; t < central.assignees.size(); ++t) {
+      ASSERT_EQ(team.decisions[t].task_id, t) << file;
+      ASSERT_EQ(team.decisions[t].assignee, central.assignees[t]) << file << ", task " << t;
+    }
+    const auto& c = team.coordinator.counters();
+    EXPECT_EQ(c.tasks_completed, central.assignees.size()) << file;
+    EXPECT_EQ(c.missed, static_cast<std::uint64_t>(central.missed)) << file;
+    EXPECT_GT(c.missed, 0u) << file << ": the load makes queues long enough to miss tasks";
+    EXPECT_NEAR(team_total_reward(s, team.coordinator), central.total_reward, 1e-9) << file;
+    for (const auto& agent : team.agents) EXPECT_EQ(agent.beliefs().version(), c.tasks_completed);
   }
 }
 
@@ -160,6 +188,49 @@ TEST(AgentLogic, LearnsFromAnOutcomeThatArrivesBeforeItsAssignment) {
   EXPECT_EQ(agent.waiting_outcomes(), 0u);
   EXPECT_EQ(agent.beliefs().version(), 1u);
   EXPECT_TRUE(out.beliefs_changed);
+}
+
+// A task that waited past max_wait in a queue was never executed: it counts (the versions stay
+// in step with the ledger) but teaches nothing about the agent that missed it.
+TEST(AgentLogic, AMissedTaskIsCountedButNotLearnedFrom) {
+  const Scenario s = default_team();
+  AgentLogic agent(s, 0), peer(s, 1);
+  AgentLogic::Output out;
+  const Assignment mine{1, 0, test::make_task({0.3, 0.3}), true, 1};
+  agent.on_assignment(mine, out);
+  peer.on_assignment(mine, out);
+  const Bounds before = agent.beliefs().model(0).bounds();
+  const Outcome o = agent.miss(1, out);
+  EXPECT_TRUE(o.missed);
+  EXPECT_FALSE(o.success);
+  EXPECT_EQ(agent.load(), 0u);
+  EXPECT_EQ(agent.executed(), 0u) << "never executed";
+  EXPECT_EQ(agent.beliefs().version(), 1u);
+  EXPECT_EQ(agent.beliefs().model(0).observations(), 0u);
+  EXPECT_TRUE(agent.beliefs().model(0).bounds().lower.isApprox(before.lower));
+  ASSERT_EQ(out.learned.size(), 1u);
+  EXPECT_FALSE(out.learned[0].observed) << "a restart replays it as counted, not learned";
+  // A peer hearing the ledger's result learns nothing either.
+  TaskResult r{mine, false, true};
+  EXPECT_FALSE(peer.on_result(r, out));
+  EXPECT_EQ(peer.beliefs().version(), 1u);
+  EXPECT_EQ(peer.beliefs().model(0).observations(), 0u);
+  // The coordinator records it as a failure, counted as missed, and says so in the result.
+  Scenario timed = s;
+  timed.time = TimeSpec{};
+  Coordination c(timed);
+  Coordination::Output cout;
+  hear_every_agent(c, timed, cout);
+  c.on_task(TaskRequest{1, test::make_task({0.3, 0.3}), 2.5}, 0.0, cout);
+  ASSERT_EQ(cout.assignments.size(), 1u);
+  EXPECT_DOUBLE_EQ(cout.assignments[0].arrival, 2.5) << "the assignee's queue times it from then";
+  const AgentIndex assignee = cout.assignments[0].assignee;
+  cout.clear();
+  EXPECT_FALSE(c.on_outcome({1, assignee, false, false, true}, 0.0, cout));
+  EXPECT_EQ(c.counters().missed, 1u);
+  EXPECT_EQ(c.entry(1)->state, TaskState::Failed);
+  ASSERT_EQ(cout.results.size(), 1u);
+  EXPECT_TRUE(cout.results[0].missed);
 }
 
 TEST(AgentLogic, RejectsDuplicatesForgeriesAndOutcomesFromOthers) {

@@ -69,7 +69,7 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
       }
       if (a.assignee == self_ && k.outcome_seen) {
         if (auto u = unconfirmed_.find(a.task_id); u != unconfirmed_.end()) {
-          out.to_republish.push_back({a.task_id, self_, u->second});
+          out.to_republish.push_back(u->second);
         }
       }
       return std::nullopt;
@@ -137,7 +137,7 @@ std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {
   if (k.outcome_seen) return reject(Rejection::Duplicate);
   // Our own outcomes are learned from in complete(); one claiming to be ours is forged.
   if (o.agent == self_) return reject(Rejection::NotAssignee);
-  learn(k, o.success, out);
+  learn(k, o.success && !o.missed, out, !o.missed);
   return std::nullopt;
 }
 
@@ -167,7 +167,7 @@ std::optional<Rejection> AgentLogic::on_result(const TaskResult& r, Output& out)
     out.accepted.push_back(d);
   }
   k.from_result = r.success;
-  learn(k, r.success, out);
+  learn(k, r.success, out, !r.missed);
   return std::nullopt;
 }
 
@@ -177,10 +177,21 @@ Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
     --load_;
     ++executed_;
     if (success) ++successes_;
-    unconfirmed_[task_id] = success;
+    unconfirmed_[task_id] = {task_id, self_, success};
     learn(k, success, out);
   }
   return {task_id, self_, success};
+}
+
+Outcome AgentLogic::miss(std::uint64_t task_id, Output& out) {
+  Known& k = known_.at(task_id);
+  const Outcome missed{task_id, self_, false, false, true};
+  if (!k.outcome_seen && k.assignment.assignee == self_) {
+    --load_;
+    unconfirmed_[task_id] = missed;
+    learn(k, false, out, false);
+  }
+  return missed;
 }
 
 Outcome AgentLogic::refuse(std::uint64_t task_id) {
@@ -194,7 +205,7 @@ Outcome AgentLogic::refuse(std::uint64_t task_id) {
 
 std::vector<Outcome> AgentLogic::unconfirmed() const {
   std::vector<Outcome> out;
-  for (const auto& [id, success] : unconfirmed_) out.push_back({id, self_, success});
+  for (const auto& [id, outcome] : unconfirmed_) out.push_back(outcome);
   return out;
 }
 
@@ -248,12 +259,14 @@ std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call
   return std::nullopt;
 }
 
-void AgentLogic::learn(Known& task, bool success, Output& out) {
+// `evidence` false (a missed task): processed and counted in the version, not learned from.
+void AgentLogic::learn(Known& task, bool success, Output& out, bool evidence) {
   task.outcome_seen = true;
   const AgentIndex assignee = task.assignment.assignee;
+  const bool observed = evidence && observes(assignee);
   out.learned.push_back({task.assignment.task_id, assignee, task.assignment.requirements, success,
-                         assignee == self_, observes(assignee)});
-  if (observes(task.assignment.assignee)) {
+                         assignee == self_, observed});
+  if (observed) {
     beliefs_.observe(task.assignment.assignee, task.assignment.requirements, success);
   } else {
     beliefs_.skip();  // processed, not learned from: partial observation

@@ -4,6 +4,7 @@
 #include "trustalloc/core/team_beliefs.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace trustalloc {
 
@@ -63,7 +64,8 @@ std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double n
   if (decided_unrequested_.erase(task.task_id))
     return std::nullopt;  // standby: known from its decision
   if (ledger_.count(task.task_id)) return reject(Rejection::Duplicate);
-  ledger_.emplace(task.task_id, LedgerEntry{task.requirements});
+  LedgerEntry& entry = ledger_.emplace(task.task_id, LedgerEntry{task.requirements}).first->second;
+  entry.arrival = task.arrival;
   changed_.push_back(task.task_id);
   order_.push_back(task.task_id);
   queue_.push_back(task.task_id);
@@ -123,7 +125,11 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   if (!decided || e.assignee != outcome.agent) return reject(Rejection::NotAssignee);
   if (e.state != TaskState::Assigned) return reject(Rejection::Duplicate);
   if (outcome.refused) return on_refusal(e, outcome, now, out);
-  finish(outcome.task_id, outcome.success, out);
+  if (outcome.missed) {
+    e.missed = true;
+    ++counters_.missed;
+  }
+  finish(outcome.task_id, outcome.success && !outcome.missed, out);
   advance(now, out);
   return std::nullopt;
 }
@@ -156,7 +162,9 @@ void Coordination::finish(std::uint64_t task_id, bool success, Output& out) {
   --in_flight_;
   // The ledger's word for everyone, late joiners included (a standby's ledger is not the word).
   if (role_ == Role::Active) {
-    out.results.push_back({{task_id, e.assignee, e.requirements, e.agreed, e.sequence}, success});
+    out.results.push_back({{task_id, e.assignee, e.requirements, e.agreed, e.sequence, e.arrival},
+                           success,
+                           e.missed});
   }
 }
 
@@ -281,7 +289,7 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   const AgentIndex to =
       negotiation::fallback_choice(views, available, decision_context(scenario_, assigned_));
   reallocated(task_id, to, false, ++sequence_, now);
-  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence});
+  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence, e.arrival});
 }
 
 // Transitions of the ledger. Queued or deciding → assigned: a decision.
@@ -340,7 +348,7 @@ void Coordination::republish(double now, Output& out) {
     if (lost_since_[e.assignee] || now - e.decided_at < kRepublishAfter)
       continue;  // lost: reallocated
     e.decided_at = now;
-    out.assignments.push_back({id, e.assignee, e.requirements, e.agreed, e.sequence});
+    out.assignments.push_back({id, e.assignee, e.requirements, e.agreed, e.sequence, e.arrival});
   }
 }
 
@@ -365,7 +373,11 @@ bool Coordination::ready(std::uint64_t task_id) const {
 
 void Coordination::advance(double now, Output& out) {
   if (role_ == Role::Standby) return;  // decides nothing until take_over()
-  while (!queue_.empty() && in_flight_ < static_cast<std::uint64_t>(scenario_.team.max_in_flight)) {
+  // With time, tasks wait in the agents' queues: each is decided when it arrives.
+  const std::uint64_t limit = scenario_.time
+                                  ? std::numeric_limits<std::uint64_t>::max()
+                                  : static_cast<std::uint64_t>(scenario_.team.max_in_flight);
+  while (!queue_.empty() && in_flight_ < limit) {
     const std::uint64_t task_id = queue_.front();
     LedgerEntry& e = ledger_.at(task_id);
     if (negotiation_) {  // this task is being negotiated: only its result decides it
@@ -510,7 +522,7 @@ void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agree
                           Output& out) {
   decided(task_id, assignee, agreed, ++sequence_, now);
   const LedgerEntry& e = ledger_.at(task_id);
-  out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence});
+  out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence, e.arrival});
 }
 
 std::optional<Rejection> Coordination::on_decision(const Assignment& d, double now) {
@@ -562,14 +574,14 @@ void Coordination::take_over(double now, Output& out) {
   early_outcomes_.clear();
   for (std::uint64_t id : order_) {
     LedgerEntry& e = ledger_.at(id);
-    const Assignment decision{id, e.assignee, e.requirements, e.agreed, e.sequence};
+    const Assignment decision{id, e.assignee, e.requirements, e.agreed, e.sequence, e.arrival};
     if (e.state == TaskState::Assigned) {
       out.assignments.push_back(decision);
     } else if (e.state == TaskState::Deciding) {
       e.state = TaskState::Queued;
     } else if (e.state == TaskState::Succeeded || e.state == TaskState::Failed) {
       // The results of its predecessor died with its writer: late joiners get them from us.
-      out.results.push_back({decision, e.state == TaskState::Succeeded});
+      out.results.push_back({decision, e.state == TaskState::Succeeded, e.missed});
     }
   }
   deciding_.reset();
@@ -586,7 +598,7 @@ void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, O
     decided_unrequested_.insert(id);  // its request will come again (TRANSIENT_LOCAL)
     ++counters_.tasks_published;
     sequence_ = std::max(sequence_, e.sequence);
-    const Assignment decision{id, e.assignee, e.requirements, e.agreed, e.sequence};
+    const Assignment decision{id, e.assignee, e.requirements, e.agreed, e.sequence, e.arrival};
     switch (e.state) {
       case TaskState::Queued:
       case TaskState::Deciding:
@@ -608,7 +620,8 @@ void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, O
         if (success) ++counters_.successes;
         ++(e.agreed ? counters_.agreements : counters_.disagreements);
         if (role_ == Role::Active)
-          out.results.push_back({decision, success});  // its writer's history died with it
+          out.results.push_back(
+              {decision, success, e.missed});  // its writer's history died with it
         break;
       }
     }

@@ -60,8 +60,8 @@ std::vector<ExecutionEvent> ExecutionQueue::advance(double t) {
       running_.reset();
       free_since_ = e.at;
       if (human_) {
-        state_ = after_busy(e.run.at_start, e.at - e.run.started, e.run.iota, traits_,
-                            time_.capacity);
+        state_ =
+            after_busy(e.run.at_start, e.at - e.run.started, e.run.iota, traits_, time_.capacity);
       }
       e.after = state_;
       events.push_back(std::move(e));

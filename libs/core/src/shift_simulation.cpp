@@ -40,16 +40,9 @@ double percent(double part, double whole) {
   return whole > 0 ? 100.0 * part / whole : kNaN;
 }
 
-// What every method of a run shares: the tasks with their arrival times, and the people.
-struct RunInputs {
-  std::vector<Vector> tasks;
-  std::vector<double> arrivals;
-  std::vector<PersonTraits> people;  // per agent (robots: unused)
-};
-
-RunInputs draw_inputs(const Scenario& scenario, int run, std::uint64_t seed) {
+ShiftInputs draw_inputs(const Scenario& scenario, int run, std::uint64_t seed) {
   const TimeSpec& time = *scenario.time;
-  RunInputs in;
+  ShiftInputs in;
   TaskGenerator generator = scenario.tasks;
   generator.reset();
   Rng task_rng(task_stream_seed(seed, run));
@@ -98,7 +91,7 @@ struct Projection {
 
 class ShiftRun {
  public:
-  ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in, int run,
+  ShiftRun(const Scenario& scenario, const MethodSpec& method, const ShiftInputs& in, int run,
            std::uint64_t seed);
   void arrive(std::size_t k);
   ShiftMetrics finish();
@@ -134,7 +127,7 @@ class ShiftRun {
   const Scenario& scenario_;
   const TimeSpec& time_;
   const MethodSpec& method_;
-  const RunInputs& in_;
+  const ShiftInputs& in_;
   int run_;
   std::uint64_t seed_, durations_, reports_;
   double phi_ = 0;
@@ -142,6 +135,7 @@ class ShiftRun {
   bool offset_taken_ = false;
   std::vector<AgentRun> agents_;
   std::vector<Candidate> candidates_;
+  std::vector<std::size_t> assignees_;
   // Tallies.
   double earned_ = 0;
   int successes_ = 0, human_executed_ = 0, missed_ = 0, arrived_ = 0;
@@ -152,8 +146,8 @@ class ShiftRun {
   std::optional<std::vector<std::vector<CapacityPoint>>> trace_;
 };
 
-ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const RunInputs& in, int run,
-                   std::uint64_t seed)
+ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const ShiftInputs& in,
+                   int run, std::uint64_t seed)
     : scenario_(scenario),
       time_(*scenario.time),
       method_(method),
@@ -195,6 +189,7 @@ void ShiftRun::arrive(std::size_t k) {
   ++arrived_;
   const std::size_t a = choose(k, t);
   ++agents_[a].assigned;
+  assignees_.push_back(a);
   agents_[a].work->push(
       {k, in_.tasks[k], t, normal_draw(durations_, k), outcome_draw(seed_, run_, k)});
   advance(a, t);
@@ -523,10 +518,19 @@ ShiftMetrics ShiftRun::finish() {
   m.belief_offset = offset_;
   m.belief_offset_raw = offset_raw_;
   for (const AgentRun& r : agents_) m.tasks_per_agent.push_back(r.assigned);
+  m.assignees = std::move(assignees_);
   return m;
 }
 
 }  // namespace
+
+ShiftInputs draw_shift_inputs(const Scenario& scenario, int run, std::uint64_t seed) {
+  return draw_inputs(scenario, run, seed);
+}
+
+double shift_duration_draw(std::uint64_t seed, int run, std::uint64_t task) {
+  return normal_draw(shift_seed(seed, run, kDurations), task);
+}
 
 const char* metric_key(ShiftMetric metric) {
   switch (metric) {
@@ -603,7 +607,7 @@ ShiftResult simulate_shift(const Scenario& scenario, int runs, std::uint64_t see
     if (!oracle && scenario.methods[m].kind == MethodKind::Oracle) oracle = m;
   }
   for (int run = 0; run < runs; ++run) {
-    const RunInputs in = draw_inputs(scenario, run, seed);
+    const ShiftInputs in = draw_inputs(scenario, run, seed);
     std::vector<ShiftRun> method_runs;
     method_runs.reserve(scenario.methods.size());
     for (const auto& m : scenario.methods) {

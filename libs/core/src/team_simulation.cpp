@@ -1,6 +1,9 @@
 #include "trustalloc/core/team_simulation.hpp"
 
+#include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/simulation.hpp"
+
+#include <limits>
 
 namespace trustalloc {
 
@@ -9,6 +12,22 @@ TeamSimulation::TeamSimulation(const Scenario& s, std::uint64_t sd)
   agents.reserve(s.agents.size());
   for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
   for (auto& agent : agents) wire.push_back(agent.take_belief_update(true));
+  if (!s.time) return;
+  const std::vector<PersonTraits> people = draw_shift_inputs(s, 0, seed).people;
+  work.reserve(s.agents.size());
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) work.emplace_back(s, a, people[a]);
+}
+
+void TeamSimulation::work_until(AgentIndex a) {
+  AgentLogic& agent = agents[a];
+  AgentLogic::Output out;
+  for (const ExecutionEvent& e : work[a].advance(minute)) {
+    const std::uint64_t id = e.run.job.task;
+    if (e.kind == ExecutionEvent::Kind::Finished)
+      wire.push_back(agent.complete(id, e.run.success, out));
+    if (e.kind == ExecutionEvent::Kind::Missed) wire.push_back(agent.miss(id, out));
+  }
+  send(agent, out);
 }
 
 void TeamSimulation::send(const Coordination::Output& out) {
@@ -23,6 +42,12 @@ void TeamSimulation::send(AgentLogic& agent, AgentLogic::Output& out) {
   for (const auto& p : out.preferences) wire.push_back(p);
   for (const auto& r : out.replies) wire.push_back(r);
   for (const auto& task : out.to_execute) {
+    if (scenario.time) {  // into the queue: done (or missed) as the shift goes on
+      work[agent.self()].push({task.task_id, task.requirements, task.arrival,
+                               shift_duration_draw(seed, 0, task.task_id),
+                               outcome_draw(seed, 0, task.task_id)});
+      continue;
+    }
     const double p = scenario.outcome.success_probability(
         scenario.agents[agent.self()].capabilities, task.requirements);
     const bool success = outcome_draw(seed, 0, task.task_id) <= p;
@@ -32,6 +57,7 @@ void TeamSimulation::send(AgentLogic& agent, AgentLogic::Output& out) {
     for (const auto& pref : after.preferences) wire.push_back(pref);
   }
   if (out.beliefs_changed) wire.push_back(agent.take_belief_update(false));
+  if (scenario.time && !out.to_execute.empty()) work_until(agent.self());  // may start at once
 }
 
 void TeamSimulation::pump() {
@@ -59,6 +85,20 @@ void TeamSimulation::pump() {
 }
 
 void TeamSimulation::run() {
+  if (scenario.time) {
+    const ShiftInputs in = draw_shift_inputs(scenario, 0, seed);
+    for (std::size_t k = 0; k < in.tasks.size(); ++k) {
+      minute = in.arrivals[k];
+      for (AgentIndex a = 0; a < agents.size(); ++a) work_until(a);
+      pump();
+      wire.push_back(TaskRequest{k, in.tasks[k], minute});
+      pump();
+    }
+    minute = std::numeric_limits<double>::infinity();
+    for (AgentIndex a = 0; a < agents.size(); ++a) work_until(a);
+    pump();
+    return;
+  }
   TaskGenerator generator = scenario.tasks;
   Rng rng(task_stream_seed(seed, 0));
   for (int t = 0; t < scenario.tasks_per_run; ++t) {

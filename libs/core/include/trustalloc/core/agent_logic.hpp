@@ -94,6 +94,9 @@ class AgentLogic {
   /// This agent finished a task of its own: learns from it and returns the outcome to publish
   /// (a task reallocated meanwhile is not learned from; check holds() before publishing).
   Outcome complete(std::uint64_t task_id, bool success, Output& out);
+  /// The task waited past max_wait in this agent's queue (a scenario with time): reported as
+  /// missed, not learned from.
+  Outcome miss(std::uint64_t task_id, Output& out);
   /// This agent (a person) refuses a task of its own: it no longer holds it and learns nothing;
   /// returns the refusal to publish. When the coordinator hands the same decision out again (a
   /// restart), the refusal comes back in `out.to_republish`; a later decision giving the task
@@ -145,7 +148,7 @@ class AgentLogic {
     }
   };
   std::optional<Rejection> reject(Rejection r);
-  void learn(Known& task, bool success, Output& out);
+  void learn(Known& task, bool success, Output& out, bool evidence = true);
   void answer_ready(Output& out);
   bool observes(AgentIndex peer) const { return peer == self_ || observed_[peer]; }
 
@@ -161,7 +164,7 @@ class AgentLogic {
   std::unique_ptr<negotiation::Strategy> strategy_;
   std::map<std::uint64_t, negotiation::Party> parties_;  // negotiations under way, by task
   std::uint64_t executed_ = 0, successes_ = 0, load_ = 0;
-  std::map<std::uint64_t, bool> unconfirmed_;  // own task → success, until its result is heard
+  std::map<std::uint64_t, Outcome> unconfirmed_;  // own task's outcome, until its result is heard
   std::array<std::uint64_t, kRejectionKinds> rejected_{};
 };
 

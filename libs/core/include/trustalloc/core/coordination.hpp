@@ -36,6 +36,8 @@ struct LedgerEntry {
   double decided_at = 0;                 ///< when the decision in force was last published
   std::uint64_t sequence = 0;            ///< sequence number of the decision in force
   std::vector<AgentIndex> refused_by{};  ///< who refused it (not offered it again)
+  double arrival = 0;                    ///< TaskRequest::arrival
+  bool missed = false;                   ///< Failed because it was never executed
 };
 
 /// A task of the ledger with its id (what a durable ledger stores).
@@ -55,9 +57,10 @@ struct CoordinationCounters {
   std::uint64_t negotiation_rounds = 0;     ///< rounds held in all negotiations
   std::uint64_t negotiated_agreements = 0;  ///< negotiations that ended in agreement
   std::uint64_t fallbacks = 0;  ///< disagreements decided by the fallback rule (negotiated or not)
-  std::uint64_t agents_lost = 0;           ///< times an agent's liveliness was lost
-  std::uint64_t reallocations = 0;         ///< tasks taken from a lost agent and given to another
-  std::uint64_t refusals = 0;              ///< tasks an assignee refused (given to another)
+  std::uint64_t agents_lost = 0;    ///< times an agent's liveliness was lost
+  std::uint64_t reallocations = 0;  ///< tasks taken from a lost agent and given to another
+  std::uint64_t refusals = 0;       ///< tasks an assignee refused (given to another)
+  std::uint64_t missed = 0;  ///< tasks that waited past max_wait in a queue (a scenario with time)
   std::uint64_t timeouts = 0;              ///< decisions made without every agent's current view
   std::uint64_t asked = 0;                 ///< preferences received as answers
   std::uint64_t predicted = 0;             ///< preferences evaluated from belief snapshots

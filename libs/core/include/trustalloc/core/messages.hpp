@@ -17,6 +17,7 @@ using AgentIndex = std::size_t;
 struct TaskRequest {
   std::uint64_t task_id = 0;  ///< unique per run
   Vector requirements;        ///< λ̄
+  double arrival = 0;         ///< minute of the shift it arrived (a scenario with time)
 };
 
 /// A task being allocated (coordinator → agents).
@@ -45,6 +46,9 @@ struct Assignment {
   Vector requirements;
   bool agreed = true;                 ///< every preference named the assignee
   std::uint64_t sequence_number = 0;  ///< decisions in order, from 1
+  /// The task's arrival (a scenario with time): it waits in the assignee's queue from then and
+  /// is missed if it has not started max_wait minutes later.
+  double arrival = 0;
 };
 
 /// How an executed task went.
@@ -55,6 +59,9 @@ struct Outcome {
   /// The assignee (a person) refused the task instead of doing it: the coordinator gives it to
   /// someone else; `success` means nothing then.
   bool refused = false;
+  /// It waited in the assignee's queue past max_wait and was never executed: a failure, and no
+  /// evidence about the assignee's capability (`success` is false).
+  bool missed = false;
 };
 
 /// A task's final state as the coordinator's ledger recorded it: the decision in force and its
@@ -62,6 +69,7 @@ struct Outcome {
 struct TaskResult {
   Assignment decision;
   bool success = false;
+  bool missed = false;  ///< never executed (Outcome::missed): nobody learns from it
 };
 
 /// Everything one agent believes about the team, after `version` outcomes.

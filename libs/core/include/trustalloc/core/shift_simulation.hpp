@@ -27,12 +27,13 @@ struct ShiftMetrics {
   double human_share = 0;       ///< tasks executed by humans / tasks
   /// Human successes / human tasks started in each quarter of the shift.
   std::array<double, 4> human_success_by_quarter{};
-  double utilisation_at_start = 0;   ///< humans' mean workload U when a task starts
-  double fatigue_rmse = 0;           ///< of F̂ at the start of humans' tasks (capacity methods)
-  double detection_minutes = 0;      ///< from a person's F reaching tired_at to F̂ doing so
-  double belief_offset = 0;          ///< humans' mean λ − belief centre at belief_offset_at
-  double belief_offset_raw = 0;      ///< the same for a learner fed the raw outcomes
-  std::vector<int> tasks_per_agent;  ///< assigned to each agent (executed or missed)
+  double utilisation_at_start = 0;     ///< humans' mean workload U when a task starts
+  double fatigue_rmse = 0;             ///< of F̂ at the start of humans' tasks (capacity methods)
+  double detection_minutes = 0;        ///< from a person's F reaching tired_at to F̂ doing so
+  double belief_offset = 0;            ///< humans' mean λ − belief centre at belief_offset_at
+  double belief_offset_raw = 0;        ///< the same for a learner fed the raw outcomes
+  std::vector<int> tasks_per_agent;    ///< assigned to each agent (executed or missed)
+  std::vector<std::size_t> assignees;  ///< who each task went to, in arrival order
 };
 
 /// The metrics reported for every method, in this order.
@@ -78,6 +79,18 @@ struct ShiftMethodResult {
 Summary summarize(const ShiftMethodResult& method, ShiftMetric metric);
 /// Human success per quarter of the shift, over the runs (NaN runs left out).
 Summary summarize_quarter(const ShiftMethodResult& method, int quarter);
+
+/// What every method of a run shares: the tasks with their arrival times, and the people.
+struct ShiftInputs {
+  std::vector<Vector> tasks;
+  std::vector<double> arrivals;      ///< minutes, increasing
+  std::vector<PersonTraits> people;  ///< per agent (robots: unused)
+};
+/// The inputs of run `run` (from 0) of `scenario` (which has a time block) for `seed`; run 0 is
+/// what a team runs.
+ShiftInputs draw_shift_inputs(const Scenario& scenario, int run, std::uint64_t seed);
+/// The duration draw z ~ N(0, 1) of task `task` of that run (QueuedTask::duration_draw).
+double shift_duration_draw(std::uint64_t seed, int run, std::uint64_t task);
 
 /// All methods of a scenario with time.
 struct ShiftResult {

@@ -5,12 +5,18 @@
 /// computes, without DDS: the reference the real processes are checked against, and the run
 /// with which a team's summary compares itself (the same seed with negotiation off).
 ///
+/// With a time block the team runs the shift in virtual time, as `simulate` does (run 0 of its
+/// draws): tasks arrive at their minutes, every agent executes its tasks from a FIFO queue
+/// (ExecutionQueue), and before a task is decided every outcome of a task finished by then has
+/// gone round the team, none later.
+///
 /// Usage:
 ///   TeamSimulation team(scenario, seed);
 ///   team.run();                          // team.decisions, team.coordinator.counters()
 
 #include "trustalloc/core/agent_logic.hpp"
 #include "trustalloc/core/coordination.hpp"
+#include "trustalloc/core/execution_queue.hpp"
 
 #include <deque>
 #include <variant>
@@ -26,7 +32,8 @@ class TeamSimulation {
   /// `scenario` is referenced and must outlive this.
   TeamSimulation(const Scenario& scenario, std::uint64_t seed);
 
-  /// Feeds the scenario's task stream for `seed` (run 0) and delivers until the wire is empty.
+  /// Feeds the scenario's task stream for `seed` (run 0) and delivers until the wire is empty;
+  /// with time, task after task at its arrival, then to the end of every queue.
   void run();
   /// Delivers every message on the wire, and what they cause, until it is empty.
   void pump();
@@ -40,10 +47,15 @@ class TeamSimulation {
   std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
   std::vector<TaskResult> results;                   ///< the ledger's final states, as published
   double now = 0;
+  /// With time: each agent's work (the truth), and the minute the shift has reached.
+  std::vector<ExecutionQueue> work;
+  double minute = 0;
 
  private:
   void send(const Coordination::Output& out);
   void send(AgentLogic& agent, AgentLogic::Output& out);
+  /// Advances agent `a`'s work to `minute`: its finished and missed tasks go on the wire.
+  void work_until(AgentIndex a);
 };
 
 /// The team's total reward of a ledger: Σ over final tasks of (r_s if it succeeded else r_f) −
