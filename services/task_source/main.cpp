@@ -1,5 +1,6 @@
 // task-source — feeds the scenario's tasks to the coordinator: the same stream, task for task,
-// as run 1 of `trustalloc simulate` with the same seed.
+// as run 1 of `trustalloc simulate` with the same seed (with time: each at its arrival, scaled).
+#include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/dds/handshake_watch.hpp"
 #include "trustalloc/launch/runtime.hpp"
@@ -58,14 +59,19 @@ int main(int argc, char** argv) {
     for (const auto& t : published) bus.publish(t);
     log->info("the {} tasks published so far, published again", published.size());
   };
+  // With time, each task at its arrival on the shift's clock, scaled (--time-scale).
+  std::vector<double> arrivals;
+  if (scenario.time) arrivals = draw_shift_inputs(scenario, 0, scenario.seed).arrivals;
   const double begin = monotonic_seconds();
   for (int t = 0; t < scenario.tasks_per_run && !launch::stop_requested(); ++t) {
-    if (rate > 0) {
-      const double due = begin + t / rate;
+    const double arrival = arrivals.empty() ? 0.0 : arrivals[static_cast<std::size_t>(t)];
+    if (rate > 0 || !arrivals.empty()) {
+      const double due =
+          arrivals.empty() ? begin + t / rate : begin + arrival * 60.0 / config.time_scale;
       while (monotonic_seconds() < due) std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
     heal();
-    published.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng)});
+    published.push_back(TaskRequest{static_cast<std::uint64_t>(t), generator.next(rng), arrival});
     if (!bus.publish(published.back())) log->error("task {} was refused by the middleware", t);
   }
   log->info("{} tasks published in {:.3f} s", scenario.tasks_per_run, monotonic_seconds() - begin);

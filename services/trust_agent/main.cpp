@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   node::AgentOptions options;
   options.state = config.state;
   options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
+  options.time_scale = config.time_scale;
+  options.clock = service::monotonic_seconds;
   std::optional<service::PersonAnswers> person;
   if (interactive || from_stdin) {
     person.emplace(loop, node, scenario, me.id, interactive);

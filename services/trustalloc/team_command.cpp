@@ -142,6 +142,11 @@ Action add_team(CLI::App& app) {
       "--discovery-server", run->discovery_server,
       "Run fast-discovery-server (on host 0 with --hosts) and make every service its client "
       "instead of discovering by multicast");
+  run_cmd
+      ->add_option("--time-scale", run->time_scale,
+                   "A scenario with time: shift seconds per real second (480: an 8-hour shift in "
+                   "a minute); required with a time block")
+      ->check(CLI::PositiveNumber);
   auto status_command = std::make_shared<BenchCommand<bench::TeamStatusOptions>>();
   bench::TeamStatusOptions* status = &status_command->bench;
   CLI::App* status_cmd = team->add_subcommand(

@@ -202,6 +202,7 @@ inline std::vector<double> values(const Vector& v) {
 inline void expect_same(const TaskRequest& expected, const TaskRequest& actual) {
   EXPECT_EQ(expected.task_id, actual.task_id);
   EXPECT_EQ(values(expected.requirements), values(actual.requirements));
+  EXPECT_EQ(expected.arrival, actual.arrival);
 }
 
 inline void expect_same(const TaskAnnouncement& expected, const TaskAnnouncement& actual) {
@@ -227,17 +228,21 @@ inline void expect_same(const Assignment& expected, const Assignment& actual) {
   EXPECT_EQ(values(expected.requirements), values(actual.requirements));
   EXPECT_EQ(expected.agreed, actual.agreed);
   EXPECT_EQ(expected.sequence_number, actual.sequence_number);
+  EXPECT_EQ(expected.arrival, actual.arrival);
 }
 
 inline void expect_same(const TaskResult& expected, const TaskResult& actual) {
   expect_same(expected.decision, actual.decision);
   EXPECT_EQ(expected.success, actual.success);
+  EXPECT_EQ(expected.missed, actual.missed);
 }
 
 inline void expect_same(const Outcome& expected, const Outcome& actual) {
   EXPECT_EQ(expected.task_id, actual.task_id);
   EXPECT_EQ(expected.agent, actual.agent);
   EXPECT_EQ(expected.success, actual.success);
+  EXPECT_EQ(expected.refused, actual.refused);
+  EXPECT_EQ(expected.missed, actual.missed);
 }
 
 inline void expect_same(const negotiation::Evidence& expected,

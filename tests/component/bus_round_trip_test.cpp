@@ -2,7 +2,7 @@
 // other receives every field unchanged; and a bus never hears itself.
 //
 // Private domains: 150–157 (one per topic, in Topic order), 158 (own samples), 159 (UDP only),
-// 171–173 (the negotiation topics). TaskResult: 179.
+// 171–173 (the negotiation topics). TaskResult: 179. A missed task's outcome and result: 181.
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -25,7 +25,7 @@ template <>
 struct RoundTrip<TaskRequest> {
   static constexpr int domain = 150;
   static constexpr const char* name = "TaskRequest";
-  static TaskRequest sample() { return {4242, make_task({0.25, 0.875})}; }
+  static TaskRequest sample() { return {4242, make_task({0.25, 0.875}), 12.5}; }
 };
 
 template <>
@@ -61,6 +61,7 @@ struct RoundTrip<Assignment> {
     a.requirements = make_task({0.3, 0.6});
     a.agreed = false;
     a.sequence_number = 5;
+    a.arrival = 3.25;
     return a;
   }
 };
@@ -190,7 +191,9 @@ template <>
 struct RoundTrip<TaskResult> {
   static constexpr int domain = 179;
   static constexpr const char* name = "TaskResult";
-  static TaskResult sample() { return {{21, 2, make_task({0.7, 0.2}), false, 1'000'004}, true}; }
+  static TaskResult sample() {
+    return {{21, 2, make_task({0.7, 0.2}), false, 1'000'004, 7.75}, true};
+  }
 };
 
 using Messages = ::testing::Types<TaskRequest, TaskAnnouncement, Preference, Assignment, Outcome,
@@ -228,6 +231,35 @@ TYPED_TEST(BusRoundTrip, EveryFieldArrivesEqual) {
   ASSERT_TRUE(got.has_value()) << "nothing arrived on " << topic_name(topic);
   expect_same(sent, *got);
   EXPECT_EQ(received.size(), 0u) << "delivered more than once";
+  EXPECT_EQ(rejections.size(), 0u);
+}
+
+// A task that waited past max_wait: the assignee's word and the ledger's both say missed (the
+// flags a done task never has).
+TEST(BusRoundTrip, AMissedTaskArrivesMissed) {
+  constexpr int kDomain = 181;
+  Inbox<Outcome> outcomes;
+  Inbox<TaskResult> results;
+  RejectionLog rejections;
+  dds::Bus receiver(default_team(), bus_options(kDomain, "receiver"),
+                    rejections.rejection_handler());
+  dds::Bus sender(default_team(), bus_options(kDomain, "sender"), rejections.rejection_handler());
+  subscribe(receiver, outcomes);
+  subscribe(receiver, results);
+  for (auto t : {dds::Topic::Outcomes, dds::Topic::Results}) {
+    sender.advertise(t);
+    ASSERT_TRUE(wait_matched(sender, receiver, t)) << topic_name(t);
+  }
+  const Outcome missed{13, 1, false, false, true};
+  ASSERT_TRUE(sender.publish(missed));
+  const TaskResult result{{13, 1, make_task({0.4, 0.4}), true, 3, 2.5}, false, true};
+  ASSERT_TRUE(sender.publish(result));
+  const auto o = outcomes.pop();
+  ASSERT_TRUE(o.has_value());
+  expect_same(missed, *o);
+  const auto r = results.pop();
+  ASSERT_TRUE(r.has_value());
+  expect_same(result, *r);
   EXPECT_EQ(rejections.size(), 0u);
 }
 

@@ -280,6 +280,15 @@ TEST(BusValidation, TaskRequestsWithBadRequirementsAreRejected) {
   EXPECT_TRUE(t.rejects(task_request(5, {0.5, 1.5}), Rejection::OutOfRange));
   EXPECT_TRUE(t.rejects(task_request(6, {-0.01, 0.5}), Rejection::OutOfRange));
 
+  // An arrival outside the shift (scenarios with time).
+  auto arriving = [](std::uint64_t id, double minute) {
+    msg::TaskRequest m = task_request(id, {0.5, 0.5});
+    m.arrival(minute);
+    return m;
+  };
+  EXPECT_TRUE(t.rejects(arriving(8, kNaN), Rejection::NotFinite));
+  EXPECT_TRUE(t.rejects(arriving(9, -1.0), Rejection::OutOfRange));
+
   const auto got = t.expect_delivered(task_request(7, {0.0, 1.0}));
   ASSERT_TRUE(got.has_value());
   expect_same(TaskRequest{7, make_task({0.0, 1.0})}, *got);
@@ -330,6 +339,11 @@ TEST(BusValidation, OutcomesFromUnknownAgentsAreRejected) {
   ASSERT_TRUE(t.connected());
   EXPECT_TRUE(t.rejects(outcome(1, "mallory"), Rejection::UnknownAgent));
   EXPECT_TRUE(t.rejects(outcome(2, "Alice"), Rejection::UnknownAgent));
+
+  // A missed task was never executed: it cannot have succeeded or been refused.
+  msg::OutcomeBatch done_and_missed = outcome(4, "alice");
+  done_and_missed.entries()[0].missed(true);
+  EXPECT_TRUE(t.rejects(done_and_missed, Rejection::OutOfRange));
 
   const auto got = t.expect_delivered(outcome(3, "alice"));
   ASSERT_TRUE(got.has_value());

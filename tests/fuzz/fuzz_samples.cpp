@@ -77,6 +77,7 @@ void check_utilities(const std::vector<double>& u) {
 void check(const TaskRequest& v, const msg::TaskRequest& in) {
   FUZZ_CHECK(v.task_id == in.task_id(), "task id kept");
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
+  FUZZ_CHECK(std::isfinite(v.arrival) && v.arrival >= 0, "an arrival within the shift");
 }
 void check(const TaskAnnouncement& v, const msg::TaskAnnouncement&) {
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
@@ -90,9 +91,11 @@ void check(const Preference& v, const msg::Preference&) {
 void check(const Assignment& v) {
   FUZZ_CHECK(v.assignee < n(), "an assignee of the team");
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
+  FUZZ_CHECK(std::isfinite(v.arrival) && v.arrival >= 0, "an arrival within the shift");
 }
 void check(const Outcome& v) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");
+  FUZZ_CHECK(!v.missed || (!v.success && !v.refused), "a missed task was neither done nor refused");
 }
 void check(const BeliefUpdate& v, const msg::BeliefUpdate&) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");

@@ -3,6 +3,7 @@
 #include "team_process.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/shift_simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -108,6 +109,37 @@ INSTANTIATE_TEST_SUITE_P(BothProtocols, SameAsSimulate,
 // Humans (natural trust) and robots (artificial trust) disagree; they negotiate over DDS as the
 // in-memory core does, every negotiation ends in a decision, and the summary compares the team
 // with the same seed where the coordinator decides alone.
+// A scenario with time, in scaled real time: the task source publishes each task at its arrival
+// (20 shift minutes at 240× take 5 s), every agent works through its queue, a task that waits
+// past max_wait is missed; every task still ends once.
+TEST(TeamRun, AShiftInScaledTimeQueuesTasksAndMissesWhatWaitsTooLong) {
+  const std::string scenario = kSource + "/tests/system/data/short-shift.yaml";
+  const Scenario loaded = config::load_scenario(scenario);
+  const auto tasks = static_cast<int>(draw_shift_inputs(loaded, 0, loaded.seed).tasks.size());
+  const auto run = test::run_team(scenario, 202, "short-shift", "--time-scale 240");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto& s = run.summary;
+  EXPECT_EQ(s["tasks_expected"], tasks);
+  EXPECT_EQ(s["tasks_published"], tasks);
+  EXPECT_EQ(s["tasks_completed"], tasks);
+  EXPECT_EQ(s["tasks_lost"], 0);
+  EXPECT_EQ(s["tasks_duplicated"], 0);
+  EXPECT_EQ(s["agents_lost"], 0);
+  const int missed = s["missed"].get<int>();
+  EXPECT_GT(missed, 0) << "more work than the pair can do: some tasks wait past max_wait";
+  int executed = 0;
+  for (const auto& [id, agent] : s["agents"].items()) executed += agent["executed"].get<int>();
+  EXPECT_EQ(executed + missed, tasks) << "a task is executed or missed, never both";
+  EXPECT_GE(s["duration_s"].get<double>(), 0.95 * 20 * 60 / 240) << "the shift took its time";
+  // The same shift in memory (virtual time) misses a like number (timing over DDS differs by
+  // milliseconds, which can move a task from one queue to the other).
+  Scenario reference = loaded;
+  test::InMemoryTeam team(reference, loaded.seed);
+  team.run();
+  const auto in_memory = static_cast<int>(team.coordinator.counters().missed);
+  EXPECT_NEAR(missed, in_memory, std::max(3, in_memory / 2)) << "in memory: " << in_memory;
+}
+
 TEST(TeamRun, NegotiatingTeamResolvesEveryTaskAsTheCoreDoes) {
   const std::string scenario = kSource + "/config/scenarios/negotiation.yaml";
   const auto run = test::run_team(scenario, 127, "negotiation");

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 using namespace trustalloc;
@@ -273,4 +274,49 @@ TEST_F(AgentNodeTest, RenewsItsLeaseWithAnAssertionWhileItsStatusIsUnchanged) {
   n->tick(1.5);
   EXPECT_GT(port.statuses.size(), statuses) << "its load changed";
   EXPECT_EQ(port.statuses.back().executed, 1u);
+}
+
+// A scenario with time (the agent is a robot of the short shift): a task goes into the queue and
+// its outcome comes when the scaled clock passes its finish; the next task waits its turn, and
+// one that would start past max_wait is reported missed.
+TEST_F(AgentNodeTest, WithTimeExecutesFromAQueueOnTheScaledClock) {
+  Scenario shift = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                                         "/tests/system/data/short-shift.yaml");
+  const AgentIndex robot = shift.agent_index("robot");
+  double clock = 100.0;
+  node::AgentOptions o;
+  o.time_scale = 60.0;  // a shift minute a second
+  o.clock = [&] { return clock; };
+  node::AgentNode n(shift, robot, 1, port, quiet(), o);
+  introduce(n);
+  auto task = [&](std::uint64_t id, double arrival, std::uint64_t sequence) {
+    Assignment a;
+    a.task_id = id;
+    a.assignee = robot;
+    a.requirements = test::make_task({0.5, 0.5});
+    a.sequence_number = sequence;
+    a.arrival = arrival;
+    return a;
+  };
+  const double d = 0.2 + 0.6 * 0.5;  // the robot's duration of that task: minutes, so seconds
+  n.on_direct_assignment(task(1, 0.0, 1));  // arrives at the shift's minute 0 = clock 100 s
+  n.after_inputs();
+  EXPECT_TRUE(port.published_tasks().empty()) << "queued, not done at once";
+  EXPECT_EQ(n.next_work_in(100.0), 0.0) << "it starts at once";
+  n.tick(100.0);
+  EXPECT_NEAR(n.next_work_in(100.0), d, 1e-9) << "then its finish, in real seconds";
+  n.on_direct_assignment(task(2, 0.1, 2));
+  n.on_direct_assignment(task(3, -2.0, 3));  // long queued: past max_wait when its turn comes
+  n.after_inputs();
+  n.tick(100.0 + d - 0.01);
+  EXPECT_TRUE(port.published_tasks().empty()) << "not finished yet";
+  n.tick(100.0 + d);
+  EXPECT_EQ(port.published_tasks(), std::vector<std::uint64_t>({1}));
+  n.tick(100.0 + 2 * d + 0.01);
+  ASSERT_EQ(port.published_tasks(), std::vector<std::uint64_t>({1, 2, 3}));
+  const Outcome& missed = port.outcomes.back().back();
+  EXPECT_TRUE(missed.missed);
+  EXPECT_FALSE(missed.success);
+  EXPECT_EQ(n.logic().executed(), 2u) << "the missed task was never executed";
+  EXPECT_EQ(n.next_work_in(200.0), std::numeric_limits<double>::infinity()) << "nothing left";
 }

@@ -110,7 +110,8 @@ TEST_F(TeamSummaryTest, TheCoordinatorsSummaryHasTheContractsKeysInOrder) {
       "scenario seed protocol max_in_flight duration_s started_at_monotonic_s "
       "tasks_expected tasks_published tasks_completed tasks_lost tasks_duplicated "
       "successes agreements disagreements negotiations rounds negotiated_agreements "
-      "fallbacks team_total_reward agents_lost reallocations refusals faults negotiation baseline "
+      "fallbacks team_total_reward agents_lost reallocations refusals missed faults negotiation "
+      "baseline "
       "timeouts preferences_asked preferences_predicted belief_updates rejected agents "
       "assignments ");
   EXPECT_EQ(j["rejected"].size(), static_cast<std::size_t>(kRejectionKinds) + 1);

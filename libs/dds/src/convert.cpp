@@ -17,6 +17,13 @@ bool all_finite(const std::vector<double>& v) {
   return true;
 }
 
+// A minute of the shift (an arrival): finite and not before the shift began.
+std::optional<Rejection> check_minute(double minute) {
+  if (!std::isfinite(minute)) return Rejection::NotFinite;
+  if (minute < 0) return Rejection::OutOfRange;
+  return std::nullopt;
+}
+
 }  // namespace
 
 Converter::Converter(const Scenario& team) : team_(team) {
@@ -45,6 +52,7 @@ void Converter::to_idl(const TaskRequest& in, msg::TaskRequest& out) const {
   out.task_id(in.task_id);
   out.source_id("task-source");
   out.requirements(to_std(in.requirements));
+  out.arrival(in.arrival);
 }
 
 void Converter::to_idl(const TaskAnnouncement& in, msg::TaskAnnouncement& out) const {
@@ -72,6 +80,7 @@ void Converter::to_idl(const std::vector<Assignment>& in, msg::AssignmentBatch& 
     entries[k].requirements(to_std(in[k].requirements));
     entries[k].agreed(in[k].agreed);
     entries[k].sequence_number(in[k].sequence_number);
+    entries[k].arrival(in[k].arrival);
   }
   out.entries(std::move(entries));
 }
@@ -83,6 +92,7 @@ void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) c
     entries[k].task_id(in[k].task_id);
     entries[k].success(in[k].success);
     entries[k].refused(in[k].refused);
+    entries[k].missed(in[k].missed);
   }
   out.entries(std::move(entries));
 }
@@ -132,6 +142,8 @@ Checked<TaskRequest> Converter::from_idl(const msg::TaskRequest& in) const {
   TaskRequest out;
   out.task_id = in.task_id();
   if (auto r = check_point(in.requirements(), out.requirements)) return *r;
+  if (auto r = check_minute(in.arrival())) return *r;
+  out.arrival = in.arrival();
   return out;
 }
 
@@ -179,9 +191,14 @@ std::vector<Checked<Assignment>> Converter::from_idl(const msg::AssignmentBatch&
       out.emplace_back(*r);
       continue;
     }
+    if (auto r = check_minute(e.arrival())) {
+      out.emplace_back(*r);
+      continue;
+    }
     a.assignee = *assignee;
     a.agreed = e.agreed();
     a.sequence_number = e.sequence_number();
+    a.arrival = e.arrival();
     out.emplace_back(std::move(a));
   }
   return out;
@@ -194,6 +211,8 @@ void Converter::to_idl(const TaskResult& in, msg::TaskResult& out) const {
   out.agreed(in.decision.agreed);
   out.sequence_number(in.decision.sequence_number);
   out.success(in.success);
+  out.missed(in.missed);
+  out.arrival(in.decision.arrival);
 }
 
 Checked<TaskResult> Converter::from_idl(const msg::TaskResult& in) const {
@@ -205,7 +224,11 @@ Checked<TaskResult> Converter::from_idl(const msg::TaskResult& in) const {
   r.decision.assignee = *assignee;
   r.decision.agreed = in.agreed();
   r.decision.sequence_number = in.sequence_number();
+  if (auto e = check_minute(in.arrival())) return *e;
+  if (in.missed() && in.success()) return Rejection::OutOfRange;  // a missed task failed
+  r.decision.arrival = in.arrival();
   r.success = in.success();
+  r.missed = in.missed();
   return r;
 }
 
@@ -214,8 +237,13 @@ std::vector<Checked<Outcome>> Converter::from_idl(const msg::OutcomeBatch& in) c
   if (!agent) return {Rejection::UnknownAgent};
   std::vector<Checked<Outcome>> out;
   out.reserve(in.entries().size());
-  for (const auto& e : in.entries())
-    out.emplace_back(Outcome{e.task_id(), *agent, e.success(), e.refused()});
+  for (const auto& e : in.entries()) {
+    if (e.missed() && (e.success() || e.refused())) {  // never executed, so neither
+      out.emplace_back(Rejection::OutOfRange);
+      continue;
+    }
+    out.emplace_back(Outcome{e.task_id(), *agent, e.success(), e.refused(), e.missed()});
+  }
   return out;
 }
 

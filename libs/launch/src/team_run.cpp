@@ -132,6 +132,8 @@ void TeamRunner::prepare() {
   transport_ = lab_ ? "udp" : o_.transport;
   common_ = {"--scenario",  o_.scenario, "--domain", std::to_string(o_.domain),
              "--transport", transport_};
+  if (o_.time_scale > 0)
+    common_.insert(common_.end(), {"--time-scale", fmt::format("{}", o_.time_scale)});
   if (o_.discovery_server) {
     discovery_address_ =
         fmt::format("{}:{}", lab_ ? lab_->address(0) : "127.0.0.1", 11811 + o_.domain);

@@ -1,9 +1,12 @@
 #include "trustalloc/node/agent_node.hpp"
 
+#include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/store/agent_store.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 
 namespace trustalloc::node {
 
@@ -16,6 +19,13 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       log_(log),
       options_(std::move(options)),
       agent_(scenario, self) {
+  if (scenario.time && !options_.execute) {
+    if (options_.time_scale <= 0 || !options_.clock) {
+      throw std::invalid_argument(
+          "a scenario with time runs in scaled real time: give the agent a time scale");
+    }
+    work_.emplace(scenario, self, draw_shift_inputs(scenario, 0, scenario.seed).people.at(self));
+  }
   if (options_.state.empty()) return;
   db_ = std::make_unique<store::AgentStore>(options_.state, scenario, self);
   const auto saved = db_->load();
@@ -65,6 +75,14 @@ void AgentNode::flush() {
   out_.clear();
   const AgentSpec& me = scenario_.agents[self_];
   for (const auto& task : to_execute) {
+    if (work_) {  // into the queue: done (or missed) as the shift goes by (tick)
+      if (!shift_origin_)
+        shift_origin_ = options_.clock() - task.arrival * 60.0 / options_.time_scale;
+      work_->push({task.task_id, task.requirements, task.arrival,
+                   shift_duration_draw(scenario_.seed, 0, task.task_id),
+                   outcome_draw(scenario_.seed, 0, task.task_id)});
+      continue;
+    }
     if (options_.execute) {
       options_.execute(task);
     } else {
@@ -86,6 +104,52 @@ void AgentNode::finish(const Assignment& task, bool success) {
   beliefs_dirty_ = beliefs_dirty_ || done.beliefs_changed;
   status_dirty_ = true;
   log_.debug("task {}: {}", task.task_id, success ? "success" : "failure");
+}
+
+double AgentNode::shift_minute(double now) const {
+  return (now - *shift_origin_) * options_.time_scale / 60.0;
+}
+
+double AgentNode::real_time(double minute) const {
+  return *shift_origin_ + minute * 60.0 / options_.time_scale;
+}
+
+void AgentNode::work_until(double now) {
+  if (!work_ || !shift_origin_) return;
+  bool reported = false;
+  for (const ExecutionEvent& e : work_->advance(shift_minute(now))) {
+    if (e.kind == ExecutionEvent::Kind::Started) continue;
+    const std::uint64_t id = e.run.job.task;
+    if (!agent_.holds(id)) {
+      log_.info("task {} was reallocated while in the queue; its outcome is not reported", id);
+      continue;
+    }
+    const bool missed = e.kind == ExecutionEvent::Kind::Missed;
+    AgentLogic::Output done;
+    outcomes_.push_back(missed ? agent_.miss(id, done) : agent_.complete(id, e.run.success, done));
+    journal(done);
+    for (const auto& p : done.preferences) port_.publish(p);
+    beliefs_dirty_ = beliefs_dirty_ || done.beliefs_changed;
+    status_dirty_ = reported = true;
+    log_.debug("task {} at minute {:.2f}: {}", id, e.at,
+               missed          ? "missed"
+               : e.run.success ? "success"
+                               : "failure");
+  }
+  if (!reported) return;
+  after_inputs();
+  publish_state();
+}
+
+double AgentNode::next_work_in(double now) const {
+  if (!work_ || !shift_origin_) return std::numeric_limits<double>::infinity();
+  double minute = std::numeric_limits<double>::infinity();
+  if (const auto& run = work_->running()) {
+    minute = run->finish;
+  } else if (!work_->queue().empty()) {
+    minute = std::max(work_->free_since(), work_->queue().front().arrival);
+  }
+  return std::max(0.0, real_time(minute) - now);
 }
 
 void AgentNode::refuse(const Assignment& task) {
@@ -152,6 +216,7 @@ void AgentNode::on_rejected(Rejection r, const std::string& topic, const std::st
 
 void AgentNode::tick(double now) {
   if (started_ < 0) started_ = last_waiting_ = now;
+  work_until(now);
   if (!introduced_ && now - last_waiting_ >= 5.0) {
     last_waiting_ = now;
     log_.info("waiting for the coordinator: {}", port_.waiting_for());

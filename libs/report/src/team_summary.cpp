@@ -211,6 +211,7 @@ If<S, TeamSummary> fields(S& s, F&& f) {
   f("agents_lost", s.agents_lost);
   f("reallocations", s.reallocations);
   f("refusals", s.refusals);
+  f("missed", s.missed);
   f("faults", s.faults);
   f("negotiation", s.negotiation);
   f("baseline", s.baseline);
@@ -411,6 +412,7 @@ TeamSummary make_team_summary(const Scenario& scenario, const Coordination& coor
   s.agents_lost = c.agents_lost;
   s.reallocations = c.reallocations;
   s.refusals = c.refusals;
+  s.missed = c.missed;
   s.faults = faults_of(scenario, coordination, started_at);
   s.negotiation = negotiation_of(scenario, c);
   if (baseline) {
@@ -476,9 +478,11 @@ std::string team_summary_table(const TeamSummary& s) {
       fmt::format("team {} — {} of {} tasks completed in {:.2f} s ({} protocol)\n", s.scenario,
                   s.tasks_completed, s.tasks_expected, s.duration_s, s.protocol);
   out += fmt::format(
-      "lost {}  duplicated {}  agreements {}  disagreements {}  timeouts {}  rejected samples {}\n",
+      "lost {}  duplicated {}  agreements {}  disagreements {}  timeouts {}  rejected samples {}",
       s.tasks_lost, s.tasks_duplicated, s.agreements, s.disagreements, s.timeouts,
       s.rejected.total);
+  if (s.missed > 0) out += fmt::format("  missed in queues {}", s.missed);
+  out += "\n";
   out += fmt::format(
       "negotiations {} ({} rounds; {} agreed, {} fallbacks)  team total reward {:.3f}",
       s.negotiations, s.rounds, s.negotiated_agreements, s.fallbacks, s.team_total_reward);

@@ -102,16 +102,22 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
         [&](const TaskAnnouncement& a) { loop.post([&node, a] { node.on_announcement(a); }); });
   }
   EventLoop::Hooks hooks;
-  hooks.tick = [&] {
-    const bool was_introduced = node.introduced();
-    node.tick(monotonic_seconds());
-    // Until introduced the tick watches the assembly; then it only times the status, so it
-    // comes once a status period (an idle agent of a big team wakes for little else).
-    if (!was_introduced && node.introduced()) {
-      hooks.tick_period = std::chrono::milliseconds(static_cast<int>(node.status_period() * 1000));
-    }
+  // Until introduced the tick watches the assembly; then it times the status, so it comes once a
+  // status period (an idle agent of a big team wakes for little else), or sooner when a task of
+  // its queue starts or finishes (a scenario with time).
+  const auto period = [&] {
+    if (!node.introduced()) return;
+    const double s = std::min(node.status_period(), node.next_work_in(monotonic_seconds()));
+    hooks.tick_period = std::chrono::milliseconds(std::max(1, static_cast<int>(s * 1000)));
   };
-  hooks.after_jobs = [&] { node.after_inputs(); };  // every task of a burst in one sample
+  hooks.tick = [&] {
+    node.tick(monotonic_seconds());
+    period();
+  };
+  hooks.after_jobs = [&] {
+    node.after_inputs();  // every task of a burst in one sample
+    period();
+  };
   hooks.coalesced = [&] { node.publish_state(); };
   hooks.coalesce_gap = std::chrono::microseconds(1000);
   hooks.tick_period = std::chrono::milliseconds(100);

@@ -2,6 +2,7 @@
 
 #include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/config/yaml_node.hpp"
+#include "trustalloc/core/shift_simulation.hpp"
 
 #include <arpa/inet.h>
 #include <nlohmann/json.hpp>
@@ -81,6 +82,10 @@ ConfigFlags::ConfigFlags(CLI::App& app) {
       "--provenance", provenance_,
       "At exit, write here (JSON) how many samples of each topic this process accepted from "
       "each other participant (overrides the config)");
+  app.add_option("--time-scale", time_scale_,
+                 "A scenario with time: shift seconds per real second, the same for every process "
+                 "of the team (480: an 8-hour shift in a minute; overrides the config)")
+      ->check(CLI::PositiveNumber);
 }
 
 void ConfigFlags::add_agent_flag(CLI::App& app) {
@@ -105,7 +110,7 @@ ServiceConfig ConfigFlags::finish() const {
     text << in.rdbuf();
     const auto root = config::YamlNode::parse(text.str(), config_file_);
     root.allow_only({"scenario", "domain", "qos", "agent", "summary", "transport", "state",
-                     "discovery_server", "security", "provenance"});
+                     "discovery_server", "security", "provenance", "time_scale"});
     if (auto s = root.optional("scenario")) c.scenario = resolve(s->text(), config_file_);
     if (auto d = root.optional("domain")) c.domain = static_cast<int>(d->integer(0, 232));
     if (auto q = root.optional("qos")) c.qos = resolve(q->text(), config_file_);
@@ -117,6 +122,7 @@ ServiceConfig ConfigFlags::finish() const {
       c.discovery_server = parse_discovery_server(d->text(), &*d);
     if (auto d = root.optional("security")) c.security = resolve(d->text(), config_file_);
     if (auto p = root.optional("provenance")) c.provenance = resolve(p->text(), config_file_);
+    if (auto t = root.optional("time_scale")) c.time_scale = t->number(1e-6, 1e9);
   }
   if (scenario_) c.scenario = *scenario_;
   if (domain_) c.domain = *domain_;
@@ -128,6 +134,7 @@ ServiceConfig ConfigFlags::finish() const {
   if (discovery_server_) c.discovery_server = parse_discovery_server(*discovery_server_, nullptr);
   if (security_) c.security = *security_;
   if (provenance_) c.provenance = *provenance_;
+  if (time_scale_) c.time_scale = *time_scale_;
   if (c.scenario.empty()) {
     throw config::ConfigError(config_file_.empty() ? "(command line)" : config_file_, 0, 0,
                               "scenario", "a scenario file (--scenario or scenario: in --config)",
@@ -149,11 +156,16 @@ Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags, sp
     s.config = flags.finish();
     auto file = config::load_scenario_file(s.config.scenario);
     s.scenario = std::move(file.scenario);
-    if (s.scenario.time) {  // docs/capacity.md: simulated only, for now
-      throw config::ConfigError(s.config.scenario, 0, 0, "time",
-                                "a scenario without time (a team over DDS does not keep time "
-                                "yet; run it with `trustalloc simulate`)",
-                                "a time block");
+    if (s.scenario.time) {  // docs/capacity.md, "The team over a shift"
+      if (s.config.time_scale <= 0) {
+        throw config::ConfigError(s.config.scenario, 0, 0, "time",
+                                  "--time-scale (a team runs a shift in scaled real time: 480 "
+                                  "runs an 8-hour shift in a minute)",
+                                  "no time scale");
+      }
+      // The shift's tasks are run 1 of `simulate`'s draws: every process counts the same.
+      s.scenario.tasks_per_run =
+          static_cast<int>(draw_shift_inputs(s.scenario, 0, s.scenario.seed).tasks.size());
     }
     // Without --security or security: in the service config, the scenario's credentials.
     if (s.config.security.empty()) s.config.security = file.deployment.credentials();

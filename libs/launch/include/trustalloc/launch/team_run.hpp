@@ -20,6 +20,7 @@ struct TeamRunOptions {
   double rate = 0.0;                  ///< tasks per second from the task source; 0: as taken
   int hosts = 0;                      ///< 0: every process here; N: N network namespaces
   bool discovery_server = false;      ///< discover through fast-discovery-server, not multicast
+  double time_scale = 0.0;  ///< a scenario with time: shift seconds per real second (every process)
 };
 
 /// How a run ended.

@@ -13,6 +13,7 @@
 ///   node.tick(now);                 // introduction, periodic status
 
 #include "trustalloc/core/agent_logic.hpp"
+#include "trustalloc/core/execution_queue.hpp"
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/scenario.hpp"
 
@@ -62,6 +63,13 @@ struct AgentOptions {
   /// The bus's liveliness scale for this team (dds::liveliness_scale): the status writer's lease
   /// and so status_period are that much longer.
   double liveliness_scale = 1.0;
+  /// A scenario with time: shift seconds per real second (480: an 8-hour shift in a minute).
+  /// A simulated agent then executes its tasks from a FIFO queue (ExecutionQueue) as the shift
+  /// goes by: each takes its duration, one waiting past max_wait is missed.
+  double time_scale = 0.0;
+  /// Seconds on a steady clock: when a task reached the agent (the shift's clock starts at the
+  /// first, from its arrival).
+  std::function<double()> clock;
 };
 
 class AgentNode {
@@ -92,8 +100,12 @@ class AgentNode {
 
   // The event loop's hooks.
   /// Introduction while not introduced; every status_period the status, or a liveliness
-  /// assertion when it is the one published last.
+  /// assertion when it is the one published last; with time, the queue's tasks that finished or
+  /// were missed by now (saved and published at once).
   void tick(double now);
+  /// With time: seconds from `now` until the queue's next start or finish (infinity: nothing
+  /// to do). The service ticks by then.
+  double next_work_in(double now) const;
   void after_inputs();   ///< saves the burst (one transaction), then publishes its outcomes
   void publish_state();  ///< beliefs (what changed, or all when asked) and status, if changed
 
@@ -131,6 +143,12 @@ class AgentNode {
   bool beliefs_dirty_ = false, status_dirty_ = false, beliefs_full_ = false;
   double started_ = -1.0, last_status_ = -1e9, last_waiting_ = -1.0;
   std::optional<AgentStatus> published_status_;  // the last one published
+  // With time: the simulated agent's work, and the steady-clock second of shift minute 0.
+  std::optional<ExecutionQueue> work_;
+  std::optional<double> shift_origin_;
+  double shift_minute(double now) const;
+  double real_time(double minute) const;
+  void work_until(double now);
 };
 
 }  // namespace trustalloc::node

@@ -117,6 +117,7 @@ struct TeamSummary {
   double team_total_reward = 0;
   std::uint64_t agents_lost = 0, reallocations = 0;
   std::uint64_t refusals = 0;  ///< tasks a person refused (given to another agent)
+  std::uint64_t missed = 0;    ///< tasks that waited past max_wait in a queue (with time)
   std::vector<FaultSummary> faults;
   NegotiationSummary negotiation;
   std::optional<BaselineSummary> baseline;  ///< null when negotiation is off

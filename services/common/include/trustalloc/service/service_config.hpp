@@ -30,14 +30,17 @@ struct ServiceConfig {
   /// Where to write, at exit, what this process accepted from whom (write_provenance); empty:
   /// nowhere.
   std::string provenance;
+  /// A scenario with time: shift seconds per real second (every process of a team the same);
+  /// 0 without time.
+  double time_scale = 0.0;
 
   /// The bus options these settings describe.
   dds::BusOptions bus(const std::string& participant_name) const;
 };
 
 /// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security,
-/// --provenance (and the extra flags the service adds itself) on `app`; the returned object is
-/// filled by finish().
+/// --provenance, --time-scale (and the extra flags the service adds itself) on `app`; the returned
+/// object is filled by finish().
 class ConfigFlags {
  public:
   explicit ConfigFlags(CLI::App& app);
@@ -56,6 +59,7 @@ class ConfigFlags {
   std::optional<std::string> scenario_, qos_, agent_, summary_, transport_, state_,
       discovery_server_, security_, provenance_;
   std::optional<int> domain_;
+  std::optional<double> time_scale_;
 };
 
 /// A service's start: parses the command line, reads its config and its scenario.
