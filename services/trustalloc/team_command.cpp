@@ -27,6 +27,11 @@ nlohmann::ordered_json status_json(const bench::TeamStatus& h, int domain) {
       e["executed"] = h.status[a]->executed;
       e["successes"] = h.status[a]->successes;
       e["rejected_samples"] = h.status[a]->rejected;
+      if (h.status[a]->capacity) {
+        e["capacity"] = {{"workload", h.status[a]->workload},
+                         {"fatigue", h.status[a]->fatigue},
+                         {"fatigue_sd", h.status[a]->fatigue_sd}};
+      }
     }
     if (h.viewer) e["learned_bounds"] = report::bounds_json(h.beliefs[*h.viewer]->beliefs[a]);
     if (h.beliefs[a]) e["outcomes_learned"] = h.beliefs[a]->version;
@@ -69,6 +74,12 @@ void print_status(const bench::TeamStatus& h, int domain) {
                              st ? "yes" : "no", st ? st->load : 0, st ? st->executed : 0,
                              st ? st->successes : 0, h.beliefs[a] ? h.beliefs[a]->version : 0,
                              bounds);
+  }
+  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {  // people over a shift
+    const auto& st = h.status[a];
+    if (!st || !st->capacity) continue;
+    std::cout << fmt::format("{:<10} workload U {:.2f}, fatigue F̂ {:.2f} ± {:.2f}\n",
+                             scenario.agents[a].id, st->workload, st->fatigue, st->fatigue_sd);
   }
 }
 

@@ -276,6 +276,10 @@ inline void expect_same(const AgentStatus& expected, const AgentStatus& actual) 
   EXPECT_EQ(expected.executed, actual.executed);
   EXPECT_EQ(expected.successes, actual.successes);
   EXPECT_EQ(expected.rejected, actual.rejected);
+  EXPECT_EQ(expected.capacity, actual.capacity);
+  EXPECT_EQ(expected.workload, actual.workload);
+  EXPECT_EQ(expected.fatigue, actual.fatigue);
+  EXPECT_EQ(expected.fatigue_sd, actual.fatigue_sd);
 }
 
 inline void expect_same(const CoordinatorStatus& expected, const CoordinatorStatus& actual) {

@@ -102,6 +102,10 @@ struct RoundTrip<AgentStatus> {
     s.executed = 10;
     s.successes = 7;
     s.rejected = 2;
+    s.capacity = true;
+    s.workload = 0.625;
+    s.fatigue = 0.375;
+    s.fatigue_sd = 0.0625;
     return s;
   }
 };

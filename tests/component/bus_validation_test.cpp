@@ -425,6 +425,17 @@ TEST(BusValidation, AgentStatusFromUnknownAgentsIsRejected) {
   Tampering<AgentStatus> t(166);
   ASSERT_TRUE(t.connected());
   EXPECT_TRUE(t.rejects(agent_status("mallory"), Rejection::UnknownAgent));
+  // A person's capacity is a state in [0, 1].
+  auto tired = [](double fatigue) {
+    msg::AgentStatus m = agent_status("alice");
+    m.capacity_known(true);
+    m.workload(0.5);
+    m.fatigue(fatigue);
+    m.fatigue_sd(0.1);
+    return m;
+  };
+  EXPECT_TRUE(t.rejects(tired(1.5), Rejection::OutOfRange));
+  EXPECT_TRUE(t.rejects(tired(kNaN), Rejection::NotFinite));
 
   const auto got = t.expect_delivered(agent_status("rover"));
   ASSERT_TRUE(got.has_value());

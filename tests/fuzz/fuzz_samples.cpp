@@ -112,6 +112,8 @@ void check(const BeliefUpdate& v, const msg::BeliefUpdate&) {
 }
 void check(const AgentStatus& v, const msg::AgentStatus&) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");
+  for (double x : {v.workload, v.fatigue, v.fatigue_sd})
+    FUZZ_CHECK(std::isfinite(x) && x >= 0 && x <= 1, "capacity in [0, 1]");
 }
 void check(const CoordinatorStatus& v, const msg::CoordinatorStatus&) {
   FUZZ_CHECK(v.coordinator_id.size() <= 64, "a bounded id");

@@ -131,6 +131,14 @@ TEST(TeamRun, AShiftInScaledTimeQueuesTasksAndMissesWhatWaitsTooLong) {
   for (const auto& [id, agent] : s["agents"].items()) executed += agent["executed"].get<int>();
   EXPECT_EQ(executed + missed, tasks) << "a task is executed or missed, never both";
   EXPECT_GE(s["duration_s"].get<double>(), 0.95 * 20 * 60 / 240) << "the shift took its time";
+  // The person's own estimate of their capacity, as their last status said; a robot has none.
+  const auto& human = s["agents"]["human"]["capacity"];
+  ASSERT_TRUE(human.is_object()) << s["agents"].dump();
+  EXPECT_GT(human["workload"].get<double>(), 0.3) << "busy most of an overloaded shift";
+  EXPECT_GT(human["fatigue"].get<double>(), 0.0);
+  EXPECT_LT(human["fatigue"].get<double>(), 1.0);
+  EXPECT_GT(human["fatigue_sd"].get<double>(), 0.0);
+  EXPECT_TRUE(s["agents"]["robot"]["capacity"].is_null());
   // The same shift in memory (virtual time) misses a like number (timing over DDS differs by
   // milliseconds, which can move a task from one queue to the other).
   Scenario reference = loaded;

@@ -320,3 +320,39 @@ TEST_F(AgentNodeTest, WithTimeExecutesFromAQueueOnTheScaledClock) {
   EXPECT_EQ(n.logic().executed(), 2u) << "the missed task was never executed";
   EXPECT_EQ(n.next_work_in(200.0), std::numeric_limits<double>::infinity()) << "nothing left";
 }
+
+// A person over a shift estimates their own fatigue (their capacity filter) and says it in their
+// status, with their workload; it follows their work: up after a task, as the filter says.
+TEST_F(AgentNodeTest, APersonOverAShiftPublishesTheirWorkloadAndEstimatedFatigue) {
+  Scenario shift = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                                         "/tests/system/data/short-shift.yaml");
+  const AgentIndex human = shift.agent_index("human");
+  double clock = 0.0;
+  node::AgentOptions o;
+  o.time_scale = 60.0;
+  o.clock = [&] { return clock; };
+  node::AgentNode n(shift, human, 1, port, quiet(), o);
+  introduce(n);
+  ASSERT_FALSE(port.statuses.empty());
+  EXPECT_TRUE(port.statuses.back().capacity);
+  const double rested = port.statuses.back().fatigue;
+  EXPECT_EQ(port.statuses.back().workload, 0.0) << "nothing done yet";
+  for (std::uint64_t k = 0; k < 6; ++k) {
+    Assignment a;
+    a.task_id = k;
+    a.assignee = human;
+    a.requirements = test::make_task({0.6, 0.6});
+    a.sequence_number = k + 1;
+    a.arrival = 1.0 * static_cast<double>(k);  // a task a minute: none waits past max_wait
+    n.on_direct_assignment(a);
+  }
+  n.after_inputs();
+  for (double t = 0; t < 20.0; t += 0.05) n.tick(t);
+  EXPECT_EQ(n.logic().executed(), 6u);
+  ASSERT_EQ(port.published_tasks().size(), 6u);
+  const AgentStatus& s = port.statuses.back();
+  EXPECT_TRUE(s.capacity);
+  EXPECT_GT(s.workload, 0.3) << "six tasks back to back";
+  EXPECT_GT(s.fatigue, rested) << "working tires: the filter's estimate rose";
+  EXPECT_GT(s.fatigue_sd, 0.0);
+}

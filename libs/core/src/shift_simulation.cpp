@@ -172,8 +172,7 @@ ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const Shi
       const auto mode = method.kind == MethodKind::CapacityPopulation
                             ? CapacityFilter::Mode::Population
                             : CapacityFilter::Mode::Person;
-      r.filter.emplace(time_.capacity, mode, time_.particles,
-                       Rng::derive(shift_seed(seed, run, kFilters), a));
+      r.filter.emplace(time_.capacity, mode, time_.particles, shift_filter_seed(seed, run, a));
       r.raw.emplace(spec.belief, spec.model);
     }
   }
@@ -530,6 +529,10 @@ ShiftInputs draw_shift_inputs(const Scenario& scenario, int run, std::uint64_t s
 
 double shift_duration_draw(std::uint64_t seed, int run, std::uint64_t task) {
   return normal_draw(shift_seed(seed, run, kDurations), task);
+}
+
+std::uint64_t shift_filter_seed(std::uint64_t seed, int run, std::size_t agent) {
+  return Rng::derive(shift_seed(seed, run, kFilters), agent);
 }
 
 const char* metric_key(ShiftMetric metric) {

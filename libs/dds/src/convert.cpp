@@ -121,6 +121,10 @@ void Converter::to_idl(const AgentStatus& in, msg::AgentStatus& out) const {
   out.executed(in.executed);
   out.successes(in.successes);
   out.rejected_samples(in.rejected);
+  out.capacity_known(in.capacity);
+  out.workload(in.workload);
+  out.fatigue(in.fatigue);
+  out.fatigue_sd(in.fatigue_sd);
 }
 
 void Converter::to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const {
@@ -285,8 +289,19 @@ Checked<BeliefUpdate> Converter::from_idl(const msg::BeliefUpdate& in) const {
 Checked<AgentStatus> Converter::from_idl(const msg::AgentStatus& in) const {
   const auto agent = index(in.agent_id().to_string());
   if (!agent) return Rejection::UnknownAgent;
-  return AgentStatus{*agent,        in.agent_incarnation(), in.load(),
-                     in.executed(), in.successes(),         in.rejected_samples()};
+  AgentStatus s{*agent,        in.agent_incarnation(), in.load(),
+                in.executed(), in.successes(),         in.rejected_samples()};
+  if (in.capacity_known()) {
+    for (double v : {in.workload(), in.fatigue(), in.fatigue_sd()}) {
+      if (!std::isfinite(v)) return Rejection::NotFinite;
+      if (v < 0 || v > 1) return Rejection::OutOfRange;
+    }
+    s.capacity = true;
+    s.workload = in.workload();
+    s.fatigue = in.fatigue();
+    s.fatigue_sd = in.fatigue_sd();
+  }
+  return s;
 }
 
 Checked<CoordinatorStatus> Converter::from_idl(const msg::CoordinatorStatus& in) const {

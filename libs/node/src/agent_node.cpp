@@ -25,6 +25,10 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
           "a scenario with time runs in scaled real time: give the agent a time scale");
     }
     work_.emplace(scenario, self, draw_shift_inputs(scenario, 0, scenario.seed).people.at(self));
+    if (work_->human()) {
+      filter_.emplace(scenario.time->capacity, CapacityFilter::Mode::Person,
+                      scenario.time->particles, shift_filter_seed(scenario.seed, 0, self));
+    }
   }
   if (options_.state.empty()) return;
   db_ = std::make_unique<store::AgentStore>(options_.state, scenario, self);
@@ -118,7 +122,11 @@ void AgentNode::work_until(double now) {
   if (!work_ || !shift_origin_) return;
   bool reported = false;
   for (const ExecutionEvent& e : work_->advance(shift_minute(now))) {
-    if (e.kind == ExecutionEvent::Kind::Started) continue;
+    estimate(e);
+    if (e.kind == ExecutionEvent::Kind::Started) {
+      status_dirty_ = status_dirty_ || filter_.has_value();  // a person's workload moved
+      continue;
+    }
     const std::uint64_t id = e.run.job.task;
     if (!agent_.holds(id)) {
       log_.info("task {} was reallocated while in the queue; its outcome is not reported", id);
@@ -139,6 +147,27 @@ void AgentNode::work_until(double now) {
   if (!reported) return;
   after_inputs();
   publish_state();
+}
+
+// A person's filter follows their schedule and outcomes as the `capacity` method's does: the
+// idle gap before a start; the busy time, the duration against its nominal, and the outcome
+// (under the person's own belief about their capability, lapses included) at a finish.
+void AgentNode::estimate(const ExecutionEvent& e) {
+  if (!filter_) return;
+  if (e.kind == ExecutionEvent::Kind::Started) {
+    filter_->idle(e.idle);
+  } else if (e.kind == ExecutionEvent::Kind::Finished) {
+    const TaskRun& run = e.run;
+    const double d = e.at - run.started;
+    filter_->busy(d, run.iota);
+    filter_->observe_duration(d, run.nominal);
+    const CapacityParams& c = scenario_.time->capacity;
+    const TrusteeModel& self = agent_.beliefs().model(self_);
+    filter_->observe_outcome(run.success, [&](double f) {
+      return (1.0 - lapse(c, run.at_start.u, f)) *
+             self.trust(rested_equivalent(c, run.job.requirements, f));
+    });
+  }
 }
 
 double AgentNode::next_work_in(double now) const {
@@ -281,12 +310,19 @@ void AgentNode::publish_state() {
 }
 
 AgentStatus AgentNode::current_status() const {
-  return AgentStatus{self_,
-                     incarnation_,
-                     agent_.load(),
-                     agent_.executed(),
-                     agent_.successes(),
-                     agent_.rejected_total()};
+  AgentStatus s{self_,
+                incarnation_,
+                agent_.load(),
+                agent_.executed(),
+                agent_.successes(),
+                agent_.rejected_total()};
+  if (filter_) {
+    s.capacity = true;
+    s.workload = std::clamp(work_->state().u, 0.0, 1.0);
+    s.fatigue = std::clamp(filter_->mean_f(), 0.0, 1.0);
+    s.fatigue_sd = std::clamp(filter_->sd_f(), 0.0, 1.0);
+  }
+  return s;
 }
 
 void AgentNode::publish_status() {

@@ -258,7 +258,7 @@ void CoordinatorNode::maybe_summarise(double now) {
   if (done && finished_at_ == 0) finished_at_ = now;
   if (!done || summary_written_) return;
   // Give the agents a moment to report their last beliefs and status before summarising.
-  std::uint64_t executed = 0;
+  std::uint64_t executed = coordination_.counters().missed;  // (a missed task is never executed)
   for (const auto& r : reports_) executed += r.status ? r.status->executed : 0;
   const bool settled = executed >= expected &&
                        std::all_of(coordination_.beliefs().begin(), coordination_.beliefs().end(),

@@ -70,6 +70,10 @@ ById<AgentSummary> agents_of(const Scenario& scenario, const Coordination& coord
     e.successes = successes[a];
     e.executed = agents[a].status ? agents[a].status->executed : 0;
     e.rejected_samples = agents[a].status ? agents[a].status->rejected : 0;
+    if (agents[a].status && agents[a].status->capacity) {
+      const AgentStatus& st = *agents[a].status;
+      e.capacity = CapacitySummary{st.workload, st.fatigue, st.fatigue_sd};
+    }
     e.lost = agents[a].lost;
     e.true_capabilities.assign(spec.capabilities.data(),
                                spec.capabilities.data() + spec.capabilities.size());
@@ -157,6 +161,13 @@ If<S, BeliefUpdateSummary> fields(S& s, F&& f) {
 }
 
 template <class S, class F>
+If<S, CapacitySummary> fields(S& s, F&& f) {
+  f("workload", s.workload);
+  f("fatigue", s.fatigue);
+  f("fatigue_sd", s.fatigue_sd);
+}
+
+template <class S, class F>
 If<S, AgentSummary> fields(S& s, F&& f) {
   f("kind", s.kind);
   f("tasks", s.tasks);
@@ -164,6 +175,7 @@ If<S, AgentSummary> fields(S& s, F&& f) {
   f("executed", s.executed);
   f("rejected_samples", s.rejected_samples);
   f("lost", s.lost);
+  f("capacity", s.capacity);
   f("true_capabilities", s.true_capabilities);
   f("learned_bounds", s.learned_bounds);
   f("learned_by", s.learned_by);
@@ -500,6 +512,12 @@ std::string team_summary_table(const TeamSummary& s) {
         a.tasks > 0 ? 100.0 * static_cast<double>(a.successes) / static_cast<double>(a.tasks) : 0.0;
     out += fmt::format("{:<10} {:<6} {:>6} {:>9} {:>8.1f}  {:<22} {}\n", id, a.kind, a.tasks,
                        a.successes, success_rate, truth, bounds);
+  }
+  for (const auto& [id, a] : s.agents) {
+    if (!a.capacity) continue;
+    out += fmt::format(
+        "{:<10} at the end of the shift: workload U {:.2f}, fatigue F̂ {:.2f} ± {:.2f}\n", id,
+        a.capacity->workload, a.capacity->fatigue, a.capacity->fatigue_sd);
   }
   return out;
 }

@@ -106,10 +106,16 @@ struct AgentStatus {
   std::uint64_t executed = 0;     ///< own tasks finished
   std::uint64_t successes = 0;    ///< of which succeeded
   std::uint64_t rejected = 0;     ///< inputs dropped
+  /// A person over a shift (a scenario with time): their workload U (from the schedule), their
+  /// estimated fatigue F̂ and its spread, as of their last task's start or finish.
+  bool capacity = false;
+  double workload = 0, fatigue = 0, fatigue_sd = 0;
 };
 inline bool operator==(const AgentStatus& a, const AgentStatus& b) {
   return a.agent == b.agent && a.incarnation == b.incarnation && a.load == b.load &&
-         a.executed == b.executed && a.successes == b.successes && a.rejected == b.rejected;
+         a.executed == b.executed && a.successes == b.successes && a.rejected == b.rejected &&
+         a.capacity == b.capacity && a.workload == b.workload && a.fatigue == b.fatigue &&
+         a.fatigue_sd == b.fatigue_sd;
 }
 
 /// The coordinator's progress.

@@ -91,6 +91,8 @@ struct ShiftInputs {
 ShiftInputs draw_shift_inputs(const Scenario& scenario, int run, std::uint64_t seed);
 /// The duration draw z ~ N(0, 1) of task `task` of that run (QueuedTask::duration_draw).
 double shift_duration_draw(std::uint64_t seed, int run, std::uint64_t task);
+/// The seed of agent `agent`'s capacity filter in that run (the `capacity` method's).
+std::uint64_t shift_filter_seed(std::uint64_t seed, int run, std::size_t agent);
 
 /// All methods of a scenario with time.
 struct ShiftResult {

@@ -79,10 +79,16 @@ struct RejectedSummary {
 };
 
 /// One entry of "agents" (TeamSummary::agents holds it with its id).
+/// A person's capacity as their last status said (a scenario with time).
+struct CapacitySummary {
+  double workload = 0, fatigue = 0, fatigue_sd = 0;  ///< U, F̂ and its spread
+};
+
 struct AgentSummary {
   std::string kind;  ///< "human" | "robot"
   std::uint64_t tasks = 0, successes = 0, executed = 0, rejected_samples = 0;
   bool lost = false;
+  std::optional<CapacitySummary> capacity;  ///< null but for a person over a shift
   std::vector<double> true_capabilities;
   SummaryBounds learned_bounds;  ///< as `learned_by` sees this agent
   std::string learned_by;
