@@ -276,18 +276,29 @@ TEST_F(AgentNodeTest, RenewsItsLeaseWithAnAssertionWhileItsStatusIsUnchanged) {
   EXPECT_EQ(port.statuses.back().executed, 1u);
 }
 
+// The short shift's agent `who` on the steady clock `clock`, a shift minute a real second.
+struct OnShift {
+  Scenario scenario = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                                            "/tests/system/data/short-shift.yaml");
+  double clock = 0.0;
+  std::unique_ptr<node::AgentNode> node(const std::string& who, node::AgentPort& port) {
+    node::AgentOptions o;
+    o.time_scale = 60.0;
+    o.clock = [this] { return clock; };
+    return std::make_unique<node::AgentNode>(scenario, scenario.agent_index(who), 1, port, quiet(),
+                                             o);
+  }
+};
+
 // A scenario with time (the agent is a robot of the short shift): a task goes into the queue and
 // its outcome comes when the scaled clock passes its finish; the next task waits its turn, and
 // one that would start past max_wait is reported missed.
 TEST_F(AgentNodeTest, WithTimeExecutesFromAQueueOnTheScaledClock) {
-  Scenario shift = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
-                                         "/tests/system/data/short-shift.yaml");
-  const AgentIndex robot = shift.agent_index("robot");
-  double clock = 100.0;
-  node::AgentOptions o;
-  o.time_scale = 60.0;  // a shift minute a second
-  o.clock = [&] { return clock; };
-  node::AgentNode n(shift, robot, 1, port, quiet(), o);
+  OnShift shift;
+  shift.clock = 100.0;
+  const AgentIndex robot = shift.scenario.agent_index("robot");
+  auto node = shift.node("robot", port);
+  node::AgentNode& n = *node;
   introduce(n);
   auto task = [&](std::uint64_t id, double arrival, std::uint64_t sequence) {
     Assignment a;
@@ -324,14 +335,10 @@ TEST_F(AgentNodeTest, WithTimeExecutesFromAQueueOnTheScaledClock) {
 // A person over a shift estimates their own fatigue (their capacity filter) and says it in their
 // status, with their workload; it follows their work: up after a task, as the filter says.
 TEST_F(AgentNodeTest, APersonOverAShiftPublishesTheirWorkloadAndEstimatedFatigue) {
-  Scenario shift = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
-                                         "/tests/system/data/short-shift.yaml");
-  const AgentIndex human = shift.agent_index("human");
-  double clock = 0.0;
-  node::AgentOptions o;
-  o.time_scale = 60.0;
-  o.clock = [&] { return clock; };
-  node::AgentNode n(shift, human, 1, port, quiet(), o);
+  OnShift shift;
+  const AgentIndex human = shift.scenario.agent_index("human");
+  auto node = shift.node("human", port);
+  node::AgentNode& n = *node;
   introduce(n);
   ASSERT_FALSE(port.statuses.empty());
   EXPECT_TRUE(port.statuses.back().capacity);
