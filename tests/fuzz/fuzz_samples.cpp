@@ -221,8 +221,9 @@ void check_checked(const std::vector<dds::Checked<Outcome>>& batch, const msg::O
   }
   if (sender) {
     FUZZ_CHECK(batch.size() == in.entries().size(), "a result per entry");
-  } else {
-    FUZZ_CHECK(batch.size() <= 1, "an unknown sender: one rejection (or an empty batch)");
+  } else {  // nothing accepted: an unknown sender, or every entry refused on its own
+    FUZZ_CHECK(batch.size() <= 1 || batch.size() == in.entries().size(),
+               "an unknown sender: one rejection (or an empty batch); else a result per entry");
   }
 }
 
