@@ -117,6 +117,7 @@ namespace {
 TEST(LedgerStore, ARestoredCoordinatorHasTheLedgerItSaved) {
   Scenario s = team();
   s.team.negotiation.enabled = false;
+  s.team.max_in_flight = 8;  // tasks without an outcome yet do not hold up the others
   const fs::path path = fresh_db("ledger");
   Coordination c(s);
   Coordination::Output out;
@@ -126,9 +127,14 @@ TEST(LedgerStore, ARestoredCoordinatorHasTheLedgerItSaved) {
     Rng rng(3);
     TaskGenerator generator = s.tasks;
     for (std::uint64_t t = 0; t < 30; ++t) {
-      c.on_task(TaskRequest{t, generator.next(rng)}, 0.0, out);
-      for (const auto& a : out.assignments) {
-        if (a.task_id % 3 != 0) c.on_outcome({a.task_id, a.assignee, a.task_id % 2 == 0}, 0.0, out);
+      c.on_task(TaskRequest{t, generator.next(rng), 0.25 * static_cast<double>(t)}, 0.0, out);
+      const std::vector<Assignment> decided = out.assignments;  // (outcomes decide more)
+      for (const auto& a : decided) {
+        if (a.task_id % 6 == 1) {  // waited past max_wait in the assignee's queue
+          c.on_outcome({a.task_id, a.assignee, false, false, true}, 0.0, out);
+        } else if (a.task_id % 3 != 0) {
+          c.on_outcome({a.task_id, a.assignee, a.task_id % 2 == 0}, 0.0, out);
+        }
       }
       out.clear();
       db.save(c.records(c.take_changed()));  // after every burst
@@ -147,12 +153,16 @@ TEST(LedgerStore, ARestoredCoordinatorHasTheLedgerItSaved) {
     EXPECT_EQ(a.assignee, b.assignee) << id;
     EXPECT_EQ(a.agreed, b.agreed) << id;
     EXPECT_EQ(a.sequence, b.sequence) << id;
+    EXPECT_EQ(a.arrival, b.arrival) << id;
+    EXPECT_EQ(a.missed, b.missed) << id;
     ASSERT_EQ(a.requirements.size(), b.requirements.size()) << id;
     for (Eigen::Index i = 0; i < a.requirements.size(); ++i)
       EXPECT_EQ(a.requirements[i], b.requirements[i]) << id;
   }
   EXPECT_EQ(r.counters().tasks_completed, c.counters().tasks_completed);
   EXPECT_EQ(r.counters().successes, c.counters().successes);
+  EXPECT_GT(c.counters().missed, 0u);
+  EXPECT_EQ(r.counters().missed, c.counters().missed);
   EXPECT_EQ(r.unfinished(), c.unfinished());
   EXPECT_EQ(r.assigned(), c.assigned());
   // What it publishes again: a result per final task, the decision in force per unfinished one.

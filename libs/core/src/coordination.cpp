@@ -618,6 +618,7 @@ void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, O
         ++assigned_[e.assignee];
         ++counters_.tasks_completed;
         if (success) ++counters_.successes;
+        if (e.missed) ++counters_.missed;
         ++(e.agreed ? counters_.agreements : counters_.disagreements);
         if (role_ == Role::Active)
           out.results.push_back(

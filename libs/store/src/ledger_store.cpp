@@ -16,7 +16,9 @@ CREATE TABLE IF NOT EXISTS tasks (
   assignee           TEXT,                  -- from assigned on
   agreed             INTEGER NOT NULL,
   negotiation_rounds INTEGER NOT NULL,
-  sequence_number    INTEGER NOT NULL       -- of the decision in force (0: none yet)
+  sequence_number    INTEGER NOT NULL,      -- of the decision in force (0: none yet)
+  arrived_at         REAL    NOT NULL,      -- shift minute it arrived (a scenario with time)
+  missed             INTEGER NOT NULL       -- failed: it waited past max_wait in a queue
 );
 )sql";
 
@@ -53,7 +55,7 @@ struct LedgerStore::Impl {
     check_meta(db, {{"role", "coordinator"},
                     {"team", team_ids(s)},
                     {"dimensions", std::to_string(s.dimensions)},
-                    {"schema", "1"}});
+                    {"schema", "2"}});
   }
   sql::Database db;
   const Scenario& scenario;
@@ -68,8 +70,8 @@ std::vector<LedgerRecord> LedgerStore::load() const {
   std::vector<LedgerRecord> out;
   sql::Statement q(
       impl_->db,
-      "SELECT task_id, requirements, state, assignee, agreed, negotiation_rounds, sequence_number "
-      "FROM tasks ORDER BY arrival");
+      "SELECT task_id, requirements, state, assignee, agreed, negotiation_rounds, sequence_number, "
+      "arrived_at, missed FROM tasks ORDER BY arrival");
   while (q.step()) {
     LedgerRecord r;
     r.task_id = static_cast<std::uint64_t>(q.integer(0));
@@ -84,6 +86,8 @@ std::vector<LedgerRecord> LedgerStore::load() const {
     r.entry.agreed = q.integer(4) != 0;
     r.entry.negotiation_rounds = static_cast<int>(q.integer(5));
     r.entry.sequence = static_cast<std::uint64_t>(q.integer(6));
+    r.entry.arrival = q.real(7);
+    r.entry.missed = q.integer(8) != 0;
     out.push_back(std::move(r));
   }
   return out;
@@ -97,11 +101,11 @@ void LedgerStore::save(const std::vector<LedgerRecord>& changed) {
   sql::Statement s(
       impl_->db,
       "INSERT INTO tasks (task_id, requirements, state, assignee, agreed, negotiation_rounds, "
-      "sequence_number) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT(task_id) DO UPDATE SET state = excluded.state, "
-      "assignee = excluded.assignee, agreed = excluded.agreed, "
+      "sequence_number, arrived_at, missed) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT(task_id) DO UPDATE SET state = "
+      "excluded.state, assignee = excluded.assignee, agreed = excluded.agreed, "
       "negotiation_rounds = excluded.negotiation_rounds, sequence_number = "
-      "excluded.sequence_number");
+      "excluded.sequence_number, missed = excluded.missed");
   for (const LedgerRecord& r : changed) {
     const bool decided = r.entry.state != TaskState::Queued && r.entry.state != TaskState::Deciding;
     s.bind(1, static_cast<std::int64_t>(r.task_id))
@@ -111,6 +115,8 @@ void LedgerStore::save(const std::vector<LedgerRecord>& changed) {
         .bind(5, std::int64_t{r.entry.agreed})
         .bind(6, static_cast<std::int64_t>(r.entry.negotiation_rounds))
         .bind(7, static_cast<std::int64_t>(r.entry.sequence))
+        .bind(8, r.entry.arrival)
+        .bind(9, std::int64_t{r.entry.missed})
         .run();
   }
   tx.commit();

@@ -44,6 +44,11 @@ Statement& Statement::bind(int i, std::int64_t v) {
   return *this;
 }
 
+Statement& Statement::bind(int i, double v) {
+  if (sqlite3_bind_double(stmt_, i, v) != SQLITE_OK) db_.fail("cannot bind a value");
+  return *this;
+}
+
 Statement& Statement::bind(int i, const std::string& v) {
   if (sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT) !=
       SQLITE_OK) {
@@ -66,6 +71,10 @@ void Statement::run() {
 
 std::int64_t Statement::integer(int column) const {
   return sqlite3_column_int64(stmt_, column);
+}
+
+double Statement::real(int column) const {
+  return sqlite3_column_double(stmt_, column);
 }
 
 std::string Statement::text(int column) const {

@@ -35,12 +35,14 @@ class Statement {
   Statement& operator=(const Statement&) = delete;
   Statement& bind(int i, std::int64_t v);
   Statement& bind(int i, const std::string& v);
+  Statement& bind(int i, double v);
   /// True while there is a row.
   bool step();
   /// Runs a statement that returns no rows, then resets it for the next use.
   void run();
   std::int64_t integer(int column) const;
   std::string text(int column) const;
+  double real(int column) const;
   void reset();
 
  private:
