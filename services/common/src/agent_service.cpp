@@ -39,6 +39,35 @@ dds::RejectionHandler agent_rejections(EventLoop& loop, node::AgentNode* const& 
   };
 }
 
+namespace {
+
+// The agent's event loop until it stops: inputs in bursts, the tick, the state snapshot.
+void run_loop(EventLoop& loop, node::AgentNode& node) {
+  EventLoop::Hooks hooks;
+  // Until introduced the tick watches the assembly; then it times the status, so it comes once a
+  // status period (an idle agent of a big team wakes for little else), or sooner when a task of
+  // its queue starts or finishes (a scenario with time).
+  const auto period = [&] {
+    if (!node.introduced()) return;
+    const double s = std::min(node.status_period(), node.next_work_in(monotonic_seconds()));
+    hooks.tick_period = std::chrono::milliseconds(std::max(1, static_cast<int>(s * 1000)));
+  };
+  hooks.tick = [&] {
+    node.tick(monotonic_seconds());
+    period();
+  };
+  hooks.after_jobs = [&] {
+    node.after_inputs();  // every task of a burst in one sample
+    period();
+  };
+  hooks.coalesced = [&] { node.publish_state(); };
+  hooks.coalesce_gap = std::chrono::microseconds(1000);
+  hooks.tick_period = std::chrono::milliseconds(100);
+  loop.run(hooks);
+}
+
+}  // namespace
+
 void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario,
                AgentIndex self, spdlog::logger& log,
                std::function<void(const Assignment&)> receipt) {
@@ -91,37 +120,15 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
     if (!bus.try_on_direct_call(self, on_call)) {
       log.warn(
           "negotiation rounds sent to this agent alone are off: with DDS Security, credentials "
-          "made "
-          "before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc security "
-          "init` "
-          "again");
+          "made before trustalloc/direct_negotiation_calls existed lack it; run `trustalloc "
+          "security init` again");
     }
   }
   if (scenario.team.protocol == Protocol::Ask) {  // predicted preferences need no announcements
     bus.on_announcement(
         [&](const TaskAnnouncement& a) { loop.post([&node, a] { node.on_announcement(a); }); });
   }
-  EventLoop::Hooks hooks;
-  // Until introduced the tick watches the assembly; then it times the status, so it comes once a
-  // status period (an idle agent of a big team wakes for little else), or sooner when a task of
-  // its queue starts or finishes (a scenario with time).
-  const auto period = [&] {
-    if (!node.introduced()) return;
-    const double s = std::min(node.status_period(), node.next_work_in(monotonic_seconds()));
-    hooks.tick_period = std::chrono::milliseconds(std::max(1, static_cast<int>(s * 1000)));
-  };
-  hooks.tick = [&] {
-    node.tick(monotonic_seconds());
-    period();
-  };
-  hooks.after_jobs = [&] {
-    node.after_inputs();  // every task of a burst in one sample
-    period();
-  };
-  hooks.coalesced = [&] { node.publish_state(); };
-  hooks.coalesce_gap = std::chrono::microseconds(1000);
-  hooks.tick_period = std::chrono::milliseconds(100);
-  loop.run(hooks);
+  run_loop(loop, node);
 }
 
 namespace {
