@@ -36,13 +36,17 @@ void feed(AgentLogic& agent, store::AgentStore& db, const Scenario& s, int tasks
   TaskGenerator generator = s.tasks;
   for (int t = 0; t < tasks; ++t) {
     const AgentIndex assignee = static_cast<AgentIndex>(t % 4);
-    Assignment a{static_cast<std::uint64_t>(t), assignee, generator.next(rng), true,
-                 static_cast<std::uint64_t>(t + 1)};
+    Assignment a{static_cast<std::uint64_t>(t),     assignee, generator.next(rng), true,
+                 static_cast<std::uint64_t>(t + 1), 0.5 * t};
     AgentLogic::Output out;
     agent.on_assignment(a, out);
     const bool success = outcome_draw(9, 0, a.task_id) < 0.6;
     if (assignee == agent.self()) {
-      if (t + 4 < tasks) agent.complete(a.task_id, success, out);  // the last one stays in hand
+      if (t % 3 == 0) {
+        agent.miss(a.task_id, out);  // waited past max_wait in its queue
+      } else if (t + 4 < tasks) {
+        agent.complete(a.task_id, success, out);  // the last one stays in hand
+      }
     } else {
       agent.on_outcome({a.task_id, assignee, success}, out);
     }
@@ -65,6 +69,15 @@ TEST(AgentStore, ARestoredAgentHasExactlyTheBeliefsAndEvidenceItHad) {
   const auto saved = db.load();
   EXPECT_EQ(saved.accepted.size(), 60u);
   EXPECT_EQ(saved.learned.size(), before.beliefs().version());
+  for (const auto& a : saved.accepted) EXPECT_EQ(a.arrival, 0.5 * a.task_id);
+  int missed = 0;
+  for (const auto& l : saved.learned) {
+    missed += l.missed;
+    if (l.missed) {
+      EXPECT_FALSE(l.observed) << "a missed task is no evidence";
+    }
+  }
+  EXPECT_GT(missed, 0);
   AgentLogic after(s, arm);
   AgentLogic::Output out;
   after.restore(saved.accepted, saved.learned, out);
@@ -84,8 +97,9 @@ TEST(AgentStore, ARestoredAgentHasExactlyTheBeliefsAndEvidenceItHad) {
   // The task in hand at the stop comes back to be executed, and only it.
   ASSERT_EQ(out.to_execute.size(), 1u);
   EXPECT_EQ(out.to_execute[0].task_id, 58u);
-  // Its own outcomes were saved but never marked published: they are offered for republishing.
-  EXPECT_EQ(saved.unpublished.size(), before.executed());
+  // Its own outcomes (missed tasks too) were saved but never marked published: they are offered
+  // for republishing.
+  EXPECT_EQ(saved.unpublished.size(), before.executed() + static_cast<std::uint64_t>(missed));
   db.mark_published(saved.unpublished);
   EXPECT_TRUE(db.load().unpublished.empty());
   // And the restored agent goes on as the original would.

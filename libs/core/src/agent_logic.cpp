@@ -215,9 +215,14 @@ void AgentLogic::restore(const std::vector<Assignment>& accepted,
   for (const auto& a : accepted) on_assignment(a, replay);
   for (const auto& l : learned) {
     if (l.own) {
-      complete(l.task_id, l.success, replay);
+      if (l.missed) {
+        miss(l.task_id, replay);
+      } else {
+        complete(l.task_id, l.success, replay);
+      }
     } else if (auto k = known_.find(l.task_id); k != known_.end() && !k->second.outcome_seen) {
-      learn(k->second, l.success, replay);  // the journal is ours: no checks of a peer's word
+      // The journal is ours: no checks of a peer's word.
+      learn(k->second, l.success, replay, !l.missed);
     }
   }
   // Own tasks still in hand when the previous incarnation stopped: execute them now.
@@ -265,7 +270,7 @@ void AgentLogic::learn(Known& task, bool success, Output& out, bool evidence) {
   const AgentIndex assignee = task.assignment.assignee;
   const bool observed = evidence && observes(assignee);
   out.learned.push_back({task.assignment.task_id, assignee, task.assignment.requirements, success,
-                         assignee == self_, observed});
+                         assignee == self_, observed, !evidence});
   if (observed) {
     beliefs_.observe(task.assignment.assignee, task.assignment.requirements, success);
   } else {

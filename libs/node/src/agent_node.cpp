@@ -36,7 +36,7 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
   agent_.restore(saved.accepted, saved.learned, resumed_);
   for (const auto& l : saved.learned) {
     if (l.own && std::count(saved.unpublished.begin(), saved.unpublished.end(), l.task_id)) {
-      to_republish_.push_back({l.task_id, self, l.success});
+      to_republish_.push_back({l.task_id, self, l.success, false, l.missed});
     }
   }
   log_.info("resumed from {}: {} assignments, {} outcomes processed, {} tasks in hand",

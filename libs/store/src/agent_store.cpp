@@ -18,7 +18,8 @@ CREATE TABLE IF NOT EXISTS assignments (
   assignee        TEXT    NOT NULL,
   requirements    TEXT    NOT NULL,      -- JSON array
   agreed          INTEGER NOT NULL,
-  sequence_number INTEGER NOT NULL
+  sequence_number INTEGER NOT NULL,
+  arrival         REAL    NOT NULL       -- shift minute the task arrived (a scenario with time)
 );
 CREATE TABLE IF NOT EXISTS outcomes (
   seq          INTEGER PRIMARY KEY,      -- processing order: replayed in this order
@@ -27,7 +28,8 @@ CREATE TABLE IF NOT EXISTS outcomes (
   requirements TEXT    NOT NULL,         -- JSON array
   success      INTEGER NOT NULL,
   own          INTEGER NOT NULL,         -- executed by this agent
-  observed     INTEGER NOT NULL,         -- learned from (0: assignee not observed)
+  observed     INTEGER NOT NULL,         -- learned from (0: assignee not observed, or missed)
+  missed       INTEGER NOT NULL,         -- waited past max_wait in the assignee's queue
   published    INTEGER NOT NULL DEFAULT 0
 );
 CREATE TABLE IF NOT EXISTS beliefs (
@@ -51,7 +53,7 @@ struct AgentStore::Impl {
                     {"agent", s.agents[me].id},
                     {"team", team_ids(s)},
                     {"dimensions", std::to_string(s.dimensions)},
-                    {"schema", "1"}});
+                    {"schema", "2"}});
   }
 
   AgentIndex index_of(const std::string& id) const {
@@ -74,7 +76,7 @@ AgentStore::~AgentStore() = default;
 AgentStore::Saved AgentStore::load() const {
   Saved saved;
   sql::Statement a(impl_->db,
-                   "SELECT task_id, assignee, requirements, agreed, sequence_number FROM "
+                   "SELECT task_id, assignee, requirements, agreed, sequence_number, arrival FROM "
                    "assignments ORDER BY seq");
   while (a.step()) {
     Assignment x;
@@ -83,11 +85,12 @@ AgentStore::Saved AgentStore::load() const {
     x.requirements = from_json(a.text(2), path_);
     x.agreed = a.integer(3) != 0;
     x.sequence_number = static_cast<std::uint64_t>(a.integer(4));
+    x.arrival = a.real(5);
     saved.accepted.push_back(std::move(x));
   }
   sql::Statement o(impl_->db,
-                   "SELECT task_id, assignee, requirements, success, own, observed, published FROM "
-                   "outcomes ORDER BY seq");
+                   "SELECT task_id, assignee, requirements, success, own, observed, published, "
+                   "missed FROM outcomes ORDER BY seq");
   while (o.step()) {
     LearnedOutcome x;
     x.task_id = static_cast<std::uint64_t>(o.integer(0));
@@ -96,6 +99,7 @@ AgentStore::Saved AgentStore::load() const {
     x.success = o.integer(3) != 0;
     x.own = o.integer(4) != 0;
     x.observed = o.integer(5) != 0;
+    x.missed = o.integer(7) != 0;
     if (x.own && o.integer(6) == 0) saved.unpublished.push_back(x.task_id);
     saved.learned.push_back(std::move(x));
   }
@@ -108,19 +112,20 @@ void AgentStore::save(const std::vector<Assignment>& accepted,
   sql::Transaction tx(impl_->db);
   sql::Statement a(impl_->db,
                    "INSERT OR REPLACE INTO assignments (task_id, assignee, requirements, agreed, "
-                   "sequence_number) "
-                   "VALUES (?, ?, ?, ?, ?)");
+                   "sequence_number, arrival) "
+                   "VALUES (?, ?, ?, ?, ?, ?)");
   for (const auto& x : accepted) {
     a.bind(1, static_cast<std::int64_t>(x.task_id))
         .bind(2, agents[x.assignee].id)
         .bind(3, to_json(x.requirements))
         .bind(4, std::int64_t{x.agreed})
         .bind(5, static_cast<std::int64_t>(x.sequence_number))
+        .bind(6, x.arrival)
         .run();
   }
   sql::Statement o(impl_->db,
-                   "INSERT INTO outcomes (task_id, assignee, requirements, success, own, observed) "
-                   "VALUES (?, ?, ?, ?, ?, ?)");
+                   "INSERT INTO outcomes (task_id, assignee, requirements, success, own, observed, "
+                   "missed) VALUES (?, ?, ?, ?, ?, ?, ?)");
   for (const auto& x : learned) {
     o.bind(1, static_cast<std::int64_t>(x.task_id))
         .bind(2, agents[x.assignee].id)
@@ -128,6 +133,7 @@ void AgentStore::save(const std::vector<Assignment>& accepted,
         .bind(4, std::int64_t{x.success})
         .bind(5, std::int64_t{x.own})
         .bind(6, std::int64_t{x.observed})
+        .bind(7, std::int64_t{x.missed})
         .run();
   }
   sql::Statement b(impl_->db,

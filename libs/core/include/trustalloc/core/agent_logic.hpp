@@ -31,6 +31,7 @@ struct LearnedOutcome {
   bool success = false;
   bool own = false;      ///< this agent executed it
   bool observed = true;  ///< learned from (false: the assignee is not observed, only counted)
+  bool missed = false;   ///< it waited past max_wait in the queue (never executed; not observed)
 };
 
 /// The agent's logic.
