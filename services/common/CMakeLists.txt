@@ -5,6 +5,7 @@ add_library(trustalloc_service
   src/agent_service.cpp
   src/coordinator_service.cpp
   src/runtime.cpp
+  src/task_source_service.cpp
   src/service_config.cpp
 )
 add_library(trustalloc::service ALIAS trustalloc_service)

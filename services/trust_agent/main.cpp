@@ -47,11 +47,7 @@ int main(int argc, char** argv) {
   node::AgentNode* node = nullptr;  // set before the loop runs, which is when inputs arrive
   dds::Bus bus(scenario, config.bus(me.id), service::agent_rejections(loop, node));
   service::DdsAgentPort port(bus, *log);
-  node::AgentOptions options;
-  options.state = config.state;
-  options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
-  options.time_scale = config.time_scale;
-  options.clock = service::monotonic_seconds;
+  node::AgentOptions options = service::agent_options(config, scenario);
   std::optional<service::PersonAnswers> person;
   if (interactive || from_stdin) {
     person.emplace(loop, node, scenario, me.id, interactive);

@@ -1,9 +1,22 @@
 #include "trustalloc/core/execution_queue.hpp"
 
+#include "trustalloc/core/trustee_model.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
 namespace trustalloc {
+
+void observe_finished(CapacityFilter& filter, const CapacityParams& c, const TaskRun& run,
+                      double finish, const TrusteeModel& belief) {
+  const double d = finish - run.started;
+  filter.busy(d, run.iota);
+  filter.observe_duration(d, run.nominal);
+  filter.observe_outcome(run.success, [&](double f) {
+    return (1.0 - lapse(c, run.at_start.u, f)) *
+           belief.trust(rested_equivalent(c, run.job.requirements, f));
+  });
+}
 
 ExecutionQueue::ExecutionQueue(const Scenario& scenario, std::size_t agent,
                                const PersonTraits& traits)

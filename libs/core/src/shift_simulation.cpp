@@ -236,17 +236,13 @@ void ShiftRun::finished(std::size_t a, const ExecutionEvent& e) {
   AgentRun& r = agents_[a];
   const TaskRun& run = e.run;
   const Vector& task = run.job.requirements;
-  const double d = e.at - run.started;
   earned_ += (run.success ? scenario_.reward.success(task) : scenario_.reward.failure(task)) -
              scenario_.agents[a].cost(task);
   if (run.success) ++successes_;
   if (is_human(a)) {
     ++human_executed_;
     if (run.success) ++quarter_successes_[quarter(run.started)];
-    if (r.filter) {
-      r.filter->busy(d, run.iota);
-      r.filter->observe_duration(d, run.nominal);
-    }
+    if (r.filter) observe_finished(*r.filter, time_.capacity, run, e.at, *r.model);
   }
   learn(a, run);
   if (is_human(a)) trace(a, e.at, e.after);
@@ -265,10 +261,6 @@ void ShiftRun::learn(std::size_t a, const TaskRun& run) {
   }
   const CapacityParams& c = time_.capacity;
   const double u = run.at_start.u;  // known exactly from the schedule
-  const TrusteeModel& belief = *r.model;
-  r.filter->observe_outcome(run.success, [&](double f) {
-    return (1.0 - lapse(c, u, f)) * belief.trust(rested_equivalent(c, task, f));
-  });
   const double f = r.f_hat_at_start;
   const Vector rested = rested_equivalent(c, task, f);
   const double w = run.success ? 1.0 : failure_weight(lapse(c, u, f), r.model->trust(rested));

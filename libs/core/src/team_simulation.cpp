@@ -1,6 +1,5 @@
 #include "trustalloc/core/team_simulation.hpp"
 
-#include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/simulation.hpp"
 
 #include <limits>
@@ -13,9 +12,9 @@ TeamSimulation::TeamSimulation(const Scenario& s, std::uint64_t sd)
   for (AgentIndex a = 0; a < s.agents.size(); ++a) agents.emplace_back(s, a);
   for (auto& agent : agents) wire.push_back(agent.take_belief_update(true));
   if (!s.time) return;
-  const std::vector<PersonTraits> people = draw_shift_inputs(s, 0, seed).people;
+  shift = draw_shift_inputs(s, 0, seed);
   work.reserve(s.agents.size());
-  for (AgentIndex a = 0; a < s.agents.size(); ++a) work.emplace_back(s, a, people[a]);
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) work.emplace_back(s, a, shift.people[a]);
 }
 
 void TeamSimulation::work_until(AgentIndex a) {
@@ -86,12 +85,11 @@ void TeamSimulation::pump() {
 
 void TeamSimulation::run() {
   if (scenario.time) {
-    const ShiftInputs in = draw_shift_inputs(scenario, 0, seed);
-    for (std::size_t k = 0; k < in.tasks.size(); ++k) {
-      minute = in.arrivals[k];
+    for (std::size_t k = 0; k < shift.tasks.size(); ++k) {
+      minute = shift.arrivals[k];
       for (AgentIndex a = 0; a < agents.size(); ++a) work_until(a);
       pump();
-      wire.push_back(TaskRequest{k, in.tasks[k], minute});
+      wire.push_back(TaskRequest{k, shift.tasks[k], minute});
       pump();
     }
     minute = std::numeric_limits<double>::infinity();

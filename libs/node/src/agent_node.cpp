@@ -157,16 +157,8 @@ void AgentNode::estimate(const ExecutionEvent& e) {
   if (e.kind == ExecutionEvent::Kind::Started) {
     filter_->idle(e.idle);
   } else if (e.kind == ExecutionEvent::Kind::Finished) {
-    const TaskRun& run = e.run;
-    const double d = e.at - run.started;
-    filter_->busy(d, run.iota);
-    filter_->observe_duration(d, run.nominal);
-    const CapacityParams& c = scenario_.time->capacity;
-    const TrusteeModel& self = agent_.beliefs().model(self_);
-    filter_->observe_outcome(run.success, [&](double f) {
-      return (1.0 - lapse(c, run.at_start.u, f)) *
-             self.trust(rested_equivalent(c, run.job.requirements, f));
-    });
+    observe_finished(*filter_, scenario_.time->capacity, e.run, e.at,
+                     agent_.beliefs().model(self_));
   }
 }
 

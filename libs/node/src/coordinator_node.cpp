@@ -328,7 +328,7 @@ void CoordinatorNode::maybe_publish_status(double now) {
   // lease: each sample costs an acknowledgement from every agent and tool.
   if (now - last_status_ <= 0.2) return;
   const auto& c = coordination_.counters();
-  auto progress =
+  const auto progress =
       std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_, beliefs_wanted());
   const bool asking = !std::get<3>(progress).empty();
   if (progress != last_progress_ || (asking && now - last_status_ > options_.liveliness_scale)) {

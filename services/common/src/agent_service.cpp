@@ -68,6 +68,15 @@ void run_loop(EventLoop& loop, node::AgentNode& node) {
 
 }  // namespace
 
+node::AgentOptions agent_options(const ServiceConfig& config, const Scenario& scenario) {
+  node::AgentOptions options;
+  options.state = config.state;
+  options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
+  options.time_scale = config.time_scale;
+  options.clock = monotonic_seconds;
+  return options;
+}
+
 void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario,
                AgentIndex self, spdlog::logger& log,
                std::function<void(const Assignment&)> receipt) {

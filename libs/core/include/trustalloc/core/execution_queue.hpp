@@ -13,6 +13,7 @@
 ///   for (const ExecutionEvent& e : q.advance(now)) ...       // missed, started, finished
 
 #include "trustalloc/core/capacity.hpp"
+#include "trustalloc/core/capacity_filter.hpp"
 #include "trustalloc/core/scenario.hpp"
 #include "trustalloc/core/types.hpp"
 
@@ -22,6 +23,8 @@
 #include <vector>
 
 namespace trustalloc {
+
+class TrusteeModel;
 
 /// A task assigned to an agent, with the draws that decide how it goes.
 struct QueuedTask {
@@ -55,6 +58,12 @@ struct ExecutionEvent {
   double idle = 0;
   CapacityState after;
 };
+
+/// What a person's capacity filter learns when `run` finished at minute `finish` (the `capacity`
+/// method's update, and a person's trust-agent's): the busy time, the duration against its
+/// nominal, and the outcome under `belief` about their capability, lapses included.
+void observe_finished(CapacityFilter& filter, const CapacityParams& c, const TaskRun& run,
+                      double finish, const TrusteeModel& belief);
 
 class ExecutionQueue {
  public:

@@ -17,6 +17,7 @@
 #include "trustalloc/core/agent_logic.hpp"
 #include "trustalloc/core/coordination.hpp"
 #include "trustalloc/core/execution_queue.hpp"
+#include "trustalloc/core/shift_simulation.hpp"
 
 #include <deque>
 #include <variant>
@@ -47,7 +48,9 @@ class TeamSimulation {
   std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
   std::vector<TaskResult> results;                   ///< the ledger's final states, as published
   double now = 0;
-  /// With time: each agent's work (the truth), and the minute the shift has reached.
+  /// With time: the shift's draws (run 0), each agent's work (the truth), and the minute the
+  /// shift has reached.
+  ShiftInputs shift;
   std::vector<ExecutionQueue> work;
   double minute = 0;
 

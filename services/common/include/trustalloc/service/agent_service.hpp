@@ -13,6 +13,7 @@
 #include "trustalloc/dds/handshake_watch.hpp"
 #include "trustalloc/node/agent_node.hpp"
 #include "trustalloc/service/runtime.hpp"
+#include "trustalloc/service/service_config.hpp"
 
 #include <condition_variable>
 #include <deque>
@@ -44,6 +45,10 @@ class DdsAgentPort : public node::AgentPort {
   spdlog::logger& log_;
   dds::HandshakeWatch handshakes_;  // DDS Security: a stalled handshake, while the team assembles
 };
+
+/// The node's options from the process's settings: its state database, the team's liveliness
+/// scale, the shift's time scale on the steady clock (`execute`, a person's, is the caller's).
+node::AgentOptions agent_options(const ServiceConfig& config, const Scenario& scenario);
 
 /// The bus's rejection handler for an agent: counted and logged by `node` on the event loop
 /// (`node` is set before the loop runs, after the bus exists).

@@ -1,0 +1,34 @@
+#pragma once
+/// The task-source process: the scenario's tasks, task for task as run 1 of `trustalloc
+/// simulate` with the same seed, published to the coordinator — at a rate, as fast as taken, or
+/// (a scenario with time) each at its arrival on the shift's clock, scaled.
+///
+/// Usage (services/task_source/main.cpp):
+///   dds::Bus bus(scenario, config.bus("task-source"), on_reject);
+///   return service::run_task_source(bus, scenario, {rate, config.time_scale}, *log);
+
+#include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/scenario.hpp"
+#include "trustalloc/dds/bus.hpp"
+
+#include <spdlog/logger.h>
+
+#include <vector>
+
+namespace trustalloc::service {
+
+/// The tasks of a run, in order; with time each carries its arrival (minutes).
+std::vector<TaskRequest> task_stream(const Scenario& scenario);
+
+struct TaskSourcePace {
+  double rate = 0;        ///< tasks per second (0: as fast as the coordinator takes them)
+  double time_scale = 0;  ///< a scenario with time: shift seconds per real second
+};
+
+/// Waits for the coordinator (60 s at most), publishes the stream at `pace`, keeps its history
+/// for a coordinator that rejoins, and returns once the coordinator says it finished (or a stop
+/// is asked). The process's exit code: 1 when no coordinator came.
+int run_task_source(dds::Bus& bus, const Scenario& scenario, TaskSourcePace pace,
+                    spdlog::logger& log);
+
+}  // namespace trustalloc::service
