@@ -499,6 +499,14 @@ struct Bus::Impl {
     const double scale = liveliness_scale(team.agents.size());
     scale_liveliness(qos, scale);
     scale_heartbeat(qos, scale);
+    if (t == Topic::DirectAssignments) {
+      // A decision its agent has not acknowledged by the time the agent is lost and the task
+      // reallocated (the status lease, 2 s × the scale, then the grace) leaves the writer's
+      // history: repaired to an agent cut off and back, it would have the task done twice. A
+      // live agent that missed it gets it again with the decisions republished in force.
+      qos.lifespan().duration =
+          eprosima::fastrtps::Duration_t(2.0 * scale + team.team.reallocation_grace);
+    }
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
       qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
     }

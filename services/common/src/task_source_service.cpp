@@ -15,7 +15,8 @@ std::vector<TaskRequest> task_stream(const Scenario& scenario) {
   std::vector<TaskRequest> tasks;
   if (scenario.time) {  // the shift's draws: the same tasks, with their arrivals
     const ShiftInputs in = draw_shift_inputs(scenario, 0, scenario.seed);
-    for (std::size_t k = 0; k < in.tasks.size(); ++k) tasks.push_back({k, in.tasks[k], in.arrivals[k]});
+    for (std::size_t k = 0; k < in.tasks.size(); ++k)
+      tasks.push_back({k, in.tasks[k], in.arrivals[k]});
     return tasks;
   }
   TaskGenerator generator = scenario.tasks;
@@ -60,7 +61,7 @@ int run_task_source(dds::Bus& bus, const Scenario& scenario, TaskSourcePace pace
   for (; published < tasks.size() && !launch::stop_requested(); ++published) {
     const TaskRequest& task = tasks[published];
     // With time, each task at its arrival on the shift's clock, scaled (--time-scale).
-    const double due = scenario.time ? begin + task.arrival * 60.0 / pace.time_scale
+    const double due = scenario.time   ? begin + task.arrival * 60.0 / pace.time_scale
                        : pace.rate > 0 ? begin + static_cast<double>(published) / pace.rate
                                        : begin;
     while (monotonic_seconds() < due) std::this_thread::sleep_for(std::chrono::microseconds(200));
