@@ -14,7 +14,7 @@ namespace {
 
 constexpr int kAgents = 30;
 constexpr int kTasks = 40;
-constexpr int kDomain = 121;
+constexpr int kDomain = 207;  // its own: TeamRun uses 121
 
 // 6 humans learned from scratch, 24 robots of three models with datasheet priors.
 std::string write_team(const std::filesystem::path& dir) {
