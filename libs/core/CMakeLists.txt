@@ -2,6 +2,7 @@
 add_library(trustalloc_core
   src/adam_fit.cpp
   src/agent_logic.cpp
+  src/agent_work.cpp
   src/allocation.cpp
   src/bound_fit.cpp
   src/capacity.cpp
@@ -25,6 +26,7 @@ add_library(trustalloc_core
   src/trust.cpp
   src/trustee_model.cpp
   src/types.cpp
+  src/work_forecast.cpp
 )
 add_library(trustalloc::core ALIAS trustalloc_core)
 target_include_directories(trustalloc_core PUBLIC include)

@@ -243,6 +243,13 @@ inline void expect_same(const Outcome& expected, const Outcome& actual) {
   EXPECT_EQ(expected.success, actual.success);
   EXPECT_EQ(expected.refused, actual.refused);
   EXPECT_EQ(expected.missed, actual.missed);
+  EXPECT_EQ(expected.finished, actual.finished);
+  ASSERT_EQ(expected.capacity.has_value(), actual.capacity.has_value());
+  if (expected.capacity) {
+    EXPECT_EQ(expected.capacity->u, actual.capacity->u);
+    EXPECT_EQ(expected.capacity->f, actual.capacity->f);
+    EXPECT_EQ(expected.capacity->f_sd, actual.capacity->f_sd);
+  }
 }
 
 inline void expect_same(const negotiation::Evidence& expected,

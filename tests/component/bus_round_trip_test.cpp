@@ -239,7 +239,7 @@ TYPED_TEST(BusRoundTrip, EveryFieldArrivesEqual) {
 }
 
 // A task that waited past max_wait: the assignee's word and the ledger's both say missed (the
-// flags a done task never has).
+// flags a done task never has); a done one carries its finish and the person's capacity then.
 TEST(BusRoundTrip, AMissedTaskArrivesMissed) {
   constexpr int kDomain = 181;
   Inbox<Outcome> outcomes;
@@ -254,13 +254,22 @@ TEST(BusRoundTrip, AMissedTaskArrivesMissed) {
     sender.advertise(t);
     ASSERT_TRUE(wait_matched(sender, receiver, t)) << topic_name(t);
   }
-  const Outcome missed{13, 1, false, false, true};
+  Outcome missed{13, 1, false, false, true};
+  missed.finished = 7.25;
   ASSERT_TRUE(sender.publish(missed));
+  // A person's finished task says when, and what their capacity filter said then.
+  Outcome done{14, 0, true};
+  done.finished = 9.5;
+  done.capacity = CapacityReport{0.625, 0.375, 0.0625};
+  ASSERT_TRUE(sender.publish(done));
   const TaskResult result{{13, 1, make_task({0.4, 0.4}), true, 3, 2.5}, false, true};
   ASSERT_TRUE(sender.publish(result));
   const auto o = outcomes.pop();
   ASSERT_TRUE(o.has_value());
   expect_same(missed, *o);
+  const auto d = outcomes.pop();
+  ASSERT_TRUE(d.has_value());
+  expect_same(done, *d);
   const auto r = results.pop();
   ASSERT_TRUE(r.has_value());
   expect_same(result, *r);

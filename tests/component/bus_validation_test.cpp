@@ -344,6 +344,18 @@ TEST(BusValidation, OutcomesFromUnknownAgentsAreRejected) {
   msg::OutcomeBatch done_and_missed = outcome(4, "alice");
   done_and_missed.entries()[0].missed(true);
   EXPECT_TRUE(t.rejects(done_and_missed, Rejection::OutOfRange));
+  // A finish before the shift, a capacity outside [0, 1] or not a number.
+  msg::OutcomeBatch early = outcome(5, "alice");
+  early.entries()[0].finished(-1.0);
+  EXPECT_TRUE(t.rejects(early, Rejection::OutOfRange));
+  msg::OutcomeBatch overloaded = outcome(6, "alice");
+  overloaded.entries()[0].capacity_known(true);
+  overloaded.entries()[0].workload(1.5);
+  EXPECT_TRUE(t.rejects(overloaded, Rejection::OutOfRange));
+  msg::OutcomeBatch unknown = outcome(7, "alice");
+  unknown.entries()[0].capacity_known(true);
+  unknown.entries()[0].fatigue(std::nan(""));
+  EXPECT_TRUE(t.rejects(unknown, Rejection::NotFinite));
 
   const auto got = t.expect_delivered(outcome(3, "alice"));
   ASSERT_TRUE(got.has_value());

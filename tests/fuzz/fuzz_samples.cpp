@@ -96,6 +96,11 @@ void check(const Assignment& v) {
 void check(const Outcome& v) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");
   FUZZ_CHECK(!v.missed || (!v.success && !v.refused), "a missed task was neither done nor refused");
+  FUZZ_CHECK(std::isfinite(v.finished) && v.finished >= 0, "a finish within the shift");
+  if (v.capacity) {
+    for (double x : {v.capacity->u, v.capacity->f, v.capacity->f_sd})
+      FUZZ_CHECK(std::isfinite(x) && x >= 0 && x <= 1, "capacity in [0, 1]");
+  }
 }
 void check(const BeliefUpdate& v, const msg::BeliefUpdate&) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");

@@ -18,6 +18,7 @@ add_executable(unit_tests
   svg_plot_test.cpp
   trust_test.cpp
   types_test.cpp
+  work_forecast_test.cpp
 )
 target_compile_definitions(unit_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -66,6 +66,10 @@ const BadScenario kBadScenarios[] = {
      "expected a time block for method 'capacity', got a scenario without time"},
     {"time-unknown-key.yaml", 24, "time.shiftminutes", "got unknown key 'shiftminutes'"},
     {"time-robot-person.yaml", 16, "agents[1].person", "expected person traits for a human only"},
+    {"time-ask-with-capacity.yaml", 25, "team.protocol",
+     "expected protocol predict with time (or time.team_allocation: blind)"},
+    {"time-bad-team-allocation.yaml", 23, "time.team_allocation",
+     "expected one of capacity | blind, got 'greedy'"},
 };
 
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};

@@ -8,6 +8,7 @@
 #include "trustalloc/core/simulation.hpp"
 
 #include <gtest/gtest.h>
+#include <map>
 
 #include <set>
 
@@ -65,30 +66,56 @@ TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
   }
 }
 
+// What the team did: the assignee of each task, and how many it missed.
+struct ShiftRecord {
+  std::vector<AgentIndex> assignees;
+  std::uint64_t missed = 0;
+};
+
+void same_as_the_shift_simulator(const Scenario& s, const char* file, ShiftRecord& record) {
+  test::InMemoryTeam team(s, 7);
+  team.run();
+  const ShiftMetrics central = simulate_shift(s, 1, 7).methods[0].runs[0];
+  ASSERT_EQ(team.decisions.size(), central.assignees.size()) << file;
+  for (std::size_t t = 0; t < central.assignees.size(); ++t) {
+    ASSERT_EQ(team.decisions[t].task_id, t) << file;
+    ASSERT_EQ(team.decisions[t].assignee, central.assignees[t]) << file << ", task " << t;
+  }
+  const auto& c = team.coordinator.counters();
+  EXPECT_EQ(c.tasks_completed, central.assignees.size()) << file;
+  EXPECT_EQ(c.missed, static_cast<std::uint64_t>(central.missed)) << file;
+  EXPECT_GT(c.missed, 0u) << file << ": the load makes queues long enough to miss tasks";
+  EXPECT_NEAR(team_total_reward(s, team.coordinator), central.total_reward, 1e-9) << file;
+  for (const auto& agent : team.agents) EXPECT_EQ(agent.beliefs().version(), c.tasks_completed);
+  record.assignees = central.assignees;
+  record.missed = c.missed;
+}
+
 // With time (docs/capacity.md): tasks arrive over the shift and wait in the agents' queues; the
-// team decides each on arrival with what has finished by then, as the central shift simulator's
-// capacity-blind `trust` method does, task for task, and misses the same tasks.
+// team decides each on arrival with what has finished by then — capacity-blind as the central
+// shift simulator's `trust` method does, or with the queues and the capacity each person's
+// trust-agent reports after each task as its `capacity-reported` method does — task for task,
+// and misses the same tasks.
 TEST(TeamLogic, OverAShiftMakesTheSameAssignmentsAsTheShiftSimulator) {
   for (const char* file : {"shift.yaml", "tired.yaml"}) {
-    Scenario s =
-        config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/" + file);
-    s.team.negotiation.enabled = false;
-    s.team.humans_use_natural_trust = false;  // everyone judges as the central allocator does
-    s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
-    test::InMemoryTeam team(s, 7);
-    team.run();
-    const ShiftMetrics central = simulate_shift(s, 1, 7).methods[0].runs[0];
-    ASSERT_EQ(team.decisions.size(), central.assignees.size()) << file;
-    for (std::size_t t = 0; t < central.assignees.size(); ++t) {
-      ASSERT_EQ(team.decisions[t].task_id, t) << file;
-      ASSERT_EQ(team.decisions[t].assignee, central.assignees[t]) << file << ", task " << t;
+    std::map<bool, ShiftRecord> record;
+    for (const bool capacity : {false, true}) {
+      SCOPED_TRACE(std::string(file) + (capacity ? ", capacity-reported" : ", trust"));
+      Scenario s =
+          config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/" + file);
+      s.team.negotiation.enabled = false;
+      s.team.humans_use_natural_trust = false;  // everyone judges as the central allocator does
+      s.time->team_uses_capacity = capacity;
+      s.methods = {capacity ? MethodSpec::of("capacity-reported", MethodKind::CapacityReported)
+                            : MethodSpec::of("trust", MethodKind::Trust)};
+      same_as_the_shift_simulator(s, file, record[capacity]);
     }
-    const auto& c = team.coordinator.counters();
-    EXPECT_EQ(c.tasks_completed, central.assignees.size()) << file;
-    EXPECT_EQ(c.missed, static_cast<std::uint64_t>(central.missed)) << file;
-    EXPECT_GT(c.missed, 0u) << file << ": the load makes queues long enough to miss tasks";
-    EXPECT_NEAR(team_total_reward(s, team.coordinator), central.total_reward, 1e-9) << file;
-    for (const auto& agent : team.agents) EXPECT_EQ(agent.beliefs().version(), c.tasks_completed);
+    // Knowing the queues and the people's capacity changes the decisions and misses fewer.
+    std::size_t changed = 0;
+    for (std::size_t t = 0; t < record[true].assignees.size(); ++t)
+      changed += record[true].assignees[t] != record[false].assignees[t];
+    EXPECT_GT(changed, 0u) << file;  // (measured: 13 of 1,190 on shift.yaml, 571 on tired.yaml)
+    EXPECT_LT(record[true].missed, record[false].missed) << file;
   }
 }
 

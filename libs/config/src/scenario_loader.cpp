@@ -197,10 +197,11 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
   if (name == "capacity-population") return MethodKind::CapacityPopulation;
   if (name == "capacity") return MethodKind::Capacity;
   if (name == "capacity-shadow") return MethodKind::CapacityShadow;
+  if (name == "capacity-reported") return MethodKind::CapacityReported;
   if (name == "oracle-lookahead") return MethodKind::OracleLookahead;
   at.fail(
       "trust | random | threshold | oracle | queue | capacity-population | capacity | "
-      "capacity-shadow | oracle-lookahead",
+      "capacity-shadow | capacity-reported | oracle-lookahead",
       "'" + name + "'");
 }
 
@@ -269,7 +270,7 @@ std::vector<LoadPhase> parse_phases(const YamlNode& node) {
 TimeSpec parse_time(const YamlNode& node) {
   node.allow_only({"shift_minutes", "mean_gap", "phases", "max_wait", "durations", "capacity",
                    "particles", "shadow_price", "caps", "workload_target", "self_report",
-                   "belief_offset_at", "tired_at"});
+                   "belief_offset_at", "tired_at", "team_allocation"});
   TimeSpec t;
   if (auto p = node.optional("phases")) {
     if (node.optional("shift_minutes") || node.optional("mean_gap"))
@@ -301,6 +302,8 @@ TimeSpec parse_time(const YamlNode& node) {
   }
   if (auto b = node.optional("belief_offset_at")) t.belief_offset_at = b->number(0.0, 1e6);
   if (auto f = node.optional("tired_at")) t.tired_at = f->number(0.0, 1.0);
+  if (auto a = node.optional("team_allocation"))
+    t.team_uses_capacity = a->choice({"capacity", "blind"}) == "capacity";
   return t;
 }
 
@@ -536,11 +539,10 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
     }
   } else {
     const std::vector<const char*> defaults =
-        with_time
-            ? std::vector<const char*>{"trust",           "queue",           "capacity-population",
-                                       "capacity",        "capacity-shadow", "oracle",
-                                       "oracle-lookahead"}
-            : std::vector<const char*>{"trust", "random", "threshold", "oracle"};
+        with_time ? std::vector<const char*>{"trust",    "queue",           "capacity-population",
+                                             "capacity", "capacity-shadow", "capacity-reported",
+                                             "oracle",   "oracle-lookahead"}
+                  : std::vector<const char*>{"trust", "random", "threshold", "oracle"};
     for (const char* m : defaults) {
       MethodSpec spec;
       spec.name = m;
@@ -619,7 +621,17 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   s.methods = parse_methods(root, s.agents, n, s.time.has_value());
   check_methods_against_time(root, s);
 
-  if (auto t = root.optional("team")) parse_team(*t, n, s.team);
+  if (auto t = root.optional("team")) {
+    parse_team(*t, n, s.team);
+    // Agents that answer judge capability alone: the coordinator's capacity is its own.
+    if (s.time && s.time->team_uses_capacity && s.team.protocol == Protocol::Ask) {
+      t->required("protocol", "")
+          .fail(
+              "protocol predict with time (or time.team_allocation: blind): the coordinator "
+              "allocates with the capacity its people report",
+              "ask");
+    }
+  }
   if (auto f = root.optional("faults")) deployment.faults = detail::parse_faults(*f, s.agents);
   if (auto a = root.optional("adversaries"))
     deployment.adversaries = detail::parse_adversaries(*a, s.agents);

@@ -40,6 +40,17 @@ Coordination::Coordination(const Scenario& scenario, Role role)
     prior.observations.assign(scenario.agents.size(), 0);
     mirror_.push_back(std::move(prior));
   }
+  if (scenario.time) {
+    for (AgentIndex a = 0; a < scenario.agents.size(); ++a) work_.emplace_back(scenario, a);
+  }
+}
+
+std::vector<Forecast> Coordination::forecasts(const LedgerEntry& e) const {
+  std::vector<Forecast> f;
+  if (!scenario_.time || !scenario_.time->team_uses_capacity) return f;
+  f.reserve(work_.size());
+  for (const WorkView& w : work_) f.push_back(w.forecast(e.arrival));
+  return f;
 }
 
 std::optional<Rejection> Coordination::reject(Rejection r) {
@@ -124,6 +135,13 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   LedgerEntry& e = it->second;
   if (!decided || e.assignee != outcome.agent) return reject(Rejection::NotAssignee);
   if (e.state != TaskState::Assigned) return reject(Rejection::Duplicate);
+  if (!work_.empty()) {  // what the agent's work is now
+    if (outcome.refused || outcome.missed) {
+      work_[outcome.agent].removed(outcome.task_id);
+    } else {
+      work_[outcome.agent].finished(outcome.task_id, outcome.finished, outcome.capacity);
+    }
+  }
   if (outcome.refused) return on_refusal(e, outcome, now, out);
   if (outcome.missed) {
     e.missed = true;
@@ -277,11 +295,12 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
     return;  // nobody to take it
   // The fallback rule over the views of the agents still alive, among them.
   const std::size_t n = scenario_.agents.size();
+  const std::vector<Forecast> work = forecasts(e);
   std::vector<std::vector<double>> rewards;
   for (AgentIndex a = 0; a < n; ++a) {
     if (!available[a]) continue;
     rewards.push_back(preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id,
-                                      e.requirements, assigned_)
+                                      e.requirements, assigned_, work)
                           .expected_rewards);
   }
   std::vector<const std::vector<double>*> views;
@@ -301,6 +320,7 @@ void Coordination::decided(std::uint64_t task_id, AgentIndex assignee, bool agre
   e.agreed = agreed;
   e.decided_at = now;
   e.sequence = sequence;
+  if (!work_.empty()) work_[assignee].assigned(task_id, e.requirements, e.arrival);
   ++assigned_[assignee];
   ++in_flight_;
   in_flight_tasks_.insert(task_id);
@@ -317,6 +337,10 @@ void Coordination::reallocated(std::uint64_t task_id, AgentIndex to, bool agreed
     FaultEvent& f = faults_[open_fault_[from]];
     f.reallocated.push_back(task_id);
     if (!f.reallocated_at) f.reallocated_at = now;
+  }
+  if (!work_.empty()) {
+    work_[from].removed(task_id);
+    work_[to].assigned(task_id, e.requirements, e.arrival);
   }
   --assigned_[from];
   ++assigned_[to];
@@ -422,6 +446,8 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   // A lost agent has no say and takes nothing (unless every agent is lost: then all count).
   std::vector<bool> voters = alive();
   if (std::find(voters.begin(), voters.end(), true) == voters.end()) voters.assign(n, true);
+  // With time: where each agent's queue leaves the task, and the capacity its person reported.
+  const std::vector<Forecast> work = forecasts(e);
   for (AgentIndex a = 0; a < n; ++a) {
     if (!voters[a]) continue;
     Preference p;
@@ -430,7 +456,7 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
       ++counters_.asked;
     } else {
       p = preference_from(scenario_, a, models_[a], mirror_[a].beliefs, task_id, e.requirements,
-                          assigned_);
+                          assigned_, work);
       ++counters_.predicted;
     }
     if (!first) first = p.preferred;

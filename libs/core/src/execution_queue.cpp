@@ -1,6 +1,7 @@
 #include "trustalloc/core/execution_queue.hpp"
 
 #include "trustalloc/core/trustee_model.hpp"
+#include "trustalloc/core/work_forecast.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -34,9 +35,7 @@ void ExecutionQueue::push(QueuedTask task) {
 }
 
 double ExecutionQueue::nominal(const Vector& requirements) const {
-  const AgentSpec& spec = scenario_.agents[agent_];
-  if (spec.duration) return (*spec.duration)(requirements);
-  return human_ ? time_.human(requirements) : time_.robot(requirements);
+  return nominal_duration(scenario_, agent_, requirements);
 }
 
 double ExecutionQueue::success_probability(const Vector& requirements, CapacityState s) const {

@@ -1,9 +1,9 @@
 #include "trustalloc/core/shift_simulation.hpp"
 
+#include "trustalloc/core/agent_work.hpp"
 #include "trustalloc/core/allocation.hpp"
-#include "trustalloc/core/capacity_filter.hpp"
-#include "trustalloc/core/execution_queue.hpp"
 #include "trustalloc/core/trustee_model.hpp"
+#include "trustalloc/core/work_forecast.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,14 +72,13 @@ ShiftInputs draw_inputs(const Scenario& scenario, int run, std::uint64_t seed) {
 
 // One agent during one method's run: its work (the truth), and the method's estimates.
 struct AgentRun {
-  std::optional<ExecutionQueue> work;
-  double f_hat_at_start = 0;  // of the running task
-  std::optional<CapacityFilter> filter;
+  std::optional<AgentWork> work;
+  std::optional<WorkView> view;            // capacity-reported: what the allocator knows
   std::optional<TrusteeModel> model, raw;  // raw: fed the outcomes unnormalised (diagnostic)
   int assigned = 0;
-  double last_report = 0;
-  int reports = 0;
   double tired_since = -1, detected_at = -1;
+  /// The person's capacity filter, for a method that estimates capacity.
+  const CapacityFilter* filter() const { return work->filter(); }
 };
 
 // An agent's expected course, from when it could next start a task: what the look-ahead oracle
@@ -106,7 +105,6 @@ class ShiftRun {
   void started(std::size_t a, const ExecutionEvent& e);
   void finished(std::size_t a, const ExecutionEvent& e);
   void learn(std::size_t a, const TaskRun& run);
-  void report(std::size_t a, const ExecutionEvent& e);
   void snapshot_beliefs();
   void trace(std::size_t a, double minute, CapacityState truth);
   std::size_t choose(std::size_t k, double t);
@@ -122,14 +120,17 @@ class ShiftRun {
   int quarter(double s) const {
     return std::clamp(static_cast<int>(4.0 * s / time_.shift_minutes()), 0, 3);
   }
-  double nominal(std::size_t a, const Vector& task) const { return agents_[a].work->nominal(task); }
+  double nominal(std::size_t a, const Vector& task) const {
+    return agents_[a].work->queue().nominal(task);
+  }
+  const ExecutionQueue& queue(std::size_t a) const { return agents_[a].work->queue(); }
 
   const Scenario& scenario_;
   const TimeSpec& time_;
   const MethodSpec& method_;
   const ShiftInputs& in_;
   int run_;
-  std::uint64_t seed_, durations_, reports_;
+  std::uint64_t seed_, durations_;
   double phi_ = 0;
   double offset_at_;
   bool offset_taken_ = false;
@@ -154,8 +155,7 @@ ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const Shi
       in_(in),
       run_(run),
       seed_(seed),
-      durations_(shift_seed(seed, run, kDurations)),
-      reports_(shift_seed(seed, run, kReports)) {
+      durations_(shift_seed(seed, run, kDurations)) {
   if (method.kind == MethodKind::CapacityShadow)
     phi_ = method.shadow_price.value_or(time_.shadow_price);
   offset_at_ = time_.belief_offset_at >= 0 ? time_.belief_offset_at : time_.shift_minutes();
@@ -165,16 +165,17 @@ ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const Shi
   for (std::size_t a = 0; a < n; ++a) {
     const AgentSpec& spec = scenario.agents[a];
     AgentRun& r = agents_[a];
-    r.work.emplace(scenario, a, in.people[a]);
+    std::optional<CapacityFilter::Mode> mode;
+    if (estimates_capacity(method.kind)) {
+      mode = method.kind == MethodKind::CapacityPopulation ? CapacityFilter::Mode::Population
+                                                           : CapacityFilter::Mode::Person;
+    }
+    r.work.emplace(scenario, a, in.people[a], mode, shift_filter_seed(seed, run, a),
+                   shift_report_seed(seed, run, a));
     r.model.emplace(spec.belief, spec.model);
     candidates_[a].kind = spec.kind;
-    if (is_human(a) && estimates_capacity(method.kind)) {
-      const auto mode = method.kind == MethodKind::CapacityPopulation
-                            ? CapacityFilter::Mode::Population
-                            : CapacityFilter::Mode::Person;
-      r.filter.emplace(time_.capacity, mode, time_.particles, shift_filter_seed(seed, run, a));
-      r.raw.emplace(spec.belief, spec.model);
-    }
+    if (r.filter() && normalises_evidence(method.kind)) r.raw.emplace(spec.belief, spec.model);
+    if (method.kind == MethodKind::CapacityReported) r.view.emplace(scenario, a);
   }
 }
 
@@ -191,49 +192,51 @@ void ShiftRun::arrive(std::size_t k) {
   assignees_.push_back(a);
   agents_[a].work->push(
       {k, in_.tasks[k], t, normal_draw(durations_, k), outcome_draw(seed_, run_, k)});
+  if (agents_[a].view) agents_[a].view->assigned(k, in_.tasks[k], t);
   advance(a, t);
 }
 
 void ShiftRun::advance(std::size_t a, double t) {
-  for (const ExecutionEvent& e : agents_[a].work->advance(t)) {
+  AgentRun& r = agents_[a];
+  r.work->advance(t, *r.model, [&](const ExecutionEvent& e) {
     switch (e.kind) {
       case ExecutionEvent::Kind::Missed: {  // a failure, its cost charged
         const Vector& task = e.run.job.requirements;
         earned_ += scenario_.reward.failure(task) - scenario_.agents[a].cost(task);
         ++missed_;
+        if (r.view) r.view->removed(e.run.job.task);
         break;
       }
       case ExecutionEvent::Kind::Started:
         started(a, e);
         break;
       case ExecutionEvent::Kind::Finished:
+        if (r.view) r.view->finished(e.run.job.task, e.at, r.work->report_after(e));
         finished(a, e);
         break;
     }
-  }
+  });
 }
 
 void ShiftRun::started(std::size_t a, const ExecutionEvent& e) {
   if (!is_human(a)) return;
   AgentRun& r = agents_[a];
   const CapacityState truth = e.run.at_start;
-  if (r.filter) r.filter->idle(e.idle);
   u_sum_ += truth.u;
   ++starts_;
   ++quarter_tasks_[quarter(e.at)];
-  if (r.filter) {
-    r.f_hat_at_start = r.filter->mean_f();
-    f_error_sum_ += (r.f_hat_at_start - truth.f) * (r.f_hat_at_start - truth.f);
+  const double f_hat = r.work->f_hat_at_start();
+  if (r.filter()) {
+    f_error_sum_ += (f_hat - truth.f) * (f_hat - truth.f);
     ++filtered_starts_;
   }
   if (r.tired_since < 0 && truth.f >= time_.tired_at) r.tired_since = e.at;
-  if (r.tired_since >= 0 && r.detected_at < 0 && r.filter && r.f_hat_at_start >= time_.tired_at)
+  if (r.tired_since >= 0 && r.detected_at < 0 && r.filter() && f_hat >= time_.tired_at)
     r.detected_at = e.at;
   trace(a, e.at, truth);
 }
 
 void ShiftRun::finished(std::size_t a, const ExecutionEvent& e) {
-  AgentRun& r = agents_[a];
   const TaskRun& run = e.run;
   const Vector& task = run.job.requirements;
   earned_ += (run.success ? scenario_.reward.success(task) : scenario_.reward.failure(task)) -
@@ -242,12 +245,9 @@ void ShiftRun::finished(std::size_t a, const ExecutionEvent& e) {
   if (is_human(a)) {
     ++human_executed_;
     if (run.success) ++quarter_successes_[quarter(run.started)];
-    if (r.filter) observe_finished(*r.filter, time_.capacity, run, e.at, *r.model);
   }
   learn(a, run);
   if (is_human(a)) trace(a, e.at, e.after);
-  if (r.filter && time_.report_period > 0 && e.at - r.last_report >= time_.report_period)
-    report(a, e);
 }
 
 // The outcome as evidence: raw, or (capacity methods, humans) at the rested-equivalent
@@ -255,33 +255,23 @@ void ShiftRun::finished(std::size_t a, const ExecutionEvent& e) {
 void ShiftRun::learn(std::size_t a, const TaskRun& run) {
   AgentRun& r = agents_[a];
   const Vector& task = run.job.requirements;
-  if (!r.filter) {
+  if (!r.raw) {
     r.model->observe(task, run.success);
     return;
   }
   const CapacityParams& c = time_.capacity;
   const double u = run.at_start.u;  // known exactly from the schedule
-  const double f = r.f_hat_at_start;
+  const double f = r.work->f_hat_at_start();
   const Vector rested = rested_equivalent(c, task, f);
   const double w = run.success ? 1.0 : failure_weight(lapse(c, u, f), r.model->trust(rested));
   r.model->observe(rested, run.success, w);
   r.raw->observe(task, run.success);
 }
 
-// A self-report of the person's state after the task `e` finished.
-void ShiftRun::report(std::size_t a, const ExecutionEvent& e) {
-  AgentRun& r = agents_[a];
-  const double noise = normal_draw(Rng::derive(reports_, a), static_cast<std::uint64_t>(r.reports));
-  r.filter->observe_report(std::clamp(e.after.f + time_.report_sd * noise, 0.0, 1.0),
-                           time_.report_sd);
-  r.last_report = e.at;
-  ++r.reports;
-}
-
 void ShiftRun::trace(std::size_t a, double minute, CapacityState truth) {
   if (!trace_) return;
   const AgentRun& r = agents_[a];
-  (*trace_)[a].push_back({minute, truth.u, truth.f, r.filter ? r.filter->mean_f() : kNaN});
+  (*trace_)[a].push_back({minute, truth.u, truth.f, r.filter() ? r.filter()->mean_f() : kNaN});
 }
 
 void ShiftRun::snapshot_beliefs() {
@@ -316,8 +306,7 @@ double ShiftRun::expected_duration(std::size_t a, const Vector& task, double f) 
 double ShiftRun::rolled_fatigue(std::size_t a, double f, const PersonTraits& traits, double t,
                                 double& start, double& u) const {
   const CapacityParams& c = time_.capacity;
-  const AgentRun& r = agents_[a];
-  const ExecutionQueue& w = *r.work;
+  const ExecutionQueue& w = queue(a);
   CapacityState s{w.state().u, f};  // at the running task's start, else when it last finished
   double clock = w.free_since();
   if (const auto& run = w.running()) {
@@ -348,24 +337,32 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
   const double cost = scenario_.agents[a].cost(task);
   auto e_of = [&](double tau) { return expected_total_reward(tau, rs, rf, cost); };
   double start = t;
-  u_start = r.work->state().u;
+  u_start = queue(a).state().u;
   f_start = 0;
   if (method_.kind == MethodKind::Oracle) {
-    const double f0 = r.work->state().f;
-    const double f = rolled_fatigue(a, is_human(a) ? f0 : 0.0, r.work->traits(), t, start, u_start);
+    const double f0 = queue(a).state().f;
+    const double f =
+        rolled_fatigue(a, is_human(a) ? f0 : 0.0, queue(a).traits(), t, start, u_start);
     f_start = is_human(a) ? f : 0.0;
     if (start - t > time_.max_wait) return e_of(0.0);
-    return e_of(r.work->success_probability(task, {u_start, f_start}));
+    return e_of(queue(a).success_probability(task, {u_start, f_start}));
+  }
+  if (r.view) {  // the coordinator's rule: the capacity its agents report, rolled forward
+    const Forecast forecast = r.view->forecast(t);
+    u_start = forecast.mean().u;
+    f_start = forecast.mean().f;
+    return e_of(
+        effective_trust(forecast, c, task, [&](const Vector& x) { return r.model->trust(x); }));
   }
   if (method_.kind != MethodKind::Queue && !estimates_capacity(method_.kind))
     return e_of(r.model->trust(task));  // blind to queues and capacity
-  if (!r.filter) {                      // queues and waits only: the queue method, and robots
+  if (!r.filter()) {                    // queues and waits only: the queue method, and robots
     rolled_fatigue(a, 0.0, PersonTraits{}, t, start, u_start);
     return e_of(start - t > time_.max_wait ? 0.0 : r.model->trust(task));
   }
   double tau = 0, added = 0, u_mean = 0;
   const double iota = intensity(c, task), d0 = nominal(a, task);
-  for (const auto& p : r.filter->particles()) {
+  for (const auto& p : r.filter()->particles()) {
     double u = 0;
     const double f = rolled_fatigue(a, p.f, p.traits, t, start, u);
     u_mean += p.weight * u;
@@ -390,9 +387,9 @@ double ShiftRun::project(std::size_t a, Projection& p, std::size_t task, double 
   const double cost = scenario_.agents[a].cost(x);
   const double start = std::max(p.free_at, t);
   if (start - t > time_.max_wait) return rf - cost;
-  const PersonTraits& traits = agents_[a].work->traits();
+  const PersonTraits& traits = queue(a).traits();
   if (is_human(a)) p.state = after_idle(p.state, start - p.free_at, traits, c);
-  const double q = agents_[a].work->success_probability(x, p.state);
+  const double q = queue(a).success_probability(x, p.state);
   const double d = expected_duration(a, x, p.state.f);
   if (is_human(a)) p.state = after_busy(p.state, d, intensity(c, x), traits, c);
   p.free_at = start + d;
@@ -405,10 +402,9 @@ std::size_t ShiftRun::choose_ahead(std::size_t k, double t) {
   const std::size_t n = agents_.size();
   std::vector<Projection> now(n);
   for (std::size_t a = 0; a < n; ++a) {
-    const AgentRun& r = agents_[a];
     double start = t, u = 0;
-    const double f0 = is_human(a) ? r.work->state().f : 0.0;
-    const double f = rolled_fatigue(a, f0, r.work->traits(), t, start, u);
+    const double f0 = is_human(a) ? queue(a).state().f : 0.0;
+    const double f = rolled_fatigue(a, f0, queue(a).traits(), t, start, u);
     now[a] = {start, {u, is_human(a) ? f : 0.0}};
   }
   const std::size_t end =
@@ -449,36 +445,13 @@ std::size_t ShiftRun::choose(std::size_t k, double t) {
     candidates_[a].assigned = agents_[a].assigned;
   }
   if (!estimates_capacity(method_.kind)) return allocate(candidates_, scenario_.tolerance).agent;
-  // Caps: a tired or overloaded person is offered the task only when nobody else earns.
-  auto capped = [&](std::size_t a) {
-    return is_human(a) && (u[a] > time_.u_cap || f[a] > time_.f_cap);
-  };
-  bool others_earn = false;
-  for (std::size_t a = 0; a < n; ++a)
-    others_earn |= !capped(a) && candidates_[a].expected_reward >= 0;
-  std::vector<Candidate> offered = candidates_;
+  std::vector<CapacityState> at_start(n);
+  std::vector<double> d0(n);
   for (std::size_t a = 0; a < n; ++a) {
-    if (others_earn && capped(a))
-      offered[a].expected_reward = -std::numeric_limits<double>::infinity();
+    at_start[a] = {u[a], f[a]};
+    d0[a] = nominal(a, task);
   }
-  const Decision best = allocate(offered, scenario_.tolerance);
-  // Ties between people go to the one whose workload the task brings nearest the target: the
-  // largest drop in |U − target| from its start to its end. (Closest at the start alone would
-  // feed whoever is busiest once they pass the target: 0.95 is nearer 0.55 than an idle 0.)
-  std::optional<std::size_t> person;
-  double best_gain = -std::numeric_limits<double>::infinity();
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!is_human(a) || offered[a].expected_reward < best.expected_reward - scenario_.tolerance)
-      continue;
-    const double d = expected_human_duration(time_.capacity, nominal(a, task), f[a]);
-    const double u_end = after_busy({u[a], f[a]}, d, 1.0, PersonTraits{}, time_.capacity).u;
-    const double gain = std::abs(u[a] - time_.u_target) - std::abs(u_end - time_.u_target);
-    if (gain > best_gain) {
-      best_gain = gain;
-      person = a;
-    }
-  }
-  return person && is_human(best.agent) ? *person : best.agent;
+  return allocate_with_capacity(candidates_, at_start, d0, time_, scenario_.tolerance).agent;
 }
 
 ShiftMetrics ShiftRun::finish() {
@@ -501,7 +474,7 @@ ShiftMetrics ShiftRun::finish() {
   double delay = 0;
   int tired = 0;
   for (const AgentRun& r : agents_) {
-    if (!r.filter || r.tired_since < 0) continue;
+    if (!r.filter() || r.tired_since < 0) continue;
     delay += (r.detected_at >= 0 ? r.detected_at : time_.shift_minutes()) - r.tired_since;
     ++tired;
   }
@@ -525,6 +498,10 @@ double shift_duration_draw(std::uint64_t seed, int run, std::uint64_t task) {
 
 std::uint64_t shift_filter_seed(std::uint64_t seed, int run, std::size_t agent) {
   return Rng::derive(shift_seed(seed, run, kFilters), agent);
+}
+
+std::uint64_t shift_report_seed(std::uint64_t seed, int run, std::size_t agent) {
+  return Rng::derive(shift_seed(seed, run, kReports), agent);
 }
 
 const char* metric_key(ShiftMetric metric) {

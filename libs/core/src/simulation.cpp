@@ -61,6 +61,7 @@ class MethodRun {
       case MethodKind::CapacityPopulation:  // without it they are Trust
       case MethodKind::Capacity:
       case MethodKind::CapacityShadow:
+      case MethodKind::CapacityReported:
       case MethodKind::OracleLookahead:
         expected_rewards(scenario_, models_, task, e_);
         chosen = choose(e_);

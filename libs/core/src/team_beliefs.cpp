@@ -33,21 +33,38 @@ std::vector<std::vector<TrustModelSpec>> trustor_models(const Scenario& scenario
 Preference preference_from(const Scenario& scenario, AgentIndex trustor,
                            const std::vector<TrustModelSpec>& models,
                            const std::vector<Bounds>& beliefs, std::uint64_t task_id,
-                           const Vector& requirements, const std::vector<int>& assigned) {
+                           const Vector& requirements, const std::vector<int>& assigned,
+                           const std::vector<Forecast>& work) {
   const double rs = scenario.reward.success(requirements);
   const double rf = scenario.reward.failure(requirements);
+  const std::size_t n = scenario.agents.size();
   Preference p;
   p.task_id = task_id;
   p.agent = trustor;
-  p.expected_rewards.resize(scenario.agents.size());
-  std::vector<Candidate> candidates(scenario.agents.size());
-  for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
-    const double tau = trust_of(models[a], beliefs[a], requirements);
+  p.expected_rewards.resize(n);
+  std::vector<Candidate> candidates(n);
+  for (AgentIndex a = 0; a < n; ++a) {
+    const double tau =
+        work.empty()
+            ? trust_of(models[a], beliefs[a], requirements)
+            : effective_trust(work[a], scenario.time->capacity, requirements,
+                              [&](const Vector& x) { return trust_of(models[a], beliefs[a], x); });
     p.expected_rewards[a] =
         expected_total_reward(tau, rs, rf, scenario.agents[a].cost(requirements));
     candidates[a] = {p.expected_rewards[a], assigned[a], scenario.agents[a].kind};
   }
-  p.preferred = allocate(candidates, scenario.tolerance).agent;
+  if (work.empty()) {
+    p.preferred = allocate(candidates, scenario.tolerance).agent;
+    return p;
+  }
+  std::vector<CapacityState> at_start(n);
+  std::vector<double> d0(n);
+  for (AgentIndex a = 0; a < n; ++a) {
+    at_start[a] = work[a].mean();
+    d0[a] = nominal_duration(scenario, a, requirements);
+  }
+  p.preferred =
+      allocate_with_capacity(candidates, at_start, d0, *scenario.time, scenario.tolerance).agent;
   return p;
 }
 

@@ -2,6 +2,7 @@
 
 #include "trustalloc/core/simulation.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace trustalloc {
@@ -14,19 +15,50 @@ TeamSimulation::TeamSimulation(const Scenario& s, std::uint64_t sd)
   if (!s.time) return;
   shift = draw_shift_inputs(s, 0, seed);
   work.reserve(s.agents.size());
-  for (AgentIndex a = 0; a < s.agents.size(); ++a) work.emplace_back(s, a, shift.people[a]);
+  for (AgentIndex a = 0; a < s.agents.size(); ++a) {
+    work.emplace_back(s, a, shift.people[a], CapacityFilter::Mode::Person,
+                      shift_filter_seed(seed, 0, a), shift_report_seed(seed, 0, a));
+  }
 }
 
-void TeamSimulation::work_until(AgentIndex a) {
+void TeamSimulation::work_until(AgentIndex a, double t) {
   AgentLogic& agent = agents[a];
   AgentLogic::Output out;
-  for (const ExecutionEvent& e : work[a].advance(minute)) {
+  work[a].advance(t, agent.beliefs().model(a), [&](const ExecutionEvent& e) {
     const std::uint64_t id = e.run.job.task;
-    if (e.kind == ExecutionEvent::Kind::Finished)
-      wire.push_back(agent.complete(id, e.run.success, out));
-    if (e.kind == ExecutionEvent::Kind::Missed) wire.push_back(agent.miss(id, out));
-  }
+    Outcome o;
+    if (e.kind == ExecutionEvent::Kind::Finished) {
+      o = agent.complete(id, e.run.success, out);
+      o.capacity = work[a].report_after(e);
+    } else if (e.kind == ExecutionEvent::Kind::Missed) {
+      o = agent.miss(id, out);
+    } else {
+      return;
+    }
+    o.finished = e.at;
+    wire.push_back(o);
+  });
   send(agent, out);
+}
+
+double TeamSimulation::next_event(AgentIndex a) const {
+  const ExecutionQueue& q = work[a].queue();
+  if (q.running()) return q.running()->finish;
+  if (!q.queue().empty()) return std::max(q.free_since(), q.queue().front().arrival);
+  return std::numeric_limits<double>::infinity();
+}
+
+void TeamSimulation::settle() {
+  for (;;) {  // the earliest event first, and what it causes, up to the minute reached
+    AgentIndex first = 0;
+    double at = std::numeric_limits<double>::infinity();
+    for (AgentIndex a = 0; a < agents.size(); ++a) {
+      if (next_event(a) < at) at = next_event(a), first = a;
+    }
+    if (at > minute || at == std::numeric_limits<double>::infinity()) return;
+    work_until(first, at);
+    pump();
+  }
 }
 
 void TeamSimulation::send(const Coordination::Output& out) {
@@ -56,7 +88,7 @@ void TeamSimulation::send(AgentLogic& agent, AgentLogic::Output& out) {
     for (const auto& pref : after.preferences) wire.push_back(pref);
   }
   if (out.beliefs_changed) wire.push_back(agent.take_belief_update(false));
-  if (scenario.time && !out.to_execute.empty()) work_until(agent.self());  // may start at once
+  if (scenario.time && !out.to_execute.empty()) work_until(agent.self(), minute);  // may start
 }
 
 void TeamSimulation::pump() {
@@ -87,14 +119,12 @@ void TeamSimulation::run() {
   if (scenario.time) {
     for (std::size_t k = 0; k < shift.tasks.size(); ++k) {
       minute = shift.arrivals[k];
-      for (AgentIndex a = 0; a < agents.size(); ++a) work_until(a);
-      pump();
+      settle();
       wire.push_back(TaskRequest{k, shift.tasks[k], minute});
       pump();
     }
     minute = std::numeric_limits<double>::infinity();
-    for (AgentIndex a = 0; a < agents.size(); ++a) work_until(a);
-    pump();
+    settle();
     return;
   }
   TaskGenerator generator = scenario.tasks;

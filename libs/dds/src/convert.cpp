@@ -24,6 +24,15 @@ std::optional<Rejection> check_minute(double minute) {
   return std::nullopt;
 }
 
+// A person's workload, fatigue and its spread: each finite, in [0, 1].
+std::optional<Rejection> check_capacity(double u, double f, double f_sd) {
+  for (double v : {u, f, f_sd}) {
+    if (!std::isfinite(v)) return Rejection::NotFinite;
+    if (v < 0 || v > 1) return Rejection::OutOfRange;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Converter::Converter(const Scenario& team) : team_(team) {
@@ -93,6 +102,13 @@ void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) c
     entries[k].success(in[k].success);
     entries[k].refused(in[k].refused);
     entries[k].missed(in[k].missed);
+    entries[k].finished(in[k].finished);
+    if (const auto& c = in[k].capacity) {
+      entries[k].capacity_known(true);
+      entries[k].workload(c->u);
+      entries[k].fatigue(c->f);
+      entries[k].fatigue_sd(c->f_sd);
+    }
   }
   out.entries(std::move(entries));
 }
@@ -246,7 +262,20 @@ std::vector<Checked<Outcome>> Converter::from_idl(const msg::OutcomeBatch& in) c
       out.emplace_back(Rejection::OutOfRange);
       continue;
     }
-    out.emplace_back(Outcome{e.task_id(), *agent, e.success(), e.refused(), e.missed()});
+    if (auto r = check_minute(e.finished())) {
+      out.emplace_back(*r);
+      continue;
+    }
+    Outcome o{e.task_id(), *agent, e.success(), e.refused(), e.missed()};
+    o.finished = e.finished();
+    if (e.capacity_known()) {
+      if (auto r = check_capacity(e.workload(), e.fatigue(), e.fatigue_sd())) {
+        out.emplace_back(*r);
+        continue;
+      }
+      o.capacity = CapacityReport{e.workload(), e.fatigue(), e.fatigue_sd()};
+    }
+    out.emplace_back(o);
   }
   return out;
 }
@@ -292,10 +321,7 @@ Checked<AgentStatus> Converter::from_idl(const msg::AgentStatus& in) const {
   AgentStatus s{*agent,        in.agent_incarnation(), in.load(),
                 in.executed(), in.successes(),         in.rejected_samples()};
   if (in.capacity_known()) {
-    for (double v : {in.workload(), in.fatigue(), in.fatigue_sd()}) {
-      if (!std::isfinite(v)) return Rejection::NotFinite;
-      if (v < 0 || v > 1) return Rejection::OutOfRange;
-    }
+    if (auto r = check_capacity(in.workload(), in.fatigue(), in.fatigue_sd())) return *r;
     s.capacity = true;
     s.workload = in.workload();
     s.fatigue = in.fatigue();

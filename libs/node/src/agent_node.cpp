@@ -24,11 +24,9 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       throw std::invalid_argument(
           "a scenario with time runs in scaled real time: give the agent a time scale");
     }
-    work_.emplace(scenario, self, draw_shift_inputs(scenario, 0, scenario.seed).people.at(self));
-    if (work_->human()) {
-      filter_.emplace(scenario.time->capacity, CapacityFilter::Mode::Person,
-                      scenario.time->particles, shift_filter_seed(scenario.seed, 0, self));
-    }
+    work_.emplace(scenario, self, draw_shift_inputs(scenario, 0, scenario.seed).people.at(self),
+                  CapacityFilter::Mode::Person, shift_filter_seed(scenario.seed, 0, self),
+                  shift_report_seed(scenario.seed, 0, self));
   }
   if (options_.state.empty()) return;
   db_ = std::make_unique<store::AgentStore>(options_.state, scenario, self);
@@ -121,20 +119,24 @@ double AgentNode::real_time(double minute) const {
 void AgentNode::work_until(double now) {
   if (!work_ || !shift_origin_) return;
   bool reported = false;
-  for (const ExecutionEvent& e : work_->advance(shift_minute(now))) {
-    estimate(e);
+  // A person's filter follows their schedule and outcomes as the `capacity` method's does
+  // (AgentWork), under their own belief about their capability.
+  work_->advance(shift_minute(now), agent_.beliefs().model(self_), [&](const ExecutionEvent& e) {
     if (e.kind == ExecutionEvent::Kind::Started) {
-      status_dirty_ = status_dirty_ || filter_.has_value();  // a person's workload moved
-      continue;
+      status_dirty_ = status_dirty_ || work_->filter();  // a person's workload moved
+      return;
     }
     const std::uint64_t id = e.run.job.task;
     if (!agent_.holds(id)) {
       log_.info("task {} was reallocated while in the queue; its outcome is not reported", id);
-      continue;
+      return;
     }
     const bool missed = e.kind == ExecutionEvent::Kind::Missed;
     AgentLogic::Output done;
-    outcomes_.push_back(missed ? agent_.miss(id, done) : agent_.complete(id, e.run.success, done));
+    Outcome o = missed ? agent_.miss(id, done) : agent_.complete(id, e.run.success, done);
+    o.finished = e.at;
+    if (!missed) o.capacity = work_->report_after(e);
+    outcomes_.push_back(o);
     journal(done);
     for (const auto& p : done.preferences) port_.publish(p);
     beliefs_dirty_ = beliefs_dirty_ || done.beliefs_changed;
@@ -143,32 +145,20 @@ void AgentNode::work_until(double now) {
                missed          ? "missed"
                : e.run.success ? "success"
                                : "failure");
-  }
+  });
   if (!reported) return;
   after_inputs();
   publish_state();
 }
 
-// A person's filter follows their schedule and outcomes as the `capacity` method's does: the
-// idle gap before a start; the busy time, the duration against its nominal, and the outcome
-// (under the person's own belief about their capability, lapses included) at a finish.
-void AgentNode::estimate(const ExecutionEvent& e) {
-  if (!filter_) return;
-  if (e.kind == ExecutionEvent::Kind::Started) {
-    filter_->idle(e.idle);
-  } else if (e.kind == ExecutionEvent::Kind::Finished) {
-    observe_finished(*filter_, scenario_.time->capacity, e.run, e.at,
-                     agent_.beliefs().model(self_));
-  }
-}
-
 double AgentNode::next_work_in(double now) const {
   if (!work_ || !shift_origin_) return std::numeric_limits<double>::infinity();
   double minute = std::numeric_limits<double>::infinity();
-  if (const auto& run = work_->running()) {
+  const ExecutionQueue& q = work_->queue();
+  if (const auto& run = q.running()) {
     minute = run->finish;
-  } else if (!work_->queue().empty()) {
-    minute = std::max(work_->free_since(), work_->queue().front().arrival);
+  } else if (!q.queue().empty()) {
+    minute = std::max(q.free_since(), q.queue().front().arrival);
   }
   return std::max(0.0, real_time(minute) - now);
 }
@@ -308,11 +298,11 @@ AgentStatus AgentNode::current_status() const {
                 agent_.executed(),
                 agent_.successes(),
                 agent_.rejected_total()};
-  if (filter_) {
+  if (const auto report = work_ ? work_->report() : std::nullopt) {
     s.capacity = true;
-    s.workload = std::clamp(work_->state().u, 0.0, 1.0);
-    s.fatigue = std::clamp(filter_->mean_f(), 0.0, 1.0);
-    s.fatigue_sd = std::clamp(filter_->sd_f(), 0.0, 1.0);
+    s.workload = report->u;
+    s.fatigue = report->f;
+    s.fatigue_sd = report->f_sd;
   }
   return s;
 }

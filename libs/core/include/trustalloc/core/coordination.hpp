@@ -13,6 +13,7 @@
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
 #include "trustalloc/core/team_beliefs.hpp"
+#include "trustalloc/core/work_forecast.hpp"
 
 #include <array>
 #include <deque>
@@ -218,6 +219,8 @@ class Coordination {
   /// alive() without the agents that refused task `e`: who may be offered it.
   std::vector<bool> offerable(const LedgerEntry& e) const;
   std::optional<Rejection> reject(Rejection r);
+  /// With time and a capacity-aware team: each agent's forecast for task `e` (else empty).
+  std::vector<Forecast> forecasts(const LedgerEntry& e) const;
 
   const Scenario& scenario_;
   Role role_;
@@ -227,7 +230,8 @@ class Coordination {
   std::vector<std::uint64_t> order_;
   std::deque<std::uint64_t> queue_;
   std::vector<BeliefSnapshot> mirror_;
-  std::vector<bool> gap_;  // per agent: a delta did not follow what mirror_ holds
+  std::vector<bool> gap_;       // per agent: a delta did not follow what mirror_ holds
+  std::vector<WorkView> work_;  // with time, per agent: its queue and capacity as known here
   std::vector<int> assigned_;
   // Preferences received for the task being decided, per agent.
   std::vector<std::optional<Preference>> answers_;

@@ -5,6 +5,7 @@
 #include "trustalloc/core/types.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,14 @@ struct Assignment {
   double arrival = 0;
 };
 
+/// What a person's trust-agent says of their capacity when one of their tasks finishes: the
+/// workload then (known exactly from their schedule) and their capacity filter's F̂ and spread.
+struct CapacityReport {
+  double u = 0.0;
+  double f = 0.0;
+  double f_sd = 0.0;
+};
+
 /// How an executed task went.
 struct Outcome {
   std::uint64_t task_id = 0;
@@ -62,6 +71,10 @@ struct Outcome {
   /// It waited in the assignee's queue past max_wait and was never executed: a failure, and no
   /// evidence about the assignee's capability (`success` is false).
   bool missed = false;
+  /// With time: the minute it finished (or, missed, would have started), and what a person's
+  /// capacity filter said then (what the coordinator allocates with: WorkView).
+  double finished = 0;
+  std::optional<CapacityReport> capacity{};
 };
 
 /// A task's final state as the coordinator's ledger recorded it: the decision in force and its

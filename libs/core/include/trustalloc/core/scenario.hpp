@@ -62,6 +62,9 @@ struct TimeSpec {
   double report_sd = 0.15;         ///< their noise
   double belief_offset_at = -1.0;  ///< minute of the belief-offset metric (< 0: shift's end)
   double tired_at = 0.5;  ///< a person counts as tired from this F on (detection-delay metric)
+  /// The team's coordinator allocates with the queues it knows and the capacity its people
+  /// report (`simulate`'s capacity-reported), or capacity-blind (`trust`).
+  bool team_uses_capacity = true;
 
   /// The shift's length: the phases' sum.
   double shift_minutes() const {
@@ -107,6 +110,9 @@ enum class MethodKind {
   CapacityPopulation,  ///< Queue with fatigue estimated at the population's rates
   Capacity,            ///< Queue with each person's capacity filter (F, m_λ, m_μ)
   CapacityShadow,      ///< Capacity with a shadow price on the fatigue a task adds
+  /// The team's coordinator: allocates with what each person's filter reports after each task
+  /// (U, F̂ and its spread) and the queues it knows of (WorkView); learns from outcomes raw.
+  CapacityReported,
   /// The oracle that rolls each choice out over the next tasks (the actual ones) with the true
   /// model, expected durations and outcomes, the myopic oracle deciding them.
   OracleLookahead,
@@ -114,6 +120,12 @@ enum class MethodKind {
 
 /// True for the methods that estimate human capacity.
 inline bool estimates_capacity(MethodKind k) {
+  return k == MethodKind::CapacityPopulation || k == MethodKind::Capacity ||
+         k == MethodKind::CapacityShadow || k == MethodKind::CapacityReported;
+}
+
+/// True for the methods that learn from fatigue-normalised evidence (docs/capacity.md).
+inline bool normalises_evidence(MethodKind k) {
   return k == MethodKind::CapacityPopulation || k == MethodKind::Capacity ||
          k == MethodKind::CapacityShadow;
 }

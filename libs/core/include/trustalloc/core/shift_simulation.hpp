@@ -93,6 +93,8 @@ ShiftInputs draw_shift_inputs(const Scenario& scenario, int run, std::uint64_t s
 double shift_duration_draw(std::uint64_t seed, int run, std::uint64_t task);
 /// The seed of agent `agent`'s capacity filter in that run (the `capacity` method's).
 std::uint64_t shift_filter_seed(std::uint64_t seed, int run, std::size_t agent);
+/// The seed of agent `agent`'s self-reports in that run.
+std::uint64_t shift_report_seed(std::uint64_t seed, int run, std::size_t agent);
 
 /// All methods of a scenario with time.
 struct ShiftResult {

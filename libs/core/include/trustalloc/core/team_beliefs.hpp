@@ -5,6 +5,7 @@
 
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/scenario.hpp"
+#include "trustalloc/core/work_forecast.hpp"
 
 #include <vector>
 
@@ -19,10 +20,14 @@ std::vector<std::vector<TrustModelSpec>> trustor_models(const Scenario& scenario
 /// The preference of `trustor` for a task, from its beliefs about every member: E per
 /// candidate, and the candidate the allocation rule picks given `assigned` task counts.
 /// `models` is trustor_models(scenario)[trustor].
+/// With `work` (one Forecast per agent: a team with time that allocates with capacity), the
+/// trust of each candidate is its effective trust at its predicted start and the choice is
+/// allocate_with_capacity (docs/capacity.md, "The coordinator's rule").
 Preference preference_from(const Scenario& scenario, AgentIndex trustor,
                            const std::vector<TrustModelSpec>& models,
                            const std::vector<Bounds>& beliefs, std::uint64_t task_id,
-                           const Vector& requirements, const std::vector<int>& assigned);
+                           const Vector& requirements, const std::vector<int>& assigned,
+                           const std::vector<Forecast>& work = {});
 
 /// What the allocation rule's tie-breaks need to know about `scenario`'s team, given the task
 /// counts so far (for negotiation, reallocation and the fallback rule).

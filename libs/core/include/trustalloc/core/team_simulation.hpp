@@ -7,16 +7,17 @@
 ///
 /// With a time block the team runs the shift in virtual time, as `simulate` does (run 0 of its
 /// draws): tasks arrive at their minutes, every agent executes its tasks from a FIFO queue
-/// (ExecutionQueue), and before a task is decided every outcome of a task finished by then has
-/// gone round the team, none later.
+/// (AgentWork: a person's capacity filter runs beside it, and their outcomes carry its report),
+/// and before a task is decided every outcome of a task finished by then has gone round the
+/// team, in the order they finished, none later.
 ///
 /// Usage:
 ///   TeamSimulation team(scenario, seed);
 ///   team.run();                          // team.decisions, team.coordinator.counters()
 
 #include "trustalloc/core/agent_logic.hpp"
+#include "trustalloc/core/agent_work.hpp"
 #include "trustalloc/core/coordination.hpp"
-#include "trustalloc/core/execution_queue.hpp"
 #include "trustalloc/core/shift_simulation.hpp"
 
 #include <deque>
@@ -51,14 +52,19 @@ class TeamSimulation {
   /// With time: the shift's draws (run 0), each agent's work (the truth), and the minute the
   /// shift has reached.
   ShiftInputs shift;
-  std::vector<ExecutionQueue> work;
+  std::vector<AgentWork> work;
   double minute = 0;
 
  private:
   void send(const Coordination::Output& out);
   void send(AgentLogic& agent, AgentLogic::Output& out);
-  /// Advances agent `a`'s work to `minute`: its finished and missed tasks go on the wire.
-  void work_until(AgentIndex a);
+  /// Advances agent `a`'s work to minute t: its finished and missed tasks go on the wire.
+  void work_until(AgentIndex a, double t);
+  /// The minute of agent `a`'s next start or finish (infinity: nothing to do).
+  double next_event(AgentIndex a) const;
+  /// Every agent's work up to `minute`, event after event in time order, each event's messages
+  /// delivered before the next.
+  void settle();
 };
 
 /// The team's total reward of a ledger: Σ over final tasks of (r_s if it succeeded else r_f) −

@@ -13,8 +13,7 @@
 ///   node.tick(now);                 // introduction, periodic status
 
 #include "trustalloc/core/agent_logic.hpp"
-#include "trustalloc/core/capacity_filter.hpp"
-#include "trustalloc/core/execution_queue.hpp"
+#include "trustalloc/core/agent_work.hpp"
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/scenario.hpp"
 
@@ -144,12 +143,10 @@ class AgentNode {
   bool beliefs_dirty_ = false, status_dirty_ = false, beliefs_full_ = false;
   double started_ = -1.0, last_status_ = -1e9, last_waiting_ = -1.0;
   std::optional<AgentStatus> published_status_;  // the last one published
-  // With time: the simulated agent's work, and the steady-clock second of shift minute 0; a
-  // person's estimate of their own fatigue (the `capacity` method's filter, docs/capacity.md).
-  std::optional<ExecutionQueue> work_;
+  // With time: the simulated agent's work with a person's estimate of their own fatigue (the
+  // `capacity` method's filter, docs/capacity.md), and the steady-clock second of shift minute 0.
+  std::optional<AgentWork> work_;
   std::optional<double> shift_origin_;
-  std::optional<CapacityFilter> filter_;
-  void estimate(const ExecutionEvent& e);
   double shift_minute(double now) const;
   double real_time(double minute) const;
   void work_until(double now);
