@@ -23,8 +23,10 @@ Scenario pair() {
   s.reward.success = LinearForm::sum(2, 0.5);
   s.reward.failure = LinearForm::zero(2);
   const Bounds belief = test::make_bounds({0.89, 0.89}, {0.91, 0.91});
-  s.agents.push_back(test::make_agent("ann", AgentKind::Human, test::make_vec({0.9, 0.9}), belief, 0.1));
-  s.agents.push_back(test::make_agent("rob", AgentKind::Robot, test::make_vec({0.9, 0.9}), belief, 0.3));
+  s.agents.push_back(
+      test::make_agent("ann", AgentKind::Human, test::make_vec({0.9, 0.9}), belief, 0.1));
+  s.agents.push_back(
+      test::make_agent("rob", AgentKind::Robot, test::make_vec({0.9, 0.9}), belief, 0.3));
   s.time.emplace();
   s.time->phases = {LoadPhase{60.0, 1.0}};
   s.team.humans_use_natural_trust = false;

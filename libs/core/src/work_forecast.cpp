@@ -101,9 +101,9 @@ void WorkView::assigned(std::uint64_t task, const Vector& requirements, double a
 }
 
 void WorkView::removed(std::uint64_t task) {
-  held_.erase(std::remove_if(held_.begin(), held_.end(),
-                             [&](const Held& h) { return h.task == task; }),
-              held_.end());
+  held_.erase(
+      std::remove_if(held_.begin(), held_.end(), [&](const Held& h) { return h.task == task; }),
+      held_.end());
 }
 
 void WorkView::finished(std::uint64_t task, double minute,
