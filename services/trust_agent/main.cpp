@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
   std::optional<service::PersonAnswers> person;
   if (interactive || from_stdin) {
     person.emplace(loop, node, scenario, me.id, interactive);
-    options.execute = [&](const Assignment& task) { person->ask(task); };
+    options.execute = [&](const Assignment& task) {
+      person->ask(task, node && node->self_report_due(service::monotonic_seconds()));
+    };
   }
   std::unique_ptr<node::AgentNode> agent;
   try {

@@ -13,19 +13,22 @@ namespace {
 
 // Runs the team of `scenario_file` (tests/system/data) on `domain`: `person` reads `answers`
 // (printf format) from its stdin (`mode`: --outcomes-from-stdin or --interactive), every agent
-// in `others` is simulated; returns the summary. The person's output is in `dir`/PERSON.log.
+// in `others` is simulated, every process gets `extra` flags; returns the summary. The person's
+// output is in `dir`/PERSON.log.
 nlohmann::json run_with_answers(const std::string& scenario_file, int domain,
                                 const std::string& person, const std::string& answers,
                                 const std::vector<std::string>& others, const std::string& name,
                                 const std::string& mode = "--outcomes-from-stdin",
-                                std::filesystem::path* out_dir = nullptr) {
+                                std::filesystem::path* out_dir = nullptr,
+                                const std::string& extra = "") {
   const std::string bin = TRUSTALLOC_BIN_DIR;
   const std::string scenario =
       std::string(TRUSTALLOC_SOURCE_DIR) + "/tests/system/data/" + scenario_file;
   const auto dir = trustalloc::test::scratch_dir(name);
   if (out_dir) *out_dir = dir;
   const auto summary = (dir / "summary.json").string();
-  const std::string flags = " --scenario " + scenario + " --domain " + std::to_string(domain);
+  const std::string flags =
+      " --scenario " + scenario + " --domain " + std::to_string(domain) + " " + extra;
   const std::string log = " >" + dir.string() + "/";
   // The agent's stdin is the pipe, kept on fd 3: a background job's stdin is /dev/null before
   // its own redirections apply.
@@ -100,4 +103,38 @@ TEST(StdinAgent, ThePromptNamesTheDimensionsAndTheTask) {
             std::string::npos);
   EXPECT_NE(log.find("pat: task 2 (sort the returns) needs"), std::string::npos);  // cycled
   EXPECT_NE(log.find("[r]efuse the task"), std::string::npos);
+}
+
+// Over a shift, a person says how long each task took them ("s 1.7": minutes) and how loaded they
+// are ("load N"). The same answers with "load 1" and with "load 9": her capacity filter takes the
+// reports in, her outcomes carry its estimate to the coordinator, and the coordinator, which
+// prefers her while she is rested (she costs nothing), gives the robot the work once she says
+// she is exhausted.
+TEST(StdinAgent, APersonsSelfReportsReachTheCoordinatorAndMoveTheWork) {
+  auto answers = [](int level) {
+    std::string a;
+    for (int t = 0; t < 40; ++t) a += "load " + std::to_string(level) + "\\ns 1.7\\n";
+    return a;
+  };
+  auto people_tasks = [](const nlohmann::json& s) {
+    int n = 0;
+    for (const auto& a : s["assignments"]) n += a["agent"] == "pat";
+    return n;
+  };
+  const auto rested =
+      run_with_answers("person-on-shift.yaml", 208, "pat", answers(1), {"bot"}, "stdin-rested",
+                       "--outcomes-from-stdin", nullptr, "--time-scale 120");
+  const auto tired =
+      run_with_answers("person-on-shift.yaml", 209, "pat", answers(9), {"bot"}, "stdin-tired",
+                       "--outcomes-from-stdin", nullptr, "--time-scale 120");
+  for (const auto* s : {&rested, &tired}) {
+    EXPECT_EQ((*s)["tasks_lost"], 0);
+    EXPECT_EQ((*s)["tasks_completed"], (*s)["tasks_published"]);
+    EXPECT_EQ((*s)["assignments"][0]["agent"], "pat") << "the first task: she costs nothing";
+  }
+  const int all = static_cast<int>(rested["assignments"].size());
+  EXPECT_EQ(people_tasks(rested), all) << "rested, she takes every task";
+  EXPECT_LT(people_tasks(tired), all / 2) << "exhausted, the robot takes most";
+  EXPECT_GT(tired["agents"]["pat"]["capacity"]["fatigue"].get<double>(),
+            rested["agents"]["pat"]["capacity"]["fatigue"].get<double>());
 }

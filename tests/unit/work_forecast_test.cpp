@@ -2,6 +2,9 @@
 // a new task (start, workload, fatigue), the effective trust it makes of that, and the choice.
 #include "trustalloc/core/work_forecast.hpp"
 
+#include "trustalloc/core/agent_work.hpp"
+#include "trustalloc/core/trustee_model.hpp"
+
 #include "builders.hpp"
 #include "trustalloc/core/coordination.hpp"
 
@@ -158,6 +161,33 @@ TEST(WorkView, TheCoordinatorSpreadsABurstOverTheQueues) {
   // dearer, takes some; blind, everything would queue behind her.
   EXPECT_GT(robot, 0);
   EXPECT_LT(robot, 30);
+}
+
+// A person in the loop: each task from when it reached her (or she finished the one before) to her
+// answer; her workload from that schedule, her filter from her answers and her reports.
+TEST(ObservedWork, APersonsTasksRunOneAfterAnotherAndHerReportMovesHerEstimate) {
+  const Scenario s = pair();
+  const TrusteeModel belief(s.agents[kAnn].belief, s.agents[kAnn].model);
+  ObservedWork rested(s, kAnn, 5), tired(s, kAnn, 5);
+  for (ObservedWork* w : {&rested, &tired}) {
+    w->received(1, kHalf, 0.0);
+    w->received(2, kHalf, 0.5);  // waits for the first
+    ASSERT_TRUE(w->answered(1, true, 1.0, belief));
+    EXPECT_DOUBLE_EQ(w->free_since(), 1.0);
+    const auto r = w->answered(2, true, 99.0, belief, 1.5);  // she says it took 1.5 minutes
+    ASSERT_TRUE(r);
+    EXPECT_DOUBLE_EQ(w->free_since(), 2.5) << "from the first's end, for 1.5 minutes";
+    EXPECT_GT(r->u, 0.2) << "busy 2.5 minutes in a row";
+    EXPECT_FALSE(w->answered(3, true, 3.0, belief)) << "never received";
+  }
+  const double before = tired.report().f;
+  for (int k = 0; k < 5; ++k) {
+    rested.self_report(1, 2.5);
+    tired.self_report(9, 2.5);
+  }
+  EXPECT_GT(tired.report().f, before + 0.1);
+  EXPECT_LT(rested.report().f, before);
+  EXPECT_FALSE(tired.report_due(100.0)) << "no self-report period in this scenario";
 }
 
 }  // namespace

@@ -45,4 +45,61 @@ std::optional<CapacityReport> AgentWork::report() const {
                         std::clamp(filter_->sd_f(), 0.0, 1.0)};
 }
 
+ObservedWork::ObservedWork(const Scenario& scenario, std::size_t agent, std::uint64_t filter_seed)
+    : scenario_(scenario),
+      time_(*scenario.time),
+      agent_(agent),
+      filter_(time_.capacity, CapacityFilter::Mode::Person, time_.particles, filter_seed) {}
+
+void ObservedWork::received(std::uint64_t task, const Vector& requirements, double minute) {
+  pending_.push_back({task, requirements, minute});
+}
+
+std::optional<CapacityReport> ObservedWork::answered(std::uint64_t task, bool success,
+                                                     double minute, const TrusteeModel& belief,
+                                                     std::optional<double> minutes) {
+  const auto it = std::find_if(pending_.begin(), pending_.end(),
+                               [&](const Pending& p) { return p.task == task; });
+  if (it == pending_.end()) return std::nullopt;
+  const CapacityParams& c = time_.capacity;
+  const PersonTraits population;  // U does not depend on the rates; F is the filter's
+  TaskRun run;
+  run.job.task = task;
+  run.job.requirements = it->requirements;
+  run.job.arrival = it->received;
+  run.started = std::max(it->received, free_since_);
+  run.finish = minutes ? run.started + *minutes : std::max(minute, run.started);
+  run.nominal = nominal_duration(scenario_, agent_, it->requirements);
+  run.iota = intensity(c, it->requirements);
+  run.success = success;
+  pending_.erase(it);
+  filter_.idle(run.started - free_since_);
+  state_ = after_idle(state_, run.started - free_since_, population, c);
+  run.at_start = {state_.u, filter_.mean_f()};
+  observe_finished(filter_, c, run, run.finish, belief);
+  state_ = after_busy(state_, run.finish - run.started, run.iota, population, c);
+  free_since_ = run.finish;
+  return report();
+}
+
+void ObservedWork::refused(std::uint64_t task) {
+  pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                [&](const Pending& p) { return p.task == task; }),
+                 pending_.end());
+}
+
+void ObservedWork::self_report(int level, double minute) {
+  filter_.observe_report(std::clamp((level - 1) / 8.0, 0.0, 1.0), time_.report_sd);
+  last_report_ = minute;
+}
+
+bool ObservedWork::report_due(double minute) const {
+  return time_.report_period > 0 && minute - last_report_ >= time_.report_period;
+}
+
+CapacityReport ObservedWork::report() const {
+  return {std::clamp(state_.u, 0.0, 1.0), std::clamp(filter_.mean_f(), 0.0, 1.0),
+          std::clamp(filter_.sd_f(), 0.0, 1.0)};
+}
+
 }  // namespace trustalloc

@@ -19,11 +19,13 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       log_(log),
       options_(std::move(options)),
       agent_(scenario, self) {
-  if (scenario.time && !options_.execute) {
-    if (options_.time_scale <= 0 || !options_.clock) {
-      throw std::invalid_argument(
-          "a scenario with time runs in scaled real time: give the agent a time scale");
-    }
+  if (scenario.time && (options_.time_scale <= 0 || !options_.clock)) {
+    throw std::invalid_argument(
+        "a scenario with time runs in scaled real time: give the agent a time scale");
+  }
+  if (scenario.time && options_.execute && scenario.agents[self].kind == AgentKind::Human) {
+    observed_.emplace(scenario, self, shift_filter_seed(scenario.seed, 0, self));
+  } else if (scenario.time && !options_.execute) {
     work_.emplace(scenario, self, draw_shift_inputs(scenario, 0, scenario.seed).people.at(self),
                   CapacityFilter::Mode::Person, shift_filter_seed(scenario.seed, 0, self),
                   shift_report_seed(scenario.seed, 0, self));
@@ -78,14 +80,17 @@ void AgentNode::flush() {
   const AgentSpec& me = scenario_.agents[self_];
   for (const auto& task : to_execute) {
     if (work_) {  // into the queue: done (or missed) as the shift goes by (tick)
-      if (!shift_origin_)
-        shift_origin_ = options_.clock() - task.arrival * 60.0 / options_.time_scale;
+      anchor_shift(task.arrival);
       work_->push({task.task_id, task.requirements, task.arrival,
                    shift_duration_draw(scenario_.seed, 0, task.task_id),
                    outcome_draw(scenario_.seed, 0, task.task_id)});
       continue;
     }
     if (options_.execute) {
+      if (observed_) {
+        anchor_shift(task.arrival);
+        observed_->received(task.task_id, task.requirements, shift_minute(options_.clock()));
+      }
       options_.execute(task);
     } else {
       const double p = scenario_.outcome.success_probability(me.capabilities, task.requirements);
@@ -94,18 +99,39 @@ void AgentNode::flush() {
   }
 }
 
-void AgentNode::finish(const Assignment& task, bool success) {
+void AgentNode::finish(const Assignment& task, bool success, std::optional<double> minutes) {
   if (!agent_.holds(task.task_id)) {
     log_.info("task {} was reallocated while in hand; its outcome is not reported", task.task_id);
     return;
   }
   AgentLogic::Output done;
-  outcomes_.push_back(agent_.complete(task.task_id, success, done));
+  Outcome o = agent_.complete(task.task_id, success, done);
+  if (observed_) {  // the time it took them, and what their filter makes of it
+    o.capacity = observed_->answered(task.task_id, success, shift_minute(options_.clock()),
+                                     agent_.beliefs().model(self_), minutes);
+    o.finished = observed_->free_since();
+  }
+  outcomes_.push_back(o);
   journal(done);
   for (const auto& p : done.preferences) port_.publish(p);
   beliefs_dirty_ = beliefs_dirty_ || done.beliefs_changed;
   status_dirty_ = true;
   log_.debug("task {}: {}", task.task_id, success ? "success" : "failure");
+}
+
+void AgentNode::anchor_shift(double arrival) {
+  if (!shift_origin_) shift_origin_ = options_.clock() - arrival * 60.0 / options_.time_scale;
+}
+
+void AgentNode::self_report(int level, double now) {
+  if (!observed_ || !shift_origin_) return;  // before the first task: nothing to compare with
+  observed_->self_report(level, shift_minute(now));
+  status_dirty_ = true;
+  log_.info("self-report: load {} of 9", level);
+}
+
+bool AgentNode::self_report_due(double now) const {
+  return observed_ && shift_origin_ && observed_->report_due(shift_minute(now));
 }
 
 double AgentNode::shift_minute(double now) const {
@@ -169,6 +195,7 @@ void AgentNode::refuse(const Assignment& task) {
     return;
   }
   outcomes_.push_back(agent_.refuse(task.task_id));
+  if (observed_) observed_->refused(task.task_id);
   status_dirty_ = true;
   log_.info("task {}: refused", task.task_id);
 }
@@ -298,7 +325,10 @@ AgentStatus AgentNode::current_status() const {
                 agent_.executed(),
                 agent_.successes(),
                 agent_.rejected_total()};
-  if (const auto report = work_ ? work_->report() : std::nullopt) {
+  const auto report = observed_ ? std::optional<CapacityReport>(observed_->report())
+                      : work_   ? work_->report()
+                                : std::nullopt;
+  if (report) {
     s.capacity = true;
     s.workload = report->u;
     s.fatigue = report->f;

@@ -5,9 +5,12 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <tuple>
 
 namespace trustalloc::service {
 
@@ -142,7 +145,41 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
 
 namespace {
 
-enum class Answer { Success, Failure, Refused };
+enum class Verdict { Success, Failure, Refused };
+
+// What the person said of a task, and (a script, over a shift) how many minutes it took them.
+struct Answer {
+  Verdict verdict = Verdict::Failure;
+  std::optional<double> minutes;
+};
+
+// "s", "failure", "r", …, optionally followed by the minutes the task took ("s 1.5").
+std::optional<Answer> parse_answer(const std::string& line) {
+  std::istringstream in(line);
+  std::string word;
+  in >> word;
+  Answer a;
+  if (word == "s" || word == "success" || word == "1" || word == "y" || word == "yes") {
+    a.verdict = Verdict::Success;
+  } else if (word == "f" || word == "failure" || word == "0" || word == "n" || word == "no") {
+    a.verdict = Verdict::Failure;
+  } else if (word == "r" || word == "refuse" || word == "refused") {
+    a.verdict = Verdict::Refused;
+  } else {
+    return {};
+  }
+  double minutes = 0;
+  char extra = 0;
+  if (in >> minutes) {
+    if (!std::isfinite(minutes) || minutes < 0 || a.verdict == Verdict::Refused) return {};
+    a.minutes = minutes;
+  } else if (!in.eof()) {
+    return {};
+  }
+  in.clear();
+  if (in >> extra) return {};
+  return a;
+}
 
 // "task 23 (lift the crate onto shelf B) needs precision 0.71, reach 0.02": the scenario's
 // names for the dimensions (λ̄1, λ̄2, … without them) and, for a task of the scenario's list
@@ -163,24 +200,54 @@ std::string task_line(const Scenario& scenario, const Assignment& task) {
   return line;
 }
 
-// One outcome for `task` from a person or a script; nullopt at the end of the input.
+// A self-report line, "load N" or "report N" with N from 1 (rested) to 9 (exhausted).
+std::optional<int> load_level(const std::string& line) {
+  std::istringstream in(line);
+  std::string word;
+  int level = 0;
+  char extra = 0;
+  if (!(in >> word >> level) || (word != "load" && word != "report") || in >> extra) return {};
+  if (level < 1 || level > 9) return {};
+  return level;
+}
+
+// At the terminal, when the scenario's self-report period has passed: how loaded is the person?
+std::optional<int> ask_load() {
+  std::cout << "  how loaded are you now? 1 (rested) ... 9 (exhausted), Enter to skip: "
+            << std::flush;
+  std::string line;
+  if (!std::getline(std::cin, line)) return {};
+  try {
+    const int level = std::stoi(line);
+    if (level >= 1 && level <= 9) return level;
+  } catch (const std::exception&) {
+  }
+  return {};
+}
+
+// One outcome for `task` from a person or a script; nullopt at the end of the input. A self-report
+// line on the way ("load N") goes to `report`.
 std::optional<Answer> read_answer(const Scenario& scenario, const Assignment& task,
-                                  const std::string& self, bool prompt) {
+                                  const std::string& self, bool prompt, bool ask_report,
+                                  const std::function<void(int)>& report) {
   if (prompt) {
-    std::cout << "\n"
-              << self << ": " << task_line(scenario, task)
-              << "\n  did it succeed? [s]uccess / [f]ailure / [r]efuse the task: " << std::flush;
+    std::cout << "\n" << self << ": " << task_line(scenario, task) << "\n";
+    if (ask_report) {
+      if (const auto level = ask_load()) report(*level);
+    }
+    std::cout << "  did it succeed? [s]uccess / [f]ailure / [r]efuse the task (or load 1-9): "
+              << std::flush;
   }
   std::string line;
   while (std::getline(std::cin, line)) {
     for (auto& c : line) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (line == "s" || line == "success" || line == "1" || line == "y" || line == "yes")
-      return Answer::Success;
-    if (line == "f" || line == "failure" || line == "0" || line == "n" || line == "no")
-      return Answer::Failure;
-    if (line == "r" || line == "refuse" || line == "refused") return Answer::Refused;
+    if (const auto answer = parse_answer(line)) return answer;
     if (line.empty() || line[0] == '#') continue;
-    std::cerr << "  please answer s, f or r (got '" << line << "')\n";
+    if (const auto level = load_level(line)) {
+      report(*level);
+      continue;
+    }
+    std::cerr << "  please answer s, f or r, or load 1-9 (got '" << line << "')\n";
   }
   return std::nullopt;
 }
@@ -192,16 +259,22 @@ PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, const Scen
   // The loop, the node and the scenario outlive every use: after a stop the thread touches
   // nothing.
   thread_ = std::thread([q = queue_, &loop, &node, &scenario, self = std::move(self), prompt] {
+    auto report = [&loop, &node](int level) {
+      loop.post([&node, level] {
+        if (node) node->self_report(level, monotonic_seconds());
+      });
+    };
     for (;;) {
       Assignment task;
+      bool ask_report = false;
       {
         std::unique_lock<std::mutex> lock(q->mutex);
         q->ready.wait(lock, [&] { return !q->tasks.empty() || launch::stop_requested(); });
         if (launch::stop_requested()) return;
-        task = q->tasks.front();
+        std::tie(task, ask_report) = q->tasks.front();
         q->tasks.pop_front();
       }
-      const auto answer = read_answer(scenario, task, self, prompt);
+      const auto answer = read_answer(scenario, task, self, prompt, ask_report, report);
       if (launch::stop_requested()) return;
       if (!answer) {
         spdlog::warn("{}: no more outcomes on stdin; task {} stays unfinished", self, task.task_id);
@@ -209,10 +282,10 @@ PersonAnswers::PersonAnswers(EventLoop& loop, node::AgentNode*& node, const Scen
       }
       loop.post([&node, task, a = *answer] {
         if (!node) return;
-        if (a == Answer::Refused) {
+        if (a.verdict == Verdict::Refused) {
           node->refuse(task);
         } else {
-          node->finish(task, a == Answer::Success);
+          node->finish(task, a.verdict == Verdict::Success, a.minutes);
         }
       });
     }
@@ -224,9 +297,9 @@ PersonAnswers::~PersonAnswers() {
   thread_.detach();  // it may sit in getline; it checks the stop flag before touching anything
 }
 
-void PersonAnswers::ask(const Assignment& task) {
+void PersonAnswers::ask(const Assignment& task, bool ask_report) {
   std::lock_guard<std::mutex> lock(queue_->mutex);
-  queue_->tasks.push_back(task);
+  queue_->tasks.emplace_back(task, ask_report);
   queue_->ready.notify_one();
 }
 

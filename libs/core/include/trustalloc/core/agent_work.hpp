@@ -17,6 +17,7 @@
 #include "trustalloc/core/work_forecast.hpp"
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <optional>
 
@@ -57,6 +58,56 @@ class AgentWork {
   double f_hat_at_start_ = 0;
   double last_report_ = 0;
   std::uint64_t report_count_ = 0;
+};
+
+/// A real person's work as their own trust-agent sees it (a person in the loop): each task from
+/// when it was put to them — when it reached them, or when they answered the one before (one at
+/// a time, in order) — to their answer; their workload from that schedule, and their capacity
+/// filter over it (person mode) with the outcomes they give and the load they report.
+///
+/// Usage:
+///   ObservedWork w(scenario, agent, filter_seed);
+///   w.received(id, requirements, minute);
+///   auto report = w.answered(id, success, minute, belief);   // what the outcome carries
+///   w.self_report(7, minute);                                // 1 (rested) … 9 (exhausted)
+class ObservedWork {
+ public:
+  ObservedWork(const Scenario& scenario, std::size_t agent, std::uint64_t filter_seed);
+
+  /// A task reached the person at `minute`.
+  void received(std::uint64_t task, const Vector& requirements, double minute);
+  /// Their answer at `minute`: the task took from its start to then (or `minutes`, when they
+  /// say). The filter learns the idle gap before it, the busy time, the duration against its
+  /// nominal and the outcome under `belief`. The report then; none for a task never received.
+  std::optional<CapacityReport> answered(std::uint64_t task, bool success, double minute,
+                                         const TrusteeModel& belief,
+                                         std::optional<double> minutes = {});
+  /// They refused the task at `minute`: it took none of their time.
+  void refused(std::uint64_t task);
+  /// Their own reading of their load at `minute`, 1 (rested) to 9 (exhausted): F ≈ (level − 1)/8,
+  /// read with the scenario's report noise (time.report_sd).
+  void self_report(int level, double minute);
+  /// Whether a self-report is due at `minute` (time.report_period after the last; never when 0).
+  bool report_due(double minute) const;
+  /// U at their last answer, the filter's F̂ and spread.
+  CapacityReport report() const;
+  /// When their last task finished.
+  double free_since() const { return free_since_; }
+
+ private:
+  struct Pending {
+    std::uint64_t task = 0;
+    Vector requirements;
+    double received = 0;
+  };
+  const Scenario& scenario_;
+  const TimeSpec& time_;
+  std::size_t agent_;
+  CapacityFilter filter_;
+  std::deque<Pending> pending_;
+  CapacityState state_;  // at free_since_
+  double free_since_ = 0;
+  double last_report_ = 0;
 };
 
 }  // namespace trustalloc

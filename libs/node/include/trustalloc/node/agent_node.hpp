@@ -93,10 +93,16 @@ class AgentNode {
   /// A sample the transport dropped before it got here (undecodable, an impostor, ...).
   void on_rejected(Rejection r, const std::string& topic, const std::string& sender);
   /// A task handed to options.execute is done; not reported when it was reallocated meanwhile.
-  void finish(const Assignment& task, bool success);
+  /// Over a shift, a person's task took from its start to now, or `minutes` when given.
+  void finish(const Assignment& task, bool success, std::optional<double> minutes = {});
   /// The person refused `task` (AgentOptions::execute): the refusal goes to the coordinator,
   /// which gives the task to someone else.
   void refuse(const Assignment& task);
+  /// A person in the loop over a shift says how loaded they are, 1 (rested) to 9 (exhausted):
+  /// their capacity filter takes it in, and their next outcome carries it to the coordinator.
+  void self_report(int level, double now);
+  /// Whether the scenario's self-report period has passed since their last report.
+  bool self_report_due(double now) const;
 
   // The event loop's hooks.
   /// Introduction while not introduced; every status_period the status, or a liveliness
@@ -146,7 +152,9 @@ class AgentNode {
   // With time: the simulated agent's work with a person's estimate of their own fatigue (the
   // `capacity` method's filter, docs/capacity.md), and the steady-clock second of shift minute 0.
   std::optional<AgentWork> work_;
+  std::optional<ObservedWork> observed_;  // a person in the loop instead (options.execute)
   std::optional<double> shift_origin_;
+  void anchor_shift(double arrival);
   double shift_minute(double now) const;
   double real_time(double minute) const;
   void work_until(double now);

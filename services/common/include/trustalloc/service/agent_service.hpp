@@ -62,7 +62,10 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
                std::function<void(const Assignment&)> receipt = {});
 
 /// How a person reports a task: asked at the terminal, or one line per task read from stdin
-/// (s/f, success/failure, 1/0; r to refuse). On its own thread, so the team never waits on a
+/// (s/f, success/failure, 1/0, over a shift optionally with the minutes it took: "s 1.5"; r to
+/// refuse), and how loaded they are, on a line of its own at any
+/// point ("load N", N from 1 rested to 9 exhausted; at the terminal they are asked once the
+/// scenario's self-report period has passed). On its own thread, so the team never waits on a
 /// prompt for anything but that person's task; the answer goes back to the node on the loop.
 /// The prompt names the scenario's dimensions and, for a task of its list, what the task is.
 class PersonAnswers {
@@ -70,12 +73,13 @@ class PersonAnswers {
   PersonAnswers(EventLoop& loop, node::AgentNode*& node, const Scenario& scenario, std::string self,
                 bool prompt);
   ~PersonAnswers();  ///< leaves the thread behind if it sits in getline (it checks the stop flag)
-  void ask(const Assignment& task);  ///< node::AgentOptions::execute
+  /// node::AgentOptions::execute; `ask_report`: ask how loaded they are first (the terminal).
+  void ask(const Assignment& task, bool ask_report = false);
 
  private:
   // Shared with the thread, which may outlive this object while it sits in getline.
   struct Queue {
-    std::deque<Assignment> tasks;
+    std::deque<std::pair<Assignment, bool>> tasks;  // with ask_report
     std::mutex mutex;
     std::condition_variable ready;
   };
