@@ -36,6 +36,9 @@ agents:
   - {id: rover, kind: robot, capabilities: [0.30, 0.55], belief: {lower: [0.25, 0.50], upper: [0.35, 0.60]}}
 methods:
   trust: {}
+  beta: {}                          # the peers (docs/model.md): Beta reputation,
+  logistic: {}                      # Bayesian logistic regression, greedy
+  logistic-ts: {}                   # and with Thompson sampling
   random: {}
   threshold: {}
   oracle: {}

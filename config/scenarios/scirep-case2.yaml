@@ -38,6 +38,9 @@ methods:
   trust-adam:                       # the published procedure on the same draws: Adam, lr 0.001,
     kind: trust                     # weight decay 1e-4, ≤ 2200 iterations after every human task
     learning: adam
+  beta: {}                          # the peers (docs/model.md): Beta reputation,
+  logistic: {}                      # Bayesian logistic regression, greedy
+  logistic-ts: {}                   # and with Thompson sampling
   random: {}
   threshold:
     offsets: {human: 0.1}           # believes the human is (0.65, 0.85)

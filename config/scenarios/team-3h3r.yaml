@@ -33,6 +33,9 @@ agents:
   - {id: rover,  kind: robot, capabilities: [0.40, 0.95, 0.50]}
 methods:
   trust: {}
+  beta: {}                          # the peers (docs/model.md): Beta reputation,
+  logistic: {}                      # Bayesian logistic regression, greedy
+  logistic-ts: {}                   # and with Thompson sampling
   random: {}
   threshold: {}
   oracle: {}

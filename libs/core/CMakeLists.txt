@@ -16,6 +16,7 @@ add_library(trustalloc_core
   src/negotiation_script.cpp
   src/outcome_bins.cpp
   src/outcome_model.cpp
+  src/peer_learners.cpp
   src/random.cpp
   src/shift_simulation.cpp
   src/simulation.cpp

@@ -10,6 +10,7 @@ add_executable(unit_tests
   execution_queue_test.cpp
   natural_trust_test.cpp
   negotiation_test.cpp
+  peer_learners_test.cpp
   scenario_loader_test.cpp
   team_logic_test.cpp
   team_summary_test.cpp

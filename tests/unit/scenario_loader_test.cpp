@@ -250,13 +250,16 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
   EXPECT_EQ(s.agents[0].model.bins, 25);
   EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
-  ASSERT_EQ(s.methods.size(), 6u);
+  ASSERT_EQ(s.methods.size(), 9u);
+  EXPECT_EQ(s.methods[2].kind, MethodKind::Beta);
+  EXPECT_EQ(s.methods[3].kind, MethodKind::Logistic);
+  EXPECT_EQ(s.methods[4].kind, MethodKind::LogisticTs);
   EXPECT_FALSE(s.methods[0].learning);
   EXPECT_EQ(s.methods[1].learning, UpdateRule::Adam);
   EXPECT_DOUBLE_EQ(s.agents[0].model.adam.learning_rate, 0.001);
   EXPECT_EQ(s.agents[0].model.adam.max_iterations, 2200);
-  EXPECT_DOUBLE_EQ(s.methods[3].threshold_offset[0][1], 0.1);
-  EXPECT_DOUBLE_EQ(s.methods[4].threshold_offset[0][1], -0.1);
+  EXPECT_DOUBLE_EQ(s.methods[6].threshold_offset[0][1], 0.1);
+  EXPECT_DOUBLE_EQ(s.methods[7].threshold_offset[0][1], -0.1);
 }
 
 TEST(ScenarioLoader, ReadsDimensionNamesAndWhatEachListedTaskIs) {

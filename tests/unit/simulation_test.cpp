@@ -1,5 +1,6 @@
 #include "builders.hpp"
 
+#include "trustalloc/config/scenario_loader.hpp"
 #include "trustalloc/core/convergence.hpp"
 #include "trustalloc/core/simulation.hpp"
 
@@ -178,3 +179,34 @@ TEST(TaskGenerator, AWideHalfNormalInManyDimensionsStillDrawsValidTasks) {
   for (int t = 0; t < 4000; ++t) m += narrow.next(rng)[0] / 4000;
   EXPECT_NEAR(m, 0.2 * std::sqrt(2.0 / M_PI), 0.01);
 }
+
+namespace trustalloc {
+namespace {
+
+// The peers (docs/model.md) on the three-dimensional team: every method decides on the same
+// draws, the known robot keeps its belief under every method, and greedy trust, which never
+// tries a person (the issue that exploration addresses), loses less than every peer.
+TEST(Peers, OnTheThreeDimensionalTeamEachDecidesAndTrustLosesLeast) {
+  const Scenario s =
+      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
+  const SimulationResult r = simulate(s, 5, 1);
+  auto mean = [&](const char* name, Metric m) {
+    for (const auto& method : r.methods) {
+      if (method.name == name) return summarize(method, m).mean;
+    }
+    ADD_FAILURE() << name;
+    return 0.0;
+  };
+  for (const char* peer : {"beta", "logistic", "logistic-ts"}) {
+    EXPECT_LT(mean("trust", Metric::Regret), mean(peer, Metric::Regret)) << peer;
+    EXPECT_LT(mean(peer, Metric::Regret), mean("random", Metric::Regret)) << peer;
+  }
+  // Thompson sampling tries the people; the greedy rules barely do.
+  EXPECT_GT(mean("logistic-ts", Metric::HumanShare), 3.0);
+  EXPECT_LT(mean("logistic", Metric::HumanShare), 2.0);
+  const double again = simulate(s, 5, 1).methods[3].runs[4].regret;  // logistic-ts
+  EXPECT_EQ(again, r.methods[3].runs[4].regret) << "Thompson sampling is seeded";
+}
+
+}  // namespace
+}  // namespace trustalloc

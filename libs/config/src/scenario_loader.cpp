@@ -193,6 +193,9 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
   if (name == "random") return MethodKind::Random;
   if (name == "threshold") return MethodKind::Threshold;
   if (name == "oracle") return MethodKind::Oracle;
+  if (name == "beta") return MethodKind::Beta;
+  if (name == "logistic") return MethodKind::Logistic;
+  if (name == "logistic-ts") return MethodKind::LogisticTs;
   if (name == "queue") return MethodKind::Queue;
   if (name == "capacity-population") return MethodKind::CapacityPopulation;
   if (name == "capacity") return MethodKind::Capacity;
@@ -200,7 +203,8 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
   if (name == "capacity-reported") return MethodKind::CapacityReported;
   if (name == "oracle-lookahead") return MethodKind::OracleLookahead;
   at.fail(
-      "trust | random | threshold | oracle | queue | capacity-population | capacity | "
+      "trust | random | threshold | oracle | beta | logistic | logistic-ts | queue | "
+      "capacity-population | capacity | "
       "capacity-shadow | capacity-reported | oracle-lookahead",
       "'" + name + "'");
 }
@@ -312,7 +316,9 @@ void check_methods_against_time(const YamlNode& root, const Scenario& s) {
   for (const MethodSpec& m : s.methods) {
     const bool needs_time = m.kind == MethodKind::Queue || m.kind == MethodKind::OracleLookahead ||
                             estimates_capacity(m.kind);
-    const bool no_time = m.kind == MethodKind::Random || m.kind == MethodKind::Threshold;
+    const bool no_time = m.kind == MethodKind::Random || m.kind == MethodKind::Threshold ||
+                         m.kind == MethodKind::Beta || m.kind == MethodKind::Logistic ||
+                         m.kind == MethodKind::LogisticTs;
     auto methods = root.optional("methods");
     const YamlNode at =
         methods ? methods->optional(m.name).value_or(*methods) : root;  // the method's entry

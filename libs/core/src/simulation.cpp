@@ -1,6 +1,7 @@
 #include "trustalloc/core/simulation.hpp"
 
 #include "trustalloc/core/allocation.hpp"
+#include "trustalloc/core/peer_learners.hpp"
 
 #include <cmath>
 #include <limits>
@@ -43,7 +44,10 @@ class MethodRun {
       Vector guess = agent.threshold_capabilities;
       if (a < method.threshold_offset.size()) guess += method.threshold_offset[a];
       guesses_.push_back(std::move(guess));
+      learned_.push_back(agent.model.update != UpdateRule::None);
+      logistic_.emplace_back(scenario.dimensions);
     }
+    beta_.resize(n);
   }
 
   // Allocates one task whose true success probabilities and true E are given, and whose
@@ -68,6 +72,12 @@ class MethodRun {
         break;
       case MethodKind::Oracle:
         chosen = choose(true_e);
+        break;
+      case MethodKind::Beta:
+      case MethodKind::Logistic:
+      case MethodKind::LogisticTs:
+        peer_rewards(task, rs, rf);
+        chosen = choose(e_);
         break;
       case MethodKind::Random:
         chosen = random_.index(n);
@@ -104,6 +114,11 @@ class MethodRun {
       ++executed_[chosen];
       ++candidates_[chosen].assigned;
       models_[chosen].observe(task, success);
+      if (learned_[chosen]) {
+        beta_[chosen].observe(success);
+        if (method_.kind == MethodKind::Logistic || method_.kind == MethodKind::LogisticTs)
+          logistic_[chosen].observe(task, success);
+      }
     }
     ++count_;
     if (record) *record = {task, chosen, success, discarded};
@@ -138,6 +153,26 @@ class MethodRun {
   }
 
  private:
+  // E per agent as a peer method sees it: its own estimate for the agents the scenario learns,
+  // the scenario's belief for the others.
+  void peer_rewards(const Vector& task, double rs, double rf) {
+    const std::size_t n = scenario_.agents.size();
+    e_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      double tau = models_[a].trust(task);
+      if (learned_[a]) {
+        if (method_.kind == MethodKind::Beta) {
+          tau = beta_[a].trust();
+        } else if (method_.kind == MethodKind::Logistic) {
+          tau = logistic_[a].trust(task);
+        } else {
+          tau = logistic_[a].trust_with(logistic_[a].sample(random_), task);
+        }
+      }
+      e_[a] = expected_total_reward(tau, rs, rf, scenario_.agents[a].cost(task));
+    }
+  }
+
   std::size_t choose(const std::vector<double>& e) {
     for (std::size_t a = 0; a < e.size(); ++a) candidates_[a].expected_reward = e[a];
     return allocate(candidates_, scenario_.tolerance).agent;
@@ -149,6 +184,9 @@ class MethodRun {
   Rng discards_;
   std::vector<TrusteeModel> models_;
   std::vector<Vector> guesses_;
+  std::vector<bool> learned_;  // the scenario learns this agent (its update rule is not none)
+  std::vector<BetaReputation> beta_;
+  std::vector<LogisticLearner> logistic_;
   std::vector<Candidate> candidates_;
   std::vector<int> executed_;
   std::vector<double> e_;

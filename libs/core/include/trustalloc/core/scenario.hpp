@@ -105,6 +105,10 @@ enum class MethodKind {
   Random,     ///< uniformly at random
   Threshold,  ///< capability threshold (Tsarouchi et al. 2017)
   Oracle,     ///< expected total reward with the true success probabilities
+  // Peers (docs/model.md), for the agents the scenario learns (the others keep their belief):
+  Beta,        ///< Beta reputation: successes and failures per agent, requirements ignored
+  Logistic,    ///< Bayesian logistic regression of success on [1, λ̄], Laplace, plug-in
+  LogisticTs,  ///< the same with Thompson sampling (a posterior draw per task and agent)
   // With time only (Scenario::time):
   Queue,               ///< Trust that knows queues and waits: E = 0 past max_wait
   CapacityPopulation,  ///< Queue with fatigue estimated at the population's rates
