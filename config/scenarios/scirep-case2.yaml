@@ -35,6 +35,12 @@ agents:
     belief: {lower: [0.69, 0.39], upper: [0.71, 0.41]}
 methods:
   trust: {}                         # exact bin fit after every human task
+  trust-ts:                         # the same, exploring (docs/model.md, "Exploration")
+    kind: trust
+    exploration: thompson
+  trust-voi:
+    kind: trust
+    exploration: value-of-information
   trust-adam:                       # the published procedure on the same draws: Adam, lr 0.001,
     kind: trust                     # weight decay 1e-4, ≤ 2200 iterations after every human task
     learning: adam

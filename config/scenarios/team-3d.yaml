@@ -41,7 +41,9 @@ agents:
     capabilities: [0.40, 0.70, 0.35]
     trust: {form: step, update: fit, bins: 25}   # learned from [0, 1]^3
 methods:
-  trust: {}
+  trust: {}                         # greedy (allocation.exploration: none)
+  trust-ts: {kind: trust, exploration: thompson}
+  trust-voi: {kind: trust, exploration: value-of-information}
   beta: {}
   logistic: {}
   logistic-ts: {}

@@ -6,6 +6,7 @@ add_library(trustalloc_core
   src/allocation.cpp
   src/bound_fit.cpp
   src/capacity.cpp
+  src/capability_posterior.cpp
   src/capacity_filter.cpp
   src/execution_queue.cpp
   src/coordination.cpp

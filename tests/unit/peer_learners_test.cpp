@@ -1,8 +1,11 @@
-// The peer methods' learners, each against its own description on small hand-computed cases.
+// The peer methods' learners, each against its own description on small hand-computed cases, and
+// the capability posterior of the exploring rules.
 #include "trustalloc/core/peer_learners.hpp"
 
-#include <Eigen/LU>
+#include "trustalloc/core/capability_posterior.hpp"
+
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cmath>
 
@@ -87,6 +90,39 @@ TEST(LogisticLearner, LearnsWhereSuccessTurnsToFailure) {
   EXPECT_GT(lr.trust(point({0.4})), 0.9);
   EXPECT_LT(lr.trust(point({0.8})), 0.1);
   EXPECT_NEAR(lr.trust(point({0.6})), 0.5, 0.15);
+}
+
+// Outcomes of an agent at (0.4, 0.7): the posterior's marginals close in on it.
+TEST(CapabilityPosterior, ConcentratesOnTheCapabilityWithData) {
+  const Bounds prior{Vector::Zero(2), Vector::Ones(2)};
+  CapabilityPosterior p(prior, 25, 50, 0.02);
+  const Vector truth = point({0.4, 0.7});
+  Rng rng(1);
+  const double sd0 = p.sd().maxCoeff();
+  EXPECT_NEAR(sd0, std::sqrt(1.0 / 12.0), 0.01) << "uniform on [0, 1]";
+  for (int k = 0; k < 300; ++k) {
+    const Vector x = point({rng.uniform(), rng.uniform()});
+    p.observe(x, rng.uniform() < p.likelihood(truth, x));
+  }
+  EXPECT_LT(p.sd().maxCoeff(), 0.1 * sd0);
+  EXPECT_LT((p.mean() - truth).lpNorm<Eigen::Infinity>(), 0.05);
+  EXPECT_GT(p.predictive(point({0.2, 0.5})), 0.9);
+  EXPECT_LT(p.predictive(point({0.6, 0.5})), 0.1);
+  Rng draws(2);
+  for (int k = 0; k < 20; ++k) EXPECT_LT((p.sample(draws) - truth).lpNorm<Eigen::Infinity>(), 0.15);
+}
+
+// A trial is worth something while the belief is uncertain and the answer could change later
+// choices; nothing once it is exact.
+TEST(CapabilityPosterior, ATrialIsWorthNothingOnceTheBeliefIsExact) {
+  const std::vector<Vector> future = {point({0.3, 0.3}), point({0.5, 0.6}), point({0.8, 0.2})};
+  const std::vector<double> others(future.size(), 0.2);  // what the rest of the team earns
+  auto reward = [](const Vector& x, double q) { return q * x.mean() - 0.1 * x.mean(); };
+  const CapabilityPosterior uncertain(Bounds{Vector::Zero(2), Vector::Ones(2)}, 25, 50, 0.02);
+  EXPECT_GT(value_of_trial(uncertain, point({0.5, 0.5}), future, others, reward), 0.0);
+  const CapabilityPosterior exact(Bounds{point({0.6, 0.6}), point({0.6, 0.6})}, 25, 1, 0.02);
+  ASSERT_TRUE(exact.exact());
+  EXPECT_EQ(value_of_trial(exact, point({0.5, 0.5}), future, others, reward), 0.0);
 }
 
 }  // namespace

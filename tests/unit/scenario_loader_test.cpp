@@ -210,8 +210,8 @@ adversaries:
       trustalloc::config::load_scenario_file(kData + "/good.yaml").deployment.adversaries.empty());
 }
 
-TEST(ScenarioLoader, ReadsSecurityRelativeToTheScenarioFile) {
-  const std::string head = R"(name: s
+// The smallest scenario: one robot in one dimension.
+const std::string kOneRobot = R"(name: s
 dimensions: 1
 tasks: {count: 10, distribution: uniform}
 outcome: {model: logistic}
@@ -219,6 +219,9 @@ reward: {success: {weights: 0.5}}
 kinds: {robot: {cost: {weights: 0.125}}}
 agents: [{id: r1, kind: robot, capabilities: [0.5]}]
 )";
+
+TEST(ScenarioLoader, ReadsSecurityRelativeToTheScenarioFile) {
+  const std::string head = kOneRobot;
   using trustalloc::config::parse_scenario_file;
   const Deployment relative = parse_scenario_file(head + "security: {credentials: ../creds/team}\n",
                                                   "s.yaml", "/etc/trustalloc/teams")
@@ -250,16 +253,39 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
   EXPECT_EQ(s.agents[0].model.bins, 25);
   EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
-  ASSERT_EQ(s.methods.size(), 9u);
-  EXPECT_EQ(s.methods[2].kind, MethodKind::Beta);
-  EXPECT_EQ(s.methods[3].kind, MethodKind::Logistic);
-  EXPECT_EQ(s.methods[4].kind, MethodKind::LogisticTs);
+  ASSERT_EQ(s.methods.size(), 11u);
+  EXPECT_EQ(s.methods[1].exploration, ExplorationRule::Thompson);
+  EXPECT_EQ(s.methods[2].exploration, ExplorationRule::Voi);
+  EXPECT_EQ(s.methods[4].kind, MethodKind::Beta);
+  EXPECT_EQ(s.methods[5].kind, MethodKind::Logistic);
+  EXPECT_EQ(s.methods[6].kind, MethodKind::LogisticTs);
   EXPECT_FALSE(s.methods[0].learning);
-  EXPECT_EQ(s.methods[1].learning, UpdateRule::Adam);
+  EXPECT_EQ(s.methods[3].learning, UpdateRule::Adam);
   EXPECT_DOUBLE_EQ(s.agents[0].model.adam.learning_rate, 0.001);
   EXPECT_EQ(s.agents[0].model.adam.max_iterations, 2200);
-  EXPECT_DOUBLE_EQ(s.methods[6].threshold_offset[0][1], 0.1);
-  EXPECT_DOUBLE_EQ(s.methods[7].threshold_offset[0][1], -0.1);
+  EXPECT_DOUBLE_EQ(s.methods[8].threshold_offset[0][1], 0.1);
+  EXPECT_DOUBLE_EQ(s.methods[9].threshold_offset[0][1], -0.1);
+}
+
+TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
+  const std::string head = kOneRobot;
+  const Scenario plain = trustalloc::config::parse_scenario(head, "x.yaml");
+  EXPECT_EQ(plain.exploration.rule, ExplorationRule::None) << "greedy unless asked";
+  const Scenario s = trustalloc::config::parse_scenario(
+      head + "allocation: {exploration: {rule: value-of-information, future: 20, cells: 40}}\n" +
+          "methods: {trust: {}, trust-ts: {kind: trust, exploration: thompson}}\n",
+      "x.yaml");
+  EXPECT_EQ(s.exploration.rule, ExplorationRule::Voi);
+  EXPECT_EQ(s.exploration.future, 20);
+  EXPECT_EQ(s.exploration.cells, 40);
+  EXPECT_FALSE(s.methods[0].exploration);
+  EXPECT_EQ(s.methods[1].exploration, ExplorationRule::Thompson);
+  EXPECT_THROW(
+      trustalloc::config::parse_scenario(head + "allocation: {exploration: curious}\n", "x.yaml"),
+      ConfigError);
+  EXPECT_THROW(trustalloc::config::parse_scenario(
+                   head + "methods: {random: {exploration: thompson}}\n", "x.yaml"),
+               ConfigError);
 }
 
 TEST(ScenarioLoader, ReadsDimensionNamesAndWhatEachListedTaskIs) {

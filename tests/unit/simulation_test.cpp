@@ -183,6 +183,15 @@ TEST(TaskGenerator, AWideHalfNormalInManyDimensionsStillDrawsValidTasks) {
 namespace trustalloc {
 namespace {
 
+// A method's mean of metric `m` over the runs of `r`.
+double mean_of(const SimulationResult& r, const std::string& name, Metric m) {
+  for (const auto& method : r.methods) {
+    if (method.name == name) return summarize(method, m).mean;
+  }
+  ADD_FAILURE() << name;
+  return 0.0;
+}
+
 // The peers (docs/model.md) on the three-dimensional team: every method decides on the same
 // draws, the known robot keeps its belief under every method, and greedy trust, which never
 // tries a person (the issue that exploration addresses), loses less than every peer.
@@ -190,13 +199,7 @@ TEST(Peers, OnTheThreeDimensionalTeamEachDecidesAndTrustLosesLeast) {
   const Scenario s =
       config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
   const SimulationResult r = simulate(s, 5, 1);
-  auto mean = [&](const char* name, Metric m) {
-    for (const auto& method : r.methods) {
-      if (method.name == name) return summarize(method, m).mean;
-    }
-    ADD_FAILURE() << name;
-    return 0.0;
-  };
+  auto mean = [&](const char* name, Metric m) { return mean_of(r, name, m); };
   for (const char* peer : {"beta", "logistic", "logistic-ts"}) {
     EXPECT_LT(mean("trust", Metric::Regret), mean(peer, Metric::Regret)) << peer;
     EXPECT_LT(mean(peer, Metric::Regret), mean("random", Metric::Regret)) << peer;
@@ -204,8 +207,35 @@ TEST(Peers, OnTheThreeDimensionalTeamEachDecidesAndTrustLosesLeast) {
   // Thompson sampling tries the people; the greedy rules barely do.
   EXPECT_GT(mean("logistic-ts", Metric::HumanShare), 3.0);
   EXPECT_LT(mean("logistic", Metric::HumanShare), 2.0);
-  const double again = simulate(s, 5, 1).methods[3].runs[4].regret;  // logistic-ts
-  EXPECT_EQ(again, r.methods[3].runs[4].regret) << "Thompson sampling is seeded";
+  const std::size_t ts = 5;  // logistic-ts
+  ASSERT_EQ(r.methods[ts].name, "logistic-ts");
+  EXPECT_EQ(simulate(s, 5, 1).methods[ts].runs[4].regret, r.methods[ts].runs[4].regret)
+      << "Thompson sampling is seeded";
+}
+
+// The exploring rules (docs/model.md, "Exploration"): with nothing to learn they are greedy trust
+// exactly; on the three-dimensional team they try the people and lose less than greedy trust.
+TEST(Exploration, CostsNothingWithNothingToLearnAndTriesThePeopleWhenThereIs) {
+  Scenario known = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
+                                         "/config/scenarios/scirep-case1.yaml");
+  known.methods = {MethodSpec::of("trust", MethodKind::Trust)};
+  for (auto rule : {ExplorationRule::Thompson, ExplorationRule::Voi}) {
+    known.methods.push_back(MethodSpec::of("exploring", MethodKind::Trust));
+    known.methods.back().exploration = rule;
+  }
+  const SimulationResult same = simulate(known, 3, 1);
+  for (int run = 0; run < 3; ++run) {
+    for (int m : {1, 2})
+      EXPECT_EQ(same.methods[m].runs[run].total_reward, same.methods[0].runs[run].total_reward);
+  }
+  const Scenario team =
+      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
+  const SimulationResult r = simulate(team, 5, 1);
+  auto mean = [&](const char* name, Metric m) { return mean_of(r, name, m); };
+  for (const char* rule : {"trust-ts", "trust-voi"}) {
+    EXPECT_LT(mean(rule, Metric::Regret), mean("trust", Metric::Regret)) << rule;
+    EXPECT_GT(mean(rule, Metric::HumanShare), 5.0) << rule << " tries the people";
+  }
 }
 
 }  // namespace

@@ -209,6 +209,29 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
       "'" + name + "'");
 }
 
+ExplorationRule exploration_rule(const YamlNode& node) {
+  const std::string rule = node.choice({"none", "thompson", "value-of-information"});
+  if (rule == "thompson") return ExplorationRule::Thompson;
+  if (rule == "value-of-information") return ExplorationRule::Voi;
+  return ExplorationRule::None;
+}
+
+// allocation.exploration: a rule, or {rule, cells, eta, future, horizon}.
+ExplorationSpec parse_exploration(const YamlNode& node) {
+  ExplorationSpec e;
+  if (!node.raw().IsMap()) {
+    e.rule = exploration_rule(node);
+    return e;
+  }
+  node.allow_only({"rule", "cells", "eta", "future", "horizon"});
+  e.rule = exploration_rule(node.required("rule", "none | thompson | value-of-information"));
+  if (auto c = node.optional("cells")) e.cells = static_cast<int>(c->integer(2, 10000));
+  if (auto h = node.optional("eta")) e.eta = h->number(1e-6, 1.0);
+  if (auto f = node.optional("future")) e.future = static_cast<int>(f->integer(1, 100000));
+  if (auto h = node.optional("horizon")) e.horizon = static_cast<int>(h->integer(0, 10000000));
+  return e;
+}
+
 DurationForm parse_duration(const YamlNode& node, DurationForm d) {
   node.allow_only({"base", "slope"});
   if (auto b = node.optional("base")) d.base = b->number(0.0, 1e6);
@@ -517,7 +540,8 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
       MethodSpec m;
       m.name = method_name;
       if (!options.raw().IsNull() && options.raw().IsDefined()) {
-        options.allow_only({"kind", "offsets", "learning", "shadow_price", "horizon"});
+        options.allow_only(
+            {"kind", "offsets", "learning", "shadow_price", "horizon", "exploration"});
         const auto kind = options.optional("kind");
         m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
         if (auto o = options.optional("offsets")) {
@@ -527,6 +551,10 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
         if (auto l = options.optional("learning")) {
           if (m.kind != MethodKind::Trust) l->fail("learning only for a trust method");
           m.learning = l->choice({"fit", "adam"}) == "fit" ? UpdateRule::Fit : UpdateRule::Adam;
+        }
+        if (auto e = options.optional("exploration")) {
+          if (m.kind != MethodKind::Trust) e->fail("exploration only for a trust method");
+          m.exploration = exploration_rule(*e);
         }
         if (auto sp = options.optional("shadow_price")) {
           if (m.kind != MethodKind::CapacityShadow)
@@ -616,8 +644,9 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   if (auto f = reward.optional("failure")) s.reward.failure = parse_form(*f, n);
 
   if (auto a = root.optional("allocation")) {
-    a->allow_only({"tolerance"});
+    a->allow_only({"tolerance", "exploration"});
     if (auto t = a->optional("tolerance")) s.tolerance = t->number(0.0, 1e9);
+    if (auto e = a->optional("exploration")) s.exploration = parse_exploration(*e);
   }
 
   const auto kinds = parse_kinds(root, n);

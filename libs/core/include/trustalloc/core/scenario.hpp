@@ -99,6 +99,22 @@ struct TeamSpec {
   bool standby_coordinator = false;
 };
 
+/// How an allocation rule over trust explores (docs/model.md, "Exploration").
+enum class ExplorationRule {
+  None,      ///< greedy: the largest E with today's trust
+  Thompson,  ///< posterior sampling: each learned agent judged at a draw of its capability
+  Voi,       ///< greedy E plus the value of the trial's information over the tasks left
+};
+
+/// `allocation.exploration`: the rule and its parameters.
+struct ExplorationSpec {
+  ExplorationRule rule = ExplorationRule::None;
+  int cells = 50;     ///< grid points per dimension of a capability posterior
+  double eta = 0.02;  ///< its likelihood's width, P(success | λ) = Π σ((λ_i − λ̄_i)/η)
+  int future = 50;    ///< Voi: tasks sampled (the latest seen) to value a trial over
+  int horizon = 0;    ///< Voi: tasks left at the start (0: the scenario's tasks per run)
+};
+
 /// An allocation method to compare.
 enum class MethodKind {
   Trust,      ///< expected total reward with the allocator's belief
@@ -146,6 +162,8 @@ struct MethodSpec {
   std::optional<double> shadow_price;
   /// OracleLookahead: how many of the next tasks each choice is rolled out over.
   int horizon = 20;
+  /// Trust: how it explores (unset: the scenario's allocation.exploration).
+  std::optional<ExplorationRule> exploration;
 
   /// A method with default options.
   static MethodSpec of(std::string name, MethodKind kind) {
@@ -178,6 +196,7 @@ struct Scenario {
   OutcomeModel outcome;                             ///< the truth
   RewardModel reward;                               ///< r_s, r_f
   double tolerance = 0.0;                           ///< α
+  ExplorationSpec exploration;                      ///< allocation.exploration
   std::vector<AgentSpec> agents;                    ///< the team
   std::vector<MethodSpec> methods;                  ///< what `simulate` compares
   std::optional<ConvergenceSpec> convergence;       ///< what `converge` learns

@@ -1,0 +1,134 @@
+#include "trustalloc/core/capability_posterior.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trustalloc {
+
+CapabilityPosterior::CapabilityPosterior(const Bounds& prior, int bins, int cells, double eta)
+    : dims_(static_cast<int>(prior.lower.size())), cells_(cells), bins_(bins), eta_(eta) {
+  for (int i = 0; i < dims_; ++i) {
+    const double lo = prior.lower[i], hi = prior.upper[i];
+    Vector g(cells_);
+    for (int c = 0; c < cells_; ++c)
+      g[c] = cells_ == 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * c / (cells_ - 1.0);
+    grid_.push_back(g);
+    weights_.push_back(Vector::Constant(cells_, 1.0 / cells_));
+  }
+}
+
+Vector CapabilityPosterior::binned(const Vector& requirements) const {
+  Vector x(requirements.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double b = std::min(std::floor(requirements[i] * bins_), bins_ - 1.0);
+    x[i] = (b + 0.5) / bins_;
+  }
+  return x;
+}
+
+double CapabilityPosterior::sigma(double lambda, double requirement) const {
+  return 1.0 / (1.0 + std::exp(-(lambda - requirement) / eta_));
+}
+
+double CapabilityPosterior::expected_sigma(int i, double x) const {
+  double e = 0;
+  for (int c = 0; c < cells_; ++c) e += weights_[i][c] * sigma(grid_[i][c], x);
+  return e;
+}
+
+void CapabilityPosterior::observe(const Vector& requirements, bool success) {
+  const Vector x = binned(requirements);
+  std::vector<double> others(dims_, 1.0);  // failures: Π_{j≠i} E_j[σ_j], before any update
+  if (!success) {
+    std::vector<double> e(dims_);
+    for (int i = 0; i < dims_; ++i) e[i] = expected_sigma(i, x[i]);
+    for (int i = 0; i < dims_; ++i) {
+      for (int j = 0; j < dims_; ++j) {
+        if (j != i) others[i] *= e[j];
+      }
+    }
+  }
+  for (int i = 0; i < dims_; ++i) {
+    Vector& w = weights_[i];
+    for (int c = 0; c < cells_; ++c) {
+      const double s = sigma(grid_[i][c], x[i]);
+      w[c] *= success ? s : 1.0 - s * others[i];
+    }
+    const double total = w.sum();
+    if (total > 0 && std::isfinite(total)) {
+      w /= total;
+    } else {
+      w.setConstant(1.0 / cells_);  // evidence the grid cannot hold: start this dimension again
+    }
+  }
+}
+
+double CapabilityPosterior::likelihood(const Vector& lambda, const Vector& requirements) const {
+  double p = 1;
+  for (int i = 0; i < dims_; ++i) p *= sigma(lambda[i], requirements[i]);
+  return p;
+}
+
+double CapabilityPosterior::predictive(const Vector& requirements) const {
+  double p = 1;
+  for (int i = 0; i < dims_; ++i) p *= expected_sigma(i, requirements[i]);
+  return p;
+}
+
+Vector CapabilityPosterior::sample(Rng& rng) const {
+  Vector lambda(dims_);
+  for (int i = 0; i < dims_; ++i) {
+    double u = rng.uniform(), acc = 0;
+    int c = 0;
+    for (; c < cells_ - 1; ++c) {
+      acc += weights_[i][c];
+      if (u < acc) break;
+    }
+    lambda[i] = grid_[i][c];
+  }
+  return lambda;
+}
+
+Vector CapabilityPosterior::mean() const {
+  Vector m(dims_);
+  for (int i = 0; i < dims_; ++i) m[i] = weights_[i].dot(grid_[i]);
+  return m;
+}
+
+Vector CapabilityPosterior::sd() const {
+  const Vector m = mean();
+  Vector s(dims_);
+  for (int i = 0; i < dims_; ++i) {
+    const Vector d = grid_[i].array() - m[i];
+    s[i] = std::sqrt(weights_[i].dot(d.cwiseProduct(d)));
+  }
+  return s;
+}
+
+bool CapabilityPosterior::exact() const {
+  for (const Vector& w : weights_) {
+    if (w.maxCoeff() < 1.0 - 1e-12) return false;
+  }
+  return true;
+}
+
+double value_of_trial(const CapabilityPosterior& p, const Vector& x,
+                      const std::vector<Vector>& future, const std::vector<double>& others,
+                      const std::function<double(const Vector&, double)>& reward) {
+  if (p.exact()) return 0.0;
+  auto value = [&](const CapabilityPosterior& q) {
+    double v = 0;
+    for (std::size_t k = 0; k < future.size(); ++k)
+      v += std::max(reward(future[k], q.predictive(future[k])), others[k]);
+    return v;
+  };
+  const double success = p.predictive(x);
+  CapabilityPosterior after_success = p, after_failure = p;
+  after_success.observe(x, true);
+  after_failure.observe(x, false);
+  const double gain = success * value(after_success) + (1.0 - success) * value(after_failure) -
+                      value(p);
+  return std::max(0.0, gain);
+}
+
+}  // namespace trustalloc
