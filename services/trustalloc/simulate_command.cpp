@@ -77,12 +77,13 @@ int run_simulate(const SimulateOptions& o) {
     result =
         simulate(scenario, runs, seed, [&](int done, int total) { progress.update(done, total); });
   }
-  if (!o.plot.empty()) report::write_file(o.plot, report::allocation_maps_svg(scenario, result));
+  if (!o.plot.empty()) report::write_file(o.plot, report::simulation_svg(scenario, result));
   if (o.json) {
     std::cout << report::simulation_json(scenario, result).dump(2) << "\n";
   } else {
     std::cout << report::simulation_table(scenario, result);
-    if (!o.plot.empty()) std::cout << "\nallocation map written to " << o.plot << "\n";
+    if (!o.plot.empty())
+      std::cout << "\nallocation map and regret over time written to " << o.plot << "\n";
   }
   return kOk;
 }
@@ -100,7 +101,9 @@ Action add_simulate(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "Seed (default: the scenario's)");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of a table");
-  cmd->add_option("--plot", o->plot, "Write the allocation map of run 1 to this SVG file");
+  cmd->add_option(
+      "--plot", o->plot,
+      "Write the allocation map of run 1 and each method's regret over time to this SVG file");
   cmd->add_option(
       "--plot-capacity", o->plot_capacity,
       "With time: write run 1's workload and fatigue of each person (true and "

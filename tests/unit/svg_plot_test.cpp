@@ -142,6 +142,36 @@ TEST(SvgAllocationMaps, DrawsOnePanelPerMethod) {
   }
 }
 
+// Regret over time: a line and a band per method; the scale follows the methods other than
+// random, which is cut at the frame and said to be off scale.
+TEST(SvgRegret, DrawsEachMethodsMeanAndBandOnTheScaleOfTheNonRandomOnes) {
+  SimulationResult result;
+  auto method = [](const char* name, MethodKind kind, double per_task) {
+    MethodResult m;
+    m.name = name;
+    m.kind = kind;
+    for (int run = 0; run < 3; ++run) {
+      RunMetrics r;
+      for (int t = 1; t <= 50; ++t) r.cumulative_regret.push_back(per_task * t * (1 + 0.1 * run));
+      m.runs.push_back(r);
+    }
+    return m;
+  };
+  result.methods = {method("trust", MethodKind::Trust, 0.02),
+                    method("random", MethodKind::Random, 1.0),
+                    method("oracle", MethodKind::Oracle, 0.0)};
+  const std::string svg = regret_svg(result);
+  EXPECT_TRUE(starts_with(svg, "<svg"));
+  EXPECT_EQ(count(svg, "class=\"regret\""), 3u);
+  EXPECT_EQ(count(svg, "class=\"band\""), 3u);
+  EXPECT_NE(svg.find(">random (off scale)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">trust</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">2</text>"), std::string::npos) << "trust's 1.1 ± 0.1 on an axis to 2";
+  const std::string both = simulation_svg(two_agent_scenario(), result);
+  EXPECT_EQ(count(both, "class=\"panel\""), 3u);
+  EXPECT_EQ(count(both, "class=\"regret\""), 3u);
+}
+
 TEST(SvgConvergence, DrawsBothBoundsAndTheTruthPerDimension) {
   const std::string svg = convergence_svg(convergence_result(150));
   EXPECT_TRUE(starts_with(svg, "<svg"));

@@ -126,8 +126,8 @@ double value_of_trial(const CapabilityPosterior& p, const Vector& x,
   CapabilityPosterior after_success = p, after_failure = p;
   after_success.observe(x, true);
   after_failure.observe(x, false);
-  const double gain = success * value(after_success) + (1.0 - success) * value(after_failure) -
-                      value(p);
+  const double gain =
+      success * value(after_success) + (1.0 - success) * value(after_failure) - value(p);
   return std::max(0.0, gain);
 }
 

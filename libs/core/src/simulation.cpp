@@ -122,6 +122,7 @@ class MethodRun {
     earned_ += (success ? rs : rf) - cost;
     maximum_ += rs - cost;
     regret_ += best_e - (discarded ? rf - cost : true_e[chosen]);
+    metrics_.cumulative_regret.push_back(regret_);
     ++metrics_.tasks[chosen];
     if (success) {
       ++metrics_.successes[chosen];

@@ -1,5 +1,7 @@
 #include "trustalloc/report/svg_plot.hpp"
 
+#include "trustalloc/core/statistics.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -521,6 +523,105 @@ std::string allocation_maps_svg(const Scenario& scenario, const SimulationResult
   }
   const auto panels = static_cast<double>(std::max<std::size_t>(result.methods.size(), 1));
   return document(panels * kMapWidth, kMapHeight, body);
+}
+
+namespace {
+
+constexpr double kRegretLeft = 70, kRegretTop = 50, kRegretPlotWidth = 520, kRegretPlotHeight = 300,
+                 kRegretWidth = 820, kRegretHeight = 410;
+
+// Per task: the mean and sd over the runs of a method's cumulative regret.
+void regret_moments(const MethodResult& m, std::vector<double>& mean, std::vector<double>& sd) {
+  std::size_t tasks = 0;
+  for (const auto& run : m.runs) tasks = std::max(tasks, run.cumulative_regret.size());
+  mean.assign(tasks, 0.0);
+  sd.assign(tasks, 0.0);
+  for (std::size_t t = 0; t < tasks; ++t) {
+    std::vector<double> v;
+    for (const auto& run : m.runs) {
+      if (t < run.cumulative_regret.size()) v.push_back(run.cumulative_regret[t]);
+    }
+    const Summary s = summarize(v);
+    mean[t] = s.mean;
+    sd[t] = v.size() > 1 ? s.sd : 0.0;
+  }
+}
+
+// A "nice" axis maximum: 1, 2 or 5 × 10^k at or above x.
+double nice_ceiling(double x) {
+  if (!(x > 0)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(x)));
+  for (double step : {1.0, 2.0, 5.0, 10.0}) {
+    if (step * p >= x) return step * p;
+  }
+  return 10.0 * p;
+}
+
+std::string regret_panel(const SimulationResult& result, double top) {
+  std::vector<std::vector<double>> means(result.methods.size()), sds(result.methods.size());
+  std::size_t tasks = 1;
+  double top_value = 0;
+  for (std::size_t m = 0; m < result.methods.size(); ++m) {
+    regret_moments(result.methods[m], means[m], sds[m]);
+    tasks = std::max(tasks, means[m].size());
+    if (result.methods[m].kind == MethodKind::Random || means[m].empty()) continue;
+    for (std::size_t t = 0; t < means[m].size(); ++t)
+      top_value = std::max(top_value, means[m][t] + sds[m][t]);
+  }
+  const double y_max = nice_ceiling(top_value);
+  const Frame f{kRegretLeft, top + kRegretTop, kRegretPlotWidth, kRegretPlotHeight};
+  std::string body = text(f.px(0.5), top + 28, "Regret over the tasks of a run (mean, ±1 sd)",
+                          "text-anchor=\"middle\" font-size=\"13\"");
+  std::vector<Tick> x_ticks, y_ticks;
+  for (int i = 0; i <= 5; ++i) {
+    x_ticks.push_back({i / 5.0, fmt::format("{:g}", std::round(i * tasks / 5.0))});
+    y_ticks.push_back({i / 5.0, fmt::format("{:g}", i * y_max / 5.0)});
+  }
+  body += axes(f, x_ticks, y_ticks, "tasks", "cumulative regret", 46);
+  std::string legend = "<g class=\"legend\">\n";
+  for (std::size_t m = 0; m < result.methods.size(); ++m) {
+    const auto& mean = means[m];
+    const auto& sd = sds[m];
+    const char* colour = kPalette[m % std::size(kPalette)];
+    auto x_of = [&](std::size_t t) { return f.px((t + 1.0) / static_cast<double>(tasks)); };
+    std::string upper, lower, centre;
+    for (std::size_t t = 0; t < mean.size(); ++t) {
+      upper += fmt::format("{:.1f},{:.1f} ", x_of(t), f.py((mean[t] + sd[t]) / y_max));
+      centre += fmt::format("{:.1f},{:.1f} ", x_of(t), f.py(mean[t] / y_max));
+    }
+    for (std::size_t t = mean.size(); t-- > 0;)
+      lower += fmt::format("{:.1f},{:.1f} ", x_of(t), f.py((mean[t] - sd[t]) / y_max));
+    body += fmt::format(
+        "<polygon class=\"band\" points=\"{}{}\" fill=\"{}\" fill-opacity=\"0.15\" "
+        "stroke=\"none\"/>\n",
+        upper, lower, colour);
+    body += fmt::format(
+        "<polyline class=\"regret\" points=\"{}\" fill=\"none\" stroke=\"{}\" "
+        "stroke-width=\"1.5\"/>\n",
+        centre, colour);
+    const double ly = f.top + 6 + static_cast<double>(m) * kLegendRow;
+    const double lx = f.left + f.width + 24;
+    const bool off = !mean.empty() && mean.back() > y_max;
+    legend += line(lx, ly, lx + 18, ly, colour, "stroke-width=\"2\"");
+    legend += text(lx + 24, ly + 4, result.methods[m].name + (off ? " (off scale)" : ""));
+  }
+  return body + legend + "</g>\n";
+}
+
+}  // namespace
+
+std::string regret_svg(const SimulationResult& result) {
+  return document(kRegretWidth, kRegretHeight, regret_panel(result, 0));
+}
+
+std::string simulation_svg(const Scenario& scenario, const SimulationResult& result) {
+  std::string body;
+  for (std::size_t m = 0; m < result.methods.size(); ++m) {
+    body += allocation_panel(scenario, result.methods[m], static_cast<double>(m) * kMapWidth);
+  }
+  body += regret_panel(result, kMapHeight);
+  const auto panels = static_cast<double>(std::max<std::size_t>(result.methods.size(), 1));
+  return document(std::max(panels * kMapWidth, kRegretWidth), kMapHeight + kRegretHeight, body);
 }
 
 std::string convergence_svg(const ConvergenceResult& result) {

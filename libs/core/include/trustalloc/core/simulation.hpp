@@ -31,6 +31,7 @@ struct RunMetrics {
   double regret = 0;             ///< Σ (best true E − true E of the choice), absolute
   std::vector<int> tasks;        ///< per agent: tasks given or discarded onto it
   std::vector<int> successes;    ///< per agent: successes
+  std::vector<double> cumulative_regret;  ///< regret after each task (the last is `regret`)
 };
 
 /// The metrics reported for every method, in this order.

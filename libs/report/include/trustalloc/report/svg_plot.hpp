@@ -19,6 +19,15 @@ std::string allocation_map_svg(const Scenario& scenario, const MethodResult& met
 /// Several allocation maps side by side, one panel per method.
 std::string allocation_maps_svg(const Scenario& scenario, const SimulationResult& result);
 
+/// Each method's cumulative regret over the tasks of a run: the mean over the runs as a line, one
+/// standard deviation either side as a band, in the method's colour. The axis reaches the largest
+/// mean + sd of the methods other than `random`; a method past it is cut at the frame and marked
+/// "(off scale)" in the legend.
+std::string regret_svg(const SimulationResult& result);
+
+/// `simulate --plot`: the allocation maps above the regret over time.
+std::string simulation_svg(const Scenario& scenario, const SimulationResult& result);
+
 /// Bound convergence (Figure 1 of [AIHRI]): per dimension, ℓ and u against the number of
 /// observed tasks (log-scaled axis), with the true capability as a dashed line.
 std::string convergence_svg(const ConvergenceResult& result);
