@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -122,6 +123,33 @@ TEST(Simulate, ABadScenarioExitsTwoAndWritesNothing) {
   EXPECT_NE(r.err.find(bad + ":4:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("outcome.eta"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(plot));
+}
+
+// A secured team without its credentials: `team run` says so, and how to make them, before it
+// starts anything.
+TEST(TeamRun, ASecuredTeamWithoutCredentialsExitsTwoBeforeStartingAnything) {
+  const fs::path dir = temp_dir() / "no-credentials";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(scenario("secure.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml = yaml.substr(0, yaml.find("\nsecurity:")) +
+         "\nsecurity:\n  credentials: " + (dir / "credentials").string() + "\n";
+  const fs::path file = dir / "secure.yaml";
+  std::ofstream(file) << yaml;
+  const fs::path summary = dir / "summary.json";
+  const Result r = trustalloc("team run --scenario " + file.string() + " --domain 216 --summary " +
+                              summary.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("security.credentials"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trustalloc security init --team " + file.string() + " --out " +
+                       (dir / "credentials").string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  EXPECT_FALSE(fs::exists(dir / "summary-logs")) << "nothing was started";
 }
 
 TEST(Simulate, AMissingScenarioIsAUsageError) {

@@ -52,6 +52,31 @@ void check_faults(const TeamRunOptions& o, const Deployment& deployment) {
   }
 }
 
+// A secured team's credentials, before anything starts: the directory `trustalloc security init`
+// writes, with one subdirectory per agent.
+void check_credentials(const TeamRunOptions& o, const Deployment& deployment,
+                       const Scenario& scenario) {
+  const std::string dir = deployment.credentials();
+  if (dir.empty()) return;
+  std::string missing;
+  if (!fs::is_directory(dir)) {
+    missing = dir;
+  } else {
+    for (const auto& a : scenario.agents) {
+      if (!fs::is_directory(fs::path(dir) / a.id)) {
+        missing = (fs::path(dir) / a.id).string();
+        break;
+      }
+    }
+  }
+  if (missing.empty()) return;
+  throw config::ConfigError(o.scenario, 0, 0, "security.credentials",
+                            "the team's credentials (make them with `trustalloc security init "
+                            "--team " +
+                                o.scenario + " --out " + dir + "`)",
+                            "no directory " + missing);
+}
+
 // One run of `team run`, in the order run_team calls its phases.
 class TeamRunner {
  public:
@@ -61,6 +86,7 @@ class TeamRunner {
         scenario_(file_.scenario),
         deployment_(file_.deployment) {
     check_faults(o_, deployment_);
+    check_credentials(o_, deployment_, scenario_);
     standby_ =
         scenario_.team.standby_coordinator ||
         std::any_of(deployment_.faults.begin(), deployment_.faults.end(),
