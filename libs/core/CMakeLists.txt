@@ -9,6 +9,7 @@ add_library(trustalloc_core
   src/capability_posterior.cpp
   src/capacity_filter.cpp
   src/execution_queue.cpp
+  src/exploration.cpp
   src/coordination.cpp
   src/convergence.cpp
   src/messages.cpp

@@ -99,11 +99,14 @@ TEST_P(SameAsSimulate, AssignmentsMatchTheCentralSimulatorTaskForTask) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BothProtocols, SameAsSimulate,
+INSTANTIATE_TEST_SUITE_P(BothProtocolsAndExploring, SameAsSimulate,
                          ::testing::Values(std::pair{"team-artificial.yaml", 122},
-                                           std::pair{"team-artificial-ask.yaml", 123}),
+                                           std::pair{"team-artificial-ask.yaml", 123},
+                                           std::pair{"team-exploring.yaml", 218}),
                          [](const auto& p) {
-                           return std::string(p.param.second == 122 ? "predict" : "ask");
+                           return std::string(p.param.second == 122   ? "predict"
+                                              : p.param.second == 123 ? "ask"
+                                                                      : "exploring");
                          });
 
 // Humans (natural trust) and robots (artificial trust) disagree; they negotiate over DDS as the

@@ -45,25 +45,35 @@ AgentIndex decide_task_one(Coordination& c, const Scenario& s, Coordination::Out
 
 }  // namespace
 
+// Greedy, and exploring as the simulator does (docs/model.md, "Exploration": the coordinator
+// draws on the simulator's stream of run 0 of the scenario's seed).
 TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
-  for (Protocol protocol : {Protocol::Predict, Protocol::Ask}) {
-    Scenario s = default_team();
-    s.team.humans_use_natural_trust = false;  // everyone judges as the central allocator does
-    s.team.protocol = protocol;
-    s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
-    test::InMemoryTeam team(s, 11);
-    team.run();
-    const SimulationResult central = simulate(s, 1, 11);
-    const auto& expected = central.methods[0].first_run;
-    ASSERT_EQ(team.decisions.size(), expected.size());
-    for (std::size_t t = 0; t < expected.size(); ++t) {
-      ASSERT_EQ(team.decisions[t].task_id, t);
-      ASSERT_EQ(team.decisions[t].assignee, expected[t].agent) << "task " << t;
-      EXPECT_TRUE(team.decisions[t].agreed);
+  std::map<ExplorationRule, std::vector<AgentIndex>> assignees;
+  for (auto rule : {ExplorationRule::None, ExplorationRule::Thompson, ExplorationRule::Voi})
+    for (Protocol protocol : {Protocol::Predict, Protocol::Ask}) {
+      SCOPED_TRACE(static_cast<int>(rule));
+      Scenario s = default_team();
+      s.team.humans_use_natural_trust = false;  // everyone judges as the central allocator does
+      s.team.protocol = protocol;
+      s.exploration.rule = rule;
+      s.seed = 11;
+      s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
+      test::InMemoryTeam team(s, 11);
+      team.run();
+      const SimulationResult central = simulate(s, 1, 11);
+      const auto& expected = central.methods[0].first_run;
+      ASSERT_EQ(team.decisions.size(), expected.size());
+      for (std::size_t t = 0; t < expected.size(); ++t) {
+        ASSERT_EQ(team.decisions[t].task_id, t);
+        ASSERT_EQ(team.decisions[t].assignee, expected[t].agent) << "task " << t;
+        EXPECT_TRUE(team.decisions[t].agreed);
+        if (protocol == Protocol::Predict) assignees[rule].push_back(expected[t].agent);
+      }
+      EXPECT_EQ(team.coordinator.counters().tasks_completed, expected.size());
+      EXPECT_EQ(team.coordinator.counters().disagreements, 0u);
     }
-    EXPECT_EQ(team.coordinator.counters().tasks_completed, expected.size());
-    EXPECT_EQ(team.coordinator.counters().disagreements, 0u);
-  }
+  EXPECT_NE(assignees[ExplorationRule::Thompson], assignees[ExplorationRule::None]);
+  EXPECT_NE(assignees[ExplorationRule::Voi], assignees[ExplorationRule::None]);
 }
 
 // What the team did: the assignee of each task, and how many it missed.

@@ -1,6 +1,7 @@
 #include "trustalloc/core/coordination.hpp"
 
 #include "trustalloc/core/allocation.hpp"
+#include "trustalloc/core/simulation.hpp"
 #include "trustalloc/core/team_beliefs.hpp"
 
 #include <algorithm>
@@ -42,7 +43,18 @@ Coordination::Coordination(const Scenario& scenario, Role role)
   }
   if (scenario.time) {
     for (AgentIndex a = 0; a < scenario.agents.size(); ++a) work_.emplace_back(scenario, a);
+  } else if (scenario.exploration.rule != ExplorationRule::None) {
+    explorer_.emplace(scenario, scenario.exploration.rule, exploration_seed(scenario.seed, 0));
   }
+}
+
+std::vector<double> Coordination::explored(const LedgerEntry& e) {
+  std::vector<double> rewards(scenario_.agents.size(), 0.0);
+  if (!explorer_) return rewards;
+  explorer_->adjust(e.requirements, rewards, [&](std::size_t a, const Vector& x) {
+    return trust_of(scenario_.agents[a].model, scenario_.agents[a].belief, x);
+  });
+  return rewards;
 }
 
 std::vector<Forecast> Coordination::forecasts(const LedgerEntry& e) const {
@@ -146,6 +158,8 @@ std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double
   if (outcome.missed) {
     e.missed = true;
     ++counters_.missed;
+  } else if (explorer_) {
+    explorer_->observe(e.assignee, e.requirements, outcome.success);
   }
   finish(outcome.task_id, outcome.success && !outcome.missed, out);
   advance(now, out);
@@ -321,6 +335,7 @@ void Coordination::decided(std::uint64_t task_id, AgentIndex assignee, bool agre
   e.decided_at = now;
   e.sequence = sequence;
   if (!work_.empty()) work_[assignee].assigned(task_id, e.requirements, e.arrival);
+  if (explorer_) explorer_->decided();
   ++assigned_[assignee];
   ++in_flight_;
   in_flight_tasks_.insert(task_id);
@@ -448,6 +463,8 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
   if (std::find(voters.begin(), voters.end(), true) == voters.end()) voters.assign(n, true);
   // With time: where each agent's queue leaves the task, and the capacity its person reported.
   const std::vector<Forecast> work = forecasts(e);
+  // Exploring (docs/model.md): the rule's E of each learned agent, the same for every voter.
+  const std::vector<double> exploring = explored(e);
   for (AgentIndex a = 0; a < n; ++a) {
     if (!voters[a]) continue;
     Preference p;
@@ -459,6 +476,7 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
                           assigned_, work);
       ++counters_.predicted;
     }
+    if (explorer_) explore_view(exploring, p);
     if (!first) first = p.preferred;
     agreed = agreed && p.preferred == *first && voters[p.preferred];
     preferred[a] = p.preferred;
@@ -501,6 +519,15 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
            false, now, out);
   }
   return true;
+}
+
+void Coordination::explore_view(const std::vector<double>& exploring, Preference& p) const {
+  std::vector<Candidate> candidates(scenario_.agents.size());
+  for (AgentIndex b = 0; b < candidates.size(); ++b) {
+    if (explorer_->learned(b)) p.expected_rewards[b] = exploring[b];
+    candidates[b] = {p.expected_rewards[b], assigned_[b], scenario_.agents[b].kind};
+  }
+  p.preferred = allocate(candidates, scenario_.tolerance).agent;
 }
 
 void split_parties(const std::vector<std::vector<double>>& views,

@@ -1,11 +1,12 @@
 #include "trustalloc/core/simulation.hpp"
 
 #include "trustalloc/core/allocation.hpp"
-#include "trustalloc/core/capability_posterior.hpp"
+#include "trustalloc/core/exploration.hpp"
 #include "trustalloc/core/peer_learners.hpp"
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace trustalloc {
 namespace {
@@ -49,16 +50,11 @@ class MethodRun {
       logistic_.emplace_back(scenario.dimensions);
     }
     beta_.resize(n);
-    if (method.kind == MethodKind::Trust)
-      exploration_ = method.exploration.value_or(scenario.exploration.rule);
-    if (exploration_ != ExplorationRule::None) {
-      const ExplorationSpec& x = scenario.exploration;
-      for (std::size_t a = 0; a < n; ++a) {
-        const AgentSpec& agent = scenario.agents[a];
-        posteriors_.emplace_back(agent.belief, agent.model.bins, x.cells, x.eta);
-      }
-      tasks_left_ = x.horizon > 0 ? x.horizon : scenario.tasks_per_run;
-    }
+    const ExplorationRule rule = method.kind == MethodKind::Trust
+                                     ? method.exploration.value_or(scenario.exploration.rule)
+                                     : ExplorationRule::None;
+    if (rule != ExplorationRule::None)
+      explorer_.emplace(scenario, rule, stream_seed(seed, run, kRandomMethod));
   }
 
   // Allocates one task whose true success probabilities and true E are given, and whose
@@ -72,8 +68,10 @@ class MethodRun {
     bool discarded = false;
     switch (method_.kind) {
       case MethodKind::Trust:
-        if (exploration_ != ExplorationRule::None) {
-          explore(task, rs, rf);
+        if (explorer_) {
+          expected_rewards(scenario_, models_, task, e_);
+          explorer_->adjust(task, e_,
+                            [&](std::size_t a, const Vector& t) { return models_[a].trust(t); });
           chosen = choose(e_);
           break;
         }
@@ -133,14 +131,14 @@ class MethodRun {
       ++candidates_[chosen].assigned;
       models_[chosen].observe(task, success);
       if (learned_[chosen]) {
-        if (!posteriors_.empty()) posteriors_[chosen].observe(task, success);
+        if (explorer_) explorer_->observe(chosen, task, success);
         beta_[chosen].observe(success);
         if (method_.kind == MethodKind::Logistic || method_.kind == MethodKind::LogisticTs)
           logistic_[chosen].observe(task, success);
       }
     }
     ++count_;
-    --tasks_left_;
+    if (explorer_) explorer_->decided();
     if (record) *record = {task, chosen, success, discarded};
   }
 
@@ -173,58 +171,6 @@ class MethodRun {
   }
 
  private:
-  // E per agent for an exploring trust method (docs/model.md, "Exploration"): Thompson sampling
-  // judges each learned agent at one draw of its capability; value of information judges it by
-  // its posterior's predictive and adds what trying it on this task is worth over the tasks left.
-  void explore(const Vector& task, double rs, double rf) {
-    const std::size_t n = scenario_.agents.size();
-    expected_rewards(scenario_, models_, task, e_);
-    if (exploration_ == ExplorationRule::Thompson) {
-      for (std::size_t a = 0; a < n; ++a) {
-        if (!learned_[a]) continue;
-        const double tau = posteriors_[a].likelihood(posteriors_[a].sample(random_), task);
-        e_[a] = expected_total_reward(tau, rs, rf, scenario_.agents[a].cost(task));
-      }
-      return;
-    }
-    // The future: the latest tasks seen (this one included), each worth tasks_left / |future|.
-    if (seen_.size() < static_cast<std::size_t>(scenario_.exploration.future)) {
-      seen_.push_back(task);
-    } else {
-      seen_[seen_next_] = task;
-      seen_next_ = (seen_next_ + 1) % seen_.size();
-    }
-    auto reward = [&](std::size_t a, const Vector& x, double q) {
-      return expected_total_reward(q, scenario_.reward.success(x), scenario_.reward.failure(x),
-                                   scenario_.agents[a].cost(x));
-    };
-    std::vector<std::vector<double>> now(n, std::vector<double>(seen_.size()));
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t k = 0; k < seen_.size(); ++k) {
-        const double q =
-            learned_[a] ? posteriors_[a].predictive(seen_[k]) : models_[a].trust(seen_[k]);
-        now[a][k] = reward(a, seen_[k], q);
-      }
-    }
-    // The E of now and of the future under the same model: a learned agent's posterior.
-    for (std::size_t a = 0; a < n; ++a) {
-      if (learned_[a]) e_[a] = reward(a, task, posteriors_[a].predictive(task));
-    }
-    const double weight = std::max(0, tasks_left_ - 1) / static_cast<double>(seen_.size());
-    std::vector<double> others(seen_.size());
-    for (std::size_t a = 0; a < n; ++a) {
-      if (!learned_[a]) continue;
-      for (std::size_t k = 0; k < seen_.size(); ++k) {
-        others[k] = -std::numeric_limits<double>::infinity();
-        for (std::size_t b = 0; b < n; ++b) {
-          if (b != a) others[k] = std::max(others[k], now[b][k]);
-        }
-      }
-      e_[a] += weight * value_of_trial(posteriors_[a], task, seen_, others,
-                                       [&](const Vector& x, double q) { return reward(a, x, q); });
-    }
-  }
-
   // E per agent as a peer method sees it: its own estimate for the agents the scenario learns,
   // the scenario's belief for the others.
   void peer_rewards(const Vector& task, double rs, double rf) {
@@ -259,11 +205,7 @@ class MethodRun {
   std::vector<bool> learned_;  // the scenario learns this agent (its update rule is not none)
   std::vector<BetaReputation> beta_;
   std::vector<LogisticLearner> logistic_;
-  ExplorationRule exploration_ = ExplorationRule::None;
-  std::vector<CapabilityPosterior> posteriors_;  // exploring: per agent
-  std::vector<Vector> seen_;                     // Voi: the latest tasks (a ring)
-  std::size_t seen_next_ = 0;
-  int tasks_left_ = 0;
+  std::optional<Explorer> explorer_;  // an exploring trust method
   std::vector<Candidate> candidates_;
   std::vector<int> executed_;
   std::vector<double> e_;
@@ -276,6 +218,10 @@ class MethodRun {
 
 std::uint64_t task_stream_seed(std::uint64_t seed, int run) {
   return stream_seed(seed, run, kTasks);
+}
+
+std::uint64_t exploration_seed(std::uint64_t seed, int run) {
+  return stream_seed(seed, run, kRandomMethod);
 }
 
 double outcome_draw(std::uint64_t seed, int run, std::uint64_t index) {

@@ -9,6 +9,7 @@
 ///   c.on_task(request, now, out);        // and on_snapshot / on_preference / on_outcome / on_tick
 ///   for (auto& a : out.assignments) publish(a);
 
+#include "trustalloc/core/exploration.hpp"
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
@@ -221,6 +222,10 @@ class Coordination {
   std::optional<Rejection> reject(Rejection r);
   /// With time and a capacity-aware team: each agent's forecast for task `e` (else empty).
   std::vector<Forecast> forecasts(const LedgerEntry& e) const;
+  /// Exploring: the rule's E of each learned agent for task `e` (drawn once per task).
+  std::vector<double> explored(const LedgerEntry& e);
+  /// A voter's view with the learned agents' E replaced by `exploring`, and its choice again.
+  void explore_view(const std::vector<double>& exploring, Preference& p) const;
 
   const Scenario& scenario_;
   Role role_;
@@ -230,8 +235,9 @@ class Coordination {
   std::vector<std::uint64_t> order_;
   std::deque<std::uint64_t> queue_;
   std::vector<BeliefSnapshot> mirror_;
-  std::vector<bool> gap_;       // per agent: a delta did not follow what mirror_ holds
-  std::vector<WorkView> work_;  // with time, per agent: its queue and capacity as known here
+  std::vector<bool> gap_;             // per agent: a delta did not follow what mirror_ holds
+  std::vector<WorkView> work_;        // with time, per agent: its queue and capacity as known here
+  std::optional<Explorer> explorer_;  // allocation.exploration (a scenario without time)
   std::vector<int> assigned_;
   // Preferences received for the task being decided, per agent.
   std::vector<std::optional<Preference>> answers_;

@@ -78,6 +78,9 @@ struct SimulationResult {
 
 /// The seed of run `run`'s task stream: TaskGenerator::next with Rng(task_stream_seed(...)).
 std::uint64_t task_stream_seed(std::uint64_t seed, int run);
+/// The seed of an exploring rule's draws in run `run` (Explorer): the team's coordinator
+/// explores on the simulator's draws of run 0.
+std::uint64_t exploration_seed(std::uint64_t seed, int run);
 /// The uniform draw in [0,1) that decides the outcome of the `index`-th task of run `run`,
 /// whoever executes it: a simulated trust-agent draws the same outcome as `simulate`.
 double outcome_draw(std::uint64_t seed, int run, std::uint64_t index);

@@ -1,0 +1,55 @@
+#pragma once
+/// The exploring allocation rules (docs/model.md, "Exploration") as one piece: `simulate`'s trust
+/// methods and the team's coordinator run the same code on the same draws, so that a team
+/// explores as the simulator does. It holds a capability posterior per agent the scenario learns
+/// (an update rule other than none) and replaces those agents' E before the choice: Thompson
+/// sampling judges each at one draw of its capability; value of information judges it by its
+/// posterior's predictive plus what trying it on this task is worth over the tasks left.
+///
+/// Usage:
+///   Explorer x(scenario, ExplorationRule::Thompson, exploration_seed(seed, run));
+///   x.adjust(task, e, [&](std::size_t a, const Vector& t) { return trust_in(a, t); });
+///   ... allocate on e ...;  x.decided();  x.observe(chosen, task, success);
+
+#include "trustalloc/core/capability_posterior.hpp"
+#include "trustalloc/core/random.hpp"
+#include "trustalloc/core/scenario.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace trustalloc {
+
+class Explorer {
+ public:
+  /// `scenario` is referenced and must outlive this; `seed` fixes Thompson sampling's draws.
+  Explorer(const Scenario& scenario, ExplorationRule rule, std::uint64_t seed);
+
+  ExplorationRule rule() const { return rule_; }
+  bool learned(std::size_t agent) const { return learned_[agent]; }
+  /// Writes the rule's E of each learned agent for `task` into `e` (one per agent; the others
+  /// keep theirs). `trust(a, x)`: today's trust in a known agent a on task x (for the future
+  /// tasks the value of information looks at).
+  void adjust(const Vector& task, std::vector<double>& e,
+              const std::function<double(std::size_t, const Vector&)>& trust);
+  /// A task was decided: one fewer left.
+  void decided() { --tasks_left_; }
+  /// Agent `agent`'s outcome on `task` (ignored for an agent the scenario does not learn).
+  void observe(std::size_t agent, const Vector& task, bool success);
+
+ private:
+  double reward(std::size_t agent, const Vector& task, double q) const;
+  void value_of_information(const Vector& task, std::vector<double>& e,
+                            const std::function<double(std::size_t, const Vector&)>& trust);
+
+  const Scenario& scenario_;
+  ExplorationRule rule_;
+  Rng rng_;
+  std::vector<bool> learned_;
+  std::vector<CapabilityPosterior> posteriors_;  // per agent
+  std::vector<Vector> seen_;                     // the latest tasks (a ring)
+  std::size_t seen_next_ = 0;
+  int tasks_left_ = 0;
+};
+
+}  // namespace trustalloc
