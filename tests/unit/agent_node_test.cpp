@@ -332,6 +332,39 @@ TEST_F(AgentNodeTest, WithTimeExecutesFromAQueueOnTheScaledClock) {
   EXPECT_EQ(n.next_work_in(200.0), std::numeric_limits<double>::infinity()) << "nothing left";
 }
 
+// A task given to another agent while it waited in this one's queue (this agent was cut off, say)
+// takes none of its time: it leaves the queue, the next one starts when the running one ends.
+TEST_F(AgentNodeTest, WithTimeATaskReallocatedWhileQueuedLeavesTheQueue) {
+  OnShift shift;
+  shift.clock = 100.0;
+  const AgentIndex robot = shift.scenario.agent_index("robot");
+  const AgentIndex human = shift.scenario.agent_index("human");
+  auto node = shift.node("robot", port);
+  node::AgentNode& n = *node;
+  introduce(n);
+  auto task = [&](std::uint64_t id, AgentIndex to, std::uint64_t sequence) {
+    Assignment a;
+    a.task_id = id;
+    a.assignee = to;
+    a.requirements = test::make_task({0.5, 0.5});
+    a.sequence_number = sequence;
+    return a;
+  };
+  const double d = 0.2 + 0.6 * 0.5;  // the robot's duration: minutes at 60×, so seconds
+  n.on_direct_assignment(task(1, robot, 1));
+  n.on_direct_assignment(task(2, robot, 2));
+  n.on_direct_assignment(task(3, robot, 3));
+  n.after_inputs();
+  n.tick(100.0);                           // task 1 runs, 2 and 3 wait
+  n.on_result({task(2, human, 4), true});  // task 2 went to the person, who did it
+  n.tick(100.0 + d);
+  EXPECT_EQ(port.published_tasks(), std::vector<std::uint64_t>({1}));
+  EXPECT_NEAR(n.next_work_in(100.0 + d), d, 1e-9) << "task 3 runs next, not task 2";
+  n.tick(100.0 + 2 * d);
+  EXPECT_EQ(port.published_tasks(), std::vector<std::uint64_t>({1, 3}));
+  EXPECT_EQ(n.logic().executed(), 2u);
+}
+
 // A person over a shift estimates their own fatigue (their capacity filter) and says it in their
 // status, with their workload; it follows their work: up after a task, as the filter says.
 TEST_F(AgentNodeTest, APersonOverAShiftPublishesTheirWorkloadAndEstimatedFatigue) {

@@ -34,6 +34,14 @@ void ExecutionQueue::push(QueuedTask task) {
   queue_.push_back(std::move(task));
 }
 
+bool ExecutionQueue::remove(std::uint64_t task) {
+  const auto it = std::find_if(queue_.begin(), queue_.end(),
+                               [&](const QueuedTask& q) { return q.task == task; });
+  if (it == queue_.end()) return false;
+  queue_.erase(it);
+  return true;
+}
+
 double ExecutionQueue::nominal(const Vector& requirements) const {
   return nominal_duration(scenario_, agent_, requirements);
 }

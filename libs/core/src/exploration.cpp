@@ -35,8 +35,9 @@ void Explorer::adjust(const Vector& task, std::vector<double>& e,
   }
 }
 
-void Explorer::value_of_information(const Vector& task, std::vector<double>& e,
-                                    const std::function<double(std::size_t, const Vector&)>& trust) {
+void Explorer::value_of_information(
+    const Vector& task, std::vector<double>& e,
+    const std::function<double(std::size_t, const Vector&)>& trust) {
   const std::size_t n = learned_.size();
   // The future: the latest tasks seen (this one included), each worth tasks_left / |future|.
   if (seen_.size() < static_cast<std::size_t>(scenario_.exploration.future)) {

@@ -77,6 +77,16 @@ void AgentNode::flush() {
   }
   const auto to_execute = std::move(out_.to_execute);
   out_.clear();
+  if (work_) {  // a task given to another while it waited here takes none of this agent's time
+    std::vector<std::uint64_t> released;
+    for (const QueuedTask& q : work_->queue().queue()) {
+      if (!agent_.holds(q.task)) released.push_back(q.task);
+    }
+    for (std::uint64_t id : released) {
+      work_->remove(id);
+      log_.info("task {} was reallocated while in the queue; taken out of it", id);
+    }
+  }
   const AgentSpec& me = scenario_.agents[self_];
   for (const auto& task : to_execute) {
     if (work_) {  // into the queue: done (or missed) as the shift goes by (tick)

@@ -34,6 +34,8 @@ class AgentWork {
             std::uint64_t reports);
 
   void push(QueuedTask task) { queue_.push(std::move(task)); }
+  /// ExecutionQueue::remove.
+  bool remove(std::uint64_t task) { return queue_.remove(task); }
   /// Everything up to minute `t`, in order: for each event the filter's update first (`belief`:
   /// what is believed of the person's capability, for the outcome's likelihood), then `on_event`.
   void advance(double t, const TrusteeModel& belief, const EventFn& on_event);

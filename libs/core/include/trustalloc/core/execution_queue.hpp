@@ -72,6 +72,9 @@ class ExecutionQueue {
   ExecutionQueue(const Scenario& scenario, std::size_t agent, const PersonTraits& traits);
 
   void push(QueuedTask task);
+  /// Takes a task that waits in the queue out of it (the agent no longer holds it: it was given
+  /// to another); true when it was there. The running task runs on.
+  bool remove(std::uint64_t task);
   /// Everything that happens up to minute `t`: finishes, starts, misses, in order.
   std::vector<ExecutionEvent> advance(double t);
 
