@@ -288,6 +288,17 @@ struct OnShift {
     return std::make_unique<node::AgentNode>(scenario, scenario.agent_index(who), 1, port, quiet(),
                                              o);
   }
+  /// Task `id` (λ̄ = 0.5, 0.5) given to `to`, arrived at minute `arrival`.
+  static Assignment decision(std::uint64_t id, AgentIndex to, std::uint64_t sequence,
+                             double arrival) {
+    Assignment a;
+    a.task_id = id;
+    a.assignee = to;
+    a.requirements = test::make_task({0.5, 0.5});
+    a.sequence_number = sequence;
+    a.arrival = arrival;
+    return a;
+  }
 };
 
 // A scenario with time (the agent is a robot of the short shift): a task goes into the queue and
@@ -301,13 +312,7 @@ TEST_F(AgentNodeTest, WithTimeExecutesFromAQueueOnTheScaledClock) {
   node::AgentNode& n = *node;
   introduce(n);
   auto task = [&](std::uint64_t id, double arrival, std::uint64_t sequence) {
-    Assignment a;
-    a.task_id = id;
-    a.assignee = robot;
-    a.requirements = test::make_task({0.5, 0.5});
-    a.sequence_number = sequence;
-    a.arrival = arrival;
-    return a;
+    return OnShift::decision(id, robot, sequence, arrival);
   };
   const double d = 0.2 + 0.6 * 0.5;  // the robot's duration of that task: minutes, so seconds
   n.on_direct_assignment(task(1, 0.0, 1));  // arrives at the shift's minute 0 = clock 100 s
@@ -343,12 +348,7 @@ TEST_F(AgentNodeTest, WithTimeATaskReallocatedWhileQueuedLeavesTheQueue) {
   node::AgentNode& n = *node;
   introduce(n);
   auto task = [&](std::uint64_t id, AgentIndex to, std::uint64_t sequence) {
-    Assignment a;
-    a.task_id = id;
-    a.assignee = to;
-    a.requirements = test::make_task({0.5, 0.5});
-    a.sequence_number = sequence;
-    return a;
+    return OnShift::decision(id, to, sequence, 0.0);
   };
   const double d = 0.2 + 0.6 * 0.5;  // the robot's duration: minutes at 60×, so seconds
   n.on_direct_assignment(task(1, robot, 1));
