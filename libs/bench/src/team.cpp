@@ -71,6 +71,7 @@ Team start_team(const std::string& scenario_file, const Scenario& scenario, int 
                                   {"-i", "0", "-l", discovery_server.substr(0, colon), "-p",
                                    discovery_server.substr(colon + 1)},
                                   logs / "discovery-server.log"));
+    team.children.back().stop_signal = SIGINT;  // which makes it clean up /dev/shm
     common.insert(common.end(), {"--discovery-server", discovery_server});
   }
   if (!credentials.empty()) common.insert(common.end(), {"--security", credentials});

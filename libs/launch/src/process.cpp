@@ -71,10 +71,10 @@ double cpu_seconds(const Child& c) {
   return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-// SIGTERM, a grace period, then SIGKILL for whoever is left.
+// Each its stop signal (SIGTERM), a grace period, then SIGKILL for whoever is left.
 void stop_all(std::vector<Child>& children) {
   for (auto& c : children) {
-    if (!reap(c, false)) kill(c.pid, SIGTERM);
+    if (!reap(c, false)) kill(c.pid, c.stop_signal);
   }
   const auto deadline = Clock::now() + std::chrono::seconds(5);
   for (auto& c : children) {

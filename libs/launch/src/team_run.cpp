@@ -200,6 +200,7 @@ void TeamRunner::start() {
     children.push_back(launch("discovery-server", 0, "fast-discovery-server",
                               {"-i", "0", "-l", discovery_address_.substr(0, colon), "-p",
                                discovery_address_.substr(colon + 1)}));
+    children.back().stop_signal = SIGINT;  // which makes it clean up /dev/shm
   }
   // Every agent keeps its evidence in SQLite, so that one restarted after a kill resumes. A file
   // left by an earlier run would make this run start from what that one learned: removed.

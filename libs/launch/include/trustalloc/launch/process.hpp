@@ -4,6 +4,7 @@
 
 #include <sys/types.h>
 
+#include <csignal>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ struct Child {
   pid_t pid = -1;    ///< its process id
   int status = 0;    ///< waitpid status once exited
   bool exited = false;
+  /// What stop_all asks it to stop with: fast-discovery-server cleans its shared-memory files
+  /// in /dev/shm on SIGINT only (measured: SIGTERM leaves them).
+  int stop_signal = SIGTERM;
 };
 
 /// The directory of the running executable (the other binaries sit beside it).
