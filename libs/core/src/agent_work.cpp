@@ -32,17 +32,24 @@ void AgentWork::advance(double t, const TrusteeModel& belief, const EventFn& on_
   }
 }
 
+namespace {
+
+// What a person says of their capacity: workload u, their filter's F̂ and spread, in [0, 1].
+CapacityReport report_of(double u, const CapacityFilter& filter) {
+  return {std::clamp(u, 0.0, 1.0), std::clamp(filter.mean_f(), 0.0, 1.0),
+          std::clamp(filter.sd_f(), 0.0, 1.0)};
+}
+
+}  // namespace
+
 std::optional<CapacityReport> AgentWork::report_after(const ExecutionEvent& e) const {
   if (!filter_) return std::nullopt;
-  return CapacityReport{std::clamp(e.after.u, 0.0, 1.0), std::clamp(filter_->mean_f(), 0.0, 1.0),
-                        std::clamp(filter_->sd_f(), 0.0, 1.0)};
+  return report_of(e.after.u, *filter_);
 }
 
 std::optional<CapacityReport> AgentWork::report() const {
   if (!filter_) return std::nullopt;
-  return CapacityReport{std::clamp(queue_.state().u, 0.0, 1.0),
-                        std::clamp(filter_->mean_f(), 0.0, 1.0),
-                        std::clamp(filter_->sd_f(), 0.0, 1.0)};
+  return report_of(queue_.state().u, *filter_);
 }
 
 ObservedWork::ObservedWork(const Scenario& scenario, std::size_t agent, std::uint64_t filter_seed)
@@ -98,8 +105,7 @@ bool ObservedWork::report_due(double minute) const {
 }
 
 CapacityReport ObservedWork::report() const {
-  return {std::clamp(state_.u, 0.0, 1.0), std::clamp(filter_.mean_f(), 0.0, 1.0),
-          std::clamp(filter_.sd_f(), 0.0, 1.0)};
+  return report_of(state_.u, filter_);
 }
 
 }  // namespace trustalloc

@@ -114,7 +114,9 @@ class ShiftRun {
                          double& f_start);
   double rolled_fatigue(std::size_t a, double f, const PersonTraits& traits, double t,
                         double& start, double& u) const;
-  double expected_duration(std::size_t a, const Vector& task, double f) const;
+  double expected_duration(std::size_t a, const Vector& task, double f) const {
+    return trustalloc::expected_duration(scenario_, a, task, f);
+  }
   bool is_human(std::size_t a) const { return scenario_.agents[a].kind == AgentKind::Human; }
   /// The quarter of the shift in which minute `s` falls (after the shift: the last).
   int quarter(double s) const {
@@ -295,11 +297,6 @@ void ShiftRun::snapshot_beliefs() {
   }
 }
 
-double ShiftRun::expected_duration(std::size_t a, const Vector& task, double f) const {
-  const double d0 = nominal(a, task);
-  return is_human(a) ? expected_human_duration(time_.capacity, d0, f) : d0;
-}
-
 // Rolls a hypothesis (fatigue f at the agent's last event, `traits`) forward over what the agent
 // is doing and holds, with expected durations, to when it could start a task arriving at t.
 // Returns the fatigue then; `start` and `u` are that moment and the workload.
@@ -349,8 +346,9 @@ double ShiftRun::expected_reward(std::size_t a, const Vector& task, double t, do
   }
   if (r.view) {  // the coordinator's rule: the capacity its agents report, rolled forward
     const Forecast forecast = r.view->forecast(t);
-    u_start = forecast.mean().u;
-    f_start = forecast.mean().f;
+    const CapacityState mean = forecast.mean();
+    u_start = mean.u;
+    f_start = mean.f;
     return e_of(
         effective_trust(forecast, c, task, [&](const Vector& x) { return r.model->trust(x); }));
   }

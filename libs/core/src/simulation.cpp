@@ -47,7 +47,8 @@ class MethodRun {
       if (a < method.threshold_offset.size()) guess += method.threshold_offset[a];
       guesses_.push_back(std::move(guess));
       learned_.push_back(agent.model.update != UpdateRule::None);
-      logistic_.emplace_back(scenario.dimensions);
+      if (method.kind == MethodKind::Logistic || method.kind == MethodKind::LogisticTs)
+        logistic_.emplace_back(scenario.dimensions);
     }
     beta_.resize(n);
     const ExplorationRule rule = method.kind == MethodKind::Trust
@@ -133,8 +134,7 @@ class MethodRun {
       if (learned_[chosen]) {
         if (explorer_) explorer_->observe(chosen, task, success);
         beta_[chosen].observe(success);
-        if (method_.kind == MethodKind::Logistic || method_.kind == MethodKind::LogisticTs)
-          logistic_[chosen].observe(task, success);
+        if (!logistic_.empty()) logistic_[chosen].observe(task, success);
       }
     }
     ++count_;
@@ -204,8 +204,8 @@ class MethodRun {
   std::vector<Vector> guesses_;
   std::vector<bool> learned_;  // the scenario learns this agent (its update rule is not none)
   std::vector<BetaReputation> beta_;
-  std::vector<LogisticLearner> logistic_;
-  std::optional<Explorer> explorer_;  // an exploring trust method
+  std::vector<LogisticLearner> logistic_;  // per agent, for the logistic methods only
+  std::optional<Explorer> explorer_;       // an exploring trust method
   std::vector<Candidate> candidates_;
   std::vector<int> executed_;
   std::vector<double> e_;
