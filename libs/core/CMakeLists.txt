@@ -15,6 +15,8 @@ add_library(trustalloc_core
   src/messages.cpp
   src/natural_update.cpp
   src/negotiation.cpp
+  src/negotiation_mediator.cpp
+  src/negotiation_party.cpp
   src/negotiation_script.cpp
   src/outcome_bins.cpp
   src/outcome_model.cpp

@@ -1,5 +1,6 @@
-// `trustalloc negotiate --script FILE [--transport core|dds] [--json]`: runs a scripted
-// negotiation and checks its result against the script's expectation.
+// `trustalloc negotiate --script FILE [--transport core|dds|both] [--json]`: runs a scripted
+// negotiation and checks its result against the script's expectation (with `both`: on each
+// transport, and that the two transcripts are the same).
 #include "commands.hpp"
 
 #include "trustalloc/bench/dds_negotiation.hpp"
@@ -23,10 +24,18 @@ struct NegotiateOptions {
 
 int run_negotiate(const NegotiateOptions& o) {
   const negotiation::Script script = config::load_negotiation_script(o.script);
-  const negotiation::Transcript t = o.transport == "dds"
-                                        ? bench::run_script_over_dds(script, o.domain)
-                                        : negotiation::run_in_memory(script);
-  const auto diff = negotiation::differences(script, t);
+  const negotiation::Transcript t = o.transport == "core"
+                                        ? negotiation::run_in_memory(script)
+                                        : bench::run_script_over_dds(script, o.domain);
+  auto diff = negotiation::differences(script, t);
+  if (o.transport == "both") {
+    // The same inputs give the same transcript over DDS as in memory.
+    for (const auto& d : negotiation::differences(script, negotiation::run_in_memory(script)))
+      diff.push_back("core: " + d);
+    for (const auto& d :
+         negotiation::transcript_differences(script, negotiation::run_in_memory(script), t))
+      diff.push_back("transcripts differ (core | dds), " + d);
+  }
   std::vector<std::string> ids;
   for (const auto& a : script.agents) ids.push_back(a.id);
   if (o.json) {
@@ -65,9 +74,10 @@ Action add_negotiate(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option(
          "--transport", o->transport,
-         "core: every party in memory on a virtual clock; dds: each party its own DDS participant")
+         "core: every party in memory on a virtual clock; dds: each party its own DDS participant; "
+         "both: dds, and its transcript must be the same as core's")
       ->capture_default_str()
-      ->check(CLI::IsMember({"core", "dds"}));
+      ->check(CLI::IsMember({"core", "dds", "both"}));
   cmd->add_option("--domain", o->domain, "DDS domain id (dds transport)")
       ->capture_default_str()
       ->check(CLI::Range(0, 232));

@@ -213,7 +213,7 @@ TEST(Negotiate, PrintsTheRoundsTheTranscriptAndTheVerdict) {
   const Result r = trustalloc("negotiate --script " + negotiation_script("concede-after-k.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("round 3"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("concession → arm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("concession → rover"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("as expected"), std::string::npos) << r.out;
 }
 

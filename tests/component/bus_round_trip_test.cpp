@@ -141,7 +141,8 @@ struct RoundTrip<negotiation::Call> {
     c.positions = {{2, 0, {0.1, 0.4}, {3}},
                    {3, 3, {-0.5, 0.75}, {}}};  // utilities for alice, rover
     c.in_play = {0, 3};
-    c.silent_log_utility = {-2.5, -0.25};  // bob is no party: counted as agreeing
+    c.conflict = 3;
+    c.silent_gain = {{1, 0, -2.5}, {0, 1, 0.0}};  // bob is no party: counted as agreeing
     c.silent_members = {0, 1};
     c.evidence_round = true;
     c.assigned = {3, 0, 5, 1};
@@ -186,7 +187,7 @@ struct RoundTrip<negotiation::Transcript> {
                  {10.25, 1, 2, negotiation::Event::Proposal, 3, "opening"},
                  {10.5, 2, 1, negotiation::Event::Refusal, 1, "no longer a candidate"},
                  {10.75, 2, std::nullopt, negotiation::Event::Agreement, 3, "after 2 rounds"}};
-    t.result = negotiation::Result{33, 3, true, 2, "agreement"};
+    t.result = negotiation::Result{33, 3, true, 2, "agreement", 0};
     return t;
   }
 };

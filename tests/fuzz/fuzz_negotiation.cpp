@@ -35,6 +35,8 @@ struct Shadow {
   int max_rounds = 1;
   double start = 0, deadline = 0;
   std::vector<bool> party, active, available;
+  std::vector<bool> round_available;  // as the current round's call gave it
+  std::vector<bool> human;
   std::vector<std::optional<AgentIndex>> last;  // latest accepted proposal per member
   std::vector<std::set<AgentIndex>> given_up;   // conceded candidates per member
   std::size_t seen = 0;                         // transcript entries processed
@@ -50,18 +52,24 @@ struct Shadow {
   }
 };
 
+bool context_kind_human(const Shadow& s, AgentIndex p) {
+  return p < s.human.size() && s.human[p];
+}
+
 bool same(const Result& a, const Result& b) {
   return a.task_id == b.task_id && a.assignee == b.assignee && a.agreed == b.agreed &&
          a.rounds == b.rounds && a.reason == b.reason;
 }
 
-// Processes the transcript entries added by one step. `lost`: the step was on_party_lost(*lost).
-void follow(Shadow& s, const Transcript& t, std::optional<AgentIndex> lost) {
+// Processes the transcript entries added by one step (a round's entries come when it closes, in
+// party order, each with the time its message arrived).
+void follow(Shadow& s, const Transcript& t, double now) {
   FUZZ_CHECK(t.entries.size() >= s.seen, "transcript entries are never removed");
   FUZZ_CHECK(t.task_id == kTask, "transcript of the negotiated task");
   for (std::size_t k = s.seen; k < t.entries.size(); ++k) {
     const TranscriptEntry& e = t.entries[k];
-    if (k > 0) FUZZ_CHECK(e.time >= t.entries[k - 1].time, "transcript times never decrease");
+    FUZZ_CHECK(e.time >= s.start && e.time <= now, "transcript times within the negotiation");
+    if (k > 0) FUZZ_CHECK(e.round >= t.entries[k - 1].round, "rounds never decrease");
     FUZZ_CHECK(!e.party || *e.party < s.n, "a transcript names members of the team only");
     FUZZ_CHECK(!e.candidate || *e.candidate < s.n,
                "a transcript names candidates of the team only");
@@ -73,7 +81,7 @@ void follow(Shadow& s, const Transcript& t, std::optional<AgentIndex> lost) {
         FUZZ_CHECK(e.party && e.candidate, "a proposal names its party and candidate");
         const AgentIndex p = *e.party, c = *e.candidate;
         FUZZ_CHECK(s.party[p] && s.active[p], "only an active party's proposal is accepted");
-        FUZZ_CHECK(s.available[c], "an accepted proposal names an available candidate");
+        FUZZ_CHECK(s.round_available[c], "an accepted proposal names a candidate of its call");
         FUZZ_CHECK(!s.given_up[p].count(c), "a conceded candidate is never proposed again");
         if (e.event == Event::Concession) {
           FUZZ_CHECK(s.last[p] && *s.last[p] != c, "a concession moves away from a held proposal");
@@ -84,14 +92,23 @@ void follow(Shadow& s, const Transcript& t, std::optional<AgentIndex> lost) {
       }
       case Event::Refusal:
         FUZZ_CHECK(e.party && e.candidate && *e.party == *e.candidate, "a party refuses itself");
-        s.remove_candidate(*e.candidate);
+        FUZZ_CHECK(context_kind_human(s, *e.party), "only a human refuses");
+        if (e.detail == "no longer a candidate") {
+          FUZZ_CHECK(s.available[*e.candidate] && s.available_count() > 1,
+                     "a refusal never leaves no candidate");
+          s.available[*e.candidate] = false;
+        }
         break;
       case Event::Dropped:
         FUZZ_CHECK(e.party && s.party[*e.party], "only parties are dropped");
         FUZZ_CHECK(s.active[*e.party], "a party is dropped once");
         s.active[*e.party] = false;
-        // Liveliness lost (the first entry of on_party_lost) also ends its candidacy.
-        if (lost && k == s.seen && *e.party == *lost) s.remove_candidate(*lost);
+        // Dropped for silence also ends its candidacy (liveliness lost did at once, on_party_lost).
+        if (e.detail.find("no longer a candidate") != std::string::npos) {
+          FUZZ_CHECK(s.available[*e.party] && s.available_count() > 1,
+                     "a dropped party leaves a candidate");
+          s.available[*e.party] = false;
+        }
         break;
       case Event::Agreement:
       case Event::Fallback:
@@ -105,10 +122,9 @@ void follow(Shadow& s, const Transcript& t, std::optional<AgentIndex> lost) {
 }
 
 // After every step.
-void check(Shadow& s, const Mediator& m, const Mediator::Output& out,
-           std::optional<AgentIndex> lost) {
+void check(Shadow& s, const Mediator& m, const Mediator::Output& out, double now) {
   const Transcript& t = m.transcript();
-  follow(s, t, lost);
+  follow(s, t, now);
   FUZZ_CHECK(m.round() >= 1 && m.round() <= s.max_rounds, "1 <= round <= max_rounds");
   FUZZ_CHECK(m.finished() == t.result.has_value(), "finished() is a result in the transcript");
   if (out.result) {
@@ -123,9 +139,11 @@ void check(Shadow& s, const Mediator& m, const Mediator::Output& out,
     FUZZ_CHECK(r.rounds == m.round() && r.rounds <= s.max_rounds, "result rounds <= max_rounds");
     FUZZ_CHECK(r.assignee < s.n && s.available[r.assignee],
                "the assignee is an available candidate");
-    FUZZ_CHECK(r.reason == "agreement" || r.reason == "max_rounds" || r.reason == "deadline" ||
-                   r.reason == "no_parties",
+    FUZZ_CHECK(r.reason == "agreement" || r.reason == "only_candidate" ||
+                   r.reason == "max_rounds" || r.reason == "deadline" || r.reason == "no_parties",
                "a known reason");
+    FUZZ_CHECK(r.reason != "only_candidate" || s.available_count() == 1,
+               "only_candidate: one candidate is left");
     FUZZ_CHECK(r.agreed == (r.reason == "agreement"), "agreed exactly on agreement");
     if (r.agreed) {
       for (AgentIndex p = 0; p < s.n; ++p) {
@@ -143,6 +161,9 @@ void check(Shadow& s, const Mediator& m, const Mediator::Output& out,
     FUZZ_CHECK(!s.result, "no call once decided");
     FUZZ_CHECK(c.task_id == kTask && c.round == m.round(), "a call opens the current round");
     FUZZ_CHECK(c.available == s.available, "a call's candidates are the available ones");
+    FUZZ_CHECK(!c.conflict || (c.available[*c.conflict] && c.slot(*c.conflict)),
+               "the conflict candidate is available and in play");
+    s.round_available = c.available;
     std::vector<AgentIndex> active;
     for (AgentIndex p = 0; p < s.n; ++p) {
       if (s.party[p] && s.active[p]) active.push_back(p);
@@ -312,6 +333,8 @@ void run(const std::uint8_t* data, std::size_t size) {
   for (AgentIndex p : parties) s.party[p] = true;
   s.active = s.party;
   s.available.assign(n, true);
+  s.round_available = s.available;
+  for (AgentIndex a = 0; a < n; ++a) s.human.push_back(context.kinds[a] == AgentKind::Human);
   s.last.assign(n, std::nullopt);
   s.given_up.assign(n, {});
 
@@ -321,10 +344,10 @@ void run(const std::uint8_t* data, std::size_t size) {
   std::vector<Call> calls;  // every call so far
   std::optional<Reply> last_reply;
 
-  const auto step = [&](auto&& action, std::optional<AgentIndex> lost = std::nullopt) {
+  const auto step = [&](auto&& action) {
     Mediator::Output out;
     action(out);
-    check(s, m, out, lost);
+    check(s, m, out, now);
     for (auto& c : out.calls) calls.push_back(std::move(c));
   };
   const auto reply = [&](const Reply& r) {
@@ -360,9 +383,9 @@ void run(const std::uint8_t* data, std::size_t size) {
       if (last_reply) reply(*last_reply);
     } else if (code == kLost) {
       const AgentIndex a = in.byte() % (n + 2);
-      // A lost non-party (or a party already dropped) only loses its candidacy: no entry.
-      if (a < n && !m.finished() && !(s.party[a] && s.active[a])) s.remove_candidate(a);
-      step([&](Mediator::Output& out) { m.on_party_lost(a, now, out); }, a);
+      // A lost member loses its candidacy at once (a party is also dropped, in the transcript).
+      if (a < n && !m.finished()) s.remove_candidate(a);
+      step([&](Mediator::Output& out) { m.on_party_lost(a, now, out); });
     } else if (code == kMalformed) {
       const std::uint8_t b = in.byte();
       const std::optional<AgentIndex> who =

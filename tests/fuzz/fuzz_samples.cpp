@@ -160,10 +160,12 @@ void check(const negotiation::Call& v, const msg::NegotiationCall&) {
   FUZZ_CHECK(v.in_play.size() <= n() && std::is_sorted(v.in_play.begin(), v.in_play.end()),
              "candidates in play, ascending");
   for (AgentIndex c : v.in_play) FUZZ_CHECK(c < n(), "candidates of the team");
-  FUZZ_CHECK(v.silent_log_utility.empty() ||
-                 (v.silent_log_utility.size() == v.in_play.size() &&
-                  v.silent_members.size() == v.in_play.size() && all_finite(v.silent_log_utility)),
-             "one finite sum per candidate in play");
+  FUZZ_CHECK(!v.conflict || v.slot(*v.conflict), "the conflict candidate is in play");
+  FUZZ_CHECK(v.silent_gain.empty() || (v.silent_gain.size() == v.in_play.size() &&
+                                       v.silent_members.size() == v.in_play.size()),
+             "one product per candidate in play");
+  for (const auto& g : v.silent_gain)
+    FUZZ_CHECK(std::isfinite(g.log_abs) && g.below <= n() && g.level <= n(), "a finite product");
   FUZZ_CHECK(v.assigned.empty() || v.assigned.size() == n(), "a count per member, or none");
   for (int a : v.assigned) FUZZ_CHECK(a >= 0, "counts of tasks");
   for (const auto& pos : v.positions) {

@@ -127,7 +127,8 @@ inline void valid_sample(msg::NegotiationCall& out, int variant = 0) {
     c.available = {true, false, true, true};
     c.positions = {{0, 2, {0.5, 0.2}, {0}}, {2, 3, {0.3, 0.4}, {}}};  // utilities for arm, rover
     c.in_play = {2, 3};
-    c.silent_log_utility = {-1.2, -0.7};  // bob, not a party
+    c.conflict = 3;
+    c.silent_gain = {{1, 0, -1.2}, {0, 1, 0.0}};  // bob, not a party
     c.silent_members = {1, 0};
     c.evidence = {{0, detail::evidence(0.0)}, {3, detail::evidence(0.1)}};
     c.assigned = {4, 0, 7, 2};
@@ -156,7 +157,7 @@ inline void valid_sample(msg::NegotiationTranscript& out, int = 0) {
                {10.02, 1, 1, Event::Refusal, 1, "no longer a candidate"},
                {10.25, 2, 0, Event::Concession, 3, "gives up candidate 2"},
                {10.3, 2, std::nullopt, Event::Agreement, 3, "after 2 rounds"}};
-  t.result = negotiation::Result{17, 3, true, 2, "agreement"};
+  t.result = negotiation::Result{17, 3, true, 2, "agreement", 3};
   converter().to_idl(t, out);
 }
 

@@ -1,8 +1,9 @@
 name: tie
 description: >
-  Mirror-image utilities: both parties have the same risk and camps of the same size, so the
-  allocation rule's tie-break (fewest tasks, human first, lowest index) names the camp that
-  concedes: the rover's. Deterministic.
+  Mirror-image utilities: the mean E ties, and the allocation rule's tie-break (fewest tasks,
+  human first, lowest index) makes the arm the fallback's candidate, the conflict outcome. The
+  rover's proposal leaves the arm below its conflict utility, the arm's leaves nobody below: the
+  rover concedes. Deterministic.
 negotiation: {strategy: zeuthen, max_rounds: 6, round_timeout: 0.3, deadline: 3.0}
 task: {requirements: [0.5, 0.5]}
 agents:

@@ -1,8 +1,8 @@
 name: twenty-agents
 description: >
-  Twenty parties in two camps: twelve prefer r0, eight prefer r1. Products of utilities:
-  r0 0.8^12 × 0.5^8 = 2.7e-4 against r1 0.6^12 × 0.7^8 = 1.3e-4, so the whole r1 camp concedes
-  at once and all agree in round 2.
+  Twenty parties in two camps: twelve prefer r0, eight prefer r1. The fallback's candidate, the
+  conflict outcome, is r0 (mean E 0.68 against 0.64); r1 would leave the twelve below their
+  conflict utility, so the whole r1 camp concedes at once and all agree in round 2.
 negotiation: {strategy: zeuthen, max_rounds: 6, round_timeout: 0.5, deadline: 5.0}
 task: {requirements: [0.5, 0.5]}
 agents:

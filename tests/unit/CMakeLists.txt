@@ -9,6 +9,7 @@ add_executable(unit_tests
   capacity_test.cpp
   execution_queue_test.cpp
   natural_trust_test.cpp
+  negotiation_property_test.cpp
   negotiation_test.cpp
   peer_learners_test.cpp
   scenario_loader_test.cpp

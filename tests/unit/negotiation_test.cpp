@@ -65,25 +65,37 @@ TEST(Negotiation, UnanimousOpeningsAgreeInTheFirstRound) {
 }
 
 TEST(Negotiation, TheCampWithLessToLoseConcedes) {
-  // a0 loses (0.8-0.5)/0.8 = 0.375 by accepting a1; a1 loses (0.6-0.3)/0.6 = 0.5: a0 concedes
-  // (its proposal's product of utilities, 0.8 × 0.3, is the smaller).
+  // The conflict outcome is the fallback's candidate: mean E 0.55 and 0.55, a tie that a0 wins
+  // (lower index). a0 would lose (0.8 - 0.5) by accepting a1, below its conflict utility 0.8;
+  // a1 gains (0.3 - 0.3) = 0 by accepting a0: a1's proposal has a negative product of gains
+  // ((0.5 - 0.8) (0.6 - 0.3)) and concedes.
   const Transcript t = run_in_memory(direct({{0.8, 0.5}, {0.3, 0.6}}));
   ASSERT_TRUE(t.result);
   EXPECT_TRUE(t.result->agreed);
-  EXPECT_EQ(t.result->assignee, 1u);
+  EXPECT_EQ(t.result->assignee, 0u);
+  EXPECT_EQ(t.result->conflict, std::optional<AgentIndex>(0));
   EXPECT_EQ(t.result->rounds, 2);
-  EXPECT_EQ(count(t, Event::Concession, 0), 1);
-  EXPECT_EQ(count(t, Event::Concession, 1), 0);
+  EXPECT_EQ(count(t, Event::Concession, 1), 1);
+  EXPECT_EQ(count(t, Event::Concession, 0), 0);
 }
 
 TEST(Negotiation, AHoldoutIsSkippedAndTheOtherConcedes) {
-  Script s = direct({{0.8, 0.5}, {0.3, 0.6}});
-  s.agents[0].behaviour.kind = BehaviourKind::Stubborn;  // designated, but never moves
+  // Conflict candidate 1 (mean E 0.63); a0's and a2's proposals each leave two parties below
+  // their conflict utility; a0's asks more of them (|0.4 × -0.7 × -0.4| > |-0.4 × -0.3 × 0.4|),
+  // so a0 is designated in round 2. Stubborn, it holds out: in round 3 a2's camp concedes.
+  Script s = direct({{0.9, 0.5, 0.1}, {0.2, 0.9, 0.6}, {0.1, 0.5, 0.9}});
+  s.agents[0].behaviour.kind = BehaviourKind::Stubborn;
   const Transcript t = run_in_memory(s);
   ASSERT_TRUE(t.result);
-  EXPECT_TRUE(t.result->agreed);
-  EXPECT_EQ(t.result->assignee, 0u);
-  EXPECT_EQ(t.result->rounds, 3);
+  int a2_conceded_in = 0;
+  for (const auto& e : t.entries) {
+    if (e.event == Event::Concession) {
+      EXPECT_EQ(e.party, std::optional<AgentIndex>(2));
+      a2_conceded_in = e.round;
+    }
+  }
+  EXPECT_EQ(a2_conceded_in, 3);
+  EXPECT_EQ(t.result->assignee, 1u);
 }
 
 TEST(Negotiation, TwoStubbornPartiesEndInTheFallbackAtTheRoundLimit) {
@@ -123,7 +135,7 @@ TEST(Negotiation, ASilentPartyIsDroppedAndTheRestAgree) {
   const Transcript t = run_in_memory(s);
   ASSERT_TRUE(t.result);
   EXPECT_TRUE(t.result->agreed);
-  EXPECT_EQ(t.result->assignee, 1u);
+  EXPECT_EQ(t.result->assignee, 0u);  // conflict candidate 0 (a2 never spoke): a1 concedes
   EXPECT_EQ(count(t, Event::Missing, 2), 2);
   EXPECT_EQ(count(t, Event::Dropped, 2), 1);
 }
@@ -139,19 +151,23 @@ TEST(Negotiation, LateDuplicateAndMalformedRepliesAreNamedAndIgnored) {
   EXPECT_GE(count(t, Event::Malformed), 1);
   EXPECT_GE(count(t, Event::Late, 2), 1);
   EXPECT_TRUE(t.result->agreed);
-  EXPECT_EQ(t.result->assignee, 1u);
+  EXPECT_EQ(t.result->assignee, 0u);  // a2 missed round 1: its view is not in the conflict
 }
 
 TEST(Negotiation, AHumanWhoRefusesIsNoLongerACandidate) {
-  // a1 (human) is everyone's favourite but refuses once proposed.
+  // a1 (human) is everyone's favourite but refuses once proposed: a0 is the one candidate left,
+  // decided in that round.
   Script s = direct({{0.5, 0.9}, {0.4, 0.9}}, {AgentKind::Robot, AgentKind::Human});
   s.agents[1].behaviour.kind = BehaviourKind::Refuse;
   const Transcript t = run_in_memory(s);
   ASSERT_TRUE(t.result);
-  EXPECT_TRUE(t.result->agreed);
+  EXPECT_FALSE(t.result->agreed);
+  EXPECT_EQ(t.result->reason, "only_candidate");
   EXPECT_EQ(t.result->assignee, 0u);
-  EXPECT_EQ(t.result->rounds, 2);
+  EXPECT_EQ(t.result->rounds, 1);
   EXPECT_EQ(count(t, Event::Refusal, 1), 1);
+  EXPECT_EQ(count(t, Event::Malformed), 0);  // a0 proposed a1 in the round a1 refused
+  EXPECT_EQ(count(t, Event::Missing), 0);
 }
 
 TEST(Negotiation, ARobotCannotRefuse) {
@@ -170,13 +186,20 @@ TEST(Negotiation, TheDeadlineBoundsANegotiationOfSlowParties) {
   s.agents[1].behaviour = {BehaviourKind::Late, 0, 0.4};
   const Transcript t = run_in_memory(s);
   ASSERT_TRUE(t.result);
-  EXPECT_FALSE(t.result->agreed);
-  EXPECT_EQ(t.result->reason, "deadline");
+  // At the deadline the party that has not answered is dropped and blocks nothing: a0 alone
+  // agrees (on its proposal, which is also the fallback's choice).
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 0u);
+  EXPECT_EQ(count(t, Event::Dropped, 1), 1);
   // The late reply still arrives, after the decision, and is named.
   ASSERT_FALSE(t.entries.empty());
   EXPECT_EQ(t.entries.back().event, Event::Late);
   EXPECT_LE(std::find_if(t.entries.begin(), t.entries.end(),
                          [](const TranscriptEntry& e) { return e.event == Event::Fallback; })
+                ->time,
+            0.3 + 0.002);
+  EXPECT_LE(std::find_if(t.entries.begin(), t.entries.end(),
+                         [](const TranscriptEntry& e) { return e.event == Event::Agreement; })
                 ->time,
             0.3 + 0.002);
 }
@@ -268,7 +291,7 @@ TEST(Negotiation, TwentyPartiesInTwoCampsAgreeInFewRounds) {
   ASSERT_TRUE(t.result);
   EXPECT_TRUE(t.result->agreed);
   EXPECT_EQ(t.result->rounds, 2);     // a whole camp concedes at once
-  EXPECT_EQ(t.result->assignee, 0u);  // products: 0.8^12 0.5^8 > 0.6^12 0.7^8: camp 1 concedes
+  EXPECT_EQ(t.result->assignee, 0u);  // conflict 0 (mean 0.68 > 0.64): camp 1 leaves 12 below it
 }
 
 TEST(Negotiation, ALostAgentThatIsNoPartyIsNoCandidateEither) {
@@ -339,7 +362,8 @@ TEST(NegotiationParties, SilentMembersWeighTheirCampsScore) {
   call.in_play = {0, 1};
   Context context{{AgentKind::Robot, AgentKind::Robot}, {0, 0}, 0.0};
   ASSERT_EQ(designated_camp(call, context, {}), std::optional<AgentIndex>(1));  // 0.3·0.6 < 0.8·0.5
-  call.silent_log_utility = {3 * std::log(0.1), 3 * std::log(0.9)};
+  // (No conflict candidate in this call: every gain is the utility itself.)
+  call.silent_gain = {{0, 0, 3 * std::log(0.1)}, {0, 0, 3 * std::log(0.9)}};
   call.silent_members = {0, 3};
   EXPECT_EQ(designated_camp(call, context, {}), std::optional<AgentIndex>(0));
 }
@@ -368,12 +392,16 @@ TEST(NegotiationParties, ACallCarriesUtilitiesOnlyForTheCandidatesInPlay) {
   }
   ASSERT_EQ(out.calls.size(), 2u);
   const Call& second = out.calls.back();
-  EXPECT_EQ(second.in_play, (std::vector<AgentIndex>{3, 4}));
-  for (const auto& p : second.positions) EXPECT_EQ(p.utilities.size(), 2u);
-  ASSERT_EQ(second.silent_members.size(), 2u);
-  EXPECT_EQ(second.silent_members[0] + second.silent_members[1],
-            0u);  // 7 prefers itself: not in play
-  EXPECT_DOUBLE_EQ(second.silent_log_utility[0], std::log(0.1));
+  // The two proposals and the conflict candidate: the fallback's mean E is 0.3 for 3 and 4 and
+  // (0.2 + 0.2 + 0.9) / 3 for 7.
+  EXPECT_EQ(second.conflict, std::optional<AgentIndex>(7));
+  EXPECT_EQ(second.in_play, (std::vector<AgentIndex>{3, 4, 7}));
+  for (const auto& p : second.positions) EXPECT_EQ(p.utilities.size(), 3u);
+  EXPECT_EQ(second.silent_members, (std::vector<std::uint32_t>{0, 0, 1}));  // 7 prefers itself
+  ASSERT_EQ(second.silent_gain.size(), 3u);
+  EXPECT_EQ(second.silent_gain[0].below, 1u);  // 0.1 for 3, 0.9 for its conflict candidate
+  EXPECT_DOUBLE_EQ(second.silent_gain[0].log_abs, std::log(0.8));
+  EXPECT_EQ(second.silent_gain[2].level, 1u);
 }
 
 // Over DDS the other party's reply can close a round between the two copies of a reply: the
@@ -398,9 +426,11 @@ TEST(Negotiation, ASecondCopyOfAReplyIsADuplicateAlsoAfterItsRoundClosed) {
   m.on_reply(reply(1, 1, 1), 0.1, out);  // closes round 1
   ASSERT_EQ(m.round(), 2);
   m.on_reply(reply(0, 0, 1), 0.2, out);  // arm's second copy, after the close
-  ASSERT_FALSE(m.transcript().entries.empty());
-  EXPECT_EQ(m.transcript().entries.back().event, Event::Duplicate);
-  EXPECT_EQ(m.transcript().entries.back().party, std::optional<AgentIndex>(0));
+  m.on_reply(reply(0, 0, 2), 0.3, out);
+  m.on_reply(reply(1, 0, 2), 0.3, out);  // rover concedes: agreement
+  ASSERT_TRUE(m.finished());
+  EXPECT_EQ(count(m.transcript(), Event::Duplicate, 0), 1);
+  EXPECT_EQ(count(m.transcript(), Event::Late), 0);
 }
 
 // A party that hears of others' decisions only in their results misses those in flight: it
@@ -428,4 +458,62 @@ TEST(NegotiationParties, APartyBreaksTiesWithTheMediatorsCounts) {
   without.assigned.clear();
   Party on_its_own(0, own_view, *strategy, evaluate, std::nullopt);
   EXPECT_EQ(on_its_own.on_call(without).proposal, 1u);  // its own counts: 2 has more
+}
+
+// For two parties the product comparison is Zeuthen's comparison of risks, signs included: with
+// a, c > 0 the parties' gains on their own proposals and b, e on the other's, party i's risk
+// (a - b) / a is below party j's (c - e) / c exactly when a·e < b·c.
+TEST(NegotiationConflict, ProductsCompareAsZeuthensRisks) {
+  std::uint64_t x = 88172645463325252ULL;
+  auto next = [&x] {  // xorshift: values in [-1, 1]
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return static_cast<double>(x % 2001) / 1000.0 - 1.0;
+  };
+  for (int k = 0; k < 10000; ++k) {
+    const double a = std::abs(next()) + 1e-3, c = std::abs(next()) + 1e-3;
+    const double b = next(), e = next();
+    NashProduct x_i, x_j;  // i's proposal: gains a (i), e (j); j's: b (i), c (j)
+    x_i.add(a);
+    x_i.add(e);
+    x_j.add(b);
+    x_j.add(c);
+    const double risk_i = (a - b) / a, risk_j = (c - e) / c;
+    if (std::abs(risk_i - risk_j) < 1e-6 || std::abs(a * e - b * c) < 1e-9) continue;
+    EXPECT_EQ(compare(x_i, x_j) < 0, risk_i < risk_j) << a << " " << b << " " << c << " " << e;
+  }
+}
+
+TEST(NegotiationConflict, NoPartyConcedesBelowItsConflictUtility) {
+  // Conflict candidate 2 (mean E 0.6), proposed by nobody: a1 is designated (the smaller camp)
+  // and moves to it, not to a0's proposal (0.3, below its 0.7).
+  const Transcript t = run_in_memory(direct({{0.9, 0.3, 0.7}, {0.3, 0.9, 0.7}, {0.45, 0.45, 0.4}}));
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->assignee, 2u);
+  EXPECT_EQ(t.result->conflict, std::optional<AgentIndex>(2));
+  EXPECT_EQ(count(t, Event::Override), 0);
+  for (const auto& e : t.entries) {
+    if (e.event == Event::Concession) {
+      EXPECT_EQ(e.candidate, std::optional<AgentIndex>(2));
+    }
+  }
+}
+
+TEST(NegotiationConflict, TranscriptsAreComparedEntryByEntryTimesAside) {
+  Script s = direct({{0.8, 0.5}, {0.3, 0.6}});
+  const Transcript a = run_in_memory(s);
+  Transcript b = a;
+  for (auto& e : b.entries) e.time += 1.0;  // other clocks: the same transcript
+  EXPECT_TRUE(transcript_differences(s, a, b).empty());
+  b.entries.push_back({0.0, 2, 1, Event::Malformed, std::nullopt, "proposes an unknown candidate"});
+  Transcript c = a;
+  c.entries.push_back({0.0, 2, 1, Event::Malformed, std::nullopt, "dropped by validation"});
+  EXPECT_TRUE(transcript_differences(s, b, c).empty());  // a malformed entry's words aside
+  c.entries.back().party = 0;
+  ASSERT_EQ(transcript_differences(s, b, c).size(), 1u);
+  EXPECT_NE(transcript_differences(s, b, c)[0].find("a1 malformed | round 2 a0 malformed"),
+            std::string::npos)
+      << transcript_differences(s, b, c)[0];
 }

@@ -42,6 +42,7 @@ struct Inbox {
   };
   struct Dropped {
     std::string what;
+    std::string sender;  // the writer's GUID
   };
   using Item = std::variant<ToParty, Reply, Dropped>;
   std::mutex mutex;
@@ -74,8 +75,8 @@ struct DdsNegotiation::Impl {
     options.participant_name = "negotiate-mediator";
     mediator_bus = std::make_unique<dds::Bus>(
         team, options, [this](Rejection r, dds::Topic t, const std::string& sender) {
-          inbox.push(Inbox::Dropped{std::string("a sample on ") + dds::topic_name(t) +
-                                    " dropped by validation (" + rejection_key(r) + ") from " +
+          inbox.push(Inbox::Dropped{std::string("dropped by validation (") + rejection_key(r) +
+                                        ") on " + dds::topic_name(t),
                                     sender});
         });
     mediator_bus->advertise(dds::Topic::NegotiationCalls);
@@ -113,11 +114,8 @@ struct DdsNegotiation::Impl {
     const std::size_t n = script.agents.size();
     std::vector<ScriptedParty> parties;  // fresh: no memory of a previous negotiation
     for (AgentIndex a = 0; a < n; ++a) parties.emplace_back(script, a, *strategy);
-    Settings settings = script.settings;
-    settings.enabled = true;
-    std::vector<AgentIndex> indices;
-    for (AgentIndex a = 0; a < n; ++a) indices.push_back(a);
-    Mediator mediator(settings, context_of(script), task_id, script.requirements, indices, {});
+    const Settings& settings = script.settings;
+    Mediator mediator = mediator_of(script, task_id);
     const auto start = Clock::now();
     const auto seconds = [&] {
       return std::chrono::duration<double>(Clock::now() - start).count();
@@ -144,7 +142,7 @@ struct DdsNegotiation::Impl {
       } else if (auto* reply = std::get_if<Reply>(&item)) {
         mediator.on_reply(*reply, seconds(), out);
       } else if (auto* dropped = std::get_if<Inbox::Dropped>(&item)) {
-        mediator.on_malformed(std::nullopt, dropped->what, seconds());
+        mediator.on_malformed(sender_of(dropped->sender), dropped->what, seconds());
       }
     };
     mediator.start(seconds(), out);
@@ -172,6 +170,14 @@ struct DdsNegotiation::Impl {
       if (now > limit) break;
     }
     return mediator.transcript();
+  }
+
+  // The party whose participant wrote a sample (GUID prefix, then the writer's entity id).
+  std::optional<AgentIndex> sender_of(const std::string& guid) const {
+    for (AgentIndex a = 0; a < buses.size(); ++a) {
+      if (buses[a] && guid.rfind(buses[a]->guid(), 0) == 0) return a;
+    }
+    return std::nullopt;
   }
 
   const Script& script;

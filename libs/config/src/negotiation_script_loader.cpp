@@ -4,6 +4,7 @@
 
 #include "parsers.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -16,10 +17,11 @@ negotiation::Behaviour parse_behaviour(const YamlNode& node) {
   Behaviour b;
   const auto kind_of = [](const YamlNode& at) {
     const std::string k = at.choice({"honest", "stubborn", "concede_after", "silent", "late",
-                                     "duplicate", "garbage", "crash", "refuse"});
+                                     "duplicate", "garbage", "crash", "refuse", "retract"});
     for (auto kind : {BehaviourKind::Honest, BehaviourKind::Stubborn, BehaviourKind::ConcedeAfter,
                       BehaviourKind::Silent, BehaviourKind::Late, BehaviourKind::Duplicate,
-                      BehaviourKind::Garbage, BehaviourKind::Crash, BehaviourKind::Refuse}) {
+                      BehaviourKind::Garbage, BehaviourKind::Crash, BehaviourKind::Refuse,
+                      BehaviourKind::Retract}) {
       if (k == to_string(kind)) return kind;
     }
     return BehaviourKind::Honest;
@@ -46,7 +48,8 @@ namespace {
 
 // One entry of agents: (its candidates' utilities or beliefs come after, by id).
 ScriptAgent parse_script_agent(const YamlNode& a, int dims, const Script& s) {
-  a.allow_only({"id", "kind", "cost", "utilities", "beliefs", "trust", "behaviour"});
+  a.allow_only({"id", "kind", "cost", "utilities", "beliefs", "trust", "behaviour", "candidate",
+                "predicted"});
   ScriptAgent agent;
   const YamlNode id = a.required("id", "an agent id");
   agent.id = id.text();
@@ -62,7 +65,32 @@ ScriptAgent parse_script_agent(const YamlNode& a, int dims, const Script& s) {
   if (auto t = a.optional("trust"))
     agent.judgement = detail::parse_trust(*t, dims, agent.judgement);
   if (auto b = a.optional("behaviour")) agent.behaviour = parse_behaviour(*b);
+  if (auto c = a.optional("candidate")) agent.candidate = c->boolean();
   return agent;
+}
+
+// A map {id: E, ..., '*': E} naming every agent of the script (or '*' for the rest).
+std::vector<double> parse_utilities(const YamlNode& u, const Script& s) {
+  const std::size_t n = s.agents.size();
+  std::vector<double> out(n, 0.0);
+  std::vector<bool> seen(n, false);
+  std::optional<double> others;
+  for (const auto& [key, value] : u.entries()) {
+    if (key == "*") {
+      others = value.number();
+      continue;
+    }
+    const std::size_t c = s.index_of(key);
+    if (c == n) value.fail("an agent id of this script", "'" + key + "'");
+    seen[c] = true;
+    out[c] = value.number();
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (seen[c]) continue;
+    if (!others) u.fail("a value for every agent", "none for '" + s.agents[c].id + "'");
+    out[c] = *others;
+  }
+  return out;
 }
 
 // Each agent's utilities or beliefs, which name candidates by id: read once every id is known.
@@ -74,28 +102,18 @@ void parse_candidates(const std::vector<YamlNode>& items, int dims, Script& s) {
     const auto b = a.optional("beliefs");
     if (u && b) a.fail("either 'utilities' or 'beliefs', not both");
     if (!u && !b) a.fail("'utilities' (E per candidate) or 'beliefs' (bounds per candidate)");
-    std::vector<bool> seen(n, false);
-    auto candidate = [&](const std::string& key, const YamlNode& at) {
-      const std::size_t c = s.index_of(key);
-      if (c == n) at.fail("an agent id of this script", "'" + key + "'");
-      seen[c] = true;
-      return c;
-    };
+    if (auto p = a.optional("predicted")) s.agents[i].predicted = parse_utilities(*p, s);
+    std::vector<bool> seen(n, true);
     if (u) {
-      s.agents[i].utilities.assign(n, 0.0);
-      std::optional<double> others;
-      for (const auto& [key, value] : u->entries()) {
-        if (key == "*") {
-          others = value.number();
-        } else {
-          s.agents[i].utilities[candidate(key, value)] = value.number();
-        }
-      }
-      for (std::size_t c = 0; c < n && others; ++c) {
-        if (!seen[c]) s.agents[i].utilities[c] = *others;
-        seen[c] = true;
-      }
+      s.agents[i].utilities = parse_utilities(*u, s);
     } else {
+      seen.assign(n, false);
+      auto candidate = [&](const std::string& key, const YamlNode& at) {
+        const std::size_t c = s.index_of(key);
+        if (c == n) at.fail("an agent id of this script", "'" + key + "'");
+        seen[c] = true;
+        return c;
+      };
       Evidence e;
       e.beliefs.assign(n, Bounds::uninformed(dims));
       e.observations.assign(n, 0);
@@ -124,31 +142,39 @@ void parse_candidates(const std::vector<YamlNode>& items, int dims, Script& s) {
 void parse_expect(const YamlNode& root, Script& s) {
   const std::size_t n = s.agents.size();
   const YamlNode expect = root.required("expect", "the expected result");
-  expect.allow_only({"assignee", "agreed", "rounds", "max_rounds", "events"});
+  expect.allow_only({"assignee", "agreed", "reason", "rounds", "max_rounds", "events", "absent"});
   if (auto v = expect.optional("assignee")) {
     const std::string id = v->text();
     if (s.index_of(id) == n) v->fail("an agent id of this script", "'" + id + "'");
     s.expect.assignee = id;
   }
   if (auto v = expect.optional("agreed")) s.expect.agreed = v->boolean();
+  if (auto v = expect.optional("reason"))
+    s.expect.reason =
+        v->choice({"agreement", "only_candidate", "max_rounds", "deadline", "no_parties"});
   if (auto v = expect.optional("rounds")) s.expect.rounds = static_cast<int>(v->integer(0, 1000));
   if (auto v = expect.optional("max_rounds"))
     s.expect.max_rounds = static_cast<int>(v->integer(1, 1000));
-  if (auto ev = expect.optional("events")) {
-    for (const YamlNode& e : ev->items()) {
+  const auto events = [&](const YamlNode& list) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const YamlNode& e : list.items()) {
       e.allow_only({"event", "agent"});
-      const std::string event = e.required("event", "an event name")
-                                    .choice({"started", "proposal", "concession", "reevaluation",
-                                             "refusal", "missing", "dropped", "late", "duplicate",
-                                             "malformed", "retraction", "agreement", "fallback"});
+      const std::string event =
+          e.required("event", "an event name")
+              .choice({"started", "proposal", "concession", "reevaluation", "refusal", "missing",
+                       "dropped", "late", "duplicate", "malformed", "retraction", "agreement",
+                       "fallback", "override", "predicted"});
       std::string who;
       if (auto w = e.optional("agent")) {
         who = w->text();
         if (s.index_of(who) == n) w->fail("an agent id of this script", "'" + who + "'");
       }
-      s.expect.events.emplace_back(event, who);
+      out.emplace_back(event, who);
     }
-  }
+    return out;
+  };
+  if (auto ev = expect.optional("events")) s.expect.events = events(*ev);
+  if (auto ev = expect.optional("absent")) s.expect.absent = events(*ev);
 }
 
 }  // namespace
@@ -183,6 +209,9 @@ Script parse_negotiation_script(const std::string& text, const std::string& name
     agents.fail("1 to " + std::to_string(kMaxAgents) + " agents");
   for (const YamlNode& a : items) s.agents.push_back(parse_script_agent(a, dims, s));
   parse_candidates(items, dims, s);
+  if (std::none_of(s.agents.begin(), s.agents.end(),
+                   [](const ScriptAgent& a) { return a.candidate; }))
+    agents.fail("at least one agent that is a candidate", "every agent has 'candidate: false'");
   parse_expect(root, s);
   return s;
 }

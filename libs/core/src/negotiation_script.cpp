@@ -2,6 +2,7 @@
 
 #include "trustalloc/core/trust.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -28,6 +29,8 @@ const char* to_string(BehaviourKind kind) {
       return "crash";
     case BehaviourKind::Refuse:
       return "refuse";
+    case BehaviourKind::Retract:
+      return "retract";
   }
   return "?";
 }
@@ -85,6 +88,15 @@ std::vector<Sent> ScriptedParty::on_call(const Call& call) {
       return {{0.0, party_.refuse(call)}};
     }
   }
+  if (behaviour_.kind == K::Retract && !retracted_) {
+    // The mediator's record of what it gave up (its position in the call).
+    for (const auto& p : call.positions) {
+      if (p.party == self() && !p.conceded.empty() && call.available[p.conceded.front()]) {
+        retracted_ = true;
+        reply.proposal = p.conceded.front();
+      }
+    }
+  }
   if (!opening_) opening_ = reply.proposal;
   const bool holding = behaviour_.kind == K::Stubborn ||
                        (behaviour_.kind == K::ConcedeAfter && call.round <= behaviour_.rounds);
@@ -101,28 +113,58 @@ std::vector<Sent> ScriptedParty::on_call(const Call& call) {
   return sent;
 }
 
-Transcript run_in_memory(const Script& script) {
+Mediator mediator_of(const Script& script, std::uint64_t task_id) {
   const std::size_t n = script.agents.size();
-  const auto strategy = make_strategy(script.settings.strategy);
-  std::vector<ScriptedParty> parties;
-  std::vector<AgentIndex> indices;
+  std::vector<AgentIndex> parties;
+  std::vector<std::vector<double>> predicted(n);
+  std::vector<bool> available(n);
   for (AgentIndex a = 0; a < n; ++a) {
-    parties.emplace_back(script, a, *strategy);
-    indices.push_back(a);
+    parties.push_back(a);
+    predicted[a] = script.agents[a].predicted;
+    available[a] = script.agents[a].candidate;
   }
   Settings settings = script.settings;
   settings.enabled = true;
-  Mediator mediator(settings, context_of(script), 1, script.requirements, indices, {});
+  return Mediator(settings, context_of(script), task_id, script.requirements, parties,
+                  std::move(predicted), {}, std::move(available));
+}
 
-  // Replies in flight, by delivery time (then sending order: deterministic).
-  std::map<std::tuple<double, std::uint64_t>, Reply> wire;
+namespace {
+
+// A reproducible shuffle key for a party's replies to one round: replies due at the same moment
+// come round by round (so each party's own stay in the order it sent them, as one DDS writer's
+// do), the parties in an order drawn from `order`.
+std::uint64_t arrival_key(std::uint64_t order, const Reply& r) {
+  if (order == 0) return 0;
+  std::uint64_t x = order ^ (r.party * 0x9E3779B97F4A7C15ULL) ^
+                    (static_cast<std::uint64_t>(r.round) * 0xD1B54A32D192ED03ULL);
+  x ^= x >> 31;
+  x *= 0xBF58476D1CE4E5B9ULL;
+  x ^= x >> 29;
+  return (static_cast<std::uint64_t>(r.round) << 32) | (x & 0xFFFFFFFFULL);
+}
+
+}  // namespace
+
+Transcript run_in_memory(const Script& script, std::uint64_t order) {
+  const std::size_t n = script.agents.size();
+  const auto strategy = make_strategy(script.settings.strategy);
+  std::vector<ScriptedParty> parties;
+  for (AgentIndex a = 0; a < n; ++a) parties.emplace_back(script, a, *strategy);
+  Mediator mediator = mediator_of(script, 1);
+  const Settings& settings = script.settings;
+
+  // Replies in flight, by delivery time, then the arrival order (send order unless shuffled).
+  std::map<std::tuple<double, std::uint64_t, std::uint64_t>, Reply> wire;
   std::uint64_t sent_count = 0;
   double now = 0.0;
   auto dispatch = [&](Mediator::Output& out) {
     for (const auto& call : out.calls) {
       for (auto& party : parties) {
-        for (auto& s : party.on_call(call))
-          wire.emplace(std::make_tuple(now + s.delay, sent_count++), s.reply);
+        for (auto& s : party.on_call(call)) {
+          wire.emplace(std::make_tuple(now + s.delay, arrival_key(order, s.reply), sent_count++),
+                       s.reply);
+        }
       }
     }
     out.calls.clear();
@@ -147,6 +189,27 @@ Transcript run_in_memory(const Script& script) {
   return mediator.transcript();
 }
 
+std::vector<std::string> transcript_differences(const Script& script, const Transcript& a,
+                                                const Transcript& b) {
+  const auto line = [&](const TranscriptEntry& e) {
+    const auto id = [&](std::optional<AgentIndex> x) {
+      return !x ? std::string("-") : *x < script.agents.size() ? script.agents[*x].id : "?";
+    };
+    std::string s =
+        "round " + std::to_string(e.round) + " " + id(e.party) + " " + to_string(e.event);
+    if (e.event != Event::Malformed) s += " " + id(e.candidate) + " '" + e.detail + "'";
+    return s;
+  };
+  std::vector<std::string> d;
+  const std::size_t n = std::max(a.entries.size(), b.entries.size());
+  for (std::size_t k = 0; k < n && d.size() < 5; ++k) {
+    const std::string x = k < a.entries.size() ? line(a.entries[k]) : "(nothing)";
+    const std::string y = k < b.entries.size() ? line(b.entries[k]) : "(nothing)";
+    if (x != y) d.push_back("entry " + std::to_string(k + 1) + ": " + x + " | " + y);
+  }
+  return d;
+}
+
 std::vector<std::string> differences(const Script& script, const Transcript& t) {
   std::vector<std::string> d;
   const Expectation& e = script.expect;
@@ -162,6 +225,8 @@ std::vector<std::string> differences(const Script& script, const Transcript& t) 
     d.push_back(std::string("expected ") + (*e.agreed ? "an agreement" : "a fallback") + ", got " +
                 (r.agreed ? "an agreement" : "a fallback (" + r.reason + ")"));
   }
+  if (e.reason && *e.reason != r.reason)
+    d.push_back("reason: expected " + *e.reason + ", got " + r.reason);
   if (e.rounds && *e.rounds != r.rounds) {
     d.push_back("rounds: expected " + std::to_string(*e.rounds) + ", got " +
                 std::to_string(r.rounds));
@@ -170,14 +235,21 @@ std::vector<std::string> differences(const Script& script, const Transcript& t) 
     d.push_back("rounds: expected at most " + std::to_string(e.max_rounds) + ", got " +
                 std::to_string(r.rounds));
   }
-  for (const auto& [event, who] : e.events) {
-    bool found = false;
+  const auto found = [&](const std::string& event, const std::string& who) {
     for (const auto& entry : t.entries) {
       const bool same_party = who.empty() || (entry.party && *entry.party < script.agents.size() &&
                                               script.agents[*entry.party].id == who);
-      found = found || (event == to_string(entry.event) && same_party);
+      if (event == to_string(entry.event) && same_party) return true;
     }
-    if (!found) d.push_back("transcript: no '" + event + "'" + (who.empty() ? "" : " from " + who));
+    return false;
+  };
+  for (const auto& [event, who] : e.events) {
+    if (!found(event, who))
+      d.push_back("transcript: no '" + event + "'" + (who.empty() ? "" : " from " + who));
+  }
+  for (const auto& [event, who] : e.absent) {
+    if (found(event, who))
+      d.push_back("transcript: a '" + event + "'" + (who.empty() ? "" : " from " + who));
   }
   return d;
 }

@@ -84,7 +84,17 @@ void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) c
   std::vector<std::string> in_play;
   for (AgentIndex c : in.in_play) in_play.emplace_back(id_of(c));
   out.in_play(in_play);
-  out.silent_log_utility(in.silent_log_utility);
+  if (in.conflict) out.conflict(id_of(*in.conflict));
+  std::vector<double> log_gain;
+  std::vector<std::uint32_t> below, level;
+  for (const auto& g : in.silent_gain) {
+    log_gain.push_back(g.log_abs);
+    below.push_back(g.below);
+    level.push_back(g.level);
+  }
+  out.silent_log_gain(log_gain);
+  out.silent_below(below);
+  out.silent_level(level);
   out.silent_members(in.silent_members);
   out.evidence_round(in.evidence_round);
   std::vector<msg::NegotiationEvidence> evidence(in.evidence.size());
@@ -139,10 +149,25 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
     out.in_play.push_back(*c);
   }
   const std::size_t playing = out.in_play.size();
-  if (!in.silent_log_utility().empty() || !in.silent_members().empty()) {
-    if (auto r = check_utilities(in.silent_log_utility(), playing)) return *r;
-    if (in.silent_members().size() != playing) return Rejection::WrongDimension;
-    out.silent_log_utility = in.silent_log_utility();
+  if (in.conflict().size() > 0) {  // the conflict candidate is in play
+    const auto c = index(in.conflict().to_string());
+    if (!c) return Rejection::UnknownAgent;
+    if (!out.slot(*c)) return Rejection::OutOfRange;
+    out.conflict = *c;
+  }
+  if (!in.silent_log_gain().empty() || !in.silent_below().empty() || !in.silent_level().empty() ||
+      !in.silent_members().empty()) {
+    if (auto r = check_utilities(in.silent_log_gain(), playing)) return *r;
+    if (in.silent_below().size() != playing || in.silent_level().size() != playing ||
+        in.silent_members().size() != playing)
+      return Rejection::WrongDimension;
+    for (std::size_t k = 0; k < playing; ++k) {
+      // No more non-parties than a team has members.
+      if (in.silent_below()[k] > n || in.silent_level()[k] > n || in.silent_members()[k] > n)
+        return Rejection::OutOfRange;
+      out.silent_gain.push_back(
+          {in.silent_below()[k], in.silent_level()[k], in.silent_log_gain()[k]});
+    }
     out.silent_members = in.silent_members();
   }
   out.evidence_round = in.evidence_round();
@@ -226,6 +251,7 @@ void Converter::to_idl(const negotiation::Transcript& in, msg::NegotiationTransc
     out.agreed(in.result->agreed);
     out.rounds(static_cast<std::uint32_t>(in.result->rounds));
     out.reason(in.result->reason);
+    if (in.result->conflict) out.conflict(id_of(*in.result->conflict));
   }
   const double start = in.entries.empty() ? 0.0 : in.entries.front().time;
   std::vector<msg::NegotiationEvent> events(in.entries.size());
@@ -246,8 +272,14 @@ Checked<negotiation::Transcript> Converter::from_idl(const msg::NegotiationTrans
   out.task_id = in.task_id();
   const auto assignee = index(in.assignee().to_string());
   if (!assignee) return Rejection::UnknownAgent;
-  out.result = negotiation::Result{in.task_id(), *assignee, in.agreed(),
-                                   static_cast<int>(in.rounds()), in.reason().to_string()};
+  out.result = negotiation::Result{
+      in.task_id(), *assignee, in.agreed(), static_cast<int>(in.rounds()), in.reason().to_string(),
+      std::nullopt};
+  if (in.conflict().size() > 0) {
+    const auto conflict = index(in.conflict().to_string());
+    if (!conflict) return Rejection::UnknownAgent;
+    out.result->conflict = *conflict;
+  }
   for (const auto& e : in.events()) {
     negotiation::TranscriptEntry entry;
     if (!std::isfinite(e.time())) return Rejection::NotFinite;

@@ -28,7 +28,8 @@ nlohmann::ordered_json transcript_json(const negotiation::Transcript& t,
     result = {{"assignee", name_of(t.result->assignee, ids)},
               {"agreed", t.result->agreed},
               {"rounds", t.result->rounds},
-              {"reason", t.result->reason}};
+              {"reason", t.result->reason},
+              {"conflict", name_of(t.result->conflict, ids)}};
   }
   return {{"task", t.task_id}, {"result", result}, {"transcript", entries}};
 }

@@ -1,9 +1,10 @@
 name: crash-mid-negotiation
 description: >
-  Bob answers round 1 and then crashes (over DDS its participant is deleted). The arm and the
-  rover go on without him (a party that missed a round anchors no camp): the arm's proposal has
-  the smaller product of utilities (0.8 × 0.3 < 0.5 × 0.6), the arm concedes, and once Bob has
-  missed two rounds he is dropped and the two agree.
+  Bob answers round 1 and then crashes (over DDS its participant is deleted). In round 2 his camp
+  is the one designated (his proposal leaves the arm and the rover furthest below their conflict
+  utility, their E for the rover), but he does not move. In round 3 his position is left out (a
+  party that missed a round anchors no camp) and the arm concedes to the rover; Bob, silent for
+  two rounds, is dropped (no candidate any more) and the two agree.
 negotiation: {strategy: zeuthen, max_rounds: 6, round_timeout: 0.3, deadline: 3.0, drop_after: 2}
 task: {requirements: [0.5, 0.5]}
 agents:

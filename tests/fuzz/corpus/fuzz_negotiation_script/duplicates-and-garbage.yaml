@@ -8,7 +8,7 @@ agents:
   - {id: arm, kind: robot, behaviour: duplicate, utilities: {arm: 0.8, rover: 0.5}}
   - {id: rover, kind: robot, behaviour: garbage, utilities: {arm: 0.3, rover: 0.6}}
 expect:
-  assignee: rover
+  assignee: arm
   agreed: true
   rounds: 2
   events: [{event: duplicate, agent: arm}, {event: malformed}]

@@ -66,24 +66,47 @@ struct Position {
   std::vector<AgentIndex> conceded;  ///< candidates it gave up: never proposed again
 };
 
+/// The product of some members' gains over their conflict utilities, Π (E_i(x) − d_i), kept
+/// exactly: how many gains are negative, how many are zero, and Σ log |gain| over the others.
+/// The camp scores of Zeuthen's rule (designated_camp, docs/negotiation.md).
+struct NashProduct {
+  std::uint32_t below = 0;  ///< members for whom x is worth less than their conflict utility
+  std::uint32_t level = 0;  ///< members for whom x is worth exactly their conflict utility
+  double log_abs = 0.0;     ///< Σ log |E_i(x) − d_i| over the members with a non-zero gain
+  void add(double gain);    ///< one more member
+  void add(const NashProduct& other);  ///< more members
+};
+
+/// Which of two proposals the team values less by Zeuthen's rule with a conflict point: < 0
+/// when `a` concedes first, > 0 when `b` does, 0 on a tie (log products within 1e-9). A
+/// proposal that leaves more members below their conflict utility always concedes first; among
+/// proposals that leave none below, the smaller product concedes; among proposals that leave the
+/// same number k > 0 below, the larger |product| does (for two parties, exactly Zeuthen's
+/// comparison of risks).
+int compare(const NashProduct& a, const NashProduct& b);
+
 /// Mediator → parties: the state after the previous round; asks for this round's replies. Its
 /// size does not grow with the team beyond the parties and the candidates in play: positions
-/// carry utilities for the candidates proposed only, the non-parties come as one sum per such
+/// carry utilities for the candidates in play only, the non-parties come as one product per such
 /// candidate, and the evidence as one belief per candidate at most.
 struct Call {
   std::uint64_t task_id = 0;
   int round = 1;                    ///< from 1
   Vector requirements;              ///< of the task
   std::vector<AgentIndex> parties;  ///< still taking part
-  std::vector<bool> available;      ///< per candidate; false once refused
+  std::vector<bool> available;      ///< per candidate; false once refused, dropped or lost
+  /// The candidate the fallback rule would pick now: the conflict outcome. A party's conflict
+  /// utility is its E for it; nobody concedes to a candidate worth less than that.
+  std::optional<AgentIndex> conflict;
   /// Latest, of the parties that answered the last round; each one's utilities are for the
   /// candidates of `in_play`, in that order.
   std::vector<Position> positions;
-  std::vector<AgentIndex> in_play;  ///< the candidates the positions propose, ascending
+  /// The candidates the positions propose and the conflict candidate, ascending.
+  std::vector<AgentIndex> in_play;
   /// Team members that are not parties, counted as agreeing with their own preference: per
-  /// `in_play` candidate, the sum of their log utilities (as designated_camp counts them) and
-  /// how many of them prefer it. Empty: every member is a party.
-  std::vector<double> silent_log_utility;
+  /// `in_play` candidate, the product of their gains over their conflict utilities (as
+  /// designated_camp counts them) and how many of them prefer it. Empty: every member is a party.
+  std::vector<NashProduct> silent_gain;
   std::vector<std::uint32_t> silent_members;
   /// Evidence strategy, round 2: the parties re-evaluate on the shared evidence (which may be
   /// empty: nobody has seen more of any candidate than anybody else).
@@ -133,6 +156,8 @@ enum class Event {
   Retraction,
   Agreement,
   Fallback,
+  Override,
+  Predicted,
 };
 /// "started", "proposal", ... (transcript and JSON).
 const char* to_string(Event e);
@@ -155,7 +180,11 @@ struct Result {
   AgentIndex assignee = 0;
   bool agreed = false;  ///< every remaining party proposed the assignee
   int rounds = 0;       ///< rounds held
-  std::string reason;   ///< "agreement" | "max_rounds" | "deadline" | "no_parties"
+  /// "agreement" | "only_candidate" | "max_rounds" | "deadline" | "no_parties"
+  std::string reason;
+  /// The conflict candidate of the last round (none when no round was held): the parties'
+  /// conflict utilities are their E for it.
+  std::optional<AgentIndex> conflict;
 };
 
 /// A negotiation's full record.
@@ -220,18 +249,32 @@ class Mediator {
   struct PartyState {
     AgentIndex index = 0;
     bool active = true;
-    bool replied = false;   // in the current round
-    int replied_round = 0;  // the last round it replied to (0: none)
-    int missed = 0;         // consecutive rounds without a reply
+    bool replied = false;          // in the current round
+    int replied_round = 0;         // the last round it replied to (0: none)
+    int missed = 0;                // consecutive rounds without a reply
+    std::optional<Reply> pending;  // this round's counted reply, evaluated when the round closes
+    double pending_at = 0;         // when it arrived
     std::optional<Position> position;
     std::optional<Evidence> evidence;
+  };
+  // An entry of the open round, flushed in order of (party, then arrival) when it closes.
+  struct Noted {
+    std::size_t party;  // team size: the mediator, or a sender that is no party
+    std::uint64_t sequence;
+    TranscriptEntry entry;
   };
   PartyState* party(AgentIndex a);
   void record(double now, std::optional<AgentIndex> party, Event e, std::optional<AgentIndex> c,
               std::string detail);
+  void flush_round();
   void open_round(double now, Output& out);
   void maybe_close(double now, Output& out);
   void close_round(double now, Output& out);
+  void drop_missing(double now, bool last);
+  void settle_refusals();
+  void settle_proposals();
+  bool leave(AgentIndex candidate);
+  std::vector<const std::vector<double>*> views() const;
   void finish(double now, AgentIndex assignee, bool agreed, const std::string& reason, Output& out);
   void fallback(double now, const std::string& reason, Output& out);
   void share_evidence(Call& call) const;
@@ -241,10 +284,14 @@ class Mediator {
   Context context_;
   std::uint64_t task_id_;
   Vector requirements_;
-  std::vector<PartyState> parties_;
+  std::vector<PartyState> parties_;             // by team index
   std::vector<std::vector<double>> predicted_;  // per team member
   std::vector<AgentIndex> silent_;              // non-parties with a prediction
   std::vector<bool> available_;
+  std::vector<bool> round_available_;   // as the current round's call gave it
+  std::optional<AgentIndex> conflict_;  // the current round's conflict candidate
+  std::vector<Noted> noted_;            // the open round's entries
+  std::uint64_t sequence_ = 0;
   Transcript transcript_;
   int round_ = 0;
   double started_ = 0, round_started_ = 0;

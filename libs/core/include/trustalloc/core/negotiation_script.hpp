@@ -22,7 +22,9 @@ enum class BehaviourKind {
   Duplicate,     ///< sends every reply twice
   Garbage,       ///< sends a malformed reply before every honest one
   Crash,         ///< honest until round `rounds`, then gone (over DDS: its participant is deleted)
-  Refuse,  ///< a human who refuses the task as soon as it is proposed (by anyone, itself included)
+  Refuse,   ///< a human who refuses the task as soon as it is proposed (by anyone, itself included)
+  Retract,  ///< honest, except that once, in the round after its first concession, it proposes
+            ///< the candidate it gave up again (which the mediator must refuse)
 };
 
 /// "honest", "stubborn", ... (script files).
@@ -44,6 +46,10 @@ struct ScriptAgent {
   std::optional<Evidence> evidence;  ///< else: its beliefs about every agent, and their counts
   TrustModelSpec judgement;          ///< how it reads beliefs (natural for humans by default)
   Behaviour behaviour;
+  bool candidate = true;  ///< false: a voter only, never given the task
+  /// The coordinator's estimate of its E per candidate (empty: none), which the fallback counts
+  /// for it until it speaks.
+  std::vector<double> predicted;
 };
 
 /// What the script expects.
@@ -51,9 +57,12 @@ struct Expectation {
   std::optional<std::string> assignee;  ///< who gets the task
   std::optional<bool> agreed;           ///< false: a fallback decision
   std::optional<int> rounds;            ///< exactly this many rounds
+  std::optional<std::string> reason;    ///< how it ended: agreement, only_candidate, ...
   int max_rounds = 0;                   ///< at most this many (0: any)
   /// Transcript events that must appear, as (event, agent id) — e.g. ("late", "bob").
   std::vector<std::pair<std::string, std::string>> events;
+  /// Transcript events that must not appear, the same way (e.g. ("missing", "arm")).
+  std::vector<std::pair<std::string, std::string>> absent;
 };
 
 /// A whole script.
@@ -98,11 +107,24 @@ class ScriptedParty {
   Party party_;
   std::optional<AgentIndex> opening_;
   bool refused_ = false;
+  bool retracted_ = false;
 };
 
+/// The mediator of a script's negotiation of task `task_id`: every agent a party, the
+/// non-candidates unavailable from the start, the coordinator's estimates where given.
+Mediator mediator_of(const Script& script, std::uint64_t task_id);
+
 /// Runs a script with every party in memory on a virtual clock (1 ms ticks). Replies arriving
-/// after the decision are still delivered and recorded as late.
-Transcript run_in_memory(const Script& script);
+/// after the decision are still delivered and recorded as late. Replies due at the same moment
+/// arrive in the order they were sent; with `order` ≠ 0, in an order drawn from it instead (each
+/// party's own replies keep their order, as one DDS writer's do).
+Transcript run_in_memory(const Script& script, std::uint64_t order = 0);
+
+/// Where two transcripts of one script differ, entry by entry (times aside; of a `malformed`
+/// entry only its round and sender, since a transport may drop an unreadable message before the
+/// mediator reads it and say so in its own words); an empty list when they are the same.
+std::vector<std::string> transcript_differences(const Script& script, const Transcript& a,
+                                                const Transcript& b);
 
 /// Compares a transcript with the script's expectation; an empty list when it matches.
 std::vector<std::string> differences(const Script& script, const Transcript& transcript);
