@@ -18,29 +18,38 @@ COPY . .
 RUN cmake --preset default -DTRUSTALLOC_BUILD_TESTS=OFF -DTRUSTALLOC_BUILD_BENCHMARKS=OFF \
  && cmake --build --preset default -j2
 
-# ---- runtime: shared libraries only ------------------------------------------------------------
+# ---- base: the runtime's shared libraries and its user ----------------------------------------
 # Debian 12 runtime packages of the -dev packages above (Eigen, CLI11 and nlohmann-json are
-# header-only). libfastrtps2.9 pulls libfoonathan-memory, libtinyxml2 and libssl3 itself.
-FROM debian:12-slim AS runtime
+# header-only). libfastrtps2.9 pulls libfoonathan-memory, libtinyxml2 and libssl3 itself;
+# fastdds-tools brings fast-discovery-server (docker/docker-compose.failover.yml).
+FROM debian:12-slim AS base
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libfmt9 libsqlite3-0 \
+      fastdds-tools \
  && rm -rf /var/lib/apt/lists/*
-
-COPY --from=build /src/build/bin/coordinator /src/build/bin/trust-agent \
-                  /src/build/bin/task-source /src/build/bin/trustalloc /usr/local/bin/
-COPY config/ /etc/trustalloc/
-# The CLI looks for its default scenarios under the source tree it was built from (/src/config).
-RUN mkdir -p /src && ln -s /etc/trustalloc /src/config
-
 RUN useradd --system --uid 10001 --user-group --home-dir /var/lib/trustalloc \
       --shell /usr/sbin/nologin trustalloc \
  && mkdir -p /var/lib/trustalloc \
  && chown trustalloc:trustalloc /var/lib/trustalloc
-
+COPY config/ /etc/trustalloc/
+# The CLI looks for its default scenarios under the source tree it was built from (/src/config).
+RUN mkdir -p /src && ln -s /etc/trustalloc /src/config
 ENV FASTDDS_DEFAULT_PROFILES_FILE=/etc/trustalloc/qos/trustalloc.xml
-USER trustalloc
 WORKDIR /var/lib/trustalloc
 # No ENTRYPOINT: each compose service names its binary, e.g.
 #   command: ["coordinator", "--config", "/etc/trustalloc/team/coordinator.yaml"]
 CMD ["trustalloc", "--help"]
+
+# ---- prebuilt: the binaries of this checkout's build/ (a Debian 12 host), in seconds ----------
+#   docker build -f docker/Dockerfile --target prebuilt -t trustalloc:latest .
+FROM base AS prebuilt
+COPY build/bin/coordinator build/bin/trust-agent build/bin/task-source build/bin/trustalloc \
+     /usr/local/bin/
+USER trustalloc
+
+# ---- runtime (the default target): the binaries built in the first stage ----------------------
+FROM base AS runtime
+COPY --from=build /src/build/bin/coordinator /src/build/bin/trust-agent \
+                  /src/build/bin/task-source /src/build/bin/trustalloc /usr/local/bin/
+USER trustalloc

@@ -7,7 +7,9 @@ x-trustalloc: &trustalloc
   build:
     context: ..
     dockerfile: docker/Dockerfile
-  image: trustalloc:latest
+    # runtime: built from source in the image (minutes); prebuilt: the binaries of build/ (seconds)
+    target: ${TRUSTALLOC_IMAGE_TARGET:-runtime}
+  image: ${TRUSTALLOC_IMAGE:-trustalloc:latest}
   volumes:
     - &config-mount ../config:/etc/trustalloc:ro
   environment:

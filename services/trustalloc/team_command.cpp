@@ -112,6 +112,25 @@ int run_and_report(const launch::TeamRunOptions& o) {
   return r.passed() ? kOk : kFailure;
 }
 
+// `team report`: a summary written by a coordinator (a container's, say) as `team run` prints it.
+struct ReportOptions {
+  std::string summary;
+  bool check = false;
+};
+
+int run_report(const ReportOptions& o) {
+  const report::TeamSummary s = report::read_team_summary(o.summary);
+  std::cout << report::team_summary_table(s);
+  if (!o.check) return kOk;
+  const bool complete =
+      s.tasks_completed == s.tasks_published &&
+      (s.tasks_expected == 0 || s.tasks_completed == static_cast<std::uint64_t>(s.tasks_expected));
+  if (complete && s.tasks_lost == 0 && s.tasks_duplicated == 0) return kOk;
+  std::cerr << fmt::format("team: {} of {} tasks completed, {} lost, {} duplicated\n",
+                           s.tasks_completed, s.tasks_published, s.tasks_lost, s.tasks_duplicated);
+  return kFailure;
+}
+
 }  // namespace
 
 Action add_team(CLI::App& app) {
@@ -177,7 +196,16 @@ Action add_team(CLI::App& app) {
   status_cmd->add_option(
       "--discovery-server", status->discovery_server,
       "IPv4:PORT of the team's Fast DDS discovery server (default: multicast discovery)");
-  return [run, status_command, run_cmd] {
+  auto report_options = std::make_shared<ReportOptions>();
+  CLI::App* report_cmd = team->add_subcommand(
+      "report", "Print a team's summary JSON (written by a coordinator) as `team run` prints it");
+  report_cmd->add_option("--summary", report_options->summary, "The summary JSON")
+      ->required()
+      ->check(CLI::ExistingFile);
+  report_cmd->add_flag("--check", report_options->check,
+                       "Exit 1 unless every task was completed, none lost, none duplicated");
+  return [run, status_command, run_cmd, report_options, report_cmd] {
+    if (report_cmd->parsed()) return run_report(*report_options);
     return run_cmd->parsed() ? run_and_report(*run) : run_status(*status_command);
   };
 }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 
 using namespace trustalloc;
@@ -35,6 +36,20 @@ void expect_every_task_final_once(const nlohmann::json& s, int tasks) {
   EXPECT_EQ(executed, tasks);
 }
 
+// `trustalloc team report --check` on a summary: its exit code and what it printed.
+std::pair<int, std::string> report_check(const std::filesystem::path& summary) {
+  const std::string command = std::string(TRUSTALLOC_BIN_DIR) +
+                              "/trustalloc team report --summary " + summary.string() +
+                              " --check 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  std::size_t n;
+  while (pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
 std::vector<std::string> assignees(const nlohmann::json& s) {
   std::vector<std::string> out;
   for (const auto& a : s["assignments"]) out.push_back(a["agent"]);
@@ -50,6 +65,20 @@ TEST(TeamRun, DefaultTeamFinishesEveryTaskOnceAndLearnsTheRobots) {
   const auto& s = run.summary;
   expect_every_task_final_once(s, 300);
   EXPECT_EQ(s["rejected"]["total"], 0);
+  // `team report` prints what `team run` printed, and --check passes on it; not on a summary that
+  // lost a task (the compose demo and the docker tests read a container's summary so).
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("trustalloc-default-" + std::to_string(getpid()));
+  const auto [code, table] = report_check(dir / "summary.json");
+  EXPECT_EQ(code, 0) << table;
+  EXPECT_NE(table.find("300 of 300 tasks completed"), std::string::npos) << table;
+  EXPECT_NE(run.output.find(table.substr(0, table.find('\n'))), std::string::npos) << run.output;
+  nlohmann::json lost = s;
+  lost["tasks_lost"] = 1;
+  std::ofstream(dir / "lost.json") << lost.dump();
+  const auto [lost_code, lost_out] = report_check(dir / "lost.json");
+  EXPECT_EQ(lost_code, 1) << lost_out;
+  EXPECT_NE(lost_out.find("1 lost"), std::string::npos) << lost_out;
   EXPECT_GT(s["disagreements"].get<int>(), 0)
       << "natural and artificial trust should disagree sometimes";
   // The agents that did enough work are known: their learned interval holds (or nearly holds)
