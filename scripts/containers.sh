@@ -31,7 +31,7 @@ flock 9
 
 # 1. Packages.
 packages=(podman debootstrap uidmap fuse-overlayfs slirp4netns netavark aardvark-dns
-  containernetworking-plugins runc docker-compose)
+  containernetworking-plugins runc docker-compose curl)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
