@@ -93,7 +93,9 @@ if [ "$finished" = no ] || [ "$passed" = no ]; then
 fi
 echo "compose_team: $mode team finished in $((SECONDS - started)) s"
 if [ "$mode" = failover ]; then
-  compose logs --no-color standby 2>/dev/null | grep -q "took over as the active coordinator" ||
+  # (Read whole first: `grep -q` would end the pipe early and, with pipefail, fail it.)
+  compose logs --no-color standby >"$logs/standby.log" 2>&1 || true
+  grep -q "took over as the active coordinator" "$logs/standby.log" ||
     { echo "compose_team: the standby never took over" >&2; exit 1; }
 fi
 
