@@ -110,10 +110,14 @@ std::string governance_xml() {
   return R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- trustalloc: written by `trustalloc security init` (docs/security.md). Every domain, every
      topic: only authenticated participants join, discovery, liveliness and data are encrypted,
-     reading and writing need a grant in the participant's permissions. Every submessage and
-     every payload is encrypted; the RTPS message as a whole is not (rtps_protection_kind NONE):
-     Fast DDS 2.9.1 leaves too little room for that encryption in a full message, fails to send
-     it and at the boundary aborts the process (docs/security.md, known limits). -->
+     reading and writing need a grant in the participant's permissions. Every submessage is
+     encrypted and authenticated, a DATA submessage with its payload (metadata_protection_kind
+     ENCRYPT); the payload is not encrypted a second time on its own (data_protection_kind NONE:
+     that only matters where a payload outlives its submessage, through a relay or a store,
+     and it cost a fifth of the secured throughput). The RTPS message as a whole is not
+     (rtps_protection_kind NONE): Fast DDS 2.9.1 leaves too little room for that encryption in
+     a full message, fails to send it and at the boundary aborts the process (docs/security.md,
+     known limits). -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
   <domain_access_rules>
@@ -134,7 +138,7 @@ std::string governance_xml() {
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
+          <data_protection_kind>NONE</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
     </domain_rule>
