@@ -92,7 +92,13 @@ LatencySamples sample_latency(const E2eOptions& o, const Scenario& scenario,
                    std::chrono::duration<double>(sent.time_since_epoch()).count(),
                    std::chrono::duration<double>(seen.assigned[id].time_since_epoch()).count());
     }
-    seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.done.count(id) > 0; });
+    // Lockstep: the next task once this one's result is heard. A result that never comes (the
+    // bench's participant cut off from the team, e.g. a handshake left open) ends the run with
+    // that reason, rather than 5 s per remaining task and no output.
+    if (!seen.cv.wait_for(lock, std::chrono::seconds(5),
+                          [&] { return seen.done.count(id) > 0; })) {
+      throw std::runtime_error(fmt::format("the result of task {} was never heard", id));
+    }
   }
   return samples;
 }
