@@ -95,8 +95,7 @@ LatencySamples sample_latency(const E2eOptions& o, const Scenario& scenario,
     // Lockstep: the next task once this one's result is heard. A result that never comes (the
     // bench's participant cut off from the team, e.g. a handshake left open) ends the run with
     // that reason, rather than 5 s per remaining task and no output.
-    if (!seen.cv.wait_for(lock, std::chrono::seconds(5),
-                          [&] { return seen.done.count(id) > 0; })) {
+    if (!seen.cv.wait_for(lock, std::chrono::seconds(5), [&] { return seen.done.count(id) > 0; })) {
       throw std::runtime_error(fmt::format("the result of task {} was never heard", id));
     }
   }
