@@ -30,10 +30,9 @@ int run_negotiate(const NegotiateOptions& o) {
   auto diff = negotiation::differences(script, t);
   if (o.transport == "both") {
     // The same inputs give the same transcript over DDS as in memory.
-    for (const auto& d : negotiation::differences(script, negotiation::run_in_memory(script)))
-      diff.push_back("core: " + d);
-    for (const auto& d :
-         negotiation::transcript_differences(script, negotiation::run_in_memory(script), t))
+    const negotiation::Transcript core = negotiation::run_in_memory(script);
+    for (const auto& d : negotiation::differences(script, core)) diff.push_back("core: " + d);
+    for (const auto& d : negotiation::transcript_differences(script, core, t))
       diff.push_back("transcripts differ (core | dds), " + d);
   }
   std::vector<std::string> ids;

@@ -314,12 +314,7 @@ inline void expect_same(const negotiation::Call& expected, const negotiation::Ca
   }
   EXPECT_EQ(expected.in_play, actual.in_play);
   EXPECT_EQ(expected.conflict, actual.conflict);
-  ASSERT_EQ(expected.silent_gain.size(), actual.silent_gain.size());
-  for (std::size_t k = 0; k < expected.silent_gain.size(); ++k) {
-    EXPECT_EQ(expected.silent_gain[k].below, actual.silent_gain[k].below);
-    EXPECT_EQ(expected.silent_gain[k].level, actual.silent_gain[k].level);
-    EXPECT_EQ(expected.silent_gain[k].log_abs, actual.silent_gain[k].log_abs);
-  }
+  EXPECT_EQ(expected.silent_gain, actual.silent_gain);
   EXPECT_EQ(expected.silent_members, actual.silent_members);
   EXPECT_EQ(expected.assigned, actual.assigned);
   EXPECT_EQ(expected.evidence_round, actual.evidence_round);

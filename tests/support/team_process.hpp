@@ -37,6 +37,23 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return dir;
 }
 
+/// Runs a shell command; its exit code (-1: did not exit) and everything it printed.
+struct Captured {
+  int exit_code = -1;
+  std::string output;
+};
+inline Captured run_capturing(const std::string& command) {
+  Captured r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
 /// `trustalloc team run` on `scenario` and `domain`, with `extra` flags.
 inline TeamRun run_team(const std::string& scenario, int domain, const std::string& name,
                         const std::string& extra = "") {
@@ -46,13 +63,9 @@ inline TeamRun run_team(const std::string& scenario, int domain, const std::stri
                               scenario + " --domain " + std::to_string(domain) + " --summary " +
                               summary.string() + " --timeout 120 " + extra + " 2>&1";
   TeamRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const Captured run = run_capturing(command);
+  r.exit_code = run.exit_code;
+  r.output = run.output;
   if (std::filesystem::exists(summary)) {
     std::ifstream in(summary);
     r.summary = nlohmann::json::parse(in);

@@ -37,17 +37,10 @@ void expect_every_task_final_once(const nlohmann::json& s, int tasks) {
 }
 
 // `trustalloc team report --check` on a summary: its exit code and what it printed.
-std::pair<int, std::string> report_check(const std::filesystem::path& summary) {
-  const std::string command = std::string(TRUSTALLOC_BIN_DIR) +
-                              "/trustalloc team report --summary " + summary.string() +
-                              " --check 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  std::size_t n;
-  while (pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+test::Captured report_check(const std::filesystem::path& summary) {
+  return test::run_capturing(std::string(TRUSTALLOC_BIN_DIR) +
+                             "/trustalloc team report --summary " + summary.string() +
+                             " --check 2>&1");
 }
 
 std::vector<std::string> assignees(const nlohmann::json& s) {

@@ -93,47 +93,45 @@ std::vector<double> parse_utilities(const YamlNode& u, const Script& s) {
   return out;
 }
 
+// A map {id: {lower, upper, observations}, ...} naming every agent of the script.
+Evidence parse_evidence(const YamlNode& b, int dims, const Script& s) {
+  const std::size_t n = s.agents.size();
+  Evidence e;
+  e.beliefs.assign(n, Bounds::uninformed(dims));
+  e.observations.assign(n, 0);
+  std::vector<bool> seen(n, false);
+  for (const auto& [key, value] : b.entries()) {
+    const std::size_t c = s.index_of(key);
+    if (c == n) value.fail("an agent id of this script", "'" + key + "'");
+    seen[c] = true;
+    value.allow_only({"lower", "upper", "observations"});
+    Bounds bounds;
+    bounds.lower = value.required("lower", "lower bounds").vector(dims, 0.0, 1.0, true);
+    bounds.upper = value.required("upper", "upper bounds").vector(dims, 0.0, 1.0, true);
+    if (auto err = check_bounds(bounds, dims)) value.fail("lower ≤ upper in every dimension", *err);
+    e.beliefs[c] = bounds;
+    if (auto o = value.optional("observations"))
+      e.observations[c] = static_cast<std::uint64_t>(o->integer(0, 1000000000));
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!seen[c]) b.fail("a value for every agent", "none for '" + s.agents[c].id + "'");
+  }
+  return e;
+}
+
 // Each agent's utilities or beliefs, which name candidates by id: read once every id is known.
 void parse_candidates(const std::vector<YamlNode>& items, int dims, Script& s) {
-  const std::size_t n = s.agents.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
     const YamlNode& a = items[i];
     const auto u = a.optional("utilities");
     const auto b = a.optional("beliefs");
     if (u && b) a.fail("either 'utilities' or 'beliefs', not both");
     if (!u && !b) a.fail("'utilities' (E per candidate) or 'beliefs' (bounds per candidate)");
     if (auto p = a.optional("predicted")) s.agents[i].predicted = parse_utilities(*p, s);
-    std::vector<bool> seen(n, true);
     if (u) {
       s.agents[i].utilities = parse_utilities(*u, s);
     } else {
-      seen.assign(n, false);
-      auto candidate = [&](const std::string& key, const YamlNode& at) {
-        const std::size_t c = s.index_of(key);
-        if (c == n) at.fail("an agent id of this script", "'" + key + "'");
-        seen[c] = true;
-        return c;
-      };
-      Evidence e;
-      e.beliefs.assign(n, Bounds::uninformed(dims));
-      e.observations.assign(n, 0);
-      for (const auto& [key, value] : b->entries()) {
-        const std::size_t c = candidate(key, value);
-        value.allow_only({"lower", "upper", "observations"});
-        Bounds bounds;
-        bounds.lower = value.required("lower", "lower bounds").vector(dims, 0.0, 1.0, true);
-        bounds.upper = value.required("upper", "upper bounds").vector(dims, 0.0, 1.0, true);
-        if (auto err = check_bounds(bounds, dims))
-          value.fail("lower ≤ upper in every dimension", *err);
-        e.beliefs[c] = bounds;
-        if (auto o = value.optional("observations"))
-          e.observations[c] = static_cast<std::uint64_t>(o->integer(0, 1000000000));
-      }
-      s.agents[i].evidence = e;
-    }
-    for (std::size_t c = 0; c < n; ++c) {
-      if (!seen[c])
-        (u ? *u : *b).fail("a value for every agent", "none for '" + s.agents[c].id + "'");
+      s.agents[i].evidence = parse_evidence(*b, dims, s);
     }
   }
 }

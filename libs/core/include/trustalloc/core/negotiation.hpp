@@ -75,6 +75,9 @@ struct NashProduct {
   double log_abs = 0.0;     ///< Σ log |E_i(x) − d_i| over the members with a non-zero gain
   void add(double gain);    ///< one more member
   void add(const NashProduct& other);  ///< more members
+  bool operator==(const NashProduct& o) const {
+    return below == o.below && level == o.level && log_abs == o.log_abs;
+  }
 };
 
 /// Which of two proposals the team values less by Zeuthen's rule with a conflict point: < 0
