@@ -26,8 +26,9 @@ if [ "${1:-}" = "--host" ]; then
 fi
 
 # One setup at a time (ctest runs the docker tests in parallel, each calling this script).
-exec 9>/var/lock/trustalloc-containers.lock
-flock 9
+lock=/var/lock/trustalloc-containers.lock
+exec 9>"$lock"
+flock -w 600 9 || { echo "containers: $lock still held after 600 s (fuser -v $lock)" >&2; exit 1; }
 
 # 1. Packages.
 packages=(podman debootstrap uidmap fuse-overlayfs slirp4netns netavark aardvark-dns
@@ -76,7 +77,9 @@ podman image exists debian:12-slim || podman tag debian:12 debian:12-slim
 # 4. The Docker API for docker-compose.
 if ! curl -fsS --unix-socket "$socket" http://d/_ping >/dev/null 2>&1; then
   mkdir -p "$(dirname "$socket")"
-  setsid nohup podman system service --time=0 "unix://$socket" >/var/log/podman-service.log 2>&1 &
+  # 9>&-: the service must not inherit the lock, or it holds it for good and every later call
+  # of this script waits on it.
+  setsid nohup podman system service --time=0 "unix://$socket" >/var/log/podman-service.log 2>&1 9>&- &
   for _ in $(seq 1 100); do
     curl -fsS --unix-socket "$socket" http://d/_ping >/dev/null 2>&1 && break
     sleep 0.1

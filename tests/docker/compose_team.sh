@@ -14,6 +14,7 @@ mode=${1:?usage: compose_team.sh plain|failover|isolated}
 src=$(cd "$(dirname "$0")/../.." && pwd)
 deadline=${TRUSTALLOC_COMPOSE_DEADLINE:-120}  # seconds for a run to finish
 
+echo "compose_team: setting up the container engine"
 bash "$src/scripts/containers.sh" >/dev/null
 host=$(bash "$src/scripts/containers.sh" --host)
 if [ -n "$host" ]; then
@@ -59,9 +60,13 @@ wait_exit() {
   return 1
 }
 
+# Each phase is named as it starts: a test that times out says where it was.
+echo "compose_team: building $TRUSTALLOC_IMAGE ($SECONDS s)"
 compose build -q >"$logs/build.log" 2>&1 || { cat "$logs/build.log" >&2; exit 1; }
+echo "compose_team: starting the team ($SECONDS s)"
 started=$SECONDS
 compose up -d >"$logs/up.log" 2>&1 || { cat "$logs/up.log" >&2; exit 1; }
+echo "compose_team: waiting up to $deadline s for the $coordinator to exit ($SECONDS s)"
 if [ "$mode" = failover ]; then
   for _ in $(seq 1 "$deadline"); do
     n=$(decided)
