@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   options.summary = config.summary;
   options.stop = launch::request_stop;
   options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
+  options.virtual_time = scenario.time && config.time_scale <= 0;
   service::EventLoop loop;
   node::CoordinatorNode* node = nullptr;  // set before the loop runs, which is when inputs arrive
   dds::BusOptions bus_options = config.bus(options.id);

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   try {
     const auto incarnation = static_cast<std::uint64_t>(service::monotonic_seconds() * 1e6);
     agent = std::make_unique<node::AgentNode>(scenario, self, incarnation, port, *log, options);
-  } catch (const store::StoreError& e) {
+  } catch (const std::exception& e) {  // a database it cannot use, a person with no clock
     log->error("{}", e.what());
     return 2;
   }

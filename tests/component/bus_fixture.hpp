@@ -287,6 +287,8 @@ inline void expect_same(const AgentStatus& expected, const AgentStatus& actual) 
   EXPECT_EQ(expected.workload, actual.workload);
   EXPECT_EQ(expected.fatigue, actual.fatigue);
   EXPECT_EQ(expected.fatigue_sd, actual.fatigue_sd);
+  EXPECT_EQ(expected.clock_reached, actual.clock_reached);
+  EXPECT_EQ(expected.outcomes_published, actual.outcomes_published);
 }
 
 inline void expect_same(const CoordinatorStatus& expected, const CoordinatorStatus& actual) {
@@ -297,6 +299,9 @@ inline void expect_same(const CoordinatorStatus& expected, const CoordinatorStat
   EXPECT_EQ(expected.tasks_pending, actual.tasks_pending);
   EXPECT_EQ(expected.rejected, actual.rejected);
   EXPECT_EQ(expected.finished, actual.finished);
+  EXPECT_EQ(expected.beliefs_wanted, actual.beliefs_wanted);
+  EXPECT_EQ(expected.clock, actual.clock);
+  EXPECT_EQ(expected.latest_task, actual.latest_task);
 }
 
 inline void expect_same(const negotiation::Call& expected, const negotiation::Call& actual) {

@@ -106,6 +106,8 @@ struct RoundTrip<AgentStatus> {
     s.workload = 0.625;
     s.fatigue = 0.375;
     s.fatigue_sd = 0.0625;
+    s.clock_reached = 187.25;
+    s.outcomes_published = 41;
     return s;
   }
 };
@@ -123,6 +125,8 @@ struct RoundTrip<CoordinatorStatus> {
     s.tasks_pending = 50;
     s.rejected = 4;
     s.finished = true;
+    s.clock = 96.5;
+    s.latest_task = {3, 0, 7, 1};
     return s;
   }
 };

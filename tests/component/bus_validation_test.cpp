@@ -265,6 +265,7 @@ msg::AgentStatus agent_status(const std::string& agent) {
   m.executed(9);
   m.successes(6);
   m.rejected_samples(1);
+  m.clock_reached(-1);  // not in virtual time
   return m;
 }
 
@@ -448,6 +449,9 @@ TEST(BusValidation, AgentStatusFromUnknownAgentsIsRejected) {
   };
   EXPECT_TRUE(t.rejects(tired(1.5), Rejection::OutOfRange));
   EXPECT_TRUE(t.rejects(tired(kNaN), Rejection::NotFinite));
+  msg::AgentStatus timeless = agent_status("alice");
+  timeless.clock_reached(kNaN);
+  EXPECT_TRUE(t.rejects(timeless, Rejection::NotFinite));
 
   const auto got = t.expect_delivered(agent_status("rover"));
   ASSERT_TRUE(got.has_value());

@@ -119,9 +119,12 @@ void check(const AgentStatus& v, const msg::AgentStatus&) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");
   for (double x : {v.workload, v.fatigue, v.fatigue_sd})
     FUZZ_CHECK(std::isfinite(x) && x >= 0 && x <= 1, "capacity in [0, 1]");
+  FUZZ_CHECK(std::isfinite(v.clock_reached), "a finite clock");
 }
 void check(const CoordinatorStatus& v, const msg::CoordinatorStatus&) {
   FUZZ_CHECK(v.coordinator_id.size() <= 64, "a bounded id");
+  FUZZ_CHECK(std::isfinite(v.clock), "a finite clock");
+  FUZZ_CHECK(v.latest_task.empty() || v.latest_task.size() == n(), "a task per agent, or none");
 }
 
 // An agent hands an accepted call to its negotiation::Party (AgentLogic::on_negotiation_call).

@@ -173,6 +173,55 @@ TEST(TeamRun, AShiftInScaledTimeQueuesTasksAndMissesWhatWaitsTooLong) {
   EXPECT_NEAR(missed, in_memory, std::max(3, in_memory / 2)) << "in memory: " << in_memory;
 }
 
+// The same in virtual time (no --time-scale): the coordinator moves the shift's clock to each
+// task's arrival once every agent's work has reached it, so the processes decide task for task as
+// `simulate`'s capacity-reported method does (the queues, and the fatigue each person's
+// trust-agent estimates), miss the same tasks, and take seconds for an 8-hour shift.
+TEST(TeamRun, AShiftInVirtualTimeMakesTheSimulatorsAssignments) {
+  const std::string scenario = kSource + "/tests/system/data/shift-artificial.yaml";
+  const auto run = test::run_team(scenario, 203, "shift-artificial");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto& s = run.summary;
+  Scenario loaded = config::load_scenario(scenario);
+  loaded.methods = {MethodSpec::of("capacity-reported", MethodKind::CapacityReported)};
+  const ShiftMetrics central = simulate_shift(loaded, 1, loaded.seed).methods[0].runs[0];
+  const auto tasks = static_cast<int>(central.assignees.size());
+  EXPECT_EQ(s["tasks_published"], tasks);
+  EXPECT_EQ(s["tasks_completed"], tasks);
+  EXPECT_EQ(s["tasks_lost"], 0);
+  EXPECT_EQ(s["tasks_duplicated"], 0);
+  EXPECT_EQ(s["timeouts"], 0);
+  EXPECT_EQ(s["missed"].get<int>(), central.missed);
+  EXPECT_GT(central.missed, 0) << "a load at which queues overflow now and then";
+  const auto distributed = assignees(s);
+  ASSERT_EQ(distributed.size(), central.assignees.size());
+  for (std::size_t t = 0; t < central.assignees.size(); ++t)
+    ASSERT_EQ(distributed[t], loaded.agents[central.assignees[t]].id) << "task " << t;
+  // The person's estimate at the end of the shift, from their trust-agent's last status.
+  EXPECT_TRUE(s["agents"]["human"]["capacity"].is_object()) << s["agents"].dump();
+}
+
+// The shipped shift, the person judging by natural trust: disagreements settled by the fallback
+// rule, as the team's logic decides them in memory (TeamSimulation), task for task.
+TEST(TeamRun, AShiftInVirtualTimeDisagreesAndDecidesAsTheTeamInMemory) {
+  const std::string scenario = kSource + "/config/scenarios/shift.yaml";
+  const auto run = test::run_team(scenario, 204, "shift");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto& s = run.summary;
+  const Scenario loaded = config::load_scenario(scenario);
+  test::InMemoryTeam team(loaded, loaded.seed);
+  team.run();
+  EXPECT_GT(s["disagreements"].get<int>(), 0);
+  EXPECT_EQ(s["disagreements"], team.coordinator.counters().disagreements);
+  EXPECT_EQ(s["missed"], team.coordinator.counters().missed);
+  EXPECT_NEAR(s["team_total_reward"].get<double>(), team_total_reward(loaded, team.coordinator),
+              1e-9);
+  const auto distributed = assignees(s);
+  ASSERT_EQ(distributed.size(), team.decisions.size());
+  for (std::size_t t = 0; t < distributed.size(); ++t)
+    ASSERT_EQ(distributed[t], loaded.agents[team.decisions[t].assignee].id) << "task " << t;
+}
+
 TEST(TeamRun, NegotiatingTeamResolvesEveryTaskAsTheCoreDoes) {
   const std::string scenario = kSource + "/config/scenarios/negotiation.yaml";
   const auto run = test::run_team(scenario, 127, "negotiation");

@@ -337,6 +337,51 @@ TEST_F(AgentNodeTest, WithTimeExecutesFromAQueueOnTheScaledClock) {
   EXPECT_EQ(n.next_work_in(200.0), std::numeric_limits<double>::infinity()) << "nothing left";
 }
 
+// Virtual time (no time scale): the agent's work follows the coordinator's clock, not the steady
+// one, and only once it holds every task the coordinator says it gave it; its status says how far
+// its work got and how many outcomes it has published by then.
+TEST_F(AgentNodeTest, InVirtualTimeWorksToTheCoordinatorsClockOnceItHoldsWhatItWasGiven) {
+  OnShift shift;
+  node::AgentOptions o;          // time_scale 0: virtual
+  o.clock = [] { return 1e6; };  // the steady clock, which must not matter
+  const AgentIndex robot = shift.scenario.agent_index("robot");
+  node::AgentNode n(shift.scenario, robot, 1, port, quiet(), o);
+  introduce(n);
+  const double d = 0.2 + 0.6 * 0.5;  // the robot's duration of each task, minutes
+  auto clock = [&](double minute, std::uint64_t given) {
+    CoordinatorStatus c;
+    c.coordinator_id = "coordinator";
+    c.incarnation = 1;
+    c.clock = minute;
+    c.latest_task.assign(shift.scenario.agents.size(), 0);
+    c.latest_task[robot] = given;
+    n.on_coordinator_status(c);
+    n.after_inputs();
+    n.publish_state();
+  };
+  n.on_direct_assignment(OnShift::decision(1, robot, 1, 0.0));
+  n.after_inputs();
+  n.tick(2e6);
+  EXPECT_EQ(n.next_work_in(2e6), std::numeric_limits<double>::infinity()) << "no steady timing";
+  EXPECT_TRUE(port.published_tasks().empty()) << "the steady clock moves nothing";
+  clock(d - 0.01, 2);  // task 1 is the latest given
+  EXPECT_TRUE(port.published_tasks().empty()) << "not finished by that minute";
+  ASSERT_FALSE(port.statuses.empty());
+  EXPECT_EQ(port.statuses.back().clock_reached, d - 0.01);
+  EXPECT_EQ(port.statuses.back().outcomes_published, 0u);
+  // The clock at 2d with task 2 given, before it is here: the agent waits for it.
+  clock(2 * d, 3);
+  EXPECT_TRUE(port.published_tasks().empty()) << "task 2 is not here yet";
+  EXPECT_EQ(port.statuses.back().clock_reached, d - 0.01);
+  n.on_direct_assignment(OnShift::decision(2, robot, 2, 0.1));
+  n.after_inputs();
+  n.publish_state();
+  EXPECT_EQ(port.published_tasks(), std::vector<std::uint64_t>({1, 2}));
+  EXPECT_NEAR(port.outcomes.back().back().finished, 2 * d, 1e-12);
+  EXPECT_EQ(port.statuses.back().clock_reached, 2 * d);
+  EXPECT_EQ(port.statuses.back().outcomes_published, 2u);
+}
+
 // A task given to another agent while it waited in this one's queue (this agent was cut off, say)
 // takes none of its time: it leaves the queue, the next one starts when the running one ends.
 TEST_F(AgentNodeTest, WithTimeATaskReallocatedWhileQueuedLeavesTheQueue) {

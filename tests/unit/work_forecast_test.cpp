@@ -163,6 +163,52 @@ TEST(WorkView, TheCoordinatorSpreadsABurstOverTheQueues) {
   EXPECT_LT(robot, 30);
 }
 
+// Virtual time (docs/capacity.md): the task that arrives at minute t is decided once every agent
+// holding an unfinished task has said its work reached t, every outcome it published by then has
+// been heard, and the beliefs reflect them; the clock then moves to the next arrival, and to the
+// end of the shift after the last task.
+TEST(Coordination, InVirtualTimeATaskWaitsForTheWorkOfEveryBusyAgentUpToItsArrival) {
+  Scenario s = pair();
+  s.tasks_per_run = 3;
+  Coordination c(s);
+  c.run_in_virtual_time();
+  Coordination::Output out;
+  EXPECT_LT(c.clock(), 0);
+  c.on_task({0, kHard, 0.5}, 0.0, out);
+  ASSERT_EQ(out.assignments.size(), 1u) << "nobody busy: decided at once";
+  const AgentIndex first = out.assignments[0].assignee;
+  EXPECT_EQ(c.clock(), 0.5);
+  EXPECT_EQ(c.latest_given()[first], 1u) << "task 0";
+  out.clear();
+  c.on_task({1, kHard, 2.0}, 0.0, out);
+  EXPECT_TRUE(out.assignments.empty()) << "task 0's assignee has not worked to minute 2";
+  EXPECT_EQ(c.clock(), 2.0);
+  AgentStatus status{first, 1};
+  status.clock_reached = 2.0;
+  status.outcomes_published = 1;  // task 0, finished by minute 2: not heard yet
+  c.on_agent_status(status, 0.0, out);
+  EXPECT_TRUE(out.assignments.empty()) << "its outcome is not here";
+  Outcome done{0, first, true};
+  done.finished = 1.5;
+  c.on_outcome(done, 0.0, out);
+  EXPECT_TRUE(out.assignments.empty()) << "the beliefs do not reflect it yet";
+  for (BeliefSnapshot b : c.beliefs()) {  // every agent's beliefs reflect that outcome
+    b.version = 1;
+    c.on_snapshot(b, 0.0, out);
+  }
+  ASSERT_EQ(out.assignments.size(), 1u);
+  EXPECT_EQ(out.assignments[0].task_id, 1u);
+  out.clear();
+  c.on_task({2, kHard, 2.5}, 0.0, out);
+  EXPECT_TRUE(out.assignments.empty()) << "task 1's assignee is busy again";
+  AgentStatus second{out.assignments.empty() ? c.entry(1)->assignee : first, 1};
+  second.clock_reached = 2.5;
+  second.outcomes_published = second.agent == first ? 1 : 0;
+  c.on_agent_status(second, 0.0, out);
+  ASSERT_EQ(out.assignments.size(), 1u) << "its work reached 2.5 with nothing finished";
+  EXPECT_EQ(c.clock(), kEndOfShift) << "every task of the shift decided";
+}
+
 // A person in the loop: each task from when it reached her (or she finished the one before) to her
 // answer; her workload from that schedule, her filter from her answers and her reports.
 TEST(ObservedWork, APersonsTasksRunOneAfterAnotherAndHerReportMovesHerEstimate) {

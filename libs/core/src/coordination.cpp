@@ -32,7 +32,11 @@ Coordination::Coordination(const Scenario& scenario, Role role)
       answers_(scenario.agents.size()),
       lost_since_(scenario.agents.size()),
       incarnation_(scenario.agents.size()),
-      open_fault_(scenario.agents.size(), 0) {
+      open_fault_(scenario.agents.size(), 0),
+      latest_given_(scenario.agents.size(), 0),
+      agent_clock_(scenario.agents.size(), -1),
+      outcomes_published_(scenario.agents.size(), 0),
+      outcomes_heard_(scenario.agents.size(), 0) {
   gap_.assign(scenario.agents.size(), false);
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
     BeliefSnapshot prior;
@@ -133,6 +137,7 @@ std::optional<Rejection> Coordination::on_preference(const Preference& preferenc
 }
 
 std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double now, Output& out) {
+  if (outcome.agent < outcomes_heard_.size()) ++outcomes_heard_[outcome.agent];
   auto it = ledger_.find(outcome.task_id);
   const bool decided = it != ledger_.end() && it->second.state != TaskState::Queued &&
                        it->second.state != TaskState::Deciding;
@@ -265,10 +270,18 @@ void Coordination::on_agent_status(const AgentStatus& s, double now, Output& out
   if (s.agent >= incarnation_.size()) return;
   const bool restarted = incarnation_[s.agent] && *incarnation_[s.agent] != s.incarnation;
   incarnation_[s.agent] = s.incarnation;
+  if (virtual_time_) {
+    agent_clock_[s.agent] = s.clock_reached;
+    outcomes_published_[s.agent] = s.outcomes_published;
+    if (restarted) outcomes_heard_[s.agent] = 0;  // counted anew by the new incarnation
+  }
   // Heard again after its loss: back. With the same incarnation it was cut off, not dead (its
   // lease is renewed every 0.45 s, the loss came after 2 s of silence) and kept its state.
   on_agent_back(s.agent, now, out);
-  if (!restarted) return;
+  if (!restarted) {
+    if (virtual_time_) advance(now, out);
+    return;
+  }
   // A new incarnation that holds nothing (it kept no state) cannot finish what the old one held.
   if (s.load == 0) {
     std::vector<std::uint64_t> held;
@@ -337,6 +350,7 @@ void Coordination::decided(std::uint64_t task_id, AgentIndex assignee, bool agre
   if (!work_.empty()) work_[assignee].assigned(task_id, e.requirements, e.arrival);
   if (explorer_) explorer_->decided();
   ++assigned_[assignee];
+  latest_given_[assignee] = std::max(latest_given_[assignee], task_id + 1);
   ++in_flight_;
   in_flight_tasks_.insert(task_id);
   changed_.push_back(task_id);
@@ -359,6 +373,7 @@ void Coordination::reallocated(std::uint64_t task_id, AgentIndex to, bool agreed
   }
   --assigned_[from];
   ++assigned_[to];
+  latest_given_[to] = std::max(latest_given_[to], task_id + 1);
   e.assignee = to;
   e.agreed = agreed;
   e.decided_at = now;
@@ -429,6 +444,8 @@ void Coordination::advance(double now, Output& out) {
       deciding_.reset();
       continue;
     }
+    // Virtual time: not before every outcome up to its arrival is in (no timeout: none is late).
+    if (virtual_time_ && !clock_reached(e.arrival)) return;
     if (deciding_ != task_id) {
       deciding_ = task_id;
       deciding_since_ = now;
@@ -447,6 +464,20 @@ void Coordination::advance(double now, Output& out) {
     queue_.pop_front();
     deciding_.reset();
   }
+  if (virtual_time_ && queue_.empty() &&
+      counters_.tasks_published >= static_cast<std::uint64_t>(scenario_.tasks_per_run)) {
+    clock_ = kEndOfShift;  // every task decided: the agents work to the end of their queues
+  }
+}
+
+bool Coordination::clock_reached(double minute) {
+  clock_ = std::max(clock_, minute);
+  for (std::uint64_t id : in_flight_tasks_) {
+    const AgentIndex a = ledger_.at(id).assignee;
+    if (lost_since_[a]) continue;  // not waited for: its tasks are reallocated
+    if (agent_clock_[a] < minute || outcomes_heard_[a] < outcomes_published_[a]) return false;
+  }
+  return true;
 }
 
 bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {

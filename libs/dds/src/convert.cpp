@@ -141,6 +141,8 @@ void Converter::to_idl(const AgentStatus& in, msg::AgentStatus& out) const {
   out.workload(in.workload);
   out.fatigue(in.fatigue);
   out.fatigue_sd(in.fatigue_sd);
+  out.clock_reached(in.clock_reached);
+  out.outcomes_published(in.outcomes_published);
 }
 
 void Converter::to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const {
@@ -154,6 +156,8 @@ void Converter::to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out)
   std::vector<std::string> wanted;
   for (AgentIndex a : in.beliefs_wanted) wanted.push_back(id_of(a));
   out.beliefs_wanted(wanted);
+  out.clock(in.clock);
+  out.latest_task(in.latest_task);
 }
 
 // --- IDL → core, validated ------------------------------------------------------------------
@@ -327,6 +331,9 @@ Checked<AgentStatus> Converter::from_idl(const msg::AgentStatus& in) const {
     s.fatigue = in.fatigue();
     s.fatigue_sd = in.fatigue_sd();
   }
+  if (!std::isfinite(in.clock_reached())) return Rejection::NotFinite;
+  s.clock_reached = in.clock_reached();
+  s.outcomes_published = in.outcomes_published();
   return s;
 }
 
@@ -345,6 +352,11 @@ Checked<CoordinatorStatus> Converter::from_idl(const msg::CoordinatorStatus& in)
     if (!a) return Rejection::UnknownAgent;
     out.beliefs_wanted.push_back(*a);
   }
+  if (!std::isfinite(in.clock())) return Rejection::NotFinite;
+  out.clock = in.clock();
+  if (!in.latest_task().empty() && in.latest_task().size() != team_.agents.size())
+    return Rejection::WrongDimension;
+  out.latest_task = in.latest_task();
   return out;
 }
 

@@ -19,10 +19,12 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       log_(log),
       options_(std::move(options)),
       agent_(scenario, self) {
-  if (scenario.time && (options_.time_scale <= 0 || !options_.clock)) {
+  if (scenario.time && options_.execute && (options_.time_scale <= 0 || !options_.clock)) {
     throw std::invalid_argument(
-        "a scenario with time runs in scaled real time: give the agent a time scale");
+        "a person in the loop over a shift works in scaled real time: give the agent a time "
+        "scale");
   }
+  virtual_time_ = scenario.time && !options_.execute && options_.time_scale <= 0;
   if (scenario.time && options_.execute && scenario.agents[self].kind == AgentKind::Human) {
     observed_.emplace(scenario, self, shift_filter_seed(scenario.seed, 0, self));
   } else if (scenario.time && !options_.execute) {
@@ -34,6 +36,7 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
   db_ = std::make_unique<store::AgentStore>(options_.state, scenario, self);
   const auto saved = db_->load();
   agent_.restore(saved.accepted, saved.learned, resumed_);
+  for (const auto& a : saved.accepted) received_ = std::max(received_, a.task_id + 1);
   for (const auto& l : saved.learned) {
     if (l.own && std::count(saved.unpublished.begin(), saved.unpublished.end(), l.task_id)) {
       to_republish_.push_back({l.task_id, self, l.success, false, l.missed});
@@ -89,11 +92,12 @@ void AgentNode::flush() {
   }
   const AgentSpec& me = scenario_.agents[self_];
   for (const auto& task : to_execute) {
-    if (work_) {  // into the queue: done (or missed) as the shift goes by (tick)
-      anchor_shift(task.arrival);
+    if (work_) {  // into the queue: done (or missed) as the shift goes by (tick, or the clock)
+      if (!virtual_time_) anchor_shift(task.arrival);
       work_->push({task.task_id, task.requirements, task.arrival,
                    shift_duration_draw(scenario_.seed, 0, task.task_id),
                    outcome_draw(scenario_.seed, 0, task.task_id)});
+      received_ = std::max(received_, task.task_id + 1);
       continue;
     }
     if (options_.execute) {
@@ -107,6 +111,14 @@ void AgentNode::flush() {
       finish(task, outcome_draw(scenario_.seed, 0, task.task_id) <= p);
     }
   }
+  if (virtual_time_ && !to_execute.empty()) follow_clock();  // the clock may wait for these
+}
+
+void AgentNode::follow_clock() {
+  if (!work_ || clock_ <= clock_reached_ || received_ < given_) return;
+  advance_work(clock_);
+  clock_reached_ = clock_;
+  status_dirty_ = true;  // the status says so, after the outcomes (publish_state)
 }
 
 void AgentNode::finish(const Assignment& task, bool success, std::optional<double> minutes) {
@@ -153,11 +165,17 @@ double AgentNode::real_time(double minute) const {
 }
 
 void AgentNode::work_until(double now) {
-  if (!work_ || !shift_origin_) return;
+  if (!work_ || !shift_origin_ || virtual_time_) return;
+  if (!advance_work(shift_minute(now))) return;
+  after_inputs();
+  publish_state();
+}
+
+bool AgentNode::advance_work(double minute) {
   bool reported = false;
   // A person's filter follows their schedule and outcomes as the `capacity` method's does
   // (AgentWork), under their own belief about their capability.
-  work_->advance(shift_minute(now), agent_.beliefs().model(self_), [&](const ExecutionEvent& e) {
+  work_->advance(minute, agent_.beliefs().model(self_), [&](const ExecutionEvent& e) {
     if (e.kind == ExecutionEvent::Kind::Started) {
       status_dirty_ = status_dirty_ || work_->filter();  // a person's workload moved
       return;
@@ -182,9 +200,7 @@ void AgentNode::work_until(double now) {
                : e.run.success ? "success"
                                : "failure");
   });
-  if (!reported) return;
-  after_inputs();
-  publish_state();
+  return reported;
 }
 
 double AgentNode::next_work_in(double now) const {
@@ -236,6 +252,11 @@ void AgentNode::on_announcement(const TaskAnnouncement& a) {
 }
 
 void AgentNode::on_coordinator_status(const CoordinatorStatus& s) {
+  if (virtual_time_ && s.clock >= 0 && self_ < s.latest_task.size()) {
+    clock_ = std::max(clock_, s.clock);
+    given_ = std::max(given_, s.latest_task[self_]);
+    follow_clock();
+  }
   // The coordinator missed one of our belief deltas: all of them again.
   if (std::find(s.beliefs_wanted.begin(), s.beliefs_wanted.end(), self_) !=
       s.beliefs_wanted.end()) {
@@ -310,6 +331,7 @@ void AgentNode::after_inputs() {
   }
   if (outcomes_.empty()) return;
   port_.publish(outcomes_);
+  outcomes_published_ += outcomes_.size();
   if (db_) {
     std::vector<std::uint64_t> ids;
     for (const auto& o : outcomes_) ids.push_back(o.task_id);
@@ -344,6 +366,8 @@ AgentStatus AgentNode::current_status() const {
     s.fatigue = report->f;
     s.fatigue_sd = report->f_sd;
   }
+  s.clock_reached = clock_reached_;
+  s.outcomes_published = outcomes_published_;
   return s;
 }
 

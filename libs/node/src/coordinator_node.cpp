@@ -36,6 +36,7 @@ CoordinatorNode::CoordinatorNode(const Scenario& scenario, CoordinatorPort& port
       started_(options_.standby),  // a standby decides nothing: it records tasks as they come
       start_(now),
       last_waiting_(now) {
+  if (options_.virtual_time) coordination_.run_in_virtual_time();
   if (!saved_.empty()) {
     Coordination::Output none;  // a standby's restore publishes nothing
     coordination_.restore(saved_, now, none);
@@ -166,6 +167,12 @@ void CoordinatorNode::after_inputs() {
   if (!out_.assignments.empty())
     port_.publish(out_.assignments);  // every decision of a burst in one sample
   for (const auto& r : out_.results) port_.publish(r);
+  // Virtual time: the clock moved (a task waits for the agents' work up to its arrival), after
+  // the decisions it names in latest_given().
+  if (coordination_.virtual_time() && coordination_.clock() != published_clock_ &&
+      coordination_.role() == Coordination::Role::Active && started_) {
+    publish_status(summary_written_);
+  }
   for (const auto& a : out_.assignments) {
     log_.debug("task {} → {}{}", a.task_id, scenario_.agents[a.assignee].id,
                a.agreed ? "" : " (disagreement, settled by the rule)");
@@ -315,9 +322,20 @@ void CoordinatorNode::publish_status(bool finished) {
   const auto& c = coordination_.counters();
   std::uint64_t rejected = 0;
   for (auto r : c.rejected) rejected += r;
-  port_.publish(CoordinatorStatus{options_.id, options_.incarnation, c.tasks_published,
-                                  c.tasks_completed, coordination_.unfinished(), rejected, finished,
-                                  beliefs_wanted()});
+  CoordinatorStatus s;
+  s.coordinator_id = options_.id;
+  s.incarnation = options_.incarnation;
+  s.tasks_published = c.tasks_published;
+  s.tasks_completed = c.tasks_completed;
+  s.tasks_pending = coordination_.unfinished();
+  s.rejected = rejected;
+  s.finished = finished;
+  s.beliefs_wanted = beliefs_wanted();
+  if (coordination_.virtual_time()) {
+    s.clock = published_clock_ = coordination_.clock();
+    s.latest_task = coordination_.latest_given();
+  }
+  port_.publish(s);
 }
 
 void CoordinatorNode::maybe_publish_status(double now) {

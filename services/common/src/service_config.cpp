@@ -82,9 +82,11 @@ ConfigFlags::ConfigFlags(CLI::App& app) {
       "--provenance", provenance_,
       "At exit, write here (JSON) how many samples of each topic this process accepted from "
       "each other participant (overrides the config)");
-  app.add_option("--time-scale", time_scale_,
-                 "A scenario with time: shift seconds per real second, the same for every process "
-                 "of the team (480: an 8-hour shift in a minute; overrides the config)")
+  app.add_option(
+         "--time-scale", time_scale_,
+         "A scenario with time: shift seconds per real second, the same for every process "
+         "of the team (480: an 8-hour shift in a minute; overrides the config). Without it a "
+         "shift runs in virtual time, as fast as the team goes")
       ->check(CLI::PositiveNumber);
 }
 
@@ -157,12 +159,9 @@ Startup start(CLI::App& app, int argc, char** argv, const ConfigFlags& flags, sp
     auto file = config::load_scenario_file(s.config.scenario);
     s.scenario = std::move(file.scenario);
     if (s.scenario.time) {  // docs/capacity.md, "The team over a shift"
-      if (s.config.time_scale <= 0) {
-        throw config::ConfigError(s.config.scenario, 0, 0, "time",
-                                  "--time-scale (a team runs a shift in scaled real time: 480 "
-                                  "runs an 8-hour shift in a minute)",
-                                  "no time scale");
-      }
+      if (s.config.time_scale <= 0)
+        log.info(
+            "the shift runs in virtual time (the coordinator's clock); --time-scale for real time");
       // The shift's tasks are run 1 of `simulate`'s draws: every process counts the same.
       s.scenario.tasks_per_run =
           static_cast<int>(draw_shift_inputs(s.scenario, 0, s.scenario.seed).tasks.size());

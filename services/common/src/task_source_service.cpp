@@ -60,8 +60,10 @@ int run_task_source(dds::Bus& bus, const Scenario& scenario, TaskSourcePace pace
   const double begin = monotonic_seconds();
   for (; published < tasks.size() && !launch::stop_requested(); ++published) {
     const TaskRequest& task = tasks[published];
-    // With time, each task at its arrival on the shift's clock, scaled (--time-scale).
-    const double due = scenario.time   ? begin + task.arrival * 60.0 / pace.time_scale
+    // With time, each task at its arrival on the shift's clock, scaled (--time-scale); in
+    // virtual time at once (the coordinator's clock decides each at its arrival).
+    const double due = scenario.time && pace.time_scale > 0
+                           ? begin + task.arrival * 60.0 / pace.time_scale
                        : pace.rate > 0 ? begin + static_cast<double>(published) / pace.rate
                                        : begin;
     while (monotonic_seconds() < due) std::this_thread::sleep_for(std::chrono::microseconds(200));

@@ -168,6 +168,19 @@ class Coordination {
   void take_over(double now, Output& out);
   Role role() const { return role_; }  ///< Active, or Standby until take_over()
 
+  /// A shift in virtual time (docs/capacity.md, "The team over a shift"): before it decides the
+  /// task that arrives at minute t, the coordinator moves its clock to t (clock(), published in
+  /// its status with latest_given()) and waits until every agent holding an unfinished task has
+  /// said (AgentStatus::clock_reached) that its work reached t — every task it finished or missed
+  /// by then reported (AgentStatus::outcomes_published, all of them heard here) — and until the
+  /// team's beliefs reflect those outcomes. Once every task of the shift is decided the clock is
+  /// kEndOfShift. Before any input.
+  void run_in_virtual_time() { virtual_time_ = true; }
+  bool virtual_time() const { return virtual_time_; }
+  double clock() const { return clock_; }  ///< negative: not in virtual time
+  /// Per agent, 1 + the id of the latest task given to it (0: none), reallocations included.
+  const std::vector<std::uint64_t>& latest_given() const { return latest_given_; }
+
   /// A previous incarnation's ledger (in arrival order), before any input. Final tasks are
   /// published again as results, decisions in force for unfinished ones as assignments (an agent
   /// that holds one ignores it), undecided tasks are decided anew; requests for these tasks that
@@ -217,6 +230,9 @@ class Coordination {
   void reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence,
                    double now);
   std::vector<bool> alive() const;
+  /// Virtual time: moves the clock to `minute` and says whether every agent holding an unfinished
+  /// task has reported its work up to there.
+  bool clock_reached(double minute);
   /// alive() without the agents that refused task `e`: who may be offered it.
   std::vector<bool> offerable(const LedgerEntry& e) const;
   std::optional<Rejection> reject(Rejection r);
@@ -256,6 +272,13 @@ class Coordination {
   double deciding_since_ = 0;
   std::uint64_t in_flight_ = 0;
   std::uint64_t sequence_ = 0;
+  // Virtual time: the clock, and per agent the latest task given, what its status said (its work's
+  // minute, the outcomes it published) and the outcomes heard from it.
+  bool virtual_time_ = false;
+  double clock_ = -1;
+  std::vector<std::uint64_t> latest_given_;
+  std::vector<double> agent_clock_;
+  std::vector<std::uint64_t> outcomes_published_, outcomes_heard_;
 };
 
 }  // namespace trustalloc

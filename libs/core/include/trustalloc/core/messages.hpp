@@ -123,12 +123,17 @@ struct AgentStatus {
   /// estimated fatigue F̂ and its spread, as of their last task's start or finish.
   bool capacity = false;
   double workload = 0, fatigue = 0, fatigue_sd = 0;
+  /// A shift in virtual time (docs/capacity.md): the shift minute the agent's work has reached
+  /// (negative: none), and the outcomes this incarnation has published by then.
+  double clock_reached = -1;
+  std::uint64_t outcomes_published = 0;
 };
 inline bool operator==(const AgentStatus& a, const AgentStatus& b) {
   return a.agent == b.agent && a.incarnation == b.incarnation && a.load == b.load &&
          a.executed == b.executed && a.successes == b.successes && a.rejected == b.rejected &&
          a.capacity == b.capacity && a.workload == b.workload && a.fatigue == b.fatigue &&
-         a.fatigue_sd == b.fatigue_sd;
+         a.fatigue_sd == b.fatigue_sd && a.clock_reached == b.clock_reached &&
+         a.outcomes_published == b.outcomes_published;
 }
 
 /// The coordinator's progress.
@@ -143,7 +148,16 @@ struct CoordinatorStatus {
   /// Agents whose beliefs it holds with a gap (a delta it never received): each sends all its
   /// beliefs again when it hears its name here.
   std::vector<AgentIndex> beliefs_wanted;
+  /// A shift in virtual time (docs/capacity.md): the shift minute the agents may work to
+  /// (negative: none; kEndOfShift: to the end of their queues), once each holds the latest task
+  /// it has been given: `latest_task[agent]` = 1 + its id (0: none). (Not a count of tasks: an
+  /// agent that restarted without its state holds none of those it had.)
+  double clock = -1;
+  std::vector<std::uint64_t> latest_task;
 };
+
+/// CoordinatorStatus::clock once every task of the shift is decided.
+inline constexpr double kEndOfShift = 1e12;
 
 /// Why a received message was dropped; counted per reason in the summary. (A sample that does not
 /// even deserialise is dropped by Fast DDS before the bus sees it.)

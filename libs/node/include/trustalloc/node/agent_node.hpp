@@ -65,7 +65,8 @@ struct AgentOptions {
   double liveliness_scale = 1.0;
   /// A scenario with time: shift seconds per real second (480: an 8-hour shift in a minute).
   /// A simulated agent then executes its tasks from a FIFO queue (ExecutionQueue) as the shift
-  /// goes by: each takes its duration, one waiting past max_wait is missed.
+  /// goes by: each takes its duration, one waiting past max_wait is missed. 0: virtual time, the
+  /// coordinator's clock (CoordinatorStatus::clock; a person in the loop needs a time scale).
   double time_scale = 0.0;
   /// Seconds on a steady clock: when a task reached the agent (the shift's clock starts at the
   /// first, from its arrival).
@@ -154,7 +155,17 @@ class AgentNode {
   std::optional<AgentWork> work_;
   std::optional<ObservedWork> observed_;  // a person in the loop instead (options.execute)
   std::optional<double> shift_origin_;
+  // Virtual time: the coordinator's clock and the latest task it says it gave us (1 + its id),
+  // the latest we received, the minute our work reached, and the outcomes published (what our
+  // status says).
+  bool virtual_time_ = false;
+  double clock_ = -1, clock_reached_ = -1;
+  std::uint64_t given_ = 0, received_ = 0, outcomes_published_ = 0;
   void anchor_shift(double arrival);
+  /// Virtual time: the work up to the coordinator's clock once every task it gave us is here.
+  void follow_clock();
+  /// The queue's finished and missed tasks up to `minute`, as outcomes; true if there were any.
+  bool advance_work(double minute);
   double shift_minute(double now) const;
   double real_time(double minute) const;
   void work_until(double now);

@@ -69,6 +69,9 @@ struct CoordinatorOptions {
   /// The bus's liveliness scale for this team (dds::liveliness_scale): the writers' 1 s lease
   /// and so the 0.25 s between assertions are that much longer.
   double liveliness_scale = 1.0;
+  /// A scenario with time run in virtual time (Coordination::run_in_virtual_time): the clock
+  /// goes out in the status as soon as it moves.
+  bool virtual_time = false;
 };
 
 class CoordinatorNode {
@@ -141,6 +144,7 @@ class CoordinatorNode {
   const double start_;
   std::optional<double> primary_lost_at_, took_over_at_;
   double last_status_ = 0, finished_at_ = 0, last_assert_ = -1e9, last_waiting_;
+  double published_clock_ = -1;  // virtual time: the clock of the last status
   bool summary_written_ = false;
   std::tuple<std::uint64_t, std::uint64_t, bool, std::vector<AgentIndex>> last_progress_;
 };
