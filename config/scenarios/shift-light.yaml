@@ -39,3 +39,17 @@ time:
   durations:
     human: {base: 0.4, slope: 1.2}
     robot: {base: 0.2, slope: 0.6}     # twice as fast
+# The time price (docs/capacity.md): a minute of an agent's time is worth 0.2, each assignment's E
+# charged 0.2 × the nominal minutes it claims of its assignee; 0 (time.time_price's default, and
+# the team's coordinator here: capacity-reported) is the myopic rule.
+methods:
+  trust: {}
+  queue: {time_price: 0.2}
+  capacity-population: {time_price: 0.2}
+  capacity: {time_price: 0.2}
+  capacity-shadow: {time_price: 0.2}
+  capacity-reported: {}               # the team's rule, as the coordinator runs it (myopic)
+  oracle: {time_price: 0.2}
+  oracle-lookahead: {}
+  capacity-myopic: {kind: capacity}
+  oracle-myopic: {kind: oracle}

@@ -249,8 +249,30 @@ TEST(ShiftSimulation, TheLookAheadOracleEarnsAtLeastWhatTheMyopicOneDoes) {
   const ShiftResult r = shift("shift.yaml", 2);
   for (std::size_t run = 0; run < 2; ++run) {
     EXPECT_GE(method(r, "oracle-lookahead").runs[run].total_reward,
-              method(r, "oracle").runs[run].total_reward - 1.0);
+              method(r, "oracle-myopic").runs[run].total_reward - 1.0);
   }
+}
+
+// The time price (docs/capacity.md): when the team cannot do all the work, charging each
+// assignment the minutes it claims lets the rule shed what is not worth an agent's time — more
+// tasks missed, more earned — where the myopic rule earns less than the capacity-blind one.
+TEST(ShiftSimulation, TheTimePriceLetsAnOverloadedTeamShedWhatIsNotWorthItsTime) {
+  const ShiftResult r = shift("tired.yaml", 2);
+  for (std::size_t run = 0; run < 2; ++run) {
+    const ShiftMetrics& priced = method(r, "capacity").runs[run];
+    const ShiftMetrics& myopic = method(r, "capacity-myopic").runs[run];
+    EXPECT_GT(priced.total_reward, myopic.total_reward + 5.0) << "run " << run;
+    EXPECT_GT(priced.missed, myopic.missed) << "run " << run;
+    EXPECT_GT(priced.total_reward, method(r, "trust").runs[run].total_reward) << "run " << run;
+  }
+  // A price of 0 is the myopic rule, bit for bit.
+  Scenario s = config::load_scenario(kScenarios + "tired.yaml");
+  MethodSpec zero = MethodSpec::of("capacity-zero", MethodKind::Capacity);
+  zero.time_price = 0.0;
+  s.methods = {MethodSpec::of("capacity-myopic", MethodKind::Capacity), zero};
+  const ShiftResult z = simulate_shift(s, 1, s.seed);
+  EXPECT_EQ(z.methods[0].runs[0].total_reward, z.methods[1].runs[0].total_reward);
+  EXPECT_EQ(z.methods[0].runs[0].total_reward, method(r, "capacity-myopic").runs[0].total_reward);
 }
 
 }  // namespace

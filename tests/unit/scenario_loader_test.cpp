@@ -288,6 +288,33 @@ TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
                ConfigError);
 }
 
+TEST(ScenarioLoader, ReadsTheTimePriceOfTheShiftAndOfAQueueAwareMethod) {
+  const std::string head = kOneRobot;
+  const std::string time = "time: {shift_minutes: 60, time_price: 0.3}\n";
+  const Scenario s = trustalloc::config::parse_scenario(
+      head + time + "methods: {trust: {}, capacity: {time_price: 0.2}, oracle: {}}\n", "x.yaml");
+  EXPECT_EQ(s.time->time_price, 0.3);
+  EXPECT_FALSE(s.methods[0].time_price);
+  EXPECT_EQ(s.methods[1].time_price, 0.2);
+  EXPECT_FALSE(s.methods[2].time_price) << "the shift's price";
+  EXPECT_EQ(trustalloc::config::parse_scenario(head + "time: {shift_minutes: 60}\n", "x.yaml")
+                .time->time_price,
+            0.0)
+      << "myopic unless asked";
+  try {  // the blind rule knows no time to price
+    trustalloc::config::parse_scenario(head + time + "methods: {trust: {time_price: 0.2}}\n",
+                                       "x.yaml");
+    ADD_FAILURE() << "accepted a time price for a trust method";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("time_price only for a queue, capacity or oracle method"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(trustalloc::config::parse_scenario(
+                   head + "time: {shift_minutes: 60, time_price: -1}\n", "x.yaml"),
+               ConfigError);
+}
+
 TEST(ScenarioLoader, ReadsDimensionNamesAndWhatEachListedTaskIs) {
   const std::string text = R"(name: named
 dimensions: 2

@@ -146,6 +146,21 @@ TEST(WorkView, TheCoordinatorGivesATiredPersonsTaskToTheRobot) {
   EXPECT_EQ(out.assignments[0].assignee, kAnn);
 }
 
+// The time price (docs/capacity.md) in the coordinator's rule: each candidate's E is charged
+// ρ × the nominal minutes the task claims of it. The person is cheaper but three times slower on
+// a hard task (1.42 min against 0.405): at ρ = 0.3 the robot's time is worth its higher cost.
+TEST(WorkView, TheTimePriceGivesTheTaskToTheAgentWhoseTimeItCostsLeast) {
+  for (const double rho : {0.0, 0.3}) {
+    Scenario s = pair();
+    s.time->time_price = rho;
+    Coordination c(s);
+    Coordination::Output out;
+    c.on_task({0, kHard, 0.0}, 0.0, out);
+    ASSERT_EQ(out.assignments.size(), 1u);
+    EXPECT_EQ(out.assignments[0].assignee, rho > 0 ? kRob : kAnn) << "ρ = " << rho;
+  }
+}
+
 TEST(WorkView, TheCoordinatorSpreadsABurstOverTheQueues) {
   const Scenario s = pair();
   Coordination c(s);

@@ -296,8 +296,8 @@ std::vector<LoadPhase> parse_phases(const YamlNode& node) {
 
 TimeSpec parse_time(const YamlNode& node) {
   node.allow_only({"shift_minutes", "mean_gap", "phases", "max_wait", "durations", "capacity",
-                   "particles", "shadow_price", "caps", "workload_target", "self_report",
-                   "belief_offset_at", "tired_at", "team_allocation"});
+                   "particles", "shadow_price", "time_price", "caps", "workload_target",
+                   "self_report", "belief_offset_at", "tired_at", "team_allocation"});
   TimeSpec t;
   if (auto p = node.optional("phases")) {
     if (node.optional("shift_minutes") || node.optional("mean_gap"))
@@ -316,6 +316,7 @@ TimeSpec parse_time(const YamlNode& node) {
   if (auto c = node.optional("capacity")) parse_capacity(*c, t.capacity);
   if (auto p = node.optional("particles")) t.particles = static_cast<int>(p->integer(1, 100000));
   if (auto s = node.optional("shadow_price")) t.shadow_price = s->number(0.0, 1e6);
+  if (auto s = node.optional("time_price")) t.time_price = s->number(0.0, 1e6);
   if (auto c = node.optional("caps")) {
     c->allow_only({"workload", "fatigue"});
     if (auto u = c->optional("workload")) t.u_cap = u->number(0.0, 1.0);
@@ -540,8 +541,8 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
       MethodSpec m;
       m.name = method_name;
       if (!options.raw().IsNull() && options.raw().IsDefined()) {
-        options.allow_only(
-            {"kind", "offsets", "learning", "shadow_price", "horizon", "exploration"});
+        options.allow_only({"kind", "offsets", "learning", "shadow_price", "time_price", "horizon",
+                            "exploration"});
         const auto kind = options.optional("kind");
         m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
         if (auto o = options.optional("offsets")) {
@@ -560,6 +561,12 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
           if (m.kind != MethodKind::CapacityShadow)
             sp->fail("shadow_price only for a capacity-shadow method");
           m.shadow_price = sp->number(0.0, 1e6);
+        }
+        if (auto tp = options.optional("time_price")) {
+          if (m.kind != MethodKind::Queue && m.kind != MethodKind::Oracle &&
+              !estimates_capacity(m.kind))
+            tp->fail("time_price only for a queue, capacity or oracle method");
+          m.time_price = tp->number(0.0, 1e6);
         }
         if (auto h = options.optional("horizon")) {
           if (m.kind != MethodKind::OracleLookahead)

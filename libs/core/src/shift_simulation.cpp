@@ -134,6 +134,7 @@ class ShiftRun {
   int run_;
   std::uint64_t seed_, durations_;
   double phi_ = 0;
+  double rho_ = 0;  // the time price (TimeSpec::time_price) of a queue-aware method
   double offset_at_;
   bool offset_taken_ = false;
   std::vector<AgentRun> agents_;
@@ -160,6 +161,9 @@ ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const Shi
       durations_(shift_seed(seed, run, kDurations)) {
   if (method.kind == MethodKind::CapacityShadow)
     phi_ = method.shadow_price.value_or(time_.shadow_price);
+  if (method.kind == MethodKind::Queue || method.kind == MethodKind::Oracle ||
+      estimates_capacity(method.kind))
+    rho_ = method.time_price.value_or(time_.time_price);
   offset_at_ = time_.belief_offset_at >= 0 ? time_.belief_offset_at : time_.shift_minutes();
   const std::size_t n = scenario.agents.size();
   agents_.resize(n);
@@ -439,7 +443,9 @@ std::size_t ShiftRun::choose(std::size_t k, double t) {
   const std::size_t n = agents_.size();
   std::vector<double> u(n), f(n);
   for (std::size_t a = 0; a < n; ++a) {
-    candidates_[a].expected_reward = expected_reward(a, task, t, u[a], f[a]);
+    // The time price: each assignment claims d₀ of its assignee's time (TimeSpec::time_price).
+    candidates_[a].expected_reward =
+        expected_reward(a, task, t, u[a], f[a]) - rho_ * nominal(a, task);
     candidates_[a].assigned = agents_[a].assigned;
   }
   if (!estimates_capacity(method_.kind)) return allocate(candidates_, scenario_.tolerance).agent;

@@ -50,7 +50,7 @@ std::string shift_table(const Scenario& scenario, const ShiftResult& result) {
   std::size_t width = 6;
   for (const auto& m : result.methods) width = std::max(width, m.name.size());
   const char* headers[] = {"total reward",
-                           "regret (myopic oracle − method)",
+                           "regret (oracle − method)",
                            "missed tasks",
                            "team performance %",
                            "human share %",

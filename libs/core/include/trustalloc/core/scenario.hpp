@@ -55,6 +55,11 @@ struct TimeSpec {
   CapacityParams capacity;         ///< the capacity model
   int particles = 300;             ///< of each person's capacity filter
   double shadow_price = 0.5;       ///< φ of `capacity-shadow` methods without their own
+  /// ρ: what a minute of an agent's time is worth (reward units). A queue-aware E is charged
+  /// ρ × d₀, the nominal minutes the task claims of its assignee (a Lagrangian price on each
+  /// agent's time: the opportunity cost of a queue under overload). 0: the myopic rule. Methods
+  /// may set their own.
+  double time_price = 0.0;
   double u_cap = 1.0;      ///< a human above this predicted workload is offered a task only when
   double f_cap = 1.0;      ///< every other E is negative; likewise above this fatigue (1: no cap)
   double u_target = 0.55;  ///< ties go to the human whose predicted U is closest to this
@@ -160,6 +165,8 @@ struct MethodSpec {
   std::optional<UpdateRule> learning;
   /// CapacityShadow: φ (default TimeSpec::shadow_price).
   std::optional<double> shadow_price;
+  /// The queue-aware methods (queue, capacity…, oracle): ρ (default TimeSpec::time_price).
+  std::optional<double> time_price;
   /// OracleLookahead: how many of the next tasks each choice is rolled out over.
   int horizon = 20;
   /// Trust: how it explores (unset: the scenario's allocation.exploration).

@@ -20,7 +20,7 @@ namespace trustalloc {
 /// One method's metrics in one run; percentages in [0, 100], NaN when undefined.
 struct ShiftMetrics {
   double total_reward = 0;      ///< earned, absolute (a missed task earns r_f − c)
-  double regret = 0;            ///< the myopic oracle's total reward minus this (NaN: no oracle)
+  double regret = 0;            ///< the (first) oracle's total reward minus this (NaN: no oracle)
   int tasks = 0;                ///< tasks that arrived
   int missed = 0;               ///< of which waited past max_wait
   double team_performance = 0;  ///< successes / tasks
