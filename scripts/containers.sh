@@ -78,8 +78,11 @@ podman image exists debian:12-slim || podman tag debian:12 debian:12-slim
 if ! curl -fsS --unix-socket "$socket" http://d/_ping >/dev/null 2>&1; then
   mkdir -p "$(dirname "$socket")"
   # 9>&-: the service must not inherit the lock, or it holds it for good and every later call
-  # of this script waits on it.
-  setsid nohup podman system service --time=0 "unix://$socket" >/var/log/podman-service.log 2>&1 9>&- &
+  # of this script waits on it. From /: it outlives this checkout, and conmon starts every
+  # container from the service's working directory ("Failed to get working directory" once
+  # that directory is gone).
+  setsid nohup env --chdir=/ podman system service --time=0 "unix://$socket" \
+    >/var/log/podman-service.log 2>&1 9>&- &
   for _ in $(seq 1 100); do
     curl -fsS --unix-socket "$socket" http://d/_ping >/dev/null 2>&1 && break
     sleep 0.1

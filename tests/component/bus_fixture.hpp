@@ -203,6 +203,7 @@ inline void expect_same(const TaskRequest& expected, const TaskRequest& actual) 
   EXPECT_EQ(expected.task_id, actual.task_id);
   EXPECT_EQ(values(expected.requirements), values(actual.requirements));
   EXPECT_EQ(expected.arrival, actual.arrival);
+  EXPECT_EQ(expected.source, actual.source);
 }
 
 inline void expect_same(const TaskAnnouncement& expected, const TaskAnnouncement& actual) {

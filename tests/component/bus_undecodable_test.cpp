@@ -130,7 +130,7 @@ Bytes encoded(Msg sample) {
 msg::TaskRequest task_request(std::uint64_t id) {
   msg::TaskRequest m;
   m.task_id(id);
-  m.source_id("raw-writer");
+  m.source_id("task-source");
   m.requirements({0.3, 0.6});
   return m;
 }

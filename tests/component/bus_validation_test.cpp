@@ -175,7 +175,7 @@ class Tampering {
 msg::TaskRequest task_request(std::uint64_t id, std::vector<double> requirements) {
   msg::TaskRequest m;
   m.task_id(id);
-  m.source_id("raw-writer");
+  m.source_id("task-source");  // the team's own source, declared by default
   m.requirements(std::move(requirements));
   return m;
 }
@@ -289,6 +289,11 @@ TEST(BusValidation, TaskRequestsWithBadRequirementsAreRejected) {
   };
   EXPECT_TRUE(t.rejects(arriving(8, kNaN), Rejection::NotFinite));
   EXPECT_TRUE(t.rejects(arriving(9, -1.0), Rejection::OutOfRange));
+
+  // A source the scenario does not declare (Scenario::task_sources): rejected, named.
+  msg::TaskRequest undeclared = task_request(10, {0.5, 0.5});
+  undeclared.source_id("raw-writer");
+  EXPECT_TRUE(t.rejects(undeclared, Rejection::UnknownSource));
 
   const auto got = t.expect_delivered(task_request(7, {0.0, 1.0}));
   ASSERT_TRUE(got.has_value());

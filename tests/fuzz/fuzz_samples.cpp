@@ -78,6 +78,9 @@ void check(const TaskRequest& v, const msg::TaskRequest& in) {
   FUZZ_CHECK(v.task_id == in.task_id(), "task id kept");
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
   FUZZ_CHECK(std::isfinite(v.arrival) && v.arrival >= 0, "an arrival within the shift");
+  const auto& sources = fuzz::team().task_sources;
+  FUZZ_CHECK(std::find(sources.begin(), sources.end(), v.source) != sources.end(),
+             "a declared source");
 }
 void check(const TaskAnnouncement& v, const msg::TaskAnnouncement&) {
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");

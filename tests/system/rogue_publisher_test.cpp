@@ -104,10 +104,11 @@ int matched(fdds::DataWriter* w) {
   return s.current_count;
 }
 
+// Claiming the team's own source: without DDS Security the id is only the request's word.
 msg::TaskRequest task(std::uint64_t id, std::vector<double> requirements) {
   msg::TaskRequest t;
   t.task_id(id);
-  t.source_id("rogue");
+  t.source_id("task-source");
   t.requirements(std::move(requirements));
   return t;
 }
@@ -187,10 +188,12 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   const Scenario scenario = config::load_scenario(scenario_file);
   const std::string assignee = first->assignee().to_string();
   const std::string other = assignee == "arm" ? "rover" : "arm";
-  auto t1 = task(100000, {0.1, 0.2, 0.3});               // wrong dimension
-  auto t2 = task(100001, {0.1, std::nan("")});           // not finite
-  auto t3 = task(100002, {0.1, 1.5});                    // out of range
-  auto t4 = task(0, {0.1, 0.1});                         // a second task 0: duplicate
+  auto t1 = task(100000, {0.1, 0.2, 0.3});      // wrong dimension
+  auto t2 = task(100001, {0.1, std::nan("")});  // not finite
+  auto t3 = task(100002, {0.1, 1.5});           // out of range
+  auto t4 = task(0, {0.1, 0.1});                // a second task 0: duplicate
+  auto t5 = task(100003, {0.1, 0.1});           // a source nobody declared
+  t5.source_id("rogue");
   auto o1 = outcome(first->task_id(), "mallory", true);  // unknown agent
   auto o2 = outcome(first->task_id(), other, true);      // someone else's task
   auto o3 = outcomes_seen.at(first->task_id());          // a replay: duplicate
@@ -200,7 +203,7 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   p1.agent_id("mallory");
   p1.preferred("arm");
   p1.expected_rewards(std::vector<double>(scenario.agents.size(), 0.1));
-  for (auto* t : {&t1, &t2, &t3, &t4}) ASSERT_TRUE(tasks->write(t));
+  for (auto* t : {&t1, &t2, &t3, &t4, &t5}) ASSERT_TRUE(tasks->write(t));
   for (auto* o : {&o1, &o2, &o3}) ASSERT_TRUE(outcomes->write(o));
   ASSERT_TRUE(beliefs->write(&b1));
   ASSERT_TRUE(preferences->write(&p1));
@@ -216,7 +219,8 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   EXPECT_EQ(rejected["not_assignee"], 1) << rejected;
   EXPECT_EQ(rejected["duplicate"], 2) << rejected;
   EXPECT_EQ(rejected["stale"], 1) << rejected;
-  EXPECT_EQ(rejected["total"], 9) << rejected;
+  EXPECT_EQ(rejected["unknown_source"], 1) << rejected;
+  EXPECT_EQ(rejected["total"], 10) << rejected;
   for (const auto& [id, agent] : s["agents"].items()) {
     // The bad outcomes reach the coordinator only: no agent reads outcomes.
     EXPECT_EQ(agent["rejected_samples"], 0) << id;

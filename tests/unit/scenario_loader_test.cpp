@@ -315,6 +315,19 @@ TEST(ScenarioLoader, ReadsTheTimePriceOfTheShiftAndOfAQueueAwareMethod) {
                ConfigError);
 }
 
+TEST(ScenarioLoader, ReadsTheTaskSourcesTheCoordinatorTakesRequestsFrom) {
+  const std::string head = kOneRobot;
+  EXPECT_EQ(trustalloc::config::parse_scenario(head, "x.yaml").task_sources,
+            std::vector<std::string>{"task-source"})
+      << "the team's own source unless told";
+  EXPECT_EQ(
+      trustalloc::config::parse_scenario(head + "sources: [task-source, ward-terminal]\n", "x.yaml")
+          .task_sources,
+      (std::vector<std::string>{"task-source", "ward-terminal"}));
+  for (const char* bad : {"sources: []\n", "sources: [a, a]\n", "sources: ['']\n"})
+    EXPECT_THROW(trustalloc::config::parse_scenario(head + bad, "x.yaml"), ConfigError) << bad;
+}
+
 TEST(ScenarioLoader, ReadsDimensionNamesAndWhatEachListedTaskIs) {
   const std::string text = R"(name: named
 dimensions: 2

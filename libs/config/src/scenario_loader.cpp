@@ -83,6 +83,20 @@ std::vector<Vector> read_task_list(const YamlNode& at, const std::string& path, 
   return tasks;
 }
 
+// sources: the task sources whose requests the coordinator takes, each id once.
+std::vector<std::string> parse_sources(const YamlNode& node) {
+  std::vector<std::string> ids;
+  for (const YamlNode& item : node.items()) {
+    std::string id = item.text();
+    if (id.empty() || id.size() > 63) item.fail("a source id of 1 to 63 characters");
+    if (std::find(ids.begin(), ids.end(), id) != ids.end())
+      item.fail("a source not listed before", "'" + id + "' again");
+    ids.push_back(std::move(id));
+  }
+  if (ids.empty()) node.fail("a list of at least one source id", "an empty list");
+  return ids;
+}
+
 // dimension_names: one short, distinct name per dimension.
 std::vector<std::string> parse_dimension_names(const YamlNode& node, int n) {
   std::vector<std::string> names;
@@ -624,9 +638,11 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
                                  const std::string& base_dir) {
   const YamlNode root = YamlNode::parse(text, name);
   root.expect_map();
-  root.allow_only({"name", "description", "dimensions", "runs", "seed", "tasks", "outcome",
-                   "reward", "allocation", "kinds", "agents", "methods", "convergence", "team",
-                   "faults", "adversaries", "security", "time", "dimension_names"});
+  root.allow_only({"name",        "description", "dimensions",      "runs",
+                   "seed",        "tasks",       "outcome",         "reward",
+                   "allocation",  "kinds",       "agents",          "methods",
+                   "convergence", "team",        "faults",          "adversaries",
+                   "security",    "time",        "dimension_names", "sources"});
   ScenarioFile file;
   Scenario& s = file.scenario;
   Deployment& deployment = file.deployment;
@@ -642,6 +658,7 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   s.tasks = parse_tasks(root.required("tasks", "a tasks map"), n, base_dir, s.tasks_per_run,
                         s.task_descriptions);
   if (auto d = root.optional("dimension_names")) s.dimension_names = parse_dimension_names(*d, n);
+  if (auto d = root.optional("sources")) s.task_sources = parse_sources(*d);
   s.outcome = parse_outcome(root.required("outcome", "an outcome map"));
 
   const YamlNode reward = root.required("reward", "a reward map");

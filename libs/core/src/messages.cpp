@@ -24,6 +24,8 @@ const char* rejection_key(Rejection r) {
       return "undecodable";
     case Rejection::Impostor:
       return "impostor";
+    case Rejection::UnknownSource:
+      return "unknown_source";
   }
   return "unknown";
 }

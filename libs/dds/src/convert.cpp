@@ -59,7 +59,7 @@ std::optional<Rejection> Converter::check_point(const std::vector<double>& v, Ve
 
 void Converter::to_idl(const TaskRequest& in, msg::TaskRequest& out) const {
   out.task_id(in.task_id);
-  out.source_id("task-source");
+  out.source_id(in.source);
   out.requirements(to_std(in.requirements));
   out.arrival(in.arrival);
 }
@@ -164,6 +164,10 @@ void Converter::to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out)
 
 Checked<TaskRequest> Converter::from_idl(const msg::TaskRequest& in) const {
   TaskRequest out;
+  out.source = in.source_id().to_string();
+  const auto& sources = team_.task_sources;
+  if (std::find(sources.begin(), sources.end(), out.source) == sources.end())
+    return Rejection::UnknownSource;
   out.task_id = in.task_id();
   if (auto r = check_point(in.requirements(), out.requirements)) return *r;
   if (auto r = check_minute(in.arrival())) return *r;

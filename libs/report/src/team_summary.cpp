@@ -352,6 +352,7 @@ void read(const Json& j, const std::string& where, RejectedSummary& out) {
   expect(j.is_object(), j, where, "an object");
   for (int r = 0; r < kRejectionKinds; ++r) {
     const std::string key = rejection_key(static_cast<Rejection>(r));
+    if (!j.contains(key)) continue;  // a summary from before the reason existed: none
     read(member(j, where, key), path(where, key), out.by_reason[r]);
   }
   read(member(j, where, "total"), path(where, "total"), out.total);

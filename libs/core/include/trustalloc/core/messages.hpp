@@ -16,9 +16,10 @@ using AgentIndex = std::size_t;
 
 /// A task to allocate (task source → coordinator).
 struct TaskRequest {
-  std::uint64_t task_id = 0;  ///< unique per run
-  Vector requirements;        ///< λ̄
-  double arrival = 0;         ///< minute of the shift it arrived (a scenario with time)
+  std::uint64_t task_id = 0;           ///< unique per run
+  Vector requirements;                 ///< λ̄
+  double arrival = 0;                  ///< minute of the shift it arrived (a scenario with time)
+  std::string source = "task-source";  ///< who asked: one of Scenario::task_sources
 };
 
 /// A task being allocated (coordinator → agents).
@@ -174,11 +175,13 @@ enum class Rejection {
   /// DDS Security on: a sample in an agent's name from a writer outside that agent's partition
   /// (which only that agent's permissions let it publish in): another agent posing as it.
   Impostor,
+  /// A task request from a source the scenario does not declare (Scenario::task_sources).
+  UnknownSource,
 };
 
 /// "wrong_dimension", "not_finite", ... (summary keys).
 const char* rejection_key(Rejection r);
 /// Number of Rejection values.
-inline constexpr int kRejectionKinds = 10;
+inline constexpr int kRejectionKinds = 11;
 
 }  // namespace trustalloc

@@ -194,6 +194,9 @@ struct Scenario {
   std::string description;                   ///< one line for people
   int dimensions = 2;                        ///< n
   std::vector<std::string> dimension_names;  ///< optional: what each dimension measures
+  /// The task sources the coordinator takes requests from (TaskRequest::source); a request from
+  /// any other is rejected (Rejection::UnknownSource). The team's own task-source by default.
+  std::vector<std::string> task_sources{"task-source"};
   /// Optional, with a task list: what each task of the list is (shown to a person), by position.
   std::vector<std::string> task_descriptions;
   int tasks_per_run = 500;                          ///< tasks in each run
