@@ -83,30 +83,32 @@ std::vector<Vector> read_task_list(const YamlNode& at, const std::string& path, 
   return tasks;
 }
 
+// A list of distinct names of 1 to 63 characters: `what` ("a name"), and what a repeat breaks.
+std::vector<std::string> parse_distinct_names(const YamlNode& node, const std::string& what,
+                                              const std::string& distinct) {
+  std::vector<std::string> names;
+  for (const YamlNode& item : node.items()) {
+    std::string name = item.text();
+    if (name.empty() || name.size() > 63) item.fail(what + " of 1 to 63 characters");
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      item.fail(distinct, "'" + name + "' again");
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
 // sources: the task sources whose requests the coordinator takes, each id once.
 std::vector<std::string> parse_sources(const YamlNode& node) {
-  std::vector<std::string> ids;
-  for (const YamlNode& item : node.items()) {
-    std::string id = item.text();
-    if (id.empty() || id.size() > 63) item.fail("a source id of 1 to 63 characters");
-    if (std::find(ids.begin(), ids.end(), id) != ids.end())
-      item.fail("a source not listed before", "'" + id + "' again");
-    ids.push_back(std::move(id));
-  }
+  std::vector<std::string> ids =
+      parse_distinct_names(node, "a source id", "a source not listed before");
   if (ids.empty()) node.fail("a list of at least one source id", "an empty list");
   return ids;
 }
 
 // dimension_names: one short, distinct name per dimension.
 std::vector<std::string> parse_dimension_names(const YamlNode& node, int n) {
-  std::vector<std::string> names;
-  for (const YamlNode& item : node.items()) {
-    std::string name = item.text();
-    if (name.empty() || name.size() > 63) item.fail("a name of 1 to 63 characters");
-    if (std::find(names.begin(), names.end(), name) != names.end())
-      item.fail("a name not used by another dimension", "'" + name + "' again");
-    names.push_back(std::move(name));
-  }
+  const std::vector<std::string> names =
+      parse_distinct_names(node, "a name", "a name not used by another dimension");
   if (static_cast<int>(names.size()) != n)
     node.fail("a list of " + std::to_string(n) + " names", std::to_string(names.size()) + " names");
   return names;
