@@ -579,8 +579,7 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
           m.shadow_price = sp->number(0.0, 1e6);
         }
         if (auto tp = options.optional("time_price")) {
-          if (m.kind != MethodKind::Queue && m.kind != MethodKind::Oracle &&
-              !estimates_capacity(m.kind))
+          if (!prices_time(m.kind))
             tp->fail("time_price only for a queue, capacity or oracle method");
           m.time_price = tp->number(0.0, 1e6);
         }

@@ -445,7 +445,10 @@ void Coordination::advance(double now, Output& out) {
       continue;
     }
     // Virtual time: not before every outcome up to its arrival is in (no timeout: none is late).
-    if (virtual_time_ && !clock_reached(e.arrival)) return;
+    if (virtual_time_) {
+      clock_ = std::max(clock_, e.arrival);
+      if (!busy_agents_reached(e.arrival)) return;
+    }
     if (deciding_ != task_id) {
       deciding_ = task_id;
       deciding_since_ = now;
@@ -470,8 +473,7 @@ void Coordination::advance(double now, Output& out) {
   }
 }
 
-bool Coordination::clock_reached(double minute) {
-  clock_ = std::max(clock_, minute);
+bool Coordination::busy_agents_reached(double minute) const {
   for (std::uint64_t id : in_flight_tasks_) {
     const AgentIndex a = ledger_.at(id).assignee;
     if (lost_since_[a]) continue;  // not waited for: its tasks are reallocated

@@ -161,9 +161,7 @@ ShiftRun::ShiftRun(const Scenario& scenario, const MethodSpec& method, const Shi
       durations_(shift_seed(seed, run, kDurations)) {
   if (method.kind == MethodKind::CapacityShadow)
     phi_ = method.shadow_price.value_or(time_.shadow_price);
-  if (method.kind == MethodKind::Queue || method.kind == MethodKind::Oracle ||
-      estimates_capacity(method.kind))
-    rho_ = method.time_price.value_or(time_.time_price);
+  if (prices_time(method.kind)) rho_ = method.time_price.value_or(time_.time_price);
   offset_at_ = time_.belief_offset_at >= 0 ? time_.belief_offset_at : time_.shift_minutes();
   const std::size_t n = scenario.agents.size();
   agents_.resize(n);

@@ -51,7 +51,7 @@ Preference preference_from(const Scenario& scenario, AgentIndex trustor,
                               [&](const Vector& x) { return trust_of(models[a], beliefs[a], x); });
     p.expected_rewards[a] =
         expected_total_reward(tau, rs, rf, scenario.agents[a].cost(requirements));
-    if (!work.empty())  // the time price: the task claims d₀ of the agent's time
+    if (!work.empty() && scenario.time->time_price > 0)  // the task claims d₀ of the agent's time
       p.expected_rewards[a] -=
           scenario.time->time_price * nominal_duration(scenario, a, requirements);
     candidates[a] = {p.expected_rewards[a], assigned[a], scenario.agents[a].kind};

@@ -230,9 +230,9 @@ class Coordination {
   void reallocated(std::uint64_t task_id, AgentIndex to, bool agreed, std::uint64_t sequence,
                    double now);
   std::vector<bool> alive() const;
-  /// Virtual time: moves the clock to `minute` and says whether every agent holding an unfinished
-  /// task has reported its work up to there.
-  bool clock_reached(double minute);
+  /// Virtual time: whether every agent holding an unfinished task has reported its work up to
+  /// `minute`, with every outcome it published heard here.
+  bool busy_agents_reached(double minute) const;
   /// alive() without the agents that refused task `e`: who may be offered it.
   std::vector<bool> offerable(const LedgerEntry& e) const;
   std::optional<Rejection> reject(Rejection r);

@@ -149,6 +149,11 @@ inline bool estimates_capacity(MethodKind k) {
          k == MethodKind::CapacityShadow || k == MethodKind::CapacityReported;
 }
 
+/// True for the queue-aware methods, which charge the time price (TimeSpec::time_price).
+inline bool prices_time(MethodKind k) {
+  return k == MethodKind::Queue || k == MethodKind::Oracle || estimates_capacity(k);
+}
+
 /// True for the methods that learn from fatigue-normalised evidence (docs/capacity.md).
 inline bool normalises_evidence(MethodKind k) {
   return k == MethodKind::CapacityPopulation || k == MethodKind::Capacity ||
