@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   options.virtual_time = scenario.time && config.time_scale <= 0;
   service::EventLoop loop;
   node::CoordinatorNode* node = nullptr;  // set before the loop runs, which is when inputs arrive
-  dds::BusOptions bus_options = config.bus(options.id);
+  dds::BusOptions bus_options = config.bus(options.id, options.incarnation);
   // Readers of the coordinator's topics take the strongest live writer (EXCLUSIVE ownership).
   bus_options.ownership_strength = options.standby ? 10 : 20;
   dds::Bus bus(scenario, bus_options, service::coordinator_rejections(loop, node));

@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
 
   service::EventLoop loop;
   node::AgentNode* node = nullptr;  // set before the loop runs, which is when inputs arrive
-  dds::Bus bus(scenario, config.bus(me.id), service::agent_rejections(loop, node));
+  const auto incarnation = static_cast<std::uint64_t>(service::monotonic_seconds() * 1e6);
+  dds::Bus bus(scenario, config.bus(me.id, incarnation), service::agent_rejections(loop, node));
   service::DdsAgentPort port(bus, *log);
   node::AgentOptions options = service::agent_options(config, scenario);
   std::optional<service::PersonAnswers> person;
@@ -57,7 +58,6 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<node::AgentNode> agent;
   try {
-    const auto incarnation = static_cast<std::uint64_t>(service::monotonic_seconds() * 1e6);
     agent = std::make_unique<node::AgentNode>(scenario, self, incarnation, port, *log, options);
   } catch (const std::exception& e) {  // a database it cannot use, a person with no clock
     log->error("{}", e.what());

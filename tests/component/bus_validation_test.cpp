@@ -3,7 +3,7 @@
 // RejectionHandler with the right reason, topic and sender, never hand it to the data handler,
 // and carry on: a valid sample sent afterwards still arrives.
 //
-// Private domains: 160–168, 174, 175 and 120, one per test.
+// Private domains: 160–168, 174, 175, 120 and 145, one per test.
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -15,6 +15,9 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -50,14 +53,12 @@ template <> struct Idl<negotiation::Reply> { using Msg = msg::NegotiationReply; 
 template <> struct Idl<negotiation::Call> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
 // clang-format on
 
-/// A participant of its own with one writer of T's topic, made exactly as an outside program
-/// would: generated types, the topic name of the bus, the writer profile of the QoS file.
+/// A participant of its own with T's topic, made exactly as an outside program would: generated
+/// types, the topic name of the bus, the profiles of the QoS file.
 template <typename Core>
-class RawWriter {
+class RawParticipant {
  public:
-  using Msg = typename Idl<Core>::Msg;
-
-  explicit RawWriter(int domain) {
+  explicit RawParticipant(int domain) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     if (factory->load_XML_profiles_file(qos_file()) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("cannot load " + qos_file());
@@ -66,22 +67,40 @@ class RawWriter {
     if (!participant_) throw std::runtime_error("cannot create the raw participant");
     fdds::TypeSupport type(new typename Idl<Core>::PubSub());
     type.register_type(participant_);
-    const std::string name = dds::topic_name(BusTopic<Core>::topic);
-    auto* topic = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    auto* publisher = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    if (!topic || !publisher) throw std::runtime_error("cannot create the raw topic/publisher");
-    const std::string profile = name.substr(name.find('/') + 1);  // "trustalloc/x" → "x"
-    writer_ = publisher->create_datawriter_with_profile(topic, profile);
-    if (!writer_) throw std::runtime_error("cannot create a raw writer with profile " + profile);
+    name_ = dds::topic_name(BusTopic<Core>::topic);
+    topic_ = participant_->create_topic(name_, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (!topic_) throw std::runtime_error("cannot create the raw topic " + name_);
   }
 
-  ~RawWriter() {
+  ~RawParticipant() {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
 
-  RawWriter(const RawWriter&) = delete;
-  RawWriter& operator=(const RawWriter&) = delete;
+  RawParticipant(const RawParticipant&) = delete;
+  RawParticipant& operator=(const RawParticipant&) = delete;
+
+ protected:
+  /// The topic's QoS profile: its name without "trustalloc/".
+  std::string profile() const { return name_.substr(name_.find('/') + 1); }
+
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Topic* topic_ = nullptr;
+  std::string name_;
+};
+
+/// One writer of T's topic with the writer profile of the QoS file.
+template <typename Core>
+class RawWriter : RawParticipant<Core> {
+ public:
+  using Msg = typename Idl<Core>::Msg;
+
+  explicit RawWriter(int domain) : RawParticipant<Core>(domain) {
+    auto* publisher = this->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    if (!publisher) throw std::runtime_error("cannot create the raw publisher");
+    writer_ = publisher->create_datawriter_with_profile(this->topic_, this->profile());
+    if (!writer_) throw std::runtime_error("cannot create a raw writer of " + this->name_);
+  }
 
   bool write(Msg sample) { return writer_->write(&sample); }
   int matched_readers() const {
@@ -95,8 +114,44 @@ class RawWriter {
   std::string participant() const { return to_text(writer_->guid().guidPrefix); }
 
  private:
-  fdds::DomainParticipant* participant_ = nullptr;
   fdds::DataWriter* writer_ = nullptr;
+};
+
+/// One reader of T's topic with the reader profile of the QoS file: what an outside program
+/// sees on the wire.
+template <typename Core>
+class RawReader : RawParticipant<Core> {
+ public:
+  using Msg = typename Idl<Core>::Msg;
+
+  explicit RawReader(int domain) : RawParticipant<Core>(domain) {
+    auto* subscriber = this->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (!subscriber) throw std::runtime_error("cannot create the raw subscriber");
+    reader_ = subscriber->create_datareader_with_profile(this->topic_, this->profile());
+    if (!reader_) throw std::runtime_error("cannot create a raw reader of " + this->name_);
+  }
+
+  int matched_writers() const {
+    fdds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+  /// The next sample, waiting up to kDeliveryTimeout.
+  std::optional<Msg> take() {
+    Msg sample;
+    fdds::SampleInfo info;
+    const bool got = eventually(
+        [&] {
+          return reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK &&
+                 info.valid_data;
+        },
+        kDeliveryTimeout);
+    if (!got) return std::nullopt;
+    return sample;
+  }
+
+ private:
+  fdds::DataReader* reader_ = nullptr;
 };
 
 /// A bus subscribed to Core's topic and a raw writer of that topic on the same private domain.
@@ -532,6 +587,70 @@ TEST(BusValidation, NegotiationCallsWithoutACandidateOrWithUnknownIdsAreRejected
   ASSERT_TRUE(got.has_value());
   EXPECT_EQ(got->parties, (std::vector<AgentIndex>{2, 3}));
   EXPECT_EQ(got->available, (std::vector<bool>{true, false, true, true}));
+}
+
+// What an outside reader sees: every sample whose type has an incarnation field carries the
+// incarnation of the process that wrote it (BusOptions::incarnation), so that a restart shows.
+TEST(BusIncarnation, EverySampleWithAnIncarnationFieldCarriesTheWritersIncarnation) {
+  constexpr int kDomain = 145;
+  constexpr std::uint64_t kIncarnation = 0x0123'4567'89ab'cdefULL;
+  RawReader<TaskAnnouncement> announcements(kDomain);
+  RawReader<Assignment> decisions(kDomain);
+  RawReader<Outcome> outcomes(kDomain);
+  RawReader<BeliefUpdate> beliefs(kDomain);
+  RawReader<negotiation::Reply> replies(kDomain);
+  dds::BusOptions options = bus_options(kDomain, "writer");
+  options.incarnation = kIncarnation;
+  dds::Bus bus(default_team(), options, {});
+  const dds::Topic topics[] = {dds::Topic::Announcements, dds::Topic::Assignments,
+                               dds::Topic::Outcomes, dds::Topic::Beliefs,
+                               dds::Topic::NegotiationReplies};
+  for (auto t : topics) bus.advertise(t);
+  ASSERT_TRUE(eventually([&] {
+    bool matched = announcements.matched_writers() && decisions.matched_writers() &&
+                   outcomes.matched_writers() && beliefs.matched_writers() &&
+                   replies.matched_writers();
+    for (auto t : topics) matched = matched && bus.matched_readers(t) >= 1;
+    return matched;
+  }));
+  ASSERT_TRUE(bus.publish(TaskAnnouncement{3, make_task({0.5, 0.5}), 1.0, 0.0, 0, false}));
+  Assignment a;
+  a.task_id = 3;
+  a.assignee = 2;
+  a.requirements = make_task({0.5, 0.5});
+  a.sequence_number = 1;
+  ASSERT_TRUE(bus.publish(std::vector<Assignment>{a}));
+  ASSERT_TRUE(bus.publish(std::vector<Outcome>{{3, 2, true}}));
+  BeliefUpdate b;
+  b.agent = 2;
+  b.version = 1;
+  b.full = false;
+  b.base_version = 0;
+  b.beliefs = {{2, make_bounds({0.2, 0.3}, {0.6, 0.9}), 1}};
+  ASSERT_TRUE(bus.publish(b));
+  negotiation::Reply r;
+  r.task_id = 3;
+  r.round = 1;
+  r.party = 1;
+  r.proposal = 2;
+  r.utilities = {0.1, 0.2, 0.3, 0.4};
+  ASSERT_TRUE(bus.publish(r));
+
+  const auto announcement = announcements.take();
+  ASSERT_TRUE(announcement.has_value()) << "announcement";
+  EXPECT_EQ(announcement->coordinator_incarnation(), kIncarnation);
+  const auto decision = decisions.take();
+  ASSERT_TRUE(decision.has_value()) << "decision";
+  EXPECT_EQ(decision->coordinator_incarnation(), kIncarnation);
+  const auto outcome = outcomes.take();
+  ASSERT_TRUE(outcome.has_value()) << "outcome";
+  EXPECT_EQ(outcome->agent_incarnation(), kIncarnation);
+  const auto belief = beliefs.take();
+  ASSERT_TRUE(belief.has_value()) << "belief";
+  EXPECT_EQ(belief->agent_incarnation(), kIncarnation);
+  const auto reply = replies.take();
+  ASSERT_TRUE(reply.has_value()) << "reply";
+  EXPECT_EQ(reply->agent_incarnation(), kIncarnation);
 }
 
 }  // namespace

@@ -327,7 +327,10 @@ struct Bus::Impl {
   };
 
   Impl(const Scenario& t, BusOptions opts, RejectionHandler on_reject)
-      : team(t), converter(t), options(std::move(opts)), reject(std::move(on_reject)) {
+      : team(t),
+        converter(t, opts.incarnation),
+        options(std::move(opts)),
+        reject(std::move(on_reject)) {
     if (options.qos_file.empty()) options.qos_file = default_qos_file();
     load_profiles(options.qos_file);
     auto* factory = fdds::DomainParticipantFactory::get_instance();

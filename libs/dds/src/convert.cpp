@@ -35,7 +35,8 @@ std::optional<Rejection> check_capacity(double u, double f, double f_sd) {
 
 }  // namespace
 
-Converter::Converter(const Scenario& team) : team_(team) {
+Converter::Converter(const Scenario& team, std::uint64_t incarnation)
+    : team_(team), incarnation_(incarnation) {
   for (AgentIndex a = 0; a < team.agents.size(); ++a) ids_[team.agents[a].id] = a;
 }
 
@@ -71,6 +72,7 @@ void Converter::to_idl(const TaskAnnouncement& in, msg::TaskAnnouncement& out) c
   out.reward_failure(in.reward_failure);
   out.outcomes_before(in.outcomes_before);
   out.ask(in.ask);
+  out.coordinator_incarnation(incarnation_);
 }
 
 void Converter::to_idl(const Preference& in, msg::Preference& out) const {
@@ -91,11 +93,13 @@ void Converter::to_idl(const std::vector<Assignment>& in, msg::AssignmentBatch& 
     entries[k].sequence_number(in[k].sequence_number);
     entries[k].arrival(in[k].arrival);
   }
+  out.coordinator_incarnation(incarnation_);
   out.entries(std::move(entries));
 }
 
 void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) const {
   out.agent_id(in.empty() ? std::string() : team_.agents[in.front().agent].id);
+  out.agent_incarnation(incarnation_);
   std::vector<msg::OutcomeEntry> entries(in.size());
   for (std::size_t k = 0; k < in.size(); ++k) {
     entries[k].task_id(in[k].task_id);
@@ -116,6 +120,7 @@ void Converter::to_idl(const std::vector<Outcome>& in, msg::OutcomeBatch& out) c
 void Converter::to_idl(const BeliefUpdate& in, msg::BeliefUpdate& out) const {
   out.agent_id(team_.agents[in.agent].id);
   out.version(in.version);
+  out.agent_incarnation(incarnation_);
   out.full(in.full);
   out.base_version(in.base_version);
   auto& beliefs = out.beliefs();

@@ -18,7 +18,10 @@ using Checked = std::variant<T, Rejection>;
 /// Converts with the team's ids and dimensions.
 class Converter {
  public:
-  explicit Converter(const Scenario& team);
+  /// `incarnation`: this process's, stamped on every sample it writes whose type has an
+  /// incarnation field (announcements, decisions, outcomes, beliefs, negotiation rounds and
+  /// replies; the two statuses carry their node's own).
+  explicit Converter(const Scenario& team, std::uint64_t incarnation = 0);
 
   void to_idl(const TaskRequest& in, msg::TaskRequest& out) const;
   void to_idl(const TaskAnnouncement& in, msg::TaskAnnouncement& out) const;
@@ -64,6 +67,7 @@ class Converter {
                                     negotiation::Evidence& out, bool partial = false) const;
 
   const Scenario& team_;
+  std::uint64_t incarnation_;
   std::unordered_map<std::string, AgentIndex> ids_;
 };
 

@@ -61,6 +61,7 @@ std::optional<Rejection> Converter::from_idl(const std::vector<msg::PeerBelief>&
 
 void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) const {
   out.task_id(in.task_id);
+  out.coordinator_incarnation(incarnation_);
   out.round(static_cast<std::uint32_t>(in.round));
   out.requirements(to_std(in.requirements));
   std::vector<std::string> parties, refused;
@@ -211,6 +212,7 @@ void Converter::to_idl(const negotiation::Reply& in, msg::NegotiationReply& out)
   out.task_id(in.task_id);
   out.round(static_cast<std::uint32_t>(std::max(in.round, 0)));
   out.party_id(id_of(in.party));
+  out.agent_incarnation(incarnation_);
   out.refuse(in.kind == negotiation::ReplyKind::Refuse);
   if (in.kind == negotiation::ReplyKind::Propose) {
     out.proposal(id_of(in.proposal));

@@ -51,8 +51,10 @@ std::string resolve(const std::string& path, const std::string& file) {
 
 }  // namespace
 
-dds::BusOptions ServiceConfig::bus(const std::string& participant_name) const {
+dds::BusOptions ServiceConfig::bus(const std::string& participant_name,
+                                   std::uint64_t incarnation) const {
   dds::BusOptions o;
+  o.incarnation = incarnation;
   o.domain = domain;
   o.qos_file = qos;
   o.participant_name = participant_name;

@@ -71,6 +71,9 @@ struct BusOptions {
   /// coordinator publishes): readers take the strongest live writer. The primary coordinator's
   /// is above the hot standby's.
   int ownership_strength = 0;
+  /// This process's incarnation (it changes when the process restarts): every sample written
+  /// whose type has an incarnation field carries it.
+  std::uint64_t incarnation = 0;
   SecurityOptions security;  ///< see SecurityOptions
 };
 

@@ -35,7 +35,7 @@ struct ServiceConfig {
   double time_scale = 0.0;
 
   /// The bus options these settings describe.
-  dds::BusOptions bus(const std::string& participant_name) const;
+  dds::BusOptions bus(const std::string& participant_name, std::uint64_t incarnation = 0) const;
 };
 
 /// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security,
