@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- QoS of every trustalloc entity. libs/dds creates each writer and reader with the profile
      named after its topic; FASTDDS_DEFAULT_PROFILES_FILE or a service's `qos:` key selects the file.
-     Every topic is reliable. Keyed topics have explicit resource limits: Fast DDS defaults to 10
+     Every topic is reliable. Every writer and reader announces the XCDR1 data representation,
+     set in libs/dds (bus.cpp, xcdr1_only): Fast DDS 2.9's XML has no element for it. A client
+     written against another DDS must match these profiles (docs/interop.md). Keyed topics have explicit resource limits: Fast DDS defaults to 10
      instances, after which write() fails. Task-keyed topics hold up to 100,000 tasks per process
      lifetime (instances are not yet disposed when a task ends). A lost sample is repaired
      on the next heartbeat: 50 ms here, against Fast DDS's default of 3 s, which stalls a burst

@@ -3,7 +3,7 @@
 // RejectionHandler with the right reason, topic and sender, never hand it to the data handler,
 // and carry on: a valid sample sent afterwards still arrives.
 //
-// Private domains: 160–168, 174, 175, 120 and 145, one per test.
+// Private domains: 160–168, 174, 175, 120 and 220–223, one per test.
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -51,6 +51,7 @@ template <> struct Idl<BeliefUpdate> { using Msg = msg::BeliefUpdate; using PubS
 template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 template <> struct Idl<negotiation::Reply> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
 template <> struct Idl<negotiation::Call> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
+template <> struct Idl<TaskResult> { using Msg = msg::TaskResult; using PubSub = msg::TaskResultPubSubType; };
 // clang-format on
 
 /// A participant of its own with T's topic, made exactly as an outside program would: generated
@@ -95,10 +96,15 @@ class RawWriter : RawParticipant<Core> {
  public:
   using Msg = typename Idl<Core>::Msg;
 
-  explicit RawWriter(int domain) : RawParticipant<Core>(domain) {
+  /// `adjust` changes the profile's QoS first (a client that gets it wrong).
+  explicit RawWriter(int domain, std::function<void(fdds::DataWriterQos&)> adjust = {})
+      : RawParticipant<Core>(domain) {
     auto* publisher = this->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     if (!publisher) throw std::runtime_error("cannot create the raw publisher");
-    writer_ = publisher->create_datawriter_with_profile(this->topic_, this->profile());
+    fdds::DataWriterQos qos;
+    publisher->get_datawriter_qos_from_profile(this->profile(), qos);
+    if (adjust) adjust(qos);
+    writer_ = publisher->create_datawriter(this->topic_, qos);
     if (!writer_) throw std::runtime_error("cannot create a raw writer of " + this->name_);
   }
 
@@ -124,10 +130,15 @@ class RawReader : RawParticipant<Core> {
  public:
   using Msg = typename Idl<Core>::Msg;
 
-  explicit RawReader(int domain) : RawParticipant<Core>(domain) {
+  /// `adjust` changes the profile's QoS first (a client that gets it wrong).
+  explicit RawReader(int domain, std::function<void(fdds::DataReaderQos&)> adjust = {})
+      : RawParticipant<Core>(domain) {
     auto* subscriber = this->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     if (!subscriber) throw std::runtime_error("cannot create the raw subscriber");
-    reader_ = subscriber->create_datareader_with_profile(this->topic_, this->profile());
+    fdds::DataReaderQos qos;
+    subscriber->get_datareader_qos_from_profile(this->profile(), qos);
+    if (adjust) adjust(qos);
+    reader_ = subscriber->create_datareader(this->topic_, qos);
     if (!reader_) throw std::runtime_error("cannot create a raw reader of " + this->name_);
   }
 
@@ -136,8 +147,8 @@ class RawReader : RawParticipant<Core> {
     reader_->get_subscription_matched_status(status);
     return status.current_count;
   }
-  /// The next sample, waiting up to kDeliveryTimeout.
-  std::optional<Msg> take() {
+  /// The next sample, waiting up to `timeout`.
+  std::optional<Msg> take(std::chrono::milliseconds timeout = kDeliveryTimeout) {
     Msg sample;
     fdds::SampleInfo info;
     const bool got = eventually(
@@ -145,7 +156,7 @@ class RawReader : RawParticipant<Core> {
           return reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK &&
                  info.valid_data;
         },
-        kDeliveryTimeout);
+        timeout);
     if (!got) return std::nullopt;
     return sample;
   }
@@ -592,7 +603,7 @@ TEST(BusValidation, NegotiationCallsWithoutACandidateOrWithUnknownIdsAreRejected
 // What an outside reader sees: every sample whose type has an incarnation field carries the
 // incarnation of the process that wrote it (BusOptions::incarnation), so that a restart shows.
 TEST(BusIncarnation, EverySampleWithAnIncarnationFieldCarriesTheWritersIncarnation) {
-  constexpr int kDomain = 145;
+  constexpr int kDomain = 220;
   constexpr std::uint64_t kIncarnation = 0x0123'4567'89ab'cdefULL;
   RawReader<TaskAnnouncement> announcements(kDomain);
   RawReader<Assignment> decisions(kDomain);
@@ -651,6 +662,88 @@ TEST(BusIncarnation, EverySampleWithAnIncarnationFieldCarriesTheWritersIncarnati
   const auto reply = replies.take();
   ASSERT_TRUE(reply.has_value()) << "reply";
   EXPECT_EQ(reply->agent_incarnation(), kIncarnation);
+}
+
+// What a bus told of remote endpoints whose QoS cannot match its own (Bus::on_incompatible_qos).
+class Told {
+ public:
+  std::function<void(dds::Topic, const std::string&)> handler() {
+    return [this](dds::Topic, const std::string& what) {
+      std::lock_guard<std::mutex> l(mutex_);
+      told_.push_back(what);
+    };
+  }
+  std::vector<std::string> all() const {
+    std::lock_guard<std::mutex> l(mutex_);
+    return told_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::string> told_;
+};
+
+// docs/interop.md: a reader with DDS's default ownership (SHARED) of a topic the coordinator
+// writes (EXCLUSIVE) matches nothing and receives nothing; the writer's side counts and tells it.
+TEST(BusInterop, ASharedReaderOfAnExclusiveTopicReceivesNothingAndTheWriterSaysSo) {
+  constexpr int kDomain = 221;
+  RawReader<TaskResult> shared(
+      kDomain, [](fdds::DataReaderQos& q) { q.ownership().kind = fdds::SHARED_OWNERSHIP_QOS; });
+  RawReader<TaskResult> exclusive(kDomain);  // the profile's: EXCLUSIVE
+  Told told;
+  dds::Bus bus(default_team(), bus_options(kDomain, "coordinator"), {});
+  bus.on_incompatible_qos(told.handler());
+  bus.advertise(dds::Topic::Results);
+  ASSERT_TRUE(eventually([&] {
+    return exclusive.matched_writers() == 1 && bus.incompatible_endpoints(dds::Topic::Results) == 1;
+  }));
+  TaskResult r;
+  r.decision.task_id = 5;
+  r.decision.assignee = 2;
+  r.decision.requirements = make_task({0.5, 0.5});
+  r.decision.sequence_number = 1;
+  r.success = true;
+  ASSERT_TRUE(bus.publish(r));
+  const auto got = exclusive.take();
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->task_id(), 5u);
+  EXPECT_FALSE(shared.take(kSilence).has_value());
+  EXPECT_EQ(shared.matched_writers(), 0);
+  EXPECT_EQ(bus.matched_readers(dds::Topic::Results), 1);
+  const auto what = told.all();
+  ASSERT_EQ(what.size(), 1u);
+  EXPECT_NE(what[0].find("trustalloc/results"), std::string::npos) << what[0];
+  EXPECT_NE(what[0].find("OWNERSHIP"), std::string::npos) << what[0];
+}
+
+// docs/interop.md: a task source whose writer is VOLATILE or BEST_EFFORT is refused by the
+// coordinator's reader (TRANSIENT_LOCAL, RELIABLE), which counts and tells it.
+TEST(BusInterop, AVolatileOrBestEffortTaskWriterIsRefusedAndTheReaderSaysSo) {
+  constexpr int kDomain = 223;
+  RawWriter<TaskRequest> volatile_writer(
+      kDomain, [](fdds::DataWriterQos& q) { q.durability().kind = fdds::VOLATILE_DURABILITY_QOS; });
+  RawWriter<TaskRequest> best_effort(kDomain, [](fdds::DataWriterQos& q) {
+    q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+  });
+  RawWriter<TaskRequest> proper(kDomain);
+  Inbox<TaskRequest> requests;
+  Told told;
+  dds::Bus bus(default_team(), bus_options(kDomain, "coordinator"), {});
+  bus.on_incompatible_qos(told.handler());
+  subscribe(bus, requests);
+  ASSERT_TRUE(eventually([&] {
+    return bus.matched_writers(dds::Topic::TaskRequests) == 1 &&
+           bus.incompatible_endpoints(dds::Topic::TaskRequests) == 2;
+  })) << bus.matched_writers(dds::Topic::TaskRequests)
+      << " matched, " << bus.incompatible_endpoints(dds::Topic::TaskRequests) << " incompatible";
+  EXPECT_EQ(proper.matched_readers(), 1);
+  EXPECT_EQ(volatile_writer.matched_readers(), 0);
+  EXPECT_EQ(best_effort.matched_readers(), 0);
+  std::string all;
+  for (const auto& t : told.all()) all += t + "\n";
+  EXPECT_NE(all.find("DURABILITY"), std::string::npos) << all;
+  EXPECT_NE(all.find("RELIABILITY"), std::string::npos) << all;
+  EXPECT_NE(all.find("a writer of trustalloc/task_requests"), std::string::npos) << all;
 }
 
 }  // namespace

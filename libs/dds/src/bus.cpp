@@ -10,6 +10,8 @@
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -21,6 +23,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <array>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -229,6 +232,17 @@ class ValidatingListener : public fdds::DataReaderListener {
     for (const auto& checked : batch) deliver(checked, writer);
   }
 
+  /// Called when a writer of this topic offers what this reader cannot take; set before the
+  /// reader exists.
+  void set_incompatible(std::function<void(fdds::QosPolicyId_t)> f) {
+    incompatible_ = std::move(f);
+  }
+
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus& s) override {
+    if (incompatible_) incompatible_(s.last_policy_id);
+  }
+
   void on_liveliness_changed(fdds::DataReader*,
                              const fdds::LivelinessChangedStatus& status) override {
     if (status.not_alive_count_change > 0 || status.alive_count_change > 0) {
@@ -247,7 +261,36 @@ class ValidatingListener : public fdds::DataReaderListener {
   SeenHandler seen_;
   CountHandler count_;
   const detail::Security* security_;
+  std::function<void(fdds::QosPolicyId_t)> incompatible_;
 };
+
+// The name a QoS policy has in the DDS specification (what docs/interop.md calls it).
+const char* policy_name(fdds::QosPolicyId_t id) {
+  switch (id) {
+    case fdds::DURABILITY_QOS_POLICY_ID:
+      return "DURABILITY";
+    case fdds::DEADLINE_QOS_POLICY_ID:
+      return "DEADLINE";
+    case fdds::OWNERSHIP_QOS_POLICY_ID:
+      return "OWNERSHIP";
+    case fdds::LIVELINESS_QOS_POLICY_ID:
+      return "LIVELINESS";
+    case fdds::PARTITION_QOS_POLICY_ID:
+      return "PARTITION";
+    case fdds::RELIABILITY_QOS_POLICY_ID:
+      return "RELIABILITY";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID:
+      return "DESTINATION_ORDER";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "DATA_REPRESENTATION";
+    case fdds::TYPECONSISTENCYENFORCEMENT_QOS_POLICY_ID:
+      return "TYPE_CONSISTENCY_ENFORCEMENT";
+    case fdds::DISABLEPOSITIVEACKS_QOS_POLICY_ID:
+      return "DISABLE_POSITIVE_ACKS";
+    default:
+      return "another policy";
+  }
+}
 
 }  // namespace
 
@@ -274,6 +317,16 @@ void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   if (period <= d.leaseDuration_announcementperiod.to_ns() * 1e-9) return;
   d.leaseDuration_announcementperiod = Duration_t(period);
   if (d.leaseDuration.to_ns() * 1e-9 < 4 * period) d.leaseDuration = Duration_t(4 * period);
+}
+
+// Every writer and reader says XCDR1, the only representation Fast CDR 2.9 writes and reads: a
+// foreign XCDR2-only endpoint is then refused at discovery, and reported (incompatible_qos),
+// instead of matching on a default. Fast DDS 2.9's XML profiles have no element for it.
+void xcdr1_only(fdds::DataWriterQos& qos) {
+  qos.representation().m_value = {fdds::XCDR_DATA_REPRESENTATION};
+}
+void xcdr1_only(fdds::DataReaderQos& qos) {
+  qos.type_consistency().representation.m_value = {fdds::XCDR_DATA_REPRESENTATION};
 }
 
 // A finite liveliness lease and its assertion period, longer in a big team (liveliness_scale).
@@ -313,18 +366,55 @@ struct Bus::Impl {
     fdds::DataWriter* writer = nullptr;
     fdds::DataReader* reader = nullptr;
     std::unique_ptr<fdds::DataReaderListener> listener;
-    std::unique_ptr<fdds::DataWriterListener> writer_listener;  // on_reader_matched
+    std::unique_ptr<fdds::DataWriterListener> writer_listener;  // matches, incompatible readers
+    std::vector<std::unique_ptr<fdds::DataWriterListener>> retired;  // replaced, maybe in use
   };
 
-  // Tells its handler when the writer matches one more reader.
-  struct MatchListener : fdds::DataWriterListener {
-    explicit MatchListener(std::function<void()> h) : handler(std::move(h)) {}
+  // Tells `matched` (when set) that the writer matched one more reader, and `incompatible`
+  // that a reader asked for what the writer does not offer.
+  struct WriterListener : fdds::DataWriterListener {
+    WriterListener(std::function<void()> m, std::function<void(fdds::QosPolicyId_t)> i)
+        : matched(std::move(m)), incompatible(std::move(i)) {}
     void on_publication_matched(fdds::DataWriter*,
                                 const fdds::PublicationMatchedStatus& s) override {
-      if (s.current_count_change > 0) handler();
+      if (s.current_count_change > 0 && matched) matched();
     }
-    std::function<void()> handler;
+    void on_offered_incompatible_qos(fdds::DataWriter*,
+                                     const fdds::OfferedIncompatibleQosStatus& s) override {
+      incompatible(s.last_policy_id);
+    }
+    std::function<void()> matched;
+    std::function<void(fdds::QosPolicyId_t)> incompatible;
   };
+  static fdds::StatusMask writer_status() {
+    return fdds::StatusMask::publication_matched() << fdds::StatusMask::offered_incompatible_qos();
+  }
+
+  // A remote endpoint of `t` that cannot match ours: counted, and told (a SHARED reader of a
+  // coordinator's topic, an XCDR2-only writer: Fast DDS drops the match without a word).
+  void incompatible_qos(Topic t, bool ours_writes, fdds::QosPolicyId_t policy) {
+    ++incompatible[static_cast<int>(t)];
+    std::function<void(Topic, const std::string&)> h;
+    {
+      std::lock_guard<std::mutex> l(callback_mutex);
+      h = on_incompatible;
+    }
+    const std::string what = fmt::format(
+        "a {} of {} asks for QoS this {} does not {} ({}): they do not match and nothing flows "
+        "between them (docs/interop.md)",
+        ours_writes ? "reader" : "writer", topic_name(t), ours_writes ? "writer" : "reader",
+        ours_writes ? "offer" : "accept", policy_name(policy));
+    if (h) {
+      h(t, what);
+    } else {
+      spdlog::warn("{}", what);
+    }
+  }
+
+  std::unique_ptr<WriterListener> writer_listener(Topic t, std::function<void()> matched = {}) {
+    return std::make_unique<WriterListener>(
+        std::move(matched), [this, t](fdds::QosPolicyId_t p) { incompatible_qos(t, true, p); });
+  }
 
   Impl(const Scenario& t, BusOptions opts, RejectionHandler on_reject)
       : team(t),
@@ -499,6 +589,7 @@ struct Bus::Impl {
                                options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
+    xcdr1_only(qos);
     const double scale = liveliness_scale(team.agents.size());
     scale_liveliness(qos, scale);
     scale_heartbeat(qos, scale);
@@ -523,9 +614,8 @@ struct Bus::Impl {
     if (e.writer) return e.writer;
     const fdds::DataWriterQos qos = writer_qos(T);
     auto* pub = detail::is_agent_topic(T) && agent_publisher ? agent_publisher : publisher;
-    e.writer = e.writer_listener ? pub->create_datawriter(topic<T>(), qos, e.writer_listener.get(),
-                                                          fdds::StatusMask::publication_matched())
-                                 : pub->create_datawriter(topic<T>(), qos);
+    if (!e.writer_listener) e.writer_listener = writer_listener(T);
+    e.writer = pub->create_datawriter(topic<T>(), qos, e.writer_listener.get(), writer_status());
     if (!e.writer && required)
       throw std::runtime_error(std::string("cannot create a writer of ") + topic_name(T));
     return e.writer;
@@ -560,7 +650,9 @@ struct Bus::Impl {
       if (!d.publisher)
         throw std::runtime_error("cannot create the publisher of what is sent to " + agents[to].id);
     }
-    w = d.publisher->create_datawriter(topic<T>(), qos);
+    if (!direct_listeners[direct_slot(T)]) direct_listeners[direct_slot(T)] = writer_listener(T);
+    w = d.publisher->create_datawriter(topic<T>(), qos, direct_listeners[direct_slot(T)].get(),
+                                       writer_status());
     if (!w && required)
       throw std::runtime_error(std::string("cannot create the writer of ") + topic_name(T) +
                                " to " + agents[to].id);
@@ -685,6 +777,7 @@ struct Bus::Impl {
         [this](const std::string& writer, const Core& value) { remember_writer(writer, value); },
         [this](const eprosima::fastrtps::rtps::GuidPrefix_t& sender) { count<T>(sender); },
         security.enabled ? &security : nullptr);
+    listener->set_incompatible([this](fdds::QosPolicyId_t p) { incompatible_qos(T, false, p); });
     auto* raw = listener.get();
     e.listener = std::move(listener);
     if (!create_reader<T>(qos, required)) {
@@ -703,6 +796,7 @@ struct Bus::Impl {
                                options.qos_file);
     }
     if (options.transport == Transport::Udp) qos.data_sharing().off();
+    xcdr1_only(qos);
     scale_liveliness(qos, liveliness_scale(team.agents.size()));
     return qos;
   }
@@ -768,6 +862,7 @@ struct Bus::Impl {
     std::array<fdds::DataWriter*, kDirectCount> writers{};  // by direct_slot
   };
   std::vector<DirectWriter> direct;
+  std::array<std::unique_ptr<WriterListener>, kDirectCount> direct_listeners;  // one per topic
   std::optional<AgentIndex> direct_self;
   fdds::Subscriber* direct_subscriber = nullptr;
   // Guards what reader callbacks use. Never held while calling into Fast DDS: a callback runs
@@ -775,6 +870,8 @@ struct Bus::Impl {
   std::mutex callback_mutex;
   std::function<void(const std::string&, std::optional<AgentIndex>)> agent_lost, agent_back;
   std::function<void(const std::string&)> coordinator_lost;
+  std::function<void(Topic, const std::string&)> on_incompatible;
+  std::array<std::atomic<int>, kTopicCount> incompatible{};    // remote endpoints, per topic
   std::unordered_map<std::string, AgentIndex> status_writers;  // agent status writer → its agent
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::size_t> sender_index;  // → senders
   std::vector<SenderCounts> senders;  // in the order first heard
@@ -795,13 +892,22 @@ bool Bus::try_advertise(Topic t) {
   return impl_->advertise(t, false, std::make_index_sequence<kTopicCount>{});
 }
 
+int Bus::incompatible_endpoints(Topic t) const {
+  return impl_->incompatible[static_cast<int>(t)].load();
+}
+
+void Bus::on_incompatible_qos(std::function<void(Topic, const std::string&)> handler) {
+  std::lock_guard<std::mutex> l(impl_->callback_mutex);
+  impl_->on_incompatible = std::move(handler);
+}
+
 void Bus::on_reader_matched(Topic t, std::function<void()> handler) {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   auto& e = impl_->endpoints[static_cast<int>(t)];
-  e.writer_listener = std::make_unique<Impl::MatchListener>(std::move(handler));
-  if (e.writer)
-    e.writer->set_listener(e.writer_listener.get(), fdds::StatusMask::publication_matched());
+  if (e.writer_listener) e.writer_listener.swap(e.retired.emplace_back());
+  e.writer_listener = impl_->writer_listener(t, std::move(handler));
+  if (e.writer) e.writer->set_listener(e.writer_listener.get(), Impl::writer_status());
 }
 
 bool Bus::publish(const TaskRequest& m) {

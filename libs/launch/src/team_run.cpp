@@ -10,6 +10,7 @@
 #include "trustalloc/report/write_file.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -108,6 +109,7 @@ class TeamRunner {
   Child launch(const std::string& name, int host, const fs::path& binary,
                std::vector<std::string> args, bool append = false);
   void announce() const;
+  bool own_source() const;  // the scenario declares the team's own task-source
   FaultActions fault_actions();
   void start_due_rogues(double now);
   bool supervise(double now, std::vector<bool>& reported);
@@ -220,13 +222,22 @@ void TeamRunner::start() {
     children.push_back(launch("coordinator-standby", 0, bin_ / "coordinator",
                               with({"--summary", o_.summary, "--standby"}, "coordinator-standby")));
   }
-  children.push_back(launch("task-source", 0, bin_ / "task-source",
-                            with({"--rate", std::to_string(o_.rate)}, "task-source")));
+  // The team's own task source, unless the scenario takes its tasks from other sources only
+  // (a client of docs/interop.md): then the coordinator waits for theirs.
+  if (own_source()) {
+    children.push_back(launch("task-source", 0, bin_ / "task-source",
+                              with({"--rate", std::to_string(o_.rate)}, "task-source")));
+  }
   zero_ = monotonic_now();  // time 0 of the faults' schedule
   announce();
   plan_.emplace(deployment_.faults, zero_, fault_actions());
   rogues_.resize(deployment_.adversaries.size());
   rogue_started_.assign(deployment_.adversaries.size(), -1.0);
+}
+
+bool TeamRunner::own_source() const {
+  const auto& s = scenario_.task_sources;
+  return std::find(s.begin(), s.end(), std::string("task-source")) != s.end();
 }
 
 void TeamRunner::announce() const {
@@ -239,9 +250,12 @@ void TeamRunner::announce() const {
       where += fmt::format(", {} on {}", agent, lab_->name(host));
     where += ")";
   }
+  std::string sources = "a task source";
+  if (!own_source())
+    sources = "tasks from " + fmt::format("{}", fmt::join(scenario_.task_sources, ", "));
   std::cerr << fmt::format(
-      "team: {} agents, {}a task source on domain {} {}{}; logs in {}\n", scenario_.agents.size(),
-      standby_ ? "a coordinator and a standby, " : "a coordinator, ", o_.domain, where,
+      "team: {} agents, {}{} on domain {} {}{}; logs in {}\n", scenario_.agents.size(),
+      standby_ ? "a coordinator and a standby, " : "a coordinator, ", sources, o_.domain, where,
       o_.discovery_server ? ", discovery server " + discovery_address_ : "", logs_.string());
 }
 

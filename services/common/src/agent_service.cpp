@@ -83,6 +83,7 @@ node::AgentOptions agent_options(const ServiceConfig& config, const Scenario& sc
 void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scenario& scenario,
                AgentIndex self, spdlog::logger& log,
                std::function<void(const Assignment&)> receipt) {
+  bus.on_incompatible_qos([&log](dds::Topic, const std::string& what) { log.warn("{}", what); });
   // A late reader of our beliefs (a standby or restarted coordinator, `team status`) missed the
   // deltas so far: the next update carries every belief.
   bus.on_reader_matched(dds::Topic::Beliefs,

@@ -64,6 +64,7 @@ dds::RejectionHandler coordinator_rejections(EventLoop& loop, node::CoordinatorN
 
 void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node,
                      const Scenario& scenario, bool standby, spdlog::logger& log) {
+  bus.on_incompatible_qos([&log](dds::Topic, const std::string& what) { log.warn("{}", what); });
   // Each input is handled on the event thread, stamped when it runs.
   auto later = [&loop, &node](auto input) {
     return [&loop, &node, input](const auto& m) {

@@ -28,6 +28,7 @@ std::vector<TaskRequest> task_stream(const Scenario& scenario) {
 
 int run_task_source(dds::Bus& bus, const Scenario& scenario, TaskSourcePace pace,
                     spdlog::logger& log) {
+  bus.on_incompatible_qos([&log](dds::Topic, const std::string& what) { log.warn("{}", what); });
   bus.advertise(dds::Topic::TaskRequests);
   std::atomic<bool> done{false};
   bus.on_coordinator_status([&](const CoordinatorStatus& s) { done = done || s.finished; });

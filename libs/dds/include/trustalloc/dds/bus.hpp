@@ -186,6 +186,13 @@ class Bus {
   int matched_readers(Topic t) const;
   /// Writers matched with this bus's reader of `t` (0 when not subscribed).
   int matched_writers(Topic t) const;
+  /// Remote readers and writers of `t` that asked for or offered QoS this bus's endpoint cannot
+  /// match (a SHARED reader of an EXCLUSIVE topic, an XCDR2-only writer, a volatile writer of a
+  /// transient-local topic, ...): Fast DDS matches them with nothing, so nothing flows.
+  int incompatible_endpoints(Topic t) const;
+  /// Where each such endpoint is told, with a sentence naming topic and policy (default: spdlog's
+  /// default logger, as a warning). Called on a DDS thread.
+  void on_incompatible_qos(std::function<void(Topic, const std::string& what)> handler);
   /// This participant's GUID prefix, as printed in rejection logs.
   std::string guid() const;
   /// Who this bus heard: every other participant that a sample was delivered from, in the order

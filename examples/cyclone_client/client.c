@@ -1,0 +1,174 @@
+/* A task source and observer of a trustalloc team, written against Eclipse Cyclone DDS.
+ *
+ * It submits tasks on trustalloc/task_requests, follows trustalloc/results until every one of
+ * its tasks has a final state, and prints the coordinator's progress from
+ * trustalloc/coordinator_status. Everything it relies on is in docs/interop.md: topic and type
+ * names, the QoS a reader or writer must use, and what the coordinator rejects.
+ *
+ *   trustalloc-client -d DOMAIN -s SOURCE -n TASKS -k DIMENSIONS [-f FIRST_ID] [-t SECONDS]
+ *
+ * Exit status: 0 when every task submitted has a result, 1 on a timeout, 2 on bad arguments or a
+ * DDS error. */
+#include "dds/dds.h"
+#include "trustalloc.h"
+
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define MAX_TASKS 100000
+#define BATCH 16
+
+static void fail(const char *what, dds_return_t rc) {
+  fprintf(stderr, "trustalloc-client: %s: %s\n", what, dds_strretcode(rc));
+  exit(2);
+}
+
+static dds_entity_t check(dds_entity_t e, const char *what) {
+  if (e < 0) fail(what, e);
+  return e;
+}
+
+/* Reliable, XCDR1 (the only representation Fast DDS 2.9 reads and writes), and `durability`. */
+static dds_qos_t *team_qos(dds_durability_kind_t durability) {
+  dds_qos_t *qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(qos, durability);
+  dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos, 1, &xcdr1);
+  return qos;
+}
+
+/* A reader of a topic the coordinator writes: EXCLUSIVE ownership (a SHARED reader matches
+ * nothing), transient local (what was written before we joined arrives too). */
+static dds_entity_t coordinator_reader(dds_entity_t participant, const dds_topic_descriptor_t *type,
+                                       const char *name) {
+  dds_entity_t topic = check(dds_create_topic(participant, type, name, NULL, NULL), name);
+  dds_qos_t *qos = team_qos(DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_ownership(qos, DDS_OWNERSHIP_EXCLUSIVE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  dds_entity_t reader = check(dds_create_reader(participant, topic, qos, NULL), name);
+  dds_delete_qos(qos);
+  return reader;
+}
+
+/* Requirements in [0, 1]^k, the same for the same task id. */
+static void requirements_of(uint64_t id, uint32_t k, double *out) {
+  uint64_t x = id * 6364136223846793005ULL + 1442695040888963407ULL;
+  for (uint32_t i = 0; i < k; ++i) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    out[i] = (double)(x >> 11) / 9007199254740992.0; /* 2^53 */
+  }
+}
+
+int main(int argc, char **argv) {
+  dds_domainid_t domain = 0;
+  const char *source = "cyclone-client";
+  long tasks = 5, dimensions = 0, seconds = 60;
+  uint64_t first = 1000000;
+  int opt;
+  while ((opt = getopt(argc, argv, "d:s:n:k:f:t:")) != -1) {
+    switch (opt) {
+      case 'd': domain = (dds_domainid_t)strtoul(optarg, NULL, 10); break;
+      case 's': source = optarg; break;
+      case 'n': tasks = strtol(optarg, NULL, 10); break;
+      case 'k': dimensions = strtol(optarg, NULL, 10); break;
+      case 'f': first = strtoull(optarg, NULL, 10); break;
+      case 't': seconds = strtol(optarg, NULL, 10); break;
+      default:
+        fprintf(stderr,
+                "usage: %s -d DOMAIN -s SOURCE -n TASKS -k DIMENSIONS [-f FIRST_ID] [-t SECONDS]\n",
+                argv[0]);
+        return 2;
+    }
+  }
+  if (tasks < 1 || tasks > MAX_TASKS || dimensions < 1 || dimensions > 64 || strlen(source) > 64) {
+    fprintf(stderr, "trustalloc-client: need 1..%d tasks, 1..64 dimensions, a source id of at "
+                    "most 64 characters\n", MAX_TASKS);
+    return 2;
+  }
+
+  dds_entity_t participant = check(dds_create_participant(domain, NULL, NULL), "participant");
+  dds_entity_t results =
+      coordinator_reader(participant, &trustalloc_msg_TaskResult_desc, "trustalloc/results");
+  dds_entity_t status = coordinator_reader(participant, &trustalloc_msg_CoordinatorStatus_desc,
+                                           "trustalloc/coordinator_status");
+  dds_entity_t request_topic = check(
+      dds_create_topic(participant, &trustalloc_msg_TaskRequest_desc, "trustalloc/task_requests",
+                       NULL, NULL),
+      "trustalloc/task_requests");
+  /* The coordinator's reader asks for transient local: a writer must offer it. */
+  dds_qos_t *qos = team_qos(DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  dds_entity_t requests = check(dds_create_writer(participant, request_topic, qos, NULL), "writer");
+  dds_delete_qos(qos);
+
+  /* Submit once the coordinator's reader has matched: then nothing depends on how much history
+   * this writer keeps for late joiners. */
+  const dds_time_t deadline = dds_time() + DDS_SECS(seconds);
+  dds_publication_matched_status_t matched = {0};
+  while (matched.current_count == 0 && dds_time() < deadline) {
+    dds_get_publication_matched_status(requests, &matched);
+    if (matched.current_count == 0) dds_sleepfor(DDS_MSECS(20));
+  }
+  if (matched.current_count == 0) {
+    fprintf(stderr, "trustalloc-client: no coordinator on domain %u\n", (unsigned)domain);
+    dds_delete(participant);
+    return 1;
+  }
+
+  double requirement[64];
+  for (long t = 0; t < tasks; ++t) {
+    trustalloc_msg_TaskRequest r;
+    memset(&r, 0, sizeof r);
+    r.task_id = first + (uint64_t)t;
+    strcpy(r.source_id, source);
+    requirements_of(r.task_id, (uint32_t)dimensions, requirement);
+    r.requirements._length = r.requirements._maximum = (uint32_t)dimensions;
+    r.requirements._buffer = requirement;
+    r.arrival = 0.0;
+    dds_return_t rc = dds_write(requests, &r);
+    if (rc != DDS_RETCODE_OK) fail("write", rc);
+  }
+  printf("submitted %ld tasks from %" PRIu64 " as %s\n", tasks, first, source);
+  fflush(stdout);
+
+  static unsigned char done[MAX_TASKS];
+  long finished = 0;
+  uint64_t completed = UINT64_MAX;
+  while (finished < tasks && dds_time() < deadline) {
+    void *samples[BATCH] = {NULL};
+    dds_sample_info_t infos[BATCH];
+    int n = dds_take(results, samples, infos, BATCH, BATCH);
+    for (int i = 0; i < n; ++i) {
+      const trustalloc_msg_TaskResult *r = samples[i];
+      if (!infos[i].valid_data || r->task_id < first || r->task_id >= first + (uint64_t)tasks)
+        continue; /* another source's task */
+      if (done[r->task_id - first]) continue;
+      done[r->task_id - first] = 1;
+      ++finished;
+      printf("result %" PRIu64 " assignee=%s %s%s\n", r->task_id, r->assignee,
+             r->missed ? "missed" : (r->success ? "succeeded" : "failed"),
+             r->agreed ? " agreed" : "");
+    }
+    if (n > 0) dds_return_loan(results, samples, n);
+    void *st[1] = {NULL};
+    dds_sample_info_t st_info[1];
+    if (dds_take(status, st, st_info, 1, 1) == 1) {
+      const trustalloc_msg_CoordinatorStatus *s = st[0];
+      if (st_info[0].valid_data && s->tasks_completed != completed) {
+        completed = s->tasks_completed;
+        printf("coordinator %s: %" PRIu64 " published, %" PRIu64 " completed, %" PRIu64
+               " pending\n", s->coordinator_id, s->tasks_published, s->tasks_completed,
+               s->tasks_pending);
+      }
+      dds_return_loan(status, st, 1);
+    }
+    if (n == 0) dds_sleepfor(DDS_MSECS(10));
+  }
+  printf("done: %ld of %ld results\n", finished, tasks);
+  dds_delete(participant);
+  return finished == tasks ? 0 : 1;
+}
