@@ -36,7 +36,9 @@ TEST(CycloneClient, SubmitsEveryTaskOfATeamAndFollowsItsResults) {
       " -s cyclone-client -n " + std::to_string(kTasks) + " -k 2 -t 90 2>&1");
   const auto run = team.get();
   ASSERT_EQ(client.exit_code, 0) << client.output << "\nteam:\n" << run.output;
-  EXPECT_NE(client.output.find("done: 20 of 20 results"), std::string::npos) << client.output;
+  const std::string all = std::to_string(kTasks);
+  EXPECT_NE(client.output.find("done: " + all + " of " + all + " results"), std::string::npos)
+      << client.output;
   std::set<std::string> tasks;
   std::istringstream lines(client.output);
   for (std::string line; std::getline(lines, line);) {

@@ -319,9 +319,10 @@ void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   if (d.leaseDuration.to_ns() * 1e-9 < 4 * period) d.leaseDuration = Duration_t(4 * period);
 }
 
-// Every writer and reader says XCDR1, the only representation Fast CDR 2.9 writes and reads: a
-// foreign XCDR2-only endpoint is then refused at discovery, and reported (incompatible_qos),
-// instead of matching on a default. Fast DDS 2.9's XML profiles have no element for it.
+// Every writer and reader announces XCDR1, the only representation Fast CDR 2.9 writes and reads,
+// so that a foreign DDS refuses to match an XCDR2-only endpoint of its own (and reports it there).
+// Fast DDS 2.9.1 itself never compares representations when matching
+// (EDP::checkDataRepresentationQos is not called), and its XML profiles have no element for it.
 void xcdr1_only(fdds::DataWriterQos& qos) {
   qos.representation().m_value = {fdds::XCDR_DATA_REPRESENTATION};
 }
@@ -391,7 +392,7 @@ struct Bus::Impl {
   }
 
   // A remote endpoint of `t` that cannot match ours: counted, and told (a SHARED reader of a
-  // coordinator's topic, an XCDR2-only writer: Fast DDS drops the match without a word).
+  // coordinator's topic, a volatile task writer: Fast DDS drops the match without a word).
   void incompatible_qos(Topic t, bool ours_writes, fdds::QosPolicyId_t policy) {
     ++incompatible[static_cast<int>(t)];
     std::function<void(Topic, const std::string&)> h;

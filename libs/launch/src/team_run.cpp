@@ -250,9 +250,9 @@ void TeamRunner::announce() const {
       where += fmt::format(", {} on {}", agent, lab_->name(host));
     where += ")";
   }
-  std::string sources = "a task source";
-  if (!own_source())
-    sources = "tasks from " + fmt::format("{}", fmt::join(scenario_.task_sources, ", "));
+  const std::string sources =
+      own_source() ? "a task source"
+                   : fmt::format("tasks from {}", fmt::join(scenario_.task_sources, ", "));
   std::cerr << fmt::format(
       "team: {} agents, {}{} on domain {} {}{}; logs in {}\n", scenario_.agents.size(),
       standby_ ? "a coordinator and a standby, " : "a coordinator, ", sources, o_.domain, where,

@@ -187,8 +187,10 @@ class Bus {
   /// Writers matched with this bus's reader of `t` (0 when not subscribed).
   int matched_writers(Topic t) const;
   /// Remote readers and writers of `t` that asked for or offered QoS this bus's endpoint cannot
-  /// match (a SHARED reader of an EXCLUSIVE topic, an XCDR2-only writer, a volatile writer of a
-  /// transient-local topic, ...): Fast DDS matches them with nothing, so nothing flows.
+  /// match (a SHARED reader of an EXCLUSIVE topic, a volatile or best-effort writer of a
+  /// transient-local, reliable topic, ...): Fast DDS matches them with nothing, so nothing flows.
+  /// (Fast DDS 2.9 does not compare data representations: an XCDR2-only foreign endpoint is
+  /// refused by its own DDS, and is not counted here.)
   int incompatible_endpoints(Topic t) const;
   /// Where each such endpoint is told, with a sentence naming topic and policy (default: spdlog's
   /// default logger, as a warning). Called on a DDS thread.
