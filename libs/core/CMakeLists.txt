@@ -4,6 +4,7 @@ add_library(trustalloc_core
   src/agent_logic.cpp
   src/agent_work.cpp
   src/allocation.cpp
+  src/belief_replica.cpp
   src/bound_fit.cpp
   src/capacity.cpp
   src/capability_posterior.cpp

@@ -67,6 +67,11 @@ Action add_bench_scale(CLI::App& bench) {
                   "on | off: negotiate disagreements (evidence strategy)")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--beliefs", o->beliefs,
+                  "replicated | published: the lockstep run's team.beliefs (the coordinator learns "
+                  "the agents' beliefs itself, or waits for theirs)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"replicated", "published"}));
   cmd->add_option("--domain", o->domain, "First DDS domain id; each size uses two more")
       ->capture_default_str()
       ->check(CLI::Range(0, bench::kMaxDomain - 1));

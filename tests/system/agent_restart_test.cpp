@@ -62,7 +62,7 @@ struct Heard {
     while (!(latest && ok(*latest))) {
       if (std::chrono::steady_clock::now() >= deadline) return false;
       l.unlock();
-      coordinator.publish(CoordinatorStatus{"test", 1, 0, 0, 0, 0, false, {agent}, -1, {}});
+      coordinator.publish(CoordinatorStatus{"test", 1, 0, 0, 0, 0, false, {agent}, -1, {}, {}});
       l.lock();
       cv.wait_for(l, std::chrono::milliseconds(500), [&] { return latest && ok(*latest); });
     }

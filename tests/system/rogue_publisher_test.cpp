@@ -133,12 +133,11 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   std::map<std::uint64_t, msg::OutcomeBatch>
       outcomes_seen;                             // outcomes may arrive before assignments
   std::optional<msg::BeliefUpdate> old_beliefs;  // the first beliefs of arm we hear
-  std::uint64_t last_assigned = 0;
+  int newer_beliefs = 0;                         // arm's updates heard since, of later versions
   rogue.read<msg::AssignmentBatchPubSubType, msg::AssignmentBatch>(
       "assignments", [&](const msg::AssignmentBatch& a) {
         std::lock_guard<std::mutex> l(mutex);
         if (!first && !a.entries().empty()) first = a.entries().front();
-        for (const auto& e : a.entries()) last_assigned = std::max(last_assigned, e.task_id());
       });
   rogue.read<msg::OutcomeBatchPubSubType, msg::OutcomeBatch>(
       "outcomes", [&](const msg::OutcomeBatch& o) {
@@ -152,7 +151,12 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   rogue.read<msg::BeliefUpdatePubSubType, msg::BeliefUpdate>(
       "beliefs", [&](const msg::BeliefUpdate& b) {
         std::lock_guard<std::mutex> l(mutex);
-        if (b.agent_id().to_string() == "arm" && !old_beliefs) old_beliefs = b;
+        if (b.agent_id().to_string() != "arm") return;
+        if (!old_beliefs) {
+          old_beliefs = b;
+        } else if (b.version() > old_beliefs->version()) {
+          ++newer_beliefs;
+        }
       });
   auto* tasks = rogue.writer<msg::TaskRequestPubSubType>("task_requests");
   auto* outcomes = rogue.writer<msg::OutcomeBatchPubSubType>("outcomes");
@@ -173,12 +177,11 @@ TEST(RoguePublisher, EveryBadSampleIsDroppedAndCountedAndTheTeamCarriesOn) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   auto ready = [&] {
     std::lock_guard<std::mutex> l(mutex);
-    // In lockstep, deciding task v + 2 needed arm's beliefs after v + 2 outcomes: by then the
-    // coordinator holds a newer version than the v we replay.
-    return first && outcomes_seen.count(first->task_id()) && old_beliefs &&
-           last_assigned >= old_beliefs->version() + 2 && matched(tasks) >= 1 &&
-           matched(outcomes) >= kOutcomeReaders && matched(beliefs) >= kBeliefReaders &&
-           matched(preferences) >= 1;
+    // Arm published two updates newer than the v we replay (one per belief period): the
+    // coordinator, which decides without waiting for them, has heard the first by then.
+    return first && outcomes_seen.count(first->task_id()) && old_beliefs && newer_beliefs >= 2 &&
+           matched(tasks) >= 1 && matched(outcomes) >= kOutcomeReaders &&
+           matched(beliefs) >= kBeliefReaders && matched(preferences) >= 1;
   };
   while (!ready() && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

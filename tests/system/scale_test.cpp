@@ -78,13 +78,19 @@ TEST(Scale, ThirtyAgentsCostLinearlyPerTaskAndNoneIsLost) {
   EXPECT_EQ(s["agents_lost"], 0) << "a live agent was declared lost";
   EXPECT_GT(s["negotiations"].get<int>(), 0) << "the run was meant to negotiate";
 
-  // A belief update after an outcome carries the one belief that changed, not the team's.
+  // A belief delta carries the beliefs that changed since the agent's previous one, not the
+  // team's: an outcome changes one belief of each agent, so the team's deltas carry at most N
+  // beliefs per task (N² when every update carried every belief). The coordinator learned them
+  // itself (lockstep) and every belief it could check agreed.
   const auto& b = s["belief_updates"];
   ASSERT_GT(b["deltas"].get<double>(), 0);
-  EXPECT_LE(b["delta_entries"].get<double>() / b["deltas"].get<double>(), 1.5)
+  EXPECT_LE(b["delta_entries"].get<double>() / kTasks, 1.0 * kAgents)
       << "belief deltas carry " << b["delta_entries"] << " beliefs in " << b["deltas"]
       << " samples";
   EXPECT_EQ(b["gaps"], 0);
+  EXPECT_TRUE(b["replicated"].get<bool>());
+  EXPECT_GT(b["checked"].get<int>(), kAgents) << "every agent's introduction, at least";
+  EXPECT_EQ(b["divergences"], 0);
 
   // Deliveries per task, over every process: each topic a task touches reaches each agent at
   // most a few times (assignment, outcome, beliefs, the rounds it is a party to). A topic whose

@@ -4,6 +4,7 @@ add_executable(unit_tests
   agent_store_test.cpp
   coordinator_node_test.cpp
   allocation_test.cpp
+  belief_replica_test.cpp
   belief_update_test.cpp
   bound_fit_test.cpp
   capacity_test.cpp

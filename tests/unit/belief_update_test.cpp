@@ -104,7 +104,8 @@ TEST(BeliefUpdate, ADeltaAppliesOnTopOfAnyStateBetweenItsBaseAndItsVersion) {
 }
 
 TEST(BeliefUpdate, TheCoordinatorAsksForAllTheBeliefsOfAnAgentItHoldsWithAGap) {
-  const Scenario s = default_team();
+  Scenario s = default_team();
+  s.team.replicate_beliefs = false;  // held as published (replicated: belief_replica_test.cpp)
   Coordination c(s);
   Coordination::Output out;
   TeamBeliefs arm(s, 2);

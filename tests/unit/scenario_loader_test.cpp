@@ -357,3 +357,20 @@ agents:
                                                   "named.yaml", kData),
                ConfigError);
 }
+
+TEST(ScenarioLoader, ReadsWhetherTheCoordinatorReplicatesTheBeliefs) {
+  const std::string head = kOneRobot;
+  using trustalloc::config::parse_scenario;
+  EXPECT_TRUE(parse_scenario(head, "x.yaml").team.replicate_beliefs) << "replicated unless told";
+  EXPECT_FALSE(
+      parse_scenario(head + "team: {beliefs: published}\n", "x.yaml").team.replicate_beliefs);
+  try {
+    parse_scenario(head + "team: {beliefs: mirrored}\n", "x.yaml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "team.beliefs");
+    EXPECT_NE(std::string(e.what()).find("expected one of replicated | published"),
+              std::string::npos)
+        << e.what();
+  }
+}

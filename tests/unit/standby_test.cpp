@@ -240,7 +240,8 @@ TEST(Standby, ADecisionThatReachedOnlyTheAgentsIsKeptNotMadeTwice) {
 }
 
 TEST(Standby, SendsNothingAndRefusesNothingWhileTheActiveCoordinatorDecides) {
-  const Scenario s = team(false);
+  Scenario s = team(false);
+  s.team.replicate_beliefs = false;  // decides from the agents' published beliefs
   Coordination standby(s, Coordination::Role::Standby);
   Coordination::Output out;
   for (AgentIndex a = 0; a < s.agents.size(); ++a)

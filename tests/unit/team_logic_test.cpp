@@ -173,7 +173,8 @@ TEST(TeamLogic, RobotsLearnTheirPeersCapabilities) {
 }
 
 TEST(Coordination, RejectsWhatTheLedgerForbids) {
-  const Scenario s = default_team();
+  Scenario s = default_team();
+  s.team.replicate_beliefs = false;  // the snapshots below are held, not checked
   Coordination c(s);
   Coordination::Output out;
   const Vector task = test::make_task({0.1, 0.1});
@@ -198,7 +199,8 @@ TEST(Coordination, RejectsWhatTheLedgerForbids) {
 }
 
 TEST(Coordination, WaitsForCurrentBeliefsThenDecidesAtTheDeadline) {
-  const Scenario s = default_team();
+  Scenario s = default_team();
+  s.team.replicate_beliefs = false;  // team.beliefs: published
   Coordination c(s);
   Coordination::Output out;
   c.on_task({1, test::make_task({0.1, 0.2})}, 0.0, out);

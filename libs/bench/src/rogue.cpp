@@ -189,7 +189,7 @@ void Rogue::forge_once(std::uint64_t id, std::uint64_t k) {
       },
       reads("assignments"));
   attempt(status_, bus, dds::Topic::CoordinatorStatus, [&] {
-    return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true, {}, -1, {}});
+    return bus.publish(CoordinatorStatus{"coordinator", 1, 0, 0, 0, 0, true, {}, -1, {}, {}});
   });
   attempt(
       outcome_, bus, dds::Topic::Outcomes,

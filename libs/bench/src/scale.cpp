@@ -77,9 +77,10 @@ std::string fleet_agents(int agents) {
   return list;
 }
 
-std::string team_block(int in_flight, int staleness, bool negotiation) {
+std::string team_block(int in_flight, int staleness, bool negotiation,
+                       const std::string& beliefs = "replicated") {
   return fmt::format(
-      "{{max_in_flight: {}, staleness: {}{}}}", in_flight, staleness,
+      "{{max_in_flight: {}, staleness: {}, beliefs: {}{}}}", in_flight, staleness, beliefs,
       negotiation
           ? ", negotiation: {strategy: evidence, max_rounds: 6, round_timeout: 0.5, deadline: 3.0}"
           : "");
@@ -356,7 +357,7 @@ Json measure(const ScaleOptions& o, const fs::path& dir, int agents, int domain)
   const bool negotiation = o.negotiation == "on";
   Json lock = guarded([&] {
     ScaleTeam team(dir, fmt::format("lockstep-{}", agents), agents, o.tasks,
-                   team_block(1, 0, negotiation), domain, true, o.discovery_server);
+                   team_block(1, 0, negotiation, o.beliefs), domain, true, o.discovery_server);
     row["assembly_s"] = team.assembly_s;
     if (o.idle_seconds > 0) row["idle_cpu_cores"] = idle_cpu(team, o.idle_seconds);
     return lockstep(team, o.tasks);
@@ -495,6 +496,7 @@ Json run_scale(const ScaleOptions& o) {
   Scratch scratch;
   Json out;
   out["negotiation"] = o.negotiation;
+  out["beliefs"] = o.beliefs;
   out["tasks"] = o.tasks;
   out["pipelined_tasks"] = o.pipelined_tasks;
   out["idle_seconds"] = o.idle_seconds;

@@ -179,8 +179,10 @@ std::vector<Vector> parse_offsets(const YamlNode& node, const std::vector<AgentS
 }
 
 void parse_team(const YamlNode& node, int n, TeamSpec& team) {
-  node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol",
+  node.allow_only({"human_trust", "natural", "max_in_flight", "staleness", "protocol", "beliefs",
                    "decision_timeout", "negotiation", "reallocation_grace", "standby_coordinator"});
+  if (auto b = node.optional("beliefs"))
+    team.replicate_beliefs = b->choice({"replicated", "published"}) == "replicated";
   if (auto s = node.optional("standby_coordinator")) team.standby_coordinator = s->boolean();
   if (auto g = node.optional("reallocation_grace"))
     team.reallocation_grace = g->number(0.0, 3600.0);

@@ -9,17 +9,9 @@ AgentLogic::AgentLogic(const Scenario& scenario, AgentIndex self)
       self_(self),
       beliefs_(scenario, self),
       assigned_(scenario.agents.size(), 0),
-      observed_(scenario.agents.size(), true),
+      observed_(observed_peers(scenario, self)),
       specs_(trustor_models(scenario)[self]),
-      strategy_(negotiation::make_strategy(scenario.team.negotiation.strategy)) {
-  if (const auto& only = scenario.agents[self].observes) {
-    observed_.assign(scenario.agents.size(), false);
-    for (const auto& id : *only) {
-      const std::size_t peer = scenario.agent_index(id);
-      if (peer < observed_.size()) observed_[peer] = true;
-    }
-  }
-}
+      strategy_(negotiation::make_strategy(scenario.team.negotiation.strategy)) {}
 
 std::optional<Rejection> AgentLogic::reject(Rejection r) {
   ++rejected_[static_cast<int>(r)];
@@ -42,7 +34,38 @@ std::optional<Rejection> AgentLogic::on_announcement(const TaskAnnouncement& a, 
   return std::nullopt;
 }
 
+void AgentLogic::execute(const Assignment& a, Output& out) {
+  if (a.outcomes_before > beliefs_.version()) {
+    // A result it was decided on is still on its way. (Bounded: a decision dropped here is
+    // executed when the coordinator publishes it again, at once.)
+    if (early_decisions_.size() >= kMaxWaitingOutcomes)
+      early_decisions_.erase(early_decisions_.begin());
+    early_decisions_.push_back(a);
+    return;
+  }
+  out.to_execute.push_back(a);
+}
+
 void AgentLogic::answer_ready(Output& out) {
+  for (auto it = early_decisions_.begin(); it != early_decisions_.end();) {
+    if (it->outcomes_before > beliefs_.version()) {
+      ++it;
+      continue;
+    }
+    const Assignment a = *it;
+    it = early_decisions_.erase(it);
+    if (holds(a.task_id) && known_.at(a.task_id).assignment.sequence_number == a.sequence_number)
+      out.to_execute.push_back(a);  // (not when it was taken from us meanwhile)
+  }
+  for (auto it = early_calls_.begin(); it != early_calls_.end();) {
+    if (it->second.outcomes_before > beliefs_.version()) {
+      ++it;
+      continue;
+    }
+    const negotiation::Call call = std::move(it->second);
+    it = early_calls_.erase(it);
+    if (!known_.count(call.task_id)) answer_call(call, out);  // (decided meanwhile: no answer)
+  }
   for (auto it = pending_answers_.begin(); it != pending_answers_.end();) {
     if (it->second.outcomes_before > beliefs_.version()) {
       ++it;
@@ -86,7 +109,7 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
     if (was_mine && a.assignee != self_) --load_;  // taken from us: not ours to finish any more
     if (!was_mine && a.assignee == self_) {
       ++load_;
-      out.to_execute.push_back(a);
+      execute(a, out);
     }
     return std::nullopt;
   }
@@ -95,11 +118,12 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
   ++assigned_[a.assignee];
   if (a.assignee == self_) {
     ++load_;
-    out.to_execute.push_back(a);
+    execute(a, out);
   }
   // Once decided, a pending question or negotiation about this task has no use any more.
   pending_answers_.erase(a.task_id);
   parties_.erase(a.task_id);
+  early_calls_.erase(a.task_id);
   auto early = early_.find(a.task_id);
   if (early != early_.end()) {
     const Outcome o = early->second;
@@ -152,6 +176,7 @@ std::optional<Rejection> AgentLogic::on_result(const TaskResult& r, Output& out)
     out.accepted.push_back(d);
     pending_answers_.erase(d.task_id);
     parties_.erase(d.task_id);
+    early_calls_.erase(d.task_id);
     early_.erase(d.task_id);
   }
   Known& k = it->second;
@@ -236,6 +261,16 @@ void AgentLogic::restore(const std::vector<Assignment>& accepted,
 std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call,
                                                          Output& out) {
   if (known_.count(call.task_id)) return reject(Rejection::Stale);  // decided already
+  if (call.outcomes_before > beliefs_.version()) {  // the latest result is still on its way
+    if (early_calls_.size() >= kMaxNegotiations && !early_calls_.count(call.task_id))
+      early_calls_.erase(early_calls_.begin());
+    early_calls_.insert_or_assign(call.task_id, call);
+    return std::nullopt;
+  }
+  return answer_call(call, out);
+}
+
+std::optional<Rejection> AgentLogic::answer_call(const negotiation::Call& call, Output& out) {
   // Not a party: counted as agreeing (docs/negotiation.md, "Who takes part"); nothing to say.
   if (std::find(call.parties.begin(), call.parties.end(), self_) == call.parties.end())
     return std::nullopt;

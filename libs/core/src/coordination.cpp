@@ -45,6 +45,12 @@ Coordination::Coordination(const Scenario& scenario, Role role)
     prior.observations.assign(scenario.agents.size(), 0);
     mirror_.push_back(std::move(prior));
   }
+  if (replicates_beliefs(scenario)) {
+    replica_.emplace(scenario);
+    replicated_.assign(scenario.agents.size(), true);
+    ahead_.resize(scenario.agents.size());
+    published_.assign(scenario.agents.size(), 0);
+  }
   if (scenario.time) {
     for (AgentIndex a = 0; a < scenario.agents.size(); ++a) work_.emplace_back(scenario, a);
   } else if (scenario.exploration.rule != ExplorationRule::None) {
@@ -108,6 +114,13 @@ std::optional<Rejection> Coordination::on_beliefs(const BeliefUpdate& update, do
   } else {
     ++counters_.belief_deltas;
     counters_.belief_delta_entries += update.beliefs.size();
+  }
+  if (replicated(update.agent)) {
+    // Older than one it sent before: a replay (what it says is checked only once).
+    if (update.version < published_[update.agent]) return reject(Rejection::Stale);
+    published_[update.agent] = update.version;
+    check_replica(update, out);
+    if (replicated_[update.agent] || !update.full) return std::nullopt;
   }
   switch (apply_update(update, mirror_[update.agent])) {
     case BeliefApply::Stale:
@@ -197,12 +210,54 @@ void Coordination::finish(std::uint64_t task_id, bool success, Output& out) {
   ++counters_.tasks_completed;
   if (success) ++counters_.successes;
   --in_flight_;
+  const TaskResult result{
+      {task_id, e.assignee, e.requirements, e.agreed, e.sequence, e.arrival}, success, e.missed};
+  replicate(result, out);
   // The ledger's word for everyone, late joiners included (a standby's ledger is not the word).
-  if (role_ == Role::Active) {
-    out.results.push_back({{task_id, e.assignee, e.requirements, e.agreed, e.sequence, e.arrival},
-                           success,
-                           e.missed});
+  if (role_ == Role::Active) out.results.push_back(result);
+}
+
+void Coordination::replicate(const TaskResult& result, Output& out) {
+  if (!replica_) return;
+  replica_->learn(result);
+  const AgentIndex trustee = result.decision.assignee;
+  for (AgentIndex a = 0; a < mirror_.size(); ++a) {
+    if (!replicated_[a]) continue;
+    BeliefSnapshot& view = mirror_[a];
+    view.version = replica_->version();
+    if (trustee < view.beliefs.size()) {
+      view.beliefs[trustee] = replica_->belief(a, trustee);
+      view.observations[trustee] = replica_->observations(a, trustee);
+    }
+    if (ahead_[a] && ahead_[a]->version <= replica_->version()) {
+      const BeliefUpdate update = std::move(*ahead_[a]);
+      ahead_[a].reset();
+      check_replica(update, out);
+    }
   }
+}
+
+void Coordination::check_replica(const BeliefUpdate& update, Output& out) {
+  const AgentIndex a = update.agent;
+  if (update.version > replica_->version()) {
+    ahead_[a] = update;  // checked once the ledger gets there (a newer one replaces it)
+    return;
+  }
+  bool same = true;
+  for (const PeerBelief& b : update.beliefs) {
+    const BeliefCheck c = replica_->check(a, b, update.version);
+    if (c == BeliefCheck::Same) ++counters_.beliefs_checked;
+    same = same && c != BeliefCheck::Different;
+  }
+  if (same) return;
+  // It learns otherwise than this coordinator would: its own beliefs from now on, all of them
+  // first (a delta cannot start from the replica's), waited for as without a replica.
+  ++counters_.belief_divergences;
+  replicated_[a] = false;
+  ahead_[a].reset();
+  out.diverged.push_back(a);
+  mirror_[a].version = 0;
+  gap_[a] = true;  // asks for every belief (beliefs_wanted); on_beliefs applies a full one
 }
 
 std::optional<Rejection> Coordination::on_result(const TaskResult& r, double now) {
@@ -335,7 +390,8 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   const AgentIndex to =
       negotiation::fallback_choice(views, available, decision_context(scenario_, assigned_));
   reallocated(task_id, to, false, ++sequence_, now);
-  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence, e.arrival});
+  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence, e.arrival,
+                             replica_ ? counters_.tasks_completed : 0});
 }
 
 // Transitions of the ledger. Queued or deciding → assigned: a decision.
@@ -385,7 +441,12 @@ void Coordination::reallocated(std::uint64_t task_id, AgentIndex to, bool agreed
 }
 
 void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
-  for (auto& call : m.calls) out.calls.push_back(std::move(call));
+  for (auto& call : m.calls) {
+    // Decided without waiting for the agents' beliefs: each party answers from beliefs that
+    // have learned every result so far, as the replica's views it was split on did.
+    if (replica_) call.outcomes_before = counters_.tasks_completed;
+    out.calls.push_back(std::move(call));
+  }
   if (m.result) out.transcripts.push_back(negotiation_->transcript());
 }
 
@@ -608,7 +669,8 @@ void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agree
                           Output& out) {
   decided(task_id, assignee, agreed, ++sequence_, now);
   const LedgerEntry& e = ledger_.at(task_id);
-  out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence, e.arrival});
+  out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence, e.arrival,
+                             replica_ ? counters_.tasks_completed : 0});
 }
 
 std::optional<Rejection> Coordination::on_decision(const Assignment& d, double now) {
@@ -701,6 +763,7 @@ void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, O
       case TaskState::Succeeded:
       case TaskState::Failed: {
         const bool success = e.state == TaskState::Succeeded;
+        replicate({decision, success, e.missed}, out);  // learned again, in the ledger's order
         ++assigned_[e.assignee];
         ++counters_.tasks_completed;
         if (success) ++counters_.successes;

@@ -20,6 +20,19 @@ TrustModelSpec trustor_model(const Scenario& scenario, AgentIndex trustor, Agent
   return scenario.agents[trustee].model;
 }
 
+std::vector<bool> observed_peers(const Scenario& scenario, AgentIndex trustor) {
+  std::vector<bool> observed(scenario.agents.size(), true);
+  if (const auto& only = scenario.agents[trustor].observes) {
+    observed.assign(scenario.agents.size(), false);
+    for (const auto& id : *only) {
+      const std::size_t peer = scenario.agent_index(id);
+      if (peer < observed.size()) observed[peer] = true;
+    }
+  }
+  observed[trustor] = true;
+  return observed;
+}
+
 std::vector<std::vector<TrustModelSpec>> trustor_models(const Scenario& scenario) {
   std::vector<std::vector<TrustModelSpec>> specs(scenario.agents.size());
   for (AgentIndex trustor = 0; trustor < scenario.agents.size(); ++trustor) {

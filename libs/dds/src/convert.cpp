@@ -92,6 +92,7 @@ void Converter::to_idl(const std::vector<Assignment>& in, msg::AssignmentBatch& 
     entries[k].agreed(in[k].agreed);
     entries[k].sequence_number(in[k].sequence_number);
     entries[k].arrival(in[k].arrival);
+    entries[k].outcomes_before(in[k].outcomes_before);
   }
   out.coordinator_incarnation(incarnation_);
   out.entries(std::move(entries));
@@ -163,6 +164,9 @@ void Converter::to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out)
   out.beliefs_wanted(wanted);
   out.clock(in.clock);
   out.latest_task(in.latest_task);
+  std::vector<std::string> awaited;
+  for (AgentIndex a : in.beliefs_awaited) awaited.push_back(id_of(a));
+  out.beliefs_awaited(awaited);
 }
 
 // --- IDL → core, validated ------------------------------------------------------------------
@@ -232,6 +236,7 @@ std::vector<Checked<Assignment>> Converter::from_idl(const msg::AssignmentBatch&
     a.agreed = e.agreed();
     a.sequence_number = e.sequence_number();
     a.arrival = e.arrival();
+    a.outcomes_before = e.outcomes_before();
     out.emplace_back(std::move(a));
   }
   return out;
@@ -366,6 +371,12 @@ Checked<CoordinatorStatus> Converter::from_idl(const msg::CoordinatorStatus& in)
   if (!in.latest_task().empty() && in.latest_task().size() != team_.agents.size())
     return Rejection::WrongDimension;
   out.latest_task = in.latest_task();
+  if (in.beliefs_awaited().size() > team_.agents.size()) return Rejection::WrongDimension;
+  for (const auto& id : in.beliefs_awaited()) {
+    const auto a = index(id);
+    if (!a) return Rejection::UnknownAgent;
+    out.beliefs_awaited.push_back(*a);
+  }
   return out;
 }
 

@@ -98,6 +98,7 @@ void Converter::to_idl(const negotiation::Call& in, msg::NegotiationCall& out) c
   out.silent_level(level);
   out.silent_members(in.silent_members);
   out.evidence_round(in.evidence_round);
+  out.outcomes_before(in.outcomes_before);
   std::vector<msg::NegotiationEvidence> evidence(in.evidence.size());
   for (std::size_t k = 0; k < in.evidence.size(); ++k) {
     evidence[k].party_id(id_of(in.evidence[k].first));
@@ -172,6 +173,7 @@ Checked<negotiation::Call> Converter::from_idl(const msg::NegotiationCall& in) c
     out.silent_members = in.silent_members();
   }
   out.evidence_round = in.evidence_round();
+  out.outcomes_before = in.outcomes_before();
   if (!in.assigned().empty()) {  // one count per member, each a task count a team can reach
     if (in.assigned().size() != n) return Rejection::WrongDimension;
     for (std::uint32_t a : in.assigned()) {

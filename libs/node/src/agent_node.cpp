@@ -1,5 +1,6 @@
 #include "trustalloc/node/agent_node.hpp"
 
+#include "trustalloc/core/belief_replica.hpp"
 #include "trustalloc/core/shift_simulation.hpp"
 #include "trustalloc/core/simulation.hpp"
 #include "trustalloc/store/agent_store.hpp"
@@ -18,7 +19,9 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       port_(port),
       log_(log),
       options_(std::move(options)),
-      agent_(scenario, self) {
+      agent_(scenario, self),
+      coalesce_beliefs_(replicates_beliefs(scenario) && options_.clock &&
+                        options_.belief_period > 0) {
   if (scenario.time && options_.execute && (options_.time_scale <= 0 || !options_.clock)) {
     throw std::invalid_argument(
         "a person in the loop over a shift works in scaled real time: give the agent a time "
@@ -257,6 +260,9 @@ void AgentNode::on_coordinator_status(const CoordinatorStatus& s) {
     given_ = std::max(given_, s.latest_task[self_]);
     follow_clock();
   }
+  // Our beliefs differed from the coordinator's replica: it waits for every change of them.
+  awaited_ = std::find(s.beliefs_awaited.begin(), s.beliefs_awaited.end(), self_) !=
+             s.beliefs_awaited.end();
   // The coordinator missed one of our belief deltas: all of them again.
   if (std::find(s.beliefs_wanted.begin(), s.beliefs_wanted.end(), self_) !=
       s.beliefs_wanted.end()) {
@@ -297,6 +303,7 @@ void AgentNode::tick(double now) {
     introduced_ = true;
     port_.publish(agent_.take_belief_update(true));
     beliefs_full_ = false;
+    last_beliefs_ = now;
     if (!to_republish_.empty() || !resumed_.to_execute.empty()) {
       // A restart: what the previous incarnation may not have said, then the tasks it held.
       outcomes_.insert(outcomes_.end(), to_republish_.begin(), to_republish_.end());
@@ -318,6 +325,7 @@ void AgentNode::tick(double now) {
       publish_status();
     }
   }
+  if (next_beliefs_in(now) <= 0) publish_state();  // a delta held back by belief_period
 }
 
 void AgentNode::after_inputs() {
@@ -341,13 +349,27 @@ void AgentNode::after_inputs() {
 }
 
 void AgentNode::publish_state() {
-  // Beliefs once introduced (the introduction carries all of them first).
+  // Beliefs once introduced (the introduction carries all of them first); with a replicating
+  // coordinator a delta waits out belief_period (the tick sends it), and takes in what changes
+  // meanwhile.
   if (beliefs_dirty_ && introduced_) {
-    port_.publish(agent_.take_belief_update(beliefs_full_));
-    beliefs_full_ = false;
+    const double now = coalesce_beliefs_ ? options_.clock() : 0.0;
+    if (beliefs_full_ || !coalesce_beliefs_ || awaited_ ||
+        now - last_beliefs_ >= options_.belief_period) {
+      port_.publish(agent_.take_belief_update(beliefs_full_));
+      beliefs_full_ = beliefs_dirty_ = false;
+      last_beliefs_ = now;
+    }
   }
   if (status_dirty_) publish_status();
-  beliefs_dirty_ = status_dirty_ = false;
+  status_dirty_ = false;
+}
+
+double AgentNode::next_beliefs_in(double now) const {
+  if (!coalesce_beliefs_ || !beliefs_dirty_ || !introduced_)
+    return std::numeric_limits<double>::infinity();
+  if (awaited_) return 0.0;
+  return std::max(0.0, last_beliefs_ + options_.belief_period - now);
 }
 
 AgentStatus AgentNode::current_status() const {

@@ -167,6 +167,12 @@ void CoordinatorNode::after_inputs() {
   if (!out_.assignments.empty())
     port_.publish(out_.assignments);  // every decision of a burst in one sample
   for (const auto& r : out_.results) port_.publish(r);
+  for (AgentIndex a : out_.diverged) {
+    log_.warn(
+        "{}'s published beliefs differ from what the ledger's results teach: its own beliefs "
+        "from now on, and every decision waits for them",
+        scenario_.agents[a].id);
+  }
   // Virtual time: the clock moved (a task waits for the agents' work up to its arrival), after
   // the decisions it names in latest_given().
   if (coordination_.virtual_time() && coordination_.clock() != published_clock_ &&
@@ -318,6 +324,15 @@ std::vector<AgentIndex> CoordinatorNode::beliefs_wanted() const {
   return wanted;
 }
 
+std::vector<AgentIndex> CoordinatorNode::beliefs_awaited() const {
+  std::vector<AgentIndex> awaited;
+  if (!replicates_beliefs(scenario_)) return awaited;
+  for (AgentIndex a = 0; a < scenario_.agents.size(); ++a) {
+    if (!coordination_.replicated(a)) awaited.push_back(a);
+  }
+  return awaited;
+}
+
 void CoordinatorNode::publish_status(bool finished) {
   const auto& c = coordination_.counters();
   std::uint64_t rejected = 0;
@@ -331,6 +346,7 @@ void CoordinatorNode::publish_status(bool finished) {
   s.rejected = rejected;
   s.finished = finished;
   s.beliefs_wanted = beliefs_wanted();
+  s.beliefs_awaited = beliefs_awaited();
   if (coordination_.virtual_time()) {
     s.clock = published_clock_ = coordination_.clock();
     s.latest_task = coordination_.latest_given();
@@ -346,8 +362,8 @@ void CoordinatorNode::maybe_publish_status(double now) {
   // lease: each sample costs an acknowledgement from every agent and tool.
   if (now - last_status_ <= 0.2) return;
   const auto& c = coordination_.counters();
-  const auto progress =
-      std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_, beliefs_wanted());
+  const auto progress = std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_,
+                                        beliefs_wanted(), beliefs_awaited());
   const bool asking = !std::get<3>(progress).empty();
   if (progress != last_progress_ || (asking && now - last_status_ > options_.liveliness_scale)) {
     last_status_ = now;

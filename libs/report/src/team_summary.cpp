@@ -158,6 +158,9 @@ If<S, BeliefUpdateSummary> fields(S& s, F&& f) {
   f("deltas", s.deltas);
   f("delta_entries", s.delta_entries);
   f("gaps", s.gaps);
+  f("replicated", s.replicated);
+  f("checked", s.checked);
+  f("divergences", s.divergences);
 }
 
 template <class S, class F>
@@ -436,7 +439,13 @@ TeamSummary make_team_summary(const Scenario& scenario, const Coordination& coor
   s.timeouts = c.timeouts;
   s.preferences_asked = c.asked;
   s.preferences_predicted = c.predicted;
-  s.belief_updates = {c.belief_full, c.belief_deltas, c.belief_delta_entries, c.belief_gaps};
+  s.belief_updates = {c.belief_full,
+                      c.belief_deltas,
+                      c.belief_delta_entries,
+                      c.belief_gaps,
+                      replicates_beliefs(scenario),
+                      c.beliefs_checked,
+                      c.belief_divergences};
   s.rejected = rejected_of(c);
   s.agents = agents_of(scenario, coordination, agents, tasks, successes);
   return s;

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -49,10 +50,12 @@ void run_loop(EventLoop& loop, node::AgentNode& node) {
   EventLoop::Hooks hooks;
   // Until introduced the tick watches the assembly; then it times the status, so it comes once a
   // status period (an idle agent of a big team wakes for little else), or sooner when a task of
-  // its queue starts or finishes (a scenario with time).
+  // its queue starts or finishes (a scenario with time) or a belief delta is due.
   const auto period = [&] {
     if (!node.introduced()) return;
-    const double s = std::min(node.status_period(), node.next_work_in(monotonic_seconds()));
+    const double now = monotonic_seconds();
+    const double s =
+        std::min({node.status_period(), node.next_work_in(now), node.next_beliefs_in(now)});
     hooks.tick_period = std::chrono::milliseconds(std::max(1, static_cast<int>(s * 1000)));
   };
   hooks.tick = [&] {
@@ -75,6 +78,7 @@ node::AgentOptions agent_options(const ServiceConfig& config, const Scenario& sc
   node::AgentOptions options;
   options.state = config.state;
   options.liveliness_scale = dds::liveliness_scale(scenario.agents.size());
+  options.belief_period *= options.liveliness_scale;  // a check, not on any decision's path
   options.time_scale = config.time_scale;
   options.clock = monotonic_seconds;
   return options;

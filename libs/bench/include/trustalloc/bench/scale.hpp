@@ -23,8 +23,9 @@ struct ScaleOptions {
   int pipelined_tasks = 1000;                   ///< tasks of the pipelined run; 0: none
   double idle_seconds = 5;                      ///< the assembled team watched without a task
   std::string negotiation = "on";               ///< on | off
-  bool discovery_server = false;  ///< each team through a Fast DDS Discovery Server of its own
-  int domain = 160;               ///< the first DDS domain id; each size uses two
+  std::string beliefs = "replicated";  ///< team.beliefs of the lockstep run: replicated | published
+  bool discovery_server = false;       ///< each team through a Fast DDS Discovery Server of its own
+  int domain = 160;                    ///< the first DDS domain id; each size uses two
   /// Called with (sizes measured, sizes) before each size and at the end; may be empty.
   std::function<void(int done, int total)> progress;
 };

@@ -84,7 +84,8 @@ class AgentLogic {
   std::optional<Rejection> on_result(const TaskResult& r, Output& out);
   /// A negotiation round: answered as a party, by the team's strategy, from this agent's own
   /// beliefs (and, with the evidence strategy, the evidence the call shares). A call for a task
-  /// already decided is stale.
+  /// already decided is stale. A call that needs results this agent has not learned yet
+  /// (Call::outcomes_before) is answered once it has (the latest round of each task waits).
   std::optional<Rejection> on_negotiation_call(const negotiation::Call& call, Output& out);
   /// True when `task_id` is assigned to this agent and not finished (it was not reallocated).
   bool holds(std::uint64_t task_id) const {
@@ -151,6 +152,9 @@ class AgentLogic {
   std::optional<Rejection> reject(Rejection r);
   void learn(Known& task, bool success, Output& out, bool evidence = true);
   void answer_ready(Output& out);
+  std::optional<Rejection> answer_call(const negotiation::Call& call, Output& out);
+  /// Own decision `a` to execute now, or once the results it was taken on are learned.
+  void execute(const Assignment& a, Output& out);
   bool observes(AgentIndex peer) const { return peer == self_ || observed_[peer]; }
 
   const Scenario& scenario_;
@@ -163,7 +167,9 @@ class AgentLogic {
   std::vector<bool> observed_;         // peers whose outcomes it learns from
   std::vector<TrustModelSpec> specs_;  // how it reads each member's belief
   std::unique_ptr<negotiation::Strategy> strategy_;
-  std::map<std::uint64_t, negotiation::Party> parties_;  // negotiations under way, by task
+  std::map<std::uint64_t, negotiation::Party> parties_;     // negotiations under way, by task
+  std::map<std::uint64_t, negotiation::Call> early_calls_;  // ahead of our beliefs, by task
+  std::vector<Assignment> early_decisions_;  // own, ahead of our beliefs (outcomes_before)
   std::uint64_t executed_ = 0, successes_ = 0, load_ = 0;
   std::map<std::uint64_t, Outcome> unconfirmed_;  // own task's outcome, until its result is heard
   std::array<std::uint64_t, kRejectionKinds> rejected_{};

@@ -9,6 +9,7 @@
 ///   c.on_task(request, now, out);        // and on_snapshot / on_preference / on_outcome / on_tick
 ///   for (auto& a : out.assignments) publish(a);
 
+#include "trustalloc/core/belief_replica.hpp"
 #include "trustalloc/core/exploration.hpp"
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
@@ -70,6 +71,9 @@ struct CoordinationCounters {
   std::uint64_t belief_deltas = 0;         ///< belief deltas received
   std::uint64_t belief_delta_entries = 0;  ///< beliefs those deltas carried in all
   std::uint64_t belief_gaps = 0;           ///< belief deltas that did not follow the beliefs held
+  std::uint64_t beliefs_checked =
+      0;  ///< replicated: published beliefs found equal to the replica's
+  std::uint64_t belief_divergences = 0;  ///< replicated: agents whose published beliefs differed
   std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
 };
 
@@ -101,8 +105,11 @@ class Coordination {
     std::vector<negotiation::Call> calls;              ///< negotiation rounds to publish
     std::vector<negotiation::Transcript> transcripts;  ///< finished negotiations
     std::vector<TaskResult> results;                   ///< tasks that reached a final state
+    /// Agents whose published beliefs differ from the replica's: waited for from now on.
+    std::vector<AgentIndex> diverged;
     void clear() {
       results.clear();
+      diverged.clear();
       announcements.clear();
       assignments.clear();
       calls.clear();
@@ -123,6 +130,12 @@ class Coordination {
   /// An agent's beliefs, all or what changed (BeliefUpdate); an older version than the one held
   /// is rejected as stale. A delta that does not follow what is held waits for the agent's next
   /// full update (it sends one when a reader of its beliefs joins), counted in `belief_gaps`.
+  /// When the beliefs are replicated (replicates_beliefs) the update only checks the replica,
+  /// once the ledger has reached its version (the agent may be ahead: it learns its own outcome
+  /// before the coordinator hears it; the latest such update of each agent waits): each belief
+  /// the replica has not learned more about since must equal the replica's. One that differs ends
+  /// the replication of that agent (Output::diverged): its own beliefs are held and waited for
+  /// from then on, from its next full update.
   std::optional<Rejection> on_beliefs(const BeliefUpdate& update, double now, Output& out);
   /// on_beliefs with every belief of an agent.
   std::optional<Rejection> on_snapshot(const BeliefSnapshot& snapshot, double now, Output& out) {
@@ -202,8 +215,12 @@ class Coordination {
   const std::vector<std::uint64_t>& order() const { return order_; }
   /// Tasks assigned to each agent so far.
   const std::vector<int>& assigned() const { return assigned_; }
-  /// The latest snapshot of each agent (the scenario priors at version 0 until one arrives).
+  /// The latest snapshot of each agent (the scenario priors at version 0 until one arrives;
+  /// the replica's beliefs for a replicated agent).
   const std::vector<BeliefSnapshot>& beliefs() const { return mirror_; }
+  /// Whether this coordinator learns `agent`'s beliefs itself (replicates_beliefs, and no
+  /// published belief of that agent has differed).
+  bool replicated(AgentIndex agent) const { return replica_ && replicated_[agent]; }
   /// Agents whose beliefs this coordinator holds with a gap, until their next full update: what
   /// its status asks for (CoordinatorStatus::beliefs_wanted).
   std::vector<AgentIndex> beliefs_wanted() const;
@@ -218,6 +235,12 @@ class Coordination {
   void conclude(std::uint64_t task_id, double now, Output& out);
   void assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out);
   void finish(std::uint64_t task_id, bool success, Output& out);
+  /// The replica learns a final state; every replicated agent's view follows it, and the
+  /// updates that were ahead of it are checked.
+  void replicate(const TaskResult& result, Output& out);
+  /// A replicated agent's published beliefs against the replica (at most one ahead of it
+  /// waits); ends its replication when they differ.
+  void check_replica(const BeliefUpdate& update, Output& out);
   void collect(negotiation::Mediator::Output& m, Output& out);
   void reallocate(double now, Output& out);
   void republish(double now, Output& out);
@@ -251,7 +274,12 @@ class Coordination {
   std::vector<std::uint64_t> order_;
   std::deque<std::uint64_t> queue_;
   std::vector<BeliefSnapshot> mirror_;
-  std::vector<bool> gap_;             // per agent: a delta did not follow what mirror_ holds
+  std::vector<bool> gap_;                 // per agent: a delta did not follow what mirror_ holds
+  std::optional<BeliefReplica> replica_;  // replicates_beliefs: every agent's beliefs, learned here
+  std::vector<bool> replicated_;          // per agent: its view comes from replica_
+  std::vector<std::optional<BeliefUpdate>>
+      ahead_;                             // per agent: an update the ledger has not reached
+  std::vector<std::uint64_t> published_;  // per replicated agent: the latest version it published
   std::vector<WorkView> work_;        // with time, per agent: its queue and capacity as known here
   std::optional<Explorer> explorer_;  // allocation.exploration (a scenario without time)
   std::vector<int> assigned_;

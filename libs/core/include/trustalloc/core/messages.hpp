@@ -51,6 +51,9 @@ struct Assignment {
   /// The task's arrival (a scenario with time): it waits in the assignee's queue from then and
   /// is missed if it has not started max_wait minutes later.
   double arrival = 0;
+  /// The assignee executes it once it has learned this many results (replicated beliefs: the
+  /// results the decision was taken on), so that it learns in the ledger's order. 0: at once.
+  std::uint64_t outcomes_before = 0;
 };
 
 /// What a person's trust-agent says of their capacity when one of their tasks finishes: the
@@ -155,6 +158,10 @@ struct CoordinatorStatus {
   /// agent that restarted without its state holds none of those it had.)
   double clock = -1;
   std::vector<std::uint64_t> latest_task;
+  /// Replicated beliefs (replicates_beliefs): the agents whose published beliefs every decision
+  /// waits for (they differed from the replica's), which publish every change at once instead
+  /// of a delta per belief period.
+  std::vector<AgentIndex> beliefs_awaited;
 };
 
 /// CoordinatorStatus::clock once every task of the shift is decided.

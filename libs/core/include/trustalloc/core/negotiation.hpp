@@ -123,6 +123,10 @@ struct Call {
   /// a party reads them instead of its own, which lack the decisions in flight that it has not
   /// heard of (an agent learns others' decisions from their results). Empty: the party's own.
   std::vector<int> assigned;
+  /// A party answers once it has learned this many results (its beliefs' version): with
+  /// replicated beliefs the coordinator does not wait for the agents to learn the latest result
+  /// before it negotiates, so the party does. 0: at once.
+  std::uint64_t outcomes_before = 0;
   /// The slot of `candidate` in `in_play`, if it is in play.
   std::optional<std::size_t> slot(AgentIndex candidate) const;
 };

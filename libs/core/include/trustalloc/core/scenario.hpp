@@ -94,7 +94,11 @@ struct TeamSpec {
   /// with max_in_flight = 1 the team decides exactly as the central simulator).
   int staleness = 0;
   Protocol protocol = Protocol::Predict;  ///< how preferences reach the coordinator
-  double decision_timeout = 2.0;          ///< seconds to wait for every agent before deciding
+  /// Lockstep (replicates_beliefs): the coordinator learns every agent's beliefs from the
+  /// results itself and the agents' published beliefs check it (true), or every decision waits
+  /// for every agent's published beliefs (false).
+  bool replicate_beliefs = true;
+  double decision_timeout = 2.0;  ///< seconds to wait for every agent before deciding
   /// Seconds after an agent's liveliness is lost before the tasks it holds are reallocated.
   double reallocation_grace = 1.0;
   /// When the agents' preferred assignees differ: negotiate (enabled) or apply the fallback rule.

@@ -14,6 +14,10 @@ namespace trustalloc {
 /// How `trustor` reads and learns its belief about `trustee` (see AgentSpec::judgement).
 TrustModelSpec trustor_model(const Scenario& scenario, AgentIndex trustor, AgentIndex trustee);
 
+/// Per team member, whether `trustor` learns from its outcomes (AgentSpec::observes; its own
+/// always).
+std::vector<bool> observed_peers(const Scenario& scenario, AgentIndex trustor);
+
 /// trustor_model for every pair: [trustor][trustee].
 std::vector<std::vector<TrustModelSpec>> trustor_models(const Scenario& scenario);
 

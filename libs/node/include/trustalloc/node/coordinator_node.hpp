@@ -125,6 +125,8 @@ class CoordinatorNode {
   void publish_status(bool finished);
   // The agents whose beliefs it lacks: a gap, or nothing heard yet.
   std::vector<AgentIndex> beliefs_wanted() const;
+  /// Replicated beliefs: the agents whose beliefs are not replicated (they differed), waited for.
+  std::vector<AgentIndex> beliefs_awaited() const;
   void maybe_publish_status(double now);
   bool all_heard() const;
 
@@ -146,7 +148,8 @@ class CoordinatorNode {
   double last_status_ = 0, finished_at_ = 0, last_assert_ = -1e9, last_waiting_;
   double published_clock_ = -1;  // virtual time: the clock of the last status
   bool summary_written_ = false;
-  std::tuple<std::uint64_t, std::uint64_t, bool, std::vector<AgentIndex>> last_progress_;
+  std::tuple<std::uint64_t, std::uint64_t, bool, std::vector<AgentIndex>, std::vector<AgentIndex>>
+      last_progress_;
 };
 
 }  // namespace trustalloc::node

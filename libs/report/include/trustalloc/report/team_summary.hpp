@@ -67,9 +67,12 @@ struct BaselineSummary {
   double reward_difference = 0;  ///< the team's reward minus the baseline's
 };
 
-/// "belief_updates".
+/// "belief_updates". With replicated beliefs, `checked`: published beliefs found equal to the
+/// coordinator's replica; `divergences`: agents whose published beliefs differed.
 struct BeliefUpdateSummary {
   std::uint64_t full = 0, deltas = 0, delta_entries = 0, gaps = 0;
+  bool replicated = false;
+  std::uint64_t checked = 0, divergences = 0;
 };
 
 /// "rejected": dropped samples per reason (indexed by Rejection, keyed by rejection_key), total.
