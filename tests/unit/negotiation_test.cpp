@@ -248,6 +248,34 @@ TEST(Negotiation, EvidenceExchangeBringsAnUninformedPartyRound) {
   EXPECT_EQ(count(t, Event::Concession), 0);
 }
 
+// The same two robots, but each has seen every candidate as often as the other: the evidence holds
+// nothing either would take, so round 2 is a Zeuthen round (one concession, agreement in round 2)
+// instead of an exchange that changes nobody's mind.
+TEST(Negotiation, EvidenceThatCanChangeNoMindCostsNoRound) {
+  Script s;
+  s.settings.strategy = StrategyKind::Evidence;
+  s.settings.max_rounds = 6;
+  s.requirements = Vector::Constant(1, 0.6);
+  auto box = [](double l, double u) {
+    return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)};
+  };
+  for (int i = 0; i < 2; ++i) {
+    ScriptAgent a;
+    a.id = "r" + std::to_string(i);
+    a.judgement = TrustModelSpec::artificial_fixed();
+    // Each believes itself strong and the other weak.
+    a.evidence = i == 0 ? Evidence{{box(0.7, 0.9), box(0.2, 0.4)}, {30, 40}}
+                        : Evidence{{box(0.2, 0.4), box(0.8, 1.0)}, {30, 40}};
+    s.agents.push_back(a);
+  }
+  const Transcript t = run_in_memory(s);
+  ASSERT_TRUE(t.result);
+  EXPECT_TRUE(t.result->agreed);
+  EXPECT_EQ(t.result->rounds, 2);
+  EXPECT_EQ(count(t, Event::Reevaluation), 0);
+  EXPECT_EQ(count(t, Event::Concession), 1);
+}
+
 TEST(Negotiation, MergedEvidenceTakesTheBestFoundedBeliefPerCandidate) {
   auto box = [](double l, double u) {
     return Bounds{Vector::Constant(1, l), Vector::Constant(1, u)};

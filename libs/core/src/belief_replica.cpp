@@ -7,7 +7,9 @@
 namespace trustalloc {
 namespace {
 
-bool same(const Vector& a, const Vector& b) { return a.size() == b.size() && a == b; }
+bool same(const Vector& a, const Vector& b) {
+  return a.size() == b.size() && a == b;
+}
 
 // Two specs that learn and read a belief alike: from the same prior and evidence they hold the
 // same belief.
@@ -37,8 +39,7 @@ bool close(const Vector& a, const Vector& b) {
 
 bool replicates_beliefs(const Scenario& scenario) {
   return scenario.team.replicate_beliefs && scenario.team.protocol == Protocol::Predict &&
-         scenario.team.max_in_flight == 1 &&
-         scenario.team.staleness == 0 && !scenario.time;
+         scenario.team.max_in_flight == 1 && scenario.team.staleness == 0 && !scenario.time;
 }
 
 BeliefReplica::BeliefReplica(const Scenario& scenario)

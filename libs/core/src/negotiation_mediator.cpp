@@ -156,7 +156,6 @@ void Mediator::share_evidence(Call& call) const {
   for (const auto& p : parties_) {
     if (p.evidence) sharers.push_back(&p);
   }
-  call.evidence_round = !sharers.empty();
   std::map<AgentIndex, Evidence> by_holder;
   for (std::size_t c = 0; c < n; ++c) {
     const PartyState* best = nullptr;
@@ -177,6 +176,10 @@ void Mediator::share_evidence(Call& call) const {
     e.observations[c] = best->evidence->observations[c];
   }
   for (auto& [holder, e] : by_holder) call.evidence.emplace_back(holder, std::move(e));
+  // Nobody has seen any candidate more often than another sharer: every party would re-read its
+  // own beliefs and change nothing, so round 2 is a Zeuthen round instead of one that cannot move
+  // anyone (a team whose agents all observe every outcome is in this case).
+  call.evidence_round = !call.evidence.empty();
 }
 
 bool Mediator::all_replied() const {

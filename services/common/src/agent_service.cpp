@@ -125,14 +125,25 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
   // What every task came to, from the coordinator's ledger (TRANSIENT_LOCAL): how this agent
   // learns its peers, from one writer instead of every teammate's (docs/architecture.md, "Who
   // reads what"); also the catch-up of an agent that starts, restarts or was cut off.
-  bus.on_result([&](const TaskResult& r) { loop.post([&node, r] { node.on_result(r); }); });
+  // In a big team (above 25 agents) a result comes alone too, one per task, and a party or the
+  // next assignee waits for it: handled on the DDS thread when the loop is idle.
+  const bool big = dds::liveliness_scale(scenario.agents.size()) > 1.0;
+  bus.on_result([&, big](const TaskResult& r) {
+    if (big) {
+      loop.run_or_post([&node, r] { node.on_result(r); });
+    } else {
+      loop.post([&node, r] { node.on_result(r); });
+    }
+  });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {
     loop.post([&node, s] { node.on_coordinator_status(s); });
   });
   if (scenario.team.negotiation.enabled) {
     // Rounds come to this agent alone when it is a party (a coordinator whose credentials lack
     // the direct topic broadcasts them instead).
-    auto on_call = [&](const negotiation::Call& c) { loop.post([&node, c] { node.on_call(c); }); };
+    auto on_call = [&](const negotiation::Call& c) {
+      loop.run_or_post([&node, c] { node.on_call(c); });  // to this party alone, as a decision
+    };
     bus.on_negotiation_call(on_call);
     if (!bus.try_on_direct_call(self, on_call)) {
       log.warn(

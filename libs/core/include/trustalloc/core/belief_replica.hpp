@@ -62,7 +62,7 @@ class BeliefReplica {
  private:
   struct Learner {
     TrusteeModel model;
-    bool observes;                // its trustors learn from this trustee's outcomes
+    bool observes;                 // its trustors learn from this trustee's outcomes
     std::uint64_t changed_at = 0;  // the version at which it last learned
   };
   std::vector<std::vector<Learner>> learners_;  // [trustee]

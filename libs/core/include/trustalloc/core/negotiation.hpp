@@ -111,8 +111,8 @@ struct Call {
   /// designated_camp counts them) and how many of them prefer it. Empty: every member is a party.
   std::vector<NashProduct> silent_gain;
   std::vector<std::uint32_t> silent_members;
-  /// Evidence strategy, round 2: the parties re-evaluate on the shared evidence (which may be
-  /// empty: nobody has seen more of any candidate than anybody else).
+  /// Evidence strategy, round 2: the parties re-evaluate on the shared evidence (never empty:
+  /// when nobody has seen more of any candidate than anybody else, round 2 is a Zeuthen round).
   bool evidence_round = false;
   /// The shared evidence, reduced to what can change a party's mind: for each candidate that
   /// some sharer has seen more often than another, the belief of the one that saw it most (the
