@@ -172,3 +172,32 @@ TEST(BeliefReplica, ARestoredCoordinatorLearnsTheLedgerAgain) {
   for (AgentIndex a = 0; a < s.agents.size(); ++a)
     expect_same(team.coordinator.beliefs()[a], restored.beliefs()[a]);
 }
+
+// In the fleet every negotiation sets the 20 people, who judge alike, against the robots' camp:
+// one of them speaks for all (the others follow it), and every negotiation ends as it would
+// with all 20 as parties — the same decisions, in the same rounds, from a seventh of the replies.
+TEST(BeliefReplica, PartiesThatLearnAlikeSpeakThroughOneAndDecideTheSame) {
+  Scenario s = shipped("fleet-100.yaml");
+  s.tasks_per_run = 120;
+  Scenario everyone = s;
+  everyone.team.negotiation.delegates = false;
+  TeamSimulation team(s, s.seed), reference(everyone, s.seed);
+  team.run();
+  reference.run();
+  ASSERT_EQ(team.decisions.size(), reference.decisions.size());
+  for (std::size_t t = 0; t < team.decisions.size(); ++t)
+    ASSERT_EQ(team.decisions[t].assignee, reference.decisions[t].assignee) << "decision " << t;
+  const auto& c = team.coordinator.counters();
+  ASSERT_GT(c.negotiations, 50u);
+  EXPECT_EQ(c.negotiations, reference.coordinator.counters().negotiations);
+  EXPECT_EQ(c.negotiation_rounds, reference.coordinator.counters().negotiation_rounds);
+  const auto replies = [](const TeamSimulation& t) {
+    std::size_t n = 0;
+    for (const auto& tr : t.transcripts)
+      for (const auto& e : tr.entries) n += e.party && e.round > 0 ? 1 : 0;
+    return n;
+  };
+  EXPECT_LT(replies(team) * 4, replies(reference));
+  EXPECT_NE(team.transcripts.front().entries.front().detail.find("follow a party alike"),
+            std::string::npos);
+}

@@ -364,6 +364,9 @@ TEST(ScenarioLoader, ReadsWhetherTheCoordinatorReplicatesTheBeliefs) {
   EXPECT_TRUE(parse_scenario(head, "x.yaml").team.replicate_beliefs) << "replicated unless told";
   EXPECT_FALSE(
       parse_scenario(head + "team: {beliefs: published}\n", "x.yaml").team.replicate_beliefs);
+  EXPECT_TRUE(parse_scenario(head, "x.yaml").team.negotiation.delegates);
+  EXPECT_FALSE(parse_scenario(head + "team: {negotiation: {delegates: false}}\n", "x.yaml")
+                   .team.negotiation.delegates);
   try {
     parse_scenario(head + "team: {beliefs: mirrored}\n", "x.yaml");
     FAIL() << "accepted";

@@ -430,7 +430,8 @@ TrustModelSpec default_trust(int n) {
 }
 
 negotiation::Settings parse_negotiation(const YamlNode& node) {
-  node.allow_only({"enabled", "strategy", "max_rounds", "round_timeout", "deadline", "drop_after"});
+  node.allow_only({"enabled", "strategy", "max_rounds", "round_timeout", "deadline", "drop_after",
+                   "delegates"});
   negotiation::Settings n;
   n.enabled = true;
   if (auto e = node.optional("enabled")) n.enabled = e->boolean();
@@ -443,6 +444,7 @@ negotiation::Settings parse_negotiation(const YamlNode& node) {
   if (auto t = node.optional("round_timeout")) n.round_timeout = t->number(1e-3, 3600.0);
   if (auto d = node.optional("deadline")) n.deadline = d->number(1e-3, 3600.0);
   if (auto d = node.optional("drop_after")) n.drop_after = static_cast<int>(d->integer(1, 1000));
+  if (auto d = node.optional("delegates")) n.delegates = d->boolean();
   return n;
 }
 

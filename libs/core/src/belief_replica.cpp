@@ -97,6 +97,13 @@ BeliefCheck BeliefReplica::check(AgentIndex trustor, const PeerBelief& entry,
   return same ? BeliefCheck::Same : BeliefCheck::Different;
 }
 
+bool BeliefReplica::alike(AgentIndex a, AgentIndex b) const {
+  for (const auto& of : of_) {
+    if (of[a] != of[b]) return false;
+  }
+  return true;
+}
+
 std::size_t BeliefReplica::models() const {
   std::size_t m = 0;
   for (const auto& l : learners_) m += l.size();

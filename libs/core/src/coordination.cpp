@@ -589,9 +589,11 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
     // party that never answers.
     std::vector<AgentIndex> parties, silent;
     split_parties(views, preferred, voters, parties, silent);
+    const auto followers = delegate(parties, preferred, voters);
     negotiation_.emplace(scenario_.team.negotiation, decision_context(scenario_, assigned_),
                          task_id, e.requirements, parties, views, silent,
                          voters);  // a lost agent is no candidate
+    negotiation_->follow(followers);
     ++counters_.negotiations;
     negotiation::Mediator::Output m;
     negotiation_->start(now, m);
@@ -622,6 +624,36 @@ void Coordination::explore_view(const std::vector<double>& exploring, Preference
     candidates[b] = {p.expected_rewards[b], assigned_[b], scenario_.agents[b].kind};
   }
   p.preferred = allocate(candidates, scenario_.tolerance).agent;
+}
+
+std::vector<std::pair<AgentIndex, AgentIndex>> Coordination::delegate(
+    std::vector<AgentIndex>& parties, const std::vector<AgentIndex>& preferred,
+    const std::vector<bool>& voters) const {
+  std::vector<std::pair<AgentIndex, AgentIndex>> followers;
+  if (!replica_ || !scenario_.team.negotiation.delegates) return followers;
+  std::vector<bool> candidate(mirror_.size(), false);
+  for (AgentIndex a = 0; a < mirror_.size(); ++a) {
+    if (voters[a]) candidate[preferred[a]] = true;
+  }
+  // Parties that are no candidates (a candidate may refuse, for itself alone) and learn alike
+  // would answer every round alike: the first of them speaks, the others follow it.
+  std::vector<AgentIndex> kept, speakers;
+  for (AgentIndex p : parties) {
+    if (candidate[p] || !replicated_[p]) {
+      kept.push_back(p);
+      continue;
+    }
+    const auto d = std::find_if(speakers.begin(), speakers.end(),
+                                [&](AgentIndex s) { return replica_->alike(s, p); });
+    if (d == speakers.end()) {
+      speakers.push_back(p);
+      kept.push_back(p);
+    } else {
+      followers.emplace_back(p, *d);
+    }
+  }
+  parties = std::move(kept);
+  return followers;
 }
 
 void split_parties(const std::vector<std::vector<double>>& views,

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 namespace trustalloc::negotiation {
 namespace {
@@ -53,10 +54,14 @@ Mediator::Mediator(Settings settings, Context context, std::uint64_t task_id, Ve
   transcript_.task_id = task_id;
 }
 
-Mediator::PartyState* Mediator::party(AgentIndex a) {
+const Mediator::PartyState* Mediator::party(AgentIndex a) const {
   const auto it = std::lower_bound(parties_.begin(), parties_.end(), a,
                                    [](const PartyState& p, AgentIndex i) { return p.index < i; });
   return it != parties_.end() && it->index == a ? &*it : nullptr;
+}
+
+Mediator::PartyState* Mediator::party(AgentIndex a) {
+  return const_cast<PartyState*>(std::as_const(*this).party(a));
 }
 
 void Mediator::record(double now, std::optional<AgentIndex> who, Event e,
@@ -77,17 +82,28 @@ void Mediator::flush_round() {
   noted_.clear();
 }
 
+void Mediator::follow(const std::vector<std::pair<AgentIndex, AgentIndex>>& followers) {
+  for (const auto& [follower, delegate] : followers) {
+    if (follower < context_.size() && !party(follower) && party(delegate) &&
+        std::find(silent_.begin(), silent_.end(), follower) == silent_.end())
+      followers_.emplace_back(follower, delegate);
+  }
+}
+
+const std::vector<double>* Mediator::latest(const PartyState& p) const {
+  if (p.position) return &p.position->utilities;
+  return predicted_[p.index].size() == context_.size() ? &predicted_[p.index] : nullptr;
+}
+
 std::vector<const std::vector<double>*> Mediator::views() const {
-  // Every party's latest utilities (the coordinator's estimate for one that never spoke), and the
-  // silent members' own views.
-  const std::size_t n = context_.size();
+  // Every party's latest utilities (the coordinator's estimate for one that never spoke), its
+  // followers' (the same), and the silent members' own views.
   std::vector<const std::vector<double>*> v;
   for (const auto& p : parties_) {
-    if (p.position) {
-      v.push_back(&p.position->utilities);
-    } else if (predicted_[p.index].size() == n) {
-      v.push_back(&predicted_[p.index]);
-    }
+    if (const auto* u = latest(p)) v.push_back(u);
+  }
+  for (const auto& f : followers_) {
+    if (const auto* u = latest(*party(f.second))) v.push_back(u);
   }
   for (AgentIndex a : silent_) v.push_back(&predicted_[a]);
   return v;
@@ -96,8 +112,12 @@ std::vector<const std::vector<double>*> Mediator::views() const {
 void Mediator::start(double now, Output& out) {
   started_ = now;
   record(now, std::nullopt, Event::Started, std::nullopt,
-         std::to_string(parties_.size()) + " parties, strategy " + to_string(settings_.strategy) +
-             ", at most " + std::to_string(settings_.max_rounds) + " rounds");
+         std::to_string(parties_.size()) + " parties" +
+             (followers_.empty() ? ""
+                                 : " (and " + std::to_string(followers_.size()) +
+                                       " members that follow a party alike)") +
+             ", strategy " + to_string(settings_.strategy) + ", at most " +
+             std::to_string(settings_.max_rounds) + " rounds");
   if (parties_.empty()) return fallback(now, "no_parties", out);
   open_round(now, out);
 }
@@ -132,7 +152,7 @@ void Mediator::open_round(double now, Output& out) {
     for (AgentIndex c : call.in_play) in_play.push_back(p.utilities[c]);
     p.utilities = std::move(in_play);
   }
-  if (!silent_.empty()) {
+  if (!silent_.empty() || !followers_.empty()) {
     call.silent_gain.assign(call.in_play.size(), NashProduct{});
     call.silent_members.assign(call.in_play.size(), 0);
     for (AgentIndex s : silent_) {
@@ -140,6 +160,20 @@ void Mediator::open_round(double now, Output& out) {
       for (std::size_t k = 0; k < call.in_play.size(); ++k)
         call.silent_gain[k].add(u[call.in_play[k]] - u[*conflict_]);
       if (auto k = call.slot(best_candidate(u, available_, context_))) ++call.silent_members[*k];
+    }
+    // A follower stands where its delegate stands: its gains, in its camp (a delegate whose
+    // position anchors no camp this round — none yet, or it missed the last — counts with its
+    // estimate, as a silent member).
+    for (const auto& [follower, delegate] : followers_) {
+      const PartyState& d = *party(delegate);
+      const std::vector<double>* u = latest(d);
+      if (!u) continue;
+      for (std::size_t k = 0; k < call.in_play.size(); ++k)
+        call.silent_gain[k].add((*u)[call.in_play[k]] - (*u)[*conflict_]);
+      const bool anchors = d.active && d.position && d.missed == 0;
+      const AgentIndex camp =
+          anchors ? d.position->proposal : best_candidate(*u, available_, context_);
+      if (auto k = call.slot(camp)) ++call.silent_members[*k];
     }
   }
   if (settings_.strategy == StrategyKind::Evidence && round_ == 2) share_evidence(call);

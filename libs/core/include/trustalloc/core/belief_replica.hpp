@@ -56,6 +56,9 @@ class BeliefReplica {
   /// `trustor`'s published belief `entry`, part of an update at `version`, against what the
   /// replica held at that version.
   BeliefCheck check(AgentIndex trustor, const PeerBelief& entry, std::uint64_t version) const;
+  /// Whether two trustors learn every trustee alike (one model serves both for each): they hold
+  /// the same beliefs, read them the same way, and so answer the same question the same way.
+  bool alike(AgentIndex a, AgentIndex b) const;
   /// Models held (one per trustee and way of learning it): what a result costs in fits.
   std::size_t models() const;
 

@@ -235,6 +235,11 @@ class Coordination {
   void conclude(std::uint64_t task_id, double now, Output& out);
   void assign(std::uint64_t task_id, AgentIndex assignee, bool agreed, double now, Output& out);
   void finish(std::uint64_t task_id, bool success, Output& out);
+  /// Replicated beliefs: takes out of `parties` those that follow another alike (no candidates,
+  /// learning every member as that one does) and returns them as (follower, party) pairs.
+  std::vector<std::pair<AgentIndex, AgentIndex>> delegate(std::vector<AgentIndex>& parties,
+                                                          const std::vector<AgentIndex>& preferred,
+                                                          const std::vector<bool>& voters) const;
   /// The replica learns a final state; every replicated agent's view follows it, and the
   /// updates that were ahead of it are checked.
   void replicate(const TaskResult& result, Output& out);

@@ -42,6 +42,9 @@ struct Settings {
   double round_timeout = 0.25;                     ///< seconds a round waits for replies
   double deadline = 2.0;                           ///< seconds from the start to a decision
   int drop_after = 2;  ///< consecutive missed rounds before a party is dropped
+  /// In a team with replicated beliefs: parties that are no candidates and learn alike (the same
+  /// model and beliefs about every member) speak through one of them (Mediator::follow).
+  bool delegates = true;
 };
 
 /// What the fallback rule and the parties' tie-breaks need to know about the team.
@@ -235,6 +238,11 @@ class Mediator {
            std::vector<AgentIndex> parties, std::vector<std::vector<double>> predicted,
            std::vector<AgentIndex> silent = {}, std::vector<bool> available = {});
 
+  /// Members that are no parties but would answer every round as a party does (the same trust
+  /// model and beliefs, so the same replies to the same calls): (follower, delegate) pairs, before
+  /// start(). Each follower counts as one more member of its delegate's camp, with its delegate's
+  /// latest utilities, in every camp's score, in the camps' sizes and in the fallback's mean.
+  void follow(const std::vector<std::pair<AgentIndex, AgentIndex>>& followers);
   /// Opens round 1.
   void start(double now, Output& out);
   /// A party's reply. Late, duplicate and malformed replies are recorded and ignored.
@@ -271,6 +279,7 @@ class Mediator {
     TranscriptEntry entry;
   };
   PartyState* party(AgentIndex a);
+  const PartyState* party(AgentIndex a) const;
   void record(double now, std::optional<AgentIndex> party, Event e, std::optional<AgentIndex> c,
               std::string detail);
   void flush_round();
@@ -282,6 +291,8 @@ class Mediator {
   void settle_proposals();
   bool leave(AgentIndex candidate);
   std::vector<const std::vector<double>*> views() const;
+  /// A party's latest utilities, or the coordinator's estimate before it speaks (may be empty).
+  const std::vector<double>* latest(const PartyState& p) const;
   void finish(double now, AgentIndex assignee, bool agreed, const std::string& reason, Output& out);
   void fallback(double now, const std::string& reason, Output& out);
   void share_evidence(Call& call) const;
@@ -291,9 +302,10 @@ class Mediator {
   Context context_;
   std::uint64_t task_id_;
   Vector requirements_;
-  std::vector<PartyState> parties_;             // by team index
-  std::vector<std::vector<double>> predicted_;  // per team member
-  std::vector<AgentIndex> silent_;              // non-parties with a prediction
+  std::vector<PartyState> parties_;                           // by team index
+  std::vector<std::vector<double>> predicted_;                // per team member
+  std::vector<AgentIndex> silent_;                            // non-parties with a prediction
+  std::vector<std::pair<AgentIndex, AgentIndex>> followers_;  // (follower, delegate: a party)
   std::vector<bool> available_;
   std::vector<bool> round_available_;   // as the current round's call gave it
   std::optional<AgentIndex> conflict_;  // the current round's conflict candidate
