@@ -46,34 +46,44 @@ void AgentLogic::execute(const Assignment& a, Output& out) {
   out.to_execute.push_back(a);
 }
 
+namespace {
+
+// Takes out of `waiting`, in order, every entry whose results this agent has all learned
+// (`needed(entry)` ≤ `version`) and hands it to `act`.
+template <class Container, class Needed, class Act>
+void release(Container& waiting, std::uint64_t version, Needed needed, Act act) {
+  for (auto it = waiting.begin(); it != waiting.end();) {
+    if (needed(*it) > version) {
+      ++it;
+      continue;
+    }
+    auto entry = std::move(*it);
+    it = waiting.erase(it);
+    act(entry);
+  }
+}
+
+}  // namespace
+
 void AgentLogic::answer_ready(Output& out) {
-  for (auto it = early_decisions_.begin(); it != early_decisions_.end();) {
-    if (it->outcomes_before > beliefs_.version()) {
-      ++it;
-      continue;
-    }
-    const Assignment a = *it;
-    it = early_decisions_.erase(it);
-    if (holds(a.task_id) && known_.at(a.task_id).assignment.sequence_number == a.sequence_number)
-      out.to_execute.push_back(a);  // (not when it was taken from us meanwhile)
-  }
-  for (auto it = early_calls_.begin(); it != early_calls_.end();) {
-    if (it->second.outcomes_before > beliefs_.version()) {
-      ++it;
-      continue;
-    }
-    const negotiation::Call call = std::move(it->second);
-    it = early_calls_.erase(it);
-    if (!known_.count(call.task_id)) answer_call(call, out);  // (decided meanwhile: no answer)
-  }
-  for (auto it = pending_answers_.begin(); it != pending_answers_.end();) {
-    if (it->second.outcomes_before > beliefs_.version()) {
-      ++it;
-      continue;
-    }
-    out.preferences.push_back(beliefs_.preference(it->first, it->second.requirements, assigned_));
-    it = pending_answers_.erase(it);
-  }
+  const std::uint64_t v = beliefs_.version();
+  release(
+      early_decisions_, v, [](const Assignment& a) { return a.outcomes_before; },
+      [&](const Assignment& a) {
+        if (holds(a.task_id) &&
+            known_.at(a.task_id).assignment.sequence_number == a.sequence_number)
+          out.to_execute.push_back(a);  // (not when it was taken from us meanwhile)
+      });
+  release(
+      early_calls_, v, [](const auto& c) { return c.second.outcomes_before; },
+      [&](const auto& c) {
+        if (!known_.count(c.first)) answer_call(c.second, out);  // (decided meanwhile: no answer)
+      });
+  release(
+      pending_answers_, v, [](const auto& a) { return a.second.outcomes_before; },
+      [&](const auto& a) {
+        out.preferences.push_back(beliefs_.preference(a.first, a.second.requirements, assigned_));
+      });
 }
 
 std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& out) {

@@ -78,21 +78,21 @@ void BeliefReplica::learn(const TaskResult& result) {
 }
 
 const Bounds& BeliefReplica::belief(AgentIndex trustor, AgentIndex trustee) const {
-  return learners_[trustee][of_[trustee][trustor]].model.bounds();
+  return learner(trustor, trustee).model.bounds();
 }
 
 std::uint64_t BeliefReplica::observations(AgentIndex trustor, AgentIndex trustee) const {
-  return static_cast<std::uint64_t>(learners_[trustee][of_[trustee][trustor]].model.observations());
+  return static_cast<std::uint64_t>(learner(trustor, trustee).model.observations());
 }
 
 BeliefCheck BeliefReplica::check(AgentIndex trustor, const PeerBelief& entry,
                                  std::uint64_t version) const {
   if (trustor >= of_.size() || entry.peer >= of_.size() || version > version_)
     return BeliefCheck::Unknown;
-  const Learner& l = learners_[entry.peer][of_[entry.peer][trustor]];
-  if (l.changed_at > version) return BeliefCheck::Unknown;  // learned more since
-  const Bounds& held = l.model.bounds();
-  const bool same = entry.observations == static_cast<std::uint64_t>(l.model.observations()) &&
+  if (learner(trustor, entry.peer).changed_at > version)
+    return BeliefCheck::Unknown;  // learned more since
+  const Bounds& held = belief(trustor, entry.peer);
+  const bool same = entry.observations == observations(trustor, entry.peer) &&
                     close(held.lower, entry.bounds.lower) && close(held.upper, entry.bounds.upper);
   return same ? BeliefCheck::Same : BeliefCheck::Different;
 }

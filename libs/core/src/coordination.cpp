@@ -80,6 +80,14 @@ std::optional<Rejection> Coordination::reject(Rejection r) {
   return r;
 }
 
+std::vector<AgentIndex> Coordination::beliefs_awaited() const {
+  std::vector<AgentIndex> awaited;
+  for (AgentIndex a = 0; replica_ && a < replicated_.size(); ++a) {
+    if (!replicated_[a]) awaited.push_back(a);
+  }
+  return awaited;
+}
+
 std::vector<AgentIndex> Coordination::beliefs_wanted() const {
   std::vector<AgentIndex> wanted;
   for (AgentIndex a = 0; a < gap_.size(); ++a) {
@@ -390,8 +398,8 @@ void Coordination::reassign(std::uint64_t task_id, double now, Output& out) {
   const AgentIndex to =
       negotiation::fallback_choice(views, available, decision_context(scenario_, assigned_));
   reallocated(task_id, to, false, ++sequence_, now);
-  out.assignments.push_back({task_id, to, e.requirements, false, e.sequence, e.arrival,
-                             replica_ ? counters_.tasks_completed : 0});
+  out.assignments.push_back(
+      {task_id, to, e.requirements, false, e.sequence, e.arrival, rests_on()});
 }
 
 // Transitions of the ledger. Queued or deciding → assigned: a decision.
@@ -444,7 +452,7 @@ void Coordination::collect(negotiation::Mediator::Output& m, Output& out) {
   for (auto& call : m.calls) {
     // Decided without waiting for the agents' beliefs: each party answers from beliefs that
     // have learned every result so far, as the replica's views it was split on did.
-    if (replica_) call.outcomes_before = counters_.tasks_completed;
+    call.outcomes_before = rests_on();
     out.calls.push_back(std::move(call));
   }
   if (m.result) out.transcripts.push_back(negotiation_->transcript());
@@ -701,8 +709,8 @@ void Coordination::assign(std::uint64_t task_id, AgentIndex assignee, bool agree
                           Output& out) {
   decided(task_id, assignee, agreed, ++sequence_, now);
   const LedgerEntry& e = ledger_.at(task_id);
-  out.assignments.push_back({task_id, assignee, e.requirements, agreed, e.sequence, e.arrival,
-                             replica_ ? counters_.tasks_completed : 0});
+  out.assignments.push_back(
+      {task_id, assignee, e.requirements, agreed, e.sequence, e.arrival, rests_on()});
 }
 
 std::optional<Rejection> Coordination::on_decision(const Assignment& d, double now) {

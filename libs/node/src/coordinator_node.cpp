@@ -324,15 +324,6 @@ std::vector<AgentIndex> CoordinatorNode::beliefs_wanted() const {
   return wanted;
 }
 
-std::vector<AgentIndex> CoordinatorNode::beliefs_awaited() const {
-  std::vector<AgentIndex> awaited;
-  if (!replicates_beliefs(scenario_)) return awaited;
-  for (AgentIndex a = 0; a < scenario_.agents.size(); ++a) {
-    if (!coordination_.replicated(a)) awaited.push_back(a);
-  }
-  return awaited;
-}
-
 void CoordinatorNode::publish_status(bool finished) {
   const auto& c = coordination_.counters();
   std::uint64_t rejected = 0;
@@ -346,7 +337,7 @@ void CoordinatorNode::publish_status(bool finished) {
   s.rejected = rejected;
   s.finished = finished;
   s.beliefs_wanted = beliefs_wanted();
-  s.beliefs_awaited = beliefs_awaited();
+  s.beliefs_awaited = coordination_.beliefs_awaited();
   if (coordination_.virtual_time()) {
     s.clock = published_clock_ = coordination_.clock();
     s.latest_task = coordination_.latest_given();
@@ -363,7 +354,7 @@ void CoordinatorNode::maybe_publish_status(double now) {
   if (now - last_status_ <= 0.2) return;
   const auto& c = coordination_.counters();
   const auto progress = std::make_tuple(c.tasks_published, c.tasks_completed, summary_written_,
-                                        beliefs_wanted(), beliefs_awaited());
+                                        beliefs_wanted(), coordination_.beliefs_awaited());
   const bool asking = !std::get<3>(progress).empty();
   if (progress != last_progress_ || (asking && now - last_status_ > options_.liveliness_scale)) {
     last_status_ = now;

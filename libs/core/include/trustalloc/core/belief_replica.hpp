@@ -13,7 +13,7 @@
 ///   BeliefReplica replica(scenario);
 ///   replica.learn(result);                                   // every final state, in order
 ///   const Bounds& b = replica.belief(trustor, trustee);
-///   if (replica.check(trustor, entry) == BeliefCheck::Differs) ...
+///   if (replica.check(trustor, entry, update.version) == BeliefCheck::Different) ...
 
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/scenario.hpp"
@@ -68,6 +68,10 @@ class BeliefReplica {
     bool observes;                 // its trustors learn from this trustee's outcomes
     std::uint64_t changed_at = 0;  // the version at which it last learned
   };
+  const Learner& learner(AgentIndex trustor, AgentIndex trustee) const {
+    return learners_[trustee][of_[trustee][trustor]];
+  }
+
   std::vector<std::vector<Learner>> learners_;  // [trustee]
   std::vector<std::vector<std::uint32_t>> of_;  // [trustee][trustor]: index in learners_
   std::uint64_t version_ = 0;

@@ -71,9 +71,8 @@ struct CoordinationCounters {
   std::uint64_t belief_deltas = 0;         ///< belief deltas received
   std::uint64_t belief_delta_entries = 0;  ///< beliefs those deltas carried in all
   std::uint64_t belief_gaps = 0;           ///< belief deltas that did not follow the beliefs held
-  std::uint64_t beliefs_checked =
-      0;  ///< replicated: published beliefs found equal to the replica's
-  std::uint64_t belief_divergences = 0;  ///< replicated: agents whose published beliefs differed
+  std::uint64_t beliefs_checked = 0;       ///< replicated: published beliefs equal to the replica's
+  std::uint64_t belief_divergences = 0;    ///< replicated: agents whose published beliefs differed
   std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
 };
 
@@ -221,6 +220,9 @@ class Coordination {
   /// Whether this coordinator learns `agent`'s beliefs itself (replicates_beliefs, and no
   /// published belief of that agent has differed).
   bool replicated(AgentIndex agent) const { return replica_ && replicated_[agent]; }
+  /// With replicated beliefs, the agents that are not replicated (their beliefs differed): every
+  /// decision waits for their published beliefs (CoordinatorStatus::beliefs_awaited).
+  std::vector<AgentIndex> beliefs_awaited() const;
   /// Agents whose beliefs this coordinator holds with a gap, until their next full update: what
   /// its status asks for (CoordinatorStatus::beliefs_wanted).
   std::vector<AgentIndex> beliefs_wanted() const;
@@ -247,6 +249,10 @@ class Coordination {
   /// waits); ends its replication when they differ.
   void check_replica(const BeliefUpdate& update, Output& out);
   void collect(negotiation::Mediator::Output& m, Output& out);
+  /// The results a decision or negotiation round taken now rests on, which its recipient must
+  /// have learned before acting on it (Assignment / Call `outcomes_before`): with replicated
+  /// beliefs every result so far; otherwise 0 (the views were the agents' own, already learned).
+  std::uint64_t rests_on() const { return replica_ ? counters_.tasks_completed : 0; }
   void reallocate(double now, Output& out);
   void republish(double now, Output& out);
   void reassign(std::uint64_t task_id, double now, Output& out);
@@ -282,8 +288,7 @@ class Coordination {
   std::vector<bool> gap_;                 // per agent: a delta did not follow what mirror_ holds
   std::optional<BeliefReplica> replica_;  // replicates_beliefs: every agent's beliefs, learned here
   std::vector<bool> replicated_;          // per agent: its view comes from replica_
-  std::vector<std::optional<BeliefUpdate>>
-      ahead_;                             // per agent: an update the ledger has not reached
+  std::vector<std::optional<BeliefUpdate>> ahead_;  // per agent: one the ledger has not reached
   std::vector<std::uint64_t> published_;  // per replicated agent: the latest version it published
   std::vector<WorkView> work_;        // with time, per agent: its queue and capacity as known here
   std::optional<Explorer> explorer_;  // allocation.exploration (a scenario without time)

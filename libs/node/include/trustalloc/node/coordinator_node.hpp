@@ -125,8 +125,6 @@ class CoordinatorNode {
   void publish_status(bool finished);
   // The agents whose beliefs it lacks: a gap, or nothing heard yet.
   std::vector<AgentIndex> beliefs_wanted() const;
-  /// Replicated beliefs: the agents whose beliefs are not replicated (they differed), waited for.
-  std::vector<AgentIndex> beliefs_awaited() const;
   void maybe_publish_status(double now);
   bool all_heard() const;
 
