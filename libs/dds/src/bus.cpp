@@ -319,6 +319,26 @@ void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   if (d.leaseDuration.to_ns() * 1e-9 < 4 * period) d.leaseDuration = Duration_t(4 * period);
 }
 
+// Multicast discovery without listening to the multicast group (BusOptions::hears_multicast):
+// metatraffic on unicast only (any interface, the port Fast DDS derives from the participant
+// id, as by default), and announcements sent to the group as by default (Fast DDS's
+// initial peers default to the metatraffic multicast locators, empty here).
+void announce_only(fdds::DomainParticipantQos& qos, int domain) {
+  namespace rtps = eprosima::fastrtps::rtps;
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.clear();
+  rtps::Locator_t unicast;  // UDPv4, address any, port 0: Fast DDS fills in the well-known port
+  unicast.kind = LOCATOR_KIND_UDPv4;
+  builtin.metatrafficUnicastLocatorList.push_back(unicast);
+  rtps::Locator_t group;
+  group.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(group, "239.255.0.1");
+  group.port = qos.wire_protocol().port.getMulticastPort(static_cast<std::uint32_t>(domain));
+  builtin.initialPeersList.clear();
+  builtin.initialPeersList.push_back(group);
+}
+
 // Every writer and reader announces XCDR1, the only representation Fast CDR 2.9 writes and reads,
 // so that a foreign DDS refuses to match an XCDR2-only endpoint of its own (and reports it there).
 // Fast DDS 2.9.1 itself never compares representations when matching
@@ -466,17 +486,25 @@ struct Bus::Impl {
       discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
       discovery.m_DiscoveryServers.push_back(remote);
     }
+    if (options.discovery_server.empty() && !options.hears_multicast)
+      announce_only(qos, options.domain);
     scale_discovery(qos, team.agents.size());
     security = detail::configure_security(team, options, qos);  // throws on bad credentials
     participant_qos = qos;
     join();
   }
 
+  // The participant's listener: the secured one also counts participants.
+  detail::ParticipantCount* listener() {
+    if (security.writers) return security.writers.get();
+    return &participants;
+  }
+
   // The participant, its publishers and subscribers (not the topics, writers and readers).
   void join() {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    participant = factory->create_participant(options.domain, participant_qos,
-                                              security.writers.get(), fdds::StatusMask::none());
+    participant = factory->create_participant(options.domain, participant_qos, listener(),
+                                              fdds::StatusMask::none());
     if (!participant) {
       throw std::runtime_error(
           "cannot create a DDS participant on domain " + std::to_string(options.domain) +
@@ -528,6 +556,7 @@ struct Bus::Impl {
     for (auto& e : endpoints) e.topic = nullptr, e.writer = nullptr, e.reader = nullptr;
     const std::vector<DirectWriter> had_direct = direct;
     direct.assign(direct.size(), DirectWriter{});
+    listener()->forget();  // the new participant discovers the domain anew
     join();
     recreate(had_writer, std::make_index_sequence<kTopicCount>{});
     for (std::size_t a = 0; a < had_direct.size(); ++a) {
@@ -849,7 +878,8 @@ struct Bus::Impl {
   fdds::DomainParticipantQos participant_qos;
   eprosima::fastrtps::rtps::GuidPrefix_t own;  // this participant's GUID prefix
   int rejoins = 0;
-  detail::Security security;  // outlives the participant, whose listener it holds
+  detail::Security security;              // outlives the participant, whose listener it holds
+  detail::ParticipantCount participants;  // the listener of an unsecured participant
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
@@ -1103,6 +1133,11 @@ int Bus::matched_writers(Topic t) const {
 std::string Bus::guid() const {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   return to_text(impl_->own);
+}
+
+std::size_t Bus::discovered_participants() const {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  return impl_->listener()->alive();
 }
 
 std::size_t Bus::stalled_handshakes(double patience_s, bool only_smaller) const {

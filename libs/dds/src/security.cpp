@@ -50,11 +50,13 @@ double steady_seconds() {
 void WriterPartitions::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                                 rtps::ParticipantDiscoveryInfo&& info) {
   const auto prefix = info.info.m_guid.guidPrefix;
+  const auto status = info.status;
+  ParticipantCount::on_participant_discovery(nullptr, std::move(info));
   std::lock_guard<std::mutex> lock(mutex_);
-  if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
+  if (status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
     if (!settled_.count(prefix)) pending_.emplace(prefix, steady_seconds());
-  } else if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
-             info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
+  } else if (status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
+             status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
     pending_.erase(prefix);
     settled_.erase(prefix);
   }

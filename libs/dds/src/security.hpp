@@ -4,6 +4,7 @@
 // only says "initialization error"), and the per-agent partitions that make an agent publish
 // outcomes, preferences, beliefs, status and negotiation replies only as itself.
 
+#include "participants.hpp"
 #include "trustalloc/core/scenario.hpp"
 #include "trustalloc/dds/bus.hpp"
 
@@ -29,7 +30,7 @@ std::string agent_partition(const std::string& id);
 /// The secured participant's listener. Remembers the partitions of every remote writer as
 /// discovery reports it, so that a reader can tell in whose partition a sample was written; and
 /// which discovered participants have not finished authentication (Bus::stalled_handshakes).
-class WriterPartitions : public eprosima::fastdds::dds::DomainParticipantListener {
+class WriterPartitions : public ParticipantCount {
  public:
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;

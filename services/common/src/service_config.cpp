@@ -64,6 +64,13 @@ dds::BusOptions ServiceConfig::bus(const std::string& participant_name,
   return o;
 }
 
+dds::BusOptions ServiceConfig::agent_bus(const std::string& agent_id,
+                                         std::uint64_t incarnation) const {
+  dds::BusOptions o = bus(agent_id, incarnation);
+  o.hears_multicast = false;  // an agent needs its coordinators, never its fellow agents
+  return o;
+}
+
 ConfigFlags::ConfigFlags(CLI::App& app) {
   app.add_option("--config", config_file_, "Service config (YAML): scenario, domain, qos, ...")
       ->check(CLI::ExistingFile);

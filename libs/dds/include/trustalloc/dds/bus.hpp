@@ -67,6 +67,14 @@ struct BusOptions {
   /// the participant becomes its CLIENT and discovers only through it. Empty: multicast
   /// (simple) discovery.
   std::string discovery_server;
+  /// Multicast (simple) discovery only: whether this participant listens to the announcements
+  /// on the domain's multicast group. A participant that does not still announces itself there,
+  /// and hears only the participants that heard it, each of which answers it directly: agents
+  /// (trust-agent) do not, so an agent discovers its coordinators and the tools that listen,
+  /// never its fellow agents, and a team's discovery traffic is linear in its size instead of
+  /// quadratic (docs/architecture.md, "Discovery"). A participant that does not listen finds one
+  /// started after it only when that one hears its next periodic announcement.
+  bool hears_multicast = true;
   /// Strength of this participant's writers on topics with EXCLUSIVE ownership (what the
   /// coordinator publishes): readers take the strongest live writer. The primary coordinator's
   /// is above the hot standby's.
@@ -208,6 +216,8 @@ class Bus {
   /// `only_smaller`: count only peers whose GUID prefix is below this participant's, so that of
   /// two participants that both see their handshake stalled, one acts first.
   std::size_t stalled_handshakes(double patience_s, bool only_smaller = false) const;
+  /// The other participants of the domain this one has discovered (and not lost since).
+  std::size_t discovered_participants() const;
   /// Leaves the domain and joins it again as a new participant (a new GUID), with the same
   /// writers, readers and handlers; every handshake starts afresh. Samples the old writers had
   /// not delivered are lost: call it only before the process has started its work (while its
