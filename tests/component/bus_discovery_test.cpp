@@ -45,8 +45,8 @@ TEST(BusDiscovery, AgentsFindTheCoordinatorStartedAfterThemAndNeverEachOther) {
     bool all = coordinator.discovered_participants() == quiet.size();
     for (const auto& a : quiet) all = all && a->discovered_participants() == 1;
     return all && quiet[arm]->matched_writers(dds::Topic::DirectAssignments) >= 1;
-  })) << "the coordinator discovered " << coordinator.discovered_participants() << " of "
-      << quiet.size() << " agents";
+  })) << "the coordinator discovered "
+      << coordinator.discovered_participants() << " of " << quiet.size() << " agents";
 
   const Assignment mine{7, arm, make_task({0.4, 0.6}), true, 3};
   ASSERT_TRUE(coordinator.publish_direct(arm, {mine}));
@@ -78,7 +78,8 @@ TEST(BusDiscovery, ParticipantsThatListenFindEveryOne) {
     bool all = coordinator.discovered_participants() == listening.size();
     for (const auto& a : listening) all = all && a->discovered_participants() == listening.size();
     return all;
-  })) << "the coordinator discovered " << coordinator.discovered_participants();
+  })) << "the coordinator discovered "
+      << coordinator.discovered_participants();
 }
 
 }  // namespace

@@ -11,8 +11,9 @@ namespace trustalloc::dds::detail {
 
 class ParticipantCount : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     std::lock_guard<std::mutex> lock(mutex_);
     if (info.status == Info::DISCOVERED_PARTICIPANT) {
