@@ -29,8 +29,9 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <!-- A team of more than 12 agents announces itself less often and keeps a longer lease,
-         scaled with its size in libs/dds (bus.cpp, scale_discovery): every participant hears
-         every other's announcements, N² a period. (avoid_builtin_multicast false, which would
+         scaled with its size in libs/dds (bus.cpp, scale_discovery): the coordinator hears
+         every agent's announcements (agents listen to no multicast discovery, bus.cpp,
+         announce_only). (avoid_builtin_multicast false, which would
          send each announcement once to the multicast group, trips an assertion in Debian's Fast
          DDS 2.9 statistics module, OutputTrafficManager.hpp:87, when several participants share
          a process: seen in the negotiation tests.)
@@ -42,6 +43,14 @@
       <transport_descriptor>
         <transport_id>trustalloc.udp</transport_id>
         <type>UDPv4</type>
+        <!-- 1 MiB per socket instead of the system's default (net.core.rmem_default, 208 KiB
+             here; the kernel caps it at net.core.rmem_max): a datagram that finds its socket's
+             buffer full is dropped, and DDS Security handshakes stalled after drops
+             (docs/security.md). Measured: a secured 10-agent bench start dropped 1,117
+             datagrams at 208 KiB, none at 1 MiB; 4 MiB also took the drops out of the bench's
+             64-in-flight burst, where every one was the coordinator's, and cost a fifth of the
+             plain throughput (docs/benchmarks.md). libs/dds sets the same for transport "udp". -->
+        <receiveBufferSize>1048576</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="trustalloc.participant" is_default_profile="true">

@@ -6,6 +6,7 @@ add_executable(component_tests
   bus_undecodable_test.cpp
   bus_direct_test.cpp
   bus_discovery_test.cpp
+  bus_logging_test.cpp
   event_loop_test.cpp
   topics_test.cpp
 )

@@ -44,7 +44,10 @@ TEST(BusDiscovery, AgentsFindTheCoordinatorStartedAfterThemAndNeverEachOther) {
   ASSERT_TRUE(eventually([&] {
     bool all = coordinator.discovered_participants() == quiet.size();
     for (const auto& a : quiet) all = all && a->discovered_participants() == 1;
-    return all && quiet[arm]->matched_writers(dds::Topic::DirectAssignments) >= 1;
+    // Both ends of the direct topic matched: a volatile sample reaches only the readers its
+    // writer has matched when it is written.
+    return all && quiet[arm]->matched_writers(dds::Topic::DirectAssignments) >= 1 &&
+           coordinator.matched_readers(dds::Topic::DirectAssignments) >= 1;
   })) << "the coordinator discovered "
       << coordinator.discovered_participants() << " of " << quiet.size() << " agents";
 

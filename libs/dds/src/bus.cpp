@@ -14,6 +14,8 @@
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -24,6 +26,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -319,6 +322,23 @@ void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   if (d.leaseDuration.to_ns() * 1e-9 < 4 * period) d.leaseDuration = Duration_t(4 * period);
 }
 
+// Fast DDS logs its errors and warnings on standard output by default, where a command's result
+// goes (`bench e2e --json` printed security errors in the middle of its JSON): every entry goes
+// to standard error instead, once per process.
+void fast_dds_logs_to_stderr() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    using eprosima::fastdds::dds::Log;
+    auto consumer = std::make_unique<eprosima::fastdds::dds::StdoutErrConsumer>();
+    consumer->stderr_threshold(Log::Kind::Info);  // every kind at or above Info: all of them
+    Log::ClearConsumers();
+    Log::RegisterConsumer(std::move(consumer));
+  });
+}
+
+// Each UDP socket's receive buffer, as the QoS file's transport has it (config/qos/trustalloc.xml).
+constexpr std::uint32_t kReceiveBuffer = 1u << 20;
+
 // Multicast discovery without listening to the multicast group (BusOptions::hears_multicast):
 // metatraffic on unicast only (any interface, the port Fast DDS derives from the participant
 // id, as by default), and announcements sent to the group as by default (Fast DDS's
@@ -442,6 +462,7 @@ struct Bus::Impl {
         converter(t, opts.incarnation),
         options(std::move(opts)),
         reject(std::move(on_reject)) {
+    fast_dds_logs_to_stderr();
     if (options.qos_file.empty()) options.qos_file = default_qos_file();
     load_profiles(options.qos_file);
     auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -455,8 +476,9 @@ struct Bus::Impl {
     if (options.transport == Transport::Udp) {
       qos.transport().use_builtin_transports = false;
       qos.transport().user_transports.clear();  // instead of the QoS file's, not beside them
-      qos.transport().user_transports.push_back(
-          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+      auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+      udp->receiveBufferSize = kReceiveBuffer;  // as the QoS file's UDP transport
+      qos.transport().user_transports.push_back(udp);
     }
     if (!options.discovery_server.empty()) {
       // A client of one discovery server (`fast-discovery-server -i 0`, whose GUID prefix is
@@ -548,6 +570,7 @@ struct Bus::Impl {
     std::unique_lock<std::shared_mutex> exclusive(entities);
     std::array<bool, kTopicCount> had_writer{};
     for (int t = 0; t < kTopicCount; ++t) had_writer[t] = endpoints[t].writer != nullptr;
+    settle_writers();
     participant->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
     participant = nullptr;
@@ -592,8 +615,28 @@ struct Bus::Impl {
     // Entities first (their listeners are members and must outlive them), then the participant:
     // nothing is left behind in /dev/shm.
     if (participant) {
+      settle_writers();
       participant->delete_contained_entities();
       fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    }
+  }
+
+  // Fast DDS 2.9.1 can hang for good deleting a writer: its periodic heartbeat, if it fires
+  // while the writer's deinit() releases the history, loops over the released samples' sequence
+  // numbers (docs/reliability.md). A writer whose matched readers have all acknowledged
+  // everything sends no periodic heartbeat; so before deleting, every writer is given until a
+  // common deadline for its readers to acknowledge or leave (a peer that exited is unmatched
+  // when its goodbye arrives). Immediate when all is acknowledged.
+  void settle_writers() {
+    using Clock = std::chrono::steady_clock;
+    const auto deadline = Clock::now() + std::chrono::seconds(2);
+    auto settle = [&](fdds::DataWriter* w) {
+      const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+      if (w && left > 0) w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left));
+    };
+    for (auto& e : endpoints) settle(e.writer);
+    for (auto& d : direct) {
+      for (auto* w : d.writers) settle(w);
     }
   }
 
