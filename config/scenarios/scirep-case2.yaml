@@ -41,6 +41,9 @@ methods:
   trust-voi:
     kind: trust
     exploration: value-of-information
+  trust-opp:                        # value of information where trials are cheapest, on an
+    kind: trust                     # EP posterior read at the tasks
+    exploration: {rule: opportunistic, binned: false, sweeps: 2, patience: 10}
   trust-adam:                       # the published procedure on the same draws: Adam, lr 0.001,
     kind: trust                     # weight decay 1e-4, ≤ 2200 iterations after every human task
     learning: adam

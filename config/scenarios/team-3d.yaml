@@ -44,6 +44,9 @@ methods:
   trust: {}                         # greedy (allocation.exploration: none)
   trust-ts: {kind: trust, exploration: thompson}
   trust-voi: {kind: trust, exploration: value-of-information}
+  trust-opp:                        # value of information where trials are cheapest, on an
+    kind: trust                     # EP posterior read at the tasks (docs/model.md, "Exploration")
+    exploration: {rule: opportunistic, binned: false, sweeps: 2, patience: 10}
   beta: {}
   logistic: {}
   logistic-ts: {}

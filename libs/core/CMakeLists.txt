@@ -7,6 +7,7 @@ add_library(trustalloc_core
   src/belief_replica.cpp
   src/bound_fit.cpp
   src/capacity.cpp
+  src/capability_ep.cpp
   src/capability_posterior.cpp
   src/capacity_filter.cpp
   src/execution_queue.cpp
@@ -30,6 +31,7 @@ add_library(trustalloc_core
   src/team_beliefs.cpp
   src/team_simulation.cpp
   src/trust.cpp
+  src/trial_values.cpp
   src/trustee_model.cpp
   src/types.cpp
   src/work_forecast.cpp

@@ -9,6 +9,7 @@ add_executable(unit_tests
   bound_fit_test.cpp
   capacity_test.cpp
   execution_queue_test.cpp
+  exploration_test.cpp
   natural_trust_test.cpp
   negotiation_property_test.cpp
   negotiation_test.cpp

@@ -253,18 +253,23 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
   EXPECT_EQ(s.agents[0].model.bins, 25);
   EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
-  ASSERT_EQ(s.methods.size(), 11u);
+  ASSERT_EQ(s.methods.size(), 12u);
   EXPECT_EQ(s.methods[1].exploration, ExplorationRule::Thompson);
   EXPECT_EQ(s.methods[2].exploration, ExplorationRule::Voi);
-  EXPECT_EQ(s.methods[4].kind, MethodKind::Beta);
-  EXPECT_EQ(s.methods[5].kind, MethodKind::Logistic);
-  EXPECT_EQ(s.methods[6].kind, MethodKind::LogisticTs);
+  EXPECT_EQ(s.methods[3].exploration, ExplorationRule::Opportunistic);
+  ASSERT_TRUE(s.methods[3].exploration_spec);
+  EXPECT_FALSE(s.methods[3].exploration_spec->binned);
+  EXPECT_EQ(s.methods[3].exploration_spec->sweeps, 2);
+  EXPECT_FALSE(s.methods[2].exploration_spec) << "the scenario's parameters";
+  EXPECT_EQ(s.methods[5].kind, MethodKind::Beta);
+  EXPECT_EQ(s.methods[6].kind, MethodKind::Logistic);
+  EXPECT_EQ(s.methods[7].kind, MethodKind::LogisticTs);
   EXPECT_FALSE(s.methods[0].learning);
-  EXPECT_EQ(s.methods[3].learning, UpdateRule::Adam);
+  EXPECT_EQ(s.methods[4].learning, UpdateRule::Adam);
   EXPECT_DOUBLE_EQ(s.agents[0].model.adam.learning_rate, 0.001);
   EXPECT_EQ(s.agents[0].model.adam.max_iterations, 2200);
-  EXPECT_DOUBLE_EQ(s.methods[8].threshold_offset[0][1], 0.1);
-  EXPECT_DOUBLE_EQ(s.methods[9].threshold_offset[0][1], -0.1);
+  EXPECT_DOUBLE_EQ(s.methods[9].threshold_offset[0][1], 0.1);
+  EXPECT_DOUBLE_EQ(s.methods[10].threshold_offset[0][1], -0.1);
 }
 
 TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
@@ -280,6 +285,22 @@ TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
   EXPECT_EQ(s.exploration.cells, 40);
   EXPECT_FALSE(s.methods[0].exploration);
   EXPECT_EQ(s.methods[1].exploration, ExplorationRule::Thompson);
+  // A method's own parameters: the scenario's for those it does not give.
+  const Scenario own = trustalloc::config::parse_scenario(
+      head + "allocation: {exploration: {rule: value-of-information, future: 20}}\n" +
+          "methods: {x: {kind: trust, exploration: {rule: opportunistic, sweeps: 2, " +
+          "binned: false, patience: 4, trials: 8}}}\n",
+      "x.yaml");
+  EXPECT_EQ(own.exploration.rule, ExplorationRule::Voi);
+  EXPECT_EQ(own.methods[0].exploration, ExplorationRule::Opportunistic);
+  ASSERT_TRUE(own.methods[0].exploration_spec);
+  EXPECT_EQ(own.methods[0].exploration_spec->rule, ExplorationRule::Opportunistic);
+  EXPECT_EQ(own.methods[0].exploration_spec->future, 20);
+  EXPECT_EQ(own.methods[0].exploration_spec->sweeps, 2);
+  EXPECT_FALSE(own.methods[0].exploration_spec->binned);
+  EXPECT_EQ(own.methods[0].exploration_spec->patience, 4);
+  EXPECT_EQ(own.methods[0].exploration_spec->trials, 8);
+  EXPECT_EQ(own.exploration.sweeps, 0) << "the scenario's are its own";
   EXPECT_THROW(
       trustalloc::config::parse_scenario(head + "allocation: {exploration: curious}\n", "x.yaml"),
       ConfigError);

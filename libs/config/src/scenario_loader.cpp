@@ -228,25 +228,34 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
 }
 
 ExplorationRule exploration_rule(const YamlNode& node) {
-  const std::string rule = node.choice({"none", "thompson", "value-of-information"});
+  const std::string rule =
+      node.choice({"none", "thompson", "value-of-information", "opportunistic"});
   if (rule == "thompson") return ExplorationRule::Thompson;
+  if (rule == "opportunistic") return ExplorationRule::Opportunistic;
   if (rule == "value-of-information") return ExplorationRule::Voi;
   return ExplorationRule::None;
 }
 
-// allocation.exploration: a rule, or {rule, cells, eta, future, horizon}.
-ExplorationSpec parse_exploration(const YamlNode& node) {
-  ExplorationSpec e;
+// allocation.exploration: a rule, or {rule, cells, eta, future, horizon, binned, sweeps}; the
+// parameters not given are `defaults`'.
+ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults = {}) {
+  ExplorationSpec e = defaults;
   if (!node.raw().IsMap()) {
     e.rule = exploration_rule(node);
     return e;
   }
-  node.allow_only({"rule", "cells", "eta", "future", "horizon"});
-  e.rule = exploration_rule(node.required("rule", "none | thompson | value-of-information"));
+  node.allow_only(
+      {"rule", "cells", "eta", "future", "horizon", "binned", "sweeps", "trials", "patience"});
+  e.rule = exploration_rule(
+      node.required("rule", "none | thompson | value-of-information | opportunistic"));
   if (auto c = node.optional("cells")) e.cells = static_cast<int>(c->integer(2, 10000));
   if (auto h = node.optional("eta")) e.eta = h->number(1e-6, 1.0);
   if (auto f = node.optional("future")) e.future = static_cast<int>(f->integer(1, 100000));
   if (auto h = node.optional("horizon")) e.horizon = static_cast<int>(h->integer(0, 10000000));
+  if (auto b = node.optional("binned")) e.binned = b->boolean();
+  if (auto w = node.optional("sweeps")) e.sweeps = static_cast<int>(w->integer(0, 100));
+  if (auto t = node.optional("trials")) e.trials = static_cast<int>(t->integer(1, 1000));
+  if (auto w = node.optional("patience")) e.patience = static_cast<int>(w->integer(0, 100000));
   return e;
 }
 
@@ -554,7 +563,7 @@ std::vector<AgentSpec> parse_agents(const YamlNode& agents, int n,
 
 // methods: what `simulate` compares (all four rules when absent).
 std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<AgentSpec>& agents,
-                                      int n, bool with_time) {
+                                      int n, bool with_time, const ExplorationSpec& exploration) {
   std::vector<MethodSpec> methods_out;
   if (auto methods = root.optional("methods")) {
     for (const auto& [method_name, options] : methods->entries()) {
@@ -575,7 +584,12 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
         }
         if (auto e = options.optional("exploration")) {
           if (m.kind != MethodKind::Trust) e->fail("exploration only for a trust method");
-          m.exploration = exploration_rule(*e);
+          if (e->raw().IsMap()) {
+            m.exploration_spec = parse_exploration(*e, exploration);
+            m.exploration = m.exploration_spec->rule;
+          } else {
+            m.exploration = exploration_rule(*e);
+          }
         }
         if (auto sp = options.optional("shadow_price")) {
           if (m.kind != MethodKind::CapacityShadow)
@@ -682,7 +696,7 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
   s.agents = parse_agents(root.required("agents", "a list of agents"), n, kinds);
 
   if (auto t = root.optional("time")) s.time = parse_time(*t);
-  s.methods = parse_methods(root, s.agents, n, s.time.has_value());
+  s.methods = parse_methods(root, s.agents, n, s.time.has_value(), s.exploration);
   check_methods_against_time(root, s);
 
   if (auto t = root.optional("team")) {

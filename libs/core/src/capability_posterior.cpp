@@ -18,6 +18,7 @@ CapabilityPosterior::CapabilityPosterior(const Bounds& prior, int bins, int cell
 }
 
 Vector CapabilityPosterior::binned(const Vector& requirements) const {
+  if (bins_ <= 0) return requirements;
   Vector x(requirements.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double b = std::min(std::floor(requirements[i] * bins_), bins_ - 1.0);
@@ -105,6 +106,15 @@ Vector CapabilityPosterior::sd() const {
   return s;
 }
 
+void CapabilityPosterior::set_marginal(int i, const Vector& weights) {
+  const double total = weights.sum();
+  if (total > 0 && std::isfinite(total)) {
+    weights_[i] = weights / total;
+  } else {
+    weights_[i].setConstant(1.0 / cells_);
+  }
+}
+
 bool CapabilityPosterior::exact() const {
   for (const Vector& w : weights_) {
     if (w.maxCoeff() < 1.0 - 1e-12) return false;
@@ -129,6 +139,40 @@ double value_of_trial(const CapabilityPosterior& p, const Vector& x,
   const double gain =
       success * value(after_success) + (1.0 - success) * value(after_failure) - value(p);
   return std::max(0.0, gain);
+}
+
+double value_of_trials(const CapabilityPosterior& p, const Vector& x, int m,
+                       const std::vector<Vector>& future, const std::vector<double>& others,
+                       const std::function<double(const Vector&, double)>& reward) {
+  if (m <= 1) return value_of_trial(p, x, future, others, reward);
+  if (p.exact()) return 0.0;
+  auto value = [&](const CapabilityPosterior& q) {
+    double v = 0;
+    for (std::size_t k = 0; k < future.size(); ++k)
+      v += std::max(reward(future[k], q.predictive(future[k])), others[k]);
+    return v;
+  };
+  // Branch k: k successes, then m − k failures; its probability along that order, times the
+  // orders (the binomial coefficient), normalised over the branches.
+  CapabilityPosterior successes = p;
+  double p_successes = 1, choose = 1, total = 0, norm = 0;
+  for (int k = 0; k <= m; ++k) {
+    CapabilityPosterior q = successes;
+    double prob = p_successes * choose;
+    for (int f = k; f < m; ++f) {
+      prob *= 1.0 - q.predictive(x);
+      q.observe(x, false);
+    }
+    total += prob * value(q);
+    norm += prob;
+    if (k < m) {
+      p_successes *= successes.predictive(x);
+      successes.observe(x, true);
+      choose = choose * (m - k) / (k + 1.0);
+    }
+  }
+  if (!(norm > 0)) return 0.0;
+  return std::max(0.0, total / norm - value(p));
 }
 
 }  // namespace trustalloc

@@ -54,8 +54,11 @@ class MethodRun {
     const ExplorationRule rule = method.kind == MethodKind::Trust
                                      ? method.exploration.value_or(scenario.exploration.rule)
                                      : ExplorationRule::None;
-    if (rule != ExplorationRule::None)
-      explorer_.emplace(scenario, rule, stream_seed(seed, run, kRandomMethod));
+    if (rule != ExplorationRule::None) {
+      ExplorationSpec spec = method.exploration_spec.value_or(scenario.exploration);
+      spec.rule = rule;
+      explorer_.emplace(scenario, spec, stream_seed(seed, run, kRandomMethod));
+    }
   }
 
   // Allocates one task whose true success probabilities and true E are given, and whose

@@ -25,7 +25,8 @@ namespace trustalloc {
 class CapabilityPosterior {
  public:
   /// Uniform over `prior` (per dimension [lower, upper]); tasks are read at the centres of
-  /// `bins` bins per dimension; `cells` grid points per dimension; likelihood width `eta`.
+  /// `bins` bins per dimension (0: where they are); `cells` grid points per dimension;
+  /// likelihood width `eta`.
   CapabilityPosterior(const Bounds& prior, int bins, int cells, double eta);
 
   void observe(const Vector& requirements, bool success);
@@ -41,9 +42,18 @@ class CapabilityPosterior {
   /// Whether every marginal sits on one grid point (nothing left to learn).
   bool exact() const;
 
- private:
+  int dimensions() const { return dims_; }
+  int cells() const { return cells_; }
+  /// Dimension i's grid points and its marginal (summing to 1).
+  const Vector& grid(int i) const { return grid_[i]; }
+  const Vector& marginal(int i) const { return weights_[i]; }
+  /// Replaces dimension i's marginal (non-negative, one weight per grid point; normalised here).
+  void set_marginal(int i, const Vector& weights);
+  /// Where a task is read: its bin's centre, or the task itself with `bins` 0.
   Vector binned(const Vector& requirements) const;
   double sigma(double lambda, double requirement) const;
+
+ private:
   /// E over dimension i's marginal of σ((λ_i − x)/η).
   double expected_sigma(int i, double x) const;
 
@@ -62,5 +72,13 @@ class CapabilityPosterior {
 double value_of_trial(const CapabilityPosterior& p, const Vector& x,
                       const std::vector<Vector>& future, const std::vector<double>& others,
                       const std::function<double(const Vector&, double)>& reward);
+
+/// The same for `m` trials of the agent on task x (KG(*): a single trial may change no later
+/// choice where a few would): Σ_k P(k successes of m) Σ_{x'} max(E_k(x'), others(x')) − Σ_{x'}
+/// max(E(x'), others(x')), E_k the agent's E after the posterior has seen the k successes and
+/// then the m − k failures. With m = 1 it is value_of_trial.
+double value_of_trials(const CapabilityPosterior& p, const Vector& x, int m,
+                       const std::vector<Vector>& future, const std::vector<double>& others,
+                       const std::function<double(const Vector&, double)>& reward);
 
 }  // namespace trustalloc

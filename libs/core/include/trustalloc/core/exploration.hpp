@@ -11,9 +11,11 @@
 ///   x.adjust(task, e, [&](std::size_t a, const Vector& t) { return trust_in(a, t); });
 ///   ... allocate on e ...;  x.decided();  x.observe(chosen, task, success);
 
+#include "trustalloc/core/capability_ep.hpp"
 #include "trustalloc/core/capability_posterior.hpp"
 #include "trustalloc/core/random.hpp"
 #include "trustalloc/core/scenario.hpp"
+#include "trustalloc/core/trial_values.hpp"
 
 #include <functional>
 #include <vector>
@@ -23,7 +25,10 @@ namespace trustalloc {
 class Explorer {
  public:
   /// `scenario` is referenced and must outlive this; `seed` fixes Thompson sampling's draws.
+  /// The rule's parameters are the scenario's allocation.exploration.
   Explorer(const Scenario& scenario, ExplorationRule rule, std::uint64_t seed);
+  /// The same with the rule and its parameters given (a method's own).
+  Explorer(const Scenario& scenario, const ExplorationSpec& spec, std::uint64_t seed);
 
   ExplorationRule rule() const { return rule_; }
   bool learned(std::size_t agent) const { return learned_[agent]; }
@@ -36,18 +41,27 @@ class Explorer {
   void decided() { --tasks_left_; }
   /// Agent `agent`'s outcome on `task` (ignored for an agent the scenario does not learn).
   void observe(std::size_t agent, const Vector& task, bool success);
+  /// The posterior about agent `agent`'s capability (meaningful for a learned agent).
+  const CapabilityPosterior& posterior(std::size_t agent) const { return posteriors_[agent]; }
 
  private:
   double reward(std::size_t agent, const Vector& task, double q) const;
   void value_of_information(const Vector& task, std::vector<double>& e,
                             const std::function<double(std::size_t, const Vector&)>& trust);
+  void opportunistic(const Vector& task, std::vector<double>& e,
+                     const std::function<double(std::size_t, const Vector&)>& trust);
+  /// Adds `task` to the sample of the future (a ring of the latest); returns its slot.
+  std::size_t remember(const Vector& task);
 
   const Scenario& scenario_;
+  ExplorationSpec spec_;
   ExplorationRule rule_;
   Rng rng_;
   std::vector<bool> learned_;
-  std::vector<CapabilityPosterior> posteriors_;  // per agent
-  std::vector<Vector> seen_;                     // the latest tasks (a ring)
+  std::vector<CapabilityPosterior> posteriors_;       // per agent
+  std::vector<CapabilityEp> refined_;                 // per agent, with spec_.sweeps > 0
+  std::vector<Vector> seen_;                          // the latest tasks (a ring)
+  std::vector<std::vector<LikelihoodTable>> tables_;  // Opportunistic: per agent, per seen_
   std::size_t seen_next_ = 0;
   int tasks_left_ = 0;
 };

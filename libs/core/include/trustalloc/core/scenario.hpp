@@ -113,6 +113,9 @@ enum class ExplorationRule {
   None,      ///< greedy: the largest E with today's trust
   Thompson,  ///< posterior sampling: each learned agent judged at a draw of its capability
   Voi,       ///< greedy E plus the value of the trial's information over the tasks left
+  /// Voi where a trial is cheapest: its value counts only by how much it beats the best trial
+  /// of the agent among `patience` tasks to come
+  Opportunistic,
 };
 
 /// `allocation.exploration`: the rule and its parameters.
@@ -122,6 +125,16 @@ struct ExplorationSpec {
   double eta = 0.02;  ///< its likelihood's width, P(success | λ) = Π σ((λ_i − λ̄_i)/η)
   int future = 50;    ///< Voi: tasks sampled (the latest seen) to value a trial over
   int horizon = 0;    ///< Voi: tasks left at the start (0: the scenario's tasks per run)
+  /// The posterior reads a task at its bin's centre (the bound fit's evidence), or where it is.
+  bool binned = true;
+  /// Passes of expectation propagation over the failures after each outcome (0: one pass,
+  /// each failure's blame fixed when it is seen; capability_ep.hpp).
+  int sweeps = 0;
+  /// Voi: the most trials a trial's value is taken over (KG(*)): the best of
+  /// value(m trials) / m over m = 1, 2, 4, … up to this (1: one trial, the knowledge gradient).
+  int trials = 1;
+  /// Opportunistic: how many tasks a trial may wait for a cheaper one (0: Voi).
+  int patience = 10;
 };
 
 /// An allocation method to compare.
@@ -180,6 +193,9 @@ struct MethodSpec {
   int horizon = 20;
   /// Trust: how it explores (unset: the scenario's allocation.exploration).
   std::optional<ExplorationRule> exploration;
+  /// Trust: the rule's parameters when the method gives any (`exploration: {rule, …}`), the
+  /// scenario's allocation.exploration for those it does not (unset: allocation.exploration's).
+  std::optional<ExplorationSpec> exploration_spec;
 
   /// A method with default options.
   static MethodSpec of(std::string name, MethodKind kind) {

@@ -1,0 +1,128 @@
+// The pieces of the opportunistic exploring rule (docs/model.md, "Exploration"): expectation
+// propagation for the capability posterior, the value of several trials (KG(*)), and the trial
+// values of a whole sample at once.
+#include "trustalloc/core/capability_ep.hpp"
+#include "trustalloc/core/capability_posterior.hpp"
+#include "trustalloc/core/random.hpp"
+#include "trustalloc/core/trial_values.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace trustalloc {
+namespace {
+
+Vector point(std::initializer_list<double> values) {
+  Vector v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
+
+const Bounds kUnit2{Vector::Zero(2), Vector::Ones(2)};
+
+// A failure at (0.6, 0.5), then successes at (0.75, 0.1) showing the first capability is above
+// 0.6: the exact posterior blames the failure on the second dimension; the one-pass update keeps
+// half of the blame on the first, where the successes then show it was not.
+TEST(CapabilityEp, RevisitsTheBlameForAFailureAndMatchesTheExactPosterior) {
+  const int cells = 30;
+  CapabilityPosterior one_pass(kUnit2, 0, cells, 0.02), refined(kUnit2, 0, cells, 0.02);
+  CapabilityPosterior unrefined(kUnit2, 0, cells, 0.02);
+  CapabilityEp ep(refined), ep0(unrefined);
+  std::vector<std::pair<Vector, bool>> data = {{point({0.6, 0.5}), false}};
+  for (int k = 0; k < 5; ++k) data.push_back({point({0.75, 0.1}), true});
+  std::vector<double> joint(cells * cells, 1.0);  // the exact posterior on the same grid
+  for (const auto& [x, success] : data) {
+    one_pass.observe(x, success);
+    ep.observe(x, success, refined, 3);
+    ep0.observe(x, success, unrefined, 0);
+    for (int i = 0; i < cells; ++i) {
+      for (int j = 0; j < cells; ++j) {
+        const double p =
+            one_pass.sigma(one_pass.grid(0)[i], x[0]) * one_pass.sigma(one_pass.grid(1)[j], x[1]);
+        joint[i * cells + j] *= success ? p : 1 - p;
+      }
+    }
+  }
+  double total = 0, mean2 = 0;
+  for (double w : joint) total += w;
+  for (int i = 0; i < cells; ++i) {
+    for (int j = 0; j < cells; ++j) mean2 += joint[i * cells + j] / total * one_pass.grid(1)[j];
+  }
+  EXPECT_NEAR(refined.mean()[1], mean2, 0.005) << "EP: the failure is the second dimension's";
+  EXPECT_GT(one_pass.mean()[1] - mean2, 0.1) << "one pass: half the blame stays on the first";
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT((unrefined.marginal(i) - one_pass.marginal(i)).cwiseAbs().maxCoeff(), 1e-12)
+        << "without sweeps it is the one-pass update";
+  }
+}
+
+// Outcomes of an agent at (0.4, 0.7) read where the tasks are: EP closes in on it too.
+TEST(CapabilityEp, ConcentratesOnTheCapabilityWithData) {
+  CapabilityPosterior p(kUnit2, 0, 50, 0.02);
+  CapabilityEp ep(p);
+  const Vector truth = point({0.4, 0.7});
+  Rng rng(1);
+  for (int k = 0; k < 300; ++k) {
+    const Vector x = point({rng.uniform(), rng.uniform()});
+    ep.observe(x, rng.uniform() < p.likelihood(truth, x), p, 2);
+  }
+  EXPECT_LT(p.sd().maxCoeff(), 0.03);
+  EXPECT_LT((p.mean() - truth).lpNorm<Eigen::Infinity>(), 0.03);
+}
+
+// KG(*): where one trial cannot change a later choice, several can; one trial is value_of_trial;
+// an exact posterior is worth nothing however often it is tried.
+TEST(CapabilityPosterior, SeveralTrialsCanBeWorthWhatOneIsNot) {
+  const CapabilityPosterior p(Bounds{Vector::Zero(1), Vector::Ones(1)}, 0, 50, 0.1);
+  const Vector x = point({0.5});
+  const std::vector<Vector> future = {x};
+  const std::vector<double> others = {0.9};  // the agent is chosen only when q > 0.9
+  auto reward = [](const Vector&, double q) { return q; };
+  EXPECT_EQ(value_of_trial(p, x, future, others, reward), 0.0);
+  EXPECT_EQ(value_of_trials(p, x, 1, future, others, reward),
+            value_of_trial(p, x, future, others, reward));
+  EXPECT_GT(value_of_trials(p, x, 4, future, others, reward) / 4, 1e-3);
+  const CapabilityPosterior exact(Bounds{point({0.6}), point({0.6})}, 0, 1, 0.1);
+  EXPECT_EQ(value_of_trials(exact, x, 4, future, others, reward), 0.0);
+}
+
+// The tabulated trial values are value_of_trial, task for task; nothing once the belief is exact.
+TEST(TrialValues, AreTheValueOfATrialAtEveryTaskOfTheSample) {
+  CapabilityPosterior p(kUnit2, 25, 40, 0.02);
+  Rng rng(3);
+  const Vector truth = point({0.5, 0.6});
+  for (int k = 0; k < 30; ++k) {
+    const Vector x = point({rng.uniform(), rng.uniform()});
+    p.observe(x, rng.uniform() < p.likelihood(truth, x));
+  }
+  std::vector<Vector> sample;
+  std::vector<double> slope, intercept, others;
+  for (int k = 0; k < 12; ++k) {
+    sample.push_back(point({rng.uniform(), rng.uniform()}));
+    slope.push_back(sample.back().mean());
+    intercept.push_back(-0.5 * sample.back().mean());
+    others.push_back(0.1 * rng.uniform());
+  }
+  std::vector<LikelihoodTable> tables;
+  for (const Vector& x : sample) tables.push_back(likelihood_table(p, x));
+  const TrialValues values(p, tables, slope, intercept, others);
+  auto reward = [&](const Vector& x, double q) { return q * x.mean() - 0.5 * x.mean(); };
+  double largest = 0;
+  for (std::size_t j = 0; j < sample.size(); ++j) {
+    EXPECT_NEAR(values.predictive(j), p.predictive(sample[j]), 1e-12);
+    const double expected = value_of_trial(p, sample[j], sample, others, reward);
+    EXPECT_NEAR(values.value(j), expected, 1e-12) << j;
+    largest = std::max(largest, expected);
+  }
+  EXPECT_GT(largest, 0.0) << "some trial is worth something";
+  const CapabilityPosterior exact(Bounds{point({0.6, 0.6}), point({0.6, 0.6})}, 25, 1, 0.02);
+  std::vector<LikelihoodTable> exact_tables;
+  for (const Vector& x : sample) exact_tables.push_back(likelihood_table(exact, x));
+  const TrialValues none(exact, exact_tables, slope, intercept, others);
+  for (std::size_t j = 0; j < sample.size(); ++j) EXPECT_EQ(none.value(j), 0.0);
+}
+
+}  // namespace
+}  // namespace trustalloc
