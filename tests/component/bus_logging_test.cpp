@@ -5,8 +5,8 @@
 
 #include "bus_fixture.hpp"
 
-#include <fastdds/dds/log/Log.hpp>
 #include <gtest/gtest.h>
+#include <fastdds/dds/log/Log.hpp>
 
 #include <string>
 
