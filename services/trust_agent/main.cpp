@@ -46,8 +46,7 @@ int main(int argc, char** argv) {
   service::EventLoop loop;
   node::AgentNode* node = nullptr;  // set before the loop runs, which is when inputs arrive
   const auto incarnation = static_cast<std::uint64_t>(service::monotonic_seconds() * 1e6);
-  dds::Bus bus(scenario, config.agent_bus(me.id, incarnation),
-               service::agent_rejections(loop, node));
+  dds::Bus bus(scenario, config.agent_bus(incarnation), service::agent_rejections(loop, node));
   service::DdsAgentPort port(bus, *log);
   node::AgentOptions options = service::agent_options(config, scenario);
   std::optional<service::PersonAnswers> person;

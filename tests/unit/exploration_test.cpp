@@ -1,6 +1,8 @@
 // The pieces of the opportunistic exploring rule (docs/model.md, "Exploration"): expectation
 // propagation for the capability posterior, the value of several trials (KG(*)), and the trial
 // values of a whole sample at once.
+#include "builders.hpp"
+
 #include "trustalloc/core/capability_ep.hpp"
 #include "trustalloc/core/capability_posterior.hpp"
 #include "trustalloc/core/random.hpp"
@@ -13,13 +15,6 @@
 namespace trustalloc {
 namespace {
 
-Vector point(std::initializer_list<double> values) {
-  Vector v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
-
 const Bounds kUnit2{Vector::Zero(2), Vector::Ones(2)};
 
 // A failure at (0.6, 0.5), then successes at (0.75, 0.1) showing the first capability is above
@@ -30,8 +25,8 @@ TEST(CapabilityEp, RevisitsTheBlameForAFailureAndMatchesTheExactPosterior) {
   CapabilityPosterior one_pass(kUnit2, 0, cells, 0.02), refined(kUnit2, 0, cells, 0.02);
   CapabilityPosterior unrefined(kUnit2, 0, cells, 0.02);
   CapabilityEp ep(refined), ep0(unrefined);
-  std::vector<std::pair<Vector, bool>> data = {{point({0.6, 0.5}), false}};
-  for (int k = 0; k < 5; ++k) data.push_back({point({0.75, 0.1}), true});
+  std::vector<std::pair<Vector, bool>> data = {{test::make_vec({0.6, 0.5}), false}};
+  for (int k = 0; k < 5; ++k) data.push_back({test::make_vec({0.75, 0.1}), true});
   std::vector<double> joint(cells * cells, 1.0);  // the exact posterior on the same grid
   for (const auto& [x, success] : data) {
     one_pass.observe(x, success);
@@ -62,10 +57,10 @@ TEST(CapabilityEp, RevisitsTheBlameForAFailureAndMatchesTheExactPosterior) {
 TEST(CapabilityEp, ConcentratesOnTheCapabilityWithData) {
   CapabilityPosterior p(kUnit2, 0, 50, 0.02);
   CapabilityEp ep(p);
-  const Vector truth = point({0.4, 0.7});
+  const Vector truth = test::make_vec({0.4, 0.7});
   Rng rng(1);
   for (int k = 0; k < 300; ++k) {
-    const Vector x = point({rng.uniform(), rng.uniform()});
+    const Vector x = test::make_vec({rng.uniform(), rng.uniform()});
     ep.observe(x, rng.uniform() < p.likelihood(truth, x), p, 2);
   }
   EXPECT_LT(p.sd().maxCoeff(), 0.03);
@@ -76,7 +71,7 @@ TEST(CapabilityEp, ConcentratesOnTheCapabilityWithData) {
 // an exact posterior is worth nothing however often it is tried.
 TEST(CapabilityPosterior, SeveralTrialsCanBeWorthWhatOneIsNot) {
   const CapabilityPosterior p(Bounds{Vector::Zero(1), Vector::Ones(1)}, 0, 50, 0.1);
-  const Vector x = point({0.5});
+  const Vector x = test::make_vec({0.5});
   const std::vector<Vector> future = {x};
   const std::vector<double> others = {0.9};  // the agent is chosen only when q > 0.9
   auto reward = [](const Vector&, double q) { return q; };
@@ -84,7 +79,7 @@ TEST(CapabilityPosterior, SeveralTrialsCanBeWorthWhatOneIsNot) {
   EXPECT_EQ(value_of_trials(p, x, 1, future, others, reward),
             value_of_trial(p, x, future, others, reward));
   EXPECT_GT(value_of_trials(p, x, 4, future, others, reward) / 4, 1e-3);
-  const CapabilityPosterior exact(Bounds{point({0.6}), point({0.6})}, 0, 1, 0.1);
+  const CapabilityPosterior exact(Bounds{test::make_vec({0.6}), test::make_vec({0.6})}, 0, 1, 0.1);
   EXPECT_EQ(value_of_trials(exact, x, 4, future, others, reward), 0.0);
 }
 
@@ -92,15 +87,15 @@ TEST(CapabilityPosterior, SeveralTrialsCanBeWorthWhatOneIsNot) {
 TEST(TrialValues, AreTheValueOfATrialAtEveryTaskOfTheSample) {
   CapabilityPosterior p(kUnit2, 25, 40, 0.02);
   Rng rng(3);
-  const Vector truth = point({0.5, 0.6});
+  const Vector truth = test::make_vec({0.5, 0.6});
   for (int k = 0; k < 30; ++k) {
-    const Vector x = point({rng.uniform(), rng.uniform()});
+    const Vector x = test::make_vec({rng.uniform(), rng.uniform()});
     p.observe(x, rng.uniform() < p.likelihood(truth, x));
   }
   std::vector<Vector> sample;
   std::vector<double> slope, intercept, others;
   for (int k = 0; k < 12; ++k) {
-    sample.push_back(point({rng.uniform(), rng.uniform()}));
+    sample.push_back(test::make_vec({rng.uniform(), rng.uniform()}));
     slope.push_back(sample.back().mean());
     intercept.push_back(-0.5 * sample.back().mean());
     others.push_back(0.1 * rng.uniform());
@@ -117,7 +112,8 @@ TEST(TrialValues, AreTheValueOfATrialAtEveryTaskOfTheSample) {
     largest = std::max(largest, expected);
   }
   EXPECT_GT(largest, 0.0) << "some trial is worth something";
-  const CapabilityPosterior exact(Bounds{point({0.6, 0.6}), point({0.6, 0.6})}, 25, 1, 0.02);
+  const CapabilityPosterior exact(Bounds{test::make_vec({0.6, 0.6}), test::make_vec({0.6, 0.6})},
+                                  25, 1, 0.02);
   std::vector<LikelihoodTable> exact_tables;
   for (const Vector& x : sample) exact_tables.push_back(likelihood_table(exact, x));
   const TrialValues none(exact, exact_tables, slope, intercept, others);

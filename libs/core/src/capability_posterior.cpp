@@ -122,15 +122,26 @@ bool CapabilityPosterior::exact() const {
   return true;
 }
 
+namespace {
+
+// Σ over the future tasks of the best of the agent's E under `q` and the best other's.
+double future_value(const CapabilityPosterior& q, const std::vector<Vector>& future,
+                    const std::vector<double>& others,
+                    const std::function<double(const Vector&, double)>& reward) {
+  double v = 0;
+  for (std::size_t k = 0; k < future.size(); ++k)
+    v += std::max(reward(future[k], q.predictive(future[k])), others[k]);
+  return v;
+}
+
+}  // namespace
+
 double value_of_trial(const CapabilityPosterior& p, const Vector& x,
                       const std::vector<Vector>& future, const std::vector<double>& others,
                       const std::function<double(const Vector&, double)>& reward) {
   if (p.exact()) return 0.0;
   auto value = [&](const CapabilityPosterior& q) {
-    double v = 0;
-    for (std::size_t k = 0; k < future.size(); ++k)
-      v += std::max(reward(future[k], q.predictive(future[k])), others[k]);
-    return v;
+    return future_value(q, future, others, reward);
   };
   const double success = p.predictive(x);
   CapabilityPosterior after_success = p, after_failure = p;
@@ -147,10 +158,7 @@ double value_of_trials(const CapabilityPosterior& p, const Vector& x, int m,
   if (m <= 1) return value_of_trial(p, x, future, others, reward);
   if (p.exact()) return 0.0;
   auto value = [&](const CapabilityPosterior& q) {
-    double v = 0;
-    for (std::size_t k = 0; k < future.size(); ++k)
-      v += std::max(reward(future[k], q.predictive(future[k])), others[k]);
-    return v;
+    return future_value(q, future, others, reward);
   };
   // Branch k: k successes, then m − k failures; its probability along that order, times the
   // orders (the binomial coefficient), normalised over the branches.

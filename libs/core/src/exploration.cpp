@@ -56,12 +56,7 @@ void Explorer::value_of_information(
     const std::function<double(std::size_t, const Vector&)>& trust) {
   const std::size_t n = learned_.size();
   // The future: the latest tasks seen (this one included), each worth tasks_left / |future|.
-  if (seen_.size() < static_cast<std::size_t>(spec_.future)) {
-    seen_.push_back(task);
-  } else {
-    seen_[seen_next_] = task;
-    seen_next_ = (seen_next_ + 1) % seen_.size();
-  }
+  remember(task);
   std::vector<std::vector<double>> now(n, std::vector<double>(seen_.size()));
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t k = 0; k < seen_.size(); ++k) {

@@ -64,9 +64,8 @@ dds::BusOptions ServiceConfig::bus(const std::string& participant_name,
   return o;
 }
 
-dds::BusOptions ServiceConfig::agent_bus(const std::string& agent_id,
-                                         std::uint64_t incarnation) const {
-  dds::BusOptions o = bus(agent_id, incarnation);
+dds::BusOptions ServiceConfig::agent_bus(std::uint64_t incarnation) const {
+  dds::BusOptions o = bus(agent, incarnation);
   o.hears_multicast = false;  // an agent needs its coordinators, never its fellow agents
   return o;
 }

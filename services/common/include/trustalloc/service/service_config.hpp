@@ -36,8 +36,9 @@ struct ServiceConfig {
 
   /// The bus options these settings describe.
   dds::BusOptions bus(const std::string& participant_name, std::uint64_t incarnation = 0) const;
-  /// An agent's: as bus(), not listening to multicast discovery (BusOptions::hears_multicast).
-  dds::BusOptions agent_bus(const std::string& agent_id, std::uint64_t incarnation) const;
+  /// Agent `agent`'s: as bus(), not listening to multicast discovery
+  /// (BusOptions::hears_multicast).
+  dds::BusOptions agent_bus(std::uint64_t incarnation) const;
 };
 
 /// Registers --config, --scenario, --domain, --qos, --transport, --discovery-server, --security,
