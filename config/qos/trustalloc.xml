@@ -43,14 +43,15 @@
       <transport_descriptor>
         <transport_id>trustalloc.udp</transport_id>
         <type>UDPv4</type>
-        <!-- 1 MiB per socket instead of the system's default (net.core.rmem_default, 208 KiB
-             here; the kernel caps it at net.core.rmem_max): a datagram that finds its socket's
-             buffer full is dropped, and DDS Security handshakes stalled after drops
-             (docs/security.md). Measured: a secured 10-agent bench start dropped 1,117
-             datagrams at 208 KiB, none at 1 MiB; 4 MiB also took the drops out of the bench's
-             64-in-flight burst, where every one was the coordinator's, and cost a fifth of the
-             plain throughput (docs/benchmarks.md). libs/dds sets the same for transport "udp". -->
-        <receiveBufferSize>1048576</receiveBufferSize>
+        <!-- 4 MiB per socket instead of the system's default (net.core.rmem_default, 208 KiB;
+             the kernel caps it at net.core.rmem_max, which must allow it: docs/security.md): a
+             datagram that finds its socket's buffer full is dropped and waits for the next
+             heartbeat to be repaired, and DDS Security handshakes stalled after drops. Measured
+             (docs/benchmarks.md): a secured 10-agent bench start dropped 1,117 datagrams at
+             208 KiB, none at 1 MiB; the bench's burst of 5,000 tasks into the coordinator
+             dropped 6,000 at 1 MiB and cut the secured throughput to a quarter, none at 4 MiB.
+             libs/dds sets the same for transport "udp". -->
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="trustalloc.participant" is_default_profile="true">
@@ -642,16 +643,17 @@
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
     </data_reader>
-    <!-- coordinator → everyone: final states, keyed by task, the last one per task kept for late
-         joiners (TRANSIENT_LOCAL). Data sharing off: a pool of 100,000 slots would be address
-         space faulted in for nothing — results are not on the allocation's latency path. -->
+    <!-- coordinator → everyone: final states in the ledger's order, unkeyed batches (a burst's
+         results in one sample: every agent reads them), every sample kept for late joiners
+         (TRANSIENT_LOCAL), at least 100,000 results. A full history drops its oldest batch once
+         every reader has acknowledged it. -->
     <data_writer profile_name="results">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>100000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>100000</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -670,11 +672,11 @@
     </data_writer>
     <data_reader profile_name="results">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>100000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>100000</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>

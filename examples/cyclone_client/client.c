@@ -92,7 +92,7 @@ int main(int argc, char **argv) {
 
   dds_entity_t participant = check(dds_create_participant(domain, NULL, NULL), "participant");
   dds_entity_t results =
-      coordinator_reader(participant, &trustalloc_msg_TaskResult_desc, "trustalloc/results");
+      coordinator_reader(participant, &trustalloc_msg_ResultBatch_desc, "trustalloc/results");
   dds_entity_t status = coordinator_reader(participant, &trustalloc_msg_CoordinatorStatus_desc,
                                            "trustalloc/coordinator_status");
   dds_entity_t request_topic = check(
@@ -143,15 +143,18 @@ int main(int argc, char **argv) {
     dds_sample_info_t infos[BATCH];
     int n = dds_take(results, samples, infos, BATCH, BATCH);
     for (int i = 0; i < n; ++i) {
-      const trustalloc_msg_TaskResult *r = samples[i];
-      if (!infos[i].valid_data || r->task_id < first || r->task_id >= first + (uint64_t)tasks)
-        continue; /* another source's task */
-      if (done[r->task_id - first]) continue;
-      done[r->task_id - first] = 1;
-      ++finished;
-      printf("result %" PRIu64 " assignee=%s %s%s\n", r->task_id, r->assignee,
-             r->missed ? "missed" : (r->success ? "succeeded" : "failed"),
-             r->agreed ? " agreed" : "");
+      if (!infos[i].valid_data) continue;
+      const trustalloc_msg_ResultBatch *batch = samples[i];
+      for (uint32_t k = 0; k < batch->entries._length; ++k) {
+        const trustalloc_msg_ResultEntry *r = &batch->entries._buffer[k];
+        if (r->task_id < first || r->task_id >= first + (uint64_t)tasks) continue; /* another source's */
+        if (done[r->task_id - first]) continue;
+        done[r->task_id - first] = 1;
+        ++finished;
+        printf("result %" PRIu64 " assignee=%s %s%s\n", r->task_id, r->assignee,
+               r->missed ? "missed" : (r->success ? "succeeded" : "failed"),
+               r->agreed ? " agreed" : "");
+      }
     }
     if (n > 0) dds_return_loan(results, samples, n);
     void *st[1] = {NULL};

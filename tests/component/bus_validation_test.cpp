@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -51,7 +52,7 @@ template <> struct Idl<BeliefUpdate> { using Msg = msg::BeliefUpdate; using PubS
 template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub = msg::AgentStatusPubSubType; };
 template <> struct Idl<negotiation::Reply> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
 template <> struct Idl<negotiation::Call> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
-template <> struct Idl<TaskResult> { using Msg = msg::TaskResult; using PubSub = msg::TaskResultPubSubType; };
+template <> struct Idl<TaskResult> { using Msg = msg::ResultBatch; using PubSub = msg::ResultBatchPubSubType; };
 // clang-format on
 
 /// A participant of its own with T's topic, made exactly as an outside program would: generated
@@ -283,6 +284,26 @@ msg::AssignmentBatch assignment(std::uint64_t task, const std::string& assignee,
   return m;
 }
 
+// One result of a batch: `assignee` did `task` and succeeded.
+msg::ResultEntry result_entry(std::uint64_t task, const std::string& assignee,
+                              std::vector<double> requirements) {
+  msg::ResultEntry e;
+  e.task_id(task);
+  e.assignee(assignee);
+  e.requirements(std::move(requirements));
+  e.agreed(true);
+  e.sequence_number(task);
+  e.success(true);
+  return e;
+}
+
+// A batch of results.
+msg::ResultBatch results(std::vector<msg::ResultEntry> entries) {
+  msg::ResultBatch m;
+  m.entries(std::move(entries));
+  return m;
+}
+
 // A batch of one outcome.
 msg::OutcomeBatch outcome(std::uint64_t task, const std::string& agent, bool success = true) {
   msg::OutcomeEntry e;
@@ -404,6 +425,23 @@ TEST(BusValidation, AssignmentsToUnknownAgentsAreRejected) {
   const auto got = t.expect_delivered(assignment(4, "bob", {0.2, 0.3}));
   ASSERT_TRUE(got.has_value());
   expect_same(Assignment{4, 1, make_task({0.2, 0.3}), true, 4}, *got);
+}
+
+// Each result of a batch is checked on its own: a bad one is rejected and counted, the good ones
+// of the same sample are delivered, in order.
+TEST(BusValidation, ResultsOfUnknownAgentsOrOutOfRangeAreRejectedEachOnItsOwn) {
+  Tampering<TaskResult> t(214);
+  ASSERT_TRUE(t.connected());
+  EXPECT_TRUE(
+      t.rejects(results({result_entry(1, "mallory", {0.2, 0.3})}), Rejection::UnknownAgent));
+  EXPECT_TRUE(t.rejects(results({result_entry(2, "arm", {0.2, 1.5})}), Rejection::OutOfRange));
+  msg::ResultEntry done_and_missed = result_entry(3, "arm", {0.2, 0.3});
+  done_and_missed.missed(true);  // a missed task was never executed: it cannot have succeeded
+  EXPECT_TRUE(t.rejects(results({done_and_missed}), Rejection::OutOfRange));
+
+  const auto got = t.expect_delivered(results({result_entry(4, "bob", {0.2, 0.3})}));
+  ASSERT_TRUE(got.has_value());
+  expect_same(TaskResult{{4, 1, make_task({0.2, 0.3}), true, 4}, true}, *got);
 }
 
 TEST(BusValidation, OutcomesFromUnknownAgentsAreRejected) {
@@ -610,17 +648,18 @@ TEST(BusIncarnation, EverySampleWithAnIncarnationFieldCarriesTheWritersIncarnati
   RawReader<Outcome> outcomes(kDomain);
   RawReader<BeliefUpdate> beliefs(kDomain);
   RawReader<negotiation::Reply> replies(kDomain);
+  RawReader<TaskResult> results(kDomain);
   dds::BusOptions options = bus_options(kDomain, "writer");
   options.incarnation = kIncarnation;
   dds::Bus bus(default_team(), options, {});
-  const dds::Topic topics[] = {dds::Topic::Announcements, dds::Topic::Assignments,
-                               dds::Topic::Outcomes, dds::Topic::Beliefs,
-                               dds::Topic::NegotiationReplies};
+  const dds::Topic topics[] = {dds::Topic::Announcements,      dds::Topic::Assignments,
+                               dds::Topic::Outcomes,           dds::Topic::Beliefs,
+                               dds::Topic::NegotiationReplies, dds::Topic::Results};
   for (auto t : topics) bus.advertise(t);
   ASSERT_TRUE(eventually([&] {
     bool matched = announcements.matched_writers() && decisions.matched_writers() &&
                    outcomes.matched_writers() && beliefs.matched_writers() &&
-                   replies.matched_writers();
+                   replies.matched_writers() && results.matched_writers();
     for (auto t : topics) matched = matched && bus.matched_readers(t) >= 1;
     return matched;
   }));
@@ -646,6 +685,7 @@ TEST(BusIncarnation, EverySampleWithAnIncarnationFieldCarriesTheWritersIncarnati
   r.proposal = 2;
   r.utilities = {0.1, 0.2, 0.3, 0.4};
   ASSERT_TRUE(bus.publish(r));
+  ASSERT_TRUE(bus.publish(std::vector<TaskResult>{{a, true}}));
 
   const auto announcement = announcements.take();
   ASSERT_TRUE(announcement.has_value()) << "announcement";
@@ -662,6 +702,9 @@ TEST(BusIncarnation, EverySampleWithAnIncarnationFieldCarriesTheWritersIncarnati
   const auto reply = replies.take();
   ASSERT_TRUE(reply.has_value()) << "reply";
   EXPECT_EQ(reply->agent_incarnation(), kIncarnation);
+  const auto result = results.take();
+  ASSERT_TRUE(result.has_value()) << "result";
+  EXPECT_EQ(result->coordinator_incarnation(), kIncarnation);
 }
 
 // What a bus told of remote endpoints whose QoS cannot match its own (Bus::on_incompatible_qos).
@@ -682,6 +725,39 @@ class Told {
   mutable std::mutex mutex_;
   std::vector<std::string> told_;
 };
+
+// A burst of results goes out in samples of at most 64, in the ledger's order, and stays in the
+// writer's durable history: a reader that joins later receives every one.
+TEST(BusBatches, ABurstOfResultsGoesInSamplesOf64InOrderAndALateReaderGetsThemAll) {
+  constexpr int kDomain = 215;
+  RawReader<TaskResult> early(kDomain);
+  dds::Bus bus(default_team(), bus_options(kDomain, "coordinator"), {});
+  bus.advertise(dds::Topic::Results);
+  ASSERT_TRUE(eventually([&] {
+    return early.matched_writers() == 1 && bus.matched_readers(dds::Topic::Results) == 1;
+  }));
+  std::vector<TaskResult> burst;
+  for (std::uint64_t k = 1; k <= 70; ++k)
+    burst.push_back(
+        {{k, static_cast<AgentIndex>(k % 4), make_task({0.5, 0.5}), true, k}, k % 2 == 0});
+  ASSERT_TRUE(bus.publish(burst));
+  RawReader<TaskResult> late(kDomain);
+  for (auto* reader : {&early, &late}) {
+    std::vector<std::uint64_t> ids;
+    std::vector<std::size_t> sizes;
+    while (ids.size() < burst.size()) {
+      const auto got = reader->take();
+      if (!got) break;
+      sizes.push_back(got->entries().size());
+      for (const auto& e : got->entries()) ids.push_back(e.task_id());
+    }
+    EXPECT_EQ(sizes, (std::vector<std::size_t>{64, 6})) << (reader == &late ? "late" : "early");
+    std::vector<std::uint64_t> expected(burst.size());
+    std::iota(expected.begin(), expected.end(), 1);
+    EXPECT_EQ(ids, expected);
+    EXPECT_FALSE(reader->take(kSilence).has_value()) << "more than the burst";
+  }
+}
 
 // docs/interop.md: a reader with DDS's default ownership (SHARED) of a topic the coordinator
 // writes (EXCLUSIVE) matches nothing and receives nothing; the writer's side counts and tells it.
@@ -706,7 +782,8 @@ TEST(BusInterop, ASharedReaderOfAnExclusiveTopicReceivesNothingAndTheWriterSaysS
   ASSERT_TRUE(bus.publish(r));
   const auto got = exclusive.take();
   ASSERT_TRUE(got.has_value());
-  EXPECT_EQ(got->task_id(), 5u);
+  ASSERT_EQ(got->entries().size(), 1u);
+  EXPECT_EQ(got->entries()[0].task_id(), 5u);
   EXPECT_FALSE(shared.take(kSilence).has_value());
   EXPECT_EQ(shared.matched_writers(), 0);
   EXPECT_EQ(bus.matched_readers(dds::Topic::Results), 1);

@@ -96,6 +96,10 @@ void check(const Assignment& v) {
   FUZZ_CHECK(valid_point(v.requirements), "requirements in [0,1]^n");
   FUZZ_CHECK(std::isfinite(v.arrival) && v.arrival >= 0, "an arrival within the shift");
 }
+void check(const TaskResult& v) {
+  check(v.decision);
+  FUZZ_CHECK(!v.missed || !v.success, "a missed task failed");
+}
 void check(const Outcome& v) {
   FUZZ_CHECK(v.agent < n(), "an agent of the team");
   FUZZ_CHECK(!v.missed || (!v.success && !v.refused), "a missed task was neither done nor refused");
@@ -223,6 +227,13 @@ void check_checked(const std::vector<dds::Checked<Assignment>>& batch,
   }
 }
 
+void check_checked(const std::vector<dds::Checked<TaskResult>>& batch, const msg::ResultBatch& in) {
+  FUZZ_CHECK(batch.size() == in.entries().size(), "one result per entry");
+  for (const auto& c : batch) {
+    if (const auto* v = std::get_if<TaskResult>(&c)) check(*v);
+  }
+}
+
 void check_checked(const std::vector<dds::Checked<Outcome>>& batch, const msg::OutcomeBatch& in) {
   std::optional<AgentIndex> sender;
   for (const auto& c : batch) {
@@ -306,6 +317,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case fuzz::Type::NegotiationTranscript:
         read<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(data, size,
                                                                                prefilled, variant);
+        break;
+      case fuzz::Type::ResultBatch:
+        read<msg::ResultBatch, msg::ResultBatchPubSubType>(data, size, prefilled, variant);
         break;
     }
   } catch (const eprosima::fastcdr::exception::Exception& e) {

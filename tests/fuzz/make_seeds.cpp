@@ -229,6 +229,7 @@ int main(int argc, char** argv) {
   sample_seeds<msg::NegotiationReply, msg::NegotiationReplyPubSubType>(Type::NegotiationReply, 3);
   sample_seeds<msg::NegotiationTranscript, msg::NegotiationTranscriptPubSubType>(
       Type::NegotiationTranscript, 1);
+  sample_seeds<msg::ResultBatch, msg::ResultBatchPubSubType>(Type::ResultBatch, 1);
   negotiation_seeds();
   std::cout << "seeds written under " << out_dir << "\n";
   return 0;

@@ -30,14 +30,16 @@ enum class Type : std::uint8_t {
   NegotiationCall,
   NegotiationReply,
   NegotiationTranscript,
+  ResultBatch,
 };
-inline constexpr int kTypes = 11;
+inline constexpr int kTypes = 12;
 
 inline const char* name_of(Type t) {
   constexpr const char* names[kTypes] = {
-      "TaskRequest",     "TaskAnnouncement", "Preference",           "AssignmentBatch",
-      "OutcomeBatch",    "BeliefSnapshot",   "AgentStatus",          "CoordinatorStatus",
-      "NegotiationCall", "NegotiationReply", "NegotiationTranscript"};
+      "TaskRequest",      "TaskAnnouncement",      "Preference",
+      "AssignmentBatch",  "OutcomeBatch",          "BeliefSnapshot",
+      "AgentStatus",      "CoordinatorStatus",     "NegotiationCall",
+      "NegotiationReply", "NegotiationTranscript", "ResultBatch"};
   return names[static_cast<int>(t)];
 }
 
@@ -91,6 +93,13 @@ inline void valid_sample(msg::AssignmentBatch& out, int = 0) {
   converter().to_idl(std::vector<Assignment>{{17, 2, detail::point(0.3, 0.6), true, 5},
                                              {18, 0, detail::point(0.9, 0.1), false, 6}},
                      out);
+  out.coordinator_incarnation(99);
+}
+inline void valid_sample(msg::ResultBatch& out, int = 0) {
+  converter().to_idl(
+      std::vector<TaskResult>{{{17, 2, detail::point(0.3, 0.6), true, 5}, true},
+                              {{18, 0, detail::point(0.9, 0.1), false, 6}, false, true}},
+      out);
   out.coordinator_incarnation(99);
 }
 inline void valid_sample(msg::OutcomeBatch& out, int = 0) {

@@ -26,6 +26,7 @@ struct RecordingPort : node::CoordinatorPort {
   int liveliness = 0;
   std::vector<Assignment> decisions;
   std::vector<TaskResult> results;
+  int result_samples = 0;  // publish calls of results
   std::vector<CoordinatorStatus> statuses;
   std::function<void(const std::vector<Assignment>&)> on_decisions;  // called before recording
   void publish(const TaskAnnouncement&) override {}
@@ -35,7 +36,10 @@ struct RecordingPort : node::CoordinatorPort {
     if (on_decisions) on_decisions(d);
     decisions.insert(decisions.end(), d.begin(), d.end());
   }
-  void publish(const TaskResult& r) override { results.push_back(r); }
+  void publish(const std::vector<TaskResult>& r) override {
+    results.insert(results.end(), r.begin(), r.end());
+    ++result_samples;
+  }
   void publish(const CoordinatorStatus& s) override { statuses.push_back(s); }
   void assert_liveliness() override { ++liveliness; }
   int decision_readers() const override { return readers; }
@@ -200,6 +204,24 @@ TEST_F(CoordinatorNodeTest, AStandbyFollowsThePrimaryAndTakesOverAMarginAfterItI
   ASSERT_TRUE(s.contains("failover"));
   EXPECT_NEAR(s["failover"]["took_over_after_s"].get<double>(), 0.31, 1e-9);
   EXPECT_EQ(stops, 1);
+}
+
+// A burst's results go out together, in the ledger's order: one sample, not one per task (every
+// agent reads them; secured, each sample costs every reader two decryptions).
+TEST_F(CoordinatorNodeTest, PublishesTheResultsOfABurstTogether) {
+  scenario.team.max_in_flight = 3;
+  scenario.tasks_per_run = 3;
+  auto n = make(options());
+  assemble(*n, 0.0);
+  for (std::uint64_t id = 1; id <= 3; ++id) n->on_task(task(id), 0.1);
+  n->after_inputs();
+  ASSERT_EQ(port.decisions.size(), 3u);
+  for (const auto& d : port.decisions) n->on_outcome({d.task_id, d.assignee, true}, 0.2);
+  n->after_inputs();
+  EXPECT_EQ(port.result_samples, 1);
+  ASSERT_EQ(port.results.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_EQ(port.results[k].decision.task_id, port.decisions[k].task_id);
 }
 
 TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndOnlyThen) {

@@ -108,10 +108,12 @@ std::unique_ptr<dds::Bus> join(const Scenario& scenario, const std::string& tran
     seen.assigned.emplace(a.task_id, now);
     seen.cv.notify_all();
   });
-  bus->on_outcome([&seen](const Outcome& out) {
+  // Done when the ledger says so: the coordinator's results, a burst's in one sample (the
+  // agents' outcomes, one sample per task, made the bench one more reader woken per task).
+  bus->on_result([&seen](const TaskResult& r) {
     const auto now = BenchClock::now();
     std::lock_guard<std::mutex> l(seen.mutex);
-    if (seen.done.insert(out.task_id).second) seen.last_done = now;
+    if (seen.done.insert(r.decision.task_id).second) seen.last_done = now;
     seen.cv.notify_all();
   });
   seen.introduced.assign(scenario.agents.size(), false);

@@ -103,8 +103,8 @@ struct Idl<Topic::NegotiationTranscripts> {
 };
 template <>
 struct Idl<Topic::Results> {
-  using Msg = msg::TaskResult;
-  using PubSub = msg::TaskResultPubSubType;
+  using Msg = msg::ResultBatch;
+  using PubSub = msg::ResultBatchPubSubType;
 };
 template <>
 struct Idl<Topic::DirectAssignments> {
@@ -337,7 +337,7 @@ void fast_dds_logs_to_stderr() {
 }
 
 // Each UDP socket's receive buffer, as the QoS file's transport has it (config/qos/trustalloc.xml).
-constexpr std::uint32_t kReceiveBuffer = 1u << 20;
+constexpr std::uint32_t kReceiveBuffer = 4u << 20;
 
 // Multicast discovery without listening to the multicast group (BusOptions::hears_multicast):
 // metatraffic on unicast only (any interface, the port Fast DDS derives from the participant
@@ -1057,8 +1057,11 @@ bool Bus::publish(const negotiation::Reply& m) {
 bool Bus::publish(const negotiation::Transcript& m) {
   return impl_->publish<Topic::NegotiationTranscripts>(m);
 }
+bool Bus::publish(const std::vector<TaskResult>& batch) {
+  return in_parts(batch, [this](const auto& part) { return impl_->publish<Topic::Results>(part); });
+}
 bool Bus::publish(const TaskResult& m) {
-  return impl_->publish<Topic::Results>(m);
+  return publish(std::vector<TaskResult>{m});
 }
 
 void Bus::on_task_request(std::function<void(const TaskRequest&)> h) {

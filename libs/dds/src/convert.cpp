@@ -242,18 +242,31 @@ std::vector<Checked<Assignment>> Converter::from_idl(const msg::AssignmentBatch&
   return out;
 }
 
-void Converter::to_idl(const TaskResult& in, msg::TaskResult& out) const {
-  out.task_id(in.decision.task_id);
-  out.assignee(team_.agents[in.decision.assignee].id);
-  out.requirements(to_std(in.decision.requirements));
-  out.agreed(in.decision.agreed);
-  out.sequence_number(in.decision.sequence_number);
-  out.success(in.success);
-  out.missed(in.missed);
-  out.arrival(in.decision.arrival);
+void Converter::to_idl(const std::vector<TaskResult>& in, msg::ResultBatch& out) const {
+  std::vector<msg::ResultEntry> entries(in.size());
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const Assignment& d = in[k].decision;
+    entries[k].task_id(d.task_id);
+    entries[k].assignee(team_.agents[d.assignee].id);
+    entries[k].requirements(to_std(d.requirements));
+    entries[k].agreed(d.agreed);
+    entries[k].sequence_number(d.sequence_number);
+    entries[k].success(in[k].success);
+    entries[k].missed(in[k].missed);
+    entries[k].arrival(d.arrival);
+  }
+  out.coordinator_incarnation(incarnation_);
+  out.entries(std::move(entries));
 }
 
-Checked<TaskResult> Converter::from_idl(const msg::TaskResult& in) const {
+std::vector<Checked<TaskResult>> Converter::from_idl(const msg::ResultBatch& in) const {
+  std::vector<Checked<TaskResult>> out;
+  out.reserve(in.entries().size());
+  for (const auto& e : in.entries()) out.push_back(result(e));
+  return out;
+}
+
+Checked<TaskResult> Converter::result(const msg::ResultEntry& in) const {
   TaskResult r;
   const auto assignee = index(in.assignee().to_string());
   if (!assignee) return Rejection::UnknownAgent;

@@ -32,7 +32,7 @@ class Converter {
   void to_idl(const BeliefUpdate& in, msg::BeliefUpdate& out) const;
   void to_idl(const AgentStatus& in, msg::AgentStatus& out) const;
   void to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const;
-  void to_idl(const TaskResult& in, msg::TaskResult& out) const;
+  void to_idl(const std::vector<TaskResult>& in, msg::ResultBatch& out) const;
 
   Checked<TaskRequest> from_idl(const msg::TaskRequest& in) const;
   Checked<TaskAnnouncement> from_idl(const msg::TaskAnnouncement& in) const;
@@ -44,7 +44,8 @@ class Converter {
   Checked<BeliefUpdate> from_idl(const msg::BeliefUpdate& in) const;
   Checked<AgentStatus> from_idl(const msg::AgentStatus& in) const;
   Checked<CoordinatorStatus> from_idl(const msg::CoordinatorStatus& in) const;
-  Checked<TaskResult> from_idl(const msg::TaskResult& in) const;
+  /// Each entry checked on its own, as decisions are.
+  std::vector<Checked<TaskResult>> from_idl(const msg::ResultBatch& in) const;
 
   // Negotiation (convert_negotiation.cpp). A reply may name an out-of-team candidate on purpose
   // (scripted garbage): it goes out as an empty id and is rejected on arrival.
@@ -59,6 +60,7 @@ class Converter {
   std::optional<Rejection> check_point(const std::vector<double>& v, Vector& out) const;
   std::optional<AgentIndex> index(const std::string& id) const;
   std::string id_of(AgentIndex a) const;
+  Checked<TaskResult> result(const msg::ResultEntry& in) const;
   std::optional<Rejection> check_utilities(const std::vector<double>& u, std::size_t size) const;
   void to_idl(const std::vector<Bounds>& beliefs, const std::vector<std::uint64_t>& observations,
               std::vector<msg::PeerBelief>& out) const;

@@ -166,7 +166,7 @@ void CoordinatorNode::after_inputs() {
   }
   if (!out_.assignments.empty())
     port_.publish(out_.assignments);  // every decision of a burst in one sample
-  for (const auto& r : out_.results) port_.publish(r);
+  if (!out_.results.empty()) port_.publish(out_.results);  // a burst's results in one sample
   for (AgentIndex a : out_.diverged) {
     log_.warn(
         "{}'s published beliefs differ from what the ledger's results teach: its own beliefs "

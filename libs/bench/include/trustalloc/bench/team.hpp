@@ -1,7 +1,7 @@
 #pragma once
 /// What the team benchmarks (`bench e2e`, `bench scale`) share: a scenario written for the run,
 /// the team started as child processes on a private domain, and the bench's own participant,
-/// which joins the team as its task source and watches assignments and outcomes.
+/// which joins the team as its task source and watches assignments and results.
 
 #include "trustalloc/launch/process.hpp"
 
@@ -39,7 +39,8 @@ std::string write_bench_scenario(const std::filesystem::path& dir, const std::st
 std::string write_bench_scenario(const std::filesystem::path& dir, const std::string& name,
                                  int agents, int tasks, int in_flight);
 
-/// Assignments and outcomes as the bench's own participant heard them.
+/// Assignments and results (tasks done, as the ledger recorded them) as the bench's own
+/// participant heard them.
 struct Observer {
   std::mutex mutex;
   std::condition_variable cv;

@@ -132,7 +132,9 @@ class Bus {
   bool publish(const negotiation::Call& m);        ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Reply& m);       ///< @copydoc publish(const TaskRequest&)
   bool publish(const negotiation::Transcript& m);  ///< @copydoc publish(const TaskRequest&)
-  bool publish(const TaskResult& m);               ///< @copydoc publish(const TaskRequest&)
+  /// Results in the ledger's order, one sample per 64 (a burst's in one).
+  bool publish(const std::vector<TaskResult>& batch);
+  bool publish(const TaskResult& m);  ///< one result, one sample
   /// Decisions that all go to agent `assignee`, on Topic::DirectAssignments: only that agent's
   /// reader (partition "to.<id>") receives them. Its writer is created on first use.
   bool publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch);

@@ -71,7 +71,7 @@ inline constexpr TopicInfo kTopics[] = {
      Publisher::Agent, Partition::Agent},
     {Topic::NegotiationTranscripts, "trustalloc/negotiation_transcripts", "NegotiationTranscript",
      "", Publisher::Coordinator, Partition::Shared},
-    {Topic::Results, "trustalloc/results", "TaskResult", "task_id", Publisher::Coordinator,
+    {Topic::Results, "trustalloc/results", "ResultBatch", "", Publisher::Coordinator,
      Partition::Shared},
     {Topic::DirectAssignments, "trustalloc/direct_assignments", "AssignmentBatch", "",
      Publisher::Coordinator, Partition::Direct},

@@ -38,7 +38,7 @@ class CoordinatorPort {
   virtual void publish(const negotiation::Call& call) = 0;  ///< to its parties
   virtual void publish(const negotiation::Transcript& transcript) = 0;
   virtual void publish(const std::vector<Assignment>& decisions) = 0;  ///< a burst's, to the team
-  virtual void publish(const TaskResult& result) = 0;
+  virtual void publish(const std::vector<TaskResult>& results) = 0;    ///< a burst's, in order
   virtual void publish(const CoordinatorStatus& status) = 0;
   /// Says the process is alive to every reader of its decisions (over DDS: the MANUAL_BY_TOPIC
   /// writers' 1 s lease); called at least every 0.25 s.

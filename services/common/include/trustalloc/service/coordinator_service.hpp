@@ -25,7 +25,7 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   /// every teammate's copy), then all of them on the broadcast, one sample, for the tools and
   /// the agents without direct delivery (docs/architecture.md, "Who reads what").
   void publish(const std::vector<Assignment>& decisions) override;
-  void publish(const TaskResult& result) override { bus_.publish(result); }
+  void publish(const std::vector<TaskResult>& results) override { bus_.publish(results); }
   void publish(const CoordinatorStatus& status) override { bus_.publish(status); }
   void assert_liveliness() override { bus_.assert_liveliness(); }
   /// The agents' readers of their own decisions: one per agent in its own partition with direct
