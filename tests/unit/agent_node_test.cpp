@@ -227,6 +227,43 @@ TEST_F(AgentNodeTest, SendsEveryBeliefToALateReaderAndWhenTheCoordinatorAsks) {
   EXPECT_TRUE(port.beliefs[3].full);
 }
 
+// A pipelined team (8 in flight, views may lag 8 outcomes): a belief delta goes at once after a
+// quiet spell, then waits until a quarter of the staleness is learned (2) or 5 ms have passed,
+// when the tick sends it with everything learned meanwhile.
+TEST_F(AgentNodeTest, APipelinedTeamsDeltaWaitsForAQuarterOfTheStalenessOrFiveMs) {
+  scenario.team.max_in_flight = 8;
+  scenario.team.staleness = 8;
+  double clock = 0.0;
+  node::AgentOptions o;
+  o.clock = [&] { return clock; };
+  auto n = make(o);
+  introduce(*n);
+  ASSERT_EQ(port.beliefs.size(), 1u);
+  const auto learn = [&](std::uint64_t task, double now) {
+    clock = now;
+    n->on_result({decision(task, rover, task), true});
+    n->after_inputs();
+    n->publish_state();
+  };
+  learn(1, 1.000);
+  EXPECT_EQ(port.beliefs.size(), 2u) << "the first after a quiet spell";
+  learn(2, 1.001);
+  EXPECT_EQ(port.beliefs.size(), 2u) << "held";
+  EXPECT_NEAR(n->next_beliefs_in(1.001), 0.004, 1e-9);
+  learn(3, 1.002);
+  ASSERT_EQ(port.beliefs.size(), 3u) << "two learned: a quarter of the staleness";
+  EXPECT_EQ(port.beliefs.back().version, 3u);
+  learn(4, 1.003);
+  clock = 1.006;
+  n->tick(1.006);
+  EXPECT_EQ(port.beliefs.size(), 3u) << "4 ms after the last";
+  clock = 1.0071;
+  n->tick(1.0071);
+  ASSERT_EQ(port.beliefs.size(), 4u) << "5 ms after";
+  EXPECT_EQ(port.beliefs.back().version, 4u);
+  EXPECT_FALSE(port.beliefs.back().full);
+}
+
 TEST_F(AgentNodeTest, APersonsAnswerForATaskReallocatedMeanwhileIsNotReported) {
   node::AgentOptions options;
   std::vector<Assignment> handed;

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 
 using namespace trustalloc;
 
@@ -96,7 +97,7 @@ struct CoordinatorNodeTest : ::testing::Test {
 TEST_F(CoordinatorNodeTest, DecidesNothingBeforeTheTeamHasAssembledThenWhatCameEarly) {
   auto n = make(options());
   n->on_task(task(1), 0.1);
-  n->after_inputs();
+  n->after_inputs(0.1);
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a)
     n->on_beliefs(full_update(n->coordination().beliefs()[a]), 0.2);
   n->tick(0.3);
@@ -136,7 +137,7 @@ TEST_F(CoordinatorNodeTest, SavesTheLedgerBeforeADecisionGoesOut) {
     checked = true;
   };
   n->on_task(task(1), 0.5);
-  n->after_inputs();
+  n->after_inputs(0.5);
   EXPECT_TRUE(checked);
 }
 
@@ -149,7 +150,7 @@ TEST_F(CoordinatorNodeTest,
     auto n = make(o);
     assemble(*n, 0.0);
     n->on_task(task(1), 0.5);
-    n->after_inputs();
+    n->after_inputs(0.5);
     ASSERT_EQ(port.decisions.size(), 1u);
     first = port.decisions[0];
   }
@@ -214,14 +215,64 @@ TEST_F(CoordinatorNodeTest, PublishesTheResultsOfABurstTogether) {
   auto n = make(options());
   assemble(*n, 0.0);
   for (std::uint64_t id = 1; id <= 3; ++id) n->on_task(task(id), 0.1);
-  n->after_inputs();
+  n->after_inputs(0.1);
   ASSERT_EQ(port.decisions.size(), 3u);
   for (const auto& d : port.decisions) n->on_outcome({d.task_id, d.assignee, true}, 0.2);
-  n->after_inputs();
+  n->after_inputs(0.2);
   EXPECT_EQ(port.result_samples, 1);
   ASSERT_EQ(port.results.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k)
     EXPECT_EQ(port.results[k].decision.task_id, port.decisions[k].task_id);
+}
+
+// A pipelined team (8 in flight, views may lag 8 outcomes): the first result after a quiet spell
+// goes at once; the next wait until a quarter of the staleness is held (2) or 5 ms have passed
+// since the last sample, when the tick sends them.
+TEST_F(CoordinatorNodeTest, APipelinedTeamsResultsWaitForAQuarterOfTheStalenessOrFiveMs) {
+  scenario.team.max_in_flight = 8;
+  scenario.team.staleness = 8;
+  scenario.tasks_per_run = 8;
+  auto n = make(options());
+  assemble(*n, 0.0);
+  for (std::uint64_t id = 1; id <= 8; ++id) n->on_task(task(id), 0.1);
+  n->after_inputs(0.1);
+  ASSERT_EQ(port.decisions.size(), 8u);
+  const auto outcome = [&](std::size_t k, double now) {
+    n->on_outcome({port.decisions[k].task_id, port.decisions[k].assignee, true}, now);
+    n->after_inputs(now);
+  };
+  outcome(0, 1.000);
+  EXPECT_EQ(port.result_samples, 1) << "the first after a quiet spell";
+  outcome(1, 1.001);
+  EXPECT_EQ(port.result_samples, 1) << "held";
+  EXPECT_NEAR(n->next_results_in(1.001), 0.004, 1e-9);
+  outcome(2, 1.002);
+  EXPECT_EQ(port.result_samples, 2) << "two held: a quarter of the staleness";
+  EXPECT_EQ(port.results.size(), 3u);
+  outcome(3, 1.003);
+  n->tick(1.006);
+  EXPECT_EQ(port.result_samples, 2) << "4 ms after the last sample";
+  n->tick(1.0071);
+  EXPECT_EQ(port.result_samples, 3) << "5 ms after";
+  ASSERT_EQ(port.results.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_EQ(port.results[k].decision.task_id, port.decisions[k].task_id);
+  EXPECT_EQ(n->next_results_in(1.1), std::numeric_limits<double>::infinity());
+}
+
+// Lockstep: the next assignee waits for the results, so each goes at once.
+TEST_F(CoordinatorNodeTest, ALockstepTeamsResultsGoAtOnce) {
+  auto n = make(options());
+  assemble(*n, 0.0);
+  for (int k = 0; k < 2; ++k) {
+    n->on_task(task(k + 1), 0.1 + k * 0.001);
+    n->after_inputs(0.1 + k * 0.001);
+    ASSERT_EQ(port.decisions.size(), static_cast<std::size_t>(k + 1));
+    n->on_outcome({port.decisions[k].task_id, port.decisions[k].assignee, true},
+                  0.1005 + k * 0.001);
+    n->after_inputs(0.1005 + k * 0.001);
+    EXPECT_EQ(port.result_samples, k + 1);
+  }
 }
 
 TEST_F(CoordinatorNodeTest, PublishesItsStatusWhenProgressChangesAndOnlyThen) {

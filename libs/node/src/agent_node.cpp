@@ -10,6 +10,22 @@
 #include <stdexcept>
 
 namespace trustalloc::node {
+namespace {
+
+// When a belief delta goes out: with a replicating coordinator at most every belief_period (no
+// decision waits for it; it is checked against the replica); in a pipelined team held a few ms
+// or a few outcomes (pipelined_pacing); otherwise at once. Pacing needs the clock.
+Pacing belief_pacing(const Scenario& scenario, const AgentOptions& options) {
+  if (!options.clock) return {};
+  if (replicates_beliefs(scenario)) {
+    Pacing p;
+    p.period = std::max(0.0, options.belief_period);
+    return p;
+  }
+  return pipelined_pacing(scenario, options.pipelined_belief_period);
+}
+
+}  // namespace
 
 AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t incarnation,
                      AgentPort& port, spdlog::logger& log, AgentOptions options)
@@ -20,8 +36,7 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       log_(log),
       options_(std::move(options)),
       agent_(scenario, self),
-      coalesce_beliefs_(replicates_beliefs(scenario) && options_.clock &&
-                        options_.belief_period > 0) {
+      belief_pacing_(belief_pacing(scenario, options_)) {
   if (scenario.time && options_.execute && (options_.time_scale <= 0 || !options_.clock)) {
     throw std::invalid_argument(
         "a person in the loop over a shift works in scaled real time: give the agent a time "
@@ -303,7 +318,8 @@ void AgentNode::tick(double now) {
     introduced_ = true;
     port_.publish(agent_.take_belief_update(true));
     beliefs_full_ = false;
-    last_beliefs_ = now;
+    belief_pacing_.sent(now);
+    beliefs_sent_at_ = agent_.outcomes_processed();
     if (!to_republish_.empty() || !resumed_.to_execute.empty()) {
       // A restart: what the previous incarnation may not have said, then the tasks it held.
       outcomes_.insert(outcomes_.end(), to_republish_.begin(), to_republish_.end());
@@ -349,16 +365,16 @@ void AgentNode::after_inputs() {
 }
 
 void AgentNode::publish_state() {
-  // Beliefs once introduced (the introduction carries all of them first); with a replicating
-  // coordinator a delta waits out belief_period (the tick sends it), and takes in what changes
-  // meanwhile.
+  // Beliefs once introduced (the introduction carries all of them first); a held delta
+  // (belief_pacing_) takes in what changes meanwhile, and the tick sends it when due.
   if (beliefs_dirty_ && introduced_) {
-    const double now = coalesce_beliefs_ ? options_.clock() : 0.0;
-    if (beliefs_full_ || !coalesce_beliefs_ || awaited_ ||
-        now - last_beliefs_ >= options_.belief_period) {
+    const double now = belief_pacing_.period > 0 ? options_.clock() : 0.0;
+    const std::uint64_t learned = agent_.outcomes_processed() - beliefs_sent_at_;
+    if (beliefs_full_ || awaited_ || belief_pacing_.due(now, learned)) {
       port_.publish(agent_.take_belief_update(beliefs_full_));
       beliefs_full_ = beliefs_dirty_ = false;
-      last_beliefs_ = now;
+      belief_pacing_.sent(now);
+      beliefs_sent_at_ = agent_.outcomes_processed();
     }
   }
   if (status_dirty_) publish_status();
@@ -366,10 +382,10 @@ void AgentNode::publish_state() {
 }
 
 double AgentNode::next_beliefs_in(double now) const {
-  if (!coalesce_beliefs_ || !beliefs_dirty_ || !introduced_)
+  if (belief_pacing_.period <= 0 || !beliefs_dirty_ || !introduced_)
     return std::numeric_limits<double>::infinity();
   if (awaited_) return 0.0;
-  return std::max(0.0, last_beliefs_ + options_.belief_period - now);
+  return belief_pacing_.next_in(now);
 }
 
 AgentStatus AgentNode::current_status() const {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 namespace trustalloc::node {
 
@@ -35,7 +36,8 @@ CoordinatorNode::CoordinatorNode(const Scenario& scenario, CoordinatorPort& port
       heard_(scenario.agents.size(), false),
       started_(options_.standby),  // a standby decides nothing: it records tasks as they come
       start_(now),
-      last_waiting_(now) {
+      last_waiting_(now),
+      results_pacing_(pipelined_pacing(scenario, options_.results_period)) {
   if (options_.virtual_time) coordination_.run_in_virtual_time();
   if (!saved_.empty()) {
     Coordination::Output none;  // a standby's restore publishes nothing
@@ -145,7 +147,7 @@ void CoordinatorNode::on_rejected(Rejection r, const std::string& topic, const s
   log_.warn("dropped a sample on {} from {}: {}", topic, sender, rejection_key(r));
 }
 
-void CoordinatorNode::after_inputs() {
+void CoordinatorNode::after_inputs(double now) {
   // Saved first: a coordinator killed after the publish restarts with what it told the team.
   const auto changed = coordination_.take_changed();
   if (db_) db_->save(coordination_.records(changed));
@@ -166,7 +168,8 @@ void CoordinatorNode::after_inputs() {
   }
   if (!out_.assignments.empty())
     port_.publish(out_.assignments);  // every decision of a burst in one sample
-  if (!out_.results.empty()) port_.publish(out_.results);  // a burst's results in one sample
+  held_results_.insert(held_results_.end(), out_.results.begin(), out_.results.end());
+  publish_results(now, false);
   for (AgentIndex a : out_.diverged) {
     log_.warn(
         "{}'s published beliefs differ from what the ledger's results teach: its own beliefs "
@@ -239,7 +242,7 @@ void CoordinatorNode::tick(double now) {
             "{} decisions in force published again",
             now - start_, coordination_.unfinished(), out_.assignments.size());
         start_deciding(now);
-        after_inputs();
+        after_inputs(now);
       }
     } else if (primary_lost_at_ &&
                now - *primary_lost_at_ >= options_.take_over_margin * options_.liveliness_scale) {
@@ -249,15 +252,29 @@ void CoordinatorNode::tick(double now) {
           "took over as the active coordinator {:.3f} s after the primary was lost: {} tasks "
           "unfinished, {} decisions in force published again",
           now - *primary_lost_at_, coordination_.unfinished(), out_.assignments.size());
-      after_inputs();
+      after_inputs(now);
     }
     return;  // a standby publishes nothing, not even its status
   }
   if (!started_) assemble(now);
   coordination_.on_tick(now, out_);
-  after_inputs();
+  after_inputs(now);
   maybe_summarise(now);
   maybe_publish_status(now);
+}
+
+// A burst's results in one sample; a pipelined team's wait (results_pacing_) so that a sample
+// carries several: every agent reads them. Held ones go by the tick at the latest.
+void CoordinatorNode::publish_results(double now, bool force) {
+  if (held_results_.empty() || !(force || results_pacing_.due(now, held_results_.size()))) return;
+  port_.publish(held_results_);
+  held_results_.clear();
+  results_pacing_.sent(now);
+}
+
+double CoordinatorNode::next_results_in(double now) const {
+  return held_results_.empty() ? std::numeric_limits<double>::infinity()
+                               : results_pacing_.next_in(now);
 }
 
 bool CoordinatorNode::timing() const {
@@ -270,6 +287,7 @@ void CoordinatorNode::maybe_summarise(double now) {
   const bool done = coordination_.counters().tasks_completed >= expected;
   if (done && finished_at_ == 0) finished_at_ = now;
   if (!done || summary_written_) return;
+  publish_results(now, true);  // the last ones are every agent's before its last beliefs
   // Give the agents a moment to report their last beliefs and status before summarising.
   std::uint64_t executed = coordination_.counters().missed;  // (a missed task is never executed)
   for (const auto& r : reports_) executed += r.status ? r.status->executed : 0;

@@ -1,5 +1,6 @@
 #include "trustalloc/service/coordinator_service.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace trustalloc::service {
@@ -106,14 +107,16 @@ void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node
     loop.post([&node, agent] { node.on_agent_back(agent, monotonic_seconds()); });
   });
   // 20 ms while something is timed (a negotiation round's deadline); an idle coordinator of a
-  // big team woke 50 times a second for nothing.
+  // big team woke 50 times a second for nothing. Held results are due sooner.
   EventLoop::Hooks hooks;
   const auto period = [&] {
-    hooks.tick_period = std::chrono::milliseconds(node.timing() ? 20 : 250);
+    const double due =
+        std::min(node.timing() ? 0.020 : 0.250, node.next_results_in(monotonic_seconds()));
+    hooks.tick_period = std::chrono::milliseconds(std::max(1, static_cast<int>(due * 1000)));
   };
   hooks.tick_period = std::chrono::milliseconds(20);
   hooks.after_jobs = [&] {
-    node.after_inputs();  // every decision of a burst of inputs in one sample
+    node.after_inputs(monotonic_seconds());  // every decision of a burst of inputs in one sample
     period();
   };
   hooks.tick = [&] {

@@ -15,6 +15,7 @@
 #include "trustalloc/core/agent_logic.hpp"
 #include "trustalloc/core/agent_work.hpp"
 #include "trustalloc/core/messages.hpp"
+#include "trustalloc/core/pacing.hpp"
 #include "trustalloc/core/scenario.hpp"
 
 #include <spdlog/logger.h>
@@ -72,6 +73,9 @@ struct AgentOptions {
   /// most this often (seconds). No decision waits for it; it checks the coordinator's replica.
   /// Every belief, when asked for, goes at once. Needs `clock`.
   double belief_period = 0.2;
+  /// A pipelined team (pipelined_pacing): a delta waits up to this long (seconds) or a quarter
+  /// of the staleness in outcomes learned. Needs `clock`.
+  double pipelined_belief_period = 0.005;
   /// Seconds on a steady clock: when a task reached the agent (the shift's clock starts at the
   /// first, from its arrival).
   std::function<double()> clock;
@@ -117,8 +121,8 @@ class AgentNode {
   /// With time: seconds from `now` until the queue's next start or finish (infinity: nothing
   /// to do). The service ticks by then.
   double next_work_in(double now) const;
-  /// Seconds from `now` until a belief delta held back by belief_period is due (infinity:
-  /// none). The service ticks by then.
+  /// Seconds from `now` until a belief delta held back (belief_period, or a pipelined team's
+  /// pacing) is due (infinity: none). The service ticks by then.
   double next_beliefs_in(double now) const;
   void after_inputs();   ///< saves the burst (one transaction), then publishes its outcomes
   void publish_state();  ///< beliefs (what changed, or all when asked) and status, if changed
@@ -155,9 +159,9 @@ class AgentNode {
   std::unordered_map<std::string, std::uint64_t> coordinators_;  // id → incarnation
   bool introduced_ = false;
   bool beliefs_dirty_ = false, status_dirty_ = false, beliefs_full_ = false;
-  bool coalesce_beliefs_;       // options_.belief_period applies
-  bool awaited_ = false;        // ... unless the coordinator waits for our beliefs
-  double last_beliefs_ = -1e9;  // when the last belief update went out
+  Pacing belief_pacing_;               // when a delta goes: belief_period, pipelined, or at once
+  bool awaited_ = false;               // ... at once when the coordinator waits for our beliefs
+  std::uint64_t beliefs_sent_at_ = 0;  // outcomes processed when the last update went out
   double started_ = -1.0, last_status_ = -1e9, last_waiting_ = -1.0;
   std::optional<AgentStatus> published_status_;  // the last one published
   // With time: the simulated agent's work with a person's estimate of their own fatigue (the

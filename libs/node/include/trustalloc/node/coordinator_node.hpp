@@ -9,10 +9,11 @@
 /// Usage (inputs on one thread):
 ///   node::CoordinatorNode node(scenario, port, log, options);
 ///   node.on_beliefs(update, now);  node.on_task(request, now);
-///   node.after_inputs();           // saved, then published
+///   node.after_inputs(now);        // saved, then published
 ///   node.tick(now);                // assembly, take-over, liveliness, status, summary
 
 #include "trustalloc/core/coordination.hpp"
+#include "trustalloc/core/pacing.hpp"
 #include "trustalloc/report/team_summary.hpp"
 
 #include <spdlog/logger.h>
@@ -72,6 +73,9 @@ struct CoordinatorOptions {
   /// A scenario with time run in virtual time (Coordination::run_in_virtual_time): the clock
   /// goes out in the status as soon as it moves.
   bool virtual_time = false;
+  /// A pipelined team's results wait up to this long (seconds) or a quarter of the staleness
+  /// to go out together (pipelined_pacing); every other team's go at once.
+  double results_period = 0.005;
 };
 
 class CoordinatorNode {
@@ -106,7 +110,11 @@ class CoordinatorNode {
 
   // The event loop's hooks.
   void tick(double now);
-  void after_inputs();  ///< saves what changed, then publishes what the burst decided
+  /// Saves what changed, then publishes what the burst decided (`now`: monotonic seconds).
+  void after_inputs(double now);
+  /// Seconds from `now` until held results are due (infinity: none held). The service ticks by
+  /// then.
+  double next_results_in(double now) const;
 
   const Coordination& coordination() const { return coordination_; }
   bool started() const { return started_; }  ///< deciding (the team assembled)
@@ -127,6 +135,7 @@ class CoordinatorNode {
   std::vector<AgentIndex> beliefs_wanted() const;
   void maybe_publish_status(double now);
   bool all_heard() const;
+  void publish_results(double now, bool force);
 
   const Scenario& scenario_;
   CoordinatorPort& port_;
@@ -145,6 +154,8 @@ class CoordinatorNode {
   std::optional<double> primary_lost_at_, took_over_at_;
   double last_status_ = 0, finished_at_ = 0, last_assert_ = -1e9, last_waiting_;
   double published_clock_ = -1;  // virtual time: the clock of the last status
+  Pacing results_pacing_;
+  std::vector<TaskResult> held_results_;  // to publish together (results_pacing_)
   bool summary_written_ = false;
   std::tuple<std::uint64_t, std::uint64_t, bool, std::vector<AgentIndex>, std::vector<AgentIndex>>
       last_progress_;
