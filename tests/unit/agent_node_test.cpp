@@ -264,6 +264,36 @@ TEST_F(AgentNodeTest, APipelinedTeamsDeltaWaitsForAQuarterOfTheStalenessOrFiveMs
   EXPECT_FALSE(port.beliefs.back().full);
 }
 
+// A pipelined team: its outcomes go at once after a quiet spell, then wait up to 2 ms (or a
+// quarter of the staleness) to go in one sample.
+TEST_F(AgentNodeTest, APipelinedTeamsOutcomesWaitUpToTwoMsToGoTogether) {
+  scenario.team.max_in_flight = 8;
+  scenario.team.staleness = 8;
+  double clock = 0.0;
+  node::AgentOptions o;
+  o.clock = [&] { return clock; };
+  auto n = make(o);
+  introduce(*n);
+  const auto execute = [&](std::uint64_t task, double now) {
+    clock = now;
+    n->on_direct_assignment(decision(task, arm, task));
+    n->after_inputs();
+  };
+  execute(1, 1.0000);
+  EXPECT_EQ(port.published_tasks(), std::vector<std::uint64_t>{1}) << "after a quiet spell";
+  execute(2, 1.0005);
+  EXPECT_EQ(port.outcomes.size(), 1u) << "held";
+  EXPECT_NEAR(n->next_outcomes_in(1.0005), 0.0015, 1e-9);
+  execute(3, 1.0010);
+  EXPECT_EQ(port.outcomes.size(), 2u) << "two held: a quarter of the staleness";
+  execute(4, 1.0015);
+  clock = 1.0030;
+  n->tick(1.0030);
+  ASSERT_EQ(port.outcomes.size(), 3u) << "2 ms after the last sample, by the tick";
+  EXPECT_EQ(port.published_tasks(), (std::vector<std::uint64_t>{1, 2, 3, 4}));
+  EXPECT_EQ(n->next_outcomes_in(1.1), std::numeric_limits<double>::infinity());
+}
+
 TEST_F(AgentNodeTest, APersonsAnswerForATaskReallocatedMeanwhileIsNotReported) {
   node::AgentOptions options;
   std::vector<Assignment> handed;

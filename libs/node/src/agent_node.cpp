@@ -36,7 +36,10 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       log_(log),
       options_(std::move(options)),
       agent_(scenario, self),
-      belief_pacing_(belief_pacing(scenario, options_)) {
+      belief_pacing_(belief_pacing(scenario, options_)),
+      outcome_pacing_(options_.clock
+                          ? pipelined_pacing(scenario, options_.pipelined_outcome_period)
+                          : Pacing{}) {
   if (scenario.time && options_.execute && (options_.time_scale <= 0 || !options_.clock)) {
     throw std::invalid_argument(
         "a person in the loop over a shift works in scaled real time: give the agent a time "
@@ -342,6 +345,7 @@ void AgentNode::tick(double now) {
     }
   }
   if (next_beliefs_in(now) <= 0) publish_state();  // a delta held back by belief_period
+  publish_outcomes();                               // held ones, when due
 }
 
 void AgentNode::after_inputs() {
@@ -353,8 +357,15 @@ void AgentNode::after_inputs() {
     accepted_.clear();
     learned_.clear();
   }
+  publish_outcomes();
+}
+
+void AgentNode::publish_outcomes() {
   if (outcomes_.empty()) return;
+  const double now = outcome_pacing_.period > 0 ? options_.clock() : 0.0;
+  if (!outcome_pacing_.due(now, outcomes_.size())) return;  // held: the tick sends them
   port_.publish(outcomes_);
+  outcome_pacing_.sent(now);
   outcomes_published_ += outcomes_.size();
   if (db_) {
     std::vector<std::uint64_t> ids;
@@ -362,6 +373,12 @@ void AgentNode::after_inputs() {
     db_->mark_published(ids);
   }
   outcomes_.clear();
+}
+
+double AgentNode::next_outcomes_in(double now) const {
+  if (outcomes_.empty() || outcome_pacing_.period <= 0)
+    return std::numeric_limits<double>::infinity();
+  return outcome_pacing_.next_in(now);
 }
 
 void AgentNode::publish_state() {

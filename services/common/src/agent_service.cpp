@@ -50,12 +50,14 @@ void run_loop(EventLoop& loop, node::AgentNode& node) {
   EventLoop::Hooks hooks;
   // Until introduced the tick watches the assembly; then it times the status, so it comes once a
   // status period (an idle agent of a big team wakes for little else), or sooner when a task of
-  // its queue starts or finishes (a scenario with time) or a belief delta is due.
+  // its queue starts or finishes (a scenario with time) or a held belief delta or outcomes are
+  // due.
   const auto period = [&] {
     if (!node.introduced()) return;
     const double now = monotonic_seconds();
     const double s =
-        std::min({node.status_period(), node.next_work_in(now), node.next_beliefs_in(now)});
+        std::min({node.status_period(), node.next_work_in(now), node.next_beliefs_in(now),
+                  node.next_outcomes_in(now)});
     hooks.tick_period = std::chrono::milliseconds(std::max(1, static_cast<int>(s * 1000)));
   };
   hooks.tick = [&] {

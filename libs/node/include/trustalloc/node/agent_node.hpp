@@ -76,6 +76,9 @@ struct AgentOptions {
   /// A pipelined team (pipelined_pacing): a delta waits up to this long (seconds) or a quarter
   /// of the staleness in outcomes learned. Needs `clock`.
   double pipelined_belief_period = 0.005;
+  /// A pipelined team: its outcomes wait up to this long (seconds) or a quarter of the
+  /// staleness, to go in one sample (each held one keeps a slot of max_in_flight). Needs `clock`.
+  double pipelined_outcome_period = 0.002;
   /// Seconds on a steady clock: when a task reached the agent (the shift's clock starts at the
   /// first, from its arrival).
   std::function<double()> clock;
@@ -124,6 +127,9 @@ class AgentNode {
   /// Seconds from `now` until a belief delta held back (belief_period, or a pipelined team's
   /// pacing) is due (infinity: none). The service ticks by then.
   double next_beliefs_in(double now) const;
+  /// Seconds from `now` until held outcomes (a pipelined team's pacing) are due (infinity:
+  /// none). The service ticks by then.
+  double next_outcomes_in(double now) const;
   void after_inputs();   ///< saves the burst (one transaction), then publishes its outcomes
   void publish_state();  ///< beliefs (what changed, or all when asked) and status, if changed
 
@@ -141,6 +147,7 @@ class AgentNode {
   void journal(AgentLogic::Output& o);
   AgentStatus current_status() const;
   void publish_status();
+  void publish_outcomes();  // what is held, when due (outcome_pacing_)
 
   const Scenario& scenario_;
   const AgentIndex self_;
@@ -162,6 +169,7 @@ class AgentNode {
   Pacing belief_pacing_;               // when a delta goes: belief_period, pipelined, or at once
   bool awaited_ = false;               // ... at once when the coordinator waits for our beliefs
   std::uint64_t beliefs_sent_at_ = 0;  // outcomes processed when the last update went out
+  Pacing outcome_pacing_;              // when held outcomes go: pipelined, or at once
   double started_ = -1.0, last_status_ = -1e9, last_waiting_ = -1.0;
   std::optional<AgentStatus> published_status_;  // the last one published
   // With time: the simulated agent's work with a person's estimate of their own fatigue (the
