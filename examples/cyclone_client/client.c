@@ -1,11 +1,14 @@
 /* A task source and observer of a trustalloc team, written against Eclipse Cyclone DDS.
  *
- * It submits tasks on trustalloc/task_requests, follows trustalloc/results until every one of
- * its tasks has a final state, and prints the coordinator's progress from
+ * It learns the team from trustalloc/team (the number of dimensions, the members, the declared
+ * sources), submits tasks on trustalloc/task_requests, follows trustalloc/results until every
+ * one of its tasks has a final state, and prints the coordinator's progress from
  * trustalloc/coordinator_status. Everything it relies on is in docs/interop.md: topic and type
  * names, the QoS a reader or writer must use, and what the coordinator rejects.
  *
- *   trustalloc-client -d DOMAIN -s SOURCE -n TASKS -k DIMENSIONS [-f FIRST_ID] [-t SECONDS]
+ *   trustalloc-client -d DOMAIN [-s SOURCE] [-n TASKS] [-k DIMENSIONS] [-f FIRST_ID] [-t SECONDS]
+ *
+ * -k overrides the team's number of dimensions (a wrong one is rejected by the coordinator).
  *
  * Exit status: 0 when every task submitted has a result, 1 on a timeout, 2 on bad arguments or a
  * DDS error. */
@@ -54,6 +57,42 @@ static dds_entity_t coordinator_reader(dds_entity_t participant, const dds_topic
   return reader;
 }
 
+/* The team's description (SHARED, transient local: any reader gets the last one), waited for
+ * until `deadline`; prints what it says. Returns its number of dimensions, 0 when none came. */
+static long learn_team(dds_entity_t participant, const char *source, dds_time_t deadline) {
+  dds_entity_t topic = check(
+      dds_create_topic(participant, &trustalloc_msg_TeamDescription_desc, "trustalloc/team", NULL,
+                       NULL),
+      "trustalloc/team");
+  dds_qos_t *qos = team_qos(DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_entity_t reader = check(dds_create_reader(participant, topic, qos, NULL), "team reader");
+  dds_delete_qos(qos);
+  long dimensions = 0;
+  while (dimensions == 0 && dds_time() < deadline) {
+    void *samples[1] = {NULL};
+    dds_sample_info_t info[1];
+    if (dds_take(reader, samples, info, 1, 1) == 1) {
+      const trustalloc_msg_TeamDescription *t = samples[0];
+      if (info[0].valid_data) {
+        dimensions = (long)t->dimensions;
+        int declared = 0;
+        for (uint32_t i = 0; i < t->task_sources._length; ++i)
+          declared |= strcmp(t->task_sources._buffer[i], source) == 0;
+        printf("team of %s (protocol %u): %ld dimensions, %u agents, %s %s declared\n",
+               t->coordinator_id, t->protocol_version, dimensions, t->agents._length, source,
+               declared ? "is" : "is NOT");
+        for (uint32_t i = 0; i < t->agents._length; ++i)
+          printf("  %s (%s)\n", t->agents._buffer[i].agent_id, t->agents._buffer[i].kind);
+      }
+      dds_return_loan(reader, samples, 1);
+    } else {
+      dds_sleepfor(DDS_MSECS(20));
+    }
+  }
+  dds_delete(reader);
+  return dimensions;
+}
+
 /* Requirements in [0, 1]^k, the same for the same task id. */
 static void requirements_of(uint64_t id, uint32_t k, double *out) {
   uint64_t x = id * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -84,13 +123,21 @@ int main(int argc, char **argv) {
         return 2;
     }
   }
-  if (tasks < 1 || tasks > MAX_TASKS || dimensions < 1 || dimensions > 64 || strlen(source) > 64) {
-    fprintf(stderr, "trustalloc-client: need 1..%d tasks, 1..64 dimensions, a source id of at "
+  if (tasks < 1 || tasks > MAX_TASKS || dimensions < 0 || dimensions > 64 || strlen(source) > 64) {
+    fprintf(stderr, "trustalloc-client: need 1..%d tasks, at most 64 dimensions, a source id of at "
                     "most 64 characters\n", MAX_TASKS);
     return 2;
   }
 
   dds_entity_t participant = check(dds_create_participant(domain, NULL, NULL), "participant");
+  const dds_time_t deadline = dds_time() + DDS_SECS(seconds);
+  const long described = learn_team(participant, source, deadline);
+  if (dimensions == 0) dimensions = described;
+  if (dimensions == 0) {
+    fprintf(stderr, "trustalloc-client: no team described on domain %u\n", (unsigned)domain);
+    dds_delete(participant);
+    return 1;
+  }
   dds_entity_t results =
       coordinator_reader(participant, &trustalloc_msg_ResultBatch_desc, "trustalloc/results");
   dds_entity_t status = coordinator_reader(participant, &trustalloc_msg_CoordinatorStatus_desc,
@@ -107,7 +154,6 @@ int main(int argc, char **argv) {
 
   /* Submit once the coordinator's reader has matched: then nothing depends on how much history
    * this writer keeps for late joiners. */
-  const dds_time_t deadline = dds_time() + DDS_SECS(seconds);
   dds_publication_matched_status_t matched = {0};
   while (matched.current_count == 0 && dds_time() < deadline) {
     dds_get_publication_matched_status(requests, &matched);

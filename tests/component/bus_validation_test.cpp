@@ -53,6 +53,11 @@ template <> struct Idl<AgentStatus> { using Msg = msg::AgentStatus; using PubSub
 template <> struct Idl<negotiation::Reply> { using Msg = msg::NegotiationReply; using PubSub = msg::NegotiationReplyPubSubType; };
 template <> struct Idl<negotiation::Call> { using Msg = msg::NegotiationCall; using PubSub = msg::NegotiationCallPubSubType; };
 template <> struct Idl<TaskResult> { using Msg = msg::ResultBatch; using PubSub = msg::ResultBatchPubSubType; };
+struct TeamTopic {};  // the team's description: no core type, written from the scenario
+template <> struct Idl<TeamTopic> { using Msg = msg::TeamDescription; using PubSub = msg::TeamDescriptionPubSubType; };
+}  // namespace
+template <> struct BusTopic<TeamTopic> { static constexpr dds::Topic topic = dds::Topic::Team; };
+namespace {
 // clang-format on
 
 /// A participant of its own with T's topic, made exactly as an outside program would: generated
@@ -791,6 +796,39 @@ TEST(BusInterop, ASharedReaderOfAnExclusiveTopicReceivesNothingAndTheWriterSaysS
   ASSERT_EQ(what.size(), 1u);
   EXPECT_NE(what[0].find("trustalloc/results"), std::string::npos) << what[0];
   EXPECT_NE(what[0].find("OWNERSHIP"), std::string::npos) << what[0];
+}
+
+// docs/interop.md: a client needs nothing but the domain id. The team's description tells it the
+// dimensions, the members, the rewards and costs and the sources; a reader with DDS's default
+// ownership (SHARED) that joins after it was written gets it.
+TEST(BusInterop, TheTeamsDescriptionTellsALateDefaultReaderWhatItNeeds) {
+  constexpr int kDomain = 217;
+  const Scenario& team = default_team();
+  dds::Bus bus(team, bus_options(kDomain, "coordinator"), {});
+  ASSERT_TRUE(bus.publish_team("coordinator"));
+  RawReader<TeamTopic> late(
+      kDomain, [](fdds::DataReaderQos& q) { q.ownership().kind = fdds::SHARED_OWNERSHIP_QOS; });
+  const auto got = late.take();
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->coordinator_id().to_string(), "coordinator");
+  EXPECT_EQ(got->protocol_version(), dds::kProtocolVersion);
+  EXPECT_EQ(got->dimensions(), static_cast<std::uint32_t>(team.dimensions));
+  EXPECT_EQ(got->tasks_expected(), static_cast<std::uint64_t>(team.tasks_per_run));
+  ASSERT_EQ(got->agents().size(), team.agents.size());
+  for (std::size_t k = 0; k < team.agents.size(); ++k) {
+    const auto& m = got->agents()[k];
+    EXPECT_EQ(m.agent_id().to_string(), team.agents[k].id);
+    EXPECT_EQ(m.kind().to_string(), to_string(team.agents[k].kind));
+    ASSERT_EQ(m.cost().weights().size(), static_cast<std::size_t>(team.dimensions));
+    for (int d = 0; d < team.dimensions; ++d)
+      EXPECT_DOUBLE_EQ(m.cost().weights()[d], team.agents[k].cost.weights[d]);
+    EXPECT_DOUBLE_EQ(m.cost().bias(), team.agents[k].cost.bias);
+  }
+  ASSERT_EQ(got->reward_success().weights().size(), static_cast<std::size_t>(team.dimensions));
+  EXPECT_DOUBLE_EQ(got->reward_success().weights()[0], team.reward.success.weights[0]);
+  EXPECT_DOUBLE_EQ(got->reward_failure().bias(), team.reward.failure.bias);
+  ASSERT_EQ(got->task_sources().size(), team.task_sources.size());
+  EXPECT_EQ(got->task_sources()[0].to_string(), team.task_sources[0]);
 }
 
 // docs/interop.md: a task source whose writer is VOLATILE or BEST_EFFORT is refused by the

@@ -33,9 +33,15 @@ TEST(CycloneClient, SubmitsEveryTaskOfATeamAndFollowsItsResults) {
   });
   const auto client = trustalloc::test::run_capturing(
       (build / "trustalloc-client").string() + " -d " + std::to_string(kDomain) +
-      " -s cyclone-client -n " + std::to_string(kTasks) + " -k 2 -t 90 2>&1");
+      " -s cyclone-client -n " + std::to_string(kTasks) +
+      " -t 90 2>&1");  // no -k: it asks the team
   const auto run = team.get();
   ASSERT_EQ(client.exit_code, 0) << client.output << "\nteam:\n" << run.output;
+  // It learned the team from trustalloc/team alone (SHARED, transient local).
+  EXPECT_NE(client.output.find("team of coordinator (protocol 2): 2 dimensions, 4 agents, "
+                               "cyclone-client is declared"),
+            std::string::npos)
+      << client.output;
   const std::string all = std::to_string(kTasks);
   EXPECT_NE(client.output.find("done: " + all + " of " + all + " results"), std::string::npos)
       << client.output;

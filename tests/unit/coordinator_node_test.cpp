@@ -42,6 +42,8 @@ struct RecordingPort : node::CoordinatorPort {
     ++result_samples;
   }
   void publish(const CoordinatorStatus& s) override { statuses.push_back(s); }
+  void publish_team(const std::string& id) override { teams.push_back(id); }
+  std::vector<std::string> teams;  // who published the team's description
   void assert_liveliness() override { ++liveliness; }
   int decision_readers() const override { return readers; }
   bool check_handshakes(double) override { return false; }
@@ -103,9 +105,11 @@ TEST_F(CoordinatorNodeTest, DecidesNothingBeforeTheTeamHasAssembledThenWhatCameE
   n->tick(0.3);
   EXPECT_FALSE(n->started()) << "beliefs heard, but no agent's reader of decisions matched yet";
   EXPECT_TRUE(port.decisions.empty());
+  EXPECT_TRUE(port.teams.empty()) << "the team's description once it decides";
   port.readers = 4;
   n->tick(0.4);
   EXPECT_TRUE(n->started());
+  EXPECT_EQ(port.teams, std::vector<std::string>{"coordinator"});
   ASSERT_EQ(port.decisions.size(), 1u);
   EXPECT_EQ(port.decisions[0].task_id, 1u);
   EXPECT_GT(port.liveliness, 0) << "liveliness is asserted from the first tick";
@@ -182,6 +186,7 @@ TEST_F(CoordinatorNodeTest, AStandbyFollowsThePrimaryAndTakesOverAMarginAfterItI
   n->tick(1.0);
   EXPECT_TRUE(port.decisions.empty()) << "a standby publishes nothing";
   EXPECT_TRUE(port.statuses.empty()) << "not even its status";
+  EXPECT_TRUE(port.teams.empty()) << "nor the team's description";
   n->on_primary_lost("primary-writer", 5.0);
   n->tick(5.1);
   EXPECT_TRUE(port.decisions.empty()) << "within the margin the agents may still hold the primary";
@@ -189,6 +194,7 @@ TEST_F(CoordinatorNodeTest, AStandbyFollowsThePrimaryAndTakesOverAMarginAfterItI
   EXPECT_EQ(n->coordination().role(), Coordination::Role::Active);
   ASSERT_EQ(port.decisions.size(), 1u);
   EXPECT_EQ(port.decisions[0].assignee, decided.assignee);
+  EXPECT_EQ(port.teams.size(), 1u) << "the team's description, now from the new active one";
   // It finishes the run and says when it took over.
   n->on_outcome({1, decided.assignee, true}, 5.4);
   n->on_task(task(2), 5.5);

@@ -107,6 +107,11 @@ struct Idl<Topic::Results> {
   using PubSub = msg::ResultBatchPubSubType;
 };
 template <>
+struct Idl<Topic::Team> {
+  using Msg = msg::TeamDescription;
+  using PubSub = msg::TeamDescriptionPubSubType;
+};
+template <>
 struct Idl<Topic::DirectAssignments> {
   using Msg = msg::AssignmentBatch;
   using PubSub = msg::AssignmentBatchPubSubType;
@@ -1059,6 +1064,9 @@ bool Bus::publish(const negotiation::Transcript& m) {
 }
 bool Bus::publish(const std::vector<TaskResult>& batch) {
   return in_parts(batch, [this](const auto& part) { return impl_->publish<Topic::Results>(part); });
+}
+bool Bus::publish_team(const std::string& coordinator_id) {
+  return impl_->publish<Topic::Team>(TeamCard{coordinator_id});
 }
 bool Bus::publish(const TaskResult& m) {
   return publish(std::vector<TaskResult>{m});

@@ -1,5 +1,7 @@
 #include "convert.hpp"
 
+#include "trustalloc/dds/topics.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,6 +10,20 @@ namespace {
 
 std::vector<double> to_std(const Vector& v) {
   return {v.data(), v.data() + v.size()};
+}
+
+// Names as the IDL's bounded strings (string<64>, longer ones cut), at most 64.
+std::vector<eprosima::fastrtps::fixed_string<64>> names(const std::vector<std::string>& in) {
+  std::vector<eprosima::fastrtps::fixed_string<64>> out;
+  for (std::size_t k = 0; k < std::min<std::size_t>(in.size(), 64); ++k) out.emplace_back(in[k]);
+  return out;
+}
+
+msg::LinearForm form(const LinearForm& f) {
+  msg::LinearForm out;
+  out.weights(to_std(f.weights));
+  out.bias(f.bias);
+  return out;
 }
 
 bool all_finite(const std::vector<double>& v) {
@@ -257,6 +273,24 @@ void Converter::to_idl(const std::vector<TaskResult>& in, msg::ResultBatch& out)
   }
   out.coordinator_incarnation(incarnation_);
   out.entries(std::move(entries));
+}
+
+void Converter::to_idl(const TeamCard& in, msg::TeamDescription& out) const {
+  out.coordinator_id(in.coordinator_id);
+  out.protocol_version(kProtocolVersion);
+  out.dimensions(static_cast<std::uint32_t>(team_.dimensions));
+  out.dimension_names(names(team_.dimension_names));
+  out.reward_success(form(team_.reward.success));
+  out.reward_failure(form(team_.reward.failure));
+  std::vector<msg::TeamMember> agents(team_.agents.size());
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    agents[k].agent_id(team_.agents[k].id);
+    agents[k].kind(to_string(team_.agents[k].kind));
+    agents[k].cost(form(team_.agents[k].cost));
+  }
+  out.agents(std::move(agents));
+  out.task_sources(names(team_.task_sources));
+  out.tasks_expected(static_cast<std::uint64_t>(team_.tasks_per_run));
 }
 
 std::vector<Checked<TaskResult>> Converter::from_idl(const msg::ResultBatch& in) const {

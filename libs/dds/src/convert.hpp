@@ -15,6 +15,11 @@ namespace trustalloc::dds {
 template <typename T>
 using Checked = std::variant<T, Rejection>;
 
+/// What the team description says beyond the scenario: who writes it.
+struct TeamCard {
+  std::string coordinator_id;
+};
+
 /// Converts with the team's ids and dimensions.
 class Converter {
  public:
@@ -33,6 +38,8 @@ class Converter {
   void to_idl(const AgentStatus& in, msg::AgentStatus& out) const;
   void to_idl(const CoordinatorStatus& in, msg::CoordinatorStatus& out) const;
   void to_idl(const std::vector<TaskResult>& in, msg::ResultBatch& out) const;
+  /// The scenario's public part: dimensions, members, rewards and costs, sources.
+  void to_idl(const TeamCard& in, msg::TeamDescription& out) const;
 
   Checked<TaskRequest> from_idl(const msg::TaskRequest& in) const;
   Checked<TaskAnnouncement> from_idl(const msg::TaskAnnouncement& in) const;

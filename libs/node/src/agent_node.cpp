@@ -37,9 +37,8 @@ AgentNode::AgentNode(const Scenario& scenario, AgentIndex self, std::uint64_t in
       options_(std::move(options)),
       agent_(scenario, self),
       belief_pacing_(belief_pacing(scenario, options_)),
-      outcome_pacing_(options_.clock
-                          ? pipelined_pacing(scenario, options_.pipelined_outcome_period)
-                          : Pacing{}) {
+      outcome_pacing_(options_.clock ? pipelined_pacing(scenario, options_.pipelined_outcome_period)
+                                     : Pacing{}) {
   if (scenario.time && options_.execute && (options_.time_scale <= 0 || !options_.clock)) {
     throw std::invalid_argument(
         "a person in the loop over a shift works in scaled real time: give the agent a time "
@@ -345,7 +344,7 @@ void AgentNode::tick(double now) {
     }
   }
   if (next_beliefs_in(now) <= 0) publish_state();  // a delta held back by belief_period
-  publish_outcomes();                               // held ones, when due
+  publish_outcomes();                              // held ones, when due
 }
 
 void AgentNode::after_inputs() {

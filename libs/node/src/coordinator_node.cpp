@@ -195,6 +195,7 @@ bool CoordinatorNode::all_heard() const {
 
 void CoordinatorNode::start_deciding(double now) {
   started_ = true;
+  port_.publish_team(options_.id);  // what a client needs to know of the team
   for (const auto& t : early_)
     check(coordination_.on_task(t, now, out_), "a task request", t.task_id);
   early_.clear();
@@ -248,6 +249,7 @@ void CoordinatorNode::tick(double now) {
                now - *primary_lost_at_ >= options_.take_over_margin * options_.liveliness_scale) {
       took_over_at_ = now;
       coordination_.take_over(now, out_);
+      port_.publish_team(options_.id);
       log_.warn(
           "took over as the active coordinator {:.3f} s after the primary was lost: {} tasks "
           "unfinished, {} decisions in force published again",

@@ -55,9 +55,8 @@ void run_loop(EventLoop& loop, node::AgentNode& node) {
   const auto period = [&] {
     if (!node.introduced()) return;
     const double now = monotonic_seconds();
-    const double s =
-        std::min({node.status_period(), node.next_work_in(now), node.next_beliefs_in(now),
-                  node.next_outcomes_in(now)});
+    const double s = std::min({node.status_period(), node.next_work_in(now),
+                               node.next_beliefs_in(now), node.next_outcomes_in(now)});
     hooks.tick_period = std::chrono::milliseconds(std::max(1, static_cast<int>(s * 1000)));
   };
   hooks.tick = [&] {

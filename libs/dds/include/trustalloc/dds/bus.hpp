@@ -135,6 +135,9 @@ class Bus {
   /// Results in the ledger's order, one sample per 64 (a burst's in one).
   bool publish(const std::vector<TaskResult>& batch);
   bool publish(const TaskResult& m);  ///< one result, one sample
+  /// The team's description (its scenario's dimensions, members, rewards and costs, sources),
+  /// written by `coordinator_id`: all a client needs besides the domain id (docs/interop.md).
+  bool publish_team(const std::string& coordinator_id);
   /// Decisions that all go to agent `assignee`, on Topic::DirectAssignments: only that agent's
   /// reader (partition "to.<id>") receives them. Its writer is created on first use.
   bool publish_direct(AgentIndex assignee, const std::vector<Assignment>& batch);

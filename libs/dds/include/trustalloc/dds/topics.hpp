@@ -4,7 +4,13 @@
 /// IDL type, a row here (and an enumerator), its converter (libs/dds/src/convert*.cpp and the
 /// bus's Idl<> trait), a QoS profile — docs/architecture.md, "Adding a topic".
 
+#include <cstdint>
+
 namespace trustalloc::dds {
+
+/// The protocol's version, in `TeamDescription`: raised when a topic's type or meaning changes
+/// (2: results in batches, `ResultBatch`).
+inline constexpr std::uint32_t kProtocolVersion = 2;
 
 /// The topics, in the order of kTopics.
 enum class Topic {
@@ -20,6 +26,8 @@ enum class Topic {
   NegotiationReplies,
   NegotiationTranscripts,
   Results,
+  /// What a client needs to know of the team (dimensions, members, rewards and costs, sources).
+  Team,
   /// The coordinator's decisions again, each sent only to its assignee: the assignee hears its
   /// task after one send instead of behind every teammate's copy of the broadcast
   /// (docs/architecture.md, "Direct delivery"). The broadcast stays authoritative.
@@ -72,6 +80,8 @@ inline constexpr TopicInfo kTopics[] = {
     {Topic::NegotiationTranscripts, "trustalloc/negotiation_transcripts", "NegotiationTranscript",
      "", Publisher::Coordinator, Partition::Shared},
     {Topic::Results, "trustalloc/results", "ResultBatch", "", Publisher::Coordinator,
+     Partition::Shared},
+    {Topic::Team, "trustalloc/team", "TeamDescription", "coordinator_id", Publisher::Coordinator,
      Partition::Shared},
     {Topic::DirectAssignments, "trustalloc/direct_assignments", "AssignmentBatch", "",
      Publisher::Coordinator, Partition::Direct},

@@ -41,6 +41,8 @@ class CoordinatorPort {
   virtual void publish(const std::vector<Assignment>& decisions) = 0;  ///< a burst's, to the team
   virtual void publish(const std::vector<TaskResult>& results) = 0;    ///< a burst's, in order
   virtual void publish(const CoordinatorStatus& status) = 0;
+  /// The team's description, once this coordinator decides (docs/interop.md).
+  virtual void publish_team(const std::string& coordinator_id) = 0;
   /// Says the process is alive to every reader of its decisions (over DDS: the MANUAL_BY_TOPIC
   /// writers' 1 s lease); called at least every 0.25 s.
   virtual void assert_liveliness() = 0;

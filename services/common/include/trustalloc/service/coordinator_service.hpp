@@ -26,6 +26,9 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   /// the agents without direct delivery (docs/architecture.md, "Who reads what").
   void publish(const std::vector<Assignment>& decisions) override;
   void publish(const std::vector<TaskResult>& results) override { bus_.publish(results); }
+  void publish_team(const std::string& coordinator_id) override {
+    bus_.publish_team(coordinator_id);
+  }
   void publish(const CoordinatorStatus& status) override { bus_.publish(status); }
   void assert_liveliness() override { bus_.assert_liveliness(); }
   /// The agents' readers of their own decisions: one per agent in its own partition with direct
