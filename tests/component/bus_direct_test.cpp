@@ -1,7 +1,8 @@
 // The direct topics route each decision to its assignee only and each negotiation round to its
 // parties only; and the raw round trip that `bench e2e` compares against times a real answer.
 //
-// Private domains: 169 (direct assignments), 170 (ping-pong), 174 (direct calls).
+// Private domains: 169 (direct assignments), 170 (ping-pong), 174 (direct calls), 228 (agents
+// reached).
 
 #include "builders.hpp"
 #include "bus_fixture.hpp"
@@ -45,6 +46,24 @@ TEST(BusDirect, ADecisionSentDirectlyReachesItsAssigneeAndNoOtherAgent) {
   expect_same(mine, *got);
   EXPECT_FALSE(to_bob.pop(kSilence).has_value()) << "another agent received arm's decision";
   EXPECT_EQ(rejections.size(), 0u);
+}
+
+// What the coordinator's assembly counts: agents reached, not readers. A second reader in arm's
+// partition (a tool, or an impostor in an unsecured team) does not stand in for bob.
+TEST(BusDirect, TwoReadersInOneAgentsPartitionCountAsOneAgentReached) {
+  constexpr int kDomain = 228;
+  const Scenario& team = default_team();
+  const AgentIndex arm = team.agent_index("arm");
+  Inbox<Assignment> first, second;
+  dds::Bus coordinator(team, bus_options(kDomain, "coordinator"), {});
+  dds::Bus arm_bus(team, bus_options(kDomain, "arm"), {});
+  dds::Bus other(team, bus_options(kDomain, "not-arm"), {});
+  arm_bus.on_direct_assignment(arm, first.handler());
+  other.on_direct_assignment(arm, second.handler());
+  coordinator.advertise(dds::Topic::DirectAssignments);
+  ASSERT_TRUE(
+      eventually([&] { return coordinator.matched_readers(dds::Topic::DirectAssignments) == 2; }));
+  EXPECT_EQ(coordinator.agents_reached(dds::Topic::DirectAssignments), 1);
 }
 
 TEST(BusDirect, ANegotiationRoundReachesItsPartiesAndNoOtherAgent) {

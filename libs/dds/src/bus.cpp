@@ -1174,6 +1174,20 @@ int Bus::matched_readers(Topic t) const {
   return status.current_count;
 }
 
+int Bus::agents_reached(Topic t) const {
+  if (!is_direct(t)) throw std::logic_error("agents_reached: not a direct topic");
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  int agents = 0;
+  for (const auto& d : impl_->direct) {
+    fdds::PublicationMatchedStatus status;
+    fdds::DataWriter* w = d.writers[direct_slot(t)];
+    if (w && w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK)
+      agents += status.current_count > 0;
+  }
+  return agents;
+}
+
 int Bus::matched_writers(Topic t) const {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);

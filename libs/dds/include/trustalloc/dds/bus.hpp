@@ -197,6 +197,9 @@ class Bus {
   /// Readers matched with this bus's writer of `t` (0 when not advertised); for the direct
   /// topics, summed over the writers to every agent.
   int matched_readers(Topic t) const;
+  /// A direct topic: the agents whose writer has at least one reader matched. Two readers in
+  /// one agent's partition (a tool, or an impostor without DDS Security) count once.
+  int agents_reached(Topic t) const;
   /// Writers matched with this bus's reader of `t` (0 when not subscribed).
   int matched_writers(Topic t) const;
   /// Remote readers and writers of `t` that asked for or offered QoS this bus's endpoint cannot

@@ -31,10 +31,12 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   }
   void publish(const CoordinatorStatus& status) override { bus_.publish(status); }
   void assert_liveliness() override { bus_.assert_liveliness(); }
-  /// The agents' readers of their own decisions: one per agent in its own partition with direct
-  /// delivery (a tool's reader of the broadcast does not count), else the broadcast's readers.
+  /// The agents' readers of their own decisions: with direct delivery the agents reached in
+  /// their own partitions (a tool's reader of the broadcast, or a second reader in one agent's
+  /// partition, does not count), else the broadcast's readers.
   int decision_readers() const override {
-    return bus_.matched_readers(direct_ ? dds::Topic::DirectAssignments : dds::Topic::Assignments);
+    return direct_ ? bus_.agents_reached(dds::Topic::DirectAssignments)
+                   : bus_.matched_readers(dds::Topic::Assignments);
   }
   bool check_handshakes(double now) override { return handshakes_.check(bus_, now, log_); }
   bool handshakes_settled(double now) const override { return handshakes_.settled(bus_, now); }
