@@ -646,7 +646,9 @@
     <!-- coordinator → everyone: final states in the ledger's order, unkeyed batches (a burst's
          results in one sample: every agent reads them), every sample kept for late joiners
          (TRANSIENT_LOCAL), at least 100,000 results. A full history drops its oldest batch once
-         every reader has acknowledged it. -->
+         every reader has acknowledged it. Each sample's memory is its own size
+         (DYNAMIC_REUSABLE): Fast DDS's default gives every sample of a pool the type's largest,
+         64 entries of 64 dimensions, ~40 KB, and a history of 100,000 would be gigabytes. -->
     <data_writer profile_name="results">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -669,6 +671,7 @@
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
         <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
       </times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="results">
       <topic>
@@ -690,6 +693,7 @@
       <times>
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
     <!-- coordinator → everyone: the team's description, keyed by coordinator; the last one kept
          for late joiners. SHARED: a reader with DDS's default ownership gets it (the active

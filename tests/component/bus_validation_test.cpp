@@ -23,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -762,6 +763,38 @@ TEST(BusBatches, ABurstOfResultsGoesInSamplesOf64InOrderAndALateReaderGetsThemAl
     EXPECT_EQ(ids, expected);
     EXPECT_FALSE(reader->take(kSilence).has_value()) << "more than the burst";
   }
+}
+
+// The resident memory of this process, in bytes (VmRSS).
+std::size_t resident_bytes() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stoul(line.substr(6)) * 1024;
+  }
+  return 0;
+}
+
+// The durable history of results holds each sample at its own size: 5,000 one-result samples
+// (what a coordinator deciding one task at a time writes) take a few megabytes, not the 200 MB
+// of Fast DDS's default pool, which gives every sample the type's largest size (~40 KB).
+TEST(BusBatches, TheDurableHistoryOfResultsKeepsEachSampleAtItsOwnSize) {
+  constexpr int kDomain = 230;
+  dds::Bus bus(default_team(), bus_options(kDomain, "coordinator"), {});
+  bus.advertise(dds::Topic::Results);
+  ASSERT_TRUE(bus.publish(TaskResult{{1, 0, make_task({0.5, 0.5}), true, 1}, true}));
+  const std::size_t before = resident_bytes();
+  for (std::uint64_t k = 2; k <= 5000; ++k)
+    ASSERT_TRUE(bus.publish(TaskResult{{k, 0, make_task({0.5, 0.5}), true, k}, true}));
+  const std::size_t grown = resident_bytes() - before;
+  EXPECT_LT(grown, 40u << 20) << "grew by " << (grown >> 20) << " MiB";
+  RawReader<TaskResult> late(kDomain);  // and every one is still there for a late reader
+  std::size_t results = 0;
+  while (results < 5000) {
+    const auto got = late.take();
+    if (!got) break;
+    results += got->entries().size();
+  }
+  EXPECT_EQ(results, 5000u);
 }
 
 // docs/interop.md: a reader with DDS's default ownership (SHARED) of a topic the coordinator
