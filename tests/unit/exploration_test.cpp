@@ -1,10 +1,12 @@
-// The pieces of the opportunistic exploring rule (docs/model.md, "Exploration"): expectation
-// propagation for the capability posterior, the value of several trials (KG(*)), and the trial
-// values of a whole sample at once.
+// The pieces of the exploring rules (docs/model.md, "Exploration"): expectation propagation for
+// the capability posterior, the value of several trials (KG(*)), the trial values of a whole
+// sample at once, the posterior's quantiles (Bayes-UCB), and what Bayes-UCB and IDS do once there
+// is nothing left to learn.
 #include "builders.hpp"
 
 #include "trustalloc/core/capability_ep.hpp"
 #include "trustalloc/core/capability_posterior.hpp"
+#include "trustalloc/core/exploration.hpp"
 #include "trustalloc/core/random.hpp"
 #include "trustalloc/core/trial_values.hpp"
 
@@ -53,16 +55,22 @@ TEST(CapabilityEp, RevisitsTheBlameForAFailureAndMatchesTheExactPosterior) {
   }
 }
 
-// Outcomes of an agent at (0.4, 0.7) read where the tasks are: EP closes in on it too.
-TEST(CapabilityEp, ConcentratesOnTheCapabilityWithData) {
-  CapabilityPosterior p(kUnit2, 0, 50, 0.02);
+// `p` after EP (2 sweeps) on 300 outcomes of an agent at `truth` on uniform tasks, read where
+// they are.
+void learn_from_outcomes(CapabilityPosterior& p, const Vector& truth, std::uint64_t seed) {
   CapabilityEp ep(p);
-  const Vector truth = test::make_vec({0.4, 0.7});
-  Rng rng(1);
+  Rng rng(seed);
   for (int k = 0; k < 300; ++k) {
     const Vector x = test::make_vec({rng.uniform(), rng.uniform()});
     ep.observe(x, rng.uniform() < p.likelihood(truth, x), p, 2);
   }
+}
+
+// Outcomes of an agent at (0.4, 0.7) read where the tasks are: EP closes in on it too.
+TEST(CapabilityEp, ConcentratesOnTheCapabilityWithData) {
+  CapabilityPosterior p(kUnit2, 0, 50, 0.02);
+  const Vector truth = test::make_vec({0.4, 0.7});
+  learn_from_outcomes(p, truth, 1);
   EXPECT_LT(p.sd().maxCoeff(), 0.03);
   EXPECT_LT((p.mean() - truth).lpNorm<Eigen::Infinity>(), 0.03);
 }
@@ -118,6 +126,59 @@ TEST(TrialValues, AreTheValueOfATrialAtEveryTaskOfTheSample) {
   for (const Vector& x : sample) exact_tables.push_back(likelihood_table(exact, x));
   const TrialValues none(exact, exact_tables, slope, intercept, others);
   for (std::size_t j = 0; j < sample.size(); ++j) EXPECT_EQ(none.value(j), 0.0);
+}
+
+// Bayes-UCB's quantiles: those of the uniform prior, rising with the level; with data they close
+// in on the capability from both sides; a posterior on one point has it as every quantile.
+TEST(CapabilityPosterior, QuantilesConcentrateOnTheCapabilityWithData) {
+  CapabilityPosterior p(kUnit2, 0, 50, 0.02);
+  for (double level : {0.1, 0.3, 0.7, 0.9}) {
+    EXPECT_NEAR(p.quantile(level)[0], level, 0.011) << level;
+    EXPECT_LT(p.quantile(level)[1], p.quantile(level + 0.05)[1]);
+  }
+  const Vector truth = test::make_vec({0.4, 0.7});
+  learn_from_outcomes(p, truth, 2);
+  const Vector low = p.quantile(0.3), high = p.quantile(0.7);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LE(low[i], high[i]);
+    EXPECT_LT(high[i] - low[i], 0.03) << i;
+    EXPECT_LT(std::abs(0.5 * (low[i] + high[i]) - truth[i]), 0.03) << i;
+  }
+  const CapabilityPosterior exact(Bounds{test::make_vec({0.6, 0.2}), test::make_vec({0.6, 0.2})}, 0,
+                                  1, 0.02);
+  for (double level : {0.0, 0.5, 0.99}) {
+    EXPECT_EQ(exact.quantile(level)[0], 0.6);
+    EXPECT_EQ(exact.quantile(level)[1], 0.2);
+  }
+}
+
+// Where every learned agent's posterior is one point (nothing to learn), Bayes-UCB's optimism and
+// IDS's information are nothing: Bayes-UCB judges an agent as value of information does (its
+// predictive, no bonus) and IDS takes the agent greedy choice would.
+TEST(Exploration, BayesUcbAndIdsAreGreedyWhenTheBeliefIsExact) {
+  Scenario s = test::make_dyad_scenario();
+  for (AgentSpec& a : s.agents) {
+    a.belief = Bounds{a.capabilities, a.capabilities};
+    a.model.update = UpdateRule::Fit;
+  }
+  ExplorationSpec spec = s.exploration;
+  spec.cells = 1;
+  auto judged = [&](ExplorationRule rule, const Vector& task) {
+    spec.rule = rule;
+    Explorer x(s, spec, 7);
+    std::vector<double> e(s.agents.size(), 0.0);
+    x.adjust(task, e, [](std::size_t, const Vector&) { return 0.0; });
+    return e;
+  };
+  Rng rng(5);
+  for (int k = 0; k < 40; ++k) {
+    const Vector task = test::make_vec({rng.uniform(), rng.uniform()});
+    const std::vector<double> greedy = judged(ExplorationRule::Voi, task);
+    EXPECT_EQ(judged(ExplorationRule::BayesUcb, task), greedy);
+    const std::vector<double> ids = judged(ExplorationRule::Ids, task);
+    const std::size_t best = greedy[0] >= greedy[1] ? 0 : 1;
+    EXPECT_GT(ids[best], ids[1 - best]) << "task " << k;
+  }
 }
 
 }  // namespace

@@ -253,7 +253,7 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
   EXPECT_EQ(s.agents[0].model.bins, 25);
   EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
-  ASSERT_EQ(s.methods.size(), 12u);
+  ASSERT_EQ(s.methods.size(), 13u);
   EXPECT_EQ(s.methods[1].exploration, ExplorationRule::Thompson);
   EXPECT_EQ(s.methods[2].exploration, ExplorationRule::Voi);
   EXPECT_EQ(s.methods[3].exploration, ExplorationRule::Opportunistic);
@@ -261,15 +261,18 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_FALSE(s.methods[3].exploration_spec->binned);
   EXPECT_EQ(s.methods[3].exploration_spec->sweeps, 2);
   EXPECT_FALSE(s.methods[2].exploration_spec) << "the scenario's parameters";
-  EXPECT_EQ(s.methods[5].kind, MethodKind::Beta);
-  EXPECT_EQ(s.methods[6].kind, MethodKind::Logistic);
-  EXPECT_EQ(s.methods[7].kind, MethodKind::LogisticTs);
+  EXPECT_EQ(s.methods[4].exploration, ExplorationRule::BayesUcb);
+  ASSERT_TRUE(s.methods[4].exploration_spec);
+  EXPECT_DOUBLE_EQ(s.methods[4].exploration_spec->quantile, 0.7);
+  EXPECT_EQ(s.methods[6].kind, MethodKind::Beta);
+  EXPECT_EQ(s.methods[7].kind, MethodKind::Logistic);
+  EXPECT_EQ(s.methods[8].kind, MethodKind::LogisticTs);
   EXPECT_FALSE(s.methods[0].learning);
-  EXPECT_EQ(s.methods[4].learning, UpdateRule::Adam);
+  EXPECT_EQ(s.methods[5].learning, UpdateRule::Adam);
   EXPECT_DOUBLE_EQ(s.agents[0].model.adam.learning_rate, 0.001);
   EXPECT_EQ(s.agents[0].model.adam.max_iterations, 2200);
-  EXPECT_DOUBLE_EQ(s.methods[9].threshold_offset[0][1], 0.1);
-  EXPECT_DOUBLE_EQ(s.methods[10].threshold_offset[0][1], -0.1);
+  EXPECT_DOUBLE_EQ(s.methods[10].threshold_offset[0][1], 0.1);
+  EXPECT_DOUBLE_EQ(s.methods[11].threshold_offset[0][1], -0.1);
 }
 
 TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
@@ -298,6 +301,16 @@ TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
   EXPECT_EQ(own.methods[0].exploration_spec->future, 20);
   EXPECT_EQ(own.methods[0].exploration_spec->sweeps, 2);
   EXPECT_FALSE(own.methods[0].exploration_spec->binned);
+  const Scenario ucb = trustalloc::config::parse_scenario(
+      head + "allocation: {exploration: {rule: bayes-ucb, quantile: 0, log_power: 1}}\n" +
+          "methods: {x: {kind: trust, exploration: {rule: ids, samples: 50}}}\n",
+      "x.yaml");
+  EXPECT_EQ(ucb.exploration.rule, ExplorationRule::BayesUcb);
+  EXPECT_EQ(ucb.exploration.quantile, 0.0) << "Kaufmann's schedule";
+  EXPECT_EQ(ucb.exploration.log_power, 1.0);
+  ASSERT_TRUE(ucb.methods[0].exploration_spec);
+  EXPECT_EQ(ucb.methods[0].exploration, ExplorationRule::Ids);
+  EXPECT_EQ(ucb.methods[0].exploration_spec->samples, 50);
   EXPECT_EQ(own.methods[0].exploration_spec->patience, 4);
   EXPECT_EQ(own.methods[0].exploration_spec->trials, 8);
   EXPECT_EQ(own.exploration.sweeps, 0) << "the scenario's are its own";

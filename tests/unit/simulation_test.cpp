@@ -207,7 +207,7 @@ TEST(Peers, OnTheThreeDimensionalTeamEachDecidesAndTrustLosesLeast) {
   // Thompson sampling tries the people; the greedy rules barely do.
   EXPECT_GT(mean("logistic-ts", Metric::HumanShare), 3.0);
   EXPECT_LT(mean("logistic", Metric::HumanShare), 2.0);
-  const std::size_t ts = 6;  // logistic-ts
+  const std::size_t ts = 7;  // logistic-ts
   ASSERT_EQ(r.methods[ts].name, "logistic-ts");
   EXPECT_EQ(simulate(s, 5, 1).methods[ts].runs[4].regret, r.methods[ts].runs[4].regret)
       << "Thompson sampling is seeded";
@@ -219,8 +219,8 @@ TEST(Exploration, CostsNothingWithNothingToLearnAndTriesThePeopleWhenThereIs) {
   Scenario known = config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) +
                                          "/config/scenarios/scirep-case1.yaml");
   known.methods = {MethodSpec::of("trust", MethodKind::Trust)};
-  for (auto rule :
-       {ExplorationRule::Thompson, ExplorationRule::Voi, ExplorationRule::Opportunistic}) {
+  for (auto rule : {ExplorationRule::Thompson, ExplorationRule::Voi, ExplorationRule::BayesUcb,
+                    ExplorationRule::Ids, ExplorationRule::Opportunistic}) {
     known.methods.push_back(MethodSpec::of("exploring", MethodKind::Trust));
     known.methods.back().exploration = rule;
   }
@@ -230,24 +230,26 @@ TEST(Exploration, CostsNothingWithNothingToLearnAndTriesThePeopleWhenThereIs) {
   known.methods.back().exploration_spec->sweeps = 2;
   const SimulationResult same = simulate(known, 3, 1);
   for (int run = 0; run < 3; ++run) {
-    for (int m : {1, 2, 3})
+    for (int m = 1; m <= 5; ++m)
       EXPECT_EQ(same.methods[m].runs[run].total_reward, same.methods[0].runs[run].total_reward);
   }
   const Scenario team =
       config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
   const SimulationResult r = simulate(team, 5, 1);
   auto mean = [&](const char* name, Metric m) { return mean_of(r, name, m); };
-  for (const char* rule : {"trust-ts", "trust-voi", "trust-opp"}) {
+  for (const char* rule : {"trust-ts", "trust-voi", "trust-opp", "trust-ucb"}) {
     EXPECT_LT(mean(rule, Metric::Regret), mean("trust", Metric::Regret)) << rule;
     EXPECT_GT(mean(rule, Metric::HumanShare), 5.0) << rule << " tries the people";
   }
   // Trials where they are cheapest, on a posterior that revisits its failures: the least regret.
   EXPECT_LT(mean("trust-opp", Metric::Regret), mean("trust-voi", Metric::Regret));
   EXPECT_LT(mean("trust-opp", Metric::Regret), mean("trust-ts", Metric::Regret));
-  const std::size_t opp = 3;
-  ASSERT_EQ(r.methods[opp].name, "trust-opp");
-  EXPECT_EQ(simulate(team, 2, 1).methods[opp].runs[1].regret, r.methods[opp].runs[1].regret)
-      << "deterministic";
+  EXPECT_LT(mean("trust-ucb", Metric::Regret), mean("trust-voi", Metric::Regret));
+  const SimulationResult again = simulate(team, 2, 1);
+  for (std::size_t m : {3, 4}) {
+    ASSERT_EQ(r.methods[m].name, m == 3 ? "trust-opp" : "trust-ucb");
+    EXPECT_EQ(again.methods[m].runs[1].regret, r.methods[m].runs[1].regret) << "deterministic";
+  }
 }
 
 }  // namespace

@@ -49,8 +49,9 @@ AgentIndex decide_task_one(Coordination& c, const Scenario& s, Coordination::Out
 // draws on the simulator's stream of run 0 of the scenario's seed).
 TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
   std::map<ExplorationRule, std::vector<AgentIndex>> assignees;
-  for (auto rule : {ExplorationRule::None, ExplorationRule::Thompson, ExplorationRule::Voi,
-                    ExplorationRule::Opportunistic})
+  for (auto rule :
+       {ExplorationRule::None, ExplorationRule::Thompson, ExplorationRule::Voi,
+        ExplorationRule::Opportunistic, ExplorationRule::BayesUcb, ExplorationRule::Ids})
     for (Protocol protocol : {Protocol::Predict, Protocol::Ask}) {
       SCOPED_TRACE(static_cast<int>(rule));
       Scenario s = default_team();
@@ -76,6 +77,8 @@ TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
   EXPECT_NE(assignees[ExplorationRule::Thompson], assignees[ExplorationRule::None]);
   EXPECT_NE(assignees[ExplorationRule::Voi], assignees[ExplorationRule::None]);
   EXPECT_NE(assignees[ExplorationRule::Opportunistic], assignees[ExplorationRule::None]);
+  EXPECT_NE(assignees[ExplorationRule::BayesUcb], assignees[ExplorationRule::None]);
+  EXPECT_NE(assignees[ExplorationRule::Ids], assignees[ExplorationRule::None]);
 }
 
 // What the team did: the assignee of each task, and how many it missed.

@@ -228,26 +228,28 @@ MethodKind method_kind(const YamlNode& at, const std::string& name) {
 }
 
 ExplorationRule exploration_rule(const YamlNode& node) {
-  const std::string rule =
-      node.choice({"none", "thompson", "value-of-information", "opportunistic"});
+  const std::string rule = node.choice(
+      {"none", "thompson", "value-of-information", "opportunistic", "bayes-ucb", "ids"});
   if (rule == "thompson") return ExplorationRule::Thompson;
+  if (rule == "bayes-ucb") return ExplorationRule::BayesUcb;
+  if (rule == "ids") return ExplorationRule::Ids;
   if (rule == "opportunistic") return ExplorationRule::Opportunistic;
   if (rule == "value-of-information") return ExplorationRule::Voi;
   return ExplorationRule::None;
 }
 
-// allocation.exploration: a rule, or {rule, cells, eta, future, horizon, binned, sweeps}; the
-// parameters not given are `defaults`'.
+// allocation.exploration: a rule, or a map of the rule and its parameters; the parameters not
+// given are `defaults`'.
 ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults = {}) {
   ExplorationSpec e = defaults;
   if (!node.raw().IsMap()) {
     e.rule = exploration_rule(node);
     return e;
   }
-  node.allow_only(
-      {"rule", "cells", "eta", "future", "horizon", "binned", "sweeps", "trials", "patience"});
-  e.rule = exploration_rule(
-      node.required("rule", "none | thompson | value-of-information | opportunistic"));
+  node.allow_only({"rule", "cells", "eta", "future", "horizon", "binned", "sweeps", "trials",
+                   "patience", "quantile", "log_power", "samples"});
+  e.rule = exploration_rule(node.required(
+      "rule", "none | thompson | value-of-information | opportunistic | bayes-ucb | ids"));
   if (auto c = node.optional("cells")) e.cells = static_cast<int>(c->integer(2, 10000));
   if (auto h = node.optional("eta")) e.eta = h->number(1e-6, 1.0);
   if (auto f = node.optional("future")) e.future = static_cast<int>(f->integer(1, 100000));
@@ -256,6 +258,9 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
   if (auto w = node.optional("sweeps")) e.sweeps = static_cast<int>(w->integer(0, 100));
   if (auto t = node.optional("trials")) e.trials = static_cast<int>(t->integer(1, 1000));
   if (auto w = node.optional("patience")) e.patience = static_cast<int>(w->integer(0, 100000));
+  if (auto q = node.optional("quantile")) e.quantile = q->number(0.0, 1.0);
+  if (auto c = node.optional("log_power")) e.log_power = c->number(-10.0, 10.0);
+  if (auto m = node.optional("samples")) e.samples = static_cast<int>(m->integer(2, 100000));
   return e;
 }
 

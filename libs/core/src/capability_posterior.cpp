@@ -106,6 +106,28 @@ Vector CapabilityPosterior::sd() const {
   return s;
 }
 
+Vector CapabilityPosterior::quantile(double level) const {
+  Vector q(dims_);
+  for (int i = 0; i < dims_; ++i) {
+    // The marginal's mass spread evenly over each grid point's cell, so the CDF is continuous.
+    const Vector& g = grid_[i];
+    const Vector& w = weights_[i];
+    q[i] = g[cells_ - 1];
+    double below = 0;
+    for (int c = 0; c < cells_; ++c) {
+      if (below + w[c] >= level) {
+        const double lo = c == 0 ? g[0] : 0.5 * (g[c - 1] + g[c]);
+        const double hi = c == cells_ - 1 ? g[c] : 0.5 * (g[c] + g[c + 1]);
+        const double f = w[c] > 0 ? (level - below) / w[c] : 0.0;
+        q[i] = lo + std::clamp(f, 0.0, 1.0) * (hi - lo);
+        break;
+      }
+      below += w[c];
+    }
+  }
+  return q;
+}
+
 void CapabilityPosterior::set_marginal(int i, const Vector& weights) {
   const double total = weights.sum();
   if (total > 0 && std::isfinite(total)) {

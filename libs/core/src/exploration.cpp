@@ -11,6 +11,9 @@ namespace trustalloc {
 
 namespace {
 
+// An E no real one reaches: IDS's choice (or, negated, every learned agent but it).
+constexpr double kChosen = 1e12;
+
 ExplorationSpec with_rule(ExplorationSpec spec, ExplorationRule rule) {
   spec.rule = rule;
   return spec;
@@ -48,6 +51,110 @@ void Explorer::adjust(const Vector& task, std::vector<double>& e,
     value_of_information(task, e, trust);
   } else if (rule_ == ExplorationRule::Opportunistic) {
     opportunistic(task, e, trust);
+  } else if (rule_ == ExplorationRule::BayesUcb) {
+    bayes_ucb(task, e);
+  } else if (rule_ == ExplorationRule::Ids) {
+    ids(task, e);
+  }
+}
+
+void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e) const {
+  double level = spec_.quantile;
+  if (level <= 0) {
+    const double t = tasks_seen_ + 1.0;
+    const double n = std::max(3, scenario_.tasks_per_run);
+    level = 1.0 - 1.0 / (t * std::pow(std::log(n), spec_.log_power));
+  }
+  level = std::clamp(level, 0.0, 1.0);
+  for (std::size_t a = 0; a < learned_.size(); ++a) {
+    if (!learned_[a]) continue;
+    const CapabilityPosterior& p = posteriors_[a];
+    e[a] = reward(a, task, p.likelihood(p.quantile(level), task));
+  }
+}
+
+namespace {
+
+// The p in [0, 1] minimising (p Δi + (1 − p) Δj)² / (p gi + (1 − p) gj) and that ratio: an end,
+// or where the derivative vanishes, p = Δj / (Δi − Δj) − 2 gj / (gi − gj).
+std::pair<double, double> best_mix(double di, double dj, double gi, double gj) {
+  auto ratio = [&](double p) {
+    const double d = p * di + (1 - p) * dj, g = p * gi + (1 - p) * gj;
+    return g > 0 ? d * d / g : std::numeric_limits<double>::infinity();
+  };
+  std::pair<double, double> best{1.0, ratio(1.0)};
+  std::vector<double> at = {0.0};
+  if (di != dj && gi != gj) at.push_back(std::clamp(dj / (di - dj) - 2 * gj / (gi - gj), 0.0, 1.0));
+  for (double p : at) {
+    if (const double r = ratio(p); r < best.second) best = {p, r};
+  }
+  return best;
+}
+
+}  // namespace
+
+void Explorer::ids(const Vector& task, std::vector<double>& e) {
+  const std::size_t n = learned_.size();
+  const int m = std::max(2, spec_.samples);
+  // Each agent's E at each joint draw (a known agent's is its E), and which agent is best there.
+  std::vector<std::vector<double>> draws(n, std::vector<double>(m));
+  for (std::size_t a = 0; a < n; ++a) {
+    for (int s = 0; s < m; ++s) {
+      const CapabilityPosterior& p = posteriors_[a];
+      draws[a][s] = learned_[a] ? reward(a, task, p.likelihood(p.sample(rng_), task)) : e[a];
+    }
+  }
+  std::vector<std::size_t> best(m, 0);
+  double best_mean = 0;
+  for (int s = 0; s < m; ++s) {
+    for (std::size_t a = 1; a < n; ++a) {
+      if (draws[a][s] > draws[best[s]][s]) best[s] = a;
+    }
+    best_mean += draws[best[s]][s] / m;
+  }
+  // Δ_a = E[max_b E_b] − E[E_a]; g_a = Σ_{a*} P(a*) (E[E_a | a*] − E[E_a])² (variance-based).
+  std::vector<double> regret(n), gain(n, 0.0), mean(n, 0.0);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (int s = 0; s < m; ++s) mean[a] += draws[a][s] / m;
+    regret[a] = std::max(0.0, best_mean - mean[a]);
+    for (std::size_t star = 0; star < n; ++star) {
+      double sum = 0;
+      int count = 0;
+      for (int s = 0; s < m; ++s) {
+        if (best[s] != star) continue;
+        sum += draws[a][s];
+        ++count;
+      }
+      if (count == 0) continue;
+      const double d = sum / count - mean[a];
+      gain[a] += static_cast<double>(count) / m * d * d;
+    }
+  }
+  // The choice: the greedy one (the largest mean) unless a mix of two has a finite ratio.
+  std::size_t chosen = 0;
+  for (std::size_t a = 1; a < n; ++a) {
+    if (mean[a] > mean[chosen]) chosen = a;
+  }
+  double ratio = regret[chosen] <= 0 ? 0.0 : std::numeric_limits<double>::infinity();
+  std::size_t first = chosen, second = chosen;
+  double p_first = 1;
+  for (std::size_t i = 0; i < n && ratio > 0; ++i) {
+    for (std::size_t j = i; j < n; ++j) {
+      const auto [p, r] = best_mix(regret[i], regret[j], gain[i], gain[j]);
+      if (r < ratio) {
+        ratio = r;
+        first = i;
+        second = j;
+        p_first = p;
+      }
+    }
+  }
+  if (std::isfinite(ratio)) {
+    chosen = first == second || rng_.uniform() < p_first ? first : second;
+  }
+  // The allocation then takes `chosen`: a learned agent far above the rest, or all far below.
+  for (std::size_t a = 0; a < n; ++a) {
+    if (learned_[a]) e[a] = a == chosen ? kChosen : -kChosen;
   }
 }
 

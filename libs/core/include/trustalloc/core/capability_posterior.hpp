@@ -39,6 +39,8 @@ class CapabilityPosterior {
   /// Per dimension: the marginal's mean and standard deviation.
   Vector mean() const;
   Vector sd() const;
+  /// Per dimension: the marginal's `level` quantile (linear between grid points).
+  Vector quantile(double level) const;
   /// Whether every marginal sits on one grid point (nothing left to learn).
   bool exact() const;
 

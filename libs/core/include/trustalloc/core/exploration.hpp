@@ -3,8 +3,11 @@
 /// methods and the team's coordinator run the same code on the same draws, so that a team
 /// explores as the simulator does. It holds a capability posterior per agent the scenario learns
 /// (an update rule other than none) and replaces those agents' E before the choice: Thompson
-/// sampling judges each at one draw of its capability; value of information judges it by its
-/// posterior's predictive plus what trying it on this task is worth over the tasks left.
+/// sampling judges each at one draw of its capability; Bayes-UCB at an upper quantile of each
+/// dimension's marginal; value of information by its posterior's predictive plus what trying it
+/// on this task is worth over the tasks left (opportunistic: only by what that beats the best
+/// trial soon to come); IDS makes its own choice, from draws of every posterior, and sets the
+/// learned agents' E so that the allocation takes it.
 ///
 /// Usage:
 ///   Explorer x(scenario, ExplorationRule::Thompson, exploration_seed(seed, run));
@@ -38,7 +41,10 @@ class Explorer {
   void adjust(const Vector& task, std::vector<double>& e,
               const std::function<double(std::size_t, const Vector&)>& trust);
   /// A task was decided: one fewer left.
-  void decided() { --tasks_left_; }
+  void decided() {
+    --tasks_left_;
+    ++tasks_seen_;
+  }
   /// Agent `agent`'s outcome on `task` (ignored for an agent the scenario does not learn).
   void observe(std::size_t agent, const Vector& task, bool success);
   /// The posterior about agent `agent`'s capability (meaningful for a learned agent).
@@ -50,6 +56,8 @@ class Explorer {
                             const std::function<double(std::size_t, const Vector&)>& trust);
   void opportunistic(const Vector& task, std::vector<double>& e,
                      const std::function<double(std::size_t, const Vector&)>& trust);
+  void bayes_ucb(const Vector& task, std::vector<double>& e) const;
+  void ids(const Vector& task, std::vector<double>& e);
   /// Adds `task` to the sample of the future (a ring of the latest); returns its slot.
   std::size_t remember(const Vector& task);
 
@@ -64,6 +72,7 @@ class Explorer {
   std::vector<std::vector<LikelihoodTable>> tables_;  // Opportunistic: per agent, per seen_
   std::size_t seen_next_ = 0;
   int tasks_left_ = 0;
+  int tasks_seen_ = 0;
 };
 
 }  // namespace trustalloc

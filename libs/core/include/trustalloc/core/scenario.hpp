@@ -116,6 +116,11 @@ enum class ExplorationRule {
   /// Voi where a trial is cheapest: its value counts only by how much it beats the best trial
   /// of the agent among `patience` tasks to come
   Opportunistic,
+  /// Bayes-UCB: each learned agent judged at an upper quantile of its capability posterior
+  BayesUcb,
+  /// information-directed sampling: the choice (a mix of two agents) minimising
+  /// (expected regret)² / information about which agent is best for the task
+  Ids,
 };
 
 /// `allocation.exploration`: the rule and its parameters.
@@ -135,6 +140,12 @@ struct ExplorationSpec {
   int trials = 1;
   /// Opportunistic: how many tasks a trial may wait for a cheaper one (0: Voi).
   int patience = 10;
+  /// BayesUcb: the quantile of each dimension's marginal an agent is judged at (0: Kaufmann's
+  /// schedule 1 − 1/(t (log N)^`log_power`), t the task's number from 1, N the tasks per run).
+  double quantile = 0.7;
+  double log_power = 0;
+  /// Ids: draws from the posteriors per task.
+  int samples = 200;
 };
 
 /// An allocation method to compare.
