@@ -59,4 +59,8 @@ methods:
   threshold-minus:
     kind: threshold
     offsets: {human: -0.1}          # believes the human is (0.45, 0.65)
+  full-information:                 # a reference, not a method: the EP posterior fed every
+    kind: trust                     # learned agent's outcome on every task, greedy on them
+    exploration: {rule: value-of-information, horizon: 1, binned: false, sweeps: 2}
+    information: full
   oracle: {}

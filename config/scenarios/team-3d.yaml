@@ -54,4 +54,8 @@ methods:
   logistic: {}
   logistic-ts: {}
   random: {}
+  full-information:                 # a reference, not a method: the EP posterior fed every
+    kind: trust                     # learned agent's outcome on every task, greedy on them
+    exploration: {rule: value-of-information, horizon: 1, binned: false, sweeps: 2}
+    information: full
   oracle: {}

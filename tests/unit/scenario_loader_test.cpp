@@ -253,7 +253,7 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
   EXPECT_EQ(s.agents[0].model.bins, 25);
   EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
-  ASSERT_EQ(s.methods.size(), 13u);
+  ASSERT_EQ(s.methods.size(), 14u);
   EXPECT_EQ(s.methods[1].exploration, ExplorationRule::Thompson);
   EXPECT_EQ(s.methods[2].exploration, ExplorationRule::Voi);
   EXPECT_EQ(s.methods[3].exploration, ExplorationRule::Opportunistic);
@@ -273,6 +273,7 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.adam.max_iterations, 2200);
   EXPECT_DOUBLE_EQ(s.methods[10].threshold_offset[0][1], 0.1);
   EXPECT_DOUBLE_EQ(s.methods[11].threshold_offset[0][1], -0.1);
+  EXPECT_TRUE(s.methods[12].full_information);
 }
 
 TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
@@ -311,6 +312,14 @@ TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
   ASSERT_TRUE(ucb.methods[0].exploration_spec);
   EXPECT_EQ(ucb.methods[0].exploration, ExplorationRule::Ids);
   EXPECT_EQ(ucb.methods[0].exploration_spec->samples, 50);
+  EXPECT_FALSE(ucb.methods[0].full_information);
+  const Scenario full = trustalloc::config::parse_scenario(
+      head + "methods: {x: {kind: trust, exploration: bayes-ucb, information: full}}\n", "x.yaml");
+  EXPECT_TRUE(full.methods[0].full_information);
+  EXPECT_THROW(trustalloc::config::parse_scenario(
+                   head + "methods: {x: {kind: trust, information: full}}\n", "x.yaml"),
+               ConfigError)
+      << "only for an exploring method";
   EXPECT_EQ(own.methods[0].exploration_spec->patience, 4);
   EXPECT_EQ(own.methods[0].exploration_spec->trials, 8);
   EXPECT_EQ(own.exploration.sweeps, 0) << "the scenario's are its own";

@@ -245,6 +245,8 @@ TEST(Exploration, CostsNothingWithNothingToLearnAndTriesThePeopleWhenThereIs) {
   EXPECT_LT(mean("trust-opp", Metric::Regret), mean("trust-voi", Metric::Regret));
   EXPECT_LT(mean("trust-opp", Metric::Regret), mean("trust-ts", Metric::Regret));
   EXPECT_LT(mean("trust-ucb", Metric::Regret), mean("trust-voi", Metric::Regret));
+  // The same posterior fed every learned agent's outcome on every task: what it costs alone.
+  EXPECT_LT(mean("full-information", Metric::Regret), 0.5 * mean("trust-ucb", Metric::Regret));
   const SimulationResult again = simulate(team, 2, 1);
   for (std::size_t m : {3, 4}) {
     ASSERT_EQ(r.methods[m].name, m == 3 ? "trust-opp" : "trust-ucb");

@@ -576,7 +576,7 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
       m.name = method_name;
       if (!options.raw().IsNull() && options.raw().IsDefined()) {
         options.allow_only({"kind", "offsets", "learning", "shadow_price", "time_price", "horizon",
-                            "exploration"});
+                            "exploration", "information"});
         const auto kind = options.optional("kind");
         m.kind = kind ? method_kind(*kind, kind->text()) : method_kind(options, method_name);
         if (auto o = options.optional("offsets")) {
@@ -595,6 +595,11 @@ std::vector<MethodSpec> parse_methods(const YamlNode& root, const std::vector<Ag
           } else {
             m.exploration = exploration_rule(*e);
           }
+        }
+        if (auto i = options.optional("information")) {
+          if (m.kind != MethodKind::Trust || !m.exploration)
+            i->fail("information only for an exploring trust method");
+          m.full_information = i->choice({"chosen", "full"}) == "full";
         }
         if (auto sp = options.optional("shadow_price")) {
           if (m.kind != MethodKind::CapacityShadow)

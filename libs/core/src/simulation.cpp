@@ -58,6 +58,8 @@ class MethodRun {
       ExplorationSpec spec = method.exploration_spec.value_or(scenario.exploration);
       spec.rule = rule;
       explorer_.emplace(scenario, spec, stream_seed(seed, run, kRandomMethod));
+      if (method.full_information)
+        others_.emplace(Rng::derive(stream_seed(seed, run, kRandomMethod), 1));
     }
   }
 
@@ -140,6 +142,9 @@ class MethodRun {
         if (!logistic_.empty()) logistic_[chosen].observe(task, success);
       }
     }
+    for (std::size_t a = 0; others_ && a < n; ++a) {
+      if (a != chosen && learned_[a]) explorer_->observe(a, task, others_->uniform() <= true_p[a]);
+    }
     ++count_;
     if (explorer_) explorer_->decided();
     if (record) *record = {task, chosen, success, discarded};
@@ -209,6 +214,7 @@ class MethodRun {
   std::vector<BetaReputation> beta_;
   std::vector<LogisticLearner> logistic_;  // per agent, for the logistic methods only
   std::optional<Explorer> explorer_;       // an exploring trust method
+  std::optional<Rng> others_;  // with full information: the other learned agents' outcomes
   std::vector<Candidate> candidates_;
   std::vector<int> executed_;
   std::vector<double> e_;

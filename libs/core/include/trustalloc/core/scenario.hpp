@@ -207,6 +207,10 @@ struct MethodSpec {
   /// Trust: the rule's parameters when the method gives any (`exploration: {rule, …}`), the
   /// scenario's allocation.exploration for those it does not (unset: allocation.exploration's).
   std::optional<ExplorationSpec> exploration_spec;
+  /// Trust, exploring: its posteriors also see every other learned agent's outcome on every task
+  /// (drawn apart from the chosen one's), as if trials cost nothing — a reference, not a method
+  /// a team could run (`information: full`; docs/model.md, "Exploration").
+  bool full_information = false;
 
   /// A method with default options.
   static MethodSpec of(std::string name, MethodKind kind) {
