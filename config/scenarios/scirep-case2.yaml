@@ -44,9 +44,10 @@ methods:
   trust-opp:                        # value of information where trials are cheapest, on an
     kind: trust                     # EP posterior read at the tasks
     exploration: {rule: opportunistic, binned: false, sweeps: 2, patience: 10}
-  trust-ucb:                        # Bayes-UCB: each learned agent judged at the 0.7 quantile
-    kind: trust                     # of each dimension of the same posterior
-    exploration: {rule: bayes-ucb, binned: false, sweeps: 2, quantile: 0.7}
+  trust-ucb:                        # Bayes-UCB on the same posterior: each learned agent judged
+    kind: trust                     # at the 0.8 quantile of each dimension, unless a cheaper trial
+                                    # is likely among 10 tasks to come
+    exploration: {rule: bayes-ucb, binned: false, sweeps: 2, quantile: 0.8, patience: 10}
   trust-adam:                       # the published procedure on the same draws: Adam, lr 0.001,
     kind: trust                     # weight decay 1e-4, ≤ 2200 iterations after every human task
     learning: adam

@@ -9,6 +9,7 @@
 #include "trustalloc/core/exploration.hpp"
 #include "trustalloc/core/random.hpp"
 #include "trustalloc/core/trial_values.hpp"
+#include "trustalloc/core/trust.hpp"
 
 #include <gtest/gtest.h>
 
@@ -154,7 +155,7 @@ TEST(CapabilityPosterior, QuantilesConcentrateOnTheCapabilityWithData) {
 
 // Where every learned agent's posterior is one point (nothing to learn), Bayes-UCB's optimism and
 // IDS's information are nothing: Bayes-UCB judges an agent as value of information does (its
-// predictive, no bonus) and IDS takes the agent greedy choice would.
+// predictive, no bonus), patient or not, and IDS takes the agent greedy choice would.
 TEST(Exploration, BayesUcbAndIdsAreGreedyWhenTheBeliefIsExact) {
   Scenario s = test::make_dyad_scenario();
   for (AgentSpec& a : s.agents) {
@@ -174,11 +175,52 @@ TEST(Exploration, BayesUcbAndIdsAreGreedyWhenTheBeliefIsExact) {
   for (int k = 0; k < 40; ++k) {
     const Vector task = test::make_vec({rng.uniform(), rng.uniform()});
     const std::vector<double> greedy = judged(ExplorationRule::Voi, task);
-    EXPECT_EQ(judged(ExplorationRule::BayesUcb, task), greedy);
+    for (int patience : {0, 10}) {
+      spec.patience = patience;
+      EXPECT_EQ(judged(ExplorationRule::BayesUcb, task), greedy);
+    }
     const std::vector<double> ids = judged(ExplorationRule::Ids, task);
     const std::size_t best = greedy[0] >= greedy[1] ? 0 : 1;
     EXPECT_GT(ids[best], ids[1 - best]) << "task " << k;
   }
+}
+
+// Patient Bayes-UCB (`patience`): on each task a learned agent is judged as plain Bayes-UCB judges
+// it, or, where a trial cheaper for its optimism is likely soon, by its predictive; both happen
+// while the person is unknown. The robot, known, keeps its E.
+TEST(Exploration, PatientBayesUcbIsOptimisticOrWaitsForACheaperTrial) {
+  Scenario s = test::make_dyad_scenario();
+  s.agents[0].belief = Bounds{Vector::Zero(2), Vector::Ones(2)};
+  s.agents[0].model.update = UpdateRule::Fit;
+  ExplorationSpec plain = s.exploration, patient = s.exploration;
+  plain.rule = patient.rule = ExplorationRule::BayesUcb;
+  plain.patience = 0;
+  Explorer optimistic(s, plain, 3), waiting(s, patient, 3);
+  auto robot = [&](std::size_t, const Vector& x) { return trust_step(s.agents[1].belief, x); };
+  TaskGenerator tasks = s.tasks;
+  Rng rng(4);
+  int waits = 0, trials = 0;
+  for (int k = 0; k < 100; ++k) {
+    const Vector x = tasks.next(rng);
+    const double rs = s.reward.success(x), rf = s.reward.failure(x);
+    const double known = expected_total_reward(robot(1, x), rs, rf, s.agents[1].cost(x));
+    std::vector<double> e_plain = {0.0, known}, e_patient = {0.0, known};
+    optimistic.adjust(x, e_plain, robot);
+    waiting.adjust(x, e_patient, robot);
+    EXPECT_EQ(e_patient[1], known);
+    const double predictive =
+        expected_total_reward(waiting.posterior(0).predictive(x), rs, rf, s.agents[0].cost(x));
+    if (e_patient[0] == e_plain[0]) {
+      trials += e_plain[0] > known && predictive < known;
+    } else {
+      EXPECT_EQ(e_patient[0], predictive) << "task " << k;
+      ++waits;
+    }
+    optimistic.decided();
+    waiting.decided();
+  }
+  EXPECT_GT(waits, 0);
+  EXPECT_GT(trials, 0);
 }
 
 }  // namespace

@@ -263,7 +263,8 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_FALSE(s.methods[2].exploration_spec) << "the scenario's parameters";
   EXPECT_EQ(s.methods[4].exploration, ExplorationRule::BayesUcb);
   ASSERT_TRUE(s.methods[4].exploration_spec);
-  EXPECT_DOUBLE_EQ(s.methods[4].exploration_spec->quantile, 0.7);
+  EXPECT_DOUBLE_EQ(s.methods[4].exploration_spec->quantile, 0.8);
+  EXPECT_EQ(s.methods[4].exploration_spec->patience, 10);
   EXPECT_EQ(s.methods[6].kind, MethodKind::Beta);
   EXPECT_EQ(s.methods[7].kind, MethodKind::Logistic);
   EXPECT_EQ(s.methods[8].kind, MethodKind::LogisticTs);

@@ -52,24 +52,79 @@ void Explorer::adjust(const Vector& task, std::vector<double>& e,
   } else if (rule_ == ExplorationRule::Opportunistic) {
     opportunistic(task, e, trust);
   } else if (rule_ == ExplorationRule::BayesUcb) {
-    bayes_ucb(task, e);
+    bayes_ucb(task, e, trust);
   } else if (rule_ == ExplorationRule::Ids) {
     ids(task, e);
   }
 }
 
-void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e) const {
+double Explorer::ucb_level() const {
   double level = spec_.quantile;
   if (level <= 0) {
     const double t = tasks_seen_ + 1.0;
     const double n = std::max(3, scenario_.tasks_per_run);
     level = 1.0 - 1.0 / (t * std::pow(std::log(n), spec_.log_power));
   }
-  level = std::clamp(level, 0.0, 1.0);
-  for (std::size_t a = 0; a < learned_.size(); ++a) {
-    if (!learned_[a]) continue;
+  return std::clamp(level, 0.0, 1.0);
+}
+
+void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e,
+                         const std::function<double(std::size_t, const Vector&)>& trust) {
+  const std::size_t n = learned_.size();
+  const double level = ucb_level();
+  if (spec_.patience <= 0) {
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!learned_[a]) continue;
+      const CapabilityPosterior& p = posteriors_[a];
+      e[a] = reward(a, task, p.likelihood(p.quantile(level), task));
+    }
+    return;
+  }
+  // On every sample task (the latest seen, this one included): each agent's optimistic E and its
+  // predictive E (a known agent's E both; at this task the caller's).
+  const std::size_t slot = remember(task);
+  const std::size_t m = seen_.size();
+  std::vector<std::vector<double>> up(n, std::vector<double>(m)), mean(n, std::vector<double>(m));
+  for (std::size_t a = 0; a < n; ++a) {
     const CapabilityPosterior& p = posteriors_[a];
-    e[a] = reward(a, task, p.likelihood(p.quantile(level), task));
+    const Vector high = learned_[a] ? p.quantile(level) : Vector();
+    for (std::size_t k = 0; k < m; ++k) {
+      const Vector& x = seen_[k];
+      if (!learned_[a]) {
+        up[a][k] = mean[a][k] = k == slot ? e[a] : reward(a, x, trust(a, x));
+        continue;
+      }
+      up[a][k] = reward(a, x, p.likelihood(high, x));
+      mean[a][k] = reward(a, x, p.predictive(x));
+    }
+  }
+  // Agent a on task k is tried when its optimistic E is the best. The trial's price: what its
+  // predictive E falls short of the best other's optimistic one, per unit of its optimism (what
+  // it costs for what it may show); 0 where it is the best even by its predictive; infinite
+  // where it is not tried or nothing is uncertain.
+  const double none = std::numeric_limits<double>::infinity();
+  auto price = [&](std::size_t a, std::size_t k) {
+    double other = -none;
+    for (std::size_t b = 0; b < n; ++b) {
+      if (b != a) other = std::max(other, up[b][k]);
+    }
+    const double gap = up[a][k] - mean[a][k];
+    if (up[a][k] <= other || !(gap > 0)) return none;
+    return std::max(0.0, other - mean[a][k]) / gap;
+  };
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!learned_[a]) continue;
+    e[a] = up[a][slot];
+    const double here = price(a, slot);
+    if (!std::isfinite(here) || !(here > 0)) continue;
+    // Wait (judge by the predictive) when a cheaper trial is more likely than not among
+    // `patience` tasks to come, the sample as their distribution.
+    int cheaper = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (k != slot && price(a, k) < here) ++cheaper;
+    }
+    const double f = static_cast<double>(cheaper) / static_cast<double>(m);
+    if (std::pow(1.0 - f, spec_.patience) < 0.5) e[a] = mean[a][slot];
   }
 }
 

@@ -4,7 +4,8 @@
 /// explores as the simulator does. It holds a capability posterior per agent the scenario learns
 /// (an update rule other than none) and replaces those agents' E before the choice: Thompson
 /// sampling judges each at one draw of its capability; Bayes-UCB at an upper quantile of each
-/// dimension's marginal; value of information by its posterior's predictive plus what trying it
+/// dimension's marginal (by its predictive where a trial cheaper for its optimism is likely
+/// soon); value of information by its posterior's predictive plus what trying it
 /// on this task is worth over the tasks left (opportunistic: only by what that beats the best
 /// trial soon to come); IDS makes its own choice, from draws of every posterior, and sets the
 /// learned agents' E so that the allocation takes it.
@@ -56,7 +57,9 @@ class Explorer {
                             const std::function<double(std::size_t, const Vector&)>& trust);
   void opportunistic(const Vector& task, std::vector<double>& e,
                      const std::function<double(std::size_t, const Vector&)>& trust);
-  void bayes_ucb(const Vector& task, std::vector<double>& e) const;
+  void bayes_ucb(const Vector& task, std::vector<double>& e,
+                 const std::function<double(std::size_t, const Vector&)>& trust);
+  double ucb_level() const;
   void ids(const Vector& task, std::vector<double>& e);
   /// Adds `task` to the sample of the future (a ring of the latest); returns its slot.
   std::size_t remember(const Vector& task);

@@ -116,7 +116,8 @@ enum class ExplorationRule {
   /// Voi where a trial is cheapest: its value counts only by how much it beats the best trial
   /// of the agent among `patience` tasks to come
   Opportunistic,
-  /// Bayes-UCB: each learned agent judged at an upper quantile of its capability posterior
+  /// Bayes-UCB: each learned agent judged at an upper quantile of its capability posterior,
+  /// unless a trial cheaper for its optimism is likely among `patience` tasks to come
   BayesUcb,
   /// information-directed sampling: the choice (a mix of two agents) minimising
   /// (expected regret)² / information about which agent is best for the task
@@ -138,11 +139,12 @@ struct ExplorationSpec {
   /// Voi: the most trials a trial's value is taken over (KG(*)): the best of
   /// value(m trials) / m over m = 1, 2, 4, … up to this (1: one trial, the knowledge gradient).
   int trials = 1;
-  /// Opportunistic: how many tasks a trial may wait for a cheaper one (0: Voi).
+  /// Opportunistic and BayesUcb: how many tasks a trial may wait for a cheaper one (0: none;
+  /// Opportunistic is then Voi).
   int patience = 10;
   /// BayesUcb: the quantile of each dimension's marginal an agent is judged at (0: Kaufmann's
   /// schedule 1 − 1/(t (log N)^`log_power`), t the task's number from 1, N the tasks per run).
-  double quantile = 0.7;
+  double quantile = 0.8;
   double log_power = 0;
   /// Ids: draws from the posteriors per task.
   int samples = 200;
