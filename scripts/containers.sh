@@ -74,14 +74,26 @@ if ! podman image exists debian:12; then
 fi
 podman image exists debian:12-slim || podman tag debian:12 debian:12-slim
 
-# 4. The Docker API for docker-compose.
+# 4. The Docker API for docker-compose. A service started by an earlier test run kept that run's
+# TMPDIR (scripts/test.sh gives ctest a scratch one and removes it afterwards): with it gone,
+# every build through the API fails with "500 Internal Server Error". Such a service is stopped
+# and started anew, with a TMPDIR that stays.
+for pid in $(pgrep -f "podman system service" || true); do
+  tmp=$(tr '\0' '\n' <"/proc/$pid/environ" 2>/dev/null | sed -n 's/^TMPDIR=//p')
+  if [ -n "$tmp" ] && [ ! -d "$tmp" ]; then
+    echo "containers: restarting podman's service (its TMPDIR $tmp is gone)"
+    kill "$pid" 2>/dev/null || true
+    for _ in $(seq 1 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    rm -f "$socket"
+  fi
+done
 if ! curl -fsS --unix-socket "$socket" http://d/_ping >/dev/null 2>&1; then
   mkdir -p "$(dirname "$socket")"
   # 9>&-: the service must not inherit the lock, or it holds it for good and every later call
   # of this script waits on it. From /: it outlives this checkout, and conmon starts every
   # container from the service's working directory ("Failed to get working directory" once
   # that directory is gone).
-  setsid nohup env --chdir=/ podman system service --time=0 "unix://$socket" \
+  setsid nohup env --chdir=/ TMPDIR=/var/tmp podman system service --time=0 "unix://$socket" \
     >/var/log/podman-service.log 2>&1 9>&- &
   for _ in $(seq 1 100); do
     curl -fsS --unix-socket "$socket" http://d/_ping >/dev/null 2>&1 && break

@@ -105,7 +105,10 @@ TEST(PingEndpoint, EveryRoundTripWaitsForItsOwnAnswer) {
   dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(kDomain, "ping"));
   auto pong = std::make_unique<dds::PingEndpoint>(dds::PingEndpoint::Role::Pong,
                                                   bus_options(kDomain, "pong"));
+  // Both sides: the ping's reader can match the pong's writer before that writer matches the
+  // reader, and a volatile answer written meanwhile goes to nobody (seen once on a loaded CI).
   ASSERT_TRUE(ping.wait_matched(10));
+  ASSERT_TRUE(pong->wait_matched(10));
   for (int call = 0; call < 3; ++call) {  // one sample per call, as `bench e2e` measures
     const auto rtt = ping.measure(1, 5.0);
     ASSERT_EQ(rtt.size(), 1u) << "call " << call;
