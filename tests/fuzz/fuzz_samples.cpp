@@ -219,18 +219,12 @@ void check_checked(const dds::Checked<Core>& c, const Msg& in) {
   if (const Core* v = std::get_if<Core>(&c)) check(*v, in);
 }
 
-void check_checked(const std::vector<dds::Checked<Assignment>>& batch,
-                   const msg::AssignmentBatch& in) {
+// A batch whose entries are checked each on its own (decisions, results): one answer per entry.
+template <typename Core, typename Msg>
+void check_checked(const std::vector<dds::Checked<Core>>& batch, const Msg& in) {
   FUZZ_CHECK(batch.size() == in.entries().size(), "one result per entry");
   for (const auto& c : batch) {
-    if (const auto* v = std::get_if<Assignment>(&c)) check(*v);
-  }
-}
-
-void check_checked(const std::vector<dds::Checked<TaskResult>>& batch, const msg::ResultBatch& in) {
-  FUZZ_CHECK(batch.size() == in.entries().size(), "one result per entry");
-  for (const auto& c : batch) {
-    if (const auto* v = std::get_if<TaskResult>(&c)) check(*v);
+    if (const auto* v = std::get_if<Core>(&c)) check(*v);
   }
 }
 

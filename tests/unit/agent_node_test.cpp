@@ -89,6 +89,15 @@ struct AgentNodeTest : ::testing::Test {
     n.tick(0.0);
     ASSERT_TRUE(n.introduced());
   }
+  // A pipelined team's agent (8 in flight, views may lag 8 outcomes) on the test's clock, `steady`.
+  double steady = 0.0;
+  std::unique_ptr<node::AgentNode> make_pipelined() {
+    scenario.team.max_in_flight = 8;
+    scenario.team.staleness = 8;
+    node::AgentOptions o;
+    o.clock = [this] { return steady; };
+    return make(o);
+  }
 };
 
 TEST_F(AgentNodeTest, IntroducesItselfWithEveryBeliefOnceTheCoordinatorIsReady) {
@@ -231,16 +240,11 @@ TEST_F(AgentNodeTest, SendsEveryBeliefToALateReaderAndWhenTheCoordinatorAsks) {
 // quiet spell, then waits until a quarter of the staleness is learned (2) or 5 ms have passed,
 // when the tick sends it with everything learned meanwhile.
 TEST_F(AgentNodeTest, APipelinedTeamsDeltaWaitsForAQuarterOfTheStalenessOrFiveMs) {
-  scenario.team.max_in_flight = 8;
-  scenario.team.staleness = 8;
-  double clock = 0.0;
-  node::AgentOptions o;
-  o.clock = [&] { return clock; };
-  auto n = make(o);
+  auto n = make_pipelined();
   introduce(*n);
   ASSERT_EQ(port.beliefs.size(), 1u);
   const auto learn = [&](std::uint64_t task, double now) {
-    clock = now;
+    steady = now;
     n->on_result({decision(task, rover, task), true});
     n->after_inputs();
     n->publish_state();
@@ -254,10 +258,10 @@ TEST_F(AgentNodeTest, APipelinedTeamsDeltaWaitsForAQuarterOfTheStalenessOrFiveMs
   ASSERT_EQ(port.beliefs.size(), 3u) << "two learned: a quarter of the staleness";
   EXPECT_EQ(port.beliefs.back().version, 3u);
   learn(4, 1.003);
-  clock = 1.006;
+  steady = 1.006;
   n->tick(1.006);
   EXPECT_EQ(port.beliefs.size(), 3u) << "4 ms after the last";
-  clock = 1.0071;
+  steady = 1.0071;
   n->tick(1.0071);
   ASSERT_EQ(port.beliefs.size(), 4u) << "5 ms after";
   EXPECT_EQ(port.beliefs.back().version, 4u);
@@ -267,15 +271,10 @@ TEST_F(AgentNodeTest, APipelinedTeamsDeltaWaitsForAQuarterOfTheStalenessOrFiveMs
 // A pipelined team: its outcomes go at once after a quiet spell, then wait up to 2 ms (or a
 // quarter of the staleness) to go in one sample.
 TEST_F(AgentNodeTest, APipelinedTeamsOutcomesWaitUpToTwoMsToGoTogether) {
-  scenario.team.max_in_flight = 8;
-  scenario.team.staleness = 8;
-  double clock = 0.0;
-  node::AgentOptions o;
-  o.clock = [&] { return clock; };
-  auto n = make(o);
+  auto n = make_pipelined();
   introduce(*n);
   const auto execute = [&](std::uint64_t task, double now) {
-    clock = now;
+    steady = now;
     n->on_direct_assignment(decision(task, arm, task));
     n->after_inputs();
   };
@@ -287,7 +286,7 @@ TEST_F(AgentNodeTest, APipelinedTeamsOutcomesWaitUpToTwoMsToGoTogether) {
   execute(3, 1.0010);
   EXPECT_EQ(port.outcomes.size(), 2u) << "two held: a quarter of the staleness";
   execute(4, 1.0015);
-  clock = 1.0030;
+  steady = 1.0030;
   n->tick(1.0030);
   ASSERT_EQ(port.outcomes.size(), 3u) << "2 ms after the last sample, by the tick";
   EXPECT_EQ(port.published_tasks(), (std::vector<std::uint64_t>{1, 2, 3, 4}));

@@ -94,6 +94,22 @@ struct CoordinatorNodeTest : ::testing::Test {
     ASSERT_TRUE(n.started());
   }
   static TaskRequest task(std::uint64_t id) { return {id, test::make_task({0.4, 0.3})}; }
+  // An assembled coordinator that has decided tasks 1..`count` at once (`count` in flight).
+  std::unique_ptr<node::CoordinatorNode> deciding(int count) {
+    scenario.team.max_in_flight = count;
+    scenario.tasks_per_run = count;
+    auto n = make(options());
+    assemble(*n, 0.0);
+    for (int id = 1; id <= count; ++id) n->on_task(task(static_cast<std::uint64_t>(id)), 0.1);
+    n->after_inputs(0.1);
+    return n;
+  }
+  // The results published so far are the first decisions', in the same order.
+  void expect_results_in_decision_order() const {
+    ASSERT_LE(port.results.size(), port.decisions.size());
+    for (std::size_t k = 0; k < port.results.size(); ++k)
+      EXPECT_EQ(port.results[k].decision.task_id, port.decisions[k].task_id);
+  }
 };
 
 TEST_F(CoordinatorNodeTest, DecidesNothingBeforeTheTeamHasAssembledThenWhatCameEarly) {
@@ -216,32 +232,21 @@ TEST_F(CoordinatorNodeTest, AStandbyFollowsThePrimaryAndTakesOverAMarginAfterItI
 // A burst's results go out together, in the ledger's order: one sample, not one per task (every
 // agent reads them; secured, each sample costs every reader two decryptions).
 TEST_F(CoordinatorNodeTest, PublishesTheResultsOfABurstTogether) {
-  scenario.team.max_in_flight = 3;
-  scenario.tasks_per_run = 3;
-  auto n = make(options());
-  assemble(*n, 0.0);
-  for (std::uint64_t id = 1; id <= 3; ++id) n->on_task(task(id), 0.1);
-  n->after_inputs(0.1);
+  auto n = deciding(3);
   ASSERT_EQ(port.decisions.size(), 3u);
   for (const auto& d : port.decisions) n->on_outcome({d.task_id, d.assignee, true}, 0.2);
   n->after_inputs(0.2);
   EXPECT_EQ(port.result_samples, 1);
   ASSERT_EQ(port.results.size(), 3u);
-  for (std::size_t k = 0; k < 3; ++k)
-    EXPECT_EQ(port.results[k].decision.task_id, port.decisions[k].task_id);
+  expect_results_in_decision_order();
 }
 
 // A pipelined team (8 in flight, views may lag 8 outcomes): the first result after a quiet spell
 // goes at once; the next wait until a quarter of the staleness is held (2) or 5 ms have passed
 // since the last sample, when the tick sends them.
 TEST_F(CoordinatorNodeTest, APipelinedTeamsResultsWaitForAQuarterOfTheStalenessOrFiveMs) {
-  scenario.team.max_in_flight = 8;
   scenario.team.staleness = 8;
-  scenario.tasks_per_run = 8;
-  auto n = make(options());
-  assemble(*n, 0.0);
-  for (std::uint64_t id = 1; id <= 8; ++id) n->on_task(task(id), 0.1);
-  n->after_inputs(0.1);
+  auto n = deciding(8);
   ASSERT_EQ(port.decisions.size(), 8u);
   const auto outcome = [&](std::size_t k, double now) {
     n->on_outcome({port.decisions[k].task_id, port.decisions[k].assignee, true}, now);
@@ -261,8 +266,7 @@ TEST_F(CoordinatorNodeTest, APipelinedTeamsResultsWaitForAQuarterOfTheStalenessO
   n->tick(1.0071);
   EXPECT_EQ(port.result_samples, 3) << "5 ms after";
   ASSERT_EQ(port.results.size(), 4u);
-  for (std::size_t k = 0; k < 4; ++k)
-    EXPECT_EQ(port.results[k].decision.task_id, port.decisions[k].task_id);
+  expect_results_in_decision_order();
   EXPECT_EQ(n->next_results_in(1.1), std::numeric_limits<double>::infinity());
 }
 

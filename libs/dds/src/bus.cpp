@@ -24,6 +24,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -31,6 +32,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <shared_mutex>
 #include <sstream>
@@ -1154,18 +1156,30 @@ void Bus::assert_liveliness() {
   }
 }
 
+namespace {
+
+// The readers matched with each agent's writer of direct topic `t`, in team order (0 for an
+// agent without one). The caller holds the bus's locks.
+template <typename Direct>
+std::vector<int> direct_matches(const std::vector<Direct>& direct, Topic t) {
+  std::vector<int> counts;
+  for (const auto& d : direct) {
+    fdds::PublicationMatchedStatus status;
+    fdds::DataWriter* w = d.writers[direct_slot(t)];
+    const bool ok = w && w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK;
+    counts.push_back(ok ? status.current_count : 0);
+  }
+  return counts;
+}
+
+}  // namespace
+
 int Bus::matched_readers(Topic t) const {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   if (is_direct(t)) {
-    int sum = 0;
-    for (const auto& d : impl_->direct) {
-      fdds::PublicationMatchedStatus status;
-      fdds::DataWriter* w = d.writers[direct_slot(t)];
-      if (w && w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK)
-        sum += status.current_count;
-    }
-    return sum;
+    const auto counts = direct_matches(impl_->direct, t);
+    return std::accumulate(counts.begin(), counts.end(), 0);
   }
   const auto& e = impl_->endpoints[static_cast<int>(t)];
   if (!e.writer) return 0;
@@ -1178,14 +1192,8 @@ int Bus::agents_reached(Topic t) const {
   if (!is_direct(t)) throw std::logic_error("agents_reached: not a direct topic");
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  int agents = 0;
-  for (const auto& d : impl_->direct) {
-    fdds::PublicationMatchedStatus status;
-    fdds::DataWriter* w = d.writers[direct_slot(t)];
-    if (w && w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK)
-      agents += status.current_count > 0;
-  }
-  return agents;
+  const auto counts = direct_matches(impl_->direct, t);
+  return static_cast<int>(std::count_if(counts.begin(), counts.end(), [](int c) { return c > 0; }));
 }
 
 int Bus::matched_writers(Topic t) const {
