@@ -5,6 +5,7 @@ add_executable(unit_tests
   coordinator_node_test.cpp
   allocation_test.cpp
   belief_replica_test.cpp
+  bridge_logic_test.cpp
   belief_update_test.cpp
   bound_fit_test.cpp
   capacity_test.cpp
@@ -27,7 +28,7 @@ add_executable(unit_tests
 target_compile_definitions(unit_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRUSTALLOC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(unit_tests PRIVATE trustalloc::core trustalloc::config trustalloc::report trustalloc::store trustalloc::node
+target_link_libraries(unit_tests PRIVATE trustalloc::core trustalloc::config trustalloc::report trustalloc::store trustalloc::node trustalloc::dds
                                          trustalloc_test_support GTest::gtest_main
                                          trustalloc_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@
 
 #include "convert.hpp"
 #include "guarded_type.hpp"
+#include "participant_setup.hpp"
 #include "security.hpp"
 #include "trustallocPubSubTypes.h"
 
@@ -43,6 +44,10 @@ namespace trustalloc::dds {
 namespace {
 
 namespace fdds = eprosima::fastdds::dds;
+using detail::default_qos_file;
+using detail::fast_dds_logs_to_stderr;
+using detail::load_profiles;
+using detail::xcdr1_only;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 // IDL type and pub-sub type of each topic.
@@ -143,29 +148,6 @@ std::string profile_of(Topic t) {
   return std::string(topic_name(t)).substr(11);
 }
 
-std::string default_qos_file() {
-  if (const char* env = std::getenv("FASTDDS_DEFAULT_PROFILES_FILE")) return env;
-  return TRUSTALLOC_DEFAULT_QOS_FILE;
-}
-
-// Profiles are process-wide in Fast DDS: load each file once. A second file can only add
-// profiles under new names, so the first file loaded stays in force for names both define.
-void load_profiles(const std::string& file) {
-  static std::mutex mutex;
-  static std::vector<std::string> loaded;
-  std::lock_guard<std::mutex> lock(mutex);
-  std::error_code ec;
-  const std::string canonical = std::filesystem::weakly_canonical(file, ec).string();
-  for (const auto& f : loaded) {
-    if (f == canonical) return;
-  }
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK && loaded.empty()) {
-    throw std::runtime_error("cannot load the DDS QoS profiles in " + file);
-  }
-  loaded.push_back(canonical);
-}
-
 template <typename T>
 std::string to_text(const T& value) {
   std::ostringstream s;
@@ -197,25 +179,12 @@ class ValidatingListener : public fdds::DataReaderListener {
 
   void on_data_available(fdds::DataReader* reader) override {
     typename Idl<T>::Msg sample;
-    fdds::SampleInfo info;
-    for (;;) {
-      // Who sent the next sample, asked before taking it: Fast DDS 2.9 answers NO_DATA without
-      // an info for a sample that did not decode (and has dropped it from the history).
-      fdds::SampleInfo next;
-      if (reader->get_first_untaken_info(&next) != ReturnCode_t::RETCODE_OK) break;
-      detail::take_undecodable_mark();
-      const auto rc = reader->take_next_sample(&sample, &info);
-      if (detail::take_undecodable_mark()) {
-        // Not decodable (Guarded): dropped and reported, and the reader reads on.
-        undecodable(to_text(next.sample_identity.writer_guid()));
-        continue;
-      }
-      if (rc != ReturnCode_t::RETCODE_OK) break;
-      if (!info.valid_data) continue;
-      const auto& writer = info.sample_identity.writer_guid();
-      if (writer.guidPrefix == own_) continue;
-      deliver(converter_.from_idl(sample), writer);
-    }
+    detail::take_each(
+        reader, sample, [this](const auto& writer) { undecodable(to_text(writer)); },
+        [&](const fdds::SampleInfo& info) {
+          const auto& writer = info.sample_identity.writer_guid();
+          if (writer.guidPrefix != own_) deliver(converter_.from_idl(sample), writer);
+        });
   }
 
   void undecodable(const std::string& writer) {
@@ -329,23 +298,6 @@ void scale_discovery(fdds::DomainParticipantQos& qos, std::size_t team_size) {
   if (d.leaseDuration.to_ns() * 1e-9 < 4 * period) d.leaseDuration = Duration_t(4 * period);
 }
 
-// Fast DDS logs its errors and warnings on standard output by default, where a command's result
-// goes (`bench e2e --json` printed security errors in the middle of its JSON): every entry goes
-// to standard error instead, once per process.
-void fast_dds_logs_to_stderr() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    using eprosima::fastdds::dds::Log;
-    auto consumer = std::make_unique<eprosima::fastdds::dds::StdoutErrConsumer>();
-    consumer->stderr_threshold(Log::Kind::Info);  // every kind at or above Info: all of them
-    Log::ClearConsumers();
-    Log::RegisterConsumer(std::move(consumer));
-  });
-}
-
-// Each UDP socket's receive buffer, as the QoS file's transport has it (config/qos/trustalloc.xml).
-constexpr std::uint32_t kReceiveBuffer = 4u << 20;
-
 // Multicast discovery without listening to the multicast group (BusOptions::hears_multicast):
 // metatraffic on unicast only (any interface, the port Fast DDS derives from the participant
 // id, as by default), and announcements sent to the group as by default (Fast DDS's
@@ -364,17 +316,6 @@ void announce_only(fdds::DomainParticipantQos& qos, int domain) {
   group.port = qos.wire_protocol().port.getMulticastPort(static_cast<std::uint32_t>(domain));
   builtin.initialPeersList.clear();
   builtin.initialPeersList.push_back(group);
-}
-
-// Every writer and reader announces XCDR1, the only representation Fast CDR 2.9 writes and reads,
-// so that a foreign DDS refuses to match an XCDR2-only endpoint of its own (and reports it there).
-// Fast DDS 2.9.1 itself never compares representations when matching
-// (EDP::checkDataRepresentationQos is not called), and its XML profiles have no element for it.
-void xcdr1_only(fdds::DataWriterQos& qos) {
-  qos.representation().m_value = {fdds::XCDR_DATA_REPRESENTATION};
-}
-void xcdr1_only(fdds::DataReaderQos& qos) {
-  qos.type_consistency().representation.m_value = {fdds::XCDR_DATA_REPRESENTATION};
 }
 
 // A finite liveliness lease and its assertion period, longer in a big team (liveliness_scale).
@@ -481,11 +422,7 @@ struct Bus::Impl {
     }
     qos.name(options.participant_name);
     if (options.transport == Transport::Udp) {
-      qos.transport().use_builtin_transports = false;
-      qos.transport().user_transports.clear();  // instead of the QoS file's, not beside them
-      auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-      udp->receiveBufferSize = kReceiveBuffer;  // as the QoS file's UDP transport
-      qos.transport().user_transports.push_back(udp);
+      detail::udp_only(qos);
     }
     if (!options.discovery_server.empty()) {
       // A client of one discovery server (`fast-discovery-server -i 0`, whose GUID prefix is

@@ -13,6 +13,8 @@
 // generated class's own: Guarded only overrides deserialize().
 
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 namespace trustalloc::dds::detail {
 
@@ -24,6 +26,30 @@ inline bool take_undecodable_mark() {
   const bool was = undecodable_sample;
   undecodable_sample = false;
   return was;
+}
+
+/// Takes every sample `reader` holds, one by one into `sample` (a reader over a Guarded type):
+/// `undecodable(writer)` for each that did not decode, with its writer's GUID, `valid(info)` for
+/// each valid one; dropped either way, and the reader reads on.
+template <typename Msg, typename Undecodable, typename Valid>
+void take_each(eprosima::fastdds::dds::DataReader* reader, Msg& sample, Undecodable undecodable,
+               Valid valid) {
+  using eprosima::fastrtps::types::ReturnCode_t;
+  eprosima::fastdds::dds::SampleInfo info;
+  for (;;) {
+    // Who sent the next sample, asked before taking it: Fast DDS 2.9 answers NO_DATA without
+    // an info for a sample that did not decode (and has dropped it from the history).
+    eprosima::fastdds::dds::SampleInfo next;
+    if (reader->get_first_untaken_info(&next) != ReturnCode_t::RETCODE_OK) break;
+    take_undecodable_mark();
+    const auto rc = reader->take_next_sample(&sample, &info);
+    if (take_undecodable_mark()) {
+      undecodable(next.sample_identity.writer_guid());
+      continue;
+    }
+    if (rc != ReturnCode_t::RETCODE_OK) break;
+    if (info.valid_data) valid(info);
+  }
 }
 
 template <typename PubSub>
