@@ -10,4 +10,7 @@ target_link_libraries(trust-agent PRIVATE trustalloc::service trustalloc::node t
 add_executable(task-source task_source/main.cpp)
 target_link_libraries(task-source PRIVATE trustalloc::service trustalloc_warnings)
 
+add_executable(ros-bridge ros_bridge/main.cpp)
+target_link_libraries(ros-bridge PRIVATE trustalloc::service trustalloc_warnings)
+
 add_subdirectory(trustalloc)

@@ -6,6 +6,7 @@ add_library(trustalloc_service
   src/coordinator_service.cpp
   src/runtime.cpp
   src/task_source_service.cpp
+  src/ros_bridge_service.cpp
   src/service_config.cpp
 )
 add_library(trustalloc::service ALIAS trustalloc_service)

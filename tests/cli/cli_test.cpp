@@ -34,9 +34,10 @@ fs::path temp_dir() {
   return dir;
 }
 
-Result trustalloc(const std::string& args) {
+// `program args`: its exit code, standard output and standard error.
+Result run(const std::string& program, const std::string& args) {
   const fs::path err_file = temp_dir() / "stderr.txt";
-  const std::string command = std::string(TRUSTALLOC_BIN) + " " + args + " 2>" + err_file.string();
+  const std::string command = program + " " + args + " 2>" + err_file.string();
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -50,6 +51,10 @@ Result trustalloc(const std::string& args) {
   s << in.rdbuf();
   r.err = s.str();
   return r;
+}
+
+Result trustalloc(const std::string& args) {
+  return run(TRUSTALLOC_BIN, args);
 }
 
 void expect_summary(const nlohmann::json& metric) {
@@ -271,7 +276,7 @@ TEST(Help, EveryCommandHasHelp) {
 TEST(Help, EveryServiceHasHelpAndRejectsABadConfig) {
   const std::string bin =
       std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
-  for (const char* service : {"coordinator", "trust-agent", "task-source"}) {
+  for (const char* service : {"coordinator", "trust-agent", "task-source", "ros-bridge"}) {
     const std::string path = bin + "/" + service;
     FILE* pipe = popen((path + " --help 2>&1").c_str(), "r");
     ASSERT_NE(pipe, nullptr);
@@ -292,6 +297,22 @@ TEST(Help, EveryServiceHasHelpAndRejectsABadConfig) {
     EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << service << ": " << out;
     EXPECT_NE(out.find(bad + ":4:"), std::string::npos) << service << ": " << out;
   }
+}
+
+TEST(Help, TheRosBridgeRefusesAScenarioThatDoesNotDeclareItsSource) {
+  // default.yaml declares only the team's own task-source: every bridged request would be
+  // rejected by the coordinator, so the bridge stops at start, naming file, key and source.
+  const std::string bridge =
+      std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/')) + "/ros-bridge";
+  const std::string file = scenario("default.yaml");
+  const Result r = run(bridge, "--scenario " + file + " --domain 227");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file + ": sources: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'ros-bridge'"), std::string::npos) << r.err;
+  const Result named =
+      run(bridge, "--scenario " + scenario("ros2.yaml") + " --source ward-terminal --domain 227");
+  EXPECT_EQ(named.exit_code, 2) << named.err;
+  EXPECT_NE(named.err.find("'ward-terminal'"), std::string::npos) << named.err;
 }
 
 TEST(TeamRun, ALinkCutWithoutHostsIsBadInputNamingTheFault) {

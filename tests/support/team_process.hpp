@@ -15,7 +15,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <string>
+#include <utility>
 #include <vector>
 
 extern char** environ;
@@ -70,6 +72,33 @@ inline TeamRun run_team(const std::string& scenario, int domain, const std::stri
     std::ifstream in(summary);
     r.summary = nlohmann::json::parse(in);
   }
+  return r;
+}
+
+/// A client example's run beside a team: its build, its own run, the team's.
+struct ClientRun {
+  Captured build;
+  Captured client;
+  TeamRun team;
+};
+
+/// Builds the CMake project `example` (a client in examples/, as docs/interop.md tells a newcomer
+/// to) into a scratch directory named after `name`; then `trustalloc team run` on `scenario` and
+/// `domain` (as run_team) and, meanwhile, the example's `binary -d DOMAIN args`. When the build
+/// fails, nothing runs.
+inline ClientRun run_client_example(const std::string& example, const std::string& binary,
+                                    const std::string& scenario, int domain,
+                                    const std::string& name, const std::string& args) {
+  ClientRun r;
+  const auto build = scratch_dir(name + "-client") / "build";
+  r.build = run_capturing("cmake -S " + example + " -B " + build.string() +
+                          " > /dev/null 2>&1 && cmake --build " + build.string() + " -j2 2>&1");
+  if (r.build.exit_code != 0) return r;
+  auto team =
+      std::async(std::launch::async, [&] { return run_team(scenario, domain, name + "-team"); });
+  r.client = run_capturing((build / binary).string() + " -d " + std::to_string(domain) + " " +
+                           args + " 2>&1");
+  r.team = team.get();
   return r;
 }
 

@@ -3,12 +3,12 @@
 add_executable(system_tests team_run_test.cpp team_status_test.cpp rogue_publisher_test.cpp
                             stdin_agent_test.cpp agent_restart_test.cpp
                             reallocation_test.cpp failover_test.cpp faults_test.cpp bench_e2e_test.cpp
-                            scale_test.cpp cyclone_client_test.cpp)
+                            scale_test.cpp cyclone_client_test.cpp ros_bridge_test.cpp)
 target_compile_definitions(system_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRUSTALLOC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 target_link_libraries(system_tests PRIVATE trustalloc::core trustalloc::config trustalloc::dds trustalloc::launch trustalloc::store trustalloc::service trustalloc_idl fastrtps
                                            fastcdr nlohmann_json::nlohmann_json trustalloc_test_support
                                            GTest::gtest_main trustalloc_warnings)
-add_dependencies(system_tests trustalloc coordinator trust-agent task-source)
+add_dependencies(system_tests trustalloc coordinator trust-agent task-source ros-bridge)
 gtest_discover_tests(system_tests PROPERTIES LABELS system DISCOVERY_TIMEOUT 60)

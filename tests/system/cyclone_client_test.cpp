@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <future>
 #include <set>
 #include <sstream>
 #include <string>
@@ -20,22 +19,14 @@ constexpr int kTasks = 20;  // config/scenarios/interop.yaml's tasks.count
 }  // namespace
 
 TEST(CycloneClient, SubmitsEveryTaskOfATeamAndFollowsItsResults) {
-  const auto dir = trustalloc::test::scratch_dir("cyclone-client");
-  const auto build = dir / "build-client";
-  const auto made = trustalloc::test::run_capturing(
-      "cmake -S " + kSource + "/examples/cyclone_client -B " + build.string() +
-      " > /dev/null 2>&1 && cmake --build " + build.string() + " -j2 2>&1");
-  ASSERT_EQ(made.exit_code, 0) << made.output;
-
-  const std::string scenario = kSource + "/config/scenarios/interop.yaml";
-  auto team = std::async(std::launch::async, [&] {
-    return trustalloc::test::run_team(scenario, kDomain, "cyclone-team");
-  });
-  const auto client = trustalloc::test::run_capturing(
-      (build / "trustalloc-client").string() + " -d " + std::to_string(kDomain) +
-      " -s cyclone-client -n " + std::to_string(kTasks) +
-      " -t 90 2>&1");  // no -k: it asks the team
-  const auto run = team.get();
+  // No -k: it asks the team.
+  const auto r = trustalloc::test::run_client_example(
+      kSource + "/examples/cyclone_client", "trustalloc-client",
+      kSource + "/config/scenarios/interop.yaml", kDomain, "cyclone",
+      "-s cyclone-client -n " + std::to_string(kTasks) + " -t 90");
+  ASSERT_EQ(r.build.exit_code, 0) << r.build.output;
+  const auto& client = r.client;
+  const auto& run = r.team;
   ASSERT_EQ(client.exit_code, 0) << client.output << "\nteam:\n" << run.output;
   // It learned the team from trustalloc/team alone (SHARED, transient local).
   EXPECT_NE(client.output.find("team of coordinator (protocol 2): 2 dimensions, 4 agents, "

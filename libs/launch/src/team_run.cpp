@@ -110,6 +110,7 @@ class TeamRunner {
                std::vector<std::string> args, bool append = false);
   void announce() const;
   bool own_source() const;  // the scenario declares the team's own task-source
+  bool declares(const std::string& source) const;  // among the scenario's sources
   FaultActions fault_actions();
   void start_due_rogues(double now);
   bool supervise(double now, std::vector<bool>& reported);
@@ -228,6 +229,10 @@ void TeamRunner::start() {
     children.push_back(launch("task-source", 0, bin_ / "task-source",
                               with({"--rate", std::to_string(o_.rate)}, "task-source")));
   }
+  // The ROS 2 bridge, when the scenario declares its source: ROS 2 nodes submit through it
+  // (services/ros_bridge, docs/interop.md "ROS 2").
+  if (declares("ros-bridge"))
+    children.push_back(launch("ros-bridge", 0, bin_ / "ros-bridge", with({}, "ros-bridge")));
   zero_ = monotonic_now();  // time 0 of the faults' schedule
   announce();
   plan_.emplace(deployment_.faults, zero_, fault_actions());
@@ -235,9 +240,13 @@ void TeamRunner::start() {
   rogue_started_.assign(deployment_.adversaries.size(), -1.0);
 }
 
-bool TeamRunner::own_source() const {
+bool TeamRunner::declares(const std::string& source) const {
   const auto& s = scenario_.task_sources;
-  return std::find(s.begin(), s.end(), std::string("task-source")) != s.end();
+  return std::find(s.begin(), s.end(), source) != s.end();
+}
+
+bool TeamRunner::own_source() const {
+  return declares("task-source");
 }
 
 void TeamRunner::announce() const {
