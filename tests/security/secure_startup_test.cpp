@@ -1,10 +1,12 @@
 // A participant with bad credentials does not start, and says which file is wrong and how
 // (Fast DDS alone says "initialization error"): missing, expired, key not the certificate's,
 // certificate not signed by the team's identity CA, permissions not signed by its permissions
-// CA, a revocation list of another CA. Also a service process exits 1 with the message. Domain 198.
+// CA, a revocation list of another CA. Also a service process exits 1 with the message, and a
+// coordinator whose permissions predate a topic it may do without runs without it. Domain 198.
 #include "security_fixture.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 
@@ -127,6 +129,49 @@ TEST_F(SecureStartup, AServiceWithBadCredentialsExitsWithTheReason) {
   EXPECT_NE(text.find((bad() / "task-source" / "key.pem").string() + ": missing"),
             std::string::npos)
       << text;
+}
+
+// Credentials made before trustalloc/team existed (an upgrade): the coordinator's permissions
+// do not grant it. The writer is refused, the coordinator says so and what to run, and goes on.
+TEST_F(SecureStartup, ACoordinatorWhosePermissionsPredateTheTeamTopicRunsWithoutIt) {
+  const fs::path dir = bad() / "coordinator";
+  std::string xml = slurp(dir / "permissions.xml");
+  const std::string grant = "<topic>trustalloc/team</topic>";
+  for (auto at = xml.find(grant); at != std::string::npos; at = xml.find(grant))
+    xml.erase(at, grant.size());
+  std::ofstream(dir / "permissions.xml") << xml;
+  ASSERT_EQ(
+      run("/usr/bin/openssl",
+          {"smime", "-sign", "-text", "-in", (dir / "permissions.xml").string(), "-out",
+           (dir / "permissions.p7s").string(), "-signer", (bad() / "permissions_ca.pem").string(),
+           "-inkey", (bad() / "ca" / "permissions_ca_key.pem").string()},
+          (dir_.path() / "openssl.log").string()),
+      0);
+  {
+    dds::Bus bus(default_team(), secure_options(kDomain, "coordinator", bad()), nullptr);
+    EXPECT_FALSE(bus.try_advertise(dds::Topic::Team));
+    EXPECT_TRUE(bus.try_advertise(dds::Topic::Results));
+  }
+  // The whole team, secured with these credentials, does all its tasks.
+  const fs::path scenario = dir_.path() / "team.yaml", logs = dir_.path() / "logs";
+  {
+    std::string team = slurp(source_path("config/scenarios/default.yaml"));
+    const auto at = team.find("count: 300");
+    ASSERT_NE(at, std::string::npos);
+    team.replace(at, 10, "count: 20");
+    std::ofstream(scenario) << team << "security:\n  credentials: " << bad().string() << "\n";
+  }
+  const fs::path summary = dir_.path() / "summary.json";
+  const int rc =
+      run(binary("trustalloc"),
+          {"team", "run", "--scenario", scenario.string(), "--summary", summary.string(), "--logs",
+           logs.string(), "--domain", std::to_string(kDomain), "--timeout", "120"},
+          (dir_.path() / "team.log").string());
+  const std::string log = slurp(logs / "coordinator.log");
+  EXPECT_EQ(rc, 0) << slurp(dir_.path() / "team.log") << log;
+  ASSERT_TRUE(fs::exists(summary)) << log;
+  EXPECT_EQ(nlohmann::json::parse(slurp(summary))["tasks_completed"], 20) << log;
+  EXPECT_NE(log.find("the team's description is not published"), std::string::npos) << log;
 }
 
 }  // namespace

@@ -130,6 +130,31 @@ TEST(BridgeLogic, NamesTheClientAndTheAssigneeInDecisionsAndResults) {
   EXPECT_EQ(logic.to_ros(r).client_id, "");
 }
 
+// Over days the bridge keeps the clients of the tasks in flight and of the latest finished ones,
+// not of every task it ever passed on.
+TEST(BridgeLogic, ForgetsTheClientsOfAllButTheLatestFinishedTasks) {
+  dds::BridgeLogic logic(team(), "ros-bridge");
+  const std::uint64_t kept = dds::BridgeLogic::kFinishedKept, tasks = 3 * kept;
+  TaskResult r;
+  r.decision.assignee = 0;
+  r.decision.requirements = Vector::Constant(2, 0.4);
+  for (std::uint64_t id = 1; id <= tasks; ++id) {
+    ASSERT_EQ(refusal(logic, request(id)), "") << id;
+    r.decision.task_id = id;
+    ASSERT_EQ(logic.to_ros(r).client_id, "planner") << id;
+    ASSERT_EQ(logic.to_ros(r).client_id, "planner") << id;  // a result heard again
+  }
+  EXPECT_EQ(logic.client_of(tasks - kept), "");  // forgotten
+  EXPECT_EQ(logic.client_of(tasks - kept + 1), "planner");
+  EXPECT_EQ(refusal(logic, request(tasks)), "duplicate");  // a recent task sent again
+  ASSERT_EQ(refusal(logic, request(tasks + 1)), "");       // one in flight: kept
+  for (std::uint64_t id = 1; id <= kept; ++id) {
+    r.decision.task_id = tasks + 1 + id;  // not the bridge's: nothing to keep
+    EXPECT_EQ(logic.to_ros(r).client_id, "");
+  }
+  EXPECT_EQ(logic.client_of(tasks + 1), "planner");
+}
+
 TEST(BridgeLogic, StatusDescribesTheTeamAndItsProgress) {
   dds::BridgeLogic logic(team(), "ros-bridge");
   EXPECT_EQ(logic.status().coordinator_id, "");

@@ -32,7 +32,7 @@ std::variant<TaskRequest, ros2::Rejection> BridgeLogic::admit(const ros2::TaskRe
   sample.arrival(in.arrival);
   const Checked<TaskRequest> checked = Converter(team_).from_idl(sample);
   if (const auto* why = std::get_if<Rejection>(&checked)) return refuse(*why);
-  clients_.emplace(in.task_id, in.client_id);
+  clients_.emplace(in.task_id, Client{in.client_id});
   ++status_.requests_bridged;
   return std::get<TaskRequest>(checked);
 }
@@ -43,7 +43,7 @@ void BridgeLogic::undecodable() {
 
 std::string BridgeLogic::client_of(std::uint64_t task_id) const {
   const auto it = clients_.find(task_id);
-  return it == clients_.end() ? std::string() : it->second;
+  return it == clients_.end() ? std::string() : it->second.id;
 }
 
 ros2::Assignment BridgeLogic::to_ros(const Assignment& in) const {
@@ -58,10 +58,21 @@ ros2::Assignment BridgeLogic::to_ros(const Assignment& in) const {
   return out;
 }
 
-ros2::Result BridgeLogic::to_ros(const TaskResult& in) const {
+ros2::Result BridgeLogic::to_ros(const TaskResult& in) {
   ros2::Result out;
   out.task_id = in.decision.task_id;
-  out.client_id = client_of(in.decision.task_id);
+  const auto client = clients_.find(out.task_id);
+  if (client != clients_.end()) {
+    out.client_id = client->second.id;
+    if (!client->second.finished) {
+      client->second.finished = true;
+      finished_.push_back(out.task_id);
+      if (finished_.size() > kFinishedKept) {
+        clients_.erase(finished_.front());
+        finished_.pop_front();
+      }
+    }
+  }
   out.assignee = team_.agents.at(in.decision.assignee).id;
   out.success = in.success;
   out.missed = in.missed;

@@ -5,6 +5,21 @@
 
 namespace trustalloc::service {
 
+namespace {
+
+// The writer of a topic the team can do without; when the middleware refuses it (DDS Security:
+// credentials whose permissions predate the topic), says what the team does instead.
+bool optional_writer(dds::Bus& bus, dds::Topic t, const char* without, spdlog::logger& log) {
+  if (bus.try_advertise(t)) return true;
+  log.warn(
+      "{}. With DDS Security, credentials made before {} existed lack it: run `trustalloc "
+      "security init` again",
+      without, dds::topic_name(t));
+  return false;
+}
+
+}  // namespace
+
 DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, spdlog::logger& log)
     : bus_(bus), log_(log) {
   for (auto t : {dds::Topic::Assignments, dds::Topic::CoordinatorStatus, dds::Topic::Results})
@@ -12,24 +27,20 @@ DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, 
   // Only the ask protocol announces tasks; a writer nobody needs still asserts its liveliness to
   // every agent three times a second.
   if (scenario.team.protocol == Protocol::Ask) bus_.advertise(dds::Topic::Announcements);
-  // Direct delivery is an optimisation: without it (credentials whose permissions predate the
-  // topic) the team runs on the broadcast alone.
-  direct_ = bus_.try_advertise(dds::Topic::DirectAssignments);
-  if (!direct_) {
-    log_.warn(
-        "direct delivery of decisions is off; decisions go on the broadcast only. With DDS "
-        "Security, credentials made before trustalloc/direct_assignments existed lack it: run "
-        "`trustalloc security init` again");
-  }
+  // Direct delivery is an optimisation: without it the team runs on the broadcast alone.
+  direct_ = optional_writer(
+      bus_, dds::Topic::DirectAssignments,
+      "direct delivery of decisions is off; decisions go on the broadcast only", log_);
+  // The team's description is for clients outside the team (docs/interop.md).
+  team_topic_ = optional_writer(
+      bus_, dds::Topic::Team,
+      "the team's description is not published; a client must read the scenario instead", log_);
   if (!scenario.team.negotiation.enabled) return;
-  direct_calls_ = bus_.try_advertise(dds::Topic::DirectCalls);
-  if (!direct_calls_) {  // as for direct delivery: the broadcast does it all
-    log_.warn(
-        "negotiation rounds go to every agent, not only the parties. With DDS Security, "
-        "credentials made before trustalloc/direct_negotiation_calls existed lack it: run "
-        "`trustalloc security init` again");
-    bus_.advertise(dds::Topic::NegotiationCalls);
-  }
+  // As for direct delivery: the broadcast does it all.
+  direct_calls_ =
+      optional_writer(bus_, dds::Topic::DirectCalls,
+                      "negotiation rounds go to every agent, not only the parties", log_);
+  if (!direct_calls_) bus_.advertise(dds::Topic::NegotiationCalls);
   bus_.advertise(dds::Topic::NegotiationTranscripts);
 }
 

@@ -29,6 +29,7 @@
 #include "trustalloc/dds/bus.hpp"
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -112,7 +113,11 @@ class BridgeLogic {
   void undecodable();
 
   ros2::Assignment to_ros(const Assignment& in) const;
-  ros2::Result to_ros(const TaskResult& in) const;
+  /// A task's final state. Its client is kept for the `kFinishedKept` latest finished tasks
+  /// (a result heard again still names it, a request sent again is still a duplicate), then
+  /// forgotten: the bridge's memory is bounded by the tasks in flight, over days.
+  ros2::Result to_ros(const TaskResult& in);
+  static constexpr std::size_t kFinishedKept = 4096;
   /// The team's progress, with the bridge's own counts; remembered for status().
   ros2::Status to_ros(const CoordinatorStatus& in);
   /// The latest status (before any coordinator: the team's dimensions and members, no progress).
@@ -125,7 +130,12 @@ class BridgeLogic {
  private:
   const Scenario& team_;
   std::string source_;
-  std::unordered_map<std::uint64_t, std::string> clients_;  // task id → ROS 2 client id
+  struct Client {
+    std::string id;         // the ROS 2 client
+    bool finished = false;  // its result went out
+  };
+  std::unordered_map<std::uint64_t, Client> clients_;  // by task id
+  std::deque<std::uint64_t> finished_;                 // the finished clients_, oldest first
   ros2::Status status_;
 };
 

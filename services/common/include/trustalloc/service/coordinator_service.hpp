@@ -27,7 +27,7 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   void publish(const std::vector<Assignment>& decisions) override;
   void publish(const std::vector<TaskResult>& results) override { bus_.publish(results); }
   void publish_team(const std::string& coordinator_id) override {
-    bus_.publish_team(coordinator_id);
+    if (team_topic_) bus_.publish_team(coordinator_id);
   }
   void publish(const CoordinatorStatus& status) override { bus_.publish(status); }
   void assert_liveliness() override { bus_.assert_liveliness(); }
@@ -47,6 +47,7 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   dds::HandshakeWatch handshakes_;
   bool direct_ = false;        // decisions also sent to their assignee alone
   bool direct_calls_ = false;  // negotiation rounds sent to each party alone
+  bool team_topic_ = false;    // the team's description published (trustalloc/team)
 };
 
 /// The bus's rejection handler for a coordinator: handed to `node` on the event loop (`node` is
