@@ -56,8 +56,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   node = coordinator.get();
-  log->info("coordinating {} agents on domain {}, {} tasks expected", scenario.agents.size(),
-            config.domain, scenario.tasks_per_run);
+  log->info("coordinating {} agents on domain {}, {}", scenario.agents.size(), config.domain,
+            scenario.open_ended() ? std::string("open-ended (until stopped)")
+                                  : std::to_string(scenario.tasks_per_run) + " tasks expected");
   service::run_coordinator(bus, loop, *coordinator, scenario, options.standby, *log);
   const int code = loop.failure().empty() ? 0 : 1;
   service::exit_if_teardown_hangs(10.0, code, options.id);

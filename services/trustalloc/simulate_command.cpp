@@ -67,7 +67,7 @@ int run_shift(const Scenario& scenario, int runs, std::uint64_t seed, const Simu
 }
 
 int run_simulate(const SimulateOptions& o) {
-  const Scenario scenario = config::load_scenario(o.scenario);
+  const Scenario scenario = config::load_finite_scenario(o.scenario, "simulate");
   const int runs = o.runs.value_or(scenario.runs);
   const std::uint64_t seed = o.seed.value_or(scenario.seed);
   if (scenario.time) return run_shift(scenario, runs, seed, o);

@@ -12,6 +12,7 @@ add_executable(unit_tests
   execution_queue_test.cpp
   exploration_test.cpp
   natural_trust_test.cpp
+  open_ended_test.cpp
   negotiation_property_test.cpp
   negotiation_test.cpp
   peer_learners_test.cpp

@@ -4,6 +4,7 @@
 #include "builders.hpp"
 
 #include "trustalloc/config/scenario_loader.hpp"
+#include "trustalloc/core/limits.hpp"
 #include "trustalloc/node/coordinator_node.hpp"
 #include "trustalloc/store/ledger_store.hpp"
 
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <set>
 
 using namespace trustalloc;
 
@@ -351,4 +353,68 @@ TEST_F(CoordinatorNodeTest, AssertsLivelinessThreeTimesAScaledLease) {
   EXPECT_EQ(port.liveliness, first) << "asserted again within 4 / 3 s";
   n->tick(1.34);
   EXPECT_EQ(port.liveliness, first + 1);
+}
+
+// An open-ended team (no tasks.count) never summarises by itself; stopped, it publishes what it
+// holds and writes what it did so far: its unfinished tasks in flight (in its ledger), none lost.
+TEST_F(CoordinatorNodeTest, AnOpenEndedCoordinatorSummarisesWhenStoppedWithNothingLost) {
+  scenario.tasks_per_run = 0;
+  scenario.team.max_in_flight = 2;
+  auto o = options();
+  o.summary = (dir / "summary.json").string();
+  o.state = (dir / "ledger.sqlite").string();
+  auto n = make(o);
+  assemble(*n, 0.0);
+  for (std::uint64_t id = 1; id <= 3; ++id) n->on_task(task(id), 0.1);
+  n->after_inputs(0.1);
+  ASSERT_EQ(port.decisions.size(), 2u) << "two in flight at most";
+  n->on_outcome({1, port.decisions[0].assignee, true}, 0.2);
+  n->after_inputs(0.2);
+  for (double now = 0.3; now < 30.0; now += 0.5) n->tick(now);
+  EXPECT_FALSE(n->summary_written());
+  EXPECT_FALSE(std::filesystem::exists(o.summary));
+  EXPECT_EQ(stops, 0);
+  std::set<std::uint64_t> decided;  // (decisions in force are published again every 2 s)
+  for (const auto& d : port.decisions) decided.insert(d.task_id);
+  ASSERT_EQ(decided, (std::set<std::uint64_t>{1, 2, 3})) << "task 3 once task 1 was final";
+  n->stop(30.0);
+  ASSERT_TRUE(n->summary_written());
+  std::ifstream in(o.summary);
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["tasks_expected"], 0);
+  EXPECT_EQ(s["tasks_published"], 3);
+  EXPECT_EQ(s["tasks_completed"], 1);
+  EXPECT_EQ(s["tasks_in_flight"], 2);
+  EXPECT_EQ(s["tasks_lost"], 0);
+  ASSERT_FALSE(port.statuses.empty());
+  EXPECT_FALSE(port.statuses.back().finished) << "stopped, not finished: a standby takes over";
+  EXPECT_EQ(port.statuses.back().tasks_pending, 2u);
+  ASSERT_EQ(port.results.size(), 1u);
+  n->stop(31.0);  // once
+  EXPECT_EQ(port.results.size(), 1u);
+}
+
+// Thousands of tasks through the node: what it holds stays bounded, while its ledger on disk keeps
+// every one of them.
+TEST_F(CoordinatorNodeTest, AnOpenEndedCoordinatorsMemoryIsBoundedItsLedgerComplete) {
+  scenario.tasks_per_run = 0;  // lockstep, beliefs replicated: each decision at once
+  auto o = options();
+  o.state = (dir / "ledger.sqlite").string();
+  auto n = make(o);
+  assemble(*n, 0.0);
+  constexpr std::uint64_t kTasks = 6000;
+  std::size_t most = 0;
+  double now = 0.1;
+  for (std::uint64_t id = 1; id <= kTasks; ++id) {
+    n->on_task(task(id), now);
+    n->after_inputs(now);
+    ASSERT_EQ(port.decisions.size(), id);
+    // Its outcome at once, as its assignee would.
+    n->on_outcome({id, port.decisions.back().assignee, id % 3 != 0}, now += 0.001);
+    n->after_inputs(now);
+    most = std::max(most, n->coordination().held());
+  }
+  EXPECT_EQ(n->coordination().counters().tasks_completed, kTasks);
+  EXPECT_LE(most, 3 * kOpenEndedKeptTasks + 200);
+  EXPECT_EQ(store::LedgerStore(o.state, scenario).load().size(), kTasks);
 }

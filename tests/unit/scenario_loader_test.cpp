@@ -421,3 +421,64 @@ TEST(ScenarioLoader, ReadsWhetherTheCoordinatorReplicatesTheBeliefs) {
         << e.what();
   }
 }
+
+// Without tasks.count a scenario is open-ended: the team takes tasks until it is stopped.
+const std::string kOpenEnded = R"(name: s
+dimensions: 1
+tasks: {distribution: uniform}
+outcome: {model: logistic}
+reward: {success: {weights: 0.5}}
+kinds: {robot: {cost: {weights: 0.125}}}
+agents: [{id: r1, kind: robot, capabilities: [0.5]}]
+)";
+
+TEST(ScenarioLoader, ATasksMapWithoutACountIsOpenEnded) {
+  const Scenario s = trustalloc::config::parse_scenario(kOpenEnded, "s.yaml");
+  EXPECT_TRUE(s.open_ended());
+  EXPECT_EQ(s.tasks_per_run, 0);
+  EXPECT_FALSE(trustalloc::config::parse_scenario(kOneRobot, "s.yaml").open_ended());
+  const Scenario shipped =
+      load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/open-ended.yaml");
+  EXPECT_TRUE(shipped.open_ended());
+  EXPECT_EQ(shipped.task_sources, (std::vector<std::string>{"task-source", "cyclone-client"}));
+}
+
+TEST(ScenarioLoader, AnOpenEndedScenarioRefusesWhatNeedsACount) {
+  auto refused = [](const std::string& text, const std::string& key, const std::string& part) {
+    try {
+      trustalloc::config::parse_scenario(text, "s.yaml");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_GT(e.line(), 0) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  // A shift has its number of tasks; value of information looks ahead over the tasks left.
+  refused(kOpenEnded + "time: {shift_minutes: 60}\n", "tasks", "a count with time");
+  refused(kOpenEnded + "allocation: {exploration: value-of-information}\n",
+          "allocation.exploration", "a horizon");
+  const Scenario with_horizon = trustalloc::config::parse_scenario(
+      kOpenEnded + "allocation: {exploration: {rule: value-of-information, horizon: 50}}\n",
+      "s.yaml");
+  EXPECT_TRUE(with_horizon.open_ended());
+}
+
+TEST(ScenarioLoader, ACommandThatRunsAFiniteNumberOfTasksRefusesAnOpenEndedScenario) {
+  const std::string file = std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/open-ended.yaml";
+  try {
+    trustalloc::config::load_finite_scenario(file, "simulate");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_GT(e.line(), 0);
+    EXPECT_EQ(e.key(), "tasks");
+    EXPECT_NE(std::string(e.what()).find("`simulate` runs a finite number of tasks"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(trustalloc::config::load_finite_scenario(
+                std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/interop.yaml", "simulate")
+                .tasks_per_run,
+            20);
+}

@@ -108,7 +108,7 @@ TEST_F(TeamSummaryTest, TheCoordinatorsSummaryHasTheContractsKeysInOrder) {
   EXPECT_EQ(
       keys,
       "scenario seed protocol max_in_flight duration_s started_at_monotonic_s "
-      "tasks_expected tasks_published tasks_completed tasks_lost tasks_duplicated "
+      "tasks_expected tasks_published tasks_completed tasks_lost tasks_in_flight tasks_duplicated "
       "successes agreements disagreements negotiations rounds negotiated_agreements "
       "fallbacks team_total_reward agents_lost reallocations refusals missed faults negotiation "
       "baseline "

@@ -117,8 +117,9 @@ std::vector<std::string> parse_dimension_names(const YamlNode& node, int n) {
 TaskGenerator parse_tasks(const YamlNode& node, int n, const std::string& base_dir, int& count,
                           std::vector<std::string>& descriptions) {
   node.allow_only({"count", "distribution", "sigma", "file"});
-  count =
-      static_cast<int>(node.required("count", "the number of tasks per run").integer(1, 10000000));
+  // Without a count the scenario is open-ended: the team takes tasks until it is stopped.
+  auto c = node.optional("count");
+  count = c ? static_cast<int>(c->integer(1, 10000000)) : 0;
   const std::string kind = node.required("distribution", "uniform | half_normal | list")
                                .choice({"uniform", "half_normal", "list"});
   if (kind == "half_normal") {
@@ -467,6 +468,27 @@ negotiation::Settings parse_negotiation(const YamlNode& node) {
 namespace {
 
 // The per-kind defaults (kinds:): a cost form and a trust model for humans and robots.
+// Without tasks.count nothing may need to know how many tasks there are.
+void check_open_ended(const YamlNode& root, const Scenario& s) {
+  const YamlNode tasks = root.required("tasks", "");
+  if (s.time) {
+    tasks.fail("a count with time (a shift has its number of tasks)",
+               "no count (an open-ended scenario)");
+  }
+  const ExplorationSpec& x = s.exploration;
+  const bool needs_horizon =
+      (x.rule == ExplorationRule::Voi || x.rule == ExplorationRule::Opportunistic) &&
+      x.horizon == 0;
+  const bool needs_count = x.rule == ExplorationRule::BayesUcb && x.quantile <= 0;
+  if (needs_horizon || needs_count) {
+    root.required("allocation", "")
+        .required("exploration", "")
+        .fail(needs_horizon ? "a horizon (the scenario has no tasks.count to take it from)"
+                            : "a quantile (the scenario has no tasks.count to take it from)",
+              "none");
+  }
+}
+
 std::map<AgentKind, KindDefaults> parse_kinds(const YamlNode& root, int n) {
   std::map<AgentKind, KindDefaults> kinds;
   for (AgentKind k : {AgentKind::Human, AgentKind::Robot})
@@ -727,6 +749,7 @@ ScenarioFile parse_scenario_file(const std::string& text, const std::string& nam
     deployment.security = detail::parse_security(*sec, base_dir);
 
   s.convergence = parse_convergence(root, s.agents);
+  if (s.open_ended()) check_open_ended(root, s);
   return file;
 }
 
@@ -742,6 +765,21 @@ ScenarioFile load_scenario_file(const std::string& path) {
 
 Scenario load_scenario(const std::string& path) {
   return load_scenario_file(path).scenario;
+}
+
+ScenarioFile load_finite_scenario_file(const std::string& path, const std::string& command) {
+  ScenarioFile file = load_scenario_file(path);
+  if (file.scenario.open_ended()) {
+    YamlNode::parse(read_file(path), path)
+        .required("tasks", "")
+        .fail("a count: `" + command + "` runs a finite number of tasks",
+              "no count (an open-ended scenario: `trustalloc team up` runs it)");
+  }
+  return file;
+}
+
+Scenario load_finite_scenario(const std::string& path, const std::string& command) {
+  return load_finite_scenario_file(path, command).scenario;
 }
 
 }  // namespace trustalloc::config

@@ -1,5 +1,7 @@
 #include "trustalloc/core/agent_logic.hpp"
 
+#include "trustalloc/core/limits.hpp"
+
 #include <algorithm>
 
 namespace trustalloc {
@@ -25,7 +27,7 @@ std::uint64_t AgentLogic::rejected_total() const {
 }
 
 std::optional<Rejection> AgentLogic::on_announcement(const TaskAnnouncement& a, Output& out) {
-  if (!a.ask) return std::nullopt;
+  if (!a.ask || forgotten_.contains(a.task_id)) return std::nullopt;
   // Asked again before we could answer (a new coordinator re-announces what it took over): the
   // answer under way serves both.
   if (pending_answers_.count(a.task_id)) return std::nullopt;
@@ -87,6 +89,7 @@ void AgentLogic::answer_ready(Output& out) {
 }
 
 std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& out) {
+  if (forgotten_.contains(a.task_id)) return std::nullopt;  // final long ago
   if (auto it = known_.find(a.task_id); it != known_.end()) {
     Known& k = it->second;
     // The decision we hold, delivered again (a coordinator taking over publishes every decision
@@ -145,6 +148,7 @@ std::optional<Rejection> AgentLogic::on_assignment(const Assignment& a, Output& 
 
 std::optional<Rejection> AgentLogic::on_direct_assignment(const Assignment& a, Output& out) {
   if (a.assignee != self_) return reject(Rejection::NotAssignee);
+  if (forgotten_.contains(a.task_id)) return std::nullopt;
   if (auto it = known_.find(a.task_id); it != known_.end() && it->second.holds(a)) {
     return std::nullopt;  // the broadcast came first
   }
@@ -154,6 +158,7 @@ std::optional<Rejection> AgentLogic::on_direct_assignment(const Assignment& a, O
 }
 
 std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {
+  if (forgotten_.contains(o.task_id)) return std::nullopt;
   auto it = known_.find(o.task_id);
   if (it == known_.end()) {
     if (early_.count(o.task_id)) return reject(Rejection::Duplicate);
@@ -178,6 +183,7 @@ std::optional<Rejection> AgentLogic::on_outcome(const Outcome& o, Output& out) {
 std::optional<Rejection> AgentLogic::on_result(const TaskResult& r, Output& out) {
   const Assignment& d = r.decision;
   if (d.assignee >= assigned_.size()) return reject(Rejection::UnknownAgent);
+  if (forgotten_.contains(d.task_id)) return std::nullopt;  // learned long ago
   auto it = known_.find(d.task_id);
   const bool heard = it != known_.end();
   if (!heard) {  // the decision never reached us: take it from the result
@@ -191,7 +197,10 @@ std::optional<Rejection> AgentLogic::on_result(const TaskResult& r, Output& out)
   }
   Known& k = it->second;
   unconfirmed_.erase(d.task_id);
-  if (k.outcome_seen) return std::nullopt;  // learned already: results repeat outcomes
+  if (k.outcome_seen) {  // learned already: results repeat outcomes
+    finished(k);
+    return std::nullopt;
+  }
   if (heard && d.sequence_number < k.assignment.sequence_number) return reject(Rejection::Stale);
   // In hand until now; final in the ledger, so not ours to finish or report any more.
   if (heard && k.assignment.assignee == self_) --load_;
@@ -203,11 +212,30 @@ std::optional<Rejection> AgentLogic::on_result(const TaskResult& r, Output& out)
   }
   k.from_result = r.success;
   learn(k, r.success, out, !r.missed);
+  finished(k);
   return std::nullopt;
 }
 
+void AgentLogic::finished(Known& k) {
+  if (k.final || !scenario_.open_ended()) return;
+  k.final = true;
+  finished_.push_back(k.assignment.task_id);
+  for (; finished_.size() > kOpenEndedKeptTasks; finished_.pop_front()) {
+    forgotten_.insert(finished_.front());
+    known_.erase(finished_.front());
+  }
+}
+
+std::size_t AgentLogic::held() const {
+  return known_.size() + early_.size() + pending_answers_.size() + parties_.size() +
+         early_calls_.size() + early_decisions_.size() + unconfirmed_.size() + finished_.size() +
+         forgotten_.ranges();
+}
+
 Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
-  Known& k = known_.at(task_id);
+  auto it = known_.find(task_id);
+  if (it == known_.end()) return {task_id, self_, success};  // (final long ago: not ours)
+  Known& k = it->second;
   if (!k.outcome_seen && k.assignment.assignee == self_) {  // (not when it was taken from us)
     --load_;
     ++executed_;
@@ -219,8 +247,10 @@ Outcome AgentLogic::complete(std::uint64_t task_id, bool success, Output& out) {
 }
 
 Outcome AgentLogic::miss(std::uint64_t task_id, Output& out) {
-  Known& k = known_.at(task_id);
   const Outcome missed{task_id, self_, false, false, true};
+  auto it = known_.find(task_id);
+  if (it == known_.end()) return missed;
+  Known& k = it->second;
   if (!k.outcome_seen && k.assignment.assignee == self_) {
     --load_;
     unconfirmed_[task_id] = missed;
@@ -230,7 +260,9 @@ Outcome AgentLogic::miss(std::uint64_t task_id, Output& out) {
 }
 
 Outcome AgentLogic::refuse(std::uint64_t task_id) {
-  Known& k = known_.at(task_id);
+  auto it = known_.find(task_id);
+  if (it == known_.end()) return {task_id, self_, false, true};
+  Known& k = it->second;
   if (!k.outcome_seen && k.assignment.assignee == self_ && !k.refused) {
     k.refused = true;
     --load_;
@@ -270,7 +302,8 @@ void AgentLogic::restore(const std::vector<Assignment>& accepted,
 
 std::optional<Rejection> AgentLogic::on_negotiation_call(const negotiation::Call& call,
                                                          Output& out) {
-  if (known_.count(call.task_id)) return reject(Rejection::Stale);  // decided already
+  if (known_.count(call.task_id) || forgotten_.contains(call.task_id))
+    return reject(Rejection::Stale);                // decided already
   if (call.outcomes_before > beliefs_.version()) {  // the latest result is still on its way
     if (early_calls_.size() >= kMaxNegotiations && !early_calls_.count(call.task_id))
       early_calls_.erase(early_calls_.begin());

@@ -37,6 +37,8 @@ Coordination::Coordination(const Scenario& scenario, Role role)
       agent_clock_(scenario.agents.size(), -1),
       outcomes_published_(scenario.agents.size(), 0),
       outcomes_heard_(scenario.agents.size(), 0) {
+  forgotten_.tasks.assign(scenario.agents.size(), 0);
+  forgotten_.successes.assign(scenario.agents.size(), 0);
   gap_.assign(scenario.agents.size(), false);
   for (AgentIndex a = 0; a < scenario.agents.size(); ++a) {
     BeliefSnapshot prior;
@@ -104,7 +106,8 @@ const LedgerEntry* Coordination::entry(std::uint64_t task_id) const {
 std::optional<Rejection> Coordination::on_task(const TaskRequest& task, double now, Output& out) {
   if (decided_unrequested_.erase(task.task_id))
     return std::nullopt;  // standby: known from its decision
-  if (ledger_.count(task.task_id)) return reject(Rejection::Duplicate);
+  if (ledger_.count(task.task_id) || forgotten_.ids.contains(task.task_id))
+    return reject(Rejection::Duplicate);
   LedgerEntry& entry = ledger_.emplace(task.task_id, LedgerEntry{task.requirements}).first->second;
   entry.arrival = task.arrival;
   changed_.push_back(task.task_id);
@@ -148,6 +151,7 @@ std::optional<Rejection> Coordination::on_beliefs(const BeliefUpdate& update, do
 std::optional<Rejection> Coordination::on_preference(const Preference& preference, double now,
                                                      Output& out) {
   if (role_ == Role::Standby) return std::nullopt;  // answers to the active coordinator
+  if (forgotten_.ids.contains(preference.task_id)) return reject(Rejection::Stale);
   if (!ledger_.count(preference.task_id)) return reject(Rejection::UnknownTask);
   if (deciding_ != preference.task_id) return reject(Rejection::Stale);  // decided already
   auto& slot = answers_[preference.agent];
@@ -159,6 +163,7 @@ std::optional<Rejection> Coordination::on_preference(const Preference& preferenc
 
 std::optional<Rejection> Coordination::on_outcome(const Outcome& outcome, double now, Output& out) {
   if (outcome.agent < outcomes_heard_.size()) ++outcomes_heard_[outcome.agent];
+  if (forgotten_.ids.contains(outcome.task_id)) return reject(Rejection::Duplicate);
   auto it = ledger_.find(outcome.task_id);
   const bool decided = it != ledger_.end() && it->second.state != TaskState::Queued &&
                        it->second.state != TaskState::Deciding;
@@ -215,6 +220,7 @@ void Coordination::finish(std::uint64_t task_id, bool success, Output& out) {
   changed_.push_back(task_id);
   e.state = success ? TaskState::Succeeded : TaskState::Failed;
   in_flight_tasks_.erase(task_id);
+  if (scenario_.open_ended()) finished_.push_back(task_id);
   ++counters_.tasks_completed;
   if (success) ++counters_.successes;
   --in_flight_;
@@ -271,6 +277,7 @@ void Coordination::check_replica(const BeliefUpdate& update, Output& out) {
 std::optional<Rejection> Coordination::on_result(const TaskResult& r, double now) {
   if (role_ != Role::Standby) return reject(Rejection::Stale);  // only one ledger decides
   const std::uint64_t id = r.decision.task_id;
+  if (forgotten_.ids.contains(id)) return std::nullopt;  // final long ago
   auto it = ledger_.find(id);
   if (it != ledger_.end()) {
     const TaskState st = it->second.state;
@@ -294,6 +301,7 @@ std::optional<Rejection> Coordination::on_result(const TaskResult& r, double now
 std::optional<Rejection> Coordination::on_negotiation_reply(const negotiation::Reply& reply,
                                                             double now, Output& out) {
   if (role_ == Role::Standby) return std::nullopt;  // replies to the active coordinator
+  if (forgotten_.ids.contains(reply.task_id)) return reject(Rejection::Stale);
   if (!ledger_.count(reply.task_id)) return reject(Rejection::UnknownTask);
   if (!negotiation_ || negotiation_->task_id() != reply.task_id) return reject(Rejection::Stale);
   negotiation::Mediator::Output m;
@@ -717,6 +725,7 @@ std::optional<Rejection> Coordination::on_decision(const Assignment& d, double n
   if (role_ != Role::Standby) return reject(Rejection::Stale);  // only one coordinator decides
   if (d.assignee >= assigned_.size()) return reject(Rejection::UnknownAgent);
   sequence_ = std::max(sequence_, d.sequence_number);
+  if (forgotten_.ids.contains(d.task_id)) return reject(Rejection::Stale);  // final long ago
   auto it = ledger_.find(d.task_id);
   if (it == ledger_.end()) {  // its request has not reached us yet
     it = ledger_.emplace(d.task_id, LedgerEntry{d.requirements}).first;
@@ -780,7 +789,8 @@ void Coordination::take_over(double now, Output& out) {
 void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, Output& out) {
   for (const LedgerRecord& r : saved) {
     const std::uint64_t id = r.task_id;
-    if (ledger_.count(id) || r.entry.assignee >= assigned_.size()) continue;
+    if (ledger_.count(id) || forgotten_.ids.contains(id) || r.entry.assignee >= assigned_.size())
+      continue;
     LedgerEntry& e = ledger_.emplace(id, r.entry).first->second;
     order_.push_back(id);
     decided_unrequested_.insert(id);  // its request will come again (TRANSIENT_LOCAL)
@@ -806,6 +816,7 @@ void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, O
         replicate({decision, success, e.missed}, out);  // learned again, in the ledger's order
         ++assigned_[e.assignee];
         ++counters_.tasks_completed;
+        if (scenario_.open_ended()) finished_.push_back(id);
         if (success) ++counters_.successes;
         if (e.missed) ++counters_.missed;
         ++(e.agreed ? counters_.agreements : counters_.disagreements);
@@ -818,6 +829,36 @@ void Coordination::restore(const std::vector<LedgerRecord>& saved, double now, O
   }
   sequence_ += kTakeOverSequenceGap;
   advance(now, out);
+}
+
+double task_reward(const Scenario& scenario, const LedgerEntry& e) {
+  const double reward = e.state == TaskState::Succeeded ? scenario.reward.success(e.requirements)
+                                                        : scenario.reward.failure(e.requirements);
+  return reward - scenario.agents[e.assignee].cost(e.requirements);
+}
+
+void Coordination::forget_finished(std::size_t keep) {
+  if (finished_.size() <= keep) return;
+  for (; finished_.size() > keep; finished_.pop_front()) {
+    const auto it = ledger_.find(finished_.front());
+    if (it == ledger_.end()) continue;
+    const LedgerEntry& e = it->second;
+    forgotten_.ids.insert(it->first);
+    ++forgotten_.tasks[e.assignee];
+    if (e.state == TaskState::Succeeded) ++forgotten_.successes[e.assignee];
+    forgotten_.reward += task_reward(scenario_, e);
+    decided_unrequested_.erase(it->first);
+    ledger_.erase(it);
+  }
+  order_.erase(std::remove_if(order_.begin(), order_.end(),
+                              [this](std::uint64_t id) { return !ledger_.count(id); }),
+               order_.end());
+}
+
+std::size_t Coordination::held() const {
+  return ledger_.size() + order_.size() + queue_.size() + in_flight_tasks_.size() +
+         early_outcomes_.size() + decided_unrequested_.size() + changed_.size() + finished_.size() +
+         forgotten_.ids.ranges();
 }
 
 std::vector<std::uint64_t> Coordination::take_changed() {

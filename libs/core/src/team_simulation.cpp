@@ -136,13 +136,11 @@ void TeamSimulation::run() {
 }
 
 double team_total_reward(const Scenario& scenario, const Coordination& coordination) {
-  double total = 0;
+  double total = coordination.forgotten().reward;  // an open-ended team's older tasks
   for (std::uint64_t id : coordination.order()) {
     const LedgerEntry* e = coordination.entry(id);
-    if (e->state != TaskState::Succeeded && e->state != TaskState::Failed) continue;
-    total += e->state == TaskState::Succeeded ? scenario.reward.success(e->requirements)
-                                              : scenario.reward.failure(e->requirements);
-    total -= scenario.agents[e->assignee].cost(e->requirements);
+    if (e->state == TaskState::Succeeded || e->state == TaskState::Failed)
+      total += task_reward(scenario, *e);
   }
   return total;
 }

@@ -1,5 +1,6 @@
 #include "trustalloc/node/coordinator_node.hpp"
 
+#include "trustalloc/core/limits.hpp"
 #include "trustalloc/core/team_simulation.hpp"
 #include "trustalloc/report/negotiation_report.hpp"
 #include "trustalloc/store/ledger_store.hpp"
@@ -151,6 +152,8 @@ void CoordinatorNode::after_inputs(double now) {
   // Saved first: a coordinator killed after the publish restarts with what it told the team.
   const auto changed = coordination_.take_changed();
   if (db_) db_->save(coordination_.records(changed));
+  // An open-ended team's older final tasks leave memory, saved (when there is a ledger) first.
+  if (scenario_.open_ended()) coordination_.forget_finished(kOpenEndedKeptTasks);
   for (const auto& a : out_.announcements) port_.publish(a);
   for (const auto& c : out_.calls) port_.publish(c);
   for (const auto& t : out_.transcripts) {
@@ -285,6 +288,7 @@ bool CoordinatorNode::timing() const {
 }
 
 void CoordinatorNode::maybe_summarise(double now) {
+  if (scenario_.open_ended()) return;  // summarised when it stops (stop())
   const auto expected = static_cast<std::uint64_t>(scenario_.tasks_per_run);
   const bool done = coordination_.counters().tasks_completed >= expected;
   if (done && finished_at_ == 0) finished_at_ = now;
@@ -297,23 +301,40 @@ void CoordinatorNode::maybe_summarise(double now) {
                        std::all_of(coordination_.beliefs().begin(), coordination_.beliefs().end(),
                                    [&](const BeliefSnapshot& b) { return b.version >= expected; });
   if (!settled && now - finished_at_ <= 2.0) return;
-  summary_written_ = true;
-  if (!options_.summary.empty()) {
-    const std::string tmp = options_.summary + ".tmp";
-    std::ofstream(tmp) << report::to_json(summary()).dump(2) << "\n";
-    std::filesystem::rename(tmp, options_.summary);
-    log_.info("summary written to {}", options_.summary);
-  }
+  write_summary();
   log_.info("{} tasks completed, {} lost", coordination_.counters().tasks_completed,
             coordination_.unfinished());
   publish_status(true);
   if (!options_.stay && options_.stop) options_.stop();
 }
 
+void CoordinatorNode::write_summary() {
+  summary_written_ = true;
+  if (options_.summary.empty()) return;
+  const std::string tmp = options_.summary + ".tmp";
+  std::ofstream(tmp) << report::to_json(summary()).dump(2) << "\n";
+  std::filesystem::rename(tmp, options_.summary);
+  log_.info("summary written to {}", options_.summary);
+}
+
+void CoordinatorNode::stop(double now) {
+  if (!scenario_.open_ended() || summary_written_ ||
+      coordination_.role() != Coordination::Role::Active || !started_)
+    return;
+  publish_results(now, true);  // what it decided last, before it goes
+  finished_at_ = now;
+  write_summary();
+  log_.info(
+      "stopped: {} tasks completed, {} in flight (in the ledger: a coordinator started from it "
+      "resumes them)",
+      coordination_.counters().tasks_completed, coordination_.unfinished());
+  publish_status(false);  // its last progress; a standby takes over when its liveliness ends
+}
+
 report::TeamSummary CoordinatorNode::summary() const {
   // The same seed with the coordinator deciding alone, for comparison: in memory, in a blink.
   std::optional<report::Baseline> baseline;
-  if (scenario_.team.negotiation.enabled) {
+  if (scenario_.team.negotiation.enabled && !scenario_.open_ended()) {
     Scenario alone = scenario_;
     alone.team.negotiation.enabled = false;
     TeamSimulation team(alone, alone.seed);

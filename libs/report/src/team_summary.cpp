@@ -29,6 +29,8 @@ std::vector<AssignmentSummary> assignments_of(const Scenario& scenario,
                                               std::vector<std::uint64_t>& tasks,
                                               std::vector<std::uint64_t>& successes) {
   std::vector<AssignmentSummary> out;
+  tasks = coordination.forgotten().tasks;  // an open-ended team's older tasks: counted only
+  successes = coordination.forgotten().successes;
   for (std::uint64_t id : coordination.order()) {
     const LedgerEntry* e = coordination.entry(id);
     if (e->state == TaskState::Queued || e->state == TaskState::Deciding) continue;
@@ -214,6 +216,7 @@ If<S, TeamSummary> fields(S& s, F&& f) {
   f("tasks_published", s.tasks_published);
   f("tasks_completed", s.tasks_completed);
   f("tasks_lost", s.tasks_lost);
+  f("tasks_in_flight", s.tasks_in_flight);
   f("tasks_duplicated", s.tasks_duplicated);
   f("successes", s.successes);
   f("agreements", s.agreements);
@@ -415,7 +418,9 @@ TeamSummary make_team_summary(const Scenario& scenario, const Coordination& coor
   s.tasks_expected = scenario.tasks_per_run;
   s.tasks_published = c.tasks_published;
   s.tasks_completed = c.tasks_completed;
-  s.tasks_lost = coordination.unfinished();
+  // Stopped, an open-ended team's unfinished tasks are in flight, in its ledger; a finite run's
+  // are lost.
+  (scenario.open_ended() ? s.tasks_in_flight : s.tasks_lost) = coordination.unfinished();
   s.tasks_duplicated = executed > c.tasks_completed ? executed - c.tasks_completed : 0;
   s.successes = c.successes;
   s.agreements = c.agreements;
@@ -497,8 +502,13 @@ TeamSummary read_team_summary(const std::string& file) {
 
 std::string team_summary_table(const TeamSummary& s) {
   std::string out =
-      fmt::format("team {} — {} of {} tasks completed in {:.2f} s ({} protocol)\n", s.scenario,
-                  s.tasks_completed, s.tasks_expected, s.duration_s, s.protocol);
+      s.tasks_expected == 0
+          ? fmt::format(
+                "team {} (open-ended) — {} tasks completed, {} in flight, in {:.2f} s ({} "
+                "protocol)\n",
+                s.scenario, s.tasks_completed, s.tasks_in_flight, s.duration_s, s.protocol)
+          : fmt::format("team {} — {} of {} tasks completed in {:.2f} s ({} protocol)\n",
+                        s.scenario, s.tasks_completed, s.tasks_expected, s.duration_s, s.protocol);
   out += fmt::format(
       "lost {}  duplicated {}  agreements {}  disagreements {}  timeouts {}  rejected samples {}",
       s.tasks_lost, s.tasks_duplicated, s.agreements, s.disagreements, s.timeouts,

@@ -135,6 +135,8 @@ void run_coordinator(dds::Bus& bus, EventLoop& loop, node::CoordinatorNode& node
     period();
   };
   loop.run(hooks);
+  // The loop is done: DDS threads only post from now on, and nothing runs the node but us.
+  if (loop.failure().empty()) node.stop(monotonic_seconds());
 }
 
 }  // namespace trustalloc::service

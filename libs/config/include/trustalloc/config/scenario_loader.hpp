@@ -26,6 +26,13 @@ Scenario load_scenario(const std::string& path);
 /// The same, with the deployment.
 ScenarioFile load_scenario_file(const std::string& path);
 
+/// load_scenario_file for a command that runs a finite number of tasks (`simulate`, `team run`,
+/// the benches): an open-ended scenario (no `tasks.count`) throws ConfigError at its `tasks`
+/// map, naming `command`.
+ScenarioFile load_finite_scenario_file(const std::string& path, const std::string& command);
+/// The same, without the deployment.
+Scenario load_finite_scenario(const std::string& path, const std::string& command);
+
 /// Parses scenario text; `name` stands for the file in messages and `base_dir` resolves
 /// relative task-list and credential paths.
 Scenario parse_scenario(const std::string& text, const std::string& name,

@@ -8,11 +8,13 @@
 ///   agent.on_assignment(assignment, out);            // out.to_execute: tasks for this agent
 ///   Outcome o = agent.complete(task_id, success, out);  // publish o and out.snapshot
 
+#include "trustalloc/core/id_ranges.hpp"
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/team_beliefs.hpp"
 
 #include <array>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -132,6 +134,11 @@ class AgentLogic {
   std::uint64_t rejected_total() const;
   /// Outcomes waiting for their assignment.
   std::size_t waiting_outcomes() const { return early_.size(); }
+  /// What the agent holds per task, in entries of all its per-task containers. In an open-ended
+  /// team (Scenario::open_ended) a task whose result it learned leaves memory once
+  /// kOpenEndedKeptTasks later ones have (remembered by id only: a decision, result or round of
+  /// it heard again does nothing), so this stays bounded.
+  std::size_t held() const;
   /// Outcomes processed (learned from or only counted): what the coordinator compares with its
   /// ledger's completed tasks before it decides (the snapshot's version).
   std::uint64_t outcomes_processed() const { return beliefs_.version(); }
@@ -144,6 +151,7 @@ class AgentLogic {
     bool direct_first =
         false;             ///< this decision came directly; its broadcast copy is still to come
     bool refused = false;  ///< we refused the decision held
+    bool final = false;    ///< its result heard
     /// `a` is the decision held (a copy of it, not a later one).
     bool holds(const Assignment& a) const {
       return a.sequence_number == assignment.sequence_number && a.assignee == assignment.assignee;
@@ -156,6 +164,8 @@ class AgentLogic {
   /// Own decision `a` to execute now, or once the results it was taken on are learned.
   void execute(const Assignment& a, Output& out);
   bool observes(AgentIndex peer) const { return peer == self_ || observed_[peer]; }
+  /// Its result heard: in an open-ended team the oldest final tasks beyond the kept ones go.
+  void finished(Known& k);
 
   const Scenario& scenario_;
   AgentIndex self_;
@@ -173,6 +183,8 @@ class AgentLogic {
   std::uint64_t executed_ = 0, successes_ = 0, load_ = 0;
   std::map<std::uint64_t, Outcome> unconfirmed_;  // own task's outcome, until its result is heard
   std::array<std::uint64_t, kRejectionKinds> rejected_{};
+  std::deque<std::uint64_t> finished_;  // open-ended: final tasks held, in the order they ended
+  IdRanges forgotten_;                  // open-ended: final tasks no longer held
 };
 
 /// Most negotiations an agent keeps open at once; beyond this the oldest is forgotten.

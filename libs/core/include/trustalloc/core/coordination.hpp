@@ -11,6 +11,7 @@
 
 #include "trustalloc/core/belief_replica.hpp"
 #include "trustalloc/core/exploration.hpp"
+#include "trustalloc/core/id_ranges.hpp"
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
@@ -75,6 +76,18 @@ struct CoordinationCounters {
   std::uint64_t belief_divergences = 0;    ///< replicated: agents whose published beliefs differed
   std::array<std::uint64_t, kRejectionKinds> rejected{};  ///< per Rejection
 };
+
+/// What an open-ended coordinator still knows of the final tasks that left its memory
+/// (Coordination::forget_finished): their ids, and what the summary counts of them.
+struct ForgottenTasks {
+  IdRanges ids;
+  std::vector<std::uint64_t> tasks;      ///< per agent: forgotten tasks it was the assignee of
+  std::vector<std::uint64_t> successes;  ///< per agent: of which succeeded
+  double reward = 0;                     ///< their task_reward, summed
+};
+
+/// A final task's reward minus its assignee's cost (what team_total_reward adds up).
+double task_reward(const Scenario& scenario, const LedgerEntry& e);
 
 /// A fault the coordinator saw and what it did about it (for the summary).
 struct FaultEvent {
@@ -202,6 +215,15 @@ class Coordination {
   std::vector<std::uint64_t> take_changed();
   /// The entries of `ids`.
   std::vector<LedgerRecord> records(const std::vector<std::uint64_t>& ids) const;
+  /// An open-ended team, after what changed was saved: the final tasks beyond the latest `keep`
+  /// (in the order they became final) leave memory. Their ids stay known (IdRanges): a request
+  /// for one again is a duplicate, its outcome a duplicate, a decision or result of it stale or
+  /// known; the summary's counts keep them (forgotten()).
+  void forget_finished(std::size_t keep);
+  const ForgottenTasks& forgotten() const { return forgotten_; }
+  /// What the coordinator holds per task, in entries of all its per-task containers: bounded by
+  /// the tasks in flight and the `keep` of forget_finished when the team is open-ended.
+  std::size_t held() const;
   /// Counts a message dropped before it got here (e.g. by validation in libs/dds).
   void count_rejection(Rejection r) { ++counters_.rejected[static_cast<int>(r)]; }
 
@@ -307,6 +329,8 @@ class Coordination {
   std::unordered_map<std::uint64_t, Outcome> early_outcomes_;
   std::set<std::uint64_t> decided_unrequested_;
   std::vector<std::uint64_t> changed_;  // since take_changed()
+  std::deque<std::uint64_t> finished_;  // open-ended: final tasks held, in the order they ended
+  ForgottenTasks forgotten_;
   double deciding_since_ = 0;
   std::uint64_t in_flight_ = 0;
   std::uint64_t sequence_ = 0;

@@ -13,5 +13,10 @@ inline constexpr std::size_t kMaxAgents = 128;
 inline constexpr std::size_t kMaxDimensions = 64;
 /// Entries in one batch sample (decisions, outcomes); a longer batch goes in several samples.
 inline constexpr std::size_t kMaxBatch = 64;
+/// An open-ended team (Scenario::open_ended): the final tasks the coordinator and each agent
+/// keep in memory, the latest ones (older ones are in the SQLite ledger, and remembered by id
+/// only: IdRanges); and the result samples the coordinator's writer keeps for a late joiner.
+inline constexpr std::size_t kOpenEndedKeptTasks = 1024;
+inline constexpr int kOpenEndedResultsDepth = 1024;
 
 }  // namespace trustalloc

@@ -241,7 +241,9 @@ struct Scenario {
   std::vector<std::string> task_sources{"task-source"};
   /// Optional, with a task list: what each task of the list is (shown to a person), by position.
   std::vector<std::string> task_descriptions;
-  int tasks_per_run = 500;                          ///< tasks in each run
+  /// Tasks in each run; 0: open-ended (`tasks.count` left out), a team that takes tasks until it
+  /// is stopped (open_ended()).
+  int tasks_per_run = 500;
   int runs = 10;                                    ///< default number of runs
   std::uint64_t seed = 1;                           ///< default seed
   TaskGenerator tasks = TaskGenerator::uniform(2);  ///< task distribution
@@ -257,6 +259,8 @@ struct Scenario {
 
   /// Index of the agent called `id`, or agents.size() when there is none.
   std::size_t agent_index(const std::string& id) const;
+  /// No task count: the team runs until it is stopped, and finished tasks leave memory.
+  bool open_ended() const { return tasks_per_run == 0; }
 };
 
 }  // namespace trustalloc

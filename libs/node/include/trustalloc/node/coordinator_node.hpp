@@ -118,6 +118,12 @@ class CoordinatorNode {
   /// then.
   double next_results_in(double now) const;
 
+  /// The process stops (SIGINT/SIGTERM), its loop ended: an open-ended team's active coordinator
+  /// publishes the results it holds, writes its summary (what it did so far; tasks not final
+  /// are in flight, not lost) and its last status. A finite run's summary is written when its
+  /// tasks are done, not here.
+  void stop(double now);
+
   const Coordination& coordination() const { return coordination_; }
   bool started() const { return started_; }  ///< deciding (the team assembled)
   /// Something is timed by the tick: the assembly, a task not final (negotiation rounds,
@@ -131,6 +137,7 @@ class CoordinatorNode {
   void start_deciding(double now);
   void assemble(double now);
   void maybe_summarise(double now);
+  void write_summary();
   report::TeamSummary summary() const;
   void publish_status(bool finished);
   // The agents whose beliefs it lacks: a gap, or nothing heard yet.

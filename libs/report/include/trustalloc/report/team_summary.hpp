@@ -121,6 +121,9 @@ struct TeamSummary {
   double started_at_monotonic_s = 0;  ///< every *_at_s counts from it
   int tasks_expected = 0;
   std::uint64_t tasks_published = 0, tasks_completed = 0, tasks_lost = 0, tasks_duplicated = 0;
+  /// An open-ended team (tasks_expected 0) stopped: tasks not final yet, in its ledger (never
+  /// counted lost). 0 for a finite run.
+  std::uint64_t tasks_in_flight = 0;
   std::uint64_t successes = 0, agreements = 0, disagreements = 0;
   std::uint64_t negotiations = 0, rounds = 0, negotiated_agreements = 0, fallbacks = 0;
   double team_total_reward = 0;
