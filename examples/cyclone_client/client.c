@@ -3,12 +3,17 @@
  * It learns the team from trustalloc/team (the number of dimensions, the members, the declared
  * sources), submits tasks on trustalloc/task_requests, follows trustalloc/results until every
  * one of its tasks has a final state, and prints the coordinator's progress from
- * trustalloc/coordinator_status. Everything it relies on is in docs/interop.md: topic and type
+ * trustalloc/coordinator_status. Each task's instance is unregistered once its result is in, so
+ * that neither this writer's history nor the coordinator's reader keeps it (what a source of an
+ * open-ended team must do). Everything it relies on is in docs/interop.md: topic and type
  * names, the QoS a reader or writer must use, and what the coordinator rejects.
  *
  *   trustalloc-client -d DOMAIN [-s SOURCE] [-n TASKS] [-k DIMENSIONS] [-f FIRST_ID] [-t SECONDS]
+ *                     [-r RATE] [-q]
  *
  * -k overrides the team's number of dimensions (a wrong one is rejected by the coordinator).
+ * -r submits RATE tasks per second while it follows the results (default: all at once).
+ * -q prints no line per result.
  *
  * Exit status: 0 when every task submitted has a result, 1 on a timeout, 2 on bad arguments or a
  * DDS error. */
@@ -21,7 +26,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#define MAX_TASKS 100000
+#define MAX_TASKS 10000000
 #define BATCH 16
 
 static void fail(const char *what, dds_return_t rc) {
@@ -107,8 +112,10 @@ int main(int argc, char **argv) {
   const char *source = "cyclone-client";
   long tasks = 5, dimensions = 0, seconds = 60;
   uint64_t first = 1000000;
+  double rate = 0.0;
+  int quiet = 0;
   int opt;
-  while ((opt = getopt(argc, argv, "d:s:n:k:f:t:")) != -1) {
+  while ((opt = getopt(argc, argv, "d:s:n:k:f:t:r:q")) != -1) {
     switch (opt) {
       case 'd': domain = (dds_domainid_t)strtoul(optarg, NULL, 10); break;
       case 's': source = optarg; break;
@@ -116,14 +123,18 @@ int main(int argc, char **argv) {
       case 'k': dimensions = strtol(optarg, NULL, 10); break;
       case 'f': first = strtoull(optarg, NULL, 10); break;
       case 't': seconds = strtol(optarg, NULL, 10); break;
+      case 'r': rate = strtod(optarg, NULL); break;
+      case 'q': quiet = 1; break;
       default:
         fprintf(stderr,
-                "usage: %s -d DOMAIN -s SOURCE -n TASKS -k DIMENSIONS [-f FIRST_ID] [-t SECONDS]\n",
+                "usage: %s -d DOMAIN -s SOURCE -n TASKS -k DIMENSIONS [-f FIRST_ID] [-t SECONDS] "
+                "[-r RATE] [-q]\n",
                 argv[0]);
         return 2;
     }
   }
-  if (tasks < 1 || tasks > MAX_TASKS || dimensions < 0 || dimensions > 64 || strlen(source) > 64) {
+  if (tasks < 1 || tasks > MAX_TASKS || dimensions < 0 || dimensions > 64 || strlen(source) > 64 ||
+      rate < 0) {
     fprintf(stderr, "trustalloc-client: need 1..%d tasks, at most 64 dimensions, a source id of at "
                     "most 64 characters\n", MAX_TASKS);
     return 2;
@@ -165,26 +176,32 @@ int main(int argc, char **argv) {
     return 1;
   }
 
+  /* Tasks go out at `rate` (all at once without one) while the results come in. */
+  static unsigned char done[MAX_TASKS / 8 + 1]; /* a bit per task: its result is in */
   double requirement[64];
-  for (long t = 0; t < tasks; ++t) {
-    trustalloc_msg_TaskRequest r;
-    memset(&r, 0, sizeof r);
-    r.task_id = first + (uint64_t)t;
-    strcpy(r.source_id, source);
-    requirements_of(r.task_id, (uint32_t)dimensions, requirement);
-    r.requirements._length = r.requirements._maximum = (uint32_t)dimensions;
-    r.requirements._buffer = requirement;
-    r.arrival = 0.0;
-    dds_return_t rc = dds_write(requests, &r);
-    if (rc != DDS_RETCODE_OK) fail("write", rc);
-  }
-  printf("submitted %ld tasks from %" PRIu64 " as %s\n", tasks, first, source);
-  fflush(stdout);
-
-  static unsigned char done[MAX_TASKS];
-  long finished = 0;
+  long submitted = 0, finished = 0;
+  int announced = 0;
   uint64_t completed = UINT64_MAX;
+  const dds_time_t begin = dds_time();
   while (finished < tasks && dds_time() < deadline) {
+    for (; submitted < tasks; ++submitted) {
+      if (rate > 0 && dds_time() < begin + (dds_time_t)(1e9 * (double)submitted / rate)) break;
+      trustalloc_msg_TaskRequest r;
+      memset(&r, 0, sizeof r);
+      r.task_id = first + (uint64_t)submitted;
+      strcpy(r.source_id, source);
+      requirements_of(r.task_id, (uint32_t)dimensions, requirement);
+      r.requirements._length = r.requirements._maximum = (uint32_t)dimensions;
+      r.requirements._buffer = requirement;
+      r.arrival = 0.0;
+      dds_return_t rc = dds_write(requests, &r);
+      if (rc != DDS_RETCODE_OK) fail("write", rc);
+    }
+    if (submitted == tasks && !announced) {
+      announced = 1;
+      printf("submitted %ld tasks from %" PRIu64 " as %s\n", tasks, first, source);
+      fflush(stdout);
+    }
     void *samples[BATCH] = {NULL};
     dds_sample_info_t infos[BATCH];
     int n = dds_take(results, samples, infos, BATCH, BATCH);
@@ -193,10 +210,18 @@ int main(int argc, char **argv) {
       const trustalloc_msg_ResultBatch *batch = samples[i];
       for (uint32_t k = 0; k < batch->entries._length; ++k) {
         const trustalloc_msg_ResultEntry *r = &batch->entries._buffer[k];
-        if (r->task_id < first || r->task_id >= first + (uint64_t)tasks) continue; /* another source's */
-        if (done[r->task_id - first]) continue;
-        done[r->task_id - first] = 1;
+        if (r->task_id < first || r->task_id >= first + (uint64_t)submitted) continue; /* another source's */
+        const uint64_t t = r->task_id - first;
+        if (done[t / 8] & (1u << (t % 8))) continue;
+        done[t / 8] |= (unsigned char)(1u << (t % 8));
         ++finished;
+        /* Done with it: unregistered (and disposed), it leaves our history and the team's reader. */
+        trustalloc_msg_TaskRequest key;
+        memset(&key, 0, sizeof key);
+        key.task_id = r->task_id;
+        dds_return_t rc = dds_unregister_instance(requests, &key);
+        if (rc != DDS_RETCODE_OK) fail("unregister", rc);
+        if (quiet) continue;
         printf("result %" PRIu64 " assignee=%s %s%s\n", r->task_id, r->assignee,
                r->missed ? "missed" : (r->success ? "succeeded" : "failed"),
                r->agreed ? " agreed" : "");
@@ -207,7 +232,7 @@ int main(int argc, char **argv) {
     dds_sample_info_t st_info[1];
     if (dds_take(status, st, st_info, 1, 1) == 1) {
       const trustalloc_msg_CoordinatorStatus *s = st[0];
-      if (st_info[0].valid_data && s->tasks_completed != completed) {
+      if (st_info[0].valid_data && s->tasks_completed != completed && !quiet) {
         completed = s->tasks_completed;
         printf("coordinator %s: %" PRIu64 " published, %" PRIu64 " completed, %" PRIu64
                " pending\n", s->coordinator_id, s->tasks_published, s->tasks_completed,
@@ -215,7 +240,7 @@ int main(int argc, char **argv) {
       }
       dds_return_loan(status, st, 1);
     }
-    if (n == 0) dds_sleepfor(DDS_MSECS(10));
+    if (n == 0) dds_sleepfor(DDS_MSECS(rate > 0 ? 2 : 10));
   }
   printf("done: %ld of %ld results\n", finished, tasks);
   dds_delete(participant);

@@ -864,6 +864,40 @@ TEST(BusInterop, TheTeamsDescriptionTellsALateDefaultReaderWhatItNeeds) {
   EXPECT_EQ(got->task_sources()[0].to_string(), team.task_sources[0]);
 }
 
+// `team status --domain D`: a bus of any team (a stand-in) hears a team's description, and what
+// it hears is that team, enough for a bus of its own (an open-ended one: tasks_per_run 0).
+TEST(BusInterop, ABusOfAnyTeamHearsATeamsDescriptionAsThatTeam) {
+  constexpr int kDomain = 231;
+  Scenario team = default_team();
+  team.tasks_per_run = 0;
+  team.task_sources = {"task-source", "cyclone-client"};
+  dds::Bus coordinator(team, bus_options(kDomain, "coordinator"), {});
+  ASSERT_TRUE(coordinator.publish_team("coordinator"));
+  Scenario stand_in;
+  stand_in.dimensions = 1;
+  stand_in.agents.resize(1);
+  stand_in.agents[0].id = "stand-in";
+  dds::Bus listener(stand_in, bus_options(kDomain, "status"), {});
+  Inbox<dds::HeardTeam> inbox;
+  listener.on_team(inbox.handler());
+  const std::optional<dds::HeardTeam> heard = inbox.pop();
+  ASSERT_TRUE(heard.has_value());
+  EXPECT_EQ(heard->coordinator_id, "coordinator");
+  EXPECT_EQ(heard->protocol_version, dds::kProtocolVersion);
+  const Scenario& got = heard->team;
+  EXPECT_TRUE(got.open_ended());
+  EXPECT_EQ(got.dimensions, team.dimensions);
+  EXPECT_EQ(got.task_sources, team.task_sources);
+  ASSERT_EQ(got.agents.size(), team.agents.size());
+  for (std::size_t k = 0; k < team.agents.size(); ++k) {
+    EXPECT_EQ(got.agents[k].id, team.agents[k].id);
+    EXPECT_EQ(got.agents[k].kind, team.agents[k].kind);
+    EXPECT_EQ(got.agents[k].cost.weights, team.agents[k].cost.weights);
+  }
+  EXPECT_EQ(got.reward.success.weights, team.reward.success.weights);
+  dds::Bus of_it(got, bus_options(kDomain, "status-of-it"), {});  // a bus of the team heard
+}
+
 // docs/interop.md: a task source whose writer is VOLATILE or BEST_EFFORT is refused by the
 // coordinator's reader (TRANSIENT_LOCAL, RELIABLE), which counts and tells it.
 TEST(BusInterop, AVolatileOrBestEffortTaskWriterIsRefusedAndTheReaderSaysSo) {

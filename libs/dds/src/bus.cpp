@@ -618,6 +618,14 @@ struct Bus::Impl {
       qos.lifespan().duration =
           eprosima::fastrtps::Duration_t(2.0 * scale + team.team.reallocation_grace);
     }
+    if (t == Topic::Results && team.open_ended()) {
+      // An open-ended team's durable results are the latest ones, not all since it started: its
+      // writer's memory stays flat. (A late joiner's history is not RxO: KEEP_ALL readers match.)
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = kOpenEndedResultsDepth;
+      qos.resource_limits().max_samples = kOpenEndedResultsDepth;
+      qos.resource_limits().max_samples_per_instance = kOpenEndedResultsDepth;
+    }
     if (qos.ownership().kind == fdds::EXCLUSIVE_OWNERSHIP_QOS) {
       qos.ownership_strength().value = static_cast<std::uint32_t>(options.ownership_strength);
     }
@@ -674,6 +682,14 @@ struct Bus::Impl {
       throw std::runtime_error(std::string("cannot create the writer of ") + topic_name(T) +
                                " to " + agents[to].id);
     return w;
+  }
+
+  bool unregister_task(std::uint64_t task_id) {
+    Idl<Topic::TaskRequests>::Msg key;
+    key.task_id(task_id);
+    std::shared_lock<std::shared_mutex> shared(entities);
+    return writer<Topic::TaskRequests>()->unregister_instance(&key, fdds::HANDLE_NIL) ==
+           ReturnCode_t::RETCODE_OK;
   }
 
   // The writer of topic T: one, or for a direct topic one per agent, so that readers match
@@ -931,6 +947,9 @@ void Bus::on_reader_matched(Topic t, std::function<void()> handler) {
 bool Bus::publish(const TaskRequest& m) {
   return impl_->publish<Topic::TaskRequests>(m);
 }
+bool Bus::unregister_task(std::uint64_t task_id) {
+  return impl_->unregister_task(task_id);
+}
 bool Bus::publish(const TaskAnnouncement& m) {
   return impl_->publish<Topic::Announcements>(m);
 }
@@ -1029,6 +1048,10 @@ void Bus::on_outcome(std::function<void(const Outcome&)> h) {
 void Bus::on_beliefs(std::function<void(const BeliefUpdate&)> h) {
   impl_->subscribe<Topic::Beliefs>(std::move(h));
 }
+void Bus::on_team(std::function<void(const HeardTeam&)> h) {
+  impl_->subscribe<Topic::Team>(std::move(h));
+}
+
 void Bus::on_coordinator_status(std::function<void(const CoordinatorStatus&)> h) {
   impl_->subscribe<Topic::CoordinatorStatus>(std::move(h));
 }

@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include "trustalloc/core/limits.hpp"
 #include "trustalloc/dds/topics.hpp"
 
 #include <algorithm>
@@ -291,6 +292,45 @@ void Converter::to_idl(const TeamCard& in, msg::TeamDescription& out) const {
   out.agents(std::move(agents));
   out.task_sources(names(team_.task_sources));
   out.tasks_expected(static_cast<std::uint64_t>(team_.tasks_per_run));
+}
+
+Checked<HeardTeam> Converter::from_idl(const msg::TeamDescription& in) const {
+  HeardTeam h;
+  h.coordinator_id = in.coordinator_id().to_string();
+  h.protocol_version = in.protocol_version();
+  Scenario& t = h.team;
+  const std::uint32_t n = in.dimensions();
+  if (n < 1 || n > kMaxDimensions || in.agents().empty() || in.agents().size() > kMaxAgents)
+    return Rejection::OutOfRange;
+  t.name = "(described by " + h.coordinator_id + ")";
+  t.dimensions = static_cast<int>(n);
+  auto linear = [n](const msg::LinearForm& f, LinearForm& out) -> std::optional<Rejection> {
+    if (f.weights().size() != n) return Rejection::WrongDimension;
+    if (!all_finite(f.weights()) || !std::isfinite(f.bias())) return Rejection::NotFinite;
+    out.weights = Eigen::Map<const Vector>(f.weights().data(), static_cast<Eigen::Index>(n));
+    out.bias = f.bias();
+    return std::nullopt;
+  };
+  if (auto r = linear(in.reward_success(), t.reward.success)) return *r;
+  if (auto r = linear(in.reward_failure(), t.reward.failure)) return *r;
+  for (const auto& name : in.dimension_names()) t.dimension_names.push_back(name.to_string());
+  if (!t.dimension_names.empty() && t.dimension_names.size() != n) return Rejection::WrongDimension;
+  for (const auto& m : in.agents()) {
+    AgentSpec a;
+    a.id = m.agent_id().to_string();
+    const std::string kind = m.kind().to_string();
+    if (kind != "human" && kind != "robot") return Rejection::OutOfRange;
+    a.kind = kind == "human" ? AgentKind::Human : AgentKind::Robot;
+    if (auto r = linear(m.cost(), a.cost)) return *r;
+    a.capabilities = a.threshold_capabilities = Vector::Zero(n);
+    a.belief = Bounds::uninformed(static_cast<int>(n));
+    t.agents.push_back(std::move(a));
+  }
+  t.task_sources.clear();
+  for (const auto& s : in.task_sources()) t.task_sources.push_back(s.to_string());
+  if (in.tasks_expected() > 10000000) return Rejection::OutOfRange;
+  t.tasks_per_run = static_cast<int>(in.tasks_expected());
+  return h;
 }
 
 std::vector<Checked<TaskResult>> Converter::from_idl(const msg::ResultBatch& in) const {

@@ -6,6 +6,7 @@
 #include "trustalloc/core/messages.hpp"
 #include "trustalloc/core/negotiation.hpp"
 #include "trustalloc/core/scenario.hpp"
+#include "trustalloc/dds/bus.hpp"
 
 #include <unordered_map>
 #include <variant>
@@ -51,6 +52,8 @@ class Converter {
   Checked<BeliefUpdate> from_idl(const msg::BeliefUpdate& in) const;
   Checked<AgentStatus> from_idl(const msg::AgentStatus& in) const;
   Checked<CoordinatorStatus> from_idl(const msg::CoordinatorStatus& in) const;
+  /// Checked on its own, not against this converter's team.
+  Checked<HeardTeam> from_idl(const msg::TeamDescription& in) const;
   /// Each entry checked on its own, as decisions are.
   std::vector<Checked<TaskResult>> from_idl(const msg::ResultBatch& in) const;
 

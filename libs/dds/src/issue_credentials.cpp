@@ -155,8 +155,9 @@ std::string permissions_xml(const CredentialsOptions& o, const std::string& name
             criteria("publish", kDirectTopics, "to.*") +
             criteria("subscribe", kAgentTopics, "agent.*");
   } else if (name == kTaskSource) {
+    // The results too: an open-ended team's source unregisters each task once its result is out.
     rules = criteria("publish", topics_of(Partition::Shared, Publisher::TaskSource)) +
-            criteria("subscribe", {kStatusTopic});
+            criteria("subscribe", {kStatusTopic, topic_name(Topic::Results)});
   } else if (name == kStatus) {
     rules = criteria("subscribe", {kStatusTopic}) +
             criteria("subscribe", {topic_name(Topic::AgentStatus), topic_name(Topic::Beliefs)},

@@ -96,6 +96,16 @@ double liveliness_scale(std::size_t team_size);
 
 using RejectionHandler = std::function<void(Rejection, Topic, const std::string& sender)>;
 
+/// The team's description as a reader hears it on `trustalloc/team` (docs/interop.md): who wrote
+/// it, and the team it describes — dimensions and their names, members with their kinds and
+/// costs, rewards, sources, `tasks_per_run` (0: open-ended). The rest of `team` is Scenario's
+/// defaults (beliefs uninformed): enough for a Bus of that team to read its topics.
+struct HeardTeam {
+  std::string coordinator_id;
+  std::uint32_t protocol_version = 0;
+  Scenario team;
+};
+
 /// One participant with typed publish and subscribe.
 class Bus {
  public:
@@ -119,10 +129,16 @@ class Bus {
   /// Publishes; false when the middleware refused the sample.
   bool publish(const TaskRequest& m);
   bool publish(const TaskAnnouncement& m);  ///< @copydoc publish(const TaskRequest&)
-  bool publish(const Preference& m);        ///< @copydoc publish(const TaskRequest&)
-  bool publish(const Assignment& m);        ///< @copydoc publish(const TaskRequest&)
-  bool publish(const Outcome& m);           ///< @copydoc publish(const TaskRequest&)
-  bool publish(const BeliefUpdate& m);      ///< @copydoc publish(const TaskRequest&)
+  /// A task source is done with a task (its result is out): its instance is unregistered (and
+  /// disposed), so that, once every reader has it, it leaves this writer's durable history and
+  /// the readers free it (Fast DDS 2.9 frees a reader's instance only when it is not alive).
+  /// What an open-ended team's sources do, or their histories and the coordinator's reader grow
+  /// with every task. False when the middleware refused.
+  bool unregister_task(std::uint64_t task_id);
+  bool publish(const Preference& m);    ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Assignment& m);    ///< @copydoc publish(const TaskRequest&)
+  bool publish(const Outcome& m);       ///< @copydoc publish(const TaskRequest&)
+  bool publish(const BeliefUpdate& m);  ///< @copydoc publish(const TaskRequest&)
   /// Decisions in order, as few samples as the IDL bound allows.
   bool publish(const std::vector<Assignment>& batch);
   /// Outcomes of one agent, as few samples as the IDL bound allows.
@@ -155,6 +171,8 @@ class Bus {
   void on_beliefs(std::function<void(const BeliefUpdate&)> handler);   ///< @copydoc on_task_request
   void on_agent_status(
       std::function<void(const AgentStatus&)> handler);  ///< @copydoc on_task_request
+  /// The team's description (a bus of any team hears any team's: it is checked on its own).
+  void on_team(std::function<void(const HeardTeam&)> handler);
   void on_coordinator_status(
       std::function<void(const CoordinatorStatus&)> handler);  ///< @copydoc on_task_request
   void on_negotiation_call(

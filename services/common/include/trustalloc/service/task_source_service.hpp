@@ -13,6 +13,7 @@
 
 #include <spdlog/logger.h>
 
+#include <string>
 #include <vector>
 
 namespace trustalloc::service {
@@ -23,12 +24,20 @@ std::vector<TaskRequest> task_stream(const Scenario& scenario);
 struct TaskSourcePace {
   double rate = 0;        ///< tasks per second (0: as fast as the coordinator takes them)
   double time_scale = 0;  ///< a scenario with time: shift seconds per real second
+  /// An open-ended scenario: tasks to publish (0: until stopped, at `rate`), and the first id
+  /// (ids follow one another; task_stream_seed(seed + first_id) draws their requirements).
+  std::uint64_t count = 0;
+  std::uint64_t first_id = 0;
 };
 
 /// Waits for the coordinator (60 s at most), publishes the stream at `pace`, keeps its history
 /// for a coordinator that rejoins, and returns once the coordinator says it finished (or a stop
-/// is asked). The process's exit code: 1 when no coordinator came.
+/// is asked). An open-ended scenario has no stream of its own: tasks are drawn one by one, at
+/// `pace.rate` until stopped or `pace.count` of them; each one's instance is unregistered once
+/// its result is out (Bus::unregister_task), the others kept for a coordinator that rejoins; with
+/// a count it returns once every task has its result. The process's exit code: 1 when no
+/// coordinator came; 2 when an id of its range has a result on the team already (used before).
 int run_task_source(dds::Bus& bus, const Scenario& scenario, TaskSourcePace pace,
-                    spdlog::logger& log);
+                    spdlog::logger& log, const std::string& source = "task-source");
 
 }  // namespace trustalloc::service
