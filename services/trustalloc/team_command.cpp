@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -177,12 +178,37 @@ Action add_team(CLI::App& app) {
                    "A scenario with time: shift seconds per real second (480: an 8-hour shift in "
                    "a minute); required with a time block")
       ->check(CLI::PositiveNumber);
+  auto up = std::make_shared<launch::TeamRunOptions>();
+  up->until_stopped = true;
+  auto up_dir = std::make_shared<std::string>("team-up");
+  CLI::App* up_cmd = team->add_subcommand(
+      "up",
+      "Start an open-ended team (a scenario without tasks.count): the coordinator and every agent "
+      "as processes, no task source of its own; tasks come from the scenario's sources at any "
+      "time. Runs until SIGINT/SIGTERM, then stops everything and writes the summary");
+  up_cmd->add_option("--scenario", up->scenario, "Team scenario file (no tasks.count)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  up_cmd->add_option("--domain", up->domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
+  up_cmd
+      ->add_option("--dir", *up_dir,
+                   "Directory of the logs, the ledger (coordinator.sqlite) and summary.json")
+      ->capture_default_str();
+  up_cmd->add_option("--transport", up->transport, "default | udp")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"default", "udp"}));
+  up_cmd->add_flag("--discovery-server", up->discovery_server,
+                   "Run fast-discovery-server and make every service its client");
   auto status_command = std::make_shared<BenchCommand<bench::TeamStatusOptions>>();
   bench::TeamStatusOptions* status = &status_command->bench;
   CLI::App* status_cmd = team->add_subcommand(
       "status", "Show a running team: agents, liveliness, load, learned bounds");
-  status_cmd->add_option("--scenario", status->scenario, "Team scenario file")
-      ->required()
+  status_cmd
+      ->add_option("--scenario", status->scenario,
+                   "Team scenario file (default: the team as its coordinator describes it on the "
+                   "domain, trustalloc/team)")
       ->check(CLI::ExistingFile);
   status_cmd->add_option("--domain", status->domain, "DDS domain id")
       ->capture_default_str()
@@ -204,8 +230,13 @@ Action add_team(CLI::App& app) {
       ->check(CLI::ExistingFile);
   report_cmd->add_flag("--check", report_options->check,
                        "Exit 1 unless every task was completed, none lost, none duplicated");
-  return [run, status_command, run_cmd, report_options, report_cmd] {
+  return [run, status_command, run_cmd, report_options, report_cmd, up, up_dir, up_cmd] {
     if (report_cmd->parsed()) return run_report(*report_options);
+    if (up_cmd->parsed()) {
+      up->logs = *up_dir;
+      up->summary = (std::filesystem::path(*up_dir) / "summary.json").string();
+      return run_and_report(*up);
+    }
     return run_cmd->parsed() ? run_and_report(*run) : run_status(*status_command);
   };
 }

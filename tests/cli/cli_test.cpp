@@ -266,7 +266,7 @@ TEST(Negotiate, ABadScriptExitsTwoNamingLineAndKey) {
 TEST(Help, EveryCommandHasHelp) {
   for (const char* cmd :
        {"", "simulate", "converge", "bench", "bench fit", "bench e2e", "bench negotiation",
-        "bench scale", "team", "team run", "team status", "negotiate"}) {
+        "bench scale", "bench soak", "team", "team run", "team up", "team status", "negotiate"}) {
     const Result r = trustalloc(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << cmd;
@@ -353,4 +353,34 @@ TEST(Help, AServiceRejectsABadDiscoveryServerNamingTheKey) {
   EXPECT_NE(out.find(config.string() + ":3:"), std::string::npos) << out;
   EXPECT_NE(out.find("discovery_server"), std::string::npos) << out;
   EXPECT_NE(out.find("IPv4:PORT"), std::string::npos) << out;
+}
+
+// An open-ended scenario (no tasks.count) is `team up`'s: what runs a finite number of tasks
+// refuses it at start, with the file, the line and the key, and `team up` refuses a finite one.
+TEST(OpenEnded, CommandsThatNeedACountRefuseAnOpenEndedScenarioAndTeamUpAFiniteOne) {
+  const std::string open = scenario("open-ended.yaml");
+  const Result simulate = trustalloc("simulate --scenario " + open);
+  EXPECT_EQ(simulate.exit_code, 2) << simulate.err;
+  EXPECT_NE(simulate.err.find(open + ":"), std::string::npos) << simulate.err;
+  EXPECT_NE(simulate.err.find("tasks: expected a count: `simulate` runs a finite number of tasks"),
+            std::string::npos)
+      << simulate.err;
+  const Result team_run = trustalloc("team run --scenario " + open + " --summary " +
+                                     (temp_dir() / "open.json").string());
+  EXPECT_EQ(team_run.exit_code, 2) << team_run.err;
+  EXPECT_NE(team_run.err.find("`team run` runs a finite number of tasks"), std::string::npos)
+      << team_run.err;
+  EXPECT_NE(team_run.err.find("team up"), std::string::npos) << team_run.err;
+  const Result up = trustalloc("team up --scenario " + scenario("default.yaml") + " --dir " +
+                               (temp_dir() / "up").string());
+  EXPECT_EQ(up.exit_code, 2) << up.err;
+  EXPECT_NE(up.err.find("tasks.count"), std::string::npos) << up.err;
+  EXPECT_NE(up.err.find("no count: `team up` runs a team until it is stopped"), std::string::npos)
+      << up.err;
+  // A task source of an open-ended team needs to be told how many or how fast.
+  const std::string bin =
+      std::string(TRUSTALLOC_BIN).substr(0, std::string(TRUSTALLOC_BIN).rfind('/'));
+  const Result source = run(bin + "/task-source", "--scenario " + open);
+  EXPECT_EQ(source.exit_code, 2) << source.out << source.err;
+  EXPECT_NE((source.out + source.err).find("--rate R"), std::string::npos) << source.err;
 }

@@ -6,6 +6,8 @@
 #include "trustalloc/core/team_beliefs.hpp"
 #include "trustalloc/dds/bus.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -72,17 +74,54 @@ TeamStatus listen(const Scenario& scenario, dds::Bus& bus, double seconds) {
   return copy;
 }
 
+// A team from the domain alone: its description, heard by a bus of a stand-in team (a bus reads
+// any team's description). Throws std::runtime_error when none came within `seconds`.
+Scenario hear_team(const dds::BusOptions& options, double seconds) {
+  Scenario stand_in;
+  stand_in.dimensions = 1;
+  stand_in.agents.resize(1);
+  stand_in.agents[0].id = "stand-in";
+  struct Shared {
+    std::mutex mutex;
+    std::optional<dds::HeardTeam> heard;
+  };
+  auto shared = std::make_shared<Shared>();
+  dds::Bus bus(stand_in, options, nullptr);
+  bus.on_team([shared](const dds::HeardTeam& h) {
+    std::lock_guard<std::mutex> l(shared->mutex);
+    shared->heard = h;
+  });
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> l(shared->mutex);
+      if (shared->heard) return shared->heard->team;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  throw std::runtime_error(fmt::format(
+      "no team description (trustalloc/team) on domain {} within {} s: is a coordinator deciding "
+      "there? (--scenario FILE names the team without it)",
+      options.domain, seconds));
+}
+
 }  // namespace
 
 TeamStatus team_status(const TeamStatusOptions& o) {
-  const auto file = config::load_scenario_file(o.scenario);
   dds::BusOptions options = bus_options(o.domain, o.transport, "trustalloc-status");
   options.discovery_server = o.discovery_server;
-  // A secured team is read with the `status` credentials of its scenario's directory.
-  options.security.credentials = file.deployment.credentials();
-  dds::Bus bus(file.scenario, options, nullptr);
-  TeamStatus status = listen(file.scenario, bus, o.seconds);
-  status.scenario = file.scenario;
+  Scenario team;
+  if (o.scenario.empty()) {
+    team = hear_team(options, o.seconds);
+  } else {
+    const auto file = config::load_scenario_file(o.scenario);
+    team = file.scenario;
+    // A secured team is read with the `status` credentials of its scenario's directory.
+    options.security.credentials = file.deployment.credentials();
+  }
+  dds::Bus bus(team, options, nullptr);
+  TeamStatus status = listen(team, bus, o.seconds);
+  status.scenario = team;
   return status;
 }
 

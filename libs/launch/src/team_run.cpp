@@ -78,12 +78,25 @@ void check_credentials(const TeamRunOptions& o, const Deployment& deployment,
                             "no directory " + missing);
 }
 
-// One run of `team run`, in the order run_team calls its phases.
+// `team run` runs a finite scenario, `team up` an open-ended one.
+config::ScenarioFile load_for(const TeamRunOptions& o) {
+  if (!o.until_stopped) return config::load_finite_scenario_file(o.scenario, "team run");
+  config::ScenarioFile file = config::load_scenario_file(o.scenario);
+  if (!file.scenario.open_ended()) {
+    throw config::ConfigError(o.scenario, 0, 0, "tasks.count",
+                              "no count: `team up` runs a team until it is stopped (remove "
+                              "tasks.count, or run the scenario with `team run`)",
+                              std::to_string(file.scenario.tasks_per_run));
+  }
+  return file;
+}
+
+// One run of `team run` (or `team up`), in the order run_team calls its phases.
 class TeamRunner {
  public:
   explicit TeamRunner(const TeamRunOptions& o)
       : o_(o),
-        file_(config::load_scenario_file(o.scenario)),  // fail early on a bad file
+        file_(load_for(o)),  // fail early on a bad file
         scenario_(file_.scenario),
         deployment_(file_.deployment) {
     check_faults(o_, deployment_);
@@ -216,8 +229,14 @@ void TeamRunner::start() {
     children.push_back(launch(id, host_of_agent(i), bin_ / "trust-agent", agent_args_.back()));
   }
   primary_ = children.size();
-  children.push_back(launch("coordinator", 0, bin_ / "coordinator",
-                            with({"--summary", o_.summary}, "coordinator")));
+  std::vector<std::string> coordinator = {"--summary", o_.summary};
+  if (o_.until_stopped) {  // finished tasks leave its memory, not its ledger
+    const fs::path state = logs_ / "coordinator.sqlite";
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(state.string() + suffix);
+    coordinator.insert(coordinator.end(), {"--state", state.string()});
+  }
+  children.push_back(
+      launch("coordinator", 0, bin_ / "coordinator", with(coordinator, "coordinator")));
   if (standby_) {
     backup_ = children.size();
     children.push_back(launch("coordinator-standby", 0, bin_ / "coordinator",
@@ -225,7 +244,7 @@ void TeamRunner::start() {
   }
   // The team's own task source, unless the scenario takes its tasks from other sources only
   // (a client of docs/interop.md): then the coordinator waits for theirs.
-  if (own_source()) {
+  if (own_source() && !o_.until_stopped) {
     children.push_back(launch("task-source", 0, bin_ / "task-source",
                               with({"--rate", std::to_string(o_.rate)}, "task-source")));
   }
@@ -260,12 +279,23 @@ void TeamRunner::announce() const {
     where += ")";
   }
   const std::string sources =
-      own_source() ? "a task source"
-                   : fmt::format("tasks from {}", fmt::join(scenario_.task_sources, ", "));
+      own_source() && !o_.until_stopped
+          ? "a task source"
+          : fmt::format("tasks from {}", fmt::join(scenario_.task_sources, ", "));
   std::cerr << fmt::format(
       "team: {} agents, {}{} on domain {} {}{}; logs in {}\n", scenario_.agents.size(),
       standby_ ? "a coordinator and a standby, " : "a coordinator, ", sources, o_.domain, where,
       o_.discovery_server ? ", discovery server " + discovery_address_ : "", logs_.string());
+  if (o_.until_stopped) {
+    const std::string feed =
+        own_source() ? fmt::format(" (`task-source --scenario {} --domain {} --rate R`)",
+                                   o_.scenario, o_.domain)
+                     : "";
+    std::cerr << fmt::format(
+        "team: up until SIGINT/SIGTERM (Ctrl-C); tasks from {}{}; watch it with `trustalloc team "
+        "status --domain {}`\n",
+        fmt::join(scenario_.task_sources, ", "), feed, o_.domain);
+  }
 }
 
 // What the scenario's faults do to this run's processes and network.
@@ -349,6 +379,7 @@ bool TeamRunner::supervise(double now, std::vector<bool>& reported) {
     return c.exited && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
   };
   if (children[primary_].exited && (!backup_ || children[*backup_].exited)) return false;
+  if (o_.until_stopped) return true;  // the coordinator ends when it is stopped, not by itself
   if (!finished_at_ &&
       (finished_by_itself(primary_) || (backup_ && finished_by_itself(*backup_))) &&
       fs::exists(o_.summary)) {
@@ -361,7 +392,7 @@ void TeamRunner::run_faults_and_wait() {
   std::vector<bool> reported(team_.children.size(), false);
   while (!g_interrupted) {
     const double now = monotonic_now();
-    if (now - zero_ > o_.timeout) {
+    if (!o_.until_stopped && now - zero_ > o_.timeout) {
       timed_out_ = true;
       break;
     }
@@ -387,6 +418,15 @@ void TeamRunner::stop() {
     if (r.pid > 0) started_rogues.push_back(r);
   }
   stop_all(started_rogues);
+  if (o_.until_stopped) {
+    // The coordinators first, while the agents still hear them: each publishes its last results
+    // and status and writes its summary (an open-ended coordinator does so when it is stopped).
+    std::vector<Child> coordinators{team_.children[primary_]};
+    if (backup_) coordinators.push_back(team_.children[*backup_]);
+    stop_all(coordinators);
+    team_.children[primary_] = coordinators[0];
+    if (backup_) team_.children[*backup_] = coordinators[1];
+  }
   stop_all(team_.children);
   // SIGKILL left the dead processes' shared-memory files; the rest of the team has closed.
   for (pid_t pid : plan_->killed()) remove_shared_memory_of(pid, o_.domain);
@@ -418,7 +458,7 @@ report::TeamSummary TeamRunner::completed_summary() {
 
 TeamRunResult TeamRunner::result() {
   TeamRunResult r;
-  if (g_interrupted) {
+  if (g_interrupted && !o_.until_stopped) {
     r.failure = "interrupted";
   } else if (timed_out_) {
     r.failure = fmt::format("no result after {} s; see {}", o_.timeout, logs_.string());

@@ -13,7 +13,9 @@ namespace trustalloc::bench {
 
 /// Where the team runs and how long to listen.
 struct TeamStatusOptions {
-  std::string scenario;               ///< the team's scenario file
+  /// The team's scenario file; empty: the team is learned from its description on
+  /// `trustalloc/team` (the active coordinator writes it, durable: docs/interop.md).
+  std::string scenario;
   int domain = 0;                     ///< DDS domain id
   std::string transport = "default";  ///< default | udp
   double seconds = 3.0;               ///< the longest time to listen
@@ -33,7 +35,8 @@ struct TeamStatus {
 
 /// Listens until the coordinator and every agent (its status and its full beliefs) have been
 /// heard, or `seconds` are up (discovery of a new participant can take a few hundred
-/// milliseconds on a busy machine). Throws config::ConfigError on a bad scenario file.
+/// milliseconds on a busy machine). Throws config::ConfigError on a bad scenario file, and
+/// std::runtime_error when, without one, no team description came within `seconds`.
 TeamStatus team_status(const TeamStatusOptions& options);
 
 }  // namespace trustalloc::bench

@@ -21,6 +21,11 @@ struct TeamRunOptions {
   int hosts = 0;                      ///< 0: every process here; N: N network namespaces
   bool discovery_server = false;      ///< discover through fast-discovery-server, not multicast
   double time_scale = 0.0;  ///< a scenario with time: shift seconds per real second (every process)
+  /// `team up`: an open-ended scenario's team (no tasks.count), without a task source of its own
+  /// (its tasks come from whatever sources the scenario declares, at any time), run until
+  /// SIGINT/SIGTERM, no timeout; then the coordinator stops first and writes its summary. The
+  /// coordinator keeps its ledger in `logs`/coordinator.sqlite.
+  bool until_stopped = false;
 };
 
 /// How a run ended.
@@ -35,9 +40,10 @@ struct TeamRunResult {
   bool passed() const;
 };
 
-/// Runs the team to the end: progress (the processes started, the faults injected) on stderr,
-/// every process stopped and every namespace removed before it returns. Throws
-/// config::ConfigError for a bad scenario or a fault the run cannot carry out.
+/// Runs the team to the end (`until_stopped`: until SIGINT/SIGTERM): progress (the processes
+/// started, the faults injected) on stderr, every process stopped and every namespace removed
+/// before it returns. Throws config::ConfigError for a bad scenario (an open-ended one for `team
+/// run`, a finite one for `team up`) or a fault the run cannot carry out.
 TeamRunResult run_team(const TeamRunOptions& options);
 
 }  // namespace trustalloc::launch
