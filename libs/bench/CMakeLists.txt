@@ -13,6 +13,7 @@ add_library(trustalloc_bench
   src/percentile.cpp
   src/rogue.cpp
   src/scale.cpp
+  src/soak.cpp
   src/team.cpp
   src/team_status.cpp
 )

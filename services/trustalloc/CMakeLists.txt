@@ -7,6 +7,7 @@ add_executable(trustalloc
   bench_e2e_command.cpp
   bench_negotiation_command.cpp
   bench_scale_command.cpp
+  bench_soak_command.cpp
   converge_command.cpp
   simulate_command.cpp
   cli_support.cpp

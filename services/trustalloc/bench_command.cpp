@@ -35,7 +35,9 @@ Action add_bench(CLI::App& app) {
   CLI::App* scale_cmd = bench->get_subcommand("scale");
   const Action negotiation = add_bench_negotiation(*bench);
   CLI::App* negotiation_cmd = bench->get_subcommand("negotiation");
-  return [c, fit, others, scale, scale_cmd, negotiation, negotiation_cmd] {
+  const Action soak = add_bench_soak(*bench);
+  CLI::App* soak_cmd = bench->get_subcommand("soak");
+  return [c, fit, others, scale, scale_cmd, negotiation, negotiation_cmd, soak, soak_cmd] {
     if (fit->parsed()) {
       const nlohmann::json out = bench::run_fit(c->bench);
       print_result(out, c->json, [&] { return bench::fit_text(out); });
@@ -43,6 +45,7 @@ Action add_bench(CLI::App& app) {
     }
     if (scale_cmd->parsed()) return scale();
     if (negotiation_cmd->parsed()) return negotiation();
+    if (soak_cmd->parsed()) return soak();
     return others();
   };
 }

@@ -26,6 +26,8 @@ Action add_bench_e2e(CLI::App& bench);
 Action add_bench_scale(CLI::App& bench);
 /// `trustalloc bench negotiation`, registered under `bench`.
 Action add_bench_negotiation(CLI::App& bench);
+/// `trustalloc bench soak`, registered under `bench`.
+Action add_bench_soak(CLI::App& bench);
 /// `trustalloc negotiate`.
 Action add_negotiate(CLI::App& app);
 /// `trustalloc team run` and `trustalloc team status`.

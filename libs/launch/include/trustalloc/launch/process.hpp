@@ -37,6 +37,15 @@ bool reap(Child& child, bool block);
 /// was reaped (or when the file cannot be read).
 double cpu_seconds(const Child& child);
 
+/// Resident memory of process `pid` in KiB (VmRSS in /proc/PID/status); -1 when it is gone.
+long resident_kb(pid_t pid);
+
+/// The processes whose parent is `parent` (from /proc), in no particular order.
+std::vector<pid_t> children_of(pid_t parent);
+
+/// A process's command name (/proc/PID/comm); empty when it is gone.
+std::string command_of(pid_t pid);
+
 /// SIGTERM to every child still running, 5 s of grace, then SIGKILL.
 void stop_all(std::vector<Child>& children);
 
