@@ -46,7 +46,8 @@ void check_accepted(const Scenario& s) {
   const int n = s.dimensions;
   FUZZ_CHECK(n >= 1 && n <= 64, "1 to 64 dimensions");
   FUZZ_CHECK(!s.agents.empty() && s.agents.size() <= 128, "1 to 128 agents");
-  FUZZ_CHECK(s.tasks_per_run >= 1 && s.runs >= 1, "tasks and runs");
+  // (no tasks.count: an open-ended scenario, 0 tasks per run)
+  FUZZ_CHECK(s.tasks_per_run >= 0 && s.runs >= 1, "tasks and runs");
   FUZZ_CHECK(s.tolerance >= 0 && s.tolerance <= 1e9, "tolerance in range");
   FUZZ_CHECK(s.reward.success.weights.size() == n && s.reward.failure.weights.size() == n,
              "reward forms of the scenario's dimension");
