@@ -1,12 +1,12 @@
 // libFuzzer target: what a DataReader of every team topic does with a received payload. Byte 0
 // selects one of the 11 IDL types (samples.hpp); the rest is the CDR payload, handed to the
-// generated <Type>PubSubType::deserialize; the sample then goes through dds::Converter::from_idl
+// generated <Type>PubSubType::deserialize; the sample then goes through trustalloc::dds::Converter::from_idl
 // with a fixed team (config/scenarios/default.yaml), and every value it accepts is checked:
 // dimensions and sizes of the team, finite values in [0,1] where the IDL says so, agent indices
 // within the team, and — for a negotiation call — that the negotiation::Party an agent hands it to
 // answers it without failing, with a well-formed reply.
 //
-// The type support is the bus's own: dds::detail::Guarded<PubSub> (libs/dds/src/guarded_type.hpp),
+// The type support is the bus's own: trustalloc::dds::detail::Guarded<PubSub> (libs/dds/src/guarded_type.hpp),
 // whose deserialize() catches what Fast CDR throws and leaves a default sample. Any exception out
 // of it, or an allocation past -malloc_limit_mb, is a crash. The sample is validated even when
 // deserialize() returns false (Fast DDS 2.9.1 then does not deliver it, and the bus reports it as
@@ -215,20 +215,20 @@ void check(const negotiation::Transcript& v, const msg::NegotiationTranscript& i
 }
 
 template <typename Core, typename Msg>
-void check_checked(const dds::Checked<Core>& c, const Msg& in) {
+void check_checked(const trustalloc::dds::Checked<Core>& c, const Msg& in) {
   if (const Core* v = std::get_if<Core>(&c)) check(*v, in);
 }
 
 // A batch whose entries are checked each on its own (decisions, results): one answer per entry.
 template <typename Core, typename Msg>
-void check_checked(const std::vector<dds::Checked<Core>>& batch, const Msg& in) {
+void check_checked(const std::vector<trustalloc::dds::Checked<Core>>& batch, const Msg& in) {
   FUZZ_CHECK(batch.size() == in.entries().size(), "one result per entry");
   for (const auto& c : batch) {
     if (const auto* v = std::get_if<Core>(&c)) check(*v);
   }
 }
 
-void check_checked(const std::vector<dds::Checked<Outcome>>& batch, const msg::OutcomeBatch& in) {
+void check_checked(const std::vector<trustalloc::dds::Checked<Outcome>>& batch, const msg::OutcomeBatch& in) {
   std::optional<AgentIndex> sender;
   for (const auto& c : batch) {
     if (const auto* v = std::get_if<Outcome>(&c)) {
@@ -249,7 +249,7 @@ void check_checked(const std::vector<dds::Checked<Outcome>>& batch, const msg::O
 
 template <typename Msg, typename PubSub>
 void read(const std::uint8_t* data, std::size_t size, bool prefilled, int variant) {
-  static dds::detail::Guarded<PubSub> type;
+  static trustalloc::dds::detail::Guarded<PubSub> type;
   Msg sample;
   if (prefilled) fuzz::valid_sample(sample, variant);
   SerializedPayload_t payload(static_cast<std::uint32_t>(size));
