@@ -195,6 +195,10 @@ int main(int argc, char **argv) {
       r.requirements._buffer = requirement;
       r.arrival = 0.0;
       dds_return_t rc = dds_write(requests, &r);
+      /* A reliable writer blocks while too much it wrote is unacknowledged, for at most its
+       * max_blocking_time: a team that is behind. Not an error: take the results, then write
+       * this task again. */
+      if (rc == DDS_RETCODE_TIMEOUT) break;
       if (rc != DDS_RETCODE_OK) fail("write", rc);
     }
     if (submitted == tasks && !announced) {
