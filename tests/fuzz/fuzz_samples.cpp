@@ -1,17 +1,17 @@
 // libFuzzer target: what a DataReader of every team topic does with a received payload. Byte 0
 // selects one of the 11 IDL types (samples.hpp); the rest is the CDR payload, handed to the
-// generated <Type>PubSubType::deserialize; the sample then goes through trustalloc::dds::Converter::from_idl
-// with a fixed team (config/scenarios/default.yaml), and every value it accepts is checked:
-// dimensions and sizes of the team, finite values in [0,1] where the IDL says so, agent indices
-// within the team, and — for a negotiation call — that the negotiation::Party an agent hands it to
-// answers it without failing, with a well-formed reply.
+// generated <Type>PubSubType::deserialize; the sample then goes through
+// trustalloc::dds::Converter::from_idl with a fixed team (config/scenarios/default.yaml), and every
+// value it accepts is checked: dimensions and sizes of the team, finite values in [0,1] where the
+// IDL says so, agent indices within the team, and — for a negotiation call — that the
+// negotiation::Party an agent hands it to answers it without failing, with a well-formed reply.
 //
-// The type support is the bus's own: trustalloc::dds::detail::Guarded<PubSub> (libs/dds/src/guarded_type.hpp),
-// whose deserialize() catches what Fast CDR throws and leaves a default sample. Any exception out
-// of it, or an allocation past -malloc_limit_mb, is a crash. The sample is validated even when
-// deserialize() returns false (Fast DDS 2.9.1 then does not deliver it, and the bus reports it as
-// undecodable; validating it anyway costs nothing). Bit 7 of byte 0 reads the payload into a
-// sample that holds a valid one already (a reader reusing its sample).
+// The type support is the bus's own: trustalloc::dds::detail::Guarded<PubSub>
+// (libs/dds/src/guarded_type.hpp), whose deserialize() catches what Fast CDR throws and leaves a
+// default sample. Any exception out of it, or an allocation past -malloc_limit_mb, is a crash. The
+// sample is validated even when deserialize() returns false (Fast DDS 2.9.1 then does not deliver
+// it, and the bus reports it as undecodable; validating it anyway costs nothing). Bit 7 of byte 0
+// reads the payload into a sample that holds a valid one already (a reader reusing its sample).
 //
 // Two findings of this target, both fixed (README.md, "Findings"): F1 — exceptions other than
 // NotEnoughMemoryException escaped the generated deserialize() and take_next_sample() (fixed by
@@ -228,7 +228,8 @@ void check_checked(const std::vector<trustalloc::dds::Checked<Core>>& batch, con
   }
 }
 
-void check_checked(const std::vector<trustalloc::dds::Checked<Outcome>>& batch, const msg::OutcomeBatch& in) {
+void check_checked(const std::vector<trustalloc::dds::Checked<Outcome>>& batch,
+                   const msg::OutcomeBatch& in) {
   std::optional<AgentIndex> sender;
   for (const auto& c : batch) {
     if (const auto* v = std::get_if<Outcome>(&c)) {
