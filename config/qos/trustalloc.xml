@@ -69,14 +69,18 @@
       </rtps>
     </participant>
     <!-- task source → coordinator(s); keyed by task id. TRANSIENT_LOCAL: a coordinator (or hot
-         standby) that matches after the first tasks went out still gets every one. -->
+         standby) that matches after the first tasks went out still gets every one.
+         KEEP_LAST 1: a task is one sample, and its unregistration (once its result is in)
+         replaces it. With KEEP_ALL both stay until the unregistration is acknowledged, and
+         Fast DDS 2.9.1 then removes them from inside its walk over the acknowledged changes,
+         which can spin for good (tests/component/bus_unregister_test.cpp). -->
     <data_writer profile_name="task_requests">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>400000</max_samples>
+          <max_samples>100000</max_samples>
           <max_instances>100000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples_per_instance>1</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>

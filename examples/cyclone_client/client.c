@@ -9,10 +9,15 @@
  * names, the QoS a reader or writer must use, and what the coordinator rejects.
  *
  *   trustalloc-client -d DOMAIN [-s SOURCE] [-n TASKS] [-k DIMENSIONS] [-f FIRST_ID] [-t SECONDS]
- *                     [-r RATE] [-q]
+ *                     [-r RATE] [-R RESULTS] [-q]
  *
  * -k overrides the team's number of dimensions (a wrong one is rejected by the coordinator).
  * -r submits RATE tasks per second while it follows the results (default: all at once).
+ * -R rejoins the team with a new participant after every RESULTS results, once none of its
+ *    tasks is in flight. Cyclone DDS 0.10 (Debian 12's) keeps about 0.35 KB for good for every
+ *    instance a writer unregisters (fixed in Cyclone 0.11): a participant's domain is where that
+ *    memory is, and deleting it frees it. A client that runs for days needs it; 0 (the default)
+ *    never rejoins.
  * -q prints no line per result.
  *
  * Exit status: 0 when every task submitted has a result, 1 on a timeout, 2 on bad arguments or a
@@ -98,6 +103,44 @@ static long learn_team(dds_entity_t participant, const char *source, dds_time_t 
   return dimensions;
 }
 
+/* Everything this client has on the team's domain: deleted and made again to rejoin. */
+struct session {
+  dds_entity_t participant, results, status, requests;
+};
+
+/* A participant with its readers of results and status and its writer of task requests. */
+static void join(struct session *s, dds_domainid_t domain) {
+  s->participant = dds_create_participant(domain, NULL, NULL);
+  if (s->participant < 0) fail("participant", s->participant);
+  s->results =
+      coordinator_reader(s->participant, &trustalloc_msg_ResultBatch_desc, "trustalloc/results");
+  s->status = coordinator_reader(s->participant, &trustalloc_msg_CoordinatorStatus_desc,
+                                 "trustalloc/coordinator_status");
+  dds_entity_t request_topic = check(
+      dds_create_topic(s->participant, &trustalloc_msg_TaskRequest_desc,
+                       "trustalloc/task_requests", NULL, NULL),
+      "trustalloc/task_requests");
+  /* The coordinator's reader asks for transient local: a writer must offer it. */
+  dds_qos_t *qos = team_qos(DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  s->requests = check(dds_create_writer(s->participant, request_topic, qos, NULL), "writer");
+  dds_delete_qos(qos);
+}
+
+/* Until the coordinator's reader has matched our writer (then nothing depends on how much
+ * history this writer keeps for late joiners); 0, the session deleted, if not by `deadline`. */
+static int matched(struct session *s, dds_domainid_t domain, dds_time_t deadline) {
+  dds_publication_matched_status_t m = {0};
+  while (m.current_count == 0 && dds_time() < deadline) {
+    dds_get_publication_matched_status(s->requests, &m);
+    if (m.current_count == 0) dds_sleepfor(DDS_MSECS(20));
+  }
+  if (m.current_count > 0) return 1;
+  fprintf(stderr, "trustalloc-client: no coordinator on domain %u\n", (unsigned)domain);
+  dds_delete(s->participant);
+  return 0;
+}
+
 /* Requirements in [0, 1]^k, the same for the same task id. */
 static void requirements_of(uint64_t id, uint32_t k, double *out) {
   uint64_t x = id * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -113,9 +156,10 @@ int main(int argc, char **argv) {
   long tasks = 5, dimensions = 0, seconds = 60;
   uint64_t first = 1000000;
   double rate = 0.0;
+  long rejoin = 0;
   int quiet = 0;
   int opt;
-  while ((opt = getopt(argc, argv, "d:s:n:k:f:t:r:q")) != -1) {
+  while ((opt = getopt(argc, argv, "d:s:n:k:f:t:r:R:q")) != -1) {
     switch (opt) {
       case 'd': domain = (dds_domainid_t)strtoul(optarg, NULL, 10); break;
       case 's': source = optarg; break;
@@ -124,67 +168,54 @@ int main(int argc, char **argv) {
       case 'f': first = strtoull(optarg, NULL, 10); break;
       case 't': seconds = strtol(optarg, NULL, 10); break;
       case 'r': rate = strtod(optarg, NULL); break;
+      case 'R': rejoin = strtol(optarg, NULL, 10); break;
       case 'q': quiet = 1; break;
       default:
         fprintf(stderr,
                 "usage: %s -d DOMAIN -s SOURCE -n TASKS -k DIMENSIONS [-f FIRST_ID] [-t SECONDS] "
-                "[-r RATE] [-q]\n",
+                "[-r RATE] [-R RESULTS] [-q]\n",
                 argv[0]);
         return 2;
     }
   }
   if (tasks < 1 || tasks > MAX_TASKS || dimensions < 0 || dimensions > 64 || strlen(source) > 64 ||
-      rate < 0) {
+      rate < 0 || rejoin < 0) {
     fprintf(stderr, "trustalloc-client: need 1..%d tasks, at most 64 dimensions, a source id of at "
                     "most 64 characters\n", MAX_TASKS);
     return 2;
   }
 
-  dds_entity_t participant = check(dds_create_participant(domain, NULL, NULL), "participant");
   const dds_time_t deadline = dds_time() + DDS_SECS(seconds);
-  const long described = learn_team(participant, source, deadline);
+  struct session team;
+  join(&team, domain);
+  const long described = learn_team(team.participant, source, deadline);
   if (dimensions == 0) dimensions = described;
   if (dimensions == 0) {
     fprintf(stderr, "trustalloc-client: no team described on domain %u\n", (unsigned)domain);
-    dds_delete(participant);
+    dds_delete(team.participant);
     return 1;
   }
-  dds_entity_t results =
-      coordinator_reader(participant, &trustalloc_msg_ResultBatch_desc, "trustalloc/results");
-  dds_entity_t status = coordinator_reader(participant, &trustalloc_msg_CoordinatorStatus_desc,
-                                           "trustalloc/coordinator_status");
-  dds_entity_t request_topic = check(
-      dds_create_topic(participant, &trustalloc_msg_TaskRequest_desc, "trustalloc/task_requests",
-                       NULL, NULL),
-      "trustalloc/task_requests");
-  /* The coordinator's reader asks for transient local: a writer must offer it. */
-  dds_qos_t *qos = team_qos(DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
-  dds_entity_t requests = check(dds_create_writer(participant, request_topic, qos, NULL), "writer");
-  dds_delete_qos(qos);
-
-  /* Submit once the coordinator's reader has matched: then nothing depends on how much history
-   * this writer keeps for late joiners. */
-  dds_publication_matched_status_t matched = {0};
-  while (matched.current_count == 0 && dds_time() < deadline) {
-    dds_get_publication_matched_status(requests, &matched);
-    if (matched.current_count == 0) dds_sleepfor(DDS_MSECS(20));
-  }
-  if (matched.current_count == 0) {
-    fprintf(stderr, "trustalloc-client: no coordinator on domain %u\n", (unsigned)domain);
-    dds_delete(participant);
-    return 1;
-  }
+  if (!matched(&team, domain, deadline)) return 1;
 
   /* Tasks go out at `rate` (all at once without one) while the results come in. */
   static unsigned char done[MAX_TASKS / 8 + 1]; /* a bit per task: its result is in */
   double requirement[64];
   long submitted = 0, finished = 0;
+  long finished_at_join = 0;
   int announced = 0;
   uint64_t completed = UINT64_MAX;
   const dds_time_t begin = dds_time();
   while (finished < tasks && dds_time() < deadline) {
-    for (; submitted < tasks; ++submitted) {
+    /* Every `rejoin` results, once none is in flight: a new participant (see the top). */
+    const int rejoining = rejoin > 0 && finished - finished_at_join >= rejoin;
+    if (rejoining && finished == submitted) {
+      dds_delete(team.participant);
+      join(&team, domain);
+      if (!matched(&team, domain, deadline)) return 1;
+      finished_at_join = finished;
+      continue;
+    }
+    for (; submitted < tasks && !rejoining; ++submitted) {
       if (rate > 0 && dds_time() < begin + (dds_time_t)(1e9 * (double)submitted / rate)) break;
       trustalloc_msg_TaskRequest r;
       memset(&r, 0, sizeof r);
@@ -194,7 +225,7 @@ int main(int argc, char **argv) {
       r.requirements._length = r.requirements._maximum = (uint32_t)dimensions;
       r.requirements._buffer = requirement;
       r.arrival = 0.0;
-      dds_return_t rc = dds_write(requests, &r);
+      dds_return_t rc = dds_write(team.requests, &r);
       /* A reliable writer blocks while too much it wrote is unacknowledged, for at most its
        * max_blocking_time: a team that is behind. Not an error: take the results, then write
        * this task again. */
@@ -208,7 +239,7 @@ int main(int argc, char **argv) {
     }
     void *samples[BATCH] = {NULL};
     dds_sample_info_t infos[BATCH];
-    int n = dds_take(results, samples, infos, BATCH, BATCH);
+    int n = dds_take(team.results, samples, infos, BATCH, BATCH);
     for (int i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
       const trustalloc_msg_ResultBatch *batch = samples[i];
@@ -223,7 +254,7 @@ int main(int argc, char **argv) {
         trustalloc_msg_TaskRequest key;
         memset(&key, 0, sizeof key);
         key.task_id = r->task_id;
-        dds_return_t rc = dds_unregister_instance(requests, &key);
+        dds_return_t rc = dds_unregister_instance(team.requests, &key);
         if (rc != DDS_RETCODE_OK) fail("unregister", rc);
         if (quiet) continue;
         printf("result %" PRIu64 " assignee=%s %s%s\n", r->task_id, r->assignee,
@@ -231,10 +262,10 @@ int main(int argc, char **argv) {
                r->agreed ? " agreed" : "");
       }
     }
-    if (n > 0) dds_return_loan(results, samples, n);
+    if (n > 0) dds_return_loan(team.results, samples, n);
     void *st[1] = {NULL};
     dds_sample_info_t st_info[1];
-    if (dds_take(status, st, st_info, 1, 1) == 1) {
+    if (dds_take(team.status, st, st_info, 1, 1) == 1) {
       const trustalloc_msg_CoordinatorStatus *s = st[0];
       if (st_info[0].valid_data && s->tasks_completed != completed && !quiet) {
         completed = s->tasks_completed;
@@ -242,11 +273,11 @@ int main(int argc, char **argv) {
                " pending\n", s->coordinator_id, s->tasks_published, s->tasks_completed,
                s->tasks_pending);
       }
-      dds_return_loan(status, st, 1);
+      dds_return_loan(team.status, st, 1);
     }
     if (n == 0) dds_sleepfor(DDS_MSECS(rate > 0 ? 2 : 10));
   }
   printf("done: %ld of %ld results\n", finished, tasks);
-  dds_delete(participant);
+  dds_delete(team.participant);
   return finished == tasks ? 0 : 1;
 }

@@ -6,6 +6,8 @@ add_executable(component_tests
   bus_undecodable_test.cpp
   bus_direct_test.cpp
   bus_discovery_test.cpp
+  bus_unregister_test.cpp
+  key_only_payload_test.cpp
   bus_logging_test.cpp
   ros_bridge_test.cpp
   event_loop_test.cpp
@@ -17,3 +19,5 @@ target_link_libraries(component_tests PRIVATE trustalloc::dds trustalloc::config
                                               fastrtps fastcdr GTest::gtest_main
                                               trustalloc_test_support trustalloc_warnings)
 gtest_discover_tests(component_tests PROPERTIES LABELS component DISCOVERY_TIMEOUT 60)
+# key_only_payload_test.cpp tests the bus's type support (libs/dds/src/guarded_type.hpp) itself.
+target_include_directories(component_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/dds/src)

@@ -134,11 +134,15 @@ Json run_soak(const SoakOptions& o) {
                     {"--scenario", o.scenario, "--domain", domain, "--rate", half_rate, "--count",
                      std::to_string(from_source), "--first-id", "0"},
                     dir / "task-source.log"));
-  children.push_back(launch::spawn(
-      "cyclone-client", client,
-      {"-d", domain, "-s", "cyclone-client", "-n", std::to_string(from_client), "-r", half_rate,
-       "-q", "-f", "1000000000", "-t", std::to_string(static_cast<long>(o.minutes * 60 + 300))},
-      dir / "cyclone-client.log"));
+  // The client rejoins with a new participant about once a minute (-R): Cyclone DDS 0.10 keeps
+  // memory for every instance a writer unregisters until the participant's domain goes.
+  const long rejoin = std::max(100L, std::lround(o.rate / 2 * 60.0));
+  children.push_back(
+      launch::spawn("cyclone-client", client,
+                    {"-d", domain, "-s", "cyclone-client", "-n", std::to_string(from_client), "-r",
+                     half_rate, "-R", std::to_string(rejoin), "-q", "-f", "1000000000", "-t",
+                     std::to_string(static_cast<long>(o.minutes * 60 + 300))},
+                    dir / "cyclone-client.log"));
 
   // Until both sources are done (each waits for its tasks' results), sampling every process.
   Samples samples;

@@ -1166,6 +1166,16 @@ int Bus::matched_writers(Topic t) const {
   return status.current_count;
 }
 
+bool Bus::holds_task_request(std::uint64_t task_id) const {
+  std::shared_lock<std::shared_mutex> shared(impl_->entities);
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const auto& e = impl_->endpoints[static_cast<int>(Topic::TaskRequests)];
+  if (!e.reader) return false;
+  Idl<Topic::TaskRequests>::Msg key;
+  key.task_id(task_id);
+  return e.reader->lookup_instance(&key) != fdds::HANDLE_NIL;
+}
+
 std::string Bus::guid() const {
   std::shared_lock<std::shared_mutex> shared(impl_->entities);
   return to_text(impl_->own);

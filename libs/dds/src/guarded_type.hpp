@@ -9,12 +9,23 @@
 // and marks the failure for the calling thread; the reader's listener (bus.cpp) takes that mark
 // and drops, counts and logs the sample with its sender like any other malformed one.
 //
-// Everything else (type name, key, size bounds, is_bounded/is_plain, hence data sharing) is the
+// A sample that does not decode is left holding its leading members, the rest default: that is
+// how an unregistration carrying only its key (below) finds its instance.
+//
+// Small keys get another instance handle (getKey, below).
+//
+// Everything else (type name, size bounds, is_bounded/is_plain, hence data sharing) is the
 // generated class's own: Guarded only overrides deserialize().
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <cstddef>
+#include <cstring>
 
 namespace trustalloc::dds::detail {
 
@@ -55,13 +66,48 @@ void take_each(eprosima::fastdds::dds::DataReader* reader, Msg& sample, Undecoda
 template <typename PubSub>
 class Guarded final : public PubSub {
  public:
+  // A key whose key-only payload (encapsulation and key) fits 16 bytes gets those bytes, little
+  // endian, as its instance handle, not the specification's big-endian key hash: that is the
+  // handle a Fast DDS 2.9.1 reader gives an unregistration or disposal that carries the key alone
+  // (MessageReceiver::proc_Submsg_Data copies such a payload as it is), which is what Cyclone DDS
+  // sends. With the key hash, a Cyclone client's unregistration of a task landed on an instance
+  // of its own and the task's stayed alive in the coordinator's reader for good. Fast DDS writers
+  // send the handle with every sample (PID_KEY_HASH), so every writer's samples of one key share
+  // one instance. Larger keys keep the generated MD5 hash (a larger payload is decoded instead).
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle,
+              bool force_md5) override {
+    using Msg = typename PubSub::type;
+    constexpr std::size_t kEncapsulation = 4, kHandle = 16;
+    if (force_md5 || !this->m_isGetKeyDefined ||
+        kEncapsulation + Msg::getKeyMaxCdrSerializedSize() > kHandle)
+      return PubSub::getKey(data, handle, force_md5);
+    char bytes[kHandle] = {};
+    eprosima::fastcdr::FastBuffer buffer(bytes, sizeof bytes);
+    eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::LITTLE_ENDIANNESS,
+                               eprosima::fastcdr::Cdr::DDS_CDR);
+    cdr.serialize_encapsulation();
+    static_cast<Msg*>(data)->serializeKey(cdr);
+    std::memcpy(handle->value, bytes, kHandle);
+    return true;
+  }
+
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
     try {
       if (PubSub::deserialize(payload, data)) return true;
     } catch (...) {
       // Fast CDR's BadParamException, std::bad_alloc, ...: the sample is dropped below.
     }
-    *static_cast<typename PubSub::type*>(data) = typename PubSub::type{};
+    // Decoded again into a blank sample, keeping what decodes: the leading members. Fast DDS
+    // also calls deserialize() to find the instance of an unregistration or disposal sent
+    // without a key hash (Cyclone DDS sends none to a reader that does not ask for one), whose
+    // payload is the serialized key alone; every keyed type of the project declares its key
+    // members first, so they are what decodes, and the instance found is the right one.
+    auto* sample = static_cast<typename PubSub::type*>(data);
+    *sample = typename PubSub::type{};
+    try {
+      PubSub::deserialize(payload, data);
+    } catch (...) {
+    }
     undecodable_sample = true;
     return false;
   }

@@ -220,6 +220,10 @@ class Bus {
   int agents_reached(Topic t) const;
   /// Writers matched with this bus's reader of `t` (0 when not subscribed).
   int matched_writers(Topic t) const;
+  /// Whether this bus's reader of task requests still holds the instance of `task_id`: until
+  /// its writer unregisters it and the unregistration is taken (what keeps an open-ended
+  /// coordinator's memory flat). False without a reader.
+  bool holds_task_request(std::uint64_t task_id) const;
   /// Remote readers and writers of `t` that asked for or offered QoS this bus's endpoint cannot
   /// match (a SHARED reader of an EXCLUSIVE topic, a volatile or best-effort writer of a
   /// transient-local, reliable topic, ...): Fast DDS matches them with nothing, so nothing flows.
