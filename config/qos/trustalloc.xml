@@ -114,14 +114,16 @@
         <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
       </times>
     </data_reader>
-    <!-- coordinator → agents (ask protocol); keyed by task id -->
+    <!-- coordinator → agents (ask protocol); keyed by task id. KEEP_LAST 1, as task_requests:
+         a task's announcement is unregistered once the task is final (and the agents'
+         preferences likewise), and the unregistration replaces the sample. -->
     <data_writer profile_name="announcements">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>400000</max_samples>
+          <max_samples>100000</max_samples>
           <max_instances>100000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples_per_instance>1</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -162,11 +164,11 @@
     <!-- agents → coordinator; keyed by task and agent -->
     <data_writer profile_name="preferences">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>400000</max_samples>
+          <max_samples>100000</max_samples>
           <max_instances>100000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples_per_instance>1</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>

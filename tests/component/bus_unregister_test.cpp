@@ -7,6 +7,8 @@
 // change, holding the writer's mutex. The task-request profile is KEEP_LAST 1: an unregistration
 // replaces the instance's sample when it is written, so the walk only ever removes the change it
 // is at. Domain 213.
+//
+// The ask protocol's announcements and preferences go the same way (domain 211).
 
 #include "bus_fixture.hpp"
 
@@ -19,6 +21,13 @@
 
 namespace trustalloc::test {
 namespace {
+
+// A bus on UDP only, as a process of the team has.
+dds::BusOptions udp(int domain, const char* name) {
+  auto o = bus_options(domain, name);
+  o.transport = dds::Transport::Udp;
+  return o;
+}
 
 TaskRequest request(std::uint64_t id) {
   TaskRequest t;
@@ -37,13 +46,8 @@ TEST(BusUnregister, AWriterUnregisteringTasksDoneBeforeTheyWereAcknowledgedKeeps
   std::atomic<std::uint64_t> heard{0};
   Inbox<TaskRequest> last;
   RejectionLog rejections;
-  auto options = [&](const char* name) {
-    auto o = bus_options(kDomain, name);
-    o.transport = dds::Transport::Udp;
-    return o;
-  };
-  dds::Bus coordinator(default_team(), options("coordinator"), rejections.rejection_handler());
-  dds::Bus source(default_team(), options("source"), rejections.rejection_handler());
+  dds::Bus coordinator(default_team(), udp(kDomain, "coordinator"), rejections.rejection_handler());
+  dds::Bus source(default_team(), udp(kDomain, "source"), rejections.rejection_handler());
   constexpr std::uint64_t kRounds = 10;
   coordinator.on_task_request([&](const TaskRequest& t) {
     ++heard;
@@ -71,10 +75,69 @@ TEST(BusUnregister, AWriterUnregisteringTasksDoneBeforeTheyWereAcknowledgedKeeps
   EXPECT_TRUE(last.pop().has_value()) << "the last task did not arrive; " << heard << " did";
   EXPECT_EQ(heard.load(), 2 * kRounds + 1);
   // And the reader forgot every unregistered task, and holds the one still registered.
-  EXPECT_TRUE(coordinator.holds_task_request(2 * kRounds));
+  EXPECT_TRUE(coordinator.holds_instance(dds::Topic::TaskRequests, 2 * kRounds));
   for (std::uint64_t id = 0; id < 2 * kRounds; ++id)
-    EXPECT_TRUE(eventually([&] { return !coordinator.holds_task_request(id); }, kDeliveryTimeout))
+    EXPECT_TRUE(
+        eventually([&] { return !coordinator.holds_instance(dds::Topic::TaskRequests, id); },
+                   kDeliveryTimeout))
         << "task " << id;
+  EXPECT_EQ(rejections.size(), 0u);
+}
+
+// The ask protocol's topics are keyed by task too: the coordinator unregisters a final task's
+// announcement and each agent its preference (the services do, on the result). Their readers
+// then forget the task; alive, each would hold one instance per task for good, and refuse every
+// task past their 100,000 instances. Domain 211.
+TEST(BusUnregister, AFinalTasksAnnouncementAndPreferencesLeaveTheirReaders) {
+  constexpr int kDomain = 211;
+  constexpr std::uint64_t kTasks = 20;
+  Inbox<TaskAnnouncement> announced;
+  Inbox<Preference> preferred;
+  RejectionLog rejections;
+  dds::Bus coordinator(default_team(), udp(kDomain, "coordinator"), rejections.rejection_handler());
+  dds::Bus agent(default_team(), udp(kDomain, "alice"), rejections.rejection_handler());
+  coordinator.on_preference(preferred.handler());
+  agent.on_announcement(announced.handler());
+  coordinator.advertise(dds::Topic::Announcements);
+  agent.advertise(dds::Topic::Preferences);
+  ASSERT_TRUE(wait_matched(coordinator, agent, dds::Topic::Announcements));
+  ASSERT_TRUE(wait_matched(agent, coordinator, dds::Topic::Preferences));
+
+  const std::string alice = default_team().agents[0].id;
+  for (std::uint64_t id = 0; id < kTasks; ++id) {
+    TaskAnnouncement a;
+    a.task_id = id;
+    a.requirements = Vector::Constant(2, 0.5);
+    a.reward_success = 0.5;
+    a.ask = true;
+    ASSERT_TRUE(coordinator.publish(a));
+    ASSERT_TRUE(announced.pop().has_value()) << "task " << id;
+    Preference p;
+    p.task_id = id;
+    p.agent = 0;  // alice
+    p.preferred = 2;
+    p.expected_rewards = {0.125, -0.25, 0.375, 0.4375};
+    ASSERT_TRUE(agent.publish(p));
+    ASSERT_TRUE(preferred.pop().has_value()) << "task " << id;
+  }
+  EXPECT_TRUE(agent.holds_instance(dds::Topic::Announcements, 0));
+  EXPECT_TRUE(coordinator.holds_instance(dds::Topic::Preferences, 0, alice));
+  for (std::uint64_t id = 0; id + 1 < kTasks; ++id) {  // the last one still in flight
+    EXPECT_TRUE(coordinator.unregister_announcement(id)) << "task " << id;
+    EXPECT_TRUE(agent.unregister_preference(id, alice)) << "task " << id;
+  }
+  EXPECT_FALSE(agent.unregister_preference(kTasks + 5, alice)) << "never written";
+  for (std::uint64_t id = 0; id + 1 < kTasks; ++id) {
+    EXPECT_TRUE(eventually([&] { return !agent.holds_instance(dds::Topic::Announcements, id); },
+                           kDeliveryTimeout))
+        << "task " << id;
+    EXPECT_TRUE(
+        eventually([&] { return !coordinator.holds_instance(dds::Topic::Preferences, id, alice); },
+                   kDeliveryTimeout))
+        << "task " << id;
+  }
+  EXPECT_TRUE(agent.holds_instance(dds::Topic::Announcements, kTasks - 1));
+  EXPECT_TRUE(coordinator.holds_instance(dds::Topic::Preferences, kTasks - 1, alice));
   EXPECT_EQ(rejections.size(), 0u);
 }
 

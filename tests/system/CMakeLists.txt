@@ -4,7 +4,8 @@ add_executable(system_tests team_run_test.cpp team_status_test.cpp rogue_publish
                             stdin_agent_test.cpp agent_restart_test.cpp
                             reallocation_test.cpp failover_test.cpp faults_test.cpp bench_e2e_test.cpp
                             scale_test.cpp cyclone_client_test.cpp ros_bridge_test.cpp
-                            team_up_test.cpp soak_test.cpp)
+                            team_up_test.cpp soak_test.cpp
+                            instance_limits_test.cpp)
 target_compile_definitions(system_tests PRIVATE
   TRUSTALLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRUSTALLOC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -684,12 +684,29 @@ struct Bus::Impl {
     return w;
   }
 
-  bool unregister_task(std::uint64_t task_id) {
-    Idl<Topic::TaskRequests>::Msg key;
+  // The key of topic T's instance for `task_id` (and `agent_id`, for Preferences).
+  template <Topic T>
+  static typename Idl<T>::Msg key_of(std::uint64_t task_id, const std::string& agent_id) {
+    typename Idl<T>::Msg key;
     key.task_id(task_id);
+    if constexpr (T == Topic::Preferences) key.agent_id(agent_id);
+    return key;
+  }
+
+  template <Topic T>
+  bool unregister(std::uint64_t task_id, const std::string& agent_id = {}) {
+    auto key = key_of<T>(task_id, agent_id);
     std::shared_lock<std::shared_mutex> shared(entities);
-    return writer<Topic::TaskRequests>()->unregister_instance(&key, fdds::HANDLE_NIL) ==
-           ReturnCode_t::RETCODE_OK;
+    return writer<T>()->unregister_instance(&key, fdds::HANDLE_NIL) == ReturnCode_t::RETCODE_OK;
+  }
+
+  template <Topic T>
+  bool holds(std::uint64_t task_id, const std::string& agent_id) {
+    auto key = key_of<T>(task_id, agent_id);
+    std::shared_lock<std::shared_mutex> shared(entities);
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto& e = endpoints[static_cast<int>(T)];
+    return e.reader && e.reader->lookup_instance(&key) != fdds::HANDLE_NIL;
   }
 
   // The writer of topic T: one, or for a direct topic one per agent, so that readers match
@@ -948,7 +965,15 @@ bool Bus::publish(const TaskRequest& m) {
   return impl_->publish<Topic::TaskRequests>(m);
 }
 bool Bus::unregister_task(std::uint64_t task_id) {
-  return impl_->unregister_task(task_id);
+  return impl_->unregister<Topic::TaskRequests>(task_id);
+}
+
+bool Bus::unregister_announcement(std::uint64_t task_id) {
+  return impl_->unregister<Topic::Announcements>(task_id);
+}
+
+bool Bus::unregister_preference(std::uint64_t task_id, const std::string& agent_id) {
+  return impl_->unregister<Topic::Preferences>(task_id, agent_id);
 }
 bool Bus::publish(const TaskAnnouncement& m) {
   return impl_->publish<Topic::Announcements>(m);
@@ -1166,14 +1191,18 @@ int Bus::matched_writers(Topic t) const {
   return status.current_count;
 }
 
-bool Bus::holds_task_request(std::uint64_t task_id) const {
-  std::shared_lock<std::shared_mutex> shared(impl_->entities);
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  const auto& e = impl_->endpoints[static_cast<int>(Topic::TaskRequests)];
-  if (!e.reader) return false;
-  Idl<Topic::TaskRequests>::Msg key;
-  key.task_id(task_id);
-  return e.reader->lookup_instance(&key) != fdds::HANDLE_NIL;
+bool Bus::holds_instance(Topic t, std::uint64_t task_id, const std::string& agent_id) const {
+  switch (t) {
+    case Topic::TaskRequests:
+      return impl_->holds<Topic::TaskRequests>(task_id, agent_id);
+    case Topic::Announcements:
+      return impl_->holds<Topic::Announcements>(task_id, agent_id);
+    case Topic::Preferences:
+      return impl_->holds<Topic::Preferences>(task_id, agent_id);
+    default:
+      throw std::invalid_argument(std::string("holds_instance: ") + topic_name(t) +
+                                  " is not keyed by task");
+  }
 }
 
 std::string Bus::guid() const {

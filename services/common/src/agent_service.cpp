@@ -129,11 +129,19 @@ void run_agent(dds::Bus& bus, EventLoop& loop, node::AgentNode& node, const Scen
   // In a big team (above 25 agents) a result comes alone too, one per task, and a party or the
   // next assignee waits for it: handled on the DDS thread when the loop is idle.
   const bool big = dds::liveliness_scale(scenario.agents.size()) > 1.0;
-  bus.on_result([&, big](const TaskResult& r) {
+  // A task with a result is final: the ask protocol's answer to it is withdrawn (unregistered),
+  // so that the coordinator's reader of preferences forgets it (Bus::unregister_preference).
+  const bool ask = scenario.team.protocol == Protocol::Ask;
+  const std::string& id = scenario.agents[self].id;
+  bus.on_result([&, big, ask](const TaskResult& r) {
+    auto handle = [&node, &bus, &id, ask, r] {
+      node.on_result(r);
+      if (ask) bus.unregister_preference(r.decision.task_id, id);
+    };
     if (big) {
-      loop.run_or_post([&node, r] { node.on_result(r); });
+      loop.run_or_post(handle);
     } else {
-      loop.post([&node, r] { node.on_result(r); });
+      loop.post(handle);
     }
   });
   bus.on_coordinator_status([&](const CoordinatorStatus& s) {

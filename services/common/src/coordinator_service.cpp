@@ -26,7 +26,8 @@ DdsCoordinatorPort::DdsCoordinatorPort(dds::Bus& bus, const Scenario& scenario, 
     bus_.advertise(t);
   // Only the ask protocol announces tasks; a writer nobody needs still asserts its liveliness to
   // every agent three times a second.
-  if (scenario.team.protocol == Protocol::Ask) bus_.advertise(dds::Topic::Announcements);
+  announces_ = scenario.team.protocol == Protocol::Ask;
+  if (announces_) bus_.advertise(dds::Topic::Announcements);
   // Direct delivery is an optimisation: without it the team runs on the broadcast alone.
   direct_ = optional_writer(
       bus_, dds::Topic::DirectAssignments,
@@ -51,6 +52,12 @@ void DdsCoordinatorPort::publish(const negotiation::Call& call) {
     return;
   }
   for (AgentIndex party : call.parties) bus_.publish_direct(party, call);
+}
+
+void DdsCoordinatorPort::publish(const std::vector<TaskResult>& results) {
+  bus_.publish(results);
+  if (!announces_) return;
+  for (const auto& r : results) bus_.unregister_announcement(r.decision.task_id);
 }
 
 void DdsCoordinatorPort::publish(const std::vector<Assignment>& decisions) {

@@ -135,6 +135,14 @@ class Bus {
   /// What an open-ended team's sources do, or their histories and the coordinator's reader grow
   /// with every task. False when the middleware refused.
   bool unregister_task(std::uint64_t task_id);
+  /// The coordinator is done with a task's announcement (the task is final), or an agent with
+  /// its preference: unregistered, as unregister_task, so that the agents' readers of
+  /// announcements and the coordinator's of preferences forget the task (else one instance per
+  /// task each, alive for good, and at 100,000 the reader refuses every new one). False when
+  /// the middleware refused, or when this bus never wrote that instance.
+  bool unregister_announcement(std::uint64_t task_id);
+  bool unregister_preference(std::uint64_t task_id,
+                             const std::string& agent_id);  ///< @copydoc unregister_announcement
   bool publish(const Preference& m);    ///< @copydoc publish(const TaskRequest&)
   bool publish(const Assignment& m);    ///< @copydoc publish(const TaskRequest&)
   bool publish(const Outcome& m);       ///< @copydoc publish(const TaskRequest&)
@@ -220,10 +228,11 @@ class Bus {
   int agents_reached(Topic t) const;
   /// Writers matched with this bus's reader of `t` (0 when not subscribed).
   int matched_writers(Topic t) const;
-  /// Whether this bus's reader of task requests still holds the instance of `task_id`: until
-  /// its writer unregisters it and the unregistration is taken (what keeps an open-ended
-  /// coordinator's memory flat). False without a reader.
-  bool holds_task_request(std::uint64_t task_id) const;
+  /// Whether this bus's reader of `t` (TaskRequests, Announcements or Preferences, whose
+  /// instances are tasks; a preference's is also its agent's) still holds the instance of
+  /// `task_id`: until its writer unregisters it and the unregistration is taken (what keeps a
+  /// long-running team's memory flat). False without a reader.
+  bool holds_instance(Topic t, std::uint64_t task_id, const std::string& agent_id = {}) const;
   /// Remote readers and writers of `t` that asked for or offered QoS this bus's endpoint cannot
   /// match (a SHARED reader of an EXCLUSIVE topic, a volatile or best-effort writer of a
   /// transient-local, reliable topic, ...): Fast DDS matches them with nothing, so nothing flows.

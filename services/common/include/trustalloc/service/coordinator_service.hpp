@@ -25,7 +25,9 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   /// every teammate's copy), then all of them on the broadcast, one sample, for the tools and
   /// the agents without direct delivery (docs/architecture.md, "Who reads what").
   void publish(const std::vector<Assignment>& decisions) override;
-  void publish(const std::vector<TaskResult>& results) override { bus_.publish(results); }
+  /// Then, with the ask protocol, the tasks' announcements are unregistered: a final task is
+  /// never announced again, and the agents' readers forget it (Bus::unregister_announcement).
+  void publish(const std::vector<TaskResult>& results) override;
   void publish_team(const std::string& coordinator_id) override {
     if (team_topic_) bus_.publish_team(coordinator_id);
   }
@@ -48,6 +50,7 @@ class DdsCoordinatorPort : public node::CoordinatorPort {
   bool direct_ = false;        // decisions also sent to their assignee alone
   bool direct_calls_ = false;  // negotiation rounds sent to each party alone
   bool team_topic_ = false;    // the team's description published (trustalloc/team)
+  bool announces_ = false;     // the ask protocol: every task announced
 };
 
 /// The bus's rejection handler for a coordinator: handed to `node` on the event loop (`node` is
