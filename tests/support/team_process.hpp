@@ -118,8 +118,10 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& log)
   return pid;
 }
 
-/// Kills (SIGKILL) and reaps the process `pid` names when it goes out of scope, if it still runs:
-/// a test that fails half-way leaves no agent behind to talk into the next run on its domain.
+/// Stops and reaps the process `pid` names when it goes out of scope, if it still runs: a test
+/// that fails half-way leaves no agent behind to talk into the next run on its domain. SIGTERM
+/// first, for 10 s: a process that runs others (`trustalloc team up`) stops them on it, where
+/// SIGKILL would leave them running on the domain. Then SIGKILL.
 /// The test may kill, reap and respawn meanwhile (it holds `pid` by reference).
 class ChildGuard {
  public:
@@ -128,6 +130,11 @@ class ChildGuard {
   ChildGuard& operator=(const ChildGuard&) = delete;
   ~ChildGuard() {
     if (pid_ <= 0 || waitpid(pid_, nullptr, WNOHANG) != 0) return;  // reaped already, or gone
+    kill(pid_, SIGTERM);
+    for (int i = 0; i < 100; ++i) {
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) return;
+      usleep(100000);
+    }
     kill(pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
   }

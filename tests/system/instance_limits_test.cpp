@@ -84,6 +84,7 @@ TEST(InstanceLimits, AnOpenEndedAskTeamRunsPastItsReadersInstanceLimits) {
   ASSERT_EQ(waitpid(up, &st, 0), up);
   up = -1;
   ASSERT_TRUE(WIFEXITED(st)) << read_all(dir / "team-up.log");
+  EXPECT_EQ(WEXITSTATUS(st), 0) << read_all(dir / "team-up.log");
   std::ifstream in(dir / "team" / "summary.json");
   const auto s = nlohmann::json::parse(in);
   EXPECT_EQ(s["protocol"], "ask");
@@ -92,7 +93,6 @@ TEST(InstanceLimits, AnOpenEndedAskTeamRunsPastItsReadersInstanceLimits) {
   // Every task past the 50th would wait out the timeout (and the source's 240 s would not do);
   // on a loaded machine an answer is late now and then.
   EXPECT_LT(s["timeouts"].get<int>(), kTasks / 10) << "decided without every agent's answer";
-  // Not asserted here: an open-ended team of the ask protocol reports executions beyond its
-  // completed tasks (`tasks_duplicated`) and drops repeated decisions (`rejected`), with these
-  // limits or without them (docs/scenarios.md, "Open-ended teams").
+  EXPECT_EQ(s["tasks_duplicated"], 0);
+  EXPECT_EQ(s["rejected"]["total"], 0) << s["rejected"];
 }
