@@ -6,8 +6,9 @@
 // It gets through only because every writer of them unregisters a task's instance once the task
 // is final: the source its request, the coordinator its announcement, each agent its preference.
 // Without that, past 50 tasks the coordinator's reader refuses the preferences and each task
-// waits out the decision timeout (counted in `timeouts`). The source is paced (10 a second) so
-// that its own writer never has 200 tasks in flight. Domain 212.
+// waits out the decision timeout (counted in `timeouts`). The source is not paced: its own writer
+// refuses a task while it holds 200 without a result, and the source tries it again as results
+// come. Domain 212.
 #include "team_process.hpp"
 
 #include <gtest/gtest.h>
@@ -73,11 +74,12 @@ TEST(InstanceLimits, AnOpenEndedAskTeamRunsPastItsReadersInstanceLimits) {
   }
   const auto source = trustalloc::test::run_capturing(
       "timeout 240 " + kBin + "/task-source --scenario " + (dir / "ask.yaml").string() +
-      " --domain " + std::to_string(kDomain) + " --count " + std::to_string(kTasks) +
-      " --rate 10 2>&1");
+      " --domain " + std::to_string(kDomain) + " --count " + std::to_string(kTasks) + " 2>&1");
   ASSERT_EQ(source.exit_code, 0) << source.output;
   EXPECT_NE(source.output.find(std::to_string(kTasks) + " with their results"), std::string::npos)
       << source.output;
+  EXPECT_NE(source.output.find("trying again as results come"), std::string::npos)
+      << "the source outran the team's 200 instances: " << source.output;
 
   kill(up, SIGTERM);
   int st = 0;

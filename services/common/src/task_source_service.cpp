@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace trustalloc::service {
@@ -80,6 +81,8 @@ int run_open_ended(dds::Bus& bus, const Scenario& scenario, const TaskSourcePace
   TaskGenerator generator = scenario.tasks;
   Rng rng(task_stream_seed(scenario.seed + pace.first_id, 0));
   std::map<std::uint64_t, TaskRequest> open;  // published, no result yet
+  std::optional<TaskRequest> next;            // drawn, not yet taken by the middleware
+  bool refused = false;                       // `next` was refused (logged once)
   std::uint64_t published = 0, finished = 0;
   double last_heal = 0;
   const double begin = monotonic_seconds();
@@ -110,10 +113,25 @@ int run_open_ended(dds::Bus& bus, const Scenario& scenario, const TaskSourcePace
     const bool more = pace.count == 0 || published < pace.count;
     const double due = pace.rate > 0 ? begin + static_cast<double>(published) / pace.rate : now;
     if (more && now >= due) {
-      TaskRequest task{pace.first_id + published, generator.next(rng)};
-      task.source = source;
-      if (!bus.publish(task)) log.error("task {} was refused by the middleware", task.task_id);
-      open.emplace(task.task_id, std::move(task));
+      if (!next) {
+        next = TaskRequest{pace.first_id + published, generator.next(rng)};
+        next->source = source;
+      }
+      // Refused: the writer holds as many tasks without a result as its QoS allows
+      // (max_instances). Tried again once results have freed some: the team is behind.
+      if (!bus.publish(*next)) {
+        if (!refused)
+          log.warn(
+              "task {} refused by the middleware: {} tasks without a result; "
+              "trying again as results come",
+              next->task_id, open.size());
+        refused = true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        continue;
+      }
+      refused = false;
+      open.emplace(next->task_id, std::move(*next));
+      next.reset();
       ++published;
       continue;
     }
