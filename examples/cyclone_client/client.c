@@ -15,7 +15,7 @@
  * -r submits RATE tasks per second while it follows the results (default: all at once).
  * -R rejoins the team with a new participant after every RESULTS results, once none of its
  *    tasks is in flight. Cyclone DDS 0.10 (Debian 12's) keeps about 0.35 KB for good for every
- *    instance a writer unregisters (fixed in Cyclone 0.11): a participant's domain is where that
+ *    instance a writer unregisters (fixed in Cyclone 11.0): a participant's domain is where that
  *    memory is, and deleting it frees it. A client that runs for days needs it; 0 (the default)
  *    never rejoins.
  * -q prints no line per result.
