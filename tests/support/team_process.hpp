@@ -3,6 +3,7 @@
 
 #include "trustalloc/launch/shared_memory.hpp"
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
@@ -11,12 +12,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <iterator>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -37,6 +41,12 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// Everything `file` holds (empty when it does not exist yet).
+inline std::string read_all(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 /// Runs a shell command; its exit code (-1: did not exit) and everything it printed.
@@ -142,6 +152,29 @@ class ChildGuard {
  private:
   pid_t& pid_;
 };
+
+/// `trustalloc team up --scenario S --domain D --dir DIR/team`, its output in DIR/team-up.log;
+/// returns once its coordinator logged "team assembled". A failure (the team exited, or did not
+/// assemble in 60 s) says why, with the team's output; `pid` is set as soon as it is spawned, for
+/// a ChildGuard.
+inline ::testing::AssertionResult team_up(const std::string& bin, const std::string& scenario,
+                                          int domain, const std::filesystem::path& dir,
+                                          pid_t& pid) {
+  pid = spawn({bin + "/trustalloc", "team", "up", "--scenario", scenario, "--domain",
+               std::to_string(domain), "--dir", (dir / "team").string()},
+              (dir / "team-up.log").string());
+  if (pid <= 0) return ::testing::AssertionFailure() << "cannot spawn trustalloc team up";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (read_all(dir / "team" / "coordinator.log").find("team assembled") == std::string::npos) {
+    if (waitpid(pid, nullptr, WNOHANG) != 0)
+      return ::testing::AssertionFailure() << "the team exited: " << read_all(dir / "team-up.log");
+    if (std::chrono::steady_clock::now() >= deadline)
+      return ::testing::AssertionFailure()
+             << "not assembled in 60 s: " << read_all(dir / "team-up.log");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return ::testing::AssertionSuccess();
+}
 
 // SIGKILL leaves the killed process's Fast DDS shared-memory files in /dev/shm (when a QoS file
 // turns shared memory on; the project's does not); the helpers that find and remove them are

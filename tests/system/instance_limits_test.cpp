@@ -13,31 +13,21 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 #include <regex>
-#include <thread>
 
 namespace {
+
+using trustalloc::test::read_all;
 
 const std::string kSource = TRUSTALLOC_SOURCE_DIR;
 const std::string kBin = TRUSTALLOC_BIN_DIR;
 constexpr int kDomain = 212;
 constexpr int kTasks = 400;
 
-std::string read_all(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 void write(const std::filesystem::path& file, const std::string& text) {
   std::ofstream(file) << text;
-}
-
-bool running(pid_t pid) {
-  return waitpid(pid, nullptr, WNOHANG) == 0;
 }
 
 }  // namespace
@@ -60,18 +50,9 @@ TEST(InstanceLimits, AnOpenEndedAskTeamRunsPastItsReadersInstanceLimits) {
   write(dir / "ask.yaml", scenario);
   setenv("FASTDDS_DEFAULT_PROFILES_FILE", (dir / "qos.xml").c_str(), 1);
 
-  pid_t up = trustalloc::test::spawn(
-      {kBin + "/trustalloc", "team", "up", "--scenario", (dir / "ask.yaml").string(), "--domain",
-       std::to_string(kDomain), "--dir", (dir / "team").string()},
-      (dir / "team-up.log").string());
+  pid_t up = -1;
   trustalloc::test::ChildGuard guard(up);
-  ASSERT_GT(up, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (read_all(dir / "team" / "coordinator.log").find("team assembled") == std::string::npos) {
-    ASSERT_TRUE(running(up)) << read_all(dir / "team-up.log");
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << read_all(dir / "team-up.log");
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  ASSERT_TRUE(trustalloc::test::team_up(kBin, (dir / "ask.yaml").string(), kDomain, dir, up));
   const auto source = trustalloc::test::run_capturing(
       "timeout 240 " + kBin + "/task-source --scenario " + (dir / "ask.yaml").string() +
       " --domain " + std::to_string(kDomain) + " --count " + std::to_string(kTasks) + " 2>&1");

@@ -22,12 +22,7 @@ const std::string kSource = TRUSTALLOC_SOURCE_DIR;
 constexpr int kDomain = 226;
 constexpr int kTasks = 20;  // config/scenarios/ros2.yaml's tasks.count
 
-std::string read_all(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using trustalloc::test::read_all;
 
 // The ids of the tasks on the client's lines that start with `kind` ("result", "assignment"),
 // each line's `client=` checked.

@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <fstream>
-#include <iterator>
 #include <thread>
 
 namespace {
@@ -17,10 +16,7 @@ const std::string kSource = TRUSTALLOC_SOURCE_DIR;
 const std::string kBin = TRUSTALLOC_BIN_DIR;
 constexpr int kDomain = 231;
 
-std::string read_all(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using trustalloc::test::read_all;
 
 bool running(pid_t pid) {
   return waitpid(pid, nullptr, WNOHANG) == 0;
@@ -31,18 +27,9 @@ bool running(pid_t pid) {
 TEST(TeamUp, TakesTasksFromSourcesThatComeLaterAndStopsOnSigtermWithNothingLost) {
   const auto dir = trustalloc::test::scratch_dir("team-up");
   const std::string scenario = kSource + "/config/scenarios/open-ended.yaml";
-  pid_t team = trustalloc::test::spawn(
-      {kBin + "/trustalloc", "team", "up", "--scenario", scenario, "--domain",
-       std::to_string(kDomain), "--dir", (dir / "team").string()},
-      (dir / "team-up.log").string());
+  pid_t team = -1;
   trustalloc::test::ChildGuard guard(team);
-  ASSERT_GT(team, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (read_all(dir / "team" / "coordinator.log").find("team assembled") == std::string::npos) {
-    ASSERT_TRUE(running(team)) << read_all(dir / "team-up.log");
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << read_all(dir / "team-up.log");
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  ASSERT_TRUE(trustalloc::test::team_up(kBin, scenario, kDomain, dir, team));
   // Its team, from the domain id alone.
   const auto status = trustalloc::test::run_capturing(
       kBin + "/trustalloc team status --json --seconds 10 --domain " + std::to_string(kDomain) +

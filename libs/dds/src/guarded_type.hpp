@@ -15,7 +15,7 @@
 // Small keys get another instance handle (getKey, below).
 //
 // Everything else (type name, size bounds, is_bounded/is_plain, hence data sharing) is the
-// generated class's own: Guarded only overrides deserialize().
+// generated class's own: Guarded overrides deserialize() and getKey() only.
 
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
