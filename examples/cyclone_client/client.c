@@ -16,8 +16,8 @@
  * -R rejoins the team with a new participant after every RESULTS results, once none of its
  *    tasks is in flight. Cyclone DDS 0.10 (Debian 12's) keeps about 0.35 KB for good for every
  *    instance a writer unregisters (fixed in Cyclone 11.0): a participant's domain is where that
- *    memory is, and deleting it frees it. A client that runs for days needs it; 0 (the default)
- *    never rejoins.
+ *    memory is, and deleting it frees it (and glibc's malloc_trim gives it back to the system).
+ *    A client that runs for days needs it; 0 (the default) never rejoins.
  * -q prints no line per result.
  *
  * Exit status: 0 when every task submitted has a result, 1 on a timeout, 2 on bad arguments or a
@@ -26,6 +26,9 @@
 #include "trustalloc.h"
 
 #include <inttypes.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -210,6 +213,11 @@ int main(int argc, char **argv) {
     const int rejoining = rejoin > 0 && finished - finished_at_join >= rejoin;
     if (rejoining && finished == submitted) {
       dds_delete(team.participant);
+#ifdef __GLIBC__
+      /* What the old participant held is free now, but glibc keeps much of it among what is
+       * still in use: without this the client's memory crept up over the rejoins. */
+      malloc_trim(0);
+#endif
       join(&team, domain);
       if (!matched(&team, domain, deadline)) return 1;
       finished_at_join = finished;

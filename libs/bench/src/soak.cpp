@@ -134,9 +134,11 @@ Json run_soak(const SoakOptions& o) {
                     {"--scenario", o.scenario, "--domain", domain, "--rate", half_rate, "--count",
                      std::to_string(from_source), "--first-id", "0"},
                     dir / "task-source.log"));
-  // The client rejoins with a new participant about once a minute (-R): Cyclone DDS 0.10 keeps
-  // memory for every instance a writer unregisters until the participant's domain goes.
-  const long rejoin = std::max(100L, std::lround(o.rate / 2 * 60.0));
+  // The client rejoins with a new participant every 15 s or so (-R): Cyclone DDS 0.10 keeps
+  // memory for every instance a writer unregisters until the participant's domain goes, and
+  // the shorter the sawtooth, the less a sample's phase on it weighs (once a minute, the
+  // client's samples spanned 9,244–10,956 KiB).
+  const long rejoin = std::max(100L, std::lround(o.rate / 2 * 15.0));
   children.push_back(
       launch::spawn("cyclone-client", client,
                     {"-d", domain, "-s", "cyclone-client", "-n", std::to_string(from_client), "-r",
