@@ -60,6 +60,10 @@ methods:
   threshold-minus:
     kind: threshold
     offsets: {human: -0.1}          # believes the human is (0.45, 0.65)
+  trust-ucb-known:                  # trust-ucb, with the known robot judged as the learned agents
+    kind: trust                     # are: by its belief's predictive under the rules' likelihood,
+                                    # not its step trust (one model for every agent)
+    exploration: {rule: bayes-ucb, binned: false, sweeps: 2, quantile: 0.8, patience: 10, known: predictive}
   full-information:                 # a reference, not a method: the EP posterior fed every
     kind: trust                     # learned agent's outcome on every task, greedy on them
     exploration: {rule: value-of-information, horizon: 1, binned: false, sweeps: 2}

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace trustalloc {
@@ -221,6 +223,59 @@ TEST(Exploration, PatientBayesUcbIsOptimisticOrWaitsForACheaperTrial) {
   }
   EXPECT_GT(waits, 0);
   EXPECT_GT(trials, 0);
+}
+
+// `known: predictive`: a known agent (here the robot, belief ±0.01 around its capabilities) is
+// judged by its belief's predictive under the rules' likelihood, E[Π σ((λ_i − λ̄_i)/η)] with λ
+// uniform on the grid inside its bounds, instead of the caller's trust; near its bounds the two
+// differ by far more than rounding. Without the option the robot keeps the caller's E.
+TEST(Exploration, KnownPredictiveJudgesAKnownAgentByItsBeliefUnderTheRulesLikelihood) {
+  Scenario s = test::make_dyad_scenario();
+  s.agents[0].belief = Bounds{Vector::Zero(2), Vector::Ones(2)};
+  s.agents[0].model.update = UpdateRule::Fit;
+  const Bounds robot_belief = s.agents[1].belief;
+  ExplorationSpec spec = s.exploration;
+  spec.rule = ExplorationRule::BayesUcb;
+  ExplorationSpec known = spec;
+  known.known_predictive = true;
+  Explorer by_trust(s, spec, 3), by_belief(s, known, 3);
+  EXPECT_FALSE(by_trust.judges(1));
+  EXPECT_TRUE(by_belief.judges(1));
+  EXPECT_TRUE(by_belief.judges(0));
+  auto robot = [&](std::size_t, const Vector& x) { return trust_step(robot_belief, x); };
+  // The predictive, computed here from its definition.
+  auto predictive = [&](const Vector& x) {
+    double q = 1;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      double sum = 0;
+      for (int c = 0; c < spec.cells; ++c) {
+        const double lambda =
+            robot_belief.lower[i] +
+            (robot_belief.upper[i] - robot_belief.lower[i]) * c / (spec.cells - 1.0);
+        sum += 1.0 / (1.0 + std::exp(-(lambda - x[i]) / spec.eta));
+      }
+      q *= sum / spec.cells;
+    }
+    return q;
+  };
+  double largest = 0;
+  for (double x0 : {0.2, 0.5, robot_belief.lower[0] - 0.02, robot_belief.upper[0] + 0.01}) {
+    for (double x1 : {0.1, robot_belief.lower[1] - 0.01, robot_belief.upper[1] + 0.02}) {
+      const Vector x = test::make_vec({x0, x1});
+      const double rs = s.reward.success(x), rf = s.reward.failure(x);
+      const double given = expected_total_reward(robot(1, x), rs, rf, s.agents[1].cost(x));
+      std::vector<double> e_trust = {0.0, given}, e_belief = {0.0, given};
+      by_trust.adjust(x, e_trust, robot);
+      by_belief.adjust(x, e_belief, robot);
+      EXPECT_EQ(e_trust[1], given);
+      EXPECT_NEAR(e_belief[1], expected_total_reward(predictive(x), rs, rf, s.agents[1].cost(x)),
+                  1e-12);
+      largest = std::max(largest, std::abs(e_belief[1] - given));
+      by_trust.decided();
+      by_belief.decided();
+    }
+  }
+  EXPECT_GT(largest, 0.01) << "the step trust and the likelihood's predictive differ near a bound";
 }
 
 }  // namespace

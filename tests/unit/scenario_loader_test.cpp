@@ -253,7 +253,7 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.update, UpdateRule::Fit);
   EXPECT_EQ(s.agents[0].model.bins, 25);
   EXPECT_EQ(s.agents[1].model.update, UpdateRule::None);
-  ASSERT_EQ(s.methods.size(), 14u);
+  ASSERT_EQ(s.methods.size(), 15u);
   EXPECT_EQ(s.methods[1].exploration, ExplorationRule::Thompson);
   EXPECT_EQ(s.methods[2].exploration, ExplorationRule::Voi);
   EXPECT_EQ(s.methods[3].exploration, ExplorationRule::Opportunistic);
@@ -265,6 +265,11 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   ASSERT_TRUE(s.methods[4].exploration_spec);
   EXPECT_DOUBLE_EQ(s.methods[4].exploration_spec->quantile, 0.8);
   EXPECT_EQ(s.methods[4].exploration_spec->patience, 10);
+  EXPECT_FALSE(s.methods[4].exploration_spec->known_predictive);
+  ASSERT_EQ(s.methods[12].name, "trust-ucb-known");
+  ASSERT_TRUE(s.methods[12].exploration_spec);
+  EXPECT_TRUE(s.methods[12].exploration_spec->known_predictive);
+  EXPECT_DOUBLE_EQ(s.methods[12].exploration_spec->quantile, 0.8);
   EXPECT_EQ(s.methods[6].kind, MethodKind::Beta);
   EXPECT_EQ(s.methods[7].kind, MethodKind::Logistic);
   EXPECT_EQ(s.methods[8].kind, MethodKind::LogisticTs);
@@ -274,7 +279,7 @@ TEST(ScenarioLoader, CaseTwoLearnsTheHumanAndOffsetsTheThreshold) {
   EXPECT_EQ(s.agents[0].model.adam.max_iterations, 2200);
   EXPECT_DOUBLE_EQ(s.methods[10].threshold_offset[0][1], 0.1);
   EXPECT_DOUBLE_EQ(s.methods[11].threshold_offset[0][1], -0.1);
-  EXPECT_TRUE(s.methods[12].full_information);
+  EXPECT_TRUE(s.methods[13].full_information);
 }
 
 TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
@@ -314,6 +319,16 @@ TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
   EXPECT_EQ(ucb.methods[0].exploration, ExplorationRule::Ids);
   EXPECT_EQ(ucb.methods[0].exploration_spec->samples, 50);
   EXPECT_FALSE(ucb.methods[0].full_information);
+  EXPECT_FALSE(ucb.exploration.known_predictive) << "a known agent judged by its trust";
+  const Scenario known = trustalloc::config::parse_scenario(
+      head + "allocation: {exploration: {rule: bayes-ucb, known: predictive}}\n", "x.yaml");
+  EXPECT_TRUE(known.exploration.known_predictive);
+  EXPECT_FALSE(trustalloc::config::parse_scenario(
+                   head + "allocation: {exploration: {rule: bayes-ucb, known: trust}}\n", "x.yaml")
+                   .exploration.known_predictive);
+  EXPECT_THROW(trustalloc::config::parse_scenario(
+                   head + "allocation: {exploration: {rule: bayes-ucb, known: yes}}\n", "x.yaml"),
+               ConfigError);
   const Scenario full = trustalloc::config::parse_scenario(
       head + "methods: {x: {kind: trust, exploration: bayes-ucb, information: full}}\n", "x.yaml");
   EXPECT_TRUE(full.methods[0].full_information);

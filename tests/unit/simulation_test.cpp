@@ -237,7 +237,7 @@ TEST(Exploration, CostsNothingWithNothingToLearnAndTriesThePeopleWhenThereIs) {
       config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
   const SimulationResult r = simulate(team, 5, 1);
   auto mean = [&](const char* name, Metric m) { return mean_of(r, name, m); };
-  for (const char* rule : {"trust-ts", "trust-voi", "trust-opp", "trust-ucb"}) {
+  for (const char* rule : {"trust-ts", "trust-voi", "trust-opp", "trust-ucb", "trust-ucb-known"}) {
     EXPECT_LT(mean(rule, Metric::Regret), mean("trust", Metric::Regret)) << rule;
     EXPECT_GT(mean(rule, Metric::HumanShare), 5.0) << rule << " tries the people";
   }

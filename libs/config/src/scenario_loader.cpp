@@ -248,7 +248,7 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
     return e;
   }
   node.allow_only({"rule", "cells", "eta", "future", "horizon", "binned", "sweeps", "trials",
-                   "patience", "quantile", "log_power", "samples"});
+                   "patience", "quantile", "log_power", "known", "samples"});
   e.rule = exploration_rule(node.required(
       "rule", "none | thompson | value-of-information | opportunistic | bayes-ucb | ids"));
   if (auto c = node.optional("cells")) e.cells = static_cast<int>(c->integer(2, 10000));
@@ -261,6 +261,8 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
   if (auto w = node.optional("patience")) e.patience = static_cast<int>(w->integer(0, 100000));
   if (auto q = node.optional("quantile")) e.quantile = q->number(0.0, 1.0);
   if (auto c = node.optional("log_power")) e.log_power = c->number(-10.0, 10.0);
+  if (auto k = node.optional("known"))
+    e.known_predictive = k->choice({"trust", "predictive"}) == "predictive";
   if (auto m = node.optional("samples")) e.samples = static_cast<int>(m->integer(2, 100000));
   return e;
 }

@@ -636,7 +636,7 @@ bool Coordination::decide(std::uint64_t task_id, double now, Output& out) {
 void Coordination::explore_view(const std::vector<double>& exploring, Preference& p) const {
   std::vector<Candidate> candidates(scenario_.agents.size());
   for (AgentIndex b = 0; b < candidates.size(); ++b) {
-    if (explorer_->learned(b)) p.expected_rewards[b] = exploring[b];
+    if (explorer_->judges(b)) p.expected_rewards[b] = exploring[b];
     candidates[b] = {p.expected_rewards[b], assigned_[b], scenario_.agents[b].kind};
   }
   p.preferred = allocate(candidates, scenario_.tolerance).agent;

@@ -41,7 +41,19 @@ double Explorer::reward(std::size_t agent, const Vector& task, double q) const {
 }
 
 void Explorer::adjust(const Vector& task, std::vector<double>& e,
-                      const std::function<double(std::size_t, const Vector&)>& trust) {
+                      const std::function<double(std::size_t, const Vector&)>& given) {
+  // `known: predictive`: a known agent judged by its belief's predictive, here and on the sample
+  // tasks the rules look at, instead of the caller's trust.
+  const std::function<double(std::size_t, const Vector&)> predictive = [&](std::size_t a,
+                                                                           const Vector& x) {
+    return learned_[a] ? given(a, x) : posteriors_[a].predictive(x);
+  };
+  const auto& trust = spec_.known_predictive ? predictive : given;
+  if (spec_.known_predictive) {
+    for (std::size_t a = 0; a < learned_.size(); ++a) {
+      if (!learned_[a]) e[a] = reward(a, task, posteriors_[a].predictive(task));
+    }
+  }
   if (rule_ == ExplorationRule::Thompson) {
     for (std::size_t a = 0; a < learned_.size(); ++a) {
       if (!learned_[a]) continue;

@@ -7,8 +7,9 @@
 /// dimension's marginal (by its predictive where a trial cheaper for its optimism is likely
 /// soon); value of information by its posterior's predictive plus what trying it
 /// on this task is worth over the tasks left (opportunistic: only by what that beats the best
-/// trial soon to come); IDS makes its own choice, from draws of every posterior, and sets the
-/// learned agents' E so that the allocation takes it.
+/// trial soon to come); with `known: predictive` a known agent by its belief's predictive under
+/// the same likelihood rather than by its trust; IDS makes its own choice, from draws of every
+/// posterior, and sets the learned agents' E so that the allocation takes it.
 ///
 /// Usage:
 ///   Explorer x(scenario, ExplorationRule::Thompson, exploration_seed(seed, run));
@@ -36,9 +37,12 @@ class Explorer {
 
   ExplorationRule rule() const { return rule_; }
   bool learned(std::size_t agent) const { return learned_[agent]; }
-  /// Writes the rule's E of each learned agent for `task` into `e` (one per agent; the others
+  /// Whether adjust() writes agent `agent`'s E: a learned agent's, and with `known: predictive`
+  /// every agent's.
+  bool judges(std::size_t agent) const { return learned_[agent] || spec_.known_predictive; }
+  /// Writes the rule's E of each agent it judges for `task` into `e` (one per agent; the others
   /// keep theirs). `trust(a, x)`: today's trust in a known agent a on task x (for the future
-  /// tasks the value of information looks at).
+  /// tasks the rules look at; with `known: predictive` its belief's predictive instead).
   void adjust(const Vector& task, std::vector<double>& e,
               const std::function<double(std::size_t, const Vector&)>& trust);
   /// A task was decided: one fewer left.

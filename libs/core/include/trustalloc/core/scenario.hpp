@@ -146,6 +146,11 @@ struct ExplorationSpec {
   /// schedule 1 − 1/(t (log N)^`log_power`), t the task's number from 1, N the tasks per run).
   double quantile = 0.8;
   double log_power = 0;
+  /// How a known agent (update none) is judged: by its trust, as greedy allocation judges it
+  /// (false), or by the predictive of its belief under the rules' likelihood (true: its bounds a
+  /// uniform prior on the grid, P(success | λ) = Π σ((λ_i − λ̄_i)/η)), so that the agents the
+  /// rule learns and those it does not are weighed by one model (`known: predictive`).
+  bool known_predictive = false;
   /// Ids: draws from the posteriors per task.
   int samples = 200;
 };
