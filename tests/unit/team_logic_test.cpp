@@ -81,6 +81,38 @@ TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulator) {
   EXPECT_NE(assignees[ExplorationRule::Ids], assignees[ExplorationRule::None]);
 }
 
+// `known: predictive`: the coordinator replaces a known agent's E too (here the robots, known
+// from their narrow beliefs), and still makes the simulator's assignments; they are not those of
+// the same rule judging the robots by their trust.
+TEST(TeamLogic, MakesTheSameAssignmentsAsTheCentralSimulatorJudgingKnownAgentsByTheLikelihood) {
+  std::map<bool, std::vector<AgentIndex>> assignees;
+  for (bool known : {false, true})
+    for (Protocol protocol : {Protocol::Predict, Protocol::Ask}) {
+      SCOPED_TRACE(known);
+      Scenario s = default_team();
+      for (AgentSpec& a : s.agents) {
+        if (a.kind == AgentKind::Robot) a.model.update = UpdateRule::None;
+      }
+      s.team.humans_use_natural_trust = false;
+      s.team.protocol = protocol;
+      s.exploration.rule = ExplorationRule::BayesUcb;
+      s.exploration.known_predictive = known;
+      s.seed = 11;
+      s.methods = {MethodSpec::of("trust", MethodKind::Trust)};
+      test::InMemoryTeam team(s, 11);
+      team.run();
+      const auto& expected = simulate(s, 1, 11).methods[0].first_run;
+      ASSERT_EQ(team.decisions.size(), expected.size());
+      for (std::size_t t = 0; t < expected.size(); ++t) {
+        ASSERT_EQ(team.decisions[t].assignee, expected[t].agent) << "task " << t;
+        EXPECT_TRUE(team.decisions[t].agreed);
+        if (protocol == Protocol::Predict) assignees[known].push_back(expected[t].agent);
+      }
+      EXPECT_EQ(team.coordinator.counters().disagreements, 0u);
+    }
+  EXPECT_NE(assignees[true], assignees[false]);
+}
+
 // What the team did: the assignee of each task, and how many it missed.
 struct ShiftRecord {
   std::vector<AgentIndex> assignees;

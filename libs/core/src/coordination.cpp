@@ -63,9 +63,16 @@ Coordination::Coordination(const Scenario& scenario, Role role)
 std::vector<double> Coordination::explored(const LedgerEntry& e) {
   std::vector<double> rewards(scenario_.agents.size(), 0.0);
   if (!explorer_) return rewards;
-  explorer_->adjust(e.requirements, rewards, [&](std::size_t a, const Vector& x) {
+  auto trust = [&](std::size_t a, const Vector& x) {
     return trust_of(scenario_.agents[a].model, scenario_.agents[a].belief, x);
-  });
+  };
+  // A known agent's E by its trust, as the simulator gives it (patient Bayes-UCB and IDS read it).
+  const Vector& x = e.requirements;
+  for (std::size_t a = 0; a < rewards.size(); ++a) {
+    rewards[a] = expected_total_reward(trust(a, x), scenario_.reward.success(x),
+                                       scenario_.reward.failure(x), scenario_.agents[a].cost(x));
+  }
+  explorer_->adjust(x, rewards, trust);
   return rewards;
 }
 
