@@ -14,7 +14,7 @@ namespace {
 
 const std::string kSource = TRUSTALLOC_SOURCE_DIR;
 const std::string kBin = TRUSTALLOC_BIN_DIR;
-constexpr int kDomain = 231;
+constexpr int kDomain = 149;
 
 using trustalloc::test::read_all;
 
