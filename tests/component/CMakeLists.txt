@@ -1,5 +1,5 @@
 # Component tests: real Fast DDS participants inside one process, each test on its own private
-# domain (150–199; the ROS 2 bridge's 224–225) so that parallel ctest runs never see each other. `ctest -L component`.
+# domain (150–199; the ROS 2 bridge's 224–225; arrival order 210) so that parallel ctest runs never see each other. `ctest -L component`.
 add_executable(component_tests
   bus_round_trip_test.cpp
   bus_validation_test.cpp
@@ -8,6 +8,7 @@ add_executable(component_tests
   bus_discovery_test.cpp
   bus_unregister_test.cpp
   key_only_payload_test.cpp
+  arrival_order_test.cpp
   bus_logging_test.cpp
   ros_bridge_test.cpp
   event_loop_test.cpp

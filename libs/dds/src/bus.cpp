@@ -178,10 +178,9 @@ class ValidatingListener : public fdds::DataReaderListener {
         security_(security) {}
 
   void on_data_available(fdds::DataReader* reader) override {
-    typename Idl<T>::Msg sample;
-    detail::take_each(
-        reader, sample, [this](const auto& writer) { undecodable(to_text(writer)); },
-        [&](const fdds::SampleInfo& info) {
+    detail::take_each<typename Idl<T>::Msg>(
+        reader, [this](const auto& writer) { undecodable(to_text(writer)); },
+        [&](const typename Idl<T>::Msg& sample, const fdds::SampleInfo& info) {
           const auto& writer = info.sample_identity.writer_guid();
           if (writer.guidPrefix != own_) deliver(converter_.from_idl(sample), writer);
         });

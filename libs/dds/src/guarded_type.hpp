@@ -24,8 +24,10 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
+#include <vector>
 
 namespace trustalloc::dds::detail {
 
@@ -39,28 +41,78 @@ inline bool take_undecodable_mark() {
   return was;
 }
 
-/// Takes every sample `reader` holds, one by one into `sample` (a reader over a Guarded type):
-/// `undecodable(writer)` for each that did not decode, with its writer's GUID, `valid(info)` for
-/// each valid one; dropped either way, and the reader reads on.
+/// The order in which samples taken together reached the reader, as indexes into `infos`: each
+/// writer's samples by sequence number, the writers interleaved by reception time.
+///
+/// Fast DDS 2.9 takes a keyed reader's samples instance by instance, in the order of the instance
+/// handles (DataReaderImpl::read_or_take_next_sample asks the history for its first instance
+/// with data), not in the order they came. A coordinator that fell behind by a few task requests
+/// decided them in the order of their keys' bytes; this puts them back in order.
+inline std::vector<std::size_t> arrival_order(
+    const std::vector<eprosima::fastdds::dds::SampleInfo>& infos) {
+  using eprosima::fastrtps::rtps::GUID_t;
+  // Each writer's samples, by sequence number (a repair that came late keeps its place).
+  std::vector<std::vector<std::size_t>> writers;
+  std::vector<GUID_t> guids;
+  for (std::size_t i = 0; i < infos.size(); ++i) {
+    const GUID_t& g = infos[i].sample_identity.writer_guid();
+    const auto w =
+        static_cast<std::size_t>(std::find(guids.begin(), guids.end(), g) - guids.begin());
+    if (w == guids.size()) {
+      guids.push_back(g);
+      writers.emplace_back();
+    }
+    writers[w].push_back(i);
+  }
+  for (auto& w : writers)
+    std::stable_sort(w.begin(), w.end(), [&](std::size_t a, std::size_t b) {
+      return infos[a].sample_identity.sequence_number() <
+             infos[b].sample_identity.sequence_number();
+    });
+  // Merged: the writer whose next sample was received first goes next.
+  std::vector<std::size_t> order, next(writers.size(), 0);
+  order.reserve(infos.size());
+  while (order.size() < infos.size()) {
+    std::size_t best = writers.size();
+    for (std::size_t w = 0; w < writers.size(); ++w) {
+      if (next[w] == writers[w].size()) continue;
+      if (best == writers.size() || infos[writers[w][next[w]]].reception_timestamp <
+                                        infos[writers[best][next[best]]].reception_timestamp)
+        best = w;
+    }
+    order.push_back(writers[best][next[best]++]);
+  }
+  return order;
+}
+
+/// Takes every sample `reader` holds into `Msg`s (a reader over a Guarded type):
+/// `undecodable(writer)` for each that did not decode, with its writer's GUID, then
+/// `valid(sample, info)` for each valid one in the order they arrived (arrival_order); dropped
+/// either way, and the reader reads on.
 template <typename Msg, typename Undecodable, typename Valid>
-void take_each(eprosima::fastdds::dds::DataReader* reader, Msg& sample, Undecodable undecodable,
-               Valid valid) {
+void take_each(eprosima::fastdds::dds::DataReader* reader, Undecodable undecodable, Valid valid) {
   using eprosima::fastrtps::types::ReturnCode_t;
-  eprosima::fastdds::dds::SampleInfo info;
+  std::vector<Msg> samples;
+  std::vector<eprosima::fastdds::dds::SampleInfo> infos;
   for (;;) {
     // Who sent the next sample, asked before taking it: Fast DDS 2.9 answers NO_DATA without
     // an info for a sample that did not decode (and has dropped it from the history).
-    eprosima::fastdds::dds::SampleInfo next;
+    eprosima::fastdds::dds::SampleInfo next, info;
     if (reader->get_first_untaken_info(&next) != ReturnCode_t::RETCODE_OK) break;
     take_undecodable_mark();
+    Msg sample;
     const auto rc = reader->take_next_sample(&sample, &info);
     if (take_undecodable_mark()) {
       undecodable(next.sample_identity.writer_guid());
       continue;
     }
     if (rc != ReturnCode_t::RETCODE_OK) break;
-    if (info.valid_data) valid(info);
+    if (!info.valid_data) continue;
+    samples.push_back(std::move(sample));
+    infos.push_back(info);
   }
+  if (samples.size() == 1) return valid(samples[0], infos[0]);
+  for (const std::size_t i : arrival_order(infos)) valid(samples[i], infos[i]);
 }
 
 template <typename PubSub>

@@ -126,13 +126,12 @@ struct RosBridge::Impl : public fdds::DataReaderListener {
   bool write(const char* name, void* sample) { return writers.at(name)->write(sample); }
 
   void on_data_available(fdds::DataReader* r) override {
-    rmsg::TaskRequest_ sample;
-    detail::take_each(
-        r, sample,
+    detail::take_each<rmsg::TaskRequest_>(
+        r,
         [this](const auto& writer) {
           if (undecodable) undecodable(to_text(writer));
         },
-        [&](const fdds::SampleInfo& info) {
+        [&](const rmsg::TaskRequest_& sample, const fdds::SampleInfo& info) {
           ros2::TaskRequest request;
           request.client_id = sample.client_id().to_string();
           request.task_id = sample.task_id();
