@@ -112,9 +112,19 @@ struct session {
 };
 
 /* A participant with its readers of results and status and its writer of task requests. */
+/* A participant on `domain`, with its readers and writer. Creating the participant is tried up
+ * to five times: its sockets can find a port of the domain taken for the moment (a port the
+ * kernel lent another socket: above domain 101 the domain's ports are in Linux's ephemeral
+ * range, and a client that rejoins all day asks for new sockets every time). */
 static void join(struct session *s, dds_domainid_t domain) {
-  s->participant = dds_create_participant(domain, NULL, NULL);
-  if (s->participant < 0) fail("participant", s->participant);
+  for (int attempt = 1;; ++attempt) {
+    s->participant = dds_create_participant(domain, NULL, NULL);
+    if (s->participant >= 0) break;
+    if (attempt == 5) fail("participant", s->participant);
+    fprintf(stderr, "trustalloc-client: no participant (%s), attempt %d of 5; again in 0.5 s\n",
+            dds_strretcode(s->participant), attempt);
+    dds_sleepfor(DDS_MSECS(500));
+  }
   s->results =
       coordinator_reader(s->participant, &trustalloc_msg_ResultBatch_desc, "trustalloc/results");
   s->status = coordinator_reader(s->participant, &trustalloc_msg_CoordinatorStatus_desc,
@@ -162,6 +172,13 @@ int main(int argc, char **argv) {
   long rejoin = 0;
   int quiet = 0;
   int opt;
+#ifdef __GLIBC__
+  /* One malloc arena for every thread. Each participant starts its own threads; glibc gives a
+   * thread that finds no free arena a new one, and never unmaps an arena once made, so a
+   * client that rejoins gathers arenas (one more every few minutes, ~150 KB each). The client's
+   * few threads do little, so they share one heap, and malloc_trim hands it back whole. */
+  mallopt(M_ARENA_MAX, 1);
+#endif
   while ((opt = getopt(argc, argv, "d:s:n:k:f:t:r:R:q")) != -1) {
     switch (opt) {
       case 'd': domain = (dds_domainid_t)strtoul(optarg, NULL, 10); break;
