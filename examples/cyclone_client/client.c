@@ -111,11 +111,11 @@ struct session {
   dds_entity_t participant, results, status, requests;
 };
 
-/* A participant with its readers of results and status and its writer of task requests. */
-/* A participant on `domain`, with its readers and writer. Creating the participant is tried up
- * to five times: its sockets can find a port of the domain taken for the moment (a port the
- * kernel lent another socket: above domain 101 the domain's ports are in Linux's ephemeral
- * range, and a client that rejoins all day asks for new sockets every time). */
+/* A participant on `domain`, with its readers of results and status and its writer of task
+ * requests. Creating the participant is tried up to five times: its sockets can find a port of
+ * the domain taken for the moment (a port the kernel lent another socket: above domain 101 the
+ * domain's ports are in Linux's ephemeral range, and a client that rejoins all day asks for new
+ * sockets every time). */
 static void join(struct session *s, dds_domainid_t domain) {
   for (int attempt = 1;; ++attempt) {
     s->participant = dds_create_participant(domain, NULL, NULL);
@@ -175,7 +175,7 @@ int main(int argc, char **argv) {
 #ifdef __GLIBC__
   /* One malloc arena for every thread. Each participant starts its own threads; glibc gives a
    * thread that finds no free arena a new one, and never unmaps an arena once made, so a
-   * client that rejoins gathers arenas (one more every few minutes, ~150 KB each). The client's
+   * client that rejoins gathers arenas (in a soak, five at minute 1, six at minute 13). The client's
    * few threads do little, so they share one heap, and malloc_trim hands it back whole. */
   mallopt(M_ARENA_MAX, 1);
 #endif

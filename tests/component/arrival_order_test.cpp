@@ -1,7 +1,7 @@
 // The bus hands a reader's samples on in the order they came (dds::detail::take_each). Fast DDS
 // 2.9 takes a keyed reader's samples instance by instance, in the order of the instance handles:
-// a coordinator that fell a few task requests behind decided them out of order (the team then
-// made other assignments than the simulator did: SameAsSimulate failed now and then under load).
+// a coordinator that fell a few task requests behind decided them out of order, and so made
+// other assignments than the simulator would.
 
 #include "guarded_type.hpp"
 #include "trustalloc.h"

@@ -87,11 +87,14 @@ inline std::vector<std::size_t> arrival_order(
 
 /// Takes every sample `reader` holds into `Msg`s (a reader over a Guarded type):
 /// `undecodable(writer)` for each that did not decode, with its writer's GUID, then
-/// `valid(sample, info)` for each valid one in the order they arrived (arrival_order); dropped
-/// either way, and the reader reads on.
+/// `valid(sample, info)` for each valid one in the order they arrived; dropped either way, and
+/// the reader reads on. A keyless reader's history is one instance, already in that order: its
+/// samples go on as they are taken. A keyed reader's backlog is taken whole and put in order
+/// (arrival_order).
 template <typename Msg, typename Undecodable, typename Valid>
 void take_each(eprosima::fastdds::dds::DataReader* reader, Undecodable undecodable, Valid valid) {
   using eprosima::fastrtps::types::ReturnCode_t;
+  const bool keyed = reader->type()->m_isGetKeyDefined;
   std::vector<Msg> samples;
   std::vector<eprosima::fastdds::dds::SampleInfo> infos;
   for (;;) {
@@ -108,6 +111,10 @@ void take_each(eprosima::fastdds::dds::DataReader* reader, Undecodable undecodab
     }
     if (rc != ReturnCode_t::RETCODE_OK) break;
     if (!info.valid_data) continue;
+    if (!keyed) {
+      valid(sample, info);
+      continue;
+    }
     samples.push_back(std::move(sample));
     infos.push_back(info);
   }
