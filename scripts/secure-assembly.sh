@@ -20,7 +20,7 @@ ok=0 rejoins=0 most=0
 for i in $(seq 1 "$starts"); do
   run="$work/team-$i"
   mkdir -p "$run"
-  if "$bin/trustalloc" team run --scenario config/scenarios/secure.yaml --domain 210 \
+  if "$bin/trustalloc" team run --scenario config/scenarios/secure.yaml --domain 74 \
     --summary "$run/summary.json" --logs "$run" --timeout 120 >"$run/out.txt" 2>&1; then
     ok=$((ok + 1))
   fi
@@ -32,7 +32,7 @@ echo "secure.yaml (team run): $ok of $starts starts assembled and finished; $rej
 
 ok=0 rejoins=0 most=0
 for i in $(seq 1 "$starts"); do
-  if "$bin/trustalloc" bench e2e --security --domain 210 --samples 10 --throughput-tasks 10 --json \
+  if "$bin/trustalloc" bench e2e --security --domain 70 --samples 10 --throughput-tasks 10 --json \
     >"$work/bench-$i.json" 2>"$work/bench-$i.err"; then
     ok=$((ok + 1))
   fi

@@ -23,9 +23,10 @@ Action add_bench_e2e(CLI::App& bench) {
   cmd->add_option("--throughput-tasks", o->throughput_tasks, "Tasks in the throughput run")
       ->capture_default_str()
       ->check(CLI::Range(10, 100000));
-  cmd->add_option("--domain", o->domain, "First of three DDS domain ids used")
+  cmd->add_option("--domain", o->domain,
+                  "First of three DDS domain ids used (four with --security)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 230));
+      ->check(CLI::Range(0, 229));
   cmd->add_option("--transport", o->transport, "default | udp")
       ->capture_default_str()
       ->check(CLI::IsMember({"default", "udp"}));
@@ -40,6 +41,7 @@ Action add_bench_e2e(CLI::App& bench) {
   pong->group("");  // internal: started by `bench e2e`
   pong->add_option("--domain", p->domain, "DDS domain id");
   pong->add_option("--transport", p->transport, "default | udp");
+  pong->add_option("--credentials", p->credentials, "Secured: the pair's credentials directory");
   return [c, p, cmd]() -> int {
     if (!cmd->parsed()) {
       bench::run_pong(*p);

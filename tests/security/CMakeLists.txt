@@ -1,5 +1,5 @@
 # DDS Security (docs/security.md): credentials from `trustalloc security init` in a temporary
-# directory, secured buses and processes on private domains 193–199, 186, 188 and 189, a rogue and an impostor, a
+# directory, secured buses and processes on private domains 193–199, 186, 188, 189 and 219, a rogue and an impostor, a
 # capture of the loopback traffic. `ctest -L security`.
 add_executable(security_tests security_fixture.cpp secure_bus_test.cpp secure_capture_test.cpp
                               secure_revocation_test.cpp secure_startup_test.cpp secure_team_test.cpp)

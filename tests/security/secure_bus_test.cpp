@@ -1,12 +1,17 @@
 // Secured buses (DDS Security on): members exchange samples; a participant without credentials
 // neither reads nor writes; an agent with valid credentials can publish neither an assignment
 // nor in another agent's partition, and an outcome it publishes in another agent's name is
-// dropped and counted as `impostor`; a late coordinator gets the whole durable history of tasks.
-// Domains 193–196 and 188.
+// dropped and counted as `impostor`; a late coordinator gets the whole durable history of tasks;
+// the ping-pong pair of `bench e2e --security` is secured as a team is. Domains 193–196, 188 and
+// 219.
 #include "security_fixture.hpp"
+
+#include "trustalloc/dds/issue_credentials.hpp"
+#include "trustalloc/dds/ping.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -199,5 +204,40 @@ TEST_F(SecureBus, ALateCoordinatorGetsTheWholeDurableHistoryOfTasks) {
   EXPECT_EQ(stop(source), 0) << slurp(dir.path() / "task-source.log");  // not dead of SIGABRT
   EXPECT_EQ(rejections.size(), 0u);
 }
+// `bench e2e --security` times the ping-pong secured as the team is, to tell what security costs a
+// one-sample hop from what it costs the team. The pair's grants name its two topics and nothing
+// else; a secured ping is answered; a plain one never matches the secured pong.
+TEST(SecurePing, ASecuredPairAnswersAndAPlainPingNeverMatchesIt) {
+  constexpr int kDomain = 219;
+  TempDir dir("trustalloc-secure-ping");
+  dds::CredentialsOptions issue;
+  issue.team = source_path("config/scenarios/default.yaml");
+  issue.out = (dir.path() / "team").string();
+  issue.ping_pair = true;
+  const auto issued = dds::issue_credentials(default_team(), issue);
+  EXPECT_NE(std::find(issued.participants.begin(), issued.participants.end(), dds::kPongIdentity),
+            issued.participants.end());
+  const std::string grant = slurp(dir.path() / "team" / dds::kPingIdentity / "permissions.xml");
+  EXPECT_NE(grant.find(std::string("<topic>") + dds::kPingTopic + "</topic>"), std::string::npos);
+  for (int t = 0; t < dds::kTopicCount; ++t) {
+    const std::string name = dds::topic_name(static_cast<dds::Topic>(t));
+    EXPECT_EQ(grant.find("<topic>" + name + "</topic>"), std::string::npos) << name;
+  }
+
+  dds::PingEndpoint pong(dds::PingEndpoint::Role::Pong,
+                         secure_options(kDomain, "pong", dir.path() / "team"));
+  dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping,
+                         secure_options(kDomain, "ping", dir.path() / "team"));
+  ASSERT_TRUE(ping.wait_matched(30));
+  const auto rtts = ping.measure(5, 5.0);
+  ASSERT_EQ(rtts.size(), 5u);
+  for (double us : rtts) EXPECT_GT(us, 0.0);
+
+  dds::PingEndpoint plain(dds::PingEndpoint::Role::Ping, bus_options(kDomain, "plain-ping"));
+  EXPECT_FALSE(plain.wait_matched(3));
+  EXPECT_TRUE(plain.measure(1, 0.5).empty());
+}
+
 }  // namespace
+
 }  // namespace trustalloc

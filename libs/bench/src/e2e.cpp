@@ -35,10 +35,12 @@ using Clock = std::chrono::steady_clock;
 
 // The credentials of a bench scenario's team (what `trustalloc security init` makes); returns
 // their directory.
+// With the secured ping-pong pair's.
 std::string make_credentials(const std::string& scenario_file, const fs::path& out) {
   dds::CredentialsOptions options;
   options.team = scenario_file;
   options.out = out.string();
+  options.ping_pair = true;
   dds::issue_credentials(config::load_scenario(scenario_file), options);
   return out.string();
 }
@@ -48,15 +50,18 @@ std::string make_credentials(const std::string& scenario_file, const fs::path& o
 // steady state is measured, with hot pages.
 constexpr int kWarmup = 300;
 
-// What the interleaved phase measured: round trips, the bench's own arrivals, and when each
-// measured task was published.
+// What the interleaved phase measured: round trips (plain, and secured when the team is),
+// the bench's own arrivals, and when each measured task was published.
 struct LatencySamples {
-  std::vector<double> rtt, latency;
+  std::vector<double> rtt, rtt_secured, latency;
   std::map<std::uint64_t, double> sent_at;  // measured tasks: when published (steady clock, s)
 };
 
+// `secured_ping`: the secured pair's end (a secured team), timed between the plain round trip
+// and the allocation.
 LatencySamples sample_latency(const E2eOptions& o, const Scenario& scenario,
-                              dds::PingEndpoint& ping, dds::Bus& bus, Observer& seen) {
+                              dds::PingEndpoint& ping, dds::PingEndpoint* secured_ping,
+                              dds::Bus& bus, Observer& seen) {
   LatencySamples samples;
   auto& rtt = samples.rtt;
   auto& latency = samples.latency;
@@ -72,6 +77,11 @@ LatencySamples sample_latency(const E2eOptions& o, const Scenario& scenario,
     const auto round_trip = ping.measure(1, 2.0);
     quiet();
     if (t >= kWarmup && !round_trip.empty()) rtt.push_back(round_trip.front());
+    if (secured_ping) {
+      const auto secured = secured_ping->measure(1, 2.0);
+      quiet();
+      if (t >= kWarmup && !secured.empty()) samples.rtt_secured.push_back(secured.front());
+    }
     const auto id = static_cast<std::uint64_t>(t);
     const auto sent = Clock::now();
     bus.publish(TaskRequest{id, tasks.next(rng)});
@@ -116,17 +126,39 @@ void measure_latency(const E2eOptions& o, const fs::path& dir, const std::string
       spawn("pong", bin / "trustalloc",
             {"bench", "pong", "--domain", std::to_string(o.domain), "--transport", o.transport},
             dir / "pong.log"));
+  // A secured team: the same ping-pong secured as the team is (its own domain, the pair's own
+  // credentials), so that what security adds to a one-sample hop by itself is measured beside
+  // what it adds to the team's.
+  std::unique_ptr<dds::PingEndpoint> secured_ping;
+  if (!credentials.empty()) {
+    team.children.push_back(spawn("secured-pong", bin / "trustalloc",
+                                  {"bench", "pong", "--domain", std::to_string(o.domain + 3),
+                                   "--transport", o.transport, "--credentials", credentials},
+                                  dir / "secured-pong.log"));
+    dds::BusOptions options = bus_options(o.domain + 3, o.transport, "ping");
+    options.security.credentials = credentials;
+    secured_ping = std::make_unique<dds::PingEndpoint>(dds::PingEndpoint::Role::Ping, options);
+  }
   dds::PingEndpoint ping(dds::PingEndpoint::Role::Ping, bus_options(o.domain, o.transport, "ping"));
   if (!ping.wait_matched(30)) throw std::runtime_error("no pong process");
+  if (secured_ping && !secured_ping->wait_matched(30)) {
+    throw std::runtime_error("the secured pong process was not matched within 30 s (see " +
+                             (dir / "secured-pong.log").string() + ")");
+  }
   Observer seen;
   auto bus = join(scenario, o.transport, o.domain + 1, seen, credentials);
-  LatencySamples samples = sample_latency(o, scenario, ping, *bus, seen);
+  LatencySamples samples = sample_latency(o, scenario, ping, secured_ping.get(), *bus, seen);
   const auto& rtt = samples.rtt;
   const auto& latency = samples.latency;
   const auto& sent_at = samples.sent_at;
   out["rtt_p50_us"] = percentile(rtt, 0.5);
   out["rtt_p99_us"] = percentile(rtt, 0.99);
   out["rtt_samples"] = rtt.size();
+  if (secured_ping) {
+    out["rtt_secured_p50_us"] = percentile(samples.rtt_secured, 0.5);
+    out["rtt_secured_p99_us"] = percentile(samples.rtt_secured, 0.99);
+    out["rtt_secured_samples"] = samples.rtt_secured.size();
+  }
   out["agents"] = o.agents;
   // Until the assignment reached the assignee: the agents' receipts, written as they stop (the
   // same monotonic clock in every process). The bench's own reader, the last one a writer
@@ -217,6 +249,11 @@ std::string measurement_text(const E2eOptions& o, const nlohmann::ordered_json& 
                                  out["security"].get<bool>() ? ", DDS Security" : "");
   text += fmt::format("raw round trip          p50 {:8.1f} µs   p99 {:8.1f} µs\n",
                       out["rtt_p50_us"].get<double>(), out["rtt_p99_us"].get<double>());
+  if (out.contains("rtt_secured_p50_us")) {
+    text += fmt::format("secured round trip      p50 {:8.1f} µs   p99 {:8.1f} µs\n",
+                        out["rtt_secured_p50_us"].get<double>(),
+                        out["rtt_secured_p99_us"].get<double>());
+  }
   text += fmt::format(
       "allocation, {:>2} agents   p50 {:8.1f} µs   p99 {:8.1f} µs   ({:.2f}× the round trip)\n",
       o.agents, out["alloc_p50_us"].get<double>(), out["alloc_p99_us"].get<double>(),
@@ -245,8 +282,15 @@ nlohmann::ordered_json run_e2e(const E2eOptions& o) {
     out["secure"] = measure(o, dir / "secure", true);
     const auto& p = out["plain"];
     const auto& s = out["secure"];
+    // What security adds to the ping-pong's two hops (measured in the secured half, beside the
+    // plain round trip) added to the plain allocation's two hops: the allocation ratio the team
+    // would have if security cost it nothing beyond what it costs DDS itself.
+    const double plain_alloc = p["alloc_p50_us"].get<double>();
+    const double hops_added = s["rtt_secured_p50_us"].get<double>() - s["rtt_p50_us"].get<double>();
     out["secure_over_plain"] = {
-        {"alloc_p50", s["alloc_p50_us"].get<double>() / p["alloc_p50_us"].get<double>()},
+        {"alloc_p50", s["alloc_p50_us"].get<double>() / plain_alloc},
+        {"rtt_p50", s["rtt_secured_p50_us"].get<double>() / s["rtt_p50_us"].get<double>()},
+        {"alloc_p50_transport_floor", (plain_alloc + hops_added) / plain_alloc},
         {"alloc_p99", s["alloc_p99_us"].get<double>() / p["alloc_p99_us"].get<double>()},
         {"throughput",
          s["throughput_tasks_per_s"].get<double>() / p["throughput_tasks_per_s"].get<double>()}};
@@ -261,13 +305,19 @@ std::string e2e_text(const E2eOptions& o, const nlohmann::ordered_json& out) {
   return measurement_text(o, out["plain"]) + measurement_text(o, out["secure"]) +
          fmt::format("secured / plain: allocation p50 {:.2f}×, p99 {:.2f}×, throughput {:.2f}×\n",
                      r["alloc_p50"].get<double>(), r["alloc_p99"].get<double>(),
-                     r["throughput"].get<double>());
+                     r["throughput"].get<double>()) +
+         fmt::format(
+             "                 round trip p50 {:.2f}×; allocation p50 with only what "
+             "security adds to the round trip's two hops {:.2f}×\n",
+             r["rtt_p50"].get<double>(), r["alloc_p50_transport_floor"].get<double>());
 }
 
 void run_pong(const PongOptions& o) {
   std::signal(SIGTERM, on_pong_stop);
   std::signal(SIGINT, on_pong_stop);
-  dds::PingEndpoint pong(dds::PingEndpoint::Role::Pong, bus_options(o.domain, o.transport, "pong"));
+  dds::BusOptions options = bus_options(o.domain, o.transport, "pong");
+  options.security.credentials = o.credentials;
+  dds::PingEndpoint pong(dds::PingEndpoint::Role::Pong, options);
   while (!g_pong_stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
 }
 

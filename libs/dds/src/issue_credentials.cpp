@@ -4,6 +4,7 @@
 // participant; the identity CA's revocation list.
 #include "trustalloc/dds/issue_credentials.hpp"
 
+#include "trustalloc/dds/ping.hpp"
 #include "trustalloc/dds/topics.hpp"
 #include "trustalloc/launch/process.hpp"
 
@@ -162,6 +163,10 @@ std::string permissions_xml(const CredentialsOptions& o, const std::string& name
     rules = criteria("subscribe", {kStatusTopic}) +
             criteria("subscribe", {topic_name(Topic::AgentStatus), topic_name(Topic::Beliefs)},
                      "agent.*");
+  } else if (name == kPingIdentity || name == kPongIdentity) {
+    const bool ping = name == kPingIdentity;
+    rules = criteria("publish", {ping ? kPingTopic : kPongTopic}) +
+            criteria("subscribe", {ping ? kPongTopic : kPingTopic});
   } else if (is_agent) {
     const auto heard = topics_of(Partition::Shared, Publisher::Coordinator);
     rules = criteria("publish", kAgentTopics, "agent." + name) + criteria("subscribe", heard) +
@@ -214,7 +219,8 @@ void sign(const fs::path& xml, const fs::path& p7s, const fs::path& ca, const fs
 std::vector<std::string> checked_agents(const Scenario& team) {
   std::vector<std::string> agents;
   for (const auto& a : team.agents) {
-    for (const char* reserved : {kCoordinator, kStandby, kTaskSource, kStatus}) {
+    for (const char* reserved :
+         {kCoordinator, kStandby, kTaskSource, kStatus, kPingIdentity, kPongIdentity}) {
       if (a.id == reserved)
         throw std::runtime_error("security init: an agent is called '" + a.id +
                                  "', a name the services use");
@@ -286,6 +292,10 @@ IssuedCredentials issue_credentials(const Scenario& team, const CredentialsOptio
   const std::vector<std::string> agents = checked_agents(team);
   std::vector<std::string> everyone = agents;
   for (const char* p : {kCoordinator, kStandby, kTaskSource, kStatus}) everyone.push_back(p);
+  if (o.ping_pair) {
+    everyone.push_back(kPingIdentity);
+    everyone.push_back(kPongIdentity);
+  }
   for (const auto& id : o.only) {
     if (std::find(everyone.begin(), everyone.end(), id) == everyone.end()) {
       throw std::runtime_error("security init: --only " + id + ": not a participant of " + o.team);

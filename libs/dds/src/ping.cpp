@@ -1,5 +1,7 @@
 #include "trustalloc/dds/ping.hpp"
 
+#include "security.hpp"
+
 #include "trustalloc.h"
 #include "trustallocPubSubTypes.h"
 
@@ -41,6 +43,10 @@ struct PingEndpoint::Impl : public fdds::DataReaderListener {
     fdds::DomainParticipantQos qos;
     factory->get_participant_qos_from_profile("trustalloc.participant", qos);
     qos.name(role == Role::Ping ? "trustalloc-ping" : "trustalloc-pong");
+    BusOptions secured = options;
+    if (secured.security.identity.empty())
+      secured.security.identity = role == Role::Ping ? kPingIdentity : kPongIdentity;
+    security = detail::configure_security(Scenario{}, secured, qos);
     if (options.transport == Transport::Udp) {
       qos.transport().use_builtin_transports = false;
       qos.transport().user_transports.clear();  // instead of the QoS file's, not beside them
@@ -52,9 +58,9 @@ struct PingEndpoint::Impl : public fdds::DataReaderListener {
     fdds::TypeSupport type(new msg::PingPubSubType());
     type.register_type(participant);
     auto* ping =
-        participant->create_topic("trustalloc/ping", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+        participant->create_topic(kPingTopic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     auto* pong =
-        participant->create_topic("trustalloc/pong", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+        participant->create_topic(kPongTopic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     auto* pub = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     auto* sub = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     fdds::DataWriterQos wqos;
@@ -91,6 +97,7 @@ struct PingEndpoint::Impl : public fdds::DataReaderListener {
   }
 
   Role role;
+  detail::Security security;  // what configure_security checked and set (enabled or not)
   fdds::DomainParticipant* participant = nullptr;
   fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reader = nullptr;

@@ -15,7 +15,8 @@ struct E2eOptions {
   int samples = 500;                  ///< round trips and allocations measured
   int throughput_tasks = 5000;        ///< tasks of the throughput run
   int throughput_agents = 10;         ///< agents of the throughput team
-  int domain = 140;                   ///< the first of three DDS domain ids used
+  int domain = 140;                   ///< the first of the DDS domain ids used: three, four
+                                      ///< with `security` (the secured round trip's)
   std::string transport = "default";  ///< default | udp
   bool security = false;              ///< measure a plain and a secured team, one after the other
 };
@@ -23,7 +24,8 @@ struct E2eOptions {
 /// Runs the bench with its processes (the pong, the teams: binaries beside this executable) in
 /// a temporary directory, removed afterwards unless TRUSTALLOC_BENCH_KEEP is set. SIGINT and
 /// SIGTERM stop it (an exception) with every process it started. With `security`, the plain
-/// and the secured measurement under "plain" and "secure", and their ratios.
+/// and the secured measurement under "plain" and "secure", and their ratios; the secured half
+/// also times the ping-pong secured as the team is (`rtt_secured_*`).
 nlohmann::ordered_json run_e2e(const E2eOptions& options);
 
 /// The result as the text `bench e2e` prints.
@@ -33,6 +35,7 @@ std::string e2e_text(const E2eOptions& options, const nlohmann::ordered_json& re
 struct PongOptions {
   int domain = 140;
   std::string transport = "default";
+  std::string credentials;  ///< secured as kPongIdentity of these credentials; empty: plain
 };
 
 /// Echoes pings on the domain until SIGINT or SIGTERM.

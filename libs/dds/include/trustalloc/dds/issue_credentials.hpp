@@ -19,6 +19,10 @@ struct CredentialsOptions {
   std::string out;                ///< the directory to write (created)
   int days = 365;                 ///< validity of certificates and grants (negative: expired)
   std::vector<std::string> only;  ///< reissue only these participants, with the existing CAs
+  /// Also the pair that `bench e2e --security` times a secured round trip with (dds::PingEndpoint):
+  /// kPingIdentity, which publishes kPingTopic and reads kPongTopic, and kPongIdentity, the
+  /// reverse; nothing else. Not part of a team's credentials otherwise.
+  bool ping_pair = false;
   std::string organisation = "trustalloc";
   std::string country = "ES";
 };
@@ -30,9 +34,9 @@ struct IssuedCredentials {
 };
 
 /// Writes the credentials of every participant of `team` (its agents, coordinator,
-/// coordinator-standby, task-source, status) into options.out, with new CAs and governance;
-/// with `only`, those participants' alone, with the CAs already there. Throws
-/// std::runtime_error ("security init: ...") on an agent id that cannot be a participant, an
+/// coordinator-standby, task-source, status; with `ping_pair` the bench's pair) into options.out,
+/// with new CAs and governance; with `only`, those participants' alone, with the CAs already there.
+/// Throws std::runtime_error ("security init: ...") on an agent id that cannot be a participant, an
 /// `only` that is not one, a missing CA, or an openssl that failed (with the end of its log).
 IssuedCredentials issue_credentials(const Scenario& team, const CredentialsOptions& options);
 
