@@ -106,6 +106,33 @@ static long learn_team(dds_entity_t participant, const char *source, dds_time_t 
   return dimensions;
 }
 
+/* Cyclone DDS's own default (`ParticipantIndex` none) binds each participant's unicast socket to
+ * a port the kernel picks, and its peers go on sending to that port until its 10 s lease runs
+ * out (measured: a trustalloc team sent 120–311 datagrams to each port a rejoining client had
+ * given up, for 2.4–5.8 s). Fast DDS 2.9 keeps domains apart by their ports alone (its
+ * discovery does not carry the domain id), so a participant of another domain that binds that
+ * port in the meantime (above domain 101 a domain's ports are in the kernel's ephemeral range)
+ * hears this team's discovery and joins it: two teams on one host once exchanged samples so.
+ * With an index the ports are the domain's own (7400 + 250 × domain + 10 + 2 × index; "auto": the
+ * first index whose ports are free). Put first, so that the user's CYCLONEDDS_URI, after it,
+ * has the last word. */
+static void use_the_domains_own_ports(void) {
+  static const char own_ports[] =
+      "<CycloneDDS><Domain id=\"any\"><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+      "<MaxAutoParticipantIndex>119</MaxAutoParticipantIndex></Discovery></Domain></CycloneDDS>";
+  const char *user = getenv("CYCLONEDDS_URI");
+  if (!user || !*user) {
+    setenv("CYCLONEDDS_URI", own_ports, 1);
+    return;
+  }
+  const size_t n = sizeof own_ports + 1 + strlen(user);
+  char *uri = malloc(n);
+  if (!uri) return;
+  snprintf(uri, n, "%s,%s", own_ports, user);
+  setenv("CYCLONEDDS_URI", uri, 1);
+  free(uri);
+}
+
 /* Everything this client has on the team's domain: deleted and made again to rejoin. */
 struct session {
   dds_entity_t participant, results, status, requests;
@@ -179,6 +206,7 @@ int main(int argc, char **argv) {
    * few threads do little, so they share one heap, and malloc_trim hands it back whole. */
   mallopt(M_ARENA_MAX, 1);
 #endif
+  use_the_domains_own_ports();
   while ((opt = getopt(argc, argv, "d:s:n:k:f:t:r:R:q")) != -1) {
     switch (opt) {
       case 'd': domain = (dds_domainid_t)strtoul(optarg, NULL, 10); break;

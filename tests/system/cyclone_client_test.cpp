@@ -1,14 +1,19 @@
 // A client written against Eclipse Cyclone DDS (examples/cyclone_client, built here from the
 // project's IDL with Cyclone's idlc, as docs/interop.md tells a newcomer to) is the only task
 // source of a team: it submits every task, follows the results and the coordinator's status,
-// and the team completes what it submitted, nothing lost, nothing rejected.
+// and the team completes what it submitted, nothing lost, nothing rejected. Its sockets are bound
+// in its domain's own port range, never to ports the kernel picks. Domains 222 and 229.
 #include "team_process.hpp"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -16,7 +21,63 @@ const std::string kSource = TRUSTALLOC_SOURCE_DIR;
 constexpr int kDomain = 222;
 constexpr int kTasks = 20;  // config/scenarios/interop.yaml's tasks.count
 
+// The local ports of the IPv4 UDP sockets process `pid` has bound to every address (0.0.0.0):
+// its sockets' inodes (/proc/PID/fd) looked up in /proc/net/udp.
+std::set<int> wildcard_udp_ports(pid_t pid) {
+  std::set<std::string> inodes;
+  for (const auto& fd :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd")) {
+    std::error_code ec;
+    const std::string target = std::filesystem::read_symlink(fd.path(), ec).string();
+    if (!ec && target.rfind("socket:[", 0) == 0) inodes.insert(target.substr(8, target.size() - 9));
+  }
+  std::set<int> ports;
+  std::ifstream udp("/proc/net/udp");
+  std::string line;
+  std::getline(udp, line);  // the header
+  while (std::getline(udp, line)) {
+    std::istringstream f(line);
+    std::string slot, local, remote, state, queues, timer, retransmits, uid, timeout, inode;
+    f >> slot >> local >> remote >> state >> queues >> timer >> retransmits >> uid >> timeout >>
+        inode;
+    if (!inodes.count(inode) || local.rfind("00000000:", 0) != 0) continue;
+    ports.insert(std::stoi(local.substr(9), nullptr, 16));
+  }
+  return ports;
+}
+
 }  // namespace
+
+// Cyclone's default binds a participant's unicast socket to a port the kernel picks; its peers
+// go on sending there for seconds after it is gone (a rejoining client), and a participant of
+// another domain that binds that port hears this team (Fast DDS 2.9 keeps domains apart by
+// their ports alone). The client takes a participant index: every port it listens on is its
+// domain's (7400 + 250 × domain + 0 … 249).
+TEST(CycloneClient, ListensOnlyOnItsDomainsOwnPorts) {
+  constexpr int kPortsDomain = 229;
+  const auto build = trustalloc::test::scratch_dir("cyclone-ports") / "build";
+  const auto built = trustalloc::test::run_capturing(
+      "cmake -S " + kSource + "/examples/cyclone_client -B " + build.string() +
+      " > /dev/null 2>&1 && cmake --build " + build.string() + " -j2 2>&1");
+  ASSERT_EQ(built.exit_code, 0) << built.output;
+  const std::string log = (build.parent_path() / "client.log").string();
+  // No team on the domain: the client waits for its description for 5 s, then exits.
+  pid_t client = trustalloc::test::spawn(
+      {(build / "trustalloc-client").string(), "-d", std::to_string(kPortsDomain), "-t", "5"}, log);
+  ASSERT_GT(client, 0);
+  trustalloc::test::ChildGuard guard(client);
+  std::set<int> ports;
+  for (int k = 0; k < 40 && ports.size() < 4; ++k) {  // 2 multicast, 2 unicast
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ports = wildcard_udp_ports(client);
+  }
+  ASSERT_GE(ports.size(), 3u) << trustalloc::test::read_all(log);
+  const int base = 7400 + 250 * kPortsDomain;
+  for (int port : ports) {
+    EXPECT_GE(port, base) << port;
+    EXPECT_LT(port, base + 250) << port;
+  }
+}
 
 TEST(CycloneClient, SubmitsEveryTaskOfATeamAndFollowsItsResults) {
   // No -k: it asks the team.
