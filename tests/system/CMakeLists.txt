@@ -13,10 +13,12 @@ target_link_libraries(system_tests PRIVATE trustalloc::core trustalloc::config t
                                            fastcdr nlohmann_json::nlohmann_json trustalloc_test_support
                                            GTest::gtest_main trustalloc_warnings)
 add_dependencies(system_tests trustalloc coordinator trust-agent task-source ros-bridge)
-gtest_discover_tests(system_tests TEST_FILTER "-Soak.*" PROPERTIES LABELS system DISCOVERY_TIMEOUT 60)
-# RUN_SERIAL: the soak measures loss and memory on a machine with time for its processes. Beside
+gtest_discover_tests(system_tests TEST_FILTER "-Soak.*:BenchE2e.Secured*"
+                     PROPERTIES LABELS system DISCOVERY_TIMEOUT 60)
+# RUN_SERIAL: the soak measures loss and memory on a machine with time for its processes; the
+# secured bench is a secured team, run alone as the security tests are. Beside
 # a 100-agent test a process can get no CPU for longer than its peers' lease (3 s); the peer
 # drops it, and Fast DDS 2.9.1 does not always match the pair's endpoints again once it is back
 # (docs/reliability.md, "A process stalled past its lease"): a source's stream stops for good.
-gtest_discover_tests(system_tests TEST_FILTER "Soak.*"
+gtest_discover_tests(system_tests TEST_FILTER "Soak.*:BenchE2e.Secured*"
                      PROPERTIES LABELS system RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
