@@ -24,6 +24,7 @@ add_library(trustalloc_core
   src/outcome_model.cpp
   src/peer_learners.cpp
   src/random.cpp
+  src/rollout.cpp
   src/shift_simulation.cpp
   src/simulation.cpp
   src/statistics.cpp

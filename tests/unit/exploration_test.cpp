@@ -8,6 +8,7 @@
 #include "trustalloc/core/capability_posterior.hpp"
 #include "trustalloc/core/exploration.hpp"
 #include "trustalloc/core/random.hpp"
+#include "trustalloc/core/rollout.hpp"
 #include "trustalloc/core/trial_values.hpp"
 #include "trustalloc/core/trust.hpp"
 
@@ -276,6 +277,136 @@ TEST(Exploration, KnownPredictiveJudgesAKnownAgentByItsBeliefUnderTheRulesLikeli
     }
   }
   EXPECT_GT(largest, 0.01) << "the step trust and the likelihood's predictive differ near a bound";
+}
+
+// Rollout (rollout.hpp) on a hand-made case: one task type x = 0.5 (reward 1 on success), a
+// person whose capability is 0.1 or 0.9 with even odds (E 0.2 by her predictive, less her cost
+// 0.3: below the robot's fixed 0.35), and a known robot. Greedy never tries her; trying her now
+// is worth 0.5 · 0.7 · 21 + 0.5 · (−0.3 + 0.35 · 20) ≈ 10.7 over this task and 20 more, against
+// the robot's 0.35 · 21 = 7.35. Over this task alone the robot is better. The same draws give the
+// same values.
+TEST(Rollout, PicksTheTrialThatPaysOverTheTasksToCome) {
+  const Bounds unit{Vector::Zero(1), Vector::Ones(1)};
+  CapabilityPosterior person(unit, 0, 11, 0.02);
+  Vector w = Vector::Zero(11);
+  w[1] = w[9] = 0.5;  // λ = 0.1 or 0.9
+  person.set_marginal(0, w);
+  RolloutTeam team;
+  team.posterior = {&person, nullptr};
+  team.slope = {{1.0}, {0.0}};
+  team.intercept = {{-0.3}, {0.0}};
+  team.fixed = {{0.0}, {0.35}};
+  const std::vector<Vector> tasks = {test::make_vec({0.5})};
+  Rng rng(11), again(11), once(11);
+  const std::vector<double> v = rollout_values(team, tasks, 0, {0, 1}, 20, 400, rng);
+  EXPECT_NEAR(v[1], 0.35 * 21, 1e-9) << "the robot, and greedy after it: the robot throughout";
+  EXPECT_NEAR(v[0], 10.7, 0.6);
+  EXPECT_GT(v[0], v[1] + 2);
+  EXPECT_EQ(rollout_values(team, tasks, 0, {0, 1}, 20, 400, again), v) << "seeded";
+  const std::vector<double> now = rollout_values(team, tasks, 0, {0, 1}, 0, 400, once);
+  EXPECT_GT(now[1], now[0]) << "over this task alone the robot";
+  // Following patient Bayes-UCB instead (its 0.8 quantile sees her at 0.9, and no trial is
+  // cheaper), the robot's branch tries her on the next task: the robot now costs only a little.
+  Rng rule(11);
+  const std::vector<double> r =
+      rollout_values(team, tasks, 0, {0, 1}, 20, 400, rule, RolloutBase{0.8, 10});
+  EXPECT_GT(r[0], r[1]);
+  EXPECT_LT(r[0] - r[1], 1.0);
+}
+
+// Where every posterior is exact (nothing to learn), the future is the same whoever takes the
+// task, draw by draw: the values differ by the task's E alone, and the Explorer with a rollout
+// judges as without one.
+TEST(Rollout, IsGreedyWhenTheBeliefIsExact) {
+  Scenario s = test::make_dyad_scenario();
+  for (AgentSpec& a : s.agents) {
+    a.belief = Bounds{a.capabilities, a.capabilities};
+    a.model.update = UpdateRule::Fit;
+  }
+  ExplorationSpec spec = s.exploration;
+  spec.cells = 1;
+  spec.rule = ExplorationRule::BayesUcb;
+  ExplorationSpec rolled = spec;
+  rolled.rollout_horizon = 30;
+  rolled.rollout_samples = 8;
+  Explorer plain(s, spec, 7), ahead(s, rolled, 7);
+  Rng rng(5);
+  for (int k = 0; k < 40; ++k) {
+    const Vector task = test::make_vec({rng.uniform(), rng.uniform()});
+    std::vector<double> e(2, 0.0), f(2, 0.0);
+    plain.adjust(task, e, [](std::size_t, const Vector&) { return 0.0; });
+    ahead.adjust(task, f, [](std::size_t, const Vector&) { return 0.0; });
+    EXPECT_EQ(f, e) << "task " << k;
+    plain.decided();
+    ahead.decided();
+  }
+  CapabilityPosterior p0(s.agents[0].belief, 0, 1, 0.02), p1(s.agents[1].belief, 0, 1, 0.02);
+  RolloutTeam team;
+  team.posterior = {&p0, &p1};
+  std::vector<Vector> tasks;
+  for (int k = 0; k < 10; ++k) tasks.push_back(test::make_vec({rng.uniform(), rng.uniform()}));
+  team.slope.assign(2, std::vector<double>(tasks.size()));
+  team.intercept.assign(2, std::vector<double>(tasks.size()));
+  team.fixed.assign(2, std::vector<double>(tasks.size(), 0.0));
+  for (std::size_t a = 0; a < 2; ++a) {
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      team.slope[a][k] = s.reward.success(tasks[k]) - s.reward.failure(tasks[k]);
+      team.intercept[a][k] = s.reward.failure(tasks[k]) - s.agents[a].cost(tasks[k]);
+    }
+  }
+  for (RolloutBase base : {RolloutBase{}, RolloutBase{0.8, 10}}) {
+    Rng draws(3);
+    const std::vector<double> v = rollout_values(team, tasks, 4, {0, 1}, 25, 16, draws, base);
+    const double e0 = team.slope[0][4] * p0.predictive(tasks[4]) + team.intercept[0][4];
+    const double e1 = team.slope[1][4] * p1.predictive(tasks[4]) + team.intercept[1][4];
+    EXPECT_NEAR(v[0] - v[1], e0 - e1, 1e-9);
+  }
+}
+
+// With `veto` the rollout only weighs the rule's choice against the greedy one: where the two
+// explorers (fed the same outcomes) choose differently, the rolled-out one took the greedy agent;
+// of plain Bayes-UCB's trials at its 0.95 quantile it vetoes some, not all.
+TEST(Rollout, AVetoOnlyEverTakesTheGreedyChoice) {
+  Scenario s = test::make_dyad_scenario();
+  s.agents[0].belief = Bounds{Vector::Zero(2), Vector::Ones(2)};
+  s.agents[0].model.update = UpdateRule::Fit;
+  ExplorationSpec spec = s.exploration;
+  spec.rule = ExplorationRule::BayesUcb;
+  spec.known_predictive = true;
+  spec.patience = 0;  // plain Bayes-UCB at a high quantile: many trials to weigh
+  spec.quantile = 0.95;
+  ExplorationSpec veto = spec;
+  veto.rollout_horizon = 100;
+  veto.rollout_samples = 32;
+  veto.rollout_veto = true;
+  Explorer rule(s, spec, 3), vetoing(s, veto, 3);
+  TaskGenerator tasks = s.tasks;
+  Rng rng(4);
+  auto trust = [&](std::size_t, const Vector& x) { return trust_step(s.agents[1].belief, x); };
+  int vetoes = 0, explores = 0;
+  for (int k = 0; k < 150; ++k) {
+    const Vector x = tasks.next(rng);
+    std::vector<double> e = {0.0, 0.0}, f = {0.0, 0.0};
+    rule.adjust(x, e, trust);
+    vetoing.adjust(x, f, trust);
+    const std::size_t by_rule = e[0] > e[1] ? 0 : 1, by_veto = f[0] > f[1] ? 0 : 1;
+    const double rs = s.reward.success(x), rf = s.reward.failure(x);
+    const double person =
+        expected_total_reward(rule.posterior(0).predictive(x), rs, rf, s.agents[0].cost(x));
+    const std::size_t greedy = person > e[1] ? 0 : 1;
+    explores += by_rule != greedy;
+    if (by_veto != by_rule) {
+      EXPECT_EQ(by_veto, greedy) << "task " << k;
+      ++vetoes;
+    }
+    const bool success = rng.uniform() < s.outcome.success_probability(s.agents[0].capabilities, x);
+    rule.observe(0, x, success);
+    vetoing.observe(0, x, success);
+    rule.decided();
+    vetoing.decided();
+  }
+  EXPECT_GT(vetoes, 0);
+  EXPECT_GT(explores, vetoes) << "some trials stand";
 }
 
 }  // namespace

@@ -248,7 +248,7 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
     return e;
   }
   node.allow_only({"rule", "cells", "eta", "future", "horizon", "binned", "sweeps", "trials",
-                   "patience", "quantile", "log_power", "known", "samples"});
+                   "patience", "quantile", "log_power", "known", "samples", "rollout"});
   e.rule = exploration_rule(node.required(
       "rule", "none | thompson | value-of-information | opportunistic | bayes-ucb | ids"));
   if (auto c = node.optional("cells")) e.cells = static_cast<int>(c->integer(2, 10000));
@@ -264,6 +264,18 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
   if (auto k = node.optional("known"))
     e.known_predictive = k->choice({"trust", "predictive"}) == "predictive";
   if (auto m = node.optional("samples")) e.samples = static_cast<int>(m->integer(2, 100000));
+  if (auto r = node.optional("rollout")) {
+    r->allow_only({"horizon", "samples", "start", "tasks", "base", "margin", "veto"});
+    e.rollout_horizon =
+        static_cast<int>(r->required("horizon", "tasks to look ahead").integer(1, 100000));
+    if (auto m = r->optional("samples"))
+      e.rollout_samples = static_cast<int>(m->integer(1, 100000));
+    if (auto t = r->optional("start")) e.rollout_start = static_cast<int>(t->integer(0, 10000000));
+    if (auto t = r->optional("tasks")) e.rollout_tasks = static_cast<int>(t->integer(0, 10000000));
+    if (auto b = r->optional("base")) e.rollout_greedy = b->choice({"rule", "greedy"}) == "greedy";
+    if (auto z = r->optional("margin")) e.rollout_margin = z->number(0.0, 100.0);
+    if (auto v = r->optional("veto")) e.rollout_veto = v->boolean();
+  }
   return e;
 }
 

@@ -1,6 +1,7 @@
 #include "trustalloc/core/exploration.hpp"
 
 #include "trustalloc/core/allocation.hpp"
+#include "trustalloc/core/rollout.hpp"
 #include "trustalloc/core/types.hpp"
 
 #include <algorithm>
@@ -65,6 +66,7 @@ void Explorer::adjust(const Vector& task, std::vector<double>& e,
     opportunistic(task, e, trust);
   } else if (rule_ == ExplorationRule::BayesUcb) {
     bayes_ucb(task, e, trust);
+    if (spec_.rollout_horizon > 0) rollout(task, e, trust);
   } else if (rule_ == ExplorationRule::Ids) {
     ids(task, e);
   }
@@ -137,6 +139,86 @@ void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e,
     }
     const double f = static_cast<double>(cheaper) / static_cast<double>(m);
     if (std::pow(1.0 - f, spec_.patience) < 0.5) e[a] = mean[a][slot];
+  }
+}
+
+void Explorer::rollout(const Vector& task, std::vector<double>& e,
+                       const std::function<double(std::size_t, const Vector&)>& trust) {
+  const int from = spec_.rollout_start, to = spec_.rollout_start + spec_.rollout_tasks;
+  if (tasks_seen_ < from || (spec_.rollout_tasks > 0 && tasks_seen_ >= to)) return;
+  const int horizon = std::min(spec_.rollout_horizon, tasks_left_ - 1);
+  if (horizon <= 0) return;
+  const std::size_t n = learned_.size();
+  // Each agent's predictive E and optimistic E (a known agent's E both).
+  std::vector<double> mean(n), up(n);
+  const double level = ucb_level();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!learned_[a]) {
+      mean[a] = up[a] = e[a];
+      continue;
+    }
+    const CapabilityPosterior& p = posteriors_[a];
+    mean[a] = reward(a, task, p.predictive(task));
+    up[a] = reward(a, task, p.likelihood(p.quantile(level), task));
+  }
+  std::size_t greedy = 0, chosen = 0;
+  for (std::size_t a = 1; a < n; ++a) {
+    if (mean[a] > mean[greedy]) greedy = a;
+    if (e[a] > e[chosen]) chosen = a;
+  }
+  // The candidates, the rule's own choice first: the greedy agent (the largest predictive E) and
+  // every learned agent whose optimistic E is above it (with `veto`: the greedy agent only). The
+  // rollout takes another than the rule's only where it is better by more than `rollout_margin`
+  // standard errors of the difference.
+  std::vector<std::size_t> candidates = {chosen};
+  for (std::size_t a = 0; a < n; ++a) {
+    if (a == chosen) continue;
+    if (a == greedy || (!spec_.rollout_veto && learned_[a] && up[a] > mean[greedy]))
+      candidates.push_back(a);
+  }
+  if (candidates.size() < 2) return;
+  // The sample of the future, this task in it (patient Bayes-UCB has put it there).
+  const std::size_t slot = spec_.patience > 0 ? slot_ : remember(task);
+  const std::size_t m = seen_.size();
+  RolloutTeam team;
+  team.posterior.resize(n, nullptr);
+  team.slope.assign(n, std::vector<double>(m));
+  team.intercept.assign(n, std::vector<double>(m));
+  team.fixed.assign(n, std::vector<double>(m));
+  for (std::size_t a = 0; a < n; ++a) {
+    if (learned_[a]) team.posterior[a] = &posteriors_[a];
+    for (std::size_t k = 0; k < m; ++k) {
+      const Vector& x = seen_[k];
+      const double rs = scenario_.reward.success(x), rf = scenario_.reward.failure(x);
+      team.slope[a][k] = rs - rf;
+      team.intercept[a][k] = rf - scenario_.agents[a].cost(x);
+      if (!learned_[a]) team.fixed[a][k] = k == slot ? mean[a] : reward(a, x, trust(a, x));
+    }
+  }
+  RolloutBase base;
+  if (!spec_.rollout_greedy) base = {level, spec_.patience};
+  std::vector<std::vector<double>> totals;
+  const std::vector<double> values = rollout_values(team, seen_, slot, candidates, horizon,
+                                                    spec_.rollout_samples, rng_, base, &totals);
+  const int draws = spec_.rollout_samples;
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < candidates.size(); ++c) {
+    double sum = 0, squares = 0;
+    for (int k = 0; k < draws; ++k) {
+      const double d = totals[c][k] - totals[0][k];
+      sum += d;
+      squares += d * d;
+    }
+    const double mean_d = sum / draws;
+    const double se = std::sqrt(std::max(0.0, squares / draws - mean_d * mean_d) / draws);
+    if (!(mean_d > 0)) continue;
+    const double z = se > 0 ? mean_d / se : std::numeric_limits<double>::infinity();
+    if (z > spec_.rollout_margin && values[c] > values[best]) best = c;
+  }
+  if (best == 0) return;  // the rule's choice stands
+  chosen = candidates[best];
+  for (std::size_t a = 0; a < n; ++a) {
+    if (learned_[a]) e[a] = a == chosen ? kChosen : -kChosen;
   }
 }
 
@@ -261,7 +343,8 @@ void Explorer::value_of_information(
 }
 
 std::size_t Explorer::remember(const Vector& task) {
-  std::size_t slot = seen_.size();
+  std::size_t& slot = slot_;
+  slot = seen_.size();
   if (seen_.size() < static_cast<std::size_t>(std::max(1, spec_.future))) {
     seen_.push_back(task);
   } else {

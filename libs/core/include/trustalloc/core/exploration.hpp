@@ -64,6 +64,10 @@ class Explorer {
   void bayes_ucb(const Vector& task, std::vector<double>& e,
                  const std::function<double(std::size_t, const Vector&)>& trust);
   double ucb_level() const;
+  /// Rollout (`rollout_horizon` > 0): where the choice is contested, the candidate with the
+  /// larger rollout value takes the task (rollout.hpp).
+  void rollout(const Vector& task, std::vector<double>& e,
+               const std::function<double(std::size_t, const Vector&)>& trust);
   void ids(const Vector& task, std::vector<double>& e);
   /// Adds `task` to the sample of the future (a ring of the latest); returns its slot.
   std::size_t remember(const Vector& task);
@@ -78,6 +82,7 @@ class Explorer {
   std::vector<Vector> seen_;                          // the latest tasks (a ring)
   std::vector<std::vector<LikelihoodTable>> tables_;  // Opportunistic: per agent, per seen_
   std::size_t seen_next_ = 0;
+  std::size_t slot_ = 0;  // where remember() put the latest task
   int tasks_left_ = 0;
   int tasks_seen_ = 0;
 };

@@ -153,6 +153,24 @@ struct ExplorationSpec {
   bool known_predictive = false;
   /// Ids: draws from the posteriors per task.
   int samples = 200;
+  /// BayesUcb: where the choice is contested (a learned agent's optimistic E above the best
+  /// predictive E of another), the candidates are compared by rollout (rollout.hpp): each one's
+  /// E on this task and on `rollout_horizon` tasks to come, allocated greedily on the posteriors
+  /// as they learn, over `rollout_samples` draws; on tasks [`rollout_start`, `rollout_start` +
+  /// `rollout_tasks`) of a run (`rollout_tasks` 0: to the end). 0: no rollout.
+  int rollout_horizon = 0;
+  int rollout_samples = 32;
+  int rollout_start = 0;
+  int rollout_tasks = 0;
+  /// The policy the rollout follows after this task: this rule (patient Bayes-UCB, false) or
+  /// greedy on the predictive (true).
+  bool rollout_greedy = false;
+  /// The rollout replaces the rule's choice only by a candidate better by more than this many
+  /// standard errors of the difference (over the draws).
+  double rollout_margin = 0;
+  /// The rollout only weighs the rule's choice against the greedy one (a trial may be vetoed,
+  /// none added).
+  bool rollout_veto = false;
 };
 
 /// An allocation method to compare.
