@@ -59,6 +59,11 @@ methods:
     kind: trust                     # are: by its belief's predictive under the rules' likelihood,
                                     # not its step trust (one model for every agent)
     exploration: {rule: bayes-ucb, binned: false, sweeps: 2, quantile: 0.8, patience: 10, known: predictive}
+  trust-ucb-rollout:                # trust-ucb-known, each optimistic trial from task 50 on weighed
+    kind: trust                     # by rollout against the greedy choice (100 tasks ahead, 256
+                                    # draws, the rule itself after it); vetoed where the greedy
+                                    # choice earns more by 2 standard errors
+    exploration: {rule: bayes-ucb, binned: false, sweeps: 2, quantile: 0.8, patience: 10, known: predictive, rollout: {horizon: 100, samples: 256, margin: 2, start: 50, veto: true}}
   full-information:                 # a reference, not a method: the EP posterior fed every
     kind: trust                     # learned agent's outcome on every task, greedy on them
     exploration: {rule: value-of-information, horizon: 1, binned: false, sweeps: 2}

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace trustalloc;
 
 namespace {
@@ -192,12 +194,21 @@ double mean_of(const SimulationResult& r, const std::string& name, Metric m) {
   return 0.0;
 }
 
+// team-3d.yaml without trust-ucb-rollout, whose rollout takes seconds a run (Rollout.* test it).
+Scenario team_3d() {
+  Scenario s =
+      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
+  s.methods.erase(std::remove_if(s.methods.begin(), s.methods.end(),
+                                 [](const MethodSpec& m) { return m.name == "trust-ucb-rollout"; }),
+                  s.methods.end());
+  return s;
+}
+
 // The peers (docs/model.md) on the three-dimensional team: every method decides on the same
 // draws, the known robot keeps its belief under every method, and greedy trust, which never
 // tries a person (the issue that exploration addresses), loses less than every peer.
 TEST(Peers, OnTheThreeDimensionalTeamEachDecidesAndTrustLosesLeast) {
-  const Scenario s =
-      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
+  const Scenario s = team_3d();
   const SimulationResult r = simulate(s, 5, 1);
   auto mean = [&](const char* name, Metric m) { return mean_of(r, name, m); };
   for (const char* peer : {"beta", "logistic", "logistic-ts"}) {
@@ -233,8 +244,7 @@ TEST(Exploration, CostsNothingWithNothingToLearnAndTriesThePeopleWhenThereIs) {
     for (int m = 1; m <= 5; ++m)
       EXPECT_EQ(same.methods[m].runs[run].total_reward, same.methods[0].runs[run].total_reward);
   }
-  const Scenario team =
-      config::load_scenario(std::string(TRUSTALLOC_SOURCE_DIR) + "/config/scenarios/team-3d.yaml");
+  const Scenario team = team_3d();
   const SimulationResult r = simulate(team, 5, 1);
   auto mean = [&](const char* name, Metric m) { return mean_of(r, name, m); };
   for (const char* rule : {"trust-ts", "trust-voi", "trust-opp", "trust-ucb", "trust-ucb-known"}) {
