@@ -107,9 +107,9 @@ static long learn_team(dds_entity_t participant, const char *source, dds_time_t 
 }
 
 /* Cyclone DDS's own default (`ParticipantIndex` none) binds each participant's unicast socket to
- * a port the kernel picks, and its peers go on sending to that port until its 10 s lease runs
- * out (measured: a trustalloc team sent 120–311 datagrams to each port a rejoining client had
- * given up, for 2.4–5.8 s). Fast DDS 2.9 keeps domains apart by their ports alone (its
+ * a port the kernel picks, and its peers go on sending to that port after it is gone (its lease
+ * is 10 s; measured: a trustalloc team sent 120–311 datagrams to each port a rejoining client
+ * had given up, until the team stopped 2.4–5.8 s later). Fast DDS 2.9 keeps domains apart by their ports alone (its
  * discovery does not carry the domain id), so a participant of another domain that binds that
  * port in the meantime (above domain 101 a domain's ports are in the kernel's ephemeral range)
  * hears this team's discovery and joins it: two teams on one host once exchanged samples so.

@@ -23,6 +23,16 @@ namespace {
 
 const Bounds kUnit2{Vector::Zero(2), Vector::Ones(2)};
 
+// The dyad with every agent learned and its belief already exact (nothing left to learn).
+Scenario exact_dyad() {
+  Scenario s = test::make_dyad_scenario();
+  for (AgentSpec& a : s.agents) {
+    a.belief = Bounds{a.capabilities, a.capabilities};
+    a.model.update = UpdateRule::Fit;
+  }
+  return s;
+}
+
 // A failure at (0.6, 0.5), then successes at (0.75, 0.1) showing the first capability is above
 // 0.6: the exact posterior blames the failure on the second dimension; the one-pass update keeps
 // half of the blame on the first, where the successes then show it was not.
@@ -160,11 +170,7 @@ TEST(CapabilityPosterior, QuantilesConcentrateOnTheCapabilityWithData) {
 // IDS's information are nothing: Bayes-UCB judges an agent as value of information does (its
 // predictive, no bonus), patient or not, and IDS takes the agent greedy choice would.
 TEST(Exploration, BayesUcbAndIdsAreGreedyWhenTheBeliefIsExact) {
-  Scenario s = test::make_dyad_scenario();
-  for (AgentSpec& a : s.agents) {
-    a.belief = Bounds{a.capabilities, a.capabilities};
-    a.model.update = UpdateRule::Fit;
-  }
+  Scenario s = exact_dyad();
   ExplorationSpec spec = s.exploration;
   spec.cells = 1;
   auto judged = [&](ExplorationRule rule, const Vector& task) {
@@ -318,11 +324,7 @@ TEST(Rollout, PicksTheTrialThatPaysOverTheTasksToCome) {
 // task, draw by draw: the values differ by the task's E alone, and the Explorer with a rollout
 // judges as without one.
 TEST(Rollout, IsGreedyWhenTheBeliefIsExact) {
-  Scenario s = test::make_dyad_scenario();
-  for (AgentSpec& a : s.agents) {
-    a.belief = Bounds{a.capabilities, a.capabilities};
-    a.model.update = UpdateRule::Fit;
-  }
+  Scenario s = exact_dyad();
   ExplorationSpec spec = s.exploration;
   spec.cells = 1;
   spec.rule = ExplorationRule::BayesUcb;

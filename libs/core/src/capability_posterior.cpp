@@ -76,17 +76,20 @@ double CapabilityPosterior::predictive(const Vector& requirements) const {
   return p;
 }
 
+int draw_cell(const Vector& w, Rng& rng) {
+  const double u = rng.uniform();
+  double acc = 0;
+  int c = 0;
+  for (const int last = static_cast<int>(w.size()) - 1; c < last; ++c) {
+    acc += w[c];
+    if (u < acc) break;
+  }
+  return c;
+}
+
 Vector CapabilityPosterior::sample(Rng& rng) const {
   Vector lambda(dims_);
-  for (int i = 0; i < dims_; ++i) {
-    double u = rng.uniform(), acc = 0;
-    int c = 0;
-    for (; c < cells_ - 1; ++c) {
-      acc += weights_[i][c];
-      if (u < acc) break;
-    }
-    lambda[i] = grid_[i][c];
-  }
+  for (int i = 0; i < dims_; ++i) lambda[i] = grid_[i][draw_cell(weights_[i], rng)];
   return lambda;
 }
 
@@ -106,25 +109,24 @@ Vector CapabilityPosterior::sd() const {
   return s;
 }
 
+double marginal_quantile(const Vector& g, const Vector& w, double level) {
+  const Eigen::Index cells = g.size();
+  double below = 0;
+  for (Eigen::Index c = 0; c < cells; ++c) {
+    if (below + w[c] >= level) {
+      const double lo = c == 0 ? g[0] : 0.5 * (g[c - 1] + g[c]);
+      const double hi = c == cells - 1 ? g[c] : 0.5 * (g[c] + g[c + 1]);
+      const double f = w[c] > 0 ? (level - below) / w[c] : 0.0;
+      return lo + std::clamp(f, 0.0, 1.0) * (hi - lo);
+    }
+    below += w[c];
+  }
+  return g[cells - 1];
+}
+
 Vector CapabilityPosterior::quantile(double level) const {
   Vector q(dims_);
-  for (int i = 0; i < dims_; ++i) {
-    // The marginal's mass spread evenly over each grid point's cell, so the CDF is continuous.
-    const Vector& g = grid_[i];
-    const Vector& w = weights_[i];
-    q[i] = g[cells_ - 1];
-    double below = 0;
-    for (int c = 0; c < cells_; ++c) {
-      if (below + w[c] >= level) {
-        const double lo = c == 0 ? g[0] : 0.5 * (g[c - 1] + g[c]);
-        const double hi = c == cells_ - 1 ? g[c] : 0.5 * (g[c] + g[c + 1]);
-        const double f = w[c] > 0 ? (level - below) / w[c] : 0.0;
-        q[i] = lo + std::clamp(f, 0.0, 1.0) * (hi - lo);
-        break;
-      }
-      below += w[c];
-    }
-  }
+  for (int i = 0; i < dims_; ++i) q[i] = marginal_quantile(grid_[i], weights_[i], level);
   return q;
 }
 

@@ -14,62 +14,8 @@ constexpr double kNone = std::numeric_limits<double>::infinity();
 // One grid index per dimension, drawn from the marginals (as CapabilityPosterior::sample does).
 std::vector<int> draw_cells(const CapabilityPosterior& p, Rng& rng) {
   std::vector<int> cells(p.dimensions());
-  for (int i = 0; i < p.dimensions(); ++i) {
-    const Vector& w = p.marginal(i);
-    double u = rng.uniform(), acc = 0;
-    int c = 0;
-    for (; c < p.cells() - 1; ++c) {
-      acc += w[c];
-      if (u < acc) break;
-    }
-    cells[i] = c;
-  }
+  for (int i = 0; i < p.dimensions(); ++i) cells[i] = draw_cell(p.marginal(i), rng);
   return cells;
-}
-
-// The `level` quantile of marginal `w` on grid `g` (CapabilityPosterior::quantile).
-double quantile_of(const Vector& g, const Vector& w, double level) {
-  const Eigen::Index cells = g.size();
-  double below = 0;
-  for (Eigen::Index c = 0; c < cells; ++c) {
-    if (below + w[c] >= level) {
-      const double lo = c == 0 ? g[0] : 0.5 * (g[c - 1] + g[c]);
-      const double hi = c == cells - 1 ? g[c] : 0.5 * (g[c] + g[c + 1]);
-      const double f = w[c] > 0 ? (level - below) / w[c] : 0.0;
-      return lo + std::clamp(f, 0.0, 1.0) * (hi - lo);
-    }
-    below += w[c];
-  }
-  return g[cells - 1];
-}
-
-// The one-pass update of marginals `w` on an outcome, its likelihood `learn` per dimension
-// (CapabilityPosterior::observe on tabulated likelihoods).
-void learn(std::vector<Vector>& w, const std::vector<Vector>& learn, bool success) {
-  const std::size_t n = w.size();
-  std::vector<double> others(n, 1.0);
-  if (!success) {
-    std::vector<double> e(n);
-    for (std::size_t i = 0; i < n; ++i) e[i] = w[i].dot(learn[i]);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) {
-        if (j != i) others[i] *= e[j];
-      }
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (success) {
-      w[i] = w[i].cwiseProduct(learn[i]);
-    } else {
-      w[i] = w[i].cwiseProduct((1.0 - others[i] * learn[i].array()).matrix());
-    }
-    const double total = w[i].sum();
-    if (total > 0 && std::isfinite(total)) {
-      w[i] /= total;
-    } else {
-      w[i].setConstant(1.0 / static_cast<double>(w[i].size()));
-    }
-  }
 }
 
 // The team's state along one draw: copies of the learned agents' marginals, and what the base
@@ -106,7 +52,7 @@ class Play {
   }
 
   void learn_outcome(std::size_t a, std::size_t k, bool success) {
-    learn(w_[a], tables_[a][k].learn, success);
+    tabled_observe(w_[a], tables_[a][k], success);
     ++version_[a];
     ++clock_;
   }
@@ -138,8 +84,7 @@ class Play {
   double mean(std::size_t a, std::size_t k) {
     if (!team_.posterior[a]) return team_.fixed[a][k];
     if (mean_at_[a][k] != version_[a]) {
-      double q = 1;
-      for (std::size_t i = 0; i < w_[a].size(); ++i) q *= w_[a][i].dot(tables_[a][k].predict[i]);
+      const double q = tabled_predictive(w_[a], tables_[a][k]);
       mean_[a][k] = team_.slope[a][k] * q + team_.intercept[a][k];
       mean_at_[a][k] = version_[a];
     }
@@ -153,7 +98,7 @@ class Play {
       if (high_at_[a] != version_[a]) {
         high_[a].resize(w_[a].size());
         for (std::size_t i = 0; i < w_[a].size(); ++i)
-          high_[a][i] = quantile_of(p.grid(static_cast<int>(i)), w_[a][i], base_.quantile);
+          high_[a][i] = marginal_quantile(p.grid(static_cast<int>(i)), w_[a][i], base_.quantile);
         high_at_[a] = version_[a];
       }
       double q = 1;

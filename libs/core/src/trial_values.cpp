@@ -21,6 +21,39 @@ LikelihoodTable likelihood_table(const CapabilityPosterior& p, const Vector& req
   return t;
 }
 
+double tabled_predictive(const std::vector<Vector>& w, const LikelihoodTable& t) {
+  double q = 1;
+  for (std::size_t i = 0; i < w.size(); ++i) q *= w[i].dot(t.predict[i]);
+  return q;
+}
+
+void tabled_observe(std::vector<Vector>& w, const LikelihoodTable& t, bool success) {
+  const std::size_t n = w.size();
+  std::vector<double> others(n, 1.0);  // failures: Π_{j≠i} E_j[σ_j], before any update
+  if (!success) {
+    std::vector<double> e(n);
+    for (std::size_t i = 0; i < n; ++i) e[i] = w[i].dot(t.learn[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != i) others[i] *= e[j];
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (success) {
+      w[i] = w[i].cwiseProduct(t.learn[i]);
+    } else {
+      w[i] = w[i].cwiseProduct((1.0 - others[i] * t.learn[i].array()).matrix());
+    }
+    const double total = w[i].sum();
+    if (total > 0 && std::isfinite(total)) {
+      w[i] /= total;
+    } else {
+      w[i].setConstant(1.0 / static_cast<double>(w[i].size()));
+    }
+  }
+}
+
 TrialValues::TrialValues(const CapabilityPosterior& p, const std::vector<LikelihoodTable>& tables,
                          const std::vector<double>& slope, const std::vector<double>& intercept,
                          const std::vector<double>& others)
@@ -33,9 +66,7 @@ TrialValues::TrialValues(const CapabilityPosterior& p, const std::vector<Likelih
 }
 
 double TrialValues::predictive(const std::vector<Vector>& w, std::size_t k) const {
-  double q = 1;
-  for (std::size_t i = 0; i < w.size(); ++i) q *= w[i].dot(tables_[k].predict[i]);
-  return q;
+  return tabled_predictive(w, tables_[k]);
 }
 
 double TrialValues::worth(const std::vector<Vector>& w) const {
@@ -47,30 +78,12 @@ double TrialValues::worth(const std::vector<Vector>& w) const {
 
 double TrialValues::value(std::size_t j) const {
   if (exact_) return 0.0;
-  const std::vector<Vector>& s = tables_[j].learn;
-  const std::size_t n = w_.size();
   // The outcome's probability is the predictive at the task; the updates are
   // CapabilityPosterior::observe's, which reads the task where it learns.
   const double success = now_q_[j];
-  std::vector<double> e(n);
-  for (std::size_t i = 0; i < n; ++i) e[i] = w_[i].dot(s[i]);
-  std::vector<Vector> ws(n), wf(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    double others = 1;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (k != i) others *= e[k];
-    }
-    ws[i] = w_[i].cwiseProduct(s[i]);
-    wf[i] = w_[i].cwiseProduct((1.0 - others * s[i].array()).matrix());
-    for (Vector* v : {&ws[i], &wf[i]}) {
-      const double total = v->sum();
-      if (total > 0 && std::isfinite(total)) {
-        *v /= total;
-      } else {
-        v->setConstant(1.0 / static_cast<double>(v->size()));
-      }
-    }
-  }
+  std::vector<Vector> ws = w_, wf = w_;
+  tabled_observe(ws, tables_[j], true);
+  tabled_observe(wf, tables_[j], false);
   const double gain = success * worth(ws) + (1.0 - success) * worth(wf) - now_;
   return std::max(0.0, gain);
 }

@@ -22,6 +22,12 @@
 
 namespace trustalloc {
 
+/// One marginal, weights `w` (summing to 1) on grid `g`: the index of a grid point drawn from it
+/// (one uniform from `rng`), and its `level` quantile, the mass spread evenly over each grid
+/// point's cell so that the CDF is continuous (linear between grid points).
+int draw_cell(const Vector& w, Rng& rng);
+double marginal_quantile(const Vector& g, const Vector& w, double level);
+
 class CapabilityPosterior {
  public:
   /// Uniform over `prior` (per dimension [lower, upper]); tasks are read at the centres of

@@ -25,6 +25,11 @@ struct LikelihoodTable {
 
 LikelihoodTable likelihood_table(const CapabilityPosterior& p, const Vector& requirements);
 
+/// On marginals `w` (per dimension, as CapabilityPosterior::marginal): the predictive of the
+/// table's task, Π_i E[σ_i]; and CapabilityPosterior::observe's one-pass update on its outcome.
+double tabled_predictive(const std::vector<Vector>& w, const LikelihoodTable& t);
+void tabled_observe(std::vector<Vector>& w, const LikelihoodTable& t, bool success);
+
 class TrialValues {
  public:
   /// The agent's E on task k at success probability q is slope[k]·q + intercept[k]; others[k]
