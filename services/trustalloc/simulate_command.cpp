@@ -21,6 +21,7 @@ struct SimulateOptions {
   bool json = false;
   std::string plot;
   std::string plot_capacity;
+  bool draw_capabilities = false;
 };
 
 // The methods the capacity plot compares: the first capacity-blind trust method and the first
@@ -70,14 +71,27 @@ int run_simulate(const SimulateOptions& o) {
   const Scenario scenario = config::load_finite_scenario(o.scenario, "simulate");
   const int runs = o.runs.value_or(scenario.runs);
   const std::uint64_t seed = o.seed.value_or(scenario.seed);
-  if (scenario.time) return run_shift(scenario, runs, seed, o);
+  if (scenario.time) {
+    if (o.draw_capabilities) {
+      std::cerr << "simulate: --draw-capabilities is for scenarios without time\n";
+      return kBadInput;
+    }
+    return run_shift(scenario, runs, seed, o);
+  }
   SimulationResult result;
   {
     Progress progress("simulate: run");
-    result =
-        simulate(scenario, runs, seed, [&](int done, int total) { progress.update(done, total); });
+    SimulationOptions options;
+    options.draw_capabilities = o.draw_capabilities;
+    result = simulate(
+        scenario, runs, seed, [&](int done, int total) { progress.update(done, total); }, options);
   }
-  if (!o.plot.empty()) report::write_file(o.plot, report::simulation_svg(scenario, result));
+  if (!o.plot.empty()) {
+    Scenario shown = scenario;  // the map marks run 1's true capabilities
+    for (std::size_t a = 0; a < shown.agents.size(); ++a)
+      shown.agents[a].capabilities = result.first_run_capabilities[a];
+    report::write_file(o.plot, report::simulation_svg(shown, result));
+  }
   if (o.json) {
     std::cout << report::simulation_json(scenario, result).dump(2) << "\n";
   } else {
@@ -104,6 +118,10 @@ Action add_simulate(CLI::App& app) {
   cmd->add_option(
       "--plot", o->plot,
       "Write the allocation map of run 1 and each method's regret over time to this SVG file");
+  cmd->add_flag("--draw-capabilities", o->draw_capabilities,
+                "Draw every agent's true capabilities per run, uniformly inside its initial "
+                "belief: compare the methods over the teammates the beliefs allow, not at the "
+                "file's capabilities");
   cmd->add_option(
       "--plot-capacity", o->plot_capacity,
       "With time: write run 1's workload and fatigue of each person (true and "

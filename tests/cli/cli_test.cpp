@@ -94,6 +94,28 @@ TEST(Simulate, CaseTwoRunsBothThresholdGuesses) {
   EXPECT_EQ(j["runs"], 3);
 }
 
+TEST(Simulate, DrawsTheCapabilitiesPerRunWhenAskedAndOnlyWithoutTime) {
+  const std::string args = "simulate --scenario " + scenario("scirep-case2.yaml") + " --runs 3";
+  const Result given = trustalloc(args + " --json");
+  const Result drawn = trustalloc(args + " --json --draw-capabilities");
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  ASSERT_EQ(drawn.exit_code, 0) << drawn.err;
+  const auto g = nlohmann::json::parse(given.out);
+  const auto d = nlohmann::json::parse(drawn.out);
+  EXPECT_EQ(g["capabilities"], "given");
+  EXPECT_EQ(d["capabilities"], "drawn");
+  EXPECT_NE(g["methods"]["trust"]["human_share"]["mean"],
+            d["methods"]["trust"]["human_share"]["mean"]);
+  EXPECT_EQ(d["methods"]["oracle"]["regret"]["mean"], 0.0);
+  const Result table = trustalloc(args + " --draw-capabilities");
+  EXPECT_NE(table.out.find("capabilities drawn per run"), std::string::npos) << table.out;
+
+  const Result shift = trustalloc("simulate --scenario " + scenario("shift-light.yaml") +
+                                  " --runs 1 --draw-capabilities");
+  EXPECT_EQ(shift.exit_code, 2);
+  EXPECT_NE(shift.err.find("--draw-capabilities"), std::string::npos) << shift.err;
+}
+
 TEST(Simulate, SameSeedSameOutput) {
   const std::string args =
       "simulate --scenario " + scenario("team-3h3r.yaml") + " --runs 2 --seed 5 --json";

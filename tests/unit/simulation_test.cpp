@@ -119,6 +119,53 @@ TEST(Simulate, LearnsTheHumanBeliefOnlineWhenAsked) {
   EXPECT_LT(learned.upper[1] - learned.lower[1], 0.9);
 }
 
+TEST(Simulate, DrawnCapabilitiesVaryPerRunInsideEachBeliefAndDecideTheOutcomes) {
+  Scenario s = test::make_dyad_scenario(200);
+  s.agents[0].belief = Bounds::uninformed(2);  // the human could be anywhere in [0,1]^2
+  s.agents[0].capabilities = s.agents[0].threshold_capabilities = test::make_vec({1.0, 1.0});
+  s.methods = {MethodSpec::of("random", MethodKind::Random),
+               MethodSpec::of("oracle", MethodKind::Oracle)};
+  SimulationOptions drawn;
+  drawn.draw_capabilities = true;
+  const SimulationResult given = simulate(s, 6, 3);
+  const SimulationResult r = simulate(s, 6, 3, {}, drawn);
+  EXPECT_FALSE(given.drawn_capabilities);
+  EXPECT_TRUE(r.drawn_capabilities);
+  EXPECT_EQ(given.first_run_capabilities[0], s.agents[0].capabilities);
+  EXPECT_EQ(r.first_run_capabilities, run_capabilities(s, 3, 0, drawn));
+
+  std::vector<Vector> humans;
+  for (int run = 0; run < 6; ++run) {
+    const std::vector<Vector> c = run_capabilities(s, 3, run, drawn);
+    EXPECT_EQ(c, run_capabilities(s, 3, run, drawn));  // reproducible per (seed, run)
+    for (std::size_t a = 0; a < c.size(); ++a) {
+      const Bounds& b = s.agents[a].belief;
+      for (int i = 0; i < 2; ++i) {
+        EXPECT_GE(c[a][i], b.lower[i]);
+        EXPECT_LE(c[a][i], b.upper[i]);
+      }
+    }
+    for (const Vector& h : humans) EXPECT_NE(h, c[0]);
+    humans.push_back(c[0]);
+  }
+
+  // At the given truth the human succeeds at nearly every task random gives her; at drawn
+  // ones, not.
+  double worst_given = 100, worst_drawn = 100;
+  for (int run = 0; run < 6; ++run) {
+    worst_given = std::min(worst_given, method(given, "random").runs[run].human_performance);
+    worst_drawn = std::min(worst_drawn, method(r, "random").runs[run].human_performance);
+  }
+  EXPECT_GT(worst_given, 95.0);
+  EXPECT_LT(worst_drawn, 80.0);
+  // The same tasks either way, and the oracle knows each run's truth.
+  for (std::size_t t = 0; t < 200; ++t) {
+    EXPECT_EQ(method(given, "random").first_run[t].requirements,
+              method(r, "random").first_run[t].requirements);
+  }
+  for (const auto& run : method(r, "oracle").runs) EXPECT_NEAR(run.regret, 0.0, 1e-9);
+}
+
 TEST(Simulate, WorksForLargerTeamsAndMoreDimensions) {
   Scenario s;
   s.name = "wide";

@@ -18,6 +18,12 @@ enum Stream : std::uint64_t { kTasks = 0, kOutcomes = 1, kRandomMethod = 2, kDis
 std::uint64_t stream_seed(std::uint64_t seed, int run, Stream s) {
   return Rng::derive(seed, static_cast<std::uint64_t>(run) * 4 + s);
 }
+// The drawn capabilities' stream of a run: apart from the four above (run * 4 + 4 would be the
+// next run's tasks).
+std::uint64_t capability_seed(std::uint64_t seed, int run) {
+  constexpr std::uint64_t kCapabilities = 0x6361706162696c69;  // "capabili"
+  return Rng::derive(Rng::derive(seed, kCapabilities), static_cast<std::uint64_t>(run));
+}
 
 double percent(double part, double whole) {
   return whole > 0 ? 100.0 * part / whole : kNaN;
@@ -296,16 +302,48 @@ void expected_rewards(const Scenario& scenario, const std::vector<TrusteeModel>&
   }
 }
 
-SimulationResult simulate(const Scenario& scenario, int runs, std::uint64_t seed,
-                          const ProgressFn& progress) {
+std::vector<Vector> run_capabilities(const Scenario& scenario, std::uint64_t seed, int run,
+                                     const SimulationOptions& options) {
+  std::vector<Vector> out;
+  Rng rng(capability_seed(seed, run));
+  for (const AgentSpec& agent : scenario.agents) {
+    Vector c = agent.capabilities;
+    if (options.draw_capabilities) {
+      for (Eigen::Index i = 0; i < c.size(); ++i) {
+        const double lo = agent.belief.lower[i], hi = agent.belief.upper[i];
+        c[i] = lo + (hi - lo) * rng.uniform();
+      }
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+SimulationResult simulate(const Scenario& given, int runs, std::uint64_t seed,
+                          const ProgressFn& progress, const SimulationOptions& options) {
   SimulationResult result;
   result.runs = runs;
   result.seed = seed;
-  for (const auto& m : scenario.methods) result.methods.push_back({m.name, m.kind, {}, {}, {}});
+  result.drawn_capabilities = options.draw_capabilities;
+  for (const auto& m : given.methods) result.methods.push_back({m.name, m.kind, {}, {}, {}});
 
-  const std::size_t n = scenario.agents.size();
+  const std::size_t n = given.agents.size();
   std::vector<double> true_p(n), true_e(n);
+  Scenario drawn;  // with drawn capabilities: this run's copy of the scenario
   for (int run = 0; run < runs; ++run) {
+    const std::vector<Vector> truth = run_capabilities(given, seed, run, options);
+    if (run == 0) result.first_run_capabilities = truth;
+    if (options.draw_capabilities) {
+      drawn = given;
+      for (std::size_t a = 0; a < n; ++a) {
+        AgentSpec& agent = drawn.agents[a];
+        // The loader copies the capabilities when the file gives no guess of its own.
+        if (agent.threshold_capabilities == agent.capabilities)
+          agent.threshold_capabilities = truth[a];
+        agent.capabilities = truth[a];
+      }
+    }
+    const Scenario& scenario = options.draw_capabilities ? drawn : given;
     TaskGenerator generator = scenario.tasks;
     generator.reset();
     Rng task_rng(task_stream_seed(seed, run));

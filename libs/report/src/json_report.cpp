@@ -35,6 +35,7 @@ nlohmann::ordered_json simulation_json(const Scenario& scenario, const Simulatio
           {"runs", result.runs},
           {"seed", result.seed},
           {"tasks_per_run", scenario.tasks_per_run},
+          {"capabilities", result.drawn_capabilities ? "drawn" : "given"},
           {"methods", methods}};
 }
 

@@ -25,6 +25,8 @@ std::string simulation_table(const Scenario& scenario, const SimulationResult& r
   std::string out = fmt::format("scenario {} — {} runs × {} tasks, seed {}\n", scenario.name,
                                 result.runs, scenario.tasks_per_run, result.seed);
   if (!scenario.description.empty()) out += scenario.description + "\n";
+  if (result.drawn_capabilities)
+    out += "capabilities drawn per run, uniformly inside each agent's initial belief\n";
   out += "cells: median / mean ± sd over runs; percent except total reward and regret\n\n";
   std::size_t width = 6;
   for (const auto& m : result.methods) width = std::max(width, m.name.size());

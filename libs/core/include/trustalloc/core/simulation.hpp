@@ -74,7 +74,26 @@ struct SimulationResult {
   int runs = 0;                       ///< runs made
   std::uint64_t seed = 0;             ///< the seed used
   std::vector<MethodResult> methods;  ///< in the scenario's order
+  bool drawn_capabilities = false;    ///< SimulationOptions::draw_capabilities
+  /// Per agent, its true capabilities in run 0 (the scenario's, or run 0's draw).
+  std::vector<Vector> first_run_capabilities;
 };
+
+/// How `simulate` sets the agents' hidden capabilities.
+struct SimulationOptions {
+  /// Each run draws every agent's true capabilities uniformly inside its belief's initial
+  /// bounds, from its own stream of (seed, run), so that the methods are compared over the
+  /// teammates their beliefs allow (the average a Bayesian allocator is built to minimise)
+  /// instead of at the one truth the file gives. The threshold baseline's guess is the drawn
+  /// truth (plus its offsets) unless the file gave the agent threshold_capabilities of its own.
+  /// Tasks and outcome draws are the same as without it.
+  bool draw_capabilities = false;
+};
+
+/// Run r's true capabilities of every agent under `options` (the scenario's when nothing is
+/// drawn).
+std::vector<Vector> run_capabilities(const Scenario& scenario, std::uint64_t seed, int run,
+                                     const SimulationOptions& options);
 
 /// The seed of run `run`'s task stream: TaskGenerator::next with Rng(task_stream_seed(...)).
 std::uint64_t task_stream_seed(std::uint64_t seed, int run);
@@ -91,7 +110,7 @@ using ProgressFn = std::function<void(int, int)>;
 /// Runs every method of `scenario` `runs` times. Run r draws its tasks and outcomes from
 /// sub-seeds of (seed, r), shared by all methods.
 SimulationResult simulate(const Scenario& scenario, int runs, std::uint64_t seed,
-                          const ProgressFn& progress = {});
+                          const ProgressFn& progress = {}, const SimulationOptions& options = {});
 
 /// Expected total reward of every agent on a task under the allocator's beliefs (`models`) —
 /// the quantity the Trust method and every trust-agent's preference are built from.
