@@ -57,7 +57,7 @@ void tabled_observe(std::vector<Vector>& w, const LikelihoodTable& t, bool succe
 TrialValues::TrialValues(const CapabilityPosterior& p, const std::vector<LikelihoodTable>& tables,
                          const std::vector<double>& slope, const std::vector<double>& intercept,
                          const std::vector<double>& others)
-    : p_(p), tables_(tables), slope_(slope), intercept_(intercept), others_(others) {
+    : tables_(tables), slope_(slope), intercept_(intercept), others_(others) {
   for (int i = 0; i < p.dimensions(); ++i) w_.push_back(p.marginal(i));
   exact_ = p.exact();
   now_q_.resize(tables.size());

@@ -47,7 +47,6 @@ class TrialValues {
   double worth(const std::vector<Vector>& w) const;
   double predictive(const std::vector<Vector>& w, std::size_t k) const;
 
-  const CapabilityPosterior& p_;
   const std::vector<LikelihoodTable>& tables_;
   const std::vector<double>& slope_;
   const std::vector<double>& intercept_;
