@@ -58,7 +58,8 @@ void check_accepted(const Scenario& s) {
     FUZZ_CHECK(a.id.size() <= 63, "ids fit the DDS messages");
     FUZZ_CHECK(ids.insert(a.id).second, "unique ids");
     FUZZ_CHECK(!check_point(a.capabilities, n), "capabilities in [0,1]^n");
-    FUZZ_CHECK(!check_point(a.threshold_capabilities, n), "threshold capabilities in [0,1]^n");
+    FUZZ_CHECK(!a.threshold_capabilities || !check_point(*a.threshold_capabilities, n),
+               "threshold capabilities in [0,1]^n");
     FUZZ_CHECK(!check_bounds(a.belief, n), "a valid initial belief");
     FUZZ_CHECK(a.cost.weights.size() == n && a.cost.weights.allFinite(),
                "a cost form of dimension n");

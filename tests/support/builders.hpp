@@ -33,7 +33,6 @@ inline AgentSpec make_agent(std::string id, AgentKind kind, Vector capabilities,
   a.id = std::move(id);
   a.kind = kind;
   a.cost = LinearForm::sum(static_cast<int>(capabilities.size()), cost_scale);
-  a.threshold_capabilities = capabilities;
   a.capabilities = std::move(capabilities);
   a.belief = std::move(belief);
   return a;

@@ -329,8 +329,8 @@ TEST(Rollout, IsGreedyWhenTheBeliefIsExact) {
   spec.cells = 1;
   spec.rule = ExplorationRule::BayesUcb;
   ExplorationSpec rolled = spec;
-  rolled.rollout_horizon = 30;
-  rolled.rollout_samples = 8;
+  rolled.rollout.horizon = 30;
+  rolled.rollout.samples = 8;
   Explorer plain(s, spec, 7), ahead(s, rolled, 7);
   Rng rng(5);
   for (int k = 0; k < 40; ++k) {
@@ -378,9 +378,9 @@ TEST(Rollout, AVetoOnlyEverTakesTheGreedyChoice) {
   spec.patience = 0;  // plain Bayes-UCB at a high quantile: many trials to weigh
   spec.quantile = 0.95;
   ExplorationSpec veto = spec;
-  veto.rollout_horizon = 100;
-  veto.rollout_samples = 32;
-  veto.rollout_veto = true;
+  veto.rollout.horizon = 100;
+  veto.rollout.samples = 32;
+  veto.rollout.veto = true;
   Explorer rule(s, spec, 3), vetoing(s, veto, 3);
   TaskGenerator tasks = s.tasks;
   Rng rng(4);

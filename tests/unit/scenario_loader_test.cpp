@@ -323,18 +323,18 @@ TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
   const Scenario known = trustalloc::config::parse_scenario(
       head + "allocation: {exploration: {rule: bayes-ucb, known: predictive}}\n", "x.yaml");
   EXPECT_TRUE(known.exploration.known_predictive);
-  EXPECT_EQ(known.exploration.rollout_horizon, 0) << "no rollout unless asked for";
+  EXPECT_EQ(known.exploration.rollout.horizon, 0) << "no rollout unless asked for";
   const Scenario rolled = trustalloc::config::parse_scenario(
       head + "allocation: {exploration: {rule: bayes-ucb, rollout: {horizon: 80, samples: 64, " +
           "margin: 1.5, start: 20, tasks: 100, veto: true, base: greedy}}}\n",
       "x.yaml");
-  EXPECT_EQ(rolled.exploration.rollout_horizon, 80);
-  EXPECT_EQ(rolled.exploration.rollout_samples, 64);
-  EXPECT_EQ(rolled.exploration.rollout_margin, 1.5);
-  EXPECT_EQ(rolled.exploration.rollout_start, 20);
-  EXPECT_EQ(rolled.exploration.rollout_tasks, 100);
-  EXPECT_TRUE(rolled.exploration.rollout_veto);
-  EXPECT_TRUE(rolled.exploration.rollout_greedy);
+  EXPECT_EQ(rolled.exploration.rollout.horizon, 80);
+  EXPECT_EQ(rolled.exploration.rollout.samples, 64);
+  EXPECT_EQ(rolled.exploration.rollout.margin, 1.5);
+  EXPECT_EQ(rolled.exploration.rollout.start, 20);
+  EXPECT_EQ(rolled.exploration.rollout.tasks, 100);
+  EXPECT_TRUE(rolled.exploration.rollout.veto);
+  EXPECT_TRUE(rolled.exploration.rollout.greedy);
   EXPECT_THROW(
       trustalloc::config::parse_scenario(
           head + "allocation: {exploration: {rule: bayes-ucb, rollout: {samples: 8}}}\n", "x.yaml"),

@@ -122,7 +122,7 @@ TEST(Simulate, LearnsTheHumanBeliefOnlineWhenAsked) {
 TEST(Simulate, DrawnCapabilitiesVaryPerRunInsideEachBeliefAndDecideTheOutcomes) {
   Scenario s = test::make_dyad_scenario(200);
   s.agents[0].belief = Bounds::uninformed(2);  // the human could be anywhere in [0,1]^2
-  s.agents[0].capabilities = s.agents[0].threshold_capabilities = test::make_vec({1.0, 1.0});
+  s.agents[0].capabilities = test::make_vec({1.0, 1.0});
   s.methods = {MethodSpec::of("random", MethodKind::Random),
                MethodSpec::of("oracle", MethodKind::Oracle)};
   SimulationOptions drawn;

@@ -266,15 +266,15 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
   if (auto m = node.optional("samples")) e.samples = static_cast<int>(m->integer(2, 100000));
   if (auto r = node.optional("rollout")) {
     r->allow_only({"horizon", "samples", "start", "tasks", "base", "margin", "veto"});
-    e.rollout_horizon =
+    e.rollout.horizon =
         static_cast<int>(r->required("horizon", "tasks to look ahead").integer(1, 100000));
     if (auto m = r->optional("samples"))
-      e.rollout_samples = static_cast<int>(m->integer(1, 100000));
-    if (auto t = r->optional("start")) e.rollout_start = static_cast<int>(t->integer(0, 10000000));
-    if (auto t = r->optional("tasks")) e.rollout_tasks = static_cast<int>(t->integer(0, 10000000));
-    if (auto b = r->optional("base")) e.rollout_greedy = b->choice({"rule", "greedy"}) == "greedy";
-    if (auto z = r->optional("margin")) e.rollout_margin = z->number(0.0, 100.0);
-    if (auto v = r->optional("veto")) e.rollout_veto = v->boolean();
+      e.rollout.samples = static_cast<int>(m->integer(1, 100000));
+    if (auto t = r->optional("start")) e.rollout.start = static_cast<int>(t->integer(0, 10000000));
+    if (auto t = r->optional("tasks")) e.rollout.tasks = static_cast<int>(t->integer(0, 10000000));
+    if (auto b = r->optional("base")) e.rollout.greedy = b->choice({"rule", "greedy"}) == "greedy";
+    if (auto z = r->optional("margin")) e.rollout.margin = z->number(0.0, 100.0);
+    if (auto v = r->optional("veto")) e.rollout.veto = v->boolean();
   }
   return e;
 }
@@ -542,7 +542,6 @@ AgentSpec parse_agent(const YamlNode& a, int n, const std::vector<AgentSpec>& te
                    ? AgentKind::Human
                    : AgentKind::Robot;
   agent.capabilities = a.required("capabilities", "true capabilities").vector(n, 0.0, 1.0);
-  agent.threshold_capabilities = agent.capabilities;
   if (auto t = a.optional("threshold_capabilities"))
     agent.threshold_capabilities = t->vector(n, 0.0, 1.0);
   const KindDefaults& defaults = kinds.at(agent.kind);

@@ -66,7 +66,7 @@ void Explorer::adjust(const Vector& task, std::vector<double>& e,
     opportunistic(task, e, trust);
   } else if (rule_ == ExplorationRule::BayesUcb) {
     bayes_ucb(task, e, trust);
-    if (spec_.rollout_horizon > 0) rollout(task, e, trust);
+    if (spec_.rollout.horizon > 0) rollout(task, e, trust);
   } else if (rule_ == ExplorationRule::Ids) {
     ids(task, e);
   }
@@ -144,9 +144,9 @@ void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e,
 
 void Explorer::rollout(const Vector& task, std::vector<double>& e,
                        const std::function<double(std::size_t, const Vector&)>& trust) {
-  const int from = spec_.rollout_start, to = spec_.rollout_start + spec_.rollout_tasks;
-  if (tasks_seen_ < from || (spec_.rollout_tasks > 0 && tasks_seen_ >= to)) return;
-  const int horizon = std::min(spec_.rollout_horizon, tasks_left_ - 1);
+  const int from = spec_.rollout.start, to = spec_.rollout.start + spec_.rollout.tasks;
+  if (tasks_seen_ < from || (spec_.rollout.tasks > 0 && tasks_seen_ >= to)) return;
+  const int horizon = std::min(spec_.rollout.horizon, tasks_left_ - 1);
   if (horizon <= 0) return;
   const std::size_t n = learned_.size();
   // Each agent's predictive E and optimistic E (a known agent's E both).
@@ -168,12 +168,12 @@ void Explorer::rollout(const Vector& task, std::vector<double>& e,
   }
   // The candidates, the rule's own choice first: the greedy agent (the largest predictive E) and
   // every learned agent whose optimistic E is above it (with `veto`: the greedy agent only). The
-  // rollout takes another than the rule's only where it is better by more than `rollout_margin`
+  // rollout takes another than the rule's only where it is better by more than `rollout.margin`
   // standard errors of the difference.
   std::vector<std::size_t> candidates = {chosen};
   for (std::size_t a = 0; a < n; ++a) {
     if (a == chosen) continue;
-    if (a == greedy || (!spec_.rollout_veto && learned_[a] && up[a] > mean[greedy]))
+    if (a == greedy || (!spec_.rollout.veto && learned_[a] && up[a] > mean[greedy]))
       candidates.push_back(a);
   }
   if (candidates.size() < 2) return;
@@ -196,11 +196,11 @@ void Explorer::rollout(const Vector& task, std::vector<double>& e,
     }
   }
   RolloutBase base;
-  if (!spec_.rollout_greedy) base = {level, spec_.patience};
+  if (!spec_.rollout.greedy) base = {level, spec_.patience};
   std::vector<std::vector<double>> totals;
   const std::vector<double> values = rollout_values(team, seen_, slot, candidates, horizon,
-                                                    spec_.rollout_samples, rng_, base, &totals);
-  const int draws = spec_.rollout_samples;
+                                                    spec_.rollout.samples, rng_, base, &totals);
+  const int draws = spec_.rollout.samples;
   std::size_t best = 0;
   for (std::size_t c = 1; c < candidates.size(); ++c) {
     double sum = 0, squares = 0;
@@ -213,7 +213,7 @@ void Explorer::rollout(const Vector& task, std::vector<double>& e,
     const double se = std::sqrt(std::max(0.0, squares / draws - mean_d * mean_d) / draws);
     if (!(mean_d > 0)) continue;
     const double z = se > 0 ? mean_d / se : std::numeric_limits<double>::infinity();
-    if (z > spec_.rollout_margin && values[c] > values[best]) best = c;
+    if (z > spec_.rollout.margin && values[c] > values[best]) best = c;
   }
   if (best == 0) return;  // the rule's choice stands
   chosen = candidates[best];
@@ -343,16 +343,15 @@ void Explorer::value_of_information(
 }
 
 std::size_t Explorer::remember(const Vector& task) {
-  std::size_t& slot = slot_;
-  slot = seen_.size();
   if (seen_.size() < static_cast<std::size_t>(std::max(1, spec_.future))) {
+    slot_ = seen_.size();
     seen_.push_back(task);
   } else {
-    slot = seen_next_;
-    seen_[slot] = task;
+    slot_ = seen_next_;
+    seen_[slot_] = task;
     seen_next_ = (seen_next_ + 1) % seen_.size();
   }
-  return slot;
+  return slot_;
 }
 
 void Explorer::opportunistic(const Vector& task, std::vector<double>& e,

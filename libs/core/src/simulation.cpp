@@ -49,7 +49,7 @@ class MethodRun {
       if (method.learning && binned) spec.update = *method.learning;
       models_.emplace_back(agent.belief, spec);
       candidates_[a].kind = agent.kind;
-      Vector guess = agent.threshold_capabilities;
+      Vector guess = agent.threshold_capabilities.value_or(agent.capabilities);
       if (a < method.threshold_offset.size()) guess += method.threshold_offset[a];
       guesses_.push_back(std::move(guess));
       learned_.push_back(agent.model.update != UpdateRule::None);
@@ -329,19 +329,12 @@ SimulationResult simulate(const Scenario& given, int runs, std::uint64_t seed,
 
   const std::size_t n = given.agents.size();
   std::vector<double> true_p(n), true_e(n);
-  Scenario drawn;  // with drawn capabilities: this run's copy of the scenario
+  Scenario drawn = options.draw_capabilities ? given : Scenario{};  // each run's truth in it
   for (int run = 0; run < runs; ++run) {
     const std::vector<Vector> truth = run_capabilities(given, seed, run, options);
     if (run == 0) result.first_run_capabilities = truth;
     if (options.draw_capabilities) {
-      drawn = given;
-      for (std::size_t a = 0; a < n; ++a) {
-        AgentSpec& agent = drawn.agents[a];
-        // The loader copies the capabilities when the file gives no guess of its own.
-        if (agent.threshold_capabilities == agent.capabilities)
-          agent.threshold_capabilities = truth[a];
-        agent.capabilities = truth[a];
-      }
+      for (std::size_t a = 0; a < n; ++a) drawn.agents[a].capabilities = truth[a];
     }
     const Scenario& scenario = options.draw_capabilities ? drawn : given;
     TaskGenerator generator = scenario.tasks;

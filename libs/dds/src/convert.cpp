@@ -322,7 +322,7 @@ Checked<HeardTeam> Converter::from_idl(const msg::TeamDescription& in) const {
     if (kind != "human" && kind != "robot") return Rejection::OutOfRange;
     a.kind = kind == "human" ? AgentKind::Human : AgentKind::Robot;
     if (auto r = linear(m.cost(), a.cost)) return *r;
-    a.capabilities = a.threshold_capabilities = Vector::Zero(n);
+    a.capabilities = Vector::Zero(n);
     a.belief = Bounds::uninformed(static_cast<int>(n));
     t.agents.push_back(std::move(a));
   }

@@ -64,7 +64,7 @@ class Explorer {
   void bayes_ucb(const Vector& task, std::vector<double>& e,
                  const std::function<double(std::size_t, const Vector&)>& trust);
   double ucb_level() const;
-  /// Rollout (`rollout_horizon` > 0): where the choice is contested, the candidate with the
+  /// Rollout (`rollout.horizon` > 0): where the choice is contested, the candidate with the
   /// larger rollout value takes the task (rollout.hpp).
   void rollout(const Vector& task, std::vector<double>& e,
                const std::function<double(std::size_t, const Vector&)>& trust);

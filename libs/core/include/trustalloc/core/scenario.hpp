@@ -24,8 +24,9 @@ struct AgentSpec {
   LinearForm cost;                    ///< c^a = f_c(a, λ̄)
   Bounds belief;                      ///< the allocator's initial belief about this agent
   TrustModelSpec model;               ///< how that belief is read and learned
-  Vector threshold_capabilities;  ///< what the threshold baseline takes this agent's capabilities
-                                  ///< to be
+  /// What the threshold baseline takes this agent's capabilities to be; unset, its true
+  /// capabilities (those of the run, when `simulate` draws them).
+  std::optional<Vector> threshold_capabilities;
   /// In a team: how this agent judges every peer. Unset: humans use TeamSpec::natural (natural
   /// trust) unless humans_use_natural_trust is off; robots use each peer's `model`.
   std::optional<TrustModelSpec> judgement;
@@ -124,6 +125,27 @@ enum class ExplorationRule {
   Ids,
 };
 
+/// BayesUcb's `rollout:` (rollout.hpp). Where the choice is contested (a learned agent's
+/// optimistic E above the best predictive E of another), the candidates are compared by rollout:
+/// each one's E on this task and on `horizon` tasks to come, allocated by the base policy on the
+/// posteriors as they learn, over `samples` draws; on tasks [`start`, `start` + `tasks`) of a
+/// run (`tasks` 0: to the end).
+struct RolloutSpec {
+  int horizon = 0;  ///< 0: no rollout
+  int samples = 32;
+  int start = 0;
+  int tasks = 0;
+  /// The policy the rollout follows after this task: this rule (patient Bayes-UCB, false) or
+  /// greedy on the predictive (true).
+  bool greedy = false;
+  /// The rollout replaces the rule's choice only by a candidate better by more than this many
+  /// standard errors of the difference (over the draws).
+  double margin = 0;
+  /// The rollout only weighs the rule's choice against the greedy one (a trial may be vetoed,
+  /// none added).
+  bool veto = false;
+};
+
 /// `allocation.exploration`: the rule and its parameters.
 struct ExplorationSpec {
   ExplorationRule rule = ExplorationRule::None;
@@ -153,24 +175,8 @@ struct ExplorationSpec {
   bool known_predictive = false;
   /// Ids: draws from the posteriors per task.
   int samples = 200;
-  /// BayesUcb: where the choice is contested (a learned agent's optimistic E above the best
-  /// predictive E of another), the candidates are compared by rollout (rollout.hpp): each one's
-  /// E on this task and on `rollout_horizon` tasks to come, allocated greedily on the posteriors
-  /// as they learn, over `rollout_samples` draws; on tasks [`rollout_start`, `rollout_start` +
-  /// `rollout_tasks`) of a run (`rollout_tasks` 0: to the end). 0: no rollout.
-  int rollout_horizon = 0;
-  int rollout_samples = 32;
-  int rollout_start = 0;
-  int rollout_tasks = 0;
-  /// The policy the rollout follows after this task: this rule (patient Bayes-UCB, false) or
-  /// greedy on the predictive (true).
-  bool rollout_greedy = false;
-  /// The rollout replaces the rule's choice only by a candidate better by more than this many
-  /// standard errors of the difference (over the draws).
-  double rollout_margin = 0;
-  /// The rollout only weighs the rule's choice against the greedy one (a trial may be vetoed,
-  /// none added).
-  bool rollout_veto = false;
+  /// BayesUcb: where the choice is contested, the candidates compared by rollout (RolloutSpec).
+  RolloutSpec rollout;
 };
 
 /// An allocation method to compare.
