@@ -69,6 +69,35 @@ TEST(CapabilityEp, RevisitsTheBlameForAFailureAndMatchesTheExactPosterior) {
   }
 }
 
+// A window bounds the failures EP revisits (and so what an outcome costs): past it the oldest
+// failure's blame is kept as it last was. It moves the posterior by a fraction of its spread; a
+// window no smaller than the failures seen is no window at all.
+TEST(CapabilityEp, AWindowBoundsTheFailuresRevisitedAndBarelyMovesThePosterior) {
+  const Vector truth = test::make_vec({0.3, 0.75});
+  CapabilityPosterior all(kUnit2, 0, 50, 0.02), windowed(kUnit2, 0, 50, 0.02);
+  CapabilityPosterior wide(kUnit2, 0, 50, 0.02);
+  CapabilityEp ep_all(all), ep_windowed(windowed, 32), ep_wide(wide, 100000);
+  Rng rng(21);
+  int failures = 0;
+  for (int k = 0; k < 600; ++k) {
+    const Vector x = test::make_vec({rng.uniform(), rng.uniform()});
+    const bool success = rng.uniform() < all.likelihood(truth, x);
+    failures += success ? 0 : 1;
+    ep_all.observe(x, success, all, 2);
+    ep_windowed.observe(x, success, windowed, 2);
+    ep_wide.observe(x, success, wide, 2);
+  }
+  ASSERT_GT(failures, 300) << "most tasks are beyond her first capability";
+  EXPECT_EQ(ep_all.revisited(), static_cast<std::size_t>(failures));
+  EXPECT_EQ(ep_windowed.revisited(), 32u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(windowed.mean()[i], all.mean()[i], 0.25 * all.sd()[i]) << "dimension " << i;
+    EXPECT_NEAR(windowed.sd()[i], all.sd()[i], 0.25 * all.sd()[i]) << "dimension " << i;
+    EXPECT_EQ(wide.marginal(i), all.marginal(i)) << "a window wider than the failures";
+  }
+  EXPECT_NEAR(all.mean()[0], 0.3, 3 * all.sd()[0] + 0.02);
+}
+
 // `p` after EP (2 sweeps) on 300 outcomes of an agent at `truth` on uniform tasks, read where
 // they are.
 void learn_from_outcomes(CapabilityPosterior& p, const Vector& truth, std::uint64_t seed) {

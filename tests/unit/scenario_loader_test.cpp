@@ -299,9 +299,11 @@ TEST(ScenarioLoader, ReadsTheExplorationRuleOfTheAllocationAndOfAMethod) {
   const Scenario own = trustalloc::config::parse_scenario(
       head + "allocation: {exploration: {rule: value-of-information, future: 20}}\n" +
           "methods: {x: {kind: trust, exploration: {rule: opportunistic, sweeps: 2, " +
-          "binned: false, patience: 4, trials: 8}}}\n",
+          "window: 64, binned: false, patience: 4, trials: 8}}}\n",
       "x.yaml");
   EXPECT_EQ(own.exploration.rule, ExplorationRule::Voi);
+  EXPECT_EQ(own.exploration.window, 256) << "EP's default window";
+  EXPECT_EQ(own.methods[0].exploration_spec->window, 64);
   EXPECT_EQ(own.methods[0].exploration, ExplorationRule::Opportunistic);
   ASSERT_TRUE(own.methods[0].exploration_spec);
   EXPECT_EQ(own.methods[0].exploration_spec->rule, ExplorationRule::Opportunistic);

@@ -247,8 +247,8 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
     e.rule = exploration_rule(node);
     return e;
   }
-  node.allow_only({"rule", "cells", "eta", "future", "horizon", "binned", "sweeps", "trials",
-                   "patience", "quantile", "log_power", "known", "samples", "rollout"});
+  node.allow_only({"rule", "cells", "eta", "future", "horizon", "binned", "sweeps", "window",
+                   "trials", "patience", "quantile", "log_power", "known", "samples", "rollout"});
   e.rule = exploration_rule(node.required(
       "rule", "none | thompson | value-of-information | opportunistic | bayes-ucb | ids"));
   if (auto c = node.optional("cells")) e.cells = static_cast<int>(c->integer(2, 10000));
@@ -257,6 +257,7 @@ ExplorationSpec parse_exploration(const YamlNode& node, ExplorationSpec defaults
   if (auto h = node.optional("horizon")) e.horizon = static_cast<int>(h->integer(0, 10000000));
   if (auto b = node.optional("binned")) e.binned = b->boolean();
   if (auto w = node.optional("sweeps")) e.sweeps = static_cast<int>(w->integer(0, 100));
+  if (auto w = node.optional("window")) e.window = static_cast<int>(w->integer(0, 1000000));
   if (auto t = node.optional("trials")) e.trials = static_cast<int>(t->integer(1, 1000));
   if (auto w = node.optional("patience")) e.patience = static_cast<int>(w->integer(0, 100000));
   if (auto q = node.optional("quantile")) e.quantile = q->number(0.0, 1.0);

@@ -23,7 +23,8 @@ double expectation(const Vector& log_w, const Vector& values) {
 
 }  // namespace
 
-CapabilityEp::CapabilityEp(const CapabilityPosterior& prior) : dims_(prior.dimensions()) {
+CapabilityEp::CapabilityEp(const CapabilityPosterior& prior, int window)
+    : dims_(prior.dimensions()), window_(static_cast<std::size_t>(std::max(0, window))) {
   for (int i = 0; i < dims_; ++i) {
     const Vector& w = prior.marginal(i);
     Vector l(w.size());
@@ -80,6 +81,11 @@ void CapabilityEp::observe(const Vector& requirements, bool success, CapabilityP
     }
     failures_.push_back(std::move(f));
     refine(failures_.back());
+    if (window_ > 0 && failures_.size() > window_) {
+      // The oldest failure leaves the window: its factors stay as they are, in the base.
+      for (int i = 0; i < dims_; ++i) log_base_[i] += failures_.front().log_site[i];
+      failures_.pop_front();
+    }
   }
   for (int s = 0; s < sweeps; ++s) {
     for (Failure& f : failures_) refine(f);

@@ -31,7 +31,7 @@ Explorer::Explorer(const Scenario& scenario, const ExplorationSpec& spec, std::u
   for (const AgentSpec& agent : scenario.agents) {
     learned_.push_back(agent.model.update != UpdateRule::None);
     posteriors_.emplace_back(agent.belief, x.binned ? agent.model.bins : 0, x.cells, x.eta);
-    if (x.sweeps > 0) refined_.emplace_back(posteriors_.back());
+    if (x.sweeps > 0) refined_.emplace_back(posteriors_.back(), x.window);
   }
   tasks_left_ = x.horizon > 0 ? x.horizon : scenario.tasks_per_run;
 }
@@ -95,40 +95,74 @@ void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e,
     return;
   }
   // On every sample task (the latest seen, this one included): each agent's optimistic E and its
-  // predictive E (a known agent's E both; at this task the caller's).
+  // predictive E (a known agent's E both; at this task the caller's). They are kept from task to
+  // task: an agent's row changes only when it learns an outcome (or the quantile moves), a
+  // column only when its slot takes a new task, so a decision reads n + m predictives, not n·m.
   const std::size_t slot = remember(task);
   const std::size_t m = seen_.size();
-  std::vector<std::vector<double>> up(n, std::vector<double>(m)), mean(n, std::vector<double>(m));
+  if (level != ucb_cache_.level) {
+    ucb_cache_.level = level;
+    ucb_cache_.stale.assign(n, true);
+  }
+  ucb_cache_.up.resize(n);
+  ucb_cache_.mean.resize(n);
+  ucb_cache_.high.resize(n);
   for (std::size_t a = 0; a < n; ++a) {
+    std::vector<double>& up = ucb_cache_.up[a];
+    std::vector<double>& mean = ucb_cache_.mean[a];
+    up.resize(m);
+    mean.resize(m);
     const CapabilityPosterior& p = posteriors_[a];
-    const Vector high = learned_[a] ? p.quantile(level) : Vector();
-    for (std::size_t k = 0; k < m; ++k) {
+    const bool whole = learned_[a] && ucb_cache_.stale[a];
+    if (whole) {
+      ucb_cache_.high[a] = p.quantile(level);
+      ucb_cache_.stale[a] = false;
+    }
+    for (std::size_t k = whole ? 0 : slot; k < (whole ? m : slot + 1); ++k) {
       const Vector& x = seen_[k];
-      if (!learned_[a]) {
-        up[a][k] = mean[a][k] = k == slot ? e[a] : reward(a, x, trust(a, x));
-        continue;
+      if (learned_[a]) {
+        up[k] = reward(a, x, p.likelihood(ucb_cache_.high[a], x));
+        mean[k] = reward(a, x, p.predictive(x));
+      } else {  // what it is once this is no longer the task at hand
+        up[k] = mean[k] = reward(a, x, trust(a, x));
       }
-      up[a][k] = reward(a, x, p.likelihood(high, x));
-      mean[a][k] = reward(a, x, p.predictive(x));
+    }
+  }
+  auto up = [&](std::size_t a, std::size_t k) {
+    return !learned_[a] && k == slot ? e[a] : ucb_cache_.up[a][k];
+  };
+  auto mean = [&](std::size_t a, std::size_t k) {
+    return !learned_[a] && k == slot ? e[a] : ucb_cache_.mean[a][k];
+  };
+  // Per sample task, the two largest optimistic E, so that the best other one is read in O(1).
+  const double none = std::numeric_limits<double>::infinity();
+  std::vector<double> first(m, -none), second(m, -none);
+  std::vector<std::size_t> leader(m, n);
+  for (std::size_t k = 0; k < m; ++k) {
+    for (std::size_t b = 0; b < n; ++b) {
+      const double u = up(b, k);
+      if (u > first[k]) {
+        second[k] = first[k];
+        first[k] = u;
+        leader[k] = b;
+      } else if (u > second[k]) {
+        second[k] = u;
+      }
     }
   }
   // Agent a on task k is tried when its optimistic E is the best. The trial's price: what its
   // predictive E falls short of the best other's optimistic one, per unit of its optimism (what
   // it costs for what it may show); 0 where it is the best even by its predictive; infinite
   // where it is not tried or nothing is uncertain.
-  const double none = std::numeric_limits<double>::infinity();
   auto price = [&](std::size_t a, std::size_t k) {
-    double other = -none;
-    for (std::size_t b = 0; b < n; ++b) {
-      if (b != a) other = std::max(other, up[b][k]);
-    }
-    const double gap = up[a][k] - mean[a][k];
-    if (up[a][k] <= other || !(gap > 0)) return none;
-    return std::max(0.0, other - mean[a][k]) / gap;
+    const double other = leader[k] == a ? second[k] : first[k];
+    const double gap = up(a, k) - mean(a, k);
+    if (up(a, k) <= other || !(gap > 0)) return none;
+    return std::max(0.0, other - mean(a, k)) / gap;
   };
   for (std::size_t a = 0; a < n; ++a) {
     if (!learned_[a]) continue;
-    e[a] = up[a][slot];
+    e[a] = up(a, slot);
     const double here = price(a, slot);
     if (!std::isfinite(here) || !(here > 0)) continue;
     // Wait (judge by the predictive) when a cheaper trial is more likely than not among
@@ -138,7 +172,7 @@ void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e,
       if (k != slot && price(a, k) < here) ++cheaper;
     }
     const double f = static_cast<double>(cheaper) / static_cast<double>(m);
-    if (std::pow(1.0 - f, spec_.patience) < 0.5) e[a] = mean[a][slot];
+    if (std::pow(1.0 - f, spec_.patience) < 0.5) e[a] = mean(a, slot);
   }
 }
 
@@ -431,6 +465,7 @@ void Explorer::opportunistic(const Vector& task, std::vector<double>& e,
 
 void Explorer::observe(std::size_t agent, const Vector& task, bool success) {
   if (agent >= learned_.size() || !learned_[agent]) return;
+  if (agent < ucb_cache_.stale.size()) ucb_cache_.stale[agent] = true;
   if (refined_.empty()) {
     posteriors_[agent].observe(task, success);
   } else {

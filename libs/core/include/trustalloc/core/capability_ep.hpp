@@ -9,21 +9,31 @@
 /// each c_{k,i} again from the current cavity. A success is exact (its likelihood factorises).
 /// With `sweeps` 0 it is the one-pass update (up to rounding).
 ///
+/// A `window` bounds what an outcome costs however long the agent works: only the latest
+/// `window` failures are revisited, and an older one's factors are kept as they last were
+/// (folded into the rest of the posterior, their tables freed). An old failure's c_{k,i} has
+/// settled by then, since the cavity it is read from moves less with every outcome. Memory and
+/// the cost of an outcome are O(window · dimensions · cells) instead of growing with the history.
+///
 /// Usage:
-///   CapabilityEp ep(posterior);                 // the posterior's grid and prior
+///   CapabilityEp ep(posterior, 256);            // the posterior's grid and prior
 ///   ep.observe(task, success, posterior, 2);    // learns and writes the marginals back
 
 #include "trustalloc/core/capability_posterior.hpp"
 #include "trustalloc/core/types.hpp"
 
+#include <deque>
 #include <vector>
 
 namespace trustalloc {
 
 class CapabilityEp {
  public:
-  /// Starts from `prior`'s marginals.
-  explicit CapabilityEp(const CapabilityPosterior& prior);
+  /// Starts from `prior`'s marginals; revisits the latest `window` failures (0: all of them).
+  explicit CapabilityEp(const CapabilityPosterior& prior, int window = 0);
+
+  /// The failures whose factors are still revisited.
+  std::size_t revisited() const { return failures_.size(); }
 
   /// Learns one outcome and writes the refined marginals into `posterior` (the one this was
   /// made from, and only ever changed through this).
@@ -39,9 +49,11 @@ class CapabilityEp {
   void refine(Failure& f);
 
   int dims_;
+  std::size_t window_;            // 0: every failure is revisited
   std::vector<Vector> log_base_;  // per dimension: log prior + Σ log σ over the successes
+                                  // + the frozen sites of the failures out of the window
   std::vector<Vector> log_post_;  // per dimension: log_base_ + Σ log_site (unnormalised)
-  std::vector<Failure> failures_;
+  std::deque<Failure> failures_;  // the latest, revisited
 };
 
 }  // namespace trustalloc

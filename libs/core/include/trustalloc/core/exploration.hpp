@@ -81,6 +81,14 @@ class Explorer {
   std::vector<CapabilityEp> refined_;                 // per agent, with spec_.sweeps > 0
   std::vector<Vector> seen_;                          // the latest tasks (a ring)
   std::vector<std::vector<LikelihoodTable>> tables_;  // Opportunistic: per agent, per seen_
+  /// Patient Bayes-UCB's optimistic and predictive E per agent and sample slot, between tasks
+  /// (a known agent's from `trust`, which must not change while the agent is known).
+  struct UcbCache {
+    double level = -1;         // the quantile the rows were computed at
+    std::vector<bool> stale;   // per agent: its posterior moved since its row was computed
+    std::vector<Vector> high;  // per agent: its optimistic point
+    std::vector<std::vector<double>> up, mean;  // per agent, per slot of seen_
+  } ucb_cache_;
   std::size_t seen_next_ = 0;
   std::size_t slot_ = 0;  // where remember() put the latest task
   int tasks_left_ = 0;

@@ -158,6 +158,9 @@ struct ExplorationSpec {
   /// Passes of expectation propagation over the failures after each outcome (0: one pass,
   /// each failure's blame fixed when it is seen; capability_ep.hpp).
   int sweeps = 0;
+  /// With sweeps: the failures revisited, the latest (an older one's blame kept as it last was;
+  /// capability_ep.hpp), so that an outcome costs the same however long the team works; 0: all.
+  int window = 256;
   /// Voi: the most trials a trial's value is taken over (KG(*)): the best of
   /// value(m trials) / m over m = 1, 2, 4, … up to this (1: one trial, the knowledge gradient).
   int trials = 1;
