@@ -118,6 +118,35 @@ TEST(CapabilityEp, ConcentratesOnTheCapabilityWithData) {
   EXPECT_LT((p.mean() - truth).lpNorm<Eigen::Infinity>(), 0.03);
 }
 
+// A task's sigma table gives its predictive to the last bit, on the posterior it was made on and
+// on any later one (the grid does not move), so value of information may keep the tables of its
+// sample of the future from task to task and value a trial as it would without them.
+TEST(CapabilityPosterior, ATasksSigmaTableGivesItsPredictiveToTheLastBit) {
+  CapabilityPosterior p(Bounds{Vector::Zero(2), Vector::Ones(2)}, 0, 50, 0.02);
+  std::vector<Vector> future;
+  std::vector<std::vector<Vector>> tables;
+  Rng rng(4);
+  for (int k = 0; k < 20; ++k) {
+    future.push_back(test::make_vec({rng.uniform(), rng.uniform()}));
+    tables.push_back(p.sigma_table(future.back()));
+  }
+  const Vector truth = test::make_vec({0.55, 0.75});
+  for (int k = 0; k < 40; ++k) {
+    const Vector x = test::make_vec({rng.uniform(), rng.uniform()});
+    p.observe(x, rng.uniform() < p.likelihood(truth, x));
+  }
+  for (std::size_t k = 0; k < future.size(); ++k)
+    EXPECT_EQ(p.predictive_from(tables[k]), p.predictive(future[k])) << "task " << k;
+  const std::vector<double> others(future.size(), 0.1);
+  auto reward = [](const Vector& x, double q) { return q * x.mean() - 0.3 * x.mean(); };
+  const Vector trial = test::make_vec({0.5, 0.7});
+  const double plain = value_of_trial(p, trial, future, others, reward);
+  EXPECT_GT(plain, 0.0) << "an uncertain belief: the trial is worth something";
+  EXPECT_EQ(value_of_trial(p, trial, future, others, reward, &tables), plain);
+  EXPECT_EQ(value_of_trials(p, trial, 4, future, others, reward, &tables),
+            value_of_trials(p, trial, 4, future, others, reward));
+}
+
 // KG(*): where one trial cannot change a later choice, several can; one trial is value_of_trial;
 // an exact posterior is worth nothing however often it is tried.
 TEST(CapabilityPosterior, SeveralTrialsCanBeWorthWhatOneIsNot) {

@@ -76,6 +76,24 @@ double CapabilityPosterior::predictive(const Vector& requirements) const {
   return p;
 }
 
+std::vector<Vector> CapabilityPosterior::sigma_table(const Vector& requirements) const {
+  std::vector<Vector> table(dims_, Vector(cells_));
+  for (int i = 0; i < dims_; ++i) {
+    for (int c = 0; c < cells_; ++c) table[i][c] = sigma(grid_[i][c], requirements[i]);
+  }
+  return table;
+}
+
+double CapabilityPosterior::predictive_from(const std::vector<Vector>& table) const {
+  double p = 1;
+  for (int i = 0; i < dims_; ++i) {
+    double e = 0;  // expected_sigma's sum, term for term
+    for (int c = 0; c < cells_; ++c) e += weights_[i][c] * table[i][c];
+    p *= e;
+  }
+  return p;
+}
+
 int draw_cell(const Vector& w, Rng& rng) {
   const double u = rng.uniform();
   double acc = 0;
@@ -151,10 +169,13 @@ namespace {
 // Σ over the future tasks of the best of the agent's E under `q` and the best other's.
 double future_value(const CapabilityPosterior& q, const std::vector<Vector>& future,
                     const std::vector<double>& others,
-                    const std::function<double(const Vector&, double)>& reward) {
+                    const std::function<double(const Vector&, double)>& reward,
+                    const std::vector<std::vector<Vector>>* tables) {
   double v = 0;
-  for (std::size_t k = 0; k < future.size(); ++k)
-    v += std::max(reward(future[k], q.predictive(future[k])), others[k]);
+  for (std::size_t k = 0; k < future.size(); ++k) {
+    const double p = tables ? q.predictive_from((*tables)[k]) : q.predictive(future[k]);
+    v += std::max(reward(future[k], p), others[k]);
+  }
   return v;
 }
 
@@ -162,10 +183,11 @@ double future_value(const CapabilityPosterior& q, const std::vector<Vector>& fut
 
 double value_of_trial(const CapabilityPosterior& p, const Vector& x,
                       const std::vector<Vector>& future, const std::vector<double>& others,
-                      const std::function<double(const Vector&, double)>& reward) {
+                      const std::function<double(const Vector&, double)>& reward,
+                      const std::vector<std::vector<Vector>>* tables) {
   if (p.exact()) return 0.0;
   auto value = [&](const CapabilityPosterior& q) {
-    return future_value(q, future, others, reward);
+    return future_value(q, future, others, reward, tables);
   };
   const double success = p.predictive(x);
   CapabilityPosterior after_success = p, after_failure = p;
@@ -178,11 +200,12 @@ double value_of_trial(const CapabilityPosterior& p, const Vector& x,
 
 double value_of_trials(const CapabilityPosterior& p, const Vector& x, int m,
                        const std::vector<Vector>& future, const std::vector<double>& others,
-                       const std::function<double(const Vector&, double)>& reward) {
-  if (m <= 1) return value_of_trial(p, x, future, others, reward);
+                       const std::function<double(const Vector&, double)>& reward,
+                       const std::vector<std::vector<Vector>>* tables) {
+  if (m <= 1) return value_of_trial(p, x, future, others, reward, tables);
   if (p.exact()) return 0.0;
   auto value = [&](const CapabilityPosterior& q) {
-    return future_value(q, future, others, reward);
+    return future_value(q, future, others, reward, tables);
   };
   // Branch k: k successes, then m − k failures; its probability along that order, times the
   // orders (the binomial coefficient), normalised over the branches.

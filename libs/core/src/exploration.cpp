@@ -346,32 +346,54 @@ void Explorer::value_of_information(
     const std::function<double(std::size_t, const Vector&)>& trust) {
   const std::size_t n = learned_.size();
   // The future: the latest tasks seen (this one included), each worth tasks_left / |future|.
-  remember(task);
-  std::vector<std::vector<double>> now(n, std::vector<double>(seen_.size()));
+  const std::size_t slot = remember(task);
+  const std::size_t m = seen_.size();
+  // A learned agent's sigma tables of the sample tasks, on its grid: a slot's computed once, when
+  // it takes its task; the posteriors before and after a trial all read them.
+  voi_tables_.resize(n);
   for (std::size_t a = 0; a < n; ++a) {
-    for (std::size_t k = 0; k < seen_.size(); ++k) {
-      const double q = learned_[a] ? posteriors_[a].predictive(seen_[k]) : trust(a, seen_[k]);
+    if (!learned_[a]) continue;
+    voi_tables_[a].resize(m);
+    voi_tables_[a][slot] = posteriors_[a].sigma_table(task);
+  }
+  std::vector<std::vector<double>> now(n, std::vector<double>(m));
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const double q =
+          learned_[a] ? posteriors_[a].predictive_from(voi_tables_[a][k]) : trust(a, seen_[k]);
       now[a][k] = reward(a, seen_[k], q);
     }
   }
   // The E of now and of the future under the same model: a learned agent's posterior.
   for (std::size_t a = 0; a < n; ++a) {
-    if (learned_[a]) e[a] = reward(a, task, posteriors_[a].predictive(task));
+    if (learned_[a]) e[a] = now[a][slot];
   }
-  const double weight = std::max(0, tasks_left_ - 1) / static_cast<double>(seen_.size());
-  std::vector<double> others(seen_.size());
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!learned_[a]) continue;
-    for (std::size_t k = 0; k < seen_.size(); ++k) {
-      others[k] = -std::numeric_limits<double>::infinity();
-      for (std::size_t b = 0; b < n; ++b) {
-        if (b != a) others[k] = std::max(others[k], now[b][k]);
+  const double weight = std::max(0, tasks_left_ - 1) / static_cast<double>(m);
+  // Per sample task, the two largest E now, so that the best other agent's is read in O(1).
+  const double none = std::numeric_limits<double>::infinity();
+  std::vector<double> first(m, -none), second(m, -none), others(m);
+  std::vector<std::size_t> leader(m, n);
+  for (std::size_t k = 0; k < m; ++k) {
+    for (std::size_t b = 0; b < n; ++b) {
+      if (now[b][k] > first[k]) {
+        second[k] = first[k];
+        first[k] = now[b][k];
+        leader[k] = b;
+      } else if (now[b][k] > second[k]) {
+        second[k] = now[b][k];
       }
     }
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!learned_[a]) continue;
+    for (std::size_t k = 0; k < m; ++k) others[k] = leader[k] == a ? second[k] : first[k];
     auto r = [&](const Vector& x, double q) { return reward(a, x, q); };
-    double value = value_of_trial(posteriors_[a], task, seen_, others, r);
-    for (int m = 2; m <= spec_.trials; m *= 2)
-      value = std::max(value, value_of_trials(posteriors_[a], task, m, seen_, others, r) / m);
+    const auto* tables = &voi_tables_[a];
+    double value = value_of_trial(posteriors_[a], task, seen_, others, r, tables);
+    for (int t = 2; t <= spec_.trials; t *= 2) {
+      value =
+          std::max(value, value_of_trials(posteriors_[a], task, t, seen_, others, r, tables) / t);
+    }
     e[a] += weight * value;
   }
 }

@@ -40,6 +40,11 @@ class CapabilityPosterior {
   double likelihood(const Vector& lambda, const Vector& requirements) const;
   /// P(success) averaged over the posterior (per-dimension marginals).
   double predictive(const Vector& requirements) const;
+  /// Per dimension, σ((λ_i − x_i)/η) at each grid point: what predictive(x) reads of task x. A
+  /// task looked at on every decision (a rule's sample of the future) pays its exponentials once.
+  std::vector<Vector> sigma_table(const Vector& requirements) const;
+  /// predictive(x) from x's sigma_table on this posterior's grid: the same value, to the last bit.
+  double predictive_from(const std::vector<Vector>& table) const;
   /// One λ from the posterior.
   Vector sample(Rng& rng) const;
   /// Per dimension: the marginal's mean and standard deviation.
@@ -77,9 +82,12 @@ class CapabilityPosterior {
 ///   Σ_y P(y | x) Σ_{x'} max(E_y(x'), others(x')) − Σ_{x'} max(E(x'), others(x')),
 /// where E(x') = `reward(x', q)` at the agent's predictive q, and others(x') the best E of the
 /// other agents. Never negative; zero when the posterior is exact.
+/// `tables`, when given: each future task's sigma_table on p's grid, which the posteriors after
+/// the trial share with p (the same value, without their exponentials).
 double value_of_trial(const CapabilityPosterior& p, const Vector& x,
                       const std::vector<Vector>& future, const std::vector<double>& others,
-                      const std::function<double(const Vector&, double)>& reward);
+                      const std::function<double(const Vector&, double)>& reward,
+                      const std::vector<std::vector<Vector>>* tables = nullptr);
 
 /// The same for `m` trials of the agent on task x (KG(*): a single trial may change no later
 /// choice where a few would): Σ_k P(k successes of m) Σ_{x'} max(E_k(x'), others(x')) − Σ_{x'}
@@ -87,6 +95,7 @@ double value_of_trial(const CapabilityPosterior& p, const Vector& x,
 /// then the m − k failures. With m = 1 it is value_of_trial.
 double value_of_trials(const CapabilityPosterior& p, const Vector& x, int m,
                        const std::vector<Vector>& future, const std::vector<double>& others,
-                       const std::function<double(const Vector&, double)>& reward);
+                       const std::function<double(const Vector&, double)>& reward,
+                       const std::vector<std::vector<Vector>>* tables = nullptr);
 
 }  // namespace trustalloc

@@ -89,6 +89,8 @@ class Explorer {
     std::vector<Vector> high;  // per agent: its optimistic point
     std::vector<std::vector<double>> up, mean;  // per agent, per slot of seen_
   } ucb_cache_;
+  /// Value of information: per learned agent, the sigma table of each sample slot on its grid.
+  std::vector<std::vector<std::vector<Vector>>> voi_tables_;
   std::size_t seen_next_ = 0;
   std::size_t slot_ = 0;  // where remember() put the latest task
   int tasks_left_ = 0;
