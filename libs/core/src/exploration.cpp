@@ -15,6 +15,37 @@ namespace {
 // An E no real one reaches: IDS's choice (or, negated, every learned agent but it).
 constexpr double kChosen = 1e12;
 
+// Per sample task k, the largest and the second largest of value(b, k) over the agents b, and
+// whose the largest is: the best E of every agent but a in O(1), the same maximum as a loop over
+// b ≠ a (−∞ with no other agent).
+class BestOthers {
+ public:
+  template <class Value>
+  BestOthers(std::size_t n, std::size_t m, Value value)
+      : first_(m, -kInf), second_(m, -kInf), leader_(m, n) {
+    for (std::size_t k = 0; k < m; ++k) {
+      for (std::size_t b = 0; b < n; ++b) {
+        const double v = value(b, k);
+        if (v > first_[k]) {
+          second_[k] = first_[k];
+          first_[k] = v;
+          leader_[k] = b;
+        } else if (v > second_[k]) {
+          second_[k] = v;
+        }
+      }
+    }
+  }
+  double except(std::size_t a, std::size_t k) const {
+    return leader_[k] == a ? second_[k] : first_[k];
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> first_, second_;
+  std::vector<std::size_t> leader_;
+};
+
 ExplorationSpec with_rule(ExplorationSpec spec, ExplorationRule rule) {
   spec.rule = rule;
   return spec;
@@ -134,28 +165,14 @@ void Explorer::bayes_ucb(const Vector& task, std::vector<double>& e,
   auto mean = [&](std::size_t a, std::size_t k) {
     return !learned_[a] && k == slot ? e[a] : ucb_cache_.mean[a][k];
   };
-  // Per sample task, the two largest optimistic E, so that the best other one is read in O(1).
-  const double none = std::numeric_limits<double>::infinity();
-  std::vector<double> first(m, -none), second(m, -none);
-  std::vector<std::size_t> leader(m, n);
-  for (std::size_t k = 0; k < m; ++k) {
-    for (std::size_t b = 0; b < n; ++b) {
-      const double u = up(b, k);
-      if (u > first[k]) {
-        second[k] = first[k];
-        first[k] = u;
-        leader[k] = b;
-      } else if (u > second[k]) {
-        second[k] = u;
-      }
-    }
-  }
+  const BestOthers best_up(n, m, up);
   // Agent a on task k is tried when its optimistic E is the best. The trial's price: what its
   // predictive E falls short of the best other's optimistic one, per unit of its optimism (what
   // it costs for what it may show); 0 where it is the best even by its predictive; infinite
   // where it is not tried or nothing is uncertain.
+  const double none = std::numeric_limits<double>::infinity();
   auto price = [&](std::size_t a, std::size_t k) {
-    const double other = leader[k] == a ? second[k] : first[k];
+    const double other = best_up.except(a, k);
     const double gap = up(a, k) - mean(a, k);
     if (up(a, k) <= other || !(gap > 0)) return none;
     return std::max(0.0, other - mean(a, k)) / gap;
@@ -369,24 +386,11 @@ void Explorer::value_of_information(
     if (learned_[a]) e[a] = now[a][slot];
   }
   const double weight = std::max(0, tasks_left_ - 1) / static_cast<double>(m);
-  // Per sample task, the two largest E now, so that the best other agent's is read in O(1).
-  const double none = std::numeric_limits<double>::infinity();
-  std::vector<double> first(m, -none), second(m, -none), others(m);
-  std::vector<std::size_t> leader(m, n);
-  for (std::size_t k = 0; k < m; ++k) {
-    for (std::size_t b = 0; b < n; ++b) {
-      if (now[b][k] > first[k]) {
-        second[k] = first[k];
-        first[k] = now[b][k];
-        leader[k] = b;
-      } else if (now[b][k] > second[k]) {
-        second[k] = now[b][k];
-      }
-    }
-  }
+  const BestOthers best_now(n, m, [&](std::size_t b, std::size_t k) { return now[b][k]; });
+  std::vector<double> others(m);
   for (std::size_t a = 0; a < n; ++a) {
     if (!learned_[a]) continue;
-    for (std::size_t k = 0; k < m; ++k) others[k] = leader[k] == a ? second[k] : first[k];
+    for (std::size_t k = 0; k < m; ++k) others[k] = best_now.except(a, k);
     auto r = [&](const Vector& x, double q) { return reward(a, x, q); };
     const auto* tables = &voi_tables_[a];
     double value = value_of_trial(posteriors_[a], task, seen_, others, r, tables);
@@ -455,14 +459,10 @@ void Explorer::opportunistic(const Vector& task, std::vector<double>& e,
   const double weight = std::max(0, tasks_left_ - 1) /
                         std::max(static_cast<double>(m), static_cast<double>(spec_.future));
   std::vector<double> net(m);
+  const BestOthers best_now(n, m, [&](std::size_t b, std::size_t k) { return now[b][k]; });
   for (std::size_t a = 0; a < n; ++a) {
     if (!learned_[a]) continue;
-    for (std::size_t k = 0; k < m; ++k) {
-      others[a][k] = -std::numeric_limits<double>::infinity();
-      for (std::size_t b = 0; b < n; ++b) {
-        if (b != a) others[a][k] = std::max(others[a][k], now[b][k]);
-      }
-    }
+    for (std::size_t k = 0; k < m; ++k) others[a][k] = best_now.except(a, k);
     const TrialValues v(posteriors_[a], tables_[a], slope[a], intercept[a], others[a]);
     const double here = weight * v.value(slot);
     // What the best trial among `patience` tasks to come would net (trial value less what it
